@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(LightField VERSION 0.1.0 DESCRIPTION "Real-time all-in-focus light field rendering" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LF_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(LF_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(LF_BUILD_TOOLS "Build the lightfield command line" ON)
+
+include(GNUInstallDirs)
+include(cmake/LightFieldWarnings.cmake)
+include(cmake/LightFieldShaders.cmake)
+
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(Shaders)
+add_subdirectory(Source)
+
+if(LF_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(Tests)
+endif()
+
+include(cmake/LightFieldInstall.cmake)

@@ -1,0 +1,12 @@
+# Core: errors, images, grid geometry, image files, metrics. Depends on nothing else in the project.
+add_library(lf_core STATIC
+    Error.hpp
+    Image.hpp Image.cpp
+    Grid.hpp Grid.cpp
+)
+add_library(LightField::Core ALIAS lf_core)
+target_include_directories(lf_core PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/Source>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lightfield>)
+target_link_libraries(lf_core PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig::STB)
+lf_set_warnings(lf_core)

@@ -1,0 +1,38 @@
+#pragma once
+// The novel-view renderer interface shared by the GPU implementation and the CPU reference.
+#include "Core/Grid.hpp"
+#include "Core/Image.hpp"
+#include "Render/FocusSettings.hpp"
+
+namespace lf {
+
+// A novel view at a continuous grid position (column, row), e.g. (3.5, 3.5) is the centre of the cell
+// whose top-left view is (3, 3).
+struct NovelView {
+    float column = 0.0f;
+    float row = 0.0f;
+};
+
+struct Timings {
+    double rangeMs = 0.0;     // automatic range (0 when not run)
+    double focusMs = 0.0;     // focus scan
+    double filterMs = 0.0;    // median filter
+    double synthesisMs = 0.0; // shift-sum at the map's focus
+    double totalMs() const { return rangeMs + focusMs + filterMs + synthesisMs; }
+};
+
+struct RenderResult {
+    ImageF colour;     // RGBA, native resolution
+    ImageF focusMap;   // 1 channel, disparity px, native resolution / mapDivisor
+    FocusRange range;  // range the scan used
+    Timings timings;   // GPU: timestamp queries; CPU: wall clock
+};
+
+class Renderer {
+public:
+    virtual ~Renderer() = default;
+    // Renders one novel view of the light field this renderer was created for.
+    virtual RenderResult render(const NovelView& view, const FocusSettings& settings) = 0;
+};
+
+} // namespace lf
