@@ -1,1 +1,14 @@
-# Placeholder until the module lands
+# Render: the focus-map method. CPU reference here; GPU passes in Gpu*.cpp with shaders in Shaders/.
+add_library(lf_render STATIC
+    FocusSettings.hpp FocusSettings.cpp
+    Renderer.hpp
+    CostCurve.hpp CostCurve.cpp
+    BlockPattern.hpp
+    FocusRangeEstimate.hpp FocusRangeEstimate.cpp
+    ParallelFor.hpp
+    CpuSampling.hpp CpuSampling.cpp
+    CpuRenderer.hpp CpuRenderer.cpp
+)
+add_library(LightField::Render ALIAS lf_render)
+target_link_libraries(lf_render PUBLIC lf_core)
+lf_set_warnings(lf_render)

@@ -40,8 +40,9 @@ struct FocusSettings {
     int mapDivisor = 1;            // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
 };
 
-// The automatic block radius: ≈2.5 px at 1920 px wide, proportional elsewhere, at least 1 px.
-float blockRadiusFor(const FocusSettings& settings, int nativeWidth);
+// The automatic block radius: linear in the pixel count as the thesis measured (2.5 px at 1920 x 1080,
+// 10 px at 4K), but at least 3 px, the best measured on 256² and 512² grids (docs/benchmarks.md).
+float blockRadiusFor(const FocusSettings& settings, int nativeWidth, int nativeHeight);
 
 // The range a scan uses: explicit, else the asset's, else nullopt (caller runs the automatic range).
 std::optional<FocusRange> configuredRange(const FocusSettings& settings, const GridMetadata& grid);

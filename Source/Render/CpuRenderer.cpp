@@ -1,0 +1,209 @@
+#include "Render/CpuRenderer.hpp"
+
+#include "Core/Error.hpp"
+#include "Render/BlockPattern.hpp"
+#include "Render/CostCurve.hpp"
+#include "Render/CpuSampling.hpp"
+#include "Render/FocusRangeEstimate.hpp"
+#include "Render/ParallelFor.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+
+namespace lf {
+
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Views measured for dispersion: the 4 or 16 nearest.
+std::vector<WeightedView> dispersionViews(const GridMetadata& grid, const NovelView& at, int count) {
+    if (count == 16) {
+        const auto views = nearestSixteenViews(grid, at.column, at.row);
+        return {views.begin(), views.end()};
+    }
+    const auto views = nearestFourViews(grid, at.column, at.row);
+    return {views.begin(), views.end()};
+}
+
+} // namespace
+
+CpuRenderer::CpuRenderer(const LightField& lightField) : grid_(lightField.grid) {
+    if (lightField.views.size() != std::size_t(grid_.viewCount())) {
+        fail("light field has ", lightField.views.size(), " views, its grid needs ", grid_.viewCount());
+    }
+    views_.reserve(lightField.views.size());
+    for (const ImageRGBA8& image : lightField.views) {
+        views_.emplace_back(image);
+    }
+}
+
+CpuRenderer::~CpuRenderer() = default;
+
+const CpuView& CpuRenderer::view(int column, int row) const { return views_[std::size_t(row) * grid_.columns + column]; }
+
+std::vector<float> CpuRenderer::blockCosts(const NovelView& at, std::span<const float> disparities) const {
+    const auto four = nearestFourViews(grid_, at.column, at.row);
+    const float rho = float(grid_.rowRatio());
+    const int blocksX = (grid_.width + kRangeBlockSize - 1) / kRangeBlockSize;
+    const int blocksY = (grid_.height + kRangeBlockSize - 1) / kRangeBlockSize;
+    const std::size_t n = disparities.size();
+    std::vector<float> costs(std::size_t(blocksX) * blocksY * n, 0.0f);
+    parallelFor(blocksX * blocksY, [&](int block) {
+        const int bx = block % blocksX;
+        const int by = block / blocksX;
+        const int x1 = std::min(grid_.width, (bx + 1) * kRangeBlockSize);
+        const int y1 = std::min(grid_.height, (by + 1) * kRangeBlockSize);
+        const float pixels = float((x1 - bx * kRangeBlockSize) * (y1 - by * kRangeBlockSize));
+        for (std::size_t k = 0; k < n; ++k) {
+            const float d = disparities[k];
+            float sum = 0.0f;
+            for (int y = by * kRangeBlockSize; y < y1; ++y) {
+                for (int x = bx * kRangeBlockSize; x < x1; ++x) {
+                    WelfordChebyshev dispersion;
+                    for (const WeightedView& v : four) {
+                        const float sx = float(x) + 0.5f - d * (float(v.column) - at.column);
+                        const float sy = float(y) + 0.5f - d * rho * (float(v.row) - at.row);
+                        dispersion.add(view(v.column, v.row).sample(sx, sy));
+                    }
+                    sum += dispersion.variance();
+                }
+            }
+            costs[std::size_t(block) * n + k] = sum / pixels;
+        }
+    });
+    return costs;
+}
+
+FocusRange CpuRenderer::automaticRange() const {
+    const CentralCell centre = centralCell(grid_);
+    const std::vector<float> disparities = wideScanDisparities(grid_.width, grid_.height);
+    return rangeFromBlockCosts(blockCosts({centre.column, centre.row}, disparities), disparities);
+}
+
+ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings, const FocusRange& range) const {
+    const int mapWidth = (grid_.width + settings.mapDivisor - 1) / settings.mapDivisor;
+    const int mapHeight = (grid_.height + settings.mapDivisor - 1) / settings.mapDivisor;
+    const std::vector<WeightedView> views = dispersionViews(grid_, at, settings.dispersionViews);
+    const std::span<const glm::vec2> taps = blockTaps(settings.block);
+    const float radius = blockRadiusFor(settings, grid_.width, grid_.height);
+    const float rho = float(grid_.rowRatio());
+    const int n = settings.hypotheses;
+    ImageF map(mapWidth, mapHeight, 1);
+    parallelFor(mapHeight, [&](int my) {
+        std::vector<float> costs(static_cast<std::size_t>(n));
+        for (int mx = 0; mx < mapWidth; ++mx) {
+            const glm::vec2 centre((float(mx) + 0.5f) * float(settings.mapDivisor),
+                                   (float(my) + 0.5f) * float(settings.mapDivisor));
+            for (int k = 0; k < n; ++k) {
+                const float d = hypothesisDisparity(range, k, n);
+                float cost = 0.0f;
+                for (const glm::vec2& tap : taps) {
+                    const glm::vec2 p = centre + tap * radius;
+                    WelfordChebyshev dispersion;
+                    for (const WeightedView& v : views) {
+                        const glm::vec2 shift(d * (float(v.column) - at.column), d * rho * (float(v.row) - at.row));
+                        const glm::vec2 s = p - shift;
+                        dispersion.add(view(v.column, v.row).sample(s.x, s.y));
+                    }
+                    cost += dispersion.variance();
+                }
+                costs[std::size_t(k)] = cost / float(taps.size());
+            }
+            map.at(mx, my) = hypothesisDisparity(range, chooseHypothesis(costs, settings), n);
+        }
+    });
+    return map;
+}
+
+ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) const {
+    const auto four = nearestFourViews(grid_, at.column, at.row);
+    const float rho = float(grid_.rowRatio());
+    const float scaleX = float(focusMap.width) / float(grid_.width);
+    const float scaleY = float(focusMap.height) / float(grid_.height);
+    ImageF colour(grid_.width, grid_.height, 4, 1.0f);
+    parallelFor(grid_.height, [&](int y) {
+        for (int x = 0; x < grid_.width; ++x) {
+            const float d = sampleMap(focusMap, (float(x) + 0.5f) * scaleX, (float(y) + 0.5f) * scaleY);
+            glm::vec3 sum(0.0f);
+            for (const WeightedView& v : four) {
+                const float sx = float(x) + 0.5f - d * (float(v.column) - at.column);
+                const float sy = float(y) + 0.5f - d * rho * (float(v.row) - at.row);
+                sum += v.weight * view(v.column, v.row).sample(sx, sy);
+            }
+            float* out = colour.pixel(x, y);
+            out[0] = sum.x;
+            out[1] = sum.y;
+            out[2] = sum.z;
+        }
+    });
+    return colour;
+}
+
+RenderResult CpuRenderer::render(const NovelView& at, const FocusSettings& settings) {
+    validate(settings);
+    RenderResult result;
+    auto start = std::chrono::steady_clock::now();
+    if (const auto range = configuredRange(settings, grid_)) {
+        result.range = *range;
+    } else {
+        result.range = automaticRange();
+        result.timings.rangeMs = millisecondsSince(start);
+    }
+
+    start = std::chrono::steady_clock::now();
+    switch (settings.method) {
+    case FocusMethod::PerPixel:
+        result.focusMap = focusScan(at, settings, result.range);
+        break;
+    case FocusMethod::Blend:
+        result.focusMap = ImageF(1, 1, 1, settings.fixedFocus);
+        break;
+    case FocusMethod::Global: {
+        std::vector<float> disparities(static_cast<std::size_t>(settings.hypotheses));
+        for (int k = 0; k < settings.hypotheses; ++k) {
+            disparities[std::size_t(k)] = hypothesisDisparity(result.range, k, settings.hypotheses);
+        }
+        result.focusMap = ImageF(1, 1, 1, globalFocusFromBlockCosts(blockCosts(at, disparities), disparities));
+        break;
+    }
+    }
+    result.timings.focusMs = millisecondsSince(start);
+
+    start = std::chrono::steady_clock::now();
+    if (settings.method == FocusMethod::PerPixel) {
+        for (int pass = 0; pass < settings.medianPasses; ++pass) {
+            result.focusMap = medianFilter3x3(result.focusMap);
+        }
+    }
+    result.timings.filterMs = millisecondsSince(start);
+
+    start = std::chrono::steady_clock::now();
+    result.colour = synthesise(at, result.focusMap);
+    result.timings.synthesisMs = millisecondsSince(start);
+    return result;
+}
+
+ImageF medianFilter3x3(const ImageF& map) {
+    ImageF out(map.width, map.height, 1);
+    parallelFor(map.height, [&](int y) {
+        std::array<float, 9> window{};
+        for (int x = 0; x < map.width; ++x) {
+            int i = 0;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    window[std::size_t(i++)] =
+                        map.at(std::clamp(x + dx, 0, map.width - 1), std::clamp(y + dy, 0, map.height - 1));
+                }
+            }
+            std::nth_element(window.begin(), window.begin() + 4, window.end());
+            out.at(x, y) = window[4];
+        }
+    });
+    return out;
+}
+
+} // namespace lf

@@ -1,0 +1,36 @@
+#pragma once
+// The CPU reference of the focus-map method: the same maths as the GPU passes, multithreaded, for
+// tests and for machines without Vulkan. Slow by design; clarity over speed.
+#include "Render/Renderer.hpp"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace lf {
+
+class CpuView;
+
+class CpuRenderer final : public Renderer {
+public:
+    explicit CpuRenderer(const LightField& lightField);
+    ~CpuRenderer() override;
+    RenderResult render(const NovelView& view, const FocusSettings& settings) override;
+
+    // Building blocks, public so tests can compare them with the GPU passes one at a time.
+    // Mean single-tap dispersion of the four views of the cell of `at` per 16 x 16 block and hypothesis.
+    std::vector<float> blockCosts(const NovelView& at, std::span<const float> disparities) const;
+    FocusRange automaticRange() const;
+    ImageF focusScan(const NovelView& view, const FocusSettings& settings, const FocusRange& range) const;
+    ImageF synthesise(const NovelView& view, const ImageF& focusMap) const;
+
+private:
+    const CpuView& view(int column, int row) const;
+    GridMetadata grid_;
+    std::vector<CpuView> views_;
+};
+
+// 3 x 3 median of a one-channel map, clamped at the borders.
+ImageF medianFilter3x3(const ImageF& map);
+
+} // namespace lf

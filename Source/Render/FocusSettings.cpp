@@ -1,0 +1,54 @@
+#include "Render/FocusSettings.hpp"
+
+#include "Core/Error.hpp"
+
+#include <algorithm>
+
+namespace lf {
+
+float blockRadiusFor(const FocusSettings& settings, int nativeWidth, int nativeHeight) {
+    if (settings.block == BlockPattern::Single) {
+        return 0.0f;
+    }
+    if (settings.blockRadius > 0.0f) {
+        return settings.blockRadius;
+    }
+    const float pixels = float(nativeWidth) * float(nativeHeight);
+    return std::max(3.0f, 2.5f * pixels / (1920.0f * 1080.0f));
+}
+
+std::optional<FocusRange> configuredRange(const FocusSettings& settings, const GridMetadata& grid) {
+    if (settings.range) {
+        return settings.range;
+    }
+    if (settings.autoRange) {
+        return std::nullopt;
+    }
+    return grid.focusRange;
+}
+
+void validate(const FocusSettings& s) {
+    if (s.hypotheses < 2 || s.hypotheses > 256) {
+        fail("hypotheses must be 2..256, got ", s.hypotheses);
+    }
+    if (s.dispersionViews != 4 && s.dispersionViews != 16) {
+        fail("dispersion views must be 4 or 16, got ", s.dispersionViews);
+    }
+    if (s.mapDivisor != 1 && s.mapDivisor != 2 && s.mapDivisor != 4 && s.mapDivisor != 8) {
+        fail("focus map divisor must be 1, 2, 4 or 8, got ", s.mapDivisor);
+    }
+    if (s.medianPasses < 0 || s.medianPasses > 8) {
+        fail("median passes must be 0..8, got ", s.medianPasses);
+    }
+    if (s.blockRadius < 0.0f || s.blockRadius > 64.0f) {
+        fail("block radius must be 0..64 px, got ", s.blockRadius);
+    }
+    if (s.range && !(s.range->min < s.range->max)) {
+        fail("focus range must have min < max, got ", s.range->min, "..", s.range->max);
+    }
+    if (s.borderCheckCount < 2 || s.borderCheckCount > s.hypotheses) {
+        fail("border check count must be 2..hypotheses, got ", s.borderCheckCount);
+    }
+}
+
+} // namespace lf
