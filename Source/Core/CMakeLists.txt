@@ -3,6 +3,9 @@ add_library(lf_core STATIC
     Error.hpp
     Image.hpp Image.cpp
     Grid.hpp Grid.cpp
+    ImageIO.hpp ImageIO.cpp
+    Metrics.hpp Metrics.cpp
+    Progress.hpp
 )
 add_library(LightField::Core ALIAS lf_core)
 target_include_directories(lf_core PUBLIC

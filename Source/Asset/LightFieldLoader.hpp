@@ -1,0 +1,34 @@
+#pragma once
+// Loading a light field from a folder of view images (namings and metadata in docs/datasets.md).
+#include "Core/Grid.hpp"
+#include "Core/Progress.hpp"
+
+#include <filesystem>
+#include <optional>
+
+namespace lf {
+
+// Overrides that win over lightfield.json and parameters.cfg. Unset fields leave the folder's own
+// metadata (or the naming scheme's default) in place.
+struct LoadOptions {
+    std::optional<bool> flipColumns; // the source stores columns right to left
+    std::optional<bool> flipRows;    // the source stores rows bottom to top
+    std::optional<FocusRange> focusRange;
+    std::optional<double> spacingX; // metres
+    std::optional<double> spacingY;
+    std::optional<double> fovX; // radians
+    std::optional<double> d0;   // px
+    ProgressCallback progress;  // called after each decoded view (and once with 0 before the first)
+};
+
+// Finds the views by their names, validates the whole folder before decoding anything big, then
+// decodes every view to RGBA8 in the DESIGN order (flips applied, flags set). Throws lf::Error, one
+// line naming the folder, file or field, for any problem.
+LightField loadLightField(const std::filesystem::path& folder, const LoadOptions& options = {});
+
+// Refusal limits: real grids are far smaller, and a mistaken folder must not exhaust memory.
+inline constexpr int kMaxGridSide = 64;
+inline constexpr int kMinGridSide = 2;
+inline constexpr unsigned long long kMaxDecodedBytes = 8ull << 30;
+
+} // namespace lf

@@ -1,0 +1,19 @@
+#pragma once
+// Image quality metrics for the evaluation protocol (shared/datasets/README.md): PSNR on RGB and SSIM
+// on luma, both computed in double so results are comparable across machines and with references.
+#include "Core/Image.hpp"
+
+namespace lf {
+
+// PSNR in dB of the first three channels, values taken as RGB in [0, 1] (peak 1): the MSE is the mean
+// over every pixel and the three channels. Identical images give +infinity. Both images need the
+// same size and the same channel count (at least 3), else lf::Error.
+double psnr(const ImageF& a, const ImageF& b);
+
+// Mean SSIM (Wang et al. 2004) on luma Y = 0.299 R + 0.587 G + 0.114 B (a 1-channel image is taken as
+// luma itself), with an 11 x 11 normalised Gaussian window, σ = 1.5, K1 = 0.01, K2 = 0.03, L = 1,
+// averaged over the 'valid' region (window centres at least 5 px from every border). Needs the same
+// size and channel count (1, 3 or 4) and at least 11 x 11 px, else lf::Error.
+double ssim(const ImageF& a, const ImageF& b);
+
+} // namespace lf

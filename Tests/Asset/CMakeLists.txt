@@ -1,0 +1,5 @@
+# PkgConfig::STB: the fixtures write real JPEG files with stb_image_write.
+lf_add_test(lf_tests_asset
+    SOURCES NamingTests.cpp LoaderErrorTests.cpp MetadataTests.cpp SyntheticSceneTests.cpp WriterTests.cpp
+            DatasetTests.cpp
+    LIBRARIES lf_asset PkgConfig::STB)
