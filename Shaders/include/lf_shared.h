@@ -1,0 +1,78 @@
+// Structs and constants shared by the GLSL passes and the C++ that feeds them. Include from GLSL
+// (after #version) or from C++; sizes are checked with static_assert on the C++ side.
+#ifndef LF_SHARED_H
+#define LF_SHARED_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace lf::shader {
+using uint = std::uint32_t;
+using vec2 = glm::vec2;
+using vec4 = glm::vec4;
+using ivec2 = glm::ivec2;
+#define LF_STATIC_ASSERT_SIZE(type, size) static_assert(sizeof(type) == (size), #type " layout drifted from GLSL");
+#else
+#define LF_STATIC_ASSERT_SIZE(type, size)
+#endif
+
+#define LF_MAX_VIEWS 16
+#define LF_SCAN_GROUP 8
+#define LF_BLOCK_SIZE 16
+
+// Flags of FocusScanPush::flags.
+#define LF_FLAG_SADDLE 1u
+#define LF_FLAG_BORDER 2u
+
+// The views one pass reads: x = array layer, y = grid column offset (c − c*), z = row offset
+// (r − r*) already multiplied by ρ, w = shift-sum weight. Shift of a point of disparity d in that
+// view: −d · (y, z) pixels.
+struct ViewSet {
+    vec4 views[LF_MAX_VIEWS];
+};
+LF_STATIC_ASSERT_SIZE(ViewSet, 256)
+
+// focus_scan.comp: one thread per focus-map texel, all hypotheses in a loop.
+struct FocusScanPush {
+    ivec2 mapSize;     // focus map texels
+    vec2 mapToNative;  // native px per map texel (the divisor)
+    float rangeMin;    // disparity of hypothesis 0
+    float rangeMax;    // disparity of the last hypothesis
+    float radius;      // block-sampling radius, native px
+    uint flags;        // LF_FLAG_*
+    float saddleSensitivity;
+    float borderThreshold;
+    float borderTolerance;
+    int borderCheckCount;
+};
+LF_STATIC_ASSERT_SIZE(FocusScanPush, 48)
+
+// median3x3.comp
+struct MedianPush {
+    ivec2 size;
+};
+LF_STATIC_ASSERT_SIZE(MedianPush, 8)
+
+// synthesis.comp: shift-sum of the four nearest views at the focus map's value.
+struct SynthesisPush {
+    ivec2 outputSize;
+    ivec2 mapSize;
+    vec2 nativeSize; // view size in px, for texture coordinates
+    vec2 pad;
+};
+LF_STATIC_ASSERT_SIZE(SynthesisPush, 32)
+
+// block_cost.comp: mean single-tap dispersion per 16 x 16 block and hypothesis (automatic range,
+// best single focus).
+struct BlockCostPush {
+    ivec2 imageSize;
+    int blocksX;
+    int hypotheses;
+};
+LF_STATIC_ASSERT_SIZE(BlockCostPush, 16)
+
+#ifdef __cplusplus
+} // namespace lf::shader
+#endif
+
+#endif

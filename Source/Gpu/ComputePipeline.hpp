@@ -1,0 +1,90 @@
+#pragma once
+// A compute pipeline from SPIR-V: entry point "main", specialisation constants, one descriptor set layout and
+// one push-constant range, plus the descriptor sets it is dispatched with.
+#include "Gpu/Descriptors.hpp"
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace lf::gpu {
+
+class Context;
+
+// A 32-bit specialisation constant. GLSL `layout(constant_id = N) const T x` with T = int, uint, float or
+// bool; the value is the constant's bit pattern.
+struct SpecConstant {
+    std::uint32_t id = 0;
+    std::uint32_t value = 0;
+
+    static SpecConstant fromUint(std::uint32_t id, std::uint32_t value) { return {id, value}; }
+    static SpecConstant fromInt(std::uint32_t id, std::int32_t value) {
+        return {id, std::bit_cast<std::uint32_t>(value)};
+    }
+    static SpecConstant fromFloat(std::uint32_t id, float value) {
+        return {id, std::bit_cast<std::uint32_t>(value)};
+    }
+    static SpecConstant fromBool(std::uint32_t id, bool value) { return {id, value ? 1u : 0u}; }
+};
+
+struct ComputePipelineDesc {
+    std::span<const std::uint32_t> spirv; // only read during construction
+    std::vector<SpecConstant> specConstants;
+    std::vector<BindingDesc> bindings;  // set 0
+    std::uint32_t pushConstantSize = 0; // bytes, multiple of 4, <= maxPushConstantsSize (>= 128 everywhere)
+    std::uint32_t maxSets = 8;          // descriptor sets allocateSet() can hand out
+    std::string name;                   // debug name; also used in error messages
+};
+
+class ComputePipeline {
+public:
+    ComputePipeline() = default;
+    ComputePipeline(const Context& context, const ComputePipelineDesc& desc);
+    ~ComputePipeline();
+    ComputePipeline(ComputePipeline&& other) noexcept;
+    ComputePipeline& operator=(ComputePipeline&& other) noexcept;
+    ComputePipeline(const ComputePipeline&) = delete;
+    ComputePipeline& operator=(const ComputePipeline&) = delete;
+
+    VkPipeline handle() const { return pipeline_; }
+    VkPipelineLayout layout() const { return layout_; }
+    VkDescriptorSetLayout setLayout() const { return setLayout_; }
+    std::uint32_t pushConstantSize() const { return pushConstantSize_; }
+    const std::string& name() const { return name_; }
+
+    // A set of this pipeline's layout, from its own pool; write it with writeSet / writeDescriptorSet.
+    VkDescriptorSet allocateSet() { return descriptors_.allocate(); }
+    VkDescriptorSet allocateSet(std::span<const DescriptorWrite> writes);
+    void writeSet(VkDescriptorSet set, std::span<const DescriptorWrite> writes) const;
+    void resetSets() { descriptors_.reset(); }
+
+    // Binds the pipeline and set, pushes `pushData` (size must equal pushConstantSize) and dispatches.
+    void dispatch(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData,
+                  std::uint32_t groupsX, std::uint32_t groupsY = 1, std::uint32_t groupsZ = 1) const;
+    template <typename Push>
+    void dispatch(VkCommandBuffer cmd, VkDescriptorSet set, const Push& push, std::uint32_t groupsX,
+                  std::uint32_t groupsY = 1, std::uint32_t groupsZ = 1) const {
+        dispatch(cmd, set, std::as_bytes(std::span(&push, 1)), groupsX, groupsY, groupsZ);
+    }
+
+private:
+    void release() noexcept;
+
+    const Context* context_ = nullptr;
+    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+    DescriptorAllocator descriptors_;
+    std::uint32_t pushConstantSize_ = 0;
+    std::string name_;
+};
+
+// Work groups needed to cover `size` items with groups of `groupSize`.
+constexpr std::uint32_t groupCount(std::uint32_t size, std::uint32_t groupSize) {
+    return (size + groupSize - 1) / groupSize;
+}
+
+} // namespace lf::gpu
