@@ -26,6 +26,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(Shaders)
 add_subdirectory(Source)
+if(LF_BUILD_TOOLS)
+    add_subdirectory(Content)
+endif()
 
 if(LF_BUILD_TESTS)
     enable_testing()

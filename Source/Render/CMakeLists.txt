@@ -8,7 +8,12 @@ add_library(lf_render STATIC
     ParallelFor.hpp
     CpuSampling.hpp CpuSampling.cpp
     CpuRenderer.hpp CpuRenderer.cpp
+    Evaluation.hpp Evaluation.cpp
 )
 add_library(LightField::Render ALIAS lf_render)
 target_link_libraries(lf_render PUBLIC lf_core)
 lf_set_warnings(lf_render)
+
+# The GPU implementation of the same method.
+target_sources(lf_render PRIVATE GpuRenderer.hpp GpuRenderer.cpp)
+target_link_libraries(lf_render PUBLIC lf_gpu lf_shaders)

@@ -1,1 +1,33 @@
-# Placeholder until the module lands
+# Tools: the `lightfield` command line (docs/cli.md). Depends on every module below it.
+#
+# lf_tools_cli holds everything but main(), so the unit tests can link the argument parser directly.
+add_library(lf_tools_cli STATIC
+    ArgumentParser.hpp ArgumentParser.cpp
+    ValueParsing.hpp ValueParsing.cpp
+    ProgressBar.hpp ProgressBar.cpp
+    RendererBackend.hpp RendererBackend.cpp
+    CommonOptions.hpp CommonOptions.cpp
+    EvaluationReport.hpp EvaluationReport.cpp
+    Commands.hpp
+    RenderCommand.cpp
+    EvalCommand.cpp
+    SynthCommand.cpp
+    InfoCommand.cpp
+)
+target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset PRIVATE nlohmann_json::nlohmann_json)
+# The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);
+# a build without it still works, and `--backend gpu` reports that this build has no GPU renderer.
+get_target_property(lf_render_sources lf_render SOURCES)
+list(FILTER lf_render_sources INCLUDE REGEX "(^|/)GpuRenderer\\.cpp$")
+if(TARGET lf_gpu AND lf_render_sources)
+    target_link_libraries(lf_tools_cli PUBLIC lf_gpu)
+    target_compile_definitions(lf_tools_cli PRIVATE LF_TOOLS_GPU_BACKEND=1)
+else()
+    target_compile_definitions(lf_tools_cli PRIVATE LF_TOOLS_GPU_BACKEND=0)
+endif()
+lf_set_warnings(lf_tools_cli)
+
+add_executable(lightfield Main.cpp)
+target_link_libraries(lightfield PRIVATE lf_tools_cli)
+target_compile_definitions(lightfield PRIVATE LF_VERSION="${PROJECT_VERSION}")
+lf_set_warnings(lightfield)

@@ -1,0 +1,134 @@
+#include "Tools/CommonOptions.hpp"
+
+#include "Tools/ProgressBar.hpp"
+#include "Tools/ValueParsing.hpp"
+
+namespace lf::tools {
+
+void addDatasetOptions(ArgumentParser& parser) {
+    parser.section("dataset")
+        .flag("flip-columns", "the folder stores columns right to left (overrides its metadata)")
+        .flag("flip-rows", "the folder stores rows bottom to top (overrides its metadata)")
+        .option("range", "MIN,MAX", "focus range, disparity in px per column step of the dataset grid");
+}
+
+void addFocusOptions(ArgumentParser& parser) {
+    parser.section("focus")
+        .option("method", "M",
+                "perpixel (per-pixel focus scan, default), blend (one fixed focus), global "
+                "(best single focus)")
+        .option("focus", "D", "disparity for --method blend (default 0); implies blend")
+        .flag("auto-range", "estimate the focus range (Alg. 4) even when the dataset has one")
+        .option("hypotheses", "N", "focus hypotheses scanned, 2..256 (default 32)")
+        .option("views", "4|16", "views measured for dispersion (default 4)")
+        .option("block", "single|pinwheel", "block sampling pattern (default pinwheel)")
+        .option("radius", "PX", "pinwheel radius in px; 0 = automatic (default)")
+        .optionalValue("saddle", "SENS", "saddle detection (Alg. 2), sensitivity SENS (default 1)")
+        .flag("border", "border detection (Alg. 3)")
+        .option("median", "N", "3 x 3 median passes over the focus map, 0..8 (default 1)")
+        .option("map-scale", "S", "focus map resolution: 1, 1/2, 1/4 or 1/8 of the output (default 1)");
+}
+
+void addBackendOptions(ArgumentParser& parser) {
+    parser.section("backend")
+        .option("backend", "gpu|cpu", "Vulkan renderer (default) or the CPU reference")
+        .option("device", "auto|gpu|cpu",
+                "Vulkan device for --backend gpu (default auto; LF_DEVICE overrides)");
+}
+
+LoadOptions readLoadOptions(const ParsedArguments& arguments) {
+    LoadOptions options;
+    if (arguments.has("flip-columns")) {
+        options.flipColumns = true;
+    }
+    if (arguments.has("flip-rows")) {
+        options.flipRows = true;
+    }
+    if (const auto text = arguments.value("range")) {
+        const auto [min, max] = parseFloatPair("range", *text);
+        if (!(min < max)) {
+            throw UsageError("--range expects MIN,MAX with MIN < MAX, got '" + *text + "'");
+        }
+        options.focusRange = FocusRange{min, max};
+    }
+    return options;
+}
+
+FocusSettings readFocusSettings(const ParsedArguments& arguments) {
+    FocusSettings settings;
+    if (const auto text = arguments.value("method")) {
+        settings.method = FocusMethod(parseChoice("method", *text, "perpixel|blend|global"));
+    }
+    if (const auto text = arguments.value("focus")) {
+        if (arguments.has("method") && settings.method != FocusMethod::Blend) {
+            throw UsageError("--focus sets the disparity of --method blend, but --method is '" +
+                             *arguments.value("method") + "'");
+        }
+        settings.method = FocusMethod::Blend;
+        settings.fixedFocus = parseFloat("focus", *text, -1000.0f, 1000.0f);
+    }
+    settings.autoRange = arguments.has("auto-range");
+    if (const auto text = arguments.value("hypotheses")) {
+        settings.hypotheses = parseInt("hypotheses", *text, 2, 256);
+    }
+    if (const auto text = arguments.value("views")) {
+        settings.dispersionViews = parseChoice("views", *text, "4|16") == 0 ? 4 : 16;
+    }
+    if (const auto text = arguments.value("block")) {
+        settings.block = parseChoice("block", *text, "single|pinwheel") == 0 ? BlockPattern::Single
+                                                                             : BlockPattern::Pinwheel5;
+    }
+    if (const auto text = arguments.value("radius")) {
+        settings.blockRadius = parseFloat("radius", *text, 0.0f, 64.0f);
+    }
+    if (arguments.has("saddle")) {
+        settings.saddleDetection = true;
+        if (const auto text = arguments.value("saddle"); text && !text->empty()) {
+            settings.saddleSensitivity = parseFloat("saddle", *text, 0.0f, 1000.0f);
+        }
+    }
+    settings.borderDetection = arguments.has("border");
+    if (const auto text = arguments.value("median")) {
+        settings.medianPasses = parseInt("median", *text, 0, 8);
+    }
+    if (const auto text = arguments.value("map-scale")) {
+        settings.mapDivisor = parseMapScale("map-scale", *text);
+    }
+    validate(settings);
+    return settings;
+}
+
+BackendChoice readBackendChoice(const ParsedArguments& arguments) {
+    BackendChoice choice;
+    if (const auto text = arguments.value("backend")) {
+        choice.backend = parseChoice("backend", *text, "gpu|cpu") == 0 ? Backend::Gpu : Backend::Cpu;
+    }
+    if (const auto text = arguments.value("device")) {
+        choice.device = DeviceChoice(parseChoice("device", *text, "auto|gpu|cpu"));
+    }
+    return choice;
+}
+
+LightField loadDataset(const std::string& folder, LoadOptions options) {
+    ProgressBar bar("loading " + folder);
+    options.progress = bar.callback();
+    return loadLightField(folder, options);
+}
+
+const char* methodName(FocusMethod method) {
+    switch (method) {
+    case FocusMethod::PerPixel:
+        return "perpixel";
+    case FocusMethod::Blend:
+        return "blend";
+    case FocusMethod::Global:
+        return "global";
+    }
+    return "perpixel";
+}
+
+const char* blockName(BlockPattern block) {
+    return block == BlockPattern::Single ? "single" : "pinwheel";
+}
+
+} // namespace lf::tools

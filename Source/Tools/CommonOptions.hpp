@@ -1,0 +1,39 @@
+#pragma once
+// Options shared by the commands that load a dataset and render it: how to read the folder, how to
+// choose the focus, which backend renders. Declared once here so every command spells them the same.
+#include "Asset/LightFieldLoader.hpp"
+#include "Render/FocusSettings.hpp"
+#include "Tools/ArgumentParser.hpp"
+#include "Tools/RendererBackend.hpp"
+
+#include <string>
+
+namespace lf::tools {
+
+// --flip-columns, --flip-rows, --range MIN,MAX.
+void addDatasetOptions(ArgumentParser& parser);
+// --method, --focus, --auto-range, --hypotheses, --views, --block, --radius, --saddle, --border, --median,
+// --map-scale.
+void addFocusOptions(ArgumentParser& parser);
+// --backend, --device.
+void addBackendOptions(ArgumentParser& parser);
+
+// The dataset options as loader overrides. --range goes to the loader (not FocusSettings::range) so it
+// is in the dataset's own units and sub-grids scale it like a range read from the folder.
+LoadOptions readLoadOptions(const ParsedArguments& arguments);
+// The focus options over the defaults; validated (throws lf::Error naming the field).
+FocusSettings readFocusSettings(const ParsedArguments& arguments);
+
+struct BackendChoice {
+    Backend backend = Backend::Gpu;
+    DeviceChoice device = DeviceChoice::Auto;
+};
+BackendChoice readBackendChoice(const ParsedArguments& arguments);
+
+// Loads DATASET with a progress bar on stderr.
+LightField loadDataset(const std::string& folder, LoadOptions options);
+
+const char* methodName(FocusMethod method);
+const char* blockName(BlockPattern block);
+
+} // namespace lf::tools

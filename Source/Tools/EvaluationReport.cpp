@@ -1,0 +1,108 @@
+#include "Tools/EvaluationReport.hpp"
+
+#include "Tools/CommonOptions.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace lf::tools {
+
+namespace {
+
+// JSON has no infinity; null says "not a finite number" without inventing a value.
+nlohmann::json finiteOrNull(double value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
+
+nlohmann::json settingsJson(const FocusSettings& s) {
+    nlohmann::json json = {
+        {"method", methodName(s.method)},
+        {"hypotheses", s.hypotheses},
+        {"auto_range", s.autoRange},
+        {"dispersion_views", s.dispersionViews},
+        {"block", blockName(s.block)},
+        {"block_radius", s.blockRadius},
+        {"saddle_detection", s.saddleDetection},
+        {"saddle_sensitivity", s.saddleSensitivity},
+        {"border_detection", s.borderDetection},
+        {"median_passes", s.medianPasses},
+        {"map_divisor", s.mapDivisor},
+    };
+    if (s.method == FocusMethod::Blend) {
+        json["fixed_focus"] = s.fixedFocus;
+    }
+    return json;
+}
+
+std::string decibels(double value) {
+    if (!std::isfinite(value)) {
+        return "inf";
+    }
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.2f", value);
+    return buffer;
+}
+
+} // namespace
+
+std::string evaluationTable(const EvaluationResult& result, const EvaluationContext& context) {
+    std::ostringstream out;
+    char line[160];
+    std::snprintf(line, sizeof(line), "%s, stride %d (%d x %d inputs), method %s, backend %s: %s\n",
+                  context.dataset.c_str(), result.stride, result.inputColumns, result.inputRows,
+                  methodName(context.settings.method), backendName(context.backend),
+                  context.deviceName.c_str());
+    out << line;
+    out << "  target     psnr dB     ssim   total ms\n";
+    for (const TargetResult& t : result.targets) {
+        std::snprintf(line, sizeof(line), "  %3d,%-3d %10s %8.4f %10.3f\n", t.column, t.row,
+                      decibels(t.psnr).c_str(), t.ssim, t.timings.totalMs());
+        out << line;
+    }
+    std::snprintf(line, sizeof(line), "  mean    %10s %8.4f\n", decibels(result.meanPsnr).c_str(),
+                  result.meanSsim);
+    out << line;
+    std::snprintf(line, sizeof(line), "  median total time %.3f ms (%s)\n", result.medianTotalMs,
+                  backendName(context.backend));
+    out << line;
+    return out.str();
+}
+
+std::string evaluationJson(const EvaluationResult& result, const EvaluationContext& context) {
+    const std::string timeKey = std::string(backendName(context.backend)) + "_ms_median";
+    nlohmann::json targets = nlohmann::json::array();
+    for (const TargetResult& t : result.targets) {
+        targets.push_back({
+            {"column", t.column},
+            {"row", t.row},
+            {"psnr", finiteOrNull(t.psnr)},
+            {"ssim", t.ssim},
+            {"range_min", t.range.min},
+            {"range_max", t.range.max},
+            {"range_ms", t.timings.rangeMs},
+            {"focus_ms", t.timings.focusMs},
+            {"filter_ms", t.timings.filterMs},
+            {"synthesis_ms", t.timings.synthesisMs},
+            {"total_ms", t.timings.totalMs()},
+        });
+    }
+    const nlohmann::json json = {
+        {"dataset", context.dataset},
+        {"stride", result.stride},
+        {"inputs", {{"columns", result.inputColumns}, {"rows", result.inputRows}}},
+        {"method", methodName(context.settings.method)},
+        {"settings", settingsJson(context.settings)},
+        {"backend", backendName(context.backend)},
+        {"device", context.deviceName},
+        {"mean_psnr", finiteOrNull(result.meanPsnr)},
+        {"mean_ssim", result.meanSsim},
+        {timeKey, result.medianTotalMs},
+        {"targets", targets},
+    };
+    return json.dump(2) + "\n";
+}
+
+} // namespace lf::tools

@@ -1,0 +1,41 @@
+#pragma once
+// The tool's choice of renderer: the Vulkan GpuRenderer (default) or the CPU reference. Holds the
+// Vulkan context for as long as renderers made from it live, so commands stay backend-agnostic.
+#include "Render/Renderer.hpp"
+
+#include <memory>
+#include <string>
+
+namespace lf::tools {
+
+enum class Backend { Gpu, Cpu };
+// Which Vulkan device the GPU backend uses (Gpu/DeviceSelection.hpp's DevicePreference).
+enum class DeviceChoice { Auto, Gpu, Cpu };
+
+const char* backendName(Backend backend);
+const char* deviceChoiceName(DeviceChoice device);
+
+class RendererBackend {
+public:
+    // Creates the Vulkan context for Backend::Gpu; throws lf::Error when there is none (no driver, no
+    // matching device, or a build without the GPU renderer).
+    RendererBackend(Backend backend, DeviceChoice device);
+    ~RendererBackend();
+    RendererBackend(const RendererBackend&) = delete;
+    RendererBackend& operator=(const RendererBackend&) = delete;
+
+    // A renderer for `lightField`, which must outlive it. Renderers must not outlive this object.
+    std::unique_ptr<Renderer> create(const LightField& lightField);
+
+    Backend backend() const { return backend_; }
+    // The Vulkan device's name, or "CPU reference (N threads)".
+    const std::string& deviceName() const { return deviceName_; }
+
+private:
+    struct GpuState;
+    Backend backend_;
+    std::string deviceName_;
+    std::unique_ptr<GpuState> gpu_;
+};
+
+} // namespace lf::tools
