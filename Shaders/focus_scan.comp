@@ -1,14 +1,10 @@
 #version 450
 // Per-pixel focus scan (thesis Alg. 1): for each focus-map texel, every hypothesis, the dispersion of the
 // views' colours at the shifted positions (optionally a pinwheel block of taps), then the robust argmin.
-// One thread per texel loops over hypotheses: no assumption on subgroup size. Mirrors
-// CpuRenderer::focusScan.
+// One thread per texel loops over hypotheses: no assumption on subgroup size. The curve is reduced while
+// it is computed (cost_curve.glsl). Mirrors CpuRenderer::focusScan.
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
-
-layout(constant_id = 0) const int HYPOTHESES = 32;
-layout(constant_id = 1) const int VIEW_COUNT = 4;
-layout(constant_id = 2) const int TAP_COUNT = 5;
 
 layout(local_size_x = LF_SCAN_GROUP, local_size_y = LF_SCAN_GROUP) in;
 
@@ -22,7 +18,7 @@ layout(push_constant) uniform Push { FocusScanPush pc; };
 
 const vec2 kTaps[5] = vec2[5](vec2(0.0, 0.0), vec2(-1.0, 0.5), vec2(0.5, 1.0), vec2(1.0, -0.5), vec2(-0.5, -1.0));
 
-float hypothesis(int k) { return pc.rangeMin + (pc.rangeMax - pc.rangeMin) * float(k) / float(HYPOTHESES - 1); }
+float hypothesis(int k) { return pc.rangeMin + (pc.rangeMax - pc.rangeMin) * float(k) / float(pc.hypotheses - 1); }
 
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
@@ -32,27 +28,25 @@ void main() {
     vec2 nativeSize = vec2(textureSize(views, 0).xy);
     vec2 centre = (vec2(texel) + 0.5) * pc.mapToNative;
 
-    float costs[HYPOTHESES];
-    for (int k = 0; k < HYPOTHESES; ++k) {
+    bool saddle = (pc.flags & LF_FLAG_SADDLE) != 0u;
+    bool border = (pc.flags & LF_FLAG_BORDER) != 0u;
+    CurveChoice curve = curveBegin();
+    for (int k = 0; k < pc.hypotheses; ++k) {
         float d = hypothesis(k);
         float cost = 0.0;
-        for (int t = 0; t < TAP_COUNT; ++t) {
+        for (int t = 0; t < pc.tapCount; ++t) {
             vec2 p = centre + kTaps[t] * pc.radius;
             Welford w = welfordBegin();
-            for (int v = 0; v < VIEW_COUNT; ++v) {
+            for (int v = 0; v < pc.viewCount; ++v) {
                 vec4 view = viewSet.views[v];
                 vec2 s = p - d * view.yz;
                 welfordAdd(w, textureLod(views, vec3(s / nativeSize, view.x), 0.0).rgb);
             }
             cost += welfordVariance(w);
         }
-        costs[k] = cost / float(TAP_COUNT);
+        curveAdd(curve, cost / float(pc.tapCount), pc.hypotheses, saddle, pc.saddleSensitivity, pc.borderCheckCount,
+                 pc.borderTolerance);
     }
-    if ((pc.flags & LF_FLAG_SADDLE) != 0u) {
-        applySaddleDetection(costs, pc.saddleSensitivity);
-    }
-    if ((pc.flags & LF_FLAG_BORDER) != 0u) {
-        applyBorderDetection(costs, pc.borderCheckCount, pc.borderThreshold, pc.borderTolerance);
-    }
-    imageStore(focusMap, texel, vec4(hypothesis(argminIndex(costs))));
+    int best = curveFinish(curve, pc.hypotheses, border, pc.borderCheckCount, pc.borderThreshold, pc.borderTolerance);
+    imageStore(focusMap, texel, vec4(hypothesis(best)));
 }

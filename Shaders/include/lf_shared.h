@@ -32,7 +32,9 @@ struct ViewSet {
 };
 LF_STATIC_ASSERT_SIZE(ViewSet, 256)
 
-// focus_scan.comp: one thread per focus-map texel, all hypotheses in a loop.
+// focus_scan.comp: one thread per focus-map texel, all hypotheses in a loop. Counts are push constants,
+// not specialisation constants: constant trip counts let drivers unroll hypotheses x taps x views into
+// thousands of fetches, which costs minutes of shader compilation on lavapipe.
 struct FocusScanPush {
     ivec2 mapSize;     // focus map texels
     vec2 mapToNative;  // native px per map texel (the divisor)
@@ -44,8 +46,12 @@ struct FocusScanPush {
     float borderThreshold;
     float borderTolerance;
     int borderCheckCount;
+    int hypotheses; // N >= 2
+    int viewCount;  // 4 or 16
+    int tapCount;   // 1 or 5
+    int pad;
 };
-LF_STATIC_ASSERT_SIZE(FocusScanPush, 48)
+LF_STATIC_ASSERT_SIZE(FocusScanPush, 64)
 
 // median3x3.comp
 struct MedianPush {

@@ -2,26 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace lf {
 
 void applySaddleDetection(std::span<float> costs, float sensitivity) {
     const int n = int(costs.size());
-    if (n < 3) {
-        return;
-    }
-    const float maxCost = *std::max_element(costs.begin(), costs.end());
-    if (!(maxCost > 0.0f)) {
-        return;
-    }
-    float previous = costs[0]; // original value of costs[k - 1]
+    float previous = n > 0 ? costs[0] : 0.0f; // original value of costs[k - 1]
     for (int k = 1; k + 1 < n; ++k) {
         const float current = costs[std::size_t(k)];
         const float next = costs[std::size_t(k + 1)];
         if (current < previous && current < next) {
-            const float saddle = (std::abs(current - previous) + std::abs(current - next)) / maxCost;
-            costs[std::size_t(k)] = current - saddle * sensitivity * maxCost;
+            costs[std::size_t(k)] = current - sensitivity * (std::abs(current - previous) + std::abs(current - next));
         }
         previous = current;
     }

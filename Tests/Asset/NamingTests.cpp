@@ -63,9 +63,16 @@ TEST_CASE("Naming: Stanford out_RR_CC_Y_X.jpg is row then column", "[asset][nami
     const LightField lightField = loadLightField(folder);
     CHECK(lightField.grid.columns == 3);
     CHECK(lightField.grid.rows == 2);
-    CHECK_FALSE(lightField.grid.flipColumns);
-    CHECK_FALSE(lightField.grid.flipRows);
-    checkUnflippedOrder(lightField);
+    // Stanford gantry grids run against the convention on both axes (measured, see ViewNaming.cpp): the
+    // loader flips both by default, so file (c, r) lands at (S-1-c, T-1-r).
+    CHECK(lightField.grid.flipColumns);
+    CHECK(lightField.grid.flipRows);
+    for (int row = 0; row < lightField.grid.rows; ++row) {
+        for (int column = 0; column < lightField.grid.columns; ++column) {
+            INFO("view " << column << ", " << row);
+            CHECK(test::viewTag(lightField.view(column, row)) == std::pair{2 - column, 1 - row});
+        }
+    }
     CHECK(detectViews(folder).scheme == NamingScheme::Stanford);
 }
 

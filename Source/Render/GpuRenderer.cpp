@@ -1,0 +1,308 @@
+#include "Render/GpuRenderer.hpp"
+
+#include "Core/Error.hpp"
+#include "Gpu/Barriers.hpp"
+#include "Gpu/Transfer.hpp"
+#include "Render/BlockPattern.hpp"
+#include "Render/FocusRangeEstimate.hpp"
+#include "lf_shaders/Shaders.hpp"
+#include "lf_shared.h"
+
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+namespace lf {
+
+namespace {
+
+namespace sh = lf::shader;
+
+constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+constexpr VkDeviceSize kRingBytes = VkDeviceSize(32) << 20;
+
+// Timestamp query slots of one submission.
+enum Stamp : std::uint32_t { kBegin, kScanned, kFiltered, kSynthesised, kStampCount };
+
+std::span<const std::uint32_t> spirv(std::string_view name) { return shaders::lf_shaders::spirv(name); }
+
+gpu::ComputePipeline makePipeline(const gpu::Context& context, const char* shader,
+                                  std::vector<gpu::BindingDesc> bindings, std::uint32_t pushSize) {
+    gpu::ComputePipelineDesc desc;
+    desc.spirv = spirv(shader);
+    desc.bindings = std::move(bindings);
+    desc.pushConstantSize = pushSize;
+    desc.maxSets = 16;
+    desc.name = shader;
+    return gpu::ComputePipeline(context, desc);
+}
+
+gpu::Buffer makeViewSetBuffer(const gpu::Context& context, const char* name) {
+    return gpu::Buffer(context, {sizeof(sh::ViewSet), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryKind::Upload, name});
+}
+
+} // namespace
+
+GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
+    : context_(context), grid_(lightField.grid), ring_(context, kRingBytes, "lf::GpuRenderer upload ring"),
+      linear_(context, gpu::Filter::Linear, "lf::GpuRenderer view sampler"),
+      scanViews_(makeViewSetBuffer(context, "lf::GpuRenderer dispersion views")),
+      synthesisViews_(makeViewSetBuffer(context, "lf::GpuRenderer synthesis views")),
+      timestamps_(context, kStampCount) {
+    const std::size_t count = lightField.views.size();
+    if (count != std::size_t(grid_.viewCount())) {
+        fail("light field has ", count, " views, its grid needs ", grid_.viewCount());
+    }
+    if (count > context.limits().maxImageArrayLayers) {
+        fail("light field has ", count, " views; the device '", context.deviceName(), "' holds at most ",
+             context.limits().maxImageArrayLayers, " layers in one image");
+    }
+    const std::uint32_t maxSide = context.limits().maxImageDimension2D;
+    if (std::uint32_t(grid_.width) > maxSide || std::uint32_t(grid_.height) > maxSide) {
+        fail("views of ", grid_.width, " x ", grid_.height, " px exceed the device's ", maxSide, " px limit");
+    }
+    gpu::ImageDesc desc;
+    desc.width = std::uint32_t(grid_.width);
+    desc.height = std::uint32_t(grid_.height);
+    desc.layers = std::uint32_t(count);
+    desc.format = VK_FORMAT_R8G8B8A8_UNORM;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.arrayView = true;
+    desc.name = "lf::GpuRenderer views";
+    views_ = gpu::Image(context, desc);
+    for (std::size_t i = 0; i < count; ++i) {
+        gpu::uploadImage(context, ring_, views_, std::uint32_t(i), lightField.views[i]);
+    }
+
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    const VkDescriptorType storageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    scan_ = makePipeline(context, "focus_scan", {{0, sampled}, {1, uniform}, {2, storageImage}}, sizeof(sh::FocusScanPush));
+    median_ = makePipeline(context, "median3x3", {{0, storageImage}, {1, storageImage}}, sizeof(sh::MedianPush));
+    synthesis_ = makePipeline(context, "synthesis", {{0, sampled}, {1, uniform}, {2, storageImage}, {3, storageImage}},
+                              sizeof(sh::SynthesisPush));
+    blockCost_ = makePipeline(context, "block_cost", {{0, sampled}, {1, uniform}, {2, storageBuffer}, {3, storageBuffer}},
+                              sizeof(sh::BlockCostPush));
+}
+
+void GpuRenderer::writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views, const NovelView& at) const {
+    sh::ViewSet set{};
+    const float rho = float(grid_.rowRatio());
+    for (std::size_t i = 0; i < views.size(); ++i) {
+        const WeightedView& v = views[i];
+        set.views[i] = glm::vec4(float(v.row * grid_.columns + v.column), float(v.column) - at.column,
+                                 (float(v.row) - at.row) * rho, v.weight);
+    }
+    buffer.write(std::as_bytes(std::span(&set, 1)));
+}
+
+gpu::Image GpuRenderer::makeMap(int width, int height, const char* name) const {
+    gpu::ImageDesc desc;
+    desc.width = std::uint32_t(width);
+    desc.height = std::uint32_t(height);
+    desc.format = VK_FORMAT_R32_SFLOAT;
+    desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.name = name;
+    return gpu::Image(context_, desc);
+}
+
+void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour) {
+    const auto four = nearestFourViews(grid_, at.column, at.row);
+    writeViewSet(synthesisViews_, four, at);
+    map.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+    colour.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+    const gpu::DescriptorWrite writes[] = {
+        gpu::DescriptorWrite::sampledImage(0, views_, linear_),
+        gpu::DescriptorWrite::uniformBuffer(1, synthesisViews_),
+        gpu::DescriptorWrite::storageImage(2, map),
+        gpu::DescriptorWrite::storageImage(3, colour),
+    };
+    const VkDescriptorSet set = synthesis_.allocateSet(writes);
+    sh::SynthesisPush push{};
+    push.outputSize = {grid_.width, grid_.height};
+    push.mapSize = {int(map.width()), int(map.height())};
+    push.nativeSize = {float(grid_.width), float(grid_.height)};
+    synthesis_.dispatch(cmd, set, push, gpu::groupCount(std::uint32_t(grid_.width), LF_SCAN_GROUP),
+                        gpu::groupCount(std::uint32_t(grid_.height), LF_SCAN_GROUP));
+}
+
+std::vector<float> GpuRenderer::blockCosts(const NovelView& at, std::span<const float> disparities) {
+    const int blocksX = (grid_.width + kRangeBlockSize - 1) / kRangeBlockSize;
+    const int blocksY = (grid_.height + kRangeBlockSize - 1) / kRangeBlockSize;
+    const std::size_t n = disparities.size();
+    std::vector<float> costs(std::size_t(blocksX) * std::size_t(blocksY) * n);
+
+    gpu::Buffer disparityBuffer(context_, {VkDeviceSize(n * sizeof(float)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                           gpu::MemoryKind::Upload, "lf::GpuRenderer block-cost disparities"});
+    disparityBuffer.write(std::as_bytes(disparities));
+    gpu::Buffer costBuffer(context_, {VkDeviceSize(costs.size() * sizeof(float)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                      gpu::MemoryKind::Readback, "lf::GpuRenderer block costs"});
+    const auto four = nearestFourViews(grid_, at.column, at.row);
+    writeViewSet(scanViews_, four, at);
+
+    blockCost_.resetSets();
+    const gpu::DescriptorWrite writes[] = {
+        gpu::DescriptorWrite::sampledImage(0, views_, linear_),
+        gpu::DescriptorWrite::uniformBuffer(1, scanViews_),
+        gpu::DescriptorWrite::storageBuffer(2, disparityBuffer),
+        gpu::DescriptorWrite::storageBuffer(3, costBuffer),
+    };
+    const VkDescriptorSet set = blockCost_.allocateSet(writes);
+    sh::BlockCostPush push{};
+    push.imageSize = {grid_.width, grid_.height};
+    push.blocksX = blocksX;
+    push.hypotheses = int(n);
+    context_.submitAndWait([&](VkCommandBuffer cmd) {
+        timestamps_.reset(cmd);
+        timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+        blockCost_.dispatch(cmd, set, push, std::uint32_t(blocksX), std::uint32_t(blocksY));
+        timestamps_.write(cmd, kScanned);
+        gpu::bufferBarrier(context_.vk(), cmd, costBuffer.handle(), kCompute, VK_ACCESS_SHADER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+    });
+    lastBlockCostMs_ = timestamps_.elapsedMs(kBegin, kScanned).value_or(0.0);
+    costBuffer.read(std::as_writable_bytes(std::span(costs)));
+    return costs;
+}
+
+FocusRange GpuRenderer::automaticRange() {
+    const CentralCell centre = centralCell(grid_);
+    const std::vector<float> disparities = wideScanDisparities(grid_.width, grid_.height);
+    return rangeFromBlockCosts(blockCosts({centre.column, centre.row}, disparities), disparities);
+}
+
+ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
+    if (focusMap.channels != 1 || focusMap.empty()) {
+        fail("a focus map has one channel and at least one texel, got ", focusMap.width, " x ", focusMap.height,
+             " x ", focusMap.channels);
+    }
+    gpu::Image map = makeMap(focusMap.width, focusMap.height, "lf::GpuRenderer given focus map");
+    gpu::Image colour = makeColour();
+    const gpu::UploadAllocation staged = ring_.upload(std::as_bytes(std::span(focusMap.data)));
+    synthesis_.resetSets();
+    const std::uint64_t submission = context_.submitAndWait([&](VkCommandBuffer cmd) {
+        timestamps_.reset(cmd);
+        timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+        gpu::recordImageUpload(cmd, staged.buffer, staged.offset, map, 0);
+        timestamps_.write(cmd, kFiltered);
+        recordSynthesis(cmd, at, map, colour);
+        timestamps_.write(cmd, kSynthesised);
+    });
+    ring_.endFrame(submission);
+    ring_.release(submission);
+    lastSynthesisMs_ = timestamps_.elapsedMs(kFiltered, kSynthesised).value_or(0.0);
+    return gpu::readbackFloat(context_, colour);
+}
+
+gpu::Image GpuRenderer::makeColour() const {
+    gpu::ImageDesc desc;
+    desc.width = std::uint32_t(grid_.width);
+    desc.height = std::uint32_t(grid_.height);
+    desc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    desc.name = "lf::GpuRenderer novel view";
+    return gpu::Image(context_, desc);
+}
+
+RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& settings) {
+    validate(settings);
+    RenderResult result;
+    if (const auto range = configuredRange(settings, grid_)) {
+        result.range = *range;
+    } else {
+        result.range = automaticRange();
+        result.timings.rangeMs = lastBlockCostMs_;
+    }
+
+    if (settings.method != FocusMethod::PerPixel) {
+        float focus = settings.fixedFocus;
+        if (settings.method == FocusMethod::Global) {
+            std::vector<float> disparities(static_cast<std::size_t>(settings.hypotheses));
+            for (int k = 0; k < settings.hypotheses; ++k) {
+                disparities[std::size_t(k)] = hypothesisDisparity(result.range, k, settings.hypotheses);
+            }
+            focus = globalFocusFromBlockCosts(blockCosts(at, disparities), disparities);
+            result.timings.focusMs = lastBlockCostMs_;
+        }
+        result.focusMap = ImageF(1, 1, 1, focus);
+        result.colour = synthesise(at, result.focusMap);
+        result.timings.synthesisMs = lastSynthesisMs_;
+        return result;
+    }
+
+    const int mapWidth = (grid_.width + settings.mapDivisor - 1) / settings.mapDivisor;
+    const int mapHeight = (grid_.height + settings.mapDivisor - 1) / settings.mapDivisor;
+    gpu::Image maps[2] = {makeMap(mapWidth, mapHeight, "lf::GpuRenderer focus map"),
+                          makeMap(mapWidth, mapHeight, "lf::GpuRenderer filtered focus map")};
+    gpu::Image colour = makeColour();
+
+    const std::vector<WeightedView> dispersion = [&] {
+        if (settings.dispersionViews == 16) {
+            const auto views = nearestSixteenViews(grid_, at.column, at.row);
+            return std::vector<WeightedView>(views.begin(), views.end());
+        }
+        const auto views = nearestFourViews(grid_, at.column, at.row);
+        return std::vector<WeightedView>(views.begin(), views.end());
+    }();
+    writeViewSet(scanViews_, dispersion, at);
+
+    gpu::ComputePipeline& scan = scan_;
+    scan.resetSets();
+    median_.resetSets();
+    synthesis_.resetSets();
+    const gpu::DescriptorWrite scanWrites[] = {
+        gpu::DescriptorWrite::sampledImage(0, views_, linear_),
+        gpu::DescriptorWrite::uniformBuffer(1, scanViews_),
+        gpu::DescriptorWrite::storageImage(2, maps[0]),
+    };
+    const VkDescriptorSet scanSet = scan.allocateSet(scanWrites);
+    sh::FocusScanPush push{};
+    push.mapSize = {mapWidth, mapHeight};
+    push.mapToNative = glm::vec2(float(settings.mapDivisor));
+    push.rangeMin = result.range.min;
+    push.rangeMax = result.range.max;
+    push.radius = blockRadiusFor(settings, grid_.width, grid_.height);
+    push.flags = (settings.saddleDetection ? LF_FLAG_SADDLE : 0u) | (settings.borderDetection ? LF_FLAG_BORDER : 0u);
+    push.saddleSensitivity = settings.saddleSensitivity;
+    push.borderThreshold = settings.borderThreshold;
+    push.borderTolerance = settings.borderTolerance;
+    push.borderCheckCount = settings.borderCheckCount;
+    push.hypotheses = settings.hypotheses;
+    push.viewCount = int(dispersion.size());
+    push.tapCount = int(blockTaps(settings.block).size());
+
+    int current = 0; // index of the map that holds the latest result
+    context_.submitAndWait([&](VkCommandBuffer cmd) {
+        timestamps_.reset(cmd);
+        timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+        maps[0].transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        scan.dispatch(cmd, scanSet, push, gpu::groupCount(std::uint32_t(mapWidth), LF_SCAN_GROUP),
+                      gpu::groupCount(std::uint32_t(mapHeight), LF_SCAN_GROUP));
+        timestamps_.write(cmd, kScanned);
+        const sh::MedianPush medianPush{{mapWidth, mapHeight}};
+        for (int pass = 0; pass < settings.medianPasses; ++pass) {
+            gpu::Image& source = maps[current];
+            gpu::Image& destination = maps[1 - current];
+            source.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+            destination.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+            const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
+                                                   gpu::DescriptorWrite::storageImage(1, destination)};
+            median_.dispatch(cmd, median_.allocateSet(writes), medianPush,
+                             gpu::groupCount(std::uint32_t(mapWidth), LF_SCAN_GROUP),
+                             gpu::groupCount(std::uint32_t(mapHeight), LF_SCAN_GROUP));
+            current = 1 - current;
+        }
+        timestamps_.write(cmd, kFiltered);
+        recordSynthesis(cmd, at, maps[current], colour);
+        timestamps_.write(cmd, kSynthesised);
+    });
+    result.timings.focusMs = timestamps_.elapsedMs(kBegin, kScanned).value_or(0.0);
+    result.timings.filterMs = timestamps_.elapsedMs(kScanned, kFiltered).value_or(0.0);
+    result.timings.synthesisMs = timestamps_.elapsedMs(kFiltered, kSynthesised).value_or(0.0);
+    result.colour = gpu::readbackFloat(context_, colour);
+    result.focusMap = gpu::readbackFloat(context_, maps[current]);
+    return result;
+}
+
+} // namespace lf

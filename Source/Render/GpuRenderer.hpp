@@ -1,0 +1,56 @@
+#pragma once
+// The focus-map method on the GPU (Vulkan compute): views in one 2D array image, then focus scan →
+// median → synthesis recorded into one submission and timed with timestamp queries. Hostless: it
+// submits through Context::submitAndWait. The maths is CpuRenderer's (docs/method.md).
+#include "Gpu/Buffer.hpp"
+#include "Gpu/ComputePipeline.hpp"
+#include "Gpu/Context.hpp"
+#include "Gpu/Image.hpp"
+#include "Gpu/Sampler.hpp"
+#include "Gpu/TimestampQueries.hpp"
+#include "Gpu/UploadRing.hpp"
+#include "Render/Renderer.hpp"
+
+#include <span>
+#include <vector>
+
+namespace lf {
+
+class GpuRenderer final : public Renderer {
+public:
+    // Uploads every view; `context` must outlive the renderer.
+    GpuRenderer(gpu::Context& context, const LightField& lightField);
+    RenderResult render(const NovelView& view, const FocusSettings& settings) override;
+
+    // Passes one at a time, for tests that compare them with CpuRenderer.
+    std::vector<float> blockCosts(const NovelView& at, std::span<const float> disparities);
+    FocusRange automaticRange();
+    // Synthesis only, from a given focus map (uploaded).
+    ImageF synthesise(const NovelView& at, const ImageF& focusMap);
+
+    const gpu::Context& context() const { return context_; }
+
+private:
+    struct Maps; // size-dependent images of one render
+    void writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views, const NovelView& at) const;
+    gpu::Image makeMap(int width, int height, const char* name) const;
+    gpu::Image makeColour() const;
+    void recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour);
+
+    gpu::Context& context_;
+    GridMetadata grid_;
+    gpu::UploadRing ring_;
+    gpu::Image views_;
+    gpu::Sampler linear_;
+    gpu::Buffer scanViews_;      // ViewSet of the dispersion views
+    gpu::Buffer synthesisViews_; // ViewSet of the four nearest views
+    gpu::TimestampQueries timestamps_;
+    gpu::ComputePipeline scan_;
+    gpu::ComputePipeline median_;
+    gpu::ComputePipeline synthesis_;
+    gpu::ComputePipeline blockCost_;
+    double lastBlockCostMs_ = 0.0; // GPU time of the latest blockCosts()
+    double lastSynthesisMs_ = 0.0; // GPU time of the latest synthesise()
+};
+
+} // namespace lf

@@ -1,0 +1,180 @@
+// The CPU reference: geometry on exact synthetic content, the robustness steps by hand, the range.
+#include "Asset/SyntheticScene.hpp"
+#include "Core/Metrics.hpp"
+#include "Render/CostCurve.hpp"
+#include "Render/CpuRenderer.hpp"
+#include "Render/FocusRangeEstimate.hpp"
+#include "RenderFixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace lf;
+
+TEST_CASE("a textured plane at known disparity is focused at that disparity everywhere", "[render][cpu]") {
+    const float truth = GENERATE(-1.25f, 0.0f, 0.75f, 2.0f);
+    GridMetadata grid = test::smallGrid(3, 3, 48, 40);
+    grid.focusRange = FocusRange{-3.0f, 3.0f};
+    const LightField lightField = makeSyntheticLightField(planeScene(truth, 3), grid);
+    CpuRenderer renderer(lightField);
+    FocusSettings settings;
+    settings.hypotheses = 49; // step 0.125 px
+    settings.medianPasses = 0;
+    const NovelView at = GENERATE(NovelView{0.5f, 0.5f}, NovelView{1.25f, 0.75f}, NovelView{1.0f, 1.0f});
+    const RenderResult result = renderer.render(at, settings);
+
+    // Away from the borders (where shifted samples clamp) every texel is within one hypothesis step of the
+    // truth (8-bit views cannot tell 0.125 px apart on a smooth texture everywhere), and the typical texel
+    // is exactly at it.
+    const int margin = 8;
+    int wrong = 0;
+    float worst = truth;
+    for (int y = margin; y < grid.height - margin; ++y) {
+        for (int x = margin; x < grid.width - margin; ++x) {
+            const float chosen = result.focusMap.at(x, y);
+            if (std::abs(chosen - truth) > 0.126f) {
+                ++wrong;
+                worst = std::abs(chosen - truth) > std::abs(worst - truth) ? chosen : worst;
+            }
+        }
+    }
+    INFO("truth " << truth << " at " << at.column << ", " << at.row << ": worst focus " << worst);
+    CHECK(wrong == 0);
+    std::vector<float> values = result.focusMap.data;
+    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2), values.end());
+    CHECK(values[values.size() / 2] == Approx(truth).margin(1e-4));
+    const ImageF expected = renderSyntheticView(planeScene(truth, 3), grid, at.column, at.row);
+    CHECK(psnr(result.colour, expected) > 38.0);
+}
+
+TEST_CASE("the layered scene renders close to its ground truth between the input views", "[render][cpu]") {
+    // 5 x 5 views, inputs every second view (disparities double to −2, 1 and 3 per input step); the target
+    // is the real view at the centre of the first input cell.
+    GridMetadata grid = test::smallGrid(5, 5, 64, 64);
+    const SyntheticScene scene = layeredScene(64, 64);
+    const LightField inputs = subGrid(makeSyntheticLightField(scene, grid), 2);
+    CpuRenderer renderer(inputs);
+    FocusSettings settings;
+    const RenderResult perPixel = renderer.render({0.5f, 0.5f}, settings);
+    settings.method = FocusMethod::Blend;
+    const RenderResult blend = renderer.render({0.5f, 0.5f}, settings);
+    const ImageF truth = renderSyntheticView(scene, grid, 1.0f, 1.0f);
+    const double perPixelPsnr = psnr(perPixel.colour, truth);
+    INFO("per-pixel " << perPixelPsnr << " dB, blend " << psnr(blend.colour, truth) << " dB");
+    CHECK(perPixelPsnr > 30.0);
+    CHECK(perPixelPsnr > psnr(blend.colour, truth) + 3.0);
+}
+
+TEST_CASE("the best single focus finds a plane's disparity", "[render][cpu]") {
+    GridMetadata grid = test::smallGrid(2, 2, 48, 48);
+    grid.focusRange = FocusRange{-2.0f, 2.0f};
+    const LightField lightField = makeSyntheticLightField(planeScene(1.0f, 5), grid);
+    CpuRenderer renderer(lightField);
+    FocusSettings settings;
+    settings.method = FocusMethod::Global;
+    settings.hypotheses = 17; // step 0.25: 1.0 is a hypothesis
+    const RenderResult result = renderer.render({0.5f, 0.5f}, settings);
+    REQUIRE(result.focusMap.width == 1);
+    CHECK(result.focusMap.at(0, 0) == Approx(1.0f));
+}
+
+TEST_CASE("the automatic range covers the scene's disparities and not much more", "[render][cpu]") {
+    GridMetadata grid = test::smallGrid(3, 3, 96, 96);
+    const LightField lightField = makeSyntheticLightField(layeredScene(96, 96), grid);
+    CpuRenderer renderer(lightField);
+    const FocusRange range = renderer.automaticRange();
+    CHECK(range.min <= -1.0f);
+    CHECK(range.max >= 1.5f);
+    CHECK(range.min > -4.0f);
+    CHECK(range.max < 4.0f);
+
+    FocusSettings settings;
+    settings.autoRange = true;
+    const RenderResult result = renderer.render({1.5f, 0.5f}, settings);
+    CHECK(result.range == range);
+}
+
+TEST_CASE("rows use the vertical ratio rho for non-square spacing", "[render][cpu]") {
+    GridMetadata grid = test::smallGrid(3, 3, 48, 48);
+    grid.spacingY = 2.0; // vertical shift per row = 2 d
+    grid.focusRange = FocusRange{-2.0f, 2.0f};
+    const LightField lightField = makeSyntheticLightField(planeScene(0.5f, 9), grid);
+    CpuRenderer renderer(lightField);
+    FocusSettings settings;
+    settings.hypotheses = 17;
+    const RenderResult result = renderer.render({1.0f, 0.5f}, settings);
+    CHECK(result.focusMap.at(24, 24) == Approx(0.5f));
+}
+
+TEST_CASE("saddle detection lets a steep local minimum beat a flat global one", "[render][curve]") {
+    // Flat low plateau 0.30 at the start, a steep dip to 0.32 in the middle.
+    std::vector<float> costs = {0.30f, 0.30f, 0.31f, 0.9f, 0.32f, 0.9f, 0.8f};
+    CHECK(argminIndex(costs) == 0);
+    applySaddleDetection(costs, 1.0f);
+    CHECK(costs[4] == Approx(0.32f - (0.58f + 0.58f)));
+    CHECK(costs[0] == 0.30f); // end points untouched
+    CHECK(argminIndex(costs) == 4);
+}
+
+TEST_CASE("saddle detection leaves a curve without strict interior minima alone", "[render][curve]") {
+    std::vector<float> costs = {0.1f, 0.2f, 0.3f, 0.4f};
+    const std::vector<float> before = costs;
+    applySaddleDetection(costs, 1.0f);
+    CHECK(costs == before);
+}
+
+TEST_CASE("border detection picks a flat low tail at the far end", "[render][curve]") {
+    std::vector<float> costs = {0.5f, 0.2f, 0.1f, 0.05f, 0.051f, 0.052f};
+    applyBorderDetection(costs, 3, 0.06f, 0.002f);
+    CHECK(costs.back() == -1.0f);
+    CHECK(argminIndex(costs) == 5);
+
+    std::vector<float> steep = {0.5f, 0.2f, 0.1f, 0.05f, 0.03f, 0.01f};
+    applyBorderDetection(steep, 3, 0.06f, 0.002f);
+    CHECK(steep.back() == 0.01f); // not flat: unchanged
+
+    std::vector<float> high = {0.5f, 0.2f, 0.1f, 0.09f, 0.09f, 0.09f};
+    applyBorderDetection(high, 3, 0.06f, 0.002f);
+    CHECK(high.back() == 0.09f); // above the threshold: unchanged
+}
+
+TEST_CASE("range from block costs drops outlier blocks by standard score", "[render][range]") {
+    const std::vector<float> disparities = {-4, -3, -2, -1, 0, 1, 2, 3, 4};
+    std::vector<float> costs;
+    auto addBlock = [&](int best) {
+        for (int k = 0; k < 9; ++k) {
+            costs.push_back(k == best ? 0.0f : 1.0f);
+        }
+    };
+    for (int i = 0; i < 20; ++i) {
+        addBlock(3 + i % 3); // minima at -1, 0, 1
+    }
+    addBlock(8); // one outlier at +4
+    const FocusRange range = rangeFromBlockCosts(costs, disparities);
+    CHECK(range.min == -2.0f); // -1 widened by one step
+    CHECK(range.max == 2.0f);  // +1 widened; the +4 outlier is dropped
+}
+
+TEST_CASE("median filter removes isolated focus errors", "[render][filter]") {
+    ImageF map(5, 5, 1, 1.0f);
+    map.at(2, 2) = 9.0f;
+    const ImageF filtered = medianFilter3x3(map);
+    CHECK(filtered.at(2, 2) == 1.0f);
+}
+
+TEST_CASE("bad settings name the field", "[render][settings]") {
+    const LightField lightField = test::layeredLightField(16, 16);
+    CpuRenderer renderer(lightField);
+    FocusSettings settings;
+    settings.hypotheses = 1;
+    CHECK_THROWS_WITH(renderer.render({0.5f, 0.5f}, settings), Catch::Contains("hypotheses"));
+    settings = {};
+    settings.mapDivisor = 3;
+    CHECK_THROWS_WITH(renderer.render({0.5f, 0.5f}, settings), Catch::Contains("divisor"));
+    settings = {};
+    settings.range = FocusRange{1.0f, -1.0f};
+    CHECK_THROWS_WITH(renderer.render({0.5f, 0.5f}, settings), Catch::Contains("min < max"));
+}

@@ -1,0 +1,132 @@
+// The GPU passes against the CPU reference on small synthetic grids, on lavapipe with validation on.
+// Tolerances: lavapipe filters 8-bit textures with fixed-point weights, so a sample can differ from the
+// float reference by about 1/255; see each check for what that allows.
+#include "Asset/SyntheticScene.hpp"
+#include "Core/Metrics.hpp"
+#include "Gpu/GpuTestSupport.hpp"
+#include "Render/CpuRenderer.hpp"
+#include "Render/FocusRangeEstimate.hpp"
+#include "Render/GpuRenderer.hpp"
+#include "RenderFixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+using namespace lf;
+
+namespace {
+
+double maxAbsDifference(const ImageF& a, const ImageF& b) {
+    REQUIRE(a.data.size() == b.data.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.data.size(); ++i) {
+        worst = std::max(worst, double(std::abs(a.data[i] - b.data[i])));
+    }
+    return worst;
+}
+
+// Fraction of focus-map texels whose GPU and CPU values differ by more than `tolerance`.
+double disagreement(const ImageF& a, const ImageF& b, float tolerance) {
+    REQUIRE(a.data.size() == b.data.size());
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < a.data.size(); ++i) {
+        count += std::abs(a.data[i] - b.data[i]) > tolerance ? 1 : 0;
+    }
+    return double(count) / double(a.data.size());
+}
+
+} // namespace
+
+TEST_CASE("GPU synthesis from a given focus map matches the CPU reference", "[render][gpu]") {
+    gpu::Context context(test::testContextOptions());
+    const LightField lightField = test::layeredLightField(40, 32);
+    CpuRenderer cpu(lightField);
+    GpuRenderer gpu(context, lightField);
+    ImageF map(10, 8, 1);
+    for (int y = 0; y < map.height; ++y) {
+        for (int x = 0; x < map.width; ++x) {
+            map.at(x, y) = -1.5f + 0.3f * float(x) + 0.1f * float(y);
+        }
+    }
+    const NovelView at{1.3f, 0.6f};
+    // One bilinear fetch per view: at most ~1/255 from lavapipe's fixed-point filter weights.
+    CHECK(maxAbsDifference(gpu.synthesise(at, map), cpu.synthesise(at, map)) < 2.5 / 255.0);
+    test::requireNoValidationErrors(context);
+}
+
+TEST_CASE("GPU block costs match the CPU reference", "[render][gpu]") {
+    gpu::Context context(test::testContextOptions());
+    const LightField lightField = test::layeredLightField(48, 40);
+    CpuRenderer cpu(lightField);
+    GpuRenderer gpu(context, lightField);
+    const std::vector<float> disparities = wideScanDisparities(48, 40, 9);
+    const std::vector<float> gpuCosts = gpu.blockCosts({0.5f, 1.5f}, disparities);
+    const std::vector<float> cpuCosts = cpu.blockCosts({0.5f, 1.5f}, disparities);
+    REQUIRE(gpuCosts.size() == cpuCosts.size());
+    for (std::size_t i = 0; i < gpuCosts.size(); ++i) {
+        CHECK(gpuCosts[i] == Approx(cpuCosts[i]).margin(2e-4).epsilon(0.02));
+    }
+    test::requireNoValidationErrors(context);
+}
+
+TEST_CASE("GPU and CPU renders agree for every option", "[render][gpu]") {
+    gpu::Context context(test::testContextOptions());
+    const LightField lightField = test::layeredLightField(48, 48);
+    CpuRenderer cpu(lightField);
+    GpuRenderer gpu(context, lightField);
+
+    FocusSettings settings;
+    std::string variant;
+    SECTION("defaults") { variant = "defaults"; }
+    SECTION("single tap, no median") {
+        variant = "single tap, no median";
+        settings.block = BlockPattern::Single;
+        settings.medianPasses = 0;
+    }
+    SECTION("16 views, saddle and border") {
+        variant = "16 views, saddle and border";
+        settings.dispersionViews = 16;
+        settings.saddleDetection = true;
+        settings.borderDetection = true;
+    }
+    SECTION("half-resolution map, 2 median passes") {
+        variant = "half-resolution map, 2 median passes";
+        settings.mapDivisor = 2;
+        settings.medianPasses = 2;
+    }
+    SECTION("automatic range") {
+        variant = "automatic range";
+        settings.autoRange = true;
+    }
+    SECTION("blend") {
+        variant = "blend";
+        settings.method = FocusMethod::Blend;
+    }
+    SECTION("global") {
+        variant = "global";
+        settings.method = FocusMethod::Global;
+    }
+
+    INFO("variant: " << variant);
+    const NovelView at{0.75f, 1.25f};
+    const RenderResult g = gpu.render(at, settings);
+    const RenderResult c = cpu.render(at, settings);
+    CHECK(g.range.min == Approx(c.range.min));
+    CHECK(g.range.max == Approx(c.range.max));
+    REQUIRE(g.focusMap.width == c.focusMap.width);
+    REQUIRE(g.focusMap.height == c.focusMap.height);
+    // Near-ties between hypotheses may flip with ~1/255 sampling differences. Stated tolerance (also in
+    // docs/benchmarks.md): at most 3 % of texels more than one hypothesis step apart, 0.5 % more than three,
+    // and the novel views within 50 dB of each other.
+    const float step = (c.range.max - c.range.min) / float(settings.hypotheses - 1);
+    INFO("beyond 1 step " << disagreement(g.focusMap, c.focusMap, step * 1.01f) << ", beyond 3 steps "
+                           << disagreement(g.focusMap, c.focusMap, step * 3.01f) << ", colour PSNR "
+                           << psnr(g.colour, c.colour));
+    CHECK(disagreement(g.focusMap, c.focusMap, step * 1.01f) <= 0.03);
+    CHECK(disagreement(g.focusMap, c.focusMap, step * 3.01f) <= 0.005);
+    CHECK(psnr(g.colour, c.colour) > 50.0);
+    test::requireNoValidationErrors(context);
+}
