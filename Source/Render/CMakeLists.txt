@@ -9,6 +9,7 @@ add_library(lf_render STATIC
     CpuSampling.hpp CpuSampling.cpp
     CpuRenderer.hpp CpuRenderer.cpp
     Evaluation.hpp Evaluation.cpp
+    BackendComparison.hpp BackendComparison.cpp
 )
 add_library(LightField::Render ALIAS lf_render)
 target_link_libraries(lf_render PUBLIC lf_core)

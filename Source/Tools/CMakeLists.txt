@@ -7,12 +7,14 @@ add_library(lf_tools_cli STATIC
     ProgressBar.hpp ProgressBar.cpp
     RendererBackend.hpp RendererBackend.cpp
     CommonOptions.hpp CommonOptions.cpp
+    ReportFields.hpp ReportFields.cpp
     EvaluationReport.hpp EvaluationReport.cpp
     Commands.hpp
     RenderCommand.cpp
     EvalCommand.cpp
     SynthCommand.cpp
     InfoCommand.cpp
+    CompareCommand.cpp
 )
 target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset PRIVATE nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);

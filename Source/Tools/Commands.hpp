@@ -10,5 +10,6 @@ int runRender(std::span<const std::string> arguments);
 int runEval(std::span<const std::string> arguments);
 int runSynth(std::span<const std::string> arguments);
 int runInfo(std::span<const std::string> arguments);
+int runCompare(std::span<const std::string> arguments);
 
 } // namespace lf::tools

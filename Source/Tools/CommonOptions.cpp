@@ -1,7 +1,10 @@
 #include "Tools/CommonOptions.hpp"
 
+#include "Core/Error.hpp"
 #include "Tools/ProgressBar.hpp"
 #include "Tools/ValueParsing.hpp"
+
+#include <filesystem>
 
 namespace lf::tools {
 
@@ -107,6 +110,31 @@ BackendChoice readBackendChoice(const ParsedArguments& arguments) {
         choice.device = DeviceChoice(parseChoice("device", *text, "auto|gpu|cpu"));
     }
     return choice;
+}
+
+std::optional<std::string> readJsonPath(const ParsedArguments& arguments) {
+    const auto json = arguments.value("json");
+    if (!json) {
+        return std::nullopt;
+    }
+    if (json->empty()) {
+        throw UsageError("--json expects a file name");
+    }
+    const std::filesystem::path parent = std::filesystem::absolute(*json).parent_path();
+    std::error_code error;
+    if (!std::filesystem::is_directory(parent, error)) {
+        fail("cannot write --json ", *json, ": folder ", parent.string(), " does not exist");
+    }
+    return json;
+}
+
+void requireInsideGrid(const NovelView& view, const GridMetadata& grid) {
+    if (view.column < 0.0f || view.row < 0.0f || view.column > float(grid.columns - 1) ||
+        view.row > float(grid.rows - 1)) {
+        fail("view ", formatNumber(view.column), ",", formatNumber(view.row), " is outside the ",
+             grid.columns, " x ", grid.rows, " grid (columns 0..", grid.columns - 1, ", rows 0..",
+             grid.rows - 1, ")");
+    }
 }
 
 LightField loadDataset(const std::string& folder, LoadOptions options) {

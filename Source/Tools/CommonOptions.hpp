@@ -6,6 +6,7 @@
 #include "Tools/ArgumentParser.hpp"
 #include "Tools/RendererBackend.hpp"
 
+#include <optional>
 #include <string>
 
 namespace lf::tools {
@@ -29,6 +30,13 @@ struct BackendChoice {
     DeviceChoice device = DeviceChoice::Auto;
 };
 BackendChoice readBackendChoice(const ParsedArguments& arguments);
+
+// The --json FILE of a command that writes a report, checked before the work so a long run never ends
+// at an unwritable destination: UsageError when empty, lf::Error when its folder does not exist.
+std::optional<std::string> readJsonPath(const ParsedArguments& arguments);
+
+// Throws lf::Error naming the grid when `view` lies outside it.
+void requireInsideGrid(const NovelView& view, const GridMetadata& grid);
 
 // Loads DATASET with a progress bar on stderr.
 LightField loadDataset(const std::string& folder, LoadOptions options);

@@ -46,18 +46,8 @@ int runEval(std::span<const std::string> arguments) {
         throw UsageError("'lightfield eval' needs --stride K");
     }
     const int stride = parseInt("stride", *strideText, 2, 64);
-    const auto json = parsed.value("json");
-    if (json && json->empty()) {
-        throw UsageError("--json expects a file name");
-    }
     // An evaluation can take minutes: refuse an unwritable destination before it, not after.
-    if (json) {
-        const std::filesystem::path parent = std::filesystem::absolute(*json).parent_path();
-        std::error_code error;
-        if (!std::filesystem::is_directory(parent, error)) {
-            fail("cannot write --json ", *json, ": folder ", parent.string(), " does not exist");
-        }
-    }
+    const auto json = readJsonPath(parsed);
     const FocusSettings settings = readFocusSettings(parsed);
     const BackendChoice choice = readBackendChoice(parsed);
 

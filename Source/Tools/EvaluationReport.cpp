@@ -1,6 +1,7 @@
 #include "Tools/EvaluationReport.hpp"
 
 #include "Tools/CommonOptions.hpp"
+#include "Tools/ReportFields.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -9,44 +10,6 @@
 #include <sstream>
 
 namespace lf::tools {
-
-namespace {
-
-// JSON has no infinity; null says "not a finite number" without inventing a value.
-nlohmann::json finiteOrNull(double value) {
-    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
-}
-
-nlohmann::json settingsJson(const FocusSettings& s) {
-    nlohmann::json json = {
-        {"method", methodName(s.method)},
-        {"hypotheses", s.hypotheses},
-        {"auto_range", s.autoRange},
-        {"dispersion_views", s.dispersionViews},
-        {"block", blockName(s.block)},
-        {"block_radius", s.blockRadius},
-        {"saddle_detection", s.saddleDetection},
-        {"saddle_sensitivity", s.saddleSensitivity},
-        {"border_detection", s.borderDetection},
-        {"median_passes", s.medianPasses},
-        {"map_divisor", s.mapDivisor},
-    };
-    if (s.method == FocusMethod::Blend) {
-        json["fixed_focus"] = s.fixedFocus;
-    }
-    return json;
-}
-
-std::string decibels(double value) {
-    if (!std::isfinite(value)) {
-        return "inf";
-    }
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.2f", value);
-    return buffer;
-}
-
-} // namespace
 
 std::string evaluationTable(const EvaluationResult& result, const EvaluationContext& context) {
     std::ostringstream out;

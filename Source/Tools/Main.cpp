@@ -22,6 +22,7 @@ constexpr const char* kUsage =
     "  eval DATASET --stride K               measure view synthesis with the stride-K protocol\n"
     "  synth OUT --scene plane|layered       write a synthetic light field folder\n"
     "  info DATASET                          print a light field folder's grid and metadata\n"
+    "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
     "\n"
     "Run 'lightfield <command> --help' for a command's options. Exit status: 0 success,\n"
     "1 error, 2 bad usage.\n";
@@ -66,7 +67,11 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "info") {
         return lf::tools::runInfo(rest);
     }
-    throw lf::tools::UsageError("unknown command '" + command + "' (commands: render, eval, synth, info)");
+    if (command == "compare") {
+        return lf::tools::runCompare(rest);
+    }
+    throw lf::tools::UsageError("unknown command '" + command +
+                                "' (commands: render, eval, synth, info, compare)");
 }
 
 } // namespace

@@ -40,15 +40,6 @@ ImageF expandedMap(const ImageF& map, const GridMetadata& grid, int divisor) {
                   map.data[0]);
 }
 
-void requireInsideGrid(const NovelView& view, const GridMetadata& grid) {
-    if (view.column < 0.0f || view.row < 0.0f || view.column > float(grid.columns - 1) ||
-        view.row > float(grid.rows - 1)) {
-        fail("view ", formatNumber(view.column), ",", formatNumber(view.row), " is outside the ",
-             grid.columns, " x ", grid.rows, " grid (columns 0..", grid.columns - 1, ", rows 0..",
-             grid.rows - 1, ")");
-    }
-}
-
 void prepareOutputFolder(const fs::path& folder) {
     std::error_code error;
     if (fs::exists(folder, error) && !fs::is_directory(folder, error)) {

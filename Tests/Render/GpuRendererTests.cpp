@@ -2,8 +2,8 @@
 // Tolerances: lavapipe filters 8-bit textures with fixed-point weights, so a sample can differ from the
 // float reference by about 1/255; see each check for what that allows.
 #include "Asset/SyntheticScene.hpp"
-#include "Core/Metrics.hpp"
 #include "Gpu/GpuTestSupport.hpp"
+#include "Render/BackendComparison.hpp"
 #include "Render/CpuRenderer.hpp"
 #include "Render/FocusRangeEstimate.hpp"
 #include "Render/GpuRenderer.hpp"
@@ -16,29 +16,6 @@
 #include <string>
 
 using namespace lf;
-
-namespace {
-
-double maxAbsDifference(const ImageF& a, const ImageF& b) {
-    REQUIRE(a.data.size() == b.data.size());
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.data.size(); ++i) {
-        worst = std::max(worst, double(std::abs(a.data[i] - b.data[i])));
-    }
-    return worst;
-}
-
-// Fraction of focus-map texels whose GPU and CPU values differ by more than `tolerance`.
-double disagreement(const ImageF& a, const ImageF& b, float tolerance) {
-    REQUIRE(a.data.size() == b.data.size());
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < a.data.size(); ++i) {
-        count += std::abs(a.data[i] - b.data[i]) > tolerance ? 1 : 0;
-    }
-    return double(count) / double(a.data.size());
-}
-
-} // namespace
 
 TEST_CASE("GPU synthesis from a given focus map matches the CPU reference", "[render][gpu]") {
     gpu::Context context(test::testContextOptions());
@@ -119,14 +96,13 @@ TEST_CASE("GPU and CPU renders agree for every option", "[render][gpu]") {
     REQUIRE(g.focusMap.width == c.focusMap.width);
     REQUIRE(g.focusMap.height == c.focusMap.height);
     // Near-ties between hypotheses may flip with ~1/255 sampling differences. Stated tolerance (also in
-    // docs/benchmarks.md): at most 3 % of texels more than one hypothesis step apart, 0.5 % more than three,
-    // and the novel views within 50 dB of each other.
-    const float step = (c.range.max - c.range.min) / float(settings.hypotheses - 1);
-    INFO("beyond 1 step " << disagreement(g.focusMap, c.focusMap, step * 1.01f) << ", beyond 3 steps "
-                           << disagreement(g.focusMap, c.focusMap, step * 3.01f) << ", colour PSNR "
-                           << psnr(g.colour, c.colour));
-    CHECK(disagreement(g.focusMap, c.focusMap, step * 1.01f) <= 0.03);
-    CHECK(disagreement(g.focusMap, c.focusMap, step * 3.01f) <= 0.005);
-    CHECK(psnr(g.colour, c.colour) > 50.0);
+    // docs/benchmarks.md; numbers in Render/BackendComparison.hpp): at most 3 % of texels more than one
+    // hypothesis step apart, 0.5 % more than three, and the novel views within 50 dB of each other.
+    const BackendDifference d = compareRenders(g, c, settings);
+    INFO("beyond 1 step " << d.beyondOneStep << ", beyond 3 steps " << d.beyondThreeSteps << ", colour PSNR "
+                          << d.psnrDb);
+    CHECK(d.beyondOneStep <= kBackendTolerance.maxBeyondOneStep);
+    CHECK(d.beyondThreeSteps <= kBackendTolerance.maxBeyondThreeSteps);
+    CHECK(d.psnrDb > kBackendTolerance.minPsnrDb);
     test::requireNoValidationErrors(context);
 }

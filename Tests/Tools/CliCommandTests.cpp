@@ -122,3 +122,44 @@ TEST_CASE("lightfield synth writes a folder the loader reads, and info describes
     REQUIRE(info.status == 0);
     CHECK_THAT(info.out, Contains("2 x 2 views") && Contains("16 x 16 px") && Contains("-2 .. 3"));
 }
+
+TEST_CASE("lightfield compare --json holds both backends within the stated tolerance", "[tools][cli][gpu]") {
+    const auto root = test::freshFolder("cli-compare");
+    const auto folder = root / "layered";
+    REQUIRE(test::runTool(
+                {"synth", folder.string(), "--scene", "layered", "--grid", "3x3", "--size", "48x48"}, root)
+                .status == 0);
+    const auto jsonPath = root / "compare.json";
+    const auto run = test::runTool({"compare", folder.string(), "--device", "cpu", "--repeat", "1",
+                                    "--hypotheses", "16", "--json", jsonPath.string()},
+                                   root);
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    CHECK_THAT(run.out, Contains("view 0.5,0.5") && Contains("verdict: within tolerance"));
+
+    const nlohmann::json json = nlohmann::json::parse(test::readText(jsonPath));
+    for (const char* key : {"dataset", "device", "settings", "tolerance", "views", "within_tolerance"}) {
+        INFO(key);
+        CHECK(json.contains(key));
+    }
+    CHECK(json["settings"]["hypotheses"] == 16);
+    CHECK(json["tolerance"]["max_beyond_1_step"] == 0.03);
+    CHECK(json["tolerance"]["max_beyond_3_steps"] == 0.005);
+    CHECK(json["tolerance"]["min_psnr_db"] == 50.0);
+    REQUIRE(json["views"].size() == 1);
+    const nlohmann::json& view = json["views"][0];
+    for (const char* key : {"column", "row", "max_abs_diff_255", "psnr_between_db", "beyond_1_step",
+                            "beyond_3_steps", "gpu_ms_median", "cpu_ms_median", "cpu_over_gpu"}) {
+        INFO(key);
+        CHECK(view.contains(key));
+    }
+    CHECK(view["column"] == 0.5); // the centre of the central cell of a 3 x 3 grid
+    CHECK(view["row"] == 0.5);
+    CHECK(view["cpu_ms_median"].get<double>() > 0.0);
+    CHECK(json["within_tolerance"] == true);
+
+    // The verdict is not an error: a view outside the grid is.
+    const auto outside = test::runTool({"compare", folder.string(), "--view", "5,5"}, root);
+    CHECK(outside.status == 1);
+    CHECK(outside.errorLines() == 1);
+}

@@ -1,0 +1,231 @@
+// lightfield compare: the GPU renderer against the CPU reference on one dataset, per view: how far the
+// novel views and focus maps are apart, measured against the stated GPU-vs-CPU tolerance
+// (Render/BackendComparison.hpp), and how long each backend takes.
+#include "Core/Error.hpp"
+#include "Core/ImageIO.hpp"
+#include "Render/BackendComparison.hpp"
+#include "Tools/Commands.hpp"
+#include "Tools/CommonOptions.hpp"
+#include "Tools/ProgressBar.hpp"
+#include "Tools/ReportFields.hpp"
+#include "Tools/ValueParsing.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+namespace lf::tools {
+
+namespace {
+
+constexpr int kDefaultRepeat = 3;
+
+ArgumentParser compareParser() {
+    ArgumentParser parser(
+        "lightfield compare", "DATASET [--view C,R ...] [--repeat N] [--json FILE] [options]",
+        "Renders each view with both the GPU renderer and the CPU reference and reports how far\n"
+        "they are apart (colour, PSNR, focus-map texels beyond 1 and 3 hypothesis steps) against\n"
+        "the stated GPU-vs-CPU tolerance, and the median time of each. Exit status 0 whether or\n"
+        "not the results are within tolerance.");
+    parser.positional("DATASET", "light field folder (see docs/datasets.md)")
+        .option("view", "C,R",
+                "grid position, column then row (default: the centre of the grid's central cell)", true)
+        .option("repeat", "N", "renders per view and backend for the median times, 1..100 (default 3)")
+        .option("json", "FILE", "also write the results as JSON (fields in docs/cli.md)");
+    addDatasetOptions(parser);
+    addFocusOptions(parser);
+    parser.section("backend").option("device", "auto|gpu|cpu",
+                                     "Vulkan device of the GPU renderer (default auto; LF_DEVICE overrides)");
+    return parser;
+}
+
+// The centre of the central cell: (1.5, 1.5) on a 5 x 5 grid, (0.5, 0.5) on 3 x 3, (1.5, 0.5) on 4 x 3.
+NovelView defaultView(const GridMetadata& grid) {
+    return {float((grid.columns - 2) / 2) + 0.5f, float((grid.rows - 2) / 2) + 0.5f};
+}
+
+double median(std::vector<double> values) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    std::sort(values.begin(), values.end());
+    const std::size_t middle = values.size() / 2;
+    return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+struct ViewComparison {
+    NovelView view;
+    BackendDifference difference;
+    double gpuMs = 0.0; // median GPU timestamp total
+    double cpuMs = 0.0; // median CPU wall time
+    bool withinTolerance = false;
+
+    // +infinity when the GPU reported no time (a device without timestamp queries).
+    double cpuOverGpu() const {
+        return gpuMs > 0.0 ? cpuMs / gpuMs : std::numeric_limits<double>::infinity();
+    }
+};
+
+std::string viewTable(const ViewComparison& c, int repeat) {
+    const BackendTolerance& t = kBackendTolerance;
+    const BackendDifference& d = c.difference;
+    char ratio[48] = "         n/a (no GPU timestamps)";
+    if (std::isfinite(c.cpuOverGpu())) {
+        std::snprintf(ratio, sizeof(ratio), "%12.2f x", c.cpuOverGpu());
+    }
+    const std::string limitPsnr = formatNumber(float(t.minPsnrDb));
+    const std::string limitOne = formatNumber(float(100.0 * t.maxBeyondOneStep));
+    const std::string limitThree = formatNumber(float(100.0 * t.maxBeyondThreeSteps));
+    char text[1024];
+    std::snprintf(text, sizeof(text),
+                  "view %s,%s\n"
+                  "  max abs colour difference    %12.3f / 255\n"
+                  "  PSNR between views           %12s dB    limit: above %s dB\n"
+                  "  focus texels beyond 1 step   %12.3f %%     limit: at most %s %%\n"
+                  "  focus texels beyond 3 steps  %12.3f %%     limit: at most %s %%\n"
+                  "  gpu time (timestamps)        %12.3f ms    median of %d\n"
+                  "  cpu time (wall clock)        %12.3f ms    median of %d\n"
+                  "  cpu / gpu                    %s\n"
+                  "  %s\n",
+                  formatNumber(c.view.column).c_str(), formatNumber(c.view.row).c_str(),
+                  255.0 * d.maxAbsColour, decibels(d.psnrDb).c_str(), limitPsnr.c_str(),
+                  100.0 * d.beyondOneStep, limitOne.c_str(), 100.0 * d.beyondThreeSteps, limitThree.c_str(),
+                  c.gpuMs, repeat, c.cpuMs, repeat, ratio,
+                  c.withinTolerance ? "within tolerance" : "OUTSIDE tolerance");
+    return text;
+}
+
+nlohmann::json comparisonJson(const std::string& dataset, const std::string& gpuDevice,
+                              const std::string& cpuDevice, const FocusSettings& settings, int repeat,
+                              const std::vector<ViewComparison>& comparisons, bool within) {
+    nlohmann::json views = nlohmann::json::array();
+    for (const ViewComparison& c : comparisons) {
+        views.push_back({
+            {"column", c.view.column},
+            {"row", c.view.row},
+            {"max_abs_diff_255", 255.0 * c.difference.maxAbsColour},
+            {"psnr_between_db", finiteOrNull(c.difference.psnrDb)},
+            {"beyond_1_step", c.difference.beyondOneStep},
+            {"beyond_3_steps", c.difference.beyondThreeSteps},
+            {"gpu_ms_median", c.gpuMs},
+            {"cpu_ms_median", c.cpuMs},
+            {"cpu_over_gpu", finiteOrNull(c.cpuOverGpu())},
+            {"within_tolerance", c.withinTolerance},
+        });
+    }
+    const BackendTolerance& t = kBackendTolerance;
+    return {
+        {"dataset", dataset},
+        {"device", gpuDevice},
+        {"cpu_device", cpuDevice},
+        {"settings", settingsJson(settings)},
+        {"repeat", repeat},
+        {"tolerance",
+         {{"max_beyond_1_step", t.maxBeyondOneStep},
+          {"max_beyond_3_steps", t.maxBeyondThreeSteps},
+          {"min_psnr_db", t.minPsnrDb}}},
+        {"views", views},
+        {"within_tolerance", within},
+    };
+}
+
+} // namespace
+
+int runCompare(std::span<const std::string> arguments) {
+    const ArgumentParser parser = compareParser();
+    const ParsedArguments parsed = parser.parse(arguments);
+    if (parsed.helpRequested) {
+        std::fputs(parser.help().c_str(), stdout);
+        return 0;
+    }
+    std::vector<NovelView> views;
+    for (const std::string& text : parsed.values("view")) {
+        const auto [column, row] = parseFloatPair("view", text);
+        views.push_back({column, row});
+    }
+    const int repeat =
+        parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : kDefaultRepeat;
+    const auto json = readJsonPath(parsed);
+    const FocusSettings settings = readFocusSettings(parsed);
+    const DeviceChoice device = readBackendChoice(parsed).device;
+
+    const std::string dataset = parsed.positionals[0];
+    const LightField lightField = loadDataset(dataset, readLoadOptions(parsed));
+    if (views.empty()) {
+        views.push_back(defaultView(lightField.grid));
+    }
+    for (const NovelView& view : views) {
+        requireInsideGrid(view, lightField.grid);
+    }
+
+    RendererBackend gpuBackend(Backend::Gpu, device);
+    RendererBackend cpuBackend(Backend::Cpu, device);
+    const std::unique_ptr<Renderer> gpu = gpuBackend.create(lightField);
+    const std::unique_ptr<Renderer> cpu = cpuBackend.create(lightField);
+    std::printf("%s: %d x %d views of %d x %d px, method %s, %d hypotheses\n", dataset.c_str(),
+                lightField.grid.columns, lightField.grid.rows, lightField.grid.width, lightField.grid.height,
+                methodName(settings.method), settings.hypotheses);
+    std::printf("gpu: %s\ncpu: %s\n", gpuBackend.deviceName().c_str(), cpuBackend.deviceName().c_str());
+
+    std::vector<ViewComparison> comparisons;
+    bool within = true;
+    {
+        ProgressBar bar("comparing");
+        const int total = int(views.size()) * repeat * 2;
+        int done = 0;
+        for (const NovelView& view : views) {
+            // The differences come from the first render of each backend; every render counts for the times.
+            RenderResult gpuResult, cpuResult;
+            std::vector<double> gpuMs, cpuMs;
+            for (int i = 0; i < repeat; ++i) {
+                RenderResult result = gpu->render(view, settings);
+                gpuMs.push_back(result.timings.totalMs());
+                if (i == 0) {
+                    gpuResult = std::move(result);
+                }
+                bar.update(++done, total);
+            }
+            for (int i = 0; i < repeat; ++i) {
+                const auto start = std::chrono::steady_clock::now();
+                RenderResult result = cpu->render(view, settings);
+                cpuMs.push_back(
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                        .count());
+                if (i == 0) {
+                    cpuResult = std::move(result);
+                }
+                bar.update(++done, total);
+            }
+            ViewComparison c;
+            c.view = view;
+            c.difference = compareRenders(gpuResult, cpuResult, settings);
+            c.gpuMs = median(gpuMs);
+            c.cpuMs = median(cpuMs);
+            c.withinTolerance = withinTolerance(c.difference);
+            within = within && c.withinTolerance;
+            comparisons.push_back(c);
+        }
+    }
+    for (const ViewComparison& c : comparisons) {
+        std::fputs(viewTable(c, repeat).c_str(), stdout);
+    }
+    std::printf("verdict: %s (%zu view%s against the GPU-vs-CPU tolerance)\n",
+                within ? "within tolerance" : "OUTSIDE tolerance", comparisons.size(),
+                comparisons.size() == 1 ? "" : "s");
+    if (json) {
+        const std::string text = comparisonJson(dataset, gpuBackend.deviceName(), cpuBackend.deviceName(),
+                                                settings, repeat, comparisons, within)
+                                     .dump(2) +
+                                 "\n";
+        writeFileAtomically(*json,
+                            std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    }
+    return 0;
+}
+
+} // namespace lf::tools

@@ -1,0 +1,43 @@
+#include "Tools/ReportFields.hpp"
+
+#include "Tools/CommonOptions.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace lf::tools {
+
+nlohmann::json finiteOrNull(double value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
+
+nlohmann::json settingsJson(const FocusSettings& s) {
+    nlohmann::json json = {
+        {"method", methodName(s.method)},
+        {"hypotheses", s.hypotheses},
+        {"auto_range", s.autoRange},
+        {"dispersion_views", s.dispersionViews},
+        {"block", blockName(s.block)},
+        {"block_radius", s.blockRadius},
+        {"saddle_detection", s.saddleDetection},
+        {"saddle_sensitivity", s.saddleSensitivity},
+        {"border_detection", s.borderDetection},
+        {"median_passes", s.medianPasses},
+        {"map_divisor", s.mapDivisor},
+    };
+    if (s.method == FocusMethod::Blend) {
+        json["fixed_focus"] = s.fixedFocus;
+    }
+    return json;
+}
+
+std::string decibels(double value) {
+    if (!std::isfinite(value)) {
+        return "inf";
+    }
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.2f", value);
+    return buffer;
+}
+
+} // namespace lf::tools
