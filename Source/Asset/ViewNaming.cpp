@@ -18,8 +18,9 @@ namespace {
 
 // Stanford captures are stored in gantry order, which runs against the DESIGN convention on both
 // axes: column +1 moves the gantry camera left and row +1 moves it up (its file-name positions both
-// decrease). Measured: lego knights stride 4 gives 29.1 dB flipped, 28.0 dB unflipped, 22-23 dB with
-// one axis flipped. A sidecar or LoadOptions still overrides these.
+// decrease). Measured (docs/benchmarks.md): lego knights stride 4 gives 30.8 dB flipped, 30.6 dB
+// unflipped (the same geometry mirrored in d), 23.4-23.6 dB with one axis flipped. A sidecar or
+// LoadOptions still overrides these.
 constexpr bool kStanfordFlipColumns = true;
 constexpr bool kStanfordFlipRows = true;
 
