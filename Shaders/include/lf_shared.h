@@ -11,7 +11,8 @@ using uint = std::uint32_t;
 using vec2 = glm::vec2;
 using vec4 = glm::vec4;
 using ivec2 = glm::ivec2;
-#define LF_STATIC_ASSERT_SIZE(type, size) static_assert(sizeof(type) == (size), #type " layout drifted from GLSL");
+#define LF_STATIC_ASSERT_SIZE(type, size)                                                                    \
+    static_assert(sizeof(type) == (size), #type " layout drifted from GLSL");
 #else
 #define LF_STATIC_ASSERT_SIZE(type, size)
 #endif
@@ -36,12 +37,12 @@ LF_STATIC_ASSERT_SIZE(ViewSet, 256)
 // not specialisation constants: constant trip counts let drivers unroll hypotheses x taps x views into
 // thousands of fetches, which costs minutes of shader compilation on lavapipe.
 struct FocusScanPush {
-    ivec2 mapSize;     // focus map texels
-    vec2 mapToNative;  // native px per map texel (the divisor)
-    float rangeMin;    // disparity of hypothesis 0
-    float rangeMax;    // disparity of the last hypothesis
-    float radius;      // block-sampling radius, native px
-    uint flags;        // LF_FLAG_*
+    ivec2 mapSize;    // focus map texels
+    vec2 mapToNative; // native px per map texel (the divisor)
+    float rangeMin;   // disparity of hypothesis 0
+    float rangeMax;   // disparity of the last hypothesis
+    float radius;     // block-sampling radius, native px
+    uint flags;       // LF_FLAG_*
     float saddleSensitivity;
     float borderThreshold;
     float borderTolerance;

@@ -73,13 +73,15 @@ LightField subGrid(const LightField& lightField, int stride) {
     result.grid.columns = (full.columns - 1) / stride + 1;
     result.grid.rows = (full.rows - 1) / stride + 1;
     if (result.grid.columns < 2 || result.grid.rows < 2) {
-        fail("stride ", stride, " leaves fewer than 2 x 2 views of the ", full.columns, " x ", full.rows, " grid");
+        fail("stride ", stride, " leaves fewer than 2 x 2 views of the ", full.columns, " x ", full.rows,
+             " grid");
     }
     result.grid.spacingX = full.spacingX * stride;
     result.grid.spacingY = full.spacingY * stride;
     result.grid.d0 = full.d0 * stride;
     if (full.focusRange) {
-        result.grid.focusRange = FocusRange{full.focusRange->min * float(stride), full.focusRange->max * float(stride)};
+        result.grid.focusRange =
+            FocusRange{full.focusRange->min * float(stride), full.focusRange->max * float(stride)};
     }
     for (int r = 0; r < result.grid.rows; ++r) {
         for (int c = 0; c < result.grid.columns; ++c) {

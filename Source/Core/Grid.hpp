@@ -21,10 +21,10 @@ struct FocusRange {
 };
 
 struct GridMetadata {
-    int columns = 0; // S
-    int rows = 0;    // T
-    int width = 0;   // W, px
-    int height = 0;  // H, px
+    int columns = 0;       // S
+    int rows = 0;          // T
+    int width = 0;         // W, px
+    int height = 0;        // H, px
     double spacingX = 1.0; // Δx, metres between adjacent columns
     double spacingY = 1.0; // Δy, metres between adjacent rows
     double fovX = 0.0;     // horizontal field of view, radians; 0 when unknown
@@ -63,7 +63,9 @@ struct LightField {
     GridMetadata grid;
     std::vector<ImageRGBA8> views; // row-major: index = row * columns + column
 
-    const ImageRGBA8& view(int column, int row) const { return views[std::size_t(row) * grid.columns + column]; }
+    const ImageRGBA8& view(int column, int row) const {
+        return views[std::size_t(row) * grid.columns + column];
+    }
 };
 
 // The sub-grid of the views whose column and row are multiples of `stride` (the evaluation

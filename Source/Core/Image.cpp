@@ -15,7 +15,9 @@ ImageF toFloat(const ImageRGBA8& image) {
 
 ImageRGBA8 toRGBA8(const ImageF& image) {
     ImageRGBA8 result(image.width, image.height);
-    auto quantise = [](float v) { return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    auto quantise = [](float v) {
+        return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+    };
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             const float* in = image.pixel(x, y);

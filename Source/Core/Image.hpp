@@ -1,7 +1,7 @@
 #pragma once
 // Plain CPU images. Views are 8-bit RGBA (what the GPU samples); maps and rendered results are float.
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace lf {

@@ -8,7 +8,8 @@
 
 namespace lf {
 
-inline constexpr glm::vec2 kPinwheelTaps[5] = {{0.0f, 0.0f}, {-1.0f, 0.5f}, {0.5f, 1.0f}, {1.0f, -0.5f}, {-0.5f, -1.0f}};
+inline constexpr glm::vec2 kPinwheelTaps[5] = {
+    {0.0f, 0.0f}, {-1.0f, 0.5f}, {0.5f, 1.0f}, {1.0f, -0.5f}, {-0.5f, -1.0f}};
 
 inline std::span<const glm::vec2> blockTaps(BlockPattern pattern) {
     return pattern == BlockPattern::Pinwheel5 ? std::span<const glm::vec2>(kPinwheelTaps, 5)

@@ -12,7 +12,8 @@ void applySaddleDetection(std::span<float> costs, float sensitivity) {
         const float current = costs[std::size_t(k)];
         const float next = costs[std::size_t(k + 1)];
         if (current < previous && current < next) {
-            costs[std::size_t(k)] = current - sensitivity * (std::abs(current - previous) + std::abs(current - next));
+            costs[std::size_t(k)] =
+                current - sensitivity * (std::abs(current - previous) + std::abs(current - next));
         }
         previous = current;
     }
@@ -47,7 +48,8 @@ int chooseHypothesis(std::span<float> costs, const FocusSettings& settings) {
         applySaddleDetection(costs, settings.saddleSensitivity);
     }
     if (settings.borderDetection) {
-        applyBorderDetection(costs, settings.borderCheckCount, settings.borderThreshold, settings.borderTolerance);
+        applyBorderDetection(costs, settings.borderCheckCount, settings.borderThreshold,
+                             settings.borderTolerance);
     }
     return argminIndex(costs);
 }

@@ -43,7 +43,9 @@ CpuRenderer::CpuRenderer(const LightField& lightField) : grid_(lightField.grid) 
 
 CpuRenderer::~CpuRenderer() = default;
 
-const CpuView& CpuRenderer::view(int column, int row) const { return views_[std::size_t(row) * grid_.columns + column]; }
+const CpuView& CpuRenderer::view(int column, int row) const {
+    return views_[std::size_t(row) * grid_.columns + column];
+}
 
 std::vector<float> CpuRenderer::blockCosts(const NovelView& at, std::span<const float> disparities) const {
     const auto four = nearestFourViews(grid_, at.column, at.row);
@@ -84,7 +86,8 @@ FocusRange CpuRenderer::automaticRange() const {
     return rangeFromBlockCosts(blockCosts({centre.column, centre.row}, disparities), disparities);
 }
 
-ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings, const FocusRange& range) const {
+ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings,
+                              const FocusRange& range) const {
     const int mapWidth = (grid_.width + settings.mapDivisor - 1) / settings.mapDivisor;
     const int mapHeight = (grid_.height + settings.mapDivisor - 1) / settings.mapDivisor;
     const std::vector<WeightedView> views = dispersionViews(grid_, at, settings.dispersionViews);
@@ -105,7 +108,8 @@ ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings
                     const glm::vec2 p = centre + tap * radius;
                     WelfordChebyshev dispersion;
                     for (const WeightedView& v : views) {
-                        const glm::vec2 shift(d * (float(v.column) - at.column), d * rho * (float(v.row) - at.row));
+                        const glm::vec2 shift(d * (float(v.column) - at.column),
+                                              d * rho * (float(v.row) - at.row));
                         const glm::vec2 s = p - shift;
                         dispersion.add(view(v.column, v.row).sample(s.x, s.y));
                     }
@@ -167,7 +171,8 @@ RenderResult CpuRenderer::render(const NovelView& at, const FocusSettings& setti
         for (int k = 0; k < settings.hypotheses; ++k) {
             disparities[std::size_t(k)] = hypothesisDisparity(result.range, k, settings.hypotheses);
         }
-        result.focusMap = ImageF(1, 1, 1, globalFocusFromBlockCosts(blockCosts(at, disparities), disparities));
+        result.focusMap =
+            ImageF(1, 1, 1, globalFocusFromBlockCosts(blockCosts(at, disparities), disparities));
         break;
     }
     }

@@ -18,10 +18,12 @@ std::vector<float> wideScanDisparities(int width, int height, int count) {
 }
 
 CentralCell centralCell(const GridMetadata& grid) {
-    return {float(std::max(0, (grid.columns - 2) / 2)) + 0.5f, float(std::max(0, (grid.rows - 2) / 2)) + 0.5f};
+    return {float(std::max(0, (grid.columns - 2) / 2)) + 0.5f,
+            float(std::max(0, (grid.rows - 2) / 2)) + 0.5f};
 }
 
-FocusRange rangeFromBlockCosts(std::span<const float> blockCosts, std::span<const float> disparities, float zLimit) {
+FocusRange rangeFromBlockCosts(std::span<const float> blockCosts, std::span<const float> disparities,
+                               float zLimit) {
     const std::size_t n = disparities.size();
     if (n < 2 || blockCosts.empty() || blockCosts.size() % n != 0) {
         fail("automatic focus range: ", blockCosts.size(), " block costs do not match ", n, " hypotheses");

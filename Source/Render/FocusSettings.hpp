@@ -25,19 +25,19 @@ struct FocusSettings {
     int hypotheses = 32; // N evenly spaced disparities, end points included
     // Scan range. Unset: the asset's range if it has one, else the automatic range (Alg. 4).
     std::optional<FocusRange> range;
-    bool autoRange = false;        // force the automatic range even when the asset has one
-    float fixedFocus = 0.0f;       // disparity used by FocusMethod::Blend
-    int dispersionViews = 4;       // 4 or 16 nearest views measured for dispersion
+    bool autoRange = false;  // force the automatic range even when the asset has one
+    float fixedFocus = 0.0f; // disparity used by FocusMethod::Blend
+    int dispersionViews = 4; // 4 or 16 nearest views measured for dispersion
     BlockPattern block = BlockPattern::Pinwheel5;
-    float blockRadius = 0.0f;      // px at native resolution; 0 = automatic (see blockRadiusFor)
-    bool saddleDetection = false;  // Alg. 2
+    float blockRadius = 0.0f;     // px at native resolution; 0 = automatic (see blockRadiusFor)
+    bool saddleDetection = false; // Alg. 2
     float saddleSensitivity = 1.0f;
-    bool borderDetection = false;  // Alg. 3
-    int borderCheckCount = 3;      // checkNum
-    float borderThreshold = 0.01f; // dispersion below which a border tail counts as in focus
+    bool borderDetection = false;   // Alg. 3
+    int borderCheckCount = 3;       // checkNum
+    float borderThreshold = 0.01f;  // dispersion below which a border tail counts as in focus
     float borderTolerance = 0.002f; // largest step inside the tail that still counts as flat
-    int medianPasses = 1;          // 3 x 3 median passes over the focus map
-    int mapDivisor = 1;            // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
+    int medianPasses = 1;           // 3 x 3 median passes over the focus map
+    int mapDivisor = 1;             // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
 };
 
 // The automatic block radius: linear in the pixel count as the thesis measured (2.5 px at 1920 x 1080,
@@ -49,7 +49,8 @@ std::optional<FocusRange> configuredRange(const FocusSettings& settings, const G
 
 // Disparity of hypothesis k of n over the range, end points included.
 inline float hypothesisDisparity(const FocusRange& range, int k, int n) {
-    return n <= 1 ? 0.5f * (range.min + range.max) : range.min + (range.max - range.min) * float(k) / float(n - 1);
+    return n <= 1 ? 0.5f * (range.min + range.max)
+                  : range.min + (range.max - range.min) * float(k) / float(n - 1);
 }
 
 // Checks the settings and names the first bad field ("hypotheses must be 2..256, got 0").

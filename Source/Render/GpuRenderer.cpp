@@ -24,7 +24,9 @@ constexpr VkDeviceSize kRingBytes = VkDeviceSize(32) << 20;
 // Timestamp query slots of one submission.
 enum Stamp : std::uint32_t { kBegin, kScanned, kFiltered, kSynthesised, kStampCount };
 
-std::span<const std::uint32_t> spirv(std::string_view name) { return shaders::lf_shaders::spirv(name); }
+std::span<const std::uint32_t> spirv(std::string_view name) {
+    return shaders::lf_shaders::spirv(name);
+}
 
 gpu::ComputePipeline makePipeline(const gpu::Context& context, const char* shader,
                                   std::vector<gpu::BindingDesc> bindings, std::uint32_t pushSize) {
@@ -38,7 +40,8 @@ gpu::ComputePipeline makePipeline(const gpu::Context& context, const char* shade
 }
 
 gpu::Buffer makeViewSetBuffer(const gpu::Context& context, const char* name) {
-    return gpu::Buffer(context, {sizeof(sh::ViewSet), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryKind::Upload, name});
+    return gpu::Buffer(
+        context, {sizeof(sh::ViewSet), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryKind::Upload, name});
 }
 
 } // namespace
@@ -78,15 +81,20 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     const VkDescriptorType storageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    scan_ = makePipeline(context, "focus_scan", {{0, sampled}, {1, uniform}, {2, storageImage}}, sizeof(sh::FocusScanPush));
-    median_ = makePipeline(context, "median3x3", {{0, storageImage}, {1, storageImage}}, sizeof(sh::MedianPush));
-    synthesis_ = makePipeline(context, "synthesis", {{0, sampled}, {1, uniform}, {2, storageImage}, {3, storageImage}},
-                              sizeof(sh::SynthesisPush));
-    blockCost_ = makePipeline(context, "block_cost", {{0, sampled}, {1, uniform}, {2, storageBuffer}, {3, storageBuffer}},
+    scan_ = makePipeline(context, "focus_scan", {{0, sampled}, {1, uniform}, {2, storageImage}},
+                         sizeof(sh::FocusScanPush));
+    median_ =
+        makePipeline(context, "median3x3", {{0, storageImage}, {1, storageImage}}, sizeof(sh::MedianPush));
+    synthesis_ =
+        makePipeline(context, "synthesis", {{0, sampled}, {1, uniform}, {2, storageImage}, {3, storageImage}},
+                     sizeof(sh::SynthesisPush));
+    blockCost_ = makePipeline(context, "block_cost",
+                              {{0, sampled}, {1, uniform}, {2, storageBuffer}, {3, storageBuffer}},
                               sizeof(sh::BlockCostPush));
 }
 
-void GpuRenderer::writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views, const NovelView& at) const {
+void GpuRenderer::writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views,
+                               const NovelView& at) const {
     sh::ViewSet set{};
     const float rho = float(grid_.rowRatio());
     for (std::size_t i = 0; i < views.size(); ++i) {
@@ -102,12 +110,14 @@ gpu::Image GpuRenderer::makeMap(int width, int height, const char* name) const {
     desc.width = std::uint32_t(width);
     desc.height = std::uint32_t(height);
     desc.format = VK_FORMAT_R32_SFLOAT;
-    desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.usage =
+        VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     desc.name = name;
     return gpu::Image(context_, desc);
 }
 
-void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour) {
+void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map,
+                                  gpu::Image& colour) {
     const auto four = nearestFourViews(grid_, at.column, at.row);
     writeViewSet(synthesisViews_, four, at);
     map.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
@@ -133,11 +143,13 @@ std::vector<float> GpuRenderer::blockCosts(const NovelView& at, std::span<const 
     const std::size_t n = disparities.size();
     std::vector<float> costs(std::size_t(blocksX) * std::size_t(blocksY) * n);
 
-    gpu::Buffer disparityBuffer(context_, {VkDeviceSize(n * sizeof(float)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                           gpu::MemoryKind::Upload, "lf::GpuRenderer block-cost disparities"});
+    gpu::Buffer disparityBuffer(context_,
+                                {VkDeviceSize(n * sizeof(float)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                 gpu::MemoryKind::Upload, "lf::GpuRenderer block-cost disparities"});
     disparityBuffer.write(std::as_bytes(disparities));
-    gpu::Buffer costBuffer(context_, {VkDeviceSize(costs.size() * sizeof(float)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                      gpu::MemoryKind::Readback, "lf::GpuRenderer block costs"});
+    gpu::Buffer costBuffer(context_,
+                           {VkDeviceSize(costs.size() * sizeof(float)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                            gpu::MemoryKind::Readback, "lf::GpuRenderer block costs"});
     const auto four = nearestFourViews(grid_, at.column, at.row);
     writeViewSet(scanViews_, four, at);
 
@@ -174,8 +186,8 @@ FocusRange GpuRenderer::automaticRange() {
 
 ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
     if (focusMap.channels != 1 || focusMap.empty()) {
-        fail("a focus map has one channel and at least one texel, got ", focusMap.width, " x ", focusMap.height,
-             " x ", focusMap.channels);
+        fail("a focus map has one channel and at least one texel, got ", focusMap.width, " x ",
+             focusMap.height, " x ", focusMap.channels);
     }
     gpu::Image map = makeMap(focusMap.width, focusMap.height, "lf::GpuRenderer given focus map");
     gpu::Image colour = makeColour();
@@ -263,7 +275,8 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
     push.rangeMin = result.range.min;
     push.rangeMax = result.range.max;
     push.radius = blockRadiusFor(settings, grid_.width, grid_.height);
-    push.flags = (settings.saddleDetection ? LF_FLAG_SADDLE : 0u) | (settings.borderDetection ? LF_FLAG_BORDER : 0u);
+    push.flags =
+        (settings.saddleDetection ? LF_FLAG_SADDLE : 0u) | (settings.borderDetection ? LF_FLAG_BORDER : 0u);
     push.saddleSensitivity = settings.saddleSensitivity;
     push.borderThreshold = settings.borderThreshold;
     push.borderTolerance = settings.borderTolerance;

@@ -22,10 +22,10 @@ struct Timings {
 };
 
 struct RenderResult {
-    ImageF colour;     // RGBA, native resolution
-    ImageF focusMap;   // 1 channel, disparity px, native resolution / mapDivisor
-    FocusRange range;  // range the scan used
-    Timings timings;   // GPU: timestamp queries; CPU: wall clock
+    ImageF colour;    // RGBA, native resolution
+    ImageF focusMap;  // 1 channel, disparity px, native resolution / mapDivisor
+    FocusRange range; // range the scan used
+    Timings timings;  // GPU: timestamp queries; CPU: wall clock
 };
 
 class Renderer {

@@ -57,7 +57,9 @@ TEST_CASE("GPU and CPU renders agree for every option", "[render][gpu]") {
 
     FocusSettings settings;
     std::string variant;
-    SECTION("defaults") { variant = "defaults"; }
+    SECTION("defaults") {
+        variant = "defaults";
+    }
     SECTION("single tap, no median") {
         variant = "single tap, no median";
         settings.block = BlockPattern::Single;
