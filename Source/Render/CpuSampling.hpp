@@ -11,29 +11,40 @@
 
 namespace lf {
 
+// The four texels and weights of a bilinear sample at (x, y) in pixel units (pixel i covers [i, i + 1)),
+// clamped to the edge: Vulkan linear filtering with CLAMP_TO_EDGE.
+struct BilinearFootprint {
+    int x0, x1, y0, y1;
+    float ax, ay; // weights of x1 and y1
+};
+
+inline BilinearFootprint bilinearFootprint(float x, float y, int width, int height) {
+    const float fx = x - 0.5f;
+    const float fy = y - 0.5f;
+    const float x0f = std::floor(fx);
+    const float y0f = std::floor(fy);
+    const int x0 = int(x0f);
+    const int y0 = int(y0f);
+    return {std::clamp(x0, 0, width - 1),
+            std::clamp(x0 + 1, 0, width - 1),
+            std::clamp(y0, 0, height - 1),
+            std::clamp(y0 + 1, 0, height - 1),
+            fx - x0f,
+            fy - y0f};
+}
+
 // One view as planar float RGB, converted once so the hot loop does no format work.
 class CpuView {
 public:
     explicit CpuView(const ImageRGBA8& image);
     int width() const { return width_; }
     int height() const { return height_; }
-    // Bilinear sample at (x, y) in pixel units (pixel i covers [i, i + 1)).
+    // Bilinear sample at (x, y) in pixel units.
     glm::vec3 sample(float x, float y) const {
-        const float fx = x - 0.5f;
-        const float fy = y - 0.5f;
-        const float x0f = std::floor(fx);
-        const float y0f = std::floor(fy);
-        const float ax = fx - x0f;
-        const float ay = fy - y0f;
-        const int x0 = int(x0f);
-        const int y0 = int(y0f);
-        const int xa = std::clamp(x0, 0, width_ - 1);
-        const int xb = std::clamp(x0 + 1, 0, width_ - 1);
-        const int ya = std::clamp(y0, 0, height_ - 1);
-        const int yb = std::clamp(y0 + 1, 0, height_ - 1);
-        const glm::vec3 top = texel(xa, ya) * (1.0f - ax) + texel(xb, ya) * ax;
-        const glm::vec3 bottom = texel(xa, yb) * (1.0f - ax) + texel(xb, yb) * ax;
-        return top * (1.0f - ay) + bottom * ay;
+        const BilinearFootprint f = bilinearFootprint(x, y, width_, height_);
+        const glm::vec3 top = texel(f.x0, f.y0) * (1.0f - f.ax) + texel(f.x1, f.y0) * f.ax;
+        const glm::vec3 bottom = texel(f.x0, f.y1) * (1.0f - f.ax) + texel(f.x1, f.y1) * f.ax;
+        return top * (1.0f - f.ay) + bottom * f.ay;
     }
 
 private:
@@ -46,19 +57,10 @@ private:
 // Bilinear sample of channel 0 of a float map at (x, y) in texel units, clamped at the edges; how the
 // synthesis pass reads a focus map of lower resolution than the output.
 inline float sampleMap(const ImageF& map, float x, float y) {
-    const float fx = x - 0.5f;
-    const float fy = y - 0.5f;
-    const float x0f = std::floor(fx);
-    const float y0f = std::floor(fy);
-    const float ax = fx - x0f;
-    const float ay = fy - y0f;
-    const int xa = std::clamp(int(x0f), 0, map.width - 1);
-    const int xb = std::clamp(int(x0f) + 1, 0, map.width - 1);
-    const int ya = std::clamp(int(y0f), 0, map.height - 1);
-    const int yb = std::clamp(int(y0f) + 1, 0, map.height - 1);
-    const float top = map.at(xa, ya) * (1.0f - ax) + map.at(xb, ya) * ax;
-    const float bottom = map.at(xa, yb) * (1.0f - ax) + map.at(xb, yb) * ax;
-    return top * (1.0f - ay) + bottom * ay;
+    const BilinearFootprint f = bilinearFootprint(x, y, map.width, map.height);
+    const float top = map.at(f.x0, f.y0) * (1.0f - f.ax) + map.at(f.x1, f.y0) * f.ax;
+    const float bottom = map.at(f.x0, f.y1) * (1.0f - f.ax) + map.at(f.x1, f.y1) * f.ax;
+    return top * (1.0f - f.ay) + bottom * f.ay;
 }
 
 inline float chebyshev(const glm::vec3& a, const glm::vec3& b) {

@@ -159,4 +159,13 @@ const char* blockName(BlockPattern block) {
     return block == BlockPattern::Single ? "single" : "pinwheel";
 }
 
+std::vector<NovelView> readViews(const ParsedArguments& arguments) {
+    std::vector<NovelView> views;
+    for (const std::string& text : arguments.values("view")) {
+        const auto [column, row] = parseFloatPair("view", text);
+        views.push_back({column, row});
+    }
+    return views;
+}
+
 } // namespace lf::tools

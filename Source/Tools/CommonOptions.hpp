@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lf::tools {
 
@@ -37,6 +38,8 @@ std::optional<std::string> readJsonPath(const ParsedArguments& arguments);
 
 // Throws lf::Error naming the grid when `view` lies outside it.
 void requireInsideGrid(const NovelView& view, const GridMetadata& grid);
+// Every --view C,R given, in order (empty when none).
+std::vector<NovelView> readViews(const ParsedArguments& arguments);
 
 // Loads DATASET with a progress bar on stderr.
 LightField loadDataset(const std::string& folder, LoadOptions options);

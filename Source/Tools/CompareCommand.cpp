@@ -143,11 +143,7 @@ int runCompare(std::span<const std::string> arguments) {
         std::fputs(parser.help().c_str(), stdout);
         return 0;
     }
-    std::vector<NovelView> views;
-    for (const std::string& text : parsed.values("view")) {
-        const auto [column, row] = parseFloatPair("view", text);
-        views.push_back({column, row});
-    }
+    std::vector<NovelView> views = readViews(parsed);
     const int repeat =
         parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : kDefaultRepeat;
     const auto json = readJsonPath(parsed);

@@ -60,11 +60,7 @@ int runRender(std::span<const std::string> arguments) {
         std::fputs(parser.help().c_str(), stdout);
         return 0;
     }
-    std::vector<NovelView> views;
-    for (const std::string& text : parsed.values("view")) {
-        const auto [column, row] = parseFloatPair("view", text);
-        views.push_back({column, row});
-    }
+    std::vector<NovelView> views = readViews(parsed);
     if (views.empty()) {
         throw UsageError("'lightfield render' needs at least one --view C,R");
     }
