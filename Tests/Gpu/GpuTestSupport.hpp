@@ -26,6 +26,7 @@ inline gpu::ContextOptions testContextOptions() {
 inline void requireNoValidationErrors(const gpu::Context& context) {
     REQUIRE(context.validationEnabled());
     REQUIRE(context.validationErrorCount() == 0);
+    REQUIRE(context.validationWarningCount() == 0); // any validation message fails the test
 }
 
 } // namespace lf::test
