@@ -149,7 +149,9 @@ LightField makeSyntheticLightField(const SyntheticScene& scene, GridMetadata gri
         const auto [low, high] = std::minmax_element(
             scene.layers.begin(), scene.layers.end(),
             [](const SyntheticLayer& a, const SyntheticLayer& b) { return a.disparity < b.disparity; });
-        grid.focusRange = FocusRange{low->disparity, high->disparity};
+        // A scan needs min < max: a single plane gets a 1 px margin on both sides.
+        const float margin = low->disparity < high->disparity ? 0.0f : 1.0f;
+        grid.focusRange = FocusRange{low->disparity - margin, high->disparity + margin};
     }
     LightField lightField;
     lightField.grid = grid;

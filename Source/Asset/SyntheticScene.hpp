@@ -65,7 +65,7 @@ SyntheticScene layeredScene(int width = 64, int height = 64, std::uint64_t seed 
 
 // Every view of the grid (columns, rows, width, height and spacing used; ρ = spacingY / spacingX),
 // quantised to RGBA8. The returned grid is `grid`, with the layers' disparity span as focus range
-// when `grid` has none.
+// when `grid` has none (± 1 px around a single plane, so the range is never empty).
 LightField makeSyntheticLightField(const SyntheticScene& scene, GridMetadata grid);
 
 // The exact RGBA (alpha 1) view at a continuous grid position; pixels no layer covers are black.
