@@ -1,5 +1,7 @@
 #include "Core/Metrics.hpp"
 
+#include <algorithm>
+
 #include "Core/Error.hpp"
 
 #include <array>
@@ -139,6 +141,15 @@ double ssim(const ImageF& a, const ImageF& b) {
                ((muA[i] * muA[i] + muB[i] * muB[i] + c1) * (varianceA + varianceB + c2));
     }
     return sum / double(muA.size());
+}
+
+double median(std::vector<double> values) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    std::sort(values.begin(), values.end());
+    const std::size_t middle = values.size() / 2;
+    return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
 } // namespace lf

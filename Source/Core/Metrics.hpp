@@ -3,6 +3,8 @@
 // on luma, both computed in double so results are comparable across machines and with references.
 #include "Core/Image.hpp"
 
+#include <vector>
+
 namespace lf {
 
 // PSNR in dB of the first three channels, values taken as RGB in [0, 1] (peak 1): the MSE is the mean
@@ -15,5 +17,8 @@ double psnr(const ImageF& a, const ImageF& b);
 // averaged over the 'valid' region (window centres at least 5 px from every border). Needs the same
 // size and channel count (1, 3 or 4) and at least 11 x 11 px, else lf::Error.
 double ssim(const ImageF& a, const ImageF& b);
+
+// Median of the values (mean of the two middle ones for an even count); 0 for none. Used for timings.
+double median(std::vector<double> values);
 
 } // namespace lf

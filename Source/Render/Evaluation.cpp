@@ -10,15 +10,6 @@ namespace lf {
 
 namespace {
 
-double median(std::vector<double> values) {
-    if (values.empty()) {
-        return 0.0;
-    }
-    std::sort(values.begin(), values.end());
-    const std::size_t middle = values.size() / 2;
-    return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
-
 EvaluationResult evaluate(const LightField& full, int stride, const GridMetadata& inputs, Renderer& renderer,
                           const FocusSettings& settings, const ProgressCallback& progress) {
     const std::vector<EvaluationTarget> targets = strideTargets(full.grid, stride);

@@ -3,7 +3,9 @@
 // (Render/BackendComparison.hpp), and how long each backend takes.
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
+#include "Core/Metrics.hpp"
 #include "Render/BackendComparison.hpp"
+#include "Render/FocusRangeEstimate.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/ProgressBar.hpp"
@@ -46,16 +48,8 @@ ArgumentParser compareParser() {
 
 // The centre of the central cell: (1.5, 1.5) on a 5 x 5 grid, (0.5, 0.5) on 3 x 3, (1.5, 0.5) on 4 x 3.
 NovelView defaultView(const GridMetadata& grid) {
-    return {float((grid.columns - 2) / 2) + 0.5f, float((grid.rows - 2) / 2) + 0.5f};
-}
-
-double median(std::vector<double> values) {
-    if (values.empty()) {
-        return 0.0;
-    }
-    std::sort(values.begin(), values.end());
-    const std::size_t middle = values.size() / 2;
-    return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+    const CentralCell centre = centralCell(grid);
+    return {centre.column, centre.row};
 }
 
 struct ViewComparison {
