@@ -63,6 +63,18 @@ std::array<WeightedView, 16> nearestSixteenViews(const GridMetadata& grid, float
     return views;
 }
 
+std::vector<WeightedView> dispersionViews(const GridMetadata& grid, float column, float row, int count) {
+    if (count == 16) {
+        const auto views = nearestSixteenViews(grid, column, row);
+        return {views.begin(), views.end()};
+    }
+    if (count != 4) {
+        fail("dispersion views must be 4 or 16, got ", count);
+    }
+    const auto views = nearestFourViews(grid, column, row);
+    return {views.begin(), views.end()};
+}
+
 LightField subGrid(const LightField& lightField, int stride) {
     const GridMetadata& full = lightField.grid;
     if (stride < 1) {

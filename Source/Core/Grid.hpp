@@ -59,6 +59,9 @@ std::array<WeightedView, 4> nearestFourViews(const GridMetadata& grid, float col
 // may repeat on grids under 4 x 4), weights uniform. Used for dispersion with 16 views.
 std::array<WeightedView, 16> nearestSixteenViews(const GridMetadata& grid, float column, float row);
 
+// The 4 or 16 nearest views above, as a list: the views a focus scan measures dispersion over.
+std::vector<WeightedView> dispersionViews(const GridMetadata& grid, float column, float row, int count);
+
 struct LightField {
     GridMetadata grid;
     std::vector<ImageRGBA8> views; // row-major: index = row * columns + column

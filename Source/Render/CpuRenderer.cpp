@@ -19,16 +19,6 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Views measured for dispersion: the 4 or 16 nearest.
-std::vector<WeightedView> dispersionViews(const GridMetadata& grid, const NovelView& at, int count) {
-    if (count == 16) {
-        const auto views = nearestSixteenViews(grid, at.column, at.row);
-        return {views.begin(), views.end()};
-    }
-    const auto views = nearestFourViews(grid, at.column, at.row);
-    return {views.begin(), views.end()};
-}
-
 } // namespace
 
 CpuRenderer::CpuRenderer(const LightField& lightField) : grid_(lightField.grid) {
@@ -81,16 +71,21 @@ std::vector<float> CpuRenderer::blockCosts(const NovelView& at, std::span<const 
 }
 
 FocusRange CpuRenderer::automaticRange() const {
+    if (automaticRange_) {
+        return *automaticRange_;
+    }
     const CentralCell centre = centralCell(grid_);
     const std::vector<float> disparities = wideScanDisparities(grid_.width, grid_.height);
-    return rangeFromBlockCosts(blockCosts({centre.column, centre.row}, disparities), disparities);
+    automaticRange_ = rangeFromBlockCosts(blockCosts({centre.column, centre.row}, disparities), disparities);
+    return *automaticRange_;
 }
 
 ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings,
                               const FocusRange& range) const {
     const int mapWidth = (grid_.width + settings.mapDivisor - 1) / settings.mapDivisor;
     const int mapHeight = (grid_.height + settings.mapDivisor - 1) / settings.mapDivisor;
-    const std::vector<WeightedView> views = dispersionViews(grid_, at, settings.dispersionViews);
+    const std::vector<WeightedView> views =
+        dispersionViews(grid_, at.column, at.row, settings.dispersionViews);
     const std::span<const glm::vec2> taps = blockTaps(settings.block);
     const float radius = blockRadiusFor(settings, grid_.width, grid_.height);
     const float rho = float(grid_.rowRatio());

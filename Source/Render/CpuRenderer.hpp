@@ -4,6 +4,7 @@
 #include "Render/Renderer.hpp"
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -20,6 +21,7 @@ public:
     // Building blocks, public so tests can compare them with the GPU passes one at a time.
     // Mean single-tap dispersion of the four views of the cell of `at` per 16 x 16 block and hypothesis.
     std::vector<float> blockCosts(const NovelView& at, std::span<const float> disparities) const;
+    // Depends only on the light field (its central cell), so it is computed once and kept.
     FocusRange automaticRange() const;
     ImageF focusScan(const NovelView& view, const FocusSettings& settings, const FocusRange& range) const;
     ImageF synthesise(const NovelView& view, const ImageF& focusMap) const;
@@ -28,6 +30,7 @@ private:
     const CpuView& view(int column, int row) const;
     GridMetadata grid_;
     std::vector<CpuView> views_;
+    mutable std::optional<FocusRange> automaticRange_;
 };
 
 // 3 x 3 median of a one-channel map, clamped at the borders.

@@ -179,9 +179,13 @@ std::vector<float> GpuRenderer::blockCosts(const NovelView& at, std::span<const 
 }
 
 FocusRange GpuRenderer::automaticRange() {
+    if (automaticRange_) {
+        return *automaticRange_;
+    }
     const CentralCell centre = centralCell(grid_);
     const std::vector<float> disparities = wideScanDisparities(grid_.width, grid_.height);
-    return rangeFromBlockCosts(blockCosts({centre.column, centre.row}, disparities), disparities);
+    automaticRange_ = rangeFromBlockCosts(blockCosts({centre.column, centre.row}, disparities), disparities);
+    return *automaticRange_;
 }
 
 ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
@@ -223,8 +227,9 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
     if (const auto range = configuredRange(settings, grid_)) {
         result.range = *range;
     } else {
+        const bool cached = automaticRange_.has_value();
         result.range = automaticRange();
-        result.timings.rangeMs = lastBlockCostMs_;
+        result.timings.rangeMs = cached ? 0.0 : lastBlockCostMs_;
     }
 
     if (settings.method != FocusMethod::PerPixel) {
@@ -249,14 +254,8 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
                           makeMap(mapWidth, mapHeight, "lf::GpuRenderer filtered focus map")};
     gpu::Image colour = makeColour();
 
-    const std::vector<WeightedView> dispersion = [&] {
-        if (settings.dispersionViews == 16) {
-            const auto views = nearestSixteenViews(grid_, at.column, at.row);
-            return std::vector<WeightedView>(views.begin(), views.end());
-        }
-        const auto views = nearestFourViews(grid_, at.column, at.row);
-        return std::vector<WeightedView>(views.begin(), views.end());
-    }();
+    const std::vector<WeightedView> dispersion =
+        dispersionViews(grid_, at.column, at.row, settings.dispersionViews);
     writeViewSet(scanViews_, dispersion, at);
 
     gpu::ComputePipeline& scan = scan_;

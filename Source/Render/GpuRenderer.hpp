@@ -11,6 +11,7 @@
 #include "Gpu/UploadRing.hpp"
 #include "Render/Renderer.hpp"
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -24,6 +25,7 @@ public:
 
     // Passes one at a time, for tests that compare them with CpuRenderer.
     std::vector<float> blockCosts(const NovelView& at, std::span<const float> disparities);
+    // Depends only on the light field (its central cell), so it is computed once and kept.
     FocusRange automaticRange();
     // Synthesis only, from a given focus map (uploaded).
     ImageF synthesise(const NovelView& at, const ImageF& focusMap);
@@ -49,6 +51,7 @@ private:
     gpu::ComputePipeline median_;
     gpu::ComputePipeline synthesis_;
     gpu::ComputePipeline blockCost_;
+    std::optional<FocusRange> automaticRange_;
     double lastBlockCostMs_ = 0.0; // GPU time of the latest blockCosts()
     double lastSynthesisMs_ = 0.0; // GPU time of the latest synthesise()
 };

@@ -14,7 +14,7 @@ struct NovelView {
 };
 
 struct Timings {
-    double rangeMs = 0.0;     // automatic range (0 when not run)
+    double rangeMs = 0.0;     // automatic range (0 when not run: known range, or kept from an earlier render)
     double focusMs = 0.0;     // focus scan
     double filterMs = 0.0;    // median filter
     double synthesisMs = 0.0; // shift-sum at the map's focus

@@ -1,24 +1,13 @@
 #include "Asset/SyntheticScene.hpp"
 #include "Core/Error.hpp"
+#include "TestGrids.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 using namespace lf;
-
-namespace {
-
-GridMetadata smallGrid(int columns, int rows, int width, int height) {
-    GridMetadata grid;
-    grid.columns = columns;
-    grid.rows = rows;
-    grid.width = width;
-    grid.height = height;
-    return grid;
-}
-
-} // namespace
+using test::smallGrid;
 
 TEST_CASE("Synthetic: views at integer positions equal the exact render within quantisation",
           "[asset][synthetic]") {

@@ -5,6 +5,8 @@
 #include "Render/CpuRenderer.hpp"
 #include "Render/Evaluation.hpp"
 
+#include "TestGrids.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -15,12 +17,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 GridMetadata squareGrid(int side, int size) {
-    GridMetadata grid;
-    grid.columns = side;
-    grid.rows = side;
-    grid.width = size;
-    grid.height = size;
-    return grid;
+    return test::smallGrid(side, side, size, size);
 }
 
 // What the protocol asked a renderer for; outlives the renderer, which the protocol destroys.

@@ -2,17 +2,9 @@
 // Small synthetic light fields with exact ground truth, shared by the renderer tests.
 #include "Asset/SyntheticScene.hpp"
 #include "Core/Grid.hpp"
+#include "TestGrids.hpp"
 
 namespace lf::test {
-
-inline GridMetadata smallGrid(int columns, int rows, int width, int height) {
-    GridMetadata grid;
-    grid.columns = columns;
-    grid.rows = rows;
-    grid.width = width;
-    grid.height = height;
-    return grid;
-}
 
 // 3 x 3 views of the layered scene (background d = −1, rectangles at 0.5 and 1.5), 64 x 64 px.
 inline LightField layeredLightField(int width = 64, int height = 64) {
