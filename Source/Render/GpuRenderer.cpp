@@ -76,6 +76,7 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
     for (std::size_t i = 0; i < count; ++i) {
         gpu::uploadImage(context, ring_, views_, std::uint32_t(i), lightField.views[i]);
     }
+    colour_ = makeColour();
 
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
@@ -194,7 +195,7 @@ ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
              focusMap.height, " x ", focusMap.channels);
     }
     gpu::Image map = makeMap(focusMap.width, focusMap.height, "lf::GpuRenderer given focus map");
-    gpu::Image colour = makeColour();
+    gpu::Image& colour = colour_;
     const gpu::UploadAllocation staged = ring_.upload(std::as_bytes(std::span(focusMap.data)));
     synthesis_.resetSets();
     const std::uint64_t submission = context_.submitAndWait([&](VkCommandBuffer cmd) {
@@ -209,6 +210,15 @@ ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
     ring_.release(submission);
     lastSynthesisMs_ = timestamps_.elapsedMs(kFiltered, kSynthesised).value_or(0.0);
     return gpu::readbackFloat(context_, colour);
+}
+
+gpu::Image* GpuRenderer::scanMaps(int width, int height) {
+    if (!scanMaps_[0].valid() || scanMaps_[0].width() != std::uint32_t(width) ||
+        scanMaps_[0].height() != std::uint32_t(height)) {
+        scanMaps_[0] = makeMap(width, height, "lf::GpuRenderer focus map");
+        scanMaps_[1] = makeMap(width, height, "lf::GpuRenderer filtered focus map");
+    }
+    return scanMaps_;
 }
 
 gpu::Image GpuRenderer::makeColour() const {
@@ -250,9 +260,8 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
 
     const int mapWidth = (grid_.width + settings.mapDivisor - 1) / settings.mapDivisor;
     const int mapHeight = (grid_.height + settings.mapDivisor - 1) / settings.mapDivisor;
-    gpu::Image maps[2] = {makeMap(mapWidth, mapHeight, "lf::GpuRenderer focus map"),
-                          makeMap(mapWidth, mapHeight, "lf::GpuRenderer filtered focus map")};
-    gpu::Image colour = makeColour();
+    gpu::Image* maps = scanMaps(mapWidth, mapHeight);
+    gpu::Image& colour = colour_;
 
     const std::vector<WeightedView> dispersion =
         dispersionViews(grid_, at.column, at.row, settings.dispersionViews);

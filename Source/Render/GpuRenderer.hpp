@@ -33,10 +33,11 @@ public:
     const gpu::Context& context() const { return context_; }
 
 private:
-    struct Maps; // size-dependent images of one render
     void writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views, const NovelView& at) const;
     gpu::Image makeMap(int width, int height, const char* name) const;
     gpu::Image makeColour() const;
+    // The scan's two focus maps (scan + median ping-pong) at the given size, kept between renders.
+    gpu::Image* scanMaps(int width, int height);
     void recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour);
 
     gpu::Context& context_;
@@ -48,6 +49,8 @@ private:
     gpu::Buffer synthesisViews_; // ViewSet of the four nearest views
     gpu::TimestampQueries timestamps_;
     gpu::ComputePipeline scan_;
+    gpu::Image colour_;      // the novel view, native size, kept between renders
+    gpu::Image scanMaps_[2]; // see scanMaps()
     gpu::ComputePipeline median_;
     gpu::ComputePipeline synthesis_;
     gpu::ComputePipeline blockCost_;
