@@ -1,6 +1,7 @@
 # Render: the focus-map method. CPU reference here; GPU passes in Gpu*.cpp with shaders in Shaders/.
 add_library(lf_render STATIC
     FocusSettings.hpp FocusSettings.cpp
+    FocusOptionNames.hpp FocusOptionNames.cpp
     Renderer.hpp
     CostCurve.hpp CostCurve.cpp
     BlockPattern.hpp

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lf {
 
@@ -18,6 +19,59 @@ enum class FocusMethod {
 enum class BlockPattern {
     Single,    // one tap at the pixel
     Pinwheel5, // (0,0), (−1,+½), (+½,+1), (+1,−½), (−½,−1) × blockRadius
+};
+
+// How the hypotheses of one pixel are visited (DESIGN §2, thesis §3.5). Every scan returns the
+// disparity of the lowest dispersion it visited; they differ in which hypotheses they visit.
+enum class ScanMethod {
+    BruteForce,              // all N hypotheses
+    EarlyTermination,        // brute force, stops once the cost rises for `earlyTerminationSteps` steps
+    VariableStep,            // large steps where the cost is high, small steps where it is low
+    VariableStepEarly,       // variable step with early termination
+    Random,                  // N hypotheses at deterministic pseudo-random positions of the range
+    TopDown,                 // coarse-to-fine subdivision of the whole range around the best so far
+    Hierarchical,            // coarse pass over the range, then a fine pass in the best coarse bucket
+    GradientDescent,         // descent from `gradientStarts` evenly spaced starts
+    Pyramid,                 // coarse scan on a 2x down-sampled blurred level, then a narrow full-res scan
+};
+
+// Dispersion of the views' colours at one hypothesis (DESIGN §2).
+enum class DispersionMetric {
+    Variance,               // true Welford variance per channel, then the colour distance of the std-devs
+    TotalRange,             // largest colour distance between any two samples
+    ElementRange,           // per-channel max - min, then the colour distance of that span
+    MeanAbsoluteDifference, // mean colour distance of each sample from the mean
+};
+
+// Colour distance applied to a per-channel difference (views converted once, on upload).
+enum class ColourDistance {
+    ChebyshevRgb, // max(|dR|, |dG|, |dB|)
+    ChebyshevYuv, // max(|dY|, |dU|, |dV|)
+    LumaOnly,     // |dY|
+    WeightedYuv,  // max(w |dY|, |dU|, |dV|), w = `lumaWeight`
+};
+
+// What a sample shifted outside its view reads (DESIGN §2).
+enum class EdgeSampling {
+    Clamp,     // the edge texel
+    Mirror,    // reflected back into the image
+    Blend,     // drops out of the dispersion and the blend; the remaining views are renormalised
+    Alternate, // alternates between the edge texel and its inner neighbour
+};
+
+// Filters applied to the focus map, in order.
+enum class MapFilter {
+    Median,                   // 3 x 3 median
+    Kuwahara,                 // Kuwahara: mean of the least-variant of four quadrants
+    SymmetricNearestNeighbour // SNN: mean of the closer of each symmetric neighbour pair
+};
+
+// Depth-of-field post-effect driven by the focus map (thesis Alg. 5).
+struct DepthOfField {
+    bool enabled = false;
+    float focusDisparity = 0.0f; // disparity that stays sharp
+    float range = 1.0f;          // |d - focus| within this stays sharp (px of disparity)
+    int maxKernelRadius = 8;     // blur radius in output px at the largest defocus
 };
 
 struct FocusSettings {
@@ -37,6 +91,16 @@ struct FocusSettings {
     float borderThreshold = 0.01f;  // dispersion below which a border tail counts as in focus
     float borderTolerance = 0.002f; // largest step inside the tail that still counts as flat
     int medianPasses = 1;           // 3 x 3 median passes over the focus map
+    ScanMethod scan = ScanMethod::BruteForce;
+    DispersionMetric dispersion = DispersionMetric::Variance;
+    ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
+    float lumaWeight = 0.25f; // w of ColourDistance::WeightedYuv
+    EdgeSampling edges = EdgeSampling::Clamp;
+    int earlyTerminationSteps = 3; // rising steps that end an early-terminating scan
+    int gradientStarts = 4;        // starts of ScanMethod::GradientDescent
+    int pyramidRefineSteps = 4;    // ± full-resolution hypotheses around the coarse optimum
+    std::vector<MapFilter> filters; // applied after the median passes
+    DepthOfField depthOfField;
     int mapDivisor = 1;             // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
 };
 
