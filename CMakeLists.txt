@@ -26,6 +26,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(Shaders)
 add_subdirectory(Source)
+add_subdirectory(Plugin)
 if(LF_BUILD_TOOLS)
     add_subdirectory(Content)
 endif()

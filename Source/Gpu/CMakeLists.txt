@@ -16,7 +16,10 @@ add_library(lf_gpu STATIC
     Barriers.hpp Barriers.cpp
     UploadRing.hpp UploadRing.cpp
     Descriptors.hpp Descriptors.cpp
+    ShaderModule.hpp ShaderModule.cpp
     ComputePipeline.hpp ComputePipeline.cpp
+    RenderPass.hpp RenderPass.cpp
+    GraphicsPipeline.hpp GraphicsPipeline.cpp
     TimestampQueries.hpp TimestampQueries.cpp
     Transfer.hpp Transfer.cpp
 )

@@ -3,41 +3,11 @@
 #include "Core/Error.hpp"
 #include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
+#include "Gpu/ShaderModule.hpp"
 
 #include <utility>
 
 namespace lf::gpu {
-
-namespace {
-
-constexpr std::uint32_t kSpirvMagic = 0x07230203u;
-
-// The shader module is only needed while the pipeline is created.
-class ShaderModule {
-public:
-    ShaderModule(const Context& context, std::span<const std::uint32_t> spirv, const std::string& name)
-        : context_(context) {
-        if (spirv.size() < 5 || spirv[0] != kSpirvMagic)
-            fail("ComputePipeline '", name, "': the code is not SPIR-V (", spirv.size(), " words",
-                 spirv.empty() ? "" : ", wrong magic number", ")");
-        VkShaderModuleCreateInfo info{};
-        info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-        info.codeSize = spirv.size_bytes();
-        info.pCode = spirv.data();
-        check(context.vk().vkCreateShaderModule(context.device(), &info, nullptr, &module_),
-              concat("vkCreateShaderModule (", name, ")"));
-    }
-    ~ShaderModule() { context_.vk().vkDestroyShaderModule(context_.device(), module_, nullptr); }
-    ShaderModule(const ShaderModule&) = delete;
-    ShaderModule& operator=(const ShaderModule&) = delete;
-    VkShaderModule handle() const { return module_; }
-
-private:
-    const Context& context_;
-    VkShaderModule module_ = VK_NULL_HANDLE;
-};
-
-} // namespace
 
 ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDesc& desc)
     : context_(&context), pushConstantSize_(desc.pushConstantSize), name_(desc.name) {
@@ -80,7 +50,7 @@ ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDe
         specialization.dataSize = values.size() * sizeof(std::uint32_t);
         specialization.pData = values.data();
 
-        const ShaderModule module(context, desc.spirv, desc.name);
+        const ShaderModule module(context, desc.spirv, concat("ComputePipeline '", desc.name, "'"));
         VkComputePipelineCreateInfo pipelineInfo{};
         pipelineInfo.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
         pipelineInfo.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;

@@ -50,18 +50,22 @@ std::vector<VkQueueFamilyProperties> queueFamilies(const InstanceFunctions& vki,
     return families;
 }
 
-// A compute family with timestamps if there is one; the first compute family otherwise.
+// A family that can compute and draw (the hostless runner composites with a graphics pass), with
+// timestamps if there is one; else a compute family with timestamps; else the first compute family.
 std::optional<std::uint32_t> pickQueueFamily(const std::vector<VkQueueFamilyProperties>& families) {
-    std::optional<std::uint32_t> any;
+    std::optional<std::uint32_t> best;
+    int bestScore = -1;
     for (std::uint32_t i = 0; i < families.size(); ++i) {
         if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) == 0 || families[i].queueCount == 0)
             continue;
-        if (families[i].timestampValidBits > 0)
-            return i;
-        if (!any)
-            any = i;
+        const int score = ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) != 0 ? 2 : 0) +
+                          (families[i].timestampValidBits > 0 ? 1 : 0);
+        if (score > bestScore) {
+            best = i;
+            bestScore = score;
+        }
     }
-    return any;
+    return best;
 }
 
 } // namespace

@@ -21,6 +21,8 @@ VkFormatFeatureFlags requiredFeatures(VkImageUsageFlags usage) {
         features |= VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT;
     if (usage & VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT)
         features |= VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT;
+    if (usage & VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT)
+        features |= VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT;
     if (usage & VK_IMAGE_USAGE_TRANSFER_SRC_BIT)
         features |= VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
     if (usage & VK_IMAGE_USAGE_TRANSFER_DST_BIT)
@@ -29,6 +31,21 @@ VkFormatFeatureFlags requiredFeatures(VkImageUsageFlags usage) {
 }
 
 } // namespace
+
+VkImageAspectFlags aspectOf(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_D16_UNORM:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_X8_D24_UNORM_PACK32:
+        return VK_IMAGE_ASPECT_DEPTH_BIT;
+    case VK_FORMAT_D16_UNORM_S8_UINT:
+    case VK_FORMAT_D24_UNORM_S8_UINT:
+    case VK_FORMAT_D32_SFLOAT_S8_UINT:
+        return VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+    default:
+        return VK_IMAGE_ASPECT_COLOR_BIT;
+    }
+}
 
 std::uint32_t texelSize(VkFormat format) {
     switch (format) {
@@ -97,7 +114,9 @@ Image::Image(const Context& context, const ImageDesc& desc)
         viewInfo.image = image_;
         viewInfo.viewType = viewType_;
         viewInfo.format = desc.format;
-        viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, desc.layers};
+        // A depth/stencil image's view shows its depth (what a depth attachment or a sampler reads).
+        viewInfo.subresourceRange = {aspectOf(desc.format) & ~VkImageAspectFlags(VK_IMAGE_ASPECT_STENCIL_BIT),
+                                     0, 1, 0, desc.layers};
         check(vk.vkCreateImageView(context.device(), &viewInfo, nullptr, &view_), "vkCreateImageView");
     } catch (...) {
         release();
@@ -167,6 +186,7 @@ void Image::transition(VkCommandBuffer cmd, VkImageLayout layout, VkPipelineStag
     barrier.srcAccess = state_.access;
     barrier.dstStage = stage;
     barrier.dstAccess = access;
+    barrier.range.aspectMask = aspectOf(format_);
     imageBarrier(context_->vk(), cmd, barrier);
     state_ = {layout, stage, access};
 }

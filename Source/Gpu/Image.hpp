@@ -80,6 +80,9 @@ private:
     ImageState state_;
 };
 
+// The aspects of a format: depth and/or stencil for depth formats, colour otherwise.
+VkImageAspectFlags aspectOf(VkFormat format);
+
 // Bytes per texel of the uncompressed colour formats the module uses; 0 for others.
 std::uint32_t texelSize(VkFormat format);
 

@@ -95,7 +95,19 @@
     X(vkCmdCopyImageToBuffer)                                                                                \
     X(vkCmdFillBuffer)                                                                                       \
     X(vkCmdUpdateBuffer)                                                                                     \
-    X(vkCmdClearColorImage)
+    X(vkCmdClearColorImage)                                                                                  \
+    X(vkCmdClearDepthStencilImage)                                                                           \
+    X(vkCreateRenderPass)                                                                                    \
+    X(vkDestroyRenderPass)                                                                                   \
+    X(vkCreateFramebuffer)                                                                                   \
+    X(vkDestroyFramebuffer)                                                                                  \
+    X(vkCreateGraphicsPipelines)                                                                             \
+    X(vkCmdBeginRenderPass)                                                                                  \
+    X(vkCmdEndRenderPass)                                                                                    \
+    X(vkCmdSetViewport)                                                                                      \
+    X(vkCmdSetScissor)                                                                                       \
+    X(vkCmdClearAttachments)                                                                                 \
+    X(vkCmdDraw)
 
 namespace lf::gpu {
 

@@ -1,0 +1,27 @@
+# Plugin: the engine-facing layer (DESIGN §3, §5). Depends on Render, Asset and Gpu; Samples and Tools use it.
+#   lf_node_shaders  the node's passes (GLSL -> SPIR-V at build time), sharing Shaders/include with Render
+#   lf_node          the render-graph node (C++): assets, proxy instances, reflect/compile/execute
+#   lf_runner        the hostless runner: its own device and targets, driving the same node
+lf_add_shader_library(TARGET lf_node_shaders
+    SOURCES Node/shaders/node_focus.comp Node/shaders/node_composite_vs.vert Node/shaders/node_composite_fs.frag
+    INCLUDE_DIRS Node/shaders/include ${PROJECT_SOURCE_DIR}/Shaders/include)
+
+add_library(lf_node STATIC
+    Node/AssetSource.hpp Node/AssetSource.cpp
+    Node/CellFocusMaps.hpp Node/CellFocusMaps.cpp
+    Node/NodeAsset.hpp Node/NodeAsset.cpp
+    Node/CameraMath.hpp Node/CameraMath.cpp
+    Node/NodeTypes.hpp Node/FetchCounts.cpp
+    Node/DeferredDestruction.hpp
+    Node/LightFieldNode.hpp Node/LightFieldNode.cpp
+)
+add_library(LightField::Node ALIAS lf_node)
+target_include_directories(lf_node PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lightfield>)
+target_link_libraries(lf_node PUBLIC lf_render lf_asset lf_gpu PRIVATE lf_node_shaders lf_shaders)
+lf_set_warnings(lf_node)
+
+add_library(lf_runner STATIC Runner/HostlessRunner.hpp Runner/HostlessRunner.cpp)
+add_library(LightField::Runner ALIAS lf_runner)
+target_link_libraries(lf_runner PUBLIC lf_node)
+lf_set_warnings(lf_runner)

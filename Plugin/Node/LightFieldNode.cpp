@@ -1,0 +1,463 @@
+#include "Node/LightFieldNode.hpp"
+
+#include "Core/Error.hpp"
+#include "Gpu/Buffer.hpp"
+#include "Gpu/Descriptors.hpp"
+#include "Render/BlockPattern.hpp"
+#include "lf_node_shaders/Shaders.hpp"
+#include "lf_shaders/Shaders.hpp"
+#include "lf_shared.h"
+#include "node_shared.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace lf::node {
+
+namespace {
+
+namespace sh = lf::node::shader;
+
+constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+constexpr VkPipelineStageFlags kFragment = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
+constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+
+const std::vector<gpu::BindingDesc> kFocusBindings{
+    {0, kSampled}, {1, kUniform}, {2, kStorageImage}, {3, kSampled}};
+const std::vector<gpu::BindingDesc> kMedianBindings{{0, kStorageImage}, {1, kStorageImage}};
+const std::vector<gpu::BindingDesc> kCompositeBindings{{0, kSampled}, {1, kUniform}, {2, kSampled}};
+
+gpu::ComputePipeline makeCompute(const gpu::Context& context, std::span<const std::uint32_t> spirv,
+                                 const std::vector<gpu::BindingDesc>& bindings, std::uint32_t pushSize,
+                                 const char* name) {
+    gpu::ComputePipelineDesc desc;
+    desc.spirv = spirv;
+    desc.bindings = bindings;
+    desc.pushConstantSize = pushSize;
+    desc.maxSets = 1; // sets come from each frame's own pools
+    desc.name = name;
+    return gpu::ComputePipeline(context, desc);
+}
+
+VkDeviceSize roundUp(VkDeviceSize value, VkDeviceSize alignment) {
+    return (value + alignment - 1) / alignment * alignment;
+}
+
+ScreenRect viewportOf(const ViewTarget& view) {
+    if (view.viewport.extent.width == 0 || view.viewport.extent.height == 0)
+        return {0, 0, int(view.extent.width), int(view.extent.height)};
+    return {view.viewport.offset.x, view.viewport.offset.y, int(view.viewport.extent.width),
+            int(view.viewport.extent.height)};
+}
+
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r]))
+                return false;
+    return true;
+}
+
+} // namespace
+
+// Everything one execute allocates for itself; destroyed once the host completes that frame.
+struct LightFieldNode::FrameArena {
+    gpu::Buffer uniforms;
+    VkDeviceSize stride = 0;
+    VkDeviceSize used = 0;
+    gpu::DescriptorAllocator focusSets;
+    gpu::DescriptorAllocator medianSets;
+    gpu::DescriptorAllocator compositeSets;
+    std::vector<gpu::Framebuffer> framebuffers;
+    std::vector<std::shared_ptr<const NodeAsset>> assets; // kept alive while the GPU reads them
+};
+
+// One instance seen by one camera, ready to record.
+struct LightFieldNode::Prepared {
+    Instance* instance = nullptr;
+    FocusMaps* maps = nullptr;
+    sh::NodeFrame frame{};
+    ScreenRect rect;
+    int mapWidth = 0;
+    int mapHeight = 0;
+    VkDeviceSize uniformOffset = 0;
+    VkDescriptorSet compositeSet = VK_NULL_HANDLE;
+};
+
+NodeRequirements LightFieldNode::requirements() {
+    NodeRequirements requirements;
+    requirements.apiVersion = gpu::deviceRequirements().apiVersion;
+    return requirements;
+}
+
+LightFieldNode::LightFieldNode(const gpu::HostVulkan& host, gpu::LogCallback log, NodeSettings settings)
+    : context_(std::make_unique<gpu::Context>(host, std::move(log))) {
+    setSettings(settings);
+    linear_ = gpu::Sampler(*context_, gpu::Filter::Linear, "lf::node view sampler");
+    nearest_ = gpu::Sampler(*context_, gpu::Filter::Nearest, "lf::node map sampler");
+}
+
+LightFieldNode::~LightFieldNode() {
+    instances_.clear();
+    retired_.clear();
+}
+
+void LightFieldNode::setSettings(const NodeSettings& settings) {
+    validate(settings.focus);
+    if (settings.hybridSteps < 1 || settings.hybridSteps > 16)
+        fail("node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
+    if (settings.fixedPointIterations < 1 || settings.fixedPointIterations > 16)
+        fail("node settings: fixedPointIterations must be 1..16, got ", settings.fixedPointIterations);
+    if (settings.focus.dispersionViews != 4)
+        fail("node settings: the node measures dispersion over the 4 nearest views, got ",
+             settings.focus.dispersionViews);
+    settings_ = settings;
+}
+
+std::vector<ResourceDecl> LightFieldNode::reflect() const {
+    ResourceDecl colour;
+    colour.name = "colour";
+    colour.kind = ResourceKind::ColourTarget;
+    colour.access = ResourceAccess::ReadWrite; // blended at the proxy's faded edges
+    colour.layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colour.stages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    colour.accessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    colour.maxCount = 2;
+    ResourceDecl depth;
+    depth.name = "depth";
+    depth.kind = ResourceKind::DepthTarget;
+    depth.access = ResourceAccess::ReadWrite; // tested against the host's geometry, written from the focus
+    depth.layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    depth.stages = VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    depth.accessMask =
+        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    depth.maxCount = 2;
+    ResourceDecl camera;
+    camera.name = "camera";
+    camera.kind = ResourceKind::CameraData; // view and projection matrices, passed by value in ViewTarget
+    camera.access = ResourceAccess::Read;
+    camera.maxCount = 2;
+    if (compiled()) {
+        colour.format = compiled_.colourFormat;
+        depth.format = compiled_.depthFormat;
+    }
+    return {colour, depth, camera};
+}
+
+void LightFieldNode::compile(const CompileDesc& desc) {
+    if (gpu::aspectOf(desc.colourFormat) != VK_IMAGE_ASPECT_COLOR_BIT ||
+        desc.colourFormat == VK_FORMAT_UNDEFINED)
+        fail("compile: colour format ", int(desc.colourFormat), " is not a colour format");
+    if ((gpu::aspectOf(desc.depthFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) == 0)
+        fail("compile: depth format ", int(desc.depthFormat), " is not a depth format");
+    if (!context_->formatSupports(desc.colourFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
+        fail("compile: colour format ", int(desc.colourFormat), " cannot be blended into on ",
+             context_->deviceName());
+    if (!context_->formatSupports(desc.depthFormat, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
+        fail("compile: depth format ", int(desc.depthFormat), " is not a depth attachment on ",
+             context_->deviceName());
+    if (!focus_.handle()) {
+        focus_ = makeCompute(*context_, shaders::lf_node_shaders::spirv("node_focus"), kFocusBindings, 0,
+                             "lf::node focus");
+        median_ = makeCompute(*context_, shaders::lf_shaders::spirv("median3x3"), kMedianBindings,
+                              sizeof(lf::shader::MedianPush), "lf::node median");
+    }
+    gpu::RenderPassDesc passDesc;
+    passDesc.colourFormat = desc.colourFormat;
+    passDesc.depthFormat = desc.depthFormat;
+    passDesc.name = "lf::node composite";
+    gpu::RenderPass renderPass(*context_, passDesc);
+    gpu::GraphicsPipelineDesc pipelineDesc;
+    pipelineDesc.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
+    pipelineDesc.fragmentSpirv = shaders::lf_node_shaders::spirv("node_composite_fs");
+    pipelineDesc.bindings = kCompositeBindings;
+    pipelineDesc.renderPass = renderPass.handle();
+    pipelineDesc.depthTest = true;
+    pipelineDesc.depthWrite = true;
+    pipelineDesc.depthCompare =
+        desc.depth == DepthConvention::Standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER;
+    pipelineDesc.alphaBlend = true;
+    pipelineDesc.name = "lf::node composite";
+    gpu::GraphicsPipeline composite(*context_, pipelineDesc);
+    // A recompile may happen while frames that use the old pipeline are in flight.
+    if (composite_.valid()) {
+        retired_.retire(lastFrame_, std::move(composite_));
+        retired_.retire(lastFrame_, std::move(renderPass_));
+    }
+    renderPass_ = std::move(renderPass);
+    composite_ = std::move(composite);
+    compiled_ = desc;
+}
+
+std::shared_ptr<NodeAsset> LightFieldNode::createAsset(AssetSource& source, const AssetOptions& options) {
+    return std::make_shared<NodeAsset>(*context_, source, options);
+}
+
+void LightFieldNode::validateInstance(const InstanceDesc& desc) const {
+    if (!desc.asset)
+        fail("instance: no asset");
+    if ((desc.focus == FocusMode::Precomputed || desc.focus == FocusMode::Hybrid) &&
+        !desc.asset->hasCellMaps())
+        fail("instance: focus mode ", desc.focus == FocusMode::Precomputed ? "precomputed" : "hybrid",
+             " needs an asset with cell focus maps; '", desc.asset->name(), "' has none");
+    if (!(desc.mapScale >= 1.0f && desc.mapScale <= 16.0f))
+        fail("instance: mapScale must be 1..16 target px per focus-map texel, got ", desc.mapScale);
+    if (!(desc.edges.marginCells >= 0.0f) || !(desc.edges.fadeCells >= 0.0f) ||
+        !(desc.edges.viewFadePixels >= 0.0f))
+        fail("instance: edge margin, fade and view fade must be >= 0");
+    if (!(desc.boxDepth >= 0.0f))
+        fail("instance: boxDepth must be >= 0, got ", desc.boxDepth);
+    if (!finite(desc.model))
+        fail("instance: the model matrix has a value that is not finite");
+}
+
+InstanceId LightFieldNode::createInstance(const InstanceDesc& desc) {
+    validateInstance(desc);
+    const InstanceId id = nextInstance_++;
+    instances_.emplace(id, Instance{desc, {}});
+    return id;
+}
+
+LightFieldNode::Instance& LightFieldNode::instance(InstanceId id) {
+    const auto found = instances_.find(id);
+    if (found == instances_.end())
+        fail("no instance ", id, " in this node");
+    return found->second;
+}
+
+const LightFieldNode::Instance& LightFieldNode::instance(InstanceId id) const {
+    const auto found = instances_.find(id);
+    if (found == instances_.end())
+        fail("no instance ", id, " in this node");
+    return found->second;
+}
+
+void LightFieldNode::updateInstance(InstanceId id, const InstanceDesc& desc) {
+    Instance& target = instance(id);
+    validateInstance(desc);
+    target.desc = desc;
+}
+
+void LightFieldNode::destroyInstance(InstanceId id, std::uint64_t frame) {
+    Instance& target = instance(id);
+    retired_.retire(frame, std::move(target));
+    instances_.erase(id);
+}
+
+InstanceMemory LightFieldNode::instanceMemory(InstanceId id) const {
+    InstanceMemory memory;
+    for (const FocusMaps& maps : instance(id).perView)
+        for (const gpu::Image& map : maps.maps)
+            if (map.valid())
+                memory.focusMaps += std::uint64_t(map.width()) * map.height() * sizeof(float);
+    return memory;
+}
+
+LightFieldNode::FocusMaps& LightFieldNode::mapsFor(Instance& inst, std::size_t view, int width, int height,
+                                                   std::uint64_t frame) {
+    if (inst.perView.size() <= view)
+        inst.perView.resize(view + 1);
+    FocusMaps& maps = inst.perView[view];
+    if (maps.maps[0].valid() && int(maps.maps[0].width()) >= width && int(maps.maps[0].height()) >= height)
+        return maps;
+    if (maps.maps[0].valid())
+        retired_.retire(frame, std::move(maps));
+    for (int i = 0; i < 2; ++i) {
+        gpu::ImageDesc desc;
+        desc.width = std::uint32_t(width);
+        desc.height = std::uint32_t(height);
+        desc.format = VK_FORMAT_R32_SFLOAT;
+        desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+        desc.name = "lf::node focus map";
+        maps.maps[i] = gpu::Image(*context_, desc);
+    }
+    return maps;
+}
+
+std::optional<LightFieldNode::Prepared> LightFieldNode::prepare(Instance& inst, const ViewTarget& view,
+                                                                std::size_t viewIndex, std::uint64_t frame) {
+    const InstanceDesc& desc = inst.desc;
+    const NodeAsset& asset = *desc.asset;
+    const GridMetadata& grid = asset.grid();
+    const FocusRange& range = asset.range();
+    const ScreenRect viewport = viewportOf(view);
+    const glm::mat4 modelView = view.camera.view * desc.model;
+    const glm::mat4 assetToClip = view.camera.projection * modelView;
+    const float boxDepth = desc.boxDepth > 0.0f ? desc.boxDepth : float(grid.depthFromDisparity(range.min));
+    const bool box = desc.proxy == ProxyKind::Box;
+    const std::vector<glm::vec3> corners = proxyCorners(grid, box, desc.edges.marginCells, boxDepth);
+    const ScreenRect rect = screenRect(corners, assetToClip, viewport);
+    if (rect.empty())
+        return std::nullopt;
+
+    Prepared p;
+    p.instance = &inst;
+    p.rect = rect;
+    const float scale = desc.mapScale;
+    p.mapWidth = int(std::ceil(float(rect.width) / scale));
+    p.mapHeight = int(std::ceil(float(rect.height) / scale));
+    const int maxWidth = int(std::ceil(float(viewport.width) / scale));
+    const int maxHeight = int(std::ceil(float(viewport.height) / scale));
+    p.maps =
+        &mapsFor(inst, viewIndex, std::max(p.mapWidth, maxWidth), std::max(p.mapHeight, maxHeight), frame);
+
+    const double fx = grid.focalLengthX();
+    const glm::vec4 camera = glm::inverse(modelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const float hostFocal = view.camera.projection[0][0] * 0.5f * float(viewport.width);
+    const float radius = blockRadiusFor(settings_.focus, grid.width, grid.height) * hostFocal / float(fx);
+    const FocusSettings& focus = settings_.focus;
+
+    sh::NodeFrame& f = p.frame;
+    f.clipToAsset = glm::inverse(assetToClip);
+    f.assetToClip = assetToClip;
+    f.camera = glm::vec4(glm::vec3(camera) / camera.w, 1.0f);
+    f.viewport = glm::vec4(viewport.x, viewport.y, viewport.width, viewport.height);
+    f.rect = glm::vec4(rect.x, rect.y, rect.width, rect.height);
+    f.grid = glm::vec4(grid.columns, grid.rows, grid.width, grid.height);
+    f.spacing = glm::vec4(grid.spacingX, grid.spacingY, fx, grid.d0);
+    f.range = glm::vec4(range.min, range.max, grid.rowRatio(), boxDepth);
+    f.edge = glm::vec4(desc.edges.marginCells, desc.edges.fadeCells, desc.edges.viewFadePixels, scale);
+    f.scan = glm::vec4(radius, focus.saddleSensitivity, focus.borderThreshold, focus.borderTolerance);
+    f.counts = glm::ivec4(focus.hypotheses, int(blockTaps(focus.block).size()), settings_.hybridSteps,
+                          settings_.fixedPointIterations);
+    f.mode = glm::ivec4(box ? LF_NODE_PROXY_BOX : LF_NODE_PROXY_WINDOW,
+                        desc.focus == FocusMode::Live          ? LF_NODE_FOCUS_LIVE
+                        : desc.focus == FocusMode::Precomputed ? LF_NODE_FOCUS_PRECOMPUTED
+                                                               : LF_NODE_FOCUS_HYBRID,
+                        (focus.saddleDetection ? LF_NODE_FLAG_SADDLE : 0) |
+                            (focus.borderDetection ? LF_NODE_FLAG_BORDER : 0),
+                        focus.borderCheckCount);
+    f.map = glm::ivec4(p.mapWidth, p.mapHeight, asset.cellMapWidth(), asset.cellMapHeight());
+    return p;
+}
+
+void LightFieldNode::recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepared& p) {
+    const NodeAsset& asset = *p.instance->desc.asset;
+    p.uniformOffset = arena.used;
+    arena.uniforms.write(std::as_bytes(std::span(&p.frame, 1)), arena.used);
+    arena.used += arena.stride;
+
+    gpu::Image* maps = p.maps->maps;
+    maps[0].transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+    const gpu::DescriptorWrite focusWrites[] = {
+        gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
+        gpu::DescriptorWrite::uniformBuffer(1, arena.uniforms, p.uniformOffset, sizeof(sh::NodeFrame)),
+        gpu::DescriptorWrite::storageImage(2, maps[0]),
+        gpu::DescriptorWrite::sampledImage(3, asset.cellMaps(), nearest_),
+    };
+    const VkDescriptorSet focusSet = arena.focusSets.allocate();
+    focus_.writeSet(focusSet, focusWrites);
+    const std::uint32_t groupsX = gpu::groupCount(std::uint32_t(p.mapWidth), LF_NODE_GROUP);
+    const std::uint32_t groupsY = gpu::groupCount(std::uint32_t(p.mapHeight), LF_NODE_GROUP);
+    focus_.dispatch(cmd, focusSet, std::span<const std::byte>{}, groupsX, groupsY);
+
+    int current = 0;
+    // The precomputed maps were filtered when they were made; a live or hybrid scan is filtered here.
+    const int passes = p.instance->desc.focus == FocusMode::Precomputed ? 0 : settings_.focus.medianPasses;
+    const lf::shader::MedianPush medianPush{{p.mapWidth, p.mapHeight}};
+    for (int pass = 0; pass < passes; ++pass) {
+        gpu::Image& source = maps[current];
+        gpu::Image& destination = maps[1 - current];
+        source.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+        destination.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
+                                               gpu::DescriptorWrite::storageImage(1, destination)};
+        const VkDescriptorSet set = arena.medianSets.allocate();
+        median_.writeSet(set, writes);
+        median_.dispatch(cmd, set, medianPush, groupsX, groupsY);
+        current = 1 - current;
+    }
+    maps[current].transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment,
+                             VK_ACCESS_SHADER_READ_BIT);
+
+    const gpu::DescriptorWrite compositeWrites[] = {
+        gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
+        gpu::DescriptorWrite::uniformBuffer(1, arena.uniforms, p.uniformOffset, sizeof(sh::NodeFrame)),
+        gpu::DescriptorWrite::sampledImage(2, maps[current], nearest_),
+    };
+    p.compositeSet = arena.compositeSets.allocate();
+    gpu::writeDescriptorSet(*context_, p.compositeSet, compositeWrites);
+}
+
+void LightFieldNode::recordComposite(VkCommandBuffer cmd, FrameArena& arena, const ViewTarget& view,
+                                     std::span<Prepared> prepared) {
+    const VkImageView attachments[] = {view.colour, view.depth};
+    gpu::Framebuffer framebuffer(*context_, renderPass_, attachments, view.extent.width, view.extent.height);
+    const ScreenRect viewport = viewportOf(view);
+    VkRenderPassBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+    begin.renderPass = renderPass_.handle();
+    begin.framebuffer = framebuffer.handle();
+    begin.renderArea = {{viewport.x, viewport.y},
+                        {std::uint32_t(viewport.width), std::uint32_t(viewport.height)}};
+    const gpu::DeviceFunctions& vk = context_->vk();
+    vk.vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    const VkViewport vp{
+        float(viewport.x), float(viewport.y), float(viewport.width), float(viewport.height), 0.0f, 1.0f};
+    for (const Prepared& p : prepared) {
+        const VkRect2D scissor{{p.rect.x, p.rect.y},
+                               {std::uint32_t(p.rect.width), std::uint32_t(p.rect.height)}};
+        composite_.draw(cmd, p.compositeSet, std::span<const std::byte>{}, vp, scissor, 3);
+    }
+    vk.vkCmdEndRenderPass(cmd);
+    arena.framebuffers.push_back(std::move(framebuffer));
+}
+
+void LightFieldNode::execute(const ExecuteContext& ctx) {
+    if (!compiled())
+        fail("execute: the node is not compiled (call compile with the targets' formats first)");
+    if (ctx.commandBuffer == VK_NULL_HANDLE)
+        fail("execute: no command buffer");
+    if (ctx.views.empty() || ctx.views.size() > 2)
+        fail("execute: 1 or 2 cameras, got ", ctx.views.size());
+    if (ctx.completedFrame >= ctx.frame && ctx.frame != 0)
+        fail("execute: completed frame ", ctx.completedFrame, " is not before the frame being recorded ",
+             ctx.frame);
+    for (std::size_t v = 0; v < ctx.views.size(); ++v) {
+        const ViewTarget& view = ctx.views[v];
+        if (view.colour == VK_NULL_HANDLE || view.depth == VK_NULL_HANDLE)
+            fail("execute: camera ", v, " has no ", view.colour == VK_NULL_HANDLE ? "colour" : "depth",
+                 " target (both are declared by reflect)");
+        if (view.extent.width == 0 || view.extent.height == 0)
+            fail("execute: camera ", v, " has an empty target extent");
+        const ScreenRect viewport = viewportOf(view);
+        if (viewport.x < 0 || viewport.y < 0 || viewport.x + viewport.width > int(view.extent.width) ||
+            viewport.y + viewport.height > int(view.extent.height))
+            fail("execute: camera ", v, " viewport lies outside its targets");
+        if (!finite(view.camera.view) || !finite(view.camera.projection))
+            fail("execute: camera ", v, " has a matrix value that is not finite");
+    }
+    retired_.collect(ctx.completedFrame);
+
+    const std::size_t slots = std::max<std::size_t>(1, instances_.size() * ctx.views.size());
+    FrameArena arena;
+    arena.stride = roundUp(sizeof(sh::NodeFrame), context_->limits().minUniformBufferOffsetAlignment);
+    arena.uniforms = gpu::Buffer(*context_, {arena.stride * slots, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                             gpu::MemoryKind::Upload, "lf::node frame uniforms"});
+    const std::uint32_t sets = std::uint32_t(slots);
+    arena.focusSets = gpu::DescriptorAllocator(*context_, focus_.setLayout(), kFocusBindings, sets);
+    arena.medianSets =
+        gpu::DescriptorAllocator(*context_, median_.setLayout(), kMedianBindings,
+                                 sets * std::uint32_t(std::max(1, settings_.focus.medianPasses)));
+    arena.compositeSets =
+        gpu::DescriptorAllocator(*context_, composite_.setLayout(), kCompositeBindings, sets);
+
+    for (std::size_t v = 0; v < ctx.views.size(); ++v) {
+        std::vector<Prepared> prepared;
+        for (auto& [id, inst] : instances_) {
+            if (std::optional<Prepared> p = prepare(inst, ctx.views[v], v, ctx.frame)) {
+                recordFocus(ctx.commandBuffer, arena, *p);
+                arena.assets.push_back(inst.desc.asset);
+                prepared.push_back(*p);
+            }
+        }
+        recordComposite(ctx.commandBuffer, arena, ctx.views[v], prepared);
+    }
+    retired_.retire(ctx.frame, std::move(arena));
+    lastFrame_ = ctx.frame;
+}
+
+} // namespace lf::node

@@ -1,0 +1,112 @@
+#include "Node/NodeAsset.hpp"
+
+#include "Core/Error.hpp"
+#include "Gpu/Transfer.hpp"
+#include "Gpu/UploadRing.hpp"
+#include "Node/CellFocusMaps.hpp"
+#include "Render/GpuRenderer.hpp"
+
+namespace lf::node {
+
+namespace {
+
+constexpr VkPipelineStageFlags kShaders =
+    VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
+
+gpu::Image makeArray(const gpu::Context& context, int width, int height, int layers, VkFormat format,
+                     const std::string& name) {
+    gpu::ImageDesc desc;
+    desc.width = std::uint32_t(width);
+    desc.height = std::uint32_t(height);
+    desc.layers = std::uint32_t(layers);
+    desc.format = format;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.arrayView = true;
+    desc.name = name;
+    return gpu::Image(context, desc);
+}
+
+LightField gatherViews(AssetSource& source) {
+    LightField lightField;
+    lightField.grid = source.grid();
+    for (int r = 0; r < lightField.grid.rows; ++r)
+        for (int c = 0; c < lightField.grid.columns; ++c)
+            lightField.views.push_back(source.view(c, r));
+    return lightField;
+}
+
+void uploadFloatLayers(gpu::Context& context, gpu::Image& image, const std::vector<ImageF>& layers) {
+    const VkDeviceSize bytes = VkDeviceSize(image.width()) * image.height() * sizeof(float);
+    gpu::UploadRing ring(context, bytes * layers.size() + 256, "lf::node cell-map staging");
+    context.submitAndWait([&](VkCommandBuffer cmd) {
+        for (std::size_t i = 0; i < layers.size(); ++i) {
+            const gpu::UploadAllocation staged = ring.upload(std::as_bytes(std::span(layers[i].data)));
+            gpu::recordImageUpload(cmd, staged.buffer, staged.offset, image, std::uint32_t(i));
+        }
+        image.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
+    });
+}
+
+} // namespace
+
+NodeAsset::NodeAsset(gpu::Context& context, AssetSource& source, const AssetOptions& options)
+    : name_(source.name()), grid_(source.grid()) {
+    validateNodeGrid(grid_, name_);
+    const LightField lightField = gatherViews(source);
+    if (lightField.views.size() > context.limits().maxImageArrayLayers)
+        fail(name_, ": ", lightField.views.size(), " views exceed the device's ",
+             context.limits().maxImageArrayLayers, " array layers");
+
+    std::optional<GpuRenderer> renderer; // only for what the source does not provide
+    if (options.range) {
+        range_ = *options.range;
+    } else if (grid_.focusRange) {
+        range_ = *grid_.focusRange;
+    } else {
+        renderer.emplace(context, lightField);
+        range_ = renderer->automaticRange();
+    }
+    if (!(range_.max > range_.min))
+        fail(name_, ": focus range [", range_.min, ", ", range_.max, "] is empty");
+    if (range_.min + grid_.d0 <= 0.0)
+        fail(name_, ": focus range minimum ", range_.min, " with d0 = ", grid_.d0,
+             " is at or beyond infinity (the node needs d + d0 > 0 to place points at a depth)");
+
+    views_ = makeArray(context, grid_.width, grid_.height, grid_.viewCount(), VK_FORMAT_R8G8B8A8_UNORM,
+                       name_ + " views");
+    gpu::UploadRing ring(context, VkDeviceSize(grid_.width) * grid_.height * 4 * 2 + 256,
+                         "lf::node view staging");
+    for (std::size_t i = 0; i < lightField.views.size(); ++i)
+        gpu::uploadImage(context, ring, views_, std::uint32_t(i), lightField.views[i],
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
+
+    std::optional<CellFocusMaps> maps = source.cellFocusMaps();
+    if (!maps && options.computeCellMaps) {
+        if (!renderer)
+            renderer.emplace(context, lightField);
+        FocusSettings settings = options.cellMapSettings;
+        settings.range = range_;
+        maps = computeCellFocusMaps(*renderer, grid_, settings);
+    }
+    if (maps) {
+        validateCellFocusMaps(*maps, grid_, name_);
+        cellMaps_ = makeArray(context, maps->width, maps->height, int(maps->maps.size()),
+                              VK_FORMAT_R32_SFLOAT, name_ + " cell focus maps");
+        uploadFloatLayers(context, cellMaps_, maps->maps);
+        hasCellMaps_ = true;
+    } else {
+        cellMaps_ = makeArray(context, 1, 1, 1, VK_FORMAT_R32_SFLOAT, name_ + " no cell focus maps");
+        uploadFloatLayers(context, cellMaps_, {ImageF(1, 1, 1, 0.5f * (range_.min + range_.max))});
+    }
+}
+
+AssetMemory NodeAsset::memory() const {
+    AssetMemory memory;
+    memory.viewCount = grid_.viewCount();
+    memory.viewsResident = int(views_.layers());
+    memory.views = std::uint64_t(views_.width()) * views_.height() * views_.layers() * 4;
+    memory.cellMaps = std::uint64_t(cellMaps_.width()) * cellMaps_.height() * cellMaps_.layers() * 4;
+    return memory;
+}
+
+} // namespace lf::node

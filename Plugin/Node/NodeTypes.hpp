@@ -1,0 +1,122 @@
+#pragma once
+// Vocabulary of the render-graph node (DESIGN §3): proxies, focus modes, instances, resource declarations,
+// compile and execute parameters. Plain structs; the node's behaviour is in LightFieldNode.
+#include "Gpu/VulkanFunctions.hpp"
+#include "Node/CameraMath.hpp"
+#include "Render/FocusSettings.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace lf::node {
+
+class NodeAsset;
+
+enum class ProxyKind {
+    Window, // a quad on the camera plane spanning the grid: the scene is seen through it
+    Box,    // the content inside a box whose front face is the window
+};
+
+enum class FocusMode {
+    Live,        // a per-pixel focus scan every frame
+    Precomputed, // the asset's per-cell focus maps reprojected along each ray
+    Hybrid,      // the precomputed value refined by a narrow live scan
+};
+
+// What rays that meet the plane outside the grid, or samples that leave a view, show.
+struct EdgeOptions {
+    float marginCells = 0.0f;    // the window quad / box extends this many grid cells beyond the outer views
+    float fadeCells = 0.0f;      // fade to transparent over this many cells outside the grid; 0 = clamp
+    float viewFadePixels = 0.0f; // fade a view's weight over this many px outside its image; 0 = clamp
+};
+
+struct InstanceDesc {
+    std::shared_ptr<const NodeAsset> asset; // shared by every instance that shows it
+    ProxyKind proxy = ProxyKind::Window;
+    FocusMode focus = FocusMode::Live;
+    glm::mat4 model{1.0f}; // asset space -> host world space
+    float mapScale = 1.0f; // target px per focus-map texel (1 = full resolution; 2, 4: coarser, cheaper)
+    EdgeOptions edges;
+    float boxDepth = 0.0f; // m behind the plane; 0 = the depth of the far end of the asset's focus range
+};
+
+using InstanceId = std::uint32_t;
+
+// What a host must provide before it creates its device.
+struct NodeRequirements {
+    std::uint32_t apiVersion = VK_API_VERSION_1_1;
+    std::vector<const char*> instanceExtensions; // none
+    std::vector<const char*> deviceExtensions;   // none
+    VkQueueFlags queueFlags =
+        VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT; // of the queue execute records for
+    // No device feature is required; the optional ones of gpu::deviceRequirements() are used when enabled.
+};
+
+enum class ResourceKind { ColourTarget, DepthTarget, CameraData };
+enum class ResourceAccess { Read, Write, ReadWrite };
+
+// One resource the node reads or writes, with the state it expects it in when execute's commands run (and
+// leaves it in). Barriers into and out of that state are the host's.
+struct ResourceDecl {
+    std::string name;
+    ResourceKind kind = ResourceKind::ColourTarget;
+    ResourceAccess access = ResourceAccess::Read;
+    VkFormat format = VK_FORMAT_UNDEFINED; // UNDEFINED: any (the one given to compile)
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags stages = 0;
+    VkAccessFlags accessMask = 0;
+    std::uint32_t minCount = 1; // e.g. one or two cameras (stereo)
+    std::uint32_t maxCount = 1;
+};
+
+struct CompileDesc {
+    VkFormat colourFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    DepthConvention depth = DepthConvention::Standard;
+};
+
+// One camera of an execute and the targets it draws into. Both views of a stereo pair may share targets
+// (side by side, different viewports) or have their own.
+struct ViewTarget {
+    Camera camera;
+    VkImageView colour = VK_NULL_HANDLE;
+    VkImageView depth = VK_NULL_HANDLE;
+    VkExtent2D extent{0, 0};           // of both targets
+    VkRect2D viewport{{0, 0}, {0, 0}}; // inside the targets; a zero size means the whole extent
+};
+
+struct ExecuteContext {
+    VkCommandBuffer commandBuffer = VK_NULL_HANDLE; // recording, outside a render pass
+    std::uint64_t frame = 0;           // the host's number of the frame being recorded (increasing)
+    std::uint64_t completedFrame = 0;  // every frame <= this one has finished on the GPU
+    std::span<const ViewTarget> views; // 1 or 2
+};
+
+struct NodeSettings {
+    FocusSettings focus;          // hypotheses, block, saddle/border, median passes of the live scan
+    int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
+    int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
+};
+
+// Extra device memory of one instance, bytes (its focus maps, one pair per camera it was drawn for).
+struct InstanceMemory {
+    std::uint64_t focusMaps = 0;
+    std::uint64_t total() const { return focusMaps; }
+};
+
+// Texture fetches per output pixel of one instance, from the passes' loop counts (each loop runs its full
+// count: the scans are brute force). Focus fetches are spread over mapScale² pixels.
+struct FetchCounts {
+    double focus = 0.0;     // focus pass (views and cell maps)
+    double filter = 0.0;    // median passes (image loads)
+    double composite = 0.0; // composite pass (views and focus map)
+    double total() const { return focus + filter + composite; }
+};
+FetchCounts fetchesPerPixel(FocusMode mode, const NodeSettings& settings, float mapScale);
+
+} // namespace lf::node

@@ -1,0 +1,53 @@
+#version 450
+// The node's composite pass: per target pixel, the ray against the proxy, the focus map's disparity (read
+// bilinearly; it may be coarser than the target), the four nearest views blended at that 3D point, and the
+// point's depth written to gl_FragDepth, so the ordinary depth test composites it with the host's geometry.
+#extension GL_GOOGLE_include_directive : require
+#include "node_shared.h"
+
+layout(set = 0, binding = 0) uniform sampler2DArray views;
+layout(set = 0, binding = 1, std140) uniform FrameBlock { NodeFrame frame; };
+layout(set = 0, binding = 2) uniform sampler2D focusMap;
+
+layout(location = 0) out vec4 colour;
+
+#include "node_ray.glsl"
+
+float sampleMap(vec2 position) {
+    ivec2 size = frame.map.xy;
+    vec2 f = position - 0.5;
+    vec2 base = floor(f);
+    vec2 a = f - base;
+    ivec2 i0 = clamp(ivec2(base), ivec2(0), size - 1);
+    ivec2 i1 = clamp(ivec2(base) + 1, ivec2(0), size - 1);
+    float top = mix(texelFetch(focusMap, i0, 0).r, texelFetch(focusMap, ivec2(i1.x, i0.y), 0).r, a.x);
+    float bottom = mix(texelFetch(focusMap, ivec2(i0.x, i1.y), 0).r, texelFetch(focusMap, i1, 0).r, a.x);
+    return mix(top, bottom, a.y);
+}
+
+void main() {
+    vec2 pixel = gl_FragCoord.xy;
+    Ray ray = rayThrough(pixel);
+    Coverage c = coverageOf(ray);
+    if (!c.valid) {
+        discard;
+    }
+    float d = sampleMap((pixel - frame.rect.xy) / frame.edge.w);
+    vec3 p = pointOfDisparity(ray, c, d);
+    vec4 cell = gridCell(c.position);
+    vec3 sum = vec3(0.0);
+    float weight = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        vec4 corner = cellCorner(cell, i);
+        vec2 uv = projectIntoView(p, corner.y, corner.z);
+        float w = corner.w * viewFade(uv);
+        sum += w * sampleView(corner, uv);
+        weight += w;
+    }
+    if (weight <= 0.0) {
+        discard;
+    }
+    vec4 clip = frame.assetToClip * vec4(p, 1.0);
+    gl_FragDepth = clamp(clip.z / clip.w, 0.0, 1.0);
+    colour = vec4(sum / weight, c.alpha * min(weight, 1.0));
+}
