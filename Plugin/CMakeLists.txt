@@ -25,3 +25,20 @@ add_library(lf_runner STATIC Runner/HostlessRunner.hpp Runner/HostlessRunner.cpp
 add_library(LightField::Runner ALIAS lf_runner)
 target_link_libraries(lf_runner PUBLIC lf_node)
 lf_set_warnings(lf_runner)
+
+# The C ABI (include/lightfield/lightfield.h) as a shared library, liblightfield.so: only lf_* symbols are
+# exported; the C++ core is linked in statically and hidden.
+add_library(lf_c_api SHARED
+    include/lightfield/lightfield.h
+    CApi/Handles.hpp CApi/Guarded.inl CApi/Support.cpp CApi/NodeApi.cpp CApi/AssetApi.cpp CApi/RunnerApi.cpp)
+add_library(LightField::CApi ALIAS lf_c_api)
+set_target_properties(lf_c_api PROPERTIES OUTPUT_NAME lightfield CXX_VISIBILITY_PRESET hidden
+                                          VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(lf_c_api PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lf_c_api PUBLIC Vulkan::Headers PRIVATE lf_runner lf_asset)
+lf_set_warnings(lf_c_api)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    target_link_options(lf_c_api PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+endif()

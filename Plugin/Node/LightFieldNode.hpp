@@ -52,6 +52,7 @@ public:
 
     InstanceId createInstance(const InstanceDesc& desc);
     void updateInstance(InstanceId id, const InstanceDesc& desc);
+    const InstanceDesc& instanceDesc(InstanceId id) const { return instance(id).desc; }
     // Its focus maps are destroyed once `frame` has completed.
     void destroyInstance(InstanceId id, std::uint64_t frame);
     std::size_t instanceCount() const { return instances_.size(); }

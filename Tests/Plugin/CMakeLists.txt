@@ -1,3 +1,23 @@
 lf_add_test(lf_tests_node
     SOURCES NodeFixtures.hpp NodeConsistencyTests.cpp NodeGeometryTests.cpp
     LIBRARIES lf_runner lf_asset)
+
+# Must-show 6 and the C ABI end to end: a test program written in C against lightfield.h, on a small light
+# field folder the tool generates at build time.
+if(TARGET lightfield AND TARGET lf_c_api)
+    set(lf_c_api_content ${CMAKE_CURRENT_BINARY_DIR}/c-api-layered)
+    add_custom_command(
+        OUTPUT ${lf_c_api_content}/lightfield.json
+        COMMAND $<TARGET_FILE:lightfield> synth ${lf_c_api_content} --scene layered --grid 3x3 --size 64x64
+        DEPENDS lightfield
+        COMMENT "Generating the C ABI test's light field"
+        VERBATIM)
+    add_custom_target(lf_c_api_test_content ALL DEPENDS ${lf_c_api_content}/lightfield.json)
+    add_executable(lf_c_api_test CApiTest.c)
+    set_target_properties(lf_c_api_test PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
+    target_compile_options(lf_c_api_test PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${LF_WERROR}>:-Werror>)
+    target_link_libraries(lf_c_api_test PRIVATE lf_c_api)
+    add_dependencies(lf_c_api_test lf_c_api_test_content)
+    add_test(NAME lf_c_api_test COMMAND lf_c_api_test ${lf_c_api_content} ${CMAKE_BINARY_DIR}/test-tmp)
+    set_tests_properties(lf_c_api_test PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,176 @@
+// The C ABI of assets and proxy instances (lightfield.h).
+#include "Asset/LightFieldLoader.hpp"
+#include "CApi/Handles.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+using namespace lf;
+using namespace lf::capi;
+
+namespace {
+
+Log logOf(lf_node node) {
+    return node && node->magic == kNodeMagic ? node->log : Log{};
+}
+
+bool allZero(const float values[16]) {
+    for (int i = 0; i < 16; ++i)
+        if (values[i] != 0.0f)
+            return false;
+    return true;
+}
+
+node::InstanceDesc instanceDesc(const lf_instance_create_info& info) {
+    lf_asset_T& asset = requireAsset(info.asset);
+    node::InstanceDesc desc;
+    desc.asset = asset.asset;
+    if (info.proxy != LF_PROXY_WINDOW && info.proxy != LF_PROXY_BOX)
+        throw AbiError{LF_ERROR_INVALID_VALUE,
+                       "proxy " + std::to_string(int(info.proxy)) + " (window 0, box 1)"};
+    if (info.focus != LF_FOCUS_LIVE && info.focus != LF_FOCUS_PRECOMPUTED && info.focus != LF_FOCUS_HYBRID)
+        throw AbiError{LF_ERROR_INVALID_VALUE, "focus mode " + std::to_string(int(info.focus)) +
+                                                   " (live 0, precomputed 1, hybrid 2)"};
+    desc.proxy = info.proxy == LF_PROXY_BOX ? node::ProxyKind::Box : node::ProxyKind::Window;
+    desc.focus = info.focus == LF_FOCUS_LIVE          ? node::FocusMode::Live
+                 : info.focus == LF_FOCUS_PRECOMPUTED ? node::FocusMode::Precomputed
+                                                      : node::FocusMode::Hybrid;
+    desc.model = allZero(info.model) ? glm::mat4(1.0f) : matrixFrom(info.model);
+    desc.mapScale = info.map_scale > 0.0f ? info.map_scale : 1.0f;
+    desc.edges.marginCells = info.margin_cells;
+    desc.edges.fadeCells = info.fade_cells;
+    desc.edges.viewFadePixels = info.view_fade_pixels;
+    desc.boxDepth = info.box_depth;
+    return desc;
+}
+
+} // namespace
+
+extern "C" {
+
+lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_asset* out) {
+    return guarded(logOf(node), LF_ERROR_ASSET, "lf_asset_create", [&] {
+        lf_node_T& n = requireNode(node);
+        requireStruct(info, "lf_asset_create_info");
+        if (!out)
+            throw AbiError{LF_ERROR_NULL_ARGUMENT, "the output handle pointer is NULL"};
+        *out = nullptr;
+        if (!info->path || !*info->path)
+            throw AbiError{LF_ERROR_NULL_ARGUMENT, "path is NULL or empty"};
+        const std::filesystem::path path(info->path);
+        if (!std::filesystem::is_directory(path))
+            throw AbiError{LF_ERROR_ASSET, "'" + path.string() +
+                                               "' is not a light field folder (this build reads folders; "
+                                               "cooked .lfa files need the .lfa reader)"};
+        LoadOptions load;
+        if (info->fov_x > 0.0f)
+            load.fovX = info->fov_x;
+        if (info->spacing_x > 0.0f)
+            load.spacingX = info->spacing_x;
+        if (info->spacing_y > 0.0f)
+            load.spacingY = info->spacing_y;
+        if (info->has_d0)
+            load.d0 = info->d0;
+        node::LightFieldSource source(loadLightField(path, load), path.string());
+        node::AssetOptions options;
+        options.computeCellMaps = info->compute_cell_maps != 0;
+        options.cellMapSettings = n.node->settings().focus;
+        auto handle = std::make_unique<lf_asset_T>();
+        handle->owner = node;
+        handle->asset = n.node->createAsset(source, options);
+        n.assets.insert(handle.get());
+        *out = handle.release();
+        return LF_SUCCESS;
+    });
+}
+
+void lf_asset_destroy(lf_asset asset) {
+    if (!asset || asset->magic != kAssetMagic)
+        return;
+    if (asset->owner)
+        asset->owner->assets.erase(asset);
+    asset->magic = 0;
+    delete asset;
+}
+
+lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info) {
+    const Log log = asset && asset->magic == kAssetMagic ? logOf(asset->owner) : Log{};
+    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_asset_get_info", [&] {
+        lf_asset_T& a = requireAsset(asset);
+        requireStruct(info, "lf_asset_info");
+        const GridMetadata& grid = a.asset->grid();
+        info->columns = std::uint32_t(grid.columns);
+        info->rows = std::uint32_t(grid.rows);
+        info->width = std::uint32_t(grid.width);
+        info->height = std::uint32_t(grid.height);
+        info->focus_min = a.asset->range().min;
+        info->focus_max = a.asset->range().max;
+        const node::AssetMemory memory = a.asset->memory();
+        info->view_bytes = memory.views;
+        info->cell_map_bytes = memory.cellMaps;
+        return LF_SUCCESS;
+    });
+}
+
+lf_result lf_asset_capture_camera(lf_asset asset, float column, float row, float near_plane, float far_plane,
+                                  uint32_t reverse_z, float view[16], float projection[16]) {
+    const Log log = asset && asset->magic == kAssetMagic ? logOf(asset->owner) : Log{};
+    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_asset_capture_camera", [&] {
+        lf_asset_T& a = requireAsset(asset);
+        if (!view || !projection)
+            throw AbiError{LF_ERROR_NULL_ARGUMENT, "view or projection is NULL"};
+        const node::Camera camera =
+            node::captureCamera(a.asset->grid(), column, row, near_plane, far_plane,
+                                reverse_z ? node::DepthConvention::Reverse : node::DepthConvention::Standard);
+        std::memcpy(view, &camera.view[0][0], sizeof(float) * 16);
+        std::memcpy(projection, &camera.projection[0][0], sizeof(float) * 16);
+        return LF_SUCCESS;
+    });
+}
+
+lf_result lf_instance_create(lf_node node, const lf_instance_create_info* info, lf_instance* out) {
+    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_create", [&] {
+        lf_node_T& n = requireNode(node);
+        requireStruct(info, "lf_instance_create_info");
+        if (!out)
+            throw AbiError{LF_ERROR_NULL_ARGUMENT, "the output instance pointer is NULL"};
+        *out = 0;
+        const lf_asset_T& asset = requireAsset(info->asset);
+        if (asset.owner != node)
+            throw AbiError{LF_ERROR_INVALID_HANDLE, "the asset belongs to another node"};
+        *out = n.node->createInstance(instanceDesc(*info));
+        return LF_SUCCESS;
+    });
+}
+
+lf_result lf_instance_set_transform(lf_node node, lf_instance instance, const float model[16]) {
+    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_set_transform", [&] {
+        lf_node_T& n = requireNode(node);
+        if (!model)
+            throw AbiError{LF_ERROR_NULL_ARGUMENT, "model is NULL"};
+        node::InstanceDesc desc = n.node->instanceDesc(instance);
+        desc.model = matrixFrom(model);
+        n.node->updateInstance(instance, desc);
+        return LF_SUCCESS;
+    });
+}
+
+lf_result lf_instance_destroy(lf_node node, lf_instance instance, uint64_t frame) {
+    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_destroy", [&] {
+        requireNode(node).node->destroyInstance(instance, frame);
+        return LF_SUCCESS;
+    });
+}
+
+lf_result lf_instance_memory(lf_node node, lf_instance instance, uint64_t* bytes) {
+    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_memory", [&] {
+        lf_node_T& n = requireNode(node);
+        if (!bytes)
+            throw AbiError{LF_ERROR_NULL_ARGUMENT, "bytes is NULL"};
+        *bytes = n.node->instanceMemory(instance).total();
+        return LF_SUCCESS;
+    });
+}
+
+} // extern "C"

@@ -1,0 +1,79 @@
+#pragma once
+// What the C ABI's opaque handles are, and the guard every entry point runs its body in: C++ exceptions
+// become result codes plus one log line, never cross the ABI.
+#include "Node/LightFieldNode.hpp"
+#include "Runner/HostlessRunner.hpp"
+#include "lightfield/lightfield.h"
+
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <string>
+
+namespace lf::capi {
+
+inline constexpr std::uint32_t kNodeMagic = 0x4c464e44;   // "LFND"
+inline constexpr std::uint32_t kAssetMagic = 0x4c464153;  // "LFAS"
+inline constexpr std::uint32_t kRunnerMagic = 0x4c465255; // "LFRU"
+
+struct Log {
+    lf_log_callback callback = nullptr;
+    void* user = nullptr;
+    void operator()(lf_log_level level, const std::string& message) const;
+};
+
+} // namespace lf::capi
+
+struct lf_node_T {
+    std::uint32_t magic = lf::capi::kNodeMagic;
+    lf::capi::Log log;
+    std::unique_ptr<lf::node::LightFieldNode> node;
+    std::set<lf_asset> assets; // released with the node: their GPU data lives on its device
+};
+
+struct lf_asset_T {
+    std::uint32_t magic = lf::capi::kAssetMagic;
+    lf_node owner = nullptr; // null once the node was destroyed
+    std::shared_ptr<lf::node::NodeAsset> asset;
+};
+
+struct lf_runner_T {
+    std::uint32_t magic = lf::capi::kRunnerMagic;
+    lf::capi::Log log;
+    std::unique_ptr<lf::node::HostlessRunner> runner;
+};
+
+namespace lf::capi {
+
+// An error with its result code (bad input found by the ABI layer itself).
+struct AbiError {
+    lf_result result;
+    std::string message;
+};
+
+// Records the calling thread's latest error and logs it.
+lf_result report(const Log& log, lf_result result, const std::string& message);
+
+// Runs `body` (which returns lf_result), turning AbiError, lf::Error and other exceptions into results.
+// `fallback` is the code for an lf::Error (bad input the C++ core found: LF_ERROR_INVALID_VALUE, or
+// LF_ERROR_ASSET while reading an asset).
+template <typename Body>
+lf_result guarded(const Log& log, lf_result fallback, const char* function, Body&& body) noexcept;
+
+// Validation helpers; each throws AbiError.
+void requireSize(std::uint32_t size, std::size_t versionOneSize, const char* structName);
+template <typename T>
+void requireStruct(const T* value, const char* structName) {
+    if (!value)
+        throw AbiError{LF_ERROR_NULL_ARGUMENT, std::string(structName) + " pointer is NULL"};
+    requireSize(value->size, sizeof(T), structName);
+}
+lf_node_T& requireNode(lf_node node);
+lf_asset_T& requireAsset(lf_asset asset);
+lf_runner_T& requireRunner(lf_runner runner);
+
+glm::mat4 matrixFrom(const float values[16]);
+
+} // namespace lf::capi
+
+#include "CApi/Guarded.inl"

@@ -1,0 +1,244 @@
+/* The light field node's C ABI (DESIGN §3): for native-plugin hosts (Unity, Unreal, Godot) and any
+ * language with a C FFI. Opaque handles, versioned create-info structs whose first member is their size,
+ * result codes, a log callback, two-call enumeration; no exceptions or C++ types cross it.
+ *
+ * Conventions
+ *   - Every struct passed in starts with `uint32_t size`: set it to sizeof(the struct). A size smaller than
+ *     version 1 of the struct, or implausibly large (> 4096), gives LF_ERROR_STRUCT_SIZE.
+ *   - Matrices are 16 floats, column-major (glm / GLSL order). Projections map to Vulkan clip space
+ *     (x right, y down, depth 0..1, or 1..0 with reverse_z).
+ *   - Every call returns an lf_result; on failure the handle's log callback receives one line naming the
+ *     problem, and lf_last_error_message() returns it (the calling thread's latest error; this text is the
+ *     only per-thread state of the library).
+ *   - Handles are not thread-safe; use one node from one thread at a time.
+ * See docs/c-api.md. */
+#ifndef LIGHTFIELD_LIGHTFIELD_H
+#define LIGHTFIELD_LIGHTFIELD_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <vulkan/vulkan_core.h>
+
+#if defined(_WIN32)
+#define LF_API __declspec(dllexport)
+#else
+#define LF_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define LF_ABI_VERSION 1u
+
+typedef struct lf_node_T* lf_node;     /* a render-graph node on the host's device */
+typedef struct lf_asset_T* lf_asset;   /* a light field asset uploaded for a node */
+typedef struct lf_runner_T* lf_runner; /* the hostless runner: own device and targets */
+typedef uint32_t lf_instance;          /* a proxy instance of a node (0 is never valid) */
+
+typedef enum lf_result {
+    LF_SUCCESS = 0,
+    LF_INCOMPLETE = 1, /* two-call enumeration: more items than the array holds; the array is filled */
+    LF_ERROR_NULL_ARGUMENT = -1,
+    LF_ERROR_INVALID_HANDLE = -2,
+    LF_ERROR_STRUCT_SIZE = -3,
+    LF_ERROR_INVALID_VALUE = -4,
+    LF_ERROR_MISSING_RESOURCE = -5, /* a declared resource (target, camera) was not given */
+    LF_ERROR_ASSET = -6,            /* the asset could not be read: missing, corrupt, unsupported */
+    LF_ERROR_DEVICE = -7,           /* Vulkan failed or the device lacks what the node needs */
+    LF_ERROR_NOT_COMPILED = -8,
+    LF_ERROR_OUT_OF_MEMORY = -9,
+    LF_ERROR_INTERNAL = -10
+} lf_result;
+
+typedef enum lf_log_level {
+    LF_LOG_DEBUG = 0,
+    LF_LOG_INFO = 1,
+    LF_LOG_WARNING = 2,
+    LF_LOG_ERROR = 3
+} lf_log_level;
+typedef void (*lf_log_callback)(lf_log_level level, const char* message, void* user_data);
+
+LF_API uint32_t lf_abi_version(void);
+LF_API const char* lf_result_name(lf_result result);
+LF_API const char* lf_last_error_message(void);
+
+/* ---- What the host enables before it creates its device ------------------------------------------- */
+typedef struct lf_requirements {
+    uint32_t size;
+    uint32_t api_version;            /* VK_API_VERSION_1_1 */
+    VkQueueFlags queue_flags;        /* graphics | compute: the queue execute's command buffer runs on */
+    uint32_t device_extension_count; /* names through lf_enumerate_device_extensions */
+} lf_requirements;
+LF_API lf_result lf_get_requirements(lf_requirements* requirements);
+/* Two-call: names == NULL sets *count; else fills up to *count names and returns LF_INCOMPLETE if short. */
+LF_API lf_result lf_enumerate_device_extensions(uint32_t* count, const char** names);
+
+/* ---- Node ----------------------------------------------------------------------------------------- */
+typedef struct lf_vulkan_handles {
+    uint32_t size;
+    VkInstance instance;
+    VkPhysicalDevice physical_device;
+    VkDevice device;
+    uint32_t queue_family;
+    VkQueue queue;
+    PFN_vkGetInstanceProcAddr get_instance_proc_addr;
+    uint32_t api_version; /* the instance's */
+    uint32_t debug_utils; /* the instance enabled VK_EXT_debug_utils */
+} lf_vulkan_handles;
+
+typedef struct lf_node_create_info {
+    uint32_t size;
+    const lf_vulkan_handles* vulkan;
+    lf_log_callback log; /* may be NULL */
+    void* log_user_data;
+    uint32_t hypotheses;             /* live scan hypotheses; 0 = default (32) */
+    uint32_t hybrid_steps;           /* 0 = default (2) */
+    uint32_t fixed_point_iterations; /* 0 = default (4) */
+} lf_node_create_info;
+LF_API lf_result lf_node_create(const lf_node_create_info* info, lf_node* node);
+/* The host must have finished every frame the node recorded. Destroying NULL does nothing. */
+LF_API void lf_node_destroy(lf_node node);
+
+typedef enum lf_resource_kind {
+    LF_RESOURCE_COLOUR_TARGET = 0,
+    LF_RESOURCE_DEPTH_TARGET = 1,
+    LF_RESOURCE_CAMERA = 2
+} lf_resource_kind;
+typedef enum lf_resource_access {
+    LF_ACCESS_READ = 1,
+    LF_ACCESS_WRITE = 2,
+    LF_ACCESS_READ_WRITE = 3
+} lf_resource_access;
+
+typedef struct lf_resource_desc {
+    uint32_t size;
+    char name[32];
+    lf_resource_kind kind;
+    lf_resource_access access;
+    VkFormat format;             /* VK_FORMAT_UNDEFINED: any (until compiled) */
+    VkImageLayout layout;        /* the layout it must be in, and is left in */
+    VkPipelineStageFlags stages; /* stages and accesses the node uses it with */
+    VkAccessFlags access_mask;
+    uint32_t min_count;
+    uint32_t max_count; /* 2 for stereo */
+} lf_resource_desc;
+/* Two-call: resources == NULL sets *count; else fills up to *count (each element's size must be set). */
+LF_API lf_result lf_node_enumerate_resources(lf_node node, uint32_t* count, lf_resource_desc* resources);
+
+typedef struct lf_compile_info {
+    uint32_t size;
+    VkFormat colour_format;
+    VkFormat depth_format;
+    uint32_t reverse_z; /* depth 1 near, 0 far; test GREATER */
+} lf_compile_info;
+LF_API lf_result lf_node_compile(lf_node node, const lf_compile_info* info);
+
+/* ---- Assets --------------------------------------------------------------------------------------- */
+typedef struct lf_asset_create_info {
+    uint32_t size;
+    const char* path; /* a light field folder (docs/datasets.md namings) */
+    /* Overrides of the asset's metadata; 0 keeps the asset's value. */
+    float fov_x;     /* radians */
+    float spacing_x; /* metres */
+    float spacing_y;
+    float d0; /* px; used when has_d0 is set */
+    uint32_t has_d0;
+    uint32_t compute_cell_maps; /* compute per-cell focus maps in memory (precomputed / hybrid modes) */
+} lf_asset_create_info;
+LF_API lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_asset* asset);
+/* Instances keep the asset's data alive until they are destroyed. Destroying NULL does nothing. */
+LF_API void lf_asset_destroy(lf_asset asset);
+
+typedef struct lf_asset_info {
+    uint32_t size;
+    uint32_t columns, rows, width, height;
+    float focus_min, focus_max; /* disparity px */
+    uint64_t view_bytes;        /* device memory of the resident views */
+    uint64_t cell_map_bytes;    /* device memory of the per-cell focus maps */
+} lf_asset_info;
+LF_API lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info);
+
+/* ---- Proxy instances ------------------------------------------------------------------------------ */
+typedef enum lf_proxy { LF_PROXY_WINDOW = 0, LF_PROXY_BOX = 1 } lf_proxy;
+typedef enum lf_focus_mode { LF_FOCUS_LIVE = 0, LF_FOCUS_PRECOMPUTED = 1, LF_FOCUS_HYBRID = 2 } lf_focus_mode;
+
+typedef struct lf_instance_create_info {
+    uint32_t size;
+    lf_asset asset;
+    lf_proxy proxy;
+    lf_focus_mode focus;
+    float model[16];        /* asset space -> world; all zero is taken as identity */
+    float map_scale;        /* target px per focus-map texel; 0 = 1 */
+    float margin_cells;     /* proxy extent beyond the outer views */
+    float fade_cells;       /* edge fade outside the grid; 0 = clamp */
+    float view_fade_pixels; /* fade of samples leaving a view; 0 = clamp */
+    float box_depth;        /* m; 0 = far end of the focus range */
+} lf_instance_create_info;
+LF_API lf_result lf_instance_create(lf_node node, const lf_instance_create_info* info, lf_instance* instance);
+LF_API lf_result lf_instance_set_transform(lf_node node, lf_instance instance, const float model[16]);
+/* Its resources are released once `frame` has completed. */
+LF_API lf_result lf_instance_destroy(lf_node node, lf_instance instance, uint64_t frame);
+LF_API lf_result lf_instance_memory(lf_node node, lf_instance instance, uint64_t* bytes);
+
+/* ---- Execute -------------------------------------------------------------------------------------- */
+typedef struct lf_view {
+    uint32_t size;
+    float view[16];         /* world -> camera (right-handed, looking along -Z) */
+    float projection[16];   /* camera -> Vulkan clip space */
+    VkImageView colour;     /* LF_RESOURCE_COLOUR_TARGET, in the declared layout */
+    VkImageView depth;      /* LF_RESOURCE_DEPTH_TARGET */
+    uint32_t width, height; /* of both targets */
+    int32_t viewport_x, viewport_y;
+    uint32_t viewport_width, viewport_height; /* 0: the whole target */
+} lf_view;
+
+typedef struct lf_execute_info {
+    uint32_t size;
+    VkCommandBuffer command_buffer; /* recording, outside a render pass */
+    uint64_t frame;                 /* the host's frame number (increasing) */
+    uint64_t completed_frame;       /* every frame <= this has finished on the GPU */
+    uint32_t view_count;            /* 1, or 2 for stereo */
+    const lf_view* views;
+} lf_execute_info;
+/* Records only: never submits or waits. */
+LF_API lf_result lf_node_execute(lf_node node, const lf_execute_info* info);
+
+/* The camera that captured grid position (column, row) of an asset (on the plane, capture orientation). */
+LF_API lf_result lf_asset_capture_camera(lf_asset asset, float column, float row, float near_plane,
+                                         float far_plane, uint32_t reverse_z, float view[16],
+                                         float projection[16]);
+
+/* ---- Hostless runner ------------------------------------------------------------------------------ */
+typedef struct lf_runner_create_info {
+    uint32_t size;
+    uint32_t width, height;
+    uint32_t device;     /* 0 auto, 1 GPU, 2 CPU (lavapipe) */
+    uint32_t validation; /* Vulkan validation layer */
+    uint32_t reverse_z;
+    lf_log_callback log;
+    void* log_user_data;
+} lf_runner_create_info;
+LF_API lf_result lf_runner_create(const lf_runner_create_info* info, lf_runner* runner);
+LF_API void lf_runner_destroy(lf_runner runner);
+/* The runner's device, to create a node on it exactly as a host would. */
+LF_API lf_result lf_runner_vulkan(lf_runner runner, lf_vulkan_handles* handles);
+LF_API lf_result lf_runner_compile_info(lf_runner runner, lf_compile_info* info);
+
+typedef struct lf_runner_camera {
+    uint32_t size;
+    float view[16];
+    float projection[16];
+} lf_runner_camera;
+/* Clears, records node execute for the cameras (2: side by side), submits, waits, reads back. rgba
+ * (width * height * 4 bytes) and depth (width * height floats) may be NULL. */
+LF_API lf_result lf_runner_render(lf_runner runner, lf_node node, uint32_t camera_count,
+                                  const lf_runner_camera* cameras, uint8_t* rgba, float* depth);
+/* Validation messages (errors + warnings) counted on the runner's device so far. */
+LF_API lf_result lf_runner_validation_messages(lf_runner runner, uint32_t* count);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,298 @@
+/* Drives the node end to end through the C ABI, in C: a hostless runner's device, a node created on it as a
+ * host would, reflection by two-call enumeration, compile, an asset from a folder, a window instance, mono
+ * and stereo frames read back; then misuse (NULL handles, wrong struct sizes, missing resources, corrupt
+ * assets), each of which must return its error code with a message, never crash.
+ * Usage: lf_c_api_test LIGHT_FIELD_FOLDER SCRATCH_FOLDER */
+#include "lightfield/lightfield.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#define SIZE 64
+
+static int failures = 0;
+static int errorsLogged = 0;
+
+static void onLog(lf_log_level level, const char* message, void* user) {
+    (void)user;
+    if (level >= LF_LOG_ERROR) {
+        ++errorsLogged;
+        fprintf(stderr, "  [log] %s\n", message);
+    }
+}
+
+#define EXPECT(condition)                                                                                    \
+    do {                                                                                                     \
+        if (!(condition)) {                                                                                  \
+            fprintf(stderr, "%s:%d: FAILED: %s\n", __FILE__, __LINE__, #condition);                          \
+            ++failures;                                                                                      \
+        }                                                                                                    \
+    } while (0)
+
+/* The call must fail with `code` and leave a message containing `text`. */
+#define EXPECT_ERROR(call, code, text)                                                                       \
+    do {                                                                                                     \
+        lf_result result_ = (call);                                                                          \
+        const char* message_ = lf_last_error_message();                                                      \
+        if (result_ != (code) || strstr(message_, (text)) == NULL) {                                         \
+            fprintf(stderr, "%s:%d: FAILED: %s gave %s \"%s\", expected %s with \"%s\"\n", __FILE__,         \
+                    __LINE__, #call, lf_result_name(result_), message_, #code, text);                        \
+            ++failures;                                                                                      \
+        }                                                                                                    \
+    } while (0)
+
+#define REQUIRE_OK(call)                                                                                     \
+    do {                                                                                                     \
+        lf_result result_ = (call);                                                                          \
+        if (result_ != LF_SUCCESS) {                                                                         \
+            fprintf(stderr, "%s:%d: %s gave %s: %s\n", __FILE__, __LINE__, #call, lf_result_name(result_),   \
+                    lf_last_error_message());                                                                \
+            return 1;                                                                                        \
+        }                                                                                                    \
+    } while (0)
+
+static void writeFile(const char* path, const char* text) {
+    FILE* file = fopen(path, "wb");
+    if (file) {
+        fputs(text, file);
+        fclose(file);
+    }
+}
+
+static lf_asset_create_info assetInfo(const char* path) {
+    lf_asset_create_info info;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    info.path = path;
+    info.fov_x = 0.8f;
+    info.spacing_x = 0.1f;
+    info.spacing_y = 0.1f;
+    info.d0 = 3.0f;
+    info.has_d0 = 1;
+    return info;
+}
+
+/* Pixels of the frame that show the light field: colour differs from the black clear colour and the depth
+ * was written (< 1, the standard-depth clear value). */
+static int coveredPixels(const unsigned char* rgba, const float* depth, int count) {
+    int covered = 0;
+    for (int i = 0; i < count; ++i)
+        if ((rgba[i * 4] | rgba[i * 4 + 1] | rgba[i * 4 + 2]) != 0 && depth[i] < 1.0f)
+            ++covered;
+    return covered;
+}
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        fprintf(stderr, "usage: lf_c_api_test LIGHT_FIELD_FOLDER SCRATCH_FOLDER\n");
+        return 2;
+    }
+    EXPECT(lf_abi_version() == LF_ABI_VERSION);
+
+    lf_runner_create_info runnerInfo;
+    memset(&runnerInfo, 0, sizeof runnerInfo);
+    runnerInfo.size = sizeof runnerInfo;
+    runnerInfo.width = SIZE;
+    runnerInfo.height = SIZE;
+    runnerInfo.device = 2; /* the CPU device: lavapipe */
+    runnerInfo.validation = 1;
+    runnerInfo.log = onLog;
+    lf_runner runner = NULL;
+    REQUIRE_OK(lf_runner_create(&runnerInfo, &runner));
+
+    /* The node on the runner's device, as a host creates it on its own. */
+    lf_vulkan_handles vulkan;
+    memset(&vulkan, 0, sizeof vulkan);
+    vulkan.size = sizeof vulkan;
+    REQUIRE_OK(lf_runner_vulkan(runner, &vulkan));
+    lf_requirements requirements;
+    memset(&requirements, 0, sizeof requirements);
+    requirements.size = sizeof requirements;
+    REQUIRE_OK(lf_get_requirements(&requirements));
+    EXPECT(requirements.api_version >= VK_API_VERSION_1_1);
+    EXPECT((requirements.queue_flags & VK_QUEUE_GRAPHICS_BIT) != 0);
+
+    lf_node_create_info nodeInfo;
+    memset(&nodeInfo, 0, sizeof nodeInfo);
+    nodeInfo.size = sizeof nodeInfo;
+    nodeInfo.vulkan = &vulkan;
+    nodeInfo.log = onLog;
+    lf_node node = NULL;
+    REQUIRE_OK(lf_node_create(&nodeInfo, &node));
+
+    /* Two-call enumeration of the declared resources. */
+    uint32_t count = 0;
+    REQUIRE_OK(lf_node_enumerate_resources(node, &count, NULL));
+    EXPECT(count == 3);
+    lf_resource_desc resources[3];
+    memset(resources, 0, sizeof resources);
+    for (int i = 0; i < 3; ++i)
+        resources[i].size = sizeof(lf_resource_desc);
+    uint32_t one = 1;
+    EXPECT(lf_node_enumerate_resources(node, &one, resources) == LF_INCOMPLETE && one == 1);
+    REQUIRE_OK(lf_node_enumerate_resources(node, &count, resources));
+    EXPECT(strcmp(resources[0].name, "colour") == 0 && resources[0].kind == LF_RESOURCE_COLOUR_TARGET);
+    EXPECT(resources[0].layout == VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    EXPECT(strcmp(resources[1].name, "depth") == 0 && resources[1].kind == LF_RESOURCE_DEPTH_TARGET);
+    EXPECT(resources[1].layout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+    EXPECT(resources[2].kind == LF_RESOURCE_CAMERA && resources[2].max_count == 2);
+
+    lf_compile_info compile;
+    memset(&compile, 0, sizeof compile);
+    compile.size = sizeof compile;
+    REQUIRE_OK(lf_runner_compile_info(runner, &compile));
+    REQUIRE_OK(lf_node_compile(node, &compile));
+
+    lf_asset_create_info info = assetInfo(argv[1]);
+    lf_asset asset = NULL;
+    REQUIRE_OK(lf_asset_create(node, &info, &asset));
+    lf_asset_info assetDetails;
+    memset(&assetDetails, 0, sizeof assetDetails);
+    assetDetails.size = sizeof assetDetails;
+    REQUIRE_OK(lf_asset_get_info(asset, &assetDetails));
+    EXPECT(assetDetails.columns == 3 && assetDetails.rows == 3 && assetDetails.width == SIZE);
+    EXPECT(assetDetails.view_bytes == 9ull * SIZE * SIZE * 4);
+
+    lf_instance_create_info instanceInfo;
+    memset(&instanceInfo, 0, sizeof instanceInfo);
+    instanceInfo.size = sizeof instanceInfo;
+    instanceInfo.asset = asset;
+    instanceInfo.proxy = LF_PROXY_WINDOW;
+    instanceInfo.focus = LF_FOCUS_LIVE;
+    lf_instance instance = 0;
+    REQUIRE_OK(lf_instance_create(node, &instanceInfo, &instance));
+    EXPECT(instance != 0);
+
+    /* A mono frame from the capture camera at the grid centre: the window fills the target. */
+    lf_runner_camera cameras[2];
+    memset(cameras, 0, sizeof cameras);
+    cameras[0].size = cameras[1].size = sizeof(lf_runner_camera);
+    REQUIRE_OK(
+        lf_asset_capture_camera(asset, 1.0f, 1.0f, 0.05f, 100.0f, 0, cameras[0].view, cameras[0].projection));
+    REQUIRE_OK(
+        lf_asset_capture_camera(asset, 1.2f, 1.0f, 0.05f, 100.0f, 0, cameras[1].view, cameras[1].projection));
+    static unsigned char rgba[SIZE * SIZE * 4];
+    static float depth[SIZE * SIZE];
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    const int covered = coveredPixels(rgba, depth, SIZE * SIZE);
+    printf("mono frame: %d of %d pixels show the light field\n", covered, SIZE * SIZE);
+    EXPECT(covered > SIZE * SIZE * 9 / 10);
+    uint64_t instanceBytes = 0;
+    REQUIRE_OK(lf_instance_memory(node, instance, &instanceBytes));
+    EXPECT(instanceBytes == 2ull * SIZE * SIZE * 4);
+
+    /* Stereo: two eyes side by side in one execute. */
+    REQUIRE_OK(lf_runner_render(runner, node, 2, cameras, rgba, depth));
+    const int stereoCovered = coveredPixels(rgba, depth, SIZE * SIZE);
+    printf("stereo frame: %d of %d pixels show the light field\n", stereoCovered, SIZE * SIZE);
+    EXPECT(stereoCovered > SIZE * SIZE / 2);
+
+    /* Misuse: each call fails with its code and a message. */
+    lf_node badNode = NULL;
+    EXPECT_ERROR(lf_node_create(NULL, &badNode), LF_ERROR_NULL_ARGUMENT, "NULL");
+    lf_node_create_info shortInfo = nodeInfo;
+    shortInfo.size = 4;
+    EXPECT_ERROR(lf_node_create(&shortInfo, &badNode), LF_ERROR_STRUCT_SIZE, "lf_node_create_info.size is 4");
+    EXPECT(badNode == NULL);
+    lf_compile_info badCompile = compile;
+    badCompile.size = 0;
+    EXPECT_ERROR(lf_node_compile(node, &badCompile), LF_ERROR_STRUCT_SIZE, "lf_compile_info.size");
+    badCompile.size = 1u << 20;
+    EXPECT_ERROR(lf_node_compile(node, &badCompile), LF_ERROR_STRUCT_SIZE, "lf_compile_info.size");
+    badCompile = compile;
+    badCompile.depth_format = VK_FORMAT_R8G8B8A8_UNORM;
+    EXPECT_ERROR(lf_node_compile(node, &badCompile), LF_ERROR_INVALID_VALUE, "not a depth format");
+    REQUIRE_OK(lf_node_compile(node, &compile)); /* the node still works after a rejected compile */
+
+    lf_execute_info execute;
+    memset(&execute, 0, sizeof execute);
+    execute.size = sizeof execute;
+    EXPECT_ERROR(lf_node_execute(NULL, &execute), LF_ERROR_INVALID_HANDLE, "node handle is NULL");
+    EXPECT_ERROR(lf_node_execute(node, NULL), LF_ERROR_NULL_ARGUMENT, "lf_execute_info");
+    EXPECT_ERROR(lf_node_execute(node, &execute), LF_ERROR_NULL_ARGUMENT, "command_buffer");
+    lf_view view;
+    memset(&view, 0, sizeof view);
+    view.size = sizeof view;
+    view.width = view.height = SIZE;
+    execute.command_buffer = (VkCommandBuffer)(uintptr_t)0x1; /* never recorded into: the checks come first */
+    EXPECT_ERROR(lf_node_execute(node, &execute), LF_ERROR_MISSING_RESOURCE, "no camera");
+    execute.view_count = 1;
+    execute.views = &view;
+    EXPECT_ERROR(lf_node_execute(node, &execute), LF_ERROR_MISSING_RESOURCE, "no colour target");
+    view.size = 2;
+    EXPECT_ERROR(lf_node_execute(node, &execute), LF_ERROR_STRUCT_SIZE, "lf_view.size is 2");
+
+    EXPECT_ERROR(lf_asset_get_info(NULL, &assetDetails), LF_ERROR_INVALID_HANDLE, "asset handle is NULL");
+    lf_instance_create_info badInstance = instanceInfo;
+    badInstance.asset = NULL;
+    lf_instance badId = 0;
+    EXPECT_ERROR(lf_instance_create(node, &badInstance, &badId), LF_ERROR_INVALID_HANDLE,
+                 "asset handle is NULL");
+    badInstance = instanceInfo;
+    badInstance.focus = LF_FOCUS_PRECOMPUTED;
+    EXPECT_ERROR(lf_instance_create(node, &badInstance, &badId), LF_ERROR_INVALID_VALUE, "cell focus maps");
+    badInstance.focus = (lf_focus_mode)7;
+    EXPECT_ERROR(lf_instance_create(node, &badInstance, &badId), LF_ERROR_INVALID_VALUE, "focus mode 7");
+    const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    EXPECT_ERROR(lf_instance_set_transform(node, 999, identity), LF_ERROR_INVALID_VALUE, "no instance 999");
+    EXPECT_ERROR(lf_runner_render(runner, node, 3, cameras, NULL, NULL), LF_ERROR_INVALID_VALUE,
+                 "camera_count 3");
+    EXPECT_ERROR(lf_runner_render(NULL, node, 1, cameras, NULL, NULL), LF_ERROR_INVALID_HANDLE,
+                 "runner handle");
+
+    /* Assets that cannot be read. */
+    char path[4096];
+    lf_asset badAsset = NULL;
+    snprintf(path, sizeof path, "%s/c-api-missing-folder", argv[2]);
+    info = assetInfo(path);
+    EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_ASSET, "not a light field folder");
+    snprintf(path, sizeof path, "%s/c-api-corrupt", argv[2]);
+    mkdir(path, 0755);
+    char file[4200];
+    snprintf(file, sizeof file, "%s/lightfield.json", path);
+    writeFile(file, "{ \"grid\": [3, oops");
+    snprintf(file, sizeof file, "%s/view_00_00.png", path);
+    writeFile(file, "not a PNG");
+    info = assetInfo(path);
+    EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_ASSET, "c-api-corrupt");
+    snprintf(path, sizeof path, "%s/c-api-corrupt.lfa", argv[2]);
+    writeFile(path, "LFA? truncated");
+    info = assetInfo(path);
+    EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_ASSET, "c-api-corrupt.lfa");
+    info = assetInfo(argv[1]);
+    info.size = 8;
+    EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_STRUCT_SIZE,
+                 "lf_asset_create_info.size is 8");
+    EXPECT(badAsset == NULL);
+    EXPECT(errorsLogged > 10); /* the errors with a handle went to its log callback too */
+
+    /* Frames still render after all that, with the validation layer quiet. */
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    EXPECT(coveredPixels(rgba, depth, SIZE * SIZE) == covered);
+    uint32_t messages = 0;
+    REQUIRE_OK(lf_runner_validation_messages(runner, &messages));
+    EXPECT(messages == 0);
+
+    /* Destroying the node first orphans its assets: calls on them then fail cleanly. */
+    lf_asset orphan = NULL;
+    info = assetInfo(argv[1]);
+    REQUIRE_OK(lf_asset_create(node, &info, &orphan));
+    REQUIRE_OK(lf_instance_destroy(node, instance, 0));
+    lf_asset_destroy(asset);
+    lf_node_destroy(node);
+    EXPECT_ERROR(lf_asset_get_info(orphan, &assetDetails), LF_ERROR_INVALID_HANDLE, "node was destroyed");
+    lf_asset_destroy(orphan);
+    lf_node_destroy(NULL);
+    lf_asset_destroy(NULL);
+    lf_runner_destroy(runner);
+    lf_runner_destroy(NULL);
+
+    if (failures) {
+        fprintf(stderr, "%d check(s) failed\n", failures);
+        return 1;
+    }
+    printf("C ABI: all checks passed\n");
+    return 0;
+}
