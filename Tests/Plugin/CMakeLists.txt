@@ -1,6 +1,7 @@
 lf_add_test(lf_tests_node
-    SOURCES NodeFixtures.hpp NodeConsistencyTests.cpp NodeGeometryTests.cpp
+    SOURCES NodeFixtures.hpp NodeConsistencyTests.cpp NodeGeometryTests.cpp NodeGoldenTests.cpp
     LIBRARIES lf_runner lf_asset)
+target_compile_definitions(lf_tests_node PRIVATE LF_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/Tests/Data/golden")
 
 # Must-show 6 and the C ABI end to end: a test program written in C against lightfield.h, on a small light
 # field folder the tool generates at build time.
