@@ -42,3 +42,43 @@ TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[
 }
 
 } // namespace lf::test
+
+namespace lf::test {
+
+// At a cell centre the precomputed map is the renderer's own map there, so on the plane the precomputed
+// and hybrid modes reproduce the render too; between cell centres they reproject it.
+TEST_CASE("Precomputed and hybrid modes reproduce lightfield render at a cell centre", "[node][gpu]") {
+    const GridMetadata grid = nodeGrid(64);
+    const LightField lightField = makeSyntheticLightField(layeredScene(64, 64), grid);
+    node::HostlessRunner runner(runnerOptions(64));
+    auto node = makeNode(runner);
+    node::LightFieldSource source(lightField);
+    node::AssetOptions options;
+    options.computeCellMaps = true;
+    const auto asset = node->createAsset(source, options);
+    const auto focus = GENERATE(node::FocusMode::Precomputed, node::FocusMode::Hybrid);
+    node::InstanceDesc instance;
+    instance.asset = asset;
+    instance.focus = focus;
+    node->createInstance(instance);
+
+    GpuRenderer renderer(runner.context(), lightField);
+    FocusSettings settings = node->settings().focus;
+    settings.range = *grid.focusRange;
+    const node::RunnerView view{
+        node::captureCamera(grid, 1.5f, 0.5f, 0.05f, 100.0f, node::DepthConvention::Standard), {}};
+    const double p = psnr(runner.render(*node, std::span(&view, 1)).colour,
+                          renderer.render({1.5f, 0.5f}, settings).colour);
+    INFO("focus mode " << int(focus) << ": PSNR " << p << " dB");
+    CHECK(p >= 50.0);
+    // Between cell centres the reprojected maps still give a close view.
+    const node::RunnerView between{
+        node::captureCamera(grid, 1.2f, 0.8f, 0.05f, 100.0f, node::DepthConvention::Standard), {}};
+    const double q = psnr(runner.render(*node, std::span(&between, 1)).colour,
+                          renderer.render({1.2f, 0.8f}, settings).colour);
+    INFO("between cell centres: PSNR " << q << " dB");
+    CHECK(q >= 30.0);
+    requireCleanValidation(runner, *node);
+}
+
+} // namespace lf::test

@@ -1,5 +1,6 @@
 // Must-show 2: on a synthetic grid of a textured plane at a known depth, the depth the node writes is within
-// 1 % of the truth, for cameras on and off the camera plane, with standard and reverse-Z depth.
+// 1 % of the truth, for cameras on and off the camera plane, with standard and reverse-Z depth, in every
+// focus mode.
 #include "NodeFixtures.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -75,9 +76,14 @@ TEST_CASE("Written depth matches a plane at a known depth", "[node][gpu]") {
     node::HostlessRunner runner(runnerOptions(64, VK_FORMAT_R8G8B8A8_UNORM, convention));
     auto node = makeNode(runner);
     node::LightFieldSource source(lightField);
+    const auto focus = GENERATE(node::FocusMode::Live, node::FocusMode::Precomputed, node::FocusMode::Hybrid);
+    node::AssetOptions assetOptions;
+    assetOptions.computeCellMaps = true; // per-cell maps computed in memory, as the cooker stores them
     node::InstanceDesc instance;
-    instance.asset = node->createAsset(source);
+    instance.asset = node->createAsset(source, assetOptions);
+    instance.focus = focus;
     node->createInstance(instance);
+    INFO("focus mode " << int(focus) << ", depth convention " << int(convention));
     const double clearDepth = convention == node::DepthConvention::Standard ? 1.0 : 0.0;
     const float far = convention == node::DepthConvention::Standard ? 50.0f : INFINITY;
 
