@@ -1,0 +1,196 @@
+// lightfield node-bench: the render-graph node's cost and memory per focus mode, in one run at one output
+// size (docs/cli.md, docs/benchmarks.md "Node"): live, precomputed and hybrid GPU time of the node's
+// commands (median of --repeat frames, timestamp queries in the hostless runner), texture fetches per pixel
+// from the passes' loop counts, per-asset device memory and per-instance extra memory with several
+// instances sharing one asset.
+#include "Asset/SyntheticScene.hpp"
+#include "Core/Error.hpp"
+#include "Core/Metrics.hpp"
+#include "Node/LightFieldNode.hpp"
+#include "Runner/HostlessRunner.hpp"
+#include "Tools/Commands.hpp"
+#include "Tools/CommonOptions.hpp"
+#include "Tools/ValueParsing.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+namespace lf::tools {
+
+namespace {
+
+constexpr int kSharingInstances = 4;
+
+ArgumentParser nodeBenchParser() {
+    ArgumentParser parser(
+        "lightfield node-bench", "[DATASET...] [--size WxH] [--repeat N] [--json FILE] [options]",
+        "Times the node's live, precomputed and hybrid focus modes on one window proxy seen by the\n"
+        "capture camera at the central cell's centre, at one output size, in one run; reports texture\n"
+        "fetches per pixel and device memory per asset and per instance. Without DATASET: a synthetic\n"
+        "layered 5 x 5 grid of 256 x 256 views (0.1 m spacing, 0.8 rad field of view, d0 = 3).");
+    parser.option("dataset", "DIR", "light field folder instead of the synthetic grid")
+        .option("fov", "RAD", "capture field of view for a dataset without one")
+        .option("d0", "PX", "zero-disparity offset for a dataset (d + d0 > 0 over its focus range)")
+        .option("size", "WxH", "output size (default: the view size)")
+        .option("repeat", "N", "frames per mode for the median time, 1..100 (default 5)")
+        .option("json", "FILE", "also write the results as JSON");
+    addDatasetOptions(parser);
+    addFocusOptions(parser);
+    parser.section("backend").option("device", "auto|gpu|cpu",
+                                     "Vulkan device (default auto; LF_DEVICE overrides)");
+    return parser;
+}
+
+LightField benchLightField(const ParsedArguments& parsed) {
+    if (const auto folder = parsed.value("dataset")) {
+        LoadOptions options = readLoadOptions(parsed);
+        if (const auto fov = parsed.value("fov"))
+            options.fovX = parseFloat("fov", *fov, 0.01f, 3.0f);
+        if (const auto d0 = parsed.value("d0"))
+            options.d0 = parseFloat("d0", *d0, -1000.0f, 1000.0f);
+        return loadDataset(*folder, options);
+    }
+    GridMetadata grid;
+    grid.columns = grid.rows = 5;
+    grid.width = grid.height = 256;
+    grid.spacingX = grid.spacingY = 0.1;
+    grid.fovX = 0.8;
+    grid.d0 = 3.0;
+    return makeSyntheticLightField(layeredScene(grid.width, grid.height), grid);
+}
+
+struct ModeResult {
+    const char* name;
+    node::FocusMode mode;
+    double medianMs = 0.0;
+    node::FetchCounts fetches;
+};
+
+gpu::DevicePreference devicePreference(DeviceChoice choice) {
+    return choice == DeviceChoice::Gpu   ? gpu::DevicePreference::Gpu
+           : choice == DeviceChoice::Cpu ? gpu::DevicePreference::Cpu
+                                         : gpu::DevicePreference::Auto;
+}
+
+} // namespace
+
+int runNodeBench(std::span<const std::string> arguments) {
+    const ArgumentParser parser = nodeBenchParser();
+    const ParsedArguments parsed = parser.parse(arguments);
+    if (parsed.helpRequested) {
+        std::fputs(parser.help().c_str(), stdout);
+        return 0;
+    }
+    const std::optional<std::string> jsonPath = readJsonPath(parsed);
+    const int repeat = parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : 5;
+    const FocusSettings focus = readFocusSettings(parsed);
+    const LightField lightField = benchLightField(parsed);
+    const GridMetadata& grid = lightField.grid;
+    int width = grid.width, height = grid.height;
+    if (const auto size = parsed.value("size"))
+        std::tie(width, height) = parseSize("size", *size, 8192);
+
+    node::RunnerOptions options;
+    options.context.device = devicePreference(readBackendChoice(parsed).device);
+    options.width = std::uint32_t(width);
+    options.height = std::uint32_t(height);
+    node::HostlessRunner runner(options);
+    node::NodeSettings settings;
+    settings.focus = focus;
+    node::LightFieldNode lightFieldNode(runner.hostVulkan(), {}, settings);
+    lightFieldNode.compile(runner.compileDesc());
+    node::LightFieldSource source(lightField, parsed.value("dataset").value_or("synthetic layered 5 x 5"));
+    node::AssetOptions assetOptions;
+    assetOptions.computeCellMaps = true;
+    assetOptions.cellMapSettings = focus;
+    const auto asset = lightFieldNode.createAsset(source, assetOptions);
+
+    // The capture camera at the central cell's centre, with the output's aspect and the grid's focal length.
+    const float column = 0.5f * float(grid.columns - 1), row = 0.5f * float(grid.rows - 1);
+    node::Camera camera =
+        node::captureCamera(grid, column, row, 0.05f, 100.0f, node::DepthConvention::Standard);
+    // Same focal length in px as the views: the horizontal scale follows the output width.
+    camera.projection[0][0] *= float(grid.width) / float(width);
+    camera.projection[1][1] *= float(grid.height) / float(height);
+    const node::RunnerView view{camera, {}};
+    const float mapScale = float(focus.mapDivisor);
+
+    std::printf("device: %s\noutput: %d x %d, asset: %d x %d views of %d x %d, %d hypotheses, map scale %g\n",
+                runner.context().deviceName().c_str(), width, height, grid.columns, grid.rows, grid.width,
+                grid.height, focus.hypotheses, double(mapScale));
+    std::vector<ModeResult> results{{"live", node::FocusMode::Live, 0.0, {}},
+                                    {"precomputed", node::FocusMode::Precomputed, 0.0, {}},
+                                    {"hybrid", node::FocusMode::Hybrid, 0.0, {}}};
+    for (ModeResult& result : results) {
+        node::InstanceDesc desc;
+        desc.asset = asset;
+        desc.focus = result.mode;
+        desc.mapScale = mapScale;
+        const node::InstanceId id = lightFieldNode.createInstance(desc);
+        runner.render(lightFieldNode, std::span(&view, 1)); // warm-up: pipelines, first-use allocations
+        std::vector<double> times;
+        for (int i = 0; i < repeat; ++i)
+            times.push_back(runner.render(lightFieldNode, std::span(&view, 1)).nodeMs);
+        result.medianMs = median(times);
+        result.fetches = node::fetchesPerPixel(result.mode, settings, mapScale);
+        lightFieldNode.destroyInstance(id, runner.frame());
+    }
+
+    // Memory: one asset, several instances sharing it.
+    std::vector<node::InstanceId> shared;
+    for (int i = 0; i < kSharingInstances; ++i) {
+        node::InstanceDesc desc;
+        desc.asset = asset;
+        desc.model = glm::translate(glm::mat4(1.0f), glm::vec3(0.05f * float(i), 0.0f, 0.0f));
+        shared.push_back(lightFieldNode.createInstance(desc));
+    }
+    runner.render(lightFieldNode, std::span(&view, 1));
+    const node::AssetMemory assetMemory = asset->memory();
+    const std::uint64_t perInstance = lightFieldNode.instanceMemory(shared.front()).total();
+
+    std::printf("\n%-12s %10s %10s %12s %10s %10s %10s\n", "mode", "GPU ms", "vs live", "fetches/px", "focus",
+                "filter", "composite");
+    for (const ModeResult& r : results)
+        std::printf("%-12s %10.3f %9.2fx %12.1f %10.1f %10.1f %10.1f\n", r.name, r.medianMs,
+                    r.medianMs > 0 ? results[0].medianMs / r.medianMs : 0.0, r.fetches.total(),
+                    r.fetches.focus, r.fetches.filter, r.fetches.composite);
+    std::printf("\nasset memory: views %.2f MiB (%d of %d resident), cell maps %.2f MiB, total %.2f MiB\n",
+                double(assetMemory.views) / 1048576.0, assetMemory.viewsResident, assetMemory.viewCount,
+                double(assetMemory.cellMaps) / 1048576.0, double(assetMemory.total()) / 1048576.0);
+    std::printf("instances: %d sharing the asset's data, %.2f MiB extra each (focus maps); %d instances: "
+                "%.2f MiB in all\n",
+                kSharingInstances, double(perInstance) / 1048576.0, kSharingInstances,
+                double(assetMemory.total() + kSharingInstances * perInstance) / 1048576.0);
+
+    if (jsonPath) {
+        nlohmann::json json;
+        json["device"] = runner.context().deviceName();
+        json["output"] = {width, height};
+        json["grid"] = {grid.columns, grid.rows, grid.width, grid.height};
+        json["hypotheses"] = focus.hypotheses;
+        json["map_scale"] = mapScale;
+        json["repeat"] = repeat;
+        for (const ModeResult& r : results)
+            json["modes"][r.name] = {
+                {"gpu_ms", r.medianMs},
+                {"speedup_vs_live", r.medianMs > 0 ? results[0].medianMs / r.medianMs : 0.0},
+                {"fetches_per_pixel", r.fetches.total()},
+                {"focus_fetches", r.fetches.focus},
+                {"filter_fetches", r.fetches.filter},
+                {"composite_fetches", r.fetches.composite}};
+        json["asset_memory"] = {{"views_bytes", assetMemory.views},
+                                {"cell_map_bytes", assetMemory.cellMaps},
+                                {"views_resident", assetMemory.viewsResident},
+                                {"view_count", assetMemory.viewCount}};
+        json["instance_memory_bytes"] = perInstance;
+        json["sharing_instances"] = kSharingInstances;
+        std::ofstream(*jsonPath) << json.dump(2) << "\n";
+    }
+    return 0;
+}
+
+} // namespace lf::tools
