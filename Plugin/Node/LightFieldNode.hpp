@@ -57,6 +57,8 @@ public:
     void destroyInstance(InstanceId id, std::uint64_t frame);
     std::size_t instanceCount() const { return instances_.size(); }
     InstanceMemory instanceMemory(InstanceId id) const;
+    // Objects waiting for the host's completed frame to pass the frame that last used them.
+    std::size_t pendingDestructions() const { return retired_.pending(); }
 
     // Draws every instance for each camera of `context` (1 or 2). The targets must be in the states
     // reflect() declares; they are left in them.
