@@ -9,7 +9,8 @@ set(LF_INSTALL_HEADERDIR ${CMAKE_INSTALL_INCLUDEDIR}/lightfield)
 
 # The exported libraries and their names in the package. A module that is not (yet) a target is skipped,
 # so the install works at every stage of the project.
-set(lf_export_names lf_core Core lf_asset Asset lf_gpu Gpu lf_shaders Shaders lf_render Render)
+set(lf_export_names lf_core Core lf_asset Asset lf_gpu Gpu lf_shaders Shaders lf_render Render
+                    lf_node_shaders NodeShaders lf_node Node lf_runner Runner lf_c_api CApi)
 set(LF_INSTALLED_TARGETS "")
 while(lf_export_names)
     list(POP_FRONT lf_export_names target name)
@@ -40,6 +41,14 @@ foreach(module Core Asset Codec Gpu Render Cook)
                 FILES_MATCHING PATTERN "*.hpp")
     endif()
 endforeach()
+
+# The plugin layer: the node and runner headers beside the modules', the C ABI header at
+# include/lightfield/lightfield.h.
+foreach(folder Node Runner)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/Plugin/${folder}/ DESTINATION ${LF_INSTALL_HEADERDIR}/${folder}
+            FILES_MATCHING PATTERN "*.hpp" PATTERN "shaders" EXCLUDE)
+endforeach()
+install(FILES ${PROJECT_SOURCE_DIR}/Plugin/include/lightfield/lightfield.h DESTINATION ${LF_INSTALL_HEADERDIR})
 
 if(TARGET lightfield)
     install(TARGETS lightfield RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
