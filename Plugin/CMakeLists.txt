@@ -11,6 +11,8 @@ add_library(lf_node STATIC
     Node/CellFocusMaps.hpp Node/CellFocusMaps.cpp
     Node/NodeAsset.hpp Node/NodeAsset.cpp
     Node/CameraMath.hpp Node/CameraMath.cpp
+    Node/ViewResidency.hpp Node/ViewResidency.cpp
+    Node/ViewSelection.hpp Node/ViewSelection.cpp
     Node/NodeTypes.hpp Node/FetchCounts.cpp
     Node/DeferredDestruction.hpp
     Node/LightFieldNode.hpp Node/LightFieldNode.cpp

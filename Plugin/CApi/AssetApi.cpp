@@ -72,10 +72,11 @@ lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_ass
             load.spacingY = info->spacing_y;
         if (info->has_d0)
             load.d0 = info->d0;
-        node::LightFieldSource source(loadLightField(path, load), path.string());
+        auto source = std::make_shared<node::LightFieldSource>(loadLightField(path, load), path.string());
         node::AssetOptions options;
         options.computeCellMaps = info->compute_cell_maps != 0;
         options.cellMapSettings = n.node->settings().focus;
+        options.residentViews = int(info->resident_views);
         auto handle = std::make_unique<lf_asset_T>();
         handle->owner = node;
         handle->asset = n.node->createAsset(source, options);

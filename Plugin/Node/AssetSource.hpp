@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ public:
     virtual const GridMetadata& grid() const = 0;
     // The view at (column, row), decoded on request.
     virtual ImageRGBA8 view(int column, int row) = 0;
+    // The views the node expects to need next (grid view indices, most likely first): a source that decodes
+    // (a `.lfa` view cache) starts decoding them ahead. Sources that hold every view ignore it.
+    virtual void prefetch(std::span<const int> views) { (void)views; }
     // Focus maps stored with the asset, if any.
     virtual std::optional<CellFocusMaps> cellFocusMaps() { return std::nullopt; }
     // For messages: the file or folder, or "in-memory light field".

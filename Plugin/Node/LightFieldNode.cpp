@@ -3,6 +3,7 @@
 #include "Core/Error.hpp"
 #include "Gpu/Buffer.hpp"
 #include "Gpu/Descriptors.hpp"
+#include "Node/ViewSelection.hpp"
 #include "Render/BlockPattern.hpp"
 #include "lf_node_shaders/Shaders.hpp"
 #include "lf_shaders/Shaders.hpp"
@@ -24,11 +25,13 @@ constexpr VkPipelineStageFlags kFragment = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
 constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+constexpr VkDescriptorType kStorageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 const std::vector<gpu::BindingDesc> kFocusBindings{
-    {0, kSampled}, {1, kUniform}, {2, kStorageImage}, {3, kSampled}};
+    {0, kSampled}, {1, kUniform}, {2, kStorageImage}, {3, kSampled}, {4, kStorageBuffer}};
 const std::vector<gpu::BindingDesc> kMedianBindings{{0, kStorageImage}, {1, kStorageImage}};
-const std::vector<gpu::BindingDesc> kCompositeBindings{{0, kSampled}, {1, kUniform}, {2, kSampled}};
+const std::vector<gpu::BindingDesc> kCompositeBindings{
+    {0, kSampled}, {1, kUniform}, {2, kSampled}, {3, kStorageBuffer}};
 
 gpu::ComputePipeline makeCompute(const gpu::Context& context, std::span<const std::uint32_t> spirv,
                                  const std::vector<gpu::BindingDesc>& bindings, std::uint32_t pushSize,
@@ -65,8 +68,9 @@ bool finite(const glm::mat4& m) {
 
 // Everything one execute allocates for itself; destroyed once the host completes that frame.
 struct LightFieldNode::FrameArena {
-    gpu::Buffer uniforms;
-    VkDeviceSize stride = 0;
+    gpu::Buffer uniforms;         // per prepared item: its NodeFrame, then its view -> slot table
+    VkDeviceSize stride = 0;      // NodeFrame, aligned
+    VkDeviceSize tableStride = 0; // slot table, aligned
     VkDeviceSize used = 0;
     gpu::DescriptorAllocator focusSets;
     gpu::DescriptorAllocator medianSets;
@@ -84,6 +88,8 @@ struct LightFieldNode::Prepared {
     int mapWidth = 0;
     int mapHeight = 0;
     VkDeviceSize uniformOffset = 0;
+    VkDeviceSize tableOffset = 0;
+    VkDeviceSize tableBytes = 0;
     VkDescriptorSet compositeSet = VK_NULL_HANDLE;
 };
 
@@ -192,8 +198,13 @@ void LightFieldNode::compile(const CompileDesc& desc) {
     compiled_ = desc;
 }
 
+std::shared_ptr<NodeAsset> LightFieldNode::createAsset(std::shared_ptr<AssetSource> source,
+                                                       const AssetOptions& options) {
+    return std::make_shared<NodeAsset>(*context_, std::move(source), options);
+}
+
 std::shared_ptr<NodeAsset> LightFieldNode::createAsset(AssetSource& source, const AssetOptions& options) {
-    return std::make_shared<NodeAsset>(*context_, source, options);
+    return createAsset(std::shared_ptr<AssetSource>(&source, [](AssetSource*) {}), options);
 }
 
 void LightFieldNode::validateInstance(const InstanceDesc& desc) const {
@@ -217,7 +228,7 @@ void LightFieldNode::validateInstance(const InstanceDesc& desc) const {
 InstanceId LightFieldNode::createInstance(const InstanceDesc& desc) {
     validateInstance(desc);
     const InstanceId id = nextInstance_++;
-    instances_.emplace(id, Instance{desc, {}});
+    instances_.emplace(id, Instance{desc, {}, {}});
     return id;
 }
 
@@ -277,8 +288,48 @@ LightFieldNode::FocusMaps& LightFieldNode::mapsFor(Instance& inst, std::size_t v
     return maps;
 }
 
-std::optional<LightFieldNode::Prepared> LightFieldNode::prepare(Instance& inst, const ViewTarget& view,
-                                                                std::size_t viewIndex, std::uint64_t frame) {
+void LightFieldNode::requireViews(const ExecuteContext& ctx, Instance& inst, std::size_t viewIndex,
+                                  Prepared& p) {
+    NodeAsset& asset = *inst.desc.asset;
+    const GridMetadata& grid = asset.grid();
+    const ViewTarget& view = ctx.views[viewIndex];
+    const ScreenRect viewport = viewportOf(view);
+    const glm::mat4 modelView = view.camera.view * inst.desc.model;
+    const std::vector<int> needed =
+        viewsForRect(grid, p.frame.clipToAsset, glm::vec3(p.frame.camera), p.rect, viewport);
+    asset.beginFrame(ctx.frame, ctx.completedFrame);
+    const std::uint64_t uploadsBefore = asset.residency().uploads;
+    asset.require(ctx.commandBuffer, needed);
+    frameViews_.needed += int(needed.size());
+    frameViews_.uploaded += int(asset.residency().uploads - uploadsBefore);
+
+    // The next frame's views at constant camera motion, to be decoded ahead.
+    if (inst.previousModelView.size() <= viewIndex)
+        inst.previousModelView.resize(viewIndex + 1);
+    if (const std::optional<glm::mat4>& previous = inst.previousModelView[viewIndex]) {
+        const glm::mat4 nextModelView = extrapolateView(*previous, modelView);
+        const glm::mat4 nextAssetToClip = view.camera.projection * nextModelView;
+        const glm::vec4 nextCamera = glm::inverse(nextModelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        const float boxDepth = p.frame.range.w;
+        const std::vector<glm::vec3> corners =
+            proxyCorners(grid, inst.desc.proxy == ProxyKind::Box, inst.desc.edges.marginCells, boxDepth);
+        const ScreenRect nextRect = screenRect(corners, nextAssetToClip, viewport);
+        if (!nextRect.empty()) {
+            const std::vector<int> next =
+                viewsNotIn(viewsForRect(grid, glm::inverse(nextAssetToClip),
+                                        glm::vec3(nextCamera) / nextCamera.w, nextRect, viewport),
+                           needed);
+            asset.prefetch(next);
+            frameViews_.prefetched += int(next.size());
+        }
+    }
+    inst.previousModelView[viewIndex] = modelView;
+}
+
+std::optional<LightFieldNode::Prepared> LightFieldNode::prepare(const ExecuteContext& ctx, Instance& inst,
+                                                                std::size_t viewIndex) {
+    const ViewTarget& view = ctx.views[viewIndex];
+    const std::uint64_t frame = ctx.frame;
     const InstanceDesc& desc = inst.desc;
     const NodeAsset& asset = *desc.asset;
     const GridMetadata& grid = asset.grid();
@@ -331,6 +382,7 @@ std::optional<LightFieldNode::Prepared> LightFieldNode::prepare(Instance& inst, 
                             (focus.borderDetection ? LF_NODE_FLAG_BORDER : 0),
                         focus.borderCheckCount);
     f.map = glm::ivec4(p.mapWidth, p.mapHeight, asset.cellMapWidth(), asset.cellMapHeight());
+    requireViews(ctx, inst, viewIndex, p);
     return p;
 }
 
@@ -339,6 +391,12 @@ void LightFieldNode::recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepare
     p.uniformOffset = arena.used;
     arena.uniforms.write(std::as_bytes(std::span(&p.frame, 1)), arena.used);
     arena.used += arena.stride;
+    // This item's snapshot of the asset's view -> slot table: a later item of the same frame may move views.
+    const std::span<const std::int32_t> table = asset.slotTable();
+    p.tableOffset = arena.used;
+    p.tableBytes = table.size_bytes();
+    arena.uniforms.write(std::as_bytes(table), arena.used);
+    arena.used += arena.tableStride;
 
     gpu::Image* maps = p.maps->maps;
     maps[0].transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
@@ -347,6 +405,7 @@ void LightFieldNode::recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepare
         gpu::DescriptorWrite::uniformBuffer(1, arena.uniforms, p.uniformOffset, sizeof(sh::NodeFrame)),
         gpu::DescriptorWrite::storageImage(2, maps[0]),
         gpu::DescriptorWrite::sampledImage(3, asset.cellMaps(), nearest_),
+        gpu::DescriptorWrite::storageBuffer(4, arena.uniforms, p.tableOffset, p.tableBytes),
     };
     const VkDescriptorSet focusSet = arena.focusSets.allocate();
     focus_.writeSet(focusSet, focusWrites);
@@ -377,6 +436,7 @@ void LightFieldNode::recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepare
         gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
         gpu::DescriptorWrite::uniformBuffer(1, arena.uniforms, p.uniformOffset, sizeof(sh::NodeFrame)),
         gpu::DescriptorWrite::sampledImage(2, maps[current], nearest_),
+        gpu::DescriptorWrite::storageBuffer(3, arena.uniforms, p.tableOffset, p.tableBytes),
     };
     p.compositeSet = arena.compositeSets.allocate();
     gpu::writeDescriptorSet(*context_, p.compositeSet, compositeWrites);
@@ -434,9 +494,18 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
 
     const std::size_t slots = std::max<std::size_t>(1, instances_.size() * ctx.views.size());
     FrameArena arena;
-    arena.stride = roundUp(sizeof(sh::NodeFrame), context_->limits().minUniformBufferOffsetAlignment);
-    arena.uniforms = gpu::Buffer(*context_, {arena.stride * slots, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                             gpu::MemoryKind::Upload, "lf::node frame uniforms"});
+    const VkDeviceSize alignment = std::max(context_->limits().minUniformBufferOffsetAlignment,
+                                            context_->limits().minStorageBufferOffsetAlignment);
+    int maxViews = 1;
+    for (const auto& [id, inst] : instances_)
+        maxViews = std::max(maxViews, inst.desc.asset->grid().viewCount());
+    arena.stride = roundUp(sizeof(sh::NodeFrame), alignment);
+    arena.tableStride = roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), alignment);
+    arena.uniforms =
+        gpu::Buffer(*context_, {(arena.stride + arena.tableStride) * slots,
+                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                gpu::MemoryKind::Upload, "lf::node frame uniforms"});
+    frameViews_ = {};
     const std::uint32_t sets = std::uint32_t(slots);
     arena.focusSets = gpu::DescriptorAllocator(*context_, focus_.setLayout(), kFocusBindings, sets);
     arena.medianSets =
@@ -448,7 +517,7 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {
         std::vector<Prepared> prepared;
         for (auto& [id, inst] : instances_) {
-            if (std::optional<Prepared> p = prepare(inst, ctx.views[v], v, ctx.frame)) {
+            if (std::optional<Prepared> p = prepare(ctx, inst, v)) {
                 recordFocus(ctx.commandBuffer, arena, *p);
                 arena.assets.push_back(inst.desc.asset);
                 prepared.push_back(*p);

@@ -48,6 +48,9 @@ public:
 
     // Uploads an asset on the node's device (a hostless submission: not while the host records a frame that
     // it has not submitted yet on the same queue from another thread).
+    std::shared_ptr<NodeAsset> createAsset(std::shared_ptr<AssetSource> source,
+                                           const AssetOptions& options = {});
+    // The same for a source the caller keeps alive (for as long as the asset when it streams its views).
     std::shared_ptr<NodeAsset> createAsset(AssetSource& source, const AssetOptions& options = {});
 
     InstanceId createInstance(const InstanceDesc& desc);
@@ -59,6 +62,7 @@ public:
     InstanceMemory instanceMemory(InstanceId id) const;
     // Objects waiting for the host's completed frame to pass the frame that last used them.
     std::size_t pendingDestructions() const { return retired_.pending(); }
+    const FrameViewStats& lastFrameViews() const { return frameViews_; }
 
     // Draws every instance for each camera of `context` (1 or 2). The targets must be in the states
     // reflect() declares; they are left in them.
@@ -70,7 +74,8 @@ private:
     };
     struct Instance {
         InstanceDesc desc;
-        std::vector<FocusMaps> perView; // one pair per camera index
+        std::vector<FocusMaps> perView;                          // one pair per camera index
+        std::vector<std::optional<glm::mat4>> previousModelView; // per camera: last frame's, for prefetching
     };
     struct FrameArena;
     struct Prepared;
@@ -79,8 +84,9 @@ private:
     Instance& instance(InstanceId id);
     const Instance& instance(InstanceId id) const;
     FocusMaps& mapsFor(Instance& instance, std::size_t view, int width, int height, std::uint64_t frame);
-    std::optional<Prepared> prepare(Instance& instance, const ViewTarget& view, std::size_t viewIndex,
-                                    std::uint64_t frame);
+    std::optional<Prepared> prepare(const ExecuteContext& context, Instance& instance, std::size_t viewIndex);
+    void requireViews(const ExecuteContext& context, Instance& instance, std::size_t viewIndex,
+                      Prepared& prepared);
     void recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepared& prepared);
     void recordComposite(VkCommandBuffer cmd, FrameArena& arena, const ViewTarget& view,
                          std::span<Prepared> prepared);
@@ -98,6 +104,7 @@ private:
     InstanceId nextInstance_ = 1;
     DeferredDestruction retired_;
     std::uint64_t lastFrame_ = 0; // the latest frame execute recorded
+    FrameViewStats frameViews_;
 };
 
 } // namespace lf::node

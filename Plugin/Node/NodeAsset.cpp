@@ -49,12 +49,25 @@ void uploadFloatLayers(gpu::Context& context, gpu::Image& image, const std::vect
 
 } // namespace
 
-NodeAsset::NodeAsset(gpu::Context& context, AssetSource& source, const AssetOptions& options)
-    : name_(source.name()), grid_(source.grid()) {
+NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourcePointer,
+                     const AssetOptions& options) {
+    if (!sourcePointer)
+        fail("NodeAsset: no asset source");
+    AssetSource& source = *sourcePointer;
+    name_ = source.name();
+    grid_ = source.grid();
     validateNodeGrid(grid_, name_);
-    const LightField lightField = gatherViews(source);
-    if (lightField.views.size() > context.limits().maxImageArrayLayers)
-        fail(name_, ": ", lightField.views.size(), " views exceed the device's ",
+    if (options.residentViews < 0)
+        fail(name_, ": residentViews must be >= 0 (0 = every view), got ", options.residentViews);
+    const bool streamed = options.residentViews > 0 && options.residentViews < grid_.viewCount();
+    // The whole grid is read up front only when it is needed: uploading every view, the automatic range,
+    // or cell maps computed in memory.
+    std::optional<CellFocusMaps> maps = source.cellFocusMaps();
+    const bool needsAll =
+        !streamed || (!options.range && !grid_.focusRange) || (options.computeCellMaps && !maps);
+    const LightField lightField = needsAll ? gatherViews(source) : LightField{grid_, {}};
+    if (std::uint32_t(grid_.viewCount()) > context.limits().maxImageArrayLayers)
+        fail(name_, ": ", grid_.viewCount(), " views exceed the device's ",
              context.limits().maxImageArrayLayers, " array layers");
 
     std::optional<GpuRenderer> renderer; // only for what the source does not provide
@@ -72,15 +85,13 @@ NodeAsset::NodeAsset(gpu::Context& context, AssetSource& source, const AssetOpti
         fail(name_, ": focus range minimum ", range_.min, " with d0 = ", grid_.d0,
              " is at or beyond infinity (the node needs d + d0 > 0 to place points at a depth)");
 
-    views_ = makeArray(context, grid_.width, grid_.height, grid_.viewCount(), VK_FORMAT_R8G8B8A8_UNORM,
-                       name_ + " views");
-    gpu::UploadRing ring(context, VkDeviceSize(grid_.width) * grid_.height * 4 * 2 + 256,
-                         "lf::node view staging");
-    for (std::size_t i = 0; i < lightField.views.size(); ++i)
-        gpu::uploadImage(context, ring, views_, std::uint32_t(i), lightField.views[i],
-                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
+    residency_ = ViewResidency(
+        context, grid_.width, grid_.height, grid_.viewCount(),
+        streamed ? options.residentViews : grid_.viewCount(),
+        [&](int v) { return lightField.views[std::size_t(v)]; }, name_);
+    if (streamed)
+        source_ = std::move(sourcePointer);
 
-    std::optional<CellFocusMaps> maps = source.cellFocusMaps();
     if (!maps && options.computeCellMaps) {
         if (!renderer)
             renderer.emplace(context, lightField);
@@ -100,11 +111,22 @@ NodeAsset::NodeAsset(gpu::Context& context, AssetSource& source, const AssetOpti
     }
 }
 
+void NodeAsset::require(VkCommandBuffer cmd, std::span<const int> views) {
+    residency_.require(cmd, views,
+                       [this](int v) { return source_->view(v % grid_.columns, v / grid_.columns); });
+}
+
+void NodeAsset::prefetch(std::span<const int> views) {
+    if (source_)
+        source_->prefetch(views);
+}
+
 AssetMemory NodeAsset::memory() const {
     AssetMemory memory;
     memory.viewCount = grid_.viewCount();
-    memory.viewsResident = int(views_.layers());
-    memory.views = std::uint64_t(views_.width()) * views_.height() * views_.layers() * 4;
+    const gpu::Image& views = residency_.image();
+    memory.viewsResident = residency_.stats().resident;
+    memory.views = std::uint64_t(views.width()) * views.height() * views.layers() * 4;
     memory.cellMaps = std::uint64_t(cellMaps_.width()) * cellMaps_.height() * cellMaps_.layers() * 4;
     return memory;
 }

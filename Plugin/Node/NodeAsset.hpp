@@ -5,9 +5,12 @@
 #include "Gpu/Context.hpp"
 #include "Gpu/Image.hpp"
 #include "Node/AssetSource.hpp"
+#include "Node/ViewResidency.hpp"
 #include "Render/FocusSettings.hpp"
 
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace lf::node {
@@ -18,11 +21,14 @@ struct AssetOptions {
     bool computeCellMaps = false;
     FocusSettings cellMapSettings;   // for those maps; mapDivisor sets their size
     std::optional<FocusRange> range; // overrides the source's range (else automatic when it has none)
+    // GPU slots for views: 0 = every view, uploaded at creation. Fewer: views are streamed in as the
+    // frames' rays need them (the source is kept and read on demand; the array grows if a frame needs more).
+    int residentViews = 0;
 };
 
 // Device memory of one asset, bytes.
 struct AssetMemory {
-    std::uint64_t views = 0;    // the resident views (all of them while the source has no view cache)
+    std::uint64_t views = 0;    // the GPU view array: every view, or the streaming slots
     std::uint64_t cellMaps = 0; // per-cell focus maps (a 1-texel placeholder when there are none)
     int viewsResident = 0;
     int viewCount = 0;
@@ -31,9 +37,10 @@ struct AssetMemory {
 
 class NodeAsset {
 public:
-    // Reads every view from `source` and uploads it through `context` (a hostless submission on the context's
-    // queue: create assets outside the host's frame recording). Throws lf::Error naming the source.
-    NodeAsset(gpu::Context& context, AssetSource& source, const AssetOptions& options = {});
+    // Reads the views from `source` and uploads them through `context` (a hostless submission on the
+    // context's queue: create assets outside the host's frame recording); a streaming asset keeps the source
+    // and reads views on demand. Throws lf::Error naming the source.
+    NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> source, const AssetOptions& options = {});
 
     const GridMetadata& grid() const { return grid_; }
     const FocusRange& range() const { return range_; }
@@ -41,7 +48,17 @@ public:
     bool hasCellMaps() const { return hasCellMaps_; }
     int cellMapWidth() const { return int(cellMaps_.width()); }
     int cellMapHeight() const { return int(cellMaps_.height()); }
-    const gpu::Image& views() const { return views_; }
+    const gpu::Image& views() const { return residency_.image(); }
+    bool streaming() const { return residency_.streaming(); }
+    ResidencyStats residency() const { return residency_.stats(); }
+    // Per frame (LightFieldNode::execute): the views this frame's rays need, uploaded in `cmd` if missing,
+    // and the views expected next, passed to the source to decode ahead.
+    void beginFrame(std::uint64_t frame, std::uint64_t completedFrame) {
+        residency_.beginFrame(frame, completedFrame);
+    }
+    void require(VkCommandBuffer cmd, std::span<const int> views);
+    void prefetch(std::span<const int> views);
+    std::span<const std::int32_t> slotTable() const { return residency_.slotTable(); }
     const gpu::Image& cellMaps() const { return cellMaps_; }
     AssetMemory memory() const;
 
@@ -49,7 +66,8 @@ private:
     std::string name_;
     GridMetadata grid_;
     FocusRange range_;
-    gpu::Image views_;
+    std::shared_ptr<AssetSource> source_; // kept only while streaming
+    ViewResidency residency_;
     gpu::Image cellMaps_;
     bool hasCellMaps_ = false;
 };

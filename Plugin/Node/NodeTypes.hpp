@@ -36,7 +36,7 @@ struct EdgeOptions {
 };
 
 struct InstanceDesc {
-    std::shared_ptr<const NodeAsset> asset; // shared by every instance that shows it
+    std::shared_ptr<NodeAsset> asset; // shared by every instance that shows it
     ProxyKind proxy = ProxyKind::Window;
     FocusMode focus = FocusMode::Live;
     glm::mat4 model{1.0f}; // asset space -> host world space
@@ -101,6 +101,13 @@ struct NodeSettings {
     FocusSettings focus;          // hypotheses, block, saddle/border, median passes of the live scan
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
+};
+
+// What the latest execute asked of the assets' views (all instances and cameras together).
+struct FrameViewStats {
+    int needed = 0;     // views the rays needed
+    int uploaded = 0;   // of those, streamed in during the frame
+    int prefetched = 0; // views expected next frame (from the camera motion) passed on to be decoded ahead
 };
 
 // Extra device memory of one instance, bytes (its focus maps, one pair per camera it was drawn for).

@@ -1,5 +1,6 @@
 lf_add_test(lf_tests_node
     SOURCES NodeFixtures.hpp NodeConsistencyTests.cpp NodeGeometryTests.cpp NodeGoldenTests.cpp NodeExecuteTests.cpp
+             NodeStreamingTests.cpp
     LIBRARIES lf_runner lf_asset)
 target_compile_definitions(lf_tests_node PRIVATE LF_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/Tests/Data/golden")
 

@@ -8,6 +8,7 @@
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform FrameBlock { NodeFrame frame; };
 layout(set = 0, binding = 2) uniform sampler2D focusMap;
+layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; };
 
 layout(location = 0) out vec4 colour;
 

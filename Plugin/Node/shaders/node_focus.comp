@@ -13,6 +13,7 @@ layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform FrameBlock { NodeFrame frame; };
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
 layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
+layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
 
 #include "cost_curve.glsl"
 #include "dispersion.glsl"

@@ -145,6 +145,7 @@ typedef struct lf_asset_create_info {
     float d0; /* px; used when has_d0 is set */
     uint32_t has_d0;
     uint32_t compute_cell_maps; /* compute per-cell focus maps in memory (precomputed / hybrid modes) */
+    uint32_t resident_views;    /* GPU slots for views; 0 = every view (else streamed as frames need them) */
 } lf_asset_create_info;
 LF_API lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_asset* asset);
 /* Instances keep the asset's data alive until they are destroyed. Destroying NULL does nothing. */

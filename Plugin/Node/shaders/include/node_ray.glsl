@@ -1,5 +1,6 @@
 // Host-camera rays against the light field's camera plane (DESIGN §3), shared by the focus pass and the
-// composite pass. Expects a uniform `frame` of type NodeFrame and a sampler2DArray `views`.
+// composite pass. Expects a uniform `frame` of type NodeFrame, a sampler2DArray `views` of resident views and
+// a buffer `slotOf[]` giving each grid view's layer in it (views are streamed into slots).
 #ifndef LF_NODE_RAY_GLSL
 #define LF_NODE_RAY_GLSL
 
@@ -54,12 +55,12 @@ vec4 gridCell(vec2 position) {
     return vec4(lower, clamped - lower);
 }
 
-// Layer, column, row and bilinear weight of corner i (0: lower-left, 1: +column, 2: +row, 3: both).
+// Layer (slot), column, row and bilinear weight of corner i (0: lower-left, 1: +column, 2: +row, 3: both).
 vec4 cellCorner(vec4 cell, int i) {
     vec2 offset = vec2(float(i & 1), float(i >> 1));
     vec2 weights = mix(1.0 - cell.zw, cell.zw, offset);
     vec2 cr = cell.xy + offset;
-    return vec4(cr.y * frame.grid.x + cr.x, cr, weights.x * weights.y);
+    return vec4(float(slotOf[int(cr.y * frame.grid.x + cr.x)]), cr, weights.x * weights.y);
 }
 
 // Where the ray shows the light field. `tMin`/`tMax` bound the part of the ray the content may occupy

@@ -1,0 +1,72 @@
+#pragma once
+// Which of an asset's views are on the GPU. Either every view (uploaded once, no streaming), or a fixed
+// number of slots of one 2D array image filled on demand: each frame the node asks for the views its rays
+// need; missing ones are read from the asset source (a `.lfa` source decodes them through its view cache)
+// and uploaded in the frame's own command buffer, into slots whose views the frame does not need (least
+// recently used first). The shaders find a view's slot through a per-frame table (view index -> layer).
+#include "Core/Image.hpp"
+#include "Gpu/Context.hpp"
+#include "Gpu/Image.hpp"
+#include "Gpu/UploadRing.hpp"
+#include "Node/DeferredDestruction.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace lf::node {
+
+struct ResidencyStats {
+    int slots = 0;             // views the GPU array holds
+    int resident = 0;          // slots holding a view
+    std::uint64_t uploads = 0; // views uploaded since creation (initial uploads included)
+    int lastFrameNeeded = 0;   // views the latest frame's rays needed (all instances and cameras)
+    int lastFrameUploads = 0;  // of those, uploaded during that frame
+};
+
+class ViewResidency {
+public:
+    using ViewReader = std::function<ImageRGBA8(int view)>; // view index = row * columns + column
+
+    ViewResidency() = default;
+    // slots == viewCount: every view uploaded now (hostless submission). Fewer: streamed on demand.
+    ViewResidency(gpu::Context& context, int width, int height, int viewCount, int slots,
+                  const ViewReader& read, const std::string& name);
+
+    bool streaming() const { return slots_ < viewCount_; }
+    const gpu::Image& image() const { return image_; }
+    ResidencyStats stats() const;
+
+    // Starts a frame: frees staging of completed frames, resets the per-frame counters.
+    void beginFrame(std::uint64_t frame, std::uint64_t completedFrame);
+    // Makes `views` resident for this frame, recording uploads into `cmd` (outside a render pass), and
+    // leaves the image ready for the shaders. Grows the array when the frame needs more views than slots.
+    void require(VkCommandBuffer cmd, std::span<const int> views, const ViewReader& read);
+    // The view -> layer table (−1: not resident), as the shaders read it.
+    std::span<const std::int32_t> slotTable() const { return slotOf_; }
+
+private:
+    int freeSlot(); // an empty slot, or the least recently used one not needed this frame; −1 if none
+    void grow(int slots);
+
+    gpu::Context* context_ = nullptr;
+    std::string name_;
+    int width_ = 0;
+    int height_ = 0;
+    int viewCount_ = 0;
+    int slots_ = 0;
+    gpu::Image image_;
+    gpu::UploadRing ring_;
+    std::vector<std::int32_t> slotOf_;   // per view
+    std::vector<int> viewIn_;            // per slot: its view, or −1
+    std::vector<std::uint64_t> lastUse_; // per slot: the frame that last needed it
+    std::uint64_t frame_ = 0;
+    std::uint64_t uploads_ = 0;
+    int frameNeeded_ = 0;
+    int frameUploads_ = 0;
+    std::vector<char> neededThisFrame_; // per view
+    DeferredDestruction retired_;       // arrays and staging replaced by grow(), kept for frames in flight
+};
+
+} // namespace lf::node
