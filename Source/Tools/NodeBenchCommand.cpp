@@ -5,6 +5,7 @@
 // instances sharing one asset.
 #include "Asset/SyntheticScene.hpp"
 #include "Core/Error.hpp"
+#include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
 #include "Node/LightFieldNode.hpp"
 #include "Runner/HostlessRunner.hpp"
@@ -16,7 +17,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <fstream>
 #include <vector>
 
 namespace lf::tools {
@@ -188,7 +188,9 @@ int runNodeBench(std::span<const std::string> arguments) {
                                 {"view_count", assetMemory.viewCount}};
         json["instance_memory_bytes"] = perInstance;
         json["sharing_instances"] = kSharingInstances;
-        std::ofstream(*jsonPath) << json.dump(2) << "\n";
+        const std::string text = json.dump(2) + "\n";
+        writeFileAtomically(*jsonPath,
+                            std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
     }
     return 0;
 }

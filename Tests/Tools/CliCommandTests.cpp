@@ -163,3 +163,25 @@ TEST_CASE("lightfield compare --json holds both backends within the stated toler
     CHECK(outside.status == 1);
     CHECK(outside.errorLines() == 1);
 }
+
+TEST_CASE("lightfield node-bench times the node's focus modes and reports memory", "[tools][cli]") {
+    const auto root = test::freshFolder("cli-node-bench");
+    const auto folder = syntheticFolder(root, layeredScene(32, 32), 3, 32);
+    const auto json = root / "node.json";
+    const auto run =
+        test::runTool({"node-bench", "--dataset", folder.string(), "--fov", "0.8", "--d0", "3", "--repeat",
+                       "1", "--hypotheses", "8", "--device", "cpu", "--json", json.string()},
+                      root);
+    INFO(run.out << run.err);
+    REQUIRE(run.status == 0);
+    CHECK_THAT(run.out, Contains("live") && Contains("precomputed") && Contains("hybrid"));
+    const nlohmann::json report = nlohmann::json::parse(test::readText(json));
+    for (const char* mode : {"live", "precomputed", "hybrid"})
+        CHECK(report["modes"][mode]["gpu_ms"].get<double>() > 0.0);
+    // 8 hypotheses x 5 taps x 4 views scanned live; 4 reprojection steps x 4 texels precomputed.
+    CHECK(report["modes"]["live"]["focus_fetches"].get<double>() == 160.0);
+    CHECK(report["modes"]["precomputed"]["focus_fetches"].get<double>() == 16.0);
+    CHECK(report["asset_memory"]["views_bytes"].get<std::uint64_t>() == 9u * 32u * 32u * 4u);
+    CHECK(report["asset_memory"]["cell_map_bytes"].get<std::uint64_t>() == 4u * 32u * 32u * 4u);
+    CHECK(report["instance_memory_bytes"].get<std::uint64_t>() == 2u * 32u * 32u * 4u);
+}
