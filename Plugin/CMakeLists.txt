@@ -14,7 +14,7 @@ add_library(lf_node STATIC
     Node/ViewResidency.hpp Node/ViewResidency.cpp
     Node/ViewSelection.hpp Node/ViewSelection.cpp
     Node/NodeTypes.hpp Node/FetchCounts.cpp
-    Node/DeferredDestruction.hpp
+    Node/DeferredDestruction.hpp Node/SampledArray.hpp
     Node/LightFieldNode.hpp Node/LightFieldNode.cpp
 )
 add_library(LightField::Node ALIAS lf_node)

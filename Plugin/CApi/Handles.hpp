@@ -51,6 +51,9 @@ struct AbiError {
     std::string message;
 };
 
+// The core's log messages (validation included) forwarded to a C callback; empty when there is none.
+gpu::LogCallback forwardLog(const Log& log);
+
 // Records the calling thread's latest error and logs it.
 lf_result report(const Log& log, lf_result result, const std::string& message);
 

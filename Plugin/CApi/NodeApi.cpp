@@ -11,18 +11,6 @@ namespace {
 
 const Log kNoLog{};
 
-gpu::LogCallback forward(const Log& log) {
-    if (!log.callback)
-        return {};
-    return [log](gpu::LogLevel level, std::string_view message) {
-        const lf_log_level mapped = level == gpu::LogLevel::Error     ? LF_LOG_ERROR
-                                    : level == gpu::LogLevel::Warning ? LF_LOG_WARNING
-                                    : level == gpu::LogLevel::Info    ? LF_LOG_INFO
-                                                                      : LF_LOG_DEBUG;
-        log(mapped, std::string(message));
-    };
-}
-
 lf_resource_kind kindOf(node::ResourceKind kind) {
     switch (kind) {
     case node::ResourceKind::ColourTarget:
@@ -127,7 +115,7 @@ lf_result lf_node_create(const lf_node_create_info* info, lf_node* out) {
             settings.fixedPointIterations = int(info->fixed_point_iterations);
         auto handle = std::make_unique<lf_node_T>();
         handle->log = log;
-        handle->node = std::make_unique<node::LightFieldNode>(host, forward(log), settings);
+        handle->node = std::make_unique<node::LightFieldNode>(host, forwardLog(log), settings);
         *out = handle.release();
         return LF_SUCCESS;
     });

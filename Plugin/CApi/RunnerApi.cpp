@@ -43,13 +43,7 @@ lf_result lf_runner_create(const lf_runner_create_info* info, lf_runner* out) {
                                  : info->device == 2 ? gpu::DevicePreference::Cpu
                                                      : gpu::DevicePreference::Auto;
         options.context.validation = info->validation != 0;
-        if (log.callback)
-            options.context.log = [log](gpu::LogLevel level, std::string_view message) {
-                log(level >= gpu::LogLevel::Error     ? LF_LOG_ERROR
-                    : level == gpu::LogLevel::Warning ? LF_LOG_WARNING
-                                                      : LF_LOG_INFO,
-                    std::string(message));
-            };
+        options.context.log = forwardLog(log);
         auto handle = std::make_unique<lf_runner_T>();
         handle->log = log;
         handle->runner = std::make_unique<node::HostlessRunner>(options);

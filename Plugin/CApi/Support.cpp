@@ -14,6 +14,18 @@ void Log::operator()(lf_log_level level, const std::string& message) const {
         callback(level, message.c_str(), user);
 }
 
+gpu::LogCallback forwardLog(const Log& log) {
+    if (!log.callback)
+        return {};
+    return [log](gpu::LogLevel level, std::string_view message) {
+        const lf_log_level mapped = level == gpu::LogLevel::Error     ? LF_LOG_ERROR
+                                    : level == gpu::LogLevel::Warning ? LF_LOG_WARNING
+                                    : level == gpu::LogLevel::Info    ? LF_LOG_INFO
+                                                                      : LF_LOG_DEBUG;
+        log(mapped, std::string(message));
+    };
+}
+
 lf_result report(const Log& log, lf_result result, const std::string& message) {
     lastError = message;
     log(LF_LOG_ERROR, message);

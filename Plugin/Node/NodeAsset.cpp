@@ -4,6 +4,7 @@
 #include "Gpu/Transfer.hpp"
 #include "Gpu/UploadRing.hpp"
 #include "Node/CellFocusMaps.hpp"
+#include "Node/SampledArray.hpp"
 #include "Render/GpuRenderer.hpp"
 
 namespace lf::node {
@@ -12,19 +13,6 @@ namespace {
 
 constexpr VkPipelineStageFlags kShaders =
     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
-
-gpu::Image makeArray(const gpu::Context& context, int width, int height, int layers, VkFormat format,
-                     const std::string& name) {
-    gpu::ImageDesc desc;
-    desc.width = std::uint32_t(width);
-    desc.height = std::uint32_t(height);
-    desc.layers = std::uint32_t(layers);
-    desc.format = format;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    desc.arrayView = true;
-    desc.name = name;
-    return gpu::Image(context, desc);
-}
 
 LightField gatherViews(AssetSource& source) {
     LightField lightField;
@@ -101,12 +89,12 @@ NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourceP
     }
     if (maps) {
         validateCellFocusMaps(*maps, grid_, name_);
-        cellMaps_ = makeArray(context, maps->width, maps->height, int(maps->maps.size()),
-                              VK_FORMAT_R32_SFLOAT, name_ + " cell focus maps");
+        cellMaps_ = makeSampledArray(context, maps->width, maps->height, int(maps->maps.size()),
+                                     VK_FORMAT_R32_SFLOAT, name_ + " cell focus maps");
         uploadFloatLayers(context, cellMaps_, maps->maps);
         hasCellMaps_ = true;
     } else {
-        cellMaps_ = makeArray(context, 1, 1, 1, VK_FORMAT_R32_SFLOAT, name_ + " no cell focus maps");
+        cellMaps_ = makeSampledArray(context, 1, 1, 1, VK_FORMAT_R32_SFLOAT, name_ + " no cell focus maps");
         uploadFloatLayers(context, cellMaps_, {ImageF(1, 1, 1, 0.5f * (range_.min + range_.max))});
     }
 }

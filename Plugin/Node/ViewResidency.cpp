@@ -2,6 +2,7 @@
 
 #include "Core/Error.hpp"
 #include "Gpu/Transfer.hpp"
+#include "Node/SampledArray.hpp"
 
 #include <algorithm>
 
@@ -13,19 +14,6 @@ constexpr VkPipelineStageFlags kShaders =
     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
 constexpr int kFramesOfStaging = 3; // frames in flight whose uploads the staging ring holds
 
-gpu::Image makeArray(const gpu::Context& context, int width, int height, int layers,
-                     const std::string& name) {
-    gpu::ImageDesc desc;
-    desc.width = std::uint32_t(width);
-    desc.height = std::uint32_t(height);
-    desc.layers = std::uint32_t(layers);
-    desc.format = VK_FORMAT_R8G8B8A8_UNORM;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    desc.arrayView = true;
-    desc.name = name;
-    return gpu::Image(context, desc);
-}
-
 } // namespace
 
 ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int viewCount, int slots,
@@ -34,7 +22,7 @@ ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int v
       slots_(std::clamp(slots, 1, viewCount)), slotOf_(std::size_t(viewCount), -1),
       neededThisFrame_(std::size_t(viewCount), 0) {
     const VkDeviceSize viewBytes = VkDeviceSize(width) * VkDeviceSize(height) * 4;
-    image_ = makeArray(context, width, height, slots_, name + " views");
+    image_ = makeSampledArray(context, width, height, slots_, VK_FORMAT_R8G8B8A8_UNORM, name + " views");
     viewIn_.assign(std::size_t(slots_), -1);
     lastUse_.assign(std::size_t(slots_), 0);
     if (!streaming()) {
@@ -98,7 +86,7 @@ void ViewResidency::grow(int slots) {
     // still be read by frames in flight: the node keeps it alive through the frame that replaced it.
     retired_.retire(frame_, std::move(image_));
     retired_.retire(frame_, std::move(ring_));
-    image_ = makeArray(*context_, width_, height_, slots, name_ + " views");
+    image_ = makeSampledArray(*context_, width_, height_, slots, VK_FORMAT_R8G8B8A8_UNORM, name_ + " views");
     const VkDeviceSize viewBytes = VkDeviceSize(width_) * VkDeviceSize(height_) * 4;
     ring_ = gpu::UploadRing(*context_, viewBytes * VkDeviceSize(slots) * kFramesOfStaging + 256,
                             name_ + " view streaming");

@@ -17,25 +17,8 @@ ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDe
     const DeviceFunctions& vk = context.vk();
     const VkDevice device = context.device();
     try {
-        std::vector<VkDescriptorSetLayoutBinding> bindings;
-        for (const BindingDesc& binding : desc.bindings)
-            bindings.push_back(
-                {binding.binding, binding.type, binding.count, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-        VkDescriptorSetLayoutCreateInfo setInfo{};
-        setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-        setInfo.bindingCount = static_cast<std::uint32_t>(bindings.size());
-        setInfo.pBindings = bindings.data();
-        check(vk.vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_),
-              "vkCreateDescriptorSetLayout");
-
-        const VkPushConstantRange pushRange{VK_SHADER_STAGE_COMPUTE_BIT, 0, desc.pushConstantSize};
-        VkPipelineLayoutCreateInfo layoutInfo{};
-        layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-        layoutInfo.setLayoutCount = 1;
-        layoutInfo.pSetLayouts = &setLayout_;
-        layoutInfo.pushConstantRangeCount = desc.pushConstantSize > 0 ? 1 : 0;
-        layoutInfo.pPushConstantRanges = &pushRange;
-        check(vk.vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
+        createPipelineLayout(context, desc.bindings, VK_SHADER_STAGE_COMPUTE_BIT, desc.pushConstantSize,
+                             setLayout_, layout_);
 
         std::vector<VkSpecializationMapEntry> entries;
         std::vector<std::uint32_t> values;

@@ -39,6 +39,13 @@ struct DescriptorWrite {
 
 void writeDescriptorSet(const Context& context, VkDescriptorSet set, std::span<const DescriptorWrite> writes);
 
+// The set layout of `bindings` and a pipeline layout of that one set and one push-constant range of
+// `pushConstantSize` bytes (none when 0), both visible to `stages`. On failure it throws, and whatever it
+// created is left in the outputs for the caller's cleanup.
+void createPipelineLayout(const Context& context, std::span<const BindingDesc> bindings,
+                          VkShaderStageFlags stages, std::uint32_t pushConstantSize,
+                          VkDescriptorSetLayout& setLayout, VkPipelineLayout& layout);
+
 // A fixed-size pool of sets of one layout. Sets are reset all at once (a pass re-writes its sets when the
 // resources they point to change, typically on resize).
 class DescriptorAllocator {

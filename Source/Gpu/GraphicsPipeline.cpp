@@ -40,24 +40,7 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
     const DeviceFunctions& vk = context.vk();
     const VkDevice device = context.device();
     try {
-        std::vector<VkDescriptorSetLayoutBinding> bindings;
-        for (const BindingDesc& binding : desc.bindings)
-            bindings.push_back({binding.binding, binding.type, binding.count, kStages, nullptr});
-        VkDescriptorSetLayoutCreateInfo setInfo{};
-        setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-        setInfo.bindingCount = static_cast<std::uint32_t>(bindings.size());
-        setInfo.pBindings = bindings.data();
-        check(vk.vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_),
-              "vkCreateDescriptorSetLayout");
-
-        const VkPushConstantRange pushRange{kStages, 0, desc.pushConstantSize};
-        VkPipelineLayoutCreateInfo layoutInfo{};
-        layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-        layoutInfo.setLayoutCount = 1;
-        layoutInfo.pSetLayouts = &setLayout_;
-        layoutInfo.pushConstantRangeCount = desc.pushConstantSize > 0 ? 1 : 0;
-        layoutInfo.pPushConstantRanges = &pushRange;
-        check(vk.vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
+        createPipelineLayout(context, desc.bindings, kStages, desc.pushConstantSize, setLayout_, layout_);
 
         const std::string owner = concat("GraphicsPipeline '", desc.name, "'");
         const ShaderModule vertex(context, desc.vertexSpirv, owner + " vertex stage");
