@@ -17,6 +17,7 @@ add_library(lf_gpu STATIC
     UploadRing.hpp UploadRing.cpp
     Descriptors.hpp Descriptors.cpp
     ShaderModule.hpp ShaderModule.cpp
+    PipelineHandles.hpp PipelineHandles.cpp
     ComputePipeline.hpp ComputePipeline.cpp
     RenderPass.hpp RenderPass.cpp
     GraphicsPipeline.hpp GraphicsPipeline.cpp

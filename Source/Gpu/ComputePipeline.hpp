@@ -2,6 +2,7 @@
 // A compute pipeline from SPIR-V: entry point "main", specialisation constants, one descriptor set layout and
 // one push-constant range, plus the descriptor sets it is dispatched with.
 #include "Gpu/Descriptors.hpp"
+#include "Gpu/PipelineHandles.hpp"
 
 #include <bit>
 #include <cstddef>
@@ -43,15 +44,14 @@ class ComputePipeline {
 public:
     ComputePipeline() = default;
     ComputePipeline(const Context& context, const ComputePipelineDesc& desc);
-    ~ComputePipeline();
-    ComputePipeline(ComputePipeline&& other) noexcept;
-    ComputePipeline& operator=(ComputePipeline&& other) noexcept;
+    ComputePipeline(ComputePipeline&& other) noexcept = default;
+    ComputePipeline& operator=(ComputePipeline&& other) noexcept = default;
     ComputePipeline(const ComputePipeline&) = delete;
     ComputePipeline& operator=(const ComputePipeline&) = delete;
 
-    VkPipeline handle() const { return pipeline_; }
-    VkPipelineLayout layout() const { return layout_; }
-    VkDescriptorSetLayout setLayout() const { return setLayout_; }
+    VkPipeline handle() const { return handles_.pipeline; }
+    VkPipelineLayout layout() const { return handles_.layout; }
+    VkDescriptorSetLayout setLayout() const { return handles_.setLayout; }
     std::uint32_t pushConstantSize() const { return pushConstantSize_; }
     const std::string& name() const { return name_; }
 
@@ -71,13 +71,8 @@ public:
     }
 
 private:
-    void release() noexcept;
-
-    const Context* context_ = nullptr;
-    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-    VkPipelineLayout layout_ = VK_NULL_HANDLE;
-    VkPipeline pipeline_ = VK_NULL_HANDLE;
-    DescriptorAllocator descriptors_;
+    PipelineHandles handles_;
+    DescriptorAllocator descriptors_; // destroyed before the set layout it allocates from
     std::uint32_t pushConstantSize_ = 0;
     std::string name_;
 };

@@ -4,6 +4,7 @@
 // test/write and optional alpha blending. One descriptor set layout and one push-constant range, both visible
 // to the vertex and fragment stages.
 #include "Gpu/Descriptors.hpp"
+#include "Gpu/PipelineHandles.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -32,17 +33,16 @@ class GraphicsPipeline {
 public:
     GraphicsPipeline() = default;
     GraphicsPipeline(const Context& context, const GraphicsPipelineDesc& desc);
-    ~GraphicsPipeline();
-    GraphicsPipeline(GraphicsPipeline&& other) noexcept;
-    GraphicsPipeline& operator=(GraphicsPipeline&& other) noexcept;
+    GraphicsPipeline(GraphicsPipeline&& other) noexcept = default;
+    GraphicsPipeline& operator=(GraphicsPipeline&& other) noexcept = default;
     GraphicsPipeline(const GraphicsPipeline&) = delete;
     GraphicsPipeline& operator=(const GraphicsPipeline&) = delete;
 
-    VkPipeline handle() const { return pipeline_; }
-    VkPipelineLayout layout() const { return layout_; }
-    VkDescriptorSetLayout setLayout() const { return setLayout_; }
+    VkPipeline handle() const { return handles_.pipeline; }
+    VkPipelineLayout layout() const { return handles_.layout; }
+    VkDescriptorSetLayout setLayout() const { return handles_.setLayout; }
     const std::vector<BindingDesc>& bindings() const { return bindings_; }
-    bool valid() const { return pipeline_ != VK_NULL_HANDLE; }
+    bool valid() const { return handles_.pipeline != VK_NULL_HANDLE; }
 
     // Binds the pipeline and set, pushes `pushData`, sets the viewport and scissor and draws `vertexCount`
     // vertices. Must be recorded inside a render pass compatible with the one the pipeline was made for.
@@ -50,12 +50,7 @@ public:
               const VkViewport& viewport, const VkRect2D& scissor, std::uint32_t vertexCount) const;
 
 private:
-    void release() noexcept;
-
-    const Context* context_ = nullptr;
-    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-    VkPipelineLayout layout_ = VK_NULL_HANDLE;
-    VkPipeline pipeline_ = VK_NULL_HANDLE;
+    PipelineHandles handles_;
     std::vector<BindingDesc> bindings_;
     std::uint32_t pushConstantSize_ = 0;
     std::string name_;
