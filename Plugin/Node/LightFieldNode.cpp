@@ -117,9 +117,19 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
         fail("node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
     if (settings.fixedPointIterations < 1 || settings.fixedPointIterations > 16)
         fail("node settings: fixedPointIterations must be 1..16, got ", settings.fixedPointIterations);
-    if (settings.focus.dispersionViews != 4)
-        fail("node settings: the node measures dispersion over the 4 nearest views, got ",
-             settings.focus.dispersionViews);
+    const FocusSettings& f = settings.focus;
+    if (f.dispersionViews != 4)
+        fail("node settings: the node measures dispersion over the 4 nearest views, got ", f.dispersionViews);
+    // What the node's focus pass implements today: the per-pixel brute-force scan with Welford variance and
+    // the Chebyshev RGB distance, clamped edges, median passes. Other options are refused, never ignored.
+    if (f.method != FocusMethod::PerPixel || f.scan != ScanMethod::BruteForce ||
+        f.dispersion != DispersionMetric::Variance || f.colourDistance != ColourDistance::ChebyshevRgb ||
+        f.edges != EdgeSampling::Clamp || !f.filters.empty() || f.depthOfField.enabled)
+        fail("node settings: the node's live scan is the per-pixel brute-force scan with variance, Chebyshev "
+             "RGB, "
+             "clamped edges and median passes; other methods, scans, metrics, edge modes, filters and depth "
+             "of "
+             "field are not available in the node yet");
     settings_ = settings;
 }
 

@@ -178,3 +178,57 @@ TEST_CASE("The node refuses bad input with a message", "[node][gpu]") {
 }
 
 } // namespace lf::test
+
+namespace lf::test {
+
+TEST_CASE("Edges: rays outside the grid clamp or fade, samples leaving a view clamp or fade", "[node][gpu]") {
+    node::HostlessRunner runner(runnerOptions(64, VK_FORMAT_R32G32B32A32_SFLOAT));
+    auto node = makeNode(runner);
+    node::LightFieldSource source(makeSyntheticLightField(layeredScene(32, 32), nodeGrid(32)));
+    const auto asset = node->createAsset(source);
+    // From 0.6 m in front, with a wide view: the window and a margin of one cell around it.
+    const node::RunnerView view{
+        {glm::lookAt(glm::vec3(0.0f, 0.0f, 0.6f), glm::vec3(0.0f, 0.0f, -2.0f), glm::vec3(0.0f, 1.0f, 0.0f)),
+         node::perspective(1.0f, 1.0f, 0.05f, 50.0f, node::DepthConvention::Standard)},
+        {}};
+    const auto frameWith = [&](node::EdgeOptions edges) {
+        node::InstanceDesc desc;
+        desc.asset = asset;
+        desc.edges = edges;
+        const node::InstanceId id = node->createInstance(desc);
+        node::RunnerFrame frame = runner.render(*node, std::span(&view, 1));
+        node->destroyInstance(id, runner.frame());
+        return frame;
+    };
+    const auto brightness = [](const ImageF& image) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < image.data.size(); i += 4)
+            sum += image.data[i] + image.data[i + 1] + image.data[i + 2];
+        return sum;
+    };
+    const node::RunnerFrame grid = frameWith({0.0f, 0.0f, 0.0f});
+    const node::RunnerFrame clamped = frameWith({1.0f, 0.0f, 0.0f});
+    const node::RunnerFrame faded = frameWith({1.0f, 1.0f, 0.0f});
+    const node::RunnerFrame viewFaded = frameWith({1.0f, 0.0f, 8.0f});
+    CHECK(drawn(clamped.depth) > drawn(grid.depth)); // the margin shows the nearest views
+    CHECK(drawn(faded.depth) <= drawn(clamped.depth));
+    CHECK(drawn(faded.depth) > drawn(grid.depth));
+    CHECK(brightness(faded.colour) < brightness(clamped.colour)); // the margin fades to the clear colour
+    CHECK(brightness(faded.colour) > brightness(grid.colour));
+    CHECK(brightness(viewFaded.colour) < brightness(clamped.colour)); // samples leaving the views fade
+    requireCleanValidation(runner, *node);
+}
+
+TEST_CASE("Focus options the node does not implement are refused", "[node][gpu]") {
+    node::HostlessRunner runner(runnerOptions(32, VK_FORMAT_R8G8B8A8_UNORM));
+    node::LightFieldNode node(runner.hostVulkan(), testContextOptions().log);
+    node::NodeSettings settings;
+    settings.focus.scan = ScanMethod::Pyramid;
+    CHECK_THROWS_WITH(node.setSettings(settings), Contains("not available in the node yet"));
+    settings = {};
+    settings.hybridSteps = 0;
+    CHECK_THROWS_WITH(node.setSettings(settings), Contains("hybridSteps must be 1..16"));
+    requireCleanValidation(runner, node);
+}
+
+} // namespace lf::test
