@@ -232,3 +232,26 @@ TEST_CASE("Focus options the node does not implement are refused", "[node][gpu]"
 }
 
 } // namespace lf::test
+
+namespace lf::test {
+
+TEST_CASE("A camera inside the box sees the content around it; a window seen from behind shows nothing",
+          "[node][gpu]") {
+    node::HostlessRunner runner(runnerOptions(48, VK_FORMAT_R8G8B8A8_UNORM));
+    auto node = makeNode(runner);
+    node::LightFieldSource source(makeSyntheticLightField(layeredScene(32, 32), nodeGrid(32)));
+    node::InstanceDesc desc;
+    desc.asset = node->createAsset(source);
+    desc.proxy = node::ProxyKind::Box;
+    const node::InstanceId box = node->createInstance(desc);
+    const node::RunnerView inside{lookAt({0.0f, 0.0f, -0.5f}, {0.0f, 0.0f, -3.0f}), {}};
+    CHECK(drawn(runner.render(*node, std::span(&inside, 1)).depth) > 48 * 48 / 2);
+    node->destroyInstance(box, runner.frame());
+    desc.proxy = node::ProxyKind::Window;
+    node->createInstance(desc);
+    const node::RunnerView behind{lookAt({0.0f, 0.0f, -1.0f}, {0.0f, 0.0f, 1.0f}), {}};
+    CHECK(drawn(runner.render(*node, std::span(&behind, 1)).depth) == 0);
+    requireCleanValidation(runner, *node);
+}
+
+} // namespace lf::test
