@@ -15,6 +15,8 @@ add_library(lf_tools_cli STATIC
     SynthCommand.cpp
     InfoCommand.cpp
     CompareCommand.cpp
+    NodeOptions.hpp NodeOptions.cpp
+    NodeRenderCommand.cpp
     NodeBenchCommand.cpp
 )
 target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_runner PRIVATE nlohmann_json::nlohmann_json)

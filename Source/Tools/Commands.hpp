@@ -12,5 +12,6 @@ int runSynth(std::span<const std::string> arguments);
 int runInfo(std::span<const std::string> arguments);
 int runCompare(std::span<const std::string> arguments);
 int runNodeBench(std::span<const std::string> arguments);
+int runNodeRender(std::span<const std::string> arguments);
 
 } // namespace lf::tools

@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "  synth OUT --scene plane|layered       write a synthetic light field folder\n"
     "  info DATASET                          print a light field folder's grid and metadata\n"
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
+    "  node-render --out FILE.png            one frame of the render node: a proxy seen by a camera\n"
     "  node-bench [--dataset DIR]            the render node's focus modes: time, fetches, memory\n"
     "\n"
     "Run 'lightfield <command> --help' for a command's options. Exit status: 0 success,\n"
@@ -71,11 +72,14 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "compare") {
         return lf::tools::runCompare(rest);
     }
+    if (command == "node-render") {
+        return lf::tools::runNodeRender(rest);
+    }
     if (command == "node-bench") {
         return lf::tools::runNodeBench(rest);
     }
     throw lf::tools::UsageError("unknown command '" + command +
-                                "' (commands: render, eval, synth, info, compare, node-bench)");
+                                "' (commands: render, eval, synth, info, compare, node-render, node-bench)");
 }
 
 } // namespace

@@ -11,6 +11,7 @@
 #include "Runner/HostlessRunner.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
+#include "Tools/NodeOptions.hpp"
 #include "Tools/ValueParsing.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -32,35 +33,14 @@ ArgumentParser nodeBenchParser() {
         "capture camera at the central cell's centre, at one output size, in one run; reports texture\n"
         "fetches per pixel and device memory per asset and per instance. Without DATASET: a synthetic\n"
         "layered 5 x 5 grid of 256 x 256 views (0.1 m spacing, 0.8 rad field of view, d0 = 3).");
-    parser.option("dataset", "DIR", "light field folder instead of the synthetic grid")
-        .option("fov", "RAD", "capture field of view for a dataset without one")
-        .option("d0", "PX", "zero-disparity offset for a dataset (d + d0 > 0 over its focus range)")
-        .option("size", "WxH", "output size (default: the view size)")
+    addNodeAssetOptions(parser);
+    parser.option("size", "WxH", "output size (default: the view size)")
         .option("repeat", "N", "frames per mode for the median time, 1..100 (default 5)")
         .option("json", "FILE", "also write the results as JSON");
-    addDatasetOptions(parser);
     addFocusOptions(parser);
     parser.section("backend").option("device", "auto|gpu|cpu",
                                      "Vulkan device (default auto; LF_DEVICE overrides)");
     return parser;
-}
-
-LightField benchLightField(const ParsedArguments& parsed) {
-    if (const auto folder = parsed.value("dataset")) {
-        LoadOptions options = readLoadOptions(parsed);
-        if (const auto fov = parsed.value("fov"))
-            options.fovX = parseFloat("fov", *fov, 0.01f, 3.0f);
-        if (const auto d0 = parsed.value("d0"))
-            options.d0 = parseFloat("d0", *d0, -1000.0f, 1000.0f);
-        return loadDataset(*folder, options);
-    }
-    GridMetadata grid;
-    grid.columns = grid.rows = 5;
-    grid.width = grid.height = 256;
-    grid.spacingX = grid.spacingY = 0.1;
-    grid.fovX = 0.8;
-    grid.d0 = 3.0;
-    return makeSyntheticLightField(layeredScene(grid.width, grid.height), grid);
 }
 
 struct ModeResult {
@@ -69,12 +49,6 @@ struct ModeResult {
     double medianMs = 0.0;
     node::FetchCounts fetches;
 };
-
-gpu::DevicePreference devicePreference(DeviceChoice choice) {
-    return choice == DeviceChoice::Gpu   ? gpu::DevicePreference::Gpu
-           : choice == DeviceChoice::Cpu ? gpu::DevicePreference::Cpu
-                                         : gpu::DevicePreference::Auto;
-}
 
 } // namespace
 
@@ -88,14 +62,14 @@ int runNodeBench(std::span<const std::string> arguments) {
     const std::optional<std::string> jsonPath = readJsonPath(parsed);
     const int repeat = parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : 5;
     const FocusSettings focus = readFocusSettings(parsed);
-    const LightField lightField = benchLightField(parsed);
+    const LightField lightField = loadNodeLightField(parsed);
     const GridMetadata& grid = lightField.grid;
     int width = grid.width, height = grid.height;
     if (const auto size = parsed.value("size"))
         std::tie(width, height) = parseSize("size", *size, 8192);
 
     node::RunnerOptions options;
-    options.context.device = devicePreference(readBackendChoice(parsed).device);
+    options.context.device = nodeDevicePreference(parsed);
     options.width = std::uint32_t(width);
     options.height = std::uint32_t(height);
     node::HostlessRunner runner(options);
@@ -103,7 +77,7 @@ int runNodeBench(std::span<const std::string> arguments) {
     settings.focus = focus;
     node::LightFieldNode lightFieldNode(runner.hostVulkan(), {}, settings);
     lightFieldNode.compile(runner.compileDesc());
-    node::LightFieldSource source(lightField, parsed.value("dataset").value_or("synthetic layered 5 x 5"));
+    node::LightFieldSource source(lightField, nodeAssetName(parsed));
     node::AssetOptions assetOptions;
     assetOptions.computeCellMaps = true;
     assetOptions.cellMapSettings = focus;

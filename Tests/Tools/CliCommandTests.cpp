@@ -185,3 +185,31 @@ TEST_CASE("lightfield node-bench times the node's focus modes and reports memory
     CHECK(report["asset_memory"]["cell_map_bytes"].get<std::uint64_t>() == 4u * 32u * 32u * 4u);
     CHECK(report["instance_memory_bytes"].get<std::uint64_t>() == 2u * 32u * 32u * 4u);
 }
+
+TEST_CASE("lightfield node-render writes a frame of a proxy seen by a camera", "[tools][cli]") {
+    const auto root = test::freshFolder("cli-node-render");
+    const auto folder = syntheticFolder(root, layeredScene(32, 32), 3, 32);
+    const auto png = root / "box.png";
+    const auto pfm = root / "box.pfm";
+    const auto run =
+        test::runTool({"node-render", "--dataset", folder.string(), "--fov",        "0.8",         "--d0",
+                       "3",           "--proxy",   "box",           "--eye",        "0.2,0.1,0.5", "--target",
+                       "0,0,-1.5",    "--size",    "40x30",         "--hypotheses", "8",           "--device",
+                       "cpu",         "--out",     png.string(),    "--depth-out",  pfm.string()},
+                      root);
+    INFO(run.out << run.err);
+    REQUIRE(run.status == 0);
+    CHECK_THAT(run.out, Contains("box proxy"));
+    const ImageRGBA8 image = loadImage(png);
+    CHECK(image.width == 40);
+    CHECK(image.height == 30);
+    const ImageF depth = readPfm(pfm);
+    int drawn = 0;
+    for (float value : depth.data)
+        drawn += value < 1.0f ? 1 : 0;
+    CHECK(drawn > 40 * 30 / 10); // the box covers part of the frame and wrote its depth
+    const auto bad =
+        test::runTool({"node-render", "--dataset", folder.string(), "--out", png.string()}, root);
+    CHECK(bad.status == 1);
+    CHECK_THAT(bad.err, Contains("needs the capture field of view"));
+}

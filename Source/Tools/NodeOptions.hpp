@@ -1,0 +1,26 @@
+#pragma once
+// Options of the commands that drive the render-graph node (node-render, node-bench): the asset they load,
+// with the capture metadata the node needs, and the device.
+#include "Core/Grid.hpp"
+#include "Gpu/DeviceSelection.hpp"
+#include "Tools/ArgumentParser.hpp"
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+namespace lf::tools {
+
+// --dataset DIR, --fov RAD, --d0 PX (plus the dataset options of CommonOptions).
+void addNodeAssetOptions(ArgumentParser& parser);
+// The --dataset folder with the overrides, or without --dataset the synthetic layered 5 x 5 grid of
+// 256 x 256 views (0.1 m spacing, 0.8 rad field of view, d0 = 3).
+LightField loadNodeLightField(const ParsedArguments& parsed);
+// A name for messages and reports: the folder, or "synthetic layered 5 x 5".
+std::string nodeAssetName(const ParsedArguments& parsed);
+// --device auto|gpu|cpu as a device preference.
+gpu::DevicePreference nodeDevicePreference(const ParsedArguments& parsed);
+// "X,Y,Z": three finite numbers.
+glm::vec3 parseVector3(const std::string& option, const std::string& text);
+
+} // namespace lf::tools
