@@ -11,3 +11,4 @@ add_library(lf_asset STATIC
 add_library(LightField::Asset ALIAS lf_asset)
 target_link_libraries(lf_asset PUBLIC lf_core PRIVATE nlohmann_json::nlohmann_json)
 lf_set_warnings(lf_asset)
+add_subdirectory(Lfa)

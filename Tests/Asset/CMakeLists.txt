@@ -3,3 +3,7 @@ lf_add_test(lf_tests_asset
     SOURCES NamingTests.cpp LoaderErrorTests.cpp MetadataTests.cpp SyntheticSceneTests.cpp WriterTests.cpp
             DatasetTests.cpp
     LIBRARIES lf_asset PkgConfig::STB)
+
+lf_add_test(lf_tests_lfa
+    SOURCES LfaTests.cpp LfaCorruptionTests.cpp
+    LIBRARIES lf_lfa)

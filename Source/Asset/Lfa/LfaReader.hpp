@@ -1,0 +1,57 @@
+#pragma once
+// Reading .lfa files (docs/asset-format.md), safe on untrusted input: opening reads and validates the
+// header, metadata and index (every field, every size bounded, every offset inside the file, the
+// checksums of each block); a packet's bytes are returned only after their CRC-32 matched. Packets and
+// focus maps are read on demand (pread), so opening a large asset costs only its index.
+//
+// A Reader is cheap to copy (shared, immutable state) and safe to use from several threads.
+#include "Asset/Lfa/LfaFormat.hpp"
+#include "Codec/ViewDecoder.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace lf::lfa {
+
+class Reader {
+public:
+    // Throws lf::Error naming the file and the field for any problem.
+    static Reader open(const std::filesystem::path& path);
+    // The same from bytes in memory (tests, fuzzing); `name` prefixes the messages.
+    static Reader fromBytes(std::vector<std::uint8_t> bytes, std::string name = "<memory>");
+
+    const Metadata& metadata() const;
+    std::uint16_t majorVersion() const;
+    std::uint16_t minorVersion() const;
+    std::uint64_t fileSize() const;
+    const std::string& name() const;
+
+    std::uint32_t packetCount() const;
+    std::span<const PacketEntry> entries() const;
+    // The index as the decoder wants it (decode order).
+    std::vector<codec::PacketInfo> packetInfos() const;
+    // Packet `index`'s bytes, verified against the index CRC; lf::Error on a mismatch or a read error.
+    std::vector<std::uint8_t> packet(std::uint32_t index) const;
+    // packet() as a ViewDecoder fetcher; it keeps the file open as long as it lives.
+    codec::PacketFetcher fetcher() const;
+
+    bool hasFocusMaps() const;
+    int focusMapWidth() const; // 0 without focus maps
+    int focusMapHeight() const;
+    // The focus map of grid cell (c, r): the novel view at (c + 0.5, r + 0.5). Verified like a packet.
+    ImageF focusMap(int cellColumn, int cellRow) const;
+
+    struct State; // the parsed file, shared by copies and fetchers (defined in LfaReader.cpp)
+
+private:
+    explicit Reader(std::shared_ptr<const State> state);
+    std::shared_ptr<const State> state_;
+};
+
+// True when `path` starts with the .lfa magic (used by the tools to accept a file or a folder).
+bool looksLikeLfa(const std::filesystem::path& path);
+
+} // namespace lf::lfa

@@ -1,0 +1,86 @@
+#include "Asset/Lfa/LfaWriter.hpp"
+
+#include "Asset/Lfa/LfaCompression.hpp"
+#include "Asset/Lfa/LfaReader.hpp"
+#include "Asset/Lfa/LfaSections.hpp"
+#include "Core/Error.hpp"
+#include "Core/ImageIO.hpp"
+
+namespace lf::lfa {
+
+namespace {
+
+void requireConsistent(const Contents& c) {
+    const GridMetadata& g = c.metadata.grid;
+    const codec::StreamDescription& s = c.metadata.stream;
+    if (g.flipColumns || g.flipRows) {
+        fail(".lfa writer: the grid must be in the DESIGN order (no flips); reorder the views first");
+    }
+    if (s.width != g.width || s.height != g.height) {
+        fail(".lfa writer: the stream is ", s.width, " x ", s.height, " px, the views ", g.width, " x ",
+             g.height);
+    }
+    for (const codec::EncodedPacket& packet : c.packets) {
+        if (packet.bytes.size() > kMaxPacketSize) {
+            fail(".lfa writer: packet of view ", packet.info.view, " is ", packet.bytes.size(),
+                 " bytes, more than the limit of ", kMaxPacketSize);
+        }
+    }
+}
+
+} // namespace
+
+std::vector<std::uint8_t> serialize(const Contents& contents) {
+    requireConsistent(contents);
+    const GridMetadata& grid = contents.metadata.grid;
+    const std::vector<std::uint8_t> metadata = encodeMetadata(contents.metadata);
+
+    Header header;
+    header.metadataOffset = kHeaderSize;
+    header.metadataSize = std::uint32_t(metadata.size());
+    header.metadataCrc = crc32(metadata);
+    header.packetCount = std::uint32_t(contents.packets.size());
+    header.indexUncompressedSize = header.packetCount * kIndexEntrySize;
+    header.indexOffset = header.metadataOffset + metadata.size();
+    std::vector<PacketEntry> entries;
+    std::uint64_t offset = 0; // from the start of the packet section
+    for (const codec::EncodedPacket& packet : contents.packets) {
+        entries.push_back({offset, std::uint32_t(packet.bytes.size()), crc32(packet.bytes), packet.info});
+        offset += packet.bytes.size();
+    }
+    const std::vector<std::uint8_t> index = deflate(encodeIndex(entries));
+    header.indexCompressedSize = std::uint32_t(index.size());
+    header.indexCrc = crc32(index);
+    header.packetsOffset = header.indexOffset + index.size();
+    header.packetsSize = offset;
+
+    std::vector<std::uint8_t> maps;
+    if (contents.focusMaps) {
+        maps = encodeFocusMaps(*contents.focusMaps, grid);
+        header.flags |= kFlagFocusMaps;
+        header.focusMapsOffset = header.packetsOffset + header.packetsSize;
+        header.focusMapsSize = maps.size();
+    }
+    header.fileSize = header.packetsOffset + header.packetsSize + maps.size();
+
+    std::vector<std::uint8_t> file = encodeHeader(header);
+    file.insert(file.end(), metadata.begin(), metadata.end());
+    file.insert(file.end(), index.begin(), index.end());
+    for (const codec::EncodedPacket& packet : contents.packets) {
+        file.insert(file.end(), packet.bytes.begin(), packet.bytes.end());
+    }
+    file.insert(file.end(), maps.begin(), maps.end());
+
+    // What we wrote must be what we read: the reader's full validation, checksums included.
+    const Reader check = Reader::fromBytes(file, ".lfa writer output");
+    for (std::uint32_t i = 0; i < check.packetCount(); ++i) {
+        check.packet(i);
+    }
+    return file;
+}
+
+void writeFile(const std::filesystem::path& path, const Contents& contents) {
+    writeFileAtomically(path, serialize(contents));
+}
+
+} // namespace lf::lfa

@@ -1,0 +1,131 @@
+#pragma once
+// .lfa contents with synthetic packets (no codec needed) and a file builder with hooks that tamper with
+// one field while keeping every other field and checksum valid, so each corruption test reaches the
+// check it targets.
+#include "Asset/Lfa/LfaCompression.hpp"
+#include "Asset/Lfa/LfaFormat.hpp"
+#include "Asset/Lfa/LfaSections.hpp"
+
+#include <functional>
+
+namespace lf::test {
+
+// A columns x rows single-I stream: the centre view intra, every other view predicted from it. Packet
+// bytes are a pattern of the view index, lengths vary, so offsets and CRCs differ per packet.
+inline lfa::Contents syntheticContents(int columns = 3, int rows = 2, bool withFocusMaps = false) {
+    lfa::Contents c;
+    GridMetadata& g = c.metadata.grid;
+    g.columns = columns;
+    g.rows = rows;
+    g.width = 16;
+    g.height = 8;
+    g.spacingX = 0.02;
+    g.spacingY = 0.025;
+    g.fovX = 0.7;
+    g.d0 = 1.25;
+    g.focusRange = FocusRange{-1.5f, 2.0f};
+    codec::StreamDescription& s = c.metadata.stream;
+    s.width = g.width;
+    s.height = g.height;
+    s.referenceView = std::uint32_t(columns * rows / 2);
+    s.codecPrivate = {1, 2, 3, 4, 5};
+    c.metadata.cookerVersion = "lightfield test";
+    c.metadata.cookerParameters = "codec=vp9 scheme=single-i";
+    const std::uint32_t reference = s.referenceView;
+    auto packetFor = [](std::uint32_t view, codec::FrameType type, std::int32_t dependsOn) {
+        codec::EncodedPacket p;
+        p.info = {type, view, 0, dependsOn};
+        for (std::uint32_t i = 0; i < 20 + view * 3; ++i) {
+            p.bytes.push_back(std::uint8_t(view * 31 + i));
+        }
+        return p;
+    };
+    c.packets.push_back(packetFor(reference, codec::FrameType::Intra, -1));
+    for (std::uint32_t v = 0; v < std::uint32_t(columns * rows); ++v) {
+        if (v != reference) {
+            c.packets.push_back(packetFor(v, codec::FrameType::Predicted, 0));
+        }
+    }
+    if (withFocusMaps) {
+        lfa::FocusMaps maps;
+        maps.width = 4;
+        maps.height = 2;
+        for (int cell = 0; cell < (columns - 1) * (rows - 1); ++cell) {
+            ImageF map(maps.width, maps.height, 1);
+            for (std::size_t i = 0; i < map.data.size(); ++i) {
+                map.data[i] = float(cell) + 0.25f * float(i);
+            }
+            maps.maps.push_back(map);
+        }
+        c.focusMaps = maps;
+    }
+    return c;
+}
+
+// Hooks on the pieces of a file before they are laid out; each runs after the writer's values are set.
+struct Tamper {
+    std::function<void(std::vector<std::uint8_t>&)> metadata;    // encoded metadata bytes
+    std::function<void(std::vector<lfa::PacketEntry>&)> entries; // index entries before encoding
+    std::function<void(std::vector<std::uint8_t>&)> index;       // compressed index bytes
+    std::function<void(lfa::Header&)> header;                    // last, before the header CRC
+};
+
+// The writer's layout (header, metadata, index, packets, focus maps) with every checksum recomputed
+// after the hooks ran.
+inline std::vector<std::uint8_t> buildFile(const lfa::Contents& c, const Tamper& tamper = {}) {
+    using namespace lfa;
+    std::vector<std::uint8_t> metadata = encodeMetadata(c.metadata);
+    if (tamper.metadata) {
+        tamper.metadata(metadata);
+    }
+    std::vector<PacketEntry> entries;
+    std::vector<std::uint8_t> packets;
+    for (const codec::EncodedPacket& p : c.packets) {
+        entries.push_back({packets.size(), std::uint32_t(p.bytes.size()), lfa::crc32(p.bytes), p.info});
+        packets.insert(packets.end(), p.bytes.begin(), p.bytes.end());
+    }
+    if (tamper.entries) {
+        tamper.entries(entries);
+    }
+    std::vector<std::uint8_t> index = deflate(encodeIndex(entries));
+    if (tamper.index) {
+        tamper.index(index);
+    }
+    const std::vector<std::uint8_t> maps =
+        c.focusMaps ? encodeFocusMaps(*c.focusMaps, c.metadata.grid) : std::vector<std::uint8_t>{};
+    Header h;
+    h.metadataOffset = kHeaderSize;
+    h.metadataSize = std::uint32_t(metadata.size());
+    h.metadataCrc = lfa::crc32(metadata);
+    h.indexOffset = h.metadataOffset + metadata.size();
+    h.indexCompressedSize = std::uint32_t(index.size());
+    h.indexUncompressedSize = std::uint32_t(entries.size() * kIndexEntrySize);
+    h.indexCrc = lfa::crc32(index);
+    h.packetCount = std::uint32_t(entries.size());
+    h.packetsOffset = h.indexOffset + index.size();
+    h.packetsSize = packets.size();
+    if (!maps.empty()) {
+        h.flags = kFlagFocusMaps;
+        h.focusMapsOffset = h.packetsOffset + h.packetsSize;
+        h.focusMapsSize = maps.size();
+    }
+    h.fileSize = h.packetsOffset + h.packetsSize + maps.size();
+    if (tamper.header) {
+        tamper.header(h);
+    }
+    std::vector<std::uint8_t> file = encodeHeader(h);
+    file.insert(file.end(), metadata.begin(), metadata.end());
+    file.insert(file.end(), index.begin(), index.end());
+    file.insert(file.end(), packets.begin(), packets.end());
+    file.insert(file.end(), maps.begin(), maps.end());
+    return file;
+}
+
+// Overwrites a little-endian u32 at `offset`.
+inline void putU32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t value) {
+    for (int i = 0; i < 4; ++i) {
+        bytes[offset + i] = std::uint8_t(value >> (8 * i));
+    }
+}
+
+} // namespace lf::test
