@@ -1,6 +1,7 @@
 # Modules depend only downward: Core <- Asset, Gpu <- Render <- Tools.
 add_subdirectory(Core)
 add_subdirectory(Asset)
+add_subdirectory(Codec)
 add_subdirectory(Gpu)
 add_subdirectory(Render)
 if(LF_BUILD_TOOLS)
