@@ -1,9 +1,10 @@
-# Modules depend only downward: Core <- Asset, Gpu <- Render <- Tools.
+# Modules depend only downward: Core <- Asset, Codec, Gpu <- Render <- Cook <- Tools.
 add_subdirectory(Core)
 add_subdirectory(Asset)
 add_subdirectory(Codec)
 add_subdirectory(Gpu)
 add_subdirectory(Render)
+add_subdirectory(Cook)
 if(LF_BUILD_TOOLS)
     add_subdirectory(Tools)
 endif()

@@ -11,5 +11,7 @@ int runEval(std::span<const std::string> arguments);
 int runSynth(std::span<const std::string> arguments);
 int runInfo(std::span<const std::string> arguments);
 int runCompare(std::span<const std::string> arguments);
+int runCook(std::span<const std::string> arguments);
+int runExtract(std::span<const std::string> arguments);
 
 } // namespace lf::tools

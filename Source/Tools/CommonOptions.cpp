@@ -1,5 +1,7 @@
 #include "Tools/CommonOptions.hpp"
 
+#include "Asset/Lfa/LfaReader.hpp"
+#include "Cook/LfaLightField.hpp"
 #include "Core/Error.hpp"
 #include "Tools/ProgressBar.hpp"
 #include "Tools/ValueParsing.hpp"
@@ -139,8 +141,22 @@ void requireInsideGrid(const NovelView& view, const GridMetadata& grid) {
 
 LightField loadDataset(const std::string& folder, LoadOptions options) {
     ProgressBar bar("loading " + folder);
-    options.progress = bar.callback();
-    return loadLightField(folder, options);
+    if (!lfa::looksLikeLfa(folder)) {
+        options.progress = bar.callback();
+        return loadLightField(folder, options);
+    }
+    // A cooked asset: every view decoded through the codec's ViewDecoder, then used like a folder.
+    if (options.flipColumns || options.flipRows) {
+        throw UsageError("--flip-columns and --flip-rows apply to folders; an .lfa stores its views in order");
+    }
+    if (options.spacingX || options.spacingY || options.fovX || options.d0) {
+        throw UsageError("camera overrides apply to folders; an .lfa carries its own camera metadata");
+    }
+    LightField lightField = cook::decodeLightField(lfa::Reader::open(folder), bar.callback());
+    if (options.focusRange) {
+        lightField.grid.focusRange = options.focusRange;
+    }
+    return lightField;
 }
 
 const char* methodName(FocusMethod method) {

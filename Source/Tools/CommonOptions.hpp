@@ -41,7 +41,8 @@ void requireInsideGrid(const NovelView& view, const GridMetadata& grid);
 // Every --view C,R given, in order (empty when none).
 std::vector<NovelView> readViews(const ParsedArguments& arguments);
 
-// Loads DATASET with a progress bar on stderr.
+// Loads DATASET (a light field folder, or an .lfa asset decoded view by view) with a progress bar on
+// stderr. For an .lfa only --range applies; the flips and camera overrides are usage errors.
 LightField loadDataset(const std::string& folder, LoadOptions options);
 
 const char* methodName(FocusMethod method);

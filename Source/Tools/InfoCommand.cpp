@@ -1,9 +1,11 @@
 // lightfield info: what the loader makes of a folder (grid, view size, metadata), for checking a
-// dataset's flips and range before rendering it.
+// dataset's flips and range before rendering it; for an .lfa file, what the asset holds (LfaInfo).
+#include "Asset/Lfa/LfaReader.hpp"
 #include "Asset/LightFieldLoader.hpp"
 #include "Asset/ViewNaming.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
+#include "Tools/LfaInfo.hpp"
 #include "Tools/ValueParsing.hpp"
 
 #include <cmath>
@@ -17,9 +19,13 @@ namespace {
 ArgumentParser infoParser() {
     ArgumentParser parser("lightfield info", "DATASET [options]",
                           "Loads a light field folder and prints its grid, view size and metadata after the\n"
-                          "folder's lightfield.json / parameters.cfg and the overrides given here.");
-    parser.positional("DATASET", "light field folder (see docs/datasets.md)");
+                          "folder's lightfield.json / parameters.cfg and the overrides given here. For an\n"
+                          ".lfa asset: its format version, metadata, codec, sizes, per-view packet sizes\n"
+                          "and the memory playback needs.");
+    parser.positional("DATASET", "light field folder (see docs/datasets.md) or .lfa asset");
     addDatasetOptions(parser);
+    parser.section("asset").option("cache-mib", "M", "the view cache budget the playback memory line assumes "
+                                                     "(default 64)");
     return parser;
 }
 
@@ -37,6 +43,11 @@ int runInfo(std::span<const std::string> arguments) {
         return 0;
     }
     const std::string folder = parsed.positionals[0];
+    if (lfa::looksLikeLfa(folder)) {
+        const auto cache = parsed.value("cache-mib");
+        printLfaInfo(folder, cache ? parseFloat("cache-mib", *cache, 0.0f, 65536.0f) : 64.0f);
+        return 0;
+    }
     const LightField lightField = loadDataset(folder, readLoadOptions(parsed));
     const GridMetadata& g = lightField.grid;
     const DetectedViews detected = detectViews(folder);

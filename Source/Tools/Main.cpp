@@ -21,8 +21,12 @@ constexpr const char* kUsage =
     "  render DATASET --view C,R --out DIR   render novel views and their focus maps\n"
     "  eval DATASET --stride K               measure view synthesis with the stride-K protocol\n"
     "  synth OUT --scene plane|layered       write a synthetic light field folder\n"
-    "  info DATASET                          print a light field folder's grid and metadata\n"
+    "  info DATASET                          print a light field folder's or an .lfa's metadata\n"
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
+    "  cook IN OUT.lfa [--codec vp9|hevc]    encode a light field folder into an .lfa asset\n"
+    "  extract FILE.lfa --view C,R OUT.png   decode one view of an .lfa asset\n"
+    "\n"
+    "DATASET is a light field folder or an .lfa asset.\n"
     "\n"
     "Run 'lightfield <command> --help' for a command's options. Exit status: 0 success,\n"
     "1 error, 2 bad usage.\n";
@@ -70,8 +74,14 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "compare") {
         return lf::tools::runCompare(rest);
     }
+    if (command == "cook") {
+        return lf::tools::runCook(rest);
+    }
+    if (command == "extract") {
+        return lf::tools::runExtract(rest);
+    }
     throw lf::tools::UsageError("unknown command '" + command +
-                                "' (commands: render, eval, synth, info, compare)");
+                                "' (commands: render, eval, synth, info, compare, cook, extract)");
 }
 
 } // namespace

@@ -69,6 +69,16 @@ std::pair<float, float> parseFloatPair(const std::string& option, const std::str
     return {a, b};
 }
 
+std::pair<int, int> parseViewIndex(const std::string& option, const std::string& text) {
+    const std::vector<std::string> parts = split(text, ',');
+    long long a = 0, b = 0;
+    if (parts.size() != 2 || !parseWhole(parts[0], a) || !parseWhole(parts[1], b) || a < 0 || b < 0 ||
+        a > 1000000 || b > 1000000) {
+        bad(option, text, "a view C,R of two whole numbers, column then row");
+    }
+    return {int(a), int(b)};
+}
+
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int max) {
     const std::vector<std::string> parts = split(text, 'x');
     long long a = 0, b = 0;

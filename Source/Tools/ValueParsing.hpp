@@ -12,6 +12,8 @@ int parseInt(const std::string& option, const std::string& text, int min, int ma
 float parseFloat(const std::string& option, const std::string& text, float min, float max);
 // "A,B": two finite numbers, e.g. a grid position or a focus range.
 std::pair<float, float> parseFloatPair(const std::string& option, const std::string& text);
+// "C,R": a grid view, two whole numbers >= 0 (column, row); the grid check is the caller's.
+std::pair<int, int> parseViewIndex(const std::string& option, const std::string& text);
 // "AxB": two positive integers, each at most `max`, e.g. a grid or image size.
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int max);
 // "1", "1/2", "1/4" or "1/8": the focus-map resolution relative to the output; returns the divisor.

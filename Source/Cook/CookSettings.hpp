@@ -1,0 +1,24 @@
+#pragma once
+// What a cook does besides reading the light field: the codec settings and the optional focus maps.
+// `parametersText` is the one text form of the settings: stored in the .lfa metadata ("cooker
+// parameters") and compared by the build-time cook to decide whether to re-cook.
+#include "Codec/CodecTypes.hpp"
+
+#include <optional>
+#include <string>
+
+namespace lf::cook {
+
+struct CookSettings {
+    codec::EncodeSettings encode;
+    // Grid position of the single-I reference view (column, row); unset = the grid centre.
+    std::optional<std::pair<int, int>> reference;
+    bool focusMaps = false;  // store one focus map per grid cell (docs/asset-format.md)
+    int focusMapDivisor = 1; // their resolution: the view size / divisor (1, 2, 4 or 8)
+};
+
+// "codec=vp9 scheme=single-i crf=0 chroma=420 bit-depth=8 matrix=bt709 range=limited reference=centre
+// focus-maps=no": fixed order, every field, so equal settings give equal text.
+std::string parametersText(const CookSettings& settings);
+
+} // namespace lf::cook

@@ -1,0 +1,102 @@
+#include "Tools/LfaInfo.hpp"
+
+#include "Asset/Lfa/LfaReader.hpp"
+#include "Codec/CodecNames.hpp"
+#include "Codec/ViewCache.hpp"
+#include "Tools/ValueParsing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace lf::tools {
+
+namespace {
+
+double mib(std::uint64_t bytes) {
+    return double(bytes) / (1024.0 * 1024.0);
+}
+
+// Packet bytes per view laid out as the grid, plus the smallest, largest and mean P-frame.
+void printPacketTable(const lfa::Reader& reader) {
+    const GridMetadata& g = reader.metadata().grid;
+    std::vector<std::uint32_t> sizes(std::size_t(g.viewCount()), 0);
+    std::uint64_t predictedBytes = 0;
+    int predicted = 0;
+    for (const lfa::PacketEntry& e : reader.entries()) {
+        sizes[e.info.view] = e.size;
+        if (e.info.type == codec::FrameType::Predicted) {
+            predictedBytes += e.size;
+            ++predicted;
+        }
+    }
+    std::printf("packet bytes per view (rows top to bottom, * = intra):\n");
+    for (int row = 0; row < g.rows; ++row) {
+        std::printf("  ");
+        for (int column = 0; column < g.columns; ++column) {
+            const std::uint32_t view = std::uint32_t(row * g.columns + column);
+            const bool intra = std::any_of(reader.entries().begin(), reader.entries().end(), [&](const auto& e) {
+                return e.info.view == view && e.info.type == codec::FrameType::Intra;
+            });
+            std::printf(" %8u%s", sizes[view], intra ? "*" : " ");
+        }
+        std::printf("\n");
+    }
+    if (predicted > 0) {
+        std::printf("P packets    %d, mean %.0f bytes\n", predicted, double(predictedBytes) / predicted);
+    }
+}
+
+} // namespace
+
+void printLfaInfo(const std::string& path, double cacheMiB) {
+    const lfa::Reader reader = lfa::Reader::open(path);
+    const lfa::Metadata& m = reader.metadata();
+    const GridMetadata& g = m.grid;
+    const codec::StreamDescription& s = m.stream;
+    std::printf("asset        %s (.lfa %u.%u, %llu bytes)\n", path.c_str(), reader.majorVersion(),
+                reader.minorVersion(), (unsigned long long)reader.fileSize());
+    std::printf("grid         %d x %d views (%d), %u time frame(s)\n", g.columns, g.rows, g.viewCount(),
+                m.timeFrames);
+    std::printf("view size    %d x %d px\n", g.width, g.height);
+    std::printf("spacing      %g x %g m (row ratio %g)\n", g.spacingX, g.spacingY, g.rowRatio());
+    if (g.fovX > 0.0) {
+        std::printf("fov x        %g deg (fx %g px)\n", g.fovX * 180.0 / std::numbers::pi, g.focalLengthX());
+    } else {
+        std::printf("fov x        unknown\n");
+    }
+    std::printf("d0           %g px\n", g.d0);
+    if (g.focusRange) {
+        std::printf("focus range  %s .. %s px per column step\n", formatNumber(g.focusRange->min).c_str(),
+                    formatNumber(g.focusRange->max).c_str());
+    } else {
+        std::printf("focus range  none (renderers estimate it, Alg. 4)\n");
+    }
+    std::printf("codec        %s, %s, %s %d-bit, %s %s range, reference view %u (%u,%u)\n", codec::codecName(s.codec),
+                codec::schemeLabel(s.scheme, int(s.gopLength)).c_str(), codec::chromaName(s.chroma), s.bitDepth,
+                codec::matrixName(s.matrix), codec::rangeName(s.range), s.referenceView,
+                s.referenceView % std::uint32_t(g.columns), s.referenceView / std::uint32_t(g.columns));
+    std::printf("cooker       %s: %s\n", m.cookerVersion.c_str(), m.cookerParameters.c_str());
+    std::uint64_t packetBytes = 0;
+    for (const lfa::PacketEntry& e : reader.entries()) {
+        packetBytes += e.size;
+    }
+    std::printf("packets      %u, %llu bytes (%.2f MiB)\n", reader.packetCount(),
+                (unsigned long long)packetBytes, mib(packetBytes));
+    if (reader.hasFocusMaps()) {
+        std::printf("focus maps   %d cells of %d x %d float32\n", (g.columns - 1) * (g.rows - 1),
+                    reader.focusMapWidth(), reader.focusMapHeight());
+    } else {
+        std::printf("focus maps   none\n");
+    }
+    printPacketTable(reader);
+    const auto budget = std::size_t(cacheMiB * 1024.0 * 1024.0);
+    const codec::PlaybackMemory memory = codec::playbackMemory(s, std::uint32_t(g.viewCount()), budget);
+    std::printf("playback     %.1f MiB = reference %.1f + 5 views in flight %.1f + cache budget %.1f MiB; every "
+                "view decoded: %.1f MiB (YUV)\n",
+                mib(memory.total()), mib(memory.referenceBytes), mib(memory.inFlightBytes), mib(memory.cacheBudget),
+                mib(memory.allDecodedBytes));
+}
+
+} // namespace lf::tools

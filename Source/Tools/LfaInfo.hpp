@@ -1,0 +1,11 @@
+#pragma once
+// `lightfield info FILE.lfa`: what a cooked asset holds (format version, metadata, codec, section sizes,
+// per-view packet sizes, playback memory).
+#include <string>
+
+namespace lf::tools {
+
+// Prints the report to stdout; `cacheMiB` is the cache budget the memory line assumes.
+void printLfaInfo(const std::string& path, double cacheMiB);
+
+} // namespace lf::tools

@@ -1,0 +1,73 @@
+# lightfield_cook(): cook a light field folder into an .lfa asset at build time (docs/cli.md).
+#
+#   lightfield_cook(TARGET name INPUT folder OUTPUT file.lfa
+#                   [CODEC vp9|hevc] [SCHEME single-i|all-i|gop:N|one-gop] [CRF n] [REFERENCE C,R]
+#                   [FOCUS_MAPS] [FOCUS_MAP_SCALE 1|1/2|1/4|1/8] [OPTIONS extra cook arguments...]
+#                   [DEPENDS files or targets that produce the input...] [ALL])
+#
+# Re-cooks only when an input changes: the view files and sidecar found in INPUT at configure time, any
+# DEPENDS given (use it when INPUT is generated during the build), the cooking tool, and a stamp file
+# holding the settings, which is rewritten only when the settings change. The tool is the in-tree
+# `lightfield` target when there is one, else LIGHTFIELD_EXECUTABLE (found on PATH by default).
+function(lightfield_cook)
+    cmake_parse_arguments(ARG "FOCUS_MAPS;ALL" "TARGET;INPUT;OUTPUT;CODEC;SCHEME;CRF;REFERENCE;FOCUS_MAP_SCALE"
+                          "OPTIONS;DEPENDS" ${ARGN})
+    foreach(required TARGET INPUT OUTPUT)
+        if(NOT ARG_${required})
+            message(FATAL_ERROR "lightfield_cook: ${required} is required")
+        endif()
+    endforeach()
+    if(TARGET lightfield)
+        set(tool $<TARGET_FILE:lightfield>)
+        set(tool_dependency lightfield)
+    else()
+        if(NOT LIGHTFIELD_EXECUTABLE)
+            find_program(LIGHTFIELD_EXECUTABLE lightfield REQUIRED)
+        endif()
+        set(tool ${LIGHTFIELD_EXECUTABLE})
+        set(tool_dependency ${LIGHTFIELD_EXECUTABLE})
+    endif()
+
+    set(settings "")
+    if(ARG_CODEC)
+        list(APPEND settings --codec ${ARG_CODEC})
+    endif()
+    if(ARG_SCHEME)
+        list(APPEND settings --scheme ${ARG_SCHEME})
+    endif()
+    if(ARG_CRF)
+        list(APPEND settings --crf ${ARG_CRF})
+    endif()
+    if(ARG_REFERENCE)
+        list(APPEND settings --reference ${ARG_REFERENCE})
+    endif()
+    if(ARG_FOCUS_MAPS)
+        list(APPEND settings --focus-maps)
+    endif()
+    if(ARG_FOCUS_MAP_SCALE)
+        list(APPEND settings --focus-map-scale ${ARG_FOCUS_MAP_SCALE})
+    endif()
+    list(APPEND settings ${ARG_OPTIONS})
+
+    # The stamp changes (and so triggers a re-cook) only when the settings do: file(CONFIGURE) leaves an
+    # unchanged file untouched.
+    set(stamp ${CMAKE_CURRENT_BINARY_DIR}/lightfield_cook/${ARG_TARGET}.settings)
+    string(REPLACE ";" " " settings_text "${settings}")
+    file(CONFIGURE OUTPUT ${stamp} CONTENT "input=${ARG_INPUT}\nsettings=${settings_text}\n" @ONLY)
+
+    file(GLOB inputs CONFIGURE_DEPENDS ${ARG_INPUT}/*.png ${ARG_INPUT}/*.jpg ${ARG_INPUT}/*.jpeg
+         ${ARG_INPUT}/*.PNG ${ARG_INPUT}/*.JPG ${ARG_INPUT}/lightfield.json ${ARG_INPUT}/parameters.cfg)
+    get_filename_component(output_dir ${ARG_OUTPUT} DIRECTORY)
+    add_custom_command(
+        OUTPUT ${ARG_OUTPUT}
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${output_dir}
+        COMMAND ${tool} cook ${ARG_INPUT} ${ARG_OUTPUT} ${settings}
+        DEPENDS ${inputs} ${ARG_DEPENDS} ${stamp} ${tool_dependency}
+        COMMENT "Cooking light field ${ARG_INPUT} -> ${ARG_OUTPUT}"
+        VERBATIM)
+    if(ARG_ALL)
+        add_custom_target(${ARG_TARGET} ALL DEPENDS ${ARG_OUTPUT})
+    else()
+        add_custom_target(${ARG_TARGET} DEPENDS ${ARG_OUTPUT})
+    endif()
+endfunction()
