@@ -12,8 +12,18 @@ endif()
 option(LF_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(LF_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(LF_BUILD_TOOLS "Build the lightfield command line" ON)
+option(LF_BUILD_FUZZERS "Build the libFuzzer targets with ASan/UBSan (clang; Tests/Fuzz, scripts/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
+if(LF_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "LF_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    # Every library the fuzz target links is instrumented: coverage for libFuzzer, and the sanitizers.
+    add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 include(cmake/LightFieldWarnings.cmake)
 include(cmake/LightFieldShaders.cmake)
 
@@ -33,6 +43,9 @@ endif()
 if(LF_BUILD_TESTS)
     enable_testing()
     add_subdirectory(Tests)
+endif()
+if(LF_BUILD_FUZZERS)
+    add_subdirectory(Tests/Fuzz)
 endif()
 
 include(cmake/LightFieldInstall.cmake)

@@ -1,0 +1,47 @@
+#pragma once
+// What the .lfa fuzz target feeds the reader and the decoder, shared with the seed generator so the seeds
+// are inputs of the same shape. The first byte picks the mode:
+//   even: the rest is a whole .lfa file (header, metadata, index, packets, focus maps);
+//   odd:  the second byte picks a packet of a real stream cooked at start-up, the rest replaces that
+//         packet's bytes. The file is then written with a valid CRC, so the decoder front end sees the
+//         bytes (with random files the CRC check stops almost every mutated packet first).
+#include "Asset/Lfa/LfaFormat.hpp"
+#include "Codec/Encoder.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace lf::fuzz {
+
+inline constexpr std::uint8_t kFileMode = 0;
+inline constexpr std::uint8_t kPacketMode = 1;
+
+// A small real stream: 3 x 2 views of 32 x 16 px with a moving gradient, VP9 single-I.
+inline lfa::Contents realContents() {
+    constexpr int columns = 3, rows = 2, width = 32, height = 16;
+    std::vector<ImageRGBA8> views;
+    for (int view = 0; view < columns * rows; ++view) {
+        ImageRGBA8 image(width, height);
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                std::uint8_t* p = image.pixel(x, y);
+                p[0] = std::uint8_t((x + view) * 8);
+                p[1] = std::uint8_t(y * 16);
+                p[2] = std::uint8_t(view * 40);
+            }
+        }
+        views.push_back(image);
+    }
+    codec::EncodedStream stream = codec::encodeViews(views, columns, rows, codec::EncodeSettings{});
+    lfa::Contents contents;
+    GridMetadata& grid = contents.metadata.grid;
+    grid.columns = columns;
+    grid.rows = rows;
+    grid.width = width;
+    grid.height = height;
+    contents.metadata.stream = stream.description;
+    contents.packets = std::move(stream.packets);
+    return contents;
+}
+
+} // namespace lf::fuzz

@@ -1,0 +1,47 @@
+// Writes the fuzz target's seed corpus into the folder given: valid .lfa files (synthetic packets with
+// and without focus maps, and a real VP9 stream) in file mode, and every real packet in packet mode.
+// Generated at build time, so no binary seeds are committed.
+#include "Asset/Lfa/LfaWriter.hpp"
+#include "Asset/LfaFixtures.hpp"
+#include "Core/ImageIO.hpp"
+#include "FuzzInputs.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+
+namespace {
+
+void writeSeed(const std::filesystem::path& folder, const std::string& name, std::uint8_t mode,
+               const std::vector<std::uint8_t>& body) {
+    std::vector<std::uint8_t> bytes{mode};
+    bytes.insert(bytes.end(), body.begin(), body.end());
+    lf::writeFileAtomically(folder / name, bytes);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: lf_fuzz_seeds FOLDER\n");
+        return 2;
+    }
+    try {
+        using namespace lf;
+        const std::filesystem::path folder = argv[1];
+        std::filesystem::create_directories(folder);
+        writeSeed(folder, "synthetic.lfa", fuzz::kFileMode, lfa::serialize(test::syntheticContents(3, 2)));
+        writeSeed(folder, "synthetic-maps.lfa", fuzz::kFileMode, lfa::serialize(test::syntheticContents(3, 3, true)));
+        const lfa::Contents real = fuzz::realContents();
+        writeSeed(folder, "real-vp9.lfa", fuzz::kFileMode, lfa::serialize(real));
+        for (std::size_t i = 0; i < real.packets.size(); ++i) {
+            std::vector<std::uint8_t> body{std::uint8_t(i)};
+            body.insert(body.end(), real.packets[i].bytes.begin(), real.packets[i].bytes.end());
+            writeSeed(folder, "packet-" + std::to_string(i), fuzz::kPacketMode, body);
+        }
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "lf_fuzz_seeds: %s\n", error.what());
+        return 1;
+    }
+    return 0;
+}
