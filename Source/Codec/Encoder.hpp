@@ -14,4 +14,13 @@ namespace lf::codec {
 EncodedStream encodeViews(const std::vector<ImageRGBA8>& views, int columns, int rows,
                           const EncodeSettings& settings, const ProgressCallback& progress = {});
 
+// The quality used for crf = 0 (docs/codec.md).
+inline constexpr int kDefaultVp9Crf = 32;
+inline constexpr int kDefaultHevcCrf = 28;
+int resolvedCrf(const EncodeSettings& settings);
+
+// The view encodeViews uses as the single-I reference when none is chosen: the grid centre
+// (column columns / 2, row rows / 2), in view order.
+uint32_t defaultReferenceView(int columns, int rows);
+
 } // namespace lf::codec

@@ -1,0 +1,31 @@
+# Codec: FFmpeg encode/decode of a grid's views with the single-I-frame scheme and the comparison
+# schemes (DESIGN §4, docs/codec.md). Depends on Core only; FFmpeg (libavcodec, libavutil) comes from
+# pkg-config. The HEVC bitstream patcher that makes random access work with FFmpeg's decoder lives in
+# the Hevc*.cpp files; the GPU YUV -> RGB pass is in lf_codec_gpu (it also needs the Gpu module).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavutil)
+pkg_check_modules(VPX REQUIRED IMPORTED_TARGET vpx) # vp8cx.h: the per-frame no-update flags
+
+add_library(lf_codec STATIC
+    CodecTypes.hpp CodecTypes.cpp
+    CodecNames.hpp CodecNames.cpp
+    YuvConversion.hpp YuvConversion.cpp
+    BitReader.hpp BitReader.cpp
+    BitWriter.hpp BitWriter.cpp
+    HevcNal.hpp HevcNal.cpp
+    HevcParameterSets.hpp HevcParameterSets.cpp
+    HevcSingleIPatcher.hpp HevcSingleIPatcher.cpp
+    FfmpegSupport.hpp FfmpegSupport.cpp
+    EncoderSession.hpp EncoderSession.cpp
+    Encoder.hpp Encoder.cpp
+    DecoderSession.hpp DecoderSession.cpp
+    ViewDecoder.hpp ViewDecoder.cpp
+)
+add_library(LightField::Codec ALIAS lf_codec)
+target_link_libraries(lf_codec PUBLIC lf_core PRIVATE PkgConfig::FFMPEG PkgConfig::VPX)
+lf_set_warnings(lf_codec)
+
+# Planes (not RGB) are uploaded and converted on the GPU (Shaders/yuv_to_rgb.comp).
+add_library(lf_codec_gpu STATIC GpuYuvToRgb.hpp GpuYuvToRgb.cpp)
+add_library(LightField::CodecGpu ALIAS lf_codec_gpu)
+target_link_libraries(lf_codec_gpu PUBLIC lf_codec lf_gpu lf_shaders)
+lf_set_warnings(lf_codec_gpu)

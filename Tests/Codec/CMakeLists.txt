@@ -1,0 +1,7 @@
+# Codec tests on a small synthetic grid (5 x 5 views of 64 x 64 px): bit-level HEVC pieces, colour
+# conversion, encoder determinism, random access bit-exact to sequential decoding, bad packets, and the
+# GPU YUV -> RGB pass against the CPU reference (lavapipe, validation on).
+lf_add_test(lf_tests_codec
+    SOURCES CodecFixtures.hpp BitstreamTests.cpp YuvConversionTests.cpp EncoderTests.cpp RandomAccessTests.cpp
+            DecoderErrorTests.cpp GpuYuvToRgbTests.cpp
+    LIBRARIES lf_codec lf_codec_gpu lf_asset)
