@@ -152,8 +152,8 @@ PlaybackMemory playbackMemory(const StreamDescription& stream, std::uint32_t vie
     // Single-I keeps its one reference decoded; a GOP decoder keeps the previous picture; all-intra none.
     memory.referenceBytes = stream.scheme == Scheme::AllIntra ? 0 : memory.frameBytes;
     memory.inFlightBytes = std::size_t(std::max(viewsInFlight, 0)) * memory.frameBytes;
-    memory.cacheBudget = cacheBudget;
     memory.allDecodedBytes = std::size_t(viewCount) * memory.frameBytes;
+    memory.cacheBudget = std::min(cacheBudget, memory.allDecodedBytes); // more is never used
     return memory;
 }
 

@@ -91,7 +91,7 @@ struct PlaybackMemory {
     std::size_t frameBytes = 0;     // one decoded view
     std::size_t referenceBytes = 0; // the decoder's kept reference picture(s)
     std::size_t inFlightBytes = 0;  // views being decoded or held by the renderer
-    std::size_t cacheBudget = 0;
+    std::size_t cacheBudget = 0;    // the budget, at most every view (a cache never holds more)
     std::size_t total() const { return referenceBytes + inFlightBytes + cacheBudget; }
     std::size_t allDecodedBytes = 0; // every view decoded
 };

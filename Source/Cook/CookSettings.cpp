@@ -12,8 +12,8 @@ std::string parametersText(const CookSettings& s) {
     return concat("codec=", codec::codecName(e.codec), " scheme=", codec::schemeLabel(e.scheme, e.gopLength),
                   " crf=", e.crf, " chroma=", codec::chromaName(e.chroma), " bit-depth=", e.bitDepth,
                   " matrix=", codec::matrixName(e.matrix), " range=", codec::rangeName(e.range),
-                  " reference=", reference, " focus-maps=",
-                  s.focusMaps ? concat("1/", s.focusMapDivisor) : std::string("no"));
+                  " reference=", reference,
+                  " focus-maps=", s.focusMaps ? concat("1/", s.focusMapDivisor) : std::string("no"));
 }
 
 } // namespace lf::cook

@@ -14,7 +14,9 @@ ProgressCallback stage(const CookProgress& progress, const char* name) {
     if (!progress) {
         return {};
     }
-    return [progress, name](int done, int total) { progress(name, done, total); };
+    return [progress, name](int done, int total) {
+        progress(name, done, total);
+    };
 }
 
 codec::EncodeSettings encodeSettingsFor(const GridMetadata& grid, const CookSettings& settings) {
@@ -22,7 +24,8 @@ codec::EncodeSettings encodeSettingsFor(const GridMetadata& grid, const CookSett
     if (settings.reference) {
         const auto [column, row] = *settings.reference;
         if (column < 0 || row < 0 || column >= grid.columns || row >= grid.rows) {
-            fail("reference view ", column, ",", row, " is outside the ", grid.columns, " x ", grid.rows, " grid");
+            fail("reference view ", column, ",", row, " is outside the ", grid.columns, " x ", grid.rows,
+                 " grid");
         }
         encode.referenceView = row * grid.columns + column;
     }
@@ -64,8 +67,9 @@ lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor, const
 lfa::Contents cookContents(const LightField& lightField, const CookSettings& settings,
                            const CookProgress& progress) {
     const GridMetadata& grid = lightField.grid;
-    codec::EncodedStream stream = codec::encodeViews(lightField.views, grid.columns, grid.rows,
-                                                     encodeSettingsFor(grid, settings), stage(progress, "encoding"));
+    codec::EncodedStream stream =
+        codec::encodeViews(lightField.views, grid.columns, grid.rows, encodeSettingsFor(grid, settings),
+                           stage(progress, "encoding"));
     lfa::Contents contents;
     contents.metadata.grid = grid;
     // The loader has already reordered flipped sources: the file records the DESIGN order only.
@@ -76,7 +80,8 @@ lfa::Contents cookContents(const LightField& lightField, const CookSettings& set
     contents.metadata.cookerParameters = parametersText(settings);
     contents.packets = std::move(stream.packets);
     if (settings.focusMaps) {
-        contents.focusMaps = computeFocusMaps(lightField, settings.focusMapDivisor, stage(progress, "focus maps"));
+        contents.focusMaps =
+            computeFocusMaps(lightField, settings.focusMapDivisor, stage(progress, "focus maps"));
     }
     return contents;
 }

@@ -20,7 +20,8 @@ lfa::Contents cookContents(const LightField& lightField, const CookSettings& set
 
 // One focus map per grid cell: the novel view at (c + 0.5, r + 0.5) rendered with default focus
 // settings (and `divisor` as the map resolution) by the CPU reference renderer.
-lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor, const ProgressCallback& progress = {});
+lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor,
+                                const ProgressCallback& progress = {});
 
 struct CookResult {
     std::uint64_t fileBytes = 0;

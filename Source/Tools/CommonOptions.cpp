@@ -147,7 +147,8 @@ LightField loadDataset(const std::string& folder, LoadOptions options) {
     }
     // A cooked asset: every view decoded through the codec's ViewDecoder, then used like a folder.
     if (options.flipColumns || options.flipRows) {
-        throw UsageError("--flip-columns and --flip-rows apply to folders; an .lfa stores its views in order");
+        throw UsageError(
+            "--flip-columns and --flip-rows apply to folders; an .lfa stores its views in order");
     }
     if (options.spacingX || options.spacingY || options.fovX || options.d0) {
         throw UsageError("camera overrides apply to folders; an .lfa carries its own camera metadata");

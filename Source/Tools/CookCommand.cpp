@@ -60,7 +60,8 @@ cook::CookSettings readCookSettings(const ParsedArguments& parsed) {
     cook::CookSettings settings;
     codec::EncodeSettings& e = settings.encode;
     if (const auto text = parsed.value("codec")) {
-        e.codec = parseChoice("codec", *text, "vp9|hevc") == 0 ? codec::VideoCodec::Vp9 : codec::VideoCodec::Hevc;
+        e.codec =
+            parseChoice("codec", *text, "vp9|hevc") == 0 ? codec::VideoCodec::Vp9 : codec::VideoCodec::Hevc;
     }
     if (const auto text = parsed.value("scheme")) {
         e.scheme = readScheme(*text, e.gopLength);

@@ -24,8 +24,9 @@ ArgumentParser infoParser() {
                           "and the memory playback needs.");
     parser.positional("DATASET", "light field folder (see docs/datasets.md) or .lfa asset");
     addDatasetOptions(parser);
-    parser.section("asset").option("cache-mib", "M", "the view cache budget the playback memory line assumes "
-                                                     "(default 64)");
+    parser.section("asset").option("cache-mib", "M",
+                                   "the view cache budget the playback memory line assumes "
+                                   "(default 64)");
     return parser;
 }
 

@@ -36,9 +36,10 @@ void printPacketTable(const lfa::Reader& reader) {
         std::printf("  ");
         for (int column = 0; column < g.columns; ++column) {
             const std::uint32_t view = std::uint32_t(row * g.columns + column);
-            const bool intra = std::any_of(reader.entries().begin(), reader.entries().end(), [&](const auto& e) {
-                return e.info.view == view && e.info.type == codec::FrameType::Intra;
-            });
+            const bool intra =
+                std::any_of(reader.entries().begin(), reader.entries().end(), [&](const auto& e) {
+                    return e.info.view == view && e.info.type == codec::FrameType::Intra;
+                });
             std::printf(" %8u%s", sizes[view], intra ? "*" : " ");
         }
         std::printf("\n");
@@ -73,10 +74,11 @@ void printLfaInfo(const std::string& path, double cacheMiB) {
     } else {
         std::printf("focus range  none (renderers estimate it, Alg. 4)\n");
     }
-    std::printf("codec        %s, %s, %s %d-bit, %s %s range, reference view %u (%u,%u)\n", codec::codecName(s.codec),
-                codec::schemeLabel(s.scheme, int(s.gopLength)).c_str(), codec::chromaName(s.chroma), s.bitDepth,
-                codec::matrixName(s.matrix), codec::rangeName(s.range), s.referenceView,
-                s.referenceView % std::uint32_t(g.columns), s.referenceView / std::uint32_t(g.columns));
+    std::printf("codec        %s, %s, %s %d-bit, %s %s range, reference view %u (%u,%u)\n",
+                codec::codecName(s.codec), codec::schemeLabel(s.scheme, int(s.gopLength)).c_str(),
+                codec::chromaName(s.chroma), s.bitDepth, codec::matrixName(s.matrix),
+                codec::rangeName(s.range), s.referenceView, s.referenceView % std::uint32_t(g.columns),
+                s.referenceView / std::uint32_t(g.columns));
     std::printf("cooker       %s: %s\n", m.cookerVersion.c_str(), m.cookerParameters.c_str());
     std::uint64_t packetBytes = 0;
     for (const lfa::PacketEntry& e : reader.entries()) {
@@ -93,10 +95,11 @@ void printLfaInfo(const std::string& path, double cacheMiB) {
     printPacketTable(reader);
     const auto budget = std::size_t(cacheMiB * 1024.0 * 1024.0);
     const codec::PlaybackMemory memory = codec::playbackMemory(s, std::uint32_t(g.viewCount()), budget);
-    std::printf("playback     %.1f MiB = reference %.1f + 5 views in flight %.1f + cache budget %.1f MiB; every "
-                "view decoded: %.1f MiB (YUV)\n",
-                mib(memory.total()), mib(memory.referenceBytes), mib(memory.inFlightBytes), mib(memory.cacheBudget),
-                mib(memory.allDecodedBytes));
+    std::printf(
+        "playback     %.1f MiB = reference %.1f + 5 views in flight %.1f + cache budget %.1f MiB; every "
+        "view decoded: %.1f MiB (YUV)\n",
+        mib(memory.total()), mib(memory.referenceBytes), mib(memory.inFlightBytes), mib(memory.cacheBudget),
+        mib(memory.allDecodedBytes));
 }
 
 } // namespace lf::tools

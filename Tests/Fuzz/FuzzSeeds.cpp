@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
         const std::filesystem::path folder = argv[1];
         std::filesystem::create_directories(folder);
         writeSeed(folder, "synthetic.lfa", fuzz::kFileMode, lfa::serialize(test::syntheticContents(3, 2)));
-        writeSeed(folder, "synthetic-maps.lfa", fuzz::kFileMode, lfa::serialize(test::syntheticContents(3, 3, true)));
+        writeSeed(folder, "synthetic-maps.lfa", fuzz::kFileMode,
+                  lfa::serialize(test::syntheticContents(3, 3, true)));
         const lfa::Contents real = fuzz::realContents();
         writeSeed(folder, "real-vp9.lfa", fuzz::kFileMode, lfa::serialize(real));
         for (std::size_t i = 0; i < real.packets.size(); ++i) {

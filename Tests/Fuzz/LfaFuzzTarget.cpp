@@ -20,11 +20,13 @@ constexpr std::uint32_t kMaxDecodes = 4;
 void decodeSome(const lfa::Reader& reader) {
     const std::vector<codec::PacketInfo> infos = reader.packetInfos();
     codec::ViewDecoder decoder(reader.metadata().stream, infos, reader.fetcher());
-    const std::uint32_t views = std::min<std::uint32_t>(std::uint32_t(reader.metadata().grid.viewCount()), kMaxDecodes);
+    const std::uint32_t views =
+        std::min<std::uint32_t>(std::uint32_t(reader.metadata().grid.viewCount()), kMaxDecodes);
     for (std::uint32_t view = 0; view < views; ++view) {
         try {
             const codec::YuvFrame frame = decoder.decode(view);
-            if (frame.width != reader.metadata().grid.width || frame.height != reader.metadata().grid.height) {
+            if (frame.width != reader.metadata().grid.width ||
+                frame.height != reader.metadata().grid.height) {
                 __builtin_trap(); // a decoder must not return a frame of another size than promised
             }
         } catch (const Error&) {
@@ -54,7 +56,8 @@ void readEverything(const lfa::Reader& reader) {
 }
 
 void fileMode(const std::uint8_t* data, std::size_t size) {
-    const lfa::Reader reader = lfa::Reader::fromBytes(std::vector<std::uint8_t>(data, data + size), "fuzz.lfa");
+    const lfa::Reader reader =
+        lfa::Reader::fromBytes(std::vector<std::uint8_t>(data, data + size), "fuzz.lfa");
     readEverything(reader);
 }
 

@@ -1,0 +1,110 @@
+// lightfield cook, info, extract, and render/eval on an .lfa, run as a user runs them.
+#include "Asset/Lfa/LfaReader.hpp"
+#include "Asset/LightFieldWriter.hpp"
+#include "Asset/SyntheticScene.hpp"
+#include "Core/ImageIO.hpp"
+#include "Core/Metrics.hpp"
+#include "Core/TestFiles.hpp"
+#include "Tools/ToolRunner.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace lf;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::filesystem::path cookedAsset(const std::filesystem::path& root,
+                                  const std::vector<std::string>& options = {}) {
+    GridMetadata grid;
+    grid.columns = grid.rows = 3;
+    grid.width = grid.height = 32;
+    writeLightFieldFolder(root / "lf", makeSyntheticLightField(layeredScene(32, 32), grid));
+    std::vector<std::string> arguments{"cook", (root / "lf").string(), (root / "lf.lfa").string()};
+    arguments.insert(arguments.end(), options.begin(), options.end());
+    const auto run = test::runTool(arguments, root);
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    CHECK_THAT(run.out, Contains("wrote") && Contains("settings: codec="));
+    return root / "lf.lfa";
+}
+
+} // namespace
+
+TEST_CASE("lightfield cook writes an asset that info describes", "[tools][cook]") {
+    const auto root = test::freshFolder("cli-cook-info");
+    const auto asset = cookedAsset(root, {"--codec", "hevc", "--scheme", "gop:4", "--crf", "30",
+                                          "--reference", "0,0", "--focus-maps", "--focus-map-scale", "1/4"});
+    const lfa::Reader reader = lfa::Reader::open(asset);
+    CHECK(reader.metadata().stream.codec == codec::VideoCodec::Hevc);
+    CHECK(reader.metadata().stream.scheme == codec::Scheme::Gop);
+    CHECK(reader.metadata().stream.gopLength == 4);
+    CHECK(reader.focusMapWidth() == 8);
+    const auto run = test::runTool({"info", asset.string()}, root);
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    CHECK_THAT(run.out, Contains(".lfa 1.0") && Contains("3 x 3 views") && Contains("hevc, gop-4") &&
+                            Contains("crf=30") && Contains("packet bytes per view") &&
+                            Contains("focus maps   4 cells of 8 x 8") && Contains("every view decoded"));
+    // Folders keep working.
+    CHECK(test::runTool({"info", (root / "lf").string()}, root).status == 0);
+}
+
+TEST_CASE("lightfield extract decodes one view to a PNG", "[tools][cook]") {
+    const auto root = test::freshFolder("cli-extract");
+    const auto asset = cookedAsset(root);
+    const auto out = root / "view.png";
+    const auto run = test::runTool({"extract", asset.string(), "--view", "2,1", out.string()}, root);
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    const ImageRGBA8 view = loadImage(out);
+    CHECK(view.width == 32);
+    CHECK(view.height == 32);
+    const ImageRGBA8 original = loadImage(root / "lf" / "1_2.png");
+    CHECK(psnr(toFloat(view), toFloat(original)) > 28.0);
+
+    const auto outside = test::runTool({"extract", asset.string(), "--view", "3,0", out.string()}, root);
+    CHECK(outside.status == 1);
+    CHECK(outside.errorLines() == 1);
+    CHECK_THAT(outside.err, Contains("view 3,0 is outside the 3 x 3 grid"));
+}
+
+TEST_CASE("lightfield render and eval accept an .lfa as their dataset", "[tools][cook]") {
+    const auto root = test::freshFolder("cli-render-lfa");
+    const auto asset = cookedAsset(root);
+    const auto render = test::runTool({"render", asset.string(), "--view", "0.5,0.5", "--out",
+                                       (root / "out").string(), "--backend", "cpu", "--hypotheses", "8"},
+                                      root);
+    INFO(render.err);
+    REQUIRE(render.status == 0);
+    CHECK(std::filesystem::exists(root / "out" / "view_0.5_0.5.png"));
+    const auto eval = test::runTool(
+        {"eval", asset.string(), "--stride", "2", "--backend", "cpu", "--hypotheses", "8"}, root);
+    INFO(eval.err);
+    CHECK(eval.status == 0);
+    CHECK_THAT(eval.out, Contains("mean"));
+    const auto flipped = test::runTool(
+        {"render", asset.string(), "--view", "1,1", "--out", (root / "out").string(), "--flip-rows"}, root);
+    CHECK(flipped.status == 2);
+    CHECK_THAT(flipped.err, Contains("an .lfa stores its views in order"));
+}
+
+TEST_CASE("lightfield cook and info give one clear error line for bad input", "[tools][cook]") {
+    const auto root = test::freshFolder("cli-cook-errors");
+    const auto asset = cookedAsset(root);
+    auto bytes = test::readBytes(asset);
+    bytes[100] ^= 0xff; // inside the header
+    test::writeBytes(root / "bad.lfa", bytes);
+    const auto bad = test::runTool({"info", (root / "bad.lfa").string()}, root);
+    CHECK(bad.status == 1);
+    CHECK(bad.errorLines() == 1);
+    CHECK_THAT(bad.err, Contains("bad.lfa: header checksum mismatch"));
+    const auto scheme =
+        test::runTool({"cook", (root / "lf").string(), (root / "x.lfa").string(), "--scheme", "gop"}, root);
+    CHECK(scheme.status == 2);
+    CHECK_THAT(scheme.err, Contains("--scheme expects single-i, all-i, gop:N or one-gop"));
+    const auto missing = test::runTool({"cook", (root / "nope").string(), (root / "x.lfa").string()}, root);
+    CHECK(missing.status == 1);
+    CHECK(missing.errorLines() == 1);
+    CHECK_FALSE(std::filesystem::exists(root / "x.lfa"));
+}
