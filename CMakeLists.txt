@@ -23,6 +23,9 @@ if(LF_BUILD_FUZZERS)
     add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all
                         -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
+    # The libFuzzer convention: the .lfa reader then accepts any checksum, so mutations reach the checks
+    # behind the CRCs and the decoder (Source/Asset/Lfa/LfaCompression.hpp). Never set in a release build.
+    add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 endif()
 include(cmake/LightFieldWarnings.cmake)
 include(cmake/LightFieldShaders.cmake)

@@ -5,6 +5,7 @@
 # Usage: bash scripts/fuzz.sh [seconds (default 60)] [build-dir (default build-fuzz)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root="$(pwd)"
 seconds="${1:-60}"
 build="${2:-build-fuzz}"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
@@ -15,4 +16,6 @@ mkdir -p "$corpus"
 cd "$build/Tests/Fuzz"
 # New inputs go to corpus/ (kept between runs); seeds/ is read only. -timeout: one input taking longer is
 # a finding; -rss_limit_mb bounds memory like the reader's limits promise.
+# lsan.supp: leaks inside x265 itself (see the file).
+export LSAN_OPTIONS="suppressions=$root/Tests/Fuzz/lsan.supp"
 ./lf_fuzz_lfa -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 corpus seeds

@@ -15,7 +15,8 @@ lf_set_warnings(lf_fuzz_seeds)
 set(LF_FUZZ_SEEDS ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 add_custom_command(
     OUTPUT ${LF_FUZZ_SEEDS}/real-vp9.lfa
-    COMMAND lf_fuzz_seeds ${LF_FUZZ_SEEDS}
+    COMMAND ${CMAKE_COMMAND} -E env LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp
+            $<TARGET_FILE:lf_fuzz_seeds> ${LF_FUZZ_SEEDS}
     DEPENDS lf_fuzz_seeds
     COMMENT "Generating the .lfa fuzz seed corpus"
     VERBATIM)

@@ -2,9 +2,11 @@
 // What the .lfa fuzz target feeds the reader and the decoder, shared with the seed generator so the seeds
 // are inputs of the same shape. The first byte picks the mode:
 //   even: the rest is a whole .lfa file (header, metadata, index, packets, focus maps);
-//   odd:  the second byte picks a packet of a real stream cooked at start-up, the rest replaces that
-//         packet's bytes. The file is then written with a valid CRC, so the decoder front end sees the
-//         bytes (with random files the CRC check stops almost every mutated packet first).
+//   odd:  the second byte picks a real stream cooked at start-up (bit 7: HEVC, else VP9) and one of its
+//         packets (the low bits); the rest replaces that packet's bytes, so the decoder front end gets
+//         mutated packets of a stream it otherwise accepts.
+// The fuzz build accepts every checksum (FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION), so in file mode too
+// the mutations reach the metadata and index checks and the decoder.
 #include "Asset/Lfa/LfaFormat.hpp"
 #include "Codec/Encoder.hpp"
 
@@ -16,8 +18,8 @@ namespace lf::fuzz {
 inline constexpr std::uint8_t kFileMode = 0;
 inline constexpr std::uint8_t kPacketMode = 1;
 
-// A small real stream: 3 x 2 views of 32 x 16 px with a moving gradient, VP9 single-I.
-inline lfa::Contents realContents() {
+// A small real stream: 3 x 2 views of 32 x 16 px with a moving gradient, single-I.
+inline lfa::Contents realContents(codec::VideoCodec videoCodec) {
     constexpr int columns = 3, rows = 2, width = 32, height = 16;
     std::vector<ImageRGBA8> views;
     for (int view = 0; view < columns * rows; ++view) {
@@ -32,7 +34,9 @@ inline lfa::Contents realContents() {
         }
         views.push_back(image);
     }
-    codec::EncodedStream stream = codec::encodeViews(views, columns, rows, codec::EncodeSettings{});
+    codec::EncodeSettings settings;
+    settings.codec = videoCodec;
+    codec::EncodedStream stream = codec::encodeViews(views, columns, rows, settings);
     lfa::Contents contents;
     GridMetadata& grid = contents.metadata.grid;
     grid.columns = columns;

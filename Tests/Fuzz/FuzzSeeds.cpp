@@ -33,12 +33,16 @@ int main(int argc, char** argv) {
         writeSeed(folder, "synthetic.lfa", fuzz::kFileMode, lfa::serialize(test::syntheticContents(3, 2)));
         writeSeed(folder, "synthetic-maps.lfa", fuzz::kFileMode,
                   lfa::serialize(test::syntheticContents(3, 3, true)));
-        const lfa::Contents real = fuzz::realContents();
-        writeSeed(folder, "real-vp9.lfa", fuzz::kFileMode, lfa::serialize(real));
-        for (std::size_t i = 0; i < real.packets.size(); ++i) {
-            std::vector<std::uint8_t> body{std::uint8_t(i)};
-            body.insert(body.end(), real.packets[i].bytes.begin(), real.packets[i].bytes.end());
-            writeSeed(folder, "packet-" + std::to_string(i), fuzz::kPacketMode, body);
+        for (const auto videoCodec : {codec::VideoCodec::Vp9, codec::VideoCodec::Hevc}) {
+            const bool isHevc = videoCodec == codec::VideoCodec::Hevc;
+            const std::string name = isHevc ? "hevc" : "vp9";
+            const lfa::Contents real = fuzz::realContents(videoCodec);
+            writeSeed(folder, "real-" + name + ".lfa", fuzz::kFileMode, lfa::serialize(real));
+            for (std::size_t i = 0; i < real.packets.size(); ++i) {
+                std::vector<std::uint8_t> body{std::uint8_t(i | (isHevc ? 0x80u : 0u))};
+                body.insert(body.end(), real.packets[i].bytes.begin(), real.packets[i].bytes.end());
+                writeSeed(folder, "packet-" + name + "-" + std::to_string(i), fuzz::kPacketMode, body);
+            }
         }
     } catch (const std::exception& error) {
         std::fprintf(stderr, "lf_fuzz_seeds: %s\n", error.what());

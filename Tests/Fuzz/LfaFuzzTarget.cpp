@@ -62,12 +62,13 @@ void fileMode(const std::uint8_t* data, std::size_t size) {
 }
 
 void packetMode(const std::uint8_t* data, std::size_t size) {
-    static const lfa::Contents real = fuzz::realContents();
+    static const lfa::Contents vp9 = fuzz::realContents(codec::VideoCodec::Vp9);
+    static const lfa::Contents hevc = fuzz::realContents(codec::VideoCodec::Hevc);
     if (size < 1) {
         return;
     }
-    lfa::Contents contents = real;
-    codec::EncodedPacket& packet = contents.packets[data[0] % contents.packets.size()];
+    lfa::Contents contents = (data[0] & 0x80) != 0 ? hevc : vp9;
+    codec::EncodedPacket& packet = contents.packets[(data[0] & 0x7f) % contents.packets.size()];
     packet.bytes.assign(data + 1, data + size);
     if (packet.bytes.empty()) {
         return;

@@ -10,6 +10,19 @@ namespace lf::lfa {
 
 std::uint32_t crc32(std::span<const std::uint8_t> bytes);
 
+// The reader's checksum test. A fuzzing build (FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION, the libFuzzer
+// convention) accepts every checksum, so the fuzzer's mutations reach the validation behind the CRCs and
+// the decoder; that validation must hold on its own.
+inline bool checksumMatches(std::span<const std::uint8_t> bytes, std::uint32_t expected) {
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+    static_cast<void>(bytes);
+    static_cast<void>(expected);
+    return true;
+#else
+    return crc32(bytes) == expected;
+#endif
+}
+
 // Level 9, so the same input always gives the same bytes (zlib is deterministic for a given level).
 std::vector<std::uint8_t> deflate(std::span<const std::uint8_t> bytes);
 

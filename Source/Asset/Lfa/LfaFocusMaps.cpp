@@ -74,7 +74,7 @@ FocusMapTable decodeFocusMapTable(std::span<const std::uint8_t> table, std::uint
         std::vector<std::uint8_t> zeroed(table.begin(), table.end());
         std::fill_n(zeroed.begin() + kTableCrcOffset, 4, 0);
         ByteReader crcField(table.subspan(kTableCrcOffset, 4), in.block());
-        if (crc32(zeroed) != crcField.u32("table CRC")) {
+        if (!checksumMatches(zeroed, crcField.u32("table CRC"))) {
             fail(in.block(), ": table checksum mismatch (the focus-map table is corrupt)");
         }
     }

@@ -89,7 +89,7 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     const std::uint32_t storedCrc = in.u32("header CRC");
     std::vector<std::uint8_t> zeroed(bytes.begin(), bytes.begin() + h.headerSize);
     std::fill_n(zeroed.begin() + kHeaderCrcOffset, 4, 0);
-    if (crc32(zeroed) != storedCrc) {
+    if (!checksumMatches(zeroed, storedCrc)) {
         fail(name, ": header checksum mismatch (the header is corrupt)");
     }
     h.flags = in.u32("flags");

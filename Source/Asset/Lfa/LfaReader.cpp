@@ -25,7 +25,7 @@ namespace {
 std::vector<std::uint8_t> verifiedBlock(const ByteSource& source, const std::string& name, const char* what,
                                         std::uint64_t offset, std::uint32_t size, std::uint32_t crc) {
     std::vector<std::uint8_t> bytes = source.read(offset, size, what);
-    if (crc32(bytes) != crc) {
+    if (!checksumMatches(bytes, crc)) {
         fail(name, ": ", what, " checksum mismatch (the ", what, " is corrupt)");
     }
     return bytes;
@@ -70,7 +70,7 @@ std::vector<std::uint8_t> readPacket(const Reader::State& state, std::uint32_t i
     const PacketEntry& e = state.entries[index];
     const std::string what = concat("packet ", index, " (view ", e.info.view, ")");
     std::vector<std::uint8_t> bytes = state.source->read(state.header.packetsOffset + e.offset, e.size, what);
-    if (crc32(bytes) != e.crc32) {
+    if (!checksumMatches(bytes, e.crc32)) {
         fail(state.name, ": ", what, " checksum mismatch: the packet is corrupt and is not decoded");
     }
     return bytes;
@@ -151,7 +151,7 @@ ImageF Reader::focusMap(int cellColumn, int cellRow) const {
     const FocusMapTable::Entry& e = table.entries[std::size_t(cellRow) * table.cellColumns + cellColumn];
     const std::string what = concat(state_->name, ": focus map of cell ", cellColumn, ",", cellRow);
     const auto bytes = state_->source->read(state_->header.focusMapsOffset + e.offset, e.size, what);
-    if (crc32(bytes) != e.crc32) {
+    if (!checksumMatches(bytes, e.crc32)) {
         fail(what, ": checksum mismatch (the map is corrupt)");
     }
     return decodeFocusMap(bytes, table, what);
