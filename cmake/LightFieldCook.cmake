@@ -5,8 +5,8 @@
 #                   [FOCUS_MAPS] [FOCUS_MAP_SCALE 1|1/2|1/4|1/8] [OPTIONS extra cook arguments...]
 #                   [DEPENDS files or targets that produce the input...] [ALL])
 #
-# Re-cooks only when an input changes: the view files and sidecar found in INPUT at configure time, any
-# DEPENDS given (use it when INPUT is generated during the build), the cooking tool, and a stamp file
+# Re-cooks only when an input changes: the view files and sidecar in INPUT (or, when INPUT is generated
+# during the build, the DEPENDS that produce it), the cooking tool, and a stamp file
 # holding the settings, which is rewritten only when the settings change. The tool is the in-tree
 # `lightfield` target when there is one, else LIGHTFIELD_EXECUTABLE (found on PATH by default).
 function(lightfield_cook)
@@ -55,8 +55,13 @@ function(lightfield_cook)
     string(REPLACE ";" " " settings_text "${settings}")
     file(CONFIGURE OUTPUT ${stamp} CONTENT "input=${ARG_INPUT}\nsettings=${settings_text}\n" @ONLY)
 
-    file(GLOB inputs CONFIGURE_DEPENDS ${ARG_INPUT}/*.png ${ARG_INPUT}/*.jpg ${ARG_INPUT}/*.jpeg
-         ${ARG_INPUT}/*.PNG ${ARG_INPUT}/*.JPG ${ARG_INPUT}/lightfield.json ${ARG_INPUT}/parameters.cfg)
+    # An INPUT that exists at configure time: its files, re-globbed at build time so added views count.
+    # An INPUT the build generates: DEPENDS names what produces it (globbing it would re-run CMake).
+    set(inputs "")
+    if(NOT ARG_DEPENDS)
+        file(GLOB inputs CONFIGURE_DEPENDS ${ARG_INPUT}/*.png ${ARG_INPUT}/*.jpg ${ARG_INPUT}/*.jpeg
+             ${ARG_INPUT}/*.PNG ${ARG_INPUT}/*.JPG ${ARG_INPUT}/lightfield.json ${ARG_INPUT}/parameters.cfg)
+    endif()
     get_filename_component(output_dir ${ARG_OUTPUT} DIRECTORY)
     add_custom_command(
         OUTPUT ${ARG_OUTPUT}
