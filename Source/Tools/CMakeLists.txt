@@ -18,6 +18,7 @@ add_library(lf_tools_cli STATIC
     CookCommand.cpp
     ExtractCommand.cpp
     LfaInfo.hpp LfaInfo.cpp
+    LfaPlayback.hpp LfaPlayback.cpp
 )
 target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_cook lf_view_cache PRIVATE nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);

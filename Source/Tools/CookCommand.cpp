@@ -1,13 +1,16 @@
 // lightfield cook: a light field folder -> an .lfa asset (docs/asset-format.md), for build pipelines.
 #include "Codec/CodecNames.hpp"
 #include "Cook/Cooker.hpp"
+#include "Cook/LfaLightField.hpp"
 #include "Core/Error.hpp"
+#include "Core/Metrics.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/ProgressBar.hpp"
 #include "Tools/ValueParsing.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -32,6 +35,7 @@ ArgumentParser cookParser() {
         .option("bit-depth", "8|10", "bits per sample (default 8)")
         .option("matrix", "bt601|bt709", "YUV matrix (default bt709)")
         .option("yuv-range", "limited|full", "YUV code range (default limited)");
+    parser.section("check").flag("verify", "decode every view back and report its PSNR against the input");
     parser.section("focus maps")
         .flag("focus-maps", "store one focus map per grid cell (the view at each cell centre, CPU renderer)")
         .option("focus-map-scale", "S", "their resolution: 1, 1/2, 1/4 or 1/8 of the view (default 1)");
@@ -116,6 +120,29 @@ private:
     std::unique_ptr<ProgressBar> bar_;
 };
 
+// Decoded views against the inputs: what the codec settings cost in quality.
+void verify(const std::string& input, const std::string& output, LoadOptions load) {
+    const LightField original = loadLightField(input, load);
+    LightField decoded;
+    {
+        ProgressBar bar("verifying");
+        decoded = cook::decodeLightField(lfa::Reader::open(output), bar.callback());
+    }
+    double sum = 0.0, worst = std::numeric_limits<double>::infinity();
+    int worstView = 0;
+    for (std::size_t i = 0; i < original.views.size(); ++i) {
+        const double value = psnr(toFloat(original.views[i]), toFloat(decoded.views[i]));
+        sum += value;
+        if (value < worst) {
+            worst = value;
+            worstView = int(i);
+        }
+    }
+    const int columns = original.grid.columns;
+    std::printf("verify: decoded views against the inputs: mean PSNR %.2f dB, worst %.2f dB (view %d,%d)\n",
+                sum / double(original.views.size()), worst, worstView % columns, worstView / columns);
+}
+
 } // namespace
 
 int runCook(std::span<const std::string> arguments) {
@@ -137,6 +164,9 @@ int runCook(std::span<const std::string> arguments) {
                 output.c_str(), (unsigned long long)result.fileBytes, (unsigned long long)result.packetBytes,
                 double(result.decodedBytes) / double(std::max<std::uint64_t>(result.fileBytes, 1)));
     std::printf("settings: %s\n", cook::parametersText(settings).c_str());
+    if (parsed.has("verify")) {
+        verify(input, output, readLoadOptions(parsed));
+    }
     return 0;
 }
 

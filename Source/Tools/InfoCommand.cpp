@@ -6,6 +6,7 @@
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/LfaInfo.hpp"
+#include "Tools/LfaPlayback.hpp"
 #include "Tools/ValueParsing.hpp"
 
 #include <cmath>
@@ -24,9 +25,10 @@ ArgumentParser infoParser() {
                           "and the memory playback needs.");
     parser.positional("DATASET", "light field folder (see docs/datasets.md) or .lfa asset");
     addDatasetOptions(parser);
-    parser.section("asset").option("cache-mib", "M",
-                                   "the view cache budget the playback memory line assumes "
-                                   "(default 64)");
+    parser.section("asset")
+        .option("cache-mib", "M", "the view cache budget the playback memory line assumes (default 64)")
+        .flag("playback", "also measure a playback sweep over every cell through the view cache")
+        .option("frame-ms", "MS", "the renderer's time per cell in the sweep, 0..1000 (default 4)");
     return parser;
 }
 
@@ -46,7 +48,13 @@ int runInfo(std::span<const std::string> arguments) {
     const std::string folder = parsed.positionals[0];
     if (lfa::looksLikeLfa(folder)) {
         const auto cache = parsed.value("cache-mib");
-        printLfaInfo(folder, cache ? parseFloat("cache-mib", *cache, 0.0f, 65536.0f) : 64.0f);
+        const float cacheMiB = cache ? parseFloat("cache-mib", *cache, 0.0f, 65536.0f) : 64.0f;
+        printLfaInfo(folder, cacheMiB);
+        if (parsed.has("playback")) {
+            const auto frame = parsed.value("frame-ms");
+            printPlaybackSweep(folder, cacheMiB,
+                               frame ? parseFloat("frame-ms", *frame, 0.0f, 1000.0f) : 4.0f);
+        }
         return 0;
     }
     const LightField lightField = loadDataset(folder, readLoadOptions(parsed));

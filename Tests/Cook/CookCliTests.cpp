@@ -46,6 +46,12 @@ TEST_CASE("lightfield cook writes an asset that info describes", "[tools][cook]"
     CHECK_THAT(run.out, Contains(".lfa 1.0") && Contains("3 x 3 views") && Contains("hevc, gop-4") &&
                             Contains("crf=30") && Contains("packet bytes per view") &&
                             Contains("focus maps   4 cells of 8 x 8") && Contains("every view decoded"));
+    const auto playback =
+        test::runTool({"info", asset.string(), "--playback", "--cache-mib", "1", "--frame-ms", "0"}, root);
+    INFO(playback.err);
+    CHECK(playback.status == 0);
+    CHECK_THAT(playback.out,
+               Contains("playback sweep: 4 cells") && Contains("16 requests") && Contains("peak"));
     // Folders keep working.
     CHECK(test::runTool({"info", (root / "lf").string()}, root).status == 0);
 }
@@ -62,6 +68,12 @@ TEST_CASE("lightfield extract decodes one view to a PNG", "[tools][cook]") {
     CHECK(view.height == 32);
     const ImageRGBA8 original = loadImage(root / "lf" / "1_2.png");
     CHECK(psnr(toFloat(view), toFloat(original)) > 28.0);
+
+    const auto verify =
+        test::runTool({"cook", (root / "lf").string(), (root / "verified.lfa").string(), "--verify"}, root);
+    INFO(verify.err);
+    CHECK(verify.status == 0);
+    CHECK_THAT(verify.out, Contains("verify: decoded views against the inputs: mean PSNR"));
 
     const auto outside = test::runTool({"extract", asset.string(), "--view", "3,0", out.string()}, root);
     CHECK(outside.status == 1);
