@@ -139,9 +139,15 @@ void requireInsideGrid(const NovelView& view, const GridMetadata& grid) {
     }
 }
 
+bool isAssetFile(const std::string& path) {
+    std::error_code error;
+    return lfa::looksLikeLfa(path) || (std::filesystem::is_regular_file(path, error) &&
+                                       std::filesystem::path(path).extension() == ".lfa");
+}
+
 LightField loadDataset(const std::string& folder, LoadOptions options) {
     ProgressBar bar("loading " + folder);
-    if (!lfa::looksLikeLfa(folder)) {
+    if (!isAssetFile(folder)) {
         options.progress = bar.callback();
         return loadLightField(folder, options);
     }

@@ -41,6 +41,10 @@ void requireInsideGrid(const NovelView& view, const GridMetadata& grid);
 // Every --view C,R given, in order (empty when none).
 std::vector<NovelView> readViews(const ParsedArguments& arguments);
 
+// True for a file that starts with the .lfa magic or is named *.lfa (so a damaged asset gets the
+// reader's error, not the folder loader's).
+bool isAssetFile(const std::string& path);
+
 // Loads DATASET (a light field folder, or an .lfa asset decoded view by view) with a progress bar on
 // stderr. For an .lfa only --range applies; the flips and camera overrides are usage errors.
 LightField loadDataset(const std::string& folder, LoadOptions options);

@@ -1,6 +1,5 @@
 // lightfield info: what the loader makes of a folder (grid, view size, metadata), for checking a
 // dataset's flips and range before rendering it; for an .lfa file, what the asset holds (LfaInfo).
-#include "Asset/Lfa/LfaReader.hpp"
 #include "Asset/LightFieldLoader.hpp"
 #include "Asset/ViewNaming.hpp"
 #include "Tools/Commands.hpp"
@@ -46,7 +45,7 @@ int runInfo(std::span<const std::string> arguments) {
         return 0;
     }
     const std::string folder = parsed.positionals[0];
-    if (lfa::looksLikeLfa(folder)) {
+    if (isAssetFile(folder)) {
         const auto cache = parsed.value("cache-mib");
         const float cacheMiB = cache ? parseFloat("cache-mib", *cache, 0.0f, 65536.0f) : 64.0f;
         printLfaInfo(folder, cacheMiB);
