@@ -9,7 +9,8 @@ set(LF_INSTALL_HEADERDIR ${CMAKE_INSTALL_INCLUDEDIR}/lightfield)
 
 # The exported libraries and their names in the package. A module that is not (yet) a target is skipped,
 # so the install works at every stage of the project.
-set(lf_export_names lf_core Core lf_asset Asset lf_gpu Gpu lf_shaders Shaders lf_render Render)
+set(lf_export_names lf_core Core lf_asset Asset lf_lfa Lfa lf_view_cache ViewCache lf_gpu Gpu lf_shaders Shaders
+                    lf_render Render)
 set(LF_INSTALLED_TARGETS "")
 while(lf_export_names)
     list(POP_FRONT lf_export_names target name)
