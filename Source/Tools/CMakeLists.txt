@@ -14,6 +14,7 @@ add_library(lf_tools_cli STATIC
     EvalCommand.cpp
     SynthCommand.cpp
     InfoCommand.cpp
+    GridReport.hpp GridReport.cpp
     CompareCommand.cpp
     CookCommand.cpp
     ExtractCommand.cpp

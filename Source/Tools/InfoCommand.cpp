@@ -4,13 +4,13 @@
 #include "Asset/ViewNaming.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
+#include "Tools/GridReport.hpp"
 #include "Tools/LfaInfo.hpp"
 #include "Tools/LfaPlayback.hpp"
 #include "Tools/ValueParsing.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 namespace lf::tools {
 
@@ -63,20 +63,7 @@ int runInfo(std::span<const std::string> arguments) {
     std::printf("dataset      %s\n", folder.c_str());
     std::printf("naming       %s (%zu view files)\n", namingName(detected.scheme), detected.files.size());
     std::printf("grid         %d x %d views (%d)\n", g.columns, g.rows, g.viewCount());
-    std::printf("view size    %d x %d px\n", g.width, g.height);
-    std::printf("spacing      %g x %g m (row ratio %g)\n", g.spacingX, g.spacingY, g.rowRatio());
-    if (g.fovX > 0.0) {
-        std::printf("fov x        %g deg (fx %g px)\n", g.fovX * 180.0 / std::numbers::pi, g.focalLengthX());
-    } else {
-        std::printf("fov x        unknown\n");
-    }
-    std::printf("d0           %g px\n", g.d0);
-    if (g.focusRange) {
-        std::printf("focus range  %s .. %s px per column step\n", formatNumber(g.focusRange->min).c_str(),
-                    formatNumber(g.focusRange->max).c_str());
-    } else {
-        std::printf("focus range  none (renderers estimate it, Alg. 4)\n");
-    }
+    printCameraMetadata(g);
     std::printf("flipped      columns %s, rows %s\n", yesNo(g.flipColumns), yesNo(g.flipRows));
     const double mib = double(g.viewCount()) * g.width * g.height * 4.0 / (1024.0 * 1024.0);
     std::printf("decoded      %.1f MiB RGBA8\n", mib);

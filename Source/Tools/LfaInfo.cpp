@@ -3,12 +3,11 @@
 #include "Asset/Lfa/LfaReader.hpp"
 #include "Codec/CodecNames.hpp"
 #include "Codec/ViewCache.hpp"
-#include "Tools/ValueParsing.hpp"
+#include "Tools/GridReport.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 namespace lf::tools {
 
@@ -60,20 +59,7 @@ void printLfaInfo(const std::string& path, double cacheMiB) {
                 reader.minorVersion(), (unsigned long long)reader.fileSize());
     std::printf("grid         %d x %d views (%d), %u time frame(s)\n", g.columns, g.rows, g.viewCount(),
                 m.timeFrames);
-    std::printf("view size    %d x %d px\n", g.width, g.height);
-    std::printf("spacing      %g x %g m (row ratio %g)\n", g.spacingX, g.spacingY, g.rowRatio());
-    if (g.fovX > 0.0) {
-        std::printf("fov x        %g deg (fx %g px)\n", g.fovX * 180.0 / std::numbers::pi, g.focalLengthX());
-    } else {
-        std::printf("fov x        unknown\n");
-    }
-    std::printf("d0           %g px\n", g.d0);
-    if (g.focusRange) {
-        std::printf("focus range  %s .. %s px per column step\n", formatNumber(g.focusRange->min).c_str(),
-                    formatNumber(g.focusRange->max).c_str());
-    } else {
-        std::printf("focus range  none (renderers estimate it, Alg. 4)\n");
-    }
+    printCameraMetadata(g);
     std::printf("codec        %s, %s, %s %d-bit, %s %s range, reference view %u (%u,%u)\n",
                 codec::codecName(s.codec), codec::schemeLabel(s.scheme, int(s.gopLength)).c_str(),
                 codec::chromaName(s.chroma), s.bitDepth, codec::matrixName(s.matrix),

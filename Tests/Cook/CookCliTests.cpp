@@ -5,6 +5,7 @@
 #include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
 #include "Core/TestFiles.hpp"
+#include "TestGrids.hpp"
 #include "Tools/ToolRunner.hpp"
 
 #include <catch2/catch.hpp>
@@ -16,10 +17,8 @@ namespace {
 
 std::filesystem::path cookedAsset(const std::filesystem::path& root,
                                   const std::vector<std::string>& options = {}) {
-    GridMetadata grid;
-    grid.columns = grid.rows = 3;
-    grid.width = grid.height = 32;
-    writeLightFieldFolder(root / "lf", makeSyntheticLightField(layeredScene(32, 32), grid));
+    writeLightFieldFolder(root / "lf",
+                          makeSyntheticLightField(layeredScene(32, 32), test::smallGrid(3, 3, 32, 32)));
     std::vector<std::string> arguments{"cook", (root / "lf").string(), (root / "lf.lfa").string()};
     arguments.insert(arguments.end(), options.begin(), options.end());
     const auto run = test::runTool(arguments, root);

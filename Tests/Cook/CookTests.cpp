@@ -8,6 +8,7 @@
 #include "Cook/LfaLightField.hpp"
 #include "Core/Metrics.hpp"
 #include "Core/TestFiles.hpp"
+#include "TestGrids.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -17,12 +18,7 @@ namespace lf {
 namespace {
 
 GridMetadata smallGrid(int side = 3, int size = 48) {
-    GridMetadata grid;
-    grid.columns = side;
-    grid.rows = side;
-    grid.width = size;
-    grid.height = size;
-    return grid;
+    return test::smallGrid(side, side, size, size);
 }
 
 double meanPsnr(const LightField& a, const LightField& b) {
