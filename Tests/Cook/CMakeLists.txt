@@ -11,3 +11,14 @@ if(TARGET lightfield)
     target_compile_definitions(lf_tests_cook_cli PRIVATE LF_TOOL_PATH="$<TARGET_FILE:lightfield>")
     add_dependencies(lf_tests_cook_cli lightfield)
 endif()
+
+# lightfield_cook() in a separate project: cooks, then re-cooks only on an input or setting change.
+if(TARGET lightfield)
+    add_test(NAME lf_cook_cmake_function
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:lightfield>
+                     -DMODULE=${PROJECT_SOURCE_DIR}/cmake/LightFieldCook.cmake
+                     -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/CookProject
+                     -DWORK_DIR=${CMAKE_BINARY_DIR}/test-tmp/cook-function -DGENERATOR=${CMAKE_GENERATOR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/CookFunctionTest.cmake)
+    set_tests_properties(lf_cook_cmake_function PROPERTIES TIMEOUT 120)
+endif()
