@@ -4,7 +4,8 @@
 
 namespace lf::codec {
 
-BitReader::BitReader(std::span<const uint8_t> bytes, size_t bitPosition) : bytes_(bytes), position_(bitPosition) {
+BitReader::BitReader(std::span<const uint8_t> bytes, size_t bitPosition)
+    : bytes_(bytes), position_(bitPosition) {
     if (bitPosition > bytes.size() * 8) {
         fail("bit reader start ", bitPosition, " lies beyond the ", bytes.size(), "-byte buffer");
     }

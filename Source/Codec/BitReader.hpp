@@ -14,8 +14,8 @@ public:
 
     uint32_t bits(int count); // 0..32 bits, u(n)
     bool flag() { return bits(1) != 0; }
-    uint32_t ue();            // ue(v), up to 2^32 - 2
-    int32_t se();             // se(v)
+    uint32_t ue(); // ue(v), up to 2^32 - 2
+    int32_t se();  // se(v)
     void skip(size_t count);
 
     size_t position() const { return position_; } // in bits from the start

@@ -15,6 +15,7 @@ add_library(lf_codec STATIC
     HevcParameterSets.hpp HevcParameterSets.cpp
     HevcSingleIPatcher.hpp HevcSingleIPatcher.cpp
     FfmpegSupport.hpp FfmpegSupport.cpp
+    FfmpegLog.hpp FfmpegLog.cpp
     EncoderSession.hpp EncoderSession.cpp
     Encoder.hpp Encoder.cpp
     DecoderSession.hpp DecoderSession.cpp

@@ -57,17 +57,37 @@ constexpr std::array<std::pair<YuvRange, const char*>, 2> kRanges{{
 
 } // namespace
 
-const char* codecName(VideoCodec codec) { return nameOf(kCodecs, codec); }
-const char* schemeName(Scheme scheme) { return nameOf(kSchemes, scheme); }
-const char* chromaName(ChromaFormat chroma) { return nameOf(kChroma, chroma); }
-const char* matrixName(YuvMatrix matrix) { return nameOf(kMatrices, matrix); }
-const char* rangeName(YuvRange range) { return nameOf(kRanges, range); }
+const char* codecName(VideoCodec codec) {
+    return nameOf(kCodecs, codec);
+}
+const char* schemeName(Scheme scheme) {
+    return nameOf(kSchemes, scheme);
+}
+const char* chromaName(ChromaFormat chroma) {
+    return nameOf(kChroma, chroma);
+}
+const char* matrixName(YuvMatrix matrix) {
+    return nameOf(kMatrices, matrix);
+}
+const char* rangeName(YuvRange range) {
+    return nameOf(kRanges, range);
+}
 
-VideoCodec parseCodec(std::string_view text) { return parse(kCodecs, "codec", text); }
-Scheme parseScheme(std::string_view text) { return parse(kSchemes, "scheme", text); }
-ChromaFormat parseChroma(std::string_view text) { return parse(kChroma, "chroma format", text); }
-YuvMatrix parseMatrix(std::string_view text) { return parse(kMatrices, "YUV matrix", text); }
-YuvRange parseRange(std::string_view text) { return parse(kRanges, "YUV range", text); }
+VideoCodec parseCodec(std::string_view text) {
+    return parse(kCodecs, "codec", text);
+}
+Scheme parseScheme(std::string_view text) {
+    return parse(kSchemes, "scheme", text);
+}
+ChromaFormat parseChroma(std::string_view text) {
+    return parse(kChroma, "chroma format", text);
+}
+YuvMatrix parseMatrix(std::string_view text) {
+    return parse(kMatrices, "YUV matrix", text);
+}
+YuvRange parseRange(std::string_view text) {
+    return parse(kRanges, "YUV range", text);
+}
 
 std::string schemeLabel(Scheme scheme, int gopLength) {
     if (scheme == Scheme::Gop) {

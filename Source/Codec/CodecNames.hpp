@@ -8,11 +8,11 @@
 
 namespace lf::codec {
 
-const char* codecName(VideoCodec codec);   // "vp9", "hevc"
-const char* schemeName(Scheme scheme);     // "single-i", "all-intra", "gop", "one-gop"
+const char* codecName(VideoCodec codec);     // "vp9", "hevc"
+const char* schemeName(Scheme scheme);       // "single-i", "all-intra", "gop", "one-gop"
 const char* chromaName(ChromaFormat chroma); // "420", "444"
-const char* matrixName(YuvMatrix matrix);  // "bt601", "bt709"
-const char* rangeName(YuvRange range);     // "limited", "full"
+const char* matrixName(YuvMatrix matrix);    // "bt601", "bt709"
+const char* rangeName(YuvRange range);       // "limited", "full"
 
 VideoCodec parseCodec(std::string_view text);
 Scheme parseScheme(std::string_view text);

@@ -24,10 +24,10 @@ enum class YuvRange : uint8_t { Limited = 1, Full = 2 };
 struct EncodeSettings {
     VideoCodec codec = VideoCodec::Vp9;
     Scheme scheme = Scheme::SingleI;
-    int gopLength = 30;   // Scheme::Gop only
-    int crf = 0;          // 0 = the codec's default quality (documented in docs/asset-format.md)
+    int gopLength = 30; // Scheme::Gop only
+    int crf = 0;        // 0 = the codec's default quality (documented in docs/asset-format.md)
     ChromaFormat chroma = ChromaFormat::Yuv420;
-    int bitDepth = 8;     // 8 or 10 where the codec build allows
+    int bitDepth = 8;                 // 8 or 10 where the codec build allows
     std::optional<int> referenceView; // index in the view order; unset = the grid centre
     YuvMatrix matrix = YuvMatrix::Bt709;
     YuvRange range = YuvRange::Limited;
@@ -55,6 +55,10 @@ struct PacketInfo {
     uint32_t view = 0; // index in the grid's view order (row-major, c + r * columns)
     uint32_t time = 0; // time frame, reserved: 0
     int32_t dependsOn = -1;
+    // The packet's length in bytes as encoded; 0 = not recorded. ViewDecoder refuses fetched bytes of
+    // another length: codecs conceal a truncated frame instead of reporting it, so this is what turns
+    // a short read into an error (bit flips are the container's checksums' job).
+    uint32_t size = 0;
 };
 
 struct EncodedPacket {

@@ -18,9 +18,13 @@ namespace lf::codec {
 
 namespace {
 
-const char* decoderName(VideoCodec codec) { return codec == VideoCodec::Hevc ? "hevc" : "vp9"; }
+const char* decoderName(VideoCodec codec) {
+    return codec == VideoCodec::Hevc ? "hevc" : "vp9";
+}
 
-void defaultLog(const std::string& message) { std::fprintf(stderr, "lightfield codec: %s\n", message.c_str()); }
+void defaultLog(const std::string& message) {
+    std::fprintf(stderr, "lightfield codec: %s\n", message.c_str());
+}
 
 // get_format: the hardware format chosen at open time (kept in `opaque`), else the first software one
 // (FFmpeg then decodes in software: e.g. a profile the hardware lacks).
@@ -100,7 +104,8 @@ struct DecoderSession::Impl {
     void log(const std::string& message) const { options.log ? options.log(message) : defaultLog(message); }
 
     void tryHardware(const AVCodec* codec) {
-        static constexpr AVHWDeviceType kTypes[] = {AV_HWDEVICE_TYPE_CUDA, AV_HWDEVICE_TYPE_VAAPI, AV_HWDEVICE_TYPE_VDPAU};
+        static constexpr AVHWDeviceType kTypes[] = {AV_HWDEVICE_TYPE_CUDA, AV_HWDEVICE_TYPE_VAAPI,
+                                                    AV_HWDEVICE_TYPE_VDPAU};
         std::string tried;
         for (const AVHWDeviceType type : kTypes) {
             const AVPixelFormat format = hardwareFormat(codec, type);
@@ -122,8 +127,8 @@ struct DecoderSession::Impl {
             log(std::string("hardware decoding with ") + name);
             return;
         }
-        log("hardware decoding unavailable (" + (tried.empty() ? std::string("no device type offered") : tried) +
-            "), decoding in software");
+        log("hardware decoding unavailable (" +
+            (tried.empty() ? std::string("no device type offered") : tried) + "), decoding in software");
     }
 
     YuvFrame convert(const AVFrame* picture) const {
@@ -144,8 +149,10 @@ struct DecoderSession::Impl {
             fail("decoded picture is ", name ? name : "of an unknown format", ", the stream describes ",
                  av_get_pix_fmt_name(ffmpeg::pixelFormat(description.chroma, description.bitDepth)));
         }
-        if (interleaved && (description.chroma != ChromaFormat::Yuv420 || (format == AV_PIX_FMT_P010LE) != sixteenBit)) {
-            fail("hardware decoder returned ", av_get_pix_fmt_name(format), " for a stream of a different format");
+        if (interleaved &&
+            (description.chroma != ChromaFormat::Yuv420 || (format == AV_PIX_FMT_P010LE) != sixteenBit)) {
+            fail("hardware decoder returned ", av_get_pix_fmt_name(format),
+                 " for a stream of a different format");
         }
         copyPlane(picture, 0, out.width, out.height, sixteenBit, out);
         if (interleaved) {
@@ -182,7 +189,8 @@ DecoderSession::DecoderSession(const StreamDescription& description, std::span<c
     context->thread_type = FF_THREAD_SLICE;
     context->err_recognition = AV_EF_EXPLODE | AV_EF_BITSTREAM | AV_EF_BUFFER;
     if (!extradata.empty()) {
-        context->extradata = static_cast<uint8_t*>(av_mallocz(extradata.size() + AV_INPUT_BUFFER_PADDING_SIZE));
+        context->extradata =
+            static_cast<uint8_t*>(av_mallocz(extradata.size() + AV_INPUT_BUFFER_PADDING_SIZE));
         if (!context->extradata) {
             fail("out of memory for the decoder's parameter sets");
         }
@@ -192,7 +200,8 @@ DecoderSession::DecoderSession(const StreamDescription& description, std::span<c
     if (options.hardware) {
         impl.tryHardware(codec);
     }
-    ffmpeg::check(avcodec_open2(context, codec, nullptr), std::string("opening the ") + decoderName(description.codec) + " decoder");
+    ffmpeg::check(avcodec_open2(context, codec, nullptr),
+                  std::string("opening the ") + decoderName(description.codec) + " decoder");
     impl.packet = ffmpeg::allocatePacket();
     impl.frame = ffmpeg::allocateFrame();
     impl.transfer = ffmpeg::allocateFrame();
@@ -200,7 +209,9 @@ DecoderSession::DecoderSession(const StreamDescription& description, std::span<c
 
 DecoderSession::~DecoderSession() = default;
 
-bool DecoderSession::usingHardware() const { return impl_->hardware; }
+bool DecoderSession::usingHardware() const {
+    return impl_->hardware;
+}
 
 YuvFrame DecoderSession::decode(std::span<const uint8_t> bytes) {
     Impl& impl = *impl_;
@@ -216,7 +227,8 @@ YuvFrame DecoderSession::decode(std::span<const uint8_t> bytes) {
     AVFrame* frame = impl.frame.get();
     const int received = avcodec_receive_frame(impl.context.get(), frame);
     if (received == AVERROR(EAGAIN)) {
-        fail(name, " decoder gave no picture for a ", bytes.size(), "-byte packet (corrupt or incomplete data)");
+        fail(name, " decoder gave no picture for a ", bytes.size(),
+             "-byte packet (corrupt or incomplete data)");
     }
     ffmpeg::check(received, name + " decoder failed");
     if (frame->decode_error_flags != 0 || (frame->flags & AV_FRAME_FLAG_CORRUPT)) {
@@ -226,13 +238,14 @@ YuvFrame DecoderSession::decode(std::span<const uint8_t> bytes) {
     if (frame->width != impl.description.width || frame->height != impl.description.height) {
         const int width = frame->width, height = frame->height;
         av_frame_unref(frame);
-        fail("decoded picture is ", width, " x ", height, ", the stream describes ", impl.description.width, " x ",
-             impl.description.height);
+        fail("decoded picture is ", width, " x ", height, ", the stream describes ", impl.description.width,
+             " x ", impl.description.height);
     }
     const AVFrame* picture = frame;
     if (frame->hw_frames_ctx) {
         av_frame_unref(impl.transfer.get());
-        ffmpeg::check(av_hwframe_transfer_data(impl.transfer.get(), frame, 0), "copying a hardware picture to memory");
+        ffmpeg::check(av_hwframe_transfer_data(impl.transfer.get(), frame, 0),
+                      "copying a hardware picture to memory");
         picture = impl.transfer.get();
     }
     YuvFrame out = impl.convert(picture);

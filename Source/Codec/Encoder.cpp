@@ -20,7 +20,8 @@ struct Plan {
 
 Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const EncodeSettings& settings) {
     if (columns <= 0 || rows <= 0 || views.size() != size_t(columns) * size_t(rows)) {
-        fail("encoder needs columns x rows views: got ", views.size(), " views for a ", columns, " x ", rows, " grid");
+        fail("encoder needs columns x rows views: got ", views.size(), " views for a ", columns, " x ", rows,
+             " grid");
     }
     Plan plan;
     plan.settings = settings;
@@ -31,8 +32,8 @@ Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const
     }
     for (size_t i = 0; i < views.size(); ++i) {
         if (views[i].width != plan.width || views[i].height != plan.height) {
-            fail("encoder: view ", i, " is ", views[i].width, " x ", views[i].height, ", view 0 is ", plan.width,
-                 " x ", plan.height);
+            fail("encoder: view ", i, " is ", views[i].width, " x ", views[i].height, ", view 0 is ",
+                 plan.width, " x ", plan.height);
         }
     }
     if (settings.chroma == ChromaFormat::Yuv420 && (plan.width % 2 != 0 || plan.height % 2 != 0)) {
@@ -43,8 +44,8 @@ Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const
     }
     const int maxCrf = settings.codec == VideoCodec::Hevc ? 51 : 63;
     if (settings.crf < 0 || settings.crf > maxCrf) {
-        fail("encoder: crf ", settings.crf, " is out of range for ", encoderName(settings.codec), " (0 = default, 1..",
-             maxCrf, ")");
+        fail("encoder: crf ", settings.crf, " is out of range for ", encoderName(settings.codec),
+             " (0 = default, 1..", maxCrf, ")");
     }
     plan.settings.crf = resolvedCrf(settings);
     if (settings.scheme == Scheme::Gop && settings.gopLength < 1) {
@@ -53,7 +54,8 @@ Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const
     plan.reference = defaultReferenceView(columns, rows);
     if (settings.referenceView) {
         if (*settings.referenceView < 0 || size_t(*settings.referenceView) >= views.size()) {
-            fail("encoder: reference view ", *settings.referenceView, " is outside the ", views.size(), " views");
+            fail("encoder: reference view ", *settings.referenceView, " is outside the ", views.size(),
+                 " views");
         }
         plan.reference = uint32_t(*settings.referenceView);
     }
@@ -93,13 +95,15 @@ EncodedPacket makePacket(EncoderOutput&& output, FrameType type, uint32_t view, 
     packet.info.view = view;
     packet.info.dependsOn = dependsOn;
     packet.bytes = std::move(output.bytes);
+    packet.info.size = uint32_t(packet.bytes.size());
     return packet;
 }
 
 void requireFrameType(const EncoderOutput& output, FrameType expected, uint32_t view, const char* encoder) {
     if (output.key != (expected == FrameType::Intra)) {
         fail(encoder, " made view ", view, " ", output.key ? "an intra" : "a predicted",
-             " frame where the scheme needs ", expected == FrameType::Intra ? "an intra" : "a predicted", " frame");
+             " frame where the scheme needs ", expected == FrameType::Intra ? "an intra" : "a predicted",
+             " frame");
     }
 }
 
@@ -108,11 +112,13 @@ void requireFrameType(const EncoderOutput& output, FrameType expected, uint32_t 
 EncodedStream encodeSequence(const std::vector<ImageRGBA8>& views, const Plan& plan, int interval,
                              const ProgressCallback& progress) {
     EncoderSession session(configFor(plan, std::min(interval, kOneGopInterval), false));
-    const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix, plan.settings.range};
+    const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix,
+                           plan.settings.range};
     std::vector<EncoderOutput> outputs;
     for (size_t i = 0; i < views.size(); ++i) {
         const bool intra = i % size_t(interval) == 0;
-        for (EncoderOutput& output : session.encode(rgbToYuv(views[i], format), intra ? FrameRole::Intra : FrameRole::Predicted)) {
+        for (EncoderOutput& output :
+             session.encode(rgbToYuv(views[i], format), intra ? FrameRole::Intra : FrameRole::Predicted)) {
             outputs.push_back(std::move(output));
         }
         reportProgress(progress, int(i + 1), int(views.size()));
@@ -121,7 +127,8 @@ EncodedStream encodeSequence(const std::vector<ImageRGBA8>& views, const Plan& p
         outputs.push_back(std::move(output));
     }
     if (outputs.size() != views.size()) {
-        fail(encoderName(plan.settings.codec), " gave ", outputs.size(), " packets for ", views.size(), " views");
+        fail(encoderName(plan.settings.codec), " gave ", outputs.size(), " packets for ", views.size(),
+             " views");
     }
     EncodedStream stream;
     stream.description = describe(plan);
@@ -130,7 +137,8 @@ EncodedStream encodeSequence(const std::vector<ImageRGBA8>& views, const Plan& p
         const bool intra = i % size_t(interval) == 0;
         const FrameType type = intra ? FrameType::Intra : FrameType::Predicted;
         requireFrameType(outputs[i], type, uint32_t(i), encoderName(plan.settings.codec));
-        stream.packets.push_back(makePacket(std::move(outputs[i]), type, uint32_t(i), intra ? -1 : int32_t(i) - 1));
+        stream.packets.push_back(
+            makePacket(std::move(outputs[i]), type, uint32_t(i), intra ? -1 : int32_t(i) - 1));
     }
     return stream;
 }
@@ -138,10 +146,13 @@ EncodedStream encodeSequence(const std::vector<ImageRGBA8>& views, const Plan& p
 // VP9 single-I: one encoder; the reference first as the key frame, then every other view with flags that
 // forbid updating any reference slot, in error-resilient mode. Every P then predicts from the key frame
 // alone and leaves the decoder's state as the key frame left it.
-EncodedStream encodeSingleIVp9(const std::vector<ImageRGBA8>& views, const Plan& plan, const ProgressCallback& progress) {
+EncodedStream encodeSingleIVp9(const std::vector<ImageRGBA8>& views, const Plan& plan,
+                               const ProgressCallback& progress) {
     EncoderSession session(configFor(plan, kOneGopInterval, true));
-    const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix, plan.settings.range};
-    std::vector<EncoderOutput> outputs = session.encode(rgbToYuv(views[plan.reference], format), FrameRole::Intra);
+    const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix,
+                           plan.settings.range};
+    std::vector<EncoderOutput> outputs =
+        session.encode(rgbToYuv(views[plan.reference], format), FrameRole::Intra);
     std::vector<uint32_t> order{plan.reference};
     int done = 1;
     reportProgress(progress, done, int(views.size()));
@@ -149,7 +160,8 @@ EncodedStream encodeSingleIVp9(const std::vector<ImageRGBA8>& views, const Plan&
         if (view == plan.reference) {
             continue;
         }
-        for (EncoderOutput& output : session.encode(rgbToYuv(views[view], format), FrameRole::PredictedFromKey)) {
+        for (EncoderOutput& output :
+             session.encode(rgbToYuv(views[view], format), FrameRole::PredictedFromKey)) {
             outputs.push_back(std::move(output));
         }
         order.push_back(view);
@@ -174,9 +186,11 @@ EncodedStream encodeSingleIVp9(const std::vector<ImageRGBA8>& views, const Plan&
 // HEVC single-I: every other view as a 2-frame sequence (reference, view) of a fresh encoder. The
 // encoder is deterministic, so every pair's I-frame is the same bytes: keep it once, and each pair's P.
 // ViewDecoder patches the P slices so FFmpeg decodes them after that one I (HevcSingleIPatcher.hpp).
-EncodedStream encodeSingleIHevc(const std::vector<ImageRGBA8>& views, const Plan& plan, const ProgressCallback& progress) {
+EncodedStream encodeSingleIHevc(const std::vector<ImageRGBA8>& views, const Plan& plan,
+                                const ProgressCallback& progress) {
     const EncoderConfig config = configFor(plan, kOneGopInterval, false);
-    const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix, plan.settings.range};
+    const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix,
+                           plan.settings.range};
     const YuvFrame reference = rgbToYuv(views[plan.reference], format);
     EncodedStream stream;
     stream.description = describe(plan);
@@ -200,7 +214,8 @@ EncodedStream encodeSingleIHevc(const std::vector<ImageRGBA8>& views, const Plan
             stream.description.codecPrivate = extradata;
             requireFrameType(outputs[0], FrameType::Intra, plan.reference, "libx265");
             stream.packets.push_back(makePacket(std::move(outputs[0]), FrameType::Intra, plan.reference, -1));
-        } else if (outputs[0].bytes != stream.packets[0].bytes || extradata != stream.description.codecPrivate) {
+        } else if (outputs[0].bytes != stream.packets[0].bytes ||
+                   extradata != stream.description.codecPrivate) {
             fail("libx265 encoded the reference view differently in two single-I pairs; the scheme needs a "
                  "deterministic encoder");
         }
@@ -229,7 +244,9 @@ EncodedStream encodeSingleIHevc(const std::vector<ImageRGBA8>& views, const Plan
 
 } // namespace
 
-uint32_t defaultReferenceView(int columns, int rows) { return uint32_t((rows / 2) * columns + columns / 2); }
+uint32_t defaultReferenceView(int columns, int rows) {
+    return uint32_t((rows / 2) * columns + columns / 2);
+}
 
 int resolvedCrf(const EncodeSettings& settings) {
     if (settings.crf != 0) {
@@ -238,8 +255,8 @@ int resolvedCrf(const EncodeSettings& settings) {
     return settings.codec == VideoCodec::Hevc ? kDefaultHevcCrf : kDefaultVp9Crf;
 }
 
-EncodedStream encodeViews(const std::vector<ImageRGBA8>& views, int columns, int rows, const EncodeSettings& settings,
-                          const ProgressCallback& progress) {
+EncodedStream encodeViews(const std::vector<ImageRGBA8>& views, int columns, int rows,
+                          const EncodeSettings& settings, const ProgressCallback& progress) {
     const Plan plan = validate(views, columns, rows, settings);
     switch (settings.scheme) {
     case Scheme::SingleI:

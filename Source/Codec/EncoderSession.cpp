@@ -27,11 +27,12 @@ const AVCodec* findEncoder(VideoCodec codec) {
 
 // libx265 parameters (docs/codec.md): no scene cuts, no B-frames, no cu-tree, no info SEI, closed GOPs,
 // no thread pool and one frame thread, so the same frames give the same bytes, and every single-I pair
-// gives the same I-frame.
+// gives the same I-frame. 32 x 32 CTUs: with 64 x 64 ones x265 3.5 reads uninitialised analysis buffers
+// (valgrind: Yuv::create in Analysis::create) and its output depends on what the heap held before.
 std::string x265Parameters(int keyInterval) {
     const std::string key = std::to_string(keyInterval);
     return "keyint=" + key + ":min-keyint=" + key +
-           ":scenecut=0:bframes=0:b-adapt=0:cutree=0:info=0:open-gop=0:pools=none:frame-threads=1"
+           ":scenecut=0:bframes=0:b-adapt=0:cutree=0:info=0:open-gop=0:ctu=32:pools=none:frame-threads=1"
            ":lookahead-slices=0:log-level=error";
 }
 
@@ -68,9 +69,10 @@ void copyPlanes(const YuvFrame& source, AVFrame* frame) {
         const size_t rowBytes = size_t(width) * (source.bitDepth > 8 ? 2 : 1);
         for (int y = 0; y < source.planeHeight(plane); ++y) {
             uint8_t* row = frame->data[plane] + ptrdiff_t(y) * frame->linesize[plane];
-            const void* from = source.bitDepth > 8
-                                   ? static_cast<const void*>(source.planes16[plane].data() + size_t(y) * size_t(width))
-                                   : static_cast<const void*>(source.planes8[plane].data() + size_t(y) * size_t(width));
+            const void* from =
+                source.bitDepth > 8
+                    ? static_cast<const void*>(source.planes16[plane].data() + size_t(y) * size_t(width))
+                    : static_cast<const void*>(source.planes8[plane].data() + size_t(y) * size_t(width));
             std::memcpy(row, from, rowBytes);
         }
     }
@@ -84,7 +86,9 @@ constexpr unsigned long kPredictedFromKeyFlags = VP8_EFLAG_NO_REF_GF | VP8_EFLAG
 
 } // namespace
 
-const char* encoderName(VideoCodec codec) { return codec == VideoCodec::Hevc ? "libx265" : "libvpx-vp9"; }
+const char* encoderName(VideoCodec codec) {
+    return codec == VideoCodec::Hevc ? "libx265" : "libvpx-vp9";
+}
 
 bool encoderSupports(VideoCodec codec, ChromaFormat chroma, int bitDepth) {
     if (bitDepth != 8 && bitDepth != 10) {
@@ -147,14 +151,16 @@ EncoderSession::EncoderSession(const EncoderConfig& config) : impl_(std::make_un
     context->thread_count = 1;
     context->colorspace = ffmpeg::colourSpace(config.format.matrix);
     context->color_range = ffmpeg::colourRange(config.format.range);
-    context->color_primaries = config.format.matrix == YuvMatrix::Bt601 ? AVCOL_PRI_SMPTE170M : AVCOL_PRI_BT709;
+    context->color_primaries =
+        config.format.matrix == YuvMatrix::Bt601 ? AVCOL_PRI_SMPTE170M : AVCOL_PRI_BT709;
     context->color_trc = config.format.matrix == YuvMatrix::Bt601 ? AVCOL_TRC_SMPTE170M : AVCOL_TRC_BT709;
     if (config.codec == VideoCodec::Hevc) {
         configureHevc(context, config);
     } else {
         configureVp9(context, config);
     }
-    ffmpeg::check(avcodec_open2(context, encoder, nullptr), std::string("opening ") + encoderName(config.codec));
+    ffmpeg::check(avcodec_open2(context, encoder, nullptr),
+                  std::string("opening ") + encoderName(config.codec));
 
     impl_->frame = ffmpeg::allocateFrame();
     impl_->packet = ffmpeg::allocatePacket();
@@ -166,8 +172,8 @@ std::vector<EncoderOutput> EncoderSession::encode(const YuvFrame& source, FrameR
     Impl& impl = *impl_;
     if (source.width != impl.config.width || source.height != impl.config.height ||
         source.chroma != impl.config.format.chroma || source.bitDepth != impl.config.format.bitDepth) {
-        fail("frame ", source.width, " x ", source.height, " does not match the encoder's ", impl.config.width,
-             " x ", impl.config.height);
+        fail("frame ", source.width, " x ", source.height, " does not match the encoder's ",
+             impl.config.width, " x ", impl.config.height);
     }
     AVFrame* frame = impl.frame.get();
     av_frame_unref(frame);
@@ -175,12 +181,19 @@ std::vector<EncoderOutput> EncoderSession::encode(const YuvFrame& source, FrameR
     frame->width = source.width;
     frame->height = source.height;
     ffmpeg::check(av_frame_get_buffer(frame, 0), "allocating an encoder frame");
+    // Row padding is never part of the picture, but an encoder may read it: keep it defined.
+    for (AVBufferRef* buffer : frame->buf) {
+        if (buffer) {
+            std::memset(buffer->data, 0, buffer->size);
+        }
+    }
     copyPlanes(source, frame);
     frame->pts = impl.nextPts++;
     frame->pict_type = role == FrameRole::Intra ? AV_PICTURE_TYPE_I : AV_PICTURE_TYPE_NONE;
     if (role == FrameRole::PredictedFromKey) {
-        ffmpeg::check(av_dict_set(&frame->metadata, "vp8-flags", std::to_string(kPredictedFromKeyFlags).c_str(), 0),
-                      "setting the per-frame vp8-flags");
+        ffmpeg::check(
+            av_dict_set(&frame->metadata, "vp8-flags", std::to_string(kPredictedFromKeyFlags).c_str(), 0),
+            "setting the per-frame vp8-flags");
     }
     ffmpeg::check(avcodec_send_frame(impl.context.get(), frame),
                   std::string(encoderName(impl.config.codec)) + " refused a frame");

@@ -15,7 +15,7 @@ struct EncoderConfig {
     int width = 0;
     int height = 0;
     YuvFormat format;
-    int crf = 0;        // already resolved (never 0 = default here)
+    int crf = 0;         // already resolved (never 0 = default here)
     int keyInterval = 1; // frames between automatic intra frames
     // VP9 single-I: every frame error resilient (no probability or motion-vector carry-over between frames).
     bool errorResilient = false;

@@ -27,8 +27,12 @@ std::vector<std::span<const uint8_t>> splitAnnexB(std::span<const uint8_t> strea
 
 // nal_unit_type of a NAL unit (header + payload).
 int nalType(std::span<const uint8_t> nal);
-inline bool isIrap(int type) { return type >= kNalBlaWLp && type <= kNalRsvIrap23; }
-inline bool isSlice(int type) { return type < kNalVps; }
+inline bool isIrap(int type) {
+    return type >= kNalBlaWLp && type <= kNalRsvIrap23;
+}
+inline bool isSlice(int type) {
+    return type < kNalVps;
+}
 
 // The RBSP of an escaped payload: every 0x03 that follows two zero bytes is dropped.
 std::vector<uint8_t> removeEmulationPrevention(std::span<const uint8_t> payload);

@@ -39,8 +39,8 @@ void skipProfileTierLevel(BitReader& reader, uint32_t maxSubLayersMinus1) {
 void skipScalingListData(BitReader& reader) {
     for (int sizeId = 0; sizeId < 4; ++sizeId) {
         for (int matrixId = 0; matrixId < 6; matrixId += (sizeId == 3) ? 3 : 1) {
-            if (!reader.flag()) {    // scaling_list_pred_mode_flag
-                reader.ue();         // scaling_list_pred_matrix_id_delta
+            if (!reader.flag()) { // scaling_list_pred_mode_flag
+                reader.ue();      // scaling_list_pred_matrix_id_delta
                 continue;
             }
             const int coefficients = std::min(64, 1 << (4 + (sizeId << 1)));
@@ -71,8 +71,8 @@ SpsInfo parseSps(std::span<const uint8_t> rbsp) {
     if (sps.chromaFormatIdc == 3) {
         sps.separateColourPlanes = reader.flag();
     }
-    reader.ue(); // pic_width_in_luma_samples
-    reader.ue(); // pic_height_in_luma_samples
+    reader.ue();         // pic_width_in_luma_samples
+    reader.ue();         // pic_height_in_luma_samples
     if (reader.flag()) { // conformance_window_flag
         for (int i = 0; i < 4; ++i) {
             reader.ue();
@@ -152,8 +152,8 @@ std::vector<uint8_t> rewriteSpsReferenceSets(std::span<const uint8_t> rbsp, cons
         if (i != 0) {
             writer.flag(false); // inter_ref_pic_set_prediction_flag
         }
-        writer.ue(1); // num_negative_pics
-        writer.ue(0); // num_positive_pics
+        writer.ue(1);                    // num_negative_pics
+        writer.ue(0);                    // num_positive_pics
         writer.ue(sets[i].deltaPoc - 1); // delta_poc_s0_minus1
         writer.flag(true);               // used_by_curr_pic_s0_flag
     }

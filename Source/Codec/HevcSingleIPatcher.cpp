@@ -117,7 +117,7 @@ std::vector<uint8_t> SingleIPatcher::patchSlice(std::span<const uint8_t> nal, in
              "not a single-I pair as the encoder writes them");
     }
     overwriteBits(rbsp, pocPosition, uint32_t(poc), sps->second.log2MaxPocLsb);
-    overwriteBits(rbsp, rpsPosition, 1, 1);                                   // short_term_ref_pic_set_sps_flag
+    overwriteBits(rbsp, rpsPosition, 1, 1); // short_term_ref_pic_set_sps_flag
     overwriteBits(rbsp, rpsPosition + 1, uint32_t(poc == 1 ? 0 : 1), indexBits); // short_term_ref_pic_set_idx
     return nalOf(nal, rbsp);
 }

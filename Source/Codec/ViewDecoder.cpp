@@ -31,8 +31,10 @@ std::vector<int32_t> indexViews(const StreamDescription& d, std::span<const Pack
             fail("packet ", i, " has an unknown frame type ", int(p.type));
         }
         if (intra != (p.dependsOn == -1)) {
-            fail("packet ", i, ": an intra packet depends on nothing and a predicted one on an earlier packet "
-                 "(type ", intra ? "intra" : "predicted", ", depends on ", p.dependsOn, ")");
+            fail("packet ", i,
+                 ": an intra packet depends on nothing and a predicted one on an earlier packet "
+                 "(type ",
+                 intra ? "intra" : "predicted", ", depends on ", p.dependsOn, ")");
         }
         int32_t expected = -1;
         bool expectIntra = false;
@@ -51,8 +53,8 @@ std::vector<int32_t> indexViews(const StreamDescription& d, std::span<const Pack
             break;
         }
         if (intra != expectIntra || (!intra && p.dependsOn != expected)) {
-            fail("packet ", i, " (view ", p.view, ") does not fit the ", int(d.scheme), " scheme: ", intra ? "intra" : "predicted",
-                 ", depends on ", p.dependsOn);
+            fail("packet ", i, " (view ", p.view, ") does not fit the ", int(d.scheme),
+                 " scheme: ", intra ? "intra" : "predicted", ", depends on ", p.dependsOn);
         }
         if (p.time != 0) {
             continue; // time frames are reserved; the decoder serves time 0
@@ -63,8 +65,8 @@ std::vector<int32_t> indexViews(const StreamDescription& d, std::span<const Pack
         packetOfView[p.view] = int32_t(i);
     }
     if (d.scheme == Scheme::SingleI && packets[0].view != d.referenceView) {
-        fail("single-I stream's intra packet holds view ", packets[0].view, ", the stream's reference is view ",
-             d.referenceView);
+        fail("single-I stream's intra packet holds view ", packets[0].view,
+             ", the stream's reference is view ", d.referenceView);
     }
     return packetOfView;
 }
@@ -90,7 +92,8 @@ struct ViewDecoder::Impl {
 
     DecoderSession& ensureSession() {
         if (!session) {
-            const std::vector<uint8_t>& extradata = patcher ? patcher->decoderParameterSets() : description.codecPrivate;
+            const std::vector<uint8_t>& extradata =
+                patcher ? patcher->decoderParameterSets() : description.codecPrivate;
             session = std::make_unique<DecoderSession>(description, extradata, options);
             hardware = session->usingHardware();
         }
@@ -101,6 +104,11 @@ struct ViewDecoder::Impl {
         std::vector<uint8_t> bytes = fetch(uint32_t(index));
         if (bytes.empty()) {
             fail("packet ", index, " is empty");
+        }
+        const uint32_t expected = packets[size_t(index)].size;
+        if (expected != 0 && bytes.size() != expected) {
+            fail("packet ", index, " (view ", packets[size_t(index)].view, ") holds ", bytes.size(),
+                 " bytes, the stream recorded ", expected, bytes.size() < expected ? " (truncated)" : "");
         }
         return bytes;
     }
@@ -197,10 +205,16 @@ YuvFrame ViewDecoder::decode(uint32_t view) {
     }
 }
 
-bool ViewDecoder::usingHardware() const { return impl_->hardware; }
+bool ViewDecoder::usingHardware() const {
+    return impl_->hardware;
+}
 
-size_t ViewDecoder::referenceBytes() const { return impl_->reference ? impl_->reference->byteSize() : 0; }
+size_t ViewDecoder::referenceBytes() const {
+    return impl_->reference ? impl_->reference->byteSize() : 0;
+}
 
-uint64_t ViewDecoder::packetsDecoded() const { return impl_->decodedPackets; }
+uint64_t ViewDecoder::packetsDecoded() const {
+    return impl_->decodedPackets;
+}
 
 } // namespace lf::codec

@@ -53,7 +53,9 @@ struct FixedRow {
     }
 };
 
-int64_t fixed(double value) { return int64_t(std::llround(value * double(1 << kFixedBits))); }
+int64_t fixed(double value) {
+    return int64_t(std::llround(value * double(1 << kFixedBits)));
+}
 
 struct FixedTransform {
     FixedRow y, cb, cr;
@@ -67,8 +69,10 @@ FixedTransform fixedTransform(const YuvFormat& format) {
     const double crScale = s.cRange / 255.0 / (2.0 * (1.0 - w.kr));
     FixedTransform t;
     t.y = {fixed(a * w.kr), fixed(a * w.kg()), fixed(a * w.kb), fixed(s.yOffset)};
-    t.cb = {fixed(-cbScale * w.kr), fixed(-cbScale * w.kg()), fixed(cbScale * (1.0 - w.kb)), fixed(s.cOffset)};
-    t.cr = {fixed(crScale * (1.0 - w.kr)), fixed(-crScale * w.kg()), fixed(-crScale * w.kb), fixed(s.cOffset)};
+    t.cb = {fixed(-cbScale * w.kr), fixed(-cbScale * w.kg()), fixed(cbScale * (1.0 - w.kb)),
+            fixed(s.cOffset)};
+    t.cr = {fixed(crScale * (1.0 - w.kr)), fixed(-crScale * w.kg()), fixed(-crScale * w.kb),
+            fixed(s.cOffset)};
     return t;
 }
 
@@ -139,7 +143,8 @@ YuvFrame rgbToYuv(const ImageRGBA8& image, const YuvFormat& format) {
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             const uint8_t* p = image.pixel(x, y);
-            store(frame, 0, size_t(y) * size_t(image.width) + size_t(x), t.y.apply(p[0], p[1], p[2], 1, maxCode));
+            store(frame, 0, size_t(y) * size_t(image.width) + size_t(x),
+                  t.y.apply(p[0], p[1], p[2], 1, maxCode));
         }
     }
     const int factor = format.chroma == ChromaFormat::Yuv420 ? 2 : 1;

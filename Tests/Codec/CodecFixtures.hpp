@@ -3,6 +3,7 @@
 // between views, so P-frames have motion to predict), and helpers to encode and decode it.
 #include "Asset/SyntheticScene.hpp"
 #include "Codec/Encoder.hpp"
+#include "Codec/FfmpegLog.hpp"
 #include "Codec/ViewDecoder.hpp"
 #include "Codec/YuvConversion.hpp"
 #include "Core/Image.hpp"
@@ -19,6 +20,7 @@ inline constexpr int kCodecViewSide = 64;
 
 inline const std::vector<ImageRGBA8>& codecViews() {
     static const std::vector<ImageRGBA8> views = [] {
+        codec::limitFfmpegLogToErrors(); // the test process owns FFmpeg's log: no encoder banners
         const GridMetadata grid = smallGrid(kCodecGridSide, kCodecGridSide, kCodecViewSide, kCodecViewSide);
         return makeSyntheticLightField(layeredScene(kCodecViewSide, kCodecViewSide), grid).views;
     }();
@@ -30,7 +32,9 @@ inline codec::EncodedStream encodeTestGrid(const codec::EncodeSettings& settings
 }
 
 inline codec::PacketFetcher fetcherOf(const codec::EncodedStream& stream) {
-    return [&stream](uint32_t index) { return stream.packets.at(index).bytes; };
+    return [&stream](uint32_t index) {
+        return stream.packets.at(index).bytes;
+    };
 }
 
 inline std::vector<codec::PacketInfo> packetInfos(const codec::EncodedStream& stream) {
@@ -51,7 +55,9 @@ inline ImageRGBA8 toRgb(const codec::YuvFrame& frame, const codec::StreamDescrip
     return codec::yuvToRgb(frame, description.matrix, description.range);
 }
 
-inline double psnrRgb(const ImageRGBA8& a, const ImageRGBA8& b) { return psnr(toFloat(a), toFloat(b)); }
+inline double psnrRgb(const ImageRGBA8& a, const ImageRGBA8& b) {
+    return psnr(toFloat(a), toFloat(b));
+}
 
 inline bool samePlanes(const codec::YuvFrame& a, const codec::YuvFrame& b) {
     if (a.width != b.width || a.height != b.height || a.chroma != b.chroma || a.bitDepth != b.bitDepth) {

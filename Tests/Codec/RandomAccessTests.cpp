@@ -101,7 +101,8 @@ TEST_CASE("Random access decoding is bit-exact to sequential decoding for every 
     CHECK(worst > 27.0);
     if (schemeCase.scheme == Scheme::SingleI) {
         // The reference once, then one packet per request of another view.
-        const auto others = std::count_if(order.begin(), order.end(), [&](uint32_t v) { return v != reference; });
+        const auto others =
+            std::count_if(order.begin(), order.end(), [&](uint32_t v) { return v != reference; });
         CHECK(decoder->packetsDecoded() == uint64_t(1 + others));
         CHECK(decoder->referenceBytes() == sequential.at(reference).byteSize());
     }
