@@ -13,5 +13,8 @@ int runInfo(std::span<const std::string> arguments);
 int runCompare(std::span<const std::string> arguments);
 int runCook(std::span<const std::string> arguments);
 int runExtract(std::span<const std::string> arguments);
+// `bench <benchmark>`: dispatches to the benchmark sub-commands (BenchCommand.cpp).
+int runBench(std::span<const std::string> arguments);
+int runBenchDecode(std::span<const std::string> arguments);
 
 } // namespace lf::tools

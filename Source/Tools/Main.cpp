@@ -25,6 +25,7 @@ constexpr const char* kUsage =
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
     "  cook IN OUT.lfa [--codec vp9|hevc]    encode a light field folder into an .lfa asset\n"
     "  extract FILE.lfa --view C,R OUT.png   decode one view of an .lfa asset\n"
+    "  bench decode --dataset PATH           benchmark the video schemes (lightfield bench --help)\n"
     "\n"
     "DATASET is a light field folder or an .lfa asset.\n"
     "\n"
@@ -80,8 +81,11 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "extract") {
         return lf::tools::runExtract(rest);
     }
+    if (command == "bench") {
+        return lf::tools::runBench(rest);
+    }
     throw lf::tools::UsageError("unknown command '" + command +
-                                "' (commands: render, eval, synth, info, compare, cook, extract)");
+                                "' (commands: render, eval, synth, info, compare, cook, extract, bench)");
 }
 
 } // namespace
