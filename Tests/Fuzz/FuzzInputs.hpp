@@ -18,17 +18,18 @@ namespace lf::fuzz {
 inline constexpr std::uint8_t kFileMode = 0;
 inline constexpr std::uint8_t kPacketMode = 1;
 
-// A small real stream: 3 x 2 views of 32 x 16 px with a moving gradient, single-I.
+// A small real stream: 3 x 2 views of 64 x 64 px (x265 needs at least one 64 px CTU) with a moving
+// gradient, single-I.
 inline lfa::Contents realContents(codec::VideoCodec videoCodec) {
-    constexpr int columns = 3, rows = 2, width = 32, height = 16;
+    constexpr int columns = 3, rows = 2, width = 64, height = 64;
     std::vector<ImageRGBA8> views;
     for (int view = 0; view < columns * rows; ++view) {
         ImageRGBA8 image(width, height);
         for (int y = 0; y < height; ++y) {
             for (int x = 0; x < width; ++x) {
                 std::uint8_t* p = image.pixel(x, y);
-                p[0] = std::uint8_t((x + view) * 8);
-                p[1] = std::uint8_t(y * 16);
+                p[0] = std::uint8_t((x + view) * 4);
+                p[1] = std::uint8_t(y * 4);
                 p[2] = std::uint8_t(view * 40);
             }
         }
