@@ -6,6 +6,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <thread>
+
 namespace lf {
 
 using test::readBytes;
@@ -83,6 +86,29 @@ TEST_CASE("lfa reader opens files and names missing ones", "[lfa]") {
     CHECK(reader.packet(1) == test::syntheticContents().packets[1].bytes);
     CHECK_THROWS_WITH(lfa::Reader::open(folder / "missing.lfa"), Catch::Contains("does not exist"));
     CHECK_THROWS_WITH(lfa::Reader::open(folder), Catch::Contains("not a regular file"));
+}
+
+TEST_CASE("lfa reader serves packets to several threads at once", "[lfa]") {
+    const std::filesystem::path folder = test::freshFolder("lfa-threads");
+    const lfa::Contents contents = test::syntheticContents(4, 4);
+    lfa::writeFile(folder / "grid.lfa", contents);
+    const codec::PacketFetcher fetch =
+        lfa::Reader::open(folder / "grid.lfa").fetcher(); // outlives the reader
+    std::atomic<int> wrong{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t) {
+        threads.emplace_back([&, t] {
+            for (std::uint32_t i = 0; i < 200; ++i) {
+                const std::uint32_t index =
+                    (i * 7 + std::uint32_t(t)) % std::uint32_t(contents.packets.size());
+                wrong += fetch(index) == contents.packets[index].bytes ? 0 : 1;
+            }
+        });
+    }
+    for (std::thread& thread : threads) {
+        thread.join();
+    }
+    CHECK(wrong == 0);
 }
 
 TEST_CASE("lfa reader reads a newer minor version and skips its added fields", "[lfa]") {
