@@ -1,5 +1,7 @@
 #include "Codec/CodecTypes.hpp"
 
+#include "Core/Error.hpp"
+
 namespace lf::codec {
 
 int YuvFrame::planeWidth(int plane) const {
@@ -23,6 +25,37 @@ size_t YuvFrame::byteSize() const {
         samples += size_t(planeWidth(plane)) * size_t(planeHeight(plane));
     }
     return samples * bytesPerSample;
+}
+
+void validateStreamDescription(const StreamDescription& d) {
+    if (d.codec != VideoCodec::Vp9 && d.codec != VideoCodec::Hevc) {
+        fail("stream codec ", int(d.codec), " is unknown (1 = VP9, 2 = HEVC)");
+    }
+    if (d.scheme < Scheme::SingleI || d.scheme > Scheme::OneGop) {
+        fail("stream scheme ", int(d.scheme), " is unknown (1..4)");
+    }
+    if (d.chroma != ChromaFormat::Yuv420 && d.chroma != ChromaFormat::Yuv444) {
+        fail("stream chroma format ", int(d.chroma), " is unknown (1 = 4:2:0, 2 = 4:4:4)");
+    }
+    if (d.bitDepth != 8 && d.bitDepth != 10) {
+        fail("stream bit depth ", d.bitDepth, " is not supported (8 or 10)");
+    }
+    if (d.matrix != YuvMatrix::Bt601 && d.matrix != YuvMatrix::Bt709) {
+        fail("stream YUV matrix ", int(d.matrix), " is unknown (1 = BT.601, 2 = BT.709)");
+    }
+    if (d.range != YuvRange::Limited && d.range != YuvRange::Full) {
+        fail("stream YUV range ", int(d.range), " is unknown (1 = limited, 2 = full)");
+    }
+    constexpr int kMaxSide = 16384;
+    if (d.width < 1 || d.height < 1 || d.width > kMaxSide || d.height > kMaxSide) {
+        fail("stream view size ", d.width, " x ", d.height, " is outside 1..", kMaxSide);
+    }
+    if (d.chroma == ChromaFormat::Yuv420 && (d.width % 2 != 0 || d.height % 2 != 0)) {
+        fail("stream view size ", d.width, " x ", d.height, " is odd, which 4:2:0 streams never are");
+    }
+    if (d.scheme == Scheme::Gop && d.gopLength < 1) {
+        fail("GOP stream has GOP length ", d.gopLength);
+    }
 }
 
 } // namespace lf::codec

@@ -48,6 +48,10 @@ struct StreamDescription {
     std::vector<uint8_t> codecPrivate; // extradata (HEVC parameter sets), may be empty
 };
 
+// Throws lf::Error naming the field when a description (e.g. read from a file) holds a value no decoder
+// accepts: unknown enum values, a size outside 1..16384, a bit depth other than 8 or 10, a 4:2:0 odd size.
+void validateStreamDescription(const StreamDescription& description);
+
 // One packet, in decode order. `dependsOn` is the packet that must have been decoded (with its
 // own dependencies) immediately before this one, or -1 for an intra packet.
 struct PacketInfo {

@@ -1,5 +1,6 @@
 #include "Codec/ViewDecoder.hpp"
 
+#include "Codec/CodecNames.hpp"
 #include "Codec/DecoderSession.hpp"
 #include "Codec/HevcSingleIPatcher.hpp"
 #include "Core/Error.hpp"
@@ -166,6 +167,7 @@ ViewDecoder::ViewDecoder(const StreamDescription& description, std::span<const P
     if (!fetch) {
         fail("view decoder needs a packet fetcher");
     }
+    validateStreamDescription(description);
     impl_->description = description;
     impl_->packets.assign(packets.begin(), packets.end());
     impl_->fetch = std::move(fetch);

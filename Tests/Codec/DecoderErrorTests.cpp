@@ -117,6 +117,20 @@ TEST_CASE("Fetch failures, missing views and inconsistent packet lists give erro
     CHECK_THROWS_AS(ViewDecoder(stream.description, std::vector<PacketInfo>{}, test::fetcherOf(stream)),
                     Error);
 
+    // Descriptions no decoder accepts are refused before anything is decoded.
+    StreamDescription bad = stream.description;
+    bad.bitDepth = 12;
+    CHECK_THROWS_WITH(ViewDecoder(bad, infos, test::fetcherOf(stream)), Catch::Contains("bit depth 12"));
+    bad = stream.description;
+    bad.codec = VideoCodec(9);
+    CHECK_THROWS_WITH(ViewDecoder(bad, infos, test::fetcherOf(stream)), Catch::Contains("codec 9"));
+    bad = stream.description;
+    bad.width = 63;
+    CHECK_THROWS_WITH(ViewDecoder(bad, infos, test::fetcherOf(stream)), Catch::Contains("odd"));
+    bad = stream.description;
+    bad.height = 0;
+    CHECK_THROWS_AS(ViewDecoder(bad, infos, test::fetcherOf(stream)), Error);
+
     // A description that does not match the packets: the decoded picture is refused.
     StreamDescription wrongSize = stream.description;
     wrongSize.width = 32;
