@@ -165,3 +165,32 @@ TEST_CASE("Hardware decoding is tried on request and falls back to software", "[
            std::string::npos));
     CHECK_FALSE(software->usingHardware());
 }
+
+TEST_CASE("Random bit flips in packets give a picture or an error, never a crash", "[codec][decoder]") {
+    const VideoCodec codec = GENERATE(VideoCodec::Vp9, VideoCodec::Hevc);
+    INFO(codecName(codec));
+    const EncodedStream good = singleI(codec);
+    uint64_t state = 99;
+    auto next = [&state] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return uint32_t(state >> 33);
+    };
+    int errors = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        EncodedStream bad = good;
+        const size_t packet = next() % bad.packets.size();
+        std::vector<uint8_t>& bytes = bad.packets[packet].bytes;
+        for (int flip = 0; flip < 1 + trial % 4; ++flip) {
+            const size_t bit = next() % (bytes.size() * 8);
+            bytes[bit / 8] = uint8_t(bytes[bit / 8] ^ (1u << (bit % 8)));
+        }
+        const auto decoder = test::makeDecoder(bad);
+        try {
+            const YuvFrame frame = decoder->decode(bad.packets[packet].info.view);
+            CHECK(frame.width == 64); // concealed or harmless: still a whole picture
+        } catch (const Error&) {
+            ++errors;
+        }
+    }
+    CHECK(errors > 0); // some flips are detected, so the check above is not vacuous
+}
