@@ -24,10 +24,10 @@ enum class YuvRange : uint8_t { Limited = 1, Full = 2 };
 struct EncodeSettings {
     VideoCodec codec = VideoCodec::Vp9;
     Scheme scheme = Scheme::SingleI;
-    int gopLength = 30;   // Scheme::Gop only
-    int crf = 0;          // 0 = the codec's default quality (documented in docs/asset-format.md)
+    int gopLength = 30; // Scheme::Gop only
+    int crf = 0;        // 0 = the codec's default quality (documented in docs/asset-format.md)
     ChromaFormat chroma = ChromaFormat::Yuv420;
-    int bitDepth = 8;     // 8 or 10 where the codec build allows
+    int bitDepth = 8;                 // 8 or 10 where the codec build allows
     std::optional<int> referenceView; // index in the view order; unset = the grid centre
     YuvMatrix matrix = YuvMatrix::Bt709;
     YuvRange range = YuvRange::Limited;
@@ -48,6 +48,10 @@ struct StreamDescription {
     std::vector<uint8_t> codecPrivate; // extradata (HEVC parameter sets), may be empty
 };
 
+// Throws lf::Error naming the field when a description (e.g. read from a file) holds a value no decoder
+// accepts: unknown enum values, a size outside 1..16384, a bit depth other than 8 or 10, a 4:2:0 odd size.
+void validateStreamDescription(const StreamDescription& description);
+
 // One packet, in decode order. `dependsOn` is the packet that must have been decoded (with its
 // own dependencies) immediately before this one, or -1 for an intra packet.
 struct PacketInfo {
@@ -55,6 +59,10 @@ struct PacketInfo {
     uint32_t view = 0; // index in the grid's view order (row-major, c + r * columns)
     uint32_t time = 0; // time frame, reserved: 0
     int32_t dependsOn = -1;
+    // The packet's length in bytes as encoded; 0 = not recorded. ViewDecoder refuses fetched bytes of
+    // another length: codecs conceal a truncated frame instead of reporting it, so this is what turns
+    // a short read into an error (bit flips are the container's checksums' job).
+    uint32_t size = 0;
 };
 
 struct EncodedPacket {

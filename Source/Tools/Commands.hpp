@@ -11,6 +11,11 @@ int runEval(std::span<const std::string> arguments);
 int runSynth(std::span<const std::string> arguments);
 int runInfo(std::span<const std::string> arguments);
 int runCompare(std::span<const std::string> arguments);
+int runCook(std::span<const std::string> arguments);
+int runExtract(std::span<const std::string> arguments);
+// `bench <benchmark>`: dispatches to the benchmark sub-commands (BenchCommand.cpp).
+int runBench(std::span<const std::string> arguments);
+int runBenchDecode(std::span<const std::string> arguments);
 int runNodeBench(std::span<const std::string> arguments);
 int runNodeRender(std::span<const std::string> arguments);
 

@@ -1,4 +1,4 @@
-// lightfield node-bench: the render-graph node's cost and memory per focus mode, in one run at one output
+// lightfield bench node: the render-graph node's cost and memory per focus mode, in one run at one output
 // size (docs/cli.md, docs/benchmarks.md "Node"): live, precomputed and hybrid GPU time of the node's
 // commands (median of --repeat frames, timestamp queries in the hostless runner), texture fetches per pixel
 // from the passes' loop counts, per-asset device memory and per-instance extra memory with several
@@ -28,7 +28,7 @@ constexpr int kSharingInstances = 4;
 
 ArgumentParser nodeBenchParser() {
     ArgumentParser parser(
-        "lightfield node-bench", "[DATASET...] [--size WxH] [--repeat N] [--json FILE] [options]",
+        "lightfield bench node", "[DATASET...] [--size WxH] [--repeat N] [--json FILE] [options]",
         "Times the node's live, precomputed and hybrid focus modes on one window proxy seen by the\n"
         "capture camera at the central cell's centre, at one output size, in one run; reports texture\n"
         "fetches per pixel and device memory per asset and per instance. Without DATASET: a synthetic\n"

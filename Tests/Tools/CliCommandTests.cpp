@@ -164,12 +164,12 @@ TEST_CASE("lightfield compare --json holds both backends within the stated toler
     CHECK(outside.errorLines() == 1);
 }
 
-TEST_CASE("lightfield node-bench times the node's focus modes and reports memory", "[tools][cli]") {
-    const auto root = test::freshFolder("cli-node-bench");
+TEST_CASE("lightfield bench node times the node's focus modes and reports memory", "[tools][cli]") {
+    const auto root = test::freshFolder("cli-bench-node");
     const auto folder = syntheticFolder(root, layeredScene(32, 32), 3, 32);
     const auto json = root / "node.json";
     const auto run =
-        test::runTool({"node-bench", "--dataset", folder.string(), "--fov", "0.8", "--d0", "3", "--repeat",
+        test::runTool({"bench", "node", "--dataset", folder.string(), "--fov", "0.8", "--d0", "3", "--repeat",
                        "1", "--hypotheses", "8", "--device", "cpu", "--json", json.string()},
                       root);
     INFO(run.out << run.err);
