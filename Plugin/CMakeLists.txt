@@ -44,3 +44,13 @@ lf_set_warnings(lf_c_api)
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     target_link_options(lf_c_api PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 endif()
+
+# lf_node_lfa: cooked .lfa assets as node asset sources (views through the codec's view cache, the stored
+# per-cell focus maps). A library of its own so lf_node (exported, installed) does not pull in FFmpeg.
+if(TARGET lf_cook AND TARGET lf_view_cache)
+    add_library(lf_node_lfa STATIC Node/LfaAssetSource.hpp Node/LfaAssetSource.cpp)
+    target_link_libraries(lf_node_lfa PUBLIC lf_node lf_cook lf_view_cache)
+    lf_set_warnings(lf_node_lfa)
+    target_link_libraries(lf_c_api PRIVATE lf_node_lfa)
+    target_compile_definitions(lf_c_api PRIVATE LF_CAPI_LFA=1)
+endif()

@@ -1,6 +1,10 @@
 // The C ABI of assets and proxy instances (lightfield.h).
 #include "Asset/LightFieldLoader.hpp"
 #include "CApi/Handles.hpp"
+#if LF_CAPI_LFA
+#include "Asset/Lfa/LfaReader.hpp"
+#include "Node/LfaAssetSource.hpp"
+#endif
 
 #include <cmath>
 #include <cstring>
@@ -59,10 +63,6 @@ lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_ass
         if (!info->path || !*info->path)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "path is NULL or empty"};
         const std::filesystem::path path(info->path);
-        if (!std::filesystem::is_directory(path))
-            throw AbiError{LF_ERROR_ASSET, "'" + path.string() +
-                                               "' is not a light field folder (this build reads folders; "
-                                               "cooked .lfa files need the .lfa reader)"};
         LoadOptions load;
         if (info->fov_x > 0.0f)
             load.fovX = info->fov_x;
@@ -72,7 +72,19 @@ lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_ass
             load.spacingY = info->spacing_y;
         if (info->has_d0)
             load.d0 = info->d0;
-        auto source = std::make_shared<node::LightFieldSource>(loadLightField(path, load), path.string());
+        std::shared_ptr<node::AssetSource> source;
+        if (std::filesystem::is_directory(path)) {
+            source = std::make_shared<node::LightFieldSource>(loadLightField(path, load), path.string());
+        } else {
+#if LF_CAPI_LFA
+            if (!lfa::looksLikeLfa(path))
+                throw AbiError{LF_ERROR_ASSET,
+                               "'" + path.string() + "' is neither a light field folder nor an .lfa file"};
+            source = std::make_shared<node::LfaAssetSource>(path, load);
+#else
+            throw AbiError{LF_ERROR_ASSET, "'" + path.string() + "' is not a light field folder (this build reads no .lfa)"};
+#endif
+        }
         node::AssetOptions options;
         options.computeCellMaps = info->compute_cell_maps != 0;
         options.cellMapSettings = n.node->settings().focus;

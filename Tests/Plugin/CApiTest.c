@@ -2,7 +2,8 @@
  * host would, reflection by two-call enumeration, compile, an asset from a folder, a window instance, mono
  * and stereo frames read back; then misuse (NULL handles, wrong struct sizes, missing resources, corrupt
  * assets), each of which must return its error code with a message, never crash.
- * Usage: lf_c_api_test LIGHT_FIELD_FOLDER SCRATCH_FOLDER */
+ * Usage: lf_c_api_test LIGHT_FIELD_FOLDER COOKED_LFA SCRATCH_FOLDER (the .lfa: the folder cooked with focus
+ * maps) */
 #include "lightfield/lightfield.h"
 
 #include <stdio.h>
@@ -85,10 +86,11 @@ static int coveredPixels(const unsigned char* rgba, const float* depth, int coun
 }
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        fprintf(stderr, "usage: lf_c_api_test LIGHT_FIELD_FOLDER SCRATCH_FOLDER\n");
+    if (argc != 4) {
+        fprintf(stderr, "usage: lf_c_api_test LIGHT_FIELD_FOLDER COOKED_LFA SCRATCH_FOLDER\n");
         return 2;
     }
+    const char* scratch = argv[3];
     EXPECT(lf_abi_version() == LF_ABI_VERSION);
 
     lf_runner_create_info runnerInfo;
@@ -189,6 +191,32 @@ int main(int argc, char** argv) {
     printf("stereo frame: %d of %d pixels show the light field\n", stereoCovered, SIZE * SIZE);
     EXPECT(stereoCovered > SIZE * SIZE / 2);
 
+    /* The cooked .lfa: views decoded through its view cache, the stored per-cell focus maps drive a
+     * precomputed instance (no maps computed here), streaming 4 of the 9 views. */
+    lf_asset_create_info lfaInfo = assetInfo(argv[2]);
+    lfaInfo.resident_views = 4;
+    lf_asset lfaAsset = NULL;
+    REQUIRE_OK(lf_asset_create(node, &lfaInfo, &lfaAsset));
+    lf_asset_info lfaDetails;
+    memset(&lfaDetails, 0, sizeof lfaDetails);
+    lfaDetails.size = sizeof lfaDetails;
+    REQUIRE_OK(lf_asset_get_info(lfaAsset, &lfaDetails));
+    EXPECT(lfaDetails.columns == 3 && lfaDetails.cell_map_bytes == 4ull * SIZE * SIZE * 4);
+    EXPECT(lfaDetails.view_bytes == 4ull * SIZE * SIZE * 4);
+    lf_instance_create_info lfaInstanceInfo = instanceInfo;
+    lfaInstanceInfo.asset = lfaAsset;
+    lfaInstanceInfo.focus = LF_FOCUS_PRECOMPUTED;
+    lf_instance lfaInstance = 0;
+    REQUIRE_OK(lf_instance_destroy(node, instance, 0)); /* draw the .lfa instance alone */
+    REQUIRE_OK(lf_instance_create(node, &lfaInstanceInfo, &lfaInstance));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    const int lfaCovered = coveredPixels(rgba, depth, SIZE * SIZE);
+    printf(".lfa frame (precomputed focus, streamed views): %d of %d pixels\n", lfaCovered, SIZE * SIZE);
+    EXPECT(lfaCovered > SIZE * SIZE * 9 / 10);
+    REQUIRE_OK(lf_instance_destroy(node, lfaInstance, 0));
+    lf_asset_destroy(lfaAsset);
+    REQUIRE_OK(lf_instance_create(node, &instanceInfo, &instance));
+
     /* Misuse: each call fails with its code and a message. */
     lf_node badNode = NULL;
     EXPECT_ERROR(lf_node_create(NULL, &badNode), LF_ERROR_NULL_ARGUMENT, "NULL");
@@ -245,10 +273,10 @@ int main(int argc, char** argv) {
     /* Assets that cannot be read. */
     char path[4096];
     lf_asset badAsset = NULL;
-    snprintf(path, sizeof path, "%s/c-api-missing-folder", argv[2]);
+    snprintf(path, sizeof path, "%s/c-api-missing-folder", scratch);
     info = assetInfo(path);
-    EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_ASSET, "not a light field folder");
-    snprintf(path, sizeof path, "%s/c-api-corrupt", argv[2]);
+    EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_ASSET, "c-api-missing-folder");
+    snprintf(path, sizeof path, "%s/c-api-corrupt", scratch);
     mkdir(path, 0755);
     char file[4200];
     snprintf(file, sizeof file, "%s/lightfield.json", path);
@@ -257,10 +285,15 @@ int main(int argc, char** argv) {
     writeFile(file, "not a PNG");
     info = assetInfo(path);
     EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_ASSET, "c-api-corrupt");
-    snprintf(path, sizeof path, "%s/c-api-corrupt.lfa", argv[2]);
+    snprintf(path, sizeof path, "%s/c-api-corrupt.lfa", scratch);
     writeFile(path, "LFA? truncated");
     info = assetInfo(path);
     EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_ASSET, "c-api-corrupt.lfa");
+    /* The .lfa magic, then nothing a header needs: the reader names the file and what is missing. */
+    snprintf(path, sizeof path, "%s/c-api-truncated.lfa", scratch);
+    writeFile(path, "\x89LFA\r\n\x1a\n\x01");
+    info = assetInfo(path);
+    EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_ASSET, "c-api-truncated.lfa");
     info = assetInfo(argv[1]);
     info.size = 8;
     EXPECT_ERROR(lf_asset_create(node, &info, &badAsset), LF_ERROR_STRUCT_SIZE,

@@ -1,0 +1,63 @@
+// A cooked .lfa as a node asset: the per-cell focus maps `cook --focus-maps` stored drive the precomputed
+// mode (none computed at run time), and the views stream through the .lfa view cache.
+#include "Asset/LightFieldWriter.hpp"
+#include "Cook/Cooker.hpp"
+#include "Core/Metrics.hpp"
+#include "Node/LfaAssetSource.hpp"
+#include "NodeFixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+namespace lf::test {
+
+TEST_CASE("Precomputed focus from a cooked .lfa's stored maps, views streamed from its cache",
+          "[node][gpu][lfa]") {
+    const std::filesystem::path root = std::filesystem::path(LF_TEST_TMP) / "node-lfa";
+    std::filesystem::remove_all(root);
+    std::filesystem::create_directories(root);
+    const GridMetadata grid = nodeGrid(64);
+    const LightField lightField = makeSyntheticLightField(layeredScene(64, 64), grid);
+    writeLightFieldFolder(root / "layered", lightField);
+    cook::CookSettings settings;
+    settings.focusMaps = true;
+    cook::cookFolder(root / "layered", root / "layered.lfa", settings);
+
+    node::HostlessRunner runner(runnerOptions(64));
+    auto node = makeNode(runner);
+    // The reference: the same light field in memory with maps computed by the node's renderer.
+    node::LightFieldSource memory(lightField);
+    node::AssetOptions computed;
+    computed.computeCellMaps = true;
+    node::InstanceDesc desc;
+    desc.asset = node->createAsset(memory, computed);
+    desc.focus = node::FocusMode::Precomputed;
+    const node::InstanceId reference = node->createInstance(desc);
+
+    auto lfa = std::make_shared<node::LfaAssetSource>(root / "layered.lfa");
+    CHECK(lfa->grid().fovX == Approx(grid.fovX));
+    CHECK(lfa->grid().d0 == Approx(grid.d0));
+    REQUIRE(lfa->cellFocusMaps().has_value());
+    node::AssetOptions streamed;
+    streamed.residentViews = 4; // views decoded on demand
+    const auto asset = node->createAsset(lfa, streamed);
+    CHECK(asset->hasCellMaps());
+
+    const node::RunnerView view{
+        node::captureCamera(grid, 1.5f, 0.5f, 0.05f, 50.0f, node::DepthConvention::Standard), {}};
+    const node::RunnerFrame expected = runner.render(*node, std::span(&view, 1));
+    node->destroyInstance(reference, runner.frame());
+    desc.asset = asset;
+    node->createInstance(desc);
+    const node::RunnerFrame fromFile = runner.render(*node, std::span(&view, 1));
+    const double p = psnr(fromFile.colour, expected.colour);
+    INFO("the .lfa (decoded views, stored CPU-made maps) against memory (GPU-made maps): PSNR " << p
+                                                                                                << " dB");
+    CHECK(p >= 35.0);
+    CHECK(node->lastFrameViews().uploaded == 4);
+    CHECK(lfa->cacheStats().decodes >= 4);
+    requireCleanValidation(runner, *node);
+}
+
+} // namespace lf::test
