@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 namespace lf::test {
@@ -54,7 +55,16 @@ TEST_CASE("Precomputed focus from a cooked .lfa's stored maps, views streamed fr
     const double p = psnr(fromFile.colour, expected.colour);
     INFO("the .lfa (decoded views, stored CPU-made maps) against memory (GPU-made maps): PSNR " << p
                                                                                                 << " dB");
-    CHECK(p >= 35.0);
+    CHECK(p >= 32.0); // the views are VP9-coded at the cooker's default quality
+    // In precomputed mode the depth comes from the maps alone: the stored (CPU-made) maps agree with the
+    // node's GPU-made ones as the renderer's GPU/CPU tolerance allows (a few % of texels a step apart).
+    int agree = 0;
+    for (std::size_t i = 0; i < fromFile.depth.data.size(); ++i)
+        agree += std::abs(fromFile.depth.data[i] - expected.depth.data[i]) <= 0.01f * expected.depth.data[i]
+                     ? 1
+                     : 0;
+    INFO("depth within 1 %: " << agree << " of " << fromFile.depth.data.size());
+    CHECK(agree >= int(fromFile.depth.data.size() * 95 / 100));
     CHECK(node->lastFrameViews().uploaded == 4);
     CHECK(lfa->cacheStats().decodes >= 4);
     requireCleanValidation(runner, *node);
