@@ -28,7 +28,7 @@ add_library(lf_tools_cli STATIC
     NodeRenderCommand.cpp
     NodeBenchCommand.cpp
 )
-target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_codec lf_cook lf_view_cache lf_runner
+target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_codec lf_cook lf_view_cache lf_runner lf_node_lfa
                                     PRIVATE nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);
 # a build without it still works, and `--backend gpu` reports that this build has no GPU renderer.

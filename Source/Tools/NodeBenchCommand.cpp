@@ -62,8 +62,8 @@ int runNodeBench(std::span<const std::string> arguments) {
     const std::optional<std::string> jsonPath = readJsonPath(parsed);
     const int repeat = parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : 5;
     const FocusSettings focus = readFocusSettings(parsed);
-    const LightField lightField = loadNodeLightField(parsed);
-    const GridMetadata& grid = lightField.grid;
+    const std::shared_ptr<node::AssetSource> source = loadNodeSource(parsed);
+    const GridMetadata grid = source->grid();
     int width = grid.width, height = grid.height;
     if (const auto size = parsed.value("size"))
         std::tie(width, height) = parseSize("size", *size, 8192);
@@ -77,7 +77,6 @@ int runNodeBench(std::span<const std::string> arguments) {
     settings.focus = focus;
     node::LightFieldNode lightFieldNode(runner.hostVulkan(), {}, settings);
     lightFieldNode.compile(runner.compileDesc());
-    node::LightFieldSource source(lightField, nodeAssetName(parsed));
     node::AssetOptions assetOptions;
     assetOptions.computeCellMaps = true;
     assetOptions.cellMapSettings = focus;

@@ -1,6 +1,8 @@
 #include "Tools/NodeOptions.hpp"
 
+#include "Asset/Lfa/LfaReader.hpp"
 #include "Asset/SyntheticScene.hpp"
+#include "Node/LfaAssetSource.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/ValueParsing.hpp"
 
@@ -10,20 +12,22 @@
 namespace lf::tools {
 
 void addNodeAssetOptions(ArgumentParser& parser) {
-    parser.option("dataset", "DIR", "light field folder instead of the synthetic grid")
+    parser.option("dataset", "PATH", "light field folder or cooked .lfa instead of the synthetic grid")
         .option("fov", "RAD", "capture field of view for a dataset without one")
         .option("d0", "PX", "zero-disparity offset for a dataset (d + d0 > 0 over its focus range)");
     addDatasetOptions(parser);
 }
 
-LightField loadNodeLightField(const ParsedArguments& parsed) {
-    if (const auto folder = parsed.value("dataset")) {
+std::shared_ptr<node::AssetSource> loadNodeSource(const ParsedArguments& parsed) {
+    if (const auto path = parsed.value("dataset")) {
         LoadOptions options = readLoadOptions(parsed);
         if (const auto fov = parsed.value("fov"))
             options.fovX = parseFloat("fov", *fov, 0.01f, 3.0f);
         if (const auto d0 = parsed.value("d0"))
             options.d0 = parseFloat("d0", *d0, -1000.0f, 1000.0f);
-        return loadDataset(*folder, options);
+        if (lfa::looksLikeLfa(*path))
+            return std::make_shared<node::LfaAssetSource>(*path, options);
+        return std::make_shared<node::LightFieldSource>(loadDataset(*path, options), *path);
     }
     GridMetadata grid;
     grid.columns = grid.rows = 5;
@@ -31,7 +35,8 @@ LightField loadNodeLightField(const ParsedArguments& parsed) {
     grid.spacingX = grid.spacingY = 0.1;
     grid.fovX = 0.8;
     grid.d0 = 3.0;
-    return makeSyntheticLightField(layeredScene(grid.width, grid.height), grid);
+    return std::make_shared<node::LightFieldSource>(
+        makeSyntheticLightField(layeredScene(grid.width, grid.height), grid), nodeAssetName(parsed));
 }
 
 std::string nodeAssetName(const ParsedArguments& parsed) {

@@ -64,8 +64,8 @@ int runNodeRender(std::span<const std::string> arguments) {
     const bool reverse = parsed.has("reverse-z");
     const node::DepthConvention convention =
         reverse ? node::DepthConvention::Reverse : node::DepthConvention::Standard;
-    const LightField lightField = loadNodeLightField(parsed);
-    const GridMetadata& grid = lightField.grid;
+    const std::shared_ptr<node::AssetSource> source = loadNodeSource(parsed);
+    const GridMetadata grid = source->grid();
     int width = grid.width, height = grid.height;
     if (const auto size = parsed.value("size"))
         std::tie(width, height) = parseSize("size", *size, 8192);
@@ -80,7 +80,6 @@ int runNodeRender(std::span<const std::string> arguments) {
     settings.focus = focus;
     node::LightFieldNode lightFieldNode(runner.hostVulkan(), {}, settings);
     lightFieldNode.compile(runner.compileDesc());
-    node::LightFieldSource source(lightField, nodeAssetName(parsed));
     node::AssetOptions assetOptions;
     assetOptions.computeCellMaps = mode != 0;
     assetOptions.cellMapSettings = focus;
