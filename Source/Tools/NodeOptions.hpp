@@ -1,5 +1,5 @@
 #pragma once
-// Options of the commands that drive the render-graph node (node-render, node-bench): the asset they load,
+// Options of the commands that drive the render-graph node (node-render, bench node): the asset they load,
 // with the capture metadata the node needs, and the device.
 #include "Core/Grid.hpp"
 #include "Gpu/DeviceSelection.hpp"
