@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine, builds, and runs the main job on the bundled content: novel views
-# and focus maps of the generated demo light field, written to out/demo. Usage: bash scripts/demo.sh
+# and focus maps of the generated demo light field and frames of the render-graph node, written to out/demo. Usage: bash scripts/demo.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -8,4 +8,9 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel "$(nproc)"
 mkdir -p out/demo
 ./build/Source/Tools/lightfield render build/Content/layered --view 1.5,1.5 --view 2.5,2.5 --view 3.25,1.75 --out out/demo
+# The render-graph node on the same content (it needs the capture field of view and a d0 that puts the
+# whole focus range at finite depth): through a window from off the camera plane, and beside a box.
+node="./build/Source/Tools/lightfield node-render --dataset build/Content/layered --fov 0.8 --d0 3 --size 256x256"
+$node --eye 0.15,0.1,0.4 --target -0.1,-0.05,-3 --out out/demo/node_window.png
+$node --proxy box --margin 1 --eye 0.5,0.3,0.5 --target 0,0,-1.5 --out out/demo/node_box.png
 echo "demo: images written to out/demo"
