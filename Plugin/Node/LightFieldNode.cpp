@@ -66,8 +66,10 @@ bool finite(const glm::mat4& m) {
 
 } // namespace
 
-// Everything one execute allocates for itself; destroyed once the host completes that frame.
+// Everything one execute uses of its own; recycled once the host completes that frame.
 struct LightFieldNode::FrameArena {
+    std::size_t slots = 0;        // prepared items it has room for
+    int medianPasses = 0;         // median sets per item
     gpu::Buffer uniforms;         // per prepared item: its NodeFrame, then its view -> slot table
     VkDeviceSize stride = 0;      // NodeFrame, aligned
     VkDeviceSize tableStride = 0; // slot table, aligned
@@ -108,6 +110,8 @@ LightFieldNode::LightFieldNode(const gpu::HostVulkan& host, gpu::LogCallback log
 
 LightFieldNode::~LightFieldNode() {
     instances_.clear();
+    arenasInFlight_.clear();
+    freeArenas_.clear();
     retired_.clear();
 }
 
@@ -203,6 +207,11 @@ void LightFieldNode::compile(const CompileDesc& desc) {
         retired_.retire(lastFrame_, std::move(composite_));
         retired_.retire(lastFrame_, std::move(renderPass_));
     }
+    // Frame arenas hold descriptor pools of the old layouts: they are not recycled across a compile.
+    for (auto& [frame, arena] : arenasInFlight_)
+        retired_.retire(frame, std::move(arena));
+    arenasInFlight_.clear();
+    freeArenas_.clear();
     renderPass_ = std::move(renderPass);
     composite_ = std::move(composite);
     compiled_ = desc;
@@ -476,6 +485,51 @@ void LightFieldNode::recordComposite(VkCommandBuffer cmd, FrameArena& arena, con
     arena.framebuffers.push_back(std::move(framebuffer));
 }
 
+std::unique_ptr<LightFieldNode::FrameArena> LightFieldNode::takeArena(std::size_t slots, int maxViews,
+                                                                      std::uint64_t completedFrame) {
+    while (!arenasInFlight_.empty() && arenasInFlight_.front().first <= completedFrame) {
+        std::unique_ptr<FrameArena> done = std::move(arenasInFlight_.front().second);
+        arenasInFlight_.pop_front();
+        done->framebuffers.clear(); // over the host's views of that frame
+        done->assets.clear();
+        freeArenas_.push_back(std::move(done));
+    }
+    const VkDeviceSize alignment = std::max(context_->limits().minUniformBufferOffsetAlignment,
+                                            context_->limits().minStorageBufferOffsetAlignment);
+    const VkDeviceSize tableStride = roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), alignment);
+    const int medianPasses = std::max(1, settings_.focus.medianPasses);
+    for (auto it = freeArenas_.begin(); it != freeArenas_.end(); ++it) {
+        FrameArena& candidate = **it;
+        if (candidate.slots >= slots && candidate.tableStride >= tableStride &&
+            candidate.medianPasses >= medianPasses) {
+            std::unique_ptr<FrameArena> arena = std::move(*it);
+            freeArenas_.erase(it);
+            arena->used = 0;
+            arena->focusSets.reset();
+            arena->medianSets.reset();
+            arena->compositeSets.reset();
+            return arena;
+        }
+    }
+    freeArenas_.clear(); // too small for this frame's instances: replaced
+    auto arena = std::make_unique<FrameArena>();
+    arena->slots = slots;
+    arena->medianPasses = medianPasses;
+    arena->stride = roundUp(sizeof(sh::NodeFrame), alignment);
+    arena->tableStride = tableStride;
+    arena->uniforms =
+        gpu::Buffer(*context_, {(arena->stride + arena->tableStride) * slots,
+                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                gpu::MemoryKind::Upload, "lf::node frame uniforms"});
+    const auto sets = std::uint32_t(slots);
+    arena->focusSets = gpu::DescriptorAllocator(*context_, focus_.setLayout(), kFocusBindings, sets);
+    arena->medianSets = gpu::DescriptorAllocator(*context_, median_.setLayout(), kMedianBindings,
+                                                 sets * std::uint32_t(medianPasses));
+    arena->compositeSets =
+        gpu::DescriptorAllocator(*context_, composite_.setLayout(), kCompositeBindings, sets);
+    return arena;
+}
+
 void LightFieldNode::execute(const ExecuteContext& ctx) {
     if (!compiled())
         fail("execute: the node is not compiled (call compile with the targets' formats first)");
@@ -503,26 +557,12 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
     retired_.collect(ctx.completedFrame);
 
     const std::size_t slots = std::max<std::size_t>(1, instances_.size() * ctx.views.size());
-    FrameArena arena;
-    const VkDeviceSize alignment = std::max(context_->limits().minUniformBufferOffsetAlignment,
-                                            context_->limits().minStorageBufferOffsetAlignment);
     int maxViews = 1;
     for (const auto& [id, inst] : instances_)
         maxViews = std::max(maxViews, inst.desc.asset->grid().viewCount());
-    arena.stride = roundUp(sizeof(sh::NodeFrame), alignment);
-    arena.tableStride = roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), alignment);
-    arena.uniforms =
-        gpu::Buffer(*context_, {(arena.stride + arena.tableStride) * slots,
-                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                gpu::MemoryKind::Upload, "lf::node frame uniforms"});
+    std::unique_ptr<FrameArena> arenaPointer = takeArena(slots, maxViews, ctx.completedFrame);
+    FrameArena& arena = *arenaPointer;
     frameViews_ = {};
-    const std::uint32_t sets = std::uint32_t(slots);
-    arena.focusSets = gpu::DescriptorAllocator(*context_, focus_.setLayout(), kFocusBindings, sets);
-    arena.medianSets =
-        gpu::DescriptorAllocator(*context_, median_.setLayout(), kMedianBindings,
-                                 sets * std::uint32_t(std::max(1, settings_.focus.medianPasses)));
-    arena.compositeSets =
-        gpu::DescriptorAllocator(*context_, composite_.setLayout(), kCompositeBindings, sets);
 
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {
         std::vector<Prepared> prepared;
@@ -535,7 +575,7 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
         }
         recordComposite(ctx.commandBuffer, arena, ctx.views[v], prepared);
     }
-    retired_.retire(ctx.frame, std::move(arena));
+    arenasInFlight_.emplace_back(ctx.frame, std::move(arenaPointer));
     lastFrame_ = ctx.frame;
 }
 

@@ -19,6 +19,7 @@
 #include "Node/NodeAsset.hpp"
 #include "Node/NodeTypes.hpp"
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -90,6 +91,9 @@ private:
     void recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepared& prepared);
     void recordComposite(VkCommandBuffer cmd, FrameArena& arena, const ViewTarget& view,
                          std::span<Prepared> prepared);
+    // A frame's arena with room for `slots` items and slot tables of `maxViews` views: a recycled one whose
+    // frame has completed, or a new one. Steady frames allocate no device memory.
+    std::unique_ptr<FrameArena> takeArena(std::size_t slots, int maxViews, std::uint64_t completedFrame);
 
     std::unique_ptr<gpu::Context> context_;
     NodeSettings settings_;
@@ -103,6 +107,8 @@ private:
     std::map<InstanceId, Instance> instances_;
     InstanceId nextInstance_ = 1;
     DeferredDestruction retired_;
+    std::deque<std::pair<std::uint64_t, std::unique_ptr<FrameArena>>> arenasInFlight_; // by frame
+    std::vector<std::unique_ptr<FrameArena>> freeArenas_;
     std::uint64_t lastFrame_ = 0; // the latest frame execute recorded
     FrameViewStats frameViews_;
 };
