@@ -139,7 +139,8 @@ TEST_CASE("Destruction waits for the host's completed frame", "[node][gpu]") {
     // Retired at the next frame the host will record: nothing may go before that frame completes.
     node->destroyInstance(id, runner.frame() + 1);
     CHECK(node->instanceCount() == 0);
-    CHECK(node->pendingDestructions() == 1); // the instance (the frame's own objects are recycled, not destroyed)
+    CHECK(node->pendingDestructions() ==
+          1); // the instance (the frame's own objects are recycled, not destroyed)
     CHECK_FALSE(asset.expired());
     runner.render(*node, std::span(&view, 1)); // completed = the previous frame: the instance stays
     CHECK_FALSE(asset.expired());
