@@ -25,6 +25,39 @@ using ivec2 = glm::ivec2;
 #define LF_FLAG_SADDLE 1u
 #define LF_FLAG_BORDER 2u
 
+// Specialisation constants of focus_scan.comp (ids) and their values: the variant switches, folded away by
+// the driver. Never loop trip counts (those are push constants, see FocusScanPush).
+#define LF_SPEC_SCAN 0
+#define LF_SPEC_METRIC 1
+#define LF_SPEC_EDGES 2
+
+// Scans, in the order of lf::ScanMethod; the pyramid runs as two passes.
+#define LF_SCAN_BRUTE 0
+#define LF_SCAN_EARLY 1
+#define LF_SCAN_VARIABLE 2
+#define LF_SCAN_VARIABLE_EARLY 3
+#define LF_SCAN_RANDOM 4
+#define LF_SCAN_TOP_DOWN 5
+#define LF_SCAN_HIERARCHICAL 6
+#define LF_SCAN_GRADIENT 7
+#define LF_SCAN_PYRAMID_COARSE 8 // brute force on the coarse level, writes the hypothesis index
+#define LF_SCAN_PYRAMID_REFINE 9 // +-refineSteps around the coarse index, full resolution
+
+// Dispersion metrics, in the order of lf::DispersionMetric.
+#define LF_METRIC_VARIANCE 0
+#define LF_METRIC_RANGE 1
+#define LF_METRIC_ELEMENT_RANGE 2
+#define LF_METRIC_MAD 3
+
+// Out-of-image sampling, in the order of lf::EdgeSampling.
+#define LF_EDGE_CLAMP 0
+#define LF_EDGE_MIRROR 1
+#define LF_EDGE_BLEND 2
+#define LF_EDGE_ALTERNATE 3
+
+// Largest step of the variable-step scans, in hypotheses.
+#define LF_VARIABLE_MAX_STEP 4
+
 // The views one pass reads: x = array layer, y = grid column offset (c − c*), z = row offset
 // (r − r*) already multiplied by ρ, w = shift-sum weight. Shift of a point of disparity d in that
 // view: −d · (y, z) pixels.
@@ -33,12 +66,12 @@ struct ViewSet {
 };
 LF_STATIC_ASSERT_SIZE(ViewSet, 256)
 
-// focus_scan.comp: one thread per focus-map texel, all hypotheses in a loop. Counts are push constants,
-// not specialisation constants: constant trip counts let drivers unroll hypotheses x taps x views into
-// thousands of fetches, which costs minutes of shader compilation on lavapipe.
+// focus_scan.comp: one thread per focus-map texel, the scan's hypotheses in a loop. Counts are push
+// constants, not specialisation constants: constant trip counts let drivers unroll hypotheses x taps x views
+// into thousands of fetches, which costs minutes of shader compilation on lavapipe.
 struct FocusScanPush {
-    ivec2 mapSize;    // focus map texels
-    vec2 mapToNative; // native px per map texel (the divisor)
+    ivec2 mapSize;    // focus map texels (the coarse map's for LF_SCAN_PYRAMID_COARSE)
+    vec2 mapToNative; // native px per map texel (the divisor; twice it for the coarse pass)
     float rangeMin;   // disparity of hypothesis 0
     float rangeMax;   // disparity of the last hypothesis
     float radius;     // block-sampling radius, native px
@@ -47,12 +80,28 @@ struct FocusScanPush {
     float borderThreshold;
     float borderTolerance;
     int borderCheckCount;
-    int hypotheses; // N >= 2
-    int viewCount;  // 4 or 16
-    int tapCount;   // 1 or 5
+    int hypotheses;    // N >= 2
+    int viewCount;     // 4 or 16
+    int tapCount;      // 1 or 5
+    float levelScale;  // level px per native px: 1, or 0.5 on the pyramid's coarse level
+    vec4 distance;     // colour distance: max over channels of distance[c] * |delta c| (w unused)
+    int earlySteps;    // visits without a new best that end an early-terminating scan
+    int gradientStarts;
+    int refineSteps;   // pyramid: +- hypotheses around the coarse optimum
     int pad;
 };
-LF_STATIC_ASSERT_SIZE(FocusScanPush, 64)
+LF_STATIC_ASSERT_SIZE(FocusScanPush, 96)
+
+// view_prepare.comp: the scan's own copy of the views, made once per renderer: converted to YUV and/or
+// 2x down-sampled with the [1 3 3 1]/8 kernel (the pyramid's coarse level), as RGBA16F.
+struct ViewPreparePush {
+    ivec2 sourceSize;
+    ivec2 targetSize;
+    int toYuv;      // 1: convert RGB -> YUV (BT.601 full range, U and V centred on 0)
+    int downsample; // 1: 2x down-sampled and blurred, else a copy
+    ivec2 pad;
+};
+LF_STATIC_ASSERT_SIZE(ViewPreparePush, 32)
 
 // median3x3.comp
 struct MedianPush {
@@ -65,7 +114,8 @@ struct SynthesisPush {
     ivec2 outputSize;
     ivec2 mapSize;
     vec2 nativeSize; // view size in px, for texture coordinates
-    vec2 pad;
+    int edges;       // LF_EDGE_*: out-of-image sampling of the views
+    int pad;
 };
 LF_STATIC_ASSERT_SIZE(SynthesisPush, 32)
 

@@ -7,7 +7,9 @@ add_library(lf_render STATIC
     BlockPattern.hpp
     FocusRangeEstimate.hpp FocusRangeEstimate.cpp
     ParallelFor.hpp
+    ColourSpace.hpp Dispersion.hpp ScanMethods.hpp
     CpuSampling.hpp CpuSampling.cpp
+    CpuFocusScan.hpp CpuFocusScan.cpp
     CpuRenderer.hpp CpuRenderer.cpp
     Evaluation.hpp Evaluation.cpp
     BackendComparison.hpp BackendComparison.cpp

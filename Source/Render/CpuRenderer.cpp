@@ -4,6 +4,7 @@
 #include "Render/BlockPattern.hpp"
 #include "Render/CostCurve.hpp"
 #include "Render/CpuSampling.hpp"
+#include "Render/Dispersion.hpp"
 #include "Render/FocusRangeEstimate.hpp"
 #include "Render/ParallelFor.hpp"
 
@@ -19,22 +20,32 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Where output pixel (x, y) samples view v at disparity d (the GPU's centre − d · ViewSet.yz).
+glm::vec2 synthesisSample(int x, int y, float d, const WeightedView& v, const NovelView& at, float rho) {
+    return {float(x) + 0.5f - d * (float(v.column) - at.column), float(y) + 0.5f - d * ((float(v.row) - at.row) * rho)};
+}
+
+std::vector<CpuView> floatViews(const LightField& lightField) {
+    if (lightField.views.size() != std::size_t(lightField.grid.viewCount())) {
+        fail("light field has ", lightField.views.size(), " views, its grid needs ", lightField.grid.viewCount());
+    }
+    std::vector<CpuView> views;
+    views.reserve(lightField.views.size());
+    for (const ImageRGBA8& image : lightField.views) {
+        views.emplace_back(image);
+    }
+    return views;
+}
+
 } // namespace
 
-CpuRenderer::CpuRenderer(const LightField& lightField) : grid_(lightField.grid) {
-    if (lightField.views.size() != std::size_t(grid_.viewCount())) {
-        fail("light field has ", lightField.views.size(), " views, its grid needs ", grid_.viewCount());
-    }
-    views_.reserve(lightField.views.size());
-    for (const ImageRGBA8& image : lightField.views) {
-        views_.emplace_back(image);
-    }
-}
+CpuRenderer::CpuRenderer(const LightField& lightField)
+    : grid_(lightField.grid), levels_(floatViews(lightField)) {}
 
 CpuRenderer::~CpuRenderer() = default;
 
 const CpuView& CpuRenderer::view(int column, int row) const {
-    return views_[std::size_t(row) * grid_.columns + column];
+    return levels_.rgb()[std::size_t(row) * grid_.columns + column];
 }
 
 std::vector<float> CpuRenderer::blockCosts(const NovelView& at, std::span<const float> disparities) const {
@@ -55,13 +66,13 @@ std::vector<float> CpuRenderer::blockCosts(const NovelView& at, std::span<const 
             float sum = 0.0f;
             for (int y = by * kRangeBlockSize; y < y1; ++y) {
                 for (int x = bx * kRangeBlockSize; x < x1; ++x) {
-                    WelfordChebyshev dispersion;
+                    Dispersion dispersion(DispersionMetric::Variance, glm::vec3(1.0f));
                     for (const WeightedView& v : four) {
                         const float sx = float(x) + 0.5f - d * (float(v.column) - at.column);
                         const float sy = float(y) + 0.5f - d * rho * (float(v.row) - at.row);
                         dispersion.add(view(v.column, v.row).sample(sx, sy));
                     }
-                    sum += dispersion.variance();
+                    sum += dispersion.value();
                 }
             }
             costs[std::size_t(block) * n + k] = sum / pixels;
@@ -80,45 +91,16 @@ FocusRange CpuRenderer::automaticRange() const {
     return *automaticRange_;
 }
 
-ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings,
-                              const FocusRange& range) const {
-    const int mapWidth = (grid_.width + settings.mapDivisor - 1) / settings.mapDivisor;
-    const int mapHeight = (grid_.height + settings.mapDivisor - 1) / settings.mapDivisor;
-    const std::vector<WeightedView> views =
-        dispersionViews(grid_, at.column, at.row, settings.dispersionViews);
-    const std::span<const glm::vec2> taps = blockTaps(settings.block);
-    const float radius = blockRadiusFor(settings, grid_.width, grid_.height);
-    const float rho = float(grid_.rowRatio());
-    const int n = settings.hypotheses;
-    ImageF map(mapWidth, mapHeight, 1);
-    parallelFor(mapHeight, [&](int my) {
-        std::vector<float> costs(static_cast<std::size_t>(n));
-        for (int mx = 0; mx < mapWidth; ++mx) {
-            const glm::vec2 centre((float(mx) + 0.5f) * float(settings.mapDivisor),
-                                   (float(my) + 0.5f) * float(settings.mapDivisor));
-            for (int k = 0; k < n; ++k) {
-                const float d = hypothesisDisparity(range, k, n);
-                float cost = 0.0f;
-                for (const glm::vec2& tap : taps) {
-                    const glm::vec2 p = centre + tap * radius;
-                    WelfordChebyshev dispersion;
-                    for (const WeightedView& v : views) {
-                        const glm::vec2 shift(d * (float(v.column) - at.column),
-                                              d * rho * (float(v.row) - at.row));
-                        const glm::vec2 s = p - shift;
-                        dispersion.add(view(v.column, v.row).sample(s.x, s.y));
-                    }
-                    cost += dispersion.variance();
-                }
-                costs[std::size_t(k)] = cost / float(taps.size());
-            }
-            map.at(mx, my) = hypothesisDisparity(range, chooseHypothesis(costs, settings), n);
-        }
-    });
-    return map;
+ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings, const FocusRange& range,
+                              std::uint64_t* costEvaluations) {
+    CpuFocusScanResult scan = cpuFocusScan(levels_, grid_, at, settings, range);
+    if (costEvaluations) {
+        *costEvaluations = scan.costEvaluations;
+    }
+    return std::move(scan.map);
 }
 
-ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) const {
+ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, EdgeSampling edges) const {
     const auto four = nearestFourViews(grid_, at.column, at.row);
     const float rho = float(grid_.rowRatio());
     const float scaleX = float(focusMap.width) / float(grid_.width);
@@ -127,11 +109,25 @@ ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) cons
     parallelFor(grid_.height, [&](int y) {
         for (int x = 0; x < grid_.width; ++x) {
             const float d = sampleMap(focusMap, (float(x) + 0.5f) * scaleX, (float(y) + 0.5f) * scaleY);
+            // Blend edges: views whose sample falls outside are dropped, the other weights renormalised.
+            float insideWeight = 0.0f;
+            if (edges == EdgeSampling::Blend) {
+                for (const WeightedView& v : four) {
+                    const glm::vec2 s = synthesisSample(x, y, d, v, at, rho);
+                    insideWeight += insideImage(s.x, s.y, grid_.width, grid_.height) ? v.weight : 0.0f;
+                }
+            }
+            const bool dropOutside = insideWeight > 0.0f;
             glm::vec3 sum(0.0f);
             for (const WeightedView& v : four) {
-                const float sx = float(x) + 0.5f - d * (float(v.column) - at.column);
-                const float sy = float(y) + 0.5f - d * rho * (float(v.row) - at.row);
-                sum += v.weight * view(v.column, v.row).sample(sx, sy);
+                const glm::vec2 s = synthesisSample(x, y, d, v, at, rho);
+                if (dropOutside && !insideImage(s.x, s.y, grid_.width, grid_.height)) {
+                    continue;
+                }
+                sum += v.weight * view(v.column, v.row).sample(s.x, s.y, edges);
+            }
+            if (dropOutside) {
+                sum /= insideWeight;
             }
             float* out = colour.pixel(x, y);
             out[0] = sum.x;
@@ -156,7 +152,7 @@ RenderResult CpuRenderer::render(const NovelView& at, const FocusSettings& setti
     start = std::chrono::steady_clock::now();
     switch (settings.method) {
     case FocusMethod::PerPixel:
-        result.focusMap = focusScan(at, settings, result.range);
+        result.focusMap = focusScan(at, settings, result.range, &result.costEvaluations);
         break;
     case FocusMethod::Blend:
         result.focusMap = ImageF(1, 1, 1, settings.fixedFocus);
@@ -182,7 +178,7 @@ RenderResult CpuRenderer::render(const NovelView& at, const FocusSettings& setti
     result.timings.filterMs = millisecondsSince(start);
 
     start = std::chrono::steady_clock::now();
-    result.colour = synthesise(at, result.focusMap);
+    result.colour = synthesise(at, result.focusMap, settings.edges);
     result.timings.synthesisMs = millisecondsSince(start);
     return result;
 }

@@ -1,7 +1,10 @@
 #pragma once
 // The CPU reference of the focus-map method: the same maths as the GPU passes, multithreaded, for
 // tests and for machines without Vulkan. Slow by design; clarity over speed.
+#include "Render/CpuFocusScan.hpp"
 #include "Render/Renderer.hpp"
+
+#include <cstdint>
 
 #include <memory>
 #include <optional>
@@ -10,7 +13,6 @@
 
 namespace lf {
 
-class CpuView;
 
 class CpuRenderer final : public Renderer {
 public:
@@ -23,13 +25,16 @@ public:
     std::vector<float> blockCosts(const NovelView& at, std::span<const float> disparities) const;
     // Depends only on the light field (its central cell), so it is computed once and kept.
     FocusRange automaticRange() const;
-    ImageF focusScan(const NovelView& view, const FocusSettings& settings, const FocusRange& range) const;
-    ImageF synthesise(const NovelView& view, const ImageF& focusMap) const;
+    // The scan's focus map and the hypotheses it costed (RenderResult::costEvaluations).
+    ImageF focusScan(const NovelView& view, const FocusSettings& settings, const FocusRange& range,
+                     std::uint64_t* costEvaluations = nullptr);
+    ImageF synthesise(const NovelView& view, const ImageF& focusMap,
+                      EdgeSampling edges = EdgeSampling::Clamp) const;
 
 private:
     const CpuView& view(int column, int row) const;
     GridMetadata grid_;
-    std::vector<CpuView> views_;
+    CpuViewLevels levels_; // the views (RGB), and YUV / coarse copies made when a scan first needs them
     mutable std::optional<FocusRange> automaticRange_;
 };
 

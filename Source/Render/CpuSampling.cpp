@@ -1,13 +1,72 @@
 #include "Render/CpuSampling.hpp"
 
+#include "Render/ColourSpace.hpp"
+
+#include <array>
+
 namespace lf {
 
 CpuView::CpuView(const ImageRGBA8& image) : width_(image.width), height_(image.height) {
-    rgb_.resize(std::size_t(width_) * height_);
-    for (std::size_t i = 0; i < rgb_.size(); ++i) {
+    texels_.resize(std::size_t(width_) * height_);
+    for (std::size_t i = 0; i < texels_.size(); ++i) {
         const std::uint8_t* p = image.rgba.data() + i * 4;
-        rgb_[i] = glm::vec3(p[0], p[1], p[2]) / 255.0f;
+        texels_[i] = glm::vec3(p[0], p[1], p[2]) / 255.0f;
     }
+}
+
+CpuView::CpuView(int width, int height, std::vector<glm::vec3> texels)
+    : width_(width), height_(height), texels_(std::move(texels)) {}
+
+glm::vec3 CpuView::sample(float x, float y, EdgeSampling edges) const {
+    if (edges == EdgeSampling::Mirror) {
+        return sample(mirrorCoordinate(x, float(width_)), mirrorCoordinate(y, float(height_)));
+    }
+    if (edges == EdgeSampling::Alternate) {
+        const float fx = x - 0.5f;
+        const float fy = y - 0.5f;
+        const float x0f = std::floor(fx);
+        const float y0f = std::floor(fy);
+        const int x0 = int(x0f);
+        const int y0 = int(y0f);
+        if (x0 < 0 || y0 < 0 || x0 + 1 > width_ - 1 || y0 + 1 > height_ - 1) {
+            return blend({alternateIndex(x0, width_), alternateIndex(x0 + 1, width_), alternateIndex(y0, height_),
+                          alternateIndex(y0 + 1, height_), fx - x0f, fy - y0f});
+        }
+    }
+    return sample(x, y);
+}
+
+CpuView toYuv(const CpuView& view) {
+    std::vector<glm::vec3> texels(std::size_t(view.width()) * view.height());
+    for (int y = 0; y < view.height(); ++y) {
+        for (int x = 0; x < view.width(); ++x) {
+            texels[std::size_t(y) * view.width() + x] = rgbToYuv(view.texel(x, y));
+        }
+    }
+    return CpuView(view.width(), view.height(), std::move(texels));
+}
+
+CpuView downsampled(const CpuView& view) {
+    constexpr std::array<float, 4> kTent{0.125f, 0.375f, 0.375f, 0.125f};
+    const int width = (view.width() + 1) / 2;
+    const int height = (view.height() + 1) / 2;
+    std::vector<glm::vec3> texels(std::size_t(width) * height);
+    for (int ty = 0; ty < height; ++ty) {
+        for (int tx = 0; tx < width; ++tx) {
+            glm::vec3 colour(0.0f);
+            for (int j = 0; j < 4; ++j) {
+                const int y = std::clamp(2 * ty - 1 + j, 0, view.height() - 1);
+                glm::vec3 row(0.0f);
+                for (int i = 0; i < 4; ++i) {
+                    const int x = std::clamp(2 * tx - 1 + i, 0, view.width() - 1);
+                    row += kTent[std::size_t(i)] * view.texel(x, y);
+                }
+                colour += kTent[std::size_t(j)] * row;
+            }
+            texels[std::size_t(ty) * width + tx] = colour;
+        }
+    }
+    return CpuView(width, height, std::move(texels));
 }
 
 } // namespace lf

@@ -1,7 +1,9 @@
 #pragma once
-// CPU versions of the GPU's texture sampling and dispersion, used by the reference renderer.
-// Sampling matches Vulkan linear filtering with clamp-to-edge: texel centres at i + 0.5.
+// CPU versions of the GPU's texture sampling, used by the reference renderer. Sampling matches Vulkan
+// linear filtering with clamp-to-edge (texel centres at i + 0.5); the other out-of-image modes follow
+// Shaders/include/edges.glsl (docs/method.md defines them).
 #include "Core/Image.hpp"
+#include "Render/FocusSettings.hpp"
 
 #include <glm/glm.hpp>
 
@@ -33,26 +35,64 @@ inline BilinearFootprint bilinearFootprint(float x, float y, int width, int heig
             fy - y0f};
 }
 
-// One view as planar float RGB, converted once so the hot loop does no format work.
+// Mirror edges: u reflected at the border, period 2·size (MIRRORED_REPEAT of each footprint texel).
+inline float mirrorCoordinate(float u, float size) {
+    const float period = 2.0f * size;
+    const float t = u - period * std::floor(u / period);
+    return t > size ? period - t : t;
+}
+
+// Alternate edges: texel index i of a row of n texels; o texels beyond the edge reads the edge texel for
+// even o and its inner neighbour for odd o.
+inline int alternateIndex(int i, int n) {
+    if (i < 0) {
+        return (-i) % 2 == 1 ? std::min(1, n - 1) : 0;
+    }
+    if (i > n - 1) {
+        return (i - (n - 1)) % 2 == 1 ? std::max(n - 2, 0) : n - 1;
+    }
+    return i;
+}
+
+// Whether (x, y) lies on the image [0, width] x [0, height] (blend edges drop samples that do not).
+inline bool insideImage(float x, float y, int width, int height) {
+    return x >= 0.0f && y >= 0.0f && x <= float(width) && y <= float(height);
+}
+
+// One view (or a level made from it) as planar float colour, converted once so the hot loop does no
+// format work. The three channels are RGB or YUV as the caller made them.
 class CpuView {
 public:
     explicit CpuView(const ImageRGBA8& image);
+    CpuView(int width, int height, std::vector<glm::vec3> texels);
     int width() const { return width_; }
     int height() const { return height_; }
-    // Bilinear sample at (x, y) in pixel units.
+    glm::vec3 texel(int x, int y) const { return texels_[std::size_t(y) * width_ + x]; }
+    // Bilinear sample at (x, y) in pixel units, clamped to the edge.
     glm::vec3 sample(float x, float y) const {
         const BilinearFootprint f = bilinearFootprint(x, y, width_, height_);
+        return blend(f);
+    }
+    // Bilinear sample with the given out-of-image sampling (blend samples like clamp; the caller drops
+    // samples outside the image).
+    glm::vec3 sample(float x, float y, EdgeSampling edges) const;
+
+private:
+    glm::vec3 blend(const BilinearFootprint& f) const {
         const glm::vec3 top = texel(f.x0, f.y0) * (1.0f - f.ax) + texel(f.x1, f.y0) * f.ax;
         const glm::vec3 bottom = texel(f.x0, f.y1) * (1.0f - f.ax) + texel(f.x1, f.y1) * f.ax;
         return top * (1.0f - f.ay) + bottom * f.ay;
     }
-
-private:
-    glm::vec3 texel(int x, int y) const { return rgb_[std::size_t(y) * width_ + x]; }
     int width_ = 0;
     int height_ = 0;
-    std::vector<glm::vec3> rgb_;
+    std::vector<glm::vec3> texels_;
 };
+
+// The view converted RGB -> YUV (ColourSpace.hpp), texel by texel.
+CpuView toYuv(const CpuView& view);
+// The pyramid's coarse level: ceil(W/2) x ceil(H/2), texel i = source texels 2i-1 .. 2i+2 (clamped)
+// weighted [1 3 3 1]/8 per axis (Shaders/view_prepare.comp).
+CpuView downsampled(const CpuView& view);
 
 // Bilinear sample of channel 0 of a float map at (x, y) in texel units, clamped at the edges; how the
 // synthesis pass reads a focus map of lower resolution than the output.
@@ -62,26 +102,5 @@ inline float sampleMap(const ImageF& map, float x, float y) {
     const float bottom = map.at(f.x0, f.y1) * (1.0f - f.ax) + map.at(f.x1, f.y1) * f.ax;
     return top * (1.0f - f.ay) + bottom * f.ay;
 }
-
-inline float chebyshev(const glm::vec3& a, const glm::vec3& b) {
-    const glm::vec3 d = glm::abs(a - b);
-    return std::max(d.x, std::max(d.y, d.z));
-}
-
-// Welford's one-pass variance with the Chebyshev colour distance (thesis Alg. 6, as a true variance):
-// m2 accumulates dist(x, mean_before) · dist(x, mean_after); variance = m2 / (n − 1).
-struct WelfordChebyshev {
-    int count = 0;
-    glm::vec3 mean{0.0f};
-    float m2 = 0.0f;
-
-    void add(const glm::vec3& x) {
-        ++count;
-        const glm::vec3 before = mean;
-        mean += (x - mean) / float(count);
-        m2 += chebyshev(x, before) * chebyshev(x, mean);
-    }
-    float variance() const { return count > 1 ? m2 / float(count - 1) : 0.0f; }
-};
 
 } // namespace lf

@@ -36,7 +36,10 @@ template <class E> std::string_view optionName(E value) {
 template <class E> std::string optionChoices() {
     std::string out;
     for (const auto& entry : names<E>()) {
-        out += (out.empty() ? "" : "|") + std::string(entry.second);
+        if (!out.empty()) {
+            out += '|';
+        }
+        out.append(entry.second); // appends, not operator+: GCC 12 -O3 warns (-Wrestrict) on the latter
     }
     return out;
 }

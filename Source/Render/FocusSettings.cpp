@@ -1,6 +1,7 @@
 #include "Render/FocusSettings.hpp"
 
 #include "Core/Error.hpp"
+#include "Render/FocusOptionNames.hpp"
 
 #include <algorithm>
 
@@ -48,6 +49,25 @@ void validate(const FocusSettings& s) {
     }
     if (s.borderCheckCount < 2 || s.borderCheckCount > s.hypotheses) {
         fail("border check count must be 2..hypotheses, got ", s.borderCheckCount);
+    }
+    if (s.earlyTerminationSteps < 1 || s.earlyTerminationSteps > s.hypotheses) {
+        fail("early termination steps must be 1..hypotheses, got ", s.earlyTerminationSteps);
+    }
+    if (s.gradientStarts < 1 || s.gradientStarts > s.hypotheses) {
+        fail("gradient descent starts must be 1..hypotheses, got ", s.gradientStarts);
+    }
+    if (s.pyramidRefineSteps < 0 || s.pyramidRefineSteps > s.hypotheses) {
+        fail("pyramid refine steps must be 0..hypotheses, got ", s.pyramidRefineSteps);
+    }
+    if (!(s.lumaWeight >= 0.0f && s.lumaWeight <= 16.0f)) {
+        fail("luma weight must be 0..16, got ", s.lumaWeight);
+    }
+    // Saddle and border detection edit a whole cost curve: only the scans that cost every hypothesis
+    // (brute force, and the pyramid's coarse pass) have one.
+    const bool wholeCurve = s.scan == ScanMethod::BruteForce || s.scan == ScanMethod::Pyramid;
+    if ((s.saddleDetection || s.borderDetection) && !wholeCurve) {
+        fail("saddle and border detection need the brute or pyramid scan (a whole cost curve), got scan ",
+             optionName(s.scan));
     }
 }
 

@@ -4,6 +4,7 @@
 #include "Gpu/Barriers.hpp"
 #include "Gpu/Transfer.hpp"
 #include "Render/BlockPattern.hpp"
+#include "Render/ColourSpace.hpp"
 #include "Render/FocusRangeEstimate.hpp"
 #include "lf_shaders/Shaders.hpp"
 #include "lf_shared.h"
@@ -82,8 +83,7 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     const VkDescriptorType storageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    scan_ = makePipeline(context, "focus_scan", {{0, sampled}, {1, uniform}, {2, storageImage}},
-                         sizeof(sh::FocusScanPush));
+    prepare_ = makePipeline(context, "view_prepare", {{0, sampled}, {1, storageImage}}, sizeof(sh::ViewPreparePush));
     median_ =
         makePipeline(context, "median3x3", {{0, storageImage}, {1, storageImage}}, sizeof(sh::MedianPush));
     synthesis_ =
@@ -118,7 +118,7 @@ gpu::Image GpuRenderer::makeMap(int width, int height, const char* name) const {
 }
 
 void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map,
-                                  gpu::Image& colour) {
+                                  gpu::Image& colour, EdgeSampling edges) {
     const auto four = nearestFourViews(grid_, at.column, at.row);
     writeViewSet(synthesisViews_, four, at);
     map.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
@@ -134,6 +134,7 @@ void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu:
     push.outputSize = {grid_.width, grid_.height};
     push.mapSize = {int(map.width()), int(map.height())};
     push.nativeSize = {float(grid_.width), float(grid_.height)};
+    push.edges = int(edges);
     synthesis_.dispatch(cmd, set, push, gpu::groupCount(std::uint32_t(grid_.width), LF_SCAN_GROUP),
                         gpu::groupCount(std::uint32_t(grid_.height), LF_SCAN_GROUP));
 }
@@ -189,7 +190,7 @@ FocusRange GpuRenderer::automaticRange() {
     return *automaticRange_;
 }
 
-ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
+ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, EdgeSampling edges) {
     if (focusMap.channels != 1 || focusMap.empty()) {
         fail("a focus map has one channel and at least one texel, got ", focusMap.width, " x ",
              focusMap.height, " x ", focusMap.channels);
@@ -203,7 +204,7 @@ ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
         gpu::recordImageUpload(cmd, staged.buffer, staged.offset, map, 0);
         timestamps_.write(cmd, kFiltered);
-        recordSynthesis(cmd, at, map, colour);
+        recordSynthesis(cmd, at, map, colour, edges);
         timestamps_.write(cmd, kSynthesised);
     });
     ring_.endFrame(submission);
@@ -253,7 +254,7 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
             result.timings.focusMs = lastBlockCostMs_;
         }
         result.focusMap = ImageF(1, 1, 1, focus);
-        result.colour = synthesise(at, result.focusMap);
+        result.colour = synthesise(at, result.focusMap, settings.edges);
         result.timings.synthesisMs = lastSynthesisMs_;
         return result;
     }
@@ -266,40 +267,20 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
     const std::vector<WeightedView> dispersion =
         dispersionViews(grid_, at.column, at.row, settings.dispersionViews);
     writeViewSet(scanViews_, dispersion, at);
-
-    gpu::ComputePipeline& scan = scan_;
-    scan.resetSets();
+    const bool yuv = usesYuv(settings.colourDistance);
+    scanLevel(yuv, false); // converted views are made before the timed submission
+    if (settings.scan == ScanMethod::Pyramid) {
+        scanLevel(yuv, true);
+        coarseIndices(mapWidth, mapHeight);
+    }
     median_.resetSets();
     synthesis_.resetSets();
-    const gpu::DescriptorWrite scanWrites[] = {
-        gpu::DescriptorWrite::sampledImage(0, views_, linear_),
-        gpu::DescriptorWrite::uniformBuffer(1, scanViews_),
-        gpu::DescriptorWrite::storageImage(2, maps[0]),
-    };
-    const VkDescriptorSet scanSet = scan.allocateSet(scanWrites);
-    sh::FocusScanPush push{};
-    push.mapSize = {mapWidth, mapHeight};
-    push.mapToNative = glm::vec2(float(settings.mapDivisor));
-    push.rangeMin = result.range.min;
-    push.rangeMax = result.range.max;
-    push.radius = blockRadiusFor(settings, grid_.width, grid_.height);
-    push.flags =
-        (settings.saddleDetection ? LF_FLAG_SADDLE : 0u) | (settings.borderDetection ? LF_FLAG_BORDER : 0u);
-    push.saddleSensitivity = settings.saddleSensitivity;
-    push.borderThreshold = settings.borderThreshold;
-    push.borderTolerance = settings.borderTolerance;
-    push.borderCheckCount = settings.borderCheckCount;
-    push.hypotheses = settings.hypotheses;
-    push.viewCount = int(dispersion.size());
-    push.tapCount = int(blockTaps(settings.block).size());
 
     int current = 0; // index of the map that holds the latest result
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-        maps[0].transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-        scan.dispatch(cmd, scanSet, push, gpu::groupCount(std::uint32_t(mapWidth), LF_SCAN_GROUP),
-                      gpu::groupCount(std::uint32_t(mapHeight), LF_SCAN_GROUP));
+        recordScan(cmd, settings, result.range, maps[0]);
         timestamps_.write(cmd, kScanned);
         const sh::MedianPush medianPush{{mapWidth, mapHeight}};
         for (int pass = 0; pass < settings.medianPasses; ++pass) {
@@ -315,7 +296,7 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
             current = 1 - current;
         }
         timestamps_.write(cmd, kFiltered);
-        recordSynthesis(cmd, at, maps[current], colour);
+        recordSynthesis(cmd, at, maps[current], colour, settings.edges);
         timestamps_.write(cmd, kSynthesised);
     });
     result.timings.focusMs = timestamps_.elapsedMs(kBegin, kScanned).value_or(0.0);
@@ -324,6 +305,130 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
     result.colour = gpu::readbackFloat(context_, colour);
     result.focusMap = gpu::readbackFloat(context_, maps[current]);
     return result;
+}
+
+gpu::ComputePipeline& GpuRenderer::scanPipeline(int scan, DispersionMetric metric, EdgeSampling edges) {
+    const std::uint32_t key = std::uint32_t(scan) * 256u + std::uint32_t(metric) * 16u + std::uint32_t(edges);
+    auto found = scanPipelines_.find(key);
+    if (found == scanPipelines_.end()) {
+        gpu::ComputePipelineDesc desc;
+        desc.spirv = spirv("focus_scan");
+        desc.specConstants = {gpu::SpecConstant::fromInt(LF_SPEC_SCAN, scan),
+                              gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(metric)),
+                              gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(edges))};
+        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                         {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                         {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                         {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
+        desc.pushConstantSize = sizeof(sh::FocusScanPush);
+        desc.maxSets = 16;
+        desc.name = "focus_scan";
+        found = scanPipelines_.emplace(key, gpu::ComputePipeline(context_, desc)).first;
+    }
+    return found->second;
+}
+
+gpu::Image& GpuRenderer::scanLevel(bool yuv, bool coarse) {
+    if (!yuv && !coarse) {
+        return views_;
+    }
+    gpu::Image& level = levels_[yuv ? 1 : 0][coarse ? 1 : 0];
+    if (level.valid()) {
+        return level;
+    }
+    const std::uint32_t width = coarse ? std::uint32_t(grid_.width + 1) / 2 : std::uint32_t(grid_.width);
+    const std::uint32_t height = coarse ? std::uint32_t(grid_.height + 1) / 2 : std::uint32_t(grid_.height);
+    gpu::ImageDesc desc;
+    desc.width = width;
+    desc.height = height;
+    desc.layers = views_.layers();
+    desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+    desc.arrayView = true;
+    desc.name = coarse ? (yuv ? "lf::GpuRenderer coarse YUV views" : "lf::GpuRenderer coarse views")
+                       : "lf::GpuRenderer YUV views";
+    level = gpu::Image(context_, desc);
+
+    sh::ViewPreparePush push{};
+    push.sourceSize = {grid_.width, grid_.height};
+    push.targetSize = {int(width), int(height)};
+    push.toYuv = yuv ? 1 : 0;
+    push.downsample = coarse ? 1 : 0;
+    prepare_.resetSets();
+    const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::sampledImage(0, views_, linear_),
+                                           gpu::DescriptorWrite::storageImage(1, level)};
+    const VkDescriptorSet set = prepare_.allocateSet(writes);
+    context_.submitAndWait([&](VkCommandBuffer cmd) {
+        level.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        prepare_.dispatch(cmd, set, push, gpu::groupCount(width, LF_SCAN_GROUP), gpu::groupCount(height, LF_SCAN_GROUP),
+                          views_.layers());
+        level.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+    });
+    return level;
+}
+
+gpu::Image& GpuRenderer::coarseIndices(int mapWidth, int mapHeight) {
+    const std::uint32_t width = std::uint32_t(mapWidth + 1) / 2;
+    const std::uint32_t height = std::uint32_t(mapHeight + 1) / 2;
+    if (!coarseIndices_.valid() || coarseIndices_.width() != width || coarseIndices_.height() != height) {
+        coarseIndices_ = makeMap(int(width), int(height), "lf::GpuRenderer pyramid coarse indices");
+    }
+    return coarseIndices_;
+}
+
+void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings,
+                             const FocusRange& range, gpu::Image& map) {
+    const bool yuv = usesYuv(settings.colourDistance);
+    sh::FocusScanPush push{};
+    push.mapSize = {int(map.width()), int(map.height())};
+    push.mapToNative = glm::vec2(float(settings.mapDivisor));
+    push.rangeMin = range.min;
+    push.rangeMax = range.max;
+    push.radius = blockRadiusFor(settings, grid_.width, grid_.height);
+    push.flags =
+        (settings.saddleDetection ? LF_FLAG_SADDLE : 0u) | (settings.borderDetection ? LF_FLAG_BORDER : 0u);
+    push.saddleSensitivity = settings.saddleSensitivity;
+    push.borderThreshold = settings.borderThreshold;
+    push.borderTolerance = settings.borderTolerance;
+    push.borderCheckCount = settings.borderCheckCount;
+    push.hypotheses = settings.hypotheses;
+    push.viewCount = settings.dispersionViews;
+    push.tapCount = int(blockTaps(settings.block).size());
+    push.levelScale = 1.0f;
+    push.distance = glm::vec4(distanceWeights(settings.colourDistance, settings.lumaWeight), 0.0f);
+    push.earlySteps = settings.earlyTerminationSteps;
+    push.gradientStarts = settings.gradientStarts;
+    push.refineSteps = settings.pyramidRefineSteps;
+
+    // One pass: `level` sampled, `target` written, `indices` read by the pyramid's refinement.
+    auto pass = [&](int scan, gpu::Image& level, gpu::Image& target, gpu::Image& indices,
+                    const sh::FocusScanPush& constants) {
+        gpu::ComputePipeline& pipeline = scanPipeline(scan, settings.dispersion, settings.edges);
+        pipeline.resetSets();
+        const gpu::DescriptorWrite writes[] = {
+            gpu::DescriptorWrite::sampledImage(0, level, linear_),
+            gpu::DescriptorWrite::uniformBuffer(1, scanViews_),
+            gpu::DescriptorWrite::storageImage(2, target),
+            gpu::DescriptorWrite::storageImage(3, indices),
+        };
+        target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        pipeline.dispatch(cmd, pipeline.allocateSet(writes), constants,
+                          gpu::groupCount(std::uint32_t(constants.mapSize.x), LF_SCAN_GROUP),
+                          gpu::groupCount(std::uint32_t(constants.mapSize.y), LF_SCAN_GROUP));
+    };
+
+    if (settings.scan != ScanMethod::Pyramid) {
+        pass(int(settings.scan), scanLevel(yuv, false), map, map, push);
+        return;
+    }
+    gpu::Image& indices = coarseIndices_;
+    sh::FocusScanPush coarse = push;
+    coarse.mapSize = {int(indices.width()), int(indices.height())};
+    coarse.mapToNative = glm::vec2(2.0f * float(settings.mapDivisor));
+    coarse.levelScale = 0.5f;
+    pass(LF_SCAN_PYRAMID_COARSE, scanLevel(yuv, true), indices, indices, coarse);
+    indices.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+    pass(LF_SCAN_PYRAMID_REFINE, scanLevel(yuv, false), map, indices, push);
 }
 
 } // namespace lf

@@ -11,6 +11,8 @@
 #include "Gpu/UploadRing.hpp"
 #include "Render/Renderer.hpp"
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <vector>
@@ -28,7 +30,7 @@ public:
     // Depends only on the light field (its central cell), so it is computed once and kept.
     FocusRange automaticRange();
     // Synthesis only, from a given focus map (uploaded).
-    ImageF synthesise(const NovelView& at, const ImageF& focusMap);
+    ImageF synthesise(const NovelView& at, const ImageF& focusMap, EdgeSampling edges = EdgeSampling::Clamp);
 
     const gpu::Context& context() const { return context_; }
 
@@ -38,7 +40,16 @@ private:
     gpu::Image makeColour() const;
     // The scan's two focus maps (scan + median ping-pong) at the given size, kept between renders.
     gpu::Image* scanMaps(int width, int height);
-    void recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour);
+    void recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour,
+                         EdgeSampling edges);
+    // The focus-scan variant (LF_SCAN_*, metric, edges), built on first use.
+    gpu::ComputePipeline& scanPipeline(int scan, DispersionMetric metric, EdgeSampling edges);
+    // The level the scan samples: the RGB views, or their YUV / coarse copy made on first use.
+    gpu::Image& scanLevel(bool yuv, bool coarse);
+    // The pyramid's coarse hypothesis indices for a focus map of the given size, kept between renders.
+    gpu::Image& coarseIndices(int mapWidth, int mapHeight);
+    // Records the scan of `settings` into maps[0] (both pyramid passes).
+    void recordScan(VkCommandBuffer cmd, const FocusSettings& settings, const FocusRange& range, gpu::Image& map);
 
     gpu::Context& context_;
     GridMetadata grid_;
@@ -48,7 +59,10 @@ private:
     gpu::Buffer scanViews_;      // ViewSet of the dispersion views
     gpu::Buffer synthesisViews_; // ViewSet of the four nearest views
     gpu::TimestampQueries timestamps_;
-    gpu::ComputePipeline scan_;
+    std::map<std::uint32_t, gpu::ComputePipeline> scanPipelines_; // by variant, see scanPipeline()
+    gpu::ComputePipeline prepare_;                                 // view_prepare.comp
+    gpu::Image levels_[2][2];                                      // [yuv][coarse]; [0][0] is views_
+    gpu::Image coarseIndices_;
     gpu::Image colour_;      // the novel view, native size, kept between renders
     gpu::Image scanMaps_[2]; // see scanMaps()
     gpu::ComputePipeline median_;

@@ -4,6 +4,8 @@
 #include "Core/Image.hpp"
 #include "Render/FocusSettings.hpp"
 
+#include <cstdint>
+
 namespace lf {
 
 // A novel view at a continuous grid position (column, row), e.g. (3.5, 3.5) is the centre of the cell
@@ -26,6 +28,9 @@ struct RenderResult {
     ImageF focusMap;  // 1 channel, disparity px, native resolution / mapDivisor
     FocusRange range; // range the scan used
     Timings timings;  // GPU: timestamp queries; CPU: wall clock
+    // CPU reference only (0 on the GPU): hypotheses the per-pixel scan costed over the whole map, both
+    // pyramid levels included; brute force costs map texels × N.
+    std::uint64_t costEvaluations = 0;
 };
 
 class Renderer {

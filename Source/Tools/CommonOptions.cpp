@@ -1,6 +1,7 @@
 #include "Tools/CommonOptions.hpp"
 
 #include "Core/Error.hpp"
+#include "Render/FocusOptionNames.hpp"
 #include "Tools/ProgressBar.hpp"
 #include "Tools/ValueParsing.hpp"
 
@@ -14,6 +15,72 @@ void addDatasetOptions(ArgumentParser& parser) {
         .flag("flip-rows", "the folder stores rows bottom to top (overrides its metadata)")
         .option("range", "MIN,MAX", "focus range, disparity in px per column step of the dataset grid");
 }
+
+namespace {
+
+// The scan's variant options (DESIGN §2, docs/method.md): spelled by Render/FocusOptionNames.
+void addScanOptions(ArgumentParser& parser) {
+    const FocusSettings defaults;
+    parser.section("focus scan")
+        .option("scan", "S",
+                concat("how the hypotheses are visited: ", optionChoices<ScanMethod>(), " (default ",
+                       optionName(defaults.scan), ")"))
+        .option("dispersion", "D",
+                concat("dispersion metric: ", optionChoices<DispersionMetric>(), " (default ",
+                       optionName(defaults.dispersion), ")"))
+        .option("colour", "C",
+                concat("colour distance: ", optionChoices<ColourDistance>(), " (default ",
+                       optionName(defaults.colourDistance), ")"))
+        .option("edges", "E",
+                concat("out-of-image sampling: ", optionChoices<EdgeSampling>(), " (default ",
+                       optionName(defaults.edges), ")"))
+        .option("luma-weight", "W", concat("weight of |dY| in --colour wyuv, 0..16 (default ", defaults.lumaWeight, ")"))
+        .option("early-steps", "N",
+                concat("visits without a new best that end the early, variable-early and random scans (default ",
+                       defaults.earlyTerminationSteps, ")"))
+        .option("starts", "N", concat("starts of --scan gradient (default ", defaults.gradientStarts, ")"))
+        .option("refine", "N",
+                concat("--scan pyramid: +-N full-resolution hypotheses around the coarse optimum (default ",
+                       defaults.pyramidRefineSteps, ")"));
+}
+
+// A bad name is a usage error like every other bad option value.
+template <class E> E parseScanOption(const char* option, const std::string& text) {
+    try {
+        return parseOption<E>(option, text);
+    } catch (const Error& error) {
+        throw UsageError(error.what());
+    }
+}
+
+void readScanOptions(const ParsedArguments& arguments, FocusSettings& settings) {
+    if (const auto text = arguments.value("scan")) {
+        settings.scan = parseScanOption<ScanMethod>("--scan", *text);
+    }
+    if (const auto text = arguments.value("dispersion")) {
+        settings.dispersion = parseScanOption<DispersionMetric>("--dispersion", *text);
+    }
+    if (const auto text = arguments.value("colour")) {
+        settings.colourDistance = parseScanOption<ColourDistance>("--colour", *text);
+    }
+    if (const auto text = arguments.value("edges")) {
+        settings.edges = parseScanOption<EdgeSampling>("--edges", *text);
+    }
+    if (const auto text = arguments.value("luma-weight")) {
+        settings.lumaWeight = parseFloat("luma-weight", *text, 0.0f, 16.0f);
+    }
+    if (const auto text = arguments.value("early-steps")) {
+        settings.earlyTerminationSteps = parseInt("early-steps", *text, 1, 256);
+    }
+    if (const auto text = arguments.value("starts")) {
+        settings.gradientStarts = parseInt("starts", *text, 1, 256);
+    }
+    if (const auto text = arguments.value("refine")) {
+        settings.pyramidRefineSteps = parseInt("refine", *text, 0, 256);
+    }
+}
+
+} // namespace
 
 void addFocusOptions(ArgumentParser& parser) {
     parser.section("focus")
@@ -30,6 +97,7 @@ void addFocusOptions(ArgumentParser& parser) {
         .flag("border", "border detection (Alg. 3)")
         .option("median", "N", "3 x 3 median passes over the focus map, 0..8 (default 1)")
         .option("map-scale", "S", "focus map resolution: 1, 1/2, 1/4 or 1/8 of the output (default 1)");
+    addScanOptions(parser);
 }
 
 void addBackendOptions(ArgumentParser& parser) {
@@ -97,6 +165,7 @@ FocusSettings readFocusSettings(const ParsedArguments& arguments) {
     if (const auto text = arguments.value("map-scale")) {
         settings.mapDivisor = parseMapScale("map-scale", *text);
     }
+    readScanOptions(arguments, settings);
     validate(settings);
     return settings;
 }

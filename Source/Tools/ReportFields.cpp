@@ -1,5 +1,6 @@
 #include "Tools/ReportFields.hpp"
 
+#include "Render/FocusOptionNames.hpp"
 #include "Tools/CommonOptions.hpp"
 
 #include <cmath>
@@ -24,6 +25,14 @@ nlohmann::json settingsJson(const FocusSettings& s) {
         {"border_detection", s.borderDetection},
         {"median_passes", s.medianPasses},
         {"map_divisor", s.mapDivisor},
+        {"scan", optionName(s.scan)},
+        {"dispersion", optionName(s.dispersion)},
+        {"colour_distance", optionName(s.colourDistance)},
+        {"luma_weight", s.lumaWeight},
+        {"edges", optionName(s.edges)},
+        {"early_steps", s.earlyTerminationSteps},
+        {"gradient_starts", s.gradientStarts},
+        {"refine_steps", s.pyramidRefineSteps},
     };
     if (s.method == FocusMethod::Blend) {
         json["fixed_focus"] = s.fixedFocus;

@@ -1,0 +1,55 @@
+// Sampling a view at a position that may lie outside it (DESIGN §2), in pixel units of the sampled level
+// (pixel i covers [i, i + 1)). `edges` is one of LF_EDGE_*:
+// - clamp: the edge texel (the sampler's CLAMP_TO_EDGE);
+// - mirror: the position reflected at the image border (period 2·size), then clamp-to-edge filtering;
+//   the same as MIRRORED_REPEAT addressing of each texel of the bilinear footprint;
+// - blend: sampled like clamp; the caller drops out-of-image samples (insideImage) and renormalises;
+// - alternate: a texel index o texels beyond the edge reads the edge texel for even o and its inner
+//   neighbour for odd o, so shifted borders do not repeat one colour into identical streaks.
+// Mirrors Source/Render/CpuSampling.hpp; keep them in step.
+#ifndef LF_EDGES_GLSL
+#define LF_EDGES_GLSL
+
+bool insideImage(vec2 s, vec2 size) { return all(greaterThanEqual(s, vec2(0.0))) && all(lessThanEqual(s, size)); }
+
+float mirrorCoordinate(float u, float size) {
+    float period = 2.0 * size;
+    float t = u - period * floor(u / period);
+    return t > size ? period - t : t;
+}
+
+int alternateIndex(int i, int n) {
+    if (i < 0) {
+        return ((-i) & 1) == 1 ? min(1, n - 1) : 0;
+    }
+    if (i > n - 1) {
+        return ((i - (n - 1)) & 1) == 1 ? max(n - 2, 0) : n - 1;
+    }
+    return i;
+}
+
+vec3 sampleView(sampler2DArray image, float layer, vec2 s, vec2 size, int edges) {
+    if (edges == LF_EDGE_MIRROR) {
+        s = vec2(mirrorCoordinate(s.x, size.x), mirrorCoordinate(s.y, size.y));
+    } else if (edges == LF_EDGE_ALTERNATE) {
+        vec2 f = s - 0.5;
+        vec2 base = floor(f);
+        ivec2 i0 = ivec2(base);
+        ivec2 n = ivec2(size);
+        if (any(lessThan(i0, ivec2(0))) || any(greaterThan(i0 + 1, n - 1))) {
+            vec2 a = f - base;
+            int x0 = alternateIndex(i0.x, n.x);
+            int x1 = alternateIndex(i0.x + 1, n.x);
+            int y0 = alternateIndex(i0.y, n.y);
+            int y1 = alternateIndex(i0.y + 1, n.y);
+            int l = int(layer);
+            vec3 top = mix(texelFetch(image, ivec3(x0, y0, l), 0).rgb, texelFetch(image, ivec3(x1, y0, l), 0).rgb, a.x);
+            vec3 bottom =
+                mix(texelFetch(image, ivec3(x0, y1, l), 0).rgb, texelFetch(image, ivec3(x1, y1, l), 0).rgb, a.x);
+            return mix(top, bottom, a.y);
+        }
+    }
+    return textureLod(image, vec3(s / size, layer), 0.0).rgb;
+}
+
+#endif

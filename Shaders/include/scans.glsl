@@ -1,0 +1,199 @@
+// Which hypotheses of one texel a scan visits (DESIGN §2, thesis §3.5.1); docs/method.md defines each.
+// Every scan works on the indices 0..n-1 of the N evenly spaced hypotheses and returns the lowest cost
+// it visited (the first visited on ties). The includer defines `float hypothesisCost(int k)`.
+// Brute force (with saddle and border) is the streaming curve of cost_curve.glsl, not here. Mirrors
+// Source/Render/ScanMethods.hpp; keep them in step.
+#ifndef LF_SCANS_GLSL
+#define LF_SCANS_GLSL
+
+float hypothesisCost(int k);
+
+struct ScanBest {
+    float cost;
+    int index;
+    int sinceBest; // visits since the latest new best (0 right after one)
+};
+ScanBest gBest = ScanBest(3.4e38, 0, 0);
+
+float visit(int k) {
+    float cost = hypothesisCost(k);
+    if (cost < gBest.cost) {
+        gBest = ScanBest(cost, k, 0);
+    } else {
+        gBest.sinceBest += 1;
+    }
+    return cost;
+}
+
+bool improved() { return gBest.sinceBest == 0; }
+
+// In order from 0; `variable`: the step returns to 1 after a new best and doubles (up to
+// LF_VARIABLE_MAX_STEP) otherwise; `stopEarly`: ends after `earlySteps` visits without a new best.
+void scanForward(int n, bool variable, bool stopEarly, int earlySteps) {
+    int step = 1;
+    for (int k = 0; k < n; k += step) {
+        visit(k);
+        if (stopEarly && gBest.sinceBest >= earlySteps) {
+            break;
+        }
+        if (variable) {
+            step = improved() ? 1 : min(2 * step, LF_VARIABLE_MAX_STEP);
+        }
+    }
+}
+
+uint hashUint(uint x) { // PCG hash (Jarzynski & Olano 2020)
+    uint state = x * 747796405u + 2891336453u;
+    uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+
+int greatestCommonDivisor(int a, int b) {
+    while (b != 0) {
+        int t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+// A per-texel pseudo-random permutation k_i = (start + i·stride) mod n (stride coprime to n), ended
+// after `earlySteps` visits without a new best.
+void scanRandom(ivec2 texel, int n, int earlySteps) {
+    uint h = hashUint(uint(texel.x) ^ hashUint(uint(texel.y)));
+    int start = int(h % uint(n));
+    int stride = 1 + int(hashUint(h) % uint(n - 1));
+    while (greatestCommonDivisor(stride, n) != 1) {
+        stride = stride % (n - 1) + 1;
+    }
+    for (int i = 0; i < n; ++i) {
+        visit((start + i * stride) % n);
+        if (gBest.sinceBest >= earlySteps) {
+            break;
+        }
+    }
+}
+
+// Coarse to fine: both ends, then the midpoints of every gap for two levels (5 samples, gaps of G/4
+// where G is the power of two >= n-1), then at each finer level the two midpoints next to the best so far
+// (best ± gap), the gap halving down to 1.
+void scanTopDown(int n) {
+    visit(0);
+    visit(n - 1);
+    int gap = 1;
+    while (gap < n - 1) {
+        gap *= 2;
+    }
+    for (int level = 1; gap > 1; ++level) {
+        gap /= 2;
+        if (level <= 2) {
+            for (int k = gap; k < n - 1; k += 2 * gap) {
+                visit(k);
+            }
+            continue;
+        }
+        int centre = gBest.index;
+        if (centre - gap > 0) {
+            visit(centre - gap);
+        }
+        if (centre + gap < n - 1) {
+            visit(centre + gap);
+        }
+    }
+}
+
+// Five samples centre + j·step (j = -2..2, clamped) around the range's centre with step ceil((n-1)/4),
+// then around the best so far with the step halved (rounded up), until a level with step 1.
+void scanHierarchical(int n) {
+    int centre = (n - 1) / 2;
+    int step = max(1, (n + 2) / 4);
+    int previous = -1;
+    for (int j = -2; j <= 2; ++j) {
+        int k = clamp(centre + j * step, 0, n - 1);
+        if (k != previous) {
+            visit(k);
+            previous = k;
+        }
+    }
+    while (step > 1) {
+        step = (step + 1) / 2;
+        centre = gBest.index;
+        previous = centre;
+        for (int j = -2; j <= 2; ++j) {
+            int k = clamp(centre + j * step, 0, n - 1);
+            if (j != 0 && k != centre && k != previous) {
+                visit(k);
+                previous = k;
+            }
+        }
+    }
+}
+
+// One descent branch inside [low, high] from its middle: probe k+1, else k-1, for the downhill direction; then steps that
+// double after each improvement and fall back to 1 after an overshoot; when a single step fails the
+// branch turns round once (the minimum may lie behind the last long step), and ends at the next failure.
+void descend(int low, int high) {
+    int k = (low + high) / 2;
+    float here = visit(k);
+    int direction = 0;
+    float probe = here;
+    if (k + 1 <= high) {
+        probe = visit(k + 1);
+        direction = probe < here ? 1 : 0;
+    }
+    if (direction == 0 && k > low) {
+        probe = visit(k - 1);
+        direction = probe < here ? -1 : 0;
+    }
+    if (direction == 0) {
+        return;
+    }
+    k += direction;
+    here = probe;
+    int step = 2;
+    bool reversed = false;
+    for (int i = 0; i < 2 * (high - low + 1); ++i) {
+        int next = clamp(k + direction * step, low, high);
+        if (next == k) {
+            if (step == 1) {
+                if (reversed) {
+                    break;
+                }
+                reversed = true;
+                direction = -direction;
+            }
+            step = 1;
+            continue;
+        }
+        float cost = visit(next);
+        if (cost < here) {
+            k = next;
+            here = cost;
+            step *= 2;
+        } else if (step > 1) {
+            step = 1;
+        } else if (!reversed) {
+            reversed = true;
+            direction = -direction;
+        } else {
+            break;
+        }
+    }
+}
+
+// `starts` descent branches, branch s inside part s of the range, [s·n/starts, (s+1)·n/starts − 1] (the
+// parts tile the range, so no branch repeats another's work), from the part's middle.
+void scanGradient(int n, int starts) {
+    for (int s = 0; s < starts; ++s) {
+        descend(s * n / starts, (s + 1) * n / starts - 1);
+    }
+}
+
+// Pyramid refinement: coarse - steps .. coarse + steps, clamped to the range, in order.
+void scanRefine(int n, int coarse, int steps) {
+    for (int k = max(0, coarse - steps); k <= min(n - 1, coarse + steps); ++k) {
+        visit(k);
+    }
+}
+
+#endif
