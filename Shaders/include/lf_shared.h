@@ -80,14 +80,14 @@ struct FocusScanPush {
     float borderThreshold;
     float borderTolerance;
     int borderCheckCount;
-    int hypotheses;    // N >= 2
-    int viewCount;     // 4 or 16
-    int tapCount;      // 1 or 5
-    float levelScale;  // level px per native px: 1, or 0.5 on the pyramid's coarse level
-    vec4 distance;     // colour distance: max over channels of distance[c] * |delta c| (w unused)
-    int earlySteps;    // visits without a new best that end an early-terminating scan
+    int hypotheses;   // N >= 2
+    int viewCount;    // 4 or 16
+    int tapCount;     // 1 or 5
+    float levelScale; // level px per native px: 1, or 0.5 on the pyramid's coarse level
+    vec4 distance;    // colour distance: max over channels of distance[c] * |delta c| (w unused)
+    int earlySteps;   // visits without a new best that end an early-terminating scan
     int gradientStarts;
-    int refineSteps;   // pyramid: +- hypotheses around the coarse optimum
+    int refineSteps; // pyramid: +- hypotheses around the coarse optimum
     int pad;
 };
 LF_STATIC_ASSERT_SIZE(FocusScanPush, 96)

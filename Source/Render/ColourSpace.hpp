@@ -17,7 +17,9 @@ inline glm::vec3 rgbToYuv(const glm::vec3& c) {
 }
 
 // Whether the distance measures YUV (the views are converted) or RGB.
-inline bool usesYuv(ColourDistance distance) { return distance != ColourDistance::ChebyshevRgb; }
+inline bool usesYuv(ColourDistance distance) {
+    return distance != ColourDistance::ChebyshevRgb;
+}
 
 // Per-channel weights w of the distance max_c(w_c · |Δ_c|): Chebyshev (1, 1, 1), Y only (1, 0, 0),
 // weighted YUV (lumaWeight, 1, 1).

@@ -12,7 +12,9 @@
 
 namespace lf {
 
-CpuViewLevels::CpuViewLevels(std::vector<CpuView> rgb) { levels_[0][0] = std::move(rgb); }
+CpuViewLevels::CpuViewLevels(std::vector<CpuView> rgb) {
+    levels_[0][0] = std::move(rgb);
+}
 
 const std::vector<CpuView>& CpuViewLevels::level(bool yuv, bool coarse) {
     std::vector<CpuView>& out = levels_[yuv ? 1 : 0][coarse ? 1 : 0];
@@ -141,7 +143,8 @@ CpuFocusScanResult cpuFocusScan(CpuViewLevels& levels, const GridMetadata& grid,
         parallelFor(coarse.height, [&](int y) {
             std::vector<float> costs;
             for (int x = 0; x < coarse.width; ++x) {
-                coarse.at(x, y) = float(bruteForceIndex(level, texelCentre(x, y, 2.0f * float(divisor)), settings, costs));
+                coarse.at(x, y) =
+                    float(bruteForceIndex(level, texelCentre(x, y, 2.0f * float(divisor)), settings, costs));
             }
         });
         evaluations += std::uint64_t(coarse.width) * std::uint64_t(coarse.height) * std::uint64_t(n);
@@ -157,10 +160,12 @@ CpuFocusScanResult cpuFocusScan(CpuViewLevels& levels, const GridMetadata& grid,
                 best = bruteForceIndex(full, centre, settings, costs);
                 rowEvaluations += std::uint64_t(n);
             } else {
-                auto cost = [&](int k) { return full.cost(centre, k); };
-                ScanVisitor<decltype(cost)> scan =
-                    settings.scan == ScanMethod::Pyramid ? ScanVisitor<decltype(cost)>(cost)
-                                                         : runScan(settings.scan, parameters, {x, y}, cost);
+                auto cost = [&](int k) {
+                    return full.cost(centre, k);
+                };
+                ScanVisitor<decltype(cost)> scan = settings.scan == ScanMethod::Pyramid
+                                                       ? ScanVisitor<decltype(cost)>(cost)
+                                                       : runScan(settings.scan, parameters, {x, y}, cost);
                 if (settings.scan == ScanMethod::Pyramid) {
                     scan.refine(n, int(coarse.at(x / 2, y / 2) + 0.5f), parameters.refineSteps);
                 }

@@ -26,7 +26,7 @@ private:
 };
 
 struct CpuFocusScanResult {
-    ImageF map;                       // disparities, 1 channel
+    ImageF map;                        // disparities, 1 channel
     std::uint64_t costEvaluations = 0; // hypotheses costed over the whole map (both pyramid levels)
 };
 

@@ -22,12 +22,14 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 
 // Where output pixel (x, y) samples view v at disparity d (the GPU's centre − d · ViewSet.yz).
 glm::vec2 synthesisSample(int x, int y, float d, const WeightedView& v, const NovelView& at, float rho) {
-    return {float(x) + 0.5f - d * (float(v.column) - at.column), float(y) + 0.5f - d * ((float(v.row) - at.row) * rho)};
+    return {float(x) + 0.5f - d * (float(v.column) - at.column),
+            float(y) + 0.5f - d * ((float(v.row) - at.row) * rho)};
 }
 
 std::vector<CpuView> floatViews(const LightField& lightField) {
     if (lightField.views.size() != std::size_t(lightField.grid.viewCount())) {
-        fail("light field has ", lightField.views.size(), " views, its grid needs ", lightField.grid.viewCount());
+        fail("light field has ", lightField.views.size(), " views, its grid needs ",
+             lightField.grid.viewCount());
     }
     std::vector<CpuView> views;
     views.reserve(lightField.views.size());

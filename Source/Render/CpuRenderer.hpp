@@ -13,7 +13,6 @@
 
 namespace lf {
 
-
 class CpuRenderer final : public Renderer {
 public:
     explicit CpuRenderer(const LightField& lightField);

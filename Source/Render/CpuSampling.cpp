@@ -29,8 +29,8 @@ glm::vec3 CpuView::sample(float x, float y, EdgeSampling edges) const {
         const int x0 = int(x0f);
         const int y0 = int(y0f);
         if (x0 < 0 || y0 < 0 || x0 + 1 > width_ - 1 || y0 + 1 > height_ - 1) {
-            return blend({alternateIndex(x0, width_), alternateIndex(x0 + 1, width_), alternateIndex(y0, height_),
-                          alternateIndex(y0 + 1, height_), fx - x0f, fy - y0f});
+            return blend({alternateIndex(x0, width_), alternateIndex(x0 + 1, width_),
+                          alternateIndex(y0, height_), alternateIndex(y0 + 1, height_), fx - x0f, fy - y0f});
         }
     }
     return sample(x, y);

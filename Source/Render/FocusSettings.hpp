@@ -22,25 +22,26 @@ enum class BlockPattern {
 };
 
 // How the hypotheses of one pixel are visited (DESIGN §2, thesis §3.5). Every scan returns the
-// disparity of the lowest dispersion it visited; they differ in which hypotheses they visit.
+// disparity of the lowest dispersion it visited; they differ in which hypotheses they visit
+// (docs/method.md "Scan variants" defines each).
 enum class ScanMethod {
-    BruteForce,              // all N hypotheses
-    EarlyTermination,        // brute force, stops once the cost rises for `earlyTerminationSteps` steps
-    VariableStep,            // large steps where the cost is high, small steps where it is low
-    VariableStepEarly,       // variable step with early termination
-    Random,                  // N hypotheses at deterministic pseudo-random positions of the range
-    TopDown,                 // coarse-to-fine subdivision of the whole range around the best so far
-    Hierarchical,            // coarse pass over the range, then a fine pass in the best coarse bucket
-    GradientDescent,         // descent from `gradientStarts` evenly spaced starts
-    Pyramid,                 // coarse scan on a 2x down-sampled blurred level, then a narrow full-res scan
+    BruteForce,        // all N hypotheses
+    EarlyTermination,  // brute force, stops after `earlyTerminationSteps` visits without a new best
+    VariableStep,      // step back to 1 after a new best, doubled (up to 4) after a miss
+    VariableStepEarly, // variable step with early termination
+    Random,            // a per-texel pseudo-random permutation, with early termination
+    TopDown,           // ends and midpoints of the whole range, then bisection around the best
+    Hierarchical,      // 5 samples, then 4 around the best with the step halved, down to 1
+    GradientDescent,   // descent in each of `gradientStarts` parts of the range, best of all
+    Pyramid,           // coarse scan on a 2x down-sampled blurred level, then a narrow full-res scan
 };
 
 // Dispersion of the views' colours at one hypothesis (DESIGN §2).
 enum class DispersionMetric {
-    Variance,               // true Welford variance per channel, then the colour distance of the std-devs
-    TotalRange,             // largest colour distance between any two samples
+    Variance,               // Welford variance of the colour distance (thesis Alg. 6, a true variance)
+    TotalRange,             // max - min of the samples' distances from the origin (the thesis' RANGE)
     ElementRange,           // per-channel max - min, then the colour distance of that span
-    MeanAbsoluteDifference, // mean colour distance of each sample from the mean
+    MeanAbsoluteDifference, // mean colour distance over all pairs of samples
 };
 
 // Colour distance applied to a per-channel difference (views converted once, on upload).
@@ -96,12 +97,12 @@ struct FocusSettings {
     ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
     float lumaWeight = 0.25f; // w of ColourDistance::WeightedYuv
     EdgeSampling edges = EdgeSampling::Clamp;
-    int earlyTerminationSteps = 3; // rising steps that end an early-terminating scan
-    int gradientStarts = 4;        // starts of ScanMethod::GradientDescent
-    int pyramidRefineSteps = 4;    // ± full-resolution hypotheses around the coarse optimum
+    int earlyTerminationSteps = 3;  // rising steps that end an early-terminating scan
+    int gradientStarts = 4;         // starts of ScanMethod::GradientDescent
+    int pyramidRefineSteps = 4;     // ± full-resolution hypotheses around the coarse optimum
     std::vector<MapFilter> filters; // applied after the median passes
     DepthOfField depthOfField;
-    int mapDivisor = 1;             // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
+    int mapDivisor = 1; // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
 };
 
 // The automatic block radius: linear in the pixel count as the thesis measured (2.5 px at 1920 x 1080,

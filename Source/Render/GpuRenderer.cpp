@@ -83,7 +83,8 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     const VkDescriptorType storageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    prepare_ = makePipeline(context, "view_prepare", {{0, sampled}, {1, storageImage}}, sizeof(sh::ViewPreparePush));
+    prepare_ =
+        makePipeline(context, "view_prepare", {{0, sampled}, {1, storageImage}}, sizeof(sh::ViewPreparePush));
     median_ =
         makePipeline(context, "median3x3", {{0, storageImage}, {1, storageImage}}, sizeof(sh::MedianPush));
     synthesis_ =
@@ -360,8 +361,8 @@ gpu::Image& GpuRenderer::scanLevel(bool yuv, bool coarse) {
     const VkDescriptorSet set = prepare_.allocateSet(writes);
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         level.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-        prepare_.dispatch(cmd, set, push, gpu::groupCount(width, LF_SCAN_GROUP), gpu::groupCount(height, LF_SCAN_GROUP),
-                          views_.layers());
+        prepare_.dispatch(cmd, set, push, gpu::groupCount(width, LF_SCAN_GROUP),
+                          gpu::groupCount(height, LF_SCAN_GROUP), views_.layers());
         level.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
     });
     return level;
@@ -376,8 +377,8 @@ gpu::Image& GpuRenderer::coarseIndices(int mapWidth, int mapHeight) {
     return coarseIndices_;
 }
 
-void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings,
-                             const FocusRange& range, gpu::Image& map) {
+void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings, const FocusRange& range,
+                             gpu::Image& map) {
     const bool yuv = usesYuv(settings.colourDistance);
     sh::FocusScanPush push{};
     push.mapSize = {int(map.width()), int(map.height())};

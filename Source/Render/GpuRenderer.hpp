@@ -49,7 +49,8 @@ private:
     // The pyramid's coarse hypothesis indices for a focus map of the given size, kept between renders.
     gpu::Image& coarseIndices(int mapWidth, int mapHeight);
     // Records the scan of `settings` into maps[0] (both pyramid passes).
-    void recordScan(VkCommandBuffer cmd, const FocusSettings& settings, const FocusRange& range, gpu::Image& map);
+    void recordScan(VkCommandBuffer cmd, const FocusSettings& settings, const FocusRange& range,
+                    gpu::Image& map);
 
     gpu::Context& context_;
     GridMetadata grid_;
@@ -60,8 +61,8 @@ private:
     gpu::Buffer synthesisViews_; // ViewSet of the four nearest views
     gpu::TimestampQueries timestamps_;
     std::map<std::uint32_t, gpu::ComputePipeline> scanPipelines_; // by variant, see scanPipeline()
-    gpu::ComputePipeline prepare_;                                 // view_prepare.comp
-    gpu::Image levels_[2][2];                                      // [yuv][coarse]; [0][0] is views_
+    gpu::ComputePipeline prepare_;                                // view_prepare.comp
+    gpu::Image levels_[2][2];                                     // [yuv][coarse]; [0][0] is views_
     gpu::Image coarseIndices_;
     gpu::Image colour_;      // the novel view, native size, kept between renders
     gpu::Image scanMaps_[2]; // see scanMaps()

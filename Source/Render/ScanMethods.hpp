@@ -34,7 +34,8 @@ inline std::uint32_t hashUint(std::uint32_t x) {
 
 // The visits of one texel's scan: `cost(k)` is evaluated once per visit (a hypothesis may be visited
 // more than once, e.g. by two descent branches; each visit counts).
-template <class Cost> class ScanVisitor {
+template <class Cost>
+class ScanVisitor {
 public:
     explicit ScanVisitor(Cost& cost) : cost_(cost) {}
 
@@ -158,9 +159,9 @@ public:
     }
 
 private:
-    // From the middle of [low, high], probe k+1, else k-1, for the downhill direction; then steps that double after each improvement
-    // and fall back to 1 after an overshoot; when a single step fails the branch turns round once (the
-    // minimum may lie behind the last long step), and ends at the next failure.
+    // From the middle of [low, high], probe k+1, else k-1, for the downhill direction; then steps that double
+    // after each improvement and fall back to 1 after an overshoot; when a single step fails the branch turns
+    // round once (the minimum may lie behind the last long step), and ends at the next failure.
     void descend(int low, int high) {
         int k = (low + high) / 2;
         float here = visit(k);

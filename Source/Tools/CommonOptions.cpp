@@ -34,10 +34,12 @@ void addScanOptions(ArgumentParser& parser) {
         .option("edges", "E",
                 concat("out-of-image sampling: ", optionChoices<EdgeSampling>(), " (default ",
                        optionName(defaults.edges), ")"))
-        .option("luma-weight", "W", concat("weight of |dY| in --colour wyuv, 0..16 (default ", defaults.lumaWeight, ")"))
-        .option("early-steps", "N",
-                concat("visits without a new best that end the early, variable-early and random scans (default ",
-                       defaults.earlyTerminationSteps, ")"))
+        .option("luma-weight", "W",
+                concat("weight of |dY| in --colour wyuv, 0..16 (default ", defaults.lumaWeight, ")"))
+        .option(
+            "early-steps", "N",
+            concat("visits without a new best that end the early, variable-early and random scans (default ",
+                   defaults.earlyTerminationSteps, ")"))
         .option("starts", "N", concat("starts of --scan gradient (default ", defaults.gradientStarts, ")"))
         .option("refine", "N",
                 concat("--scan pyramid: +-N full-resolution hypotheses around the coarse optimum (default ",
@@ -45,7 +47,8 @@ void addScanOptions(ArgumentParser& parser) {
 }
 
 // A bad name is a usage error like every other bad option value.
-template <class E> E parseScanOption(const char* option, const std::string& text) {
+template <class E>
+E parseScanOption(const char* option, const std::string& text) {
     try {
         return parseOption<E>(option, text);
     } catch (const Error& error) {

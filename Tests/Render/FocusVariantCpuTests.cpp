@@ -76,12 +76,13 @@ TEST_CASE("early termination and the pyramid cost fewer hypotheses than brute fo
     const std::uint64_t texels = 64 * 64;
     const std::uint64_t brute = renderer.render({0.5f, 0.5f}, settings).costEvaluations;
     CHECK(brute == texels * std::uint64_t(settings.hypotheses));
-    for (const ScanMethod scan : {ScanMethod::EarlyTermination, ScanMethod::VariableStep, ScanMethod::VariableStepEarly,
-                                  ScanMethod::Random, ScanMethod::Hierarchical, ScanMethod::GradientDescent,
-                                  ScanMethod::Pyramid}) {
+    for (const ScanMethod scan :
+         {ScanMethod::EarlyTermination, ScanMethod::VariableStep, ScanMethod::VariableStepEarly,
+          ScanMethod::Random, ScanMethod::Hierarchical, ScanMethod::GradientDescent, ScanMethod::Pyramid}) {
         settings.scan = scan;
         const std::uint64_t visits = renderer.render({0.5f, 0.5f}, settings).costEvaluations;
-        INFO("scan " << optionName(scan) << ": " << double(visits) / double(texels) << " hypotheses per texel");
+        INFO("scan " << optionName(scan) << ": " << double(visits) / double(texels)
+                     << " hypotheses per texel");
         CHECK(visits < brute);
         CHECK(visits > 0);
     }
@@ -153,15 +154,17 @@ TEST_CASE("edge modes sample as defined outside the image", "[render][cpu][edges
         texels.emplace_back(0.1f * float(i + 1));
     }
     const CpuView row(4, 1, texels);
-    auto at = [&](float x, EdgeSampling edges) { return row.sample(x, 0.5f, edges).x; };
+    auto at = [&](float x, EdgeSampling edges) {
+        return row.sample(x, 0.5f, edges).x;
+    };
 
     CHECK(at(-1.5f, EdgeSampling::Clamp) == Approx(0.1f));
     CHECK(at(5.5f, EdgeSampling::Clamp) == Approx(0.4f));
     CHECK(at(-1.5f, EdgeSampling::Blend) == Approx(0.1f)); // sampled like clamp; the scan drops it
 
-    CHECK(at(-0.5f, EdgeSampling::Mirror) == Approx(0.1f)); // texel -1 mirrors to texel 0
-    CHECK(at(-1.5f, EdgeSampling::Mirror) == Approx(0.2f)); // texel -2 to texel 1
-    CHECK(at(5.5f, EdgeSampling::Mirror) == Approx(0.3f));  // texel 5 to texel 2
+    CHECK(at(-0.5f, EdgeSampling::Mirror) == Approx(0.1f));  // texel -1 mirrors to texel 0
+    CHECK(at(-1.5f, EdgeSampling::Mirror) == Approx(0.2f));  // texel -2 to texel 1
+    CHECK(at(5.5f, EdgeSampling::Mirror) == Approx(0.3f));   // texel 5 to texel 2
     CHECK(at(-1.0f, EdgeSampling::Mirror) == Approx(0.15f)); // bilinear between mirrored texels
 
     CHECK(at(-0.5f, EdgeSampling::Alternate) == Approx(0.2f)); // one beyond: the inner neighbour

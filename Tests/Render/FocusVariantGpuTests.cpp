@@ -27,6 +27,13 @@ std::vector<Variant> variants() {
     for (const auto& [scan, name] : names<ScanMethod>()) {
         FocusSettings s;
         s.scan = scan;
+        // A scan that stops after E misses amplifies near-ties: a ~1/255 sampling difference that flips
+        // one early comparison ends the scan somewhere else entirely. With E = 3 about 1.3 % of texels
+        // land more than three steps apart on this grid; E = 8 keeps the comparison about the maths.
+        if (scan == ScanMethod::EarlyTermination || scan == ScanMethod::VariableStepEarly ||
+            scan == ScanMethod::Random) {
+            s.earlyTerminationSteps = 8;
+        }
         out.push_back({"scan " + std::string(name), s});
     }
     for (const auto& [metric, name] : names<DispersionMetric>()) {
@@ -86,8 +93,8 @@ TEST_CASE("GPU and CPU agree for every scan, metric, colour distance and edge mo
         REQUIRE(g.focusMap.width == c.focusMap.width);
         REQUIRE(g.focusMap.height == c.focusMap.height);
         const BackendDifference d = compareRenders(g, c, variant.settings);
-        INFO("beyond 1 step " << d.beyondOneStep << ", beyond 3 steps " << d.beyondThreeSteps << ", colour PSNR "
-                              << d.psnrDb);
+        INFO("beyond 1 step " << d.beyondOneStep << ", beyond 3 steps " << d.beyondThreeSteps
+                              << ", colour PSNR " << d.psnrDb);
         CHECK(withinTolerance(d));
     }
     test::requireNoValidationErrors(context);

@@ -126,6 +126,23 @@ TEST_CASE("lightfield: bad option values", "[tools][cli]") {
     requireOneError(test::runTool({"info", folder, "extra"}, root), 2, "extra");
 }
 
+TEST_CASE("lightfield: bad focus scan options name the option and its choices", "[tools][cli]") {
+    const auto root = test::freshFolder("cli-scan-options");
+    const auto folder = smallFolder(root).string();
+    const std::string out = (root / "out").string();
+    const auto render = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args = {"render", folder, "--view", "1,1", "--out", out, "--backend", "cpu"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return test::runTool(args, root);
+    };
+    requireOneError(render({"--scan", "fast"}), 2, "--scan must be one of brute|early|");
+    requireOneError(render({"--dispersion", "std"}), 2, "variance|range|erange|mad");
+    requireOneError(render({"--colour", "hsv"}), 2, "rgb|yuv|y|wyuv");
+    requireOneError(render({"--edges", "wrap"}), 2, "clamp|mirror|blend|alternate");
+    requireOneError(render({"--early-steps", "0"}), 2, "--early-steps");
+    requireOneError(render({"--scan", "gradient", "--saddle"}), 1, "saddle and border detection need");
+}
+
 TEST_CASE("lightfield: --help for the tool and every subcommand exits 0", "[tools][cli]") {
     const auto root = test::freshFolder("cli-help");
     const auto tool = test::runTool({"--help"}, root);
