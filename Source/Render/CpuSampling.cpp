@@ -22,15 +22,10 @@ glm::vec3 CpuView::sample(float x, float y, EdgeSampling edges) const {
         return sample(mirrorCoordinate(x, float(width_)), mirrorCoordinate(y, float(height_)));
     }
     if (edges == EdgeSampling::Alternate) {
-        const float fx = x - 0.5f;
-        const float fy = y - 0.5f;
-        const float x0f = std::floor(fx);
-        const float y0f = std::floor(fy);
-        const int x0 = int(x0f);
-        const int y0 = int(y0f);
-        if (x0 < 0 || y0 < 0 || x0 + 1 > width_ - 1 || y0 + 1 > height_ - 1) {
-            return blend({alternateIndex(x0, width_), alternateIndex(x0 + 1, width_),
-                          alternateIndex(y0, height_), alternateIndex(y0 + 1, height_), fx - x0f, fy - y0f});
+        const TexelFootprint f = texelFootprint(x, y);
+        if (f.x0 < 0 || f.y0 < 0 || f.x0 + 1 > width_ - 1 || f.y0 + 1 > height_ - 1) {
+            return blend({alternateIndex(f.x0, width_), alternateIndex(f.x0 + 1, width_),
+                          alternateIndex(f.y0, height_), alternateIndex(f.y0 + 1, height_), f.ax, f.ay});
         }
     }
     return sample(x, y);

@@ -13,26 +13,36 @@
 
 namespace lf {
 
-// The four texels and weights of a bilinear sample at (x, y) in pixel units (pixel i covers [i, i + 1)),
-// clamped to the edge: Vulkan linear filtering with CLAMP_TO_EDGE.
+// The top-left texel of a bilinear sample at (x, y) in pixel units (pixel i covers [i, i + 1)) and the
+// weights of its right and lower neighbours, before any out-of-image addressing.
+struct TexelFootprint {
+    int x0, y0;
+    float ax, ay;
+};
+
+inline TexelFootprint texelFootprint(float x, float y) {
+    const float fx = x - 0.5f;
+    const float fy = y - 0.5f;
+    const float x0f = std::floor(fx);
+    const float y0f = std::floor(fy);
+    return {int(x0f), int(y0f), fx - x0f, fy - y0f};
+}
+
+// The four texels and weights of a bilinear sample at (x, y), clamped to the edge: Vulkan linear filtering
+// with CLAMP_TO_EDGE.
 struct BilinearFootprint {
     int x0, x1, y0, y1;
     float ax, ay; // weights of x1 and y1
 };
 
 inline BilinearFootprint bilinearFootprint(float x, float y, int width, int height) {
-    const float fx = x - 0.5f;
-    const float fy = y - 0.5f;
-    const float x0f = std::floor(fx);
-    const float y0f = std::floor(fy);
-    const int x0 = int(x0f);
-    const int y0 = int(y0f);
-    return {std::clamp(x0, 0, width - 1),
-            std::clamp(x0 + 1, 0, width - 1),
-            std::clamp(y0, 0, height - 1),
-            std::clamp(y0 + 1, 0, height - 1),
-            fx - x0f,
-            fy - y0f};
+    const TexelFootprint f = texelFootprint(x, y);
+    return {std::clamp(f.x0, 0, width - 1),
+            std::clamp(f.x0 + 1, 0, width - 1),
+            std::clamp(f.y0, 0, height - 1),
+            std::clamp(f.y0 + 1, 0, height - 1),
+            f.ax,
+            f.ay};
 }
 
 // Mirror edges: u reflected at the border, period 2·size (MIRRORED_REPEAT of each footprint texel).

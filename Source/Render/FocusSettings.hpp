@@ -87,20 +87,20 @@ struct FocusSettings {
     float blockRadius = 0.0f;     // px at native resolution; 0 = automatic (see blockRadiusFor)
     bool saddleDetection = false; // Alg. 2
     float saddleSensitivity = 1.0f;
-    bool borderDetection = false;   // Alg. 3
-    int borderCheckCount = 3;       // checkNum
-    float borderThreshold = 0.01f;  // dispersion below which a border tail counts as in focus
-    float borderTolerance = 0.002f; // largest step inside the tail that still counts as flat
-    int medianPasses = 1;           // 3 x 3 median passes over the focus map
-    ScanMethod scan = ScanMethod::BruteForce;
+    bool borderDetection = false;          // Alg. 3
+    int borderCheckCount = 3;              // checkNum
+    float borderThreshold = 0.01f;         // dispersion below which a border tail counts as in focus
+    float borderTolerance = 0.002f;        // largest step inside the tail that still counts as flat
+    int medianPasses = 1;                  // 3 x 3 median passes over the focus map
+    ScanMethod scan = ScanMethod::Pyramid; // measured: docs/benchmarks.md "Focus options (lavapipe)"
     DispersionMetric dispersion = DispersionMetric::Variance;
     ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
-    float lumaWeight = 0.25f; // w of ColourDistance::WeightedYuv
-    EdgeSampling edges = EdgeSampling::Clamp;
-    int earlyTerminationSteps = 3;  // rising steps that end an early-terminating scan
-    int gradientStarts = 4;         // starts of ScanMethod::GradientDescent
-    int pyramidRefineSteps = 4;     // ± full-resolution hypotheses around the coarse optimum
-    std::vector<MapFilter> filters; // applied after the median passes
+    float lumaWeight = 0.25f;                 // w of ColourDistance::WeightedYuv
+    EdgeSampling edges = EdgeSampling::Blend; // measured with the scan above
+    int earlyTerminationSteps = 3;            // rising steps that end an early-terminating scan
+    int gradientStarts = 4;                   // starts of ScanMethod::GradientDescent
+    int pyramidRefineSteps = 4;               // ± full-resolution hypotheses around the coarse optimum
+    std::vector<MapFilter> filters;           // applied after the median passes
     DepthOfField depthOfField;
     int mapDivisor = 1; // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
 };

@@ -73,12 +73,14 @@ TEST_CASE("early termination and the pyramid cost fewer hypotheses than brute fo
     const LightField lightField = test::layeredLightField(64, 64);
     CpuRenderer renderer(lightField);
     FocusSettings settings;
+    settings.scan = ScanMethod::BruteForce;
     const std::uint64_t texels = 64 * 64;
     const std::uint64_t brute = renderer.render({0.5f, 0.5f}, settings).costEvaluations;
     CHECK(brute == texels * std::uint64_t(settings.hypotheses));
     for (const ScanMethod scan :
          {ScanMethod::EarlyTermination, ScanMethod::VariableStep, ScanMethod::VariableStepEarly,
-          ScanMethod::Random, ScanMethod::Hierarchical, ScanMethod::GradientDescent, ScanMethod::Pyramid}) {
+          ScanMethod::Random, ScanMethod::TopDown, ScanMethod::Hierarchical, ScanMethod::GradientDescent,
+          ScanMethod::Pyramid}) {
         settings.scan = scan;
         const std::uint64_t visits = renderer.render({0.5f, 0.5f}, settings).costEvaluations;
         INFO("scan " << optionName(scan) << ": " << double(visits) / double(texels)
