@@ -97,8 +97,19 @@ struct ExecuteContext {
     std::span<const ViewTarget> views; // 1 or 2
 };
 
+// The live scan's defaults: the renderer's, except the scan and the edge mode, which the node's focus pass
+// does not vary (brute force along each ray; rays leaving a view are handled by the node's own edge
+// clamp/fade, NodeEdges).
+inline FocusSettings nodeFocusDefaults() {
+    FocusSettings f;
+    f.scan = ScanMethod::BruteForce;
+    f.edges = EdgeSampling::Clamp;
+    return f;
+}
+
 struct NodeSettings {
-    FocusSettings focus;          // hypotheses, block, saddle/border, median passes of the live scan
+    FocusSettings focus =
+        nodeFocusDefaults();      // hypotheses, block, saddle/border, median passes of the live scan
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
 };

@@ -130,8 +130,8 @@ LoadOptions readLoadOptions(const ParsedArguments& arguments) {
     return options;
 }
 
-FocusSettings readFocusSettings(const ParsedArguments& arguments) {
-    FocusSettings settings;
+FocusSettings readFocusSettings(const ParsedArguments& arguments, const FocusSettings& base) {
+    FocusSettings settings = base;
     if (const auto text = arguments.value("method")) {
         settings.method = FocusMethod(parseChoice("method", *text, "perpixel|blend|global"));
     }

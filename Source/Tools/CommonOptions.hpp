@@ -24,7 +24,8 @@ void addBackendOptions(ArgumentParser& parser);
 // is in the dataset's own units and sub-grids scale it like a range read from the folder.
 LoadOptions readLoadOptions(const ParsedArguments& arguments);
 // The focus options over the defaults; validated (throws lf::Error naming the field).
-FocusSettings readFocusSettings(const ParsedArguments& arguments);
+// Starts from `base` (the renderer's defaults unless a caller, e.g. the node, has other defaults).
+FocusSettings readFocusSettings(const ParsedArguments& arguments, const FocusSettings& base = {});
 
 struct BackendChoice {
     Backend backend = Backend::Gpu;

@@ -61,7 +61,7 @@ int runNodeBench(std::span<const std::string> arguments) {
     }
     const std::optional<std::string> jsonPath = readJsonPath(parsed);
     const int repeat = parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : 5;
-    const FocusSettings focus = readFocusSettings(parsed);
+    const FocusSettings focus = readFocusSettings(parsed, node::nodeFocusDefaults());
     const std::shared_ptr<node::AssetSource> source = loadNodeSource(parsed);
     const GridMetadata grid = source->grid();
     int width = grid.width, height = grid.height;

@@ -54,7 +54,7 @@ int runNodeRender(std::span<const std::string> arguments) {
     const auto out = parsed.value("out");
     if (!out)
         throw UsageError("'lightfield node-render' needs --out FILE.png");
-    const FocusSettings focus = readFocusSettings(parsed);
+    const FocusSettings focus = readFocusSettings(parsed, node::nodeFocusDefaults());
     const node::ProxyKind proxy =
         parseChoice("proxy", parsed.value("proxy").value_or("window"), "window|box") == 0
             ? node::ProxyKind::Window

@@ -5,6 +5,7 @@
 // reprojected to the ray by fixed-point iteration (parallax-mapping style). Hybrid: the precomputed value
 // refined by a narrow live scan around it. Loop counts are uniforms (see docs/architecture.md).
 #extension GL_GOOGLE_include_directive : require
+#include "lf_shared.h"
 #include "node_shared.h"
 
 layout(local_size_x = LF_NODE_GROUP, local_size_y = LF_NODE_GROUP) in;
