@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <limits>
 #include <numeric>
+#include <span>
 
 namespace lf::tools {
 
@@ -96,31 +97,45 @@ double renderedPsnr(const LightField& lightField, int stride, RendererBackend& b
     return result.meanPsnr;
 }
 
-void measureDecoding(const StreamDecoder& source, const DecodeBenchPlan& plan, uint32_t viewCount,
-                     uint32_t reference, DecodeBenchRow& row) {
+// Times the random views of every scheme of one codec and CRF interleaved: view k with each scheme's
+// decoder in turn, so load on the machine (CI runners, other jobs) falls on every scheme alike and the
+// speed-ups of one run compare like with like.
+void measureDecoding(const std::vector<std::unique_ptr<StreamDecoder>>& sources, const DecodeBenchPlan& plan,
+                     uint32_t viewCount, uint32_t reference, std::span<DecodeBenchRow> rows) {
     const std::vector<uint32_t> views = randomViews(viewCount, reference, plan.randomViews, plan.seed);
-    std::vector<double> times;
-    std::vector<double> referenceTimes;
-    uint64_t packets = 0;
+    const size_t count = sources.size();
+    std::vector<std::vector<double>> times(count), referenceTimes(count);
+    std::vector<uint64_t> packets(count, 0);
     for (int repeat = 0; repeat < plan.repeats; ++repeat) {
-        const auto decoder = source.open();
-        auto start = Clock::now();
-        decoder->decode(reference);
-        referenceTimes.push_back(millisecondsSince(start));
-        const uint64_t before = decoder->packetsDecoded();
-        for (const uint32_t view : views) {
-            start = Clock::now();
-            decoder->decode(view);
-            times.push_back(millisecondsSince(start));
+        std::vector<std::unique_ptr<codec::ViewDecoder>> decoders;
+        std::vector<uint64_t> before;
+        for (size_t i = 0; i < count; ++i) {
+            decoders.push_back(sources[i]->open());
+            const auto start = Clock::now();
+            decoders[i]->decode(reference);
+            referenceTimes[i].push_back(millisecondsSince(start));
+            before.push_back(decoders[i]->packetsDecoded());
         }
-        packets += decoder->packetsDecoded() - before;
-        row.referenceBytes = decoder->referenceBytes();
-        row.hardware = decoder->usingHardware();
+        for (const uint32_t view : views) {
+            for (size_t i = 0; i < count; ++i) {
+                const auto start = Clock::now();
+                decoders[i]->decode(view);
+                times[i].push_back(millisecondsSince(start));
+            }
+        }
+        for (size_t i = 0; i < count; ++i) {
+            packets[i] += decoders[i]->packetsDecoded() - before[i];
+            rows[i].referenceBytes = decoders[i]->referenceBytes();
+            rows[i].hardware = decoders[i]->usingHardware();
+        }
     }
-    row.referenceMs = median(referenceTimes);
-    row.randomViewMsMedian = median(times);
-    row.randomViewMsMean = std::accumulate(times.begin(), times.end(), 0.0) / double(times.size());
-    row.packetsPerRandomView = double(packets) / double(times.size());
+    for (size_t i = 0; i < count; ++i) {
+        rows[i].referenceMs = median(referenceTimes[i]);
+        rows[i].randomViewMsMedian = median(times[i]);
+        rows[i].randomViewMsMean =
+            std::accumulate(times[i].begin(), times[i].end(), 0.0) / double(times[i].size());
+        rows[i].packetsPerRandomView = double(packets[i]) / double(times[i].size());
+    }
 }
 
 std::string datasetName(const std::string& folder) {
@@ -180,15 +195,16 @@ DecodeBenchOutcome runDecodeBenchmark(const DecodeBenchPlan& plan,
 
         for (const codec::VideoCodec videoCodec : plan.codecs) {
             for (const int crf : videoCodec == codec::VideoCodec::Hevc ? plan.hevcCrfs : plan.vp9Crfs) {
+                // Encode every scheme, time them together, then measure each one's quality.
+                std::vector<codec::EncodedStream> streams;
+                std::vector<std::unique_ptr<StreamDecoder>> sources;
+                std::vector<DecodeBenchRow> rows;
                 for (const SchemeChoice& scheme : plan.schemes) {
                     DecodeBenchRow row;
                     row.dataset = dataset.name;
                     row.codec = videoCodec;
                     row.scheme = scheme;
                     row.crf = crf;
-                    const std::string label = dataset.name + " " + codec::codecName(videoCodec) + " crf " +
-                                              std::to_string(crf) + " " +
-                                              codec::schemeLabel(scheme.scheme, scheme.gopLength);
                     codec::EncodeSettings settings;
                     settings.codec = videoCodec;
                     settings.scheme = scheme.scheme;
@@ -196,21 +212,25 @@ DecodeBenchOutcome runDecodeBenchmark(const DecodeBenchPlan& plan,
                     settings.crf = crf;
                     settings.chroma = plan.chroma;
                     settings.bitDepth = plan.bitDepth;
-                    auto start = Clock::now();
-                    const codec::EncodedStream stream =
-                        codec::encodeViews(original.views, grid.columns, grid.rows, settings);
+                    const auto start = Clock::now();
+                    streams.push_back(codec::encodeViews(original.views, grid.columns, grid.rows, settings));
                     row.encodeSeconds = millisecondsSince(start) / 1000.0;
-                    row.sizeBytes = streamBytes(stream);
+                    row.sizeBytes = streamBytes(streams.back());
+                    rows.push_back(row);
+                }
+                for (const codec::EncodedStream& stream : streams) {
+                    sources.push_back(std::make_unique<StreamDecoder>(stream, plan.hardware));
+                }
+                measureDecoding(sources, plan, viewCount,
+                                codec::defaultReferenceView(grid.columns, grid.rows), rows);
 
-                    const StreamDecoder source(stream, plan.hardware);
-                    const uint32_t reference = codec::defaultReferenceView(grid.columns, grid.rows);
-                    measureDecoding(source, plan, viewCount, reference, row);
-
-                    const Decoded decoded = decodeAll(source, stream.description, viewCount);
+                for (size_t i = 0; i < rows.size(); ++i) {
+                    DecodeBenchRow& row = rows[i];
+                    const Decoded decoded = decodeAll(*sources[i], streams[i].description, viewCount);
                     row.viewYuvBytes = decoded.viewYuvBytes;
                     std::vector<double> psnrs;
-                    for (size_t i = 0; i < decoded.views.size(); ++i) {
-                        psnrs.push_back(psnr(toFloat(decoded.views[i]), toFloat(original.views[i])));
+                    for (size_t v = 0; v < decoded.views.size(); ++v) {
+                        psnrs.push_back(psnr(toFloat(decoded.views[v]), toFloat(original.views[v])));
                     }
                     row.decodedPsnr = std::accumulate(psnrs.begin(), psnrs.end(), 0.0) / double(psnrs.size());
                     row.decodedPsnrMin = *std::min_element(psnrs.begin(), psnrs.end());
@@ -221,9 +241,12 @@ DecodeBenchOutcome runDecodeBenchmark(const DecodeBenchPlan& plan,
                     }
                     char line[256];
                     std::snprintf(line, sizeof(line),
-                                  "%s: %.1f kB, encode %.1f s, random view %.3f ms, decoded %.2f dB",
-                                  label.c_str(), double(row.sizeBytes) / 1000.0, row.encodeSeconds,
-                                  row.randomViewMsMedian, row.decodedPsnr);
+                                  "%s %s crf %d %s: %.1f kB, encode %.1f s, random view %.3f ms, "
+                                  "decoded %.2f dB",
+                                  dataset.name.c_str(), codec::codecName(videoCodec), crf,
+                                  codec::schemeLabel(row.scheme.scheme, row.scheme.gopLength).c_str(),
+                                  double(row.sizeBytes) / 1000.0, row.encodeSeconds, row.randomViewMsMedian,
+                                  row.decodedPsnr);
                     log(line);
                     outcome.rows.push_back(row);
                 }

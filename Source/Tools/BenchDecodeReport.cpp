@@ -60,11 +60,15 @@ std::string decodeBenchTable(const DecodeBenchOutcome& outcome) {
         plan.stride > 0 ? outcome.device.c_str() : "not run");
     out += line;
     for (const DecodeBenchDataset& dataset : outcome.datasets) {
-        std::snprintf(line, sizeof(line),
-                      "\n%s: %d x %d views of %d x %d px; uncompressed stride-%d rendering %s dB\n",
-                      dataset.name.c_str(), dataset.columns, dataset.rows, dataset.width, dataset.height,
-                      plan.stride, optionalDecibels(dataset.originalRenderedPsnr).c_str());
+        std::snprintf(line, sizeof(line), "\n%s: %d x %d views of %d x %d px", dataset.name.c_str(),
+                      dataset.columns, dataset.rows, dataset.width, dataset.height);
         out += line;
+        if (plan.stride > 0) {
+            std::snprintf(line, sizeof(line), "; uncompressed stride-%d rendering %s dB", plan.stride,
+                          optionalDecibels(dataset.originalRenderedPsnr).c_str());
+            out += line;
+        }
+        out += "\n";
         out += "codec crf scheme     size kB  encode s  first ms  view ms  pkts/view  decoded dB  min dB  "
                "rendered dB  "
                "x single-i\n";
