@@ -24,11 +24,12 @@ lf_add_synthetic_content(NAME layered ARGS --scene layered --grid 5x5 --size 256
 get_property(outputs GLOBAL PROPERTY LF_CONTENT_OUTPUTS)
 add_custom_target(lf_content ALL DEPENDS ${outputs})
 
-# The same content cooked into an .lfa at build time (cmake/LightFieldCook.cmake): VP9, single-I, about
-# 0.1 MiB. Re-cooked only when the folder, the tool or these settings change.
+# The same content cooked into an .lfa at build time (cmake/LightFieldCook.cmake): VP9, single-I, with the
+# 16 cells' focus maps at 1/4 resolution for the precomputed focus mode; about 38 KB, 3-4 s to cook.
+# Re-cooked only when the folder, the tool or these settings change.
 include(${PROJECT_SOURCE_DIR}/cmake/LightFieldCook.cmake)
 lightfield_cook(TARGET lf_content_layered_lfa ALL
                 INPUT ${LF_CONTENT_DIR}/layered OUTPUT ${LF_CONTENT_DIR}/layered.lfa
-                CODEC vp9 SCHEME single-i
+                CODEC vp9 SCHEME single-i FOCUS_MAPS FOCUS_MAP_SCALE 1/4
                 DEPENDS ${LF_CONTENT_DIR}/layered/lightfield.json)
 install(FILES ${LF_CONTENT_DIR}/layered.lfa DESTINATION ${CMAKE_INSTALL_DATADIR}/lightfield/Content)
