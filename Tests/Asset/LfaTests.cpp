@@ -40,6 +40,7 @@ TEST_CASE("lfa round trip keeps metadata, index and packet bytes", "[lfa]") {
         CHECK(infos[i].view == contents.packets[i].info.view);
         CHECK(infos[i].type == contents.packets[i].info.type);
         CHECK(infos[i].dependsOn == contents.packets[i].info.dependsOn);
+        CHECK(infos[i].size == contents.packets[i].bytes.size());
     }
     CHECK(reader.fetcher()(2) == contents.packets[2].bytes);
     CHECK_FALSE(reader.hasFocusMaps());

@@ -70,6 +70,7 @@ void packetMode(const std::uint8_t* data, std::size_t size) {
     lfa::Contents contents = (data[0] & 0x80) != 0 ? hevc : vp9;
     codec::EncodedPacket& packet = contents.packets[(data[0] & 0x7f) % contents.packets.size()];
     packet.bytes.assign(data + 1, data + size);
+    packet.info.size = std::uint32_t(packet.bytes.size());
     if (packet.bytes.empty()) {
         return;
     }

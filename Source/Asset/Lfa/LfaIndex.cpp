@@ -44,6 +44,7 @@ std::vector<PacketEntry> decodeIndex(std::span<const std::uint8_t> bytes, const 
         e.info.view = in.u32("view");
         e.info.time = in.u32("time");
         e.info.dependsOn = in.i32("depends on");
+        e.info.size = e.size; // lets the decoder refuse a fetch of another length
         // Trailing bytes of a newer minor version's longer entries are skipped.
         if (type != std::uint8_t(FrameType::Intra) && type != std::uint8_t(FrameType::Predicted)) {
             fail(block, ": frame type ", int(type), " is unknown");

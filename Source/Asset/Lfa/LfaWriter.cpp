@@ -21,6 +21,10 @@ void requireConsistent(const Contents& c) {
              g.height);
     }
     for (const codec::EncodedPacket& packet : c.packets) {
+        if (packet.info.size != 0 && packet.info.size != packet.bytes.size()) {
+            fail(".lfa writer: packet of view ", packet.info.view, " holds ", packet.bytes.size(),
+                 " bytes, its info says ", packet.info.size);
+        }
         if (packet.bytes.size() > kMaxPacketSize) {
             fail(".lfa writer: packet of view ", packet.info.view, " is ", packet.bytes.size(),
                  " bytes, more than the limit of ", kMaxPacketSize);
