@@ -8,7 +8,7 @@ layout(local_size_x = LF_SCAN_GROUP, local_size_y = LF_SCAN_GROUP) in;
 
 layout(set = 0, binding = 0, r32f) uniform readonly image2D source;
 layout(set = 0, binding = 1, r32f) uniform writeonly image2D destination;
-layout(push_constant) uniform Push { MedianPush pc; };
+layout(push_constant) uniform Push { MapFilterPush pc; };
 
 void sort2(inout float a, inout float b) {
     float low = min(a, b);

@@ -1,7 +1,7 @@
 #version 450
 // Novel view: shift-sum of the four nearest views with bilinear weights at the focus map's disparity.
-// The map may be smaller than the output; it is read bilinearly by hand (R32F linear filtering is
-// optional in Vulkan). Mirrors CpuRenderer::synthesise.
+// Texture fetches per output pixel: 4 view taps (hardware bilinear) + 1 map load when the map has the
+// output's size, + 4 map loads when it is smaller (focus_map.glsl). Mirrors CpuRenderer::synthesise.
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 
@@ -13,16 +13,7 @@ layout(set = 0, binding = 2, r32f) uniform readonly image2D focusMap;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D colour;
 layout(push_constant) uniform Push { SynthesisPush pc; };
 
-float sampleMap(vec2 position) {
-    vec2 f = position - 0.5;
-    vec2 base = floor(f);
-    vec2 a = f - base;
-    ivec2 i0 = clamp(ivec2(base), ivec2(0), pc.mapSize - 1);
-    ivec2 i1 = clamp(ivec2(base) + 1, ivec2(0), pc.mapSize - 1);
-    float top = mix(imageLoad(focusMap, i0).r, imageLoad(focusMap, ivec2(i1.x, i0.y)).r, a.x);
-    float bottom = mix(imageLoad(focusMap, ivec2(i0.x, i1.y)).r, imageLoad(focusMap, i1).r, a.x);
-    return mix(top, bottom, a.y);
-}
+#include "focus_map.glsl"
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -30,7 +21,7 @@ void main() {
         return;
     }
     vec2 centre = vec2(pixel) + 0.5;
-    float d = sampleMap(centre * vec2(pc.mapSize) / vec2(pc.outputSize));
+    float d = focusAt(pixel, pc.outputSize, pc.mapSize);
     vec3 sum = vec3(0.0);
     for (int v = 0; v < 4; ++v) {
         vec4 view = viewSet.views[v];

@@ -54,11 +54,35 @@ struct FocusScanPush {
 };
 LF_STATIC_ASSERT_SIZE(FocusScanPush, 64)
 
-// median3x3.comp
-struct MedianPush {
+// The focus-map filters: median3x3.comp, kuwahara.comp, snn.comp (source -> destination, same size).
+struct MapFilterPush {
     ivec2 size;
 };
-LF_STATIC_ASSERT_SIZE(MedianPush, 8)
+LF_STATIC_ASSERT_SIZE(MapFilterPush, 8)
+
+// depth_of_field.comp: one separable pass of Alg. 5 along `axis` (Render/DepthOfFieldBlur.hpp).
+struct DepthOfFieldPush {
+    ivec2 outputSize;
+    ivec2 mapSize;
+    ivec2 axis; // (1, 0) or (0, 1)
+    float focus;
+    float range;
+    float tapsPerDefocus;
+    int maxTaps;
+    vec2 pad;
+};
+LF_STATIC_ASSERT_SIZE(DepthOfFieldPush, 48)
+
+// copy_texture.comp: one layer of the views copied to an image of the same size, one fetch per pixel;
+// the reference cost against which synthesis from a given focus map is timed.
+struct CopyPush {
+    ivec2 size;
+    vec2 nativeSize;
+    int layer;
+    int pad0;
+    vec2 pad1;
+};
+LF_STATIC_ASSERT_SIZE(CopyPush, 32)
 
 // synthesis.comp: shift-sum of the four nearest views at the focus map's value.
 struct SynthesisPush {

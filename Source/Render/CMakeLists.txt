@@ -8,6 +8,8 @@ add_library(lf_render STATIC
     FocusRangeEstimate.hpp FocusRangeEstimate.cpp
     ParallelFor.hpp
     CpuSampling.hpp CpuSampling.cpp
+    MapFilters.hpp MapFilters.cpp
+    DepthOfFieldBlur.hpp DepthOfFieldBlur.cpp
     CpuRenderer.hpp CpuRenderer.cpp
     Evaluation.hpp Evaluation.cpp
     BackendComparison.hpp BackendComparison.cpp
@@ -17,5 +19,9 @@ target_link_libraries(lf_render PUBLIC lf_core)
 lf_set_warnings(lf_render)
 
 # The GPU implementation of the same method.
-target_sources(lf_render PRIVATE GpuRenderer.hpp GpuRenderer.cpp)
+target_sources(lf_render PRIVATE
+    GpuPasses.hpp GpuPasses.cpp
+    GpuMapFilters.hpp GpuMapFilters.cpp
+    GpuDepthOfField.hpp GpuDepthOfField.cpp
+    GpuRenderer.hpp GpuRenderer.cpp)
 target_link_libraries(lf_render PUBLIC lf_gpu lf_shaders)

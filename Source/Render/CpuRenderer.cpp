@@ -4,12 +4,14 @@
 #include "Render/BlockPattern.hpp"
 #include "Render/CostCurve.hpp"
 #include "Render/CpuSampling.hpp"
+#include "Render/DepthOfFieldBlur.hpp"
 #include "Render/FocusRangeEstimate.hpp"
+#include "Render/MapFilters.hpp"
 #include "Render/ParallelFor.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
+#include <utility>
 
 namespace lf {
 
@@ -175,35 +177,21 @@ RenderResult CpuRenderer::render(const NovelView& at, const FocusSettings& setti
 
     start = std::chrono::steady_clock::now();
     if (settings.method == FocusMethod::PerPixel) {
-        for (int pass = 0; pass < settings.medianPasses; ++pass) {
-            result.focusMap = medianFilter3x3(result.focusMap);
-        }
+        result.focusMap = applyMapFilters(std::move(result.focusMap), settings.filters);
     }
     result.timings.filterMs = millisecondsSince(start);
 
     start = std::chrono::steady_clock::now();
     result.colour = synthesise(at, result.focusMap);
     result.timings.synthesisMs = millisecondsSince(start);
-    return result;
-}
 
-ImageF medianFilter3x3(const ImageF& map) {
-    ImageF out(map.width, map.height, 1);
-    parallelFor(map.height, [&](int y) {
-        std::array<float, 9> window{};
-        for (int x = 0; x < map.width; ++x) {
-            int i = 0;
-            for (int dy = -1; dy <= 1; ++dy) {
-                for (int dx = -1; dx <= 1; ++dx) {
-                    window[std::size_t(i++)] =
-                        map.at(std::clamp(x + dx, 0, map.width - 1), std::clamp(y + dy, 0, map.height - 1));
-                }
-            }
-            std::nth_element(window.begin(), window.begin() + 4, window.end());
-            out.at(x, y) = window[4];
-        }
-    });
-    return out;
+    if (settings.depthOfField.enabled) {
+        start = std::chrono::steady_clock::now();
+        result.colour = applyDepthOfField(result.colour, result.focusMap,
+                                          defocusKernel(settings.depthOfField, result.range));
+        result.timings.postEffectsMs = millisecondsSince(start);
+    }
+    return result;
 }
 
 } // namespace lf

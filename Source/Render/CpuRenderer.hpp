@@ -33,7 +33,4 @@ private:
     mutable std::optional<FocusRange> automaticRange_;
 };
 
-// 3 x 3 median of a one-channel map, clamped at the borders.
-ImageF medianFilter3x3(const ImageF& map);
-
 } // namespace lf

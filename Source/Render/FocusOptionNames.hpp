@@ -12,18 +12,28 @@
 
 namespace lf {
 
-template <class E> using OptionNameTable = std::span<const std::pair<E, std::string_view>>;
+template <class E>
+using OptionNameTable = std::span<const std::pair<E, std::string_view>>;
 
-template <class E> OptionNameTable<E> names();
-template <> OptionNameTable<ScanMethod> names<ScanMethod>();
-template <> OptionNameTable<DispersionMetric> names<DispersionMetric>();
-template <> OptionNameTable<ColourDistance> names<ColourDistance>();
-template <> OptionNameTable<EdgeSampling> names<EdgeSampling>();
-template <> OptionNameTable<MapFilter> names<MapFilter>();
-template <> OptionNameTable<FocusMethod> names<FocusMethod>();
-template <> OptionNameTable<BlockPattern> names<BlockPattern>();
+template <class E>
+OptionNameTable<E> names();
+template <>
+OptionNameTable<ScanMethod> names<ScanMethod>();
+template <>
+OptionNameTable<DispersionMetric> names<DispersionMetric>();
+template <>
+OptionNameTable<ColourDistance> names<ColourDistance>();
+template <>
+OptionNameTable<EdgeSampling> names<EdgeSampling>();
+template <>
+OptionNameTable<MapFilter> names<MapFilter>();
+template <>
+OptionNameTable<FocusMethod> names<FocusMethod>();
+template <>
+OptionNameTable<BlockPattern> names<BlockPattern>();
 
-template <class E> std::string_view optionName(E value) {
+template <class E>
+std::string_view optionName(E value) {
     for (const auto& [v, name] : names<E>()) {
         if (v == value) {
             return name;
@@ -33,16 +43,21 @@ template <class E> std::string_view optionName(E value) {
 }
 
 // "a|b|c" for usage text and error messages.
-template <class E> std::string optionChoices() {
+template <class E>
+std::string optionChoices() {
     std::string out;
     for (const auto& entry : names<E>()) {
-        out += (out.empty() ? "" : "|") + std::string(entry.second);
+        if (!out.empty()) {
+            out += '|';
+        }
+        out += entry.second;
     }
     return out;
 }
 
 // Throws lf::Error("<what> must be one of a|b|c, got 'x'").
-template <class E> E parseOption(std::string_view what, std::string_view text) {
+template <class E>
+E parseOption(std::string_view what, std::string_view text) {
     for (const auto& [v, name] : names<E>()) {
         if (name == text) {
             return v;

@@ -3,6 +3,7 @@
 #include "Core/Error.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lf {
 
@@ -37,8 +38,19 @@ void validate(const FocusSettings& s) {
     if (s.mapDivisor != 1 && s.mapDivisor != 2 && s.mapDivisor != 4 && s.mapDivisor != 8) {
         fail("focus map divisor must be 1, 2, 4 or 8, got ", s.mapDivisor);
     }
-    if (s.medianPasses < 0 || s.medianPasses > 8) {
-        fail("median passes must be 0..8, got ", s.medianPasses);
+    if (s.filters.size() > kMaxMapFilters) {
+        fail("at most ", kMaxMapFilters, " focus-map filters, got ", s.filters.size());
+    }
+    if (s.depthOfField.enabled) {
+        const DepthOfField& dof = s.depthOfField;
+        if (!(dof.range >= 0.0f) || !std::isfinite(dof.range) || !std::isfinite(dof.focusDisparity)) {
+            fail("depth of field needs a finite focus and a range >= 0, got focus ", dof.focusDisparity,
+                 ", range ", dof.range);
+        }
+        if (dof.maxKernelRadius < 0 || dof.maxKernelRadius > kMaxDepthOfFieldRadius) {
+            fail("depth-of-field kernel radius must be 0..", kMaxDepthOfFieldRadius, ", got ",
+                 dof.maxKernelRadius);
+        }
     }
     if (s.blockRadius < 0.0f || s.blockRadius > 64.0f) {
         fail("block radius must be 0..64 px, got ", s.blockRadius);

@@ -24,15 +24,15 @@ enum class BlockPattern {
 // How the hypotheses of one pixel are visited (DESIGN §2, thesis §3.5). Every scan returns the
 // disparity of the lowest dispersion it visited; they differ in which hypotheses they visit.
 enum class ScanMethod {
-    BruteForce,              // all N hypotheses
-    EarlyTermination,        // brute force, stops once the cost rises for `earlyTerminationSteps` steps
-    VariableStep,            // large steps where the cost is high, small steps where it is low
-    VariableStepEarly,       // variable step with early termination
-    Random,                  // N hypotheses at deterministic pseudo-random positions of the range
-    TopDown,                 // coarse-to-fine subdivision of the whole range around the best so far
-    Hierarchical,            // coarse pass over the range, then a fine pass in the best coarse bucket
-    GradientDescent,         // descent from `gradientStarts` evenly spaced starts
-    Pyramid,                 // coarse scan on a 2x down-sampled blurred level, then a narrow full-res scan
+    BruteForce,        // all N hypotheses
+    EarlyTermination,  // brute force, stops once the cost rises for `earlyTerminationSteps` steps
+    VariableStep,      // large steps where the cost is high, small steps where it is low
+    VariableStepEarly, // variable step with early termination
+    Random,            // N hypotheses at deterministic pseudo-random positions of the range
+    TopDown,           // coarse-to-fine subdivision of the whole range around the best so far
+    Hierarchical,      // coarse pass over the range, then a fine pass in the best coarse bucket
+    GradientDescent,   // descent from `gradientStarts` evenly spaced starts
+    Pyramid,           // coarse scan on a 2x down-sampled blurred level, then a narrow full-res scan
 };
 
 // Dispersion of the views' colours at one hypothesis (DESIGN §2).
@@ -67,12 +67,18 @@ enum class MapFilter {
 };
 
 // Depth-of-field post-effect driven by the focus map (thesis Alg. 5).
+// A pixel whose map disparity d has |d - focusDisparity| <= range stays sharp; beyond that its blur
+// kernel grows linearly with the defocus, reaching maxKernelRadius taps per side at the largest defocus
+// of the render's focus range. Each tap averages two texels, so the blur spans 2 x taps px per side.
 struct DepthOfField {
     bool enabled = false;
     float focusDisparity = 0.0f; // disparity that stays sharp
     float range = 1.0f;          // |d - focus| within this stays sharp (px of disparity)
-    int maxKernelRadius = 8;     // blur radius in output px at the largest defocus
+    int maxKernelRadius = 8;     // taps per side at the largest defocus, 0..32
 };
+
+constexpr std::size_t kMaxMapFilters = 8;
+constexpr int kMaxDepthOfFieldRadius = 32;
 
 struct FocusSettings {
     FocusMethod method = FocusMethod::PerPixel;
@@ -90,7 +96,6 @@ struct FocusSettings {
     int borderCheckCount = 3;       // checkNum
     float borderThreshold = 0.01f;  // dispersion below which a border tail counts as in focus
     float borderTolerance = 0.002f; // largest step inside the tail that still counts as flat
-    int medianPasses = 1;           // 3 x 3 median passes over the focus map
     ScanMethod scan = ScanMethod::BruteForce;
     DispersionMetric dispersion = DispersionMetric::Variance;
     ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
@@ -99,9 +104,10 @@ struct FocusSettings {
     int earlyTerminationSteps = 3; // rising steps that end an early-terminating scan
     int gradientStarts = 4;        // starts of ScanMethod::GradientDescent
     int pyramidRefineSteps = 4;    // ± full-resolution hypotheses around the coarse optimum
-    std::vector<MapFilter> filters; // applied after the median passes
+    // Focus-map filters, applied in order (docs/method.md: windows and radii). Default: one 3 x 3 median.
+    std::vector<MapFilter> filters{MapFilter::Median};
     DepthOfField depthOfField;
-    int mapDivisor = 1;             // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
+    int mapDivisor = 1; // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
 };
 
 // The automatic block radius: linear in the pixel count as the thesis measured (2.5 px at 1920 x 1080,

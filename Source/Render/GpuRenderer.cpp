@@ -5,7 +5,7 @@
 #include "Gpu/Transfer.hpp"
 #include "Render/BlockPattern.hpp"
 #include "Render/FocusRangeEstimate.hpp"
-#include "lf_shaders/Shaders.hpp"
+#include "Render/GpuPasses.hpp"
 #include "lf_shared.h"
 
 #include <chrono>
@@ -18,30 +18,22 @@ namespace {
 
 namespace sh = lf::shader;
 
-constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+constexpr VkPipelineStageFlags kCompute = kComputeStage;
 constexpr VkDeviceSize kRingBytes = VkDeviceSize(32) << 20;
 
 // Timestamp query slots of one submission.
-enum Stamp : std::uint32_t { kBegin, kScanned, kFiltered, kSynthesised, kStampCount };
-
-std::span<const std::uint32_t> spirv(std::string_view name) {
-    return shaders::lf_shaders::spirv(name);
-}
-
-gpu::ComputePipeline makePipeline(const gpu::Context& context, const char* shader,
-                                  std::vector<gpu::BindingDesc> bindings, std::uint32_t pushSize) {
-    gpu::ComputePipelineDesc desc;
-    desc.spirv = spirv(shader);
-    desc.bindings = std::move(bindings);
-    desc.pushConstantSize = pushSize;
-    desc.maxSets = 16;
-    desc.name = shader;
-    return gpu::ComputePipeline(context, desc);
-}
+enum Stamp : std::uint32_t { kBegin, kScanned, kFiltered, kSynthesised, kPostEffects, kStampCount };
 
 gpu::Buffer makeViewSetBuffer(const gpu::Context& context, const char* name) {
     return gpu::Buffer(
         context, {sizeof(sh::ViewSet), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryKind::Upload, name});
+}
+
+void requireFocusMap(const ImageF& map) {
+    if (map.channels != 1 || map.empty()) {
+        fail("a focus map has one channel and at least one texel, got ", map.width, " x ", map.height, " x ",
+             map.channels);
+    }
 }
 
 } // namespace
@@ -51,7 +43,7 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
       linear_(context, gpu::Filter::Linear, "lf::GpuRenderer view sampler"),
       scanViews_(makeViewSetBuffer(context, "lf::GpuRenderer dispersion views")),
       synthesisViews_(makeViewSetBuffer(context, "lf::GpuRenderer synthesis views")),
-      timestamps_(context, kStampCount) {
+      timestamps_(context, kStampCount), filters_(context), depthOfField_(context) {
     const std::size_t count = lightField.views.size();
     if (count != std::size_t(grid_.viewCount())) {
         fail("light field has ", count, " views, its grid needs ", grid_.viewCount());
@@ -82,16 +74,16 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     const VkDescriptorType storageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    scan_ = makePipeline(context, "focus_scan", {{0, sampled}, {1, uniform}, {2, storageImage}},
-                         sizeof(sh::FocusScanPush));
-    median_ =
-        makePipeline(context, "median3x3", {{0, storageImage}, {1, storageImage}}, sizeof(sh::MedianPush));
-    synthesis_ =
-        makePipeline(context, "synthesis", {{0, sampled}, {1, uniform}, {2, storageImage}, {3, storageImage}},
-                     sizeof(sh::SynthesisPush));
-    blockCost_ = makePipeline(context, "block_cost",
-                              {{0, sampled}, {1, uniform}, {2, storageBuffer}, {3, storageBuffer}},
-                              sizeof(sh::BlockCostPush));
+    scan_ = makeShaderPipeline(context, "focus_scan", {{0, sampled}, {1, uniform}, {2, storageImage}},
+                               sizeof(sh::FocusScanPush));
+    synthesis_ = makeShaderPipeline(context, "synthesis",
+                                    {{0, sampled}, {1, uniform}, {2, storageImage}, {3, storageImage}},
+                                    sizeof(sh::SynthesisPush));
+    copy_ =
+        makeShaderPipeline(context, "copy_texture", {{0, sampled}, {1, storageImage}}, sizeof(sh::CopyPush));
+    blockCost_ = makeShaderPipeline(context, "block_cost",
+                                    {{0, sampled}, {1, uniform}, {2, storageBuffer}, {3, storageBuffer}},
+                                    sizeof(sh::BlockCostPush));
 }
 
 void GpuRenderer::writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views,
@@ -189,15 +181,14 @@ FocusRange GpuRenderer::automaticRange() {
     return *automaticRange_;
 }
 
-ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
-    if (focusMap.channels != 1 || focusMap.empty()) {
-        fail("a focus map has one channel and at least one texel, got ", focusMap.width, " x ",
-             focusMap.height, " x ", focusMap.channels);
-    }
+ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap,
+                               const std::optional<DefocusKernel>& depthOfField) {
+    requireFocusMap(focusMap);
     gpu::Image map = makeMap(focusMap.width, focusMap.height, "lf::GpuRenderer given focus map");
     gpu::Image& colour = colour_;
     const gpu::UploadAllocation staged = ring_.upload(std::as_bytes(std::span(focusMap.data)));
     synthesis_.resetSets();
+    depthOfField_.resetSets();
     const std::uint64_t submission = context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
@@ -205,14 +196,52 @@ ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap) {
         timestamps_.write(cmd, kFiltered);
         recordSynthesis(cmd, at, map, colour);
         timestamps_.write(cmd, kSynthesised);
+        if (depthOfField) {
+            depthOfField_.record(cmd, *depthOfField, map, colour);
+        }
+        timestamps_.write(cmd, kPostEffects);
     });
     ring_.endFrame(submission);
     ring_.release(submission);
     lastSynthesisMs_ = timestamps_.elapsedMs(kFiltered, kSynthesised).value_or(0.0);
+    lastPostEffectsMs_ = timestamps_.elapsedMs(kSynthesised, kPostEffects).value_or(0.0);
     return gpu::readbackFloat(context_, colour);
 }
 
-gpu::Image* GpuRenderer::scanMaps(int width, int height) {
+ImageF GpuRenderer::filterMap(const ImageF& map, std::span<const MapFilter> filters) {
+    requireFocusMap(map);
+    const std::span<gpu::Image, 2> maps = scanMaps(map.width, map.height);
+    const gpu::UploadAllocation staged = ring_.upload(std::as_bytes(std::span(map.data)));
+    filters_.resetSets();
+    int current = 0;
+    const std::uint64_t submission = context_.submitAndWait([&](VkCommandBuffer cmd) {
+        gpu::recordImageUpload(cmd, staged.buffer, staged.offset, maps[0], 0);
+        current = filters_.record(cmd, filters, maps, 0);
+    });
+    ring_.endFrame(submission);
+    ring_.release(submission);
+    return gpu::readbackFloat(context_, maps[current]);
+}
+
+double GpuRenderer::singleTextureCopyMs() {
+    gpu::Image& colour = colour_;
+    copy_.resetSets();
+    context_.submitAndWait([&](VkCommandBuffer cmd) {
+        timestamps_.reset(cmd);
+        colour.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::sampledImage(0, views_, linear_),
+                                               gpu::DescriptorWrite::storageImage(1, colour)};
+        sh::CopyPush push{};
+        push.size = {grid_.width, grid_.height};
+        push.nativeSize = {float(grid_.width), float(grid_.height)};
+        timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+        dispatchPerTexel(copy_, cmd, copy_.allocateSet(writes), push, grid_.width, grid_.height);
+        timestamps_.write(cmd, kSynthesised);
+    });
+    return timestamps_.elapsedMs(kBegin, kSynthesised).value_or(0.0);
+}
+
+std::span<gpu::Image, 2> GpuRenderer::scanMaps(int width, int height) {
     if (!scanMaps_[0].valid() || scanMaps_[0].width() != std::uint32_t(width) ||
         scanMaps_[0].height() != std::uint32_t(height)) {
         scanMaps_[0] = makeMap(width, height, "lf::GpuRenderer focus map");
@@ -229,6 +258,14 @@ gpu::Image GpuRenderer::makeColour() const {
     desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     desc.name = "lf::GpuRenderer novel view";
     return gpu::Image(context_, desc);
+}
+
+std::optional<DefocusKernel> GpuRenderer::depthOfFieldKernel(const FocusSettings& settings,
+                                                             const FocusRange& range) {
+    if (!settings.depthOfField.enabled) {
+        return std::nullopt;
+    }
+    return defocusKernel(settings.depthOfField, range);
 }
 
 RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& settings) {
@@ -253,14 +290,15 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
             result.timings.focusMs = lastBlockCostMs_;
         }
         result.focusMap = ImageF(1, 1, 1, focus);
-        result.colour = synthesise(at, result.focusMap);
+        result.colour = synthesise(at, result.focusMap, depthOfFieldKernel(settings, result.range));
         result.timings.synthesisMs = lastSynthesisMs_;
+        result.timings.postEffectsMs = lastPostEffectsMs_;
         return result;
     }
 
     const int mapWidth = (grid_.width + settings.mapDivisor - 1) / settings.mapDivisor;
     const int mapHeight = (grid_.height + settings.mapDivisor - 1) / settings.mapDivisor;
-    gpu::Image* maps = scanMaps(mapWidth, mapHeight);
+    const std::span<gpu::Image, 2> maps = scanMaps(mapWidth, mapHeight);
     gpu::Image& colour = colour_;
 
     const std::vector<WeightedView> dispersion =
@@ -269,8 +307,10 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
 
     gpu::ComputePipeline& scan = scan_;
     scan.resetSets();
-    median_.resetSets();
+    filters_.resetSets();
     synthesis_.resetSets();
+    depthOfField_.resetSets();
+    const std::optional<DefocusKernel> depthOfField = depthOfFieldKernel(settings, result.range);
     const gpu::DescriptorWrite scanWrites[] = {
         gpu::DescriptorWrite::sampledImage(0, views_, linear_),
         gpu::DescriptorWrite::uniformBuffer(1, scanViews_),
@@ -301,23 +341,16 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
         scan.dispatch(cmd, scanSet, push, gpu::groupCount(std::uint32_t(mapWidth), LF_SCAN_GROUP),
                       gpu::groupCount(std::uint32_t(mapHeight), LF_SCAN_GROUP));
         timestamps_.write(cmd, kScanned);
-        const sh::MedianPush medianPush{{mapWidth, mapHeight}};
-        for (int pass = 0; pass < settings.medianPasses; ++pass) {
-            gpu::Image& source = maps[current];
-            gpu::Image& destination = maps[1 - current];
-            source.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
-            destination.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-            const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
-                                                   gpu::DescriptorWrite::storageImage(1, destination)};
-            median_.dispatch(cmd, median_.allocateSet(writes), medianPush,
-                             gpu::groupCount(std::uint32_t(mapWidth), LF_SCAN_GROUP),
-                             gpu::groupCount(std::uint32_t(mapHeight), LF_SCAN_GROUP));
-            current = 1 - current;
-        }
+        current = filters_.record(cmd, settings.filters, maps, current);
         timestamps_.write(cmd, kFiltered);
         recordSynthesis(cmd, at, maps[current], colour);
         timestamps_.write(cmd, kSynthesised);
+        if (depthOfField) {
+            depthOfField_.record(cmd, *depthOfField, maps[current], colour);
+        }
+        timestamps_.write(cmd, kPostEffects);
     });
+    result.timings.postEffectsMs = timestamps_.elapsedMs(kSynthesised, kPostEffects).value_or(0.0);
     result.timings.focusMs = timestamps_.elapsedMs(kBegin, kScanned).value_or(0.0);
     result.timings.filterMs = timestamps_.elapsedMs(kScanned, kFiltered).value_or(0.0);
     result.timings.synthesisMs = timestamps_.elapsedMs(kFiltered, kSynthesised).value_or(0.0);

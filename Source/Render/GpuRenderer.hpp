@@ -1,7 +1,7 @@
 #pragma once
 // The focus-map method on the GPU (Vulkan compute): views in one 2D array image, then focus scan →
-// median → synthesis recorded into one submission and timed with timestamp queries. Hostless: it
-// submits through Context::submitAndWait. The maths is CpuRenderer's (docs/method.md).
+// filters → synthesis → depth of field recorded into one submission and timed with timestamp queries.
+// Hostless: it submits through Context::submitAndWait. The maths is CpuRenderer's (docs/method.md).
 #include "Gpu/Buffer.hpp"
 #include "Gpu/ComputePipeline.hpp"
 #include "Gpu/Context.hpp"
@@ -9,6 +9,9 @@
 #include "Gpu/Sampler.hpp"
 #include "Gpu/TimestampQueries.hpp"
 #include "Gpu/UploadRing.hpp"
+#include "Render/DepthOfFieldBlur.hpp"
+#include "Render/GpuDepthOfField.hpp"
+#include "Render/GpuMapFilters.hpp"
 #include "Render/Renderer.hpp"
 
 #include <optional>
@@ -27,8 +30,16 @@ public:
     std::vector<float> blockCosts(const NovelView& at, std::span<const float> disparities);
     // Depends only on the light field (its central cell), so it is computed once and kept.
     FocusRange automaticRange();
-    // Synthesis only, from a given focus map (uploaded).
-    ImageF synthesise(const NovelView& at, const ImageF& focusMap);
+    // Synthesis only, from a given focus map (uploaded), then the depth of field when given.
+    ImageF synthesise(const NovelView& at, const ImageF& focusMap,
+                      const std::optional<DefocusKernel>& depthOfField = std::nullopt);
+    // The filter chain alone on a given map (uploaded).
+    ImageF filterMap(const ImageF& map, std::span<const MapFilter> filters);
+    // GPU time of the latest synthesise(): the synthesis pass alone, without the map's upload.
+    double lastSynthesisMs() const { return lastSynthesisMs_; }
+    // GPU time of a copy of one view into an image of the output's size, one fetch per pixel: the unit
+    // cost synthesis is compared with (docs/benchmarks.md, rendering from a given focus map).
+    double singleTextureCopyMs();
 
     const gpu::Context& context() const { return context_; }
 
@@ -36,8 +47,10 @@ private:
     void writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views, const NovelView& at) const;
     gpu::Image makeMap(int width, int height, const char* name) const;
     gpu::Image makeColour() const;
-    // The scan's two focus maps (scan + median ping-pong) at the given size, kept between renders.
-    gpu::Image* scanMaps(int width, int height);
+    // The scan's two focus maps (scan + filter ping-pong) at the given size, kept between renders.
+    std::span<gpu::Image, 2> scanMaps(int width, int height);
+    static std::optional<DefocusKernel> depthOfFieldKernel(const FocusSettings& settings,
+                                                           const FocusRange& range);
     void recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour);
 
     gpu::Context& context_;
@@ -51,12 +64,15 @@ private:
     gpu::ComputePipeline scan_;
     gpu::Image colour_;      // the novel view, native size, kept between renders
     gpu::Image scanMaps_[2]; // see scanMaps()
-    gpu::ComputePipeline median_;
+    GpuMapFilters filters_;
+    GpuDepthOfField depthOfField_;
     gpu::ComputePipeline synthesis_;
+    gpu::ComputePipeline copy_; // copy_texture.comp, see singleTextureCopyMs()
     gpu::ComputePipeline blockCost_;
     std::optional<FocusRange> automaticRange_;
-    double lastBlockCostMs_ = 0.0; // GPU time of the latest blockCosts()
-    double lastSynthesisMs_ = 0.0; // GPU time of the latest synthesise()
+    double lastBlockCostMs_ = 0.0;   // GPU time of the latest blockCosts()
+    double lastSynthesisMs_ = 0.0;   // GPU time of the latest synthesise()
+    double lastPostEffectsMs_ = 0.0; // its depth of field
 };
 
 } // namespace lf

@@ -16,9 +16,10 @@ struct NovelView {
 struct Timings {
     double rangeMs = 0.0;     // automatic range (0 when not run: known range, or kept from an earlier render)
     double focusMs = 0.0;     // focus scan
-    double filterMs = 0.0;    // median filter
+    double filterMs = 0.0;    // focus-map filters
     double synthesisMs = 0.0; // shift-sum at the map's focus
-    double totalMs() const { return rangeMs + focusMs + filterMs + synthesisMs; }
+    double postEffectsMs = 0.0; // depth of field (0 when off)
+    double totalMs() const { return rangeMs + focusMs + filterMs + synthesisMs + postEffectsMs; }
 };
 
 struct RenderResult {

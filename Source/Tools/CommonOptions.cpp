@@ -1,9 +1,11 @@
 #include "Tools/CommonOptions.hpp"
 
 #include "Core/Error.hpp"
+#include "Render/FocusOptionNames.hpp"
 #include "Tools/ProgressBar.hpp"
 #include "Tools/ValueParsing.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace lf::tools {
@@ -28,8 +30,65 @@ void addFocusOptions(ArgumentParser& parser) {
         .option("radius", "PX", "pinwheel radius in px; 0 = automatic (default)")
         .optionalValue("saddle", "SENS", "saddle detection (Alg. 2), sensitivity SENS (default 1)")
         .flag("border", "border detection (Alg. 3)")
-        .option("median", "N", "3 x 3 median passes over the focus map, 0..8 (default 1)")
+        .option("filters", "LIST",
+                "focus-map filters in order, from median|kuwahara|snn separated by ',' or '+', or none "
+                "(default median)")
+        .option("dof", "FOCUS,RANGE[,TAPS]",
+                "depth of field (Alg. 5): disparity FOCUS and RANGE around it stay sharp, blur reaches TAPS "
+                "taps per side at the largest defocus (default 8)")
         .option("map-scale", "S", "focus map resolution: 1, 1/2, 1/4 or 1/8 of the output (default 1)");
+}
+
+std::vector<MapFilter> parseMapFilters(const std::string& option, const std::string& text) {
+    std::vector<MapFilter> filters;
+    const std::string what = "--" + option + " filter";
+    if (text == "none") {
+        return filters;
+    }
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = std::min(text.find_first_of(",+", start), text.size());
+        const std::string name = text.substr(start, end - start);
+        try {
+            filters.push_back(parseOption<MapFilter>(what, name));
+        } catch (const Error& error) {
+            throw UsageError(std::string(error.what()) + " (or 'none')");
+        }
+        start = end + 1;
+    }
+    if (filters.size() > kMaxMapFilters) {
+        throw UsageError(concat(what, "s: at most ", kMaxMapFilters, ", got ", filters.size()));
+    }
+    return filters;
+}
+
+namespace {
+
+DepthOfField parseDepthOfField(const std::string& text) {
+    const std::size_t first = text.find(',');
+    if (first == std::string::npos) {
+        throw UsageError("--dof expects FOCUS,RANGE[,TAPS], got '" + text + "'");
+    }
+    const std::size_t second = text.find(',', first + 1);
+    DepthOfField dof;
+    dof.enabled = true;
+    dof.focusDisparity = parseFloat("dof", text.substr(0, first), -1000.0f, 1000.0f);
+    dof.range = parseFloat("dof", text.substr(first + 1, second - first - 1), 0.0f, 1000.0f);
+    if (second != std::string::npos) {
+        dof.maxKernelRadius = parseInt("dof", text.substr(second + 1), 0, kMaxDepthOfFieldRadius);
+    }
+    return dof;
+}
+
+} // namespace
+
+void readFilterAndEffectOptions(const ParsedArguments& arguments, FocusSettings& settings) {
+    if (const auto text = arguments.value("filters")) {
+        settings.filters = parseMapFilters("filters", *text);
+    }
+    if (const auto text = arguments.value("dof")) {
+        settings.depthOfField = parseDepthOfField(*text);
+    }
 }
 
 void addBackendOptions(ArgumentParser& parser) {
@@ -91,9 +150,7 @@ FocusSettings readFocusSettings(const ParsedArguments& arguments) {
         }
     }
     settings.borderDetection = arguments.has("border");
-    if (const auto text = arguments.value("median")) {
-        settings.medianPasses = parseInt("median", *text, 0, 8);
-    }
+    readFilterAndEffectOptions(arguments, settings);
     if (const auto text = arguments.value("map-scale")) {
         settings.mapDivisor = parseMapScale("map-scale", *text);
     }

@@ -14,8 +14,8 @@ namespace lf::tools {
 
 // --flip-columns, --flip-rows, --range MIN,MAX.
 void addDatasetOptions(ArgumentParser& parser);
-// --method, --focus, --auto-range, --hypotheses, --views, --block, --radius, --saddle, --border, --median,
-// --map-scale.
+// --method, --focus, --auto-range, --hypotheses, --views, --block, --radius, --saddle, --border, --filters,
+// --dof, --map-scale.
 void addFocusOptions(ArgumentParser& parser);
 // --backend, --device.
 void addBackendOptions(ArgumentParser& parser);
@@ -31,6 +31,12 @@ struct BackendChoice {
     DeviceChoice device = DeviceChoice::Auto;
 };
 BackendChoice readBackendChoice(const ParsedArguments& arguments);
+
+// A filter chain "median,kuwahara" or "median+kuwahara" (the '+' spelling fits inside a benchmark
+// configuration string), or "none". UsageError naming --`option` and the valid names.
+std::vector<MapFilter> parseMapFilters(const std::string& option, const std::string& text);
+// --filters and --dof into `settings` (part of readFocusSettings).
+void readFilterAndEffectOptions(const ParsedArguments& arguments, FocusSettings& settings);
 
 // The --json FILE of a command that writes a report, checked before the work so a long run never ends
 // at an unwritable destination: UsageError when empty, lf::Error when its folder does not exist.

@@ -1,5 +1,6 @@
 #include "Tools/ReportFields.hpp"
 
+#include "Render/FocusOptionNames.hpp"
 #include "Tools/CommonOptions.hpp"
 
 #include <cmath>
@@ -22,9 +23,18 @@ nlohmann::json settingsJson(const FocusSettings& s) {
         {"saddle_detection", s.saddleDetection},
         {"saddle_sensitivity", s.saddleSensitivity},
         {"border_detection", s.borderDetection},
-        {"median_passes", s.medianPasses},
         {"map_divisor", s.mapDivisor},
     };
+    nlohmann::json filters = nlohmann::json::array();
+    for (const MapFilter filter : s.filters) {
+        filters.push_back(std::string(optionName(filter)));
+    }
+    json["filters"] = filters;
+    if (s.depthOfField.enabled) {
+        json["depth_of_field"] = {{"focus", s.depthOfField.focusDisparity},
+                                  {"range", s.depthOfField.range},
+                                  {"max_taps", s.depthOfField.maxKernelRadius}};
+    }
     if (s.method == FocusMethod::Blend) {
         json["fixed_focus"] = s.fixedFocus;
     }

@@ -1,3 +1,3 @@
 lf_add_test(lf_tests_render
-    SOURCES EvaluationTests.cpp CpuRendererTests.cpp GpuRendererTests.cpp
+    SOURCES EvaluationTests.cpp CpuRendererTests.cpp GpuRendererTests.cpp MapFilterTests.cpp DepthOfFieldTests.cpp
     LIBRARIES lf_render lf_asset)

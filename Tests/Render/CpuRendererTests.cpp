@@ -4,6 +4,7 @@
 #include "Render/CostCurve.hpp"
 #include "Render/CpuRenderer.hpp"
 #include "Render/FocusRangeEstimate.hpp"
+#include "Render/MapFilters.hpp"
 #include "RenderFixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -22,7 +23,7 @@ TEST_CASE("a textured plane at known disparity is focused at that disparity ever
     CpuRenderer renderer(lightField);
     FocusSettings settings;
     settings.hypotheses = 49; // step 0.125 px
-    settings.medianPasses = 0;
+    settings.filters.clear();
     const NovelView at = GENERATE(NovelView{0.5f, 0.5f}, NovelView{1.25f, 0.75f}, NovelView{1.0f, 1.0f});
     const RenderResult result = renderer.render(at, settings);
 

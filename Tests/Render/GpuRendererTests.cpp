@@ -63,7 +63,7 @@ TEST_CASE("GPU and CPU renders agree for every option", "[render][gpu]") {
     SECTION("single tap, no median") {
         variant = "single tap, no median";
         settings.block = BlockPattern::Single;
-        settings.medianPasses = 0;
+        settings.filters.clear();
     }
     SECTION("16 views, saddle and border") {
         variant = "16 views, saddle and border";
@@ -74,7 +74,12 @@ TEST_CASE("GPU and CPU renders agree for every option", "[render][gpu]") {
     SECTION("half-resolution map, 2 median passes") {
         variant = "half-resolution map, 2 median passes";
         settings.mapDivisor = 2;
-        settings.medianPasses = 2;
+        settings.filters = {MapFilter::Median, MapFilter::Median};
+    }
+    SECTION("kuwahara and snn filters, depth of field") {
+        variant = "kuwahara and snn filters, depth of field";
+        settings.filters = {MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour};
+        settings.depthOfField = {true, 0.5f, 0.25f, 3};
     }
     SECTION("automatic range") {
         variant = "automatic range";
