@@ -81,6 +81,8 @@ FocusSettings settingsForSubGrid(const FocusSettings& settings, int stride) {
         result.range = FocusRange{result.range->min * scale, result.range->max * scale};
     }
     result.fixedFocus *= scale;
+    result.depthOfField.focusDisparity *= scale;
+    result.depthOfField.range *= scale;
     return result;
 }
 

@@ -40,8 +40,15 @@ public:
     // GPU time of a copy of one view into an image of the output's size, one fetch per pixel: the unit
     // cost synthesis is compared with (docs/benchmarks.md, rendering from a given focus map).
     double singleTextureCopyMs();
+    // Texture reads per output pixel of synthesis.comp, counted from its structure: 4 hardware-bilinear view
+    // taps, plus 1 map load when the map has the output's size or 4 (a manual bilinear read) when smaller.
+    static constexpr int synthesisFetchesPerPixel(bool mapAtOutputSize) {
+        return 4 + (mapAtOutputSize ? 1 : 4);
+    }
+    static constexpr int singleTextureCopyFetchesPerPixel = 1;
 
     const gpu::Context& context() const { return context_; }
+    const GridMetadata& grid() const { return grid_; }
 
 private:
     void writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views, const NovelView& at) const;

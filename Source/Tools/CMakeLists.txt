@@ -15,6 +15,14 @@ add_library(lf_tools_cli STATIC
     SynthCommand.cpp
     InfoCommand.cpp
     CompareCommand.cpp
+    PlotFont.hpp PlotFont.cpp
+    PlotCanvas.hpp PlotCanvas.cpp
+    PlotScatter.hpp PlotScatter.cpp
+    ParetoFront.hpp ParetoFront.cpp
+    BenchConfig.hpp BenchConfig.cpp
+    BenchFocus.hpp BenchFocus.cpp
+    BenchReport.hpp BenchReport.cpp
+    BenchCommand.cpp
 )
 target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset PRIVATE nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);

@@ -11,5 +11,8 @@ int runEval(std::span<const std::string> arguments);
 int runSynth(std::span<const std::string> arguments);
 int runInfo(std::span<const std::string> arguments);
 int runCompare(std::span<const std::string> arguments);
+// `bench <benchmark>`: dispatches to the benchmark sub-commands (BenchCommand.cpp).
+int runBench(std::span<const std::string> arguments);
+int runBenchFocus(std::span<const std::string> arguments);
 
 } // namespace lf::tools

@@ -170,19 +170,23 @@ BackendChoice readBackendChoice(const ParsedArguments& arguments) {
 }
 
 std::optional<std::string> readJsonPath(const ParsedArguments& arguments) {
-    const auto json = arguments.value("json");
-    if (!json) {
+    return readOutputPath(arguments, "json");
+}
+
+std::optional<std::string> readOutputPath(const ParsedArguments& arguments, const std::string& option) {
+    const auto path = arguments.value(option);
+    if (!path) {
         return std::nullopt;
     }
-    if (json->empty()) {
-        throw UsageError("--json expects a file name");
+    if (path->empty()) {
+        throw UsageError("--" + option + " expects a file name");
     }
-    const std::filesystem::path parent = std::filesystem::absolute(*json).parent_path();
+    const std::filesystem::path parent = std::filesystem::absolute(*path).parent_path();
     std::error_code error;
     if (!std::filesystem::is_directory(parent, error)) {
-        fail("cannot write --json ", *json, ": folder ", parent.string(), " does not exist");
+        fail("cannot write --", option, " ", *path, ": folder ", parent.string(), " does not exist");
     }
-    return json;
+    return path;
 }
 
 void requireInsideGrid(const NovelView& view, const GridMetadata& grid) {

@@ -41,6 +41,8 @@ void readFilterAndEffectOptions(const ParsedArguments& arguments, FocusSettings&
 // The --json FILE of a command that writes a report, checked before the work so a long run never ends
 // at an unwritable destination: UsageError when empty, lf::Error when its folder does not exist.
 std::optional<std::string> readJsonPath(const ParsedArguments& arguments);
+// The same check for any output file option (--csv, --png).
+std::optional<std::string> readOutputPath(const ParsedArguments& arguments, const std::string& option);
 
 // Throws lf::Error naming the grid when `view` lies outside it.
 void requireInsideGrid(const NovelView& view, const GridMetadata& grid);

@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "  synth OUT --scene plane|layered       write a synthetic light field folder\n"
     "  info DATASET                          print a light field folder's grid and metadata\n"
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
+    "  bench focus --dataset PATH            benchmark focus configurations (lightfield bench --help)\n"
     "\n"
     "Run 'lightfield <command> --help' for a command's options. Exit status: 0 success,\n"
     "1 error, 2 bad usage.\n";
@@ -70,8 +71,11 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "compare") {
         return lf::tools::runCompare(rest);
     }
+    if (command == "bench") {
+        return lf::tools::runBench(rest);
+    }
     throw lf::tools::UsageError("unknown command '" + command +
-                                "' (commands: render, eval, synth, info, compare)");
+                                "' (commands: render, eval, synth, info, compare, bench)");
 }
 
 } // namespace

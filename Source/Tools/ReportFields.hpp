@@ -12,7 +12,8 @@ namespace lf::tools {
 // JSON has no infinity; null says "not a finite number" without inventing a value.
 nlohmann::json finiteOrNull(double value);
 // The "settings" object: method, hypotheses, auto_range, dispersion_views, block, block_radius,
-// saddle_detection, saddle_sensitivity, border_detection, map_divisor, filters (+ fixed_focus, depth_of_field).
+// saddle_detection, saddle_sensitivity, border_detection, map_divisor, filters (+ fixed_focus,
+// depth_of_field).
 nlohmann::json settingsJson(const FocusSettings& settings);
 // "%.2f", or "inf" for an infinite PSNR.
 std::string decibels(double value);

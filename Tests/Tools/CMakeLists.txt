@@ -4,11 +4,14 @@ if(NOT TARGET lightfield)
     return()
 endif()
 lf_add_test(lf_tests_tools
-    SOURCES ArgumentParserTests.cpp CliErrorTests.cpp CliCommandTests.cpp
+    SOURCES ArgumentParserTests.cpp CliErrorTests.cpp CliCommandTests.cpp BenchTests.cpp
     LIBRARIES lf_tools_cli lf_asset nlohmann_json::nlohmann_json)
 target_include_directories(lf_tests_tools PRIVATE ${PROJECT_SOURCE_DIR}/Source)
 target_compile_definitions(lf_tests_tools PRIVATE LF_TOOL_PATH="$<TARGET_FILE:lightfield>")
 add_dependencies(lf_tests_tools lightfield)
+# The benchmark's end-to-end test runs on the build-time content (Content/CMakeLists.txt).
+target_compile_definitions(lf_tests_tools PRIVATE LF_CONTENT_LAYERED="${LF_CONTENT_DIR}/layered")
+add_dependencies(lf_tests_tools lf_content)
 
 # Install + find_package from a separate project (about 20-40 s on 2 cores). Needs a complete build, as
 # any install does: run it after building `all`.

@@ -1,0 +1,170 @@
+#include "Tools/BenchFocus.hpp"
+
+#include "Asset/LightFieldLoader.hpp"
+#include "Core/Error.hpp"
+#include "Core/Metrics.hpp"
+#include "Render/Evaluation.hpp"
+#include "Tools/ParetoFront.hpp"
+
+#if LF_TOOLS_GPU_BACKEND
+#include "Render/GpuRenderer.hpp"
+#endif
+
+#include <algorithm>
+
+namespace lf::tools {
+
+namespace {
+
+struct LoadedDataset {
+    std::string folder;
+    LightField lightField;
+};
+
+const BenchConfig& mapSourceConfig(const std::vector<BenchConfig>& configs) {
+    for (const BenchConfig& config : configs) {
+        if (config.name == "default") {
+            return config;
+        }
+    }
+    return configs.front();
+}
+
+// One evaluation of `config`; quality from the first repeat, every render's time collected.
+void measureRepeat(const LoadedDataset& dataset, int stride, Renderer& renderer, const BenchConfig& config,
+                   int repeat, BenchRow& row, std::vector<double>& times, const ProgressCallback& step) {
+    const EvaluationResult result = evaluateStride(dataset.lightField, stride, renderer, config.settings,
+                                                   [&](int done, int) { step(done > 0 ? 1 : 0, 0); });
+    if (repeat == 0) {
+        row.config = config.name;
+        row.spec = config.spec;
+        row.dataset = dataset.folder;
+        row.stride = stride;
+        row.meanPsnr = result.meanPsnr;
+        row.meanSsim = result.meanSsim;
+        row.targets = int(result.targets.size());
+    }
+    for (const TargetResult& target : result.targets) {
+        times.push_back(target.timings.totalMs());
+    }
+}
+
+#if LF_TOOLS_GPU_BACKEND
+MapRenderCost measureMapRender(const LoadedDataset& dataset, int stride, GpuRenderer& renderer,
+                               const BenchConfig& config, int repeats) {
+    const EvaluationTarget first = strideTargets(dataset.lightField.grid, stride).front();
+    const NovelView at{float(first.column) / float(stride), float(first.row) / float(stride)};
+    const ImageF map = renderer.render(at, settingsForSubGrid(config.settings, stride)).focusMap;
+    std::vector<double> synthesis;
+    std::vector<double> copy;
+    for (int repeat = 0; repeat < std::max(repeats, 3); ++repeat) {
+        renderer.synthesise(at, map);
+        synthesis.push_back(renderer.lastSynthesisMs());
+        copy.push_back(renderer.singleTextureCopyMs());
+    }
+    MapRenderCost cost;
+    cost.config = config.name;
+    cost.synthesisMs = median(std::move(synthesis));
+    cost.copyMs = median(std::move(copy));
+    cost.fetchesPerPixel = GpuRenderer::synthesisFetchesPerPixel(map.width == renderer.grid().width &&
+                                                                 map.height == renderer.grid().height);
+    cost.copyFetchesPerPixel = GpuRenderer::singleTextureCopyFetchesPerPixel;
+    return cost;
+}
+#endif
+
+} // namespace
+
+void compareWithinGroups(std::vector<BenchRow>& rows) {
+    for (std::size_t begin = 0; begin < rows.size();) {
+        std::size_t end = begin;
+        while (end < rows.size() && rows[end].dataset == rows[begin].dataset &&
+               rows[end].stride == rows[begin].stride) {
+            ++end;
+        }
+        const auto baseline = std::find_if(rows.begin() + long(begin), rows.begin() + long(end),
+                                           [](const BenchRow& r) { return r.config == kBaselineName; });
+        if (baseline == rows.begin() + long(end)) {
+            fail("benchmark group ", rows[begin].dataset, " stride ", rows[begin].stride, " has no '",
+                 kBaselineName, "' configuration to compare with");
+        }
+        std::vector<CostQuality> points;
+        for (std::size_t i = begin; i < end; ++i) {
+            BenchRow& row = rows[i];
+            row.speedupVsBaseline = row.gpuMsMedian > 0.0 ? baseline->gpuMsMedian / row.gpuMsMedian : 0.0;
+            row.psnrChangeVsBaselinePct = (row.meanPsnr / baseline->meanPsnr - 1.0) * 100.0;
+            points.push_back({row.gpuMsMedian, row.meanPsnr});
+        }
+        const std::vector<bool> front = paretoFront(points);
+        for (std::size_t i = begin; i < end; ++i) {
+            rows[i].onParetoFront = front[i - begin];
+        }
+        begin = end;
+    }
+}
+
+BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& progress) {
+#if LF_TOOLS_GPU_BACKEND
+    if (plan.configs.empty() || plan.datasets.empty() || plan.strides.empty() || plan.repeats < 1) {
+        fail("a benchmark needs at least one configuration, dataset, stride and repeat");
+    }
+    std::vector<LoadedDataset> datasets;
+    int total = 0;
+    for (const std::string& folder : plan.datasets) {
+        datasets.push_back({folder, loadLightField(folder)});
+        for (const int stride : plan.strides) {
+            total += int(strideTargets(datasets.back().lightField.grid, stride).size()) *
+                     int(plan.configs.size()) * plan.repeats;
+        }
+    }
+    RendererBackend backend(Backend::Gpu, plan.device);
+    BenchOutcome outcome;
+    outcome.deviceName = backend.deviceName();
+    int done = 0;
+    if (progress) {
+        progress(0, total);
+    }
+    const ProgressCallback step = [&](int finished, int) {
+        done += finished;
+        if (progress) {
+            progress(done, total);
+        }
+    };
+    const BenchConfig& mapSource = mapSourceConfig(plan.configs);
+    for (const LoadedDataset& dataset : datasets) {
+        for (const int stride : plan.strides) {
+            const LightField inputs = subGrid(dataset.lightField, stride);
+            const std::unique_ptr<Renderer> renderer = backend.create(inputs);
+            const std::size_t first = outcome.rows.size();
+            outcome.rows.resize(first + plan.configs.size());
+            std::vector<std::vector<double>> times(plan.configs.size());
+            // Repeats outermost, so a slow spell of a shared machine spreads over every configuration.
+            for (int repeat = 0; repeat < plan.repeats; ++repeat) {
+                for (std::size_t c = 0; c < plan.configs.size(); ++c) {
+                    measureRepeat(dataset, stride, *renderer, plan.configs[c], repeat,
+                                  outcome.rows[first + c], times[c], step);
+                }
+            }
+            for (std::size_t c = 0; c < plan.configs.size(); ++c) {
+                outcome.rows[first + c].gpuMsMedian = median(std::move(times[c]));
+            }
+            auto& gpuRenderer = dynamic_cast<GpuRenderer&>(*renderer);
+            const MapRenderCost cost =
+                measureMapRender(dataset, stride, gpuRenderer, mapSource, plan.repeats);
+            for (std::size_t i = first; i < outcome.rows.size(); ++i) {
+                if (outcome.rows[i].config == mapSource.name) {
+                    outcome.rows[i].fromMap = cost;
+                }
+            }
+        }
+    }
+    compareWithinGroups(outcome.rows);
+    return outcome;
+#else
+    (void)plan;
+    (void)progress;
+    fail("this build has no GPU renderer; 'lightfield bench focus' measures GPU time");
+#endif
+}
+
+} // namespace lf::tools

@@ -1,0 +1,63 @@
+#pragma once
+// `lightfield bench focus` as a library function: every configuration over every dataset and stride with
+// the stride-k protocol (Render/Evaluation.hpp), GPU time from the renderer's timestamp queries, the
+// ratios to the baseline configuration of the same run, the Pareto front of each dataset and stride, and
+// the cost of rendering from a given focus map against a single-texture copy.
+#include "Core/Progress.hpp"
+#include "Tools/BenchConfig.hpp"
+#include "Tools/RendererBackend.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lf::tools {
+
+// Synthesis alone from a focus map computed by `config` (the default configuration when it is in the
+// set, else the first), timed against copy_texture.comp on the same device in the same run.
+struct MapRenderCost {
+    std::string config;
+    double synthesisMs = 0.0; // median over repeats
+    double copyMs = 0.0;      // median over repeats
+    int fetchesPerPixel = 0;  // GpuRenderer::synthesisFetchesPerPixel
+    int copyFetchesPerPixel = 1;
+};
+
+struct BenchRow {
+    std::string config;
+    std::string spec;
+    std::string dataset;
+    int stride = 0;
+    int targets = 0;
+    double meanPsnr = 0.0; // dB, of the first repeat (renders are deterministic)
+    double meanSsim = 0.0;
+    // Median over every render (targets x repeats) of the sum of the renderer's timestamp-query pass times.
+    double gpuMsMedian = 0.0;
+    double speedupVsBaseline = 0.0;       // baseline ms / this ms
+    double psnrChangeVsBaselinePct = 0.0; // (this / baseline - 1) x 100
+    bool onParetoFront = false;
+    std::optional<MapRenderCost> fromMap; // on the row of the configuration whose map was used
+};
+
+struct BenchPlan {
+    std::vector<std::string> datasets;
+    std::vector<int> strides;
+    std::vector<BenchConfig> configs; // includes kBaselineName
+    int repeats = 3;
+    DeviceChoice device = DeviceChoice::Auto;
+};
+
+struct BenchOutcome {
+    std::string deviceName;
+    std::vector<BenchRow> rows; // dataset by dataset, stride by stride, configurations in plan order
+};
+
+// `progress` counts renders (all configurations, targets and repeats). Throws lf::Error for a dataset that
+// does not load or a stride too large for it, before any rendering.
+BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& progress = {});
+
+// Fills speedupVsBaseline, psnrChangeVsBaselinePct and onParetoFront within each (dataset, stride) group.
+// Throws lf::Error when a group has no kBaselineName row.
+void compareWithinGroups(std::vector<BenchRow>& rows);
+
+} // namespace lf::tools

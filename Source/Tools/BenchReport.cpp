@@ -1,0 +1,137 @@
+#include "Tools/BenchReport.hpp"
+
+#include "Tools/PlotScatter.hpp"
+#include "Tools/ReportFields.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+namespace lf::tools {
+
+namespace {
+
+std::string format(const char* pattern, double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), pattern, value);
+    return buffer;
+}
+
+// The dataset's folder name: what a reader recognises in a table or a plot title.
+std::string datasetName(const std::string& folder) {
+    const std::filesystem::path path(folder);
+    const std::string name = path.filename().string();
+    return name.empty() ? path.parent_path().filename().string() : name;
+}
+
+std::string csvField(const std::string& text) {
+    if (text.find_first_of(",\"\n") == std::string::npos) {
+        return text;
+    }
+    std::string quoted = "\"";
+    for (const char c : text) {
+        quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    }
+    return quoted + "\"";
+}
+
+} // namespace
+
+std::string benchTable(const BenchOutcome& outcome) {
+    std::string out = "focus benchmark on " + outcome.deviceName + "\n";
+    std::string group;
+    for (const BenchRow& row : outcome.rows) {
+        const std::string heading = datasetName(row.dataset) + ", stride " + std::to_string(row.stride) +
+                                    " (" + std::to_string(row.targets) + " targets)";
+        if (heading != group) {
+            group = heading;
+            char line[160];
+            std::snprintf(line, sizeof(line), "\n%s\n  %-16s %9s %8s %10s %8s %8s %6s\n", heading.c_str(),
+                          "config", "psnr dB", "ssim", "gpu ms", "speedup", "psnr %", "front");
+            out += line;
+        }
+        char line[200];
+        std::snprintf(line, sizeof(line), "  %-16s %9s %8.4f %10.3f %7.2fx %+8.2f %6s\n", row.config.c_str(),
+                      decibels(row.meanPsnr).c_str(), row.meanSsim, row.gpuMsMedian, row.speedupVsBaseline,
+                      row.psnrChangeVsBaselinePct, row.onParetoFront ? "*" : "");
+        out += line;
+        if (row.fromMap) {
+            const MapRenderCost& c = *row.fromMap;
+            out += "  rendering from the '" + c.config + "' focus map: synthesis " +
+                   format("%.3f", c.synthesisMs) + " ms, " + std::to_string(c.fetchesPerPixel) +
+                   " fetches/px; single-texture copy " + format("%.3f", c.copyMs) + " ms, " +
+                   std::to_string(c.copyFetchesPerPixel) + " fetch/px; ratio " +
+                   format("%.2f", c.copyMs > 0.0 ? c.synthesisMs / c.copyMs : 0.0) + "\n";
+        }
+    }
+    out += "\nspeedup and psnr % are against '" + std::string(kBaselineName) +
+           "' in the same group; * marks the Pareto front of psnr vs gpu ms\n";
+    return out;
+}
+
+std::string benchJson(const BenchOutcome& outcome) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const BenchRow& row : outcome.rows) {
+        nlohmann::json json = {
+            {"config", row.config},
+            {"spec", row.spec},
+            {"dataset", row.dataset},
+            {"stride", row.stride},
+            {"targets", row.targets},
+            {"mean_psnr", finiteOrNull(row.meanPsnr)},
+            {"mean_ssim", row.meanSsim},
+            {"gpu_ms_median", row.gpuMsMedian},
+            {"speedup_vs_baseline", row.speedupVsBaseline},
+            {"psnr_change_vs_baseline_pct", finiteOrNull(row.psnrChangeVsBaselinePct)},
+            {"pareto_front", row.onParetoFront},
+            {"device", outcome.deviceName},
+        };
+        if (row.fromMap) {
+            const MapRenderCost& c = *row.fromMap;
+            json["render_from_map"] = {{"synthesis_ms", c.synthesisMs},
+                                       {"copy_ms", c.copyMs},
+                                       {"synthesis_vs_copy", c.copyMs > 0.0 ? c.synthesisMs / c.copyMs : 0.0},
+                                       {"fetches_per_pixel", c.fetchesPerPixel},
+                                       {"copy_fetches_per_pixel", c.copyFetchesPerPixel}};
+        }
+        rows.push_back(std::move(json));
+    }
+    return rows.dump(2) + "\n";
+}
+
+std::string benchCsv(const BenchOutcome& outcome) {
+    std::string out =
+        "config,spec,dataset,stride,targets,mean_psnr,mean_ssim,gpu_ms_median,speedup_vs_baseline,"
+        "psnr_change_vs_baseline_pct,pareto_front,device\n";
+    for (const BenchRow& row : outcome.rows) {
+        out += csvField(row.config) + "," + csvField(row.spec) + "," + csvField(row.dataset) + "," +
+               std::to_string(row.stride) + "," + std::to_string(row.targets) + "," +
+               format("%.4f", row.meanPsnr) + "," + format("%.5f", row.meanSsim) + "," +
+               format("%.4f", row.gpuMsMedian) + "," + format("%.4f", row.speedupVsBaseline) + "," +
+               format("%.3f", row.psnrChangeVsBaselinePct) + "," + (row.onParetoFront ? "1" : "0") + "," +
+               csvField(outcome.deviceName) + "\n";
+    }
+    return out;
+}
+
+ImageRGBA8 benchPlot(const BenchOutcome& outcome) {
+    std::vector<ScatterPanel> panels;
+    std::map<std::pair<std::string, int>, std::size_t> index;
+    for (const BenchRow& row : outcome.rows) {
+        const auto key = std::make_pair(row.dataset, row.stride);
+        if (!index.count(key)) {
+            index[key] = panels.size();
+            ScatterPanel panel;
+            panel.title = datasetName(row.dataset) + ", stride " + std::to_string(row.stride);
+            panel.xLabel = "GPU ms per render (median), " + outcome.deviceName;
+            panel.yLabel = "mean PSNR dB";
+            panels.push_back(panel);
+        }
+        panels[index[key]].points.push_back({row.gpuMsMedian, row.meanPsnr, row.config, row.onParetoFront});
+    }
+    return renderScatterPanels(panels);
+}
+
+} // namespace lf::tools

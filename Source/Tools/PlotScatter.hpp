@@ -1,0 +1,33 @@
+#pragma once
+// Scatter plots rasterised with PlotCanvas: one panel per data set, stacked vertically; axes with ticks,
+// labelled points, and the highlighted points (e.g. a Pareto front) drawn red and joined by a line.
+#include "Core/Image.hpp"
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace lf::tools {
+
+struct ScatterPoint {
+    double x = 0.0;
+    double y = 0.0;
+    std::string label;
+    bool highlighted = false;
+};
+
+struct ScatterPanel {
+    std::string title;
+    std::string xLabel;
+    std::string yLabel;
+    std::vector<ScatterPoint> points; // non-finite coordinates are left out
+};
+
+// Every panel `panelWidth` x `panelHeight` px; at least one panel.
+ImageRGBA8 renderScatterPanels(std::span<const ScatterPanel> panels, int panelWidth = 960,
+                               int panelHeight = 540);
+
+// "Nice" tick positions (1, 2 or 5 times a power of ten) covering [min, max], about `count` of them.
+std::vector<double> niceTicks(double min, double max, int count = 6);
+
+} // namespace lf::tools
