@@ -89,12 +89,12 @@ int runRender(std::span<const std::string> arguments) {
         writePfm(folder / ("focus_" + suffix + ".pfm"), map);
         writePng(folder / ("focus_" + suffix + ".png"), falseColour(map, result.range.min, result.range.max));
         const Timings& t = result.timings;
-        std::printf(
-            "view %s,%s: range %.3f ms, focus %.3f ms, filter %.3f ms, synthesis %.3f ms, total %.3f ms "
-            "(scan range %s..%s px)\n",
-            formatNumber(view.column).c_str(), formatNumber(view.row).c_str(), t.rangeMs, t.focusMs,
-            t.filterMs, t.synthesisMs, t.totalMs(), formatNumber(result.range.min).c_str(),
-            formatNumber(result.range.max).c_str());
+        std::printf("view %s,%s: range %.3f ms, focus %.3f ms, filter %.3f ms, synthesis %.3f ms, depth of "
+                    "field %.3f ms, "
+                    "total %.3f ms (scan range %s..%s px)\n",
+                    formatNumber(view.column).c_str(), formatNumber(view.row).c_str(), t.rangeMs, t.focusMs,
+                    t.filterMs, t.synthesisMs, t.postEffectsMs, t.totalMs(),
+                    formatNumber(result.range.min).c_str(), formatNumber(result.range.max).c_str());
     }
     return 0;
 }

@@ -163,3 +163,34 @@ TEST_CASE("lightfield compare --json holds both backends within the stated toler
     CHECK(outside.status == 1);
     CHECK(outside.errorLines() == 1);
 }
+
+TEST_CASE("lightfield render takes a filter chain and a depth of field", "[tools][cli]") {
+    const auto root = test::freshFolder("cli-render-filters");
+    const auto folder = syntheticFolder(root, layeredScene(48, 48), 3, 48);
+    const auto sharp = root / "sharp";
+    const auto blurred = root / "blurred";
+    const std::vector<std::string> common{"render",    folder.string(), "--view",       "0.5,0.5",
+                                          "--backend", "cpu",           "--hypotheses", "8"};
+    auto withOut = [&](const std::filesystem::path& out, std::vector<std::string> extra) {
+        std::vector<std::string> arguments = common;
+        arguments.insert(arguments.end(), {"--out", out.string()});
+        arguments.insert(arguments.end(), extra.begin(), extra.end());
+        return test::runTool(arguments, root);
+    };
+    const auto plain = withOut(sharp, {"--filters", "kuwahara,snn"});
+    INFO(plain.err);
+    REQUIRE(plain.status == 0);
+    // Focus on the background (-1): the rectangles in front are blurred, so the views differ.
+    const auto dof = withOut(blurred, {"--filters", "kuwahara,snn", "--dof", "-1,0.2,4"});
+    INFO(dof.err);
+    REQUIRE(dof.status == 0);
+    CHECK_THAT(dof.out, Contains("depth of field"));
+    CHECK(loadImage(sharp / "view_0.5_0.5.png").rgba != loadImage(blurred / "view_0.5_0.5.png").rgba);
+
+    const auto badFilter = withOut(root / "bad", {"--filters", "median,blur"});
+    CHECK(badFilter.status == 2);
+    CHECK_THAT(badFilter.err, Contains("median|kuwahara|snn"));
+    const auto badDof = withOut(root / "bad", {"--dof", "1"});
+    CHECK(badDof.status == 2);
+    CHECK_THAT(badDof.err, Contains("FOCUS,RANGE"));
+}
