@@ -1,6 +1,6 @@
 #version 450
 // 3 x 3 median of the focus map, clamped at the borders (thesis §3.3: removes salt-and-pepper focus
-// errors). Mirrors medianFilter3x3 in CpuRenderer.cpp.
+// errors). Mirrors medianFilter3x3 in Render/MapFilters.cpp.
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 

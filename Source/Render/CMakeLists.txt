@@ -7,7 +7,9 @@ add_library(lf_render STATIC
     BlockPattern.hpp
     FocusRangeEstimate.hpp FocusRangeEstimate.cpp
     ParallelFor.hpp
+    ColourSpace.hpp Dispersion.hpp ScanMethods.hpp
     CpuSampling.hpp CpuSampling.cpp
+    CpuFocusScan.hpp CpuFocusScan.cpp
     MapFilters.hpp MapFilters.cpp
     DepthOfFieldBlur.hpp DepthOfFieldBlur.cpp
     CpuRenderer.hpp CpuRenderer.cpp

@@ -50,7 +50,7 @@ std::string optionChoices() {
         if (!out.empty()) {
             out += '|';
         }
-        out += entry.second;
+        out.append(entry.second); // appends, not operator+: GCC 12 -O3 warns (-Wrestrict) on the latter
     }
     return out;
 }

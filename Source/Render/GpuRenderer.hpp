@@ -14,6 +14,8 @@
 #include "Render/GpuMapFilters.hpp"
 #include "Render/Renderer.hpp"
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <vector>
@@ -31,7 +33,7 @@ public:
     // Depends only on the light field (its central cell), so it is computed once and kept.
     FocusRange automaticRange();
     // Synthesis only, from a given focus map (uploaded), then the depth of field when given.
-    ImageF synthesise(const NovelView& at, const ImageF& focusMap,
+    ImageF synthesise(const NovelView& at, const ImageF& focusMap, EdgeSampling edges = EdgeSampling::Clamp,
                       const std::optional<DefocusKernel>& depthOfField = std::nullopt);
     // The filter chain alone on a given map (uploaded).
     ImageF filterMap(const ImageF& map, std::span<const MapFilter> filters);
@@ -40,8 +42,9 @@ public:
     // GPU time of a copy of one view into an image of the output's size, one fetch per pixel: the unit
     // cost synthesis is compared with (docs/benchmarks.md, rendering from a given focus map).
     double singleTextureCopyMs();
-    // Texture reads per output pixel of synthesis.comp, counted from its structure: 4 hardware-bilinear view
-    // taps, plus 1 map load when the map has the output's size or 4 (a manual bilinear read) when smaller.
+    // Texture reads per output pixel of synthesis.comp for samples inside the views, counted from its
+    // structure: 4 hardware-bilinear view taps, plus 1 map load when the map has the output's size or 4 (a
+    // manual bilinear read) when smaller.
     static constexpr int synthesisFetchesPerPixel(bool mapAtOutputSize) {
         return 4 + (mapAtOutputSize ? 1 : 4);
     }
@@ -58,7 +61,17 @@ private:
     std::span<gpu::Image, 2> scanMaps(int width, int height);
     static std::optional<DefocusKernel> depthOfFieldKernel(const FocusSettings& settings,
                                                            const FocusRange& range);
-    void recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour);
+    void recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour,
+                         EdgeSampling edges);
+    // The focus-scan variant (LF_SCAN_*, metric, edges), built on first use.
+    gpu::ComputePipeline& scanPipeline(int scan, DispersionMetric metric, EdgeSampling edges);
+    // The level the scan samples: the RGB views, or their YUV / coarse copy made on first use.
+    gpu::Image& scanLevel(bool yuv, bool coarse);
+    // The pyramid's coarse hypothesis indices for a focus map of the given size, kept between renders.
+    gpu::Image& coarseIndices(int mapWidth, int mapHeight);
+    // Records the scan of `settings` into maps[0] (both pyramid passes).
+    void recordScan(VkCommandBuffer cmd, const FocusSettings& settings, const FocusRange& range,
+                    gpu::Image& map);
 
     gpu::Context& context_;
     GridMetadata grid_;
@@ -68,7 +81,10 @@ private:
     gpu::Buffer scanViews_;      // ViewSet of the dispersion views
     gpu::Buffer synthesisViews_; // ViewSet of the four nearest views
     gpu::TimestampQueries timestamps_;
-    gpu::ComputePipeline scan_;
+    std::map<std::uint32_t, gpu::ComputePipeline> scanPipelines_; // by variant, see scanPipeline()
+    gpu::ComputePipeline prepare_;                                // view_prepare.comp
+    gpu::Image levels_[2][2];                                     // [yuv][coarse]; [0][0] is views_
+    gpu::Image coarseIndices_;
     gpu::Image colour_;      // the novel view, native size, kept between renders
     gpu::Image scanMaps_[2]; // see scanMaps()
     GpuMapFilters filters_;

@@ -1,78 +1,46 @@
 #include "Tools/BenchConfig.hpp"
 
-#include "Core/Error.hpp"
-#include "Render/FocusOptionNames.hpp"
 #include "Tools/ArgumentParser.hpp"
 #include "Tools/CommonOptions.hpp"
-#include "Tools/ValueParsing.hpp"
 
-#include <functional>
-#include <map>
+#include <algorithm>
 
 namespace lf::tools {
 
 namespace {
 
-using Setter = std::function<void(FocusSettings&, const std::string& value)>;
-
-template <class E>
-Setter optionSetter(E FocusSettings::*field, const char* key) {
-    return [field, key](FocusSettings& s, const std::string& value) {
-        s.*field = parseOption<E>(key, value);
-    };
+// The focus options of `render` and `eval`, so a spec key is exactly a command-line option.
+const ArgumentParser& focusOptionParser() {
+    static const ArgumentParser parser = [] {
+        ArgumentParser p("lightfield bench focus --config", "SPEC", "");
+        addFocusOptions(p);
+        return p;
+    }();
+    return parser;
 }
 
-const std::map<std::string, Setter>& setters() {
-    static const std::map<std::string, Setter> table = {
-        {"scan", optionSetter(&FocusSettings::scan, "scan")},
-        {"dispersion", optionSetter(&FocusSettings::dispersion, "dispersion")},
-        {"colour", optionSetter(&FocusSettings::colourDistance, "colour")},
-        {"edges", optionSetter(&FocusSettings::edges, "edges")},
-        {"block", optionSetter(&FocusSettings::block, "block")},
-        {"views",
-         [](FocusSettings& s, const std::string& v) {
-             s.dispersionViews = parseChoice("views", v, "4|16") == 0 ? 4 : 16;
-         }},
-        {"hypotheses",
-         [](FocusSettings& s, const std::string& v) {
-             s.hypotheses = parseInt("hypotheses", v, 2, 256);
-         }},
-        {"radius",
-         [](FocusSettings& s, const std::string& v) {
-             s.blockRadius = parseFloat("radius", v, 0.0f, 64.0f);
-         }},
-        {"map-scale",
-         [](FocusSettings& s, const std::string& v) {
-             s.mapDivisor = parseMapScale("map-scale", v);
-         }},
-        {"filters",
-         [](FocusSettings& s, const std::string& v) {
-             s.filters = parseMapFilters("filters", v);
-         }},
-        {"saddle",
-         [](FocusSettings& s, const std::string& v) {
-             s.saddleDetection = true;
-             if (!v.empty()) {
-                 s.saddleSensitivity = parseFloat("saddle", v, 0.0f, 1000.0f);
-             }
-         }},
-        {"border",
-         [](FocusSettings& s, const std::string& v) {
-             if (!v.empty()) {
-                 throw UsageError("border takes no value, got '" + v + "'");
-             }
-             s.borderDetection = true;
-         }},
-    };
-    return table;
-}
-
-std::string keyList() {
-    std::string out;
-    for (const auto& entry : setters()) {
-        out += (out.empty() ? "" : ", ") + entry.first;
+// "a=1,b,a=2" -> {"--a=2", "--b"}: a later key replaces an earlier one, so a spec can extend another.
+std::vector<std::string> specArguments(const std::string& spec) {
+    std::vector<std::pair<std::string, std::string>> pairs;
+    std::size_t start = 0;
+    while (start < spec.size()) {
+        const std::size_t end = std::min(spec.find(',', start), spec.size());
+        const std::string pair = spec.substr(start, end - start);
+        const std::size_t equals = pair.find('=');
+        const std::string key = pair.substr(0, equals);
+        const auto same =
+            std::find_if(pairs.begin(), pairs.end(), [&](const auto& p) { return p.first == key; });
+        if (same != pairs.end()) {
+            pairs.erase(same);
+        }
+        pairs.emplace_back(key, equals == std::string::npos ? "" : pair.substr(equals));
+        start = end + 1;
     }
-    return out;
+    std::vector<std::string> arguments;
+    for (const auto& [key, value] : pairs) {
+        arguments.push_back("--" + key + value);
+    }
+    return arguments;
 }
 
 } // namespace
@@ -85,29 +53,14 @@ BenchConfig parseBenchConfig(const std::string& text) {
     if (config.name.empty()) {
         throw UsageError("configuration '" + text + "' has an empty name before ':'");
     }
-    std::size_t start = 0;
-    while (start < config.spec.size()) {
-        const std::size_t end = std::min(config.spec.find(',', start), config.spec.size());
-        const std::string pair = config.spec.substr(start, end - start);
-        const std::size_t equals = pair.find('=');
-        const std::string key = pair.substr(0, equals);
-        const std::string value = equals == std::string::npos ? "" : pair.substr(equals + 1);
-        const auto setter = setters().find(key);
-        if (setter == setters().end()) {
-            throw UsageError("configuration '" + text + "': unknown key '" + key + "' (keys: " + keyList() +
-                             ")");
+    try {
+        const ParsedArguments parsed = focusOptionParser().parse(specArguments(config.spec));
+        if (!parsed.positionals.empty() || parsed.helpRequested) {
+            throw UsageError("keys are the focus options of 'lightfield render' without '--'");
         }
-        if (equals == std::string::npos && key != "saddle" && key != "border") {
-            throw UsageError("configuration '" + text + "': key '" + key + "' needs a value (" + key +
-                             "=...)");
-        }
-        try {
-            setter->second(config.settings, value);
-            validate(config.settings);
-        } catch (const std::exception& error) {
-            throw UsageError("configuration '" + text + "': " + error.what());
-        }
-        start = end + 1;
+        config.settings = readFocusSettings(parsed);
+    } catch (const std::exception& error) {
+        throw UsageError("configuration '" + text + "': " + error.what());
     }
     return config;
 }

@@ -1,11 +1,11 @@
 #pragma once
 // The configurations `lightfield bench focus` compares. A configuration is written as a spec string of
-// comma-separated key=value pairs over the FocusSettings defaults, with the option spellings of
-// Render/FocusOptionNames.hpp, optionally named: "NAME:SPEC". Keys:
-//   scan, dispersion, colour, edges   the option names (e.g. scan=pyramid, dispersion=erange)
-//   views=4|16  block=single|pinwheel  hypotheses=N  radius=PX  map-scale=1|1/2|1/4|1/8
-//   filters=median+kuwahara+snn|none (a chain joined by '+')  saddle[=SENS]  border
-// An empty spec is the defaults. Unnamed configurations are named by their spec ("default" if empty).
+// comma-separated key[=value] pairs over the FocusSettings defaults, optionally named: "NAME:SPEC". The
+// keys are the focus options of `lightfield render` without "--" (Tools/CommonOptions.hpp), so they are
+// spelled as Render/FocusOptionNames.hpp spells them: scan=pyramid, dispersion=erange, colour=wyuv,
+// edges=alternate, views=16, block=single, hypotheses=24, filters=median+kuwahara (a chain joined by
+// '+'), saddle[=SENS], border, ... A later key replaces an earlier one. An empty spec is the defaults;
+// an unnamed configuration is named by its spec ("default" if empty).
 #include "Render/FocusSettings.hpp"
 
 #include <string>

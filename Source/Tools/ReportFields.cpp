@@ -24,6 +24,14 @@ nlohmann::json settingsJson(const FocusSettings& s) {
         {"saddle_sensitivity", s.saddleSensitivity},
         {"border_detection", s.borderDetection},
         {"map_divisor", s.mapDivisor},
+        {"scan", optionName(s.scan)},
+        {"dispersion", optionName(s.dispersion)},
+        {"colour_distance", optionName(s.colourDistance)},
+        {"luma_weight", s.lumaWeight},
+        {"edges", optionName(s.edges)},
+        {"early_steps", s.earlyTerminationSteps},
+        {"gradient_starts", s.gradientStarts},
+        {"refine_steps", s.pyramidRefineSteps},
     };
     nlohmann::json filters = nlohmann::json::array();
     for (const MapFilter filter : s.filters) {

@@ -34,6 +34,8 @@ TEST_CASE("a benchmark configuration spec sets the options it names", "[tools][b
     CHECK(c.settings.borderDetection);
 
     CHECK(parseBenchConfig("filters=none").settings.filters.empty());
+    // A later key replaces an earlier one, so the built-in set extends the baseline's spec.
+    CHECK(parseBenchConfig("hypotheses=8,views=16,hypotheses=12").settings.hypotheses == 12);
     CHECK(parseBenchConfig("filters=none").name == "filters=none"); // unnamed: the spec is the name
     const BenchConfig defaults = parseBenchConfig("");
     CHECK(defaults.name == "default");
@@ -51,8 +53,10 @@ TEST_CASE("a bad benchmark configuration names the spec, the key and the choices
     CHECK_THROWS_WITH(parseBenchConfig("fast:scan=quick"), Contains("configuration 'fast:scan=quick'") &&
                                                                Contains("brute|early") &&
                                                                Contains("'quick'"));
-    CHECK_THROWS_WITH(parseBenchConfig("speed=2"), Contains("unknown key 'speed'") && Contains("hypotheses"));
+    CHECK_THROWS_WITH(parseBenchConfig("speed=2"),
+                      Contains("configuration 'speed=2'") && Contains("unknown option '--speed'"));
     CHECK_THROWS_WITH(parseBenchConfig("hypotheses"), Contains("needs a value"));
+    CHECK_THROWS_WITH(parseBenchConfig("border=1"), Contains("takes no value"));
     CHECK_THROWS_WITH(parseBenchConfig("hypotheses=1"), Contains("hypotheses"));
     CHECK_THROWS_WITH(parseBenchConfig("filters=median+blur"), Contains("median|kuwahara|snn"));
     CHECK_THROWS_WITH(parseBenchConfig(":views=4"), Contains("empty name"));
