@@ -23,17 +23,7 @@ EvaluationResult evaluate(const LightField& full, int stride, const GridMetadata
     const int total = int(targets.size());
     reportProgress(progress, 0, total);
     for (const EvaluationTarget& target : targets) {
-        TargetResult entry;
-        entry.column = target.column;
-        entry.row = target.row;
-        entry.position = {float(target.column) / float(stride), float(target.row) / float(stride)};
-        const RenderResult rendered = renderer.render(entry.position, subSettings);
-        const ImageF real = toFloat(full.view(target.column, target.row));
-        entry.psnr = psnr(rendered.colour, real);
-        entry.ssim = ssim(rendered.colour, real);
-        entry.range = rendered.range;
-        entry.timings = rendered.timings;
-        result.targets.push_back(entry);
+        result.targets.push_back(evaluateTarget(full, stride, target, renderer, subSettings));
         reportProgress(progress, int(result.targets.size()), total);
     }
 
@@ -50,6 +40,21 @@ EvaluationResult evaluate(const LightField& full, int stride, const GridMetadata
 }
 
 } // namespace
+
+TargetResult evaluateTarget(const LightField& full, int stride, const EvaluationTarget& target,
+                            Renderer& subGridRenderer, const FocusSettings& subGridSettings) {
+    TargetResult entry;
+    entry.column = target.column;
+    entry.row = target.row;
+    entry.position = {float(target.column) / float(stride), float(target.row) / float(stride)};
+    const RenderResult rendered = subGridRenderer.render(entry.position, subGridSettings);
+    const ImageF real = toFloat(full.view(target.column, target.row));
+    entry.psnr = psnr(rendered.colour, real);
+    entry.ssim = ssim(rendered.colour, real);
+    entry.range = rendered.range;
+    entry.timings = rendered.timings;
+    return entry;
+}
 
 std::vector<EvaluationTarget> strideTargets(const GridMetadata& grid, int stride) {
     if (stride < 2) {

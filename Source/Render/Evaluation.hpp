@@ -63,6 +63,12 @@ EvaluationResult evaluateStride(const LightField& full, int stride, const Render
 EvaluationResult evaluateStride(const LightField& full, int stride, Renderer& subGridRenderer,
                                 const FocusSettings& settings, const ProgressCallback& progress = {});
 
+// One target of the protocol rendered by a renderer built on subGrid(full, stride), with settings already
+// in sub-grid units (settingsForSubGrid); what evaluateStride does per target, for callers that
+// interleave targets of several configurations (the benchmark).
+TargetResult evaluateTarget(const LightField& full, int stride, const EvaluationTarget& target,
+                            Renderer& subGridRenderer, const FocusSettings& subGridSettings);
+
 // `settings` (full-grid units) expressed in the disparity units of the stride-k sub-grid.
 FocusSettings settingsForSubGrid(const FocusSettings& settings, int stride);
 

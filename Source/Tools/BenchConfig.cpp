@@ -79,7 +79,6 @@ std::vector<std::string> builtInBenchConfigs() {
         "views16:" + base + ",views=16",
         "brute16:" + base + ",hypotheses=16",
         "kuwahara:" + base + ",filters=kuwahara",
-        "snn:" + base + ",filters=snn",
         "thesis-best:" + base +
             ",scan=pyramid,dispersion=erange,colour=wyuv,edges=alternate,filters=kuwahara",
         "default:",

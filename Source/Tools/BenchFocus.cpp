@@ -30,23 +30,42 @@ const BenchConfig& mapSourceConfig(const std::vector<BenchConfig>& configs) {
     return configs.front();
 }
 
-// One evaluation of `config`; quality from the first repeat, every render's time collected.
-void measureRepeat(const LoadedDataset& dataset, int stride, Renderer& renderer, const BenchConfig& config,
-                   int repeat, BenchRow& row, std::vector<double>& times, const ProgressCallback& step) {
-    const EvaluationResult result = evaluateStride(dataset.lightField, stride, renderer, config.settings,
-                                                   [&](int done, int) { step(done > 0 ? 1 : 0, 0); });
-    if (repeat == 0) {
-        row.config = config.name;
-        row.spec = config.spec;
-        row.dataset = dataset.folder;
-        row.stride = stride;
-        row.meanPsnr = result.meanPsnr;
-        row.meanSsim = result.meanSsim;
-        row.targets = int(result.targets.size());
+// Every configuration on one renderer. Loops run repeat, target, configuration (innermost), so a slow
+// spell of a shared machine falls on every configuration alike rather than on whichever ran then.
+std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, Renderer& renderer,
+                                     const std::vector<BenchConfig>& configs, int repeats,
+                                     const ProgressCallback& step) {
+    const std::vector<EvaluationTarget> targets = strideTargets(dataset.lightField.grid, stride);
+    std::vector<FocusSettings> settings;
+    std::vector<BenchRow> rows(configs.size());
+    for (std::size_t c = 0; c < configs.size(); ++c) {
+        settings.push_back(settingsForSubGrid(configs[c].settings, stride));
+        validate(settings.back());
+        rows[c].config = configs[c].name;
+        rows[c].spec = configs[c].spec;
+        rows[c].dataset = dataset.folder;
+        rows[c].stride = stride;
+        rows[c].targets = int(targets.size());
     }
-    for (const TargetResult& target : result.targets) {
-        times.push_back(target.timings.totalMs());
+    std::vector<std::vector<double>> times(configs.size());
+    for (int repeat = 0; repeat < repeats; ++repeat) {
+        for (const EvaluationTarget& target : targets) {
+            for (std::size_t c = 0; c < configs.size(); ++c) {
+                const TargetResult result =
+                    evaluateTarget(dataset.lightField, stride, target, renderer, settings[c]);
+                times[c].push_back(result.timings.totalMs());
+                if (repeat == 0) { // renders are deterministic: quality from the first repeat
+                    rows[c].meanPsnr += result.psnr / double(targets.size());
+                    rows[c].meanSsim += result.ssim / double(targets.size());
+                }
+                step(1, 0);
+            }
+        }
     }
+    for (std::size_t c = 0; c < configs.size(); ++c) {
+        rows[c].gpuMsMedian = median(std::move(times[c]));
+    }
+    return rows;
 }
 
 #if LF_TOOLS_GPU_BACKEND
@@ -136,17 +155,9 @@ BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& pr
             const LightField inputs = subGrid(dataset.lightField, stride);
             const std::unique_ptr<Renderer> renderer = backend.create(inputs);
             const std::size_t first = outcome.rows.size();
-            outcome.rows.resize(first + plan.configs.size());
-            std::vector<std::vector<double>> times(plan.configs.size());
-            // Repeats outermost, so a slow spell of a shared machine spreads over every configuration.
-            for (int repeat = 0; repeat < plan.repeats; ++repeat) {
-                for (std::size_t c = 0; c < plan.configs.size(); ++c) {
-                    measureRepeat(dataset, stride, *renderer, plan.configs[c], repeat,
-                                  outcome.rows[first + c], times[c], step);
-                }
-            }
-            for (std::size_t c = 0; c < plan.configs.size(); ++c) {
-                outcome.rows[first + c].gpuMsMedian = median(std::move(times[c]));
+            for (BenchRow& row :
+                 measureConfigs(dataset, stride, *renderer, plan.configs, plan.repeats, step)) {
+                outcome.rows.push_back(std::move(row));
             }
             auto& gpuRenderer = dynamic_cast<GpuRenderer&>(*renderer);
             const MapRenderCost cost =
