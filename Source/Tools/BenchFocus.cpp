@@ -16,6 +16,10 @@ namespace lf::tools {
 
 namespace {
 
+// Dispatches of synthesis and of the copy behind each render-from-map median: each takes milliseconds,
+// so many samples cost nothing and steady the ratio on a shared machine.
+constexpr int kMapCostSamples = 15;
+
 struct LoadedDataset {
     std::string folder;
     LightField lightField;
@@ -76,7 +80,7 @@ MapRenderCost measureMapRender(const LoadedDataset& dataset, int stride, GpuRend
     const ImageF map = renderer.render(at, settingsForSubGrid(config.settings, stride)).focusMap;
     std::vector<double> synthesis;
     std::vector<double> copy;
-    for (int repeat = 0; repeat < std::max(repeats, 3); ++repeat) {
+    for (int repeat = 0; repeat < std::max(repeats, kMapCostSamples); ++repeat) {
         renderer.synthesise(at, map);
         synthesis.push_back(renderer.lastSynthesisMs());
         copy.push_back(renderer.singleTextureCopyMs());
