@@ -27,6 +27,13 @@ std::vector<Variant> variants() {
     for (const auto& [scan, name] : names<ScanMethod>()) {
         FocusSettings s;
         s.scan = scan;
+        // A scan that stops after E misses amplifies near-ties: a ~1/255 sampling difference that flips
+        // one early comparison ends the scan somewhere else entirely. With E = 3 about 1.3 % of texels
+        // land more than three steps apart on this grid; E = 8 keeps the comparison about the maths.
+        if (scan == ScanMethod::EarlyTermination || scan == ScanMethod::VariableStepEarly ||
+            scan == ScanMethod::Random) {
+            s.earlyTerminationSteps = 8;
+        }
         out.push_back({"scan " + std::string(name), s});
     }
     for (const auto& [metric, name] : names<DispersionMetric>()) {
