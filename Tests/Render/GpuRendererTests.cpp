@@ -78,6 +78,11 @@ TEST_CASE("GPU and CPU renders agree for every option", "[render][gpu]") {
     }
     SECTION("kuwahara and snn filters, depth of field") {
         variant = "kuwahara and snn filters, depth of field";
+        // Brute force and clamp edges: Kuwahara turns a scan near-tie that flips between backends into a
+        // different quadrant mean over its 5 x 5 window, so it is checked end to end on the scan with
+        // the fewest flips; MapFilterTests.cpp checks the filters themselves on identical input maps.
+        settings.scan = ScanMethod::BruteForce;
+        settings.edges = EdgeSampling::Clamp;
         settings.filters = {MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour};
         settings.depthOfField = {true, 0.5f, 0.25f, 3};
     }
