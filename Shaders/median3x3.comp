@@ -1,6 +1,6 @@
 #version 450
 // 3 x 3 median of the focus map, clamped at the borders (thesis §3.3: removes salt-and-pepper focus
-// errors). Mirrors medianFilter3x3 in CpuRenderer.cpp.
+// errors). Mirrors medianFilter3x3 in Render/MapFilters.cpp.
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 
@@ -8,7 +8,7 @@ layout(local_size_x = LF_SCAN_GROUP, local_size_y = LF_SCAN_GROUP) in;
 
 layout(set = 0, binding = 0, r32f) uniform readonly image2D source;
 layout(set = 0, binding = 1, r32f) uniform writeonly image2D destination;
-layout(push_constant) uniform Push { MedianPush pc; };
+layout(push_constant) uniform Push { MapFilterPush pc; };
 
 void sort2(inout float a, inout float b) {
     float low = min(a, b);

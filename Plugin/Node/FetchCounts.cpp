@@ -16,14 +16,14 @@ FetchCounts fetchesPerPixel(FocusMode mode, const NodeSettings& settings, float 
     switch (mode) {
     case FocusMode::Live:
         counts.focus = scan * texelsPerPixel;
-        counts.filter = 9.0 * settings.focus.medianPasses * texelsPerPixel;
+        counts.filter = 9.0 * medianPassesOf(settings.focus) * texelsPerPixel;
         break;
     case FocusMode::Precomputed:
         counts.focus = reprojection * texelsPerPixel;
         break;
     case FocusMode::Hybrid:
         counts.focus = (reprojection + narrowScan) * texelsPerPixel;
-        counts.filter = 9.0 * settings.focus.medianPasses * texelsPerPixel;
+        counts.filter = 9.0 * medianPassesOf(settings.focus) * texelsPerPixel;
         break;
     }
     counts.composite = kViews + kBilinear;

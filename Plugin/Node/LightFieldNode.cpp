@@ -128,7 +128,8 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
     // the Chebyshev RGB distance, clamped edges, median passes. Other options are refused, never ignored.
     if (f.method != FocusMethod::PerPixel || f.scan != ScanMethod::BruteForce ||
         f.dispersion != DispersionMetric::Variance || f.colourDistance != ColourDistance::ChebyshevRgb ||
-        f.edges != EdgeSampling::Clamp || !f.filters.empty() || f.depthOfField.enabled)
+        f.edges != EdgeSampling::Clamp || medianPassesOf(f) != int(f.filters.size()) ||
+        f.depthOfField.enabled)
         fail("node settings: the node's live scan is the per-pixel brute-force scan with variance, Chebyshev "
              "RGB, "
              "clamped edges and median passes; other methods, scans, metrics, edge modes, filters and depth "
@@ -183,7 +184,7 @@ void LightFieldNode::compile(const CompileDesc& desc) {
         focus_ = makeCompute(*context_, shaders::lf_node_shaders::spirv("node_focus"), kFocusBindings, 0,
                              "lf::node focus");
         median_ = makeCompute(*context_, shaders::lf_shaders::spirv("median3x3"), kMedianBindings,
-                              sizeof(lf::shader::MedianPush), "lf::node median");
+                              sizeof(lf::shader::MapFilterPush), "lf::node median");
     }
     gpu::RenderPassDesc passDesc;
     passDesc.colourFormat = desc.colourFormat;
@@ -434,8 +435,8 @@ void LightFieldNode::recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepare
 
     int current = 0;
     // The precomputed maps were filtered when they were made; a live or hybrid scan is filtered here.
-    const int passes = p.instance->desc.focus == FocusMode::Precomputed ? 0 : settings_.focus.medianPasses;
-    const lf::shader::MedianPush medianPush{{p.mapWidth, p.mapHeight}};
+    const int passes = p.instance->desc.focus == FocusMode::Precomputed ? 0 : medianPassesOf(settings_.focus);
+    const lf::shader::MapFilterPush medianPush{{p.mapWidth, p.mapHeight}};
     for (int pass = 0; pass < passes; ++pass) {
         gpu::Image& source = maps[current];
         gpu::Image& destination = maps[1 - current];
@@ -497,7 +498,7 @@ std::unique_ptr<LightFieldNode::FrameArena> LightFieldNode::takeArena(std::size_
     const VkDeviceSize alignment = std::max(context_->limits().minUniformBufferOffsetAlignment,
                                             context_->limits().minStorageBufferOffsetAlignment);
     const VkDeviceSize tableStride = roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), alignment);
-    const int medianPasses = std::max(1, settings_.focus.medianPasses);
+    const int medianPasses = std::max(1, medianPassesOf(settings_.focus));
     for (auto it = freeArenas_.begin(); it != freeArenas_.end(); ++it) {
         FrameArena& candidate = **it;
         if (candidate.slots >= slots && candidate.tableStride >= tableStride &&

@@ -107,6 +107,14 @@ inline FocusSettings nodeFocusDefaults() {
     return f;
 }
 
+// The node filters its focus maps with 3 x 3 medians only: the number of them in the filter chain.
+inline int medianPassesOf(const FocusSettings& f) {
+    int passes = 0;
+    for (MapFilter filter : f.filters)
+        passes += filter == MapFilter::Median ? 1 : 0;
+    return passes;
+}
+
 struct NodeSettings {
     FocusSettings focus =
         nodeFocusDefaults();      // hypotheses, block, saddle/border, median passes of the live scan

@@ -68,12 +68,18 @@ enum class MapFilter {
 };
 
 // Depth-of-field post-effect driven by the focus map (thesis Alg. 5).
+// A pixel whose map disparity d has |d - focusDisparity| <= range stays sharp; beyond that its blur
+// kernel grows linearly with the defocus, reaching maxKernelRadius taps per side at the largest defocus
+// of the render's focus range. Each tap averages two texels, so the blur spans 2 x taps px per side.
 struct DepthOfField {
     bool enabled = false;
     float focusDisparity = 0.0f; // disparity that stays sharp
     float range = 1.0f;          // |d - focus| within this stays sharp (px of disparity)
-    int maxKernelRadius = 8;     // blur radius in output px at the largest defocus
+    int maxKernelRadius = 8;     // taps per side at the largest defocus, 0..32
 };
+
+constexpr std::size_t kMaxMapFilters = 8;
+constexpr int kMaxDepthOfFieldRadius = 32;
 
 struct FocusSettings {
     FocusMethod method = FocusMethod::PerPixel;
@@ -91,7 +97,6 @@ struct FocusSettings {
     int borderCheckCount = 3;              // checkNum
     float borderThreshold = 0.01f;         // dispersion below which a border tail counts as in focus
     float borderTolerance = 0.002f;        // largest step inside the tail that still counts as flat
-    int medianPasses = 1;                  // 3 x 3 median passes over the focus map
     ScanMethod scan = ScanMethod::Pyramid; // measured: docs/benchmarks.md "Focus options (lavapipe)"
     DispersionMetric dispersion = DispersionMetric::Variance;
     ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
@@ -100,7 +105,8 @@ struct FocusSettings {
     int earlyTerminationSteps = 3;            // rising steps that end an early-terminating scan
     int gradientStarts = 4;                   // starts of ScanMethod::GradientDescent
     int pyramidRefineSteps = 4;               // ± full-resolution hypotheses around the coarse optimum
-    std::vector<MapFilter> filters;           // applied after the median passes
+    // Focus-map filters, applied in order (docs/method.md: windows and radii). Default: one 3 x 3 median.
+    std::vector<MapFilter> filters{MapFilter::Median};
     DepthOfField depthOfField;
     int mapDivisor = 1; // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
 };

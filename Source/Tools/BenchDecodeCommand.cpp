@@ -88,23 +88,6 @@ std::vector<int> crfList(const ParsedArguments& parsed, const std::string& name,
     return values;
 }
 
-// Checked before the work, like --json: a benchmark of minutes must not end at an unwritable path.
-std::optional<std::string> readOutputPath(const ParsedArguments& parsed, const std::string& name) {
-    const auto path = parsed.value(name);
-    if (!path) {
-        return std::nullopt;
-    }
-    if (path->empty()) {
-        throw UsageError("--" + name + " expects a file name");
-    }
-    const std::filesystem::path parent = std::filesystem::absolute(*path).parent_path();
-    std::error_code error;
-    if (!std::filesystem::is_directory(parent, error)) {
-        fail("cannot write --", name, " ", *path, ": folder ", parent.string(), " does not exist");
-    }
-    return path;
-}
-
 DecodeBenchPlan readPlan(const ParsedArguments& parsed) {
     DecodeBenchPlan plan;
     plan.datasets = listValues(parsed, "dataset");
@@ -153,10 +136,6 @@ DecodeBenchPlan readPlan(const ParsedArguments& parsed) {
     return plan;
 }
 
-void writeText(const std::string& path, const std::string& text) {
-    writeFileAtomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-}
-
 } // namespace
 
 int runBenchDecode(std::span<const std::string> arguments) {
@@ -175,10 +154,10 @@ int runBenchDecode(std::span<const std::string> arguments) {
         runDecodeBenchmark(plan, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     std::fputs(decodeBenchTable(outcome).c_str(), stdout);
     if (json) {
-        writeText(*json, decodeBenchJson(outcome));
+        writeTextFile(*json, decodeBenchJson(outcome));
     }
     if (csv) {
-        writeText(*csv, decodeBenchCsv(outcome));
+        writeTextFile(*csv, decodeBenchCsv(outcome));
     }
     return 0;
 }

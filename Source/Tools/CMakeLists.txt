@@ -27,6 +27,13 @@ add_library(lf_tools_cli STATIC
     NodeOptions.hpp NodeOptions.cpp
     NodeRenderCommand.cpp
     NodeBenchCommand.cpp
+    PlotFont.hpp PlotFont.cpp
+    PlotCanvas.hpp PlotCanvas.cpp
+    PlotScatter.hpp PlotScatter.cpp
+    ParetoFront.hpp ParetoFront.cpp
+    BenchConfig.hpp BenchConfig.cpp
+    BenchFocus.hpp BenchFocus.cpp
+    BenchReport.hpp BenchReport.cpp
 )
 target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_codec lf_cook lf_view_cache lf_runner lf_node_lfa
                                     PRIVATE nlohmann_json::nlohmann_json)

@@ -18,5 +18,6 @@ int runBench(std::span<const std::string> arguments);
 int runBenchDecode(std::span<const std::string> arguments);
 int runNodeBench(std::span<const std::string> arguments);
 int runNodeRender(std::span<const std::string> arguments);
+int runBenchFocus(std::span<const std::string> arguments);
 
 } // namespace lf::tools

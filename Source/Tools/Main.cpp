@@ -25,7 +25,7 @@ constexpr const char* kUsage =
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
     "  cook IN OUT.lfa [--codec vp9|hevc]    encode a light field folder into an .lfa asset\n"
     "  extract FILE.lfa --view C,R OUT.png   decode one view of an .lfa asset\n"
-    "  bench decode --dataset PATH           benchmark the video schemes (lightfield bench --help)\n"
+    "  bench focus|decode|node --dataset P  benchmarks (lightfield bench --help)\n"
     "  node-render --out FILE.png            one frame of the render node: a proxy seen by a camera\n"
     "\n"
     "DATASET is a light field folder or an .lfa asset.\n"
@@ -88,8 +88,9 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "bench") {
         return lf::tools::runBench(rest);
     }
-    throw lf::tools::UsageError("unknown command '" + command +
-                                "' (commands: render, eval, synth, info, compare, cook, extract, bench, node-render)");
+    throw lf::tools::UsageError(
+        "unknown command '" + command +
+        "' (commands: render, eval, synth, info, compare, cook, extract, bench, node-render)");
 }
 
 } // namespace

@@ -23,7 +23,6 @@ nlohmann::json settingsJson(const FocusSettings& s) {
         {"saddle_detection", s.saddleDetection},
         {"saddle_sensitivity", s.saddleSensitivity},
         {"border_detection", s.borderDetection},
-        {"median_passes", s.medianPasses},
         {"map_divisor", s.mapDivisor},
         {"scan", optionName(s.scan)},
         {"dispersion", optionName(s.dispersion)},
@@ -34,6 +33,16 @@ nlohmann::json settingsJson(const FocusSettings& s) {
         {"gradient_starts", s.gradientStarts},
         {"refine_steps", s.pyramidRefineSteps},
     };
+    nlohmann::json filters = nlohmann::json::array();
+    for (const MapFilter filter : s.filters) {
+        filters.push_back(std::string(optionName(filter)));
+    }
+    json["filters"] = filters;
+    if (s.depthOfField.enabled) {
+        json["depth_of_field"] = {{"focus", s.depthOfField.focusDisparity},
+                                  {"range", s.depthOfField.range},
+                                  {"max_taps", s.depthOfField.maxKernelRadius}};
+    }
     if (s.method == FocusMethod::Blend) {
         json["fixed_focus"] = s.fixedFocus;
     }

@@ -56,7 +56,7 @@ TEST_CASE("every scan finds the disparity of a textured plane", "[render][cpu][s
         FocusSettings settings;
         settings.scan = scan;
         settings.hypotheses = 33; // step 0.125: the truth is a hypothesis
-        settings.medianPasses = 0;
+        settings.filters.clear();
         if (scan == ScanMethod::Random) {
             settings.earlyTerminationSteps = 16; // random order needs patience: 3 misses end it anywhere
         }
