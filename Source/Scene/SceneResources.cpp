@@ -1,0 +1,150 @@
+#include "Scene/SceneResources.hpp"
+
+#include "Core/Error.hpp"
+#include "Gpu/Check.hpp"
+#include "Gpu/Context.hpp"
+#include "Gpu/Transfer.hpp"
+#include "Gpu/UploadRing.hpp"
+#include "scene_shared.h"
+
+#include <array>
+#include <functional>
+
+namespace lf::scene {
+namespace {
+
+template <typename T>
+gpu::Buffer hostBuffer(gpu::Context& context, const std::vector<T>& data, VkBufferUsageFlags usage,
+                       const char* name) {
+    const VkDeviceSize size = std::max<VkDeviceSize>(sizeof(T) * data.size(), 16);
+    gpu::Buffer buffer(context, {size, usage, gpu::MemoryKind::Upload, name});
+    if (!data.empty())
+        buffer.write(std::as_bytes(std::span(data)));
+    return buffer;
+}
+
+VkSampler createSampler(const gpu::Context& context, bool nearest, bool clamp) {
+    VkSamplerCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+    info.magFilter = nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+    info.minFilter = info.magFilter;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    const VkSamplerAddressMode mode =
+        clamp ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE : VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    info.addressModeU = info.addressModeV = info.addressModeW = mode;
+    info.maxLod = 0.0f;
+    VkSampler sampler = VK_NULL_HANDLE;
+    gpu::check(context.vk().vkCreateSampler(context.device(), &info, nullptr, &sampler), "vkCreateSampler");
+    return sampler;
+}
+
+shader::SceneMaterial gpuMaterial(const Material& material) {
+    const float mode =
+        material.alphaMode == AlphaMode::Opaque ? float(LF_ALPHA_OPAQUE) : float(LF_ALPHA_MASK);
+    // BLEND is drawn as a mask at 0.5: the rasteriser does not sort transparent surfaces.
+    const float cutoff = material.alphaMode == AlphaMode::Blend ? 0.5f : material.alphaCutoff;
+    return {material.baseColorFactor,
+            glm::vec4(material.metallicFactor, material.roughnessFactor, cutoff, mode),
+            glm::vec4(material.emissiveFactor, 0.0f)};
+}
+
+} // namespace
+
+std::vector<DrawItem> collectDraws(const Scene& scene) {
+    const std::uint32_t defaultMaterial = std::uint32_t(scene.materials.size());
+    std::vector<DrawItem> draws;
+    std::function<void(int)> visit = [&](int index) {
+        const Node& node = scene.nodes[std::size_t(index)];
+        if (node.mesh >= 0) {
+            for (const Primitive& primitive : scene.meshes[std::size_t(node.mesh)].primitives) {
+                DrawItem item;
+                item.node = index;
+                item.primitive = primitive;
+                item.material = primitive.material >= 0 ? std::uint32_t(primitive.material) : defaultMaterial;
+                item.doubleSided =
+                    primitive.material >= 0 && scene.materials[std::size_t(primitive.material)].doubleSided;
+                if (primitive.indexCount > 0)
+                    draws.push_back(item);
+            }
+        }
+        for (int child : node.children)
+            visit(child);
+    };
+    for (int root : scene.rootNodes)
+        visit(root);
+    return draws;
+}
+
+SceneResources::SceneResources(gpu::Context& context, const Scene& scene, VkDescriptorSetLayout frameLayout,
+                               VkDescriptorSetLayout materialLayout)
+    : context_(&context), draws_(collectDraws(scene)) {
+    vertices_ = hostBuffer(context, scene.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "lf::scene vertices");
+    indices_ = hostBuffer(context, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "lf::scene indices");
+
+    std::vector<shader::SceneMaterial> materials;
+    for (const Material& material : scene.materials)
+        materials.push_back(gpuMaterial(material));
+    materials.push_back(gpuMaterial(Material{})); // glTF's default material: white, metallic 1, rough 1
+    materials_ = hostBuffer(context, materials, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "lf::scene materials");
+    drawMatrices_ = gpu::Buffer(
+        context, {std::max<VkDeviceSize>(sizeof(shader::SceneDraw) * draws_.size(), 16),
+                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryKind::Upload, "lf::scene draws"});
+    frame_ = gpu::Buffer(context, {sizeof(shader::SceneFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                   gpu::MemoryKind::Upload, "lf::scene frame"});
+
+    gpu::UploadRing ring(context, 4u << 20, "lf::scene texture uploads");
+    std::vector<ImageRGBA8> images = scene.images;
+    images.push_back(ImageRGBA8(1, 1)); // white (ImageRGBA8 fills 255)
+    for (const ImageRGBA8& pixels : images) {
+        gpu::Image image(context, {std::uint32_t(pixels.width), std::uint32_t(pixels.height), 1,
+                                   VK_FORMAT_R8G8B8A8_UNORM,
+                                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, false,
+                                   "lf::scene texture"});
+        gpu::uploadImage(context, ring, image, 0, pixels, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                         VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+        ring.release(context.completedSubmissions());
+        textures_.push_back(std::move(image));
+    }
+    for (int nearest = 0; nearest < 2; ++nearest)
+        for (int clamp = 0; clamp < 2; ++clamp)
+            samplers_.push_back(createSampler(context, nearest != 0, clamp != 0));
+
+    const std::array<gpu::BindingDesc, 3> frameBindings{{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+                                                         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}}};
+    frameSets_ = gpu::DescriptorAllocator(context, frameLayout, frameBindings, 1);
+    frameSet_ = frameSets_.allocate();
+    const std::array<gpu::DescriptorWrite, 3> frameWrites{
+        gpu::DescriptorWrite::uniformBuffer(0, frame_), gpu::DescriptorWrite::storageBuffer(1, drawMatrices_),
+        gpu::DescriptorWrite::storageBuffer(2, materials_)};
+    gpu::writeDescriptorSet(context, frameSet_, frameWrites);
+
+    const std::array<gpu::BindingDesc, 1> materialBindings{
+        {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}}};
+    materialSetPool_ =
+        gpu::DescriptorAllocator(context, materialLayout, materialBindings, std::uint32_t(materials.size()));
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+        std::size_t image = textures_.size() - 1; // white
+        std::size_t sampler = 0;
+        if (m < scene.materials.size() && scene.materials[m].baseColorTexture >= 0) {
+            const Texture& texture = scene.textures[std::size_t(scene.materials[m].baseColorTexture)];
+            image = std::size_t(texture.image);
+            sampler = std::size_t(texture.nearest) * 2 + std::size_t(texture.clampToEdge);
+        }
+        gpu::DescriptorWrite write;
+        write.binding = 0;
+        write.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        write.image =
+            textures_[image].descriptor(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, samplers_[sampler]);
+        const VkDescriptorSet set = materialSetPool_.allocate();
+        gpu::writeDescriptorSet(context, set, std::span(&write, 1));
+        materialSets_.push_back(set);
+    }
+}
+
+SceneResources::~SceneResources() {
+    for (VkSampler sampler : samplers_)
+        context_->vk().vkDestroySampler(context_->device(), sampler, nullptr);
+}
+
+} // namespace lf::scene
