@@ -23,3 +23,38 @@ lf_add_synthetic_content(NAME layered ARGS --scene layered --grid 5x5 --size 256
 
 get_property(outputs GLOBAL PROPERTY LF_CONTENT_OUTPUTS)
 add_custom_target(lf_content ALL DEPENDS ${outputs})
+
+# The project's glTF scenes (issue 6), written by lf-scene-content, and the light field the build captures
+# from scene (a) with `lightfield capture` (thesis §3.7 grid). The capture parameters are passed to the
+# generator too, so the gallery's window is exactly as large as the captured grid.
+add_subdirectory(Generator)
+set(LF_SCENE_DIR ${LF_CONTENT_DIR}/scenes)
+set(LF_CAPTURE_GRID 7)
+set(LF_CAPTURE_SIZE 256)
+set(LF_CAPTURE_DISTANCE 8)
+set(LF_CAPTURE_OVERLAP 0.995)
+set(LF_CAPTURE_YFOV 0.7) # the capture camera's yfov in depth_study.glb
+set(LF_CAPTURE_DIR ${LF_SCENE_DIR}/depth_study_capture)
+add_custom_command(
+    OUTPUT ${LF_SCENE_DIR}/depth_study.glb ${LF_SCENE_DIR}/gallery.gltf
+    COMMAND $<TARGET_FILE:lf-scene-content> ${LF_SCENE_DIR}
+            --capture-grid ${LF_CAPTURE_GRID} --capture-size ${LF_CAPTURE_SIZE}
+            --capture-distance ${LF_CAPTURE_DISTANCE} --capture-overlap ${LF_CAPTURE_OVERLAP}
+            --yfov ${LF_CAPTURE_YFOV}
+            --window-asset depth_study_capture/lightfield --box-asset depth_study_capture/lightfield
+    DEPENDS lf-scene-content
+    COMMENT "Generating the glTF scenes depth_study.glb and gallery.gltf"
+    VERBATIM)
+# Ground truth for the end-to-end check (docs/capture.md): three off-grid positions on the plane and three
+# poses off it (X,Y,Z metres in the grid frame, +Z towards the viewer; yaw, pitch degrees).
+add_custom_command(
+    OUTPUT ${LF_CAPTURE_DIR}/capture.json
+    COMMAND $<TARGET_FILE:lightfield> capture ${LF_SCENE_DIR}/depth_study.glb --out ${LF_CAPTURE_DIR}
+            --grid ${LF_CAPTURE_GRID}x${LF_CAPTURE_GRID} --size ${LF_CAPTURE_SIZE}x${LF_CAPTURE_SIZE}
+            --distance ${LF_CAPTURE_DISTANCE} --overlap ${LF_CAPTURE_OVERLAP} --supersample 3
+            --on-plane 2.5,3.5 --on-plane 1.25,4.75 --on-plane 4.6,1.3
+            --off-plane 0,0,0.4 --off-plane 0.05,-0.03,0.8,3,0 --off-plane -0.06,0.04,0.25,-4,2
+    DEPENDS lightfield ${LF_SCENE_DIR}/depth_study.glb
+    COMMENT "Capturing depth_study.glb as a ${LF_CAPTURE_GRID}x${LF_CAPTURE_GRID} light field"
+    VERBATIM)
+add_custom_target(lf_scene_content ALL DEPENDS ${LF_SCENE_DIR}/gallery.gltf ${LF_CAPTURE_DIR}/capture.json)

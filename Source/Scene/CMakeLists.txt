@@ -22,6 +22,9 @@ add_library(lf_scene STATIC
     SceneRasteriser.hpp SceneRasteriser.cpp
     GltfBuilder.hpp GltfBuilder.cpp
     MeshShapes.hpp MeshShapes.cpp
+    CaptureGrid.hpp CaptureGrid.cpp
+    CaptureFiles.hpp CaptureFiles.cpp
+    Capture.hpp Capture.cpp
 )
 add_library(LightField::Scene ALIAS lf_scene)
 target_link_libraries(lf_scene PUBLIC lf_core lf_asset lf_gpu

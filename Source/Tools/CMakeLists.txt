@@ -15,8 +15,9 @@ add_library(lf_tools_cli STATIC
     SynthCommand.cpp
     InfoCommand.cpp
     CompareCommand.cpp
+    CaptureCommand.cpp
 )
-target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_scene PRIVATE nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);
 # a build without it still works, and `--backend gpu` reports that this build has no GPU renderer.
 get_target_property(lf_render_sources lf_render SOURCES)

@@ -11,5 +11,6 @@ int runEval(std::span<const std::string> arguments);
 int runSynth(std::span<const std::string> arguments);
 int runInfo(std::span<const std::string> arguments);
 int runCompare(std::span<const std::string> arguments);
+int runCapture(std::span<const std::string> arguments);
 
 } // namespace lf::tools

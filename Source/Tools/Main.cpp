@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "  synth OUT --scene plane|layered       write a synthetic light field folder\n"
     "  info DATASET                          print a light field folder's grid and metadata\n"
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
+    "  capture SCENE.gltf --out DIR          render a glTF scene as a light field (thesis 3.7 grid)\n"
     "\n"
     "Run 'lightfield <command> --help' for a command's options. Exit status: 0 success,\n"
     "1 error, 2 bad usage.\n";
@@ -70,8 +71,11 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "compare") {
         return lf::tools::runCompare(rest);
     }
+    if (command == "capture") {
+        return lf::tools::runCapture(rest);
+    }
     throw lf::tools::UsageError("unknown command '" + command +
-                                "' (commands: render, eval, synth, info, compare)");
+                                "' (commands: render, eval, synth, info, compare, capture)");
 }
 
 } // namespace

@@ -1,0 +1,167 @@
+#include "Scene/LightFieldExtension.hpp"
+#include "Scenes.hpp"
+#include "Textures.hpp"
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace lf::content {
+
+using namespace scene;
+
+namespace {
+
+constexpr float kRoomWidth = 8.0f;  // x in [-4, 4]
+constexpr float kRoomHeight = 3.0f; // y in [0, 3]
+constexpr float kRoomDepth = 10.0f; // z in [-10, 0]
+const glm::vec3 kWindowCentre(-1.5f, 1.55f, -kRoomDepth);
+const glm::vec3 kPedestal(1.6f, 0.5f, -6.0f);
+
+glm::quat facing(glm::vec3 normal) {
+    // quad() faces +Z; rotate it to face `normal` (a unit axis).
+    if (normal.z < -0.5f)
+        return glm::angleAxis(glm::pi<float>(), glm::vec3(0, 1, 0));
+    if (normal.x > 0.5f)
+        return glm::angleAxis(glm::half_pi<float>(), glm::vec3(0, 1, 0));
+    if (normal.x < -0.5f)
+        return glm::angleAxis(-glm::half_pi<float>(), glm::vec3(0, 1, 0));
+    if (normal.y > 0.5f)
+        return glm::angleAxis(-glm::half_pi<float>(), glm::vec3(1, 0, 0));
+    if (normal.y < -0.5f)
+        return glm::angleAxis(glm::half_pi<float>(), glm::vec3(1, 0, 0));
+    return glm::quat(1, 0, 0, 0);
+}
+
+// The rotation of a camera at `eye` looking at `target`, +Y up.
+glm::vec4 lookRotation(glm::vec3 eye, glm::vec3 target) {
+    const glm::quat q = glm::quat_cast(glm::inverse(glm::lookAtRH(eye, target, glm::vec3(0, 1, 0))));
+    return {q.x, q.y, q.z, q.w};
+}
+
+void addWalkCamera(GltfBuilder& b, glm::vec3 windowCentre, glm::vec3 boxCentre) {
+    NodeDesc camera;
+    camera.name = "walk_camera";
+    camera.camera = b.addCamera(0.9f, 0.05f, 200.0f);
+    camera.translation = glm::vec3(-2.6f, 1.6f, -2.5f);
+    const int node = b.addNode(camera);
+    b.addRoot(node);
+    // Past the window (looking at it), then around the display box (looking at it).
+    struct Key {
+        float time;
+        glm::vec3 eye;
+        glm::vec3 target;
+    };
+    std::vector<Key> keys{{0.0f, {-2.8f, 1.6f, -3.0f}, windowCentre},
+                          {1.0f, {-1.6f, 1.6f, -4.6f}, windowCentre},
+                          {2.0f, {-0.2f, 1.6f, -5.2f}, windowCentre + glm::vec3(0.6f, 0.0f, 0.0f)}};
+    for (int i = 0; i <= 4; ++i) {
+        const float angle = glm::radians(-50.0f + 25.0f * float(i));
+        const glm::vec3 eye = boxCentre + glm::vec3(1.9f * std::sin(angle), 0.45f, 1.9f * std::cos(angle));
+        keys.push_back({2.6f + 0.35f * float(i), eye, boxCentre});
+    }
+    std::vector<float> times;
+    std::vector<glm::vec4> positions, rotations;
+    glm::vec4 previous(0.0f);
+    for (const Key& key : keys) {
+        times.push_back(key.time);
+        positions.push_back(glm::vec4(key.eye, 0.0f));
+        glm::vec4 rotation = lookRotation(key.eye, key.target);
+        if (glm::dot(rotation, previous) < 0.0f)
+            rotation = -rotation; // the short way round between keys
+        rotations.push_back(rotation);
+        previous = rotation;
+    }
+    b.addAnimation("walk", node, AnimatedPath::Translation, times, positions);
+    b.addAnimation("walk_rotation", node, AnimatedPath::Rotation, times, rotations);
+}
+
+} // namespace
+
+GltfBuilder galleryScene(const GalleryAssets& assets) {
+    GltfBuilder b;
+    auto textured = [&](const std::string& name, ImageRGBA8 image, float roughness,
+                        glm::vec4 tint = glm::vec4(1)) {
+        MaterialDesc material;
+        material.name = name;
+        material.baseColor = tint;
+        material.baseColorTexture = b.addTexture(b.addImage(std::move(image), name));
+        material.roughness = roughness;
+        return b.addMaterial(material);
+    };
+    const int floor = textured("floor", plankTexture(512, glm::vec3(0.5f, 0.34f, 0.2f), 21), 0.5f);
+    const int plaster = textured(
+        "plaster", noiseTexture(256, glm::vec3(0.72f, 0.7f, 0.66f), glm::vec3(0.9f, 0.88f, 0.84f), 4, 23),
+        1.0f);
+    const int marble =
+        textured("marble", noiseTexture(256, glm::vec3(0.6f, 0.6f, 0.62f), glm::vec3(0.95f), 6, 29), 0.25f);
+    const int crate = textured("crate", plankTexture(256, glm::vec3(0.62f, 0.5f, 0.32f), 31), 0.8f);
+    MaterialDesc frame{"frame", glm::vec4(0.12f, 0.12f, 0.14f, 1.0f), -1, 0.8f, 0.4f};
+    const int frameMaterial = b.addMaterial(frame);
+
+    const float w = kRoomWidth, h = kRoomHeight, d = kRoomDepth;
+    placeMesh(b, "floor", quad(w, d, glm::vec2(2.0f, 2.5f)), floor, {0, 0, -d / 2}, facing({0, 1, 0}));
+    placeMesh(b, "ceiling", quad(w, d, glm::vec2(2.0f, 2.5f)), plaster, {0, h, -d / 2}, facing({0, -1, 0}));
+    placeMesh(b, "wall_left", quad(d, h, glm::vec2(2.5f, 0.75f)), plaster, {-w / 2, h / 2, -d / 2},
+              facing({1, 0, 0}));
+    placeMesh(b, "wall_right", quad(d, h, glm::vec2(2.5f, 0.75f)), plaster, {w / 2, h / 2, -d / 2},
+              facing({-1, 0, 0}));
+    placeMesh(b, "wall_front", quad(w, h, glm::vec2(2.0f, 0.75f)), plaster, {0, h / 2, 0},
+              facing({0, 0, -1}));
+
+    // The back wall with a hole for the window: four quads around it.
+    const glm::vec2 window = assets.windowSize * assets.windowScale;
+    const glm::vec3 c = kWindowCentre;
+    const float left = c.x - window.x / 2, right = c.x + window.x / 2;
+    const float bottom = c.y - window.y / 2, top = c.y + window.y / 2;
+    placeMesh(b, "back_left", quad(left + w / 2, h), plaster, {(left - w / 2) / 2, h / 2, -d},
+              facing({0, 0, 1}));
+    placeMesh(b, "back_right", quad(w / 2 - right, h), plaster, {(right + w / 2) / 2, h / 2, -d},
+              facing({0, 0, 1}));
+    placeMesh(b, "back_below", quad(window.x, bottom), plaster, {c.x, bottom / 2, -d}, facing({0, 0, 1}));
+    placeMesh(b, "back_above", quad(window.x, h - top), plaster, {c.x, (top + h) / 2, -d}, facing({0, 0, 1}));
+    // A frame around the window, proud of the wall.
+    const float t = 0.06f;
+    placeMesh(b, "frame_top", box({window.x + 2 * t, t, 0.08f}), frameMaterial,
+              {c.x, top + t / 2, -d + 0.04f});
+    placeMesh(b, "frame_bottom", box({window.x + 2 * t, t, 0.08f}), frameMaterial,
+              {c.x, bottom - t / 2, -d + 0.04f});
+    placeMesh(b, "frame_left", box({t, window.y, 0.08f}), frameMaterial, {left - t / 2, c.y, -d + 0.04f});
+    placeMesh(b, "frame_right", box({t, window.y, 0.08f}), frameMaterial, {right + t / 2, c.y, -d + 0.04f});
+
+    NodeDesc windowNode;
+    windowNode.name = "window_light_field";
+    windowNode.translation = c;
+    windowNode.scale = glm::vec3(assets.windowScale);
+    windowNode.extensions = {{kLightFieldExtension,
+                              {{"asset", assets.windowAsset},
+                               {"proxy", "window"},
+                               {"size", {assets.windowSize.x, assets.windowSize.y}},
+                               {"focus", "live"}}}};
+    b.addRoot(b.addNode(windowNode));
+
+    // The display box on a marble pedestal, its window facing the room.
+    placeMesh(b, "pedestal", box({0.8f, 1.0f, 0.8f}), marble, kPedestal);
+    const glm::vec2 boxFace = assets.boxSize * assets.boxScale;
+    const float boxDepth = assets.boxDepth * assets.boxScale;
+    const glm::vec3 boxCentre = kPedestal + glm::vec3(0.0f, 0.5f + boxFace.y / 2, 0.0f);
+    NodeDesc boxNode;
+    boxNode.name = "display_box_light_field";
+    boxNode.translation = boxCentre + glm::vec3(0.0f, 0.0f, boxDepth / 2);
+    boxNode.scale = glm::vec3(assets.boxScale);
+    boxNode.extensions = {{kLightFieldExtension,
+                           {{"asset", assets.boxAsset},
+                            {"proxy", "box"},
+                            {"size", {assets.boxSize.x, assets.boxSize.y}},
+                            {"depth", assets.boxDepth},
+                            {"focus", "live"}}}};
+    b.addRoot(b.addNode(boxNode));
+    // A crate in front of the window: the light field must composite behind it by depth.
+    placeMesh(b, "crate", box(glm::vec3(0.7f)), crate, {c.x + 0.7f, 0.35f, -d + 1.2f},
+              glm::angleAxis(0.3f, glm::vec3(0, 1, 0)));
+
+    b.useExtension(kLightFieldExtension);
+    addWalkCamera(b, c, boxCentre);
+    return b;
+}
+
+} // namespace lf::content

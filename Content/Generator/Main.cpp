@@ -1,0 +1,74 @@
+// lf-scene-content: writes the project's own glTF scenes at build time (Content/README.md).
+//   lf-scene-content OUT --capture-grid S --capture-size W --capture-distance D --capture-overlap F
+//                        --yfov A --window-asset PATH --box-asset PATH
+// The capture parameters are the ones the build passes to `lightfield capture`, so the gallery's window is
+// exactly as large as the captured grid (thesis §3.7 spacing, Scene/CaptureGrid.hpp).
+#include "Core/Error.hpp"
+#include "Scene/Camera.hpp"
+#include "Scene/CaptureGrid.hpp"
+#include "Scenes.hpp"
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+namespace {
+
+std::map<std::string, std::string> parseOptions(int argc, char** argv) {
+    std::map<std::string, std::string> options;
+    for (int i = 2; i + 1 < argc; i += 2) {
+        const std::string name = argv[i];
+        if (name.rfind("--", 0) != 0)
+            lf::fail("lf-scene-content: expected an option, got '", name, "'");
+        options[name.substr(2)] = argv[i + 1];
+    }
+    return options;
+}
+
+const std::string& require(const std::map<std::string, std::string>& options, const std::string& name) {
+    const auto it = options.find(name);
+    if (it == options.end())
+        lf::fail("lf-scene-content: --", name, " is required");
+    return it->second;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        if (argc < 2)
+            lf::fail("usage: lf-scene-content OUT --capture-grid S --capture-size W --capture-distance D "
+                     "--capture-overlap F --yfov A --window-asset PATH --box-asset PATH");
+        const std::filesystem::path out = argv[1];
+        const auto options = parseOptions(argc, argv);
+        const int grid = std::stoi(require(options, "capture-grid"));
+        const int size = std::stoi(require(options, "capture-size"));
+        const double distance = std::stod(require(options, "capture-distance"));
+        const double overlapFraction = std::stod(require(options, "capture-overlap"));
+        const float yfov = std::stof(require(options, "yfov"));
+
+        const double fovX = lf::scene::horizontalFov(yfov, float(size), float(size));
+        const double overlap = lf::scene::overlapFromFraction(overlapFraction, fovX, size, size, distance);
+        const lf::scene::GridSpacing spacing =
+            lf::scene::optimalGridSpacing(fovX, size, size, distance, overlap);
+        const glm::vec2 extent(float(spacing.horizontal * (grid - 1)), float(spacing.vertical * (grid - 1)));
+
+        lf::content::depthStudyScene().write(out / "depth_study.glb", lf::scene::GltfLayout::Binary);
+        lf::content::GalleryAssets assets;
+        assets.windowAsset = require(options, "window-asset");
+        assets.windowSize = extent;
+        assets.windowScale = 1.4f / extent.x;
+        assets.boxAsset = require(options, "box-asset");
+        assets.boxSize = extent;
+        assets.boxDepth = 3.0f;
+        assets.boxScale = 0.55f / extent.x;
+        lf::content::galleryScene(assets).write(out / "gallery.gltf", lf::scene::GltfLayout::External);
+        std::printf("lf-scene-content: wrote %s/depth_study.glb and gallery.gltf (window %.3g x %.3g m)\n",
+                    out.string().c_str(), double(extent.x * assets.windowScale),
+                    double(extent.y * assets.windowScale));
+        return 0;
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "lf-scene-content: error: %s\n", error.what());
+        return 1;
+    }
+}

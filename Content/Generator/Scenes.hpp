@@ -1,0 +1,35 @@
+#pragma once
+// The two scenes the project authors (issue 6): written by code at build time.
+#include "Scene/GltfBuilder.hpp"
+#include "Scene/MeshShapes.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace lf::content {
+
+// (a) "depth_study": a street-like view with a large depth range (about 2.4 m to 30 m), fine printed detail
+// near the camera, a chrome sphere and a gold cube (reflective metallic-roughness materials), and a camera
+// node "capture_camera" the build captures from.
+scene::GltfBuilder depthStudyScene();
+
+// Where the captured light field sits in the gallery and how big its window is.
+struct GalleryAssets {
+    std::string windowAsset;  // path relative to the gallery file
+    glm::vec2 windowSize{1};  // the captured grid's extent, asset metres
+    float windowScale = 1.0f; // node scale: world metres per asset metre
+    std::string boxAsset;
+    glm::vec2 boxSize{1};
+    float boxDepth = 1.0f;
+    float boxScale = 1.0f;
+};
+
+// (b) "gallery": a room with a window in its back wall and a display box on a pedestal, both LF_light_field
+// placements, and an animated camera "walk" past the window and around the box.
+scene::GltfBuilder galleryScene(const GalleryAssets& assets);
+
+// Places `mesh` with `material` as a root node.
+int placeMesh(scene::GltfBuilder& builder, const std::string& name, const scene::MeshData& mesh, int material,
+              glm::vec3 translation, glm::quat rotation = glm::quat(1, 0, 0, 0));
+
+} // namespace lf::content
