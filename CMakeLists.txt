@@ -27,6 +27,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_subdirectory(Shaders)
 add_subdirectory(Source)
 if(LF_BUILD_TOOLS)
+    add_subdirectory(Samples)
     add_subdirectory(Content)
 endif()
 

@@ -7,6 +7,8 @@ packages=(
   cmake ninja-build g++ pkg-config git
   libvulkan-dev glslang-tools spirv-tools mesa-vulkan-drivers vulkan-validationlayers
   libglm-dev libstb-dev nlohmann-json3-dev zlib1g-dev catch2
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libx265-dev libvpx-dev
+  libtinygltf-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -72,7 +72,7 @@ void addWalkCamera(GltfBuilder& b, glm::vec3 windowCentre, glm::vec3 boxCentre) 
         previous = rotation;
     }
     b.addAnimation("walk", node, AnimatedPath::Translation, times, positions);
-    b.addAnimation("walk_rotation", node, AnimatedPath::Rotation, times, rotations);
+    b.addAnimation("walk", node, AnimatedPath::Rotation, times, rotations);
 }
 
 } // namespace

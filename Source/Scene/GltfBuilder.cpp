@@ -194,6 +194,17 @@ void GltfBuilder::addAnimation(const std::string& name, int node, AnimatedPath p
     const int output = addAccessor(addBufferView(flat.data(), flat.size() * 4, 0), kFloat, values.size(),
                                    rotation ? "VEC4" : "VEC3");
     const char* target = rotation ? "rotation" : path == AnimatedPath::Scale ? "scale" : "translation";
+    // Channels added under one name form one animation (played together), each with its own sampler.
+    for (nlohmann::json& animation : animations_) {
+        if (animation["name"] == name) {
+            const int sampler = int(animation["samplers"].size());
+            animation["samplers"].push_back(
+                {{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
+            animation["channels"].push_back(
+                {{"sampler", sampler}, {"target", {{"node", node}, {"path", target}}}});
+            return;
+        }
+    }
     animations_.push_back(
         {{"name", name},
          {"samplers", {{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}}},

@@ -48,7 +48,8 @@ public:
     int addCamera(float yfov, float znear, std::optional<float> zfar = {}, std::optional<float> aspect = {});
     int addNode(const NodeDesc& node);
     void addRoot(int node) { roots_.push_back(node); }
-    // A LINEAR sampler on one node's translation (vec3 values) or rotation (quaternions as xyzw).
+    // A LINEAR sampler on one node's translation (vec3 values) or rotation (quaternions as xyzw). Calls with
+    // the same name add channels to one animation.
     void addAnimation(const std::string& name, int node, AnimatedPath path, const std::vector<float>& times,
                       const std::vector<glm::vec4>& values);
     void requireExtension(const std::string& name);

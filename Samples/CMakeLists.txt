@@ -1,0 +1,2 @@
+# Samples: the glTF sample scene host.
+add_subdirectory(SceneHost)

@@ -1,0 +1,22 @@
+# lightfield-scene: the glTF sample scene host (docs/scene-host.md). Its own rendering is lf_scene; light
+# fields are drawn by the render-graph node through its public API (LightFieldPass.hpp is the seam).
+# It reuses the command line's argument parser and progress bar (lf_tools_cli).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+
+add_library(lf_scene_host STATIC
+    CameraPath.hpp CameraPath.cpp
+    FrameTimings.hpp FrameTimings.cpp
+    VideoEncoder.hpp VideoEncoder.cpp
+    PlacedAssets.hpp PlacedAssets.cpp
+    LightFieldPass.hpp
+    PlacementOnlyPass.cpp
+    SceneHost.hpp SceneHost.cpp
+)
+target_include_directories(lf_scene_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lf_scene_host PUBLIC lf_scene lf_tools_cli PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
+lf_set_warnings(lf_scene_host)
+
+add_executable(lightfield-scene Main.cpp)
+target_link_libraries(lightfield-scene PRIVATE lf_scene_host)
+lf_set_warnings(lightfield-scene)
+install(TARGETS lightfield-scene RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,41 @@
+#pragma once
+// The seam between the host's opaque pass and the light fields the scene places (LF_light_field): after the
+// opaque geometry is recorded, the host hands its frame's command buffer, targets and camera to this pass,
+// which draws every placed light field depth-tested against the scene. The implementation goes through the
+// render-graph node's public API only (NodeLightFieldPass.cpp).
+#include "Scene/Camera.hpp"
+#include "Scene/RenderTarget.hpp"
+#include "Scene/SceneModel.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lf::gpu {
+class Context;
+}
+
+namespace lf::host {
+
+struct FrameInfo {
+    std::uint64_t frame = 0;          // the host's frame number (increasing)
+    std::uint64_t completedFrame = 0; // every frame <= this one has finished on the GPU
+};
+
+class LightFieldPass {
+public:
+    virtual ~LightFieldPass() = default;
+    // Records into `cmd` after the opaque pass. The colour and depth targets are in the states
+    // scene/RenderTarget.hpp describes and must be left in them.
+    virtual void record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
+                        const std::vector<glm::mat4>& world, const FrameInfo& frame) = 0;
+    virtual std::size_t instanceCount() const = 0;
+    virtual std::string description() const = 0;
+};
+
+// Loads every asset the scene places and prepares their instances. Errors name the glTF file and the
+// placement's field ("gallery.gltf: nodes[12].extensions.LF_light_field.asset: ...").
+std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context& context, const scene::Scene& scene);
+
+} // namespace lf::host

@@ -1,0 +1,147 @@
+#include "SceneHost.hpp"
+
+#include "Core/Error.hpp"
+#include "Core/ImageIO.hpp"
+#include "FrameTimings.hpp"
+#include "Gpu/Context.hpp"
+#include "Gpu/TimestampQueries.hpp"
+#include "Gpu/Transfer.hpp"
+#include "LightFieldPass.hpp"
+#include "Scene/GltfLoader.hpp"
+#include "Scene/SceneAnimation.hpp"
+#include "Scene/SceneRasteriser.hpp"
+#include "Tools/ProgressBar.hpp"
+#include "VideoEncoder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace lf::host {
+namespace {
+
+enum Stage : std::size_t { Animate, Opaque, LightFields, SubmitWait, Readback, Stills, Encode };
+
+double since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+int cameraNodeOf(const scene::Scene& scene, const std::optional<std::string>& name) {
+    if (!name) {
+        const int node = scene.firstCameraNode();
+        if (node < 0)
+            fail(scene.source.string(), ": the scene has no camera node; give --camera-path");
+        return node;
+    }
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i)
+        if (scene.nodes[i].name == *name && scene.nodes[i].camera >= 0)
+            return int(i);
+    fail(scene.source.string(), ": no node named '", *name, "' carries a camera");
+}
+
+// The animation to play: the one given, else the first that moves the camera node, else the first.
+int animationOf(const scene::Scene& scene, const std::optional<int>& given, int cameraNode) {
+    if (given) {
+        if (*given < 0 || std::size_t(*given) >= scene.animations.size())
+            fail(scene.source.string(), ": animation ", *given, " does not exist (the scene has ",
+                 scene.animations.size(), ")");
+        return *given;
+    }
+    for (std::size_t a = 0; a < scene.animations.size(); ++a)
+        for (const scene::AnimationChannel& channel : scene.animations[a].channels)
+            if (channel.node == cameraNode)
+                return int(a);
+    return scene.animations.empty() ? -1 : 0;
+}
+
+} // namespace
+
+HostResult runHost(const HostSettings& settings) {
+    if (settings.frames < 1)
+        fail("--frames must be at least 1");
+    const scene::Scene scene = scene::loadGltf(settings.scene);
+    const int cameraNode = settings.cameraPath ? -1 : cameraNodeOf(scene, settings.cameraNode);
+    const int animation = animationOf(scene, settings.animation, cameraNode);
+    const CameraPath path = settings.cameraPath ? jsonCameraPath(*settings.cameraPath)
+                                                : gltfCameraPath(scene, cameraNode, animation);
+    const float duration = settings.cameraPath ? path.duration
+                           : animation >= 0    ? scene.animations[std::size_t(animation)].duration()
+                                               : 0.0f;
+
+    gpu::Context context;
+    scene::SceneRasteriser rasteriser(context, scene);
+    auto target = rasteriser.createTarget(std::uint32_t(settings.width), std::uint32_t(settings.height));
+    std::unique_ptr<LightFieldPass> lightFields;
+    if (settings.lightFields && !scene.lightFields.empty())
+        lightFields = createLightFieldPass(context, scene);
+    gpu::TimestampQueries timestamps(context, 3);
+
+    std::filesystem::create_directories(settings.out);
+    HostResult result;
+    result.deviceName = context.deviceName();
+    result.lightFields = lightFields ? lightFields->description() : "none placed";
+    std::unique_ptr<VideoEncoder> video;
+    if (!settings.noVideo) {
+        result.video = settings.video.value_or(settings.out / (settings.scene.stem().string() + ".mp4"));
+        video = std::make_unique<VideoEncoder>(result.video, settings.width, settings.height, settings.fps,
+                                               settings.videoCodec);
+        result.videoCodec = video->codecName();
+    }
+
+    FrameTimings timings({"animate", "opaque (gpu)", "lightfield (gpu)", "submit+wait", "readback",
+                          "png write", "video encode"});
+    const scene::Lighting lighting;
+    tools::ProgressBar bar("rendering");
+    for (int frame = 0; frame < settings.frames; ++frame) {
+        auto start = std::chrono::steady_clock::now();
+        const float time = settings.frames > 1 ? duration * float(frame) / float(settings.frames - 1) : 0.0f;
+        const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, animation, time);
+        const scene::Camera camera = path.at(time, world);
+        timings.add(Animate, since(start));
+
+        start = std::chrono::steady_clock::now();
+        const FrameInfo info{context.completedSubmissions() + 1, context.completedSubmissions()};
+        context.submitAndWait([&](VkCommandBuffer cmd) {
+            timestamps.reset(cmd);
+            timestamps.write(cmd, 0, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+            rasteriser.record(cmd, *target, camera, world, lighting);
+            timestamps.write(cmd, 1, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+            if (lightFields)
+                lightFields->record(cmd, *target, camera, world, info);
+            timestamps.write(cmd, 2, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+        });
+        timings.add(SubmitWait, since(start));
+        timings.add(Opaque, timestamps.elapsedMs(0, 1).value_or(0.0));
+        timings.add(LightFields, timestamps.elapsedMs(1, 2).value_or(0.0));
+
+        start = std::chrono::steady_clock::now();
+        const ImageRGBA8 pixels = gpu::readbackRGBA8(context, target->colour());
+        timings.add(Readback, since(start));
+
+        start = std::chrono::steady_clock::now();
+        if (settings.allFrames ||
+            std::find(settings.stills.begin(), settings.stills.end(), frame) != settings.stills.end()) {
+            char name[32];
+            std::snprintf(name, sizeof(name), "frame_%04d.png", frame);
+            writePng(settings.out / name, pixels);
+            result.stills.push_back(settings.out / name);
+        }
+        timings.add(Stills, since(start));
+
+        start = std::chrono::steady_clock::now();
+        if (video)
+            video->add(pixels);
+        timings.add(Encode, since(start));
+        timings.endFrame();
+        bar.update(frame + 1, settings.frames);
+    }
+    if (video)
+        video->finish();
+    result.frames = timings.frames();
+    result.timingTable = timings.table();
+    if (settings.timingsJson)
+        timings.writeJson(*settings.timingsJson);
+    return result;
+}
+
+} // namespace lf::host
