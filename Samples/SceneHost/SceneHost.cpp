@@ -68,7 +68,7 @@ HostResult runHost(const HostSettings& settings) {
                            : animation >= 0    ? scene.animations[std::size_t(animation)].duration()
                                                : 0.0f;
 
-    gpu::Context context;
+    gpu::Context context(settings.device);
     scene::SceneRasteriser rasteriser(context, scene);
     auto target = rasteriser.createTarget(std::uint32_t(settings.width), std::uint32_t(settings.height));
     std::unique_ptr<LightFieldPass> lightFields;
@@ -139,6 +139,7 @@ HostResult runHost(const HostSettings& settings) {
         video->finish();
     result.frames = timings.frames();
     result.timingTable = timings.table();
+    result.validationMessages = context.validationErrorCount() + context.validationWarningCount();
     if (settings.timingsJson)
         timings.writeJson(*settings.timingsJson);
     return result;

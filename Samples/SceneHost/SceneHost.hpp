@@ -2,6 +2,7 @@
 // The sample host's frame loop: evaluate the animation, rasterise the opaque scene, let the light field
 // pass draw after it, read the frame back, write stills and the MP4, time every stage.
 #include "CameraPath.hpp"
+#include "Gpu/Context.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -27,6 +28,7 @@ struct HostSettings {
     std::string videoCodec = "auto";
     bool lightFields = true;
     std::optional<std::filesystem::path> timingsJson;
+    gpu::ContextOptions device; // LF_DEVICE / LF_VALIDATION apply
 };
 
 struct HostResult {
@@ -36,7 +38,8 @@ struct HostResult {
     std::vector<std::filesystem::path> stills;
     std::string timingTable;
     std::string deviceName;
-    std::string lightFields; // what the light field pass drew
+    std::string lightFields;              // what the light field pass drew
+    std::uint32_t validationMessages = 0; // errors + warnings, when validation was on
 };
 
 HostResult runHost(const HostSettings& settings);
