@@ -25,7 +25,7 @@ get_property(outputs GLOBAL PROPERTY LF_CONTENT_OUTPUTS)
 add_custom_target(lf_content ALL DEPENDS ${outputs})
 
 # The project's glTF scenes (issue 6), written by lf-scene-content, and the light field the build captures
-# from scene (a) with `lightfield capture` (thesis §3.7 grid). The capture parameters are passed to the
+# from scene (a) and the still life with `lightfield capture` (thesis §3.7 grid). The capture parameters are passed to the
 # generator too, so the gallery's window is exactly as large as the captured grid.
 add_subdirectory(Generator)
 set(LF_SCENE_DIR ${LF_CONTENT_DIR}/scenes)
@@ -35,13 +35,19 @@ set(LF_CAPTURE_DISTANCE 8)
 set(LF_CAPTURE_OVERLAP 0.995)
 set(LF_CAPTURE_YFOV 0.7) # the capture camera's yfov in depth_study.glb
 set(LF_CAPTURE_DIR ${LF_SCENE_DIR}/depth_study_capture)
+# The display box's asset: still_life.glb from 1.3 m with a wider baseline (overlap 0.9), its box 1.8 m deep.
+set(LF_BOX_DISTANCE 1.3)
+set(LF_BOX_OVERLAP 0.9)
+set(LF_BOX_DEPTH 1.8)
+set(LF_BOX_CAPTURE_DIR ${LF_SCENE_DIR}/still_life_capture)
 add_custom_command(
-    OUTPUT ${LF_SCENE_DIR}/depth_study.glb ${LF_SCENE_DIR}/gallery.gltf
+    OUTPUT ${LF_SCENE_DIR}/depth_study.glb ${LF_SCENE_DIR}/still_life.glb ${LF_SCENE_DIR}/gallery.gltf
     COMMAND $<TARGET_FILE:lf-scene-content> ${LF_SCENE_DIR}
             --capture-grid ${LF_CAPTURE_GRID} --capture-size ${LF_CAPTURE_SIZE}
             --capture-distance ${LF_CAPTURE_DISTANCE} --capture-overlap ${LF_CAPTURE_OVERLAP}
             --yfov ${LF_CAPTURE_YFOV}
-            --window-asset depth_study_capture/lightfield --box-asset depth_study_capture/lightfield
+            --window-asset depth_study_capture/lightfield --box-asset still_life_capture/lightfield
+            --box-distance ${LF_BOX_DISTANCE} --box-overlap ${LF_BOX_OVERLAP} --box-depth ${LF_BOX_DEPTH}
     DEPENDS lf-scene-content
     COMMENT "Generating the glTF scenes depth_study.glb and gallery.gltf"
     VERBATIM)
@@ -57,4 +63,13 @@ add_custom_command(
     DEPENDS lightfield ${LF_SCENE_DIR}/depth_study.glb
     COMMENT "Capturing depth_study.glb as a ${LF_CAPTURE_GRID}x${LF_CAPTURE_GRID} light field"
     VERBATIM)
-add_custom_target(lf_scene_content ALL DEPENDS ${LF_SCENE_DIR}/gallery.gltf ${LF_CAPTURE_DIR}/capture.json)
+add_custom_command(
+    OUTPUT ${LF_BOX_CAPTURE_DIR}/capture.json
+    COMMAND $<TARGET_FILE:lightfield> capture ${LF_SCENE_DIR}/still_life.glb --out ${LF_BOX_CAPTURE_DIR}
+            --grid ${LF_CAPTURE_GRID}x${LF_CAPTURE_GRID} --size ${LF_CAPTURE_SIZE}x${LF_CAPTURE_SIZE}
+            --distance ${LF_BOX_DISTANCE} --overlap ${LF_BOX_OVERLAP}
+    DEPENDS lightfield ${LF_SCENE_DIR}/still_life.glb
+    COMMENT "Capturing still_life.glb as a ${LF_CAPTURE_GRID}x${LF_CAPTURE_GRID} light field"
+    VERBATIM)
+add_custom_target(lf_scene_content ALL
+    DEPENDS ${LF_SCENE_DIR}/gallery.gltf ${LF_CAPTURE_DIR}/capture.json ${LF_BOX_CAPTURE_DIR}/capture.json)

@@ -1,6 +1,7 @@
 // lf-scene-content: writes the project's own glTF scenes at build time (Content/README.md).
 //   lf-scene-content OUT --capture-grid S --capture-size W --capture-distance D --capture-overlap F
-//                        --yfov A --window-asset PATH --box-asset PATH
+//                        --yfov A --window-asset PATH --box-asset PATH --box-distance D --box-overlap F
+//                        --box-depth Z
 // The capture parameters are the ones the build passes to `lightfield capture`, so the gallery's window is
 // exactly as large as the captured grid (thesis §3.7 spacing, Scene/CaptureGrid.hpp).
 #include "Core/Error.hpp"
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
     try {
         if (argc < 2)
             lf::fail("usage: lf-scene-content OUT --capture-grid S --capture-size W --capture-distance D "
-                     "--capture-overlap F --yfov A --window-asset PATH --box-asset PATH");
+                     "--capture-overlap F --yfov A --window-asset PATH --box-asset PATH --box-distance D "
+                     "--box-overlap F --box-depth Z");
         const std::filesystem::path out = argv[1];
         const auto options = parseOptions(argc, argv);
         const int grid = std::stoi(require(options, "capture-grid"));
@@ -54,14 +56,24 @@ int main(int argc, char** argv) {
         const glm::vec2 extent(float(spacing.horizontal * (grid - 1)), float(spacing.vertical * (grid - 1)));
 
         lf::content::depthStudyScene().write(out / "depth_study.glb", lf::scene::GltfLayout::Binary);
+        lf::content::stillLifeScene().write(out / "still_life.glb", lf::scene::GltfLayout::Binary);
         lf::content::GalleryAssets assets;
         assets.windowAsset = require(options, "window-asset");
         assets.windowSize = extent;
         assets.windowScale = 1.4f / extent.x;
         assets.boxAsset = require(options, "box-asset");
-        assets.boxSize = extent;
-        assets.boxDepth = 3.0f;
-        assets.boxScale = 0.55f / extent.x;
+        // The still life is captured with the same grid size at box-distance with box-overlap: a wider
+        // baseline, so the box's face is about as large as the objects behind it.
+        const double boxDistance = std::stod(require(options, "box-distance"));
+        const double boxOverlapFraction = std::stod(require(options, "box-overlap"));
+        const double boxOverlap =
+            lf::scene::overlapFromFraction(boxOverlapFraction, fovX, size, size, boxDistance);
+        const lf::scene::GridSpacing boxSpacing =
+            lf::scene::optimalGridSpacing(fovX, size, size, boxDistance, boxOverlap);
+        assets.boxSize =
+            glm::vec2(float(boxSpacing.horizontal * (grid - 1)), float(boxSpacing.vertical * (grid - 1)));
+        assets.boxDepth = float(std::stod(require(options, "box-depth")));
+        assets.boxScale = 0.5f / assets.boxSize.x;
         lf::content::galleryScene(assets).write(out / "gallery.gltf", lf::scene::GltfLayout::External);
         std::printf("lf-scene-content: wrote %s/depth_study.glb and gallery.gltf (window %.3g x %.3g m)\n",
                     out.string().c_str(), double(extent.x * assets.windowScale),

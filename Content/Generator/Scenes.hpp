@@ -13,6 +13,10 @@ namespace lf::content {
 // node "capture_camera" the build captures from.
 scene::GltfBuilder depthStudyScene();
 
+// (a') "still_life": a small table top 0.9-1.7 m from its camera "capture_camera", for the gallery's
+// display box: a copper ball, a glazed vase, a printed book, a tiled backdrop.
+scene::GltfBuilder stillLifeScene();
+
 // Where the captured light field sits in the gallery and how big its window is.
 struct GalleryAssets {
     std::string windowAsset;  // path relative to the gallery file
