@@ -131,7 +131,7 @@ TEST_CASE("lightfield: --help for the tool and every subcommand exits 0", "[tool
     const auto tool = test::runTool({"--help"}, root);
     CHECK(tool.status == 0);
     CHECK_THAT(tool.out, Contains("usage: lightfield"));
-    for (const std::string command : {"render", "eval", "synth", "info"}) {
+    for (const std::string command : {"render", "eval", "synth", "info", "capture"}) {
         INFO(command);
         const auto run = test::runTool({command, "--help"}, root);
         CHECK(run.status == 0);
