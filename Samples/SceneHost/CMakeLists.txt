@@ -11,6 +11,7 @@ add_library(lf_scene_host STATIC
     LightFieldPass.hpp
     PlacementOnlyPass.cpp
     SceneHost.hpp SceneHost.cpp
+    CaptureEvaluation.hpp CaptureEvaluation.cpp
 )
 target_include_directories(lf_scene_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lf_scene_host PUBLIC lf_scene lf_tools_cli PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
@@ -19,4 +20,7 @@ lf_set_warnings(lf_scene_host)
 add_executable(lightfield-scene Main.cpp)
 target_link_libraries(lightfield-scene PRIVATE lf_scene_host)
 lf_set_warnings(lightfield-scene)
-install(TARGETS lightfield-scene RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(lightfield-scene-eval EvaluateMain.cpp)
+target_link_libraries(lightfield-scene-eval PRIVATE lf_scene_host nlohmann_json::nlohmann_json)
+lf_set_warnings(lightfield-scene-eval)
+install(TARGETS lightfield-scene lightfield-scene-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,15 @@ public:
     virtual std::string description() const = 0;
 };
 
+struct PassOptions {
+    // Draw every light field at this one disparity (the fixed-focus blend the per-pixel focus is compared
+    // with) instead of its placement's focus mode.
+    std::optional<float> fixedFocus;
+};
+
 // Loads every asset the scene places and prepares their instances. Errors name the glTF file and the
 // placement's field ("gallery.gltf: nodes[12].extensions.LF_light_field.asset: ...").
-std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context& context, const scene::Scene& scene);
+std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context& context, const scene::Scene& scene,
+                                                     const PassOptions& options = {});
 
 } // namespace lf::host

@@ -23,7 +23,8 @@ private:
 
 } // namespace
 
-std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context&, const scene::Scene& scene) {
+std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context&, const scene::Scene& scene,
+                                                     const PassOptions&) {
     for (const scene::LightFieldPlacement& placement : scene.lightFields)
         loadPlacedLightField(scene, placement);
     return std::make_unique<PlacementOnlyPass>(scene.lightFields.size());

@@ -138,12 +138,13 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
         fail("capture: no view of the grid sees any geometry");
     report.nearestDepth = nearest;
     report.farthestDepth = farthest;
-    // d(z) = sx fx / z - d0 (DESIGN §2): the nearest surface has the largest disparity; background seen
-    // through the scene is infinitely far (d = 0).
+    // d(z) = sx fx / z - d0 (DESIGN §2): the nearest surface has the largest disparity, the farthest the
+    // smallest. Background seen past all geometry (sky) is uniform, so the farthest geometry's disparity
+    // serves it too, and the range stays finite in depth (a renderer that turns d into depth needs d > 0).
     const double fx = grid.focalLengthX();
     FocusRange range;
     range.max = float(grid.spacingX * fx / nearest);
-    range.min = report.backgroundVisible ? 0.0f : float(grid.spacingX * fx / farthest);
+    range.min = float(grid.spacingX * fx / farthest);
     grid.focusRange = range;
     lightField.grid = grid;
 

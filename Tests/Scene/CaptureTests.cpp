@@ -136,16 +136,20 @@ TEST_CASE("a captured light field matches direct renders and its metadata", "[sc
     REQUIRE(matched > tried * 9 / 10); // the rest are occlusion boundaries
     REQUIRE(maxDisparity > 1.0);
     // The focus range spans the disparities of the nearest surface of any view and the background (0).
-    float nearest = 1e30f;
+    float nearest = 1e30f, farthest = 0.0f;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
             for (float z :
                  readPfm(folder / "out" / "depth" / (std::to_string(r) + "_" + std::to_string(c) + ".pfm"))
                      .data)
-                if (z > 0.0f)
+                if (z > 0.0f) {
                     nearest = std::min(nearest, z);
+                    farthest = std::max(farthest, z);
+                }
     REQUIRE(double(lightField.grid.focusRange->max) == Approx(lightField.grid.spacingX * fx / nearest));
-    REQUIRE(lightField.grid.focusRange->min == 0.0f); // the sky is visible
+    // The farthest geometry bounds the range, although the sky is visible: the range stays finite in depth.
+    REQUIRE(report.backgroundVisible);
+    REQUIRE(double(lightField.grid.focusRange->min) == Approx(lightField.grid.spacingX * fx / farthest));
 
     // capture.json records the ground-truth poses.
     std::ifstream stream(folder / "out" / "capture.json");
