@@ -19,14 +19,20 @@ int placeMesh(GltfBuilder& builder, const std::string& name, const MeshData& mes
     return index;
 }
 
+int texturedMaterial(GltfBuilder& builder, const std::string& name, ImageRGBA8 image, float roughness,
+                     glm::vec4 tint) {
+    MaterialDesc material;
+    material.name = name;
+    material.baseColor = tint;
+    material.baseColorTexture = builder.addTexture(builder.addImage(std::move(image), name));
+    material.roughness = roughness;
+    return builder.addMaterial(material);
+}
+
 GltfBuilder depthStudyScene() {
     GltfBuilder b;
     auto textured = [&](const std::string& name, ImageRGBA8 image, float roughness = 0.9f) {
-        MaterialDesc material;
-        material.name = name;
-        material.baseColorTexture = b.addTexture(b.addImage(std::move(image), name));
-        material.roughness = roughness;
-        return b.addMaterial(material);
+        return texturedMaterial(b, name, std::move(image), roughness);
     };
     const int ground = textured("ground", plankTexture(512, glm::vec3(0.55f, 0.4f, 0.28f), 3));
     const int bricks =

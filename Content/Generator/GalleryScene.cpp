@@ -79,14 +79,8 @@ void addWalkCamera(GltfBuilder& b, glm::vec3 windowCentre, glm::vec3 boxCentre) 
 
 GltfBuilder galleryScene(const GalleryAssets& assets) {
     GltfBuilder b;
-    auto textured = [&](const std::string& name, ImageRGBA8 image, float roughness,
-                        glm::vec4 tint = glm::vec4(1)) {
-        MaterialDesc material;
-        material.name = name;
-        material.baseColor = tint;
-        material.baseColorTexture = b.addTexture(b.addImage(std::move(image), name));
-        material.roughness = roughness;
-        return b.addMaterial(material);
+    auto textured = [&](const std::string& name, ImageRGBA8 image, float roughness) {
+        return texturedMaterial(b, name, std::move(image), roughness);
     };
     const int floor = textured("floor", plankTexture(512, glm::vec3(0.5f, 0.34f, 0.2f), 21), 0.5f);
     const int plaster = textured(

@@ -32,6 +32,10 @@ struct GalleryAssets {
 // placements, and an animated camera "walk" past the window and around the box.
 scene::GltfBuilder galleryScene(const GalleryAssets& assets);
 
+// A metallic-roughness material (metallic 0) textured with `image`, tinted by `tint`.
+int texturedMaterial(scene::GltfBuilder& builder, const std::string& name, ImageRGBA8 image, float roughness,
+                     glm::vec4 tint = glm::vec4(1.0f));
+
 // Places `mesh` with `material` as a root node.
 int placeMesh(scene::GltfBuilder& builder, const std::string& name, const scene::MeshData& mesh, int material,
               glm::vec3 translation, glm::quat rotation = glm::quat(1, 0, 0, 0));

@@ -10,11 +10,7 @@ using namespace scene;
 GltfBuilder stillLifeScene() {
     GltfBuilder b;
     auto textured = [&](const std::string& name, ImageRGBA8 image, float roughness) {
-        MaterialDesc material;
-        material.name = name;
-        material.baseColorTexture = b.addTexture(b.addImage(std::move(image), name));
-        material.roughness = roughness;
-        return b.addMaterial(material);
+        return texturedMaterial(b, name, std::move(image), roughness);
     };
     const int cloth = textured(
         "cloth", noiseTexture(256, glm::vec3(0.25f, 0.12f, 0.1f), glm::vec3(0.55f, 0.25f, 0.2f), 4, 41),

@@ -26,19 +26,6 @@ double since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-int cameraNodeOf(const scene::Scene& scene, const std::optional<std::string>& name) {
-    if (!name) {
-        const int node = scene.firstCameraNode();
-        if (node < 0)
-            fail(scene.source.string(), ": the scene has no camera node; give --camera-path");
-        return node;
-    }
-    for (std::size_t i = 0; i < scene.nodes.size(); ++i)
-        if (scene.nodes[i].name == *name && scene.nodes[i].camera >= 0)
-            return int(i);
-    fail(scene.source.string(), ": no node named '", *name, "' carries a camera");
-}
-
 // The animation to play: the one given, else the first that moves the camera node, else the first.
 int animationOf(const scene::Scene& scene, const std::optional<int>& given, int cameraNode) {
     if (given) {
@@ -60,7 +47,7 @@ HostResult runHost(const HostSettings& settings) {
     if (settings.frames < 1)
         fail("--frames must be at least 1");
     const scene::Scene scene = scene::loadGltf(settings.scene);
-    const int cameraNode = settings.cameraPath ? -1 : cameraNodeOf(scene, settings.cameraNode);
+    const int cameraNode = settings.cameraPath ? -1 : scene::findCameraNode(scene, settings.cameraNode);
     const int animation = animationOf(scene, settings.animation, cameraNode);
     const CameraPath path = settings.cameraPath ? jsonCameraPath(*settings.cameraPath)
                                                 : gltfCameraPath(scene, cameraNode, animation);

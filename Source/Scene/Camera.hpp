@@ -5,6 +5,8 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace lf::scene {
@@ -22,6 +24,9 @@ struct Camera {
 
 // A camera looking from `eye` at `target` with +Y up.
 Camera lookAt(const glm::vec3& eye, const glm::vec3& target, float yfov);
+
+// The camera node named `name` (default: the first camera node); throws naming the scene file.
+int findCameraNode(const Scene& scene, const std::optional<std::string>& name);
 
 // The camera of `node` (which must carry one) at the world matrices `world`; scale is removed.
 Camera cameraOfNode(const Scene& scene, int node, const std::vector<glm::mat4>& world);

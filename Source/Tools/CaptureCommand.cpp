@@ -59,19 +59,6 @@ std::vector<float> parseNumbers(const std::string& option, const std::string& te
     return values;
 }
 
-int findCameraNode(const scene::Scene& scene, const std::optional<std::string>& name) {
-    if (!name) {
-        const int node = scene.firstCameraNode();
-        if (node < 0)
-            fail(scene.source.string(), ": the scene has no camera node; add one or give --camera");
-        return node;
-    }
-    for (std::size_t i = 0; i < scene.nodes.size(); ++i)
-        if (scene.nodes[i].name == *name && scene.nodes[i].camera >= 0)
-            return int(i);
-    fail(scene.source.string(), ": no node named '", *name, "' carries a camera");
-}
-
 } // namespace
 
 int runCapture(std::span<const std::string> arguments) {
@@ -126,7 +113,7 @@ int runCapture(std::span<const std::string> arguments) {
     if (settings.animation >= int(scene.animations.size()))
         throw UsageError("--animation " + std::to_string(settings.animation) + ": the scene has " +
                          std::to_string(scene.animations.size()) + " animations");
-    const int cameraNode = findCameraNode(scene, parsed.value("camera"));
+    const int cameraNode = scene::findCameraNode(scene, parsed.value("camera"));
     settings.reference = scene::cameraOfNode(
         scene, cameraNode, scene::worldTransformsAt(scene, settings.animation, settings.time));
 
