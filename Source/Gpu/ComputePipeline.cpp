@@ -3,41 +3,11 @@
 #include "Core/Error.hpp"
 #include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
+#include "Gpu/ShaderModule.hpp"
 
 #include <utility>
 
 namespace lf::gpu {
-
-namespace {
-
-constexpr std::uint32_t kSpirvMagic = 0x07230203u;
-
-// The shader module is only needed while the pipeline is created.
-class ShaderModule {
-public:
-    ShaderModule(const Context& context, std::span<const std::uint32_t> spirv, const std::string& name)
-        : context_(context) {
-        if (spirv.size() < 5 || spirv[0] != kSpirvMagic)
-            fail("ComputePipeline '", name, "': the code is not SPIR-V (", spirv.size(), " words",
-                 spirv.empty() ? "" : ", wrong magic number", ")");
-        VkShaderModuleCreateInfo info{};
-        info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-        info.codeSize = spirv.size_bytes();
-        info.pCode = spirv.data();
-        check(context.vk().vkCreateShaderModule(context.device(), &info, nullptr, &module_),
-              concat("vkCreateShaderModule (", name, ")"));
-    }
-    ~ShaderModule() { context_.vk().vkDestroyShaderModule(context_.device(), module_, nullptr); }
-    ShaderModule(const ShaderModule&) = delete;
-    ShaderModule& operator=(const ShaderModule&) = delete;
-    VkShaderModule handle() const { return module_; }
-
-private:
-    const Context& context_;
-    VkShaderModule module_ = VK_NULL_HANDLE;
-};
-
-} // namespace
 
 ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDesc& desc)
     : context_(&context), pushConstantSize_(desc.pushConstantSize), name_(desc.name) {
@@ -47,25 +17,8 @@ ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDe
     const DeviceFunctions& vk = context.vk();
     const VkDevice device = context.device();
     try {
-        std::vector<VkDescriptorSetLayoutBinding> bindings;
-        for (const BindingDesc& binding : desc.bindings)
-            bindings.push_back(
-                {binding.binding, binding.type, binding.count, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-        VkDescriptorSetLayoutCreateInfo setInfo{};
-        setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-        setInfo.bindingCount = static_cast<std::uint32_t>(bindings.size());
-        setInfo.pBindings = bindings.data();
-        check(vk.vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_),
-              "vkCreateDescriptorSetLayout");
-
-        const VkPushConstantRange pushRange{VK_SHADER_STAGE_COMPUTE_BIT, 0, desc.pushConstantSize};
-        VkPipelineLayoutCreateInfo layoutInfo{};
-        layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-        layoutInfo.setLayoutCount = 1;
-        layoutInfo.pSetLayouts = &setLayout_;
-        layoutInfo.pushConstantRangeCount = desc.pushConstantSize > 0 ? 1 : 0;
-        layoutInfo.pPushConstantRanges = &pushRange;
-        check(vk.vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
+        createPipelineLayout(context, desc.bindings, VK_SHADER_STAGE_COMPUTE_BIT, desc.pushConstantSize,
+                             setLayout_, layout_);
 
         std::vector<VkSpecializationMapEntry> entries;
         std::vector<std::uint32_t> values;
@@ -80,7 +33,7 @@ ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDe
         specialization.dataSize = values.size() * sizeof(std::uint32_t);
         specialization.pData = values.data();
 
-        const ShaderModule module(context, desc.spirv, desc.name);
+        const ShaderModule module(context, desc.spirv, concat("ComputePipeline '", desc.name, "'"));
         VkComputePipelineCreateInfo pipelineInfo{};
         pipelineInfo.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
         pipelineInfo.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;

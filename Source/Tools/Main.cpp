@@ -24,6 +24,7 @@ constexpr const char* kUsage =
     "  info DATASET                          print a light field folder's grid and metadata\n"
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
     "  capture SCENE.gltf --out DIR          render a glTF scene as a light field (thesis 3.7 grid)\n"
+    "  node-bench [--dataset DIR]            the render node's focus modes: time, fetches, memory\n"
     "\n"
     "Run 'lightfield <command> --help' for a command's options. Exit status: 0 success,\n"
     "1 error, 2 bad usage.\n";
@@ -74,8 +75,11 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "capture") {
         return lf::tools::runCapture(rest);
     }
+    if (command == "node-bench") {
+        return lf::tools::runNodeBench(rest);
+    }
     throw lf::tools::UsageError("unknown command '" + command +
-                                "' (commands: render, eval, synth, info, compare, capture)");
+                                "' (commands: render, eval, synth, info, compare, capture, node-bench)");
 }
 
 } // namespace

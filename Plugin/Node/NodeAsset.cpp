@@ -1,0 +1,122 @@
+#include "Node/NodeAsset.hpp"
+
+#include "Core/Error.hpp"
+#include "Gpu/Transfer.hpp"
+#include "Gpu/UploadRing.hpp"
+#include "Node/CellFocusMaps.hpp"
+#include "Node/SampledArray.hpp"
+#include "Render/GpuRenderer.hpp"
+
+namespace lf::node {
+
+namespace {
+
+constexpr VkPipelineStageFlags kShaders =
+    VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
+
+LightField gatherViews(AssetSource& source) {
+    LightField lightField;
+    lightField.grid = source.grid();
+    for (int r = 0; r < lightField.grid.rows; ++r)
+        for (int c = 0; c < lightField.grid.columns; ++c)
+            lightField.views.push_back(source.view(c, r));
+    return lightField;
+}
+
+void uploadFloatLayers(gpu::Context& context, gpu::Image& image, const std::vector<ImageF>& layers) {
+    const VkDeviceSize bytes = VkDeviceSize(image.width()) * image.height() * sizeof(float);
+    gpu::UploadRing ring(context, bytes * layers.size() + 256, "lf::node cell-map staging");
+    context.submitAndWait([&](VkCommandBuffer cmd) {
+        for (std::size_t i = 0; i < layers.size(); ++i) {
+            const gpu::UploadAllocation staged = ring.upload(std::as_bytes(std::span(layers[i].data)));
+            gpu::recordImageUpload(cmd, staged.buffer, staged.offset, image, std::uint32_t(i));
+        }
+        image.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
+    });
+}
+
+} // namespace
+
+NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourcePointer,
+                     const AssetOptions& options) {
+    if (!sourcePointer)
+        fail("NodeAsset: no asset source");
+    AssetSource& source = *sourcePointer;
+    name_ = source.name();
+    grid_ = source.grid();
+    validateNodeGrid(grid_, name_);
+    if (options.residentViews < 0)
+        fail(name_, ": residentViews must be >= 0 (0 = every view), got ", options.residentViews);
+    const bool streamed = options.residentViews > 0 && options.residentViews < grid_.viewCount();
+    // The whole grid is read up front only when it is needed: uploading every view, the automatic range,
+    // or cell maps computed in memory.
+    std::optional<CellFocusMaps> maps = source.cellFocusMaps();
+    const bool needsAll =
+        !streamed || (!options.range && !grid_.focusRange) || (options.computeCellMaps && !maps);
+    const LightField lightField = needsAll ? gatherViews(source) : LightField{grid_, {}};
+    if (std::uint32_t(grid_.viewCount()) > context.limits().maxImageArrayLayers)
+        fail(name_, ": ", grid_.viewCount(), " views exceed the device's ",
+             context.limits().maxImageArrayLayers, " array layers");
+
+    std::optional<GpuRenderer> renderer; // only for what the source does not provide
+    if (options.range) {
+        range_ = *options.range;
+    } else if (grid_.focusRange) {
+        range_ = *grid_.focusRange;
+    } else {
+        renderer.emplace(context, lightField);
+        range_ = renderer->automaticRange();
+    }
+    if (!(range_.max > range_.min))
+        fail(name_, ": focus range [", range_.min, ", ", range_.max, "] is empty");
+    if (range_.min + grid_.d0 <= 0.0)
+        fail(name_, ": focus range minimum ", range_.min, " with d0 = ", grid_.d0,
+             " is at or beyond infinity (the node needs d + d0 > 0 to place points at a depth)");
+
+    residency_ = ViewResidency(
+        context, grid_.width, grid_.height, grid_.viewCount(),
+        streamed ? options.residentViews : grid_.viewCount(),
+        [&](int v) { return lightField.views[std::size_t(v)]; }, name_);
+    if (streamed)
+        source_ = std::move(sourcePointer);
+
+    if (!maps && options.computeCellMaps) {
+        if (!renderer)
+            renderer.emplace(context, lightField);
+        FocusSettings settings = options.cellMapSettings;
+        settings.range = range_;
+        maps = computeCellFocusMaps(*renderer, grid_, settings);
+    }
+    if (maps) {
+        validateCellFocusMaps(*maps, grid_, name_);
+        cellMaps_ = makeSampledArray(context, maps->width, maps->height, int(maps->maps.size()),
+                                     VK_FORMAT_R32_SFLOAT, name_ + " cell focus maps");
+        uploadFloatLayers(context, cellMaps_, maps->maps);
+        hasCellMaps_ = true;
+    } else {
+        cellMaps_ = makeSampledArray(context, 1, 1, 1, VK_FORMAT_R32_SFLOAT, name_ + " no cell focus maps");
+        uploadFloatLayers(context, cellMaps_, {ImageF(1, 1, 1, 0.5f * (range_.min + range_.max))});
+    }
+}
+
+void NodeAsset::require(VkCommandBuffer cmd, std::span<const int> views) {
+    residency_.require(cmd, views,
+                       [this](int v) { return source_->view(v % grid_.columns, v / grid_.columns); });
+}
+
+void NodeAsset::prefetch(std::span<const int> views) {
+    if (source_)
+        source_->prefetch(views);
+}
+
+AssetMemory NodeAsset::memory() const {
+    AssetMemory memory;
+    memory.viewCount = grid_.viewCount();
+    const gpu::Image& views = residency_.image();
+    memory.viewsResident = residency_.stats().resident;
+    memory.views = std::uint64_t(views.width()) * views.height() * views.layers() * 4;
+    memory.cellMaps = std::uint64_t(cellMaps_.width()) * cellMaps_.height() * cellMaps_.layers() * 4;
+    return memory;
+}
+
+} // namespace lf::node
