@@ -14,11 +14,21 @@ add_library(lf_tools_cli STATIC
     EvalCommand.cpp
     SynthCommand.cpp
     InfoCommand.cpp
+    GridReport.hpp GridReport.cpp
     CompareCommand.cpp
     CaptureCommand.cpp
     NodeBenchCommand.cpp
+    CookCommand.cpp
+    ExtractCommand.cpp
+    LfaInfo.hpp LfaInfo.cpp
+    LfaPlayback.hpp LfaPlayback.cpp
+    BenchCommand.cpp
+    BenchDecode.hpp BenchDecode.cpp
+    BenchDecodeReport.hpp BenchDecodeReport.cpp
+    BenchDecodeCommand.cpp
 )
-target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_scene lf_runner PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_scene lf_runner lf_codec lf_cook lf_view_cache
+                                    PRIVATE nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);
 # a build without it still works, and `--backend gpu` reports that this build has no GPU renderer.
 get_target_property(lf_render_sources lf_render SOURCES)
