@@ -55,20 +55,21 @@ add_custom_command(
             --capture-grid ${LF_CAPTURE_GRID} --capture-size ${LF_CAPTURE_SIZE}
             --capture-distance ${LF_CAPTURE_DISTANCE} --capture-overlap ${LF_CAPTURE_OVERLAP}
             --yfov ${LF_CAPTURE_YFOV}
-            --window-asset depth_study_capture/lightfield --box-asset still_life_capture/lightfield
+            --window-asset depth_study.lfa --box-asset still_life_capture/lightfield
             --box-distance ${LF_BOX_DISTANCE} --box-overlap ${LF_BOX_OVERLAP} --box-depth ${LF_BOX_DEPTH}
     DEPENDS lf-scene-content
     COMMENT "Generating the glTF scenes depth_study.glb and gallery.gltf"
     VERBATIM)
 # Ground truth for the end-to-end check (docs/capture.md): three off-grid positions on the plane and three
-# poses off it (X,Y,Z metres in the grid frame, +Z towards the viewer; yaw, pitch degrees).
+# poses off it (X,Y,Z metres in the grid frame, +Z towards the viewer; yaw, pitch degrees). The off-plane
+# poses stay behind the window (z > 0) and see the scene through the grid's 0.175 m extent.
 add_custom_command(
     OUTPUT ${LF_CAPTURE_DIR}/capture.json
     COMMAND $<TARGET_FILE:lightfield> capture ${LF_SCENE_DIR}/depth_study.glb --out ${LF_CAPTURE_DIR}
             --grid ${LF_CAPTURE_GRID}x${LF_CAPTURE_GRID} --size ${LF_CAPTURE_SIZE}x${LF_CAPTURE_SIZE}
             --distance ${LF_CAPTURE_DISTANCE} --overlap ${LF_CAPTURE_OVERLAP} --supersample 3
             --on-plane 2.5,3.5 --on-plane 1.25,4.75 --on-plane 4.6,1.3
-            --off-plane 0,0,0.4 --off-plane 0.05,-0.03,0.8,3,0 --off-plane -0.06,0.04,0.25,-4,2
+            --off-plane 0,0,0.2 --off-plane 0.01,-0.01,0.15,1.5,0 --off-plane -0.012,0.01,0.1,-1,0.5
     DEPENDS lightfield ${LF_SCENE_DIR}/depth_study.glb
     COMMENT "Capturing depth_study.glb as a ${LF_CAPTURE_GRID}x${LF_CAPTURE_GRID} light field"
     VERBATIM)
@@ -82,3 +83,11 @@ add_custom_command(
     VERBATIM)
 add_custom_target(lf_scene_content ALL
     DEPENDS ${LF_SCENE_DIR}/gallery.gltf ${LF_CAPTURE_DIR}/capture.json ${LF_BOX_CAPTURE_DIR}/capture.json)
+# The example of cooking in a build pipeline: the captured depth_study light field becomes the .lfa the
+# gallery's window shows (VP9, single I-frame, CRF 20, 4:4:4: 142 KiB; the default quality costs 3 dB). The display box shows the still life's folder directly.
+lightfield_cook(TARGET lf_content_depth_study_lfa ALL
+                INPUT ${LF_CAPTURE_DIR}/lightfield OUTPUT ${LF_SCENE_DIR}/depth_study.lfa
+                CODEC vp9 SCHEME single-i CRF 20 OPTIONS --chroma 444
+                DEPENDS ${LF_CAPTURE_DIR}/capture.json)
+install(FILES ${LF_SCENE_DIR}/depth_study.lfa ${LF_SCENE_DIR}/depth_study.glb ${LF_SCENE_DIR}/still_life.glb
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/lightfield/Content/scenes)

@@ -15,7 +15,8 @@ constexpr float kRoomWidth = 8.0f;  // x in [-4, 4]
 constexpr float kRoomHeight = 3.0f; // y in [0, 3]
 constexpr float kRoomDepth = 10.0f; // z in [-10, 0]
 const glm::vec3 kWindowCentre(-1.5f, 1.55f, -kRoomDepth);
-const glm::vec3 kPedestal(1.6f, 0.5f, -6.0f);
+const glm::vec3 kPedestal(1.6f, 0.25f, -5.9f); // a low, long plinth under the display box
+const glm::vec3 kBoxFace(1.6f, 1.45f, -5.2f);  // centre of the box's window
 
 glm::quat facing(glm::vec3 normal) {
     // quad() faces +Z; rotate it to face `normal` (a unit axis).
@@ -38,7 +39,7 @@ glm::vec4 lookRotation(glm::vec3 eye, glm::vec3 target) {
     return {q.x, q.y, q.z, q.w};
 }
 
-void addWalkCamera(GltfBuilder& b, glm::vec3 windowCentre, glm::vec3 boxCentre) {
+void addWalkCamera(GltfBuilder& b, glm::vec3 windowCentre, glm::vec3 boxFace) {
     NodeDesc camera;
     camera.name = "walk_camera";
     camera.camera = b.addCamera(0.9f, 0.05f, 200.0f);
@@ -54,10 +55,14 @@ void addWalkCamera(GltfBuilder& b, glm::vec3 windowCentre, glm::vec3 boxCentre) 
     std::vector<Key> keys{{0.0f, {-2.8f, 1.6f, -3.0f}, windowCentre},
                           {1.0f, {-1.6f, 1.6f, -4.6f}, windowCentre},
                           {2.0f, {-0.2f, 1.6f, -5.2f}, windowCentre + glm::vec3(0.6f, 0.0f, 0.0f)}};
+    // Around the display box, within the angles its light field saw: the still life's camera looked down
+    // by the box's pitch, so the orbit looks down at the box's window along its normal, +-25 degrees.
     for (int i = 0; i <= 4; ++i) {
-        const float angle = glm::radians(-50.0f + 25.0f * float(i));
-        const glm::vec3 eye = boxCentre + glm::vec3(1.9f * std::sin(angle), 0.45f, 1.9f * std::cos(angle));
-        keys.push_back({2.6f + 0.35f * float(i), eye, boxCentre});
+        const float angle = glm::radians(-25.0f + 12.5f * float(i));
+        const glm::vec3 normal(std::sin(angle), std::sin(-kStillLifePitch),
+                               std::cos(angle) * std::cos(kStillLifePitch));
+        keys.push_back({2.6f + 0.35f * float(i), boxFace + 1.7f * glm::normalize(normal),
+                        boxFace + glm::vec3(0, -0.3f, -0.5f)});
     }
     std::vector<float> times;
     std::vector<glm::vec4> positions, rotations;
@@ -134,27 +139,30 @@ GltfBuilder galleryScene(const GalleryAssets& assets) {
     b.addRoot(b.addNode(windowNode));
 
     // The display box on a marble pedestal, its window facing the room.
-    placeMesh(b, "pedestal", box({0.8f, 1.0f, 0.8f}), marble, kPedestal);
-    const glm::vec2 boxFace = assets.boxSize * assets.boxScale;
-    const float boxDepth = assets.boxDepth * assets.boxScale;
-    const glm::vec3 boxCentre = kPedestal + glm::vec3(0.0f, 0.5f + boxFace.y / 2, 0.0f);
+    placeMesh(b, "pedestal", box({0.8f, 0.5f, 1.6f}), marble, kPedestal);
+    // The box is placed as its asset was captured: the still life's camera looked down by
+    // assets.boxPitch, so the box is tilted by the same pitch and its table top lies level in the room.
     NodeDesc boxNode;
     boxNode.name = "display_box_light_field";
-    boxNode.translation = boxCentre + glm::vec3(0.0f, 0.0f, boxDepth / 2);
+    boxNode.translation = kBoxFace;
+    boxNode.rotation = glm::angleAxis(assets.boxPitch, glm::vec3(1, 0, 0));
     boxNode.scale = glm::vec3(assets.boxScale);
-    boxNode.extensions = {{kLightFieldExtension,
-                           {{"asset", assets.boxAsset},
-                            {"proxy", "box"},
-                            {"size", {assets.boxSize.x, assets.boxSize.y}},
-                            {"depth", assets.boxDepth},
-                            {"focus", "live"}}}};
+    boxNode.extensions = {
+        {kLightFieldExtension,
+         {{"asset", assets.boxAsset},
+          {"proxy", "box"},
+          {"size", {assets.boxSize.x, assets.boxSize.y}},
+          {"depth", assets.boxDepth},
+          {"focus", "live"},
+          // rays entering through the box's sides meet the plane outside the grid: fade them
+          {"options", {{"edge_fade", 0.5}}}}}};
     b.addRoot(b.addNode(boxNode));
     // A crate in front of the window: the light field must composite behind it by depth.
     placeMesh(b, "crate", box(glm::vec3(0.7f)), crate, {c.x + 0.7f, 0.35f, -d + 1.2f},
               glm::angleAxis(0.3f, glm::vec3(0, 1, 0)));
 
     b.useExtension(kLightFieldExtension);
-    addWalkCamera(b, c, boxCentre);
+    addWalkCamera(b, c, kBoxFace);
     return b;
 }
 

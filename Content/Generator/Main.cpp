@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
             glm::vec2(float(boxSpacing.horizontal * (grid - 1)), float(boxSpacing.vertical * (grid - 1)));
         assets.boxDepth = float(std::stod(require(options, "box-depth")));
         assets.boxScale = 0.5f / assets.boxSize.x;
+        assets.boxPitch = lf::content::kStillLifePitch;
         lf::content::galleryScene(assets).write(out / "gallery.gltf", lf::scene::GltfLayout::External);
         std::printf("lf-scene-content: wrote %s/depth_study.glb and gallery.gltf (window %.3g x %.3g m)\n",
                     out.string().c_str(), double(extent.x * assets.windowScale),

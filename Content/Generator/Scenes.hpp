@@ -16,6 +16,7 @@ scene::GltfBuilder depthStudyScene();
 // (a') "still_life": a small table top 0.9-1.7 m from its camera "capture_camera", for the gallery's
 // display box: a copper ball, a glazed vase, a printed book, a tiled backdrop.
 scene::GltfBuilder stillLifeScene();
+inline constexpr float kStillLifePitch = -0.42f; // its capture camera's pitch about +X, radians
 
 // Where the captured light field sits in the gallery and how big its window is.
 struct GalleryAssets {
@@ -26,6 +27,7 @@ struct GalleryAssets {
     glm::vec2 boxSize{1};
     float boxDepth = 1.0f;
     float boxScale = 1.0f;
+    float boxPitch = 0.0f; // radians: the box asset's capture camera pitch
 };
 
 // (b) "gallery": a room with a window in its back wall and a display box on a pedestal, both LF_light_field

@@ -38,7 +38,7 @@ GltfBuilder stillLifeScene() {
     camera.name = "capture_camera";
     camera.camera = b.addCamera(0.7f, 0.05f, 20.0f);
     camera.translation = glm::vec3(0.0f, 0.6f, 0.0f);
-    camera.rotation = glm::angleAxis(-0.42f, glm::vec3(1, 0, 0));
+    camera.rotation = glm::angleAxis(kStillLifePitch, glm::vec3(1, 0, 0));
     b.addRoot(b.addNode(camera));
     return b;
 }

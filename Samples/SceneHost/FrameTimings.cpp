@@ -30,7 +30,7 @@ Summary summarise(std::vector<double> values) {
 
 } // namespace
 
-FrameTimings::FrameTimings(std::vector<std::string> stages)
+FrameTimings::FrameTimings(std::vector<StageSpec> stages)
     : stages_(std::move(stages)), current_(stages_.size(), 0.0) {}
 
 void FrameTimings::add(std::size_t stage, double milliseconds) {
@@ -53,10 +53,11 @@ std::string FrameTimings::table() const {
         std::vector<double> values;
         for (std::size_t f = 0; f < rows_.size(); ++f) {
             values.push_back(rows_[f][s]);
-            totals[f] += rows_[f][s];
+            if (stages_[s].inFrameTotal)
+                totals[f] += rows_[f][s];
         }
         const Summary summary = summarise(values);
-        std::snprintf(line, sizeof(line), "%-18s %10.2f %10.2f %10.2f %10.2f\n", stages_[s].c_str(),
+        std::snprintf(line, sizeof(line), "%-18s %10.2f %10.2f %10.2f %10.2f\n", stages_[s].name.c_str(),
                       summary.mean, summary.median, summary.p95, summary.max);
         out += line;
     }
@@ -74,11 +75,11 @@ void FrameTimings::writeJson(const std::filesystem::path& file) const {
         for (const auto& row : rows_)
             values.push_back(row[s]);
         const Summary summary = summarise(values);
-        stages[stages_[s]] = {{"mean_ms", summary.mean},
-                              {"median_ms", summary.median},
-                              {"p95_ms", summary.p95},
-                              {"max_ms", summary.max},
-                              {"per_frame_ms", values}};
+        stages[stages_[s].name] = {{"mean_ms", summary.mean},
+                                   {"median_ms", summary.median},
+                                   {"p95_ms", summary.p95},
+                                   {"max_ms", summary.max},
+                                   {"per_frame_ms", values}};
     }
     const std::string text = nlohmann::json{{"frames", rows_.size()}, {"stages", stages}}.dump(2) + "\n";
     writeFileAtomically(file, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));

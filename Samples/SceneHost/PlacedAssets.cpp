@@ -1,7 +1,7 @@
 #include "PlacedAssets.hpp"
 
-#include "Asset/LightFieldLoader.hpp"
 #include "Core/Error.hpp"
+#include "LfaAssetSource.hpp"
 #include "Scene/LightFieldExtension.hpp"
 
 namespace lf::host {
@@ -10,19 +10,16 @@ std::string placementField(const scene::LightFieldPlacement& placement) {
     return "nodes[" + std::to_string(placement.node) + "].extensions." + scene::kLightFieldExtension;
 }
 
-LightField loadPlacedLightField(const scene::Scene& scene, const scene::LightFieldPlacement& placement) {
-    try {
+std::shared_ptr<node::AssetSource> openPlacedAsset(const scene::Scene& scene,
+                                                   const scene::LightFieldPlacement& placement) {
+    return withPlacementContext(scene, placement, [&]() -> std::shared_ptr<node::AssetSource> {
         std::error_code error;
         if (!std::filesystem::exists(placement.asset, error))
             fail("no such file or folder");
-        if (!std::filesystem::is_directory(placement.asset, error))
-            fail("'", placement.asset.extension().string(),
-                 "' files cannot be read by this build (light field folders only)");
-        return loadLightField(placement.asset);
-    } catch (const Error& error) {
-        fail(scene.source.string(), ": ", placementField(placement), ".asset '", placement.asset.string(),
-             "': ", error.what());
-    }
+        if (std::filesystem::is_directory(placement.asset, error))
+            return std::make_shared<node::LightFieldSource>(node::loadFolderSource(placement.asset));
+        return std::make_shared<LfaAssetSource>(placement.asset);
+    });
 }
 
 } // namespace lf::host

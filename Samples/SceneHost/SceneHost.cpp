@@ -75,8 +75,13 @@ HostResult runHost(const HostSettings& settings) {
         result.videoCodec = video->codecName();
     }
 
-    FrameTimings timings({"animate", "opaque (gpu)", "lightfield (gpu)", "submit+wait", "readback",
-                          "png write", "video encode"});
+    FrameTimings timings({{"animate"},
+                          {"opaque (gpu)", false},
+                          {"lightfield (gpu)", false},
+                          {"submit+wait"},
+                          {"readback"},
+                          {"png write"},
+                          {"video encode"}});
     const scene::Lighting lighting;
     tools::ProgressBar bar("rendering");
     for (int frame = 0; frame < settings.frames; ++frame) {

@@ -1,12 +1,16 @@
 // The sample scene host: golden frames of an animated camera on lavapipe, the MP4, and bad input
 // (a corrupt light field asset, a bad camera path) named by file and field.
+#include "Asset/LightFieldLoader.hpp"
 #include "CameraPath.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
 #include "Core/TestFiles.hpp"
 #include "Gpu/GpuTestSupport.hpp"
+#include "Scene/Capture.hpp"
+#include "Scene/GltfLoader.hpp"
 #include "Scene/LightFieldExtension.hpp"
+#include "Scene/SceneAnimation.hpp"
 #include "SceneFixtures.hpp"
 #include "SceneHost.hpp"
 
@@ -110,4 +114,73 @@ TEST_CASE("camera paths read and reject bad fields by name", "[scene][host][erro
     REQUIRE_THROWS_WITH(host::jsonCameraPath(folder / "bad.json"), Contains("keys[0].position"));
     test::writeText(folder / "bad.json", R"({"keys": [], "speed": 3})");
     REQUIRE_THROWS_WITH(host::jsonCameraPath(folder / "bad.json"), Contains("bad.json"));
+}
+
+TEST_CASE("host draws a placed light field through the node, depth-tested (golden)",
+          "[scene][host][golden][node]") {
+    const auto folder = test::freshFolder("scene-host-node");
+    // A small light field of the test scene, captured with the project's own capture.
+    test::testScene().write(folder / "captured.glb", GltfLayout::Binary);
+    const Scene captured = loadGltf(folder / "captured.glb");
+    {
+        gpu::Context context(test::testContextOptions());
+        CaptureSettings capture;
+        capture.columns = capture.rows = 3;
+        capture.width = 48; // square views: equal spacing in both axes (Eq. 3.16-3.18)
+        capture.height = 48;
+        capture.supersample = 1;
+        capture.overlapFraction = 0.95;
+        capture.reference =
+            cameraOfNode(captured, captured.firstCameraNode(), worldTransformsAt(captured, -1, 0.0f));
+        const CaptureReport report = captureLightField(context, captured, capture, folder / "capture");
+        REQUIRE(report.grid.focusRange->min > 0.0f);
+        test::requireNoValidationErrors(context);
+    }
+    const LightField lightField = loadLightField(folder / "capture" / "lightfield");
+    const glm::vec2 extent(float(lightField.grid.spacingX * 2), float(lightField.grid.spacingY * 2));
+
+    // A scene with the window 2 m in front of its camera and a red occluder half covering it, closer.
+    GltfBuilder builder;
+    MaterialDesc red{"red", glm::vec4(0.8f, 0.1f, 0.1f, 1.0f)};
+    test::addMesh(builder, "occluder", box(glm::vec3(0.4f * extent.x, 2.0f * extent.y, 0.01f)),
+                  builder.addMaterial(red), glm::vec3(0.3f * extent.x, 0.0f, -1.0f));
+    NodeDesc window;
+    window.name = "window";
+    window.translation = glm::vec3(0.0f, 0.0f, -2.0f);
+    window.extensions = {
+        {kLightFieldExtension, {{"asset", "capture/lightfield"}, {"size", {extent.x, extent.y}}}}};
+    builder.addRoot(builder.addNode(window));
+    NodeDesc camera;
+    camera.name = "camera";
+    camera.camera = builder.addCamera(2.0f * std::atan(extent.y * 0.75f / 2.0f), 0.05f, 100.0f);
+    builder.addRoot(builder.addNode(camera));
+    builder.useExtension(kLightFieldExtension);
+    builder.write(folder / "placed.gltf", GltfLayout::Embedded);
+
+    host::HostSettings settings;
+    settings.scene = folder / "placed.gltf";
+    settings.out = folder / "out";
+    settings.width = 96;
+    settings.height = 64;
+    settings.frames = 1;
+    settings.stills = {0};
+    settings.noVideo = true;
+    settings.device = test::testContextOptions();
+    const host::HostResult result = host::runHost(settings);
+    REQUIRE(result.validationMessages == 0);
+    REQUIRE_THAT(result.lightFields, Contains("1 drawn by the render-graph node"));
+    requireCloseToGolden(result.stills[0], "host_light_field");
+
+    const ImageRGBA8 frame = loadImage(result.stills[0]);
+    settings.lightFields = false;
+    settings.out = folder / "out-opaque";
+    const ImageRGBA8 opaque = loadImage(host::runHost(settings).stills[0]);
+    // Left of the occluder the window shows the light field (not the background); the occluder, nearer,
+    // stays red in front of it.
+    const std::uint8_t* left = frame.pixel(30, 32);
+    const std::uint8_t* leftOpaque = opaque.pixel(30, 32);
+    REQUIRE(std::abs(int(left[0]) - int(leftOpaque[0])) + std::abs(int(left[2]) - int(leftOpaque[2])) > 30);
+    const std::uint8_t* occluder = frame.pixel(60, 32);
+    REQUIRE(occluder[0] > 120);
+    REQUIRE(occluder[1] < 60);
 }

@@ -1,0 +1,153 @@
+// The light field pass of the sample host, through the render-graph node's public C++ API (Plugin/Node):
+// the node adopts the host's device, one asset per distinct asset file, one instance per LF_light_field
+// placement, and execute() records into the host's frame after the opaque pass.
+#include "Core/Error.hpp"
+#include "Gpu/Context.hpp"
+#include "LightFieldPass.hpp"
+#include "Node/AssetSource.hpp"
+#include "Node/LightFieldNode.hpp"
+#include "PlacedAssets.hpp"
+#include "Scene/SceneAnimation.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <map>
+
+namespace lf::host {
+namespace {
+
+node::ProxyKind proxyOf(scene::ProxyKind kind) {
+    return kind == scene::ProxyKind::Box ? node::ProxyKind::Box : node::ProxyKind::Window;
+}
+
+node::FocusMode focusOf(scene::FocusMode mode) {
+    switch (mode) {
+    case scene::FocusMode::Precomputed:
+        return node::FocusMode::Precomputed;
+    case scene::FocusMode::Hybrid:
+        return node::FocusMode::Hybrid;
+    default:
+        return node::FocusMode::Live;
+    }
+}
+
+float numberOption(const std::string& field, const std::string& text, float min, float max) {
+    try {
+        std::size_t used = 0;
+        const float value = std::stof(text, &used);
+        if (used == text.size() && value >= min && value <= max)
+            return value;
+    } catch (const std::exception&) {
+    }
+    fail(field, ": '", text, "' is not a number in ", min, "..", max);
+}
+
+gpu::HostVulkan hostVulkanOf(const gpu::Context& context) {
+    gpu::HostVulkan host;
+    host.instance = context.instance();
+    host.physicalDevice = context.physicalDevice();
+    host.device = context.device();
+    host.queueFamily = context.queueFamily();
+    host.queue = context.queue();
+    host.getInstanceProcAddr = context.vki().vkGetInstanceProcAddr;
+    host.apiVersion = context.apiVersion();
+    host.enabledFeatures = context.features();
+    host.debugUtils = context.debugUtilsEnabled();
+    return host;
+}
+
+class NodeLightFieldPass final : public LightFieldPass {
+public:
+    NodeLightFieldPass(gpu::Context& context, const scene::Scene& scene, const PassOptions& options)
+        : node_(hostVulkanOf(context)) {
+        node::NodeSettings settings = node_.settings();
+        std::map<std::filesystem::path, std::shared_ptr<node::NodeAsset>> assets;
+        const std::vector<glm::mat4> rest = scene::worldTransformsAt(scene, -1, 0.0f);
+        for (const scene::LightFieldPlacement& placement : scene.lightFields) {
+            const std::string field = scene.source.string() + ": " + placementField(placement);
+            node::InstanceDesc desc;
+            desc.proxy = proxyOf(placement.proxy);
+            desc.focus = options.fixedFocus ? node::FocusMode::Live : focusOf(placement.focus);
+            for (const auto& [key, value] : placement.options) {
+                const std::string optionField = field + ".options." + key;
+                if (key == "map_scale")
+                    desc.mapScale = numberOption(optionField, value, 1.0f, 8.0f);
+                else if (key == "edge_fade")
+                    desc.edges.fadeCells = numberOption(optionField, value, 0.0f, 64.0f);
+                else if (key == "margin")
+                    desc.edges.marginCells = numberOption(optionField, value, 0.0f, 64.0f);
+                else if (key == "view_fade")
+                    desc.edges.viewFadePixels = numberOption(optionField, value, 0.0f, 256.0f);
+                else if (key == "hypotheses")
+                    settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
+                else
+                    fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
+                                      "hypotheses)");
+            }
+            auto& asset = assets[placement.asset];
+            if (!asset || options.fixedFocus) {
+                node::AssetOptions assetOptions;
+                assetOptions.computeCellMaps = desc.focus != node::FocusMode::Live;
+                if (options.fixedFocus) // one disparity: the fixed-focus blend
+                    assetOptions.range = FocusRange{*options.fixedFocus, *options.fixedFocus + 1e-3f};
+                asset = withPlacementContext(scene, placement, [&] {
+                    return node_.createAsset(openPlacedAsset(scene, placement), assetOptions);
+                });
+            }
+            const GridMetadata& grid = asset->grid();
+            // The window is `size` wide: the asset is scaled uniformly so its grid extent fills it.
+            const float extent = float(grid.spacingX * (grid.columns - 1));
+            const float scale = placement.size.x / extent;
+            desc.asset = asset;
+            desc.model = rest[std::size_t(placement.node)] * glm::scale(glm::mat4(1.0f), glm::vec3(scale));
+            desc.boxDepth = placement.proxy == scene::ProxyKind::Box ? placement.depth / scale : 0.0f;
+            instances_.push_back({node_.createInstance(desc), placement.node, scale});
+        }
+        node_.setSettings(settings);
+        node_.compile({scene::kColourFormat, scene::kDepthFormat, node::DepthConvention::Standard});
+        description_ = std::to_string(instances_.size()) + " drawn by the render-graph node (" +
+                       std::to_string(assets.size()) + " assets)";
+    }
+
+    void record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
+                const std::vector<glm::mat4>& world, const FrameInfo& frame) override {
+        for (const Instance& instance : instances_) {
+            node::InstanceDesc desc = node_.instanceDesc(instance.id);
+            const glm::mat4 model =
+                world[std::size_t(instance.node)] * glm::scale(glm::mat4(1.0f), glm::vec3(instance.scale));
+            if (desc.model != model) { // animated placements follow their node
+                desc.model = model;
+                node_.updateInstance(instance.id, desc);
+            }
+        }
+        node::ViewTarget view;
+        view.camera.view = camera.view();
+        view.camera.projection = camera.projection(float(target.width()) / float(target.height()));
+        view.colour = target.colour().view();
+        view.depth = target.depth().view();
+        view.extent = {target.width(), target.height()};
+        node_.execute({cmd, frame.frame, frame.completedFrame, std::span(&view, 1)});
+    }
+
+    std::size_t instanceCount() const override { return instances_.size(); }
+    std::string description() const override { return description_; }
+
+private:
+    struct Instance {
+        node::InstanceId id;
+        int node;
+        float scale;
+    };
+    node::LightFieldNode node_;
+    std::vector<Instance> instances_;
+    std::string description_;
+};
+
+} // namespace
+
+std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context& context, const scene::Scene& scene,
+                                                     const PassOptions& options) {
+    return std::make_unique<NodeLightFieldPass>(context, scene, options);
+}
+
+} // namespace lf::host
