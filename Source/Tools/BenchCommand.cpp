@@ -18,6 +18,7 @@ struct Subcommand {
 
 constexpr Subcommand kSubcommands[] = {
     {"decode", "video schemes: random-view decode time, size, decoded and rendered PSNR", runBenchDecode},
+    {"node", "render node: live/precomputed/hybrid GPU time, fetches per pixel, memory", runNodeBench},
 };
 
 std::string subcommandList() {

@@ -17,7 +17,6 @@ add_library(lf_tools_cli STATIC
     GridReport.hpp GridReport.cpp
     CompareCommand.cpp
     CaptureCommand.cpp
-    NodeBenchCommand.cpp
     CookCommand.cpp
     ExtractCommand.cpp
     LfaInfo.hpp LfaInfo.cpp
@@ -26,8 +25,11 @@ add_library(lf_tools_cli STATIC
     BenchDecode.hpp BenchDecode.cpp
     BenchDecodeReport.hpp BenchDecodeReport.cpp
     BenchDecodeCommand.cpp
+    NodeOptions.hpp NodeOptions.cpp
+    NodeRenderCommand.cpp
+    NodeBenchCommand.cpp
 )
-target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_scene lf_runner lf_codec lf_cook lf_view_cache
+target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_scene lf_codec lf_cook lf_view_cache lf_runner lf_node_lfa
                                     PRIVATE nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);
 # a build without it still works, and `--backend gpu` reports that this build has no GPU renderer.

@@ -24,10 +24,10 @@ constexpr const char* kUsage =
     "  info DATASET                          print a light field folder's or an .lfa's metadata\n"
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
     "  capture SCENE.gltf --out DIR          render a glTF scene as a light field (thesis 3.7 grid)\n"
-    "  node-bench [--dataset DIR]            the render node's focus modes: time, fetches, memory\n"
     "  cook IN OUT.lfa [--codec vp9|hevc]    encode a light field folder into an .lfa asset\n"
     "  extract FILE.lfa --view C,R OUT.png   decode one view of an .lfa asset\n"
     "  bench decode --dataset PATH           benchmark the video schemes (lightfield bench --help)\n"
+    "  node-render --out FILE.png            one frame of the render node: a proxy seen by a camera\n"
     "\n"
     "DATASET is a light field folder or an .lfa asset.\n"
     "\n"
@@ -80,21 +80,21 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "capture") {
         return lf::tools::runCapture(rest);
     }
-    if (command == "node-bench") {
-        return lf::tools::runNodeBench(rest);
-    }
     if (command == "cook") {
         return lf::tools::runCook(rest);
     }
     if (command == "extract") {
         return lf::tools::runExtract(rest);
     }
+    if (command == "node-render") {
+        return lf::tools::runNodeRender(rest);
+    }
     if (command == "bench") {
         return lf::tools::runBench(rest);
     }
     throw lf::tools::UsageError("unknown command '" + command +
-                                "' (commands: render, eval, synth, info, compare, capture, node-bench, cook, "
-                                "extract, bench)");
+                                "' (commands: render, eval, synth, info, compare, capture, cook, extract, "
+                                "bench, node-render)");
 }
 
 } // namespace

@@ -117,6 +117,20 @@ TEST_CASE("Fetch failures, missing views and inconsistent packet lists give erro
     CHECK_THROWS_AS(ViewDecoder(stream.description, std::vector<PacketInfo>{}, test::fetcherOf(stream)),
                     Error);
 
+    // Descriptions no decoder accepts are refused before anything is decoded.
+    StreamDescription bad = stream.description;
+    bad.bitDepth = 12;
+    CHECK_THROWS_WITH(ViewDecoder(bad, infos, test::fetcherOf(stream)), Catch::Contains("bit depth 12"));
+    bad = stream.description;
+    bad.codec = VideoCodec(9);
+    CHECK_THROWS_WITH(ViewDecoder(bad, infos, test::fetcherOf(stream)), Catch::Contains("codec 9"));
+    bad = stream.description;
+    bad.width = 63;
+    CHECK_THROWS_WITH(ViewDecoder(bad, infos, test::fetcherOf(stream)), Catch::Contains("odd"));
+    bad = stream.description;
+    bad.height = 0;
+    CHECK_THROWS_AS(ViewDecoder(bad, infos, test::fetcherOf(stream)), Error);
+
     // A description that does not match the packets: the decoded picture is refused.
     StreamDescription wrongSize = stream.description;
     wrongSize.width = 32;
@@ -150,4 +164,33 @@ TEST_CASE("Hardware decoding is tried on request and falls back to software", "[
     CHECK((lines[0].find(hardware->usingHardware() ? "hardware decoding with" : "decoding in software") !=
            std::string::npos));
     CHECK_FALSE(software->usingHardware());
+}
+
+TEST_CASE("Random bit flips in packets give a picture or an error, never a crash", "[codec][decoder]") {
+    const VideoCodec codec = GENERATE(VideoCodec::Vp9, VideoCodec::Hevc);
+    INFO(codecName(codec));
+    const EncodedStream good = singleI(codec);
+    uint64_t state = 99;
+    auto next = [&state] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return uint32_t(state >> 33);
+    };
+    int errors = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        EncodedStream bad = good;
+        const size_t packet = next() % bad.packets.size();
+        std::vector<uint8_t>& bytes = bad.packets[packet].bytes;
+        for (int flip = 0; flip < 1 + trial % 4; ++flip) {
+            const size_t bit = next() % (bytes.size() * 8);
+            bytes[bit / 8] = uint8_t(bytes[bit / 8] ^ (1u << (bit % 8)));
+        }
+        const auto decoder = test::makeDecoder(bad);
+        try {
+            const YuvFrame frame = decoder->decode(bad.packets[packet].info.view);
+            CHECK(frame.width == 64); // concealed or harmless: still a whole picture
+        } catch (const Error&) {
+            ++errors;
+        }
+    }
+    CHECK(errors > 0); // some flips are detected, so the check above is not vacuous
 }
