@@ -1,6 +1,6 @@
 # lightfield-scene: the glTF sample scene host (docs/scene-host.md). Its own rendering is lf_scene; light
 # fields are drawn by the render-graph node through its public API (NodeLightFieldPass.cpp behind the
-# LightFieldPass.hpp seam); cooked .lfa assets are read with the Cook module's playback.
+# LightFieldPass.hpp seam); cooked .lfa assets are the node's LfaAssetSource.
 # It reuses the command line's argument parser and progress bar (lf_tools_cli).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
@@ -9,14 +9,13 @@ add_library(lf_scene_host STATIC
     FrameTimings.hpp FrameTimings.cpp
     VideoEncoder.hpp VideoEncoder.cpp
     PlacedAssets.hpp PlacedAssets.inl PlacedAssets.cpp
-    LfaAssetSource.hpp LfaAssetSource.cpp
     LightFieldPass.hpp
     NodeLightFieldPass.cpp
     SceneHost.hpp SceneHost.cpp
     CaptureEvaluation.hpp CaptureEvaluation.cpp
 )
 target_include_directories(lf_scene_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lf_scene_host PUBLIC lf_scene lf_node lf_cook lf_tools_cli PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
+target_link_libraries(lf_scene_host PUBLIC lf_scene lf_node lf_node_lfa lf_tools_cli PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
 lf_set_warnings(lf_scene_host)
 
 add_executable(lightfield-scene Main.cpp)

@@ -1,7 +1,7 @@
 #include "PlacedAssets.hpp"
 
 #include "Core/Error.hpp"
-#include "LfaAssetSource.hpp"
+#include "Node/LfaAssetSource.hpp"
 #include "Scene/LightFieldExtension.hpp"
 
 namespace lf::host {
@@ -18,7 +18,7 @@ std::shared_ptr<node::AssetSource> openPlacedAsset(const scene::Scene& scene,
             fail("no such file or folder");
         if (std::filesystem::is_directory(placement.asset, error))
             return std::make_shared<node::LightFieldSource>(node::loadFolderSource(placement.asset));
-        return std::make_shared<LfaAssetSource>(placement.asset);
+        return std::make_shared<node::LfaAssetSource>(placement.asset);
     });
 }
 
