@@ -17,7 +17,7 @@ if(TARGET lightfield-scene-eval AND TARGET lf_content_depth_study_lfa)
     add_test(NAME lf_scene_end_to_end
              COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/depth_study_capture
                      --asset ${LF_CONTENT_DIR}/scenes/depth_study.lfa
-                     --json ${CMAKE_BINARY_DIR}/test-tmp/scene-end-to-end.json)
+                     --json ${CMAKE_BINARY_DIR}/scene-end-to-end.json)
     set_tests_properties(lf_scene_end_to_end PROPERTIES TIMEOUT 300 LABELS "scene;end-to-end"
                          ENVIRONMENT "LF_DEVICE=cpu")
 endif()
