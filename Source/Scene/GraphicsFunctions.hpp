@@ -1,21 +1,13 @@
 #pragma once
-// The Vulkan graphics entry points the rasteriser needs beyond the Gpu module's compute tables, loaded from
-// a Context's device (so an adopted host device works too). Like the Gpu tables: no globals, no linking.
+// The mesh-drawing entry points the rasteriser needs beyond the Gpu module's tables (which hold the render
+// pass, pipeline and dynamic-state ones), loaded from a Context's device (so an adopted host device works
+// too). Like the Gpu tables: no globals, no linking.
 #include "Gpu/VulkanFunctions.hpp"
 
 #define LF_VK_GRAPHICS_FUNCTIONS(X)                                                                          \
-    X(vkCreateRenderPass)                                                                                    \
-    X(vkDestroyRenderPass)                                                                                   \
-    X(vkCreateFramebuffer)                                                                                   \
-    X(vkDestroyFramebuffer)                                                                                  \
-    X(vkCreateGraphicsPipelines)                                                                             \
-    X(vkCmdBeginRenderPass)                                                                                  \
-    X(vkCmdEndRenderPass)                                                                                    \
     X(vkCmdBindVertexBuffers)                                                                                \
     X(vkCmdBindIndexBuffer)                                                                                  \
-    X(vkCmdDrawIndexed)                                                                                      \
-    X(vkCmdSetViewport)                                                                                      \
-    X(vkCmdSetScissor)
+    X(vkCmdDrawIndexed)
 
 namespace lf::gpu {
 class Context;

@@ -79,9 +79,9 @@ void DepthImage::release() noexcept {
     memory_ = VK_NULL_HANDLE;
 }
 
-RenderTarget::RenderTarget(const gpu::Context& context, const GraphicsFunctions& graphics,
-                           VkRenderPass renderPass, std::uint32_t width, std::uint32_t height)
-    : context_(&context), graphics_(&graphics), width_(width), height_(height) {
+RenderTarget::RenderTarget(const gpu::Context& context, VkRenderPass renderPass, std::uint32_t width,
+                           std::uint32_t height)
+    : context_(&context), width_(width), height_(height) {
     if (width == 0 || height == 0 || width > 16384 || height > 16384)
         fail("render target size ", width, "x", height, " is not in 1..16384");
     colour_ = gpu::Image(context, {width, height, 1, kColourFormat,
@@ -101,13 +101,13 @@ RenderTarget::RenderTarget(const gpu::Context& context, const GraphicsFunctions&
     info.width = width;
     info.height = height;
     info.layers = 1;
-    gpu::check(graphics.vkCreateFramebuffer(context.device(), &info, nullptr, &framebuffer_),
+    gpu::check(context.vk().vkCreateFramebuffer(context.device(), &info, nullptr, &framebuffer_),
                "vkCreateFramebuffer");
 }
 
 RenderTarget::~RenderTarget() {
     if (framebuffer_)
-        graphics_->vkDestroyFramebuffer(context_->device(), framebuffer_, nullptr);
+        context_->vk().vkDestroyFramebuffer(context_->device(), framebuffer_, nullptr);
 }
 
 } // namespace lf::scene

@@ -6,7 +6,7 @@
 // depth image in DEPTH_STENCIL_ATTACHMENT_OPTIMAL: a pass drawn after the opaque geometry (a light field
 // node) can load and depth-test against them.
 #include "Gpu/Image.hpp"
-#include "Scene/GraphicsFunctions.hpp"
+#include "Gpu/VulkanFunctions.hpp"
 
 #include <cstdint>
 
@@ -40,8 +40,8 @@ private:
 
 class RenderTarget {
 public:
-    RenderTarget(const gpu::Context& context, const GraphicsFunctions& graphics, VkRenderPass renderPass,
-                 std::uint32_t width, std::uint32_t height);
+    RenderTarget(const gpu::Context& context, VkRenderPass renderPass, std::uint32_t width,
+                 std::uint32_t height);
     ~RenderTarget();
     RenderTarget(const RenderTarget&) = delete;
     RenderTarget& operator=(const RenderTarget&) = delete;
@@ -55,7 +55,6 @@ public:
 
 private:
     const gpu::Context* context_;
-    const GraphicsFunctions* graphics_;
     std::uint32_t width_;
     std::uint32_t height_;
     gpu::Image colour_;

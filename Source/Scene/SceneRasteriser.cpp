@@ -97,7 +97,7 @@ void SceneRasteriser::destroy() noexcept {
     if (materialLayout_)
         vk.vkDestroyDescriptorSetLayout(device, materialLayout_, nullptr);
     if (renderPass_)
-        graphics_.vkDestroyRenderPass(device, renderPass_, nullptr);
+        context_->vk().vkDestroyRenderPass(device, renderPass_, nullptr);
     culled_ = doubleSided_ = VK_NULL_HANDLE;
     pipelineLayout_ = VK_NULL_HANDLE;
     frameLayout_ = materialLayout_ = VK_NULL_HANDLE;
@@ -134,7 +134,7 @@ void SceneRasteriser::createRenderPass() {
     info.pSubpasses = &subpass;
     info.dependencyCount = std::uint32_t(dependencies.size());
     info.pDependencies = dependencies.data();
-    gpu::check(graphics_.vkCreateRenderPass(context_->device(), &info, nullptr, &renderPass_),
+    gpu::check(context_->vk().vkCreateRenderPass(context_->device(), &info, nullptr, &renderPass_),
                "vkCreateRenderPass");
 }
 
@@ -226,12 +226,12 @@ void SceneRasteriser::createPipelines() {
     info.renderPass = renderPass_;
     VkResult result = VK_SUCCESS;
     raster.cullMode = VK_CULL_MODE_BACK_BIT;
-    result =
-        graphics_.vkCreateGraphicsPipelines(context_->device(), VK_NULL_HANDLE, 1, &info, nullptr, &culled_);
+    result = context_->vk().vkCreateGraphicsPipelines(context_->device(), VK_NULL_HANDLE, 1, &info, nullptr,
+                                                      &culled_);
     if (result == VK_SUCCESS) {
         raster.cullMode = VK_CULL_MODE_NONE;
-        result = graphics_.vkCreateGraphicsPipelines(context_->device(), VK_NULL_HANDLE, 1, &info, nullptr,
-                                                     &doubleSided_);
+        result = context_->vk().vkCreateGraphicsPipelines(context_->device(), VK_NULL_HANDLE, 1, &info,
+                                                          nullptr, &doubleSided_);
     }
     context_->vk().vkDestroyShaderModule(context_->device(), vertex, nullptr);
     context_->vk().vkDestroyShaderModule(context_->device(), fragment, nullptr);
@@ -239,7 +239,7 @@ void SceneRasteriser::createPipelines() {
 }
 
 std::unique_ptr<RenderTarget> SceneRasteriser::createTarget(std::uint32_t width, std::uint32_t height) const {
-    return std::make_unique<RenderTarget>(*context_, graphics_, renderPass_, width, height);
+    return std::make_unique<RenderTarget>(*context_, renderPass_, width, height);
 }
 
 void SceneRasteriser::record(VkCommandBuffer cmd, RenderTarget& target, const Camera& camera,
@@ -278,11 +278,11 @@ void SceneRasteriser::record(VkCommandBuffer cmd, RenderTarget& target, const Ca
     begin.renderArea = {{0, 0}, {target.width(), target.height()}};
     begin.clearValueCount = std::uint32_t(clears.size());
     begin.pClearValues = clears.data();
-    graphics_.vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    context_->vk().vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     const VkViewport viewport{0.0f, 0.0f, float(target.width()), float(target.height()), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, {target.width(), target.height()}};
-    graphics_.vkCmdSetViewport(cmd, 0, 1, &viewport);
-    graphics_.vkCmdSetScissor(cmd, 0, 1, &scissor);
+    context_->vk().vkCmdSetViewport(cmd, 0, 1, &viewport);
+    context_->vk().vkCmdSetScissor(cmd, 0, 1, &scissor);
     if (!draws.empty()) {
         const VkBuffer vertexBuffer = resources_->vertexBuffer();
         const VkDeviceSize offset = 0;
@@ -311,7 +311,7 @@ void SceneRasteriser::record(VkCommandBuffer cmd, RenderTarget& target, const Ca
                                        draw.primitive.vertexOffset, 0);
         }
     }
-    graphics_.vkCmdEndRenderPass(cmd);
+    context_->vk().vkCmdEndRenderPass(cmd);
     const gpu::ImageState attachmentState{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                                           VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                                           VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT};

@@ -47,7 +47,6 @@ public:
                          const Lighting& lighting, bool readPositions = false);
 
     gpu::Context& context() const { return *context_; }
-    const GraphicsFunctions& graphics() const { return graphics_; }
     VkRenderPass renderPass() const { return renderPass_; }
 
 private:
