@@ -41,6 +41,7 @@ add_subdirectory(Shaders)
 add_subdirectory(Source)
 add_subdirectory(Plugin)
 if(LF_BUILD_TOOLS)
+    add_subdirectory(Samples)
     add_subdirectory(Content)
 endif()
 

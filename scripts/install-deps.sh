@@ -9,6 +9,7 @@ packages=(
   libglm-dev libstb-dev nlohmann-json3-dev zlib1g-dev catch2
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libx265-dev libvpx-dev
   clang libclang-rt-14-dev
+  libtinygltf-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "  synth OUT --scene plane|layered       write a synthetic light field folder\n"
     "  info DATASET                          print a light field folder's or an .lfa's metadata\n"
     "  compare DATASET [--view C,R]          the GPU renderer against the CPU reference\n"
+    "  capture SCENE.gltf --out DIR          render a glTF scene as a light field (thesis 3.7 grid)\n"
     "  cook IN OUT.lfa [--codec vp9|hevc]    encode a light field folder into an .lfa asset\n"
     "  extract FILE.lfa --view C,R OUT.png   decode one view of an .lfa asset\n"
     "  bench focus|decode|node --dataset P  benchmarks (lightfield bench --help)\n"
@@ -76,6 +77,9 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "compare") {
         return lf::tools::runCompare(rest);
     }
+    if (command == "capture") {
+        return lf::tools::runCapture(rest);
+    }
     if (command == "cook") {
         return lf::tools::runCook(rest);
     }
@@ -88,9 +92,9 @@ int dispatch(const std::vector<std::string>& arguments) {
     if (command == "bench") {
         return lf::tools::runBench(rest);
     }
-    throw lf::tools::UsageError(
-        "unknown command '" + command +
-        "' (commands: render, eval, synth, info, compare, cook, extract, bench, node-render)");
+    throw lf::tools::UsageError("unknown command '" + command +
+                                "' (commands: render, eval, synth, info, compare, capture, cook, extract, "
+                                "bench, node-render)");
 }
 
 } // namespace
