@@ -52,12 +52,33 @@ constexpr std::array blockNames{
 };
 } // namespace
 
-template <> OptionNameTable<ScanMethod> names<ScanMethod>() { return scanNames; }
-template <> OptionNameTable<DispersionMetric> names<DispersionMetric>() { return dispersionNames; }
-template <> OptionNameTable<ColourDistance> names<ColourDistance>() { return colourNames; }
-template <> OptionNameTable<EdgeSampling> names<EdgeSampling>() { return edgeNames; }
-template <> OptionNameTable<MapFilter> names<MapFilter>() { return filterNames; }
-template <> OptionNameTable<FocusMethod> names<FocusMethod>() { return methodNames; }
-template <> OptionNameTable<BlockPattern> names<BlockPattern>() { return blockNames; }
+template <>
+OptionNameTable<ScanMethod> names<ScanMethod>() {
+    return scanNames;
+}
+template <>
+OptionNameTable<DispersionMetric> names<DispersionMetric>() {
+    return dispersionNames;
+}
+template <>
+OptionNameTable<ColourDistance> names<ColourDistance>() {
+    return colourNames;
+}
+template <>
+OptionNameTable<EdgeSampling> names<EdgeSampling>() {
+    return edgeNames;
+}
+template <>
+OptionNameTable<MapFilter> names<MapFilter>() {
+    return filterNames;
+}
+template <>
+OptionNameTable<FocusMethod> names<FocusMethod>() {
+    return methodNames;
+}
+template <>
+OptionNameTable<BlockPattern> names<BlockPattern>() {
+    return blockNames;
+}
 
 } // namespace lf
