@@ -57,17 +57,7 @@ HostlessRunner::HostlessRunner(const RunnerOptions& options)
 HostlessRunner::~HostlessRunner() = default;
 
 gpu::HostVulkan HostlessRunner::hostVulkan() const {
-    gpu::HostVulkan host;
-    host.instance = context_.instance();
-    host.physicalDevice = context_.physicalDevice();
-    host.device = context_.device();
-    host.queueFamily = context_.queueFamily();
-    host.queue = context_.queue();
-    host.getInstanceProcAddr = context_.vki().vkGetInstanceProcAddr;
-    host.apiVersion = context_.apiVersion();
-    host.enabledFeatures = context_.features();
-    host.debugUtils = context_.debugUtilsEnabled();
-    return host;
+    return gpu::hostVulkanOf(context_);
 }
 
 CompileDesc HostlessRunner::compileDesc() const {

@@ -42,24 +42,10 @@ float numberOption(const std::string& field, const std::string& text, float min,
     fail(field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
-gpu::HostVulkan hostVulkanOf(const gpu::Context& context) {
-    gpu::HostVulkan host;
-    host.instance = context.instance();
-    host.physicalDevice = context.physicalDevice();
-    host.device = context.device();
-    host.queueFamily = context.queueFamily();
-    host.queue = context.queue();
-    host.getInstanceProcAddr = context.vki().vkGetInstanceProcAddr;
-    host.apiVersion = context.apiVersion();
-    host.enabledFeatures = context.features();
-    host.debugUtils = context.debugUtilsEnabled();
-    return host;
-}
-
 class NodeLightFieldPass final : public LightFieldPass {
 public:
     NodeLightFieldPass(gpu::Context& context, const scene::Scene& scene, const PassOptions& options)
-        : node_(hostVulkanOf(context)) {
+        : node_(gpu::hostVulkanOf(context)) {
         node::NodeSettings settings = node_.settings();
         std::map<std::filesystem::path, std::shared_ptr<node::NodeAsset>> assets;
         const std::vector<glm::mat4> rest = scene::worldTransformsAt(scene, -1, 0.0f);

@@ -197,4 +197,18 @@ void Context::setDebugName(VkObjectType type, std::uint64_t handle, std::string_
     (void)instanceFunctions_.vkSetDebugUtilsObjectNameEXT(device_, &info);
 }
 
+HostVulkan hostVulkanOf(const Context& context) {
+    HostVulkan host;
+    host.instance = context.instance();
+    host.physicalDevice = context.physicalDevice();
+    host.device = context.device();
+    host.queueFamily = context.queueFamily();
+    host.queue = context.queue();
+    host.getInstanceProcAddr = context.vki().vkGetInstanceProcAddr;
+    host.apiVersion = context.apiVersion();
+    host.enabledFeatures = context.features();
+    host.debugUtils = context.debugUtilsEnabled();
+    return host;
+}
+
 } // namespace lf::gpu

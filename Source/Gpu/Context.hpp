@@ -169,4 +169,8 @@ private:
     std::uint64_t submissions_ = 0;
 };
 
+// The objects of `context` as a host hands them to something that adopts them (a node, another Context):
+// what a host built on an own Context passes on.
+HostVulkan hostVulkanOf(const Context& context);
+
 } // namespace lf::gpu

@@ -61,34 +61,14 @@ int runNodeBench(std::span<const std::string> arguments) {
     }
     const std::optional<std::string> jsonPath = readJsonPath(parsed);
     const int repeat = parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : 5;
-    const FocusSettings focus = readFocusSettings(parsed, node::nodeFocusDefaults());
-    const std::shared_ptr<node::AssetSource> source = loadNodeSource(parsed);
-    const GridMetadata grid = source->grid();
-    int width = grid.width, height = grid.height;
-    if (const auto size = parsed.value("size"))
-        std::tie(width, height) = parseSize("size", *size, 8192);
-
-    node::RunnerOptions options;
-    options.context.device = nodeDevicePreference(parsed);
-    options.width = std::uint32_t(width);
-    options.height = std::uint32_t(height);
-    node::HostlessRunner runner(options);
-    node::NodeSettings settings;
-    settings.focus = focus;
-    node::LightFieldNode lightFieldNode(runner.hostVulkan(), {}, settings);
-    lightFieldNode.compile(runner.compileDesc());
-    node::AssetOptions assetOptions;
-    assetOptions.computeCellMaps = true;
-    assetOptions.cellMapSettings = focus;
-    const auto asset = lightFieldNode.createAsset(source, assetOptions);
-
-    // The capture camera at the central cell's centre, with the output's aspect and the grid's focal length.
-    const float column = 0.5f * float(grid.columns - 1), row = 0.5f * float(grid.rows - 1);
-    node::Camera camera =
-        node::captureCamera(grid, column, row, 0.05f, 100.0f, node::DepthConvention::Standard);
-    // Same focal length in px as the views: the horizontal scale follows the output width.
-    camera.projection[0][0] *= float(grid.width) / float(width);
-    camera.projection[1][1] *= float(grid.height) / float(height);
+    const NodeSession session = openNodeSession(parsed, node::DepthConvention::Standard, true);
+    const FocusSettings& focus = session.focus;
+    const GridMetadata& grid = session.grid;
+    const int width = session.width, height = session.height;
+    node::HostlessRunner& runner = *session.runner;
+    node::LightFieldNode& lightFieldNode = *session.node;
+    const std::shared_ptr<node::NodeAsset>& asset = session.asset;
+    const node::Camera camera = outputCaptureCamera(session, 0.05f, 100.0f, node::DepthConvention::Standard);
     const node::RunnerView view{camera, {}};
     const float mapScale = float(focus.mapDivisor);
 
@@ -109,7 +89,7 @@ int runNodeBench(std::span<const std::string> arguments) {
         for (int i = 0; i < repeat; ++i)
             times.push_back(runner.render(lightFieldNode, std::span(&view, 1)).nodeMs);
         result.medianMs = median(times);
-        result.fetches = node::fetchesPerPixel(result.mode, settings, mapScale);
+        result.fetches = node::fetchesPerPixel(result.mode, lightFieldNode.settings(), mapScale);
         lightFieldNode.destroyInstance(id, runner.frame());
     }
 

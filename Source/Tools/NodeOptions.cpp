@@ -70,4 +70,43 @@ glm::vec3 parseVector3(const std::string& option, const std::string& text) {
     return result;
 }
 
+NodeSession openNodeSession(const ParsedArguments& parsed, node::DepthConvention depth, bool cellMaps) {
+    NodeSession session;
+    session.focus = readFocusSettings(parsed, node::nodeFocusDefaults());
+    const std::shared_ptr<node::AssetSource> source = loadNodeSource(parsed);
+    session.grid = source->grid();
+    session.width = session.grid.width;
+    session.height = session.grid.height;
+    if (const auto size = parsed.value("size"))
+        std::tie(session.width, session.height) = parseSize("size", *size, 8192);
+
+    node::RunnerOptions options;
+    options.context.device = nodeDevicePreference(parsed);
+    options.width = std::uint32_t(session.width);
+    options.height = std::uint32_t(session.height);
+    options.depth = depth;
+    session.runner = std::make_unique<node::HostlessRunner>(options);
+    node::NodeSettings settings;
+    settings.focus = session.focus;
+    session.node =
+        std::make_unique<node::LightFieldNode>(session.runner->hostVulkan(), gpu::LogCallback{}, settings);
+    session.node->compile(session.runner->compileDesc());
+    node::AssetOptions assetOptions;
+    assetOptions.computeCellMaps = cellMaps;
+    assetOptions.cellMapSettings = session.focus;
+    session.asset = session.node->createAsset(source, assetOptions);
+    return session;
+}
+
+node::Camera outputCaptureCamera(const NodeSession& session, float near, float far,
+                                 node::DepthConvention depth) {
+    const GridMetadata& grid = session.grid;
+    node::Camera camera = node::captureCamera(grid, 0.5f * float(grid.columns - 1),
+                                              0.5f * float(grid.rows - 1), near, far, depth);
+    // Same focal length in px as the views: the scale follows the output size.
+    camera.projection[0][0] *= float(grid.width) / float(session.width);
+    camera.projection[1][1] *= float(grid.height) / float(session.height);
+    return camera;
+}
+
 } // namespace lf::tools

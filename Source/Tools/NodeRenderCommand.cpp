@@ -54,7 +54,6 @@ int runNodeRender(std::span<const std::string> arguments) {
     const auto out = parsed.value("out");
     if (!out)
         throw UsageError("'lightfield node-render' needs --out FILE.png");
-    const FocusSettings focus = readFocusSettings(parsed, node::nodeFocusDefaults());
     const node::ProxyKind proxy =
         parseChoice("proxy", parsed.value("proxy").value_or("window"), "window|box") == 0
             ? node::ProxyKind::Window
@@ -64,27 +63,13 @@ int runNodeRender(std::span<const std::string> arguments) {
     const bool reverse = parsed.has("reverse-z");
     const node::DepthConvention convention =
         reverse ? node::DepthConvention::Reverse : node::DepthConvention::Standard;
-    const std::shared_ptr<node::AssetSource> source = loadNodeSource(parsed);
-    const GridMetadata grid = source->grid();
-    int width = grid.width, height = grid.height;
-    if (const auto size = parsed.value("size"))
-        std::tie(width, height) = parseSize("size", *size, 8192);
-
-    node::RunnerOptions options;
-    options.context.device = nodeDevicePreference(parsed);
-    options.width = std::uint32_t(width);
-    options.height = std::uint32_t(height);
-    options.depth = convention;
-    node::HostlessRunner runner(options);
-    node::NodeSettings settings;
-    settings.focus = focus;
-    node::LightFieldNode lightFieldNode(runner.hostVulkan(), {}, settings);
-    lightFieldNode.compile(runner.compileDesc());
-    node::AssetOptions assetOptions;
-    assetOptions.computeCellMaps = mode != 0;
-    assetOptions.cellMapSettings = focus;
+    const NodeSession session = openNodeSession(parsed, convention, mode != 0);
+    const FocusSettings& focus = session.focus;
+    const int width = session.width, height = session.height;
+    node::HostlessRunner& runner = *session.runner;
+    node::LightFieldNode& lightFieldNode = *session.node;
     node::InstanceDesc desc;
-    desc.asset = lightFieldNode.createAsset(source, assetOptions);
+    desc.asset = session.asset;
     desc.proxy = proxy;
     desc.focus = mode == 0   ? node::FocusMode::Live
                  : mode == 1 ? node::FocusMode::Precomputed
@@ -105,10 +90,7 @@ int runNodeRender(std::span<const std::string> arguments) {
         camera.view = glm::lookAt(parseVector3("eye", *eye), target, glm::vec3(0.0f, 1.0f, 0.0f));
         camera.projection = node::perspective(fovY, float(width) / float(height), 0.01f, far, convention);
     } else {
-        camera = node::captureCamera(grid, 0.5f * float(grid.columns - 1), 0.5f * float(grid.rows - 1), 0.01f,
-                                     reverse ? 1e9f : far, convention);
-        camera.projection[0][0] *= float(grid.width) / float(width);
-        camera.projection[1][1] *= float(grid.height) / float(height);
+        camera = outputCaptureCamera(session, 0.01f, reverse ? 1e9f : far, convention);
     }
     const node::RunnerView view{camera, {}};
     const node::RunnerFrame frame = runner.render(lightFieldNode, std::span(&view, 1));
