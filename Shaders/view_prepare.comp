@@ -1,5 +1,5 @@
 #version 450
-// The focus scan's own copy of the views, made once per renderer: converted to YUV (BT.601 full range,
+// The focus scan's own copy of the views, made once per renderer (and by the node once per uploaded view): converted to YUV (BT.601 full range,
 // U and V centred on 0) for the YUV colour distances, and/or 2x down-sampled and blurred for the
 // pyramid's coarse level: target texel i = sum of source texels 2i-1 .. 2i+2 (clamped) weighted
 // [1 3 3 1]/8 per axis. Both are linear, so their order does not matter. One invocation per target texel
@@ -18,7 +18,7 @@ layout(push_constant) uniform Push { ViewPreparePush pc; };
 const float kTent[4] = float[4](0.125, 0.375, 0.375, 0.125);
 
 void main() {
-    ivec3 at = ivec3(gl_GlobalInvocationID.xyz);
+    ivec3 at = ivec3(gl_GlobalInvocationID.xy, int(gl_GlobalInvocationID.z) + pc.firstLayer);
     if (any(greaterThanEqual(at.xy, pc.targetSize))) {
         return;
     }

@@ -120,7 +120,7 @@ lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info) {
         info->focus_min = a.asset->range().min;
         info->focus_max = a.asset->range().max;
         const node::AssetMemory memory = a.asset->memory();
-        info->view_bytes = memory.views;
+        info->view_bytes = memory.views + memory.coarseViews;
         info->cell_map_bytes = memory.cellMaps;
         return LF_SUCCESS;
     });

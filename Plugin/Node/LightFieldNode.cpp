@@ -5,6 +5,7 @@
 #include "Gpu/Descriptors.hpp"
 #include "Node/ViewSelection.hpp"
 #include "Render/BlockPattern.hpp"
+#include "Render/ColourSpace.hpp"
 #include "lf_node_shaders/Shaders.hpp"
 #include "lf_shaders/Shaders.hpp"
 #include "lf_shared.h"
@@ -27,17 +28,20 @@ constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
 constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr VkDescriptorType kStorageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
-const std::vector<gpu::BindingDesc> kFocusBindings{
-    {0, kSampled}, {1, kUniform}, {2, kStorageImage}, {3, kSampled}, {4, kStorageBuffer}};
-const std::vector<gpu::BindingDesc> kMedianBindings{{0, kStorageImage}, {1, kStorageImage}};
+const std::vector<gpu::BindingDesc> kFocusBindings{{0, kSampled},     {1, kUniform},       {2, kStorageImage},
+                                                   {3, kSampled},     {4, kStorageBuffer}, {5, kSampled},
+                                                   {6, kStorageImage}};
+const std::vector<gpu::BindingDesc> kFilterBindings{{0, kStorageImage}, {1, kStorageImage}};
+constexpr const char* kFilterShaders[] = {"median3x3", "kuwahara", "snn"}; // by MapFilter
 const std::vector<gpu::BindingDesc> kCompositeBindings{
     {0, kSampled}, {1, kUniform}, {2, kSampled}, {3, kStorageBuffer}};
 
 gpu::ComputePipeline makeCompute(const gpu::Context& context, std::span<const std::uint32_t> spirv,
                                  const std::vector<gpu::BindingDesc>& bindings, std::uint32_t pushSize,
-                                 const char* name) {
+                                 const std::string& name, std::vector<gpu::SpecConstant> specConstants = {}) {
     gpu::ComputePipelineDesc desc;
     desc.spirv = spirv;
+    desc.specConstants = std::move(specConstants);
     desc.bindings = bindings;
     desc.pushConstantSize = pushSize;
     desc.maxSets = 1; // sets come from each frame's own pools
@@ -69,13 +73,13 @@ bool finite(const glm::mat4& m) {
 // Everything one execute uses of its own; recycled once the host completes that frame.
 struct LightFieldNode::FrameArena {
     std::size_t slots = 0;        // prepared items it has room for
-    int medianPasses = 0;         // median sets per item
+    int filterPasses = 0;         // filter sets per item
     gpu::Buffer uniforms;         // per prepared item: its NodeFrame, then its view -> slot table
     VkDeviceSize stride = 0;      // NodeFrame, aligned
     VkDeviceSize tableStride = 0; // slot table, aligned
     VkDeviceSize used = 0;
-    gpu::DescriptorAllocator focusSets;
-    gpu::DescriptorAllocator medianSets;
+    gpu::DescriptorAllocator focusSets;  // two per item (the pyramid's passes)
+    gpu::DescriptorAllocator filterSets; // every filter has the same layout
     gpu::DescriptorAllocator compositeSets;
     std::vector<gpu::Framebuffer> framebuffers;
     std::vector<std::shared_ptr<const NodeAsset>> assets; // kept alive while the GPU reads them
@@ -121,21 +125,73 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
         fail("node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
     if (settings.fixedPointIterations < 1 || settings.fixedPointIterations > 16)
         fail("node settings: fixedPointIterations must be 1..16, got ", settings.fixedPointIterations);
+    // The live scan is the renderer's optimised pipeline along each ray (every scan, metric, colour distance,
+    // edge mode, block, saddle/border and filter chain). What has no meaning per ray, or is set elsewhere in
+    // the node, is refused with the place to set it; nothing is silently ignored.
     const FocusSettings& f = settings.focus;
     if (f.dispersionViews != 4)
-        fail("node settings: the node measures dispersion over the 4 nearest views, got ", f.dispersionViews);
-    // What the node's focus pass implements today: the per-pixel brute-force scan with Welford variance and
-    // the Chebyshev RGB distance, clamped edges, median passes. Other options are refused, never ignored.
-    if (f.method != FocusMethod::PerPixel || f.scan != ScanMethod::BruteForce ||
-        f.dispersion != DispersionMetric::Variance || f.colourDistance != ColourDistance::ChebyshevRgb ||
-        f.edges != EdgeSampling::Clamp || medianPassesOf(f) != int(f.filters.size()) ||
-        f.depthOfField.enabled)
-        fail("node settings: the node's live scan is the per-pixel brute-force scan with variance, Chebyshev "
-             "RGB, "
-             "clamped edges and median passes; other methods, scans, metrics, edge modes, filters and depth "
-             "of "
-             "field are not available in the node yet");
+        fail("node settings: the node measures dispersion over the 4 nearest views of each ray, got ",
+             f.dispersionViews);
+    if (f.method == FocusMethod::Global)
+        fail("node settings: the best single focus (method global) is a whole-image choice of the renderer; "
+             "the node's live focus is per pixel or fixed (method blend)");
+    if (f.depthOfField.enabled)
+        fail("node settings: depth of field is not applied by the node: it writes depth from the focus, so "
+             "apply the host's depth-of-field pass to its output");
+    if (f.mapDivisor != 1)
+        fail("node settings: the focus map's resolution is per instance (InstanceDesc::mapScale), got "
+             "mapDivisor ",
+             f.mapDivisor);
+    if (f.range || f.autoRange)
+        fail("node settings: the focus range is the asset's (AssetOptions::range when it is created)");
     settings_ = settings;
+    if (pipelinesBuilt_)
+        buildFocusPipelines();
+}
+
+void LightFieldNode::buildFocusPipelines() {
+    const FocusSettings& f = settings_.focus;
+    std::vector<int> scans{LF_SCAN_BRUTE};
+    if (f.scan == ScanMethod::Pyramid) {
+        scans.push_back(LF_SCAN_PYRAMID_COARSE);
+        scans.push_back(LF_SCAN_PYRAMID_REFINE);
+    } else if (f.scan != ScanMethod::BruteForce) {
+        scans.push_back(int(f.scan));
+    }
+    std::map<int, gpu::ComputePipeline> pipelines;
+    for (const int scan : scans) {
+        std::vector<gpu::SpecConstant> constants{
+            gpu::SpecConstant::fromInt(LF_SPEC_SCAN, scan),
+            gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(f.dispersion)),
+            gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(f.edges)),
+            gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
+        };
+        pipelines.emplace(scan, makeCompute(*context_, shaders::lf_node_shaders::spirv("node_focus"),
+                                            kFocusBindings, 0, "lf::node focus " + std::to_string(scan),
+                                            std::move(constants)));
+    }
+    if (!pipelinesBuilt_) {
+        for (std::size_t i = 0; i < std::size(kFilterShaders); ++i)
+            filters_[i] =
+                makeCompute(*context_, shaders::lf_shaders::spirv(kFilterShaders[i]), kFilterBindings,
+                            sizeof(lf::shader::MapFilterPush), std::string("lf::node ") + kFilterShaders[i]);
+    }
+    // Frames in flight may still run the old pipelines, and frame arenas hold sets of their layouts.
+    for (auto& [scan, pipeline] : focus_)
+        retired_.retire(lastFrame_, std::move(pipeline));
+    for (auto& [frame, arena] : arenasInFlight_)
+        retired_.retire(frame, std::move(arena));
+    arenasInFlight_.clear();
+    freeArenas_.clear();
+    focus_ = std::move(pipelines);
+    pipelinesBuilt_ = true;
+}
+
+gpu::ComputePipeline& LightFieldNode::focusPipeline(int scan) {
+    const auto found = focus_.find(scan);
+    if (found == focus_.end())
+        fail("lf::node: no focus pipeline for scan ", scan, " (internal)");
+    return found->second;
 }
 
 std::vector<ResourceDecl> LightFieldNode::reflect() const {
@@ -180,12 +236,8 @@ void LightFieldNode::compile(const CompileDesc& desc) {
     if (!context_->formatSupports(desc.depthFormat, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
         fail("compile: depth format ", int(desc.depthFormat), " is not a depth attachment on ",
              context_->deviceName());
-    if (!focus_.handle()) {
-        focus_ = makeCompute(*context_, shaders::lf_node_shaders::spirv("node_focus"), kFocusBindings, 0,
-                             "lf::node focus");
-        median_ = makeCompute(*context_, shaders::lf_shaders::spirv("median3x3"), kMedianBindings,
-                              sizeof(lf::shader::MapFilterPush), "lf::node median");
-    }
+    if (!pipelinesBuilt_)
+        buildFocusPipelines();
     gpu::RenderPassDesc passDesc;
     passDesc.colourFormat = desc.colourFormat;
     passDesc.depthFormat = desc.depthFormat;
@@ -281,9 +333,9 @@ void LightFieldNode::destroyInstance(InstanceId id, std::uint64_t frame) {
 InstanceMemory LightFieldNode::instanceMemory(InstanceId id) const {
     InstanceMemory memory;
     for (const FocusMaps& maps : instance(id).perView)
-        for (const gpu::Image& map : maps.maps)
-            if (map.valid())
-                memory.focusMaps += std::uint64_t(map.width()) * map.height() * sizeof(float);
+        for (const gpu::Image* map : {&maps.maps[0], &maps.maps[1], &maps.coarse})
+            if (map->valid())
+                memory.focusMaps += std::uint64_t(map->width()) * map->height() * sizeof(float);
     return memory;
 }
 
@@ -292,19 +344,25 @@ LightFieldNode::FocusMaps& LightFieldNode::mapsFor(Instance& inst, std::size_t v
     if (inst.perView.size() <= view)
         inst.perView.resize(view + 1);
     FocusMaps& maps = inst.perView[view];
-    if (maps.maps[0].valid() && int(maps.maps[0].width()) >= width && int(maps.maps[0].height()) >= height)
+    const bool pyramid = settings_.focus.scan == ScanMethod::Pyramid;
+    if (maps.maps[0].valid() && int(maps.maps[0].width()) >= width && int(maps.maps[0].height()) >= height &&
+        maps.coarse.valid() == pyramid)
         return maps;
     if (maps.maps[0].valid())
         retired_.retire(frame, std::move(maps));
-    for (int i = 0; i < 2; ++i) {
+    const auto makeMap = [&](int w, int h, const char* name) {
         gpu::ImageDesc desc;
-        desc.width = std::uint32_t(width);
-        desc.height = std::uint32_t(height);
+        desc.width = std::uint32_t(w);
+        desc.height = std::uint32_t(h);
         desc.format = VK_FORMAT_R32_SFLOAT;
         desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-        desc.name = "lf::node focus map";
-        maps.maps[i] = gpu::Image(*context_, desc);
-    }
+        desc.name = name;
+        return gpu::Image(*context_, desc);
+    };
+    for (gpu::Image& map : maps.maps)
+        map = makeMap(width, height, "lf::node focus map");
+    maps.coarse =
+        pyramid ? makeMap((width + 1) / 2, (height + 1) / 2, "lf::node pyramid coarse map") : gpu::Image{};
     return maps;
 }
 
@@ -392,6 +450,7 @@ std::optional<LightFieldNode::Prepared> LightFieldNode::prepare(const ExecuteCon
     f.range = glm::vec4(range.min, range.max, grid.rowRatio(), boxDepth);
     f.edge = glm::vec4(desc.edges.marginCells, desc.edges.fadeCells, desc.edges.viewFadePixels, scale);
     f.scan = glm::vec4(radius, focus.saddleSensitivity, focus.borderThreshold, focus.borderTolerance);
+    f.distance = glm::vec4(distanceWeights(focus.colourDistance, focus.lumaWeight), focus.fixedFocus);
     f.counts = glm::ivec4(focus.hypotheses, int(blockTaps(focus.block).size()), settings_.hybridSteps,
                           settings_.fixedPointIterations);
     f.mode = glm::ivec4(box ? LF_NODE_PROXY_BOX : LF_NODE_PROXY_WINDOW,
@@ -399,9 +458,12 @@ std::optional<LightFieldNode::Prepared> LightFieldNode::prepare(const ExecuteCon
                         : desc.focus == FocusMode::Precomputed ? LF_NODE_FOCUS_PRECOMPUTED
                                                                : LF_NODE_FOCUS_HYBRID,
                         (focus.saddleDetection ? LF_NODE_FLAG_SADDLE : 0) |
-                            (focus.borderDetection ? LF_NODE_FLAG_BORDER : 0),
+                            (focus.borderDetection ? LF_NODE_FLAG_BORDER : 0) |
+                            (focus.method == FocusMethod::Blend ? LF_NODE_FLAG_FIXED : 0),
                         focus.borderCheckCount);
     f.map = glm::ivec4(p.mapWidth, p.mapHeight, asset.cellMapWidth(), asset.cellMapHeight());
+    f.scanSteps = glm::ivec4(focus.earlyTerminationSteps, focus.gradientStarts, focus.pyramidRefineSteps,
+                             int(focus.edges));
     requireViews(ctx, inst, viewIndex, p);
     return p;
 }
@@ -418,35 +480,58 @@ void LightFieldNode::recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepare
     arena.uniforms.write(std::as_bytes(table), arena.used);
     arena.used += arena.tableStride;
 
+    // One focus dispatch writing `target` (and, for the pyramid's refinement, reading `coarse`).
     gpu::Image* maps = p.maps->maps;
-    maps[0].transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-    const gpu::DescriptorWrite focusWrites[] = {
-        gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
-        gpu::DescriptorWrite::uniformBuffer(1, arena.uniforms, p.uniformOffset, sizeof(sh::NodeFrame)),
-        gpu::DescriptorWrite::storageImage(2, maps[0]),
-        gpu::DescriptorWrite::sampledImage(3, asset.cellMaps(), nearest_),
-        gpu::DescriptorWrite::storageBuffer(4, arena.uniforms, p.tableOffset, p.tableBytes),
+    const auto dispatchFocus = [&](int scan, gpu::Image& target, gpu::Image& coarse, int width, int height) {
+        target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        if (&coarse != &target)
+            coarse.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+        const gpu::DescriptorWrite writes[] = {
+            gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
+            gpu::DescriptorWrite::uniformBuffer(1, arena.uniforms, p.uniformOffset, sizeof(sh::NodeFrame)),
+            gpu::DescriptorWrite::storageImage(2, target),
+            gpu::DescriptorWrite::sampledImage(3, asset.cellMaps(), nearest_),
+            gpu::DescriptorWrite::storageBuffer(4, arena.uniforms, p.tableOffset, p.tableBytes),
+            gpu::DescriptorWrite::sampledImage(5, asset.coarseViews(), linear_),
+            gpu::DescriptorWrite::storageImage(6, coarse),
+        };
+        gpu::ComputePipeline& pipeline = focusPipeline(scan);
+        const VkDescriptorSet set = arena.focusSets.allocate();
+        pipeline.writeSet(set, writes);
+        pipeline.dispatch(cmd, set, std::span<const std::byte>{},
+                          gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
+                          gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
     };
-    const VkDescriptorSet focusSet = arena.focusSets.allocate();
-    focus_.writeSet(focusSet, focusWrites);
-    const std::uint32_t groupsX = gpu::groupCount(std::uint32_t(p.mapWidth), LF_NODE_GROUP);
-    const std::uint32_t groupsY = gpu::groupCount(std::uint32_t(p.mapHeight), LF_NODE_GROUP);
-    focus_.dispatch(cmd, focusSet, std::span<const std::byte>{}, groupsX, groupsY);
+    const FocusSettings& focus = settings_.focus;
+    const bool live = p.instance->desc.focus == FocusMode::Live;
+    const bool scanned = live && focus.method == FocusMethod::PerPixel;
+    if (scanned && focus.scan == ScanMethod::Pyramid) {
+        gpu::Image& coarse = p.maps->coarse;
+        dispatchFocus(LF_SCAN_PYRAMID_COARSE, coarse, coarse, (p.mapWidth + 1) / 2, (p.mapHeight + 1) / 2);
+        dispatchFocus(LF_SCAN_PYRAMID_REFINE, maps[0], coarse, p.mapWidth, p.mapHeight);
+    } else {
+        dispatchFocus(scanned ? int(focus.scan) : LF_SCAN_BRUTE, maps[0], maps[0], p.mapWidth, p.mapHeight);
+    }
 
+    // The precomputed maps were filtered when they were made, and a fixed focus needs none; a live or
+    // hybrid scan is filtered here with the settings' chain.
+    const bool filtered = p.instance->desc.focus == FocusMode::Hybrid || scanned;
+    const std::span<const MapFilter> chain =
+        filtered ? std::span<const MapFilter>(focus.filters) : std::span<const MapFilter>{};
     int current = 0;
-    // The precomputed maps were filtered when they were made; a live or hybrid scan is filtered here.
-    const int passes = p.instance->desc.focus == FocusMode::Precomputed ? 0 : medianPassesOf(settings_.focus);
-    const lf::shader::MapFilterPush medianPush{{p.mapWidth, p.mapHeight}};
-    for (int pass = 0; pass < passes; ++pass) {
+    const lf::shader::MapFilterPush filterPush{{p.mapWidth, p.mapHeight}};
+    for (const MapFilter filter : chain) {
         gpu::Image& source = maps[current];
         gpu::Image& destination = maps[1 - current];
         source.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
         destination.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
         const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
                                                gpu::DescriptorWrite::storageImage(1, destination)};
-        const VkDescriptorSet set = arena.medianSets.allocate();
-        median_.writeSet(set, writes);
-        median_.dispatch(cmd, set, medianPush, groupsX, groupsY);
+        gpu::ComputePipeline& pipeline = filters_[int(filter)];
+        const VkDescriptorSet set = arena.filterSets.allocate();
+        pipeline.writeSet(set, writes);
+        pipeline.dispatch(cmd, set, filterPush, gpu::groupCount(std::uint32_t(p.mapWidth), LF_SCAN_GROUP),
+                          gpu::groupCount(std::uint32_t(p.mapHeight), LF_SCAN_GROUP));
         current = 1 - current;
     }
     maps[current].transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment,
@@ -498,16 +583,16 @@ std::unique_ptr<LightFieldNode::FrameArena> LightFieldNode::takeArena(std::size_
     const VkDeviceSize alignment = std::max(context_->limits().minUniformBufferOffsetAlignment,
                                             context_->limits().minStorageBufferOffsetAlignment);
     const VkDeviceSize tableStride = roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), alignment);
-    const int medianPasses = std::max(1, medianPassesOf(settings_.focus));
+    const int filterPasses = std::max(1, int(settings_.focus.filters.size()));
     for (auto it = freeArenas_.begin(); it != freeArenas_.end(); ++it) {
         FrameArena& candidate = **it;
         if (candidate.slots >= slots && candidate.tableStride >= tableStride &&
-            candidate.medianPasses >= medianPasses) {
+            candidate.filterPasses >= filterPasses) {
             std::unique_ptr<FrameArena> arena = std::move(*it);
             freeArenas_.erase(it);
             arena->used = 0;
             arena->focusSets.reset();
-            arena->medianSets.reset();
+            arena->filterSets.reset();
             arena->compositeSets.reset();
             return arena;
         }
@@ -515,7 +600,7 @@ std::unique_ptr<LightFieldNode::FrameArena> LightFieldNode::takeArena(std::size_
     freeArenas_.clear(); // too small for this frame's instances: replaced
     auto arena = std::make_unique<FrameArena>();
     arena->slots = slots;
-    arena->medianPasses = medianPasses;
+    arena->filterPasses = filterPasses;
     arena->stride = roundUp(sizeof(sh::NodeFrame), alignment);
     arena->tableStride = tableStride;
     arena->uniforms =
@@ -523,9 +608,10 @@ std::unique_ptr<LightFieldNode::FrameArena> LightFieldNode::takeArena(std::size_
                                 VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 gpu::MemoryKind::Upload, "lf::node frame uniforms"});
     const auto sets = std::uint32_t(slots);
-    arena->focusSets = gpu::DescriptorAllocator(*context_, focus_.setLayout(), kFocusBindings, sets);
-    arena->medianSets = gpu::DescriptorAllocator(*context_, median_.setLayout(), kMedianBindings,
-                                                 sets * std::uint32_t(medianPasses));
+    arena->focusSets = gpu::DescriptorAllocator(*context_, focusPipeline(LF_SCAN_BRUTE).setLayout(),
+                                                kFocusBindings, 2 * sets);
+    arena->filterSets = gpu::DescriptorAllocator(*context_, filters_[0].setLayout(), kFilterBindings,
+                                                 sets * std::uint32_t(filterPasses));
     arena->compositeSets =
         gpu::DescriptorAllocator(*context_, composite_.setLayout(), kCompositeBindings, sets);
     return arena;

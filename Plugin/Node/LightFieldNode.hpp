@@ -71,7 +71,8 @@ public:
 
 private:
     struct FocusMaps {
-        gpu::Image maps[2]; // scan + median ping-pong
+        gpu::Image maps[2]; // scan + filter ping-pong
+        gpu::Image coarse;  // the pyramid scan's half-resolution map
     };
     struct Instance {
         InstanceDesc desc;
@@ -82,6 +83,10 @@ private:
     struct Prepared;
 
     void validateInstance(const InstanceDesc& desc) const;
+    // The focus pass' pipelines for settings_ (keyed by LF_SCAN_*: brute force, which precomputed and hybrid
+    // modes use too, and the live scan's passes), replacing the previous ones once frames in flight end.
+    void buildFocusPipelines();
+    gpu::ComputePipeline& focusPipeline(int scan);
     Instance& instance(InstanceId id);
     const Instance& instance(InstanceId id) const;
     FocusMaps& mapsFor(Instance& instance, std::size_t view, int width, int height, std::uint64_t frame);
@@ -100,8 +105,9 @@ private:
     CompileDesc compiled_;
     gpu::Sampler linear_;
     gpu::Sampler nearest_;
-    gpu::ComputePipeline focus_;
-    gpu::ComputePipeline median_;
+    std::map<int, gpu::ComputePipeline> focus_; // by LF_SCAN_*
+    gpu::ComputePipeline filters_[3];           // by MapFilter
+    bool pipelinesBuilt_ = false;
     gpu::RenderPass renderPass_;
     gpu::GraphicsPipeline composite_;
     std::map<InstanceId, Instance> instances_;

@@ -115,6 +115,8 @@ AssetMemory NodeAsset::memory() const {
     const gpu::Image& views = residency_.image();
     memory.viewsResident = residency_.stats().resident;
     memory.views = std::uint64_t(views.width()) * views.height() * views.layers() * 4;
+    const gpu::Image& coarse = residency_.coarse();
+    memory.coarseViews = std::uint64_t(coarse.width()) * coarse.height() * coarse.layers() * 8;
     memory.cellMaps = std::uint64_t(cellMaps_.width()) * cellMaps_.height() * cellMaps_.layers() * 4;
     return memory;
 }

@@ -28,11 +28,12 @@ struct AssetOptions {
 
 // Device memory of one asset, bytes.
 struct AssetMemory {
-    std::uint64_t views = 0;    // the GPU view array: every view, or the streaming slots
-    std::uint64_t cellMaps = 0; // per-cell focus maps (a 1-texel placeholder when there are none)
+    std::uint64_t views = 0;       // the GPU view array: every view, or the streaming slots
+    std::uint64_t coarseViews = 0; // their pyramid levels (the live scan's coarse pass), RGBA16F
+    std::uint64_t cellMaps = 0;    // per-cell focus maps (a 1-texel placeholder when there are none)
     int viewsResident = 0;
     int viewCount = 0;
-    std::uint64_t total() const { return views + cellMaps; }
+    std::uint64_t total() const { return views + coarseViews + cellMaps; }
 };
 
 class NodeAsset {
@@ -49,6 +50,7 @@ public:
     int cellMapWidth() const { return int(cellMaps_.width()); }
     int cellMapHeight() const { return int(cellMaps_.height()); }
     const gpu::Image& views() const { return residency_.image(); }
+    const gpu::Image& coarseViews() const { return residency_.coarse(); }
     bool streaming() const { return residency_.streaming(); }
     ResidencyStats residency() const { return residency_.stats(); }
     // Per frame (LightFieldNode::execute): the views this frame's rays need, uploaded in `cmd` if missing,

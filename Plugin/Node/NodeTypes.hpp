@@ -97,27 +97,11 @@ struct ExecuteContext {
     std::span<const ViewTarget> views; // 1 or 2
 };
 
-// The live scan's defaults: the renderer's, except the scan and the edge mode, which the node's focus pass
-// does not vary (brute force along each ray; rays leaving a view are handled by the node's own edge
-// clamp/fade, NodeEdges).
-inline FocusSettings nodeFocusDefaults() {
-    FocusSettings f;
-    f.scan = ScanMethod::BruteForce;
-    f.edges = EdgeSampling::Clamp;
-    return f;
-}
-
-// The node filters its focus maps with 3 x 3 medians only: the number of them in the filter chain.
-inline int medianPassesOf(const FocusSettings& f) {
-    int passes = 0;
-    for (MapFilter filter : f.filters)
-        passes += filter == MapFilter::Median ? 1 : 0;
-    return passes;
-}
-
 struct NodeSettings {
-    FocusSettings focus =
-        nodeFocusDefaults();      // hypotheses, block, saddle/border, median passes of the live scan
+    // The live scan, as the renderer's (every scan, metric, colour distance, edge mode, block, saddle/border,
+    // filter chain; defaults the same). The node refuses what has no meaning per ray: the global method,
+    // 16 views, depth of field, mapDivisor (InstanceDesc::mapScale) and the range (AssetOptions::range).
+    FocusSettings focus;
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
 };
@@ -135,8 +119,10 @@ struct InstanceMemory {
     std::uint64_t total() const { return focusMaps; }
 };
 
-// Texture fetches per output pixel of one instance, from the passes' loop counts (each loop runs its full
-// count: the scans are brute force). Focus fetches are spread over mapScale² pixels.
+// Texture fetches per output pixel of one instance, from the passes' loop counts. Brute force and the
+// pyramid (coarse hypotheses on a quarter of the texels, then ± refine steps) are exact away from the range's
+// ends; the other scans stop early by the data, so their count (all N hypotheses) is an upper bound.
+// Focus fetches are spread over mapScale² pixels.
 struct FetchCounts {
     double focus = 0.0;     // focus pass (views and cell maps)
     double filter = 0.0;    // median passes (image loads)

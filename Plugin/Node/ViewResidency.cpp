@@ -3,8 +3,11 @@
 #include "Core/Error.hpp"
 #include "Gpu/Transfer.hpp"
 #include "Node/SampledArray.hpp"
+#include "lf_shaders/Shaders.hpp"
+#include "lf_shared.h"
 
 #include <algorithm>
+#include <numeric>
 
 namespace lf::node {
 
@@ -12,17 +15,32 @@ namespace {
 
 constexpr VkPipelineStageFlags kShaders =
     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
+constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
 constexpr int kFramesOfStaging = 3; // frames in flight whose uploads the staging ring holds
+// Sets of view_prepare.comp, one per pair of arrays: the first and one per grow(), which at least doubles
+// the slots up to the view count, so 2^31 views would be needed to run out.
+constexpr std::uint32_t kPrepareSets = 32;
+
+gpu::ComputePipeline makePrepare(const gpu::Context& context, const std::string& name) {
+    gpu::ComputePipelineDesc desc;
+    desc.spirv = shaders::lf_shaders::spirv("view_prepare");
+    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
+    desc.pushConstantSize = sizeof(shader::ViewPreparePush);
+    desc.maxSets = kPrepareSets;
+    desc.name = name + " pyramid level";
+    return gpu::ComputePipeline(context, desc);
+}
 
 } // namespace
 
 ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int viewCount, int slots,
                              const ViewReader& read, const std::string& name)
     : context_(&context), name_(name), width_(width), height_(height), viewCount_(viewCount),
-      slots_(std::clamp(slots, 1, viewCount)), slotOf_(std::size_t(viewCount), -1),
+      slots_(std::clamp(slots, 1, viewCount)), prepare_(makePrepare(context, name)),
+      nearest_(context, gpu::Filter::Nearest, name + " pyramid sampler"), slotOf_(std::size_t(viewCount), -1),
       neededThisFrame_(std::size_t(viewCount), 0) {
     const VkDeviceSize viewBytes = VkDeviceSize(width) * VkDeviceSize(height) * 4;
-    image_ = makeSampledArray(context, width, height, slots_, VK_FORMAT_R8G8B8A8_UNORM, name + " views");
+    makeImages(slots_);
     viewIn_.assign(std::size_t(slots_), -1);
     lastUse_.assign(std::size_t(slots_), 0);
     if (!streaming()) {
@@ -34,14 +52,54 @@ ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int v
             viewIn_[std::size_t(v)] = v;
         }
         uploads_ = std::uint64_t(viewCount);
+        std::vector<int> all(static_cast<std::size_t>(viewCount));
+        std::iota(all.begin(), all.end(), 0);
+        context.submitAndWait([&](VkCommandBuffer cmd) { recordCoarse(cmd, all); });
         return;
     }
     ring_ = gpu::UploadRing(context, viewBytes * VkDeviceSize(slots_) * kFramesOfStaging + 256,
                             name + " view streaming");
-    // The array starts empty; make it shader-readable so a frame that needs nothing new still binds it.
+    // The arrays start empty; make them shader-readable so a frame that needs nothing new still binds them.
     context.submitAndWait([&](VkCommandBuffer cmd) {
         image_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
+        coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute,
+                           VK_ACCESS_SHADER_READ_BIT);
     });
+}
+
+void ViewResidency::makeImages(int slots) {
+    image_ = makeSampledArray(*context_, width_, height_, slots, VK_FORMAT_R8G8B8A8_UNORM, name_ + " views");
+    gpu::ImageDesc desc;
+    desc.width = std::uint32_t(width_ + 1) / 2;
+    desc.height = std::uint32_t(height_ + 1) / 2;
+    desc.layers = std::uint32_t(slots);
+    desc.format = VK_FORMAT_R16G16B16A16_SFLOAT; // the renderer's coarse level's format (same values)
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+    desc.arrayView = true;
+    desc.name = name_ + " coarse views";
+    coarse_ = gpu::Image(*context_, desc);
+    const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::sampledImage(0, image_, nearest_),
+                                           gpu::DescriptorWrite::storageImage(1, coarse_)};
+    prepareSet_ = prepare_.allocateSet(writes);
+}
+
+void ViewResidency::recordCoarse(VkCommandBuffer cmd, std::span<const int> slots) {
+    coarse_.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+    shader::ViewPreparePush push{};
+    push.sourceSize = {width_, height_};
+    push.targetSize = {int(coarse_.width()), int(coarse_.height())};
+    push.downsample = 1;
+    // One dispatch per run of consecutive slots (the whole array when every view is resident).
+    for (std::size_t i = 0; i < slots.size();) {
+        std::size_t end = i + 1;
+        while (end < slots.size() && slots[end] == slots[end - 1] + 1)
+            ++end;
+        push.firstLayer = slots[i];
+        prepare_.dispatch(cmd, prepareSet_, push, gpu::groupCount(coarse_.width(), LF_SCAN_GROUP),
+                          gpu::groupCount(coarse_.height(), LF_SCAN_GROUP), std::uint32_t(end - i));
+        i = end;
+    }
+    coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
 }
 
 ResidencyStats ViewResidency::stats() const {
@@ -85,8 +143,9 @@ void ViewResidency::grow(int slots) {
     // A larger array; its slots start empty and this frame's views are uploaded again. The old image may
     // still be read by frames in flight: the node keeps it alive through the frame that replaced it.
     retired_.retire(frame_, std::move(image_));
+    retired_.retire(frame_, std::move(coarse_));
     retired_.retire(frame_, std::move(ring_));
-    image_ = makeSampledArray(*context_, width_, height_, slots, VK_FORMAT_R8G8B8A8_UNORM, name_ + " views");
+    makeImages(slots);
     const VkDeviceSize viewBytes = VkDeviceSize(width_) * VkDeviceSize(height_) * 4;
     ring_ = gpu::UploadRing(*context_, viewBytes * VkDeviceSize(slots) * kFramesOfStaging + 256,
                             name_ + " view streaming");
@@ -109,7 +168,7 @@ void ViewResidency::require(VkCommandBuffer cmd, std::span<const int> views, con
         return;
     if (frameNeeded_ > slots_)
         grow(std::min(viewCount_, std::max(frameNeeded_, slots_ * 2)));
-    bool uploaded = false;
+    std::vector<int> uploadedSlots;
     for (int v : views) {
         std::int32_t& slot = slotOf_[std::size_t(v)];
         if (slot < 0) {
@@ -123,13 +182,15 @@ void ViewResidency::require(VkCommandBuffer cmd, std::span<const int> views, con
             slot = s;
             ++uploads_;
             ++frameUploads_;
-            uploaded = true;
+            uploadedSlots.push_back(s);
         }
         lastUse_[std::size_t(slot)] = frame_;
     }
-    if (uploaded) {
+    if (!uploadedSlots.empty()) {
         ring_.endFrame(frame_);
         image_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
+        std::sort(uploadedSlots.begin(), uploadedSlots.end());
+        recordCoarse(cmd, uploadedSlots);
     }
 }
 

@@ -4,9 +4,14 @@
 // need; missing ones are read from the asset source (a `.lfa` source decodes them through its view cache)
 // and uploaded in the frame's own command buffer, into slots whose views the frame does not need (least
 // recently used first). The shaders find a view's slot through a per-frame table (view index -> layer).
+// Each slot also holds the view's pyramid level (2x down-sampled with the [1 3 3 1]/8 kernel, as
+// Shaders/view_prepare.comp makes it for the renderer), made on the GPU right after the view's upload, so the
+// live scan's coarse pass samples it like the renderer's.
 #include "Core/Image.hpp"
+#include "Gpu/ComputePipeline.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/Image.hpp"
+#include "Gpu/Sampler.hpp"
 #include "Gpu/UploadRing.hpp"
 #include "Node/DeferredDestruction.hpp"
 
@@ -36,6 +41,7 @@ public:
 
     bool streaming() const { return slots_ < viewCount_; }
     const gpu::Image& image() const { return image_; }
+    const gpu::Image& coarse() const { return coarse_; } // the slots' pyramid levels (RGBA16F)
     ResidencyStats stats() const;
 
     // Starts a frame: frees staging of completed frames, resets the per-frame counters.
@@ -49,6 +55,8 @@ public:
 private:
     int freeSlot(); // an empty slot, or the least recently used one not needed this frame; −1 if none
     void grow(int slots);
+    void makeImages(int slots);                                         // the view and coarse arrays, empty
+    void recordCoarse(VkCommandBuffer cmd, std::span<const int> slots); // pyramid levels of those slots
 
     gpu::Context* context_ = nullptr;
     std::string name_;
@@ -57,6 +65,10 @@ private:
     int viewCount_ = 0;
     int slots_ = 0;
     gpu::Image image_;
+    gpu::Image coarse_;
+    gpu::ComputePipeline prepare_; // view_prepare.comp
+    gpu::Sampler nearest_;
+    VkDescriptorSet prepareSet_ = VK_NULL_HANDLE; // image_ -> coarse_; one per pair of arrays
     gpu::UploadRing ring_;
     std::vector<std::int32_t> slotOf_;   // per view
     std::vector<int> viewIn_;            // per slot: its view, or −1

@@ -99,7 +99,8 @@ struct ViewPreparePush {
     ivec2 targetSize;
     int toYuv;      // 1: convert RGB -> YUV (BT.601 full range, U and V centred on 0)
     int downsample; // 1: 2x down-sampled and blurred, else a copy
-    ivec2 pad;
+    int firstLayer; // layer of invocation z = 0 (the node prepares one streamed slot at a time)
+    int pad;
 };
 LF_STATIC_ASSERT_SIZE(ViewPreparePush, 32)
 

@@ -8,6 +8,7 @@
 #include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
 #include "Node/LightFieldNode.hpp"
+#include "Render/FocusOptionNames.hpp"
 #include "Runner/HostlessRunner.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
@@ -72,9 +73,13 @@ int runNodeBench(std::span<const std::string> arguments) {
     const node::RunnerView view{camera, {}};
     const float mapScale = float(focus.mapDivisor);
 
-    std::printf("device: %s\noutput: %d x %d, asset: %d x %d views of %d x %d, %d hypotheses, map scale %g\n",
+    std::printf("device: %s\noutput: %d x %d, asset: %d x %d views of %d x %d, %d hypotheses, map scale %g\n"
+                "live scan: %s, %s, %s, %s edges\n",
                 runner.context().deviceName().c_str(), width, height, grid.columns, grid.rows, grid.width,
-                grid.height, focus.hypotheses, double(mapScale));
+                grid.height, focus.hypotheses, double(mapScale), std::string(optionName(focus.scan)).c_str(),
+                std::string(optionName(focus.dispersion)).c_str(),
+                std::string(optionName(focus.colourDistance)).c_str(),
+                std::string(optionName(focus.edges)).c_str());
     std::vector<ModeResult> results{{"live", node::FocusMode::Live, 0.0, {}},
                                     {"precomputed", node::FocusMode::Precomputed, 0.0, {}},
                                     {"hybrid", node::FocusMode::Hybrid, 0.0, {}}};
@@ -111,9 +116,11 @@ int runNodeBench(std::span<const std::string> arguments) {
         std::printf("%-12s %10.3f %9.2fx %12.1f %10.1f %10.1f %10.1f\n", r.name, r.medianMs,
                     r.medianMs > 0 ? results[0].medianMs / r.medianMs : 0.0, r.fetches.total(),
                     r.fetches.focus, r.fetches.filter, r.fetches.composite);
-    std::printf("\nasset memory: views %.2f MiB (%d of %d resident), cell maps %.2f MiB, total %.2f MiB\n",
+    std::printf("\nasset memory: views %.2f MiB (%d of %d resident), their pyramid level %.2f MiB, cell maps "
+                "%.2f MiB, total %.2f MiB\n",
                 double(assetMemory.views) / 1048576.0, assetMemory.viewsResident, assetMemory.viewCount,
-                double(assetMemory.cellMaps) / 1048576.0, double(assetMemory.total()) / 1048576.0);
+                double(assetMemory.coarseViews) / 1048576.0, double(assetMemory.cellMaps) / 1048576.0,
+                double(assetMemory.total()) / 1048576.0);
     std::printf("instances: %d sharing the asset's data, %.2f MiB extra each (focus maps); %d instances: "
                 "%.2f MiB in all\n",
                 kSharingInstances, double(perInstance) / 1048576.0, kSharingInstances,
@@ -125,6 +132,10 @@ int runNodeBench(std::span<const std::string> arguments) {
         json["output"] = {width, height};
         json["grid"] = {grid.columns, grid.rows, grid.width, grid.height};
         json["hypotheses"] = focus.hypotheses;
+        json["scan"] = optionName(focus.scan);
+        json["dispersion"] = optionName(focus.dispersion);
+        json["colour_distance"] = optionName(focus.colourDistance);
+        json["edges"] = optionName(focus.edges);
         json["map_scale"] = mapScale;
         json["repeat"] = repeat;
         for (const ModeResult& r : results)
@@ -136,6 +147,7 @@ int runNodeBench(std::span<const std::string> arguments) {
                 {"filter_fetches", r.fetches.filter},
                 {"composite_fetches", r.fetches.composite}};
         json["asset_memory"] = {{"views_bytes", assetMemory.views},
+                                {"coarse_views_bytes", assetMemory.coarseViews},
                                 {"cell_map_bytes", assetMemory.cellMaps},
                                 {"views_resident", assetMemory.viewsResident},
                                 {"view_count", assetMemory.viewCount}};

@@ -72,7 +72,9 @@ glm::vec3 parseVector3(const std::string& option, const std::string& text) {
 
 NodeSession openNodeSession(const ParsedArguments& parsed, node::DepthConvention depth, bool cellMaps) {
     NodeSession session;
-    session.focus = readFocusSettings(parsed, node::nodeFocusDefaults());
+    session.focus = readFocusSettings(parsed);
+    if (session.focus.autoRange)
+        throw UsageError("--auto-range: the node uses the asset's range; give --range to override it");
     const std::shared_ptr<node::AssetSource> source = loadNodeSource(parsed);
     session.grid = source->grid();
     session.width = session.grid.width;
@@ -86,14 +88,18 @@ NodeSession openNodeSession(const ParsedArguments& parsed, node::DepthConvention
     options.height = std::uint32_t(session.height);
     options.depth = depth;
     session.runner = std::make_unique<node::HostlessRunner>(options);
+    // The map scale is the instance's (mapScale) and the range the asset's; the rest is the node's live scan.
     node::NodeSettings settings;
     settings.focus = session.focus;
+    settings.focus.mapDivisor = 1;
+    settings.focus.range.reset();
     session.node =
         std::make_unique<node::LightFieldNode>(session.runner->hostVulkan(), gpu::LogCallback{}, settings);
     session.node->compile(session.runner->compileDesc());
     node::AssetOptions assetOptions;
     assetOptions.computeCellMaps = cellMaps;
     assetOptions.cellMapSettings = session.focus;
+    assetOptions.range = session.focus.range;
     session.asset = session.node->createAsset(source, assetOptions);
     return session;
 }

@@ -155,7 +155,8 @@ int main(int argc, char** argv) {
     assetDetails.size = sizeof assetDetails;
     REQUIRE_OK(lf_asset_get_info(asset, &assetDetails));
     EXPECT(assetDetails.columns == 3 && assetDetails.rows == 3 && assetDetails.width == SIZE);
-    EXPECT(assetDetails.view_bytes == 9ull * SIZE * SIZE * 4);
+    /* RGBA8 views and their RGBA16F half-size pyramid level */
+    EXPECT(assetDetails.view_bytes == 9ull * SIZE * SIZE * 4 + 9ull * (SIZE / 2) * (SIZE / 2) * 8);
 
     lf_instance_create_info instanceInfo;
     memset(&instanceInfo, 0, sizeof instanceInfo);
@@ -183,7 +184,7 @@ int main(int argc, char** argv) {
     EXPECT(covered > SIZE * SIZE * 9 / 10);
     uint64_t instanceBytes = 0;
     REQUIRE_OK(lf_instance_memory(node, instance, &instanceBytes));
-    EXPECT(instanceBytes == 2ull * SIZE * SIZE * 4);
+    EXPECT(instanceBytes == 2ull * SIZE * SIZE * 4 + (SIZE / 2) * (SIZE / 2) * 4); /* + the pyramid's map */
 
     /* Stereo: two eyes side by side in one execute. */
     REQUIRE_OK(lf_runner_render(runner, node, 2, cameras, rgba, depth));
@@ -202,7 +203,7 @@ int main(int argc, char** argv) {
     lfaDetails.size = sizeof lfaDetails;
     REQUIRE_OK(lf_asset_get_info(lfaAsset, &lfaDetails));
     EXPECT(lfaDetails.columns == 3 && lfaDetails.cell_map_bytes == 4ull * SIZE * SIZE * 4);
-    EXPECT(lfaDetails.view_bytes == 4ull * SIZE * SIZE * 4);
+    EXPECT(lfaDetails.view_bytes == 4ull * SIZE * SIZE * 4 + 4ull * (SIZE / 2) * (SIZE / 2) * 8);
     lf_instance_create_info lfaInstanceInfo = instanceInfo;
     lfaInstanceInfo.asset = lfaAsset;
     lfaInstanceInfo.focus = LF_FOCUS_PRECOMPUTED;

@@ -2,22 +2,39 @@
 // field of view, reproduces the renderer's novel view at that grid position (PSNR >= 50 dB).
 #include "Core/Metrics.hpp"
 #include "NodeFixtures.hpp"
+#include "Render/FocusOptionNames.hpp"
 #include "Render/GpuRenderer.hpp"
+
+#include <cmath>
+#include <functional>
 
 #include <catch2/catch.hpp>
 
 namespace lf::test {
-TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[node][gpu]") {
-    const GridMetadata grid = nodeGrid(64);
-    const LightField lightField = makeSyntheticLightField(layeredScene(64, 64), grid);
-    node::HostlessRunner runner(runnerOptions(64));
-    auto node = makeNode(runner);
-    node::LightFieldSource source(lightField);
-    node::InstanceDesc instance;
-    instance.asset = node->createAsset(source);
-    node->createInstance(instance);
+namespace {
 
-    GpuRenderer renderer(runner.context(), lightField);
+// A window proxy on the layered scene's 3 x 3 grid with one live instance, and the renderer of the same
+// light field on the runner's device.
+struct WindowScene {
+    GridMetadata grid = nodeGrid(64);
+    LightField lightField = makeSyntheticLightField(layeredScene(64, 64), grid);
+    node::HostlessRunner runner{runnerOptions(64)};
+    std::unique_ptr<node::LightFieldNode> node = makeNode(runner);
+    node::LightFieldSource source{lightField};
+    GpuRenderer renderer{runner.context(), lightField};
+
+    WindowScene() {
+        node::InstanceDesc instance;
+        instance.asset = node->createAsset(source);
+        node->createInstance(instance);
+    }
+};
+
+} // namespace
+
+TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[node][gpu]") {
+    WindowScene scene;
+    auto& [grid, lightField, runner, node, source, renderer] = scene;
     FocusSettings settings = node->settings().focus;
     settings.range = *grid.focusRange;
 
@@ -38,6 +55,71 @@ TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[
                                 renderer.render({1.3f, 0.7f}, settings).colour);
     INFO("control PSNR " << control << " dB");
     CHECK(control < 40.0);
+    requireCleanValidation(runner, *node);
+}
+
+// The live scan is the renderer's optimised pipeline along each ray: with every option of it (each scan,
+// metric, colour distance, edge mode, filter, the fixed focus) the node seen from the capture camera
+// reproduces the renderer with the same settings.
+TEST_CASE(
+    "The live scan reproduces lightfield render with every scan, metric, distance, edge mode and filter",
+    "[node][gpu]") {
+    WindowScene scene;
+    auto& [grid, lightField, runner, node, source, renderer] = scene;
+
+    using Change = std::function<void(FocusSettings&)>;
+    std::vector<std::pair<std::string, Change>> variants;
+    for (const auto& [scan, name] : names<ScanMethod>())
+        variants.emplace_back("scan " + std::string(name),
+                              [scan = scan](FocusSettings& f) { f.scan = scan; });
+    for (const auto& [metric, name] : names<DispersionMetric>())
+        variants.emplace_back("metric " + std::string(name),
+                              [metric = metric](FocusSettings& f) { f.dispersion = metric; });
+    for (const auto& [distance, name] : names<ColourDistance>())
+        variants.emplace_back("distance " + std::string(name),
+                              [distance = distance](FocusSettings& f) { f.colourDistance = distance; });
+    for (const auto& [edges, name] : names<EdgeSampling>())
+        variants.emplace_back("edges " + std::string(name),
+                              [edges = edges](FocusSettings& f) { f.edges = edges; });
+    variants.emplace_back("filters kuwahara, snn, median", [](FocusSettings& f) {
+        f.filters = {MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour, MapFilter::Median};
+    });
+    variants.emplace_back("saddle and border, brute force", [](FocusSettings& f) {
+        f.scan = ScanMethod::BruteForce;
+        f.saddleDetection = true;
+        f.borderDetection = true;
+    });
+    variants.emplace_back("single tap", [](FocusSettings& f) { f.block = BlockPattern::Single; });
+    variants.emplace_back("fixed focus (method blend)", [](FocusSettings& f) {
+        f.method = FocusMethod::Blend;
+        f.fixedFocus = 0.4f;
+    });
+
+    // Off the cell centres and the grid's axes, so that every view's bilinear weight and shift is non-zero.
+    const node::RunnerView view{
+        node::captureCamera(grid, 1.3f, 0.7f, 0.05f, 100.0f, node::DepthConvention::Standard), {}};
+    const ImageF defaults = runner.render(*node, std::span(&view, 1)).colour;
+    for (const auto& [label, change] : variants) {
+        node::NodeSettings settings;
+        change(settings.focus);
+        node->setSettings(settings);
+        FocusSettings reference = settings.focus;
+        reference.range = *grid.focusRange;
+        const ImageF frame = runner.render(*node, std::span(&view, 1)).colour;
+        const double p = psnr(frame, renderer.render({1.3f, 0.7f}, reference).colour);
+        const double fromDefaults = psnr(frame, defaults);
+        INFO(label << ": PSNR " << p << " dB against the renderer, " << fromDefaults
+                   << " dB against the node's defaults");
+        CHECK(p >= 50.0);
+        // The comparison can fail: every option that differs from the defaults changes the frame.
+        const FocusSettings d;
+        const FocusSettings& f = settings.focus;
+        const bool asDefaults = f.scan == d.scan && f.dispersion == d.dispersion &&
+                                f.colourDistance == d.colourDistance && f.edges == d.edges &&
+                                f.filters == d.filters && f.block == d.block && f.method == d.method &&
+                                f.saddleDetection == d.saddleDetection;
+        CHECK(std::isinf(fromDefaults) == asDefaults);
+    }
     requireCleanValidation(runner, *node);
 }
 

@@ -117,10 +117,11 @@ TEST_CASE("Many assets and instances in one execute; instances share their asset
             }
         }
     }
-    // One copy of the asset's data however many instances show it; each instance has its own focus maps.
+    // One copy of the asset's data however many instances show it; each instance has its own focus maps (two,
+    // and the pyramid scan's half-resolution one).
     CHECK(a.use_count() >= 3);
     CHECK(node->instanceMemory(ids[0]).total() == node->instanceMemory(ids[1]).total());
-    CHECK(node->instanceMemory(ids[0]).total() == 2u * 64u * 64u * sizeof(float));
+    CHECK(node->instanceMemory(ids[0]).total() == (2u * 64u * 64u + 32u * 32u) * sizeof(float));
     requireCleanValidation(runner, *node);
 }
 
@@ -220,15 +221,30 @@ TEST_CASE("Edges: rays outside the grid clamp or fade, samples leaving a view cl
     requireCleanValidation(runner, *node);
 }
 
-TEST_CASE("Focus options the node does not implement are refused", "[node][gpu]") {
+TEST_CASE("Focus options without a meaning per ray are refused with where to set them", "[node][gpu]") {
     node::HostlessRunner runner(runnerOptions(32, VK_FORMAT_R8G8B8A8_UNORM));
     node::LightFieldNode node(runner.hostVulkan(), testContextOptions().log);
+    const auto refused = [&](auto change, const char* message) {
+        node::NodeSettings settings;
+        change(settings.focus);
+        CHECK_THROWS_WITH(node.setSettings(settings), Contains(message));
+    };
+    refused([](FocusSettings& f) { f.method = FocusMethod::Global; }, "method global");
+    refused([](FocusSettings& f) { f.dispersionViews = 16; }, "4 nearest views");
+    refused([](FocusSettings& f) { f.depthOfField.enabled = true; }, "depth of field");
+    refused([](FocusSettings& f) { f.mapDivisor = 2; }, "InstanceDesc::mapScale");
+    refused([](FocusSettings& f) { f.range = FocusRange{-1.0f, 1.0f}; }, "AssetOptions::range");
     node::NodeSettings settings;
-    settings.focus.scan = ScanMethod::Pyramid;
-    CHECK_THROWS_WITH(node.setSettings(settings), Contains("not available in the node yet"));
-    settings = {};
     settings.hybridSteps = 0;
     CHECK_THROWS_WITH(node.setSettings(settings), Contains("hybridSteps must be 1..16"));
+    // Every scan, metric, colour distance, edge mode and filter is accepted.
+    settings = {};
+    settings.focus.scan = ScanMethod::GradientDescent;
+    settings.focus.dispersion = DispersionMetric::MeanAbsoluteDifference;
+    settings.focus.colourDistance = ColourDistance::WeightedYuv;
+    settings.focus.edges = EdgeSampling::Alternate;
+    settings.focus.filters = {MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour};
+    CHECK_NOTHROW(node.setSettings(settings));
     requireCleanValidation(runner, node);
 }
 

@@ -1,6 +1,8 @@
 // Must-show 2: on a synthetic grid of a textured plane at a known depth, the depth the node writes is within
 // 1 % of the truth, for cameras on and off the camera plane, with standard and reverse-Z depth, in every
-// focus mode.
+// focus mode. The live scan is checked with brute force (every hypothesis: a depth error is then the ray
+// maths') and with the default pyramid, whose coarse pass may settle a 2 x 2 block more than its refine steps
+// away on the blurred level: there at least 99 % of the pixels must be within 1 %.
 #include "NodeFixtures.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -74,16 +76,26 @@ TEST_CASE("Written depth matches a plane at a known depth", "[node][gpu]") {
     const float planeZ = -float(grid.depthFromDisparity(kPlaneDisparity)); // ≈ −2 m
     const auto convention = GENERATE(node::DepthConvention::Standard, node::DepthConvention::Reverse);
     node::HostlessRunner runner(runnerOptions(64, VK_FORMAT_R8G8B8A8_UNORM, convention));
-    auto node = makeNode(runner);
+    const auto [focus, scan] = GENERATE(std::pair{node::FocusMode::Live, ScanMethod::BruteForce},
+                                        std::pair{node::FocusMode::Live, ScanMethod::Pyramid},
+                                        std::pair{node::FocusMode::Precomputed, ScanMethod::Pyramid},
+                                        std::pair{node::FocusMode::Hybrid, ScanMethod::Pyramid});
+    node::NodeSettings settings;
+    settings.focus.scan = scan;
+    auto node = makeNode(runner, settings);
     node::LightFieldSource source(lightField);
-    const auto focus = GENERATE(node::FocusMode::Live, node::FocusMode::Precomputed, node::FocusMode::Hybrid);
+    // Every texel exact, but the pyramid's live scan: 99 % (see the top of this file).
+    const auto required = [&](int covered) {
+        return focus == node::FocusMode::Live && scan == ScanMethod::Pyramid ? int(std::ceil(0.99 * covered))
+                                                                             : covered;
+    };
     node::AssetOptions assetOptions;
     assetOptions.computeCellMaps = true; // per-cell maps computed in memory, as the cooker stores them
     node::InstanceDesc instance;
     instance.asset = node->createAsset(source, assetOptions);
     instance.focus = focus;
     node->createInstance(instance);
-    INFO("focus mode " << int(focus) << ", depth convention " << int(convention));
+    INFO("focus mode " << int(focus) << ", scan " << int(scan) << ", depth convention " << int(convention));
     const double clearDepth = convention == node::DepthConvention::Standard ? 1.0 : 0.0;
     const float far = convention == node::DepthConvention::Standard ? 50.0f : INFINITY;
 
@@ -96,7 +108,7 @@ TEST_CASE("Written depth matches a plane at a known depth", "[node][gpu]") {
                                  << ", within 1 %: " << check.within << ", worst " << check.worst);
         CHECK(check.covered + check.outside == 64 * 64);
         CHECK(check.covered > 64 * 64 / 2);
-        CHECK(check.within == check.covered);
+        CHECK(check.within >= required(check.covered));
     }
     SECTION("camera off the plane, rotated, another field of view") {
         node::Camera camera;
@@ -109,7 +121,7 @@ TEST_CASE("Written depth matches a plane at a known depth", "[node][gpu]") {
         INFO("covered and seen " << check.covered << " (not seen by every view: " << check.outside << ")"
                                  << ", within 1 %: " << check.within << ", worst " << check.worst);
         CHECK(check.covered > 64 * 64 / 4);
-        CHECK(check.within == check.covered);
+        CHECK(check.within >= required(check.covered));
     }
     requireCleanValidation(runner, *node);
 }

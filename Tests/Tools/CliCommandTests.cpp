@@ -178,12 +178,16 @@ TEST_CASE("lightfield bench node times the node's focus modes and reports memory
     const nlohmann::json report = nlohmann::json::parse(test::readText(json));
     for (const char* mode : {"live", "precomputed", "hybrid"})
         CHECK(report["modes"][mode]["gpu_ms"].get<double>() > 0.0);
-    // 8 hypotheses x 5 taps x 4 views scanned live; 4 reprojection steps x 4 texels precomputed.
-    CHECK(report["modes"]["live"]["focus_fetches"].get<double>() == 160.0);
+    // Live pyramid: (8 / 4 coarse + 2 x 4 + 1 refined) hypotheses x 5 taps x 4 views; 4 reprojection steps x
+    // 4 texels precomputed.
+    CHECK(report["scan"] == "pyramid");
+    CHECK(report["modes"]["live"]["focus_fetches"].get<double>() == 220.0);
     CHECK(report["modes"]["precomputed"]["focus_fetches"].get<double>() == 16.0);
     CHECK(report["asset_memory"]["views_bytes"].get<std::uint64_t>() == 9u * 32u * 32u * 4u);
+    CHECK(report["asset_memory"]["coarse_views_bytes"].get<std::uint64_t>() == 9u * 16u * 16u * 8u);
     CHECK(report["asset_memory"]["cell_map_bytes"].get<std::uint64_t>() == 4u * 32u * 32u * 4u);
-    CHECK(report["instance_memory_bytes"].get<std::uint64_t>() == 2u * 32u * 32u * 4u);
+    // Two focus maps and the pyramid's half-resolution one.
+    CHECK(report["instance_memory_bytes"].get<std::uint64_t>() == 2u * 32u * 32u * 4u + 16u * 16u * 4u);
 }
 
 TEST_CASE("lightfield node-render writes a frame of a proxy seen by a camera", "[tools][cli]") {

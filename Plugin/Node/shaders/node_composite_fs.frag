@@ -2,7 +2,11 @@
 // The node's composite pass: per target pixel, the ray against the proxy, the focus map's disparity (read
 // bilinearly; it may be coarser than the target), the four nearest views blended at that 3D point, and the
 // point's depth written to gl_FragDepth, so the ordinary depth test composites it with the host's geometry.
+// Samples leaving a view follow the focus settings' edge sampling as the renderer's synthesis does (blend:
+// views whose sample falls outside are dropped and the rest renormalised, all kept when none is inside),
+// then the instance's view fade.
 #extension GL_GOOGLE_include_directive : require
+#include "lf_shared.h"
 #include "node_shared.h"
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
@@ -12,6 +16,7 @@ layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; }
 
 layout(location = 0) out vec4 colour;
 
+#include "edges.glsl"
 #include "node_ray.glsl"
 
 float sampleMap(vec2 position) {
@@ -36,19 +41,32 @@ void main() {
     float d = sampleMap((pixel - frame.rect.xy) / frame.edge.w);
     vec3 p = pointOfDisparity(ray, c, d);
     vec4 cell = gridCell(c.position);
-    vec3 sum = vec3(0.0);
-    float weight = 0.0;
+    int edges = frame.scanSteps.w;
+    vec4 corners[4];
+    vec2 at[4];
+    float insideWeight = 0.0;
     for (int i = 0; i < 4; ++i) {
-        vec4 corner = cellCorner(cell, i);
-        vec2 uv = projectIntoView(p, corner.y, corner.z);
-        float w = corner.w * viewFade(uv);
-        sum += w * sampleView(corner, uv);
+        corners[i] = cellCorner(cell, i);
+        at[i] = projectIntoView(p, corners[i].y, corners[i].z);
+        insideWeight += insideImage(at[i], frame.grid.zw) ? corners[i].w : 0.0;
+    }
+    bool dropOutside = edges == LF_EDGE_BLEND && insideWeight > 0.0;
+    vec3 sum = vec3(0.0);
+    float weight = 0.0; // of the kept views, faded
+    float kept = 0.0;   // of the kept views
+    for (int i = 0; i < 4; ++i) {
+        if (dropOutside && !insideImage(at[i], frame.grid.zw)) {
+            continue;
+        }
+        float w = corners[i].w * viewFade(at[i]);
+        sum += w * sampleView(views, corners[i].x, at[i], frame.grid.zw, edges);
         weight += w;
+        kept += corners[i].w;
     }
     if (weight <= 0.0) {
         discard;
     }
     vec4 clip = frame.assetToClip * vec4(p, 1.0);
     gl_FragDepth = clamp(clip.z / clip.w, 0.0, 1.0);
-    colour = vec4(sum / weight, c.alpha * min(weight, 1.0));
+    colour = vec4(sum / weight, c.alpha * min(weight / kept, 1.0));
 }

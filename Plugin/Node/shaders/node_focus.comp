@@ -1,56 +1,137 @@
 #version 450
 // The node's focus pass: one thread per texel of the screen-space focus map that covers a proxy's screen
 // rectangle. Live: the per-pixel scan of thesis Alg. 1 along the host camera's ray (each hypothesis is a
-// depth, i.e. a 3D point projected into the four nearest views). Precomputed: the cell's stored focus map
+// depth, i.e. a 3D point projected into the four nearest views), with the renderer's scans, dispersion
+// metrics, colour distances and edge sampling (Shaders/focus_scan.comp does the same for a novel view on the
+// plane). The pyramid is two dispatches: a brute-force scan of a half-resolution map on the views' coarse
+// level, then ±refineSteps hypotheses at full resolution around it. Precomputed: the cell's stored focus map
 // reprojected to the ray by fixed-point iteration (parallax-mapping style). Hybrid: the precomputed value
-// refined by a narrow live scan around it. Loop counts are uniforms (see docs/architecture.md).
+// refined by a narrow brute-force scan around it. The scan, metric, edges and colour space are
+// specialisation constants; loop counts are uniforms (see docs/architecture.md).
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "node_shared.h"
 
 layout(local_size_x = LF_NODE_GROUP, local_size_y = LF_NODE_GROUP) in;
 
+layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
+layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
+layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
+layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
+
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform FrameBlock { NodeFrame frame; };
+// Disparities: the focus map, or the pyramid's half-resolution map in its coarse pass.
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
 layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
 layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
+layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
+layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
 
+#include "colour_space.glsl"
 #include "cost_curve.glsl"
 #include "dispersion.glsl"
+#include "edges.glsl"
 #include "node_ray.glsl"
+#include "scans.glsl"
 
 const vec2 kTaps[5] = vec2[5](vec2(0.0, 0.0), vec2(-1.0, 0.5), vec2(0.5, 1.0), vec2(1.0, -0.5), vec2(-0.5, -1.0));
+const bool kCoarse = kScan == LF_SCAN_PYRAMID_COARSE;
 
-// Dispersion of the four views at disparity d, averaged over the block taps (the rays through the taps).
-float cost(vec2 pixel, Coverage c, vec4 cell, float d) {
-    float z = depthOfDisparity(d);
+// The texel being scanned: its target pixel, grid cell and the hypotheses [gLow, gHigh] (gCount of them).
+vec2 gPixel;
+vec4 gCell;
+float gLow;
+float gHigh;
+int gCount;
+
+float hypothesis(int k) { return gLow + (gHigh - gLow) * float(k) / float(max(gCount - 1, 1)); }
+
+// The sampled level's size in px and the scale from view px to it (the coarse level is half size).
+vec2 levelSize() { return kCoarse ? vec2(textureSize(coarseViews, 0).xy) : frame.grid.zw; }
+float levelScale() { return kCoarse ? 0.5 : 1.0; }
+
+vec3 levelSample(float layer, vec2 s) {
+    vec3 rgb = kCoarse ? sampleView(coarseViews, layer, s, levelSize(), kEdges) : sampleView(views, layer, s, levelSize(), kEdges);
+    // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
+    // serves both the scan and the composite.
+    return kYuv ? rgbToYuv(rgb) : rgb;
+}
+
+// Dispersion of the four views at the asset-space point p. Blend edges: samples outside their view are
+// left out while at least two remain inside.
+float tapDispersion(vec3 p) {
+    vec2 at[4];
+    float layer[4];
+    int inside = 0;
+    for (int i = 0; i < 4; ++i) {
+        vec4 corner = cellCorner(gCell, i);
+        layer[i] = corner.x;
+        at[i] = projectIntoView(p, corner.y, corner.z) * levelScale();
+        inside += insideImage(at[i], levelSize()) ? 1 : 0;
+    }
+    bool dropOutside = kEdges == LF_EDGE_BLEND && inside >= 2;
+    Dispersion dispersion = dispersionBegin();
+    for (int i = 0; i < 4; ++i) {
+        if (dropOutside && !insideImage(at[i], levelSize())) {
+            continue;
+        }
+        dispersionAdd(dispersion, levelSample(layer[i], at[i]), kMetric, frame.distance.xyz);
+    }
+    return dispersionValue(dispersion, kMetric, frame.distance.xyz);
+}
+
+// Hypothesis k of the texel, averaged over the block taps (the rays through the taps' pixels).
+float hypothesisCost(int k) {
+    float z = depthOfDisparity(hypothesis(k));
     float sum = 0.0;
     for (int t = 0; t < frame.counts.y; ++t) {
-        Ray tap = rayThrough(pixel + kTaps[t] * frame.scan.x);
-        vec3 p = tap.origin + rayAtDepth(tap, z) * tap.direction;
-        Welford w = welfordBegin();
-        for (int i = 0; i < 4; ++i) {
-            vec4 corner = cellCorner(cell, i);
-            welfordAdd(w, sampleView(corner, projectIntoView(p, corner.y, corner.z)));
-        }
-        sum += welfordVariance(w);
+        Ray tap = rayThrough(gPixel + kTaps[t] * frame.scan.x);
+        sum += tapDispersion(tap.origin + rayAtDepth(tap, z) * tap.direction);
     }
     return sum / float(frame.counts.y);
 }
 
-// Brute-force scan of n hypotheses over [lo, hi] (end points included) with the robust choice of
-// cost_curve.glsl, as Shaders/focus_scan.comp does for a novel view on the plane.
-float scan(vec2 pixel, Coverage c, vec4 cell, float lo, float hi, int n) {
+// Every hypothesis into the streaming curve (saddle, border, argmin), as focus_scan.comp's brute force.
+int scanBruteForce() {
     bool saddle = (frame.mode.z & LF_NODE_FLAG_SADDLE) != 0;
     bool border = (frame.mode.z & LF_NODE_FLAG_BORDER) != 0;
     CurveChoice curve = curveBegin();
-    for (int k = 0; k < n; ++k) {
-        float d = lo + (hi - lo) * float(k) / float(n - 1);
-        curveAdd(curve, cost(pixel, c, cell, d), n, saddle, frame.scan.y, frame.mode.w, frame.scan.w);
+    for (int k = 0; k < gCount; ++k) {
+        curveAdd(curve, hypothesisCost(k), gCount, saddle, frame.scan.y, frame.mode.w, frame.scan.w);
     }
-    int best = curveFinish(curve, n, border, frame.mode.w, frame.scan.z, frame.scan.w);
-    return lo + (hi - lo) * float(best) / float(n - 1);
+    return curveFinish(curve, gCount, border, frame.mode.w, frame.scan.z, frame.scan.w);
+}
+
+// The live scan of kScan over the hypotheses of the texel; returns a disparity.
+float liveScan(ivec2 texel) {
+    if (kScan == LF_SCAN_BRUTE || kCoarse) {
+        return hypothesis(scanBruteForce());
+    }
+    int n = gCount;
+    if (kScan == LF_SCAN_EARLY) {
+        scanForward(n, false, true, frame.scanSteps.x);
+    } else if (kScan == LF_SCAN_VARIABLE) {
+        scanForward(n, true, false, frame.scanSteps.x);
+    } else if (kScan == LF_SCAN_VARIABLE_EARLY) {
+        scanForward(n, true, true, frame.scanSteps.x);
+    } else if (kScan == LF_SCAN_RANDOM) {
+        scanRandom(texel, n, frame.scanSteps.x);
+    } else if (kScan == LF_SCAN_TOP_DOWN) {
+        scanTopDown(n);
+    } else if (kScan == LF_SCAN_HIERARCHICAL) {
+        scanHierarchical(n);
+    } else if (kScan == LF_SCAN_GRADIENT) {
+        scanGradient(n, frame.scanSteps.y);
+    } else {
+        // Refinement: the coarse texel's disparity as the nearest of this texel's hypotheses (the two
+        // texels' disparity intervals differ only where a box clips the ray), then ± refine steps.
+        float coarse = imageLoad(coarseMap, texel / 2).r;
+        float span = max(gHigh - gLow, 1e-9);
+        int centre = clamp(int(floor((coarse - gLow) / span * float(n - 1) + 0.5)), 0, n - 1);
+        scanRefine(n, centre, frame.scanSteps.z);
+    }
+    return hypothesis(gBest.index);
 }
 
 float cellMapAt(float layer, vec2 texelPosition) {
@@ -69,9 +150,9 @@ float cellMapAt(float layer, vec2 texelPosition) {
 // The stored focus map of the ray's grid cell (computed at the cell centre), reprojected: start in the
 // middle of the interval, find where the ray's point of that disparity appears in the cell camera, read
 // the disparity stored there, repeat. On the plane at the cell centre the first step is already exact.
-float precomputed(Ray ray, Coverage c, vec4 cell, vec2 interval) {
-    vec2 centre = cell.xy + 0.5;
-    float layer = cell.y * (frame.grid.x - 1.0) + cell.x;
+float precomputed(Ray ray, Coverage c, vec2 interval) {
+    vec2 centre = gCell.xy + 0.5;
+    float layer = gCell.y * (frame.grid.x - 1.0) + gCell.x;
     vec2 toMap = vec2(frame.map.zw) / frame.grid.zw;
     float d = 0.5 * (interval.x + interval.y);
     for (int i = 0; i < frame.counts.w; ++i) {
@@ -83,11 +164,14 @@ float precomputed(Ray ray, Coverage c, vec4 cell, vec2 interval) {
 
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(texel, frame.map.xy))) {
+    // The coarse pass covers the map with texels of twice the size (each the centre of a 2 x 2 block).
+    ivec2 mapSize = kCoarse ? (frame.map.xy + 1) / 2 : frame.map.xy;
+    if (any(greaterThanEqual(texel, mapSize))) {
         return;
     }
-    vec2 pixel = frame.rect.xy + (vec2(texel) + 0.5) * frame.edge.w;
-    Ray ray = rayThrough(pixel);
+    float texelPixels = kCoarse ? 2.0 * frame.edge.w : frame.edge.w;
+    gPixel = frame.rect.xy + (vec2(texel) + 0.5) * texelPixels;
+    Ray ray = rayThrough(gPixel);
     Coverage c = coverageOf(ray);
     vec2 interval = vec2(frame.range.x, frame.range.y);
     if (c.valid) {
@@ -96,19 +180,23 @@ void main() {
         c.tMin = -3.4e38; // a texel the proxy does not cover still gets a value the map can be filtered with
         c.tMax = 3.4e38;
     }
-    vec4 cell = gridCell(c.position);
-    int n = frame.counts.x;
+    gCell = gridCell(c.position);
     float d;
     if (frame.mode.y == LF_NODE_FOCUS_LIVE) {
-        d = scan(pixel, c, cell, interval.x, interval.y, n);
+        gLow = interval.x;
+        gHigh = interval.y;
+        gCount = frame.counts.x;
+        bool fixedFocus = (frame.mode.z & LF_NODE_FLAG_FIXED) != 0;
+        d = fixedFocus ? clamp(frame.distance.w, interval.x, interval.y) : liveScan(texel);
     } else {
-        d = precomputed(ray, c, cell, interval);
+        d = precomputed(ray, c, interval);
         if (frame.mode.y == LF_NODE_FOCUS_HYBRID) {
-            float step = (frame.range.y - frame.range.x) / float(max(n - 1, 1));
+            float step = (frame.range.y - frame.range.x) / float(max(frame.counts.x - 1, 1));
             float halfWidth = float(frame.counts.z) * step;
-            float lo = clamp(d - halfWidth, interval.x, interval.y);
-            float hi = clamp(d + halfWidth, interval.x, interval.y);
-            d = hi > lo ? scan(pixel, c, cell, lo, hi, 2 * frame.counts.z + 1) : d;
+            gLow = clamp(d - halfWidth, interval.x, interval.y);
+            gHigh = clamp(d + halfWidth, interval.x, interval.y);
+            gCount = 2 * frame.counts.z + 1;
+            d = gHigh > gLow ? hypothesis(scanBruteForce()) : d;
         }
     }
     imageStore(focusMap, texel, vec4(d));

@@ -155,7 +155,7 @@ typedef struct lf_asset_info {
     uint32_t size;
     uint32_t columns, rows, width, height;
     float focus_min, focus_max; /* disparity px */
-    uint64_t view_bytes;        /* device memory of the resident views */
+    uint64_t view_bytes;        /* device memory of the resident views and their pyramid level */
     uint64_t cell_map_bytes;    /* device memory of the per-cell focus maps */
 } lf_asset_info;
 LF_API lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info);

@@ -1,6 +1,6 @@
 // Host-camera rays against the light field's camera plane (DESIGN §3), shared by the focus pass and the
-// composite pass. Expects a uniform `frame` of type NodeFrame, a sampler2DArray `views` of resident views and
-// a buffer `slotOf[]` giving each grid view's layer in it (views are streamed into slots).
+// composite pass. Expects a uniform `frame` of type NodeFrame and a buffer `slotOf[]` giving each grid view's
+// layer in the array of resident views (views are streamed into slots).
 #ifndef LF_NODE_RAY_GLSL
 #define LF_NODE_RAY_GLSL
 
@@ -139,9 +139,5 @@ vec3 pointOfDisparity(Ray ray, Coverage c, float d) {
 
 // Fade of a sample position leaving its view (0 fade width: clamp to the edge texel, weight 1).
 float viewFade(vec2 uv) { return edgeFade(uv, vec2(0.0), frame.grid.zw, frame.edge.z); }
-
-vec3 sampleView(vec4 corner, vec2 uv) {
-    return textureLod(views, vec3(uv / frame.grid.zw, corner.x), 0.0).rgb;
-}
 
 #endif

@@ -28,6 +28,10 @@ using mat4 = glm::mat4;
 // NodeFrame::mode.z
 #define LF_NODE_FLAG_SADDLE 1
 #define LF_NODE_FLAG_BORDER 2
+#define LF_NODE_FLAG_FIXED 4 // FocusMethod::Blend: every texel at the fixed focus (distance.w)
+
+// node_focus.comp's specialisation constants beyond lf_shared.h's LF_SPEC_SCAN / METRIC / EDGES
+#define LF_NODE_SPEC_YUV 3 // convert samples to YUV before the colour distance
 
 // Everything the focus pass and the composite pass know about one proxy instance seen by one camera
 // (std140 uniform block; every member is 16-byte aligned, so C++ and GLSL agree without padding rules).
@@ -44,11 +48,13 @@ struct NodeFrame {
     vec4 edge;        // quad margin (cells), edge fade (cells; 0 = clamp), view fade (px; 0 = clamp),
                       // map scale (target px per focus-map texel)
     vec4 scan;        // block radius (target px), saddle sensitivity, border threshold, border tolerance
+    vec4 distance;    // xyz: colour distance weights (max over channels of w_c |delta_c|); w: fixed focus
     ivec4 counts;     // hypotheses, taps, hybrid half-width (hypothesis steps), fixed-point iterations
     ivec4 mode;       // proxy, focus mode, flags, border check count
     ivec4 map;        // focus-map width, height; cell-map width, height (texels)
+    ivec4 scanSteps;  // early-termination steps, gradient starts, pyramid refine steps, edges (LF_EDGE_*)
 };
-LF_NODE_STATIC_ASSERT_SIZE(NodeFrame, 304)
+LF_NODE_STATIC_ASSERT_SIZE(NodeFrame, 336)
 
 #ifdef __cplusplus
 } // namespace lf::node::shader
