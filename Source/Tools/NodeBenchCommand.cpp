@@ -83,19 +83,24 @@ int runNodeBench(std::span<const std::string> arguments) {
     std::vector<ModeResult> results{{"live", node::FocusMode::Live, 0.0, {}},
                                     {"precomputed", node::FocusMode::Precomputed, 0.0, {}},
                                     {"hybrid", node::FocusMode::Hybrid, 0.0, {}}};
-    for (ModeResult& result : results) {
-        node::InstanceDesc desc;
-        desc.asset = asset;
-        desc.focus = result.mode;
-        desc.mapScale = mapScale;
-        const node::InstanceId id = lightFieldNode.createInstance(desc);
-        runner.render(lightFieldNode, std::span(&view, 1)); // warm-up: pipelines, first-use allocations
-        std::vector<double> times;
-        for (int i = 0; i < repeat; ++i)
-            times.push_back(runner.render(lightFieldNode, std::span(&view, 1)).nodeMs);
-        result.medianMs = median(times);
-        result.fetches = node::fetchesPerPixel(result.mode, lightFieldNode.settings(), mapScale);
-        lightFieldNode.destroyInstance(id, runner.frame());
+    // The modes take turns within each repeat, so a change in the machine's speed during the run (lavapipe
+    // shares the CPU) moves them together and leaves their ratios alone.
+    std::vector<std::vector<double>> times(results.size());
+    for (int i = 0; i < repeat; ++i) {
+        for (std::size_t m = 0; m < results.size(); ++m) {
+            node::InstanceDesc desc;
+            desc.asset = asset;
+            desc.focus = results[m].mode;
+            desc.mapScale = mapScale;
+            const node::InstanceId id = lightFieldNode.createInstance(desc);
+            runner.render(lightFieldNode, std::span(&view, 1)); // warm-up: pipelines, first-use allocations
+            times[m].push_back(runner.render(lightFieldNode, std::span(&view, 1)).nodeMs);
+            lightFieldNode.destroyInstance(id, runner.frame());
+        }
+    }
+    for (std::size_t m = 0; m < results.size(); ++m) {
+        results[m].medianMs = median(times[m]);
+        results[m].fetches = node::fetchesPerPixel(results[m].mode, lightFieldNode.settings(), mapScale);
     }
 
     // Memory: one asset, several instances sharing it.
@@ -103,6 +108,7 @@ int runNodeBench(std::span<const std::string> arguments) {
     for (int i = 0; i < kSharingInstances; ++i) {
         node::InstanceDesc desc;
         desc.asset = asset;
+        desc.mapScale = mapScale;
         desc.model = glm::translate(glm::mat4(1.0f), glm::vec3(0.05f * float(i), 0.0f, 0.0f));
         shared.push_back(lightFieldNode.createInstance(desc));
     }
