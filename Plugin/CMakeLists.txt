@@ -32,7 +32,8 @@ lf_set_warnings(lf_runner)
 # exported; the C++ core is linked in statically and hidden.
 add_library(lf_c_api SHARED
     include/lightfield/lightfield.h
-    CApi/Handles.hpp CApi/Guarded.inl CApi/Support.cpp CApi/NodeApi.cpp CApi/AssetApi.cpp CApi/RunnerApi.cpp)
+    CApi/Handles.hpp CApi/Guarded.inl CApi/Support.cpp CApi/NodeApi.cpp CApi/FocusApi.cpp CApi/AssetApi.cpp
+    CApi/RunnerApi.cpp)
 add_library(LightField::CApi ALIAS lf_c_api)
 set_target_properties(lf_c_api PROPERTIES OUTPUT_NAME lightfield CXX_VISIBILITY_PRESET hidden
                                           VISIBILITY_INLINES_HIDDEN ON)

@@ -192,6 +192,58 @@ int main(int argc, char** argv) {
     printf("stereo frame: %d of %d pixels show the light field\n", stereoCovered, SIZE * SIZE);
     EXPECT(stereoCovered > SIZE * SIZE / 2);
 
+    /* Live focus settings: the renderer's defaults; another pipeline changes the frame; a bad value is
+     * refused with its field named and the settings stay as they were. */
+    lf_focus_settings focus;
+    memset(&focus, 0, sizeof focus);
+    focus.size = sizeof focus;
+    REQUIRE_OK(lf_node_get_focus(node, &focus));
+    EXPECT(focus.scan == LF_FOCUS_SCAN_PYRAMID && focus.edges == LF_FOCUS_EDGES_BLEND &&
+           focus.hypotheses == 32);
+    EXPECT(focus.method == LF_FOCUS_METHOD_PER_PIXEL && focus.dispersion == LF_FOCUS_METRIC_VARIANCE);
+    EXPECT(focus.filter_count == 1 && focus.filters[0] == LF_FOCUS_FILTER_MEDIAN);
+    /* From between two views (at a view's own position every focus gives that view). */
+    static unsigned char defaultRgba[SIZE * SIZE * 4];
+    REQUIRE_OK(lf_runner_render(runner, node, 1, &cameras[1], defaultRgba, depth));
+    lf_focus_settings other = focus;
+    other.scan = LF_FOCUS_SCAN_BRUTE_FORCE;
+    other.dispersion = LF_FOCUS_METRIC_ELEMENT_RANGE;
+    other.colour_distance = LF_FOCUS_DISTANCE_LUMA;
+    other.filter_count = 2;
+    other.filters[0] = LF_FOCUS_FILTER_KUWAHARA;
+    other.filters[1] = LF_FOCUS_FILTER_SNN;
+    REQUIRE_OK(lf_node_set_focus(node, &other));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, &cameras[1], rgba, depth));
+    int changed = 0;
+    for (int i = 0; i < SIZE * SIZE * 4; ++i)
+        changed += rgba[i] != defaultRgba[i];
+    printf("another live focus pipeline: %d of %d bytes of the frame changed\n", changed, SIZE * SIZE * 4);
+    EXPECT(changed > 0);
+    lf_focus_settings bad = other;
+    bad.scan = 9;
+    EXPECT_ERROR(lf_node_set_focus(node, &bad), LF_ERROR_INVALID_VALUE, "lf_focus_settings.scan is 9");
+    bad = other;
+    bad.filter_count = 9;
+    EXPECT_ERROR(lf_node_set_focus(node, &bad), LF_ERROR_INVALID_VALUE, "filter_count is 9");
+    bad = other;
+    bad.method = 2;
+    EXPECT_ERROR(lf_node_set_focus(node, &bad), LF_ERROR_INVALID_VALUE, "lf_focus_settings.method is 2");
+    bad = other;
+    bad.hypotheses = 1;
+    EXPECT_ERROR(lf_node_set_focus(node, &bad), LF_ERROR_INVALID_VALUE, "hypotheses");
+    bad = other;
+    bad.size = 8;
+    EXPECT_ERROR(lf_node_set_focus(node, &bad), LF_ERROR_STRUCT_SIZE, "lf_focus_settings.size is 8");
+    EXPECT_ERROR(lf_node_set_focus(node, NULL), LF_ERROR_NULL_ARGUMENT, "lf_focus_settings pointer is NULL");
+    EXPECT_ERROR(lf_node_get_focus(NULL, &focus), LF_ERROR_INVALID_HANDLE, "node handle is NULL");
+    lf_focus_settings kept;
+    memset(&kept, 0, sizeof kept);
+    kept.size = sizeof kept;
+    REQUIRE_OK(lf_node_get_focus(node, &kept));
+    EXPECT(kept.scan == LF_FOCUS_SCAN_BRUTE_FORCE && kept.filter_count == 2 &&
+           kept.filters[1] == LF_FOCUS_FILTER_SNN);
+    REQUIRE_OK(lf_node_set_focus(node, &focus)); /* back to the defaults */
+
     /* The cooked .lfa: views decoded through its view cache, the stored per-cell focus maps drive a
      * precomputed instance (no maps computed here), streaming 4 of the 9 views. */
     lf_asset_create_info lfaInfo = assetInfo(argv[2]);

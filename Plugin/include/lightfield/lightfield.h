@@ -100,6 +100,84 @@ LF_API lf_result lf_node_create(const lf_node_create_info* info, lf_node* node);
 /* The host must have finished every frame the node recorded. Destroying NULL does nothing. */
 LF_API void lf_node_destroy(lf_node node);
 
+/* ---- Live focus: the renderer's optimised focus pipeline along each ray (docs/node.md "Live scan") ---- */
+/* Values of lf_focus_settings' enumerated fields (stored as uint32_t so the struct's layout is fixed). */
+typedef enum lf_focus_method {
+    LF_FOCUS_METHOD_PER_PIXEL = 0, /* the per-pixel scan */
+    LF_FOCUS_METHOD_FIXED = 1      /* every pixel at fixed_focus */
+} lf_focus_method;
+typedef enum lf_focus_scan {
+    LF_FOCUS_SCAN_BRUTE_FORCE = 0,
+    LF_FOCUS_SCAN_EARLY_TERMINATION = 1,
+    LF_FOCUS_SCAN_VARIABLE_STEP = 2,
+    LF_FOCUS_SCAN_VARIABLE_STEP_EARLY = 3,
+    LF_FOCUS_SCAN_RANDOM = 4,
+    LF_FOCUS_SCAN_TOP_DOWN = 5,
+    LF_FOCUS_SCAN_HIERARCHICAL = 6,
+    LF_FOCUS_SCAN_GRADIENT_DESCENT = 7,
+    LF_FOCUS_SCAN_PYRAMID = 8 /* default */
+} lf_focus_scan;
+typedef enum lf_focus_metric {
+    LF_FOCUS_METRIC_VARIANCE = 0, /* default */
+    LF_FOCUS_METRIC_TOTAL_RANGE = 1,
+    LF_FOCUS_METRIC_ELEMENT_RANGE = 2,
+    LF_FOCUS_METRIC_MEAN_ABSOLUTE_DIFFERENCE = 3
+} lf_focus_metric;
+typedef enum lf_focus_distance {
+    LF_FOCUS_DISTANCE_CHEBYSHEV_RGB = 0, /* default */
+    LF_FOCUS_DISTANCE_CHEBYSHEV_YUV = 1,
+    LF_FOCUS_DISTANCE_LUMA = 2,
+    LF_FOCUS_DISTANCE_WEIGHTED_YUV = 3 /* max(luma_weight |dY|, |dU|, |dV|) */
+} lf_focus_distance;
+typedef enum lf_focus_edges {
+    LF_FOCUS_EDGES_CLAMP = 0,
+    LF_FOCUS_EDGES_MIRROR = 1,
+    LF_FOCUS_EDGES_BLEND = 2, /* default */
+    LF_FOCUS_EDGES_ALTERNATE = 3
+} lf_focus_edges;
+typedef enum lf_focus_block {
+    LF_FOCUS_BLOCK_SINGLE = 0,
+    LF_FOCUS_BLOCK_PINWHEEL5 = 1 /* default */
+} lf_focus_block;
+typedef enum lf_focus_filter {
+    LF_FOCUS_FILTER_MEDIAN = 0,
+    LF_FOCUS_FILTER_KUWAHARA = 1,
+    LF_FOCUS_FILTER_SNN = 2 /* symmetric nearest neighbour */
+} lf_focus_filter;
+#define LF_MAX_FOCUS_FILTERS 8u
+
+/* What each field means: docs/method.md; lf_node_get_focus on a new node gives the defaults. The focus
+ * range is the asset's; the map resolution is the instance's map_scale. */
+typedef struct lf_focus_settings {
+    uint32_t size;
+    uint32_t method;           /* lf_focus_method */
+    uint32_t hypotheses;       /* 2..256 */
+    uint32_t scan;             /* lf_focus_scan */
+    uint32_t dispersion;       /* lf_focus_metric */
+    uint32_t colour_distance;  /* lf_focus_distance */
+    float luma_weight;         /* LF_FOCUS_DISTANCE_WEIGHTED_YUV */
+    uint32_t edges;            /* lf_focus_edges */
+    uint32_t block;            /* lf_focus_block */
+    float block_radius;        /* px at the views' resolution; 0 = automatic */
+    uint32_t saddle_detection; /* 0 or 1 (brute force and pyramid) */
+    float saddle_sensitivity;
+    uint32_t border_detection; /* 0 or 1 (brute force and pyramid) */
+    uint32_t border_check_count;
+    float border_threshold;
+    float border_tolerance;
+    uint32_t early_termination_steps; /* early, variable-early and random scans */
+    uint32_t gradient_starts;         /* gradient descent */
+    uint32_t pyramid_refine_steps;    /* pyramid: ± full-resolution hypotheses around the coarse optimum */
+    float fixed_focus;                /* LF_FOCUS_METHOD_FIXED: disparity px */
+    uint32_t filter_count;            /* 0..LF_MAX_FOCUS_FILTERS, applied in order */
+    uint32_t filters[LF_MAX_FOCUS_FILTERS]; /* lf_focus_filter */
+} lf_focus_settings;
+/* The node's current live focus settings (the defaults until lf_node_set_focus). */
+LF_API lf_result lf_node_get_focus(lf_node node, lf_focus_settings* settings);
+/* Replaces them; a field out of range gives LF_ERROR_INVALID_VALUE naming it, and the node keeps its
+ * settings. Frames in flight finish with the previous ones. */
+LF_API lf_result lf_node_set_focus(lf_node node, const lf_focus_settings* settings);
+
 typedef enum lf_resource_kind {
     LF_RESOURCE_COLOUR_TARGET = 0,
     LF_RESOURCE_DEPTH_TARGET = 1,

@@ -1,0 +1,122 @@
+// The C ABI of the node's live focus settings (lf_focus_settings <-> lf::FocusSettings).
+#include "CApi/Handles.hpp"
+
+#include <string>
+
+using namespace lf;
+using namespace lf::capi;
+
+namespace {
+
+// The C values are the C++ enumerators' (same order); the node refuses FocusMethod::Global itself.
+static_assert(LF_FOCUS_METHOD_FIXED == int(FocusMethod::Blend));
+static_assert(LF_FOCUS_SCAN_PYRAMID == int(ScanMethod::Pyramid));
+static_assert(LF_FOCUS_METRIC_MEAN_ABSOLUTE_DIFFERENCE == int(DispersionMetric::MeanAbsoluteDifference));
+static_assert(LF_FOCUS_DISTANCE_WEIGHTED_YUV == int(ColourDistance::WeightedYuv));
+static_assert(LF_FOCUS_EDGES_ALTERNATE == int(EdgeSampling::Alternate));
+static_assert(LF_FOCUS_BLOCK_PINWHEEL5 == int(BlockPattern::Pinwheel5));
+static_assert(LF_FOCUS_FILTER_SNN == int(MapFilter::SymmetricNearestNeighbour));
+static_assert(LF_MAX_FOCUS_FILTERS == kMaxMapFilters);
+
+const Log kNoLog{};
+
+template <typename E>
+E enumerated(std::uint32_t value, std::uint32_t last, const char* field) {
+    if (value > last)
+        throw AbiError{LF_ERROR_INVALID_VALUE, std::string("lf_focus_settings.") + field + " is " +
+                                                   std::to_string(value) + " (0.." + std::to_string(last) +
+                                                   ")"};
+    return E(value);
+}
+
+bool flag(std::uint32_t value, const char* field) {
+    return enumerated<std::uint32_t>(value, 1, field) != 0;
+}
+
+FocusSettings fromC(const lf_focus_settings& s) {
+    FocusSettings f;
+    f.method = enumerated<FocusMethod>(s.method, LF_FOCUS_METHOD_FIXED, "method");
+    f.hypotheses = int(s.hypotheses);
+    f.scan = enumerated<ScanMethod>(s.scan, LF_FOCUS_SCAN_PYRAMID, "scan");
+    f.dispersion =
+        enumerated<DispersionMetric>(s.dispersion, LF_FOCUS_METRIC_MEAN_ABSOLUTE_DIFFERENCE, "dispersion");
+    f.colourDistance =
+        enumerated<ColourDistance>(s.colour_distance, LF_FOCUS_DISTANCE_WEIGHTED_YUV, "colour_distance");
+    f.lumaWeight = s.luma_weight;
+    f.edges = enumerated<EdgeSampling>(s.edges, LF_FOCUS_EDGES_ALTERNATE, "edges");
+    f.block = enumerated<BlockPattern>(s.block, LF_FOCUS_BLOCK_PINWHEEL5, "block");
+    f.blockRadius = s.block_radius;
+    f.saddleDetection = flag(s.saddle_detection, "saddle_detection");
+    f.saddleSensitivity = s.saddle_sensitivity;
+    f.borderDetection = flag(s.border_detection, "border_detection");
+    f.borderCheckCount = int(s.border_check_count);
+    f.borderThreshold = s.border_threshold;
+    f.borderTolerance = s.border_tolerance;
+    f.earlyTerminationSteps = int(s.early_termination_steps);
+    f.gradientStarts = int(s.gradient_starts);
+    f.pyramidRefineSteps = int(s.pyramid_refine_steps);
+    f.fixedFocus = s.fixed_focus;
+    if (s.filter_count > LF_MAX_FOCUS_FILTERS)
+        throw AbiError{LF_ERROR_INVALID_VALUE,
+                       "lf_focus_settings.filter_count is " + std::to_string(s.filter_count) + " (0..8)"};
+    f.filters.clear();
+    for (std::uint32_t i = 0; i < s.filter_count; ++i)
+        f.filters.push_back(enumerated<MapFilter>(s.filters[i], LF_FOCUS_FILTER_SNN, "filters[i]"));
+    return f;
+}
+
+lf_focus_settings toC(const FocusSettings& f) {
+    lf_focus_settings s{};
+    s.size = sizeof(lf_focus_settings);
+    s.method = std::uint32_t(f.method);
+    s.hypotheses = std::uint32_t(f.hypotheses);
+    s.scan = std::uint32_t(f.scan);
+    s.dispersion = std::uint32_t(f.dispersion);
+    s.colour_distance = std::uint32_t(f.colourDistance);
+    s.luma_weight = f.lumaWeight;
+    s.edges = std::uint32_t(f.edges);
+    s.block = std::uint32_t(f.block);
+    s.block_radius = f.blockRadius;
+    s.saddle_detection = f.saddleDetection ? 1u : 0u;
+    s.saddle_sensitivity = f.saddleSensitivity;
+    s.border_detection = f.borderDetection ? 1u : 0u;
+    s.border_check_count = std::uint32_t(f.borderCheckCount);
+    s.border_threshold = f.borderThreshold;
+    s.border_tolerance = f.borderTolerance;
+    s.early_termination_steps = std::uint32_t(f.earlyTerminationSteps);
+    s.gradient_starts = std::uint32_t(f.gradientStarts);
+    s.pyramid_refine_steps = std::uint32_t(f.pyramidRefineSteps);
+    s.fixed_focus = f.fixedFocus;
+    s.filter_count = std::uint32_t(f.filters.size());
+    for (std::size_t i = 0; i < f.filters.size(); ++i)
+        s.filters[i] = std::uint32_t(f.filters[i]);
+    return s;
+}
+
+} // namespace
+
+extern "C" {
+
+lf_result lf_node_get_focus(lf_node node, lf_focus_settings* settings) {
+    const Log log = node && node->magic == kNodeMagic ? node->log : kNoLog;
+    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_node_get_focus", [&] {
+        lf_node_T& n = requireNode(node);
+        requireStruct(settings, "lf_focus_settings");
+        *settings = toC(n.node->settings().focus);
+        return LF_SUCCESS;
+    });
+}
+
+lf_result lf_node_set_focus(lf_node node, const lf_focus_settings* settings) {
+    const Log log = node && node->magic == kNodeMagic ? node->log : kNoLog;
+    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_node_set_focus", [&] {
+        lf_node_T& n = requireNode(node);
+        requireStruct(settings, "lf_focus_settings");
+        node::NodeSettings next = n.node->settings();
+        next.focus = fromC(*settings);
+        n.node->setSettings(next); // validates every value (lf::Error naming the field)
+        return LF_SUCCESS;
+    });
+}
+
+} // extern "C"
