@@ -144,13 +144,12 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
              f.mapDivisor);
     if (f.range || f.autoRange)
         fail("node settings: the focus range is the asset's (AssetOptions::range when it is created)");
-    settings_ = settings;
     if (pipelinesBuilt_)
-        buildFocusPipelines();
+        buildFocusPipelines(f); // before the settings change: a failure leaves the node as it was
+    settings_ = settings;
 }
 
-void LightFieldNode::buildFocusPipelines() {
-    const FocusSettings& f = settings_.focus;
+void LightFieldNode::buildFocusPipelines(const FocusSettings& f) {
     std::vector<int> scans{LF_SCAN_BRUTE};
     if (f.scan == ScanMethod::Pyramid) {
         scans.push_back(LF_SCAN_PYRAMID_COARSE);
@@ -237,7 +236,7 @@ void LightFieldNode::compile(const CompileDesc& desc) {
         fail("compile: depth format ", int(desc.depthFormat), " is not a depth attachment on ",
              context_->deviceName());
     if (!pipelinesBuilt_)
-        buildFocusPipelines();
+        buildFocusPipelines(settings_.focus);
     gpu::RenderPassDesc passDesc;
     passDesc.colourFormat = desc.colourFormat;
     passDesc.depthFormat = desc.depthFormat;

@@ -83,9 +83,9 @@ private:
     struct Prepared;
 
     void validateInstance(const InstanceDesc& desc) const;
-    // The focus pass' pipelines for settings_ (keyed by LF_SCAN_*: brute force, which precomputed and hybrid
+    // The focus pass' pipelines for `focus` (keyed by LF_SCAN_*: brute force, which precomputed and hybrid
     // modes use too, and the live scan's passes), replacing the previous ones once frames in flight end.
-    void buildFocusPipelines();
+    void buildFocusPipelines(const FocusSettings& focus);
     gpu::ComputePipeline& focusPipeline(int scan);
     Instance& instance(InstanceId id);
     const Instance& instance(InstanceId id) const;
