@@ -7,7 +7,6 @@
 #include "Render/BlockPattern.hpp"
 #include "Render/ColourSpace.hpp"
 #include "lf_node_shaders/Shaders.hpp"
-#include "lf_shaders/Shaders.hpp"
 #include "lf_shared.h"
 #include "node_shared.h"
 
@@ -31,8 +30,6 @@ constexpr VkDescriptorType kStorageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 const std::vector<gpu::BindingDesc> kFocusBindings{{0, kSampled},     {1, kUniform},       {2, kStorageImage},
                                                    {3, kSampled},     {4, kStorageBuffer}, {5, kSampled},
                                                    {6, kStorageImage}};
-const std::vector<gpu::BindingDesc> kFilterBindings{{0, kStorageImage}, {1, kStorageImage}};
-constexpr const char* kFilterShaders[] = {"median3x3", "kuwahara", "snn"}; // by MapFilter
 const std::vector<gpu::BindingDesc> kCompositeBindings{
     {0, kSampled}, {1, kUniform}, {2, kSampled}, {3, kStorageBuffer}};
 
@@ -169,12 +166,8 @@ void LightFieldNode::buildFocusPipelines(const FocusSettings& f) {
                                             kFocusBindings, 0, "lf::node focus " + std::to_string(scan),
                                             std::move(constants)));
     }
-    if (!pipelinesBuilt_) {
-        for (std::size_t i = 0; i < std::size(kFilterShaders); ++i)
-            filters_[i] =
-                makeCompute(*context_, shaders::lf_shaders::spirv(kFilterShaders[i]), kFilterBindings,
-                            sizeof(lf::shader::MapFilterPush), std::string("lf::node ") + kFilterShaders[i]);
-    }
+    if (!filters_)
+        filters_ = std::make_unique<GpuMapFilters>(*context_);
     // Frames in flight may still run the old pipelines, and frame arenas hold sets of their layouts.
     for (auto& [scan, pipeline] : focus_)
         retired_.retire(lastFrame_, std::move(pipeline));
@@ -515,24 +508,9 @@ void LightFieldNode::recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepare
     // The precomputed maps were filtered when they were made, and a fixed focus needs none; a live or
     // hybrid scan is filtered here with the settings' chain.
     const bool filtered = p.instance->desc.focus == FocusMode::Hybrid || scanned;
-    const std::span<const MapFilter> chain =
-        filtered ? std::span<const MapFilter>(focus.filters) : std::span<const MapFilter>{};
-    int current = 0;
-    const lf::shader::MapFilterPush filterPush{{p.mapWidth, p.mapHeight}};
-    for (const MapFilter filter : chain) {
-        gpu::Image& source = maps[current];
-        gpu::Image& destination = maps[1 - current];
-        source.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
-        destination.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-        const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
-                                               gpu::DescriptorWrite::storageImage(1, destination)};
-        gpu::ComputePipeline& pipeline = filters_[int(filter)];
-        const VkDescriptorSet set = arena.filterSets.allocate();
-        pipeline.writeSet(set, writes);
-        pipeline.dispatch(cmd, set, filterPush, gpu::groupCount(std::uint32_t(p.mapWidth), LF_SCAN_GROUP),
-                          gpu::groupCount(std::uint32_t(p.mapHeight), LF_SCAN_GROUP));
-        current = 1 - current;
-    }
+    const int current = filtered ? filters_->record(cmd, focus.filters, p.maps->maps, 0, p.mapWidth,
+                                                    p.mapHeight, arena.filterSets)
+                                 : 0;
     maps[current].transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment,
                              VK_ACCESS_SHADER_READ_BIT);
 
@@ -609,7 +587,7 @@ std::unique_ptr<LightFieldNode::FrameArena> LightFieldNode::takeArena(std::size_
     const auto sets = std::uint32_t(slots);
     arena->focusSets = gpu::DescriptorAllocator(*context_, focusPipeline(LF_SCAN_BRUTE).setLayout(),
                                                 kFocusBindings, 2 * sets);
-    arena->filterSets = gpu::DescriptorAllocator(*context_, filters_[0].setLayout(), kFilterBindings,
+    arena->filterSets = gpu::DescriptorAllocator(*context_, filters_->setLayout(), GpuMapFilters::bindings(),
                                                  sets * std::uint32_t(filterPasses));
     arena->compositeSets =
         gpu::DescriptorAllocator(*context_, composite_.setLayout(), kCompositeBindings, sets);

@@ -18,6 +18,7 @@
 #include "Node/DeferredDestruction.hpp"
 #include "Node/NodeAsset.hpp"
 #include "Node/NodeTypes.hpp"
+#include "Render/GpuMapFilters.hpp"
 
 #include <deque>
 #include <map>
@@ -106,7 +107,7 @@ private:
     gpu::Sampler linear_;
     gpu::Sampler nearest_;
     std::map<int, gpu::ComputePipeline> focus_; // by LF_SCAN_*
-    gpu::ComputePipeline filters_[3];           // by MapFilter
+    std::unique_ptr<GpuMapFilters> filters_;    // the renderer's filter chain, with the frames' own sets
     bool pipelinesBuilt_ = false;
     gpu::RenderPass renderPass_;
     gpu::GraphicsPipeline composite_;

@@ -9,12 +9,16 @@ namespace lf {
 namespace {
 
 gpu::ComputePipeline makeFilter(const gpu::Context& context, const char* shader) {
-    const VkDescriptorType storageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    return makeShaderPipeline(context, shader, {{0, storageImage}, {1, storageImage}},
-                              sizeof(shader::MapFilterPush));
+    return makeShaderPipeline(context, shader, GpuMapFilters::bindings(), sizeof(shader::MapFilterPush));
 }
 
 } // namespace
+
+const std::vector<gpu::BindingDesc>& GpuMapFilters::bindings() {
+    static const std::vector<gpu::BindingDesc> kBindings{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
+    return kBindings;
+}
 
 GpuMapFilters::GpuMapFilters(const gpu::Context& context)
     : median_(makeFilter(context, "median3x3")), kuwahara_(makeFilter(context, "kuwahara")),
@@ -40,8 +44,20 @@ gpu::ComputePipeline& GpuMapFilters::pipeline(MapFilter filter) {
 
 int GpuMapFilters::record(VkCommandBuffer cmd, std::span<const MapFilter> filters,
                           std::span<gpu::Image, 2> maps, int current) {
-    const int width = int(maps[0].width());
-    const int height = int(maps[0].height());
+    return recordWith(cmd, filters, maps, current, int(maps[0].width()), int(maps[0].height()),
+                      [](gpu::ComputePipeline& p) { return p.allocateSet(); });
+}
+
+int GpuMapFilters::record(VkCommandBuffer cmd, std::span<const MapFilter> filters,
+                          std::span<gpu::Image, 2> maps, int current, int width, int height,
+                          gpu::DescriptorAllocator& sets) {
+    return recordWith(cmd, filters, maps, current, width, height,
+                      [&](gpu::ComputePipeline&) { return sets.allocate(); });
+}
+
+int GpuMapFilters::recordWith(VkCommandBuffer cmd, std::span<const MapFilter> filters,
+                              std::span<gpu::Image, 2> maps, int current, int width, int height,
+                              const SetSource& allocate) {
     const shader::MapFilterPush push{{width, height}};
     for (const MapFilter filter : filters) {
         gpu::Image& source = maps[current];
@@ -51,7 +67,9 @@ int GpuMapFilters::record(VkCommandBuffer cmd, std::span<const MapFilter> filter
         const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
                                                gpu::DescriptorWrite::storageImage(1, destination)};
         gpu::ComputePipeline& filterPipeline = pipeline(filter);
-        dispatchPerTexel(filterPipeline, cmd, filterPipeline.allocateSet(writes), push, width, height);
+        const VkDescriptorSet set = allocate(filterPipeline);
+        filterPipeline.writeSet(set, writes);
+        dispatchPerTexel(filterPipeline, cmd, set, push, width, height);
         current = 1 - current;
     }
     return current;

@@ -6,7 +6,9 @@
 #include "Gpu/Image.hpp"
 #include "Render/FocusSettings.hpp"
 
+#include <functional>
 #include <span>
+#include <vector>
 
 namespace lf {
 
@@ -20,8 +22,17 @@ public:
     // returns the index of the map holding the result. At most kMaxMapFilters filters.
     int record(VkCommandBuffer cmd, std::span<const MapFilter> filters, std::span<gpu::Image, 2> maps,
                int current);
+    // The same over the top-left width x height texels of the maps, with the sets taken from `sets` (a pool
+    // of bindings(): every filter's layout is defined the same), e.g. one per frame in flight.
+    int record(VkCommandBuffer cmd, std::span<const MapFilter> filters, std::span<gpu::Image, 2> maps,
+               int current, int width, int height, gpu::DescriptorAllocator& sets);
+    VkDescriptorSetLayout setLayout() const { return median_.setLayout(); }
+    static const std::vector<gpu::BindingDesc>& bindings();
 
 private:
+    using SetSource = std::function<VkDescriptorSet(gpu::ComputePipeline&)>;
+    int recordWith(VkCommandBuffer cmd, std::span<const MapFilter> filters, std::span<gpu::Image, 2> maps,
+                   int current, int width, int height, const SetSource& allocate);
     gpu::ComputePipeline& pipeline(MapFilter filter);
     gpu::ComputePipeline median_;
     gpu::ComputePipeline kuwahara_;
