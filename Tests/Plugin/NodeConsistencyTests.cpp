@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <type_traits>
 
 #include <catch2/catch.hpp>
 
@@ -69,18 +70,17 @@ TEST_CASE(
 
     using Change = std::function<void(FocusSettings&)>;
     std::vector<std::pair<std::string, Change>> variants;
-    for (const auto& [scan, name] : names<ScanMethod>())
-        variants.emplace_back("scan " + std::string(name),
-                              [scan = scan](FocusSettings& f) { f.scan = scan; });
-    for (const auto& [metric, name] : names<DispersionMetric>())
-        variants.emplace_back("metric " + std::string(name),
-                              [metric = metric](FocusSettings& f) { f.dispersion = metric; });
-    for (const auto& [distance, name] : names<ColourDistance>())
-        variants.emplace_back("distance " + std::string(name),
-                              [distance = distance](FocusSettings& f) { f.colourDistance = distance; });
-    for (const auto& [edges, name] : names<EdgeSampling>())
-        variants.emplace_back("edges " + std::string(name),
-                              [edges = edges](FocusSettings& f) { f.edges = edges; });
+    // One variant per value of an enumerated option, labelled with its spelling.
+    const auto eachValue = [&](const char* label, auto field) {
+        using E = std::remove_reference_t<decltype(FocusSettings{}.*field)>;
+        for (const auto& [value, name] : names<E>())
+            variants.emplace_back(std::string(label) + " " + std::string(name),
+                                  [field, value = value](FocusSettings& f) { f.*field = value; });
+    };
+    eachValue("scan", &FocusSettings::scan);
+    eachValue("metric", &FocusSettings::dispersion);
+    eachValue("distance", &FocusSettings::colourDistance);
+    eachValue("edges", &FocusSettings::edges);
     variants.emplace_back("filters kuwahara, snn, median", [](FocusSettings& f) {
         f.filters = {MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour, MapFilter::Median};
     });

@@ -38,8 +38,10 @@ layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyrami
 const vec2 kTaps[5] = vec2[5](vec2(0.0, 0.0), vec2(-1.0, 0.5), vec2(0.5, 1.0), vec2(1.0, -0.5), vec2(-0.5, -1.0));
 const bool kCoarse = kScan == LF_SCAN_PYRAMID_COARSE;
 
-// The texel being scanned: its target pixel, grid cell and the hypotheses [gLow, gHigh] (gCount of them).
+// The texel being scanned: its target pixel, grid cell and the hypotheses [gLow, gHigh] (gCount of them);
+// the sampled level's size in px (the coarse level is half size, rounded up).
 vec2 gPixel;
+vec2 gLevelSize;
 vec4 gCell;
 float gLow;
 float gHigh;
@@ -47,12 +49,11 @@ int gCount;
 
 float hypothesis(int k) { return gLow + (gHigh - gLow) * float(k) / float(max(gCount - 1, 1)); }
 
-// The sampled level's size in px and the scale from view px to it (the coarse level is half size).
-vec2 levelSize() { return kCoarse ? vec2(textureSize(coarseViews, 0).xy) : frame.grid.zw; }
+// The scale from view px to the sampled level's px.
 float levelScale() { return kCoarse ? 0.5 : 1.0; }
 
 vec3 levelSample(float layer, vec2 s) {
-    vec3 rgb = kCoarse ? sampleView(coarseViews, layer, s, levelSize(), kEdges) : sampleView(views, layer, s, levelSize(), kEdges);
+    vec3 rgb = kCoarse ? sampleView(coarseViews, layer, s, gLevelSize, kEdges) : sampleView(views, layer, s, gLevelSize, kEdges);
     // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
     // serves both the scan and the composite.
     return kYuv ? rgbToYuv(rgb) : rgb;
@@ -68,12 +69,12 @@ float tapDispersion(vec3 p) {
         vec4 corner = cellCorner(gCell, i);
         layer[i] = corner.x;
         at[i] = projectIntoView(p, corner.y, corner.z) * levelScale();
-        inside += insideImage(at[i], levelSize()) ? 1 : 0;
+        inside += insideImage(at[i], gLevelSize) ? 1 : 0;
     }
     bool dropOutside = kEdges == LF_EDGE_BLEND && inside >= 2;
     Dispersion dispersion = dispersionBegin();
     for (int i = 0; i < 4; ++i) {
-        if (dropOutside && !insideImage(at[i], levelSize())) {
+        if (dropOutside && !insideImage(at[i], gLevelSize)) {
             continue;
         }
         dispersionAdd(dispersion, levelSample(layer[i], at[i]), kMetric, frame.distance.xyz);
@@ -169,6 +170,7 @@ void main() {
     if (any(greaterThanEqual(texel, mapSize))) {
         return;
     }
+    gLevelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : frame.grid.zw;
     float texelPixels = kCoarse ? 2.0 * frame.edge.w : frame.edge.w;
     gPixel = frame.rect.xy + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
