@@ -3,8 +3,9 @@
 #   lf_node          the render-graph node (C++): assets, proxy instances, reflect/compile/execute
 #   lf_runner        the hostless runner: its own device and targets, driving the same node
 lf_add_shader_library(TARGET lf_node_shaders
-    SOURCES Node/shaders/node_focus.comp Node/shaders/node_composite_vs.vert Node/shaders/node_composite_fs.frag
-    INCLUDE_DIRS Node/shaders/include ${PROJECT_SOURCE_DIR}/Shaders/include)
+    SOURCES Node/FocusPass/node_focus.comp
+            Node/CompositePass/node_composite_vs.vert Node/CompositePass/node_composite_fs.frag
+    INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass ${PROJECT_SOURCE_DIR}/Shaders/include)
 
 add_library(lf_node STATIC
     Node/AssetSource.hpp Node/AssetSource.cpp
@@ -15,6 +16,12 @@ add_library(lf_node STATIC
     Node/ViewSelection.hpp Node/ViewSelection.cpp
     Node/NodeTypes.hpp Node/FetchCounts.cpp
     Node/DeferredDestruction.hpp Node/SampledArray.hpp
+    Node/FocusPass/FocusPass.hpp Node/FocusPass/FocusPass.cpp Node/FocusPass/focus_params.h
+    Node/FilterPass/FilterPass.hpp Node/FilterPass/FilterPass.cpp
+    Node/CompositePass/CompositePass.hpp Node/CompositePass/CompositePass.cpp
+    Node/CompositePass/composite_params.h
+    Node/FrameArena.hpp Node/FrameArena.cpp
+    Node/DrawPlan.hpp Node/DrawPlan.cpp
     Node/LightFieldNode.hpp Node/LightFieldNode.cpp
 )
 add_library(LightField::Node ALIAS lf_node)

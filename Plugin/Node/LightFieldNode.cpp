@@ -1,14 +1,12 @@
 #include "Node/LightFieldNode.hpp"
 
 #include "Core/Error.hpp"
-#include "Gpu/Buffer.hpp"
-#include "Gpu/Descriptors.hpp"
-#include "Node/ViewSelection.hpp"
+#include "Node/CompositePass/CompositePass.hpp"
+#include "Node/DrawPlan.hpp"
+#include "Node/FilterPass/FilterPass.hpp"
+#include "Node/FocusPass/FocusPass.hpp"
+#include "Node/FrameArena.hpp"
 #include "Render/BlockPattern.hpp"
-#include "Render/ColourSpace.hpp"
-#include "lf_node_shaders/Shaders.hpp"
-#include "lf_shared.h"
-#include "node_shared.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,45 +15,6 @@
 namespace lf::node {
 
 namespace {
-
-namespace sh = lf::node::shader;
-
-constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
-constexpr VkPipelineStageFlags kFragment = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
-constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-constexpr VkDescriptorType kStorageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-
-const std::vector<gpu::BindingDesc> kFocusBindings{{0, kSampled},     {1, kUniform},       {2, kStorageImage},
-                                                   {3, kSampled},     {4, kStorageBuffer}, {5, kSampled},
-                                                   {6, kStorageImage}};
-const std::vector<gpu::BindingDesc> kCompositeBindings{
-    {0, kSampled}, {1, kUniform}, {2, kSampled}, {3, kStorageBuffer}};
-
-gpu::ComputePipeline makeCompute(const gpu::Context& context, std::span<const std::uint32_t> spirv,
-                                 const std::vector<gpu::BindingDesc>& bindings, std::uint32_t pushSize,
-                                 const std::string& name, std::vector<gpu::SpecConstant> specConstants = {}) {
-    gpu::ComputePipelineDesc desc;
-    desc.spirv = spirv;
-    desc.specConstants = std::move(specConstants);
-    desc.bindings = bindings;
-    desc.pushConstantSize = pushSize;
-    desc.maxSets = 1; // sets come from each frame's own pools
-    desc.name = name;
-    return gpu::ComputePipeline(context, desc);
-}
-
-VkDeviceSize roundUp(VkDeviceSize value, VkDeviceSize alignment) {
-    return (value + alignment - 1) / alignment * alignment;
-}
-
-ScreenRect viewportOf(const ViewTarget& view) {
-    if (view.viewport.extent.width == 0 || view.viewport.extent.height == 0)
-        return {0, 0, int(view.extent.width), int(view.extent.height)};
-    return {view.viewport.offset.x, view.viewport.offset.y, int(view.viewport.extent.width),
-            int(view.viewport.extent.height)};
-}
 
 bool finite(const glm::mat4& m) {
     for (int c = 0; c < 4; ++c)
@@ -67,35 +26,6 @@ bool finite(const glm::mat4& m) {
 
 } // namespace
 
-// Everything one execute uses of its own; recycled once the host completes that frame.
-struct LightFieldNode::FrameArena {
-    std::size_t slots = 0;        // prepared items it has room for
-    int filterPasses = 0;         // filter sets per item
-    gpu::Buffer uniforms;         // per prepared item: its NodeFrame, then its view -> slot table
-    VkDeviceSize stride = 0;      // NodeFrame, aligned
-    VkDeviceSize tableStride = 0; // slot table, aligned
-    VkDeviceSize used = 0;
-    gpu::DescriptorAllocator focusSets;  // two per item (the pyramid's passes)
-    gpu::DescriptorAllocator filterSets; // every filter has the same layout
-    gpu::DescriptorAllocator compositeSets;
-    std::vector<gpu::Framebuffer> framebuffers;
-    std::vector<std::shared_ptr<const NodeAsset>> assets; // kept alive while the GPU reads them
-};
-
-// One instance seen by one camera, ready to record.
-struct LightFieldNode::Prepared {
-    Instance* instance = nullptr;
-    FocusMaps* maps = nullptr;
-    sh::NodeFrame frame{};
-    ScreenRect rect;
-    int mapWidth = 0;
-    int mapHeight = 0;
-    VkDeviceSize uniformOffset = 0;
-    VkDeviceSize tableOffset = 0;
-    VkDeviceSize tableBytes = 0;
-    VkDescriptorSet compositeSet = VK_NULL_HANDLE;
-};
-
 NodeRequirements LightFieldNode::requirements() {
     NodeRequirements requirements;
     requirements.apiVersion = gpu::deviceRequirements().apiVersion;
@@ -103,16 +33,14 @@ NodeRequirements LightFieldNode::requirements() {
 }
 
 LightFieldNode::LightFieldNode(const gpu::HostVulkan& host, gpu::LogCallback log, NodeSettings settings)
-    : context_(std::make_unique<gpu::Context>(host, std::move(log))) {
+    : context_(std::make_unique<gpu::Context>(host, std::move(log))),
+      arenas_(std::make_unique<FrameArenas>()) {
     setSettings(settings);
-    linear_ = gpu::Sampler(*context_, gpu::Filter::Linear, "lf::node view sampler");
-    nearest_ = gpu::Sampler(*context_, gpu::Filter::Nearest, "lf::node map sampler");
 }
 
 LightFieldNode::~LightFieldNode() {
     instances_.clear();
-    arenasInFlight_.clear();
-    freeArenas_.clear();
+    arenas_->clear();
     retired_.clear();
 }
 
@@ -141,49 +69,19 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
              f.mapDivisor);
     if (f.range || f.autoRange)
         fail("node settings: the focus range is the asset's (AssetOptions::range when it is created)");
-    if (pipelinesBuilt_)
-        buildFocusPipelines(f); // before the settings change: a failure leaves the node as it was
+    if (focus_) // before the settings change: a failure leaves the node as it was
+        adoptFocusPass(std::make_unique<FocusPass>(*context_, f));
     settings_ = settings;
 }
 
-void LightFieldNode::buildFocusPipelines(const FocusSettings& f) {
-    std::vector<int> scans{LF_SCAN_BRUTE};
-    if (f.scan == ScanMethod::Pyramid) {
-        scans.push_back(LF_SCAN_PYRAMID_COARSE);
-        scans.push_back(LF_SCAN_PYRAMID_REFINE);
-    } else if (f.scan != ScanMethod::BruteForce) {
-        scans.push_back(int(f.scan));
-    }
-    std::map<int, gpu::ComputePipeline> pipelines;
-    for (const int scan : scans) {
-        std::vector<gpu::SpecConstant> constants{
-            gpu::SpecConstant::fromInt(LF_SPEC_SCAN, scan),
-            gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(f.dispersion)),
-            gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(f.edges)),
-            gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
-        };
-        pipelines.emplace(scan, makeCompute(*context_, shaders::lf_node_shaders::spirv("node_focus"),
-                                            kFocusBindings, 0, "lf::node focus " + std::to_string(scan),
-                                            std::move(constants)));
-    }
-    if (!filters_)
-        filters_ = std::make_unique<GpuMapFilters>(*context_);
+void LightFieldNode::adoptFocusPass(std::unique_ptr<FocusPass> pass) {
     // Frames in flight may still run the old pipelines, and frame arenas hold sets of their layouts.
-    for (auto& [scan, pipeline] : focus_)
-        retired_.retire(lastFrame_, std::move(pipeline));
-    for (auto& [frame, arena] : arenasInFlight_)
+    if (focus_)
+        retired_.retire(lastFrame_, std::move(focus_));
+    arenas_->dropAll([&](std::uint64_t frame, std::unique_ptr<FrameArena> arena) {
         retired_.retire(frame, std::move(arena));
-    arenasInFlight_.clear();
-    freeArenas_.clear();
-    focus_ = std::move(pipelines);
-    pipelinesBuilt_ = true;
-}
-
-gpu::ComputePipeline& LightFieldNode::focusPipeline(int scan) {
-    const auto found = focus_.find(scan);
-    if (found == focus_.end())
-        fail("lf::node: no focus pipeline for scan ", scan, " (internal)");
-    return found->second;
+    });
+    focus_ = std::move(pass);
 }
 
 std::vector<ResourceDecl> LightFieldNode::reflect() const {
@@ -210,8 +108,8 @@ std::vector<ResourceDecl> LightFieldNode::reflect() const {
     camera.access = ResourceAccess::Read;
     camera.maxCount = 2;
     if (compiled()) {
-        colour.format = compiled_.colourFormat;
-        depth.format = compiled_.depthFormat;
+        colour.format = composite_->compiled().colourFormat;
+        depth.format = composite_->compiled().depthFormat;
     }
     return {colour, depth, camera};
 }
@@ -228,38 +126,19 @@ void LightFieldNode::compile(const CompileDesc& desc) {
     if (!context_->formatSupports(desc.depthFormat, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
         fail("compile: depth format ", int(desc.depthFormat), " is not a depth attachment on ",
              context_->deviceName());
-    if (!pipelinesBuilt_)
-        buildFocusPipelines(settings_.focus);
-    gpu::RenderPassDesc passDesc;
-    passDesc.colourFormat = desc.colourFormat;
-    passDesc.depthFormat = desc.depthFormat;
-    passDesc.name = "lf::node composite";
-    gpu::RenderPass renderPass(*context_, passDesc);
-    gpu::GraphicsPipelineDesc pipelineDesc;
-    pipelineDesc.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
-    pipelineDesc.fragmentSpirv = shaders::lf_node_shaders::spirv("node_composite_fs");
-    pipelineDesc.bindings = kCompositeBindings;
-    pipelineDesc.renderPass = renderPass.handle();
-    pipelineDesc.depthTest = true;
-    pipelineDesc.depthWrite = true;
-    pipelineDesc.depthCompare =
-        desc.depth == DepthConvention::Standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER;
-    pipelineDesc.alphaBlend = true;
-    pipelineDesc.name = "lf::node composite";
-    gpu::GraphicsPipeline composite(*context_, pipelineDesc);
-    // A recompile may happen while frames that use the old pipeline are in flight.
-    if (composite_.valid()) {
+    if (!focus_)
+        adoptFocusPass(std::make_unique<FocusPass>(*context_, settings_.focus));
+    if (!filter_)
+        filter_ = std::make_unique<FilterPass>(*context_);
+    auto composite = std::make_unique<CompositePass>(*context_, desc);
+    // A recompile may happen while frames that use the old pipeline are in flight; frame arenas hold
+    // descriptor pools of the old layouts: they are not recycled across a compile.
+    if (composite_)
         retired_.retire(lastFrame_, std::move(composite_));
-        retired_.retire(lastFrame_, std::move(renderPass_));
-    }
-    // Frame arenas hold descriptor pools of the old layouts: they are not recycled across a compile.
-    for (auto& [frame, arena] : arenasInFlight_)
+    arenas_->dropAll([&](std::uint64_t frame, std::unique_ptr<FrameArena> arena) {
         retired_.retire(frame, std::move(arena));
-    arenasInFlight_.clear();
-    freeArenas_.clear();
-    renderPass_ = std::move(renderPass);
+    });
     composite_ = std::move(composite);
-    compiled_ = desc;
 }
 
 std::shared_ptr<NodeAsset> LightFieldNode::createAsset(std::shared_ptr<AssetSource> source,
@@ -292,306 +171,145 @@ void LightFieldNode::validateInstance(const InstanceDesc& desc) const {
 InstanceId LightFieldNode::createInstance(const InstanceDesc& desc) {
     validateInstance(desc);
     const InstanceId id = nextInstance_++;
-    instances_.emplace(id, Instance{desc, {}, {}});
+    instances_.emplace(id, std::make_unique<InstanceState>(InstanceState{desc, {}}));
     return id;
 }
 
-LightFieldNode::Instance& LightFieldNode::instance(InstanceId id) {
+InstanceState& LightFieldNode::instance(InstanceId id) {
     const auto found = instances_.find(id);
     if (found == instances_.end())
         fail("no instance ", id, " in this node");
-    return found->second;
+    return *found->second;
 }
 
-const LightFieldNode::Instance& LightFieldNode::instance(InstanceId id) const {
+const InstanceState& LightFieldNode::instance(InstanceId id) const {
     const auto found = instances_.find(id);
     if (found == instances_.end())
         fail("no instance ", id, " in this node");
-    return found->second;
+    return *found->second;
+}
+
+const InstanceDesc& LightFieldNode::instanceDesc(InstanceId id) const {
+    return instance(id).desc;
 }
 
 void LightFieldNode::updateInstance(InstanceId id, const InstanceDesc& desc) {
-    Instance& target = instance(id);
+    InstanceState& target = instance(id);
     validateInstance(desc);
     target.desc = desc;
 }
 
 void LightFieldNode::destroyInstance(InstanceId id, std::uint64_t frame) {
-    Instance& target = instance(id);
-    retired_.retire(frame, std::move(target));
+    instance(id); // throws for an unknown id
+    retired_.retire(frame, std::move(instances_.at(id)));
     instances_.erase(id);
 }
 
 InstanceMemory LightFieldNode::instanceMemory(InstanceId id) const {
     InstanceMemory memory;
-    for (const FocusMaps& maps : instance(id).perView)
-        for (const gpu::Image* map : {&maps.maps[0], &maps.maps[1], &maps.coarse})
-            if (map->valid())
-                memory.focusMaps += std::uint64_t(map->width()) * map->height() * sizeof(float);
+    memory.focusMaps = instance(id).focusMapBytes();
     return memory;
 }
 
-LightFieldNode::FocusMaps& LightFieldNode::mapsFor(Instance& inst, std::size_t view, int width, int height,
-                                                   std::uint64_t frame) {
-    if (inst.perView.size() <= view)
-        inst.perView.resize(view + 1);
-    FocusMaps& maps = inst.perView[view];
-    const bool pyramid = settings_.focus.scan == ScanMethod::Pyramid;
-    if (maps.maps[0].valid() && int(maps.maps[0].width()) >= width && int(maps.maps[0].height()) >= height &&
-        maps.coarse.valid() == pyramid)
-        return maps;
-    if (maps.maps[0].valid())
-        retired_.retire(frame, std::move(maps));
-    const auto makeMap = [&](int w, int h, const char* name) {
-        gpu::ImageDesc desc;
-        desc.width = std::uint32_t(w);
-        desc.height = std::uint32_t(h);
-        desc.format = VK_FORMAT_R32_SFLOAT;
-        desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-        desc.name = name;
-        return gpu::Image(*context_, desc);
-    };
-    for (gpu::Image& map : maps.maps)
-        map = makeMap(width, height, "lf::node focus map");
-    maps.coarse =
-        pyramid ? makeMap((width + 1) / 2, (height + 1) / 2, "lf::node pyramid coarse map") : gpu::Image{};
-    return maps;
+ArenaSize LightFieldNode::arenaSize(std::size_t cameras) const {
+    ArenaSize size;
+    size.items = std::max<std::size_t>(1, instances_.size() * cameras);
+    for (const auto& [id, inst] : instances_)
+        size.maxViews = std::max(size.maxViews, inst->desc.asset->grid().viewCount());
+    size.focus = {focus_->setLayout(), FocusPass::bindings(), FocusPass::kSetsPerItem};
+    size.filter = {filter_->setLayout(), FilterPass::bindings(),
+                   FilterPass::setsPerItem(settings_.focus.filters)};
+    size.composite = {composite_->setLayout(), CompositePass::bindings(), CompositePass::kSetsPerItem};
+    return size;
 }
 
-void LightFieldNode::requireViews(const ExecuteContext& ctx, Instance& inst, std::size_t viewIndex,
-                                  Prepared& p) {
-    NodeAsset& asset = *inst.desc.asset;
-    const GridMetadata& grid = asset.grid();
-    const ViewTarget& view = ctx.views[viewIndex];
-    const ScreenRect viewport = viewportOf(view);
-    const glm::mat4 modelView = view.camera.view * inst.desc.model;
-    const std::vector<int> needed =
-        viewsForRect(grid, p.frame.clipToAsset, glm::vec3(p.frame.camera), p.rect, viewport);
-    asset.beginFrame(ctx.frame, ctx.completedFrame);
-    const std::uint64_t uploadsBefore = asset.residency().uploads;
-    asset.require(ctx.commandBuffer, needed);
-    frameViews_.needed += int(needed.size());
-    frameViews_.uploaded += int(asset.residency().uploads - uploadsBefore);
-
-    // The next frame's views at constant camera motion, to be decoded ahead.
-    if (inst.previousModelView.size() <= viewIndex)
-        inst.previousModelView.resize(viewIndex + 1);
-    if (const std::optional<glm::mat4>& previous = inst.previousModelView[viewIndex]) {
-        const glm::mat4 nextModelView = extrapolateView(*previous, modelView);
-        const glm::mat4 nextAssetToClip = view.camera.projection * nextModelView;
-        const glm::vec4 nextCamera = glm::inverse(nextModelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-        const float boxDepth = p.frame.range.w;
-        const std::vector<glm::vec3> corners =
-            proxyCorners(grid, inst.desc.proxy == ProxyKind::Box, inst.desc.edges.marginCells, boxDepth);
-        const ScreenRect nextRect = screenRect(corners, nextAssetToClip, viewport);
-        if (!nextRect.empty()) {
-            const std::vector<int> next =
-                viewsNotIn(viewsForRect(grid, glm::inverse(nextAssetToClip),
-                                        glm::vec3(nextCamera) / nextCamera.w, nextRect, viewport),
-                           needed);
-            asset.prefetch(next);
-            frameViews_.prefetched += int(next.size());
+std::vector<std::vector<DrawItem>> LightFieldNode::plan(const ExecuteContext& ctx, FrameArena& arena) {
+    // Geometry and views of every item; the views are read and staged now, before any command.
+    std::vector<std::vector<DrawItem>> items(ctx.views.size());
+    for (std::size_t v = 0; v < ctx.views.size(); ++v) {
+        for (auto& [id, inst] : instances_) {
+            std::optional<DrawItem> item = planDraw(*inst, v, ctx.views[v]);
+            if (!item)
+                continue;
+            NodeAsset& asset = *inst->desc.asset;
+            asset.beginFrame(ctx.frame, ctx.completedFrame);
+            const std::uint64_t uploadsBefore = asset.residency().uploads;
+            asset.stage(item->views);
+            frameViews_.needed += int(item->views.size());
+            frameViews_.uploaded += int(asset.residency().uploads - uploadsBefore);
+            items[v].push_back(std::move(*item));
         }
     }
-    inst.previousModelView[viewIndex] = modelView;
+    // Then the resources and sets of each item, over the views' final slots.
+    for (std::vector<DrawItem>& cameraItems : items)
+        for (DrawItem& item : cameraItems)
+            resolve(item, arena, ctx.frame);
+    for (std::size_t v = 0; v < ctx.views.size(); ++v)
+        if (!items[v].empty())
+            arena.framebuffers.push_back(composite_->framebuffer(ctx.views[v]));
+    return items;
 }
 
-std::optional<LightFieldNode::Prepared> LightFieldNode::prepare(const ExecuteContext& ctx, Instance& inst,
-                                                                std::size_t viewIndex) {
-    const ViewTarget& view = ctx.views[viewIndex];
-    const std::uint64_t frame = ctx.frame;
+void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t frame) {
+    InstanceState& inst = *item.instance;
     const InstanceDesc& desc = inst.desc;
     const NodeAsset& asset = *desc.asset;
     const GridMetadata& grid = asset.grid();
-    const FocusRange& range = asset.range();
-    const ScreenRect viewport = viewportOf(view);
-    const glm::mat4 modelView = view.camera.view * desc.model;
-    const glm::mat4 assetToClip = view.camera.projection * modelView;
-    const float boxDepth = desc.boxDepth > 0.0f ? desc.boxDepth : float(grid.depthFromDisparity(range.min));
-    const bool box = desc.proxy == ProxyKind::Box;
-    const std::vector<glm::vec3> corners = proxyCorners(grid, box, desc.edges.marginCells, boxDepth);
-    const ScreenRect rect = screenRect(corners, assetToClip, viewport);
-    if (rect.empty())
-        return std::nullopt;
+    const ScreenRect viewport{int(item.rays.viewportOrigin.x), int(item.rays.viewportOrigin.y),
+                              int(item.rays.viewportSize.x), int(item.rays.viewportSize.y)};
+    // Maps at the viewport's size / mapScale, so they are not remade as the proxy's rectangle changes.
+    FocusMaps& maps = inst.camera(item.camera).focusMaps;
+    std::vector<FocusMaps> replaced;
+    focus_->ensureMaps(
+        maps, std::max(item.focus.mapWidth, int(std::ceil(float(viewport.width) / desc.mapScale))),
+        std::max(item.focus.mapHeight, int(std::ceil(float(viewport.height) / desc.mapScale))), replaced);
+    for (FocusMaps& old : replaced)
+        retired_.retire(frame, std::move(old));
 
-    Prepared p;
-    p.instance = &inst;
-    p.rect = rect;
-    const float scale = desc.mapScale;
-    p.mapWidth = int(std::ceil(float(rect.width) / scale));
-    p.mapHeight = int(std::ceil(float(rect.height) / scale));
-    const int maxWidth = int(std::ceil(float(viewport.width) / scale));
-    const int maxHeight = int(std::ceil(float(viewport.height) / scale));
-    p.maps =
-        &mapsFor(inst, viewIndex, std::max(p.mapWidth, maxWidth), std::max(p.mapHeight, maxHeight), frame);
+    // This item's snapshot of the asset's view -> slot table (the frame's views are all staged by now).
+    const ItemBuffers buffers = arena.push(std::as_bytes(std::span(&item.rays, 1)), asset.slotTable());
+    arena.assets.push_back(desc.asset);
 
-    const double fx = grid.focalLengthX();
-    const glm::vec4 camera = glm::inverse(modelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    const float hostFocal = view.camera.projection[0][0] * 0.5f * float(viewport.width);
-    const float radius = blockRadiusFor(settings_.focus, grid.width, grid.height) * hostFocal / float(fx);
-    const FocusSettings& focus = settings_.focus;
+    // The block's radius, from the views' px to the target's (the ratio of the two focal lengths).
+    const float radius = blockRadiusFor(settings_.focus, grid.width, grid.height) * item.hostFocal /
+                         float(grid.focalLengthX());
+    FocusItem& f = item.focus;
+    f.asset = &asset;
+    f.maps = &maps;
+    f.mode = desc.focus;
+    f.buffers = buffers;
+    f.params = focus_->params(settings_, desc.focus, radius, asset);
+    focus_->writeSets(f, arena.focusSets);
 
-    sh::NodeFrame& f = p.frame;
-    f.clipToAsset = glm::inverse(assetToClip);
-    f.assetToClip = assetToClip;
-    f.camera = glm::vec4(glm::vec3(camera) / camera.w, 1.0f);
-    f.viewport = glm::vec4(viewport.x, viewport.y, viewport.width, viewport.height);
-    f.rect = glm::vec4(rect.x, rect.y, rect.width, rect.height);
-    f.grid = glm::vec4(grid.columns, grid.rows, grid.width, grid.height);
-    f.spacing = glm::vec4(grid.spacingX, grid.spacingY, fx, grid.d0);
-    f.range = glm::vec4(range.min, range.max, grid.rowRatio(), boxDepth);
-    f.edge = glm::vec4(desc.edges.marginCells, desc.edges.fadeCells, desc.edges.viewFadePixels, scale);
-    f.scan = glm::vec4(radius, focus.saddleSensitivity, focus.borderThreshold, focus.borderTolerance);
-    f.distance = glm::vec4(distanceWeights(focus.colourDistance, focus.lumaWeight), focus.fixedFocus);
-    f.counts = glm::ivec4(focus.hypotheses, int(blockTaps(focus.block).size()), settings_.hybridSteps,
-                          settings_.fixedPointIterations);
-    f.mode = glm::ivec4(box ? LF_NODE_PROXY_BOX : LF_NODE_PROXY_WINDOW,
-                        desc.focus == FocusMode::Live          ? LF_NODE_FOCUS_LIVE
-                        : desc.focus == FocusMode::Precomputed ? LF_NODE_FOCUS_PRECOMPUTED
-                                                               : LF_NODE_FOCUS_HYBRID,
-                        (focus.saddleDetection ? LF_NODE_FLAG_SADDLE : 0) |
-                            (focus.borderDetection ? LF_NODE_FLAG_BORDER : 0) |
-                            (focus.method == FocusMethod::Blend ? LF_NODE_FLAG_FIXED : 0),
-                        focus.borderCheckCount);
-    f.map = glm::ivec4(p.mapWidth, p.mapHeight, asset.cellMapWidth(), asset.cellMapHeight());
-    f.scanSteps = glm::ivec4(focus.earlyTerminationSteps, focus.gradientStarts, focus.pyramidRefineSteps,
-                             int(focus.edges));
-    requireViews(ctx, inst, viewIndex, p);
-    return p;
+    item.filtered = desc.focus == FocusMode::Hybrid || focus_->scansLive(desc.focus);
+    CompositeItem& c = item.composite;
+    c.asset = &asset;
+    c.focusMap = &maps.maps[FilterPass::resultIndex(settings_.focus.filters, item.filtered)];
+    c.rect = item.rect;
+    c.params = composite_->params(settings_.focus);
+    c.buffers = buffers;
+    composite_->writeSet(c, arena.compositeSets);
 }
 
-void LightFieldNode::recordFocus(VkCommandBuffer cmd, FrameArena& arena, Prepared& p) {
-    const NodeAsset& asset = *p.instance->desc.asset;
-    p.uniformOffset = arena.used;
-    arena.uniforms.write(std::as_bytes(std::span(&p.frame, 1)), arena.used);
-    arena.used += arena.stride;
-    // This item's snapshot of the asset's view -> slot table: a later item of the same frame may move views.
-    const std::span<const std::int32_t> table = asset.slotTable();
-    p.tableOffset = arena.used;
-    p.tableBytes = table.size_bytes();
-    arena.uniforms.write(std::as_bytes(table), arena.used);
-    arena.used += arena.tableStride;
-
-    // One focus dispatch writing `target` (and, for the pyramid's refinement, reading `coarse`).
-    gpu::Image* maps = p.maps->maps;
-    const auto dispatchFocus = [&](int scan, gpu::Image& target, gpu::Image& coarse, int width, int height) {
-        target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-        if (&coarse != &target)
-            coarse.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
-        const gpu::DescriptorWrite writes[] = {
-            gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
-            gpu::DescriptorWrite::uniformBuffer(1, arena.uniforms, p.uniformOffset, sizeof(sh::NodeFrame)),
-            gpu::DescriptorWrite::storageImage(2, target),
-            gpu::DescriptorWrite::sampledImage(3, asset.cellMaps(), nearest_),
-            gpu::DescriptorWrite::storageBuffer(4, arena.uniforms, p.tableOffset, p.tableBytes),
-            gpu::DescriptorWrite::sampledImage(5, asset.coarseViews(), linear_),
-            gpu::DescriptorWrite::storageImage(6, coarse),
-        };
-        gpu::ComputePipeline& pipeline = focusPipeline(scan);
-        const VkDescriptorSet set = arena.focusSets.allocate();
-        pipeline.writeSet(set, writes);
-        pipeline.dispatch(cmd, set, std::span<const std::byte>{},
-                          gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
-                          gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
-    };
-    const FocusSettings& focus = settings_.focus;
-    const bool live = p.instance->desc.focus == FocusMode::Live;
-    const bool scanned = live && focus.method == FocusMethod::PerPixel;
-    if (scanned && focus.scan == ScanMethod::Pyramid) {
-        gpu::Image& coarse = p.maps->coarse;
-        dispatchFocus(LF_SCAN_PYRAMID_COARSE, coarse, coarse, (p.mapWidth + 1) / 2, (p.mapHeight + 1) / 2);
-        dispatchFocus(LF_SCAN_PYRAMID_REFINE, maps[0], coarse, p.mapWidth, p.mapHeight);
-    } else {
-        dispatchFocus(scanned ? int(focus.scan) : LF_SCAN_BRUTE, maps[0], maps[0], p.mapWidth, p.mapHeight);
-    }
-
-    // The precomputed maps were filtered when they were made, and a fixed focus needs none; a live or
-    // hybrid scan is filtered here with the settings' chain.
-    const bool filtered = p.instance->desc.focus == FocusMode::Hybrid || scanned;
-    const int current = filtered ? filters_->record(cmd, focus.filters, p.maps->maps, 0, p.mapWidth,
-                                                    p.mapHeight, arena.filterSets)
-                                 : 0;
-    maps[current].transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment,
-                             VK_ACCESS_SHADER_READ_BIT);
-
-    const gpu::DescriptorWrite compositeWrites[] = {
-        gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
-        gpu::DescriptorWrite::uniformBuffer(1, arena.uniforms, p.uniformOffset, sizeof(sh::NodeFrame)),
-        gpu::DescriptorWrite::sampledImage(2, maps[current], nearest_),
-        gpu::DescriptorWrite::storageBuffer(3, arena.uniforms, p.tableOffset, p.tableBytes),
-    };
-    p.compositeSet = arena.compositeSets.allocate();
-    gpu::writeDescriptorSet(*context_, p.compositeSet, compositeWrites);
-}
-
-void LightFieldNode::recordComposite(VkCommandBuffer cmd, FrameArena& arena, const ViewTarget& view,
-                                     std::span<Prepared> prepared) {
-    const VkImageView attachments[] = {view.colour, view.depth};
-    gpu::Framebuffer framebuffer(*context_, renderPass_, attachments, view.extent.width, view.extent.height);
-    const ScreenRect viewport = viewportOf(view);
-    VkRenderPassBeginInfo begin{};
-    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    begin.renderPass = renderPass_.handle();
-    begin.framebuffer = framebuffer.handle();
-    begin.renderArea = {{viewport.x, viewport.y},
-                        {std::uint32_t(viewport.width), std::uint32_t(viewport.height)}};
-    const gpu::DeviceFunctions& vk = context_->vk();
-    vk.vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    const VkViewport vp{
-        float(viewport.x), float(viewport.y), float(viewport.width), float(viewport.height), 0.0f, 1.0f};
-    for (const Prepared& p : prepared) {
-        const VkRect2D scissor{{p.rect.x, p.rect.y},
-                               {std::uint32_t(p.rect.width), std::uint32_t(p.rect.height)}};
-        composite_.draw(cmd, p.compositeSet, std::span<const std::byte>{}, vp, scissor, 3);
-    }
-    vk.vkCmdEndRenderPass(cmd);
-    arena.framebuffers.push_back(std::move(framebuffer));
-}
-
-std::unique_ptr<LightFieldNode::FrameArena> LightFieldNode::takeArena(std::size_t slots, int maxViews,
-                                                                      std::uint64_t completedFrame) {
-    while (!arenasInFlight_.empty() && arenasInFlight_.front().first <= completedFrame) {
-        std::unique_ptr<FrameArena> done = std::move(arenasInFlight_.front().second);
-        arenasInFlight_.pop_front();
-        done->framebuffers.clear(); // over the host's views of that frame
-        done->assets.clear();
-        freeArenas_.push_back(std::move(done));
-    }
-    const VkDeviceSize alignment = std::max(context_->limits().minUniformBufferOffsetAlignment,
-                                            context_->limits().minStorageBufferOffsetAlignment);
-    const VkDeviceSize tableStride = roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), alignment);
-    const int filterPasses = std::max(1, int(settings_.focus.filters.size()));
-    for (auto it = freeArenas_.begin(); it != freeArenas_.end(); ++it) {
-        FrameArena& candidate = **it;
-        if (candidate.slots >= slots && candidate.tableStride >= tableStride &&
-            candidate.filterPasses >= filterPasses) {
-            std::unique_ptr<FrameArena> arena = std::move(*it);
-            freeArenas_.erase(it);
-            arena->used = 0;
-            arena->focusSets.reset();
-            arena->filterSets.reset();
-            arena->compositeSets.reset();
-            return arena;
+void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
+                            std::vector<std::vector<DrawItem>>& items) {
+    const VkCommandBuffer cmd = ctx.commandBuffer;
+    // Every view the frame needs is uploaded first, once per asset.
+    for (auto& [id, inst] : instances_)
+        inst->desc.asset->recordStaged(cmd);
+    std::size_t framebuffer = 0;
+    for (std::size_t v = 0; v < ctx.views.size(); ++v) {
+        if (items[v].empty())
+            continue;
+        std::vector<CompositeItem> composites;
+        for (DrawItem& item : items[v]) {
+            focus_->record(cmd, item.focus);
+            filter_->record(cmd, settings_.focus.filters, item.filtered, item.focus, arena.filterSets);
+            CompositePass::prepare(cmd, item.composite);
+            composites.push_back(item.composite);
         }
+        composite_->record(cmd, arena.framebuffers[framebuffer++], viewportOf(ctx.views[v]), composites);
     }
-    freeArenas_.clear(); // too small for this frame's instances: replaced
-    auto arena = std::make_unique<FrameArena>();
-    arena->slots = slots;
-    arena->filterPasses = filterPasses;
-    arena->stride = roundUp(sizeof(sh::NodeFrame), alignment);
-    arena->tableStride = tableStride;
-    arena->uniforms =
-        gpu::Buffer(*context_, {(arena->stride + arena->tableStride) * slots,
-                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                gpu::MemoryKind::Upload, "lf::node frame uniforms"});
-    const auto sets = std::uint32_t(slots);
-    arena->focusSets = gpu::DescriptorAllocator(*context_, focusPipeline(LF_SCAN_BRUTE).setLayout(),
-                                                kFocusBindings, 2 * sets);
-    arena->filterSets = gpu::DescriptorAllocator(*context_, filters_->setLayout(), GpuMapFilters::bindings(),
-                                                 sets * std::uint32_t(filterPasses));
-    arena->compositeSets =
-        gpu::DescriptorAllocator(*context_, composite_.setLayout(), kCompositeBindings, sets);
-    return arena;
 }
 
 void LightFieldNode::execute(const ExecuteContext& ctx) {
@@ -619,27 +337,29 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
             fail("execute: camera ", v, " has a matrix value that is not finite");
     }
     retired_.collect(ctx.completedFrame);
-
-    const std::size_t slots = std::max<std::size_t>(1, instances_.size() * ctx.views.size());
-    int maxViews = 1;
-    for (const auto& [id, inst] : instances_)
-        maxViews = std::max(maxViews, inst.desc.asset->grid().viewCount());
-    std::unique_ptr<FrameArena> arenaPointer = takeArena(slots, maxViews, ctx.completedFrame);
-    FrameArena& arena = *arenaPointer;
     frameViews_ = {};
-
-    for (std::size_t v = 0; v < ctx.views.size(); ++v) {
-        std::vector<Prepared> prepared;
-        for (auto& [id, inst] : instances_) {
-            if (std::optional<Prepared> p = prepare(ctx, inst, v)) {
-                recordFocus(ctx.commandBuffer, arena, *p);
-                arena.assets.push_back(inst.desc.asset);
-                prepared.push_back(*p);
-            }
-        }
-        recordComposite(ctx.commandBuffer, arena, ctx.views[v], prepared);
+    std::unique_ptr<FrameArena> arena =
+        arenas_->take(*context_, arenaSize(ctx.views.size()), ctx.completedFrame);
+    std::vector<std::vector<DrawItem>> items;
+    try {
+        items = plan(ctx, *arena);
+    } catch (...) {
+        // Nothing was recorded: the views staged for this frame are forgotten, the arena is free again.
+        for (auto& [id, inst] : instances_)
+            inst->desc.asset->abandonStaged();
+        arenas_->giveBack(std::move(arena));
+        throw;
     }
-    arenasInFlight_.emplace_back(ctx.frame, std::move(arenaPointer));
+    // The plan holds: remember the cameras and ask the sources for the next frame's views.
+    for (std::vector<DrawItem>& cameraItems : items) {
+        for (DrawItem& item : cameraItems) {
+            item.instance->desc.asset->prefetch(item.nextViews);
+            frameViews_.prefetched += int(item.nextViews.size());
+            item.instance->camera(item.camera).previousModelView = item.modelView;
+        }
+    }
+    record(ctx, *arena, items);
+    arenas_->submitted(ctx.frame, std::move(arena));
     lastFrame_ = ctx.frame;
 }
 

@@ -99,9 +99,8 @@ NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourceP
     }
 }
 
-void NodeAsset::require(VkCommandBuffer cmd, std::span<const int> views) {
-    residency_.require(cmd, views,
-                       [this](int v) { return source_->view(v % grid_.columns, v / grid_.columns); });
+void NodeAsset::stage(std::span<const int> views) {
+    residency_.stage(views, [this](int v) { return source_->view(v % grid_.columns, v / grid_.columns); });
 }
 
 void NodeAsset::prefetch(std::span<const int> views) {

@@ -53,12 +53,16 @@ public:
     const gpu::Image& coarseViews() const { return residency_.coarse(); }
     bool streaming() const { return residency_.streaming(); }
     ResidencyStats residency() const { return residency_.stats(); }
-    // Per frame (LightFieldNode::execute): the views this frame's rays need, uploaded in `cmd` if missing,
-    // and the views expected next, passed to the source to decode ahead.
+    // Per frame (LightFieldNode::execute): the views this frame's rays need, read from the source and
+    // staged while the node plans (stage, which may throw; abandonStaged if the frame is then not recorded),
+    // uploaded when it records (recordStaged); and the views expected next, passed to the source to decode
+    // ahead (prefetch).
     void beginFrame(std::uint64_t frame, std::uint64_t completedFrame) {
         residency_.beginFrame(frame, completedFrame);
     }
-    void require(VkCommandBuffer cmd, std::span<const int> views);
+    void stage(std::span<const int> views);
+    void recordStaged(VkCommandBuffer cmd) { residency_.recordStaged(cmd); }
+    void abandonStaged() { residency_.abandonStaged(); }
     void prefetch(std::span<const int> views);
     std::span<const std::int32_t> slotTable() const { return residency_.slotTable(); }
     const gpu::Image& cellMaps() const { return cellMaps_; }

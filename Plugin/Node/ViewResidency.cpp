@@ -36,7 +36,8 @@ gpu::ComputePipeline makePrepare(const gpu::Context& context, const std::string&
 ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int viewCount, int slots,
                              const ViewReader& read, const std::string& name)
     : context_(&context), name_(name), width_(width), height_(height), viewCount_(viewCount),
-      slots_(std::clamp(slots, 1, viewCount)), prepare_(makePrepare(context, name)),
+      slots_(std::clamp(slots, 1, viewCount)), streaming_(slots_ < viewCount),
+      prepare_(makePrepare(context, name)),
       nearest_(context, gpu::Filter::Nearest, name + " pyramid sampler"), slotOf_(std::size_t(viewCount), -1),
       neededThisFrame_(std::size_t(viewCount), 0) {
     const VkDeviceSize viewBytes = VkDeviceSize(width) * VkDeviceSize(height) * 4;
@@ -155,7 +156,7 @@ void ViewResidency::grow(int slots) {
     lastUse_.assign(std::size_t(slots), 0);
 }
 
-void ViewResidency::require(VkCommandBuffer cmd, std::span<const int> views, const ViewReader& read) {
+void ViewResidency::stage(std::span<const int> views, const ViewReader& read) {
     for (int v : views) {
         if (v < 0 || v >= viewCount_)
             fail(name_, ": view index ", v, " outside the grid's ", viewCount_, " views");
@@ -166,32 +167,68 @@ void ViewResidency::require(VkCommandBuffer cmd, std::span<const int> views, con
     }
     if (!streaming())
         return;
-    if (frameNeeded_ > slots_)
+    std::vector<int> missing(views.begin(), views.end());
+    if (frameNeeded_ > slots_) {
+        // The new array starts empty: every view this frame needs (earlier calls' too) is staged again.
+        staged_.clear();
         grow(std::min(viewCount_, std::max(frameNeeded_, slots_ * 2)));
-    std::vector<int> uploadedSlots;
-    for (int v : views) {
+        missing.clear();
+        for (int v = 0; v < viewCount_; ++v)
+            if (neededThisFrame_[std::size_t(v)])
+                missing.push_back(v);
+    }
+    for (int v : missing) {
         std::int32_t& slot = slotOf_[std::size_t(v)];
         if (slot < 0) {
             const int s = freeSlot();
             if (s < 0)
                 fail(name_, ": no free view slot (", slots_, " slots, ", frameNeeded_, " views needed)");
+            const ImageRGBA8 pixels = read(v);
+            if (pixels.width != width_ || pixels.height != height_ ||
+                pixels.rgba.size() != std::size_t(width_) * std::size_t(height_) * 4)
+                fail(name_, ": view ", v, " is ", pixels.width, "x", pixels.height,
+                     ", the asset's views are ", width_, "x", height_);
+            const gpu::UploadAllocation staging = ring_.upload(std::as_bytes(std::span(pixels.rgba)));
             if (const int old = viewIn_[std::size_t(s)]; old >= 0)
                 slotOf_[std::size_t(old)] = -1;
-            gpu::recordUploadRGBA8(cmd, ring_, image_, std::uint32_t(s), read(v));
             viewIn_[std::size_t(s)] = v;
             slot = s;
             ++uploads_;
             ++frameUploads_;
-            uploadedSlots.push_back(s);
+            staged_.push_back({s, staging.buffer, staging.offset});
         }
         lastUse_[std::size_t(slot)] = frame_;
     }
-    if (!uploadedSlots.empty()) {
-        ring_.endFrame(frame_);
-        image_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
-        std::sort(uploadedSlots.begin(), uploadedSlots.end());
-        recordCoarse(cmd, uploadedSlots);
+}
+
+void ViewResidency::recordStaged(VkCommandBuffer cmd) {
+    if (staged_.empty())
+        return;
+    std::vector<int> slots;
+    for (const StagedUpload& upload : staged_) {
+        gpu::recordImageUpload(cmd, upload.buffer, upload.offset, image_, std::uint32_t(upload.slot));
+        slots.push_back(upload.slot);
     }
+    staged_.clear();
+    ring_.endFrame(frame_);
+    image_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
+    std::sort(slots.begin(), slots.end());
+    recordCoarse(cmd, slots);
+}
+
+void ViewResidency::abandonStaged() {
+    for (const StagedUpload& upload : staged_) {
+        const int view = viewIn_[std::size_t(upload.slot)];
+        if (view >= 0)
+            slotOf_[std::size_t(view)] = -1;
+        viewIn_[std::size_t(upload.slot)] = -1;
+        --uploads_;
+        --frameUploads_;
+    }
+    staged_.clear();
+    ring_.endFrame(frame_); // the staging it took is released with the frame
+    std::fill(neededThisFrame_.begin(), neededThisFrame_.end(), 0);
+    frameNeeded_ = 0;
 }
 
 } // namespace lf::node

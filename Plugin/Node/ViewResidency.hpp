@@ -39,16 +39,23 @@ public:
     ViewResidency(gpu::Context& context, int width, int height, int viewCount, int slots,
                   const ViewReader& read, const std::string& name);
 
-    bool streaming() const { return slots_ < viewCount_; }
+    // Views are read on demand (made with fewer slots than views; stays so after the array grows).
+    bool streaming() const { return streaming_; }
     const gpu::Image& image() const { return image_; }
     const gpu::Image& coarse() const { return coarse_; } // the slots' pyramid levels (RGBA16F)
     ResidencyStats stats() const;
 
     // Starts a frame: frees staging of completed frames, resets the per-frame counters.
     void beginFrame(std::uint64_t frame, std::uint64_t completedFrame);
-    // Makes `views` resident for this frame, recording uploads into `cmd` (outside a render pass), and
-    // leaves the image ready for the shaders. Grows the array when the frame needs more views than slots.
-    void require(VkCommandBuffer cmd, std::span<const int> views, const ViewReader& read);
+    // Plan time (records nothing): makes `views` resident for this frame. Missing views are read through
+    // `read` into staging memory and given slots; the array grows when the frame needs more views than
+    // slots. Throws when a read fails (call abandonStaged then).
+    void stage(std::span<const int> views, const ViewReader& read);
+    // Record time: the uploads staged since the last call and their pyramid levels, into `cmd` (outside a
+    // render pass), leaving both arrays ready for the shaders. Commands only.
+    void recordStaged(VkCommandBuffer cmd);
+    // The frame whose views were staged is not recorded: the slots given to them become empty again.
+    void abandonStaged();
     // The view -> layer table (−1: not resident), as the shaders read it.
     std::span<const std::int32_t> slotTable() const { return slotOf_; }
 
@@ -64,6 +71,7 @@ private:
     int height_ = 0;
     int viewCount_ = 0;
     int slots_ = 0;
+    bool streaming_ = false;
     gpu::Image image_;
     gpu::Image coarse_;
     gpu::ComputePipeline prepare_; // view_prepare.comp
@@ -78,7 +86,13 @@ private:
     int frameNeeded_ = 0;
     int frameUploads_ = 0;
     std::vector<char> neededThisFrame_; // per view
-    DeferredDestruction retired_;       // arrays and staging replaced by grow(), kept for frames in flight
+    struct StagedUpload {
+        int slot;
+        VkBuffer buffer;
+        VkDeviceSize offset;
+    };
+    std::vector<StagedUpload> staged_; // since the last recordStaged
+    DeferredDestruction retired_;      // arrays and staging replaced by grow(), kept for frames in flight
 };
 
 } // namespace lf::node

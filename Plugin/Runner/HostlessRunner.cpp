@@ -64,19 +64,8 @@ CompileDesc HostlessRunner::compileDesc() const {
     return {options_.colourFormat, options_.depthFormat, options_.depth};
 }
 
-RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerView> views,
-                                   std::span<const Occluder> occluders) {
-    std::vector<ViewTarget> targets;
-    for (const RunnerView& view : views) {
-        ViewTarget target;
-        target.camera = view.camera;
-        target.colour = colour_.view();
-        target.depth = depth_.view();
-        target.extent = {options_.width, options_.height};
-        target.viewport = view.viewport;
-        targets.push_back(target);
-    }
-    const std::uint64_t frame = ++frame_;
+void HostlessRunner::record(LightFieldNode& node, std::span<const ViewTarget> targets,
+                            std::span<const Occluder> occluders, std::uint64_t frame) {
     const gpu::DeviceFunctions& vk = context_.vk();
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
@@ -134,6 +123,31 @@ RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerV
                              VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, kColourAccess});
         depth_.assumeState({VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, kFragmentTests, kDepthAccess});
     });
+}
+
+RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerView> views,
+                                   std::span<const Occluder> occluders) {
+    std::vector<ViewTarget> targets;
+    for (const RunnerView& view : views) {
+        ViewTarget target;
+        target.camera = view.camera;
+        target.colour = colour_.view();
+        target.depth = depth_.view();
+        target.extent = {options_.width, options_.height};
+        target.viewport = view.viewport;
+        targets.push_back(target);
+    }
+    const std::uint64_t frame = ++frame_;
+    // A frame that throws while recording is never submitted: its transitions did not happen.
+    const gpu::ImageState colourBefore = colour_.state();
+    const gpu::ImageState depthBefore = depth_.state();
+    try {
+        record(node, targets, occluders, frame);
+    } catch (...) {
+        colour_.assumeState(colourBefore);
+        depth_.assumeState(depthBefore);
+        throw;
+    }
     RunnerFrame result;
     result.nodeMs = timestamps_.elapsedMs(kNodeBegin, kNodeEnd).value_or(0.0);
     result.colour = gpu::readbackFloat(context_, colour_);

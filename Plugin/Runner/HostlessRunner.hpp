@@ -69,6 +69,10 @@ public:
                        std::span<const Occluder> occluders = {});
 
 private:
+    // Clears, draws the occluders and records node.execute into one submission, and waits for it.
+    void record(LightFieldNode& node, std::span<const ViewTarget> targets,
+                std::span<const Occluder> occluders, std::uint64_t frame);
+
     RunnerOptions options_;
     gpu::Context context_;
     gpu::Image colour_;

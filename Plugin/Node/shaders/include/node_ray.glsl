@@ -1,5 +1,5 @@
 // Host-camera rays against the light field's camera plane (DESIGN §3), shared by the focus pass and the
-// composite pass. Expects a uniform `frame` of type NodeFrame and a buffer `slotOf[]` giving each grid view's
+// composite pass. Expects a uniform `rays` of type ProxyRays (node_shared.h) and a buffer `slotOf[]` giving each grid view's
 // layer in the array of resident views (views are streamed into slots).
 #ifndef LF_NODE_RAY_GLSL
 #define LF_NODE_RAY_GLSL
@@ -12,24 +12,24 @@ struct Ray {
 // The ray through a target pixel position (pixel centres at .5). The direction is linear in the pixel
 // (homogeneous unprojection without the divide), so block taps can offset it cheaply.
 Ray rayThrough(vec2 pixel) {
-    vec2 ndc = (pixel - frame.viewport.xy) / frame.viewport.zw * 2.0 - 1.0;
-    vec4 q = frame.clipToAsset * vec4(ndc, 0.5, 1.0);
-    vec3 origin = frame.camera.xyz;
+    vec2 ndc = (pixel - rays.viewportOrigin) / rays.viewportSize * 2.0 - 1.0;
+    vec4 q = rays.clipToAsset * vec4(ndc, 0.5, 1.0);
+    vec3 origin = rays.camera;
     vec3 direction = (q.xyz - origin * q.w) * sign(q.w);
     return Ray(origin, direction);
 }
 
-float gridCentreColumn() { return 0.5 * (frame.grid.x - 1.0); }
-float gridCentreRow() { return 0.5 * (frame.grid.y - 1.0); }
+float gridCentreColumn() { return 0.5 * (rays.gridSize.x - 1.0); }
+float gridCentreRow() { return 0.5 * (rays.gridSize.y - 1.0); }
 
 // Grid position (c*, r*) of an asset-space point on the plane.
 vec2 gridPosition(vec3 p) {
-    return vec2(p.x / frame.spacing.x + gridCentreColumn(), -p.y / frame.spacing.y + gridCentreRow());
+    return vec2(p.x / rays.spacing.x + gridCentreColumn(), -p.y / rays.spacing.y + gridCentreRow());
 }
 
 // Depth in front of the plane (metres, > 0) of a disparity, and back: z = Δx·fx / (d + d0).
-float depthOfDisparity(float d) { return frame.spacing.x * frame.spacing.z / max(d + frame.spacing.w, 1e-6); }
-float disparityOfDepth(float z) { return frame.spacing.x * frame.spacing.z / max(z, 1e-9) - frame.spacing.w; }
+float depthOfDisparity(float d) { return rays.spacing.x * rays.focalLength / max(d + rays.d0, 1e-6); }
+float disparityOfDepth(float z) { return rays.spacing.x * rays.focalLength / max(z, 1e-9) - rays.d0; }
 
 // The ray parameter where the ray is `z` metres in front of the camera plane (asset z = −z).
 float rayAtDepth(Ray ray, float z) { return (-z - ray.origin.z) / ray.direction.z; }
@@ -41,15 +41,15 @@ vec2 projectIntoView(vec3 p, float column, float row) {
     float z = max(-p.z, 1e-9);
     float dc = column - gridCentreColumn();
     float dr = row - gridCentreRow();
-    vec2 camera = vec2(dc * frame.spacing.x, -dr * frame.spacing.y);
-    vec2 principal = 0.5 * frame.grid.zw + frame.spacing.w * vec2(dc, frame.range.z * dr);
-    return principal + frame.spacing.z * vec2(p.x - camera.x, camera.y - p.y) / z;
+    vec2 camera = vec2(dc * rays.spacing.x, -dr * rays.spacing.y);
+    vec2 principal = 0.5 * rays.viewSize + rays.d0 * vec2(dc, rays.rowRatio * dr);
+    return principal + rays.focalLength * vec2(p.x - camera.x, camera.y - p.y) / z;
 }
 
 // The four corners of the grid cell of (c*, r*) (positions outside are clamped onto the grid), as
 // Core/Grid.cpp nearestFourViews does. xy: the cell's lower column and row; zw: the fractions.
 vec4 gridCell(vec2 position) {
-    vec2 counts = frame.grid.xy;
+    vec2 counts = rays.gridSize;
     vec2 clamped = clamp(position, vec2(0.0), counts - 1.0);
     vec2 lower = min(floor(clamped), counts - 2.0);
     return vec4(lower, clamped - lower);
@@ -60,7 +60,7 @@ vec4 cellCorner(vec4 cell, int i) {
     vec2 offset = vec2(float(i & 1), float(i >> 1));
     vec2 weights = mix(1.0 - cell.zw, cell.zw, offset);
     vec2 cr = cell.xy + offset;
-    return vec4(float(slotOf[int(cr.y * frame.grid.x + cr.x)]), cr, weights.x * weights.y);
+    return vec4(float(slotOf[int(cr.y * rays.gridSize.x + cr.x)]), cr, weights.x * weights.y);
 }
 
 // Where the ray shows the light field. `tMin`/`tMax` bound the part of the ray the content may occupy
@@ -84,15 +84,15 @@ float edgeFade(vec2 position, vec2 lo, vec2 hi, float width) {
 
 Coverage coverageOf(Ray ray) {
     Coverage c = Coverage(false, vec2(0.0), 0.0, 0.0, 0.0);
-    float margin = frame.edge.x;
+    float margin = rays.marginCells;
     vec2 lo = vec2(-margin);
-    vec2 hi = frame.grid.xy - 1.0 + margin;
+    vec2 hi = rays.gridSize - 1.0 + margin;
     if (ray.direction.z >= -1e-12) {
         return c; // parallel to the plane or looking back out of the scene
     }
     float tPlane = -ray.origin.z / ray.direction.z;
     c.position = gridPosition(ray.origin + tPlane * ray.direction);
-    if (frame.mode.x == LF_NODE_PROXY_WINDOW) {
+    if (rays.proxy == LF_NODE_PROXY_WINDOW) {
         if (ray.origin.z < -1e-6 || any(lessThan(c.position, lo)) || any(greaterThan(c.position, hi))) {
             return c;
         }
@@ -100,8 +100,8 @@ Coverage coverageOf(Ray ray) {
         c.tMax = 3.4e38;
     } else {
         // The box: the grid's extent (with the margin) from the plane to `box depth` behind it.
-        vec3 halfExtent = vec3(0.5 * (frame.grid.xy - 1.0 + 2.0 * margin) * frame.spacing.xy, 0.5 * frame.range.w);
-        vec3 centre = vec3(0.0, 0.0, -0.5 * frame.range.w);
+        vec3 halfExtent = vec3(0.5 * (rays.gridSize - 1.0 + 2.0 * margin) * rays.spacing, 0.5 * rays.boxDepth);
+        vec3 centre = vec3(0.0, 0.0, -0.5 * rays.boxDepth);
         vec3 inverse = 1.0 / ray.direction;
         vec3 t0 = (centre - halfExtent - ray.origin) * inverse;
         vec3 t1 = (centre + halfExtent - ray.origin) * inverse;
@@ -113,7 +113,7 @@ Coverage coverageOf(Ray ray) {
             return c;
         }
     }
-    c.alpha = edgeFade(c.position, vec2(0.0), frame.grid.xy - 1.0, frame.edge.y);
+    c.alpha = edgeFade(c.position, vec2(0.0), rays.gridSize - 1.0, rays.fadeCells);
     c.valid = c.alpha > 0.0;
     return c;
 }
@@ -126,8 +126,8 @@ vec2 disparityInterval(Ray ray, Coverage c) {
     if (c.tMax < 3.0e38) {
         dLow = disparityOfDepth(max(-(ray.origin.z + c.tMax * ray.direction.z), 1e-9));
     }
-    float lo = clamp(dLow, frame.range.x, frame.range.y);
-    float hi = clamp(dHigh, frame.range.x, frame.range.y);
+    float lo = clamp(dLow, rays.rangeMin, rays.rangeMax);
+    float hi = clamp(dHigh, rays.rangeMin, rays.rangeMax);
     return vec2(lo, max(lo, hi));
 }
 
@@ -138,6 +138,6 @@ vec3 pointOfDisparity(Ray ray, Coverage c, float d) {
 }
 
 // Fade of a sample position leaving its view (0 fade width: clamp to the edge texel, weight 1).
-float viewFade(vec2 uv) { return edgeFade(uv, vec2(0.0), frame.grid.zw, frame.edge.z); }
+float viewFade(vec2 uv) { return edgeFade(uv, vec2(0.0), rays.viewSize, rays.viewFadePixels); }
 
 #endif

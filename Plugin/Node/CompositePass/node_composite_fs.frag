@@ -7,10 +7,11 @@
 // then the instance's view fade.
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
-#include "node_shared.h"
+#include "composite_params.h"
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform FrameBlock { NodeFrame frame; };
+layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
+layout(push_constant, std430) uniform ParamsBlock { CompositeParams params; };
 layout(set = 0, binding = 2) uniform sampler2D focusMap;
 layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; };
 
@@ -20,7 +21,7 @@ layout(location = 0) out vec4 colour;
 #include "node_ray.glsl"
 
 float sampleMap(vec2 position) {
-    ivec2 size = frame.map.xy;
+    ivec2 size = rays.mapSize;
     vec2 f = position - 0.5;
     vec2 base = floor(f);
     vec2 a = f - base;
@@ -38,35 +39,35 @@ void main() {
     if (!c.valid) {
         discard;
     }
-    float d = sampleMap((pixel - frame.rect.xy) / frame.edge.w);
+    float d = sampleMap((pixel - rays.rectOrigin) / rays.mapScale);
     vec3 p = pointOfDisparity(ray, c, d);
     vec4 cell = gridCell(c.position);
-    int edges = frame.scanSteps.w;
+    int edges = params.edges;
     vec4 corners[4];
     vec2 at[4];
     float insideWeight = 0.0;
     for (int i = 0; i < 4; ++i) {
         corners[i] = cellCorner(cell, i);
         at[i] = projectIntoView(p, corners[i].y, corners[i].z);
-        insideWeight += insideImage(at[i], frame.grid.zw) ? corners[i].w : 0.0;
+        insideWeight += insideImage(at[i], rays.viewSize) ? corners[i].w : 0.0;
     }
     bool dropOutside = edges == LF_EDGE_BLEND && insideWeight > 0.0;
     vec3 sum = vec3(0.0);
     float weight = 0.0; // of the kept views, faded
     float kept = 0.0;   // of the kept views
     for (int i = 0; i < 4; ++i) {
-        if (dropOutside && !insideImage(at[i], frame.grid.zw)) {
+        if (dropOutside && !insideImage(at[i], rays.viewSize)) {
             continue;
         }
         float w = corners[i].w * viewFade(at[i]);
-        sum += w * sampleView(views, corners[i].x, at[i], frame.grid.zw, edges);
+        sum += w * sampleView(views, corners[i].x, at[i], rays.viewSize, edges);
         weight += w;
         kept += corners[i].w;
     }
     if (weight <= 0.0) {
         discard;
     }
-    vec4 clip = frame.assetToClip * vec4(p, 1.0);
+    vec4 clip = rays.assetToClip * vec4(p, 1.0);
     gl_FragDepth = clamp(clip.z / clip.w, 0.0, 1.0);
     colour = vec4(sum / weight, c.alpha * min(weight / kept, 1.0));
 }

@@ -7,10 +7,10 @@
 // level, then ±refineSteps hypotheses at full resolution around it. Precomputed: the cell's stored focus map
 // reprojected to the ray by fixed-point iteration (parallax-mapping style). Hybrid: the precomputed value
 // refined by a narrow brute-force scan around it. The scan, metric, edges and colour space are
-// specialisation constants; loop counts are uniforms (see docs/architecture.md).
+// specialisation constants; loop counts are push constants (FocusParams, focus_params.h).
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
-#include "node_shared.h"
+#include "focus_params.h"
 
 layout(local_size_x = LF_NODE_GROUP, local_size_y = LF_NODE_GROUP) in;
 
@@ -20,7 +20,8 @@ layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
 layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform FrameBlock { NodeFrame frame; };
+layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
+layout(push_constant, std430) uniform ParamsBlock { FocusParams params; };
 // Disparities: the focus map, or the pyramid's half-resolution map in its coarse pass.
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
 layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
@@ -77,31 +78,33 @@ float tapDispersion(vec3 p) {
         if (dropOutside && !insideImage(at[i], gLevelSize)) {
             continue;
         }
-        dispersionAdd(dispersion, levelSample(layer[i], at[i]), kMetric, frame.distance.xyz);
+        dispersionAdd(dispersion, levelSample(layer[i], at[i]), kMetric, params.distanceWeights);
     }
-    return dispersionValue(dispersion, kMetric, frame.distance.xyz);
+    return dispersionValue(dispersion, kMetric, params.distanceWeights);
 }
 
 // Hypothesis k of the texel, averaged over the block taps (the rays through the taps' pixels).
 float hypothesisCost(int k) {
     float z = depthOfDisparity(hypothesis(k));
     float sum = 0.0;
-    for (int t = 0; t < frame.counts.y; ++t) {
-        Ray tap = rayThrough(gPixel + kTaps[t] * frame.scan.x);
+    for (int t = 0; t < params.taps; ++t) {
+        Ray tap = rayThrough(gPixel + kTaps[t] * params.blockRadius);
         sum += tapDispersion(tap.origin + rayAtDepth(tap, z) * tap.direction);
     }
-    return sum / float(frame.counts.y);
+    return sum / float(params.taps);
 }
 
 // Every hypothesis into the streaming curve (saddle, border, argmin), as focus_scan.comp's brute force.
 int scanBruteForce() {
-    bool saddle = (frame.mode.z & LF_NODE_FLAG_SADDLE) != 0;
-    bool border = (frame.mode.z & LF_NODE_FLAG_BORDER) != 0;
+    bool saddle = (params.flags & LF_NODE_FLAG_SADDLE) != 0;
+    bool border = (params.flags & LF_NODE_FLAG_BORDER) != 0;
     CurveChoice curve = curveBegin();
     for (int k = 0; k < gCount; ++k) {
-        curveAdd(curve, hypothesisCost(k), gCount, saddle, frame.scan.y, frame.mode.w, frame.scan.w);
+        curveAdd(curve, hypothesisCost(k), gCount, saddle, params.saddleSensitivity, params.borderCheckCount,
+                 params.borderTolerance);
     }
-    return curveFinish(curve, gCount, border, frame.mode.w, frame.scan.z, frame.scan.w);
+    return curveFinish(curve, gCount, border, params.borderCheckCount, params.borderThreshold,
+                       params.borderTolerance);
 }
 
 // The live scan of kScan over the hypotheses of the texel; returns a disparity.
@@ -111,32 +114,32 @@ float liveScan(ivec2 texel) {
     }
     int n = gCount;
     if (kScan == LF_SCAN_EARLY) {
-        scanForward(n, false, true, frame.scanSteps.x);
+        scanForward(n, false, true, params.earlyTerminationSteps);
     } else if (kScan == LF_SCAN_VARIABLE) {
-        scanForward(n, true, false, frame.scanSteps.x);
+        scanForward(n, true, false, params.earlyTerminationSteps);
     } else if (kScan == LF_SCAN_VARIABLE_EARLY) {
-        scanForward(n, true, true, frame.scanSteps.x);
+        scanForward(n, true, true, params.earlyTerminationSteps);
     } else if (kScan == LF_SCAN_RANDOM) {
-        scanRandom(texel, n, frame.scanSteps.x);
+        scanRandom(texel, n, params.earlyTerminationSteps);
     } else if (kScan == LF_SCAN_TOP_DOWN) {
         scanTopDown(n);
     } else if (kScan == LF_SCAN_HIERARCHICAL) {
         scanHierarchical(n);
     } else if (kScan == LF_SCAN_GRADIENT) {
-        scanGradient(n, frame.scanSteps.y);
+        scanGradient(n, params.gradientStarts);
     } else {
         // Refinement: the coarse texel's disparity as the nearest of this texel's hypotheses (the two
         // texels' disparity intervals differ only where a box clips the ray), then ± refine steps.
         float coarse = imageLoad(coarseMap, texel / 2).r;
         float span = max(gHigh - gLow, 1e-9);
         int centre = clamp(int(floor((coarse - gLow) / span * float(n - 1) + 0.5)), 0, n - 1);
-        scanRefine(n, centre, frame.scanSteps.z);
+        scanRefine(n, centre, params.pyramidRefineSteps);
     }
     return hypothesis(gBest.index);
 }
 
 float cellMapAt(float layer, vec2 texelPosition) {
-    ivec2 size = frame.map.zw;
+    ivec2 size = params.cellMapSize;
     vec2 f = texelPosition - 0.5;
     vec2 base = floor(f);
     vec2 a = f - base;
@@ -153,10 +156,10 @@ float cellMapAt(float layer, vec2 texelPosition) {
 // the disparity stored there, repeat. On the plane at the cell centre the first step is already exact.
 float precomputed(Ray ray, Coverage c, vec2 interval) {
     vec2 centre = gCell.xy + 0.5;
-    float layer = gCell.y * (frame.grid.x - 1.0) + gCell.x;
-    vec2 toMap = vec2(frame.map.zw) / frame.grid.zw;
+    float layer = gCell.y * (rays.gridSize.x - 1.0) + gCell.x;
+    vec2 toMap = vec2(params.cellMapSize) / rays.viewSize;
     float d = 0.5 * (interval.x + interval.y);
-    for (int i = 0; i < frame.counts.w; ++i) {
+    for (int i = 0; i < params.fixedPointIterations; ++i) {
         vec3 p = pointOfDisparity(ray, c, d);
         d = clamp(cellMapAt(layer, projectIntoView(p, centre.x, centre.y) * toMap), interval.x, interval.y);
     }
@@ -166,16 +169,16 @@ float precomputed(Ray ray, Coverage c, vec2 interval) {
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
     // The coarse pass covers the map with texels of twice the size (each the centre of a 2 x 2 block).
-    ivec2 mapSize = kCoarse ? (frame.map.xy + 1) / 2 : frame.map.xy;
+    ivec2 mapSize = kCoarse ? (rays.mapSize + 1) / 2 : rays.mapSize;
     if (any(greaterThanEqual(texel, mapSize))) {
         return;
     }
-    gLevelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : frame.grid.zw;
-    float texelPixels = kCoarse ? 2.0 * frame.edge.w : frame.edge.w;
-    gPixel = frame.rect.xy + (vec2(texel) + 0.5) * texelPixels;
+    gLevelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : rays.viewSize;
+    float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
+    gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
     Coverage c = coverageOf(ray);
-    vec2 interval = vec2(frame.range.x, frame.range.y);
+    vec2 interval = vec2(rays.rangeMin, rays.rangeMax);
     if (c.valid) {
         interval = disparityInterval(ray, c);
     } else {
@@ -184,20 +187,20 @@ void main() {
     }
     gCell = gridCell(c.position);
     float d;
-    if (frame.mode.y == LF_NODE_FOCUS_LIVE) {
+    if (params.focusMode == LF_NODE_FOCUS_LIVE) {
         gLow = interval.x;
         gHigh = interval.y;
-        gCount = frame.counts.x;
-        bool fixedFocus = (frame.mode.z & LF_NODE_FLAG_FIXED) != 0;
-        d = fixedFocus ? clamp(frame.distance.w, interval.x, interval.y) : liveScan(texel);
+        gCount = params.hypotheses;
+        bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
+        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : liveScan(texel);
     } else {
         d = precomputed(ray, c, interval);
-        if (frame.mode.y == LF_NODE_FOCUS_HYBRID) {
-            float step = (frame.range.y - frame.range.x) / float(max(frame.counts.x - 1, 1));
-            float halfWidth = float(frame.counts.z) * step;
+        if (params.focusMode == LF_NODE_FOCUS_HYBRID) {
+            float step = (rays.rangeMax - rays.rangeMin) / float(max(params.hypotheses - 1, 1));
+            float halfWidth = float(params.hybridSteps) * step;
             gLow = clamp(d - halfWidth, interval.x, interval.y);
             gHigh = clamp(d + halfWidth, interval.x, interval.y);
-            gCount = 2 * frame.counts.z + 1;
+            gCount = 2 * params.hybridSteps + 1;
             d = gHigh > gLow ? hypothesis(scanBruteForce()) : d;
         }
     }

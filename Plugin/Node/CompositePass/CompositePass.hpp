@@ -1,0 +1,65 @@
+#pragma once
+// The node's composite pass (node_composite_vs.vert / node_composite_fs.frag beside this file): one render
+// pass per camera over the host's colour and depth targets, one scissored full-viewport triangle per proxy
+// instance. Each fragment finds its ray's coverage analytically, reads the instance's focus map, blends the
+// views at that point and writes colour and depth, so the ordinary depth test composites the light field
+// with the host's geometry. Inputs: the instance's ProxyRays block (shared with the focus pass) and its
+// CompositeParams push constants (composite_params.h).
+//
+// Life cycle: made by compile() for the host's formats and depth convention; per frame writeSet() while the
+// node plans (may throw) and record() while it records (commands only).
+#include "Gpu/Context.hpp"
+#include "Gpu/GraphicsPipeline.hpp"
+#include "Gpu/RenderPass.hpp"
+#include "Gpu/Sampler.hpp"
+#include "Node/FocusPass/FocusPass.hpp"
+#include "Node/NodeTypes.hpp"
+#include "composite_params.h"
+
+#include <span>
+#include <vector>
+
+namespace lf::node {
+
+// One instance seen by one camera, as the composite pass sees it.
+struct CompositeItem {
+    const NodeAsset* asset = nullptr;
+    gpu::Image* focusMap = nullptr; // the focus (or filter) pass' result
+    ScreenRect rect;                // scissor: the proxy's screen rectangle
+    shader::CompositeParams params{};
+    ItemBuffers buffers;
+    VkDescriptorSet set = VK_NULL_HANDLE; // from writeSet
+};
+
+class CompositePass {
+public:
+    static constexpr std::uint32_t kSetsPerItem = 1;
+
+    CompositePass(const gpu::Context& context, const CompileDesc& desc);
+
+    static const std::vector<gpu::BindingDesc>& bindings();
+    VkDescriptorSetLayout setLayout() const { return pipeline_.setLayout(); }
+    const CompileDesc& compiled() const { return compiled_; }
+
+    shader::CompositeParams params(const FocusSettings& focus) const;
+
+    // Allocates and writes the item's descriptor set (plan time: may throw).
+    void writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets) const;
+    // A framebuffer over the camera's targets (plan time; kept by the frame until it completes).
+    gpu::Framebuffer framebuffer(const ViewTarget& view) const;
+    // Makes the item's focus map readable by the fragment stage (outside the render pass).
+    static void prepare(VkCommandBuffer cmd, CompositeItem& item);
+    // One render pass over `viewport` of the framebuffer drawing every item (commands only).
+    void record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuffer, const ScreenRect& viewport,
+                std::span<const CompositeItem> items) const;
+
+private:
+    const gpu::Context* context_;
+    CompileDesc compiled_;
+    gpu::Sampler linear_;
+    gpu::Sampler nearest_;
+    gpu::RenderPass renderPass_;
+    gpu::GraphicsPipeline pipeline_;
+};
+
+} // namespace lf::node

@@ -1,0 +1,115 @@
+#include "Node/DrawPlan.hpp"
+
+#include "Node/NodeAsset.hpp"
+#include "Node/ViewSelection.hpp"
+
+#include <cmath>
+
+namespace lf::node {
+
+CameraState& InstanceState::camera(std::size_t index) {
+    if (cameras.size() <= index)
+        cameras.resize(index + 1);
+    return cameras[index];
+}
+
+std::uint64_t InstanceState::focusMapBytes() const {
+    std::uint64_t bytes = 0;
+    for (const CameraState& state : cameras)
+        bytes += state.focusMaps.bytes();
+    return bytes;
+}
+
+float boxDepthOf(const InstanceDesc& desc) {
+    return desc.boxDepth > 0.0f ? desc.boxDepth
+                                : float(desc.asset->grid().depthFromDisparity(desc.asset->range().min));
+}
+
+ScreenRect viewportOf(const ViewTarget& view) {
+    if (view.viewport.extent.width == 0 || view.viewport.extent.height == 0)
+        return {0, 0, int(view.extent.width), int(view.extent.height)};
+    return {view.viewport.offset.x, view.viewport.offset.y, int(view.viewport.extent.width),
+            int(view.viewport.extent.height)};
+}
+
+namespace {
+
+// The views the next frame's rays will need at constant camera motion, less those needed now.
+std::vector<int> predictNextViews(const InstanceState& instance, const CameraState& state,
+                                  const ViewTarget& view, const glm::mat4& modelView,
+                                  const std::vector<int>& needed) {
+    if (!state.previousModelView)
+        return {};
+    const InstanceDesc& desc = instance.desc;
+    const GridMetadata& grid = desc.asset->grid();
+    const ScreenRect viewport = viewportOf(view);
+    const glm::mat4 nextModelView = extrapolateView(*state.previousModelView, modelView);
+    const glm::mat4 nextAssetToClip = view.camera.projection * nextModelView;
+    const glm::vec4 nextCamera = glm::inverse(nextModelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const std::vector<glm::vec3> corners =
+        proxyCorners(grid, desc.proxy == ProxyKind::Box, desc.edges.marginCells, boxDepthOf(desc));
+    const ScreenRect nextRect = screenRect(corners, nextAssetToClip, viewport);
+    if (nextRect.empty())
+        return {};
+    return viewsNotIn(viewsForRect(grid, glm::inverse(nextAssetToClip), glm::vec3(nextCamera) / nextCamera.w,
+                                   nextRect, viewport),
+                      needed);
+}
+
+} // namespace
+
+std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, const ViewTarget& view) {
+    const InstanceDesc& desc = instance.desc;
+    const NodeAsset& asset = *desc.asset;
+    const GridMetadata& grid = asset.grid();
+    const FocusRange& range = asset.range();
+    const ScreenRect viewport = viewportOf(view);
+    const glm::mat4 modelView = view.camera.view * desc.model;
+    const glm::mat4 assetToClip = view.camera.projection * modelView;
+    const float boxDepth = boxDepthOf(desc);
+    const std::vector<glm::vec3> corners =
+        proxyCorners(grid, desc.proxy == ProxyKind::Box, desc.edges.marginCells, boxDepth);
+    const ScreenRect rect = screenRect(corners, assetToClip, viewport);
+    if (rect.empty())
+        return std::nullopt;
+
+    DrawItem item;
+    item.instance = &instance;
+    item.camera = camera;
+    item.modelView = modelView;
+    item.hostFocal = view.camera.projection[0][0] * 0.5f * float(viewport.width);
+    item.rect = rect;
+    const float scale = desc.mapScale;
+    item.focus.mapWidth = int(std::ceil(float(rect.width) / scale));
+    item.focus.mapHeight = int(std::ceil(float(rect.height) / scale));
+
+    const glm::vec4 position = glm::inverse(modelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    shader::ProxyRays& r = item.rays;
+    r.clipToAsset = glm::inverse(assetToClip);
+    r.assetToClip = assetToClip;
+    r.camera = glm::vec3(position) / position.w;
+    r.boxDepth = boxDepth;
+    r.viewportOrigin = {viewport.x, viewport.y};
+    r.viewportSize = {viewport.width, viewport.height};
+    r.rectOrigin = {rect.x, rect.y};
+    r.gridSize = {grid.columns, grid.rows};
+    r.viewSize = {grid.width, grid.height};
+    r.spacing = {grid.spacingX, grid.spacingY};
+    r.focalLength = float(grid.focalLengthX());
+    r.d0 = float(grid.d0);
+    r.rangeMin = range.min;
+    r.rangeMax = range.max;
+    r.rowRatio = float(grid.rowRatio());
+    r.mapScale = scale;
+    r.marginCells = desc.edges.marginCells;
+    r.fadeCells = desc.edges.fadeCells;
+    r.viewFadePixels = desc.edges.viewFadePixels;
+    r.proxy = desc.proxy == ProxyKind::Box ? LF_NODE_PROXY_BOX : LF_NODE_PROXY_WINDOW;
+    r.mapSize = {item.focus.mapWidth, item.focus.mapHeight};
+
+    item.views = viewsForRect(grid, r.clipToAsset, r.camera, rect, viewport);
+    item.nextViews = predictNextViews(instance, instance.camera(camera), view, modelView, item.views);
+    return item;
+}
+
+} // namespace lf::node

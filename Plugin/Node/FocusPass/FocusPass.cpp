@@ -1,0 +1,193 @@
+#include "Node/FocusPass/FocusPass.hpp"
+
+#include "Core/Error.hpp"
+#include "Gpu/Descriptors.hpp"
+#include "Node/NodeAsset.hpp"
+#include "Render/BlockPattern.hpp"
+#include "Render/ColourSpace.hpp"
+#include "lf_node_shaders/Shaders.hpp"
+#include "lf_shared.h"
+
+#include <string>
+#include <utility>
+
+namespace lf::node {
+
+namespace {
+
+constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+
+gpu::Image makeMap(const gpu::Context& context, int width, int height, const char* name) {
+    gpu::ImageDesc desc;
+    desc.width = std::uint32_t(width);
+    desc.height = std::uint32_t(height);
+    desc.format = VK_FORMAT_R32_SFLOAT;
+    desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    desc.name = name;
+    return gpu::Image(context, desc);
+}
+
+} // namespace
+
+bool FocusMaps::fits(int width, int height, bool pyramid) const {
+    return maps[0].valid() && int(maps[0].width()) >= width && int(maps[0].height()) >= height &&
+           coarse.valid() == pyramid;
+}
+
+std::uint64_t FocusMaps::bytes() const {
+    std::uint64_t total = 0;
+    for (const gpu::Image* map : {&maps[0], &maps[1], &coarse})
+        if (map->valid())
+            total += std::uint64_t(map->width()) * map->height() * sizeof(float);
+    return total;
+}
+
+const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
+    static const std::vector<gpu::BindingDesc> kBindings{
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // views
+        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // ProxyRays
+        {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the map written
+        {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // per-cell focus maps
+        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // view -> slot table
+        {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the views' coarse level
+        {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the pyramid's coarse map (read by the refinement)
+    };
+    return kBindings;
+}
+
+FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
+    : context_(&context), settings_(f), linear_(context, gpu::Filter::Linear, "lf::node view sampler"),
+      nearest_(context, gpu::Filter::Nearest, "lf::node map sampler") {
+    // Brute force always: the precomputed and hybrid modes use it; then the live scan's passes.
+    std::vector<int> scans{LF_SCAN_BRUTE};
+    if (f.scan == ScanMethod::Pyramid) {
+        scans.push_back(LF_SCAN_PYRAMID_COARSE);
+        scans.push_back(LF_SCAN_PYRAMID_REFINE);
+    } else if (f.scan != ScanMethod::BruteForce) {
+        scans.push_back(int(f.scan));
+    }
+    for (const int scan : scans) {
+        gpu::ComputePipelineDesc desc;
+        desc.spirv = shaders::lf_node_shaders::spirv("node_focus");
+        desc.specConstants = {
+            gpu::SpecConstant::fromInt(LF_SPEC_SCAN, scan),
+            gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(f.dispersion)),
+            gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(f.edges)),
+            gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
+        };
+        desc.bindings = bindings();
+        desc.pushConstantSize = sizeof(shader::FocusParams);
+        desc.maxSets = 1; // sets come from each frame's own pools
+        desc.name = "lf::node focus " + std::to_string(scan);
+        pipelines_.emplace(scan, gpu::ComputePipeline(context, desc));
+    }
+}
+
+VkDescriptorSetLayout FocusPass::setLayout() const {
+    return pipeline(LF_SCAN_BRUTE).setLayout();
+}
+
+const gpu::ComputePipeline& FocusPass::pipeline(int scan) const {
+    const auto found = pipelines_.find(scan);
+    if (found == pipelines_.end())
+        fail("lf::node: no focus pipeline for scan ", scan, " (internal)");
+    return found->second;
+}
+
+bool FocusPass::scansLive(FocusMode mode) const {
+    return mode == FocusMode::Live && settings_.method == FocusMethod::PerPixel;
+}
+
+std::vector<int> FocusPass::dispatchScans(FocusMode mode) const {
+    if (!scansLive(mode))
+        return {LF_SCAN_BRUTE}; // precomputed, hybrid (its narrow scan) and the fixed focus
+    if (settings_.scan == ScanMethod::Pyramid)
+        return {LF_SCAN_PYRAMID_COARSE, LF_SCAN_PYRAMID_REFINE};
+    return {int(settings_.scan)};
+}
+
+shader::FocusParams FocusPass::params(const NodeSettings& settings, FocusMode mode, float blockRadius,
+                                      const NodeAsset& asset) const {
+    const FocusSettings& f = settings_;
+    shader::FocusParams p{};
+    p.distanceWeights = distanceWeights(f.colourDistance, f.lumaWeight);
+    p.fixedFocus = f.fixedFocus;
+    p.blockRadius = blockRadius;
+    p.saddleSensitivity = f.saddleSensitivity;
+    p.borderThreshold = f.borderThreshold;
+    p.borderTolerance = f.borderTolerance;
+    p.hypotheses = f.hypotheses;
+    p.taps = int(blockTaps(f.block).size());
+    p.hybridSteps = settings.hybridSteps;
+    p.fixedPointIterations = settings.fixedPointIterations;
+    p.focusMode = mode == FocusMode::Live          ? LF_NODE_FOCUS_LIVE
+                  : mode == FocusMode::Precomputed ? LF_NODE_FOCUS_PRECOMPUTED
+                                                   : LF_NODE_FOCUS_HYBRID;
+    p.flags = (f.saddleDetection ? LF_NODE_FLAG_SADDLE : 0) | (f.borderDetection ? LF_NODE_FLAG_BORDER : 0) |
+              (f.method == FocusMethod::Blend ? LF_NODE_FLAG_FIXED : 0);
+    p.borderCheckCount = f.borderCheckCount;
+    p.earlyTerminationSteps = f.earlyTerminationSteps;
+    p.cellMapSize = {asset.cellMapWidth(), asset.cellMapHeight()};
+    p.gradientStarts = f.gradientStarts;
+    p.pyramidRefineSteps = f.pyramidRefineSteps;
+    return p;
+}
+
+void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const {
+    const bool pyramid = settings_.scan == ScanMethod::Pyramid;
+    if (maps.fits(width, height, pyramid))
+        return;
+    if (maps.maps[0].valid())
+        retired.push_back(std::move(maps));
+    FocusMaps made;
+    for (gpu::Image& map : made.maps)
+        map = makeMap(*context_, width, height, "lf::node focus map");
+    if (pyramid)
+        made.coarse = makeMap(*context_, (width + 1) / 2, (height + 1) / 2, "lf::node pyramid coarse map");
+    maps = std::move(made);
+}
+
+void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const {
+    const std::vector<int> scans = dispatchScans(item.mode);
+    const NodeAsset& asset = *item.asset;
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+        // The pyramid's coarse pass writes the coarse map; every other dispatch writes maps[0] (and the
+        // refinement reads the coarse map).
+        const bool coarsePass = scans[i] == LF_SCAN_PYRAMID_COARSE;
+        const bool refine = scans[i] == LF_SCAN_PYRAMID_REFINE;
+        gpu::Image& target = coarsePass ? item.maps->coarse : item.maps->maps[0];
+        gpu::Image& coarse = coarsePass || refine ? item.maps->coarse : item.maps->maps[0];
+        const ItemBuffers& b = item.buffers;
+        const gpu::DescriptorWrite writes[] = {
+            gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
+            gpu::DescriptorWrite::uniformBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
+            gpu::DescriptorWrite::storageImage(2, target),
+            gpu::DescriptorWrite::sampledImage(3, asset.cellMaps(), nearest_),
+            gpu::DescriptorWrite::storageBuffer(4, *b.buffer, b.tableOffset, b.tableBytes),
+            gpu::DescriptorWrite::sampledImage(5, asset.coarseViews(), linear_),
+            gpu::DescriptorWrite::storageImage(6, coarse),
+        };
+        item.sets[i] = sets.allocate();
+        pipeline(scans[i]).writeSet(item.sets[i], writes);
+    }
+}
+
+void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
+    const std::vector<int> scans = dispatchScans(item.mode);
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+        const bool coarsePass = scans[i] == LF_SCAN_PYRAMID_COARSE;
+        const bool refine = scans[i] == LF_SCAN_PYRAMID_REFINE;
+        gpu::Image& target = coarsePass ? item.maps->coarse : item.maps->maps[0];
+        target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        if (refine)
+            item.maps->coarse.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+        // The coarse pass covers the map with texels of twice the size.
+        const int width = coarsePass ? (item.mapWidth + 1) / 2 : item.mapWidth;
+        const int height = coarsePass ? (item.mapHeight + 1) / 2 : item.mapHeight;
+        pipeline(scans[i]).dispatch(cmd, item.sets[i], item.params,
+                                    gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
+                                    gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
+    }
+}
+
+} // namespace lf::node

@@ -1,0 +1,93 @@
+#pragma once
+// The node's focus pass (node_focus.comp beside this file): one compute dispatch per proxy instance and
+// camera (two for the pyramid scan) that writes the instance's screen-space focus map over its screen
+// rectangle: the live scan along each host ray, the precomputed per-cell maps reprojected, or both
+// (hybrid). Its inputs are the instance's ProxyRays block (node_shared.h, in the frame's uniform buffer)
+// and its FocusParams push constants (focus_params.h).
+//
+// Life cycle: made for one FocusSettings (the node rebuilds it when they change); per frame the node calls
+// writeSets() while it plans (allocations, may throw) and record() while it records (commands only).
+#include "Gpu/Buffer.hpp"
+#include "Gpu/ComputePipeline.hpp"
+#include "Gpu/Context.hpp"
+#include "Gpu/Image.hpp"
+#include "Gpu/Sampler.hpp"
+#include "Node/NodeTypes.hpp"
+#include "focus_params.h"
+
+#include <array>
+#include <map>
+#include <vector>
+
+namespace lf::node {
+
+class NodeAsset;
+
+// The focus maps of one instance seen by one camera: the pass writes maps[0] (and `coarse`, the pyramid's
+// half-resolution map), the filter pass ping-pongs between maps[0] and maps[1].
+struct FocusMaps {
+    gpu::Image maps[2];
+    gpu::Image coarse;
+    bool fits(int width, int height, bool pyramid) const;
+    std::uint64_t bytes() const;
+};
+
+// Where one item's blocks lie in the frame's uniform buffer.
+struct ItemBuffers {
+    const gpu::Buffer* buffer = nullptr;
+    VkDeviceSize raysOffset = 0;  // shader::ProxyRays
+    VkDeviceSize tableOffset = 0; // the asset's view -> slot table (int32 per view)
+    VkDeviceSize tableBytes = 0;
+};
+
+// One instance seen by one camera, as the focus pass sees it.
+struct FocusItem {
+    const NodeAsset* asset = nullptr;
+    FocusMaps* maps = nullptr;
+    int mapWidth = 0; // texels over the rectangle
+    int mapHeight = 0;
+    FocusMode mode = FocusMode::Live;
+    shader::FocusParams params{};
+    ItemBuffers buffers;
+    std::array<VkDescriptorSet, 2> sets{}; // per dispatch, from writeSets
+};
+
+class FocusPass {
+public:
+    // Dispatches (and so descriptor sets) per item at most: the pyramid's coarse and refinement passes.
+    static constexpr std::uint32_t kSetsPerItem = 2;
+
+    FocusPass(const gpu::Context& context, const FocusSettings& focus);
+
+    static const std::vector<gpu::BindingDesc>& bindings();
+    VkDescriptorSetLayout setLayout() const;
+    const FocusSettings& settings() const { return settings_; }
+
+    // The push constants of an instance: the node's settings, its focus mode and the asset's cell maps;
+    // `blockRadius` in target px.
+    shader::FocusParams params(const NodeSettings& settings, FocusMode mode, float blockRadius,
+                               const NodeAsset& asset) const;
+    // Whether the item's map is scanned live (and so filtered by the filter pass).
+    bool scansLive(FocusMode mode) const;
+    // Focus maps for a map of up to width x height texels (replacing `maps` when too small; the old images
+    // go to `retired`, which the caller keeps until the frames that used them complete).
+    void ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const;
+
+    // Allocates and writes the item's descriptor sets (plan time: may throw).
+    void writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const;
+    // Records the item's dispatches, which write maps[0] (record time: commands only, every input resolved
+    // by writeSets).
+    void record(VkCommandBuffer cmd, FocusItem& item) const;
+
+private:
+    const gpu::ComputePipeline& pipeline(int scan) const;
+    std::vector<int> dispatchScans(FocusMode mode) const; // LF_SCAN_* of each dispatch
+
+    const gpu::Context* context_;
+    FocusSettings settings_;
+    gpu::Sampler linear_;
+    gpu::Sampler nearest_;
+    std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*
+};
+
+} // namespace lf::node

@@ -1,0 +1,102 @@
+#include "Node/FrameArena.hpp"
+
+#include "Core/Error.hpp"
+#include "node_shared.h"
+
+#include <algorithm>
+
+namespace lf::node {
+
+namespace {
+
+VkDeviceSize roundUp(VkDeviceSize value, VkDeviceSize alignment) {
+    return (value + alignment - 1) / alignment * alignment;
+}
+
+VkDeviceSize offsetAlignment(const gpu::Context& context) {
+    return std::max(context.limits().minUniformBufferOffsetAlignment,
+                    context.limits().minStorageBufferOffsetAlignment);
+}
+
+VkDeviceSize tableStrideFor(const gpu::Context& context, int maxViews) {
+    return roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), offsetAlignment(context));
+}
+
+gpu::DescriptorAllocator poolFor(const gpu::Context& context, const PassSets& pass, std::size_t items) {
+    return gpu::DescriptorAllocator(context, pass.layout, pass.bindings, std::uint32_t(items) * pass.perItem);
+}
+
+} // namespace
+
+FrameArena::FrameArena(const gpu::Context& context, const ArenaSize& size)
+    : items(size.items), filterPerItem(size.filter.perItem),
+      stride(roundUp(sizeof(shader::ProxyRays), offsetAlignment(context))),
+      tableStride(tableStrideFor(context, size.maxViews)) {
+    uniforms = gpu::Buffer(context, {(stride + tableStride) * items,
+                                     VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                     gpu::MemoryKind::Upload, "lf::node frame uniforms"});
+    focusSets = poolFor(context, size.focus, items);
+    filterSets = poolFor(context, size.filter, items);
+    compositeSets = poolFor(context, size.composite, items);
+}
+
+bool FrameArena::holds(const ArenaSize& size) const {
+    return items >= size.items && tableStride >= VkDeviceSize(size.maxViews) * sizeof(std::int32_t) &&
+           filterPerItem >= size.filter.perItem;
+}
+
+void FrameArena::reset() {
+    used = 0;
+    focusSets.reset();
+    filterSets.reset();
+    compositeSets.reset();
+}
+
+ItemBuffers FrameArena::push(std::span<const std::byte> rays, std::span<const std::int32_t> slotTable) {
+    if (used + stride + tableStride > uniforms.size() || rays.size() > stride ||
+        slotTable.size_bytes() > tableStride)
+        fail("lf::node: frame arena full (internal)");
+    ItemBuffers b;
+    b.buffer = &uniforms;
+    b.raysOffset = used;
+    uniforms.write(rays, used);
+    used += stride;
+    b.tableOffset = used;
+    b.tableBytes = slotTable.size_bytes();
+    uniforms.write(std::as_bytes(slotTable), used);
+    used += tableStride;
+    return b;
+}
+
+std::unique_ptr<FrameArena> FrameArenas::take(const gpu::Context& context, const ArenaSize& size,
+                                              std::uint64_t completedFrame) {
+    while (!inFlight_.empty() && inFlight_.front().first <= completedFrame) {
+        std::unique_ptr<FrameArena> done = std::move(inFlight_.front().second);
+        inFlight_.pop_front();
+        done->framebuffers.clear(); // over the host's views of that frame
+        done->assets.clear();
+        free_.push_back(std::move(done));
+    }
+    for (auto it = free_.begin(); it != free_.end(); ++it) {
+        if ((*it)->holds(size)) {
+            std::unique_ptr<FrameArena> arena = std::move(*it);
+            free_.erase(it);
+            arena->reset();
+            return arena;
+        }
+    }
+    free_.clear(); // too small for this frame's instances: replaced
+    return std::make_unique<FrameArena>(context, size);
+}
+
+void FrameArenas::submitted(std::uint64_t frame, std::unique_ptr<FrameArena> arena) {
+    inFlight_.emplace_back(frame, std::move(arena));
+}
+
+void FrameArenas::giveBack(std::unique_ptr<FrameArena> arena) {
+    arena->framebuffers.clear();
+    arena->assets.clear();
+    free_.push_back(std::move(arena));
+}
+
+} // namespace lf::node

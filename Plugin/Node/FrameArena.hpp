@@ -1,0 +1,90 @@
+#pragma once
+// Everything one execute uses of its own: a uniform buffer (per item: its ProxyRays block, then its view ->
+// slot table), one descriptor pool per pass, the framebuffers over the host's views and references to the
+// assets drawn. FrameArenas recycles them once the host's completed frame passes their frame, so steady
+// frames allocate no device memory.
+//
+// Descriptor allocation lives here, one pool per pass sized by the pass' sets per item: the one place to
+// change when the passes share a descriptor allocator.
+#include "Gpu/Buffer.hpp"
+#include "Gpu/Context.hpp"
+#include "Gpu/Descriptors.hpp"
+#include "Gpu/RenderPass.hpp"
+#include "Node/FocusPass/FocusPass.hpp"
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace lf::node {
+
+class NodeAsset;
+
+// A pass' descriptor layout and how many sets one item takes.
+struct PassSets {
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    std::span<const gpu::BindingDesc> bindings;
+    std::uint32_t perItem = 1;
+};
+
+// What a frame needs room for.
+struct ArenaSize {
+    std::size_t items = 1; // instances × cameras
+    int maxViews = 1;      // views of the largest grid (its slot table)
+    PassSets focus;
+    PassSets filter;
+    PassSets composite;
+};
+
+struct FrameArena {
+    FrameArena(const gpu::Context& context, const ArenaSize& size);
+
+    bool holds(const ArenaSize& size) const;
+    void reset(); // for a new frame: every set and byte free
+    // Appends the item's ProxyRays block and slot table (plan time; throws when the arena is full).
+    ItemBuffers push(std::span<const std::byte> rays, std::span<const std::int32_t> slotTable);
+
+    std::size_t items;
+    std::uint32_t filterPerItem;
+    gpu::Buffer uniforms;
+    VkDeviceSize stride;      // ProxyRays, aligned
+    VkDeviceSize tableStride; // slot table, aligned
+    VkDeviceSize used = 0;
+    gpu::DescriptorAllocator focusSets;
+    gpu::DescriptorAllocator filterSets;
+    gpu::DescriptorAllocator compositeSets;
+    std::vector<gpu::Framebuffer> framebuffers;
+    std::vector<std::shared_ptr<const NodeAsset>> assets; // kept alive while the GPU reads them
+};
+
+class FrameArenas {
+public:
+    // An arena with room for `size`: a recycled one whose frame has completed, or a new one.
+    std::unique_ptr<FrameArena> take(const gpu::Context& context, const ArenaSize& size,
+                                     std::uint64_t completedFrame);
+    // The frame recorded with `arena` (in flight until the host completes it).
+    void submitted(std::uint64_t frame, std::unique_ptr<FrameArena> arena);
+    // An arena taken for a frame that was never recorded: free again at once.
+    void giveBack(std::unique_ptr<FrameArena> arena);
+    // Arenas hold sets of the passes' layouts: when a pass is rebuilt, every arena goes, those in flight to
+    // `retire(frame, arena)`.
+    template <typename Retire>
+    void dropAll(Retire&& retire) {
+        for (auto& [frame, arena] : inFlight_)
+            retire(frame, std::move(arena));
+        inFlight_.clear();
+        free_.clear();
+    }
+    void clear() {
+        inFlight_.clear();
+        free_.clear();
+    }
+
+private:
+    std::deque<std::pair<std::uint64_t, std::unique_ptr<FrameArena>>> inFlight_; // by frame
+    std::vector<std::unique_ptr<FrameArena>> free_;
+};
+
+} // namespace lf::node
