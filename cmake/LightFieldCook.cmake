@@ -7,8 +7,9 @@
 #
 # Re-cooks only when an input changes: the view files and sidecar in INPUT (or, when INPUT is generated
 # during the build, the DEPENDS that produce it), the cooking tool, and a stamp file
-# holding the settings, which is rewritten only when the settings change. The tool is the in-tree
-# `lightfield` target when there is one, else LIGHTFIELD_EXECUTABLE (found on PATH by default).
+# holding the settings, which is rewritten only when the settings change. The tool is LightField::lightfield:
+# the in-tree target, or the imported executable of an installed package (find_package(LightField)); without
+# either, LIGHTFIELD_EXECUTABLE (found on PATH by default).
 function(lightfield_cook)
     cmake_parse_arguments(ARG "FOCUS_MAPS;ALL" "TARGET;INPUT;OUTPUT;CODEC;SCHEME;CRF;REFERENCE;FOCUS_MAP_SCALE"
                           "OPTIONS;DEPENDS" ${ARGN})
@@ -17,9 +18,14 @@ function(lightfield_cook)
             message(FATAL_ERROR "lightfield_cook: ${required} is required")
         endif()
     endforeach()
-    if(TARGET lightfield)
-        set(tool $<TARGET_FILE:lightfield>)
-        set(tool_dependency lightfield)
+    if(TARGET LightField::lightfield)
+        set(tool $<TARGET_FILE:LightField::lightfield>)
+        get_target_property(imported LightField::lightfield IMPORTED)
+        if(imported)
+            set(tool_dependency $<TARGET_FILE:LightField::lightfield>) # re-cook when the installed tool changes
+        else()
+            get_target_property(tool_dependency LightField::lightfield ALIASED_TARGET)
+        endif()
     else()
         if(NOT LIGHTFIELD_EXECUTABLE)
             find_program(LIGHTFIELD_EXECUTABLE lightfield REQUIRED)

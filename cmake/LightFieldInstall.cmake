@@ -1,7 +1,9 @@
-# Installation and the CMake package: `find_package(LightField)` then link LightField::Render (or Core,
-# Asset, Gpu, Shaders). Static libraries, public headers under include/lightfield/<Module>/, the
-# `lightfield` tool, and LightFieldConfig.cmake + version file. Check it with the lf_install_consumer
-# test (Tests/Tools), which installs into a temporary prefix and builds a small consumer project.
+# Installation and the CMake package: `find_package(LightField)` then link LightField::CApi (the C ABI,
+# liblightfield.so) or the C++ targets (Core, Asset, Lfa, Codec, CodecGpu, ViewCache, Cook, Gpu, Shaders,
+# Render, Node, NodeLfa, Runner; static libraries), run LightField::lightfield (the tool, an imported
+# executable) and call lightfield_cook() (cmake/LightFieldCook.cmake, included by the config). Public
+# headers under include/lightfield/<Module>/. The lf_install_consumer test (Tests/Tools) installs into a
+# temporary prefix and builds, cooks and renders with a small project that sees only that prefix.
 include(CMakePackageConfigHelpers)
 
 set(LF_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/LightField)
@@ -9,8 +11,10 @@ set(LF_INSTALL_HEADERDIR ${CMAKE_INSTALL_INCLUDEDIR}/lightfield)
 
 # The exported libraries and their names in the package. A module that is not (yet) a target is skipped,
 # so the install works at every stage of the project.
-set(lf_export_names lf_core Core lf_asset Asset lf_lfa Lfa lf_view_cache ViewCache lf_gpu Gpu lf_shaders Shaders
-                    lf_render Render lf_node_shaders NodeShaders lf_node Node lf_runner Runner lf_c_api CApi)
+set(lf_export_names lf_core Core lf_asset Asset lf_lfa Lfa lf_codec Codec lf_codec_gpu CodecGpu
+                    lf_view_cache ViewCache lf_cook Cook lf_gpu Gpu lf_shaders Shaders lf_render Render
+                    lf_node_shaders NodeShaders lf_node Node lf_node_lfa NodeLfa lf_runner Runner lf_c_api CApi
+                    lightfield lightfield)
 set(LF_INSTALLED_TARGETS "")
 while(lf_export_names)
     list(POP_FRONT lf_export_names target name)
@@ -30,6 +34,7 @@ if(TARGET lf_shaders)
 endif()
 
 install(TARGETS ${LF_INSTALLED_TARGETS} EXPORT LightFieldTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -50,10 +55,6 @@ foreach(folder Node Runner)
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/Plugin/include/lightfield/lightfield.h DESTINATION ${LF_INSTALL_HEADERDIR})
 
-if(TARGET lightfield)
-    install(TARGETS lightfield RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
-
 install(EXPORT LightFieldTargets NAMESPACE LightField:: FILE LightFieldTargets.cmake
         DESTINATION ${LF_INSTALL_CMAKEDIR})
 
@@ -63,6 +64,10 @@ set(LF_CONFIG_NEEDS_VULKAN OFF)
 if(TARGET lf_gpu)
     set(LF_CONFIG_NEEDS_VULKAN ON)
 endif()
+set(LF_CONFIG_NEEDS_FFMPEG OFF)
+if(TARGET lf_codec)
+    set(LF_CONFIG_NEEDS_FFMPEG ON)
+endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/LightFieldConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/LightFieldConfig.cmake
                               INSTALL_DESTINATION ${LF_INSTALL_CMAKEDIR})
@@ -70,4 +75,5 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/LightFieldConfig.cmake
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/LightFieldConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/LightFieldConfig.cmake ${PROJECT_BINARY_DIR}/LightFieldConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/LightFieldCook.cmake
         DESTINATION ${LF_INSTALL_CMAKEDIR})

@@ -2,8 +2,12 @@
 # schemes (DESIGN §4, docs/codec.md). Depends on Core only; FFmpeg (libavcodec, libavutil) comes from
 # pkg-config. The HEVC bitstream patcher that makes random access work with FFmpeg's decoder lives in
 # the Hevc*.cpp files; the GPU YUV -> RGB pass is in lf_codec_gpu (it also needs the Gpu module).
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavutil)
-pkg_check_modules(VPX REQUIRED IMPORTED_TARGET vpx) # vp8cx.h: the per-frame no-update flags
+# The module lists are written once here; the installed package's config finds the same ones
+# (cmake/LightFieldConfig.cmake.in), since a static lf_codec's consumers link what it links.
+set(LF_CODEC_FFMPEG_MODULES libavcodec libavutil CACHE INTERNAL "FFmpeg pkg-config modules of lf_codec")
+set(LF_CODEC_VPX_MODULES vpx CACHE INTERNAL "libvpx pkg-config module of lf_codec")
+pkg_check_modules(LF_FFMPEG REQUIRED IMPORTED_TARGET ${LF_CODEC_FFMPEG_MODULES})
+pkg_check_modules(LF_VPX REQUIRED IMPORTED_TARGET ${LF_CODEC_VPX_MODULES}) # the VP9 single-I encoder
 
 add_library(lf_codec STATIC
     CodecTypes.hpp CodecTypes.cpp
@@ -22,7 +26,7 @@ add_library(lf_codec STATIC
     ViewDecoder.hpp ViewDecoder.cpp
 )
 add_library(LightField::Codec ALIAS lf_codec)
-target_link_libraries(lf_codec PUBLIC lf_core PRIVATE PkgConfig::FFMPEG PkgConfig::VPX)
+target_link_libraries(lf_codec PUBLIC lf_core PRIVATE PkgConfig::LF_FFMPEG PkgConfig::LF_VPX)
 lf_set_warnings(lf_codec)
 
 # Planes (not RGB) are uploaded and converted on the GPU (Shaders/yuv_to_rgb.comp).

@@ -51,6 +51,9 @@ endif()
 lf_set_warnings(lf_tools_cli)
 
 add_executable(lightfield Main.cpp)
+# The name the installed package gives the tool (an imported executable there), so lightfield_cook() and
+# other projects name it the same way in-tree and installed.
+add_executable(LightField::lightfield ALIAS lightfield)
 target_link_libraries(lightfield PRIVATE lf_tools_cli)
 target_compile_definitions(lightfield PRIVATE LF_VERSION="${PROJECT_VERSION}")
 lf_set_warnings(lightfield)
