@@ -1,10 +1,11 @@
-# Modules depend only downward: Core <- Asset, Codec, Gpu <- Render, Scene <- Cook <- Tools.
+# Modules depend only downward: Core <- Asset, Codec, Gpu <- Render, Scene <- Display, Cook <- Tools.
 add_subdirectory(Core)
 add_subdirectory(Asset)
 add_subdirectory(Gpu)
 add_subdirectory(Codec)
 add_subdirectory(Render)
 add_subdirectory(Scene)
+add_subdirectory(Display)
 add_subdirectory(Cook)
 if(LF_BUILD_TOOLS)
     add_subdirectory(Tools)

@@ -19,7 +19,7 @@ function(lf_add_test name)
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
-foreach(module Core Asset Codec Gpu Render Scene Cook Plugin Tools)
+foreach(module Core Asset Codec Gpu Render Scene Display Cook Plugin Tools)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
         add_subdirectory(${module})
     endif()
