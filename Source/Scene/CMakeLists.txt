@@ -24,6 +24,7 @@ add_library(lf_scene STATIC
     MeshShapes.hpp MeshShapes.cpp
     CaptureGrid.hpp CaptureGrid.cpp
     CaptureFiles.hpp CaptureFiles.cpp
+    DepthWarp.hpp DepthWarp.cpp
     Capture.hpp Capture.cpp
 )
 add_library(LightField::Scene ALIAS lf_scene)

@@ -5,6 +5,7 @@
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 #include "Scene/CaptureFiles.hpp"
+#include "Scene/DepthWarp.hpp"
 #include "Scene/SceneAnimation.hpp"
 #include "Scene/SceneRasteriser.hpp"
 
@@ -83,8 +84,12 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
     auto target = rasteriser.createTarget(std::uint32_t(settings.width * factor),
                                           std::uint32_t(settings.height * factor));
     const Lighting lighting;
+    // What the grid sees: the scene, or its depth-warped copy (drawn by its own rasteriser).
+    SceneRasteriser* drawn = &rasteriser;
+    RenderTarget* drawnTarget = target.get();
+    const std::vector<glm::mat4>* drawnWorld = &world;
     auto capture = [&](const Camera& camera) {
-        return downsample(rasteriser.render(*target, camera, world, lighting, true), factor);
+        return downsample(drawn->render(*drawnTarget, camera, *drawnWorld, lighting, true), factor);
     };
 
     CaptureReport report;
@@ -95,6 +100,21 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
         const RenderedFrame positions = rasteriser.render(*target, settings.reference, world, lighting, true);
         report.distance = estimateSceneDistance(positions.position, settings.reference);
         report.distanceEstimated = true;
+    }
+    std::optional<Scene> warped;
+    std::optional<SceneRasteriser> warpedRasteriser;
+    std::unique_ptr<RenderTarget> warpedTarget;
+    std::vector<glm::mat4> warpedWorld;
+    if (settings.depthWarp) {
+        warped =
+            warpSceneDepth(scene, world, settings.reference, DepthWarp{*settings.depthWarp, report.distance});
+        warpedRasteriser.emplace(context, *warped);
+        warpedTarget = warpedRasteriser->createTarget(std::uint32_t(settings.width * factor),
+                                                      std::uint32_t(settings.height * factor));
+        warpedWorld = identityWorld(*warped);
+        drawn = &*warpedRasteriser;
+        drawnTarget = warpedTarget.get();
+        drawnWorld = &warpedWorld;
     }
     report.overlap = settings.overlapMetres.value_or(overlapFromFraction(
         settings.overlapFraction, fovX, settings.width, settings.height, report.distance));

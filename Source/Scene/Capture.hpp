@@ -43,6 +43,9 @@ struct CaptureSettings {
     std::optional<double> overlapMetres; // overrides overlapFraction
     int animation = -1;                  // the scene is captured at this animation and time
     float time = 0.0f;
+    // Thesis Eq. 4.17-4.19 (Scene/DepthWarp.hpp): the factor k the scene's depth range is compressed by
+    // about the distance d, as seen from the reference camera, before the grid is rendered. Empty: none.
+    std::optional<double> depthWarp;
     std::vector<GroundTruthPose> groundTruth;
 };
 

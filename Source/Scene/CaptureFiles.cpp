@@ -47,7 +47,7 @@ void writeCaptureJson(const std::filesystem::path& file, const CaptureSettings& 
             entry["grid_position"] = {pose.gridPosition.x, pose.gridPosition.y};
         poses.push_back(entry);
     }
-    const nlohmann::json root = {
+    nlohmann::json root = {
         {"grid", {report.grid.columns, report.grid.rows}},
         {"size", {report.grid.width, report.grid.height}},
         {"supersample", settings.supersample},
@@ -70,6 +70,8 @@ void writeCaptureJson(const std::filesystem::path& file, const CaptureSettings& 
         {"time", settings.time},
         {"ground_truth", poses},
     };
+    if (settings.depthWarp) // thesis Eq. 4.17-4.19 about the distance, from the reference camera
+        root["depth_warp"] = {{"factor", *settings.depthWarp}, {"focus_distance", report.distance}};
     const std::string text = root.dump(2) + "\n";
     writeFileAtomically(file, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }

@@ -5,6 +5,7 @@ lf_add_test(lf_tests_scene
         BadInputTests.cpp
         RasteriserTests.cpp
         CaptureTests.cpp
+        DepthWarpTests.cpp
         HostTests.cpp
     LIBRARIES lf_scene lf_scene_host nlohmann_json::nlohmann_json)
 target_compile_definitions(lf_tests_scene PRIVATE LF_TEST_DATA="${PROJECT_SOURCE_DIR}/Tests/Data")
