@@ -230,16 +230,13 @@ void LightFieldNode::compile(const CompileDesc& desc) {
              context_->deviceName());
     if (!pipelinesBuilt_)
         buildFocusPipelines(settings_.focus);
-    gpu::RenderPassDesc passDesc;
-    passDesc.colourFormat = desc.colourFormat;
-    passDesc.depthFormat = desc.depthFormat;
-    passDesc.name = "lf::node composite";
-    gpu::RenderPass renderPass(*context_, passDesc);
+    gpu::RenderPass renderPass(
+        *context_, gpu::RenderPassDesc::drawOver(desc.colourFormat, desc.depthFormat, "lf::node composite"));
     gpu::GraphicsPipelineDesc pipelineDesc;
     pipelineDesc.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
     pipelineDesc.fragmentSpirv = shaders::lf_node_shaders::spirv("node_composite_fs");
-    pipelineDesc.bindings = kCompositeBindings;
-    pipelineDesc.renderPass = renderPass.handle();
+    pipelineDesc.sets = {kCompositeBindings};
+    pipelineDesc.renderPass = &renderPass;
     pipelineDesc.depthTest = true;
     pipelineDesc.depthWrite = true;
     pipelineDesc.depthCompare =

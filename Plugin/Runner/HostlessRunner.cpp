@@ -45,11 +45,9 @@ HostlessRunner::HostlessRunner(const RunnerOptions& options)
         fail("runner: target size ", options.width, " x ", options.height, " is empty");
     colour_ = makeTarget(context_, options_, false);
     depth_ = makeTarget(context_, options_, true);
-    gpu::RenderPassDesc pass;
-    pass.colourFormat = options.colourFormat;
-    pass.depthFormat = options.depthFormat;
-    pass.name = "lf::node runner occluders";
-    occluderPass_ = gpu::RenderPass(context_, pass);
+    occluderPass_ =
+        gpu::RenderPass(context_, gpu::RenderPassDesc::drawOver(options.colourFormat, options.depthFormat,
+                                                                "lf::node runner occluders"));
     const VkImageView views[] = {colour_.view(), depth_.view()};
     occluderFramebuffer_ = gpu::Framebuffer(context_, occluderPass_, views, options.width, options.height);
 }
@@ -97,12 +95,8 @@ RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerV
                                        &clearDepth, 1, &depthRange);
         toAttachmentStates(cmd, colour_, depth_);
         if (!occluders.empty()) {
-            VkRenderPassBeginInfo begin{};
-            begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-            begin.renderPass = occluderPass_.handle();
-            begin.framebuffer = occluderFramebuffer_.handle();
-            begin.renderArea = {{0, 0}, {options_.width, options_.height}};
-            vk.vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+            occluderPass_.begin(cmd, occluderFramebuffer_.handle(),
+                                {{0, 0}, {options_.width, options_.height}});
             for (const Occluder& o : occluders) {
                 VkClearAttachment clears[2]{};
                 clears[0].aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
@@ -114,7 +108,7 @@ RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerV
                 const VkClearRect rect{{{o.x, o.y}, {std::uint32_t(o.width), std::uint32_t(o.height)}}, 0, 1};
                 vk.vkCmdClearAttachments(cmd, 2, clears, 1, &rect);
             }
-            vk.vkCmdEndRenderPass(cmd);
+            occluderPass_.end(cmd);
             colour_.assumeState({VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                                  VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, kColourAccess});
             depth_.assumeState(

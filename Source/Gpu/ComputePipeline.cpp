@@ -16,8 +16,8 @@ ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDe
              " must be a multiple of 4 and at most ", context.limits().maxPushConstantsSize);
     const DeviceFunctions& vk = context.vk();
     const VkDevice device = context.device();
-    createPipelineLayout(context, desc.bindings, VK_SHADER_STAGE_COMPUTE_BIT, desc.pushConstantSize,
-                         handles_.setLayout, handles_.layout);
+    handles_.createLayout(std::span(&desc.bindings, 1), VK_SHADER_STAGE_COMPUTE_BIT, desc.pushConstantSize,
+                          desc.name);
 
     std::vector<VkSpecializationMapEntry> entries;
     std::vector<std::uint32_t> values;
@@ -45,10 +45,8 @@ ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDe
           concat("vkCreateComputePipelines (", desc.name, ")"));
 
     if (!desc.bindings.empty())
-        descriptors_ = DescriptorAllocator(context, handles_.setLayout, desc.bindings, desc.maxSets);
+        descriptors_ = DescriptorAllocator(context, setLayout(), desc.bindings, desc.maxSets);
     context.setDebugName(VK_OBJECT_TYPE_PIPELINE, handles_.pipeline, desc.name);
-    context.setDebugName(VK_OBJECT_TYPE_PIPELINE_LAYOUT, handles_.layout, desc.name);
-    context.setDebugName(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, handles_.setLayout, desc.name);
 }
 
 VkDescriptorSet ComputePipeline::allocateSet(std::span<const DescriptorWrite> writes) {

@@ -51,7 +51,9 @@ public:
 
     VkPipeline handle() const { return handles_.pipeline; }
     VkPipelineLayout layout() const { return handles_.layout; }
-    VkDescriptorSetLayout setLayout() const { return handles_.setLayout; }
+    VkDescriptorSetLayout setLayout() const {
+        return handles_.setLayouts.empty() ? VK_NULL_HANDLE : handles_.setLayouts.front();
+    }
     std::uint32_t pushConstantSize() const { return pushConstantSize_; }
     const std::string& name() const { return name_; }
 

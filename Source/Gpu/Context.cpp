@@ -130,6 +130,7 @@ void Context::queryDevice() {
     instanceFunctions_.vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount,
                                                                 families.data());
     timestampValidBits_ = queueFamily_ < familyCount ? families[queueFamily_].timestampValidBits : 0;
+    queueFlags_ = queueFamily_ < familyCount ? families[queueFamily_].queueFlags : 0;
 }
 
 void Context::destroy() noexcept {

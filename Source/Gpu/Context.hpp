@@ -89,6 +89,7 @@ public:
     VkDevice device() const { return device_; }
     VkQueue queue() const { return queue_; }
     std::uint32_t queueFamily() const { return queueFamily_; }
+    VkQueueFlags queueFlags() const { return queueFlags_; } // of the queue's family: compute, maybe graphics
     bool adopted() const { return adopted_; }
 
     const std::string& deviceName() const { return deviceName_; }
@@ -151,6 +152,7 @@ private:
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
     std::uint32_t queueFamily_ = 0;
+    VkQueueFlags queueFlags_ = 0;
     bool adopted_ = false;
     bool validation_ = false;
 

@@ -142,29 +142,4 @@ void DescriptorAllocator::reset() {
     used_ = 0;
 }
 
-void createPipelineLayout(const Context& context, std::span<const BindingDesc> bindings,
-                          VkShaderStageFlags stages, std::uint32_t pushConstantSize,
-                          VkDescriptorSetLayout& setLayout, VkPipelineLayout& layout) {
-    const DeviceFunctions& vk = context.vk();
-    std::vector<VkDescriptorSetLayoutBinding> layoutBindings;
-    for (const BindingDesc& binding : bindings)
-        layoutBindings.push_back({binding.binding, binding.type, binding.count, stages, nullptr});
-    VkDescriptorSetLayoutCreateInfo setInfo{};
-    setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-    setInfo.bindingCount = static_cast<std::uint32_t>(layoutBindings.size());
-    setInfo.pBindings = layoutBindings.data();
-    check(vk.vkCreateDescriptorSetLayout(context.device(), &setInfo, nullptr, &setLayout),
-          "vkCreateDescriptorSetLayout");
-
-    const VkPushConstantRange pushRange{stages, 0, pushConstantSize};
-    VkPipelineLayoutCreateInfo layoutInfo{};
-    layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = pushConstantSize > 0 ? 1 : 0;
-    layoutInfo.pPushConstantRanges = &pushRange;
-    check(vk.vkCreatePipelineLayout(context.device(), &layoutInfo, nullptr, &layout),
-          "vkCreatePipelineLayout");
-}
-
 } // namespace lf::gpu

@@ -17,6 +17,7 @@ struct BindingDesc {
     std::uint32_t binding = 0;
     VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     std::uint32_t count = 1;
+    VkShaderStageFlags stages = 0; // 0: every stage of the pipeline
 };
 
 // One descriptor of a set update. Use the named constructors; the image layout is the one the image will be
@@ -38,13 +39,6 @@ struct DescriptorWrite {
 };
 
 void writeDescriptorSet(const Context& context, VkDescriptorSet set, std::span<const DescriptorWrite> writes);
-
-// The set layout of `bindings` and a pipeline layout of that one set and one push-constant range of
-// `pushConstantSize` bytes (none when 0), both visible to `stages`. On failure it throws, and whatever it
-// created is left in the outputs for the caller's cleanup.
-void createPipelineLayout(const Context& context, std::span<const BindingDesc> bindings,
-                          VkShaderStageFlags stages, std::uint32_t pushConstantSize,
-                          VkDescriptorSetLayout& setLayout, VkPipelineLayout& layout);
 
 // A fixed-size pool of sets of one layout. Sets are reset all at once (a pass re-writes its sets when the
 // resources they point to change, typically on resize).

@@ -3,6 +3,7 @@
 #include "Core/Error.hpp"
 #include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
+#include "Gpu/RenderPass.hpp"
 #include "Gpu/ShaderModule.hpp"
 
 #include <utility>
@@ -30,17 +31,18 @@ VkPipelineColorBlendAttachmentState blendState(bool alphaBlend) {
 } // namespace
 
 GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelineDesc& desc)
-    : handles_(context), bindings_(desc.bindings), pushConstantSize_(desc.pushConstantSize),
-      name_(desc.name) {
+    : handles_(context), pushConstantSize_(desc.pushConstantSize), name_(desc.name) {
+    if ((context.queueFlags() & VK_QUEUE_GRAPHICS_BIT) == 0)
+        fail("GraphicsPipeline '", desc.name, "' needs a graphics queue; queue family ",
+             context.queueFamily(), " of ", context.deviceName(), " is compute only");
     if (desc.pushConstantSize % 4 != 0 || desc.pushConstantSize > context.limits().maxPushConstantsSize)
         fail("GraphicsPipeline '", desc.name, "': push-constant size ", desc.pushConstantSize,
              " must be a multiple of 4 and at most ", context.limits().maxPushConstantsSize);
-    if (desc.renderPass == VK_NULL_HANDLE)
+    if (!desc.renderPass || !desc.renderPass->valid())
         fail("GraphicsPipeline '", desc.name, "': no render pass");
     const DeviceFunctions& vk = context.vk();
     const VkDevice device = context.device();
-    createPipelineLayout(context, desc.bindings, kStages, desc.pushConstantSize, handles_.setLayout,
-                         handles_.layout);
+    handles_.createLayout(desc.sets, kStages, desc.pushConstantSize, desc.name);
 
     const std::string owner = concat("GraphicsPipeline '", desc.name, "'");
     const ShaderModule vertex(context, desc.vertexSpirv, owner + " vertex stage");
@@ -56,6 +58,10 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
 
     VkPipelineVertexInputStateCreateInfo vertexInput{};
     vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+    vertexInput.vertexBindingDescriptionCount = static_cast<std::uint32_t>(desc.vertexBindings.size());
+    vertexInput.pVertexBindingDescriptions = desc.vertexBindings.data();
+    vertexInput.vertexAttributeDescriptionCount = static_cast<std::uint32_t>(desc.vertexAttributes.size());
+    vertexInput.pVertexAttributeDescriptions = desc.vertexAttributes.data();
     VkPipelineInputAssemblyStateCreateInfo assembly{};
     assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
@@ -66,8 +72,8 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
     VkPipelineRasterizationStateCreateInfo raster{};
     raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
     raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE;
-    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.cullMode = desc.cullMode;
+    raster.frontFace = desc.frontFace;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{};
     multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
@@ -77,11 +83,12 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
     depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
     depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
     depth.depthCompareOp = desc.depthCompare;
-    const VkPipelineColorBlendAttachmentState blendAttachment = blendState(desc.alphaBlend);
+    const std::vector<VkPipelineColorBlendAttachmentState> blendAttachments(desc.renderPass->colourCount(),
+                                                                            blendState(desc.alphaBlend));
     VkPipelineColorBlendStateCreateInfo blend{};
     blend.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
-    blend.attachmentCount = 1;
-    blend.pAttachments = &blendAttachment;
+    blend.attachmentCount = static_cast<std::uint32_t>(blendAttachments.size());
+    blend.pAttachments = blendAttachments.data();
     const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
     VkPipelineDynamicStateCreateInfo dynamic{};
     dynamic.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
@@ -101,27 +108,38 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
     info.pColorBlendState = &blend;
     info.pDynamicState = &dynamic;
     info.layout = handles_.layout;
-    info.renderPass = desc.renderPass;
+    info.renderPass = desc.renderPass->handle();
     check(vk.vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &handles_.pipeline),
           concat("vkCreateGraphicsPipelines (", desc.name, ")"));
     context.setDebugName(VK_OBJECT_TYPE_PIPELINE, handles_.pipeline, desc.name);
-    context.setDebugName(VK_OBJECT_TYPE_PIPELINE_LAYOUT, handles_.layout, desc.name);
+}
+
+void GraphicsPipeline::bind(VkCommandBuffer cmd) const {
+    handles_.context->vk().vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, handles_.pipeline);
+}
+
+void GraphicsPipeline::bindSet(VkCommandBuffer cmd, std::uint32_t index, VkDescriptorSet set) const {
+    handles_.context->vk().vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, handles_.layout,
+                                                   index, 1, &set, 0, nullptr);
+}
+
+void GraphicsPipeline::push(VkCommandBuffer cmd, std::span<const std::byte> pushData) const {
+    if (pushData.size() != pushConstantSize_)
+        fail("GraphicsPipeline '", name_, "': ", pushData.size(), " bytes of push constants, the layout has ",
+             pushConstantSize_);
+    if (!pushData.empty())
+        handles_.context->vk().vkCmdPushConstants(
+            cmd, handles_.layout, kStages, 0, static_cast<std::uint32_t>(pushData.size()), pushData.data());
 }
 
 void GraphicsPipeline::draw(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData,
                             const VkViewport& viewport, const VkRect2D& scissor,
                             std::uint32_t vertexCount) const {
-    if (pushData.size() != pushConstantSize_)
-        fail("GraphicsPipeline '", name_, "': ", pushData.size(), " bytes of push constants, the layout has ",
-             pushConstantSize_);
     const DeviceFunctions& vk = handles_.context->vk();
-    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, handles_.pipeline);
+    bind(cmd);
     if (set != VK_NULL_HANDLE)
-        vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, handles_.layout, 0, 1, &set, 0,
-                                   nullptr);
-    if (!pushData.empty())
-        vk.vkCmdPushConstants(cmd, handles_.layout, kStages, 0, static_cast<std::uint32_t>(pushData.size()),
-                              pushData.data());
+        bindSet(cmd, 0, set);
+    push(cmd, pushData);
     vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     vk.vkCmdSetScissor(cmd, 0, 1, &scissor);
     vk.vkCmdDraw(cmd, vertexCount, 1, 0, 0);

@@ -1,8 +1,9 @@
 #pragma once
-// A graphics pipeline for full-screen or screen-rectangle passes: no vertex input (positions come from
-// gl_VertexIndex and descriptors), triangle list, no culling, dynamic viewport and scissor, an optional depth
-// test/write and optional alpha blending. One descriptor set layout and one push-constant range, both visible
-// to the vertex and fragment stages.
+// A graphics pipeline of a vertex and a fragment shader for subpass 0 of a RenderPass: optional vertex
+// buffers (none: positions come from gl_VertexIndex and descriptors), triangle list, a cull mode, dynamic
+// viewport and scissor, an optional depth test/write and optional alpha blending on every colour attachment.
+// Any number of descriptor set layouts and one push-constant range, visible to both stages unless a binding
+// names its own.
 #include "Gpu/Descriptors.hpp"
 #include "Gpu/PipelineHandles.hpp"
 
@@ -15,13 +16,18 @@
 namespace lf::gpu {
 
 class Context;
+class RenderPass;
 
 struct GraphicsPipelineDesc {
     std::span<const std::uint32_t> vertexSpirv; // only read during construction
     std::span<const std::uint32_t> fragmentSpirv;
-    std::vector<BindingDesc> bindings; // set 0
+    std::vector<std::vector<BindingDesc>> sets; // sets[i]: the bindings of set i
     std::uint32_t pushConstantSize = 0;
-    VkRenderPass renderPass = VK_NULL_HANDLE; // subpass 0
+    const RenderPass* renderPass = nullptr; // only read during construction; subpass 0
+    std::vector<VkVertexInputBindingDescription> vertexBindings;
+    std::vector<VkVertexInputAttributeDescription> vertexAttributes;
+    VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     bool depthTest = false;
     bool depthWrite = false;
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
@@ -32,6 +38,8 @@ struct GraphicsPipelineDesc {
 class GraphicsPipeline {
 public:
     GraphicsPipeline() = default;
+    // Throws lf::Error when the context's queue cannot run graphics work, or creation fails (nothing it
+    // created is left behind).
     GraphicsPipeline(const Context& context, const GraphicsPipelineDesc& desc);
     GraphicsPipeline(GraphicsPipeline&& other) noexcept = default;
     GraphicsPipeline& operator=(GraphicsPipeline&& other) noexcept = default;
@@ -40,18 +48,26 @@ public:
 
     VkPipeline handle() const { return handles_.pipeline; }
     VkPipelineLayout layout() const { return handles_.layout; }
-    VkDescriptorSetLayout setLayout() const { return handles_.setLayout; }
-    const std::vector<BindingDesc>& bindings() const { return bindings_; }
+    VkDescriptorSetLayout setLayout(std::size_t set = 0) const { return handles_.setLayouts.at(set); }
     bool valid() const { return handles_.pipeline != VK_NULL_HANDLE; }
 
-    // Binds the pipeline and set, pushes `pushData`, sets the viewport and scissor and draws `vertexCount`
-    // vertices. Must be recorded inside a render pass compatible with the one the pipeline was made for.
+    // The steps of a draw, for passes that draw several times with one pipeline (vertex and index buffers and
+    // vkCmdDraw* are the caller's). All must be recorded inside a render pass compatible with the pipeline's.
+    void bind(VkCommandBuffer cmd) const;
+    void bindSet(VkCommandBuffer cmd, std::uint32_t index, VkDescriptorSet set) const;
+    void push(VkCommandBuffer cmd, std::span<const std::byte> pushData) const;
+    template <typename Push>
+    void push(VkCommandBuffer cmd, const Push& data) const {
+        push(cmd, std::as_bytes(std::span(&data, 1)));
+    }
+
+    // Binds the pipeline and set 0, pushes `pushData`, sets the viewport and scissor and draws `vertexCount`
+    // vertices.
     void draw(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData,
               const VkViewport& viewport, const VkRect2D& scissor, std::uint32_t vertexCount) const;
 
 private:
     PipelineHandles handles_;
-    std::vector<BindingDesc> bindings_;
     std::uint32_t pushConstantSize_ = 0;
     std::string name_;
 };

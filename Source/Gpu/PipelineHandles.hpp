@@ -1,7 +1,12 @@
 #pragma once
-// The three Vulkan objects every pipeline owns — its descriptor set layout, its pipeline layout and the
-// pipeline — destroyed together. Compute and graphics pipelines hold one, so neither repeats the ownership.
-#include "Gpu/VulkanFunctions.hpp"
+// The Vulkan objects every pipeline owns — its descriptor set layouts, its pipeline layout and the pipeline —
+// destroyed together. Compute and graphics pipelines hold one, so neither repeats the ownership.
+#include "Gpu/Descriptors.hpp"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
 
 namespace lf::gpu {
 
@@ -16,11 +21,16 @@ struct PipelineHandles {
     PipelineHandles(const PipelineHandles&) = delete;
     PipelineHandles& operator=(const PipelineHandles&) = delete;
 
+    // Creates a set layout per entry of `sets` (set i from sets[i]; a binding without stages of its own is
+    // visible to `stages`) and the pipeline layout of them and one push-constant range of `pushConstantSize`
+    // bytes (none when 0) visible to `stages`. What it created before a failure stays here for reset().
+    void createLayout(std::span<const std::vector<BindingDesc>> sets, VkShaderStageFlags stages,
+                      std::uint32_t pushConstantSize, const std::string& name);
     // Destroys whatever was created (any may still be null when creation failed half-way).
     void reset() noexcept;
 
     const Context* context = nullptr;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    std::vector<VkDescriptorSetLayout> setLayouts;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline pipeline = VK_NULL_HANDLE;
 };

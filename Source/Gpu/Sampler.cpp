@@ -7,16 +7,20 @@
 
 namespace lf::gpu {
 
-Sampler::Sampler(const Context& context, Filter filter, const std::string& name) : context_(&context) {
+Sampler::Sampler(const Context& context, Filter filter, const std::string& name, Addressing addressing)
+    : context_(&context) {
     const VkFilter vkFilter = filter == Filter::Linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
     VkSamplerCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
     info.magFilter = vkFilter;
     info.minFilter = vkFilter;
     info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    const VkSamplerAddressMode mode = addressing == Addressing::Repeat
+                                          ? VK_SAMPLER_ADDRESS_MODE_REPEAT
+                                          : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeU = mode;
+    info.addressModeV = mode;
+    info.addressModeW = mode;
     info.maxLod = 0.0f;
     info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
     check(context.vk().vkCreateSampler(context.device(), &info, nullptr, &sampler_), "vkCreateSampler");

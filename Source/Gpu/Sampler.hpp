@@ -1,6 +1,7 @@
 #pragma once
-// A VkSampler: linear or nearest filtering, clamp-to-edge addressing, normalised coordinates, no mips.
-// Out-of-image policies (mirror, alternate, ...) are implemented in the shaders, so clamp is all we need.
+// A VkSampler: linear or nearest filtering, clamp-to-edge (or repeat) addressing, normalised coordinates, no
+// mips. The light field's out-of-image policies (mirror, alternate, ...) are implemented in the shaders, so
+// clamp is all they need; repeat is for textures of scenes.
 #include <vulkan/vulkan.h>
 
 #include <string>
@@ -10,11 +11,13 @@ namespace lf::gpu {
 class Context;
 
 enum class Filter { Linear, Nearest };
+enum class Addressing { ClampToEdge, Repeat };
 
 class Sampler {
 public:
     Sampler() = default;
-    Sampler(const Context& context, Filter filter, const std::string& name = {});
+    Sampler(const Context& context, Filter filter, const std::string& name = {},
+            Addressing addressing = Addressing::ClampToEdge);
     ~Sampler();
     Sampler(Sampler&& other) noexcept;
     Sampler& operator=(Sampler&& other) noexcept;

@@ -107,7 +107,10 @@
     X(vkCmdSetViewport)                                                                                      \
     X(vkCmdSetScissor)                                                                                       \
     X(vkCmdClearAttachments)                                                                                 \
-    X(vkCmdDraw)
+    X(vkCmdBindVertexBuffers)                                                                                \
+    X(vkCmdBindIndexBuffer)                                                                                  \
+    X(vkCmdDraw)                                                                                             \
+    X(vkCmdDrawIndexed)
 
 namespace lf::gpu {
 

@@ -16,7 +16,6 @@ add_library(lf_scene STATIC
     GltfLoader.hpp GltfLoader.cpp
     LightFieldExtension.hpp LightFieldExtension.cpp
     Camera.hpp Camera.cpp
-    GraphicsFunctions.hpp GraphicsFunctions.cpp
     RenderTarget.hpp RenderTarget.cpp
     SceneResources.hpp SceneResources.cpp
     SceneRasteriser.hpp SceneRasteriser.cpp

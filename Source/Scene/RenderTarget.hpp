@@ -6,7 +6,7 @@
 // depth image in DEPTH_STENCIL_ATTACHMENT_OPTIMAL: a pass drawn after the opaque geometry (a light field
 // node) can load and depth-test against them.
 #include "Gpu/Image.hpp"
-#include "Gpu/VulkanFunctions.hpp"
+#include "Gpu/RenderPass.hpp"
 
 #include <cstdint>
 
@@ -16,33 +16,11 @@ inline constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_UNORM;
 inline constexpr VkFormat kPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-// A depth attachment (the Gpu module's Image is colour only).
-class DepthImage {
-public:
-    DepthImage() = default;
-    DepthImage(const gpu::Context& context, std::uint32_t width, std::uint32_t height);
-    ~DepthImage();
-    DepthImage(DepthImage&& other) noexcept;
-    DepthImage& operator=(DepthImage&& other) noexcept;
-    DepthImage(const DepthImage&) = delete;
-    DepthImage& operator=(const DepthImage&) = delete;
-
-    VkImage handle() const { return image_; }
-    VkImageView view() const { return view_; }
-
-private:
-    void release() noexcept;
-    const gpu::Context* context_ = nullptr;
-    VkImage image_ = VK_NULL_HANDLE;
-    VkDeviceMemory memory_ = VK_NULL_HANDLE;
-    VkImageView view_ = VK_NULL_HANDLE;
-};
-
 class RenderTarget {
 public:
-    RenderTarget(const gpu::Context& context, VkRenderPass renderPass, std::uint32_t width,
+    // Throws lf::Error for a size outside 1..16384 or a device without a D32 depth attachment.
+    RenderTarget(const gpu::Context& context, const gpu::RenderPass& renderPass, std::uint32_t width,
                  std::uint32_t height);
-    ~RenderTarget();
     RenderTarget(const RenderTarget&) = delete;
     RenderTarget& operator=(const RenderTarget&) = delete;
 
@@ -50,17 +28,16 @@ public:
     std::uint32_t height() const { return height_; }
     gpu::Image& colour() { return colour_; }
     gpu::Image& position() { return position_; }
-    DepthImage& depth() { return depth_; }
-    VkFramebuffer framebuffer() const { return framebuffer_; }
+    gpu::Image& depth() { return depth_; }
+    VkFramebuffer framebuffer() const { return framebuffer_.handle(); }
 
 private:
-    const gpu::Context* context_;
     std::uint32_t width_;
     std::uint32_t height_;
     gpu::Image colour_;
     gpu::Image position_;
-    DepthImage depth_;
-    VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
+    gpu::Image depth_;
+    gpu::Framebuffer framebuffer_;
 };
 
 } // namespace lf::scene

@@ -5,8 +5,9 @@
 // light fields into the same target afterwards; render() is the hostless submit-wait-readback.
 #include "Core/Image.hpp"
 #include "Gpu/Context.hpp"
+#include "Gpu/GraphicsPipeline.hpp"
+#include "Gpu/RenderPass.hpp"
 #include "Scene/Camera.hpp"
-#include "Scene/GraphicsFunctions.hpp"
 #include "Scene/RenderTarget.hpp"
 #include "Scene/SceneResources.hpp"
 
@@ -30,8 +31,9 @@ struct RenderedFrame {
 
 class SceneRasteriser {
 public:
+    // Throws lf::Error when the device cannot rasterise (no graphics queue) or creation fails; what it made
+    // up to then is released.
     SceneRasteriser(gpu::Context& context, const Scene& scene);
-    ~SceneRasteriser();
     SceneRasteriser(const SceneRasteriser&) = delete;
     SceneRasteriser& operator=(const SceneRasteriser&) = delete;
 
@@ -47,23 +49,15 @@ public:
                          const Lighting& lighting, bool readPositions = false);
 
     gpu::Context& context() const { return *context_; }
-    VkRenderPass renderPass() const { return renderPass_; }
+    const gpu::RenderPass& renderPass() const { return renderPass_; }
 
 private:
-    void createRenderPass();
-    void createPipelines();
-    void destroy() noexcept;
-
     gpu::Context* context_;
     const Scene* scene_;
-    GraphicsFunctions graphics_;
-    VkRenderPass renderPass_ = VK_NULL_HANDLE;
-    VkDescriptorSetLayout frameLayout_ = VK_NULL_HANDLE;
-    VkDescriptorSetLayout materialLayout_ = VK_NULL_HANDLE;
-    VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
-    VkPipeline culled_ = VK_NULL_HANDLE;
-    VkPipeline doubleSided_ = VK_NULL_HANDLE;
-    std::unique_ptr<SceneResources> resources_;
+    gpu::RenderPass renderPass_;
+    gpu::GraphicsPipeline culled_;      // back faces culled
+    gpu::GraphicsPipeline doubleSided_; // glTF doubleSided materials
+    SceneResources resources_;          // its sets are of the pipelines' (identical) set layouts
 };
 
 } // namespace lf::scene

@@ -1,7 +1,6 @@
 #include "Scene/SceneResources.hpp"
 
 #include "Core/Error.hpp"
-#include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/Transfer.hpp"
 #include "Gpu/UploadRing.hpp"
@@ -21,21 +20,6 @@ gpu::Buffer hostBuffer(gpu::Context& context, const std::vector<T>& data, VkBuff
     if (!data.empty())
         buffer.write(std::as_bytes(std::span(data)));
     return buffer;
-}
-
-VkSampler createSampler(const gpu::Context& context, bool nearest, bool clamp) {
-    VkSamplerCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
-    info.magFilter = nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-    info.minFilter = info.magFilter;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    const VkSamplerAddressMode mode =
-        clamp ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE : VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    info.addressModeU = info.addressModeV = info.addressModeW = mode;
-    info.maxLod = 0.0f;
-    VkSampler sampler = VK_NULL_HANDLE;
-    gpu::check(context.vk().vkCreateSampler(context.device(), &info, nullptr, &sampler), "vkCreateSampler");
-    return sampler;
 }
 
 shader::SceneMaterial gpuMaterial(const Material& material) {
@@ -105,9 +89,9 @@ SceneResources::SceneResources(gpu::Context& context, const Scene& scene, VkDesc
         ring.release(context.completedSubmissions());
         textures_.push_back(std::move(image));
     }
-    for (int nearest = 0; nearest < 2; ++nearest)
-        for (int clamp = 0; clamp < 2; ++clamp)
-            samplers_.push_back(createSampler(context, nearest != 0, clamp != 0));
+    for (const gpu::Filter filter : {gpu::Filter::Linear, gpu::Filter::Nearest})
+        for (const gpu::Addressing addressing : {gpu::Addressing::Repeat, gpu::Addressing::ClampToEdge})
+            samplers_.emplace_back(context, filter, "lf::scene texture sampler", addressing);
 
     const std::array<gpu::BindingDesc, 3> frameBindings{{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
                                                          {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
@@ -134,17 +118,12 @@ SceneResources::SceneResources(gpu::Context& context, const Scene& scene, VkDesc
         gpu::DescriptorWrite write;
         write.binding = 0;
         write.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        write.image =
-            textures_[image].descriptor(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, samplers_[sampler]);
+        write.image = textures_[image].descriptor(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                  samplers_[sampler].handle());
         const VkDescriptorSet set = materialSetPool_.allocate();
         gpu::writeDescriptorSet(context, set, std::span(&write, 1));
         materialSets_.push_back(set);
     }
-}
-
-SceneResources::~SceneResources() {
-    for (VkSampler sampler : samplers_)
-        context_->vk().vkDestroySampler(context_->device(), sampler, nullptr);
 }
 
 } // namespace lf::scene

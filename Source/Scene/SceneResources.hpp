@@ -6,6 +6,7 @@
 #include "Gpu/Buffer.hpp"
 #include "Gpu/Descriptors.hpp"
 #include "Gpu/Image.hpp"
+#include "Gpu/Sampler.hpp"
 #include "Scene/SceneModel.hpp"
 
 #include <vector>
@@ -28,7 +29,6 @@ public:
     // `frameLayout`: set 0 (frame UBO, draws, materials); `materialLayout`: set 1 (base colour texture).
     SceneResources(gpu::Context& context, const Scene& scene, VkDescriptorSetLayout frameLayout,
                    VkDescriptorSetLayout materialLayout);
-    ~SceneResources();
     SceneResources(const SceneResources&) = delete;
     SceneResources& operator=(const SceneResources&) = delete;
 
@@ -48,8 +48,8 @@ private:
     gpu::Buffer materials_;
     gpu::Buffer drawMatrices_;
     gpu::Buffer frame_;
-    std::vector<gpu::Image> textures_; // scene images, then a white 1x1 for untextured materials
-    std::vector<VkSampler> samplers_;  // index: nearest * 2 + clamp
+    std::vector<gpu::Image> textures_;   // scene images, then a white 1x1 for untextured materials
+    std::vector<gpu::Sampler> samplers_; // index: nearest * 2 + clamp
     gpu::DescriptorAllocator frameSets_;
     gpu::DescriptorAllocator materialSetPool_;
     VkDescriptorSet frameSet_ = VK_NULL_HANDLE;

@@ -3,6 +3,7 @@
 #include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
 #include "Core/TestFiles.hpp"
+#include "Gpu/CountedDevice.hpp"
 #include "Gpu/GpuTestSupport.hpp"
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
@@ -12,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <optional>
 
 using namespace lf;
 using namespace lf::scene;
@@ -107,5 +109,43 @@ TEST_CASE("the position render holds world positions and view depth", "[scene][g
     // The bottom row sees the floor (y = 0 plane); the top-left corner sees the sky.
     REQUIRE(position.pixel(2, position.height - 1)[1] == Approx(0.0f).margin(1e-3));
     REQUIRE(position.pixel(0, 0)[3] == 0.0f);
+    test::requireNoValidationErrors(context);
+}
+
+// Issue 16 must-show 1: the rasteriser is built from the Gpu module's RAII objects, so a failure at any of
+// its creation calls (render pass, set layouts, pipeline layouts, shader modules, both pipelines, buffers,
+// images, memory, samplers, descriptor pools) throws and leaves nothing behind, with the validation layer
+// quiet. The failures are injected in the device's function table (CountedDevice), before the driver.
+TEST_CASE("a creation failing at any step of the rasteriser releases everything created before it",
+          "[scene][gpu]") {
+    const auto folder = test::freshFolder("scene-failures");
+    test::testScene().write(folder / "test.glb", GltfLayout::Binary);
+    const Scene scene = loadGltf(folder / "test.glb");
+    gpu::Context context(test::testContextOptions());
+    {
+        test::CountedDevice device(context, test::testContextOptions().log);
+        const int idle = device.liveObjects(); // the adopted context's own command pool and fence
+        device.failCreation(0);
+        std::optional<SceneRasteriser> built(std::in_place, device.context(), scene);
+        const int calls = device.creations();
+        REQUIRE(device.liveObjects() > idle);
+        built.reset();
+        REQUIRE(device.liveObjects() == idle);
+        INFO("a successful construction makes " << calls << " creation calls");
+        REQUIRE(calls > 20);
+
+        int pipelineFailures = 0;
+        for (int n = 1; n <= calls; ++n) {
+            device.failCreation(n);
+            REQUIRE_THROWS_WITH(SceneRasteriser(device.context(), scene),
+                                Catch::Contains("VK_ERROR_OUT_OF_DEVICE_MEMORY"));
+            INFO("creation call " << n << " (" << device.failedCall()
+                                  << ") failed; still alive: " << device.liveByKind());
+            REQUIRE(device.liveObjects() == idle);
+            pipelineFailures += device.failedCall() == "vkCreateGraphicsPipelines" ? 1 : 0;
+        }
+        REQUIRE(pipelineFailures == 2); // the culled pipeline, then the double-sided one after it
+        test::requireNoValidationErrors(device.context());
+    }
     test::requireNoValidationErrors(context);
 }
