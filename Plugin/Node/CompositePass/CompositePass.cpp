@@ -9,11 +9,8 @@ namespace lf::node {
 namespace {
 
 gpu::RenderPass makeRenderPass(const gpu::Context& context, const CompileDesc& desc) {
-    gpu::RenderPassDesc pass;
-    pass.colourFormat = desc.colourFormat;
-    pass.depthFormat = desc.depthFormat;
-    pass.name = "lf::node composite";
-    return gpu::RenderPass(context, pass);
+    return gpu::RenderPass(
+        context, gpu::RenderPassDesc::drawOver(desc.colourFormat, desc.depthFormat, "lf::node composite"));
 }
 
 } // namespace
@@ -35,9 +32,9 @@ CompositePass::CompositePass(const gpu::Context& context, const CompileDesc& des
     gpu::GraphicsPipelineDesc pipeline;
     pipeline.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
     pipeline.fragmentSpirv = shaders::lf_node_shaders::spirv("node_composite_fs");
-    pipeline.bindings = bindings();
+    pipeline.sets = {bindings()};
     pipeline.pushConstantSize = sizeof(shader::CompositeParams);
-    pipeline.renderPass = renderPass_.handle();
+    pipeline.renderPass = &renderPass_;
     pipeline.depthTest = true;
     pipeline.depthWrite = true;
     pipeline.depthCompare =
@@ -77,14 +74,9 @@ void CompositePass::prepare(VkCommandBuffer cmd, CompositeItem& item) {
 
 void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuffer,
                            const ScreenRect& viewport, std::span<const CompositeItem> items) const {
-    VkRenderPassBeginInfo begin{};
-    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    begin.renderPass = renderPass_.handle();
-    begin.framebuffer = framebuffer.handle();
-    begin.renderArea = {{viewport.x, viewport.y},
-                        {std::uint32_t(viewport.width), std::uint32_t(viewport.height)}};
-    const gpu::DeviceFunctions& vk = context_->vk();
-    vk.vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    renderPass_.begin(
+        cmd, framebuffer.handle(),
+        {{viewport.x, viewport.y}, {std::uint32_t(viewport.width), std::uint32_t(viewport.height)}});
     const VkViewport vp{
         float(viewport.x), float(viewport.y), float(viewport.width), float(viewport.height), 0.0f, 1.0f};
     for (const CompositeItem& item : items) {
@@ -92,7 +84,7 @@ void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuf
                                {std::uint32_t(item.rect.width), std::uint32_t(item.rect.height)}};
         pipeline_.draw(cmd, item.set, std::as_bytes(std::span(&item.params, 1)), vp, scissor, 3);
     }
-    vk.vkCmdEndRenderPass(cmd);
+    renderPass_.end(cmd);
 }
 
 } // namespace lf::node
