@@ -7,6 +7,7 @@
 #endif
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
 
@@ -46,6 +47,14 @@ node::InstanceDesc instanceDesc(const lf_instance_create_info& info) {
     desc.edges.fadeCells = info.fade_cells;
     desc.edges.viewFadePixels = info.view_fade_pixels;
     desc.boxDepth = info.box_depth;
+    if (holdsMember(info.size, offsetof(lf_instance_create_info, depth_mode), sizeof(info.depth_mode))) {
+        if (info.depth_mode > LF_DEPTH_NONE)
+            throw AbiError{LF_ERROR_INVALID_VALUE,
+                           "depth_mode " + std::to_string(info.depth_mode) + " (exact 0, proxy 1, none 2)"};
+        desc.depth = info.depth_mode == LF_DEPTH_PROXY  ? node::DepthMode::Proxy
+                     : info.depth_mode == LF_DEPTH_NONE ? node::DepthMode::None
+                                                        : node::DepthMode::Exact;
+    }
     return desc;
 }
 
@@ -145,7 +154,7 @@ lf_result lf_asset_capture_camera(lf_asset asset, float column, float row, float
 lf_result lf_instance_create(lf_node node, const lf_instance_create_info* info, lf_instance* out) {
     return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_create", [&] {
         lf_node_T& n = requireNode(node);
-        requireStruct(info, "lf_instance_create_info");
+        requireStruct(info, "lf_instance_create_info", offsetof(lf_instance_create_info, depth_mode));
         if (!out)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "the output instance pointer is NULL"};
         *out = 0;

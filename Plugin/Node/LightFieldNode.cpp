@@ -166,6 +166,8 @@ void LightFieldNode::validateInstance(const InstanceDesc& desc) const {
         fail("instance: boxDepth must be >= 0, got ", desc.boxDepth);
     if (!finite(desc.model))
         fail("instance: the model matrix has a value that is not finite");
+    if (desc.depth != DepthMode::Exact && desc.depth != DepthMode::Proxy && desc.depth != DepthMode::None)
+        fail("instance: depth mode ", int(desc.depth), " is not exact (0), proxy (1) or none (2)");
 }
 
 InstanceId LightFieldNode::createInstance(const InstanceDesc& desc) {
@@ -286,7 +288,8 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     c.asset = &asset;
     c.focusMap = &maps.maps[FilterPass::resultIndex(settings_.focus.filters, item.filtered)];
     c.rect = item.rect;
-    c.params = composite_->params(settings_.focus);
+    c.params = composite_->params(settings_.focus, desc.depth);
+    c.backdrop = desc.depth == DepthMode::None;
     c.buffers = buffers;
     composite_->writeSet(c, arena.compositeSets);
 }

@@ -28,6 +28,14 @@ enum class FocusMode {
     Hybrid,      // the precomputed value refined by a narrow live scan
 };
 
+// The depth an instance writes, so the host's geometry composites with it through the depth test.
+enum class DepthMode {
+    Exact, // the chosen point's depth, clamped inside the host's depth range (content beyond the far plane or
+           // before the near plane stays drawn, just inside the range)
+    Proxy, // the proxy surface's depth where the ray enters it (the window plane, the box's face), clamped
+    None,  // a backdrop: no depth written, drawn only where the host drew nothing (behind all its geometry)
+};
+
 // What rays that meet the plane outside the grid, or samples that leave a view, show.
 struct EdgeOptions {
     float marginCells = 0.0f;    // the window quad / box extends this many grid cells beyond the outer views
@@ -43,6 +51,7 @@ struct InstanceDesc {
     float mapScale = 1.0f; // target px per focus-map texel (1 = full resolution; 2, 4: coarser, cheaper)
     EdgeOptions edges;
     float boxDepth = 0.0f; // m behind the plane; 0 = the depth of the far end of the asset's focus range
+    DepthMode depth = DepthMode::Exact;
 };
 
 using InstanceId = std::uint32_t;

@@ -42,6 +42,16 @@ float numberOption(const std::string& field, const std::string& text, float min,
     fail(field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
+node::DepthMode depthModeOption(const std::string& field, const std::string& text) {
+    if (text == "exact")
+        return node::DepthMode::Exact;
+    if (text == "proxy")
+        return node::DepthMode::Proxy;
+    if (text == "none")
+        return node::DepthMode::None;
+    fail(field, ": '", text, "' is not a depth mode (exact, proxy, none)");
+}
+
 class NodeLightFieldPass final : public LightFieldPass {
 public:
     NodeLightFieldPass(gpu::Context& context, const scene::Scene& scene, const PassOptions& options)
@@ -66,9 +76,11 @@ public:
                     desc.edges.viewFadePixels = numberOption(optionField, value, 0.0f, 256.0f);
                 else if (key == "hypotheses")
                     settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
+                else if (key == "depth_mode")
+                    desc.depth = depthModeOption(optionField, value);
                 else
                     fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                                      "hypotheses)");
+                                      "hypotheses, depth_mode)");
             }
             auto& asset = assets[placement.asset];
             if (!asset || options.fixedFocus) {

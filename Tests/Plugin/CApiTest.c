@@ -6,6 +6,7 @@
  * maps) */
 #include "lightfield/lightfield.h"
 
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -186,6 +187,28 @@ int main(int argc, char** argv) {
     REQUIRE_OK(lf_instance_memory(node, instance, &instanceBytes));
     EXPECT(instanceBytes == 2ull * SIZE * SIZE * 4 + (SIZE / 2) * (SIZE / 2) * 4); /* + the pyramid's map */
 
+    /* Depth modes: a backdrop (LF_DEPTH_NONE) shows the same pixels and writes no depth; a caller built
+     * against version 1 of the struct (no depth_mode) gets the exact depth. */
+    REQUIRE_OK(lf_instance_destroy(node, instance, 0));
+    lf_instance_create_info backdropInfo = instanceInfo;
+    backdropInfo.depth_mode = LF_DEPTH_NONE;
+    REQUIRE_OK(lf_instance_create(node, &backdropInfo, &instance));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    int backdropShown = 0, depthWritten = 0;
+    for (int i = 0; i < SIZE * SIZE; ++i) {
+        backdropShown += (rgba[i * 4] | rgba[i * 4 + 1] | rgba[i * 4 + 2]) != 0;
+        depthWritten += depth[i] < 1.0f;
+    }
+    printf("backdrop frame: %d pixels shown, %d depths written\n", backdropShown, depthWritten);
+    EXPECT(backdropShown > SIZE * SIZE * 9 / 10 && depthWritten == 0);
+    REQUIRE_OK(lf_instance_destroy(node, instance, 0));
+    lf_instance_create_info versionOne = instanceInfo;
+    versionOne.size = (uint32_t)offsetof(lf_instance_create_info, depth_mode);
+    versionOne.depth_mode = LF_DEPTH_NONE; /* beyond the size the caller gave: not read */
+    REQUIRE_OK(lf_instance_create(node, &versionOne, &instance));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    EXPECT(coveredPixels(rgba, depth, SIZE * SIZE) == covered);
+
     /* Stereo: two eyes side by side in one execute. */
     REQUIRE_OK(lf_runner_render(runner, node, 2, cameras, rgba, depth));
     const int stereoCovered = coveredPixels(rgba, depth, SIZE * SIZE);
@@ -316,6 +339,9 @@ int main(int argc, char** argv) {
     EXPECT_ERROR(lf_instance_create(node, &badInstance, &badId), LF_ERROR_INVALID_VALUE, "cell focus maps");
     badInstance.focus = (lf_focus_mode)7;
     EXPECT_ERROR(lf_instance_create(node, &badInstance, &badId), LF_ERROR_INVALID_VALUE, "focus mode 7");
+    badInstance = instanceInfo;
+    badInstance.depth_mode = 3;
+    EXPECT_ERROR(lf_instance_create(node, &badInstance, &badId), LF_ERROR_INVALID_VALUE, "depth_mode 3");
     const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     EXPECT_ERROR(lf_instance_set_transform(node, 999, identity), LF_ERROR_INVALID_VALUE, "no instance 999");
     EXPECT_ERROR(lf_runner_render(runner, node, 3, cameras, NULL, NULL), LF_ERROR_INVALID_VALUE,

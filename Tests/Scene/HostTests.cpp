@@ -94,6 +94,28 @@ TEST_CASE("a corrupt light field asset names the glTF file, the field and the as
                                                      Contains("broken"));
 }
 
+TEST_CASE("a bad depth_mode option names the glTF file and the option", "[scene][host][errors]") {
+    const auto folder = test::freshFolder("scene-host-depth-mode");
+    std::filesystem::create_directories(folder / "lf");
+    GltfBuilder builder = test::testScene();
+    NodeDesc node;
+    node.name = "window";
+    node.extensions = {
+        {kLightFieldExtension, {{"asset", "lf"}, {"size", {1, 1}}, {"options", {{"depth_mode", "behind"}}}}}};
+    builder.addRoot(builder.addNode(node));
+    builder.useExtension(kLightFieldExtension);
+    builder.write(folder / "scene.gltf", GltfLayout::Embedded);
+    host::HostSettings settings;
+    settings.scene = folder / "scene.gltf";
+    settings.out = folder / "out";
+    settings.frames = 1;
+    settings.noVideo = true;
+    REQUIRE_THROWS_WITH(host::runHost(settings),
+                        Contains("scene.gltf") &&
+                            Contains("nodes[5].extensions.LF_light_field.options.depth_mode") &&
+                            Contains("'behind' is not a depth mode (exact, proxy, none)"));
+}
+
 TEST_CASE("camera paths read and reject bad fields by name", "[scene][host][errors]") {
     const auto folder = test::freshFolder("scene-host-path");
     test::writeText(folder / "path.json", R"({"yfov_degrees": 60, "keys": [

@@ -4,6 +4,8 @@
 #include "Node/NodeAsset.hpp"
 #include "lf_node_shaders/Shaders.hpp"
 
+#include <limits>
+
 namespace lf::node {
 
 namespace {
@@ -11,6 +13,41 @@ namespace {
 gpu::RenderPass makeRenderPass(const gpu::Context& context, const CompileDesc& desc) {
     return gpu::RenderPass(
         context, gpu::RenderPassDesc::drawOver(desc.colourFormat, desc.depthFormat, "lf::node composite"));
+}
+
+// The smallest step of a depth format near its far value: a depth that far from it still passes the test
+// against a target cleared to it.
+float farStep(VkFormat format, DepthConvention depth) {
+    switch (format) {
+    case VK_FORMAT_D16_UNORM:
+    case VK_FORMAT_D16_UNORM_S8_UINT:
+        return 1.0f / 65535.0f;
+    case VK_FORMAT_X8_D24_UNORM_PACK32:
+    case VK_FORMAT_D24_UNORM_S8_UINT:
+        return 1.0f / 16777215.0f;
+    default: // 32-bit float: the float below 1, or the smallest normal float above 0
+        return depth == DepthConvention::Standard ? 0x1p-24f : std::numeric_limits<float>::min();
+    }
+}
+
+gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::RenderPass& pass,
+                                   const CompileDesc& desc, bool backdrop) {
+    const bool standard = desc.depth == DepthConvention::Standard;
+    gpu::GraphicsPipelineDesc pipeline;
+    pipeline.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
+    pipeline.fragmentSpirv = shaders::lf_node_shaders::spirv("node_composite_fs");
+    pipeline.sets = {CompositePass::bindings()};
+    pipeline.pushConstantSize = sizeof(shader::CompositeParams);
+    pipeline.renderPass = &pass;
+    pipeline.depthTest = true;
+    pipeline.depthWrite = !backdrop;
+    // A backdrop writes the far value itself, so it passes only where the target still holds it.
+    pipeline.depthCompare = backdrop
+                                ? (standard ? VK_COMPARE_OP_LESS_OR_EQUAL : VK_COMPARE_OP_GREATER_OR_EQUAL)
+                                : (standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER);
+    pipeline.alphaBlend = true;
+    pipeline.name = backdrop ? "lf::node composite (backdrop)" : "lf::node composite";
+    return gpu::GraphicsPipeline(context, pipeline);
 }
 
 } // namespace
@@ -28,25 +65,24 @@ const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
 CompositePass::CompositePass(const gpu::Context& context, const CompileDesc& desc)
     : context_(&context), compiled_(desc), linear_(context, gpu::Filter::Linear, "lf::node view sampler"),
       nearest_(context, gpu::Filter::Nearest, "lf::node map sampler"),
-      renderPass_(makeRenderPass(context, desc)) {
-    gpu::GraphicsPipelineDesc pipeline;
-    pipeline.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
-    pipeline.fragmentSpirv = shaders::lf_node_shaders::spirv("node_composite_fs");
-    pipeline.sets = {bindings()};
-    pipeline.pushConstantSize = sizeof(shader::CompositeParams);
-    pipeline.renderPass = &renderPass_;
-    pipeline.depthTest = true;
-    pipeline.depthWrite = true;
-    pipeline.depthCompare =
-        desc.depth == DepthConvention::Standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER;
-    pipeline.alphaBlend = true;
-    pipeline.name = "lf::node composite";
-    pipeline_ = gpu::GraphicsPipeline(context, pipeline);
-}
+      renderPass_(makeRenderPass(context, desc)), pipeline_(makePipeline(context, renderPass_, desc, false)),
+      backdrop_(makePipeline(context, renderPass_, desc, true)) {}
 
-shader::CompositeParams CompositePass::params(const FocusSettings& focus) const {
+shader::CompositeParams CompositePass::params(const FocusSettings& focus, DepthMode depth) const {
     shader::CompositeParams p{};
     p.edges = int(focus.edges);
+    p.depthMode = depth == DepthMode::Proxy  ? LF_NODE_DEPTH_PROXY
+                  : depth == DepthMode::None ? LF_NODE_DEPTH_NONE
+                                             : LF_NODE_DEPTH_EXACT;
+    const bool standard = compiled_.depth == DepthConvention::Standard;
+    const float step = farStep(compiled_.depthFormat, compiled_.depth);
+    // Standard: near 0, far 1; reverse-Z: near 1, far 0 (also for an infinite far plane, whose points
+    // approach 0 and never reach it).
+    p.depthMin = standard ? 0.0f : step;
+    p.depthMax = standard ? 1.0f - step : 1.0f;
+    p.depthNear = standard ? 0.0f : 1.0f;
+    if (depth == DepthMode::None)
+        p.depthMin = p.depthMax = standard ? 1.0f : 0.0f;
     return p;
 }
 
@@ -79,10 +115,16 @@ void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuf
         {{viewport.x, viewport.y}, {std::uint32_t(viewport.width), std::uint32_t(viewport.height)}});
     const VkViewport vp{
         float(viewport.x), float(viewport.y), float(viewport.width), float(viewport.height), 0.0f, 1.0f};
-    for (const CompositeItem& item : items) {
-        const VkRect2D scissor{{item.rect.x, item.rect.y},
-                               {std::uint32_t(item.rect.width), std::uint32_t(item.rect.height)}};
-        pipeline_.draw(cmd, item.set, std::as_bytes(std::span(&item.params, 1)), vp, scissor, 3);
+    // Backdrops first: what is drawn over them with alpha (faded edges) blends with them.
+    for (const bool backdrops : {true, false}) {
+        for (const CompositeItem& item : items) {
+            if (item.backdrop != backdrops)
+                continue;
+            const VkRect2D scissor{{item.rect.x, item.rect.y},
+                                   {std::uint32_t(item.rect.width), std::uint32_t(item.rect.height)}};
+            (backdrops ? backdrop_ : pipeline_)
+                .draw(cmd, item.set, std::as_bytes(std::span(&item.params, 1)), vp, scissor, 3);
+        }
     }
     renderPass_.end(cmd);
 }

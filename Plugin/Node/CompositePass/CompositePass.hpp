@@ -27,6 +27,7 @@ struct CompositeItem {
     gpu::Image* focusMap = nullptr; // the focus (or filter) pass' result
     ScreenRect rect;                // scissor: the proxy's screen rectangle
     shader::CompositeParams params{};
+    bool backdrop = false; // DepthMode::None: drawn first, without depth writes, where the host drew nothing
     ItemBuffers buffers;
     VkDescriptorSet set = VK_NULL_HANDLE; // from writeSet
 };
@@ -41,7 +42,7 @@ public:
     VkDescriptorSetLayout setLayout() const { return pipeline_.setLayout(); }
     const CompileDesc& compiled() const { return compiled_; }
 
-    shader::CompositeParams params(const FocusSettings& focus) const;
+    shader::CompositeParams params(const FocusSettings& focus, DepthMode depth) const;
 
     // Allocates and writes the item's descriptor set (plan time: may throw).
     void writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets) const;
@@ -49,7 +50,7 @@ public:
     gpu::Framebuffer framebuffer(const ViewTarget& view) const;
     // Makes the item's focus map readable by the fragment stage (outside the render pass).
     static void prepare(VkCommandBuffer cmd, CompositeItem& item);
-    // One render pass over `viewport` of the framebuffer drawing every item (commands only).
+    // One render pass over `viewport` of the framebuffer drawing every item, backdrops first (commands only).
     void record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuffer, const ScreenRect& viewport,
                 std::span<const CompositeItem> items) const;
 
@@ -59,7 +60,8 @@ private:
     gpu::Sampler linear_;
     gpu::Sampler nearest_;
     gpu::RenderPass renderPass_;
-    gpu::GraphicsPipeline pipeline_;
+    gpu::GraphicsPipeline pipeline_; // depth tested and written (exact and proxy depth)
+    gpu::GraphicsPipeline backdrop_; // depth tested against the cleared far value, not written
 };
 
 } // namespace lf::node

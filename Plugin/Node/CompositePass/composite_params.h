@@ -10,13 +10,22 @@
 namespace lf::node::shader {
 #endif
 
+// CompositeParams::depthMode
+#define LF_NODE_DEPTH_EXACT 0 // the chosen point's depth
+#define LF_NODE_DEPTH_PROXY 1 // the proxy surface's, where the ray enters it
+#define LF_NODE_DEPTH_NONE 2  // the far value, not written (the pipeline's depth write is off)
+
 struct CompositeParams {
-    int edges; // out-of-image sampling, LF_EDGE_* (lf_shared.h)
+    int edges;       // out-of-image sampling, LF_EDGE_* (lf_shared.h)
+    int depthMode;   // LF_NODE_DEPTH_*
+    float depthMin;  // the depth written is clamped to [depthMin, depthMax]: inside the host's range and
+    float depthMax;  // short of the far value its depth is cleared to, so the depth test passes there
+    float depthNear; // the depth of a point at or behind the camera (a camera inside the box)
     int pad0;
     int pad1;
     int pad2;
 };
-LF_NODE_STATIC_ASSERT_SIZE(CompositeParams, 16)
+LF_NODE_STATIC_ASSERT_SIZE(CompositeParams, 32)
 
 #ifdef __cplusplus
 } // namespace lf::node::shader

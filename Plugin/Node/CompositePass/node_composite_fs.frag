@@ -1,7 +1,8 @@
 #version 450
 // The node's composite pass: per target pixel, the ray against the proxy, the focus map's disparity (read
-// bilinearly; it may be coarser than the target), the four nearest views blended at that 3D point, and the
-// point's depth written to gl_FragDepth, so the ordinary depth test composites it with the host's geometry.
+// bilinearly; it may be coarser than the target), the four nearest views blended at that 3D point, and a depth
+// written to gl_FragDepth (the point's, the proxy surface's, or the far value for a backdrop; always inside
+// the host's range), so the ordinary depth test composites it with the host's geometry.
 // Samples leaving a view follow the focus settings' edge sampling as the renderer's synthesis does (blend:
 // views whose sample falls outside are dropped and the rest renormalised, all kept when none is inside),
 // then the instance's view fade.
@@ -67,7 +68,11 @@ void main() {
     if (weight <= 0.0) {
         discard;
     }
-    vec4 clip = rays.assetToClip * vec4(p, 1.0);
-    gl_FragDepth = clamp(clip.z / clip.w, 0.0, 1.0);
+    // The depth of the chosen point or of the proxy's surface (where the ray enters it), kept inside the
+    // host's range: content beyond the far plane (a backdrop) or before the near plane never disappears.
+    vec3 surface = ray.origin + c.tMin * ray.direction;
+    vec4 clip = rays.assetToClip * vec4(params.depthMode == LF_NODE_DEPTH_PROXY ? surface : p, 1.0);
+    float depth = clip.w > 0.0 ? clip.z / clip.w : params.depthNear;
+    gl_FragDepth = clamp(depth, params.depthMin, params.depthMax);
     colour = vec4(sum / weight, c.alpha * min(weight / kept, 1.0));
 }

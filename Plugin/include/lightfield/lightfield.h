@@ -241,6 +241,12 @@ LF_API lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info);
 /* ---- Proxy instances ------------------------------------------------------------------------------ */
 typedef enum lf_proxy { LF_PROXY_WINDOW = 0, LF_PROXY_BOX = 1 } lf_proxy;
 typedef enum lf_focus_mode { LF_FOCUS_LIVE = 0, LF_FOCUS_PRECOMPUTED = 1, LF_FOCUS_HYBRID = 2 } lf_focus_mode;
+/* The depth an instance writes (docs/node.md "Depth"). */
+typedef enum lf_depth_mode {
+    LF_DEPTH_EXACT = 0, /* the chosen point's depth, clamped inside the host's depth range (default) */
+    LF_DEPTH_PROXY = 1, /* the proxy surface's depth, clamped likewise */
+    LF_DEPTH_NONE = 2   /* a backdrop: no depth written, drawn behind all the host's geometry */
+} lf_depth_mode;
 
 typedef struct lf_instance_create_info {
     uint32_t size;
@@ -253,6 +259,8 @@ typedef struct lf_instance_create_info {
     float fade_cells;       /* edge fade outside the grid; 0 = clamp */
     float view_fade_pixels; /* fade of samples leaving a view; 0 = clamp */
     float box_depth;        /* m; 0 = far end of the focus range */
+    /* Version 2 (a caller built against version 1 passes the smaller size: LF_DEPTH_EXACT). */
+    uint32_t depth_mode; /* lf_depth_mode */
 } lf_instance_create_info;
 LF_API lf_result lf_instance_create(lf_node node, const lf_instance_create_info* info, lf_instance* instance);
 LF_API lf_result lf_instance_set_transform(lf_node node, lf_instance instance, const float model[16]);
