@@ -13,7 +13,10 @@ layout(set = 0, binding = 2, std430) readonly buffer Disparities { float dispari
 layout(set = 0, binding = 3, std430) writeonly buffer Costs { float costs[]; };
 layout(push_constant) uniform Push { BlockCostPush pc; };
 
-#include "dispersion.glsl"
+const int kMetric = LF_METRIC_VARIANCE;
+
+#include "colour_distance.h"
+#include "dispersion.h"
 
 shared float partial[LF_BLOCK_SIZE * LF_BLOCK_SIZE];
 
@@ -32,12 +35,13 @@ void main() {
         float d = disparities[k];
         float variance = 0.0;
         if (inside) {
-            Welford w = welfordBegin();
+            Dispersion w = dispersionBegin();
             for (int v = 0; v < 4; ++v) {
                 vec4 view = viewSet.views[v];
-                welfordAdd(w, textureLod(views, vec3((centre - d * view.yz) / nativeSize, view.x), 0.0).rgb);
+                vec3 x = textureLod(views, vec3((centre - d * view.yz) / nativeSize, view.x), 0.0).rgb;
+                dispersionAdd(w, x, kMetric, vec3(1.0));
             }
-            variance = welfordVariance(w);
+            variance = dispersionValue(w, kMetric, vec3(1.0));
         }
         partial[lane] = variance;
         barrier();

@@ -13,7 +13,7 @@ layout(set = 0, binding = 0) uniform sampler2DArray source;
 layout(set = 0, binding = 1, rgba16f) uniform writeonly image2DArray target;
 layout(push_constant) uniform Push { ViewPreparePush pc; };
 
-#include "colour_space.glsl"
+#include "colour_space.h"
 
 const float kTent[4] = float[4](0.125, 0.375, 0.375, 0.125);
 

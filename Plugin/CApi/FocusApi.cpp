@@ -8,14 +8,37 @@ using namespace lf::capi;
 
 namespace {
 
-// The C values are the C++ enumerators' (same order); the node refuses FocusMethod::Global itself.
-static_assert(LF_FOCUS_METHOD_FIXED == int(FocusMethod::Blend));
-static_assert(LF_FOCUS_SCAN_PYRAMID == int(ScanMethod::Pyramid));
-static_assert(LF_FOCUS_METRIC_MEAN_ABSOLUTE_DIFFERENCE == int(DispersionMetric::MeanAbsoluteDifference));
-static_assert(LF_FOCUS_DISTANCE_WEIGHTED_YUV == int(ColourDistance::WeightedYuv));
-static_assert(LF_FOCUS_EDGES_ALTERNATE == int(EdgeSampling::Alternate));
-static_assert(LF_FOCUS_BLOCK_PINWHEEL5 == int(BlockPattern::Pinwheel5));
-static_assert(LF_FOCUS_FILTER_SNN == int(MapFilter::SymmetricNearestNeighbour));
+// The C values are the C++ enumerators' (same order), every one checked; the node refuses
+// FocusMethod::Global itself.
+#define LF_CHECK_C_ENUM(c, cpp) static_assert(int(c) == int(cpp), #c " is not " #cpp)
+LF_CHECK_C_ENUM(LF_FOCUS_METHOD_PER_PIXEL, FocusMethod::PerPixel);
+LF_CHECK_C_ENUM(LF_FOCUS_METHOD_FIXED, FocusMethod::Blend);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_BRUTE_FORCE, ScanMethod::BruteForce);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_EARLY_TERMINATION, ScanMethod::EarlyTermination);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_VARIABLE_STEP, ScanMethod::VariableStep);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_VARIABLE_STEP_EARLY, ScanMethod::VariableStepEarly);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_RANDOM, ScanMethod::Random);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_TOP_DOWN, ScanMethod::TopDown);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_HIERARCHICAL, ScanMethod::Hierarchical);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_GRADIENT_DESCENT, ScanMethod::GradientDescent);
+LF_CHECK_C_ENUM(LF_FOCUS_SCAN_PYRAMID, ScanMethod::Pyramid);
+LF_CHECK_C_ENUM(LF_FOCUS_METRIC_VARIANCE, DispersionMetric::Variance);
+LF_CHECK_C_ENUM(LF_FOCUS_METRIC_TOTAL_RANGE, DispersionMetric::TotalRange);
+LF_CHECK_C_ENUM(LF_FOCUS_METRIC_ELEMENT_RANGE, DispersionMetric::ElementRange);
+LF_CHECK_C_ENUM(LF_FOCUS_METRIC_MEAN_ABSOLUTE_DIFFERENCE, DispersionMetric::MeanAbsoluteDifference);
+LF_CHECK_C_ENUM(LF_FOCUS_DISTANCE_CHEBYSHEV_RGB, ColourDistance::ChebyshevRgb);
+LF_CHECK_C_ENUM(LF_FOCUS_DISTANCE_CHEBYSHEV_YUV, ColourDistance::ChebyshevYuv);
+LF_CHECK_C_ENUM(LF_FOCUS_DISTANCE_LUMA, ColourDistance::LumaOnly);
+LF_CHECK_C_ENUM(LF_FOCUS_DISTANCE_WEIGHTED_YUV, ColourDistance::WeightedYuv);
+LF_CHECK_C_ENUM(LF_FOCUS_EDGES_CLAMP, EdgeSampling::Clamp);
+LF_CHECK_C_ENUM(LF_FOCUS_EDGES_MIRROR, EdgeSampling::Mirror);
+LF_CHECK_C_ENUM(LF_FOCUS_EDGES_BLEND, EdgeSampling::Blend);
+LF_CHECK_C_ENUM(LF_FOCUS_EDGES_ALTERNATE, EdgeSampling::Alternate);
+LF_CHECK_C_ENUM(LF_FOCUS_BLOCK_SINGLE, BlockPattern::Single);
+LF_CHECK_C_ENUM(LF_FOCUS_BLOCK_PINWHEEL5, BlockPattern::Pinwheel5);
+LF_CHECK_C_ENUM(LF_FOCUS_FILTER_MEDIAN, MapFilter::Median);
+LF_CHECK_C_ENUM(LF_FOCUS_FILTER_KUWAHARA, MapFilter::Kuwahara);
+LF_CHECK_C_ENUM(LF_FOCUS_FILTER_SNN, MapFilter::SymmetricNearestNeighbour);
 static_assert(LF_MAX_FOCUS_FILTERS == kMaxMapFilters);
 
 const Log kNoLog{};

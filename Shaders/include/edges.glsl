@@ -6,27 +6,11 @@
 // - blend: sampled like clamp; the caller drops out-of-image samples (insideImage) and renormalises;
 // - alternate: a texel index o texels beyond the edge reads the edge texel for even o and its inner
 //   neighbour for odd o, so shifted borders do not repeat one colour into identical streaks.
-// Mirrors Source/Render/CpuSampling.hpp; keep them in step.
+// The addressing is edge_addressing.h, shared with the CPU sampler (Render/CpuSampling.hpp).
 #ifndef LF_EDGES_GLSL
 #define LF_EDGES_GLSL
 
-bool insideImage(vec2 s, vec2 size) { return all(greaterThanEqual(s, vec2(0.0))) && all(lessThanEqual(s, size)); }
-
-float mirrorCoordinate(float u, float size) {
-    float period = 2.0 * size;
-    float t = u - period * floor(u / period);
-    return t > size ? period - t : t;
-}
-
-int alternateIndex(int i, int n) {
-    if (i < 0) {
-        return ((-i) & 1) == 1 ? min(1, n - 1) : 0;
-    }
-    if (i > n - 1) {
-        return ((i - (n - 1)) & 1) == 1 ? max(n - 2, 0) : n - 1;
-    }
-    return i;
-}
+#include "edge_addressing.h"
 
 vec3 sampleView(sampler2DArray image, float layer, vec2 s, vec2 size, int edges) {
     if (edges == LF_EDGE_MIRROR) {

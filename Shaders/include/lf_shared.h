@@ -1,5 +1,15 @@
 // Structs and constants shared by the GLSL passes and the C++ that feeds them. Include from GLSL
-// (after #version) or from C++; sizes are checked with static_assert on the C++ side.
+// (after #version) or from C++; sizes are checked with static_assert on the C++ side, enum values against
+// the C++ enums by Render/ShaderEnumChecks.hpp.
+//
+// The maths of the focus scan is written once, in the subset of GLSL that C++ also compiles (GLM gives C++
+// GLSL's types and built-ins): the *.h headers beside this one. Their rules: explicit conversions
+// (float(k)), float literals with an f suffix, no swizzles (vec3(v), v.x), no array constructors, no
+// texture or image built-ins (the includer samples), LF_INOUT(T) for inout parameters, and LF_INLINE before
+// each function of a header that is not hosted. A "hosted" header (dispersion.h, scan_cost.h, scans.h)
+// keeps per-invocation globals or calls functions its includer defines; C++ includes it inside a class
+// body, one instance per thread, so the globals are members and the callbacks member functions
+// (Render/ScanKernel.hpp). A hosted header includes nothing itself and has no include guard.
 #ifndef LF_SHARED_H
 #define LF_SHARED_H
 
@@ -9,11 +19,28 @@
 namespace lf::shader {
 using uint = std::uint32_t;
 using vec2 = glm::vec2;
+using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using ivec2 = glm::ivec2;
+using ivec4 = glm::ivec4;
+// The GLSL built-ins the shared headers use.
+using glm::abs;
+using glm::all;
+using glm::clamp;
+using glm::floor;
+using glm::greaterThanEqual;
+using glm::lessThanEqual;
+using glm::max;
+using glm::min;
+using glm::mix;
+#define LF_INOUT(T) T&
+// A function of a shared header that is not hosted is defined in every C++ unit that includes it.
+#define LF_INLINE inline
 #define LF_STATIC_ASSERT_SIZE(type, size)                                                                    \
     static_assert(sizeof(type) == (size), #type " layout drifted from GLSL");
 #else
+#define LF_INOUT(T) inout T
+#define LF_INLINE
 #define LF_STATIC_ASSERT_SIZE(type, size)
 #endif
 
@@ -21,17 +48,18 @@ using ivec2 = glm::ivec2;
 #define LF_SCAN_GROUP 8
 #define LF_BLOCK_SIZE 16
 
-// Flags of FocusScanPush::flags.
+// Flags of ScanConstants::flags.
 #define LF_FLAG_SADDLE 1u
 #define LF_FLAG_BORDER 2u
 
 // Specialisation constants of focus_scan.comp (ids) and their values: the variant switches, folded away by
-// the driver. Never loop trip counts (those are push constants, see FocusScanPush).
+// the driver. Never loop trip counts (see FocusScanPush).
 #define LF_SPEC_SCAN 0
 #define LF_SPEC_METRIC 1
 #define LF_SPEC_EDGES 2
 
-// Scans, in the order of lf::ScanMethod; the pyramid runs as two passes.
+// Scans: the values of lf::ScanMethod (checked by Render/ShaderEnumChecks.hpp). The pyramid runs as two
+// passes, the first with the value of ScanMethod::Pyramid.
 #define LF_SCAN_BRUTE 0
 #define LF_SCAN_EARLY 1
 #define LF_SCAN_VARIABLE 2
@@ -40,16 +68,17 @@ using ivec2 = glm::ivec2;
 #define LF_SCAN_TOP_DOWN 5
 #define LF_SCAN_HIERARCHICAL 6
 #define LF_SCAN_GRADIENT 7
-#define LF_SCAN_PYRAMID_COARSE 8 // brute force on the coarse level, writes the hypothesis index
-#define LF_SCAN_PYRAMID_REFINE 9 // +-refineSteps around the coarse index, full resolution
+#define LF_SCAN_PYRAMID 8
+#define LF_SCAN_PYRAMID_COARSE LF_SCAN_PYRAMID // brute force on the coarse level, writes the hypothesis index
+#define LF_SCAN_PYRAMID_REFINE 9               // +-refineSteps around the coarse index, full resolution
 
-// Dispersion metrics, in the order of lf::DispersionMetric.
+// Dispersion metrics: the values of lf::DispersionMetric.
 #define LF_METRIC_VARIANCE 0
 #define LF_METRIC_RANGE 1
 #define LF_METRIC_ELEMENT_RANGE 2
 #define LF_METRIC_MAD 3
 
-// Out-of-image sampling, in the order of lf::EdgeSampling.
+// Out-of-image sampling: the values of lf::EdgeSampling.
 #define LF_EDGE_CLAMP 0
 #define LF_EDGE_MIRROR 1
 #define LF_EDGE_BLEND 2
@@ -57,6 +86,19 @@ using ivec2 = glm::ivec2;
 
 // Largest step of the variable-step scans, in hypotheses.
 #define LF_VARIABLE_MAX_STEP 4
+
+// Block sampling (DESIGN §2): the 5-tap pinwheel, in units of the block radius; a single tap is tap 0.
+#define LF_PINWHEEL_TAP_COUNT 5
+#define LF_PINWHEEL_TAPS                                                                                     \
+    vec2(0.0f, 0.0f), vec2(-1.0f, 0.5f), vec2(0.5f, 1.0f), vec2(1.0f, -0.5f), vec2(-0.5f, -1.0f)
+#ifdef __cplusplus
+inline constexpr vec2 kPinwheelTaps[LF_PINWHEEL_TAP_COUNT] = {LF_PINWHEEL_TAPS};
+#else
+const vec2 kPinwheelTaps[LF_PINWHEEL_TAP_COUNT] = vec2[LF_PINWHEEL_TAP_COUNT](LF_PINWHEEL_TAPS);
+#endif
+
+// "No cost yet": larger than any dispersion.
+#define LF_HUGE 3.4e38f
 
 // The views one pass reads: x = array layer, y = grid column offset (c − c*), z = row offset
 // (r − r*) already multiplied by ρ, w = shift-sum weight. Shift of a point of disparity d in that
@@ -66,31 +108,49 @@ struct ViewSet {
 };
 LF_STATIC_ASSERT_SIZE(ViewSet, 256)
 
-// focus_scan.comp: one thread per focus-map texel, the scan's hypotheses in a loop. Counts are push
-// constants, not specialisation constants: constant trip counts let drivers unroll hypotheses x taps x views
-// into thousands of fetches, which costs minutes of shader compilation on lavapipe.
-struct FocusScanPush {
-    ivec2 mapSize;    // focus map texels (the coarse map's for LF_SCAN_PYRAMID_COARSE)
-    vec2 mapToNative; // native px per map texel (the divisor; twice it for the coarse pass)
-    float rangeMin;   // disparity of hypothesis 0
-    float rangeMax;   // disparity of the last hypothesis
-    float radius;     // block-sampling radius, native px
-    uint flags;       // LF_FLAG_*
+// The constants of a focus scan (scan_cost.h, scans.h read them from the global `gScan`). The renderer's
+// focus_scan.comp takes them from its uniform block (FocusScanUniforms); the node fills them from its
+// NodeFrame; the CPU reference from Render/ScanSettings.hpp, which also fills the renderer's block. Laid
+// out for std140 and C++ alike (16-byte members first, then 8, then 4).
+struct ScanConstants {
+    vec4 distance;  // colour distance: max over channels of distance[c] * |delta c| (w unused)
+    vec2 levelSize; // px of the sampled level (the views, or the pyramid's coarse level); set per pass
+    float rangeMin; // disparity of hypothesis 0
+    float rangeMax; // disparity of the last hypothesis
+    int hypotheses; // N
+    float radius;   // block radius, in the px the includer's gatherTap expects
+    int tapCount;   // 1 or LF_PINWHEEL_TAP_COUNT
+    int viewCount;  // dispersion views
+    uint flags;     // LF_FLAG_*
     float saddleSensitivity;
     float borderThreshold;
     float borderTolerance;
     int borderCheckCount;
-    int hypotheses;   // N >= 2
-    int viewCount;    // 4 or 16
-    int tapCount;     // 1 or 5
-    float levelScale; // level px per native px: 1, or 0.5 on the pyramid's coarse level
-    vec4 distance;    // colour distance: max over channels of distance[c] * |delta c| (w unused)
-    int earlySteps;   // visits without a new best that end an early-terminating scan
+    int earlySteps; // visits without a new best that end an early-terminating scan
     int gradientStarts;
     int refineSteps; // pyramid: +- hypotheses around the coarse optimum
-    int pad;
 };
-LF_STATIC_ASSERT_SIZE(FocusScanPush, 96)
+LF_STATIC_ASSERT_SIZE(ScanConstants, 80)
+
+// focus_scan.comp's uniform block: the dispersion views and the scan's constants.
+struct FocusScanUniforms {
+    ViewSet viewSet;
+    ScanConstants scan;
+};
+LF_STATIC_ASSERT_SIZE(FocusScanUniforms, 336)
+
+// focus_scan.comp: one thread per focus-map texel, the scan's hypotheses in a loop; what differs between the
+// pyramid's two passes (the rest is FocusScanUniforms). Counts are never specialisation constants: constant
+// trip counts let drivers unroll hypotheses x taps x views into thousands of fetches, which costs minutes of
+// shader compilation on lavapipe.
+struct FocusScanPush {
+    ivec2 mapSize;    // focus map texels (the coarse map's for LF_SCAN_PYRAMID_COARSE)
+    vec2 mapToNative; // native px per map texel (the divisor; twice it for the coarse pass)
+    float levelScale; // level px per native px: 1, or 0.5 on the pyramid's coarse level
+    int pad0;
+    vec2 pad1;
+};
+LF_STATIC_ASSERT_SIZE(FocusScanPush, 32)
 
 // view_prepare.comp: the scan's own copy of the views, made once per renderer: converted to YUV and/or
 // 2x down-sampled with the [1 3 3 1]/8 kernel (the pyramid's coarse level), as RGBA16F.

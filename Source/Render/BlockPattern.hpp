@@ -1,6 +1,8 @@
 #pragma once
 // Tap offsets of the block-sampling patterns, in units of the block radius (DESIGN §2).
+// The taps are lf_shared.h's, the ones the shaders use.
 #include "Render/FocusSettings.hpp"
+#include "lf_shared.h"
 
 #include <glm/glm.hpp>
 
@@ -8,12 +10,9 @@
 
 namespace lf {
 
-inline constexpr glm::vec2 kPinwheelTaps[5] = {
-    {0.0f, 0.0f}, {-1.0f, 0.5f}, {0.5f, 1.0f}, {1.0f, -0.5f}, {-0.5f, -1.0f}};
-
 inline std::span<const glm::vec2> blockTaps(BlockPattern pattern) {
-    return pattern == BlockPattern::Pinwheel5 ? std::span<const glm::vec2>(kPinwheelTaps, 5)
-                                              : std::span<const glm::vec2>(kPinwheelTaps, 1);
+    return std::span<const glm::vec2>(shader::kPinwheelTaps,
+                                      pattern == BlockPattern::Pinwheel5 ? LF_PINWHEEL_TAP_COUNT : 1);
 }
 
 } // namespace lf

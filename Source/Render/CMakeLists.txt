@@ -3,11 +3,11 @@ add_library(lf_render STATIC
     FocusSettings.hpp FocusSettings.cpp
     FocusOptionNames.hpp FocusOptionNames.cpp
     Renderer.hpp
-    CostCurve.hpp CostCurve.cpp
     BlockPattern.hpp
     FocusRangeEstimate.hpp FocusRangeEstimate.cpp
     ParallelFor.hpp
-    ColourSpace.hpp Dispersion.hpp ScanMethods.hpp
+    ColourSpace.hpp Dispersion.hpp ScanKernel.hpp ShaderEnumChecks.hpp
+    ScanSettings.hpp ScanSettings.cpp
     CpuSampling.hpp CpuSampling.cpp
     CpuFocusScan.hpp CpuFocusScan.cpp
     MapFilters.hpp MapFilters.cpp

@@ -1,14 +1,11 @@
 #include "Render/CpuFocusScan.hpp"
 
-#include "Render/BlockPattern.hpp"
 #include "Render/ColourSpace.hpp"
-#include "Render/CostCurve.hpp"
-#include "Render/Dispersion.hpp"
 #include "Render/ParallelFor.hpp"
-#include "Render/ScanMethods.hpp"
+#include "Render/ScanKernel.hpp"
+#include "Render/ScanSettings.hpp"
 
 #include <atomic>
-#include <span>
 
 namespace lf {
 
@@ -37,50 +34,61 @@ struct ShiftedView {
     glm::vec2 offset; // (c − c*, (r − r*)·ρ)
 };
 
-// The scan's inputs for one level, shared by every texel.
+// What every texel of one pass shares: the sampled level and the scan's constants.
 struct LevelScan {
     std::vector<ShiftedView> views;
-    std::span<const glm::vec2> taps;
-    float radius = 0.0f; // native px
-    float scale = 1.0f;  // level px per native px
-    FocusRange range;
-    int hypotheses = 0;
+    float scale = 1.0f; // level px per native px
     DispersionMetric metric = DispersionMetric::Variance;
-    glm::vec3 weights{1.0f};
     EdgeSampling edges = EdgeSampling::Clamp;
-
-    float hypothesis(int k) const { return hypothesisDisparity(range, k, hypotheses); }
-
-    float tapDispersion(glm::vec2 p, float d) const {
-        int inside = 0;
-        if (edges == EdgeSampling::Blend) {
-            for (const ShiftedView& v : views) {
-                const glm::vec2 s = (p - d * v.offset) * scale;
-                inside += insideImage(s.x, s.y, v.image->width(), v.image->height()) ? 1 : 0;
-            }
-        }
-        const bool dropOutside = inside >= 2;
-        Dispersion dispersion(metric, weights);
-        for (const ShiftedView& v : views) {
-            const glm::vec2 s = (p - d * v.offset) * scale;
-            if (dropOutside && !insideImage(s.x, s.y, v.image->width(), v.image->height())) {
-                continue;
-            }
-            dispersion.add(v.image->sample(s.x, s.y, edges));
-        }
-        return dispersion.value();
-    }
-
-    // The cost of hypothesis k at native position `centre`: the mean of the per-tap dispersions.
-    float cost(glm::vec2 centre, int k) const {
-        const float d = hypothesis(k);
-        float sum = 0.0f;
-        for (const glm::vec2& tap : taps) {
-            sum += tapDispersion(centre + tap * radius, d);
-        }
-        return sum / float(taps.size());
-    }
+    shader::ScanConstants constants{};
 };
+
+} // namespace
+
+namespace shader {
+namespace {
+
+// Shaders/include/scan_cost.h and scans.h hosted for one thread: focus_scan.comp's main() on the CPU. The
+// members named as GLSL's globals and specialisation constants are the shared code's. (In lf::shader, where
+// the shared code's names are.)
+class CpuScanKernel {
+public:
+    explicit CpuScanKernel(const LevelScan& level)
+        : kMetric(int(level.metric)), kEdges(int(level.edges)), gScan(level.constants), level_(level) {}
+
+    // The chosen hypothesis index of the texel centred on native `centre` (scanHypotheses).
+    int scan(int method, glm::vec2 centre, glm::ivec2 texel, int coarse) {
+        centre_ = centre;
+        return scanHypotheses(method, texel, coarse);
+    }
+    int visits() const { return gBest.visits; }
+
+    const int kMetric;
+    const int kEdges;
+    ScanConstants gScan;
+    // Shift-sum positions: a point at native p is at p − d·(c − c*, ρ(r − r*)) in view (c, r).
+    void gatherTap(vec2 offset, float d) {
+        const glm::vec2 p = centre_ + offset;
+        for (std::size_t v = 0; v < level_.views.size(); ++v) {
+            gSamplePosition[v] = (p - d * level_.views[v].offset) * level_.scale;
+        }
+    }
+    vec3 fetchSample(int v, vec2 s) {
+        return level_.views[std::size_t(v)].image->sample(s.x, s.y, level_.edges);
+    }
+#include "dispersion.h"
+#include "scan_cost.h"
+#include "scans.h"
+
+private:
+    const LevelScan& level_;
+    glm::vec2 centre_{0.0f};
+};
+
+} // namespace
+} // namespace shader
+
+namespace {
 
 LevelScan makeLevelScan(const std::vector<CpuView>& images, const GridMetadata& grid, const NovelView& at,
                         const FocusSettings& settings, const FocusRange& range, float scale) {
@@ -90,34 +98,16 @@ LevelScan makeLevelScan(const std::vector<CpuView>& images, const GridMetadata& 
         scan.views.push_back({&images[std::size_t(v.row) * grid.columns + v.column],
                               {float(v.column) - at.column, (float(v.row) - at.row) * rho}});
     }
-    scan.taps = blockTaps(settings.block);
-    scan.radius = blockRadiusFor(settings, grid.width, grid.height);
     scan.scale = scale;
-    scan.range = range;
-    scan.hypotheses = settings.hypotheses;
     scan.metric = settings.dispersion;
-    scan.weights = distanceWeights(settings.colourDistance, settings.lumaWeight);
     scan.edges = settings.edges;
+    scan.constants = scanConstants(settings, range, grid.width, grid.height, int(scan.views.size()));
+    scan.constants.levelSize = glm::vec2(float(images.front().width()), float(images.front().height()));
     return scan;
 }
 
 glm::vec2 texelCentre(int x, int y, float nativePerTexel) {
     return {(float(x) + 0.5f) * nativePerTexel, (float(y) + 0.5f) * nativePerTexel};
-}
-
-// Brute force over every hypothesis with the robustness steps (saddle, border): the chosen index.
-int bruteForceIndex(const LevelScan& scan, glm::vec2 centre, const FocusSettings& settings,
-                    std::vector<float>& costs) {
-    costs.resize(std::size_t(scan.hypotheses));
-    for (int k = 0; k < scan.hypotheses; ++k) {
-        costs[std::size_t(k)] = scan.cost(centre, k);
-    }
-    return chooseHypothesis(costs, settings);
-}
-
-ScanParameters scanParameters(const FocusSettings& settings) {
-    return {settings.hypotheses, settings.earlyTerminationSteps, settings.gradientStarts,
-            settings.pyramidRefineSteps};
 }
 
 } // namespace
@@ -127,52 +117,39 @@ CpuFocusScanResult cpuFocusScan(CpuViewLevels& levels, const GridMetadata& grid,
     const int divisor = settings.mapDivisor;
     const int mapWidth = (grid.width + divisor - 1) / divisor;
     const int mapHeight = (grid.height + divisor - 1) / divisor;
-    const int n = settings.hypotheses;
     const bool yuv = usesYuv(settings.colourDistance);
+    const bool pyramid = settings.scan == ScanMethod::Pyramid;
     const LevelScan full = makeLevelScan(levels.level(yuv, false), grid, at, settings, range, 1.0f);
-    const ScanParameters parameters = scanParameters(settings);
     CpuFocusScanResult result{ImageF(mapWidth, mapHeight, 1), 0};
     std::atomic<std::uint64_t> evaluations{0};
 
     // The pyramid's coarse pass: brute force (with the robustness steps) on the coarse level, one texel per
-    // 2 x 2 map texels.
+    // 2 x 2 map texels, storing the chosen index.
     ImageF coarse;
-    if (settings.scan == ScanMethod::Pyramid) {
+    if (pyramid) {
         const LevelScan level = makeLevelScan(levels.level(yuv, true), grid, at, settings, range, 0.5f);
         coarse = ImageF((mapWidth + 1) / 2, (mapHeight + 1) / 2, 1);
         parallelFor(coarse.height, [&](int y) {
-            std::vector<float> costs;
+            shader::CpuScanKernel kernel(level);
+            std::uint64_t rowEvaluations = 0;
             for (int x = 0; x < coarse.width; ++x) {
-                coarse.at(x, y) =
-                    float(bruteForceIndex(level, texelCentre(x, y, 2.0f * float(divisor)), settings, costs));
+                const glm::vec2 centre = texelCentre(x, y, 2.0f * float(divisor));
+                coarse.at(x, y) = float(kernel.scan(LF_SCAN_PYRAMID_COARSE, centre, {x, y}, 0));
+                rowEvaluations += std::uint64_t(kernel.visits());
             }
+            evaluations += rowEvaluations;
         });
-        evaluations += std::uint64_t(coarse.width) * std::uint64_t(coarse.height) * std::uint64_t(n);
     }
 
+    const int scan = pyramid ? LF_SCAN_PYRAMID_REFINE : int(settings.scan);
     parallelFor(mapHeight, [&](int y) {
-        std::vector<float> costs;
+        shader::CpuScanKernel kernel(full);
         std::uint64_t rowEvaluations = 0;
         for (int x = 0; x < mapWidth; ++x) {
-            const glm::vec2 centre = texelCentre(x, y, float(divisor));
-            int best = 0;
-            if (settings.scan == ScanMethod::BruteForce) {
-                best = bruteForceIndex(full, centre, settings, costs);
-                rowEvaluations += std::uint64_t(n);
-            } else {
-                auto cost = [&](int k) {
-                    return full.cost(centre, k);
-                };
-                ScanVisitor<decltype(cost)> scan = settings.scan == ScanMethod::Pyramid
-                                                       ? ScanVisitor<decltype(cost)>(cost)
-                                                       : runScan(settings.scan, parameters, {x, y}, cost);
-                if (settings.scan == ScanMethod::Pyramid) {
-                    scan.refine(n, int(coarse.at(x / 2, y / 2) + 0.5f), parameters.refineSteps);
-                }
-                best = scan.best();
-                rowEvaluations += std::uint64_t(scan.visits());
-            }
-            result.map.at(x, y) = full.hypothesis(best);
+            const int centreIndex = pyramid ? int(coarse.at(x / 2, y / 2) + 0.5f) : 0;
+            const int best = kernel.scan(scan, texelCentre(x, y, float(divisor)), {x, y}, centreIndex);
+            result.map.at(x, y) = kernel.hypothesis(best);
+            rowEvaluations += std::uint64_t(kernel.visits());
         }
         evaluations += rowEvaluations;
     });

@@ -1,8 +1,6 @@
 #include "Render/CpuRenderer.hpp"
 
 #include "Core/Error.hpp"
-#include "Render/BlockPattern.hpp"
-#include "Render/CostCurve.hpp"
 #include "Render/CpuSampling.hpp"
 #include "Render/DepthOfFieldBlur.hpp"
 #include "Render/Dispersion.hpp"
@@ -109,6 +107,7 @@ ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, Edge
     const float rho = float(grid_.rowRatio());
     const float scaleX = float(focusMap.width) / float(grid_.width);
     const float scaleY = float(focusMap.height) / float(grid_.height);
+    const glm::vec2 size(float(grid_.width), float(grid_.height));
     ImageF colour(grid_.width, grid_.height, 4, 1.0f);
     parallelFor(grid_.height, [&](int y) {
         for (int x = 0; x < grid_.width; ++x) {
@@ -118,14 +117,14 @@ ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, Edge
             if (edges == EdgeSampling::Blend) {
                 for (const WeightedView& v : four) {
                     const glm::vec2 s = synthesisSample(x, y, d, v, at, rho);
-                    insideWeight += insideImage(s.x, s.y, grid_.width, grid_.height) ? v.weight : 0.0f;
+                    insideWeight += insideImage(s, size) ? v.weight : 0.0f;
                 }
             }
             const bool dropOutside = insideWeight > 0.0f;
             glm::vec3 sum(0.0f);
             for (const WeightedView& v : four) {
                 const glm::vec2 s = synthesisSample(x, y, d, v, at, rho);
-                if (dropOutside && !insideImage(s.x, s.y, grid_.width, grid_.height)) {
+                if (dropOutside && !insideImage(s, size)) {
                     continue;
                 }
                 sum += v.weight * view(v.column, v.row).sample(s.x, s.y, edges);

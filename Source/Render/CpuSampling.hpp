@@ -1,9 +1,12 @@
 #pragma once
 // CPU versions of the GPU's texture sampling, used by the reference renderer. Sampling matches Vulkan
-// linear filtering with clamp-to-edge (texel centres at i + 0.5); the other out-of-image modes follow
-// Shaders/include/edges.glsl (docs/method.md defines them).
+// linear filtering with clamp-to-edge (texel centres at i + 0.5); the other out-of-image modes address
+// texels as Shaders/include/edge_addressing.h does (docs/method.md defines them).
 #include "Core/Image.hpp"
 #include "Render/FocusSettings.hpp"
+#include "lf_shared.h"
+
+#include "edge_addressing.h"
 
 #include <glm/glm.hpp>
 
@@ -45,29 +48,10 @@ inline BilinearFootprint bilinearFootprint(float x, float y, int width, int heig
             f.ay};
 }
 
-// Mirror edges: u reflected at the border, period 2·size (MIRRORED_REPEAT of each footprint texel).
-inline float mirrorCoordinate(float u, float size) {
-    const float period = 2.0f * size;
-    const float t = u - period * std::floor(u / period);
-    return t > size ? period - t : t;
-}
-
-// Alternate edges: texel index i of a row of n texels; o texels beyond the edge reads the edge texel for
-// even o and its inner neighbour for odd o.
-inline int alternateIndex(int i, int n) {
-    if (i < 0) {
-        return (-i) % 2 == 1 ? std::min(1, n - 1) : 0;
-    }
-    if (i > n - 1) {
-        return (i - (n - 1)) % 2 == 1 ? std::max(n - 2, 0) : n - 1;
-    }
-    return i;
-}
-
-// Whether (x, y) lies on the image [0, width] x [0, height] (blend edges drop samples that do not).
-inline bool insideImage(float x, float y, int width, int height) {
-    return x >= 0.0f && y >= 0.0f && x <= float(width) && y <= float(height);
-}
+// The addressing of the edge modes: the shaders' own source (Shaders/include/edge_addressing.h).
+using shader::alternateIndex;
+using shader::insideImage;
+using shader::mirrorCoordinate;
 
 // One view (or a level made from it) as planar float colour, converted once so the hot loop does no
 // format work. The three channels are RGB or YUV as the caller made them.

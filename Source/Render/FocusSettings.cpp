@@ -2,6 +2,7 @@
 
 #include "Core/Error.hpp"
 #include "Render/FocusOptionNames.hpp"
+#include "Render/ShaderEnumChecks.hpp"
 
 #include <algorithm>
 #include <cmath>

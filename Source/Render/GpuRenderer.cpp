@@ -3,10 +3,10 @@
 #include "Core/Error.hpp"
 #include "Gpu/Barriers.hpp"
 #include "Gpu/Transfer.hpp"
-#include "Render/BlockPattern.hpp"
 #include "Render/ColourSpace.hpp"
 #include "Render/FocusRangeEstimate.hpp"
 #include "Render/GpuPasses.hpp"
+#include "Render/ScanSettings.hpp"
 #include "lf_shaders/Shaders.hpp"
 #include "lf_shared.h"
 
@@ -47,7 +47,9 @@ void requireFocusMap(const ImageF& map) {
 GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
     : context_(context), grid_(lightField.grid), ring_(context, kRingBytes, "lf::GpuRenderer upload ring"),
       linear_(context, gpu::Filter::Linear, "lf::GpuRenderer view sampler"),
-      scanViews_(makeViewSetBuffer(context, "lf::GpuRenderer dispersion views")),
+      scanViews_(makeViewSetBuffer(context, "lf::GpuRenderer block-cost views")),
+      scanUniforms_(context, {sizeof(sh::FocusScanUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                              gpu::MemoryKind::Upload, "lf::GpuRenderer scan uniforms"}),
       synthesisViews_(makeViewSetBuffer(context, "lf::GpuRenderer synthesis views")),
       timestamps_(context, kStampCount), filters_(context), depthOfField_(context) {
     const std::size_t count = lightField.views.size();
@@ -92,8 +94,7 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
                                     sizeof(sh::BlockCostPush));
 }
 
-void GpuRenderer::writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views,
-                               const NovelView& at) const {
+sh::ViewSet GpuRenderer::viewSet(std::span<const WeightedView> views, const NovelView& at) const {
     sh::ViewSet set{};
     const float rho = float(grid_.rowRatio());
     for (std::size_t i = 0; i < views.size(); ++i) {
@@ -101,6 +102,12 @@ void GpuRenderer::writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView
         set.views[i] = glm::vec4(float(v.row * grid_.columns + v.column), float(v.column) - at.column,
                                  (float(v.row) - at.row) * rho, v.weight);
     }
+    return set;
+}
+
+void GpuRenderer::writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views,
+                               const NovelView& at) const {
+    const sh::ViewSet set = viewSet(views, at);
     buffer.write(std::as_bytes(std::span(&set, 1)));
 }
 
@@ -311,7 +318,10 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
 
     const std::vector<WeightedView> dispersion =
         dispersionViews(grid_, at.column, at.row, settings.dispersionViews);
-    writeViewSet(scanViews_, dispersion, at);
+    const sh::FocusScanUniforms uniforms{
+        viewSet(dispersion, at),
+        scanConstants(settings, result.range, grid_.width, grid_.height, int(dispersion.size()))};
+    scanUniforms_.write(std::as_bytes(std::span(&uniforms, 1)));
     const bool yuv = usesYuv(settings.colourDistance);
     scanLevel(yuv, false); // converted views are made before the timed submission
     if (settings.scan == ScanMethod::Pyramid) {
@@ -327,7 +337,7 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-        recordScan(cmd, settings, result.range, maps[0]);
+        recordScan(cmd, settings, maps[0]);
         timestamps_.write(cmd, kScanned);
         current = filters_.record(cmd, settings.filters, maps, current);
         timestamps_.write(cmd, kFiltered);
@@ -416,29 +426,12 @@ gpu::Image& GpuRenderer::coarseIndices(int mapWidth, int mapHeight) {
     return coarseIndices_;
 }
 
-void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings, const FocusRange& range,
-                             gpu::Image& map) {
+void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings, gpu::Image& map) {
     const bool yuv = usesYuv(settings.colourDistance);
     sh::FocusScanPush push{};
     push.mapSize = {int(map.width()), int(map.height())};
     push.mapToNative = glm::vec2(float(settings.mapDivisor));
-    push.rangeMin = range.min;
-    push.rangeMax = range.max;
-    push.radius = blockRadiusFor(settings, grid_.width, grid_.height);
-    push.flags =
-        (settings.saddleDetection ? LF_FLAG_SADDLE : 0u) | (settings.borderDetection ? LF_FLAG_BORDER : 0u);
-    push.saddleSensitivity = settings.saddleSensitivity;
-    push.borderThreshold = settings.borderThreshold;
-    push.borderTolerance = settings.borderTolerance;
-    push.borderCheckCount = settings.borderCheckCount;
-    push.hypotheses = settings.hypotheses;
-    push.viewCount = settings.dispersionViews;
-    push.tapCount = int(blockTaps(settings.block).size());
     push.levelScale = 1.0f;
-    push.distance = glm::vec4(distanceWeights(settings.colourDistance, settings.lumaWeight), 0.0f);
-    push.earlySteps = settings.earlyTerminationSteps;
-    push.gradientStarts = settings.gradientStarts;
-    push.refineSteps = settings.pyramidRefineSteps;
 
     // One pass: `level` sampled, `target` written, `indices` read by the pyramid's refinement.
     auto pass = [&](int scan, gpu::Image& level, gpu::Image& target, gpu::Image& indices,
@@ -447,7 +440,7 @@ void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings,
         pipeline.resetSets();
         const gpu::DescriptorWrite writes[] = {
             gpu::DescriptorWrite::sampledImage(0, level, linear_),
-            gpu::DescriptorWrite::uniformBuffer(1, scanViews_),
+            gpu::DescriptorWrite::uniformBuffer(1, scanUniforms_),
             gpu::DescriptorWrite::storageImage(2, target),
             gpu::DescriptorWrite::storageImage(3, indices),
         };

@@ -13,6 +13,7 @@
 #include "Render/GpuDepthOfField.hpp"
 #include "Render/GpuMapFilters.hpp"
 #include "Render/Renderer.hpp"
+#include "lf_shared.h"
 
 #include <cstdint>
 #include <map>
@@ -54,6 +55,7 @@ public:
     const GridMetadata& grid() const { return grid_; }
 
 private:
+    shader::ViewSet viewSet(std::span<const WeightedView> views, const NovelView& at) const;
     void writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views, const NovelView& at) const;
     gpu::Image makeMap(int width, int height, const char* name) const;
     gpu::Image makeColour() const;
@@ -69,16 +71,16 @@ private:
     gpu::Image& scanLevel(bool yuv, bool coarse);
     // The pyramid's coarse hypothesis indices for a focus map of the given size, kept between renders.
     gpu::Image& coarseIndices(int mapWidth, int mapHeight);
-    // Records the scan of `settings` into maps[0] (both pyramid passes).
-    void recordScan(VkCommandBuffer cmd, const FocusSettings& settings, const FocusRange& range,
-                    gpu::Image& map);
+    // Records the scan of `settings` into maps[0] (both pyramid passes); the uniforms are written.
+    void recordScan(VkCommandBuffer cmd, const FocusSettings& settings, gpu::Image& map);
 
     gpu::Context& context_;
     GridMetadata grid_;
     gpu::UploadRing ring_;
     gpu::Image views_;
     gpu::Sampler linear_;
-    gpu::Buffer scanViews_;      // ViewSet of the dispersion views
+    gpu::Buffer scanViews_;      // ViewSet of block_cost.comp's four views
+    gpu::Buffer scanUniforms_;   // FocusScanUniforms of focus_scan.comp
     gpu::Buffer synthesisViews_; // ViewSet of the four nearest views
     gpu::TimestampQueries timestamps_;
     std::map<std::uint32_t, gpu::ComputePipeline> scanPipelines_; // by variant, see scanPipeline()

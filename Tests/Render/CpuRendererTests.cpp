@@ -1,10 +1,10 @@
 // The CPU reference: geometry on exact synthetic content, the robustness steps by hand, the range.
 #include "Asset/SyntheticScene.hpp"
 #include "Core/Metrics.hpp"
-#include "Render/CostCurve.hpp"
 #include "Render/CpuRenderer.hpp"
 #include "Render/FocusRangeEstimate.hpp"
 #include "Render/MapFilters.hpp"
+#include "Render/ScanKernel.hpp"
 #include "RenderFixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -110,36 +110,40 @@ TEST_CASE("rows use the vertical ratio rho for non-square spacing", "[render][cp
     CHECK(result.focusMap.at(24, 24) == Approx(0.5f));
 }
 
+namespace {
+// The shaders' streaming choice (Shaders/include/cost_curve.h) over a stored curve.
+int choose(const std::vector<float>& costs, bool saddle, bool border, float threshold = 0.06f) {
+    const int n = int(costs.size());
+    shader::CurveChoice curve = shader::curveBegin();
+    for (const float value : costs) {
+        shader::curveAdd(curve, value, n, saddle, 1.0f, 3, 0.002f);
+    }
+    return shader::curveFinish(curve, n, border, 3, threshold, 0.002f);
+}
+} // namespace
+
 TEST_CASE("saddle detection lets a steep local minimum beat a flat global one", "[render][curve]") {
-    // Flat low plateau 0.30 at the start, a steep dip to 0.32 in the middle.
-    std::vector<float> costs = {0.30f, 0.30f, 0.31f, 0.9f, 0.32f, 0.9f, 0.8f};
-    CHECK(argminIndex(costs) == 0);
-    applySaddleDetection(costs, 1.0f);
-    CHECK(costs[4] == Approx(0.32f - (0.58f + 0.58f)));
-    CHECK(costs[0] == 0.30f); // end points untouched
-    CHECK(argminIndex(costs) == 4);
+    // Flat low plateau 0.30 at the start, a steep dip to 0.32 in the middle (lowered by 0.58 + 0.58).
+    const std::vector<float> costs = {0.30f, 0.30f, 0.31f, 0.9f, 0.32f, 0.9f, 0.8f};
+    CHECK(choose(costs, false, false) == 0);
+    CHECK(choose(costs, true, false) == 4);
+    // A dip lowered by less than its gap to the plateau does not win: 0.308 - (0.002 + 0.002) > 0.30.
+    CHECK(choose({0.30f, 0.30f, 0.31f, 0.31f, 0.308f, 0.31f, 0.8f}, true, false) == 0);
 }
 
 TEST_CASE("saddle detection leaves a curve without strict interior minima alone", "[render][curve]") {
-    std::vector<float> costs = {0.1f, 0.2f, 0.3f, 0.4f};
-    const std::vector<float> before = costs;
-    applySaddleDetection(costs, 1.0f);
-    CHECK(costs == before);
+    CHECK(choose({0.1f, 0.2f, 0.3f, 0.4f}, true, false) == 0);
+    CHECK(choose({0.4f, 0.3f, 0.2f, 0.1f}, true, false) == 3);
 }
 
 TEST_CASE("border detection picks a flat low tail at the far end", "[render][curve]") {
-    std::vector<float> costs = {0.5f, 0.2f, 0.1f, 0.05f, 0.051f, 0.052f};
-    applyBorderDetection(costs, 3, 0.06f, 0.002f);
-    CHECK(costs.back() == -1.0f);
-    CHECK(argminIndex(costs) == 5);
-
-    std::vector<float> steep = {0.5f, 0.2f, 0.1f, 0.05f, 0.03f, 0.01f};
-    applyBorderDetection(steep, 3, 0.06f, 0.002f);
-    CHECK(steep.back() == 0.01f); // not flat: unchanged
-
-    std::vector<float> high = {0.5f, 0.2f, 0.1f, 0.09f, 0.09f, 0.09f};
-    applyBorderDetection(high, 3, 0.06f, 0.002f);
-    CHECK(high.back() == 0.09f); // above the threshold: unchanged
+    // The tail's end 0.052 is not the minimum (0.05 is), but the flat low tail wins.
+    CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.051f, 0.052f}, false, false) == 3);
+    CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.051f, 0.052f}, false, true) == 5);
+    // Not flat: argmin.
+    CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.02f, 0.03f}, false, true) == 4);
+    // Above the threshold: argmin.
+    CHECK(choose({0.5f, 0.2f, 0.1f, 0.089f, 0.09f, 0.09f}, false, true) == 3);
 }
 
 TEST_CASE("range from block costs drops outlier blocks by standard score", "[render][range]") {

@@ -8,7 +8,7 @@
 #include "Render/CpuSampling.hpp"
 #include "Render/Dispersion.hpp"
 #include "Render/FocusOptionNames.hpp"
-#include "Render/ScanMethods.hpp"
+#include "Render/ScanKernel.hpp"
 #include "RenderFixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -103,49 +103,61 @@ TEST_CASE("the scans visit the hypotheses docs/method.md lists", "[render][scan]
         visited.push_back(k);
         return float(std::abs(k - low));
     };
-    ScanParameters p;
+    shader::ScanConstants p{};
     p.hypotheses = 32;
+    p.earlySteps = 3;
+    p.gradientStarts = 4;
+    using Visitor = shader::ScanVisitor<decltype(cost)>;
 
     SECTION("hierarchical: 5 coarse samples, then 4 per level with the step halved") {
-        ScanVisitor<decltype(cost)> scan(cost);
-        scan.hierarchical(32);
+        Visitor scan(cost, p);
+        scan.scanHierarchical(32);
         CHECK(std::vector<int>(visited.begin(), visited.begin() + 5) == std::vector<int>{0, 7, 15, 23, 31});
         CHECK(scan.best() == low);
         CHECK(scan.visits() == 17);
     }
     SECTION("top-down: both ends, the middle, the quarters, then the midpoints next to the best") {
-        ScanVisitor<decltype(cost)> scan(cost);
-        scan.topDown(32);
+        Visitor scan(cost, p);
+        scan.scanTopDown(32);
         CHECK(visited == std::vector<int>{0, 31, 16, 8, 24, 20, 28, 18, 22, 19, 21});
         CHECK(scan.best() == low);
     }
     SECTION("early termination stops earlySteps visits after the minimum") {
-        p.earlySteps = 3;
-        ScanVisitor<decltype(cost)> scan = runScan(ScanMethod::EarlyTermination, p, {0, 0}, cost);
-        CHECK(scan.best() == low);
+        Visitor scan(cost, p);
+        CHECK(scan.scanHypotheses(LF_SCAN_EARLY, {0, 0}, 0) == low);
         CHECK(scan.visits() == low + 1 + 3);
     }
     SECTION("variable step grows over the slope's plateau-free descent only after misses") {
         // A falling curve improves at every visit, so the step stays 1 until the minimum.
-        ScanVisitor<decltype(cost)> scan = runScan(ScanMethod::VariableStep, p, {0, 0}, cost);
+        Visitor scan(cost, p);
+        CHECK(scan.scanHypotheses(LF_SCAN_VARIABLE, {0, 0}, 0) == low);
         CHECK(std::vector<int>(visited.begin(), visited.begin() + 3) == std::vector<int>{0, 1, 2});
-        CHECK(scan.best() == low);
         CHECK(scan.visits() < 32);
     }
     SECTION("random: a permutation of distinct hypotheses") {
         p.earlySteps = 32;
-        ScanVisitor<decltype(cost)> scan = runScan(ScanMethod::Random, p, {5, 9}, cost);
+        Visitor scan(cost, p);
+        CHECK(scan.scanHypotheses(LF_SCAN_RANDOM, {5, 9}, 0) == low);
         CHECK(scan.visits() == 32);
         CHECK(std::set<int>(visited.begin(), visited.end()).size() == 32);
-        CHECK(scan.best() == low);
     }
     SECTION("gradient descent: branches from 4 evenly spaced starts reach the minimum") {
-        p.gradientStarts = 4;
-        ScanVisitor<decltype(cost)> scan = runScan(ScanMethod::GradientDescent, p, {0, 0}, cost);
+        Visitor scan(cost, p);
+        CHECK(scan.scanHypotheses(LF_SCAN_GRADIENT, {0, 0}, 0) == low);
         CHECK(visited.front() == 3); // (2·0 + 1)·31 / 8
         CHECK(std::find(visited.begin(), visited.end(), 27) != visited.end());
-        CHECK(scan.best() == low);
         CHECK(scan.visits() < 32);
+    }
+    SECTION(
+        "brute force visits every hypothesis in order; the pyramid's refinement 2R + 1 around its centre") {
+        Visitor brute(cost, p);
+        CHECK(brute.scanHypotheses(LF_SCAN_BRUTE, {0, 0}, 0) == low);
+        CHECK(brute.visits() == 32);
+        visited.clear();
+        p.refineSteps = 2;
+        Visitor refine(cost, p);
+        CHECK(refine.scanHypotheses(LF_SCAN_PYRAMID_REFINE, {0, 0}, 19) == low);
+        CHECK(visited == std::vector<int>{17, 18, 19, 20, 21});
     }
 }
 
@@ -180,10 +192,10 @@ TEST_CASE("edge modes sample as defined outside the image", "[render][cpu][edges
     CHECK(alternateIndex(6, 4) == 2); // three beyond: the inner neighbour
     CHECK(alternateIndex(5, 4) == 3);
     CHECK(alternateIndex(2, 4) == 2);
-    CHECK(insideImage(0.0f, 1.0f, 4, 1));
-    CHECK(insideImage(4.0f, 0.5f, 4, 1));
-    CHECK_FALSE(insideImage(-0.01f, 0.5f, 4, 1));
-    CHECK_FALSE(insideImage(2.0f, 1.01f, 4, 1));
+    CHECK(insideImage({0.0f, 1.0f}, {4.0f, 1.0f}));
+    CHECK(insideImage({4.0f, 0.5f}, {4.0f, 1.0f}));
+    CHECK_FALSE(insideImage({-0.01f, 0.5f}, {4.0f, 1.0f}));
+    CHECK_FALSE(insideImage({2.0f, 1.01f}, {4.0f, 1.0f}));
 }
 
 TEST_CASE("blend edges drop out-of-image views from the synthesis and renormalise", "[render][cpu][edges]") {

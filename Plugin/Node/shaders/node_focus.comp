@@ -28,111 +28,57 @@ layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; }
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
 
-#include "colour_space.glsl"
-#include "cost_curve.glsl"
-#include "dispersion.glsl"
+// The texel being scanned: its target pixel and grid cell, the layers of the cell's four views; the scan's
+// constants (gScan.rangeMin/rangeMax/hypotheses are the texel's interval: a box clips the ray).
+ScanConstants gScan;
+vec2 gPixel;
+vec4 gCell;
+float gLayer[4];
+vec2 gCornerView[4]; // column, row of each corner
+
+#include "colour_distance.h"
+#include "colour_space.h"
+#include "cost_curve.h"
 #include "edges.glsl"
 #include "node_ray.glsl"
-#include "scans.glsl"
+#include "dispersion.h"
+#include "scan_cost.h"
+#include "scans.h"
 
-const vec2 kTaps[5] = vec2[5](vec2(0.0, 0.0), vec2(-1.0, 0.5), vec2(0.5, 1.0), vec2(1.0, -0.5), vec2(-0.5, -1.0));
 const bool kCoarse = kScan == LF_SCAN_PYRAMID_COARSE;
-
-// The texel being scanned: its target pixel, grid cell and the hypotheses [gLow, gHigh] (gCount of them);
-// the sampled level's size in px (the coarse level is half size, rounded up).
-vec2 gPixel;
-vec2 gLevelSize;
-vec4 gCell;
-float gLow;
-float gHigh;
-int gCount;
-
-float hypothesis(int k) { return gLow + (gHigh - gLow) * float(k) / float(max(gCount - 1, 1)); }
 
 // The scale from view px to the sampled level's px.
 float levelScale() { return kCoarse ? 0.5 : 1.0; }
 
-vec3 levelSample(float layer, vec2 s) {
-    vec3 rgb = kCoarse ? sampleView(coarseViews, layer, s, gLevelSize, kEdges) : sampleView(views, layer, s, gLevelSize, kEdges);
+// The ray through the tap's pixel at the hypothesis' depth, projected into the four views.
+void gatherTap(vec2 offset, float d) {
+    Ray tap = rayThrough(gPixel + offset);
+    vec3 p = tap.origin + rayAtDepth(tap, depthOfDisparity(d)) * tap.direction;
+    for (int i = 0; i < 4; ++i) {
+        gSamplePosition[i] = projectIntoView(p, gCornerView[i].x, gCornerView[i].y) * levelScale();
+    }
+}
+
+vec3 fetchSample(int v, vec2 s) {
+    vec3 rgb = kCoarse ? sampleView(coarseViews, gLayer[v], s, gScan.levelSize, kEdges)
+                       : sampleView(views, gLayer[v], s, gScan.levelSize, kEdges);
     // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
     // serves both the scan and the composite.
     return kYuv ? rgbToYuv(rgb) : rgb;
 }
 
-// Dispersion of the four views at the asset-space point p. Blend edges: samples outside their view are
-// left out while at least two remain inside.
-float tapDispersion(vec3 p) {
-    vec2 at[4];
-    float layer[4];
-    int inside = 0;
-    for (int i = 0; i < 4; ++i) {
-        vec4 corner = cellCorner(gCell, i);
-        layer[i] = corner.x;
-        at[i] = projectIntoView(p, corner.y, corner.z) * levelScale();
-        inside += insideImage(at[i], gLevelSize) ? 1 : 0;
-    }
-    bool dropOutside = kEdges == LF_EDGE_BLEND && inside >= 2;
-    Dispersion dispersion = dispersionBegin();
-    for (int i = 0; i < 4; ++i) {
-        if (dropOutside && !insideImage(at[i], gLevelSize)) {
-            continue;
-        }
-        dispersionAdd(dispersion, levelSample(layer[i], at[i]), kMetric, frame.distance.xyz);
-    }
-    return dispersionValue(dispersion, kMetric, frame.distance.xyz);
-}
-
-// Hypothesis k of the texel, averaged over the block taps (the rays through the taps' pixels).
-float hypothesisCost(int k) {
-    float z = depthOfDisparity(hypothesis(k));
-    float sum = 0.0;
-    for (int t = 0; t < frame.counts.y; ++t) {
-        Ray tap = rayThrough(gPixel + kTaps[t] * frame.scan.x);
-        sum += tapDispersion(tap.origin + rayAtDepth(tap, z) * tap.direction);
-    }
-    return sum / float(frame.counts.y);
-}
-
-// Every hypothesis into the streaming curve (saddle, border, argmin), as focus_scan.comp's brute force.
-int scanBruteForce() {
-    bool saddle = (frame.mode.z & LF_NODE_FLAG_SADDLE) != 0;
-    bool border = (frame.mode.z & LF_NODE_FLAG_BORDER) != 0;
-    CurveChoice curve = curveBegin();
-    for (int k = 0; k < gCount; ++k) {
-        curveAdd(curve, hypothesisCost(k), gCount, saddle, frame.scan.y, frame.mode.w, frame.scan.w);
-    }
-    return curveFinish(curve, gCount, border, frame.mode.w, frame.scan.z, frame.scan.w);
-}
-
 // The live scan of kScan over the hypotheses of the texel; returns a disparity.
 float liveScan(ivec2 texel) {
-    if (kScan == LF_SCAN_BRUTE || kCoarse) {
-        return hypothesis(scanBruteForce());
-    }
-    int n = gCount;
-    if (kScan == LF_SCAN_EARLY) {
-        scanForward(n, false, true, frame.scanSteps.x);
-    } else if (kScan == LF_SCAN_VARIABLE) {
-        scanForward(n, true, false, frame.scanSteps.x);
-    } else if (kScan == LF_SCAN_VARIABLE_EARLY) {
-        scanForward(n, true, true, frame.scanSteps.x);
-    } else if (kScan == LF_SCAN_RANDOM) {
-        scanRandom(texel, n, frame.scanSteps.x);
-    } else if (kScan == LF_SCAN_TOP_DOWN) {
-        scanTopDown(n);
-    } else if (kScan == LF_SCAN_HIERARCHICAL) {
-        scanHierarchical(n);
-    } else if (kScan == LF_SCAN_GRADIENT) {
-        scanGradient(n, frame.scanSteps.y);
-    } else {
-        // Refinement: the coarse texel's disparity as the nearest of this texel's hypotheses (the two
-        // texels' disparity intervals differ only where a box clips the ray), then ± refine steps.
+    int centre = 0;
+    if (kScan == LF_SCAN_PYRAMID_REFINE) {
+        // The coarse texel's disparity as the nearest of this texel's hypotheses (the two texels' disparity
+        // intervals differ only where a box clips the ray), then ± refine steps.
         float coarse = imageLoad(coarseMap, texel / 2).r;
-        float span = max(gHigh - gLow, 1e-9);
-        int centre = clamp(int(floor((coarse - gLow) / span * float(n - 1) + 0.5)), 0, n - 1);
-        scanRefine(n, centre, frame.scanSteps.z);
+        float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
+        centre = clamp(int(floor((coarse - gScan.rangeMin) / span * float(gScan.hypotheses - 1) + 0.5)), 0,
+                       gScan.hypotheses - 1);
     }
-    return hypothesis(gBest.index);
+    return hypothesis(scanHypotheses(kScan, texel, centre));
 }
 
 float cellMapAt(float layer, vec2 texelPosition) {
@@ -170,7 +116,20 @@ void main() {
     if (any(greaterThanEqual(texel, mapSize))) {
         return;
     }
-    gLevelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : frame.grid.zw;
+    gScan.distance = vec4(frame.distance.xyz, 0.0);
+    gScan.levelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : frame.grid.zw;
+    gScan.radius = frame.scan.x;
+    gScan.tapCount = frame.counts.y;
+    gScan.viewCount = 4;
+    gScan.flags = ((frame.mode.z & LF_NODE_FLAG_SADDLE) != 0 ? LF_FLAG_SADDLE : 0u) |
+                  ((frame.mode.z & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u);
+    gScan.saddleSensitivity = frame.scan.y;
+    gScan.borderThreshold = frame.scan.z;
+    gScan.borderTolerance = frame.scan.w;
+    gScan.borderCheckCount = frame.mode.w;
+    gScan.earlySteps = frame.scanSteps.x;
+    gScan.gradientStarts = frame.scanSteps.y;
+    gScan.refineSteps = frame.scanSteps.z;
     float texelPixels = kCoarse ? 2.0 * frame.edge.w : frame.edge.w;
     gPixel = frame.rect.xy + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
@@ -183,11 +142,16 @@ void main() {
         c.tMax = 3.4e38;
     }
     gCell = gridCell(c.position);
+    for (int i = 0; i < 4; ++i) {
+        vec4 corner = cellCorner(gCell, i);
+        gLayer[i] = corner.x;
+        gCornerView[i] = corner.yz;
+    }
     float d;
     if (frame.mode.y == LF_NODE_FOCUS_LIVE) {
-        gLow = interval.x;
-        gHigh = interval.y;
-        gCount = frame.counts.x;
+        gScan.rangeMin = interval.x;
+        gScan.rangeMax = interval.y;
+        gScan.hypotheses = frame.counts.x;
         bool fixedFocus = (frame.mode.z & LF_NODE_FLAG_FIXED) != 0;
         d = fixedFocus ? clamp(frame.distance.w, interval.x, interval.y) : liveScan(texel);
     } else {
@@ -195,10 +159,10 @@ void main() {
         if (frame.mode.y == LF_NODE_FOCUS_HYBRID) {
             float step = (frame.range.y - frame.range.x) / float(max(frame.counts.x - 1, 1));
             float halfWidth = float(frame.counts.z) * step;
-            gLow = clamp(d - halfWidth, interval.x, interval.y);
-            gHigh = clamp(d + halfWidth, interval.x, interval.y);
-            gCount = 2 * frame.counts.z + 1;
-            d = gHigh > gLow ? hypothesis(scanBruteForce()) : d;
+            gScan.rangeMin = clamp(d - halfWidth, interval.x, interval.y);
+            gScan.rangeMax = clamp(d + halfWidth, interval.x, interval.y);
+            gScan.hypotheses = 2 * frame.counts.z + 1;
+            d = gScan.rangeMax > gScan.rangeMin ? hypothesis(scanHypotheses(LF_SCAN_BRUTE, texel, 0)) : d;
         }
     }
     imageStore(focusMap, texel, vec4(d));

@@ -1,31 +1,59 @@
-// Which hypotheses of one texel a scan visits (DESIGN §2, thesis §3.5.1); docs/method.md defines each.
-// Every scan works on the indices 0..n-1 of the N evenly spaced hypotheses and returns the lowest cost
-// it visited (the first visited on ties). The includer defines `float hypothesisCost(int k)`.
-// Brute force (with saddle and border) is the streaming curve of cost_curve.glsl, not here. Mirrors
-// Source/Render/ScanMethods.hpp; keep them in step.
-#ifndef LF_SCANS_GLSL
-#define LF_SCANS_GLSL
+// Which hypotheses of one texel a scan visits (DESIGN §2, thesis §3.5.1; docs/method.md "Scan variants"
+// defines each), and the one dispatch over them that the renderer, the node and the CPU reference run.
+// Every scan works on the indices 0..n-1 of the N evenly spaced hypotheses and returns the lowest cost it
+// visited (the first visited on ties). Hosted (lf_shared.h), no include guard. The includer includes
+// cost_curve.h first and defines ScanConstants gScan and `float hypothesisCost(int k)` (scan_cost.h does).
 
+#ifndef __cplusplus
 float hypothesisCost(int k);
+#endif
 
 struct ScanBest {
     float cost;
     int index;
     int sinceBest; // visits since the latest new best (0 right after one)
+    int visits;    // hypotheses costed (the CPU reference reports them; the GPU drops the count)
 };
-ScanBest gBest = ScanBest(3.4e38, 0, 0);
+ScanBest gBest;
+
+void scanBegin() {
+    gBest.cost = LF_HUGE;
+    gBest.index = 0;
+    gBest.sinceBest = 0;
+    gBest.visits = 0;
+}
 
 float visit(int k) {
     float cost = hypothesisCost(k);
+    gBest.visits += 1;
     if (cost < gBest.cost) {
-        gBest = ScanBest(cost, k, 0);
+        gBest.cost = cost;
+        gBest.index = k;
+        gBest.sinceBest = 0;
     } else {
         gBest.sinceBest += 1;
     }
     return cost;
 }
 
-bool improved() { return gBest.sinceBest == 0; }
+bool improved() {
+    return gBest.sinceBest == 0;
+}
+
+// Brute force: every hypothesis into the streaming curve (saddle, border, argmin).
+int scanBruteForce() {
+    bool saddle = (gScan.flags & LF_FLAG_SADDLE) != 0u;
+    bool border = (gScan.flags & LF_FLAG_BORDER) != 0u;
+    int n = gScan.hypotheses;
+    CurveChoice curve = curveBegin();
+    for (int k = 0; k < n; ++k) {
+        curveAdd(curve, hypothesisCost(k), n, saddle, gScan.saddleSensitivity, gScan.borderCheckCount,
+                 gScan.borderTolerance);
+    }
+    gBest.visits += n;
+    return curveFinish(curve, n, border, gScan.borderCheckCount, gScan.borderThreshold,
+                       gScan.borderTolerance);
+}
 
 // In order from 0; `variable`: the step returns to 1 after a new best and doubles (up to
 // LF_VARIABLE_MAX_STEP) otherwise; `stopEarly`: ends after `earlySteps` visits without a new best.
@@ -129,9 +157,10 @@ void scanHierarchical(int n) {
     }
 }
 
-// One descent branch inside [low, high] from its middle: probe k+1, else k-1, for the downhill direction; then steps that
-// double after each improvement and fall back to 1 after an overshoot; when a single step fails the
-// branch turns round once (the minimum may lie behind the last long step), and ends at the next failure.
+// One descent branch inside [low, high] from its middle: probe k+1, else k-1, for the downhill direction;
+// then steps that double after each improvement and fall back to 1 after an overshoot; when a single step
+// fails the branch turns round once (the minimum may lie behind the last long step), and ends at the next
+// failure.
 void descend(int low, int high) {
     int k = (low + high) / 2;
     float here = visit(k);
@@ -154,7 +183,7 @@ void descend(int low, int high) {
     bool reversed = false;
     for (int i = 0; i < 2 * (high - low + 1); ++i) {
         int next = clamp(k + direction * step, low, high);
-        if (next == k) {
+        if (next == k) { // at an end of the part
             if (step == 1) {
                 if (reversed) {
                     break;
@@ -196,4 +225,30 @@ void scanRefine(int n, int coarse, int steps) {
     }
 }
 
-#endif
+// The scan `scan` (LF_SCAN_*) of one texel over the gScan.hypotheses hypotheses: the chosen index.
+// `texel` seeds the random scan; `coarse` is the pyramid's coarse index for LF_SCAN_PYRAMID_REFINE.
+int scanHypotheses(int scan, ivec2 texel, int coarse) {
+    int n = gScan.hypotheses;
+    scanBegin();
+    if (scan == LF_SCAN_BRUTE || scan == LF_SCAN_PYRAMID_COARSE) {
+        return scanBruteForce();
+    }
+    if (scan == LF_SCAN_EARLY) {
+        scanForward(n, false, true, gScan.earlySteps);
+    } else if (scan == LF_SCAN_VARIABLE) {
+        scanForward(n, true, false, gScan.earlySteps);
+    } else if (scan == LF_SCAN_VARIABLE_EARLY) {
+        scanForward(n, true, true, gScan.earlySteps);
+    } else if (scan == LF_SCAN_RANDOM) {
+        scanRandom(texel, n, gScan.earlySteps);
+    } else if (scan == LF_SCAN_TOP_DOWN) {
+        scanTopDown(n);
+    } else if (scan == LF_SCAN_HIERARCHICAL) {
+        scanHierarchical(n);
+    } else if (scan == LF_SCAN_GRADIENT) {
+        scanGradient(n, gScan.gradientStarts);
+    } else {
+        scanRefine(n, coarse, gScan.refineSteps);
+    }
+    return gBest.index;
+}

@@ -1,0 +1,100 @@
+// Choosing the focus from one texel's dispersion curve (one value per hypothesis, in order) while it is
+// being computed: saddle (thesis Alg. 2), border (Alg. 3) and argmin in one streaming pass, without storing
+// the curve (a per-texel array indexed dynamically is slow to compile and to run on many drivers).
+// docs/method.md "Focus scan" defines the choice. Shared GLSL/C++ (lf_shared.h); include after lf_shared.h.
+#ifndef LF_COST_CURVE_H
+#define LF_COST_CURVE_H
+
+#ifdef __cplusplus
+namespace lf::shader {
+#endif
+
+struct CurveChoice {
+    int count;        // values seen
+    float previous;   // raw value k - 2
+    float current;    // raw value k - 1, its edited value is decided by the next one
+    float first;      // raw value 0
+    float lastEdited; // edited value of k - 1 once decided (for the flatness runs)
+    float bestValue;  // lowest edited value decided so far
+    int bestIndex;
+    bool headFlat; // edited values 0 .. checkCount-1 step by at most the tolerance
+    bool tailFlat; // edited values N-checkCount .. N-1 likewise
+};
+
+LF_INLINE CurveChoice curveBegin() {
+    CurveChoice c;
+    c.count = 0;
+    c.previous = 0.0f;
+    c.current = 0.0f;
+    c.first = 0.0f;
+    c.lastEdited = 0.0f;
+    c.bestValue = LF_HUGE;
+    c.bestIndex = 0;
+    c.headFlat = true;
+    c.tailFlat = true;
+    return c;
+}
+
+// Records the final (edited) value of hypothesis k.
+LF_INLINE void curveDecide(LF_INOUT(CurveChoice) c, int k, float edited, int n, int checkCount,
+                           float tolerance) {
+    if (k > 0) {
+        float step = abs(edited - c.lastEdited);
+        if (k < checkCount && step > tolerance) {
+            c.headFlat = false;
+        }
+        if (k > n - checkCount && step > tolerance) {
+            c.tailFlat = false;
+        }
+    }
+    c.lastEdited = edited;
+    if (edited < c.bestValue) {
+        c.bestValue = edited;
+        c.bestIndex = k;
+    }
+}
+
+// The next value of the curve. Saddle (Alg. 2): a strict interior local minimum k is lowered by
+// sensitivity × (|c_k − c_{k−1}| + |c_k − c_{k+1}|), decided once value k + 1 is known.
+LF_INLINE void curveAdd(LF_INOUT(CurveChoice) c, float value, int n, bool saddle, float sensitivity,
+                        int checkCount, float tolerance) {
+    int k = c.count;
+    if (k == 0) {
+        c.first = value;
+    } else {
+        float edited = c.current;
+        if (saddle && k >= 2 && c.current < c.previous && c.current < value) {
+            edited = c.current - sensitivity * (abs(c.current - c.previous) + abs(c.current - value));
+        }
+        curveDecide(c, k - 1, edited, n, checkCount, tolerance);
+    }
+    c.previous = c.current;
+    c.current = value;
+    c.count = k + 1;
+}
+
+// The chosen index once all n values are in. Border (Alg. 3): the end of the curve with the lower value, if
+// its extreme value is below `threshold` and its first `checkCount` values step by at most `tolerance`,
+// counts as −1 (the stored-curve formulation: that end wins unless an edited value is lower still).
+LF_INLINE int curveFinish(LF_INOUT(CurveChoice) c, int n, bool border, int checkCount, float threshold,
+                          float tolerance) {
+    curveDecide(c, n - 1, c.current, n, checkCount, tolerance); // the last value is never a saddle
+    if (border && checkCount >= 2 && checkCount <= n) {
+        bool atEnd = c.first > c.current;
+        float extreme = atEnd ? c.current : c.first;
+        bool isFlat = atEnd ? c.tailFlat : c.headFlat;
+        if (extreme < threshold && isFlat) {
+            // As on the stored curve with the extreme set to −1 and the first minimum taken.
+            if (atEnd ? (-1.0f < c.bestValue) : (-1.0f <= c.bestValue)) {
+                return atEnd ? n - 1 : 0;
+            }
+        }
+    }
+    return c.bestIndex;
+}
+
+#ifdef __cplusplus
+} // namespace lf::shader
+#endif
+
+#endif
