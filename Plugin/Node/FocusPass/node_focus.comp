@@ -7,10 +7,10 @@
 // level, then ±refineSteps hypotheses at full resolution around it. Precomputed: the cell's stored focus map
 // reprojected to the ray by fixed-point iteration (parallax-mapping style). Hybrid: the precomputed value
 // refined by a narrow brute-force scan around it. The scan, metric, edges and colour space are
-// specialisation constants; loop counts are uniforms (see docs/architecture.md).
+// specialisation constants; loop counts are push constants (FocusParams, focus_params.h).
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
-#include "node_shared.h"
+#include "focus_params.h"
 
 layout(local_size_x = LF_NODE_GROUP, local_size_y = LF_NODE_GROUP) in;
 
@@ -20,7 +20,8 @@ layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
 layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform FrameBlock { NodeFrame frame; };
+layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
+layout(push_constant, std430) uniform ParamsBlock { FocusParams params; };
 // Disparities: the focus map, or the pyramid's half-resolution map in its coarse pass.
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
 layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
@@ -82,7 +83,7 @@ float liveScan(ivec2 texel) {
 }
 
 float cellMapAt(float layer, vec2 texelPosition) {
-    ivec2 size = frame.map.zw;
+    ivec2 size = params.cellMapSize;
     vec2 f = texelPosition - 0.5;
     vec2 base = floor(f);
     vec2 a = f - base;
@@ -99,10 +100,10 @@ float cellMapAt(float layer, vec2 texelPosition) {
 // the disparity stored there, repeat. On the plane at the cell centre the first step is already exact.
 float precomputed(Ray ray, Coverage c, vec2 interval) {
     vec2 centre = gCell.xy + 0.5;
-    float layer = gCell.y * (frame.grid.x - 1.0) + gCell.x;
-    vec2 toMap = vec2(frame.map.zw) / frame.grid.zw;
+    float layer = gCell.y * (rays.gridSize.x - 1.0) + gCell.x;
+    vec2 toMap = vec2(params.cellMapSize) / rays.viewSize;
     float d = 0.5 * (interval.x + interval.y);
-    for (int i = 0; i < frame.counts.w; ++i) {
+    for (int i = 0; i < params.fixedPointIterations; ++i) {
         vec3 p = pointOfDisparity(ray, c, d);
         d = clamp(cellMapAt(layer, projectIntoView(p, centre.x, centre.y) * toMap), interval.x, interval.y);
     }
@@ -112,29 +113,29 @@ float precomputed(Ray ray, Coverage c, vec2 interval) {
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
     // The coarse pass covers the map with texels of twice the size (each the centre of a 2 x 2 block).
-    ivec2 mapSize = kCoarse ? (frame.map.xy + 1) / 2 : frame.map.xy;
+    ivec2 mapSize = kCoarse ? (rays.mapSize + 1) / 2 : rays.mapSize;
     if (any(greaterThanEqual(texel, mapSize))) {
         return;
     }
-    gScan.distance = vec4(frame.distance.xyz, 0.0);
-    gScan.levelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : frame.grid.zw;
-    gScan.radius = frame.scan.x;
-    gScan.tapCount = frame.counts.y;
+    gScan.distance = vec4(params.distanceWeights, 0.0);
+    gScan.levelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : rays.viewSize;
+    gScan.radius = params.blockRadius;
+    gScan.tapCount = params.taps;
     gScan.viewCount = 4;
-    gScan.flags = ((frame.mode.z & LF_NODE_FLAG_SADDLE) != 0 ? LF_FLAG_SADDLE : 0u) |
-                  ((frame.mode.z & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u);
-    gScan.saddleSensitivity = frame.scan.y;
-    gScan.borderThreshold = frame.scan.z;
-    gScan.borderTolerance = frame.scan.w;
-    gScan.borderCheckCount = frame.mode.w;
-    gScan.earlySteps = frame.scanSteps.x;
-    gScan.gradientStarts = frame.scanSteps.y;
-    gScan.refineSteps = frame.scanSteps.z;
-    float texelPixels = kCoarse ? 2.0 * frame.edge.w : frame.edge.w;
-    gPixel = frame.rect.xy + (vec2(texel) + 0.5) * texelPixels;
+    gScan.flags = ((params.flags & LF_NODE_FLAG_SADDLE) != 0 ? LF_FLAG_SADDLE : 0u) |
+                  ((params.flags & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u);
+    gScan.saddleSensitivity = params.saddleSensitivity;
+    gScan.borderThreshold = params.borderThreshold;
+    gScan.borderTolerance = params.borderTolerance;
+    gScan.borderCheckCount = params.borderCheckCount;
+    gScan.earlySteps = params.earlyTerminationSteps;
+    gScan.gradientStarts = params.gradientStarts;
+    gScan.refineSteps = params.pyramidRefineSteps;
+    float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
+    gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
     Coverage c = coverageOf(ray);
-    vec2 interval = vec2(frame.range.x, frame.range.y);
+    vec2 interval = vec2(rays.rangeMin, rays.rangeMax);
     if (c.valid) {
         interval = disparityInterval(ray, c);
     } else {
@@ -148,20 +149,20 @@ void main() {
         gCornerView[i] = corner.yz;
     }
     float d;
-    if (frame.mode.y == LF_NODE_FOCUS_LIVE) {
+    if (params.focusMode == LF_NODE_FOCUS_LIVE) {
         gScan.rangeMin = interval.x;
         gScan.rangeMax = interval.y;
-        gScan.hypotheses = frame.counts.x;
-        bool fixedFocus = (frame.mode.z & LF_NODE_FLAG_FIXED) != 0;
-        d = fixedFocus ? clamp(frame.distance.w, interval.x, interval.y) : liveScan(texel);
+        gScan.hypotheses = params.hypotheses;
+        bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
+        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : liveScan(texel);
     } else {
         d = precomputed(ray, c, interval);
-        if (frame.mode.y == LF_NODE_FOCUS_HYBRID) {
-            float step = (frame.range.y - frame.range.x) / float(max(frame.counts.x - 1, 1));
-            float halfWidth = float(frame.counts.z) * step;
+        if (params.focusMode == LF_NODE_FOCUS_HYBRID) {
+            float step = (rays.rangeMax - rays.rangeMin) / float(max(params.hypotheses - 1, 1));
+            float halfWidth = float(params.hybridSteps) * step;
             gScan.rangeMin = clamp(d - halfWidth, interval.x, interval.y);
             gScan.rangeMax = clamp(d + halfWidth, interval.x, interval.y);
-            gScan.hypotheses = 2 * frame.counts.z + 1;
+            gScan.hypotheses = 2 * params.hybridSteps + 1;
             d = gScan.rangeMax > gScan.rangeMin ? hypothesis(scanHypotheses(LF_SCAN_BRUTE, texel, 0)) : d;
         }
     }
