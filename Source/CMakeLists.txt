@@ -1,5 +1,7 @@
-# Modules depend only downward: Core <- Asset, Codec, Gpu <- Render, Scene <- Cook <- Tools.
+# Modules depend only downward: Core <- Asset, Codec, Gpu <- Render, Scene <- Cook <- Tools; CommandLine
+# (Core only) serves the tools and the samples.
 add_subdirectory(Core)
+add_subdirectory(CommandLine)
 add_subdirectory(Asset)
 add_subdirectory(Gpu)
 add_subdirectory(Codec)

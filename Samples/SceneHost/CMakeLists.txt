@@ -1,7 +1,7 @@
 # lightfield-scene: the glTF sample scene host (docs/scene-host.md). Its own rendering is lf_scene; light
 # fields are drawn by the render-graph node through its public API (NodeLightFieldPass.cpp behind the
 # LightFieldPass.hpp seam); cooked .lfa assets are the node's LfaAssetSource.
-# It reuses the command line's argument parser and progress bar (lf_tools_cli).
+# Its options are declared with CommandLine (lf_command_line), its progress bar is Core's.
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
 add_library(lf_scene_host STATIC
@@ -15,7 +15,7 @@ add_library(lf_scene_host STATIC
     CaptureEvaluation.hpp CaptureEvaluation.cpp
 )
 target_include_directories(lf_scene_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lf_scene_host PUBLIC lf_scene lf_node lf_node_lfa lf_tools_cli PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
+target_link_libraries(lf_scene_host PUBLIC lf_scene lf_node lf_node_lfa lf_command_line PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
 lf_set_warnings(lf_scene_host)
 
 add_executable(lightfield-scene Main.cpp)

@@ -3,39 +3,32 @@
 // node at every ground-truth pose of capture.json; prints PSNR against the rasterised ground truth, per
 // pixel focus beside the fixed-focus blend, and the goals (on the plane >= 35 dB, off it >= 30 dB).
 #include "CaptureEvaluation.hpp"
+#include "CommandLine/Command.hpp"
 #include "Core/ImageIO.hpp"
-#include "Tools/ArgumentParser.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 
 int main(int argc, char** argv) {
-    using lf::tools::ArgumentParser;
     try {
-        ArgumentParser parser(
-            "lightfield-scene-eval", "CAPTURE_DIR [--asset PATH] [--focus MODE] [--json FILE]",
+        lf::host::EvaluationSettings settings;
+        std::string captureFolder;
+        std::optional<std::string> json;
+        lf::cli::Command command(
+            "lightfield-scene-eval", "issue 6's end-to-end check",
             "Renders a captured light field through a window proxy at the capture's ground-truth\n"
             "poses and prints PSNR against them (issue 6, docs/capture.md).");
-        parser.positional("CAPTURE_DIR", "output of `lightfield capture` (holds capture.json)")
-            .option("asset", "PATH",
-                    "the asset to place: a .lfa or a folder (default CAPTURE_DIR/lightfield)")
-            .option("focus", "live|precomputed|hybrid", "the window's focus mode (default live)")
-            .option("json", "FILE", "results as JSON")
-            .option("save", "DIR", "write the rendered views there");
-        const auto parsed = parser.parse(std::vector<std::string>(argv + 1, argv + argc));
-        if (parsed.helpRequested) {
-            std::fputs(parser.help().c_str(), stdout);
+        command.argument("CAPTURE_DIR", captureFolder, "output of `lightfield capture` (holds capture.json)")
+            .text("asset", "PATH", settings.asset, "the asset to place: a .lfa or a folder")
+            .defaultText("CAPTURE_DIR/lightfield")
+            .text("focus", "live|precomputed|hybrid", settings.focus, "the window's focus mode")
+            .outputFile("json", json, "results as JSON")
+            .text("save", "DIR", settings.saveFolder, "write the rendered views there");
+        if (!command.parse(std::vector<std::string>(argv + 1, argv + argc))) {
             return 0;
         }
-        lf::host::EvaluationSettings settings;
-        settings.captureFolder = parsed.positionals[0];
-        if (const auto text = parsed.value("asset"))
-            settings.asset = *text;
-        if (const auto text = parsed.value("focus"))
-            settings.focus = *text;
-        if (const auto text = parsed.value("save"))
-            settings.saveFolder = *text;
+        settings.captureFolder = captureFolder;
         const lf::host::EvaluationResult result = lf::host::evaluateCapture(settings);
         std::printf("device %s; light fields: %s; blend at d = %.4g px (the capture distance)\n",
                     result.device.c_str(), result.passDescription.c_str(), double(result.blendFocus));
@@ -57,7 +50,7 @@ int main(int argc, char** argv) {
                             {"met", met},
                             {"ms", pose.milliseconds}});
         }
-        if (const auto file = parsed.value("json")) {
+        if (const auto& file = json) {
             const std::string text = nlohmann::json{{"device", result.device},
                                                     {"focus", settings.focus},
                                                     {"blend_focus_px", result.blendFocus},
@@ -65,11 +58,10 @@ int main(int argc, char** argv) {
                                                     {"all_met", allMet}}
                                          .dump(2) +
                                      "\n";
-            lf::writeFileAtomically(
-                *file, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+            lf::writeTextFileAtomically(*file, text);
         }
         return allMet ? 0 : 3;
-    } catch (const lf::tools::UsageError& error) {
+    } catch (const lf::cli::UsageError& error) {
         std::fprintf(stderr, "lightfield-scene-eval: error: %s\n", error.what());
         return 2;
     } catch (const std::exception& error) {

@@ -82,7 +82,7 @@ void FrameTimings::writeJson(const std::filesystem::path& file) const {
                                    {"per_frame_ms", values}};
     }
     const std::string text = nlohmann::json{{"frames", rows_.size()}, {"stages", stages}}.dump(2) + "\n";
-    writeFileAtomically(file, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    writeTextFileAtomically(file, text);
 }
 
 } // namespace lf::host

@@ -10,7 +10,7 @@
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
 #include "Scene/SceneRasteriser.hpp"
-#include "Tools/ProgressBar.hpp"
+#include "Core/ProgressBar.hpp"
 #include "VideoEncoder.hpp"
 
 #include <algorithm>
@@ -83,7 +83,7 @@ HostResult runHost(const HostSettings& settings) {
                           {"png write"},
                           {"video encode"}});
     const scene::Lighting lighting;
-    tools::ProgressBar bar("rendering");
+    ProgressBar bar("rendering");
     for (int frame = 0; frame < settings.frames; ++frame) {
         auto start = std::chrono::steady_clock::now();
         const float time = settings.frames > 1 ? duration * float(frame) / float(settings.frames - 1) : 0.0f;

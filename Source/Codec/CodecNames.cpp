@@ -10,17 +10,17 @@ namespace lf::codec {
 namespace {
 
 template <typename Enum, size_t N>
-const char* nameOf(const std::array<std::pair<Enum, const char*>, N>& table, Enum value) {
+const char* nameOf(const std::array<std::pair<Enum, std::string_view>, N>& table, Enum value) {
     for (const auto& [entry, name] : table) {
         if (entry == value) {
-            return name;
+            return name.data(); // the tables hold literals, so they are terminated
         }
     }
     return "unknown";
 }
 
 template <typename Enum, size_t N>
-Enum parse(const std::array<std::pair<Enum, const char*>, N>& table, std::string_view field,
+Enum parse(const std::array<std::pair<Enum, std::string_view>, N>& table, std::string_view field,
            std::string_view text) {
     std::string accepted;
     for (const auto& [entry, name] : table) {
@@ -32,25 +32,25 @@ Enum parse(const std::array<std::pair<Enum, const char*>, N>& table, std::string
     fail(field, " '", text, "' is not one of: ", accepted);
 }
 
-constexpr std::array<std::pair<VideoCodec, const char*>, 2> kCodecs{{
+constexpr std::array<std::pair<VideoCodec, std::string_view>, 2> kCodecs{{
     {VideoCodec::Vp9, "vp9"},
     {VideoCodec::Hevc, "hevc"},
 }};
-constexpr std::array<std::pair<Scheme, const char*>, 4> kSchemes{{
+constexpr std::array<std::pair<Scheme, std::string_view>, 4> kSchemes{{
     {Scheme::SingleI, "single-i"},
     {Scheme::AllIntra, "all-intra"},
     {Scheme::Gop, "gop"},
     {Scheme::OneGop, "one-gop"},
 }};
-constexpr std::array<std::pair<ChromaFormat, const char*>, 2> kChroma{{
+constexpr std::array<std::pair<ChromaFormat, std::string_view>, 2> kChroma{{
     {ChromaFormat::Yuv420, "420"},
     {ChromaFormat::Yuv444, "444"},
 }};
-constexpr std::array<std::pair<YuvMatrix, const char*>, 2> kMatrices{{
+constexpr std::array<std::pair<YuvMatrix, std::string_view>, 2> kMatrices{{
     {YuvMatrix::Bt601, "bt601"},
     {YuvMatrix::Bt709, "bt709"},
 }};
-constexpr std::array<std::pair<YuvRange, const char*>, 2> kRanges{{
+constexpr std::array<std::pair<YuvRange, std::string_view>, 2> kRanges{{
     {YuvRange::Limited, "limited"},
     {YuvRange::Full, "full"},
 }};
@@ -71,6 +71,19 @@ const char* matrixName(YuvMatrix matrix) {
 }
 const char* rangeName(YuvRange range) {
     return nameOf(kRanges, range);
+}
+
+std::span<const std::pair<VideoCodec, std::string_view>> codecNames() {
+    return kCodecs;
+}
+std::span<const std::pair<ChromaFormat, std::string_view>> chromaNames() {
+    return kChroma;
+}
+std::span<const std::pair<YuvMatrix, std::string_view>> matrixNames() {
+    return kMatrices;
+}
+std::span<const std::pair<YuvRange, std::string_view>> rangeNames() {
+    return kRanges;
 }
 
 VideoCodec parseCodec(std::string_view text) {

@@ -21,6 +21,11 @@ enum class FrameType : uint8_t { Intra = 1, Predicted = 2 };
 enum class YuvMatrix : uint8_t { Bt601 = 1, Bt709 = 2 };
 enum class YuvRange : uint8_t { Limited = 1, Full = 2 };
 
+// The quality scale of each encoder, 1 (best) .. max; 0 in EncodeSettings means the codec's default.
+constexpr int maxCrf(VideoCodec codec) {
+    return codec == VideoCodec::Hevc ? 51 : 63;
+}
+
 struct EncodeSettings {
     VideoCodec codec = VideoCodec::Vp9;
     Scheme scheme = Scheme::SingleI;

@@ -42,10 +42,9 @@ Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const
     if (settings.bitDepth != 8 && settings.bitDepth != 10) {
         fail("encoder: bit depth ", settings.bitDepth, " is not supported (8 or 10)");
     }
-    const int maxCrf = settings.codec == VideoCodec::Hevc ? 51 : 63;
-    if (settings.crf < 0 || settings.crf > maxCrf) {
+    if (settings.crf < 0 || settings.crf > maxCrf(settings.codec)) {
         fail("encoder: crf ", settings.crf, " is out of range for ", encoderName(settings.codec),
-             " (0 = default, 1..", maxCrf, ")");
+             " (0 = default, 1..", maxCrf(settings.codec), ")");
     }
     plan.settings.crf = resolvedCrf(settings);
     if (settings.scheme == Scheme::Gop && settings.gopLength < 1) {

@@ -1,4 +1,5 @@
-# Core: errors, images, grid geometry, image files, metrics. Depends on nothing else in the project.
+# Core: errors, images, grid geometry, image files, metrics, progress on stderr, plots rasterised to images.
+# Depends on nothing else in the project.
 add_library(lf_core STATIC
     Error.hpp
     Image.hpp Image.cpp
@@ -6,6 +7,10 @@ add_library(lf_core STATIC
     ImageIO.hpp ImageIO.cpp
     Metrics.hpp Metrics.cpp
     Progress.hpp
+    ProgressBar.hpp ProgressBar.cpp
+    PlotFont.hpp PlotFont.cpp
+    PlotCanvas.hpp PlotCanvas.cpp
+    PlotScatter.hpp PlotScatter.cpp
 )
 add_library(LightField::Core ALIAS lf_core)
 target_include_directories(lf_core PUBLIC

@@ -136,6 +136,10 @@ void writeFileAtomically(const fs::path& path, std::span<const std::uint8_t> byt
     }
 }
 
+void writeTextFileAtomically(const fs::path& path, std::string_view text) {
+    writeFileAtomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+}
+
 ImageFileInfo probeImage(const fs::path& path) {
     FileHandle file = openForReading(path);
     std::array<std::uint8_t, 8> head{};

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <string_view>
 
 namespace lf {
 
@@ -47,5 +48,7 @@ ImageRGBA8 falseColour(const ImageF& map, float min, float max);
 // Writes `bytes` to `path` atomically: `<path>.tmp-<pid>` first, then rename over the target. On any
 // failure the temporary is removed and lf::Error names the file.
 void writeFileAtomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+// The same for text (reports, JSON, CSV).
+void writeTextFileAtomically(const std::filesystem::path& path, std::string_view text);
 
 } // namespace lf

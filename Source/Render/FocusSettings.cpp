@@ -30,8 +30,8 @@ std::optional<FocusRange> configuredRange(const FocusSettings& settings, const G
 }
 
 void validate(const FocusSettings& s) {
-    if (s.hypotheses < 2 || s.hypotheses > 256) {
-        fail("hypotheses must be 2..256, got ", s.hypotheses);
+    if (s.hypotheses < kMinHypotheses || s.hypotheses > kMaxHypotheses) {
+        fail("hypotheses must be ", kMinHypotheses, "..", kMaxHypotheses, ", got ", s.hypotheses);
     }
     if (s.dispersionViews != 4 && s.dispersionViews != 16) {
         fail("dispersion views must be 4 or 16, got ", s.dispersionViews);
@@ -53,8 +53,8 @@ void validate(const FocusSettings& s) {
                  dof.maxKernelRadius);
         }
     }
-    if (s.blockRadius < 0.0f || s.blockRadius > 64.0f) {
-        fail("block radius must be 0..64 px, got ", s.blockRadius);
+    if (s.blockRadius < 0.0f || s.blockRadius > kMaxBlockRadius) {
+        fail("block radius must be 0..", kMaxBlockRadius, " px, got ", s.blockRadius);
     }
     if (s.range && !(s.range->min < s.range->max)) {
         fail("focus range must have min < max, got ", s.range->min, "..", s.range->max);
@@ -71,8 +71,8 @@ void validate(const FocusSettings& s) {
     if (s.pyramidRefineSteps < 0 || s.pyramidRefineSteps > s.hypotheses) {
         fail("pyramid refine steps must be 0..hypotheses, got ", s.pyramidRefineSteps);
     }
-    if (!(s.lumaWeight >= 0.0f && s.lumaWeight <= 16.0f)) {
-        fail("luma weight must be 0..16, got ", s.lumaWeight);
+    if (!(s.lumaWeight >= 0.0f && s.lumaWeight <= kMaxLumaWeight)) {
+        fail("luma weight must be 0..", kMaxLumaWeight, ", got ", s.lumaWeight);
     }
     // Saddle and border detection edit a whole cost curve: only the scans that cost every hypothesis
     // (brute force, and the pyramid's coarse pass) have one.

@@ -80,6 +80,11 @@ struct DepthOfField {
 
 constexpr std::size_t kMaxMapFilters = 8;
 constexpr int kMaxDepthOfFieldRadius = 32;
+// Bounds that validate() enforces and the command line declares its options with (written once).
+constexpr int kMinHypotheses = 2;
+constexpr int kMaxHypotheses = 256;
+constexpr float kMaxBlockRadius = 64.0f; // px
+constexpr float kMaxLumaWeight = 16.0f;
 
 struct FocusSettings {
     FocusMethod method = FocusMethod::PerPixel;

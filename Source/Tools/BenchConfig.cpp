@@ -1,6 +1,5 @@
 #include "Tools/BenchConfig.hpp"
 
-#include "Tools/ArgumentParser.hpp"
 #include "Tools/CommonOptions.hpp"
 
 #include <algorithm>
@@ -8,16 +7,6 @@
 namespace lf::tools {
 
 namespace {
-
-// The focus options of `render` and `eval`, so a spec key is exactly a command-line option.
-const ArgumentParser& focusOptionParser() {
-    static const ArgumentParser parser = [] {
-        ArgumentParser p("lightfield bench focus --config", "SPEC", "");
-        addFocusOptions(p);
-        return p;
-    }();
-    return parser;
-}
 
 // "a=1,b,a=2" -> {"--a=2", "--b"}: a later key replaces an earlier one, so a spec can extend another.
 std::vector<std::string> specArguments(const std::string& spec) {
@@ -54,11 +43,15 @@ BenchConfig parseBenchConfig(const std::string& text) {
         throw UsageError("configuration '" + text + "' has an empty name before ':'");
     }
     try {
-        const ParsedArguments parsed = focusOptionParser().parse(specArguments(config.spec));
-        if (!parsed.positionals.empty() || parsed.helpRequested) {
+        // The focus options of `render` and `eval`, so a spec key is exactly a command-line option.
+        Command command("lightfield bench focus --config", "a configuration");
+        addFocusOptions(command, config.settings);
+        const std::vector<std::string> arguments = specArguments(config.spec);
+        // "help" would print the help of the options instead of configuring anything.
+        if (std::find(arguments.begin(), arguments.end(), "--help") != arguments.end() ||
+            !command.parse(arguments)) {
             throw UsageError("keys are the focus options of 'lightfield render' without '--'");
         }
-        config.settings = readFocusSettings(parsed);
     } catch (const std::exception& error) {
         throw UsageError("configuration '" + text + "': " + error.what());
     }

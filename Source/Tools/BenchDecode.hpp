@@ -5,6 +5,7 @@
 #include "Asset/LightFieldLoader.hpp"
 #include "Codec/CodecTypes.hpp"
 #include "Core/Progress.hpp"
+#include "Tools/CodecOptions.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/RendererBackend.hpp"
 
@@ -14,11 +15,6 @@
 #include <vector>
 
 namespace lf::tools {
-
-struct SchemeChoice {
-    codec::Scheme scheme = codec::Scheme::SingleI;
-    int gopLength = 0; // Scheme::Gop only
-};
 
 struct DecodeBenchPlan {
     std::vector<std::string> datasets;

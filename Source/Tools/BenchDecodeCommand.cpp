@@ -7,159 +7,81 @@
 #include "Tools/BenchDecodeReport.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <cstdio>
-#include <filesystem>
 
 namespace lf::tools {
 
 namespace {
 
-ArgumentParser benchDecodeParser() {
-    ArgumentParser parser(
-        "lightfield bench decode", "--dataset PATH [--codec LIST] [--scheme LIST] [options]",
+struct BenchDecodeArguments {
+    DecodeBenchPlan plan;
+    int seed = 1;
+    std::optional<std::string> json;
+    std::optional<std::string> csv;
+};
+
+Command declare(BenchDecodeArguments& a) {
+    DecodeBenchPlan& p = a.plan;
+    Command command(
+        "lightfield bench decode", "video schemes: random-view decode time, size, decoded and rendered PSNR",
         "Encodes every dataset with every codec, CRF and scheme, then measures the stream size, the\n"
         "median decode time of random views after the centre view is decoded (single-I keeps it as\n"
         "the reference; GOP schemes decode from their GOP's intra frame), the PSNR of every decoded\n"
         "view, and the PSNR of stride-K novel views rendered from decoded inputs (the thesis'\n"
         "Table 2.3 protocol). Lists are comma-separated or repeated options.");
-    parser.option("dataset", "PATH", "light field folder; repeatable or a comma list", true)
-        .option("codec", "LIST", "vp9, hevc (default both)", true)
-        .option("scheme", "LIST",
-                "single-i, all-intra, gop-N, one-gop (default single-i,all-intra,gop-30,one-gop)", true)
-        .option("crf-vp9", "LIST", "VP9 qualities, 1..63 (default 20,32)", true)
-        .option("crf-hevc", "LIST", "HEVC qualities, 1..51 (default 20,28)", true)
-        .option("chroma", "420|444", "chroma format (default 420)")
-        .option("bit-depth", "8|10", "bits per sample (default 8)")
-        .option("random-views", "N", "timed random views per repeat, 1..10000 (default 40)")
-        .option("seed", "S", "seed of the random views (default 1)")
-        .option("repeats", "N", "fresh decoders over the same random views, 1..100 (default 1)")
-        .option("stride", "K", "rendered PSNR with the stride-K protocol, 2..64, or 0 for none (default 4)")
-        .flag("hardware", "try FFmpeg hardware decoding (falls back to software)")
-        .option("json", "FILE", "write the rows as a JSON array (fields in docs/cli.md)")
-        .option("csv", "FILE", "write the rows as CSV");
-    addDatasetOptions(parser);
-    addBackendOptions(parser);
-    return parser;
-}
-
-// "a,b" and repeated options alike.
-std::vector<std::string> listValues(const ParsedArguments& parsed, const std::string& name) {
-    std::vector<std::string> out;
-    for (const std::string& value : parsed.values(name)) {
-        size_t start = 0;
-        while (start <= value.size()) {
-            const size_t end = std::min(value.find(',', start), value.size());
-            if (end > start) {
-                out.push_back(value.substr(start, end - start));
+    command.arguments("DATASET", p.datasets, "light field folders or .lfa assets")
+        .required()
+        .choiceList("codec", p.codecs, codec::codecNames(), "video codecs")
+        .list(
+            "scheme", "LIST", p.schemes,
+            [](const std::string& text) { return parseSchemeChoice("scheme", text); },
+            "schemes: single-i, all-intra, gop-N, one-gop")
+        .defaultText(cli::joinList(p.schemes, ",", schemeChoiceName))
+        .integerList("crf-vp9", "LIST", p.vp9Crfs, {1, codec::maxCrf(codec::VideoCodec::Vp9)},
+                     "VP9 qualities")
+        .integerList("crf-hevc", "LIST", p.hevcCrfs, {1, codec::maxCrf(codec::VideoCodec::Hevc)},
+                     "HEVC qualities");
+    addPixelFormatOptions(command, p.chroma, p.bitDepth);
+    command.integer("random-views", "N", p.randomViews, {1, 10000}, "timed random views per repeat")
+        .integer("seed", "S", a.seed, {0, 1 << 30}, "seed of the random views")
+        .integer("repeats", "N", p.repeats, {1, 100}, "fresh decoders over the same random views")
+        .integer("stride", "K", p.stride, {0, 64},
+                 "rendered PSNR with the stride-K protocol (2..64), or 0 for none")
+        .flag("hardware", p.hardware, "try FFmpeg hardware decoding (falls back to software)")
+        .outputFile("json", a.json, "write the rows as a JSON array (fields in docs/cli.md)")
+        .outputFile("csv", a.csv, "write the rows as CSV")
+        .check([&p] {
+            if (p.stride == 1) {
+                throw UsageError("--stride expects 2..64, or 0 for no rendering, got '1'");
             }
-            start = end + 1;
-        }
-    }
-    return out;
+        });
+    addDatasetOptions(command, p.load);
+    addBackendOptions(command, p.backend);
+    return command;
 }
 
-SchemeChoice parseSchemeChoice(const std::string& text) {
-    if (text.rfind("gop-", 0) == 0) {
-        return {codec::Scheme::Gop, parseInt("scheme", text.substr(4), 1, 100000)};
-    }
-    try {
-        const codec::Scheme scheme = codec::parseScheme(text);
-        if (scheme == codec::Scheme::Gop) {
-            throw UsageError("--scheme gop needs its length: gop-N, e.g. gop-30");
-        }
-        return {scheme, 0};
-    } catch (const Error& error) {
-        throw UsageError(std::string("--") + error.what() + " or gop-N");
-    }
-}
-
-std::vector<int> crfList(const ParsedArguments& parsed, const std::string& name, int max,
-                         std::vector<int> fallback) {
-    const std::vector<std::string> texts = listValues(parsed, name);
-    if (texts.empty()) {
-        return fallback;
-    }
-    std::vector<int> values;
-    for (const std::string& text : texts) {
-        values.push_back(parseInt(name, text, 1, max));
-    }
-    return values;
-}
-
-DecodeBenchPlan readPlan(const ParsedArguments& parsed) {
-    DecodeBenchPlan plan;
-    plan.datasets = listValues(parsed, "dataset");
-    if (plan.datasets.empty()) {
-        throw UsageError("'lightfield bench decode' needs --dataset PATH");
-    }
-    plan.load = readLoadOptions(parsed);
-    if (const auto codecs = listValues(parsed, "codec"); !codecs.empty()) {
-        plan.codecs.clear();
-        for (const std::string& text : codecs) {
-            plan.codecs.push_back(codec::VideoCodec(parseChoice("codec", text, "vp9|hevc") + 1));
-        }
-    }
-    if (const auto schemes = listValues(parsed, "scheme"); !schemes.empty()) {
-        plan.schemes.clear();
-        for (const std::string& text : schemes) {
-            plan.schemes.push_back(parseSchemeChoice(text));
-        }
-    }
-    plan.vp9Crfs = crfList(parsed, "crf-vp9", 63, plan.vp9Crfs);
-    plan.hevcCrfs = crfList(parsed, "crf-hevc", 51, plan.hevcCrfs);
-    if (const auto text = parsed.value("chroma")) {
-        plan.chroma = parseChoice("chroma", *text, "420|444") == 0 ? codec::ChromaFormat::Yuv420
-                                                                   : codec::ChromaFormat::Yuv444;
-    }
-    if (const auto text = parsed.value("bit-depth")) {
-        plan.bitDepth = parseChoice("bit-depth", *text, "8|10") == 0 ? 8 : 10;
-    }
-    if (const auto text = parsed.value("random-views")) {
-        plan.randomViews = parseInt("random-views", *text, 1, 10000);
-    }
-    if (const auto text = parsed.value("seed")) {
-        plan.seed = uint32_t(parseInt("seed", *text, 0, 1 << 30));
-    }
-    if (const auto text = parsed.value("repeats")) {
-        plan.repeats = parseInt("repeats", *text, 1, 100);
-    }
-    if (const auto text = parsed.value("stride")) {
-        plan.stride = parseInt("stride", *text, 0, 64);
-        if (plan.stride == 1) {
-            throw UsageError("--stride expects 2..64, or 0 for no rendering, got '1'");
-        }
-    }
-    plan.hardware = parsed.has("hardware");
-    plan.backend = readBackendChoice(parsed);
-    return plan;
-}
-
-} // namespace
-
-int runBenchDecode(std::span<const std::string> arguments) {
-    const ArgumentParser parser = benchDecodeParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    const DecodeBenchPlan plan = readPlan(parsed);
-    const auto json = readOutputPath(parsed, "json");
-    const auto csv = readOutputPath(parsed, "csv");
+int run(const BenchDecodeArguments& a) {
+    DecodeBenchPlan plan = a.plan;
+    plan.seed = std::uint32_t(a.seed);
     codec::limitFfmpegLogToErrors();
 
     const DecodeBenchOutcome outcome =
         runDecodeBenchmark(plan, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     std::fputs(decodeBenchTable(outcome).c_str(), stdout);
-    if (json) {
-        writeTextFile(*json, decodeBenchJson(outcome));
+    if (a.json) {
+        writeTextFileAtomically(*a.json, decodeBenchJson(outcome));
     }
-    if (csv) {
-        writeTextFile(*csv, decodeBenchCsv(outcome));
+    if (a.csv) {
+        writeTextFileAtomically(*a.csv, decodeBenchCsv(outcome));
     }
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> benchDecodeCommand() {
+    return std::make_unique<cli::DeclaredCommand<BenchDecodeArguments>>(declare, run);
 }
 
 } // namespace lf::tools

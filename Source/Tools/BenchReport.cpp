@@ -1,6 +1,6 @@
 #include "Tools/BenchReport.hpp"
 
-#include "Tools/PlotScatter.hpp"
+#include "Core/PlotScatter.hpp"
 #include "Tools/ReportFields.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,15 +1,13 @@
 # Tools: the `lightfield` command line (docs/cli.md). Depends on every module below it.
 #
-# lf_tools_cli holds everything but main(), so the unit tests can link the argument parser directly.
+# lf_tools_cli holds everything but main(), so the unit tests can read the commands' declarations directly.
 add_library(lf_tools_cli STATIC
-    ArgumentParser.hpp ArgumentParser.cpp
-    ValueParsing.hpp ValueParsing.cpp
-    ProgressBar.hpp ProgressBar.cpp
+    Commands.hpp Commands.cpp
     RendererBackend.hpp RendererBackend.cpp
     CommonOptions.hpp CommonOptions.cpp
+    CodecOptions.hpp CodecOptions.cpp
     ReportFields.hpp ReportFields.cpp
     EvaluationReport.hpp EvaluationReport.cpp
-    Commands.hpp
     RenderCommand.cpp
     EvalCommand.cpp
     SynthCommand.cpp
@@ -21,22 +19,19 @@ add_library(lf_tools_cli STATIC
     ExtractCommand.cpp
     LfaInfo.hpp LfaInfo.cpp
     LfaPlayback.hpp LfaPlayback.cpp
-    BenchCommand.cpp
+    BenchFocusCommand.cpp
     BenchDecode.hpp BenchDecode.cpp
     BenchDecodeReport.hpp BenchDecodeReport.cpp
     BenchDecodeCommand.cpp
     NodeOptions.hpp NodeOptions.cpp
     NodeRenderCommand.cpp
     NodeBenchCommand.cpp
-    PlotFont.hpp PlotFont.cpp
-    PlotCanvas.hpp PlotCanvas.cpp
-    PlotScatter.hpp PlotScatter.cpp
     ParetoFront.hpp ParetoFront.cpp
     BenchConfig.hpp BenchConfig.cpp
     BenchFocus.hpp BenchFocus.cpp
     BenchReport.hpp BenchReport.cpp
 )
-target_link_libraries(lf_tools_cli PUBLIC lf_render lf_asset lf_scene lf_codec lf_cook lf_view_cache lf_runner lf_node_lfa
+target_link_libraries(lf_tools_cli PUBLIC lf_command_line lf_render lf_asset lf_scene lf_codec lf_cook lf_view_cache lf_runner lf_node_lfa
                                     PRIVATE nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);
 # a build without it still works, and `--backend gpu` reports that this build has no GPU renderer.

@@ -1,105 +1,106 @@
 // lightfield capture: renders a glTF scene from the optimal planar camera grid of thesis §3.7 and writes
 // the views, depth, metadata and ground truth ready to cook (docs/capture.md).
 #include "Core/Error.hpp"
+#include "Core/ProgressBar.hpp"
 #include "Gpu/Context.hpp"
 #include "Scene/Capture.hpp"
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
-#include "Tools/ArgumentParser.hpp"
 #include "Tools/Commands.hpp"
-#include "Tools/ProgressBar.hpp"
-#include "Tools/ValueParsing.hpp"
+#include "Tools/CommonOptions.hpp"
 
 #include <glm/gtc/constants.hpp>
 
 #include <cstdio>
-#include <sstream>
 #include <tuple>
 
 namespace lf::tools {
 namespace {
 
-ArgumentParser captureParser() {
-    ArgumentParser parser(
-        "lightfield capture", "SCENE.gltf|.glb --out DIR [options]",
-        "Renders a glTF scene from a planar camera grid spaced for equal view overlap in\n"
-        "both axes (thesis §3.7, Eq. 3.9-3.18) and writes OUT/lightfield (views and\n"
-        "lightfield.json, ready for `lightfield cook`), OUT/depth, OUT/ground_truth and\n"
-        "OUT/capture.json. Without --distance the distance to the scene is estimated from a\n"
-        "render of world positions.");
-    parser.positional("SCENE", "glTF 2.0 scene (.gltf or .glb)")
-        .option("out", "DIR", "output folder")
-        .option("grid", "SxT", "columns x rows of views, 2..64 each (default 7x7)")
-        .option("size", "WxH", "view size in px (default 256x256)")
-        .option("supersample", "N", "render at N x the size and box-filter down, 1..8 (default 2)")
-        .section("grid placement")
-        .option("camera", "NAME", "the reference camera: a glTF node name (default: the first camera node)")
-        .option("distance", "D", "distance from the camera plane to the scene, metres (default: estimated)")
-        .option("overlap", "F",
-                "overlap of neighbouring views at that distance, as a fraction of the short "
-                "side of the view, 0..1 (default 0.9)")
-        .option("overlap-metres", "M", "the overlap in metres instead of a fraction")
-        .option("animation", "N", "capture the scene posed by animation N (default: the rest pose)")
-        .option("time", "T", "at time T seconds of that animation (default 0)")
-        .section("ground truth")
-        .option("on-plane", "C,R", "a ground-truth view at grid position (C, R) on the camera plane", true)
-        .option("off-plane", "X,Y,Z[,YAW,PITCH]",
-                "a ground-truth view at (X, Y, Z) metres in the grid's frame (+Z towards the viewer), "
-                "turned by YAW and PITCH degrees",
-                true);
-    return parser;
-}
-
-std::vector<float> parseNumbers(const std::string& option, const std::string& text) {
-    std::vector<float> values;
-    std::stringstream stream(text);
-    std::string item;
-    while (std::getline(stream, item, ','))
-        values.push_back(parseFloat(option, item, -1e6f, 1e6f));
-    return values;
-}
-
-} // namespace
-
-int runCapture(std::span<const std::string> arguments) {
-    const ArgumentParser parser = captureParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    const auto out = parsed.value("out");
-    if (!out)
-        throw UsageError("'lightfield capture' needs --out DIR");
+// Capture settings are double; the command line has always read them as float, and the build's content
+// must not move by a rounding, so they are read as float here and widened in run().
+struct CaptureArguments {
+    std::string scene;
+    std::string out;
     scene::CaptureSettings settings;
-    if (const auto text = parsed.value("grid"))
-        std::tie(settings.columns, settings.rows) = parseSize("grid", *text, 64);
-    if (const auto text = parsed.value("size"))
-        std::tie(settings.width, settings.height) = parseSize("size", *text, 4096);
-    if (const auto text = parsed.value("supersample"))
-        settings.supersample = parseInt("supersample", *text, 1, 8);
-    if (const auto text = parsed.value("distance"))
-        settings.distance = parseFloat("distance", *text, 1e-4f, 1e6f);
-    if (const auto text = parsed.value("overlap"))
-        settings.overlapFraction = parseFloat("overlap", *text, 0.0f, 0.999f);
-    if (const auto text = parsed.value("overlap-metres"))
-        settings.overlapMetres = parseFloat("overlap-metres", *text, 0.0f, 1e6f);
-    if (const auto text = parsed.value("animation"))
-        settings.animation = parseInt("animation", *text, 0, 1 << 20);
-    if (const auto text = parsed.value("time"))
-        settings.time = parseFloat("time", *text, 0.0f, 1e6f);
-    int index = 0;
-    for (const std::string& text : parsed.values("on-plane")) {
-        const auto [c, r] = parseFloatPair("on-plane", text);
-        settings.groundTruth.push_back({"on_plane_" + std::to_string(index++), true, {c, r}});
+    std::optional<std::string> camera;
+    std::optional<float> distance;
+    std::optional<float> overlap;
+    std::optional<float> overlapMetres;
+    std::vector<NovelView> onPlane;
+    std::vector<std::vector<float>> offPlane;
+};
+
+std::vector<float> parseOffPlane(const std::string& text) {
+    const std::vector<float> v = cli::parseFloatList("off-plane", text, -1e6f, 1e6f);
+    if (v.size() != 3 && v.size() != 5) {
+        throw UsageError("--off-plane expects X,Y,Z or X,Y,Z,YAW,PITCH, got '" + text + "'");
     }
-    index = 0;
-    for (const std::string& text : parsed.values("off-plane")) {
-        const std::vector<float> v = parseNumbers("off-plane", text);
-        if (v.size() != 3 && v.size() != 5)
-            throw UsageError("--off-plane expects X,Y,Z or X,Y,Z,YAW,PITCH, got '" + text + "'");
+    return v;
+}
+
+Command declare(CaptureArguments& a) {
+    scene::CaptureSettings& s = a.settings;
+    Command command("lightfield capture", "render a glTF scene as a light field (thesis 3.7 grid)",
+                    "Renders a glTF scene from a planar camera grid spaced for equal view overlap in\n"
+                    "both axes (thesis §3.7, Eq. 3.9-3.18) and writes OUT/lightfield (views and\n"
+                    "lightfield.json, ready for `lightfield cook`), OUT/depth, OUT/ground_truth and\n"
+                    "OUT/capture.json. Without --distance the distance to the scene is estimated from a\n"
+                    "render of world positions.");
+    command.argument("SCENE", a.scene, "glTF 2.0 scene (.gltf or .glb)")
+        .text("out", "DIR", a.out, "output folder")
+        .required()
+        .size("grid", "SxT", s.columns, s.rows, {kMinGridSide, kMaxGridSide}, "columns x rows of views")
+        .size("size", "WxH", s.width, s.height, {1, 4096}, "view size in px")
+        .integer("supersample", "N", s.supersample, {1, 8}, "render at N x the size and box-filter down")
+        .section("grid placement")
+        .text("camera", "NAME", a.camera, "the reference camera: a glTF node name")
+        .defaultText("the first camera node")
+        .number("distance", "D", a.distance, {1e-4, 1e6},
+                "distance from the camera plane to the scene, metres")
+        .defaultText("estimated")
+        .number("overlap", "F", a.overlap, {0.0, 0.999},
+                "overlap of neighbouring views at that distance, as a fraction of the short side of the view")
+        .defaultText(formatNumber(s.overlapFraction))
+        .number("overlap-metres", "M", a.overlapMetres, {0.0, 1e6},
+                "the overlap in metres instead of a fraction")
+        .integer("animation", "N", s.animation, {0, 1 << 20}, "capture the scene posed by animation N")
+        .defaultText("the rest pose")
+        .number("time", "T", s.time, {0.0, 1e6}, "at time T seconds of that animation")
+        .section("ground truth")
+        .values(
+            "on-plane", "C,R", a.onPlane,
+            [](const std::string& text) {
+                const auto [c, r] = cli::parseFloatPair("on-plane", text);
+                return NovelView{c, r};
+            },
+            "a ground-truth view at grid position (C, R) on the camera plane")
+        .values(
+            "off-plane", "X,Y,Z[,YAW,PITCH]", a.offPlane, parseOffPlane,
+            "a ground-truth view at (X, Y, Z) metres in the grid's frame (+Z towards the viewer), turned by "
+            "YAW and PITCH degrees");
+    return command;
+}
+
+scene::CaptureSettings captureSettings(const CaptureArguments& a) {
+    scene::CaptureSettings settings = a.settings;
+    if (a.distance) {
+        settings.distance = *a.distance;
+    }
+    if (a.overlap) {
+        settings.overlapFraction = *a.overlap;
+    }
+    if (a.overlapMetres) {
+        settings.overlapMetres = *a.overlapMetres;
+    }
+    for (std::size_t i = 0; i < a.onPlane.size(); ++i) {
+        settings.groundTruth.push_back(
+            {"on_plane_" + std::to_string(i), true, {a.onPlane[i].column, a.onPlane[i].row}});
+    }
+    for (std::size_t i = 0; i < a.offPlane.size(); ++i) {
+        const std::vector<float>& v = a.offPlane[i];
         scene::GroundTruthPose pose;
-        pose.name = "off_plane_" + std::to_string(index++);
+        pose.name = "off_plane_" + std::to_string(i);
         pose.onPlane = false;
         pose.position = {v[0], v[1], v[2]};
         if (v.size() == 5) {
@@ -108,20 +109,24 @@ int runCapture(std::span<const std::string> arguments) {
         }
         settings.groundTruth.push_back(pose);
     }
+    return settings;
+}
 
-    const scene::Scene scene = scene::loadGltf(parsed.positionals[0]);
+int run(const CaptureArguments& a) {
+    scene::CaptureSettings settings = captureSettings(a);
+    const scene::Scene scene = scene::loadGltf(a.scene);
     if (settings.animation >= int(scene.animations.size()))
         throw UsageError("--animation " + std::to_string(settings.animation) + ": the scene has " +
                          std::to_string(scene.animations.size()) + " animations");
-    const int cameraNode = scene::findCameraNode(scene, parsed.value("camera"));
+    const int cameraNode = scene::findCameraNode(scene, a.camera);
     settings.reference = scene::cameraOfNode(
         scene, cameraNode, scene::worldTransformsAt(scene, settings.animation, settings.time));
 
     gpu::Context context;
     ProgressBar bar("capturing");
     const scene::CaptureReport report =
-        scene::captureLightField(context, scene, settings, *out, bar.callback());
-    std::printf("captured %s: %d x %d views of %d x %d px on %s\n", out->c_str(), report.grid.columns,
+        scene::captureLightField(context, scene, settings, a.out, bar.callback());
+    std::printf("captured %s: %d x %d views of %d x %d px on %s\n", a.out.c_str(), report.grid.columns,
                 report.grid.rows, report.grid.width, report.grid.height, context.deviceName().c_str());
     std::printf("  distance %.4g m (%s), overlap %.4g m, spacing %.4g x %.4g m, fov %.4g x %.4g deg\n",
                 report.distance, report.distanceEstimated ? "estimated" : "given", report.overlap,
@@ -133,6 +138,12 @@ int runCapture(std::span<const std::string> arguments) {
                 double(report.grid.focusRange->min), double(report.grid.focusRange->max),
                 settings.groundTruth.size());
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> captureCommand() {
+    return std::make_unique<cli::DeclaredCommand<CaptureArguments>>(declare, run);
 }
 
 } // namespace lf::tools

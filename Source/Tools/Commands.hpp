@@ -1,24 +1,28 @@
 #pragma once
-// The lightfield subcommands. Each takes the arguments after its name, returns the exit status, and
-// throws UsageError (status 2) or lf::Error / std::exception (status 1) for main() to print.
-#include <span>
-#include <string>
+// The lightfield subcommands. Each *Command.cpp declares its options once (a Command bound to its own
+// arguments struct, CommandLine/Subcommands.hpp) and runs on the filled struct; this list is the one
+// place a new command is added (docs/cli.md "Adding an option or a command").
+#include "CommandLine/Subcommands.hpp"
+
+#include <memory>
 
 namespace lf::tools {
 
-int runRender(std::span<const std::string> arguments);
-int runEval(std::span<const std::string> arguments);
-int runSynth(std::span<const std::string> arguments);
-int runInfo(std::span<const std::string> arguments);
-int runCompare(std::span<const std::string> arguments);
-int runCapture(std::span<const std::string> arguments);
-int runCook(std::span<const std::string> arguments);
-int runExtract(std::span<const std::string> arguments);
-// `bench <benchmark>`: dispatches to the benchmark sub-commands (BenchCommand.cpp).
-int runBench(std::span<const std::string> arguments);
-int runBenchDecode(std::span<const std::string> arguments);
-int runNodeBench(std::span<const std::string> arguments);
-int runNodeRender(std::span<const std::string> arguments);
-int runBenchFocus(std::span<const std::string> arguments);
+// The whole tool: `lightfield <command> ...`. Its --help lists what every declaration says.
+const cli::CommandGroup& lightfieldCommands();
+
+std::unique_ptr<cli::Subcommand> renderCommand();
+std::unique_ptr<cli::Subcommand> evalCommand();
+std::unique_ptr<cli::Subcommand> synthCommand();
+std::unique_ptr<cli::Subcommand> infoCommand();
+std::unique_ptr<cli::Subcommand> compareCommand();
+std::unique_ptr<cli::Subcommand> captureCommand();
+std::unique_ptr<cli::Subcommand> cookCommand();
+std::unique_ptr<cli::Subcommand> extractCommand();
+std::unique_ptr<cli::Subcommand> nodeRenderCommand();
+// `lightfield bench <benchmark>`.
+std::unique_ptr<cli::Subcommand> benchDecodeCommand();
+std::unique_ptr<cli::Subcommand> benchNodeCommand();
+std::unique_ptr<cli::Subcommand> benchFocusCommand();
 
 } // namespace lf::tools

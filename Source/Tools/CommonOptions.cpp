@@ -1,121 +1,41 @@
 #include "Tools/CommonOptions.hpp"
 
-#include "Core/ImageIO.hpp"
-
 #include "Asset/Lfa/LfaReader.hpp"
 #include "Cook/LfaLightField.hpp"
 #include "Core/Error.hpp"
+#include "Core/ProgressBar.hpp"
 #include "Render/FocusOptionNames.hpp"
-#include "Tools/ProgressBar.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
+#include <memory>
 
 namespace lf::tools {
 
-void addDatasetOptions(ArgumentParser& parser) {
-    parser.section("dataset")
-        .flag("flip-columns", "the folder stores columns right to left (overrides its metadata)")
-        .flag("flip-rows", "the folder stores rows bottom to top (overrides its metadata)")
-        .option("range", "MIN,MAX", "focus range, disparity in px per column step of the dataset grid");
-}
+using namespace std::string_view_literals;
 
 namespace {
 
-// The scan's variant options (DESIGN §2, docs/method.md): spelled by Render/FocusOptionNames.
-void addScanOptions(ArgumentParser& parser) {
-    const FocusSettings defaults;
-    parser.section("focus scan")
-        .option("scan", "S",
-                concat("how the hypotheses are visited: ", optionChoices<ScanMethod>(), " (default ",
-                       optionName(defaults.scan), ")"))
-        .option("dispersion", "D",
-                concat("dispersion metric: ", optionChoices<DispersionMetric>(), " (default ",
-                       optionName(defaults.dispersion), ")"))
-        .option("colour", "C",
-                concat("colour distance: ", optionChoices<ColourDistance>(), " (default ",
-                       optionName(defaults.colourDistance), ")"))
-        .option("edges", "E",
-                concat("out-of-image sampling: ", optionChoices<EdgeSampling>(), " (default ",
-                       optionName(defaults.edges), ")"))
-        .option("luma-weight", "W",
-                concat("weight of |dY| in --colour wyuv, 0..16 (default ", defaults.lumaWeight, ")"))
-        .option(
-            "early-steps", "N",
-            concat("visits without a new best that end the early, variable-early and random scans (default ",
-                   defaults.earlyTerminationSteps, ")"))
-        .option("starts", "N", concat("starts of --scan gradient (default ", defaults.gradientStarts, ")"))
-        .option("refine", "N",
-                concat("--scan pyramid: +-N full-resolution hypotheses around the coarse optimum (default ",
-                       defaults.pyramidRefineSteps, ")"));
+constexpr std::array kMapScales{std::pair{1, "1"sv}, std::pair{2, "1/2"sv}, std::pair{4, "1/4"sv},
+                                std::pair{8, "1/8"sv}};
+constexpr std::array kDispersionViewCounts{std::pair{4, "4"sv}, std::pair{16, "16"sv}};
+
+// Outer bounds of the disparities typed on the command line (px per column step): far beyond any real
+// light field, they only keep typos finite.
+constexpr double kMaxDisparity = 1000.0;
+
+FocusRange parseRange(const std::string& text) {
+    const auto [min, max] = cli::parseFloatPair("range", text);
+    if (!(min < max)) {
+        throw UsageError("--range expects MIN,MAX with MIN < MAX, got '" + text + "'");
+    }
+    return {min, max};
 }
 
-// A bad name is a usage error like every other bad option value.
-template <class E>
-E parseScanOption(const char* option, const std::string& text) {
-    try {
-        return parseOption<E>(option, text);
-    } catch (const Error& error) {
-        throw UsageError(error.what());
-    }
-}
-
-void readScanOptions(const ParsedArguments& arguments, FocusSettings& settings) {
-    if (const auto text = arguments.value("scan")) {
-        settings.scan = parseScanOption<ScanMethod>("--scan", *text);
-    }
-    if (const auto text = arguments.value("dispersion")) {
-        settings.dispersion = parseScanOption<DispersionMetric>("--dispersion", *text);
-    }
-    if (const auto text = arguments.value("colour")) {
-        settings.colourDistance = parseScanOption<ColourDistance>("--colour", *text);
-    }
-    if (const auto text = arguments.value("edges")) {
-        settings.edges = parseScanOption<EdgeSampling>("--edges", *text);
-    }
-    if (const auto text = arguments.value("luma-weight")) {
-        settings.lumaWeight = parseFloat("luma-weight", *text, 0.0f, 16.0f);
-    }
-    if (const auto text = arguments.value("early-steps")) {
-        settings.earlyTerminationSteps = parseInt("early-steps", *text, 1, 256);
-    }
-    if (const auto text = arguments.value("starts")) {
-        settings.gradientStarts = parseInt("starts", *text, 1, 256);
-    }
-    if (const auto text = arguments.value("refine")) {
-        settings.pyramidRefineSteps = parseInt("refine", *text, 0, 256);
-    }
-}
-
-} // namespace
-
-void addFocusOptions(ArgumentParser& parser) {
-    parser.section("focus")
-        .option("method", "M",
-                "perpixel (per-pixel focus scan, default), blend (one fixed focus), global "
-                "(best single focus)")
-        .option("focus", "D", "disparity for --method blend (default 0); implies blend")
-        .flag("auto-range", "estimate the focus range (Alg. 4) even when the dataset has one")
-        .option("hypotheses", "N", "focus hypotheses scanned, 2..256 (default 32)")
-        .option("views", "4|16", "views measured for dispersion (default 4)")
-        .option("block", "single|pinwheel", "block sampling pattern (default pinwheel)")
-        .option("radius", "PX", "pinwheel radius in px; 0 = automatic (default)")
-        .optionalValue("saddle", "SENS", "saddle detection (Alg. 2), sensitivity SENS (default 1)")
-        .flag("border", "border detection (Alg. 3)")
-        .option("filters", "LIST",
-                "focus-map filters in order, from median|kuwahara|snn separated by ',' or '+', or none "
-                "(default median)")
-        .option("dof", "FOCUS,RANGE[,TAPS]",
-                "depth of field (Alg. 5): disparity FOCUS and RANGE around it stay sharp, blur reaches TAPS "
-                "taps per side at the largest defocus (default 8)")
-        .option("map-scale", "S", "focus map resolution: 1, 1/2, 1/4 or 1/8 of the output (default 1)");
-    addScanOptions(parser);
-}
-
-std::vector<MapFilter> parseMapFilters(const std::string& option, const std::string& text) {
+// "median,kuwahara" or "median+kuwahara" (the '+' spelling fits inside a benchmark configuration), or none.
+std::vector<MapFilter> parseFilters(const std::string& text) {
     std::vector<MapFilter> filters;
-    const std::string what = "--" + option + " filter";
     if (text == "none") {
         return filters;
     }
@@ -123,151 +43,151 @@ std::vector<MapFilter> parseMapFilters(const std::string& option, const std::str
     while (start <= text.size()) {
         const std::size_t end = std::min(text.find_first_of(",+", start), text.size());
         const std::string name = text.substr(start, end - start);
-        try {
-            filters.push_back(parseOption<MapFilter>(what, name));
-        } catch (const Error& error) {
-            throw UsageError(std::string(error.what()) + " (or 'none')");
-        }
+        filters.push_back(cli::parseName("filters", name, OptionNameTable<MapFilter>(names<MapFilter>())));
         start = end + 1;
     }
     if (filters.size() > kMaxMapFilters) {
-        throw UsageError(concat(what, "s: at most ", kMaxMapFilters, ", got ", filters.size()));
+        throw UsageError(concat("--filters: at most ", kMaxMapFilters, " filters, got ", filters.size()));
     }
     return filters;
 }
 
-namespace {
+std::string filterList(const std::vector<MapFilter>& filters) {
+    const std::string list = cli::joinList(filters, ",", [](MapFilter filter) { return optionName(filter); });
+    return list.empty() ? "none" : list;
+}
 
 DepthOfField parseDepthOfField(const std::string& text) {
-    const std::size_t first = text.find(',');
-    if (first == std::string::npos) {
+    const std::vector<std::string> parts = cli::detail::splitList(text);
+    if (parts.size() < 2 || parts.size() > 3 ||
+        std::count(text.begin(), text.end(), ',') + 1 != long(parts.size())) {
         throw UsageError("--dof expects FOCUS,RANGE[,TAPS], got '" + text + "'");
     }
-    const std::size_t second = text.find(',', first + 1);
     DepthOfField dof;
     dof.enabled = true;
-    dof.focusDisparity = parseFloat("dof", text.substr(0, first), -1000.0f, 1000.0f);
-    dof.range = parseFloat("dof", text.substr(first + 1, second - first - 1), 0.0f, 1000.0f);
-    if (second != std::string::npos) {
-        dof.maxKernelRadius = parseInt("dof", text.substr(second + 1), 0, kMaxDepthOfFieldRadius);
+    dof.focusDisparity = cli::parseNumber("dof", parts[0], -float(kMaxDisparity), float(kMaxDisparity));
+    dof.range = cli::parseNumber("dof", parts[1], 0.0f, float(kMaxDisparity));
+    if (parts.size() == 3) {
+        dof.maxKernelRadius = int(cli::parseInteger("dof", parts[2], 0, kMaxDepthOfFieldRadius));
     }
     return dof;
 }
 
+NovelView parseView(const std::string& text) {
+    const auto [column, row] = cli::parseFloatPair("view", text);
+    return {column, row};
+}
+
+// --method and --focus depend on each other (--focus implies blend and contradicts another method), so
+// they are read here and resolved after parsing.
+struct MethodChoice {
+    std::optional<FocusMethod> method;
+    std::optional<float> blendFocus;
+};
+
+void addScanOptions(Command& command, FocusSettings& settings) {
+    command.section("focus scan")
+        .choice("scan", settings.scan, names<ScanMethod>(), "how the hypotheses are visited")
+        .choice("dispersion", settings.dispersion, names<DispersionMetric>(), "dispersion metric")
+        .choice("colour", settings.colourDistance, names<ColourDistance>(), "colour distance")
+        .choice("edges", settings.edges, names<EdgeSampling>(), "out-of-image sampling")
+        .number("luma-weight", "W", settings.lumaWeight, {0.0, kMaxLumaWeight},
+                "weight of |dY| in --colour wyuv")
+        .integer("early-steps", "N", settings.earlyTerminationSteps, {1, kMaxHypotheses},
+                 "visits without a new best that end the early, variable-early and random scans")
+        .integer("starts", "N", settings.gradientStarts, {1, kMaxHypotheses}, "starts of --scan gradient")
+        .integer("refine", "N", settings.pyramidRefineSteps, {0, kMaxHypotheses},
+                 "--scan pyramid: +-N full-resolution hypotheses around the coarse optimum");
+}
+
 } // namespace
 
-void readFilterAndEffectOptions(const ParsedArguments& arguments, FocusSettings& settings) {
-    if (const auto text = arguments.value("filters")) {
-        settings.filters = parseMapFilters("filters", *text);
-    }
-    if (const auto text = arguments.value("dof")) {
-        settings.depthOfField = parseDepthOfField(*text);
-    }
+cli::NameTable<int> mapScaleNames() {
+    return kMapScales;
 }
 
-void addBackendOptions(ArgumentParser& parser) {
-    parser.section("backend")
-        .option("backend", "gpu|cpu", "Vulkan renderer (default) or the CPU reference")
-        .option("device", "auto|gpu|cpu",
-                "Vulkan device for --backend gpu (default auto; LF_DEVICE overrides)");
+void addDatasetArgument(Command& command, std::string& dataset) {
+    command.argument("DATASET", dataset, "light field folder (docs/datasets.md) or .lfa asset");
 }
 
-LoadOptions readLoadOptions(const ParsedArguments& arguments) {
-    LoadOptions options;
-    if (arguments.has("flip-columns")) {
-        options.flipColumns = true;
-    }
-    if (arguments.has("flip-rows")) {
-        options.flipRows = true;
-    }
-    if (const auto text = arguments.value("range")) {
-        const auto [min, max] = parseFloatPair("range", *text);
-        if (!(min < max)) {
-            throw UsageError("--range expects MIN,MAX with MIN < MAX, got '" + *text + "'");
+void addDatasetOptions(Command& command, LoadOptions& load) {
+    command.section("dataset")
+        .flag("flip-columns", load.flipColumns,
+              "the folder stores columns right to left (overrides its metadata)")
+        .flag("flip-rows", load.flipRows, "the folder stores rows bottom to top (overrides its metadata)")
+        .value("range", "MIN,MAX", load.focusRange, parseRange,
+               "focus range, disparity in px per column step of the dataset grid (MIN < MAX)");
+}
+
+void addFocusOptions(Command& command, FocusSettings& settings) {
+    const auto choice = std::make_shared<MethodChoice>(); // owned by the check below, so by the command
+    command.section("focus")
+        .choice("method", choice->method, names<FocusMethod>(),
+                "perpixel: per-pixel focus scan, blend: one fixed focus, global: the best single focus")
+        .defaultText(std::string(optionName(settings.method)))
+        .number("focus", "D", choice->blendFocus, {-kMaxDisparity, kMaxDisparity},
+                "the disparity of --method blend, which it implies")
+        .defaultText(cli::formatNumber(settings.fixedFocus))
+        .flag("auto-range", settings.autoRange,
+              "estimate the focus range (Alg. 4) even when the dataset has one")
+        .integer("hypotheses", "N", settings.hypotheses, {kMinHypotheses, kMaxHypotheses},
+                 "focus hypotheses scanned")
+        .choice("views", settings.dispersionViews, cli::NameTable<int>(kDispersionViewCounts),
+                "views measured for dispersion")
+        .choice("block", settings.block, names<BlockPattern>(), "block sampling pattern")
+        .number("radius", "PX", settings.blockRadius, {0.0, kMaxBlockRadius},
+                "pinwheel radius in px; 0 = automatic")
+        .flagWithNumber("saddle", "SENS", settings.saddleDetection, settings.saddleSensitivity,
+                        {0.0, kMaxDisparity}, "saddle detection (Alg. 2) with sensitivity SENS")
+        .flag("border", settings.borderDetection, "border detection (Alg. 3)")
+        .value("filters", "LIST", settings.filters, parseFilters,
+               "focus-map filters in order, from median|kuwahara|snn joined by ',' or '+', or none")
+        .defaultText(filterList(settings.filters))
+        .value(
+            "dof", "FOCUS,RANGE[,TAPS]", settings.depthOfField, parseDepthOfField,
+            concat(
+                "depth of field (Alg. 5): disparity FOCUS and RANGE around it stay sharp, the blur reaches "
+                "TAPS taps per side (0..",
+                kMaxDepthOfFieldRadius, ", default ", DepthOfField{}.maxKernelRadius,
+                ") at the largest defocus"))
+        .defaultText("off")
+        .choice("map-scale", settings.mapDivisor, mapScaleNames(),
+                "focus map resolution relative to the output");
+    addScanOptions(command, settings);
+    command.check([choice, &settings] {
+        if (choice->blendFocus) {
+            if (choice->method && *choice->method != FocusMethod::Blend) {
+                throw UsageError("--focus sets the disparity of --method blend, but --method is '" +
+                                 std::string(optionName(*choice->method)) + "'");
+            }
+            settings.method = FocusMethod::Blend;
+            settings.fixedFocus = *choice->blendFocus;
+        } else if (choice->method) {
+            settings.method = *choice->method;
         }
-        options.focusRange = FocusRange{min, max};
-    }
-    return options;
+        validate(settings);
+    });
 }
 
-FocusSettings readFocusSettings(const ParsedArguments& arguments, const FocusSettings& base) {
-    FocusSettings settings = base;
-    if (const auto text = arguments.value("method")) {
-        settings.method = FocusMethod(parseChoice("method", *text, "perpixel|blend|global"));
-    }
-    if (const auto text = arguments.value("focus")) {
-        if (arguments.has("method") && settings.method != FocusMethod::Blend) {
-            throw UsageError("--focus sets the disparity of --method blend, but --method is '" +
-                             *arguments.value("method") + "'");
-        }
-        settings.method = FocusMethod::Blend;
-        settings.fixedFocus = parseFloat("focus", *text, -1000.0f, 1000.0f);
-    }
-    settings.autoRange = arguments.has("auto-range");
-    if (const auto text = arguments.value("hypotheses")) {
-        settings.hypotheses = parseInt("hypotheses", *text, 2, 256);
-    }
-    if (const auto text = arguments.value("views")) {
-        settings.dispersionViews = parseChoice("views", *text, "4|16") == 0 ? 4 : 16;
-    }
-    if (const auto text = arguments.value("block")) {
-        settings.block = parseChoice("block", *text, "single|pinwheel") == 0 ? BlockPattern::Single
-                                                                             : BlockPattern::Pinwheel5;
-    }
-    if (const auto text = arguments.value("radius")) {
-        settings.blockRadius = parseFloat("radius", *text, 0.0f, 64.0f);
-    }
-    if (arguments.has("saddle")) {
-        settings.saddleDetection = true;
-        if (const auto text = arguments.value("saddle"); text && !text->empty()) {
-            settings.saddleSensitivity = parseFloat("saddle", *text, 0.0f, 1000.0f);
-        }
-    }
-    settings.borderDetection = arguments.has("border");
-    readFilterAndEffectOptions(arguments, settings);
-    if (const auto text = arguments.value("map-scale")) {
-        settings.mapDivisor = parseMapScale("map-scale", *text);
-    }
-    readScanOptions(arguments, settings);
-    validate(settings);
-    return settings;
+void addDeviceOption(Command& command, DeviceChoice& device) {
+    command.choice("device", device, deviceChoiceNames(), "Vulkan device (LF_DEVICE overrides)");
 }
 
-BackendChoice readBackendChoice(const ParsedArguments& arguments) {
-    BackendChoice choice;
-    if (const auto text = arguments.value("backend")) {
-        choice.backend = parseChoice("backend", *text, "gpu|cpu") == 0 ? Backend::Gpu : Backend::Cpu;
-    }
-    if (const auto text = arguments.value("device")) {
-        choice.device = DeviceChoice(parseChoice("device", *text, "auto|gpu|cpu"));
-    }
-    return choice;
+void addBackendOptions(Command& command, BackendChoice& choice) {
+    command.section("backend").choice("backend", choice.backend, backendNames(),
+                                      "the Vulkan renderer or the CPU reference");
+    command.choice("device", choice.device, deviceChoiceNames(),
+                   "Vulkan device for --backend gpu (LF_DEVICE overrides)");
 }
 
-std::optional<std::string> readJsonPath(const ParsedArguments& arguments) {
-    return readOutputPath(arguments, "json");
-}
-
-std::optional<std::string> readOutputPath(const ParsedArguments& arguments, const std::string& option) {
-    const auto path = arguments.value(option);
-    if (!path) {
-        return std::nullopt;
-    }
-    if (path->empty()) {
-        throw UsageError("--" + option + " expects a file name");
-    }
-    const std::filesystem::path parent = std::filesystem::absolute(*path).parent_path();
-    std::error_code error;
-    if (!std::filesystem::is_directory(parent, error)) {
-        fail("cannot write --", option, " ", *path, ": folder ", parent.string(), " does not exist");
-    }
-    return path;
+void addViewOption(Command& command, std::vector<NovelView>& views, const std::string& help) {
+    command.values("view", "C,R", views, parseView, help);
 }
 
 void requireInsideGrid(const NovelView& view, const GridMetadata& grid) {
     if (view.column < 0.0f || view.row < 0.0f || view.column > float(grid.columns - 1) ||
         view.row > float(grid.rows - 1)) {
-        fail("view ", formatNumber(view.column), ",", formatNumber(view.row), " is outside the ",
+        fail("view ", cli::formatNumber(view.column), ",", cli::formatNumber(view.row), " is outside the ",
              grid.columns, " x ", grid.rows, " grid (columns 0..", grid.columns - 1, ", rows 0..",
              grid.rows - 1, ")");
     }
@@ -298,35 +218,6 @@ LightField loadDataset(const std::string& folder, LoadOptions options) {
         lightField.grid.focusRange = options.focusRange;
     }
     return lightField;
-}
-
-const char* methodName(FocusMethod method) {
-    switch (method) {
-    case FocusMethod::PerPixel:
-        return "perpixel";
-    case FocusMethod::Blend:
-        return "blend";
-    case FocusMethod::Global:
-        return "global";
-    }
-    return "perpixel";
-}
-
-const char* blockName(BlockPattern block) {
-    return block == BlockPattern::Single ? "single" : "pinwheel";
-}
-
-std::vector<NovelView> readViews(const ParsedArguments& arguments) {
-    std::vector<NovelView> views;
-    for (const std::string& text : arguments.values("view")) {
-        const auto [column, row] = parseFloatPair("view", text);
-        views.push_back({column, row});
-    }
-    return views;
-}
-
-void writeTextFile(const std::string& path, const std::string& text) {
-    writeFileAtomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }
 
 } // namespace lf::tools

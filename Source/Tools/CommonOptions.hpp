@@ -1,57 +1,48 @@
 #pragma once
-// Options shared by the commands that load a dataset and render it: how to read the folder, how to
-// choose the focus, which backend renders. Declared once here so every command spells them the same.
+// What the commands that load a dataset and render it share: the DATASET argument, how to read the
+// folder, how to choose the focus, which backend renders. Declared once here (CommandLine/Command.hpp)
+// so every command spells, limits and documents them the same.
 #include "Asset/LightFieldLoader.hpp"
+#include "CommandLine/Command.hpp"
 #include "Render/FocusSettings.hpp"
-#include "Tools/ArgumentParser.hpp"
 #include "Tools/RendererBackend.hpp"
 
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace lf::tools {
 
-// --flip-columns, --flip-rows, --range MIN,MAX.
-void addDatasetOptions(ArgumentParser& parser);
-// --method, --focus, --auto-range, --hypotheses, --views, --block, --radius, --saddle, --border, --filters,
-// --dof, --map-scale.
-void addFocusOptions(ArgumentParser& parser);
-// --backend, --device.
-void addBackendOptions(ArgumentParser& parser);
+using cli::Command;
+using cli::formatNumber;
+using cli::Limits;
+using cli::UsageError;
 
-// The dataset options as loader overrides. --range goes to the loader (not FocusSettings::range) so it
-// is in the dataset's own units and sub-grids scale it like a range read from the folder.
-LoadOptions readLoadOptions(const ParsedArguments& arguments);
-// The focus options over the defaults; validated (throws lf::Error naming the field).
-// Starts from `base` (the renderer's defaults unless a caller, e.g. the node, has other defaults).
-FocusSettings readFocusSettings(const ParsedArguments& arguments, const FocusSettings& base = {});
+// DATASET: a light field folder or an .lfa asset, the first positional of every command that reads one.
+void addDatasetArgument(Command& command, std::string& dataset);
+// --flip-columns, --flip-rows, --range MIN,MAX as loader overrides. --range goes to the loader (not
+// FocusSettings::range) so it is in the dataset's own units and sub-grids scale it like the folder's.
+void addDatasetOptions(Command& command, LoadOptions& load);
+// Every focus option (docs/cli.md "Focus", "Focus scan variants"), with `settings`' values as defaults;
+// after parsing --focus implies --method blend and the settings are validated (lf::Error naming the field).
+void addFocusOptions(Command& command, FocusSettings& settings);
 
 struct BackendChoice {
     Backend backend = Backend::Gpu;
     DeviceChoice device = DeviceChoice::Auto;
 };
-BackendChoice readBackendChoice(const ParsedArguments& arguments);
+// --backend and --device.
+void addBackendOptions(Command& command, BackendChoice& choice);
+// --device alone, for commands that always use the Vulkan device (compare, bench, the node's commands).
+void addDeviceOption(Command& command, DeviceChoice& device);
 
-// A filter chain "median,kuwahara" or "median+kuwahara" (the '+' spelling fits inside a benchmark
-// configuration string), or "none". UsageError naming --`option` and the valid names.
-std::vector<MapFilter> parseMapFilters(const std::string& option, const std::string& text);
-// --filters and --dof into `settings` (part of readFocusSettings).
-void readFilterAndEffectOptions(const ParsedArguments& arguments, FocusSettings& settings);
+// --view C,R, repeatable: continuous positions of the dataset grid.
+void addViewOption(Command& command, std::vector<NovelView>& views, const std::string& help);
 
-// The --json FILE of a command that writes a report, checked before the work so a long run never ends
-// at an unwritable destination: UsageError when empty, lf::Error when its folder does not exist.
-std::optional<std::string> readJsonPath(const ParsedArguments& arguments);
-// The same check for any output file option (--csv, --png).
-// Writes a report atomically (never a half-written file).
-void writeTextFile(const std::string& path, const std::string& text);
-
-std::optional<std::string> readOutputPath(const ParsedArguments& arguments, const std::string& option);
+// The resolutions of a focus map relative to its output: 1, 1/2, 1/4, 1/8 as the divisor.
+cli::NameTable<int> mapScaleNames();
 
 // Throws lf::Error naming the grid when `view` lies outside it.
 void requireInsideGrid(const NovelView& view, const GridMetadata& grid);
-// Every --view C,R given, in order (empty when none).
-std::vector<NovelView> readViews(const ParsedArguments& arguments);
 
 // True for a file that starts with the .lfa magic or is named *.lfa (so a damaged asset gets the
 // reader's error, not the folder loader's).
@@ -60,8 +51,5 @@ bool isAssetFile(const std::string& path);
 // Loads DATASET (a light field folder, or an .lfa asset decoded view by view) with a progress bar on
 // stderr. For an .lfa only --range applies; the flips and camera overrides are usage errors.
 LightField loadDataset(const std::string& folder, LoadOptions options);
-
-const char* methodName(FocusMethod method);
-const char* blockName(BlockPattern block);
 
 } // namespace lf::tools

@@ -4,13 +4,13 @@
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
+#include "Core/ProgressBar.hpp"
 #include "Render/BackendComparison.hpp"
+#include "Render/FocusOptionNames.hpp"
 #include "Render/FocusRangeEstimate.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
-#include "Tools/ProgressBar.hpp"
 #include "Tools/ReportFields.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,25 +25,32 @@ namespace lf::tools {
 
 namespace {
 
-constexpr int kDefaultRepeat = 3;
+struct CompareArguments {
+    std::string dataset;
+    std::vector<NovelView> views;
+    int repeat = 3;
+    std::optional<std::string> json;
+    LoadOptions load;
+    FocusSettings focus;
+    DeviceChoice device = DeviceChoice::Auto;
+};
 
-ArgumentParser compareParser() {
-    ArgumentParser parser(
-        "lightfield compare", "DATASET [--view C,R ...] [--repeat N] [--json FILE] [options]",
+Command declare(CompareArguments& a) {
+    Command command(
+        "lightfield compare", "the GPU renderer against the CPU reference",
         "Renders each view with both the GPU renderer and the CPU reference and reports how far\n"
         "they are apart (colour, PSNR, focus-map texels beyond 1 and 3 hypothesis steps) against\n"
         "the stated GPU-vs-CPU tolerance, and the median time of each. Exit status 0 whether or\n"
         "not the results are within tolerance.");
-    parser.positional("DATASET", "light field folder (see docs/datasets.md)")
-        .option("view", "C,R",
-                "grid position, column then row (default: the centre of the grid's central cell)", true)
-        .option("repeat", "N", "renders per view and backend for the median times, 1..100 (default 3)")
-        .option("json", "FILE", "also write the results as JSON (fields in docs/cli.md)");
-    addDatasetOptions(parser);
-    addFocusOptions(parser);
-    parser.section("backend").option("device", "auto|gpu|cpu",
-                                     "Vulkan device of the GPU renderer (default auto; LF_DEVICE overrides)");
-    return parser;
+    addDatasetArgument(command, a.dataset);
+    addViewOption(command, a.views,
+                  "grid position, column then row (default: the centre of the grid's central cell)");
+    command.integer("repeat", "N", a.repeat, {1, 100}, "renders per view and backend for the median times")
+        .outputFile("json", a.json, "also write the results as JSON (fields in docs/cli.md)");
+    addDatasetOptions(command, a.load);
+    addFocusOptions(command, a.focus);
+    addDeviceOption(command.section("backend"), a.device);
+    return command;
 }
 
 // The centre of the central cell: (1.5, 1.5) on a 5 x 5 grid, (0.5, 0.5) on 3 x 3, (1.5, 0.5) on 4 x 3.
@@ -128,24 +135,12 @@ nlohmann::json comparisonJson(const std::string& dataset, const std::string& gpu
     };
 }
 
-} // namespace
-
-int runCompare(std::span<const std::string> arguments) {
-    const ArgumentParser parser = compareParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    std::vector<NovelView> views = readViews(parsed);
-    const int repeat =
-        parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : kDefaultRepeat;
-    const auto json = readJsonPath(parsed);
-    const FocusSettings settings = readFocusSettings(parsed);
-    const DeviceChoice device = readBackendChoice(parsed).device;
-
-    const std::string dataset = parsed.positionals[0];
-    const LightField lightField = loadDataset(dataset, readLoadOptions(parsed));
+int run(const CompareArguments& a) {
+    const FocusSettings& settings = a.focus;
+    const int repeat = a.repeat;
+    const std::string& dataset = a.dataset;
+    const LightField lightField = loadDataset(dataset, a.load);
+    std::vector<NovelView> views = a.views;
     if (views.empty()) {
         views.push_back(defaultView(lightField.grid));
     }
@@ -153,13 +148,13 @@ int runCompare(std::span<const std::string> arguments) {
         requireInsideGrid(view, lightField.grid);
     }
 
-    RendererBackend gpuBackend(Backend::Gpu, device);
-    RendererBackend cpuBackend(Backend::Cpu, device);
+    RendererBackend gpuBackend(Backend::Gpu, a.device);
+    RendererBackend cpuBackend(Backend::Cpu, a.device);
     const std::unique_ptr<Renderer> gpu = gpuBackend.create(lightField);
     const std::unique_ptr<Renderer> cpu = cpuBackend.create(lightField);
     std::printf("%s: %d x %d views of %d x %d px, method %s, %d hypotheses\n", dataset.c_str(),
                 lightField.grid.columns, lightField.grid.rows, lightField.grid.width, lightField.grid.height,
-                methodName(settings.method), settings.hypotheses);
+                std::string(optionName(settings.method)).c_str(), settings.hypotheses);
     std::printf("gpu: %s\ncpu: %s\n", gpuBackend.deviceName().c_str(), cpuBackend.deviceName().c_str());
 
     std::vector<ViewComparison> comparisons;
@@ -207,15 +202,20 @@ int runCompare(std::span<const std::string> arguments) {
     std::printf("verdict: %s (%zu view%s against the GPU-vs-CPU tolerance)\n",
                 within ? "within tolerance" : "OUTSIDE tolerance", comparisons.size(),
                 comparisons.size() == 1 ? "" : "s");
-    if (json) {
-        const std::string text = comparisonJson(dataset, gpuBackend.deviceName(), cpuBackend.deviceName(),
-                                                settings, repeat, comparisons, within)
-                                     .dump(2) +
-                                 "\n";
-        writeFileAtomically(*json,
-                            std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    if (a.json) {
+        writeTextFileAtomically(*a.json,
+                                comparisonJson(dataset, gpuBackend.deviceName(), cpuBackend.deviceName(),
+                                               settings, repeat, comparisons, within)
+                                        .dump(2) +
+                                    "\n");
     }
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> compareCommand() {
+    return std::make_unique<cli::DeclaredCommand<CompareArguments>>(declare, run);
 }
 
 } // namespace lf::tools

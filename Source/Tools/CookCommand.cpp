@@ -4,10 +4,10 @@
 #include "Cook/LfaLightField.hpp"
 #include "Core/Error.hpp"
 #include "Core/Metrics.hpp"
+#include "Core/ProgressBar.hpp"
+#include "Tools/CodecOptions.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
-#include "Tools/ProgressBar.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <cstdio>
 #include <limits>
@@ -18,87 +18,67 @@ namespace lf::tools {
 
 namespace {
 
-ArgumentParser cookParser() {
-    ArgumentParser parser(
-        "lightfield cook", "IN OUT.lfa [options]",
+struct CookArguments {
+    std::string input;
+    std::string output;
+    cook::CookSettings settings;
+    SchemeChoice scheme;
+    std::optional<int> focusMapDivisor;
+    bool verify = false;
+    LoadOptions load;
+};
+
+Command declare(CookArguments& a) {
+    codec::EncodeSettings& e = a.settings.encode;
+    Command command(
+        "lightfield cook", "encode a light field folder into an .lfa asset",
         "Encodes a light field folder into one .lfa asset: every view one packet of a video stream\n"
         "(single-I scheme: the reference view is the only intra frame), with optional precomputed\n"
         "focus maps. Cooking the same folder with the same options gives the same bytes.");
-    parser.positional("IN", "light field folder (see docs/datasets.md)")
-        .positional("OUT", "the .lfa file to write (atomically)");
-    parser.section("codec")
-        .option("codec", "vp9|hevc", "video codec (default vp9)")
-        .option("scheme", "S", "single-i (default), all-i, gop:N (an intra frame every N views), one-gop")
-        .option("crf", "N", "quality, 1..63 (vp9) or 1..51 (hevc), lower is better; default: the codec's")
-        .option("reference", "C,R", "the single-I reference view (default: the grid centre)")
-        .option("chroma", "420|444", "chroma subsampling (default 420)")
-        .option("bit-depth", "8|10", "bits per sample (default 8)")
-        .option("matrix", "bt601|bt709", "YUV matrix (default bt709)")
-        .option("yuv-range", "limited|full", "YUV code range (default limited)");
-    parser.section("check").flag("verify", "decode every view back and report its PSNR against the input");
-    parser.section("focus maps")
-        .flag("focus-maps", "store one focus map per grid cell (the view at each cell centre, CPU renderer)")
-        .option("focus-map-scale", "S", "their resolution: 1, 1/2, 1/4 or 1/8 of the view (default 1)");
-    addDatasetOptions(parser);
-    return parser;
-}
-
-codec::Scheme readScheme(const std::string& text, int& gopLength) {
-    if (text == "single-i") {
-        return codec::Scheme::SingleI;
-    }
-    if (text == "all-i" || text == "all-intra") {
-        return codec::Scheme::AllIntra;
-    }
-    if (text == "one-gop") {
-        return codec::Scheme::OneGop;
-    }
-    if (text.rfind("gop:", 0) == 0) {
-        gopLength = parseInt("scheme", text.substr(4), 1, 64 * 64);
-        return codec::Scheme::Gop;
-    }
-    throw UsageError("--scheme expects single-i, all-i, gop:N or one-gop, got '" + text + "'");
-}
-
-cook::CookSettings readCookSettings(const ParsedArguments& parsed) {
-    cook::CookSettings settings;
-    codec::EncodeSettings& e = settings.encode;
-    if (const auto text = parsed.value("codec")) {
-        e.codec =
-            parseChoice("codec", *text, "vp9|hevc") == 0 ? codec::VideoCodec::Vp9 : codec::VideoCodec::Hevc;
-    }
-    if (const auto text = parsed.value("scheme")) {
-        e.scheme = readScheme(*text, e.gopLength);
-    }
-    if (const auto text = parsed.value("crf")) {
-        e.crf = parseInt("crf", *text, 1, e.codec == codec::VideoCodec::Vp9 ? 63 : 51);
-    }
-    if (const auto text = parsed.value("reference")) {
-        settings.reference = parseViewIndex("reference", *text);
-    }
-    if (const auto text = parsed.value("chroma")) {
-        e.chroma = parseChoice("chroma", *text, "420|444") == 0 ? codec::ChromaFormat::Yuv420
-                                                                : codec::ChromaFormat::Yuv444;
-    }
-    if (const auto text = parsed.value("bit-depth")) {
-        e.bitDepth = parseChoice("bit-depth", *text, "8|10") == 0 ? 8 : 10;
-    }
-    if (const auto text = parsed.value("matrix")) {
-        e.matrix = parseChoice("matrix", *text, "bt601|bt709") == 0 ? codec::YuvMatrix::Bt601
-                                                                    : codec::YuvMatrix::Bt709;
-    }
-    if (const auto text = parsed.value("yuv-range")) {
-        e.range = parseChoice("yuv-range", *text, "limited|full") == 0 ? codec::YuvRange::Limited
-                                                                       : codec::YuvRange::Full;
-    }
-    settings.focusMaps = parsed.has("focus-maps");
-    if (const auto text = parsed.value("focus-map-scale")) {
-        if (!settings.focusMaps) {
-            throw UsageError("--focus-map-scale applies with --focus-maps only");
-        }
-        settings.focusMapDivisor = parseMapScale("focus-map-scale", *text);
-    }
-    return settings;
+    command.argument("IN", a.input, "light field folder (see docs/datasets.md)")
+        .argument("OUT", a.output, "the .lfa file to write (atomically)")
+        .section("codec")
+        .choice("codec", e.codec, codec::codecNames(), "video codec")
+        .value(
+            "scheme", "S", a.scheme,
+            [](const std::string& text) { return parseSchemeChoice("scheme", text); },
+            "single-i, all-intra (all-i), gop-N or gop:N (an intra frame every N views), one-gop")
+        .defaultText("single-i")
+        .integer("crf", "N", e.crf, {1, codec::maxCrf(codec::VideoCodec::Vp9)},
+                 concat("quality, lower is better (at most ", codec::maxCrf(codec::VideoCodec::Hevc),
+                        " for hevc)"))
+        .defaultText("the codec's")
+        .value(
+            "reference", "C,R", a.settings.reference,
+            [](const std::string& text) { return cli::parseViewIndex("reference", text); },
+            "the single-I reference view")
+        .defaultText("the grid centre");
+    addPixelFormatOptions(command, e.chroma, e.bitDepth);
+    command.choice("matrix", e.matrix, codec::matrixNames(), "YUV matrix")
+        .choice("yuv-range", e.range, codec::rangeNames(), "YUV code range")
+        .section("check")
+        .flag("verify", a.verify, "decode every view back and report its PSNR against the input")
+        .section("focus maps")
+        .flag("focus-maps", a.settings.focusMaps,
+              "store one focus map per grid cell (the view at each cell centre, CPU renderer)")
+        .choice("focus-map-scale", a.focusMapDivisor, mapScaleNames(),
+                "their resolution relative to the view")
+        .defaultText("1")
+        .check([&a] {
+            requireCrfFits("crf", a.settings.encode.crf, a.settings.encode.codec);
+            a.settings.encode.scheme = a.scheme.scheme;
+            if (a.scheme.scheme == codec::Scheme::Gop) {
+                a.settings.encode.gopLength = a.scheme.gopLength;
+            }
+            if (a.focusMapDivisor) {
+                if (!a.settings.focusMaps) {
+                    throw UsageError("--focus-map-scale applies with --focus-maps only");
+                }
+                a.settings.focusMapDivisor = *a.focusMapDivisor;
+            }
+        });
+    addDatasetOptions(command, a.load);
+    return command;
 }
 
 // One bar per stage, replaced when the stage changes.
@@ -143,31 +123,29 @@ void verify(const std::string& input, const std::string& output, LoadOptions loa
                 sum / double(original.views.size()), worst, worstView % columns, worstView / columns);
 }
 
-} // namespace
-
-int runCook(std::span<const std::string> arguments) {
-    const ArgumentParser parser = cookParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    const cook::CookSettings settings = readCookSettings(parsed);
-    const std::string& input = parsed.positionals[0];
-    const std::string& output = parsed.positionals[1];
+int run(const CookArguments& a) {
+    const cook::CookSettings& settings = a.settings;
+    const std::string& input = a.input;
+    const std::string& output = a.output;
     cook::CookResult result;
     {
         StageBars bars;
-        result = cook::cookFolder(input, output, settings, readLoadOptions(parsed), bars.callback());
+        result = cook::cookFolder(input, output, settings, a.load, bars.callback());
     }
     std::printf("wrote %s: %llu bytes (%llu in packets), %.1fx smaller than the views as RGBA8\n",
                 output.c_str(), (unsigned long long)result.fileBytes, (unsigned long long)result.packetBytes,
                 double(result.decodedBytes) / double(std::max<std::uint64_t>(result.fileBytes, 1)));
     std::printf("settings: %s\n", cook::parametersText(settings).c_str());
-    if (parsed.has("verify")) {
-        verify(input, output, readLoadOptions(parsed));
+    if (a.verify) {
+        verify(input, output, a.load);
     }
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> cookCommand() {
+    return std::make_unique<cli::DeclaredCommand<CookArguments>>(declare, run);
 }
 
 } // namespace lf::tools

@@ -1,76 +1,67 @@
 // lightfield eval: the stride-k protocol (shared/datasets/README.md) on a dataset.
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
+#include "Core/ProgressBar.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/EvaluationReport.hpp"
-#include "Tools/ProgressBar.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <cstdio>
-#include <filesystem>
 #include <string>
-#include <vector>
 
 namespace lf::tools {
 
 namespace {
 
-ArgumentParser evalParser() {
-    ArgumentParser parser(
-        "lightfield eval", "DATASET --stride K [--json FILE] [options]",
-        "Evaluates view synthesis with the stride-K protocol: inputs are the views whose column\n"
-        "and row are multiples of K, targets the views at K/2 (mod K) between them. Each target\n"
-        "is rendered from its four corner inputs and compared with the real view (PSNR on RGB,\n"
-        "SSIM on luma).");
-    parser.positional("DATASET", "light field folder (see docs/datasets.md)")
-        .option("stride", "K", "input spacing in views, 2..64")
-        .option("json", "FILE", "also write the results as JSON (fields in docs/cli.md)");
-    addDatasetOptions(parser);
-    addFocusOptions(parser);
-    addBackendOptions(parser);
-    return parser;
+struct EvalArguments {
+    std::string dataset;
+    int stride = 0;
+    std::optional<std::string> json;
+    LoadOptions load;
+    FocusSettings focus;
+    BackendChoice backend;
+};
+
+Command declare(EvalArguments& a) {
+    Command command("lightfield eval", "measure view synthesis with the stride-K protocol",
+                    "Evaluates view synthesis with the stride-K protocol: inputs are the views whose column\n"
+                    "and row are multiples of K, targets the views at K/2 (mod K) between them. Each target\n"
+                    "is rendered from its four corner inputs and compared with the real view (PSNR on RGB,\n"
+                    "SSIM on luma).");
+    addDatasetArgument(command, a.dataset);
+    command.integer("stride", "K", a.stride, {2, 64}, "input spacing in views")
+        .required()
+        .outputFile("json", a.json, "also write the results as JSON (fields in docs/cli.md)");
+    addDatasetOptions(command, a.load);
+    addFocusOptions(command, a.focus);
+    addBackendOptions(command, a.backend);
+    return command;
 }
 
-} // namespace
-
-int runEval(std::span<const std::string> arguments) {
-    const ArgumentParser parser = evalParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    const auto strideText = parsed.value("stride");
-    if (!strideText) {
-        throw UsageError("'lightfield eval' needs --stride K");
-    }
-    const int stride = parseInt("stride", *strideText, 2, 64);
-    // An evaluation can take minutes: refuse an unwritable destination before it, not after.
-    const auto json = readJsonPath(parsed);
-    const FocusSettings settings = readFocusSettings(parsed);
-    const BackendChoice choice = readBackendChoice(parsed);
-
-    const std::string dataset = parsed.positionals[0];
-    const LightField lightField = loadDataset(dataset, readLoadOptions(parsed));
-    strideTargets(lightField.grid, stride); // a stride too large for the grid fails before the GPU starts
-    RendererBackend backend(choice.backend, choice.device);
+int run(const EvalArguments& a) {
+    const LightField lightField = loadDataset(a.dataset, a.load);
+    strideTargets(lightField.grid, a.stride); // a stride too large for the grid fails before the GPU starts
+    RendererBackend backend(a.backend.backend, a.backend.device);
 
     EvaluationResult result;
     {
         ProgressBar bar("evaluating");
         result = evaluateStride(
-            lightField, stride, [&](const LightField& inputs) { return backend.create(inputs); }, settings,
+            lightField, a.stride, [&](const LightField& inputs) { return backend.create(inputs); }, a.focus,
             bar.callback());
     }
-    const EvaluationContext context{dataset, settings, backend.backend(), backend.deviceName()};
+    const EvaluationContext context{a.dataset, a.focus, backend.backend(), backend.deviceName()};
     std::fputs(evaluationTable(result, context).c_str(), stdout);
-    if (json) {
-        const std::string text = evaluationJson(result, context);
-        writeFileAtomically(*json,
-                            std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    if (a.json) {
+        writeTextFileAtomically(*a.json, evaluationJson(result, context));
     }
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> evalCommand() {
+    return std::make_unique<cli::DeclaredCommand<EvalArguments>>(declare, run);
 }
 
 } // namespace lf::tools

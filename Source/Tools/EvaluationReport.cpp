@@ -1,5 +1,6 @@
 #include "Tools/EvaluationReport.hpp"
 
+#include "Render/FocusOptionNames.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/ReportFields.hpp"
 
@@ -16,7 +17,7 @@ std::string evaluationTable(const EvaluationResult& result, const EvaluationCont
     char line[160];
     std::snprintf(line, sizeof(line), "%s, stride %d (%d x %d inputs), method %s, backend %s: %s\n",
                   context.dataset.c_str(), result.stride, result.inputColumns, result.inputRows,
-                  methodName(context.settings.method), backendName(context.backend),
+                  std::string(optionName(context.settings.method)).c_str(), backendName(context.backend),
                   context.deviceName.c_str());
     out << line;
     out << "  target     psnr dB     ssim   total ms\n";
@@ -56,7 +57,7 @@ std::string evaluationJson(const EvaluationResult& result, const EvaluationConte
         {"dataset", context.dataset},
         {"stride", result.stride},
         {"inputs", {{"columns", result.inputColumns}, {"rows", result.inputRows}}},
-        {"method", methodName(context.settings.method)},
+        {"method", std::string(optionName(context.settings.method))},
         {"settings", settingsJson(context.settings)},
         {"backend", backendName(context.backend)},
         {"device", context.deviceName},

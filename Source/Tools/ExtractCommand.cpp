@@ -4,7 +4,6 @@
 #include "Core/ImageIO.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <cstdio>
 
@@ -12,36 +11,38 @@ namespace lf::tools {
 
 namespace {
 
-ArgumentParser extractParser() {
-    ArgumentParser parser("lightfield extract", "FILE.lfa --view C,R OUT.png",
-                          "Decodes view C,R of an .lfa asset (the reference first when the scheme needs\n"
-                          "it) and writes it as an RGBA PNG.");
-    parser.positional("FILE", "the .lfa asset")
-        .positional("OUT", "the PNG to write")
-        .option("view", "C,R", "the grid view, column then row (0,0 is the top-left view)");
-    return parser;
+struct ExtractArguments {
+    std::string asset;
+    std::string out;
+    std::pair<int, int> view;
+};
+
+Command declare(ExtractArguments& a) {
+    Command command("lightfield extract", "decode one view of an .lfa asset",
+                    "Decodes view C,R of an .lfa asset (the reference first when the scheme needs\n"
+                    "it) and writes it as an RGBA PNG.");
+    command.argument("FILE", a.asset, "the .lfa asset")
+        .argument("OUT", a.out, "the PNG to write")
+        .value(
+            "view", "C,R", a.view, [](const std::string& text) { return cli::parseViewIndex("view", text); },
+            "the grid view, column then row (0,0 is the top-left view)")
+        .required();
+    return command;
+}
+
+int run(const ExtractArguments& a) {
+    const auto [column, row] = a.view;
+    cook::LfaViews views(lfa::Reader::open(a.asset));
+    const ImageRGBA8 image = views.decodeRgba(column, row);
+    writePng(a.out, image);
+    std::printf("wrote %s: view %d,%d, %d x %d px\n", a.out.c_str(), column, row, image.width, image.height);
+    return 0;
 }
 
 } // namespace
 
-int runExtract(std::span<const std::string> arguments) {
-    const ArgumentParser parser = extractParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    const auto viewText = parsed.value("view");
-    if (!viewText) {
-        throw UsageError("'lightfield extract' needs --view C,R");
-    }
-    const auto [column, row] = parseViewIndex("view", *viewText);
-    cook::LfaViews views(lfa::Reader::open(parsed.positionals[0]));
-    const ImageRGBA8 image = views.decodeRgba(column, row);
-    writePng(parsed.positionals[1], image);
-    std::printf("wrote %s: view %d,%d, %d x %d px\n", parsed.positionals[1].c_str(), column, row, image.width,
-                image.height);
-    return 0;
+std::unique_ptr<cli::Subcommand> extractCommand() {
+    return std::make_unique<cli::DeclaredCommand<ExtractArguments>>(declare, run);
 }
 
 } // namespace lf::tools

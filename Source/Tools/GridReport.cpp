@@ -1,6 +1,6 @@
 #include "Tools/GridReport.hpp"
 
-#include "Tools/ValueParsing.hpp"
+#include "Tools/CommonOptions.hpp"
 
 #include <cstdio>
 #include <numbers>

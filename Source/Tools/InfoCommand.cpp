@@ -7,7 +7,6 @@
 #include "Tools/GridReport.hpp"
 #include "Tools/LfaInfo.hpp"
 #include "Tools/LfaPlayback.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -16,47 +15,44 @@ namespace lf::tools {
 
 namespace {
 
-ArgumentParser infoParser() {
-    ArgumentParser parser("lightfield info", "DATASET [options]",
-                          "Loads a light field folder and prints its grid, view size and metadata after the\n"
-                          "folder's lightfield.json / parameters.cfg and the overrides given here. For an\n"
-                          ".lfa asset: its format version, metadata, codec, sizes, per-view packet sizes\n"
-                          "and the memory playback needs.");
-    parser.positional("DATASET", "light field folder (see docs/datasets.md) or .lfa asset");
-    addDatasetOptions(parser);
-    parser.section("asset")
-        .option("cache-mib", "M", "the view cache budget the playback memory line assumes (default 64)")
-        .flag("playback", "also measure a playback sweep over every cell through the view cache")
-        .option("frame-ms", "MS", "the renderer's time per cell in the sweep, 0..1000 (default 4)");
-    return parser;
+struct InfoArguments {
+    std::string dataset;
+    LoadOptions load;
+    float cacheMiB = 64.0f;
+    bool playback = false;
+    float frameMs = 4.0f;
+};
+
+Command declare(InfoArguments& a) {
+    Command command("lightfield info", "print a light field folder's or an .lfa's metadata",
+                    "Loads a light field folder and prints its grid, view size and metadata after the\n"
+                    "folder's lightfield.json / parameters.cfg and the overrides given here. For an\n"
+                    ".lfa asset: its format version, metadata, codec, sizes, per-view packet sizes\n"
+                    "and the memory playback needs.");
+    addDatasetArgument(command, a.dataset);
+    addDatasetOptions(command, a.load);
+    command.section("asset")
+        .number("cache-mib", "M", a.cacheMiB, {0.0, 65536.0},
+                "the view cache budget the playback memory line assumes")
+        .flag("playback", a.playback, "also measure a playback sweep over every cell through the view cache")
+        .number("frame-ms", "MS", a.frameMs, {0.0, 1000.0}, "the renderer's time per cell in the sweep");
+    return command;
 }
 
 const char* yesNo(bool value) {
     return value ? "yes" : "no";
 }
 
-} // namespace
-
-int runInfo(std::span<const std::string> arguments) {
-    const ArgumentParser parser = infoParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    const std::string folder = parsed.positionals[0];
+int run(const InfoArguments& a) {
+    const std::string& folder = a.dataset;
     if (isAssetFile(folder)) {
-        const auto cache = parsed.value("cache-mib");
-        const float cacheMiB = cache ? parseFloat("cache-mib", *cache, 0.0f, 65536.0f) : 64.0f;
-        printLfaInfo(folder, cacheMiB);
-        if (parsed.has("playback")) {
-            const auto frame = parsed.value("frame-ms");
-            printPlaybackSweep(folder, cacheMiB,
-                               frame ? parseFloat("frame-ms", *frame, 0.0f, 1000.0f) : 4.0f);
+        printLfaInfo(folder, a.cacheMiB);
+        if (a.playback) {
+            printPlaybackSweep(folder, a.cacheMiB, a.frameMs);
         }
         return 0;
     }
-    const LightField lightField = loadDataset(folder, readLoadOptions(parsed));
+    const LightField lightField = loadDataset(folder, a.load);
     const GridMetadata& g = lightField.grid;
     const DetectedViews detected = detectViews(folder);
 
@@ -68,6 +64,12 @@ int runInfo(std::span<const std::string> arguments) {
     const double mib = double(g.viewCount()) * g.width * g.height * 4.0 / (1024.0 * 1024.0);
     std::printf("decoded      %.1f MiB RGBA8\n", mib);
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> infoCommand() {
+    return std::make_unique<cli::DeclaredCommand<InfoArguments>>(declare, run);
 }
 
 } // namespace lf::tools

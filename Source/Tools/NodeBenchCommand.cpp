@@ -13,7 +13,6 @@
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/NodeOptions.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -27,21 +26,25 @@ namespace {
 
 constexpr int kSharingInstances = 4;
 
-ArgumentParser nodeBenchParser() {
-    ArgumentParser parser(
-        "lightfield bench node", "[DATASET...] [--size WxH] [--repeat N] [--json FILE] [options]",
+struct NodeBenchArguments {
+    NodeSessionArguments session;
+    int repeat = 5;
+    std::optional<std::string> json;
+};
+
+Command declare(NodeBenchArguments& a) {
+    Command command(
+        "lightfield bench node", "render node: live/precomputed/hybrid GPU time, fetches per pixel, memory",
         "Times the node's live, precomputed and hybrid focus modes on one window proxy seen by the\n"
         "capture camera at the central cell's centre, at one output size, in one run; reports texture\n"
         "fetches per pixel and device memory per asset and per instance. Without DATASET: a synthetic\n"
         "layered 5 x 5 grid of 256 x 256 views (0.1 m spacing, 0.8 rad field of view, d0 = 3).");
-    addNodeAssetOptions(parser);
-    parser.option("size", "WxH", "output size (default: the view size)")
-        .option("repeat", "N", "frames per mode for the median time, 1..100 (default 5)")
-        .option("json", "FILE", "also write the results as JSON");
-    addFocusOptions(parser);
-    parser.section("backend").option("device", "auto|gpu|cpu",
-                                     "Vulkan device (default auto; LF_DEVICE overrides)");
-    return parser;
+    addNodeAssetOptions(command, a.session);
+    command.section("benchmark")
+        .integer("repeat", "N", a.repeat, {1, 100}, "frames per mode for the median time")
+        .outputFile("json", a.json, "also write the results as JSON");
+    addNodeFocusAndDevice(command, a.session);
+    return command;
 }
 
 struct ModeResult {
@@ -51,18 +54,9 @@ struct ModeResult {
     node::FetchCounts fetches;
 };
 
-} // namespace
-
-int runNodeBench(std::span<const std::string> arguments) {
-    const ArgumentParser parser = nodeBenchParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    const std::optional<std::string> jsonPath = readJsonPath(parsed);
-    const int repeat = parsed.has("repeat") ? parseInt("repeat", *parsed.value("repeat"), 1, 100) : 5;
-    const NodeSession session = openNodeSession(parsed, node::DepthConvention::Standard, true);
+int run(const NodeBenchArguments& a) {
+    const int repeat = a.repeat;
+    const NodeSession session = openNodeSession(a.session, node::DepthConvention::Standard, true);
     const FocusSettings& focus = session.focus;
     const GridMetadata& grid = session.grid;
     const int width = session.width, height = session.height;
@@ -132,7 +126,7 @@ int runNodeBench(std::span<const std::string> arguments) {
                 kSharingInstances, double(perInstance) / 1048576.0, kSharingInstances,
                 double(assetMemory.total() + kSharingInstances * perInstance) / 1048576.0);
 
-    if (jsonPath) {
+    if (a.json) {
         nlohmann::json json;
         json["device"] = runner.context().deviceName();
         json["output"] = {width, height};
@@ -159,11 +153,15 @@ int runNodeBench(std::span<const std::string> arguments) {
                                 {"view_count", assetMemory.viewCount}};
         json["instance_memory_bytes"] = perInstance;
         json["sharing_instances"] = kSharingInstances;
-        const std::string text = json.dump(2) + "\n";
-        writeFileAtomically(*jsonPath,
-                            std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+        writeTextFileAtomically(*a.json, json.dump(2) + "\n");
     }
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> benchNodeCommand() {
+    return std::make_unique<cli::DeclaredCommand<NodeBenchArguments>>(declare, run);
 }
 
 } // namespace lf::tools

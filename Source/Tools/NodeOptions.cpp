@@ -3,31 +3,32 @@
 #include "Asset/Lfa/LfaReader.hpp"
 #include "Asset/SyntheticScene.hpp"
 #include "Node/LfaAssetSource.hpp"
-#include "Tools/CommonOptions.hpp"
-#include "Tools/ValueParsing.hpp"
 
-#include <cmath>
-#include <sstream>
+#include <array>
 
 namespace lf::tools {
 
-void addNodeAssetOptions(ArgumentParser& parser) {
-    parser.option("dataset", "PATH", "light field folder or cooked .lfa instead of the synthetic grid")
-        .option("fov", "RAD", "capture field of view for a dataset without one")
-        .option("d0", "PX", "zero-disparity offset for a dataset (d + d0 > 0 over its focus range)");
-    addDatasetOptions(parser);
-}
+namespace {
+using namespace std::string_view_literals;
+constexpr std::array kProxyNames{std::pair{node::ProxyKind::Window, "window"sv},
+                                 std::pair{node::ProxyKind::Box, "box"sv}};
+constexpr std::array kFocusModeNames{std::pair{node::FocusMode::Live, "live"sv},
+                                     std::pair{node::FocusMode::Precomputed, "precomputed"sv},
+                                     std::pair{node::FocusMode::Hybrid, "hybrid"sv}};
 
-std::shared_ptr<node::AssetSource> loadNodeSource(const ParsedArguments& parsed) {
-    if (const auto path = parsed.value("dataset")) {
-        LoadOptions options = readLoadOptions(parsed);
-        if (const auto fov = parsed.value("fov"))
-            options.fovX = parseFloat("fov", *fov, 0.01f, 3.0f);
-        if (const auto d0 = parsed.value("d0"))
-            options.d0 = parseFloat("d0", *d0, -1000.0f, 1000.0f);
-        if (lfa::looksLikeLfa(*path))
-            return std::make_shared<node::LfaAssetSource>(*path, options);
-        return std::make_shared<node::LightFieldSource>(loadDataset(*path, options), *path);
+std::shared_ptr<node::AssetSource> loadNodeSource(const NodeSessionArguments& a) {
+    if (a.dataset) {
+        LoadOptions options = a.load;
+        if (a.fov) {
+            options.fovX = *a.fov;
+        }
+        if (a.d0) {
+            options.d0 = *a.d0;
+        }
+        if (lfa::looksLikeLfa(*a.dataset)) {
+            return std::make_shared<node::LfaAssetSource>(*a.dataset, options);
+        }
+        return std::make_shared<node::LightFieldSource>(loadDataset(*a.dataset, options), *a.dataset);
     }
     GridMetadata grid;
     grid.columns = grid.rows = 5;
@@ -36,54 +37,63 @@ std::shared_ptr<node::AssetSource> loadNodeSource(const ParsedArguments& parsed)
     grid.fovX = 0.8;
     grid.d0 = 3.0;
     return std::make_shared<node::LightFieldSource>(
-        makeSyntheticLightField(layeredScene(grid.width, grid.height), grid), nodeAssetName(parsed));
+        makeSyntheticLightField(layeredScene(grid.width, grid.height), grid), nodeAssetName(a));
 }
 
-std::string nodeAssetName(const ParsedArguments& parsed) {
-    return parsed.value("dataset").value_or("synthetic layered 5 x 5");
+} // namespace
+
+cli::NameTable<node::ProxyKind> proxyNames() {
+    return kProxyNames;
 }
 
-gpu::DevicePreference nodeDevicePreference(const ParsedArguments& parsed) {
-    switch (readBackendChoice(parsed).device) {
-    case DeviceChoice::Gpu:
-        return gpu::DevicePreference::Gpu;
-    case DeviceChoice::Cpu:
-        return gpu::DevicePreference::Cpu;
-    case DeviceChoice::Auto:
-        break;
-    }
-    return gpu::DevicePreference::Auto;
+cli::NameTable<node::FocusMode> focusModeNames() {
+    return kFocusModeNames;
+}
+
+void addNodeAssetOptions(Command& command, NodeSessionArguments& a) {
+    command
+        .optionalArgument("DATASET", a.dataset,
+                          "light field folder or cooked .lfa (default: a synthetic grid)")
+        .number("fov", "RAD", a.fov, {0.01, 3.0}, "capture field of view for a dataset without one")
+        .number("d0", "PX", a.d0, {-1000.0, 1000.0},
+                "zero-disparity offset for a dataset (d + d0 > 0 over its focus range)")
+        .size("size", "WxH", a.width, a.height, {1, 8192}, "output size")
+        .defaultText("the view size");
+    addDatasetOptions(command, a.load);
+}
+
+void addNodeFocusAndDevice(Command& command, NodeSessionArguments& a) {
+    addFocusOptions(command, a.focus);
+    addDeviceOption(command.section("backend"), a.device);
+    command.check([&a] {
+        if (a.focus.autoRange) {
+            throw UsageError("--auto-range: the node uses the asset's range; give --range to override it");
+        }
+    });
+}
+
+std::string nodeAssetName(const NodeSessionArguments& a) {
+    return a.dataset.value_or("synthetic layered 5 x 5");
 }
 
 glm::vec3 parseVector3(const std::string& option, const std::string& text) {
-    glm::vec3 result;
-    std::stringstream stream(text);
-    std::string part;
-    int count = 0;
-    while (std::getline(stream, part, ',')) {
-        if (count == 3)
-            throw UsageError("--" + option + " expects X,Y,Z, got '" + text + "'");
-        result[count++] = parseFloat(option, part, -1e6f, 1e6f);
-    }
-    if (count != 3)
+    const std::vector<float> v = cli::parseFloatList(option, text, -1e6f, 1e6f);
+    if (v.size() != 3) {
         throw UsageError("--" + option + " expects X,Y,Z, got '" + text + "'");
-    return result;
+    }
+    return {v[0], v[1], v[2]};
 }
 
-NodeSession openNodeSession(const ParsedArguments& parsed, node::DepthConvention depth, bool cellMaps) {
+NodeSession openNodeSession(const NodeSessionArguments& a, node::DepthConvention depth, bool cellMaps) {
     NodeSession session;
-    session.focus = readFocusSettings(parsed);
-    if (session.focus.autoRange)
-        throw UsageError("--auto-range: the node uses the asset's range; give --range to override it");
-    const std::shared_ptr<node::AssetSource> source = loadNodeSource(parsed);
+    session.focus = a.focus;
+    const std::shared_ptr<node::AssetSource> source = loadNodeSource(a);
     session.grid = source->grid();
-    session.width = session.grid.width;
-    session.height = session.grid.height;
-    if (const auto size = parsed.value("size"))
-        std::tie(session.width, session.height) = parseSize("size", *size, 8192);
+    session.width = a.width > 0 ? a.width : session.grid.width;
+    session.height = a.height > 0 ? a.height : session.grid.height;
 
     node::RunnerOptions options;
-    options.context.device = nodeDevicePreference(parsed);
+    options.context.device = a.device;
     options.width = std::uint32_t(session.width);
     options.height = std::uint32_t(session.height);
     options.depth = depth;

@@ -3,7 +3,6 @@
 #include "Core/ImageIO.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
-#include "Tools/ValueParsing.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -15,19 +14,28 @@ namespace fs = std::filesystem;
 
 namespace {
 
-ArgumentParser renderParser() {
-    ArgumentParser parser(
-        "lightfield render", "DATASET --view C,R [--view C,R ...] --out DIR [options]",
-        "Renders novel views of a light field folder at continuous grid positions and writes,\n"
-        "per view, view_C_R.png (the view), focus_C_R.pfm (the focus map, disparity in px)\n"
-        "and focus_C_R.png (the map in false colour over the scan range).");
-    parser.positional("DATASET", "light field folder (see docs/datasets.md)")
-        .option("view", "C,R", "grid position, column then row, e.g. 3.5,2 (0,0 is the top-left view)", true)
-        .option("out", "DIR", "output folder, created when missing");
-    addDatasetOptions(parser);
-    addFocusOptions(parser);
-    addBackendOptions(parser);
-    return parser;
+struct RenderArguments {
+    std::string dataset;
+    std::vector<NovelView> views;
+    std::string out;
+    LoadOptions load;
+    FocusSettings focus;
+    BackendChoice backend;
+};
+
+Command declare(RenderArguments& a) {
+    Command command(
+        "lightfield render", "render novel views and their focus maps",
+        "Renders novel views of a light field at continuous grid positions and writes, per view,\n"
+        "view_C_R.png (the view), focus_C_R.pfm (the focus map, disparity in px) and\n"
+        "focus_C_R.png (the map in false colour over the scan range).");
+    addDatasetArgument(command, a.dataset);
+    addViewOption(command, a.views, "grid position, column then row, e.g. 3.5,2 (0,0 is the top-left view)");
+    command.required().text("out", "DIR", a.out, "output folder, created when missing").required();
+    addDatasetOptions(command, a.load);
+    addFocusOptions(command, a.focus);
+    addBackendOptions(command, a.backend);
+    return command;
 }
 
 // Blend and global focus give a 1 x 1 map; the written map has the scan's map resolution either way,
@@ -51,40 +59,21 @@ void prepareOutputFolder(const fs::path& folder) {
     }
 }
 
-} // namespace
-
-int runRender(std::span<const std::string> arguments) {
-    const ArgumentParser parser = renderParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    std::vector<NovelView> views = readViews(parsed);
-    if (views.empty()) {
-        throw UsageError("'lightfield render' needs at least one --view C,R");
-    }
-    const auto out = parsed.value("out");
-    if (!out || out->empty()) {
-        throw UsageError("'lightfield render' needs --out DIR");
-    }
-    const FocusSettings settings = readFocusSettings(parsed);
-    const BackendChoice choice = readBackendChoice(parsed);
-
-    const LightField lightField = loadDataset(parsed.positionals[0], readLoadOptions(parsed));
-    for (const NovelView& view : views) {
+int run(const RenderArguments& a) {
+    const LightField lightField = loadDataset(a.dataset, a.load);
+    for (const NovelView& view : a.views) {
         requireInsideGrid(view, lightField.grid);
     }
-    const fs::path folder(*out);
+    const fs::path folder(a.out);
     prepareOutputFolder(folder);
 
-    RendererBackend backend(choice.backend, choice.device);
+    RendererBackend backend(a.backend.backend, a.backend.device);
     const std::unique_ptr<Renderer> renderer = backend.create(lightField);
     std::printf("backend %s: %s\n", backendName(backend.backend()), backend.deviceName().c_str());
-    for (const NovelView& view : views) {
-        const RenderResult result = renderer->render(view, settings);
+    for (const NovelView& view : a.views) {
+        const RenderResult result = renderer->render(view, a.focus);
         const std::string suffix = formatNumber(view.column) + "_" + formatNumber(view.row);
-        const ImageF map = expandedMap(result.focusMap, lightField.grid, settings.mapDivisor);
+        const ImageF map = expandedMap(result.focusMap, lightField.grid, a.focus.mapDivisor);
         writePng(folder / ("view_" + suffix + ".png"), result.colour);
         writePfm(folder / ("focus_" + suffix + ".pfm"), map);
         writePng(folder / ("focus_" + suffix + ".png"), falseColour(map, result.range.min, result.range.max));
@@ -97,6 +86,12 @@ int runRender(std::span<const std::string> arguments) {
                     formatNumber(result.range.min).c_str(), formatNumber(result.range.max).c_str());
     }
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> renderCommand() {
+    return std::make_unique<cli::DeclaredCommand<RenderArguments>>(declare, run);
 }
 
 } // namespace lf::tools

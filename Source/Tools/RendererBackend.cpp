@@ -4,6 +4,7 @@
 #include "Render/CpuRenderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <thread>
 
 // LF_TOOLS_GPU_BACKEND is set by CMake once the GPU renderer exists (Source/Render/GpuRenderer.hpp and
@@ -15,20 +16,24 @@
 
 namespace lf::tools {
 
-const char* backendName(Backend backend) {
-    return backend == Backend::Gpu ? "gpu" : "cpu";
+namespace {
+using namespace std::string_view_literals;
+constexpr std::array kBackendNames{std::pair{Backend::Gpu, "gpu"sv}, std::pair{Backend::Cpu, "cpu"sv}};
+constexpr std::array kDeviceChoiceNames{std::pair{DeviceChoice::Auto, "auto"sv},
+                                        std::pair{DeviceChoice::Gpu, "gpu"sv},
+                                        std::pair{DeviceChoice::Cpu, "cpu"sv}};
+} // namespace
+
+std::span<const std::pair<Backend, std::string_view>> backendNames() {
+    return kBackendNames;
 }
 
-const char* deviceChoiceName(DeviceChoice device) {
-    switch (device) {
-    case DeviceChoice::Auto:
-        return "auto";
-    case DeviceChoice::Gpu:
-        return "gpu";
-    case DeviceChoice::Cpu:
-        return "cpu";
-    }
-    return "auto";
+std::span<const std::pair<DeviceChoice, std::string_view>> deviceChoiceNames() {
+    return kDeviceChoiceNames;
+}
+
+const char* backendName(Backend backend) {
+    return kBackendNames[std::size_t(backend)].second.data(); // the literals are terminated
 }
 
 #if LF_TOOLS_GPU_BACKEND
@@ -37,19 +42,6 @@ struct RendererBackend::GpuState {
     gpu::Context context;
 };
 
-namespace {
-gpu::DevicePreference toPreference(DeviceChoice device) {
-    switch (device) {
-    case DeviceChoice::Gpu:
-        return gpu::DevicePreference::Gpu;
-    case DeviceChoice::Cpu:
-        return gpu::DevicePreference::Cpu;
-    case DeviceChoice::Auto:
-        break;
-    }
-    return gpu::DevicePreference::Auto;
-}
-} // namespace
 #else
 struct RendererBackend::GpuState {};
 #endif
@@ -62,12 +54,12 @@ RendererBackend::RendererBackend(Backend backend, DeviceChoice device) : backend
     }
 #if LF_TOOLS_GPU_BACKEND
     gpu::ContextOptions options;
-    options.device = toPreference(device);
+    options.device = device;
     gpu_ = std::make_unique<GpuState>(options);
     deviceName_ = gpu_->context.deviceName();
 #else
-    fail("this build of lightfield has no GPU renderer (device '", deviceChoiceName(device),
-         "' requested); use --backend cpu");
+    fail("this build of lightfield has no GPU renderer (device '",
+         kDeviceChoiceNames[std::size_t(device)].second, "' requested); use --backend cpu");
 #endif
 }
 

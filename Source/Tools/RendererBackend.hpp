@@ -1,19 +1,25 @@
 #pragma once
 // The tool's choice of renderer: the Vulkan GpuRenderer (default) or the CPU reference. Holds the
 // Vulkan context for as long as renderers made from it live, so commands stay backend-agnostic.
+#include "Gpu/DeviceSelection.hpp"
 #include "Render/Renderer.hpp"
 
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace lf::tools {
 
 enum class Backend { Gpu, Cpu };
-// Which Vulkan device the GPU backend uses (Gpu/DeviceSelection.hpp's DevicePreference).
-enum class DeviceChoice { Auto, Gpu, Cpu };
+// Which Vulkan device the GPU backend uses.
+using DeviceChoice = gpu::DevicePreference;
 
+// The spellings of the options (--backend gpu|cpu, --device auto|gpu|cpu), reports and messages.
+std::span<const std::pair<Backend, std::string_view>> backendNames();
+std::span<const std::pair<DeviceChoice, std::string_view>> deviceChoiceNames();
 const char* backendName(Backend backend);
-const char* deviceChoiceName(DeviceChoice device);
 
 class RendererBackend {
 public:

@@ -14,11 +14,11 @@ nlohmann::json finiteOrNull(double value) {
 
 nlohmann::json settingsJson(const FocusSettings& s) {
     nlohmann::json json = {
-        {"method", methodName(s.method)},
+        {"method", optionName(s.method)},
         {"hypotheses", s.hypotheses},
         {"auto_range", s.autoRange},
         {"dispersion_views", s.dispersionViews},
-        {"block", blockName(s.block)},
+        {"block", optionName(s.block)},
         {"block_radius", s.blockRadius},
         {"saddle_detection", s.saddleDetection},
         {"saddle_sensitivity", s.saddleSensitivity},

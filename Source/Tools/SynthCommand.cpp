@@ -5,10 +5,10 @@
 #include "Asset/SyntheticScene.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
-#include "Tools/ArgumentParser.hpp"
 #include "Tools/Commands.hpp"
-#include "Tools/ValueParsing.hpp"
+#include "Tools/CommonOptions.hpp"
 
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <optional>
@@ -22,51 +22,49 @@ namespace {
 // like --size 25600x25600, not against real use.
 constexpr unsigned long long kMaxSynthBytes = 2ull << 30;
 
-ArgumentParser synthParser() {
-    ArgumentParser parser("lightfield synth", "OUT --scene plane|layered [--grid SxT] [--size WxH] [options]",
-                          "Writes a synthetic light field folder ({row}_{col}.png and lightfield.json) that\n"
-                          "`lightfield render`, `eval` and the loader read back. Disparities are exact, so\n"
-                          "quality measurements on it have a known answer.");
-    parser.positional("OUT", "output folder (created; an existing one must be a light field folder)")
-        .option("scene", "plane|layered",
-                "one textured plane, or a background and two overlapping rectangles")
-        .option("grid", "SxT", "columns x rows of views, 2..64 each (default 5x5)")
-        .option("size", "WxH", "view size in px, 16..4096 each (default 256x256)")
-        .option("disparity", "D", "disparity of the plane scene in px per column step (default 0.5)")
-        .option("seed", "N", "texture seed (default: the scene's own)");
-    return parser;
+enum class SceneKind { Plane, Layered };
+constexpr std::array kSceneNames{std::pair{SceneKind::Plane, std::string_view("plane")},
+                                 std::pair{SceneKind::Layered, std::string_view("layered")}};
+
+struct SynthArguments {
+    std::string out;
+    SceneKind scene = SceneKind::Plane;
+    int columns = 5, rows = 5;
+    int width = 256, height = 256;
+    std::optional<float> disparity;
+    std::optional<int> seed;
+};
+
+Command declare(SynthArguments& a) {
+    Command command("lightfield synth", "write a synthetic light field folder",
+                    "Writes a synthetic light field folder ({row}_{col}.png and lightfield.json) that\n"
+                    "`lightfield render`, `eval` and the loader read back. Disparities are exact, so\n"
+                    "quality measurements on it have a known answer.");
+    command.argument("OUT", a.out, "output folder (created; an existing one must be a light field folder)")
+        .choice("scene", a.scene, cli::NameTable<SceneKind>(kSceneNames),
+                "plane: one textured plane; layered: a background and two overlapping rectangles")
+        .required()
+        .size("grid", "SxT", a.columns, a.rows, {kMinGridSide, kMaxGridSide}, "columns x rows of views")
+        .size("size", "WxH", a.width, a.height, {16, 4096}, "view size in px")
+        .number("disparity", "D", a.disparity, {-64.0, 64.0},
+                "disparity of the plane scene in px per column step")
+        .defaultText("0.5")
+        .integer("seed", "N", a.seed, {0, std::numeric_limits<int>::max()}, "texture seed")
+        .defaultText("the scene's own")
+        .check([&a] {
+            if (a.scene != SceneKind::Plane && a.disparity) {
+                throw UsageError("--disparity applies to --scene plane only");
+            }
+        });
+    return command;
 }
 
-} // namespace
-
-int runSynth(std::span<const std::string> arguments) {
-    const ArgumentParser parser = synthParser();
-    const ParsedArguments parsed = parser.parse(arguments);
-    if (parsed.helpRequested) {
-        std::fputs(parser.help().c_str(), stdout);
-        return 0;
-    }
-    const auto sceneText = parsed.value("scene");
-    if (!sceneText) {
-        throw UsageError("'lightfield synth' needs --scene plane|layered");
-    }
-    const bool plane = parseChoice("scene", *sceneText, "plane|layered") == 0;
+int run(const SynthArguments& a) {
     GridMetadata grid;
-    grid.columns = grid.rows = 5;
-    grid.width = grid.height = 256;
-    if (const auto text = parsed.value("grid")) {
-        std::tie(grid.columns, grid.rows) = parseSize("grid", *text, kMaxGridSide);
-        if (grid.columns < kMinGridSide || grid.rows < kMinGridSide) {
-            throw UsageError("--grid expects at least " + std::to_string(kMinGridSide) + "x" +
-                             std::to_string(kMinGridSide) + " views, got '" + *text + "'");
-        }
-    }
-    if (const auto text = parsed.value("size")) {
-        std::tie(grid.width, grid.height) = parseSize("size", *text, 4096);
-        if (grid.width < 16 || grid.height < 16) {
-            throw UsageError("--size expects each side in 16..4096, got '" + *text + "'");
-        }
-    }
+    grid.columns = a.columns;
+    grid.rows = a.rows;
+    grid.width = a.width;
+    grid.height = a.height;
     const unsigned long long bytes = 4ull * (unsigned long long)(grid.columns) *
                                      (unsigned long long)(grid.rows) * (unsigned long long)(grid.width) *
                                      (unsigned long long)(grid.height);
@@ -74,23 +72,21 @@ int runSynth(std::span<const std::string> arguments) {
         fail("a ", grid.columns, " x ", grid.rows, " grid of ", grid.width, " x ", grid.height, " views is ",
              bytes >> 20, " MiB, more than the ", kMaxSynthBytes >> 20, " MiB synth writes");
     }
-    if (!plane && parsed.has("disparity")) {
-        throw UsageError("--disparity applies to --scene plane only");
-    }
-    const float disparity =
-        parsed.has("disparity") ? parseFloat("disparity", *parsed.value("disparity"), -64, 64) : 0.5f;
-    std::optional<std::uint64_t> seed;
-    if (const auto text = parsed.value("seed")) {
-        seed = std::uint64_t(parseInt("seed", *text, 0, std::numeric_limits<int>::max()));
-    }
-
-    const SyntheticScene scene = plane ? planeScene(disparity, seed.value_or(1))
-                                       : layeredScene(grid.width, grid.height, seed.value_or(7));
+    const bool plane = a.scene == SceneKind::Plane;
+    const SyntheticScene scene =
+        plane ? planeScene(a.disparity.value_or(0.5f), std::uint64_t(a.seed.value_or(1)))
+              : layeredScene(grid.width, grid.height, std::uint64_t(a.seed.value_or(7)));
     const LightField lightField = makeSyntheticLightField(scene, grid);
-    writeLightFieldFolder(parsed.positionals[0], lightField);
-    std::printf("wrote %s: %s scene, %d x %d views of %d x %d px\n", parsed.positionals[0].c_str(),
+    writeLightFieldFolder(a.out, lightField);
+    std::printf("wrote %s: %s scene, %d x %d views of %d x %d px\n", a.out.c_str(),
                 plane ? "plane" : "layered", grid.columns, grid.rows, grid.width, grid.height);
     return 0;
+}
+
+} // namespace
+
+std::unique_ptr<cli::Subcommand> synthCommand() {
+    return std::make_unique<cli::DeclaredCommand<SynthArguments>>(declare, run);
 }
 
 } // namespace lf::tools

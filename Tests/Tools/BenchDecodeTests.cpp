@@ -26,12 +26,10 @@ TEST_CASE("lightfield bench decode --json reports every scheme's time, size and 
     writeLightFieldFolder(folder, makeSyntheticLightField(layeredScene(32, 32), grid));
     const auto json = root / "bench.json";
     const auto csv = root / "bench.csv";
-    const auto run = test::runTool({"bench",          "decode",    "--dataset",  folder.string(),
-                                    "--codec",        "vp9,hevc",  "--scheme",   "single-i,all-intra,gop-4",
-                                    "--crf-vp9",      "30",        "--crf-hevc", "30",
-                                    "--random-views", "8",         "--stride",   "2",
-                                    "--backend",      "cpu",       "--json",     json.string(),
-                                    "--csv",          csv.string()},
+    const auto run = test::runTool({"bench", "decode", folder.string(), "--codec=vp9,hevc",
+                                    "--scheme=single-i,all-intra,gop-4", "--crf-vp9=30", "--crf-hevc=30",
+                                    "--random-views=8", "--stride=2", "--backend=cpu", "--json",
+                                    json.string(), "--csv", csv.string()},
                                    root);
     INFO(run.err);
     REQUIRE(run.status == 0);
@@ -84,7 +82,7 @@ TEST_CASE("lightfield bench decode refuses bad usage", "[tools][cli][codec]") {
                                                {"--stride", "1"},
                                                {"--crf-hevc", "52"},
                                                {"--codec", "av1"}}) {
-        std::vector<std::string> all{"bench", "decode", "--dataset", "nowhere"};
+        std::vector<std::string> all{"bench", "decode", "nowhere"};
         all.insert(all.end(), arguments.begin(), arguments.end());
         const auto run = test::runTool(all, root);
         INFO(arguments[0] << " " << arguments[1] << ": " << run.err);
@@ -94,6 +92,6 @@ TEST_CASE("lightfield bench decode refuses bad usage", "[tools][cli][codec]") {
     const auto unknown = test::runTool({"bench", "nothing"}, root);
     CHECK(unknown.status == 2);
     CHECK_THAT(unknown.err, Catch::Contains("decode"));
-    const auto missing = test::runTool({"bench", "decode", "--dataset", (root / "missing").string()}, root);
+    const auto missing = test::runTool({"bench", "decode", (root / "missing").string()}, root);
     CHECK(missing.status == 1);
 }

@@ -1,12 +1,12 @@
 // lightfield bench focus: the configuration strings, the Pareto front, the plot, and one small run of the
 // real tool on the build-time content writing JSON, CSV and PNG.
+#include "CommandLine/Command.hpp"
 #include "Core/ImageIO.hpp"
+#include "Core/PlotScatter.hpp"
 #include "Core/TestFiles.hpp"
-#include "Tools/ArgumentParser.hpp"
 #include "Tools/BenchConfig.hpp"
 #include "Tools/BenchFocus.hpp"
 #include "Tools/ParetoFront.hpp"
-#include "Tools/PlotScatter.hpp"
 #include "Tools/ToolRunner.hpp"
 
 #include <catch2/catch.hpp>
@@ -15,6 +15,7 @@
 using namespace lf;
 using namespace lf::tools;
 using Catch::Matchers::Contains;
+using lf::cli::UsageError;
 
 TEST_CASE("a benchmark configuration spec sets the options it names", "[tools][bench]") {
     const BenchConfig c = parseBenchConfig(
@@ -136,9 +137,9 @@ TEST_CASE("lightfield bench focus writes its table, JSON, CSV and plot", "[tools
     const auto json = root / "bench.json";
     const auto csv = root / "bench.csv";
     const auto png = root / "bench.png";
-    const auto run = test::runTool({"bench", "focus", "--dataset", LF_CONTENT_LAYERED, "--stride", "2",
-                                    "--config", "fewer:hypotheses=8,filters=kuwahara", "--repeats", "1",
-                                    "--json", json.string(), "--csv", csv.string(), "--png", png.string()},
+    const auto run = test::runTool({"bench", "focus", LF_CONTENT_LAYERED, "--stride", "2", "--config",
+                                    "fewer:hypotheses=8,filters=kuwahara", "--repeats", "1", "--json",
+                                    json.string(), "--csv", csv.string(), "--png", png.string()},
                                    root);
     INFO(run.err);
     REQUIRE(run.status == 0);
@@ -182,12 +183,11 @@ TEST_CASE("lightfield bench rejects unknown benchmarks and bad configurations wi
     const auto unknown = test::runTool({"bench", "speed"}, root);
     CHECK(unknown.status == 2);
     CHECK_THAT(unknown.err, Contains("unknown benchmark 'speed'") && Contains("focus"));
-    const auto bad =
-        test::runTool({"bench", "focus", "--dataset", LF_CONTENT_LAYERED, "--config", "scan=fastest"}, root);
+    const auto bad = test::runTool({"bench", "focus", LF_CONTENT_LAYERED, "--config", "scan=fastest"}, root);
     CHECK(bad.status == 2);
     CHECK(bad.errorLines() == 1);
     CHECK_THAT(bad.err, Contains("scan must be one of"));
-    const auto missing = test::runTool({"bench", "focus", "--dataset", (root / "none").string()}, root);
+    const auto missing = test::runTool({"bench", "focus", (root / "none").string()}, root);
     CHECK(missing.status == 1);
     CHECK(missing.errorLines() == 1);
 }

@@ -168,10 +168,9 @@ TEST_CASE("lightfield bench node times the node's focus modes and reports memory
     const auto root = test::freshFolder("cli-bench-node");
     const auto folder = syntheticFolder(root, layeredScene(32, 32), 3, 32);
     const auto json = root / "node.json";
-    const auto run =
-        test::runTool({"bench", "node", "--dataset", folder.string(), "--fov", "0.8", "--d0", "3", "--repeat",
-                       "1", "--hypotheses", "8", "--device", "cpu", "--json", json.string()},
-                      root);
+    const auto run = test::runTool({"bench", "node", folder.string(), "--fov", "0.8", "--d0", "3", "--repeat",
+                                    "1", "--hypotheses", "8", "--device", "cpu", "--json", json.string()},
+                                   root);
     INFO(run.out << run.err);
     REQUIRE(run.status == 0);
     CHECK_THAT(run.out, Contains("live") && Contains("precomputed") && Contains("hybrid"));
@@ -196,10 +195,10 @@ TEST_CASE("lightfield node-render writes a frame of a proxy seen by a camera", "
     const auto png = root / "box.png";
     const auto pfm = root / "box.pfm";
     const auto run =
-        test::runTool({"node-render", "--dataset", folder.string(), "--fov",        "0.8",         "--d0",
-                       "3",           "--proxy",   "box",           "--eye",        "0.2,0.1,0.5", "--target",
-                       "0,0,-1.5",    "--size",    "40x30",         "--hypotheses", "8",           "--device",
-                       "cpu",         "--out",     png.string(),    "--depth-out",  pfm.string()},
+        test::runTool({"node-render", folder.string(), "--fov",        "0.8",         "--d0",     "3",
+                       "--proxy",     "box",           "--eye",        "0.2,0.1,0.5", "--target", "0,0,-1.5",
+                       "--size",      "40x30",         "--hypotheses", "8",           "--device", "cpu",
+                       "--out",       png.string(),    "--depth-out",  pfm.string()},
                       root);
     INFO(run.out << run.err);
     REQUIRE(run.status == 0);
@@ -212,8 +211,7 @@ TEST_CASE("lightfield node-render writes a frame of a proxy seen by a camera", "
     for (float value : depth.data)
         drawn += value < 1.0f ? 1 : 0;
     CHECK(drawn > 40 * 30 / 10); // the box covers part of the frame and wrote its depth
-    const auto bad =
-        test::runTool({"node-render", "--dataset", folder.string(), "--out", png.string()}, root);
+    const auto bad = test::runTool({"node-render", folder.string(), "--out", png.string()}, root);
     CHECK(bad.status == 1);
     CHECK_THAT(bad.err, Contains("needs the capture field of view"));
 }

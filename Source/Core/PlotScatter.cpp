@@ -1,20 +1,20 @@
-#include "Tools/PlotScatter.hpp"
+#include "Core/PlotScatter.hpp"
 
-#include "Tools/PlotCanvas.hpp"
+#include "Core/PlotCanvas.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace lf::tools {
+namespace lf {
 
 namespace {
 
-constexpr Colour kBackground{255, 255, 255};
-constexpr Colour kInk{30, 30, 30};
-constexpr Colour kGrid{225, 225, 225};
-constexpr Colour kPoint{70, 110, 180};
-constexpr Colour kFront{210, 40, 40};
+constexpr PlotColour kBackground{255, 255, 255};
+constexpr PlotColour kInk{30, 30, 30};
+constexpr PlotColour kGrid{225, 225, 225};
+constexpr PlotColour kPoint{70, 110, 180};
+constexpr PlotColour kFront{210, 40, 40};
 
 // Margins around the plot area of a panel, px.
 constexpr int kLeft = 70;
@@ -114,7 +114,7 @@ void drawPanel(PlotCanvas& canvas, const ScatterPanel& panel, int top, int width
         });
     };
     for (const ScatterPoint* p : points) {
-        const Colour colour = p->highlighted ? kFront : kPoint;
+        const PlotColour colour = p->highlighted ? kFront : kPoint;
         canvas.dot(px(p->x), py(p->y), 4, colour);
         if (p->highlighted) {
             canvas.ring(px(p->x), py(p->y), 7, kFront);
@@ -170,4 +170,4 @@ ImageRGBA8 renderScatterPanels(std::span<const ScatterPanel> panels, int panelWi
     return canvas.image();
 }
 
-} // namespace lf::tools
+} // namespace lf

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace lf::tools {
+namespace lf {
 
 struct ScatterPoint {
     double x = 0.0;
@@ -30,4 +30,4 @@ ImageRGBA8 renderScatterPanels(std::span<const ScatterPanel> panels, int panelWi
 // "Nice" tick positions (1, 2 or 5 times a power of ten) covering [min, max], about `count` of them.
 std::vector<double> niceTicks(double min, double max, int count = 6);
 
-} // namespace lf::tools
+} // namespace lf

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <string>
 
-namespace lf::tools {
+namespace lf {
 
 class ProgressBar {
 public:
@@ -32,4 +32,4 @@ private:
     int lastPercent_ = -1;
 };
 
-} // namespace lf::tools
+} // namespace lf

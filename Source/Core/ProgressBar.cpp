@@ -1,9 +1,9 @@
-#include "Tools/ProgressBar.hpp"
+#include "Core/ProgressBar.hpp"
 
 #include <cstdio>
 #include <unistd.h>
 
-namespace lf::tools {
+namespace lf {
 
 namespace {
 constexpr auto kQuietTime = std::chrono::seconds(1);
@@ -44,4 +44,4 @@ void ProgressBar::update(int done, int total) {
     drawn_ = true;
 }
 
-} // namespace lf::tools
+} // namespace lf

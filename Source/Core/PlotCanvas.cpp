@@ -1,17 +1,17 @@
-#include "Tools/PlotCanvas.hpp"
+#include "Core/PlotCanvas.hpp"
 
-#include "Tools/PlotFont.hpp"
+#include "Core/PlotFont.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace lf::tools {
+namespace lf {
 
-PlotCanvas::PlotCanvas(int width, int height, Colour background) : image_(width, height) {
+PlotCanvas::PlotCanvas(int width, int height, PlotColour background) : image_(width, height) {
     fillRect(0, 0, width - 1, height - 1, background);
 }
 
-void PlotCanvas::pixel(int x, int y, Colour colour) {
+void PlotCanvas::pixel(int x, int y, PlotColour colour) {
     if (x < 0 || y < 0 || x >= image_.width || y >= image_.height) {
         return;
     }
@@ -22,7 +22,7 @@ void PlotCanvas::pixel(int x, int y, Colour colour) {
     p[3] = 255;
 }
 
-void PlotCanvas::fillRect(int x0, int y0, int x1, int y1, Colour colour) {
+void PlotCanvas::fillRect(int x0, int y0, int x1, int y1, PlotColour colour) {
     for (int y = std::min(y0, y1); y <= std::max(y0, y1); ++y) {
         for (int x = std::min(x0, x1); x <= std::max(x0, x1); ++x) {
             pixel(x, y, colour);
@@ -30,7 +30,7 @@ void PlotCanvas::fillRect(int x0, int y0, int x1, int y1, Colour colour) {
     }
 }
 
-void PlotCanvas::line(double x0, double y0, double x1, double y1, Colour colour, int thickness) {
+void PlotCanvas::line(double x0, double y0, double x1, double y1, PlotColour colour, int thickness) {
     // Steps of at most one pixel along the longer axis; a square brush gives the thickness.
     const double steps = std::max({std::abs(x1 - x0), std::abs(y1 - y0), 1.0});
     const int half = thickness / 2;
@@ -42,7 +42,7 @@ void PlotCanvas::line(double x0, double y0, double x1, double y1, Colour colour,
     }
 }
 
-void PlotCanvas::dot(double x, double y, int radius, Colour colour) {
+void PlotCanvas::dot(double x, double y, int radius, PlotColour colour) {
     const int cx = int(std::lround(x));
     const int cy = int(std::lround(y));
     for (int dy = -radius; dy <= radius; ++dy) {
@@ -54,7 +54,7 @@ void PlotCanvas::dot(double x, double y, int radius, Colour colour) {
     }
 }
 
-void PlotCanvas::ring(double x, double y, int radius, Colour colour) {
+void PlotCanvas::ring(double x, double y, int radius, PlotColour colour) {
     const int cx = int(std::lround(x));
     const int cy = int(std::lround(y));
     const int inner = (radius - 1) * (radius - 1);
@@ -68,7 +68,7 @@ void PlotCanvas::ring(double x, double y, int radius, Colour colour) {
     }
 }
 
-void PlotCanvas::text(int x, int y, std::string_view text, Colour colour, int scale) {
+void PlotCanvas::text(int x, int y, std::string_view text, PlotColour colour, int scale) {
     for (std::size_t i = 0; i < text.size(); ++i) {
         const auto columns = glyph(text[i]);
         const int left = x + int(i) * kGlyphAdvance * scale;
@@ -83,7 +83,7 @@ void PlotCanvas::text(int x, int y, std::string_view text, Colour colour, int sc
     }
 }
 
-void PlotCanvas::textUp(int x, int y, std::string_view text, Colour colour, int scale) {
+void PlotCanvas::textUp(int x, int y, std::string_view text, PlotColour colour, int scale) {
     for (std::size_t i = 0; i < text.size(); ++i) {
         const auto columns = glyph(text[i]);
         const int bottom = y - int(i) * kGlyphAdvance * scale;
@@ -107,4 +107,4 @@ int PlotCanvas::textHeight(int scale) {
     return kGlyphHeight * scale;
 }
 
-} // namespace lf::tools
+} // namespace lf
