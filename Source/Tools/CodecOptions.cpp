@@ -28,7 +28,7 @@ SchemeChoice parseSchemeChoice(const std::string& option, const std::string& tex
             // named below with the spellings the command line takes
         }
     }
-    cli::throwExpected(option, text, "single-i, all-intra, gop-N or one-gop");
+    cli::throwExpected(option, text, "single-i, all-i, gop:N or one-gop (or all-intra, gop-N)");
 }
 
 std::string schemeChoiceName(const SchemeChoice& choice) {
