@@ -70,8 +70,7 @@ else
     if [ -d "$cotton" ]; then node_datasets=("$cotton"); fi
 fi
 
-focus_sets=()
-for d in "${present[@]}"; do focus_sets+=(--dataset "$d"); done
+focus_sets=("${present[@]}") # inputs are positional: bench focus and bench decode take every dataset
 if [ ${#focus_sets[@]} -gt 0 ]; then
     step focus "$tool" bench focus "${focus_sets[@]}" "${strides[@]}" "${configs[@]}" \
         --json "$out/focus.json" --csv "$out/focus.csv" --png "$out/focus.png"
@@ -80,7 +79,7 @@ fi
 for size in "${sizes[@]}"; do
     step "node synthetic $size" "$tool" bench node --size "$size" --json "$out/node-synthetic-$size.json"
     for d in "${node_datasets[@]}"; do
-        step "node $(basename "$d") $size" "$tool" bench node --dataset "$d" --size "$size" \
+        step "node $(basename "$d") $size" "$tool" bench node "$d" --size "$size" \
             --json "$out/node-$(basename "$d")-$size.json"
     done
 done
