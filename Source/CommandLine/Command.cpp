@@ -46,13 +46,7 @@ std::string upper(std::string text) {
 }
 
 std::string limitsText(const OptionInfo& info) {
-    if (!info.limits) {
-        return "";
-    }
-    const auto bound = [&](double value) {
-        return info.integral ? std::to_string((long long)value) : formatNumber(value);
-    };
-    return bound(info.limits->first) + ".." + bound(info.limits->second);
+    return info.limits ? info.limitText.first + ".." + info.limitText.second : "";
 }
 
 } // namespace
@@ -93,12 +87,6 @@ OptionInfo Command::repeatedInfo(std::string name, std::string valueName) {
     info.arity = OptionInfo::Arity::One;
     info.repeatable = true;
     return info;
-}
-
-Command& Command::limitLast(double min, double max, bool integral) {
-    options_.back().info.limits = std::pair{min, max};
-    options_.back().info.integral = integral;
-    return *this;
 }
 
 Command& Command::chooseLast(std::vector<std::string> choices, std::function<std::string()> current) {
@@ -151,12 +139,12 @@ Command& Command::size(std::string name, std::string valueName, int& first, int&
     info.name = name;
     info.valueName = std::move(valueName);
     info.arity = OptionInfo::Arity::One;
-    info.limits = std::pair{double(limits.min), double(limits.max)};
-    info.integral = true;
     info.current = [&first, &second] {
         return std::to_string(first) + "x" + std::to_string(second);
     };
-    return add(std::move(info), std::move(help) + ", each side",
+    // The bounds are per side, so they are the help's words rather than OptionInfo::limits.
+    help += ", each side " + std::to_string(limits.min) + ".." + std::to_string(limits.max);
+    return add(std::move(info), std::move(help),
                [&first, &second, name, limits](const std::string& text, bool) {
                    std::tie(first, second) = parseSize(name, text, int(limits.min), int(limits.max));
                });
@@ -347,15 +335,34 @@ std::string Command::help() const {
     const std::size_t space = path_.rfind(' ');
     out << "usage: " << (space == std::string::npos ? "" : path_.substr(0, space + 1)) << synopsis() << "\n\n"
         << (description_.empty() ? purpose_ : description_) << "\n";
+    // Options left, their help from column 24, wrapped at 100 columns.
     constexpr std::size_t kColumn = 24;
+    constexpr std::size_t kWidth = 100;
     const auto row = [&](const std::string& left, const std::string& text) {
         out << "  " << left;
-        if (left.size() + 2 >= kColumn) {
-            out << "\n" << std::string(kColumn, ' ');
-        } else {
-            out << std::string(kColumn - left.size() - 2, ' ');
+        std::size_t column = left.size() + 2;
+        if (column >= kColumn) {
+            out << "\n";
+            column = 0;
         }
-        out << text << "\n";
+        std::istringstream words(text);
+        bool first = true;
+        for (std::string word; words >> word; first = false) {
+            if (!first && column + 1 + word.size() > kWidth) {
+                out << "\n";
+                column = 0;
+            }
+            if (column < kColumn) {
+                out << std::string(kColumn - column, ' ');
+                column = kColumn;
+            } else {
+                out << ' ';
+                ++column;
+            }
+            out << word;
+            column += word.size();
+        }
+        out << "\n";
     };
     if (!positionals_.empty()) {
         out << "\narguments:\n";

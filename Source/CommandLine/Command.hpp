@@ -47,6 +47,7 @@ struct OptionInfo {
     bool repeatable = false;
     bool required = false;
     std::optional<std::pair<double, double>> limits; // numeric bounds, inclusive
+    std::pair<std::string, std::string> limitText;   // the bounds as typed: "0.01", "3" (float stays float)
     bool integral = false;                           // the bounds are whole numbers
     std::vector<std::string> choices;                // the names an enumerated option accepts
     // The value of the field now, as text ("" when it has none or cannot be shown): --help shows it as
@@ -166,7 +167,18 @@ private:
     Command& add(OptionInfo info, std::string text, std::function<void(const std::string&, bool)> apply);
     static OptionInfo repeatedInfo(std::string name, std::string valueName);
     // The last option's numeric bounds; its choices and how its value reads (and so its default).
-    Command& limitLast(double min, double max, bool integral);
+    template <class V>
+    Command& limitLast(V min, V max) {
+        OptionInfo& info = options_.back().info;
+        info.limits = std::pair{double(min), double(max)};
+        info.integral = std::is_integral_v<V>;
+        if constexpr (std::is_integral_v<V>) {
+            info.limitText = {std::to_string(min), std::to_string(max)};
+        } else {
+            info.limitText = {formatNumber(min), formatNumber(max)};
+        }
+        return *this;
+    }
     Command& chooseLast(std::vector<std::string> choices, std::function<std::string()> current);
     Command& addPositional(Positional positional);
     const Option* find(std::string_view name) const;
@@ -276,8 +288,7 @@ Command& Command::integer(std::string name, std::string valueName, T& target, Li
     const auto read = [name, limits](const std::string& text) {
         return V(parseInteger(name, text, limits.min, limits.max));
     };
-    return value(name, std::move(valueName), target, read, std::move(help))
-        .limitLast(double(limits.min), double(limits.max), true);
+    return value(name, std::move(valueName), target, read, std::move(help)).limitLast(limits.min, limits.max);
 }
 
 template <class T>
@@ -289,7 +300,7 @@ Command& Command::number(std::string name, std::string valueName, T& target, Lim
         return parseNumber<V>(name, text, V(limits.min), V(limits.max));
     };
     return value(name, std::move(valueName), target, read, std::move(help))
-        .limitLast(double(V(limits.min)), double(V(limits.max)), false);
+        .limitLast(V(limits.min), V(limits.max));
 }
 
 template <class T, class E>
@@ -363,7 +374,7 @@ Command& Command::integerList(std::string name, std::string valueName, std::vect
         return I(parseInteger(name, text, limits.min, limits.max));
     };
     return list(name, std::move(valueName), target, read, std::move(help))
-        .limitLast(double(limits.min), double(limits.max), true)
+        .limitLast(limits.min, limits.max)
         .chooseLast({}, [&target] {
             return joinList(target, ",", [](const I& value) { return std::to_string(value); });
         });
@@ -387,7 +398,7 @@ Command& Command::flagWithNumber(std::string name, std::string valueName, bool& 
                        target = parseNumber<T>(name, text, T(limits.min), T(limits.max));
                    }
                })
-        .limitLast(double(T(limits.min)), double(T(limits.max)), false);
+        .limitLast(T(limits.min), T(limits.max));
 }
 
 } // namespace lf::cli

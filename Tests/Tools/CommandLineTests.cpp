@@ -129,6 +129,18 @@ TEST_CASE("ValueParsing: whole, finite, in range", "[tools][parser]") {
 
 namespace {
 
+// --help wraps long lines: compare texts with every run of white space as one space.
+std::string flat(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        const bool space = c == ' ' || c == '\n';
+        if (!space || (!out.empty() && out.back() != ' ')) {
+            out += space ? ' ' : c;
+        }
+    }
+    return out;
+}
+
 const lf::cli::Subcommand& command(const std::string& name) {
     const lf::cli::Subcommand* found = lf::tools::lightfieldCommands().find(name);
     REQUIRE(found != nullptr);
@@ -175,7 +187,7 @@ TEST_CASE("lightfield render: help, parsing and limits of every option come from
           "[tools][parser]") {
     const auto instance = command("render").instantiate();
     const std::vector<OptionInfo> options = instance->command().options();
-    const std::string help = instance->command().help();
+    const std::string help = flat(instance->command().help());
     CHECK_THAT(help, Contains("usage: lightfield render DATASET --view C,R --out DIR [options]"));
     int limited = 0, enumerated = 0;
     for (const OptionInfo& info : options) {
@@ -185,18 +197,18 @@ TEST_CASE("lightfield render: help, parsing and limits of every option come from
                                  (info.arity == OptionInfo::Arity::One        ? " " + info.valueName
                                   : info.arity == OptionInfo::Arity::Optional ? "[=" + info.valueName + "]"
                                                                               : "");
-        CHECK_THAT(help, Contains("  " + left));
-        CHECK_THAT(help, Contains(info.help + "\n"));
+        CHECK_THAT(help, Contains(" " + left + " "));
+        CHECK_THAT(help, Contains(flat(info.help)));
         if (info.limits) {
             ++limited;
             const auto [min, max] = *info.limits;
-            const std::string range = bound(min, info.integral) + ".." + bound(max, info.integral);
+            const std::string range = info.limitText.first + ".." + info.limitText.second;
             CHECK_THAT(info.help, Contains(range));
             // Both limits are accepted and stored; one step beyond either is a usage error naming them.
-            for (const double edge : {min, max}) {
+            for (const std::string& edge : {info.limitText.first, info.limitText.second}) {
                 const RenderParse parse;
-                parse(info.name, bound(edge, info.integral));
-                CHECK(parse.current(info.name) == bound(edge, info.integral));
+                parse(info.name, edge);
+                CHECK(parse.current(info.name) == edge);
             }
             const double step = info.integral ? 1.0 : std::max(1.0, 0.01 * (max - min));
             for (const double outside : {min - step, max + step}) {
@@ -244,10 +256,10 @@ TEST_CASE("every command's help is generated from its declarations", "[tools][pa
         const auto instance = command(name).instantiate();
         REQUIRE(instance);
         CHECK_THAT(top, Contains("  " + command(name).synopsis()) && Contains(command(name).purpose()));
-        const std::string help = instance->command().help();
+        const std::string help = flat(instance->command().help());
         CHECK_THAT(help, Contains("usage: lightfield " + name));
         for (const OptionInfo& info : instance->command().options()) {
-            CHECK_THAT(help, Contains("--" + info.name) && Contains(info.help));
+            CHECK_THAT(help, Contains("--" + info.name) && Contains(flat(info.help)));
         }
     }
     CHECK_THAT(top, Contains("bench decode|node|focus ..."));
