@@ -249,18 +249,32 @@ TEST_CASE("lightfield render: help, parsing and limits of every option come from
 
 TEST_CASE("every command's help is generated from its declarations", "[tools][parser]") {
     const auto& tool = lf::tools::lightfieldCommands();
-    const std::string top = tool.help();
-    for (const std::string name :
-         {"render", "eval", "synth", "info", "compare", "capture", "cook", "extract", "node-render"}) {
-        INFO(name);
-        const auto instance = command(name).instantiate();
+    const auto* bench = dynamic_cast<const lf::cli::CommandGroup*>(tool.find("bench"));
+    REQUIRE(bench != nullptr);
+    const std::string top = flat(tool.help());
+    const std::string benchHelp = flat(bench->help());
+    CHECK_THAT(top, Contains("bench decode|node|focus ..."));
+    const auto check = [](const lf::cli::Subcommand& subcommand, const std::string& list,
+                          const std::string& path) {
+        INFO(path);
+        // Built with append: GCC 12's -Wrestrict misfires on a chain of operator+ here.
+        std::string entry = " ";
+        entry.append(subcommand.synopsis()).append(" ").append(subcommand.purpose());
+        CHECK_THAT(list, Contains(entry));
+        const auto instance = subcommand.instantiate();
         REQUIRE(instance);
-        CHECK_THAT(top, Contains("  " + command(name).synopsis()) && Contains(command(name).purpose()));
         const std::string help = flat(instance->command().help());
-        CHECK_THAT(help, Contains("usage: lightfield " + name));
+        CHECK_THAT(help, Contains("usage: " + path));
         for (const OptionInfo& info : instance->command().options()) {
             CHECK_THAT(help, Contains("--" + info.name) && Contains(flat(info.help)));
         }
+    };
+    for (const std::string name :
+         {"render", "eval", "synth", "info", "compare", "capture", "cook", "extract", "node-render"}) {
+        check(command(name), top, "lightfield " + name);
     }
-    CHECK_THAT(top, Contains("bench decode|node|focus ..."));
+    for (const std::string name : {"decode", "node", "focus"}) {
+        REQUIRE(bench->find(name) != nullptr);
+        check(*bench->find(name), benchHelp, "lightfield bench " + name);
+    }
 }
