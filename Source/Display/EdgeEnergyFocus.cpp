@@ -24,27 +24,35 @@ std::vector<float> gaussianKernel(int radius, float sigma) {
     return kernel;
 }
 
-// Separable blur of one channel plane (width x height) with edge clamping.
-std::vector<float> blur(const std::vector<float>& plane, int width, int height,
+// Separable blur of an RGB float image (3 floats per pixel) with edge clamping. Each pass adds whole shifted
+// rows (padded with the edge pixel), so the inner loops are contiguous and vectorise.
+std::vector<float> blur(const std::vector<float>& rgb, int width, int height,
                         const std::vector<float>& kernel) {
     const int radius = int(kernel.size() / 2);
-    std::vector<float> rows(plane.size()), out(plane.size());
+    const std::size_t rowFloats = std::size_t(width) * 3;
+    std::vector<float> rows(rgb.size()), out(rgb.size());
     parallelFor(height, [&](int y) {
-        for (int x = 0; x < width; ++x) {
-            float sum = 0.0f;
-            for (int i = -radius; i <= radius; ++i)
-                sum += kernel[std::size_t(i + radius)] *
-                       plane[std::size_t(y) * width + std::clamp(x + i, 0, width - 1)];
-            rows[std::size_t(y) * width + x] = sum;
+        std::vector<float> padded((std::size_t(width) + 2 * std::size_t(radius)) * 3);
+        const float* source = rgb.data() + std::size_t(y) * rowFloats;
+        for (int x = -radius; x < width + radius; ++x)
+            for (int c = 0; c < 3; ++c)
+                padded[std::size_t(x + radius) * 3 + std::size_t(c)] =
+                    source[std::size_t(std::clamp(x, 0, width - 1)) * 3 + std::size_t(c)];
+        float* target = rows.data() + std::size_t(y) * rowFloats;
+        for (int k = 0; k <= 2 * radius; ++k) {
+            const float w = kernel[std::size_t(k)];
+            const float* shifted = padded.data() + std::size_t(k) * 3;
+            for (std::size_t i = 0; i < rowFloats; ++i)
+                target[i] += w * shifted[i];
         }
     });
     parallelFor(height, [&](int y) {
-        for (int x = 0; x < width; ++x) {
-            float sum = 0.0f;
-            for (int i = -radius; i <= radius; ++i)
-                sum += kernel[std::size_t(i + radius)] *
-                       rows[std::size_t(std::clamp(y + i, 0, height - 1)) * width + x];
-            out[std::size_t(y) * width + x] = sum;
+        float* target = out.data() + std::size_t(y) * rowFloats;
+        for (int k = -radius; k <= radius; ++k) {
+            const float w = kernel[std::size_t(k + radius)];
+            const float* shifted = rows.data() + std::size_t(std::clamp(y + k, 0, height - 1)) * rowFloats;
+            for (std::size_t i = 0; i < rowFloats; ++i)
+                target[i] += w * shifted[i];
         }
     });
     return out;
@@ -60,17 +68,15 @@ double differenceOfGaussiansEnergy(const ImageRGBA8& image, const DifferenceOfGa
     const std::vector<float> narrow = gaussianKernel(dog.radius, dog.sigma1);
     const std::vector<float> wide = gaussianKernel(dog.radius, dog.sigma2);
     const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
+    std::vector<float> rgb(count * 3);
+    for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t c = 0; c < 3; ++c)
+            rgb[i * 3 + c] = float(image.rgba[i * 4 + c]) / 255.0f;
+    const std::vector<float> a = dog.sigma1 > 0.0f ? blur(rgb, image.width, image.height, narrow) : rgb;
+    const std::vector<float> b = blur(rgb, image.width, image.height, wide);
     double energy = 0.0;
-    for (int c = 0; c < 3; ++c) {
-        std::vector<float> plane(count);
-        for (std::size_t i = 0; i < count; ++i)
-            plane[i] = float(image.rgba[i * 4 + std::size_t(c)]) / 255.0f;
-        const std::vector<float> a =
-            dog.sigma1 > 0.0f ? blur(plane, image.width, image.height, narrow) : plane;
-        const std::vector<float> b = blur(plane, image.width, image.height, wide);
-        for (std::size_t i = 0; i < count; ++i)
-            energy += double(a[i] - b[i]) * double(a[i] - b[i]);
-    }
+    for (std::size_t i = 0; i < rgb.size(); ++i)
+        energy += double(a[i] - b[i]) * double(a[i] - b[i]);
     return energy / double(3 * count);
 }
 

@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -129,4 +130,42 @@ TEST_CASE("Alg. 12's focus point lies inside a concave focused region", "[displa
     CHECK(std::abs(map.at(point->x, point->y) - 1.0f) < 0.25f);
     CHECK(point->disparity == map.at(point->x, point->y));
     CHECK_FALSE(depthOfFieldFocusPoint(map, 10.0f, 0.25f));
+}
+
+TEST_CASE("the DoG energy matches a direct evaluation of its definition", "[display][autofocus]") {
+    ImageRGBA8 image(23, 17);
+    std::uint32_t state = 5;
+    for (std::size_t i = 0; i < image.rgba.size(); ++i) {
+        state = state * 1664525u + 1013904223u;
+        image.rgba[i] = std::uint8_t(state >> 24);
+    }
+    const DifferenceOfGaussians dog{3, 0.8f, 2.5f};
+    // Direct: each Gaussian as a 2D sum over the clamped (2r+1)² window, normalised per axis.
+    auto kernel = [&](float sigma) {
+        std::vector<double> k(7);
+        double sum = 0.0;
+        for (int i = -3; i <= 3; ++i)
+            sum += k[std::size_t(i + 3)] = std::exp(-double(i * i) / (2.0 * sigma * sigma));
+        for (double& w : k)
+            w /= sum;
+        return k;
+    };
+    const std::vector<double> k1 = kernel(0.8f), k2 = kernel(2.5f);
+    double energy = 0.0;
+    for (int y = 0; y < 17; ++y)
+        for (int x = 0; x < 23; ++x)
+            for (int c = 0; c < 3; ++c) {
+                double a = 0.0, b = 0.0;
+                for (int dy = -3; dy <= 3; ++dy)
+                    for (int dx = -3; dx <= 3; ++dx) {
+                        const double v =
+                            image.pixel(std::clamp(x + dx, 0, 22), std::clamp(y + dy, 0, 16))[c] / 255.0;
+                        a += k1[std::size_t(dx + 3)] * k1[std::size_t(dy + 3)] * v;
+                        b += k2[std::size_t(dx + 3)] * k2[std::size_t(dy + 3)] * v;
+                    }
+                energy += (a - b) * (a - b);
+            }
+    CHECK(differenceOfGaussiansEnergy(image, dog) == Approx(energy / (23.0 * 17.0 * 3.0)).epsilon(1e-4));
+    ImageRGBA8 flat(8, 8);
+    CHECK(differenceOfGaussiansEnergy(flat) == Approx(0.0).margin(1e-12));
 }
