@@ -96,6 +96,32 @@ std::pair<int, int> trimmedBorders(std::span<const double> energies) {
     return {first, last};
 }
 
+int edgeEnergyMinimum(std::span<const double> energies) {
+    auto [first, last] = trimmedBorders(energies);
+    const int n = int(energies.size());
+    auto minimum = [&] {
+        int best = first;
+        for (int k = first; k <= last; ++k)
+            if (energies[std::size_t(k)] < energies[std::size_t(best)])
+                best = k;
+        return best;
+    };
+    int best = minimum();
+    // A discarded end into which the curve keeps falling from the kept minimum is the dip's own branch.
+    bool restored = false;
+    if (best == last && last + 1 < n && energies[std::size_t(last + 1)] < energies[std::size_t(last)]) {
+        last = n - 1;
+        restored = true;
+    }
+    if (best == first && first > 0 && energies[std::size_t(first - 1)] < energies[std::size_t(first)]) {
+        first = 0;
+        restored = true;
+    }
+    if (restored)
+        best = minimum();
+    return best;
+}
+
 FocusChoice edgeEnergyFocus(const std::vector<float>& hypotheses,
                             const std::function<ImageRGBA8(float focus)>& interleaved,
                             const DifferenceOfGaussians& dog) {
@@ -105,11 +131,7 @@ FocusChoice edgeEnergyFocus(const std::vector<float>& hypotheses,
     choice.hypotheses = hypotheses;
     for (float focus : hypotheses)
         choice.costs.push_back(differenceOfGaussiansEnergy(interleaved(focus), dog));
-    const auto [first, last] = trimmedBorders(choice.costs);
-    choice.index = first;
-    for (int k = first; k <= last; ++k)
-        if (choice.costs[std::size_t(k)] < choice.costs[std::size_t(choice.index)])
-            choice.index = k;
+    choice.index = edgeEnergyMinimum(choice.costs);
     choice.focus = hypotheses[std::size_t(choice.index)];
     return choice;
 }

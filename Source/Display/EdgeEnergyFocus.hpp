@@ -4,7 +4,11 @@
 // into the lenticular's diagonal pattern, whose DoG energy is high; the in-focus plane has the least. At the
 // ends of a wide range the image is so defocused that its energy drops again (thesis Fig. 4.27), so before
 // taking the minimum, values are discarded from each end of the range up to the first one above the mean
-// (the thesis' text: "removed until they are higher than the average"; Alg. 10's second loop).
+// (the thesis' text: "removed until they are higher than the average"; Alg. 10's second loop). Those low
+// tails lie beyond a shoulder above the mean. When the range is not that wide (a small baseline never defocuses
+// that far), an end can be below the mean because it is the rising branch of the dip itself; discarding it
+// would cut the dip off, so when the kept minimum sits on the edge of what was kept and the curve keeps falling
+// into the discarded part, that part is kept after all (our addition; docs/display.md).
 #include "Core/Image.hpp"
 #include "Display/GhostWidth.hpp"
 
@@ -28,6 +32,9 @@ double differenceOfGaussiansEnergy(const ImageRGBA8& image, const DifferenceOfGa
 // The index range [first, last] of `energies` left after discarding, from each end, the values up to the
 // first one above the mean. When that leaves nothing (no value above the mean: a flat curve), all remain.
 std::pair<int, int> trimmedBorders(std::span<const double> energies);
+
+// The index of the focus among `energies`: trimmedBorders, the guard above, then the minimum.
+int edgeEnergyMinimum(std::span<const double> energies);
 
 // Alg. 10 over the hypotheses: `interleaved(focus)` returns the interleaved image of the quilt refocused to
 // that zero-parallax disparity. The choice's costs are the DoG energies.

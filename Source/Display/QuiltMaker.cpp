@@ -69,8 +69,19 @@ QuiltProduct makeQuilt(Renderer& renderer, const GridMetadata& grid, const Quilt
             baseQuilt = quiltAt(set, request.layout, request.fit, 0.0f);
             context.interleave = interleaveQuilt(baseQuilt);
         }
-        for (AutofocusMethod method : request.autofocus)
-            product.autofocus.emplace_back(method, autofocus(method, context, hypotheses));
+        // The methods take turns, so a machine whose speed drifts slows them alike; the median time is kept.
+        std::vector<std::vector<double>> times(request.autofocus.size());
+        for (int repeat = 0; repeat < std::max(1, request.autofocusRepeats); ++repeat)
+            for (std::size_t m = 0; m < request.autofocus.size(); ++m) {
+                AutofocusResult result = autofocus(request.autofocus[m], context, hypotheses);
+                times[m].push_back(result.milliseconds);
+                if (repeat == 0)
+                    product.autofocus.emplace_back(request.autofocus[m], std::move(result));
+            }
+        for (std::size_t m = 0; m < times.size(); ++m) {
+            std::sort(times[m].begin(), times[m].end());
+            product.autofocus[m].second.milliseconds = times[m][times[m].size() / 2];
+        }
         product.zeroParallax = product.autofocus.front().second.choice.focus;
     }
     product.ghost =

@@ -24,6 +24,7 @@ struct QuiltRequest {
     // Autofocus methods to run (the first decides; the rest are measured for comparison).
     std::vector<AutofocusMethod> autofocus{AutofocusMethod::Ghost};
     int autofocusHypotheses = 32;
+    int autofocusRepeats = 1; // each method runs this often, taking turns; its time is the median
     std::optional<FocusRange> autofocusRange; // default: the renderer's range
     DifferenceOfGaussians dog;
     // Needed by the edge-energy method and for the panel image.

@@ -81,6 +81,12 @@ TEST_CASE("Alg. 10 discards low border energies up to the first value above the 
     });
     CHECK(choice.index == 4); // not the global minimum at either end
     CHECK(choice.focus == 0.0f);
+    // A narrow range without defocus tails: the right end is below the mean only because it is the rising
+    // branch of the dip; the thesis' trim alone would keep [0, 3] and choose 3.
+    const std::vector<double> vShape = {8.0, 7.0, 6.0, 5.0, 4.0, 3.0, 2.0, 1.0, 2.0, 3.0, 4.0};
+    CHECK(trimmedBorders(vShape) == std::pair<int, int>{0, 3});
+    CHECK(edgeEnergyMinimum(vShape) == 7);
+    CHECK(edgeEnergyMinimum(energies) == 4);
     const std::vector<double> flat = {1.0, 1.0, 1.0};
     CHECK(trimmedBorders(flat) == std::pair<int, int>{0, 2});
 }
