@@ -190,9 +190,9 @@ lf_result lf_node_execute(lf_node node, const lf_execute_info* info) {
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "command_buffer is NULL"};
         if (info->view_count == 0 || !info->views)
             throw AbiError{LF_ERROR_MISSING_RESOURCE, "no camera (view_count 0 or views NULL)"};
-        if (info->view_count > 2)
-            throw AbiError{LF_ERROR_INVALID_VALUE,
-                           "view_count " + std::to_string(info->view_count) + " (1 or 2)"};
+        if (info->view_count > node::kMaxCameras)
+            throw AbiError{LF_ERROR_INVALID_VALUE, "view_count " + std::to_string(info->view_count) +
+                                                       " (1 to " + std::to_string(node::kMaxCameras) + ")"};
         std::vector<node::ViewTarget> targets;
         for (std::uint32_t i = 0; i < info->view_count; ++i)
             targets.push_back(viewTarget(info->views[i], i));

@@ -92,7 +92,7 @@ std::vector<ResourceDecl> LightFieldNode::reflect() const {
     colour.layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     colour.stages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     colour.accessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    colour.maxCount = 2;
+    colour.maxCount = kMaxCameras;
     ResourceDecl depth;
     depth.name = "depth";
     depth.kind = ResourceKind::DepthTarget;
@@ -101,12 +101,12 @@ std::vector<ResourceDecl> LightFieldNode::reflect() const {
     depth.stages = VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
     depth.accessMask =
         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    depth.maxCount = 2;
+    depth.maxCount = kMaxCameras;
     ResourceDecl camera;
     camera.name = "camera";
     camera.kind = ResourceKind::CameraData; // view and projection matrices, passed by value in ViewTarget
     camera.access = ResourceAccess::Read;
-    camera.maxCount = 2;
+    camera.maxCount = kMaxCameras;
     if (compiled()) {
         colour.format = composite_->compiled().colourFormat;
         depth.format = composite_->compiled().depthFormat;
@@ -317,8 +317,8 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
         fail("execute: the node is not compiled (call compile with the targets' formats first)");
     if (ctx.commandBuffer == VK_NULL_HANDLE)
         fail("execute: no command buffer");
-    if (ctx.views.empty() || ctx.views.size() > 2)
-        fail("execute: 1 or 2 cameras, got ", ctx.views.size());
+    if (ctx.views.empty() || ctx.views.size() > kMaxCameras)
+        fail("execute: 1 to ", kMaxCameras, " cameras, got ", ctx.views.size());
     if (ctx.completedFrame >= ctx.frame && ctx.frame != 0)
         fail("execute: completed frame ", ctx.completedFrame, " is not before the frame being recorded ",
              ctx.frame);

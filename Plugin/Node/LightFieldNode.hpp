@@ -70,7 +70,7 @@ public:
     std::size_t pendingDestructions() const { return retired_.pending(); }
     const FrameViewStats& lastFrameViews() const { return frameViews_; }
 
-    // Draws every instance for each camera of `context` (1 or 2). The targets must be in the states
+    // Draws every instance for each camera of `context` (1 to kMaxCameras). The targets must be in the states
     // reflect() declares; they are left in them. Throws lf::Error, having recorded nothing, when the input
     // is bad or a view cannot be read.
     void execute(const ExecuteContext& context);

@@ -47,6 +47,11 @@ struct InstanceDesc {
 
 using InstanceId = std::uint32_t;
 
+// Cameras one execute draws: a stereo pair, or the views of a multi-view display (a quilt's tiles: each
+// camera a viewport of one target, or its own target). Each camera has its own focus maps per instance; the
+// views of an asset are shared by all of them.
+inline constexpr std::uint32_t kMaxCameras = 100;
+
 // What a host must provide before it creates its device.
 struct NodeRequirements {
     std::uint32_t apiVersion = VK_API_VERSION_1_1;
@@ -70,7 +75,7 @@ struct ResourceDecl {
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkPipelineStageFlags stages = 0;
     VkAccessFlags accessMask = 0;
-    std::uint32_t minCount = 1; // e.g. one or two cameras (stereo)
+    std::uint32_t minCount = 1; // cameras: 1 to kMaxCameras (a stereo pair, a quilt's views)
     std::uint32_t maxCount = 1;
 };
 
@@ -80,8 +85,8 @@ struct CompileDesc {
     DepthConvention depth = DepthConvention::Standard;
 };
 
-// One camera of an execute and the targets it draws into. Both views of a stereo pair may share targets
-// (side by side, different viewports) or have their own.
+// One camera of an execute and the targets it draws into. The cameras of an execute may share targets (a
+// stereo pair side by side, a quilt's tiles: different viewports) or have their own.
 struct ViewTarget {
     Camera camera;
     VkImageView colour = VK_NULL_HANDLE;
@@ -94,7 +99,7 @@ struct ExecuteContext {
     VkCommandBuffer commandBuffer = VK_NULL_HANDLE; // recording, outside a render pass
     std::uint64_t frame = 0;           // the host's number of the frame being recorded (increasing)
     std::uint64_t completedFrame = 0;  // every frame <= this one has finished on the GPU
-    std::span<const ViewTarget> views; // 1 or 2
+    std::span<const ViewTarget> views; // 1 to kMaxCameras
 };
 
 struct NodeSettings {

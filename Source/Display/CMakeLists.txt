@@ -9,6 +9,7 @@ add_library(lf_display STATIC
     QuiltLayout.hpp QuiltLayout.cpp
     DisplayPresets.hpp DisplayPresets.cpp
     DisplayCamera.hpp DisplayCamera.cpp
+    DisplayRig.hpp DisplayRig.cpp
     QuiltCompose.hpp QuiltCompose.cpp
     DisplayViews.hpp DisplayViews.cpp
     Calibration.hpp Calibration.cpp

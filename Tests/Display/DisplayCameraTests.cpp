@@ -2,6 +2,7 @@
 // the zero-parallax shift that keeps one disparity still in every view.
 #include "Asset/SyntheticScene.hpp"
 #include "Display/DisplayCamera.hpp"
+#include "Display/DisplayRig.hpp"
 #include "Display/DisplayViews.hpp"
 #include "Display/QuiltCompose.hpp"
 #include "TestGrids.hpp"
@@ -104,4 +105,45 @@ TEST_CASE("views of another aspect are letterboxed or cropped into the tiles", "
     CHECK(int(cropped.pixel(31, 16)[0]) < 200);
     CHECK(tilePixelsPerViewPixel(layout, 64, 32, TileFit::Letterbox) == Approx(0.5f));
     CHECK(tilePixelsPerViewPixel(layout, 64, 32, TileFit::Crop) == Approx(1.0f));
+}
+
+TEST_CASE("a display rig keeps the zero-parallax plane still and moves nearer points left",
+          "[display][camera]") {
+    // A host camera at (1, 2, 5) looking down -Z, the plane 3 m ahead, a 40 degree cone, 9 cameras.
+    glm::mat4 host(1.0f);
+    host[3] = glm::vec4(1.0f, 2.0f, 5.0f, 1.0f);
+    const float focus = 3.0f;
+    const std::vector<RigCamera> rig = displayRig(host, focus, 40.0, 9);
+    REQUIRE(rig.size() == 9);
+    CHECK(rig[4].offset == 0.0f);
+    CHECK(rig[0].offset == Approx(-3.0 * std::tan(20.0 * std::numbers::pi / 180.0)));
+    CHECK(rig[8].offset == Approx(-rig[0].offset));
+    CHECK(rig[0].cameraToWorld[3].x == Approx(1.0f + rig[0].offset));
+    CHECK(rig[0].cameraToWorld[3].y == 2.0f);
+
+    // Vulkan-style perspective, 60 degrees vertical, aspect 1.5.
+    const float t = std::tan(0.5f);
+    glm::mat4 projection(0.0f);
+    projection[0][0] = 1.0f / (1.5f * t);
+    projection[1][1] = -1.0f / t;
+    projection[2][2] = -1.0f;
+    projection[2][3] = -1.0f;
+    projection[3][2] = -0.1f;
+    auto ndcX = [&](const RigCamera& camera, glm::vec3 world) {
+        const glm::mat4 clip =
+            shearedProjection(projection, camera.offset, focus) * glm::inverse(camera.cameraToWorld);
+        const glm::vec4 p = clip * glm::vec4(world, 1.0f);
+        return p.x / p.w;
+    };
+    const glm::vec3 onPlane(1.4f, 2.3f, 2.0f); // 3 m in front of the host camera
+    const glm::vec3 nearer(1.4f, 2.3f, 3.5f);  // 1.5 m in front
+    const glm::vec3 farther(1.4f, 2.3f, -1.0f);
+    for (const RigCamera& camera : rig)
+        CHECK(ndcX(camera, onPlane) == Approx(ndcX(rig[4], onPlane)).margin(1e-5));
+    for (std::size_t i = 1; i < rig.size(); ++i) {
+        CHECK(ndcX(rig[i], nearer) < ndcX(rig[i - 1], nearer)); // camera right: near points move left
+        CHECK(ndcX(rig[i], farther) > ndcX(rig[i - 1], farther));
+    }
+    CHECK_THROWS_WITH(displayRig(host, 0.0f, 40.0, 9), Catch::Contains("distance must be positive"));
+    CHECK_THROWS_WITH(displayRig(host, 3.0f, 40.0, 101), Catch::Contains("1..100 cameras"));
 }

@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
     EXPECT(resources[0].layout == VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     EXPECT(strcmp(resources[1].name, "depth") == 0 && resources[1].kind == LF_RESOURCE_DEPTH_TARGET);
     EXPECT(resources[1].layout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
-    EXPECT(resources[2].kind == LF_RESOURCE_CAMERA && resources[2].max_count == 2);
+    EXPECT(resources[2].kind == LF_RESOURCE_CAMERA && resources[2].max_count == 100);
 
     lf_compile_info compile;
     memset(&compile, 0, sizeof compile);

@@ -47,7 +47,7 @@ TEST_CASE("reflect declares the targets and cameras, with formats once compiled"
     CHECK(before[1].kind == node::ResourceKind::DepthTarget);
     CHECK(before[1].access == node::ResourceAccess::ReadWrite);
     CHECK(before[2].kind == node::ResourceKind::CameraData);
-    CHECK(before[2].maxCount == 2);
+    CHECK(before[2].maxCount == node::kMaxCameras); // a stereo pair or a quilt's views
     node.compile(runner.compileDesc());
     const auto after = node.reflect();
     CHECK(after[0].format == VK_FORMAT_R8G8B8A8_UNORM);

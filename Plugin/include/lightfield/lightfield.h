@@ -199,7 +199,7 @@ typedef struct lf_resource_desc {
     VkPipelineStageFlags stages; /* stages and accesses the node uses it with */
     VkAccessFlags access_mask;
     uint32_t min_count;
-    uint32_t max_count; /* 2 for stereo */
+    uint32_t max_count; /* cameras: 100 (a stereo pair, a multi-view display's quilt) */
 } lf_resource_desc;
 /* Two-call: resources == NULL sets *count; else fills up to *count (each element's size must be set). */
 LF_API lf_result lf_node_enumerate_resources(lf_node node, uint32_t* count, lf_resource_desc* resources);
@@ -277,7 +277,7 @@ typedef struct lf_execute_info {
     VkCommandBuffer command_buffer; /* recording, outside a render pass */
     uint64_t frame;                 /* the host's frame number (increasing) */
     uint64_t completed_frame;       /* every frame <= this has finished on the GPU */
-    uint32_t view_count;            /* 1, or 2 for stereo */
+    uint32_t view_count;            /* 1 to 100: a stereo pair, a quilt's views (viewports of one target) */
     const lf_view* views;
 } lf_execute_info;
 /* Records only: never submits or waits. */
