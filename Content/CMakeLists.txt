@@ -52,14 +52,16 @@ set(LF_BOX_DEPTH 1.8)
 set(LF_BOX_CAPTURE_DIR ${LF_SCENE_DIR}/still_life_capture)
 add_custom_command(
     OUTPUT ${LF_SCENE_DIR}/depth_study.glb ${LF_SCENE_DIR}/still_life.glb ${LF_SCENE_DIR}/gallery.gltf
+           ${LF_SCENE_DIR}/window_eval.gltf ${LF_SCENE_DIR}/box_eval.gltf
     COMMAND $<TARGET_FILE:lf-scene-content> ${LF_SCENE_DIR}
             --capture-grid ${LF_CAPTURE_GRID} --capture-size ${LF_CAPTURE_SIZE}
             --capture-distance ${LF_CAPTURE_DISTANCE} --capture-overlap ${LF_CAPTURE_OVERLAP}
             --yfov ${LF_CAPTURE_YFOV}
             --window-asset depth_study.lfa --box-asset still_life_capture/lightfield
             --box-distance ${LF_BOX_DISTANCE} --box-overlap ${LF_BOX_OVERLAP} --box-depth ${LF_BOX_DEPTH}
+            --window-capture depth_study_capture --box-capture still_life_capture
     DEPENDS lf-scene-content
-    COMMENT "Generating the glTF scenes depth_study.glb and gallery.gltf"
+    COMMENT "Generating the glTF scenes depth_study.glb, still_life.glb, gallery.gltf and the evaluation scenes"
     VERBATIM)
 # Ground truth for the end-to-end check (docs/capture.md): three off-grid positions on the plane and three
 # poses off it (X,Y,Z metres in the grid frame, +Z towards the viewer; yaw, pitch degrees). The off-plane

@@ -2,6 +2,7 @@
 #include "Textures.hpp"
 
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace lf::content {
 
@@ -27,6 +28,10 @@ int texturedMaterial(GltfBuilder& builder, const std::string& name, ImageRGBA8 i
     material.baseColorTexture = builder.addTexture(builder.addImage(std::move(image), name));
     material.roughness = roughness;
     return builder.addMaterial(material);
+}
+
+glm::mat4 depthStudyCaptureCamera() {
+    return glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.2f, 0.0f));
 }
 
 GltfBuilder depthStudyScene() {
@@ -69,7 +74,7 @@ GltfBuilder depthStudyScene() {
     NodeDesc camera;
     camera.name = "capture_camera";
     camera.camera = b.addCamera(0.7f, 0.1f, 100.0f);
-    camera.translation = glm::vec3(0.0f, 1.2f, 0.0f);
+    camera.translation = glm::vec3(depthStudyCaptureCamera()[3]);
     b.addRoot(b.addNode(camera));
     return b;
 }

@@ -82,6 +82,31 @@ void addWalkCamera(GltfBuilder& b, glm::vec3 windowCentre, glm::vec3 boxFace) {
 
 } // namespace
 
+nlohmann::json lightFieldExtension(const PlacedAsset& placed, bool box, float depth) {
+    nlohmann::json transform = nlohmann::json::array();
+    for (int i = 0; i < 16; ++i)
+        transform.push_back(placed.captureCamera[i / 4][i % 4]); // column-major, as glTF node matrices
+    nlohmann::json extension = {
+        {"asset", placed.asset},
+        {"proxy", box ? "box" : "window"},
+        {"size", {placed.size.x, placed.size.y}},
+        {"focus", "live"},
+        {"source", {{"scene", placed.scene}, {"transform", transform}, {"capture", placed.capture}}}};
+    if (box)
+        extension["depth"] = depth;
+    return extension;
+}
+
+GltfBuilder placementScene(const PlacedAsset& placed, bool box, float depth) {
+    GltfBuilder b;
+    NodeDesc node;
+    node.name = box ? "box_light_field" : "window_light_field";
+    node.extensions = {{kLightFieldExtension, lightFieldExtension(placed, box, depth)}};
+    b.addRoot(b.addNode(node));
+    b.useExtension(kLightFieldExtension);
+    return b;
+}
+
 GltfBuilder galleryScene(const GalleryAssets& assets) {
     GltfBuilder b;
     auto textured = [&](const std::string& name, ImageRGBA8 image, float roughness) {
@@ -108,7 +133,7 @@ GltfBuilder galleryScene(const GalleryAssets& assets) {
               facing({0, 0, -1}));
 
     // The back wall with a hole for the window: four quads around it.
-    const glm::vec2 window = assets.windowSize * assets.windowScale;
+    const glm::vec2 window = assets.window.size * assets.windowScale;
     const glm::vec3 c = kWindowCentre;
     const float left = c.x - window.x / 2, right = c.x + window.x / 2;
     const float bottom = c.y - window.y / 2, top = c.y + window.y / 2;
@@ -131,11 +156,7 @@ GltfBuilder galleryScene(const GalleryAssets& assets) {
     windowNode.name = "window_light_field";
     windowNode.translation = c;
     windowNode.scale = glm::vec3(assets.windowScale);
-    windowNode.extensions = {{kLightFieldExtension,
-                              {{"asset", assets.windowAsset},
-                               {"proxy", "window"},
-                               {"size", {assets.windowSize.x, assets.windowSize.y}},
-                               {"focus", "live"}}}};
+    windowNode.extensions = {{kLightFieldExtension, lightFieldExtension(assets.window, false)}};
     b.addRoot(b.addNode(windowNode));
 
     // The display box on a marble pedestal, its window facing the room.
@@ -147,15 +168,10 @@ GltfBuilder galleryScene(const GalleryAssets& assets) {
     boxNode.translation = kBoxFace;
     boxNode.rotation = glm::angleAxis(assets.boxPitch, glm::vec3(1, 0, 0));
     boxNode.scale = glm::vec3(assets.boxScale);
-    boxNode.extensions = {
-        {kLightFieldExtension,
-         {{"asset", assets.boxAsset},
-          {"proxy", "box"},
-          {"size", {assets.boxSize.x, assets.boxSize.y}},
-          {"depth", assets.boxDepth},
-          {"focus", "live"},
-          // rays entering through the box's sides meet the plane outside the grid: fade them
-          {"options", {{"edge_fade", 0.5}}}}}};
+    nlohmann::json boxExtension = lightFieldExtension(assets.box, true, assets.boxDepth);
+    boxExtension["options"] = {
+        {"edge_fade", 0.5}}; // rays entering through the box's sides meet the plane outside the grid
+    boxNode.extensions = {{kLightFieldExtension, boxExtension}};
     b.addRoot(b.addNode(boxNode));
     // A crate in front of the window: the light field must composite behind it by depth.
     placeMesh(b, "crate", box(glm::vec3(0.7f)), crate, {c.x + 0.7f, 0.35f, -d + 1.2f},

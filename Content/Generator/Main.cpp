@@ -1,7 +1,7 @@
 // lf-scene-content: writes the project's own glTF scenes at build time (Content/README.md).
 //   lf-scene-content OUT --capture-grid S --capture-size W --capture-distance D --capture-overlap F
 //                        --yfov A --window-asset PATH --box-asset PATH --box-distance D --box-overlap F
-//                        --box-depth Z
+//                        --box-depth Z --window-capture DIR --box-capture DIR
 // The capture parameters are the ones the build passes to `lightfield capture`, so the gallery's window is
 // exactly as large as the captured grid (thesis §3.7 spacing, Scene/CaptureGrid.hpp).
 #include "Core/Error.hpp"
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
         if (argc < 2)
             lf::fail("usage: lf-scene-content OUT --capture-grid S --capture-size W --capture-distance D "
                      "--capture-overlap F --yfov A --window-asset PATH --box-asset PATH --box-distance D "
-                     "--box-overlap F --box-depth Z");
+                     "--box-overlap F --box-depth Z --window-capture DIR --box-capture DIR");
         const std::filesystem::path out = argv[1];
         const auto options = parseOptions(argc, argv);
         const int grid = std::stoi(require(options, "capture-grid"));
@@ -58,10 +58,11 @@ int main(int argc, char** argv) {
         lf::content::depthStudyScene().write(out / "depth_study.glb", lf::scene::GltfLayout::Binary);
         lf::content::stillLifeScene().write(out / "still_life.glb", lf::scene::GltfLayout::Binary);
         lf::content::GalleryAssets assets;
-        assets.windowAsset = require(options, "window-asset");
-        assets.windowSize = extent;
+        assets.window = {require(options, "window-asset"), "depth_study.glb",
+                         require(options, "window-capture"), lf::content::depthStudyCaptureCamera(), extent};
         assets.windowScale = 1.4f / extent.x;
-        assets.boxAsset = require(options, "box-asset");
+        assets.box = {require(options, "box-asset"), "still_life.glb", require(options, "box-capture"),
+                      lf::content::stillLifeCaptureCamera(), glm::vec2(0.0f)};
         // The still life is captured with the same grid size at box-distance with box-overlap: a wider
         // baseline, so the box's face is about as large as the objects behind it.
         const double boxDistance = std::stod(require(options, "box-distance"));
@@ -70,15 +71,21 @@ int main(int argc, char** argv) {
             lf::scene::overlapFromFraction(boxOverlapFraction, fovX, size, size, boxDistance);
         const lf::scene::GridSpacing boxSpacing =
             lf::scene::optimalGridSpacing(fovX, size, size, boxDistance, boxOverlap);
-        assets.boxSize =
+        assets.box.size =
             glm::vec2(float(boxSpacing.horizontal * (grid - 1)), float(boxSpacing.vertical * (grid - 1)));
         assets.boxDepth = float(std::stod(require(options, "box-depth")));
-        assets.boxScale = 0.5f / assets.boxSize.x;
+        assets.boxScale = 0.5f / assets.box.size.x;
         assets.boxPitch = lf::content::kStillLifePitch;
         lf::content::galleryScene(assets).write(out / "gallery.gltf", lf::scene::GltfLayout::External);
-        std::printf("lf-scene-content: wrote %s/depth_study.glb and gallery.gltf (window %.3g x %.3g m)\n",
-                    out.string().c_str(), double(extent.x * assets.windowScale),
-                    double(extent.y * assets.windowScale));
+        lf::content::placementScene(assets.window, false)
+            .write(out / "window_eval.gltf", lf::scene::GltfLayout::Embedded);
+        lf::content::placementScene(assets.box, true, assets.boxDepth)
+            .write(out / "box_eval.gltf", lf::scene::GltfLayout::Embedded);
+        std::printf(
+            "lf-scene-content: wrote %s/depth_study.glb, still_life.glb, gallery.gltf, window_eval.gltf and "
+            "box_eval.gltf (window %.3g x %.3g m)\n",
+            out.string().c_str(), double(extent.x * assets.windowScale),
+            double(extent.y * assets.windowScale));
         return 0;
     } catch (const std::exception& error) {
         std::fprintf(stderr, "lf-scene-content: error: %s\n", error.what());

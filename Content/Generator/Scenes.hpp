@@ -18,13 +18,29 @@ scene::GltfBuilder depthStudyScene();
 scene::GltfBuilder stillLifeScene();
 inline constexpr float kStillLifePitch = -0.42f; // its capture camera's pitch about +X, radians
 
-// Where the captured light field sits in the gallery and how big its window is.
+// The world matrix of each scene's capture camera: the frame of the light field captured from it
+// (capture.json's asset_to_world), which LF_light_field.source names so the evaluation can rasterise the
+// scene in place.
+glm::mat4 depthStudyCaptureCamera();
+glm::mat4 stillLifeCaptureCamera();
+
+// What a placement shows and where it came from (paths relative to the file that places it).
+struct PlacedAsset {
+    std::string asset;   // the light field: a cooked .lfa or a folder
+    std::string scene;   // the captured glTF scene
+    std::string capture; // the capture's folder (capture.json, depth maps)
+    glm::mat4 captureCamera{1.0f};
+    glm::vec2 size{1}; // the captured grid's extent, asset metres
+};
+
+// The LF_light_field extension of a placement of `placed` (window, or box of `depth` metres).
+nlohmann::json lightFieldExtension(const PlacedAsset& placed, bool box, float depth = 0.0f);
+
+// Where the captured light fields sit in the gallery and how big their proxies are.
 struct GalleryAssets {
-    std::string windowAsset;  // path relative to the gallery file
-    glm::vec2 windowSize{1};  // the captured grid's extent, asset metres
+    PlacedAsset window;
     float windowScale = 1.0f; // node scale: world metres per asset metre
-    std::string boxAsset;
-    glm::vec2 boxSize{1};
+    PlacedAsset box;
     float boxDepth = 1.0f;
     float boxScale = 1.0f;
     float boxPitch = 0.0f; // radians: the box asset's capture camera pitch
@@ -33,6 +49,10 @@ struct GalleryAssets {
 // (b) "gallery": a room with a window in its back wall and a display box on a pedestal, both LF_light_field
 // placements, and an animated camera "walk" past the window and around the box.
 scene::GltfBuilder galleryScene(const GalleryAssets& assets);
+
+// (c) the evaluation scenes: nothing but one placement of `placed` at the origin (a window, or a box of
+// `depth` metres), so camera paths generated along it see it from anywhere (lightfield-scene-eval).
+scene::GltfBuilder placementScene(const PlacedAsset& placed, bool box, float depth = 0.0f);
 
 // A metallic-roughness material (metallic 0) textured with `image`, tinted by `tint`.
 int texturedMaterial(scene::GltfBuilder& builder, const std::string& name, ImageRGBA8 image, float roughness,

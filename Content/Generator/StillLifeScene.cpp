@@ -2,10 +2,16 @@
 #include "Textures.hpp"
 
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace lf::content {
 
 using namespace scene;
+
+glm::mat4 stillLifeCaptureCamera() {
+    return glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.6f, 0.0f)) *
+           glm::mat4_cast(glm::angleAxis(kStillLifePitch, glm::vec3(1, 0, 0)));
+}
 
 GltfBuilder stillLifeScene() {
     GltfBuilder b;
@@ -37,8 +43,9 @@ GltfBuilder stillLifeScene() {
     NodeDesc camera;
     camera.name = "capture_camera";
     camera.camera = b.addCamera(0.7f, 0.05f, 20.0f);
-    camera.translation = glm::vec3(0.0f, 0.6f, 0.0f);
-    camera.rotation = glm::angleAxis(kStillLifePitch, glm::vec3(1, 0, 0));
+    const glm::mat4 pose = stillLifeCaptureCamera();
+    camera.translation = glm::vec3(pose[3]);
+    camera.rotation = glm::quat_cast(glm::mat3(pose));
     b.addRoot(b.addNode(camera));
     return b;
 }

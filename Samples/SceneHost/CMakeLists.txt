@@ -12,7 +12,12 @@ add_library(lf_scene_host STATIC
     LightFieldPass.hpp
     NodeLightFieldPass.cpp
     SceneHost.hpp SceneHost.cpp
-    CaptureEvaluation.hpp CaptureEvaluation.cpp
+    ToolError.hpp
+    GeneratedPaths.hpp GeneratedPaths.cpp
+    ProxyCoverage.hpp ProxyCoverage.cpp
+    InSceneTruth.hpp InSceneTruth.cpp
+    PathEvaluation.hpp PathEvaluation.cpp
+    EvaluationReport.hpp EvaluationReport.cpp
 )
 target_include_directories(lf_scene_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lf_scene_host PUBLIC lf_scene lf_node lf_node_lfa lf_tools_cli PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 // opaque geometry is recorded, the host hands its frame's command buffer, targets and camera to this pass,
 // which draws every placed light field depth-tested against the scene. The implementation goes through the
 // render-graph node's public API only (NodeLightFieldPass.cpp).
+#include "Core/Grid.hpp"
 #include "Scene/Camera.hpp"
 #include "Scene/RenderTarget.hpp"
 #include "Scene/SceneModel.hpp"
@@ -24,6 +25,18 @@ struct FrameInfo {
     std::uint64_t completedFrame = 0; // every frame <= this one has finished on the GPU
 };
 
+// A placement as the pass draws it: what the in-scene evaluation needs to put the ground truth and the
+// masks exactly where the light field is.
+struct DrawnPlacement {
+    std::size_t placement = 0;    // index into Scene::lightFields
+    glm::mat4 assetToWorld{1.0f}; // the instance's model matrix at the world matrices given
+    GridMetadata grid;            // the asset's
+    FocusRange range;             // the asset's focus range
+    bool box = false;
+    glm::vec3 proxyMin{0.0f}; // the proxy in the asset frame: the window quad (z = 0) or the box,
+    glm::vec3 proxyMax{0.0f}; // margins included, as the node intersects it
+};
+
 class LightFieldPass {
 public:
     virtual ~LightFieldPass() = default;
@@ -32,13 +45,15 @@ public:
     virtual void record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
                         const std::vector<glm::mat4>& world, const FrameInfo& frame) = 0;
     virtual std::size_t instanceCount() const = 0;
+    // Every placement as drawn at the node matrices `world`.
+    virtual std::vector<DrawnPlacement> placements(const std::vector<glm::mat4>& world) const = 0;
     virtual std::string description() const = 0;
 };
 
 struct PassOptions {
-    // Draw every light field at this one disparity (the fixed-focus blend the per-pixel focus is compared
-    // with) instead of its placement's focus mode.
-    std::optional<float> fixedFocus;
+    // Per placement (Scene::lightFields order): draw it at this one disparity (the fixed-focus blend the
+    // per-pixel focus is compared with) instead of its focus mode. Empty: every placement's own mode.
+    std::vector<float> fixedFocus;
 };
 
 // Loads every asset the scene places and prepares their instances. Errors name the glTF file and the

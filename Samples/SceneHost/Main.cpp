@@ -3,6 +3,7 @@
 // stills and an MP4, printing per-stage frame timings.
 #include "Core/Error.hpp"
 #include "SceneHost.hpp"
+#include "ToolError.hpp"
 #include "Tools/ArgumentParser.hpp"
 #include "Tools/ValueParsing.hpp"
 
@@ -88,15 +89,6 @@ lf::host::HostSettings parseSettings(const std::vector<std::string>& arguments, 
     return settings;
 }
 
-int printError(std::string message, int status) {
-    for (char& c : message)
-        if (c == '\n' || c == '\r')
-            c = ' ';
-    std::fflush(stdout);
-    std::fprintf(stderr, "lightfield-scene: error: %s\n", message.c_str());
-    return status;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -117,8 +109,8 @@ int main(int argc, char** argv) {
         std::printf("\nframe timings over %d frames:\n%s", result.frames, result.timingTable.c_str());
         return 0;
     } catch (const UsageError& error) {
-        return printError(error.what(), 2);
+        return lf::host::printToolError("lightfield-scene", error.what(), 2);
     } catch (const std::exception& error) {
-        return printError(error.what(), 1);
+        return lf::host::printToolError("lightfield-scene", error.what(), 1);
     }
 }

@@ -49,11 +49,16 @@ public:
         node::NodeSettings settings = node_.settings();
         std::map<std::filesystem::path, std::shared_ptr<node::NodeAsset>> assets;
         const std::vector<glm::mat4> rest = scene::worldTransformsAt(scene, -1, 0.0f);
-        for (const scene::LightFieldPlacement& placement : scene.lightFields) {
+        if (!options.fixedFocus.empty() && options.fixedFocus.size() != scene.lightFields.size())
+            fail("light field pass: ", options.fixedFocus.size(), " fixed focus values for ",
+                 scene.lightFields.size(), " placements");
+        const bool fixed = !options.fixedFocus.empty();
+        for (std::size_t index = 0; index < scene.lightFields.size(); ++index) {
+            const scene::LightFieldPlacement& placement = scene.lightFields[index];
             const std::string field = scene.source.string() + ": " + placementField(placement);
             node::InstanceDesc desc;
             desc.proxy = proxyOf(placement.proxy);
-            desc.focus = options.fixedFocus ? node::FocusMode::Live : focusOf(placement.focus);
+            desc.focus = fixed ? node::FocusMode::Live : focusOf(placement.focus);
             for (const auto& [key, value] : placement.options) {
                 const std::string optionField = field + ".options." + key;
                 if (key == "map_scale")
@@ -71,11 +76,12 @@ public:
                                       "hypotheses)");
             }
             auto& asset = assets[placement.asset];
-            if (!asset || options.fixedFocus) {
+            if (!asset || fixed) {
                 node::AssetOptions assetOptions;
                 assetOptions.computeCellMaps = desc.focus != node::FocusMode::Live;
-                if (options.fixedFocus) // one disparity: the fixed-focus blend
-                    assetOptions.range = FocusRange{*options.fixedFocus, *options.fixedFocus + 1e-3f};
+                if (fixed) // one disparity: the fixed-focus blend
+                    assetOptions.range =
+                        FocusRange{options.fixedFocus[index], options.fixedFocus[index] + 1e-3f};
                 asset = withPlacementContext(scene, placement, [&] {
                     return node_.createAsset(openPlacedAsset(scene, placement), assetOptions);
                 });
@@ -87,7 +93,7 @@ public:
             desc.asset = asset;
             desc.model = rest[std::size_t(placement.node)] * glm::scale(glm::mat4(1.0f), glm::vec3(scale));
             desc.boxDepth = placement.proxy == scene::ProxyKind::Box ? placement.depth / scale : 0.0f;
-            instances_.push_back({node_.createInstance(desc), placement.node, scale});
+            instances_.push_back({node_.createInstance(desc), placement.node, scale, index});
         }
         node_.setSettings(settings);
         node_.compile({scene::kColourFormat, scene::kDepthFormat, node::DepthConvention::Standard});
@@ -116,6 +122,32 @@ public:
     }
 
     std::size_t instanceCount() const override { return instances_.size(); }
+
+    std::vector<DrawnPlacement> placements(const std::vector<glm::mat4>& world) const override {
+        std::vector<DrawnPlacement> drawn;
+        for (const Instance& instance : instances_) {
+            const node::InstanceDesc& desc = node_.instanceDesc(instance.id);
+            DrawnPlacement placement;
+            placement.placement = instance.placement;
+            placement.assetToWorld =
+                world[std::size_t(instance.node)] * glm::scale(glm::mat4(1.0f), glm::vec3(instance.scale));
+            placement.grid = desc.asset->grid();
+            placement.box = desc.proxy == node::ProxyKind::Box;
+            const FocusRange& range = desc.asset->range();
+            placement.range = range;
+            const float boxDepth =
+                desc.boxDepth > 0.0f ? desc.boxDepth : float(placement.grid.depthFromDisparity(range.min));
+            const std::vector<glm::vec3> corners =
+                node::proxyCorners(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
+            placement.proxyMin = placement.proxyMax = corners.front();
+            for (const glm::vec3& corner : corners) {
+                placement.proxyMin = glm::min(placement.proxyMin, corner);
+                placement.proxyMax = glm::max(placement.proxyMax, corner);
+            }
+            drawn.push_back(placement);
+        }
+        return drawn;
+    }
     std::string description() const override { return description_; }
 
 private:
@@ -123,6 +155,7 @@ private:
         node::InstanceId id;
         int node;
         float scale;
+        std::size_t placement; // index into Scene::lightFields
     };
     node::LightFieldNode node_;
     std::vector<Instance> instances_;

@@ -1,10 +1,14 @@
-# Core: errors, images, grid geometry, image files, metrics. Depends on nothing else in the project.
+# Core: errors, images, grid geometry, image files, metrics, plots rasterised to images. Depends on nothing else in the project.
 add_library(lf_core STATIC
     Error.hpp
     Image.hpp Image.cpp
     Grid.hpp Grid.cpp
     ImageIO.hpp ImageIO.cpp
     Metrics.hpp Metrics.cpp
+    PlotFont.hpp PlotFont.cpp
+    PlotCanvas.hpp PlotCanvas.cpp
+    PlotAxes.hpp PlotAxes.cpp
+    PlotLines.hpp PlotLines.cpp
     Progress.hpp
 )
 add_library(LightField::Core ALIAS lf_core)

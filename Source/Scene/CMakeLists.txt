@@ -25,6 +25,10 @@ add_library(lf_scene STATIC
     CaptureGrid.hpp CaptureGrid.cpp
     CaptureFiles.hpp CaptureFiles.cpp
     Capture.hpp Capture.cpp
+    SceneClipping.hpp SceneClipping.cpp
+    JsonFile.hpp JsonFile.cpp
+    CaptureVisibility.hpp CaptureVisibility.cpp
+    PlacedSource.hpp PlacedSource.cpp
 )
 add_library(LightField::Scene ALIAS lf_scene)
 target_link_libraries(lf_scene PUBLIC lf_core lf_asset lf_gpu

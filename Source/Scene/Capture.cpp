@@ -21,17 +21,19 @@ namespace {
 struct CapturedView {
     ImageRGBA8 colour;
     ImageF depth; // 1 channel, metres, 0 where no geometry
+    ImageF span;  // 3 channels: the nearest and farthest sample's depth (0 when none), the covered fraction
 };
 
 CapturedView downsample(const RenderedFrame& frame, int factor) {
     const int width = frame.colour.width / factor;
     const int height = frame.colour.height / factor;
-    CapturedView view{ImageRGBA8(width, height), ImageF(width, height, 1)};
+    CapturedView view{ImageRGBA8(width, height), ImageF(width, height, 1), ImageF(width, height, 3)};
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             int sum[4] = {0, 0, 0, 0};
             double depth = 0.0;
             int covered = 0;
+            float nearest = std::numeric_limits<float>::max(), farthest = 0.0f;
             for (int sy = 0; sy < factor; ++sy)
                 for (int sx = 0; sx < factor; ++sx) {
                     const std::uint8_t* p = frame.colour.pixel(x * factor + sx, y * factor + sy);
@@ -41,12 +43,18 @@ CapturedView downsample(const RenderedFrame& frame, int factor) {
                     if (d > 0.0f) {
                         depth += d;
                         ++covered;
+                        nearest = std::min(nearest, d);
+                        farthest = std::max(farthest, d);
                     }
                 }
             const int n = factor * factor;
             for (int c = 0; c < 4; ++c)
                 view.colour.pixel(x, y)[c] = std::uint8_t((sum[c] + n / 2) / n);
             view.depth.at(x, y) = covered ? float(depth / covered) : 0.0f;
+            float* span = view.span.pixel(x, y);
+            span[0] = covered ? nearest : 0.0f;
+            span[1] = farthest;
+            span[2] = float(covered) / float(n);
         }
     return view;
 }
@@ -88,6 +96,7 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
     };
 
     CaptureReport report;
+    report.scene = scene.source;
     const double fovX = horizontalFov(settings.reference.yfov, float(settings.width), float(settings.height));
     if (settings.distance) {
         report.distance = *settings.distance;
@@ -115,7 +124,7 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
     reportProgress(progress, 0, total);
     LightField lightField;
     lightField.grid = grid;
-    std::vector<ImageF> depths;
+    std::vector<ImageF> depths, spans;
     double nearest = std::numeric_limits<double>::infinity();
     double farthest = 0.0;
     for (int r = 0; r < grid.rows; ++r)
@@ -132,6 +141,7 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
             }
             lightField.views.push_back(std::move(view.colour));
             depths.push_back(std::move(view.depth));
+            spans.push_back(std::move(view.span));
             reportProgress(progress, r * grid.columns + c + 1, total);
         }
     if (!std::isfinite(nearest))
@@ -153,9 +163,11 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
     writeLightFieldFolder(report.lightFieldFolder, lightField);
     std::filesystem::create_directories(out / "depth");
     for (int r = 0; r < grid.rows; ++r)
-        for (int c = 0; c < grid.columns; ++c)
-            writePfm(out / "depth" / (std::to_string(r) + "_" + std::to_string(c) + ".pfm"),
-                     depths[std::size_t(r * grid.columns + c)]);
+        for (int c = 0; c < grid.columns; ++c) {
+            const std::string name = std::to_string(r) + "_" + std::to_string(c);
+            writePfm(out / "depth" / (name + ".pfm"), depths[std::size_t(r * grid.columns + c)]);
+            writePfm(out / "depth" / (name + "_span.pfm"), spans[std::size_t(r * grid.columns + c)]);
+        }
 
     std::filesystem::create_directories(out / "ground_truth");
     for (std::size_t i = 0; i < settings.groundTruth.size(); ++i) {

@@ -3,7 +3,8 @@
 // to cook (docs/capture.md):
 //   OUT/lightfield/{row}_{col}.png + lightfield.json   the views, grid, spacing, fov, focus range, d0
 //   OUT/depth/{row}_{col}.pfm                            view depth in metres (0: no geometry)
-//   OUT/ground_truth/<name>.png, <name>_depth.pfm        off-grid poses on the plane and off it
+//   OUT/depth/{row}_{col}_span.pfm                       per texel: nearest, farthest sample depth, covered
+//   fraction OUT/ground_truth/<name>.png, <name>_depth.pfm        off-grid poses on the plane and off it
 //   OUT/capture.json                                     distance, overlap, spacing, poses, asset frame
 // The grid's asset frame is the reference camera: views at ((c - (S-1)/2) sx, -(r - (T-1)/2) sy, 0) in it.
 #include "Core/Grid.hpp"
@@ -56,6 +57,7 @@ struct CaptureReport {
     double farthestDepth = 0.0;
     bool backgroundVisible = false; // some pixel saw no geometry (infinitely far: disparity 0)
     std::filesystem::path lightFieldFolder;
+    std::filesystem::path scene; // the captured glTF file
 };
 
 // The world pose of a camera at `assetPosition` with `assetRotation` in the reference camera's frame.

@@ -48,6 +48,7 @@ void writeCaptureJson(const std::filesystem::path& file, const CaptureSettings& 
         poses.push_back(entry);
     }
     const nlohmann::json root = {
+        {"scene", report.scene.string()},
         {"grid", {report.grid.columns, report.grid.rows}},
         {"size", {report.grid.width, report.grid.height}},
         {"supersample", settings.supersample},
@@ -68,6 +69,8 @@ void writeCaptureJson(const std::filesystem::path& file, const CaptureSettings& 
         {"asset_to_world", matrix(settings.reference.cameraToWorld)},
         {"animation", settings.animation},
         {"time", settings.time},
+        {"depth_maps", "depth/{row}_{col}.pfm"},       // view depth along -Z in metres, 0 where no geometry
+        {"depth_spans", "depth/{row}_{col}_span.pfm"}, // nearest, farthest sample depth; covered fraction
         {"ground_truth", poses},
     };
     const std::string text = root.dump(2) + "\n";

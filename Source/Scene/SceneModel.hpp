@@ -97,6 +97,14 @@ struct Animation {
 enum class ProxyKind { Window, Box };
 enum class FocusMode { Live, Precomputed, Hybrid };
 
+// Where a placement's light field was captured (LF_light_field.source): the glTF scene and the capture's
+// asset frame in that scene's world, so an evaluation can rasterise the truth where the light field is drawn.
+struct CapturedSource {
+    std::filesystem::path scene;                  // resolved against the glTF file's folder
+    glm::mat4 assetToScene{1.0f};                 // rigid; capture.json's asset_to_world
+    std::optional<std::filesystem::path> capture; // the capture's folder (capture.json, depth/), resolved
+};
+
 // LF_light_field on a node (docs/gltf-extension.md): a light field asset drawn on a proxy in the node's
 // frame. The proxy's window lies on the node's z = 0 plane, centred on its origin; a box extends to -depth.
 struct LightFieldPlacement {
@@ -107,6 +115,7 @@ struct LightFieldPlacement {
     float depth = 0.0f;   // box depth; 0 for a window
     FocusMode focus = FocusMode::Live;
     std::map<std::string, std::string> options; // renderer options, passed through as text
+    std::optional<CapturedSource> source;       // what was captured, when the file says
 };
 
 struct Scene {

@@ -28,8 +28,6 @@ add_library(lf_tools_cli STATIC
     NodeOptions.hpp NodeOptions.cpp
     NodeRenderCommand.cpp
     NodeBenchCommand.cpp
-    PlotFont.hpp PlotFont.cpp
-    PlotCanvas.hpp PlotCanvas.cpp
     PlotScatter.hpp PlotScatter.cpp
     ParetoFront.hpp ParetoFront.cpp
     BenchConfig.hpp BenchConfig.cpp

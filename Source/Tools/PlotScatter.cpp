@@ -1,6 +1,6 @@
 #include "Tools/PlotScatter.hpp"
 
-#include "Tools/PlotCanvas.hpp"
+#include "Core/PlotAxes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,39 +12,8 @@ namespace {
 
 constexpr Colour kBackground{255, 255, 255};
 constexpr Colour kInk{30, 30, 30};
-constexpr Colour kGrid{225, 225, 225};
 constexpr Colour kPoint{70, 110, 180};
 constexpr Colour kFront{210, 40, 40};
-
-// Margins around the plot area of a panel, px.
-constexpr int kLeft = 70;
-constexpr int kRight = 30;
-constexpr int kTop = 36;
-constexpr int kBottom = 48;
-
-struct Range {
-    double min = 0.0;
-    double max = 1.0;
-};
-
-Range paddedRange(const std::vector<double>& values) {
-    Range range;
-    if (values.empty()) {
-        return range;
-    }
-    range.min = *std::min_element(values.begin(), values.end());
-    range.max = *std::max_element(values.begin(), values.end());
-    const double span = range.max - range.min;
-    const double pad = span > 0.0 ? 0.08 * span : std::max(0.5, std::abs(range.min) * 0.05);
-    return {range.min - pad, range.max + pad};
-}
-
-std::string tickText(double value, double step) {
-    const int decimals = std::clamp(int(std::ceil(-std::log10(step))), 0, 6);
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
-    return buffer;
-}
 
 void drawPanel(PlotCanvas& canvas, const ScatterPanel& panel, int top, int width, int height) {
     std::vector<const ScatterPoint*> points;
@@ -57,41 +26,15 @@ void drawPanel(PlotCanvas& canvas, const ScatterPanel& panel, int top, int width
             ys.push_back(p.y);
         }
     }
-    const Range xr = paddedRange(xs);
-    const Range yr = paddedRange(ys);
-    const int left = kLeft;
-    const int right = width - kRight;
-    const int plotTop = top + kTop;
-    const int plotBottom = top + height - kBottom;
+    const PlotArea area = panelArea(top, width, height, paddedRange(xs), paddedRange(ys));
     const auto px = [&](double x) {
-        return left + (x - xr.min) / (xr.max - xr.min) * (right - left);
+        return area.px(x);
     };
     const auto py = [&](double y) {
-        return plotBottom - (y - yr.min) / (yr.max - yr.min) * (plotBottom - plotTop);
+        return area.py(y);
     };
-
-    canvas.text(left, top + 10, panel.title, kInk, 2);
-    const std::vector<double> xTicks = niceTicks(xr.min, xr.max);
-    const std::vector<double> yTicks = niceTicks(yr.min, yr.max);
-    const double xStep = xTicks.size() > 1 ? xTicks[1] - xTicks[0] : 1.0;
-    const double yStep = yTicks.size() > 1 ? yTicks[1] - yTicks[0] : 1.0;
-    for (const double t : xTicks) {
-        const double x = px(t);
-        canvas.line(x, plotTop, x, plotBottom, kGrid);
-        const std::string label = tickText(t, xStep);
-        canvas.text(int(x) - PlotCanvas::textWidth(label) / 2, plotBottom + 6, label, kInk);
-    }
-    for (const double t : yTicks) {
-        const double y = py(t);
-        canvas.line(left, y, right, y, kGrid);
-        const std::string label = tickText(t, yStep);
-        canvas.text(left - 6 - PlotCanvas::textWidth(label), int(y) - 4, label, kInk);
-    }
-    canvas.line(left, plotTop, left, plotBottom, kInk);
-    canvas.line(left, plotBottom, right, plotBottom, kInk);
-    canvas.text((left + right - PlotCanvas::textWidth(panel.xLabel)) / 2, plotBottom + 24, panel.xLabel,
-                kInk);
-    canvas.textUp(8, (plotTop + plotBottom + PlotCanvas::textWidth(panel.yLabel)) / 2, panel.yLabel, kInk);
+    drawAxes(canvas, area, panel.title, panel.xLabel, panel.yLabel);
+    const int right = area.right;
 
     std::vector<const ScatterPoint*> front;
     for (const ScatterPoint* p : points) {
@@ -141,26 +84,6 @@ void drawPanel(PlotCanvas& canvas, const ScatterPanel& panel, int top, int width
 }
 
 } // namespace
-
-std::vector<double> niceTicks(double min, double max, int count) {
-    std::vector<double> ticks;
-    if (!(max > min) || count < 1) {
-        return ticks;
-    }
-    const double rough = (max - min) / double(count);
-    const double power = std::pow(10.0, std::floor(std::log10(rough)));
-    double step = power;
-    for (const double factor : {1.0, 2.0, 5.0, 10.0}) {
-        step = factor * power;
-        if (step >= rough) {
-            break;
-        }
-    }
-    for (double t = std::ceil(min / step) * step; t <= max + 1e-9 * step; t += step) {
-        ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
-    }
-    return ticks;
-}
 
 ImageRGBA8 renderScatterPanels(std::span<const ScatterPanel> panels, int panelWidth, int panelHeight) {
     PlotCanvas canvas(panelWidth, panelHeight * std::max<int>(1, int(panels.size())), kBackground);

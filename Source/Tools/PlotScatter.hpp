@@ -1,6 +1,7 @@
 #pragma once
-// Scatter plots rasterised with PlotCanvas: one panel per data set, stacked vertically; axes with ticks,
-// labelled points, and the highlighted points (e.g. a Pareto front) drawn red and joined by a line.
+// Scatter plots rasterised with PlotCanvas (Core/PlotAxes.hpp draws their axes): one panel per data set,
+// stacked vertically; axes with ticks, labelled points, and the highlighted points (e.g. a Pareto front)
+// drawn red and joined by a line.
 #include "Core/Image.hpp"
 
 #include <span>
@@ -26,8 +27,5 @@ struct ScatterPanel {
 // Every panel `panelWidth` x `panelHeight` px; at least one panel.
 ImageRGBA8 renderScatterPanels(std::span<const ScatterPanel> panels, int panelWidth = 960,
                                int panelHeight = 540);
-
-// "Nice" tick positions (1, 2 or 5 times a power of ten) covering [min, max], about `count` of them.
-std::vector<double> niceTicks(double min, double max, int count = 6);
 
 } // namespace lf::tools

@@ -128,3 +128,67 @@ TEST_CASE("Metrics: SSIM of two in-phase checkerboards matches the closed form",
           Approx(expected).epsilon(1e-8));
     CHECK(expected < 0.99); // the case is not trivially 1
 }
+
+TEST_CASE("Metrics: masked PSNR counts the mask's pixels only", "[core][metrics][masked]") {
+    ImageF a = steppedImage(16, 12, 4);
+    ImageF b = a;
+    std::vector<std::uint8_t> mask(16 * 12, 0);
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 8; ++x) {
+            mask[std::size_t(y * 16 + x)] = 1;
+            for (int c = 0; c < 3; ++c)
+                b.at(x, y, c) += 1.0f / 16.0f; // inside: off by 1/16
+        }
+    for (int y = 0; y < 12; ++y)
+        for (int x = 8; x < 16; ++x)
+            b.at(x, y, 0) = 1.0f; // outside: far off, and never counted
+    CHECK(maskedPsnr(a, b, mask) == Approx(10.0 * std::log10(256.0)).epsilon(1e-9));
+    // A full mask is the whole-frame PSNR; an empty one has nothing to score.
+    const std::vector<std::uint8_t> all(16 * 12, 1), none(16 * 12, 0);
+    CHECK(maskedPsnr(a, b, all) == Approx(psnr(a, b)).epsilon(1e-12));
+    CHECK(std::isnan(maskedPsnr(a, b, none)));
+    CHECK(std::isinf(maskedPsnr(a, a, all)));
+    CHECK_THROWS_WITH(maskedPsnr(a, b, std::vector<std::uint8_t>(10, 1)), Contains("mask of 16 x 12"));
+}
+
+TEST_CASE("Metrics: masked SSIM never looks outside its mask", "[core][metrics][masked]") {
+    // Two identical checkerboards inside the mask, anything at all outside it: SSIM 1.
+    ImageF a = checkerboard(24, 0.5f, 0.2f, 3);
+    ImageF b = a;
+    std::vector<std::uint8_t> mask(24 * 24, 0);
+    for (int y = 4; y < 20; ++y)
+        for (int x = 6; x < 18; ++x)
+            mask[std::size_t(y * 24 + x)] = 1;
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 24; ++x)
+            if (!mask[std::size_t(y * 24 + x)])
+                b.at(x, y, 0) = b.at(x, y, 1) = b.at(x, y, 2) = float((x * 13 + y * 7) % 10) / 10.0f;
+    CHECK(maskedSsim(a, b, mask) == Approx(1.0).epsilon(1e-12));
+    // Constant images inside the mask: each window is the closed form of the unmasked SSIM.
+    const ImageF grey = constantImage(24, 24, 1, 0.4f), light = constantImage(24, 24, 1, 0.6f);
+    CHECK(maskedSsim(grey, light, mask) == Approx((2 * 0.4 * 0.6 + kC1) / (0.16 + 0.36 + kC1)).epsilon(1e-6));
+    // Boards of different contrast score below 1.
+    const ImageF c = checkerboard(24, 0.5f, 0.1f, 3);
+    CHECK(maskedSsim(a, c, mask) < 0.999);
+    CHECK(std::isnan(maskedSsim(a, b, std::vector<std::uint8_t>(24 * 24, 0))));
+}
+
+TEST_CASE("Metrics: the temporal error compares frame-to-frame changes", "[core][metrics][masked]") {
+    // The rendered frames brighten by 0.25 from t-1 to t, the truth by 0.125: |0.25 - 0.125| = 0.125 on
+    // every channel of every masked pixel; a rendering that is off by a constant has no temporal error.
+    const ImageF a0 = constantImage(8, 8, 4, 0.25f), a1 = constantImage(8, 8, 4, 0.5f);
+    const ImageF b0 = constantImage(8, 8, 4, 0.125f), b1 = constantImage(8, 8, 4, 0.25f);
+    std::vector<std::uint8_t> mask(64, 1);
+    CHECK(temporalError(a0, a1, b0, b1, mask) == Approx(0.125));
+    CHECK(temporalError(b0, b1, b0, b1, mask) == 0.0);
+    const ImageF offset0 = constantImage(8, 8, 4, 0.375f), offset1 = constantImage(8, 8, 4, 0.5f);
+    CHECK(temporalError(offset0, offset1, b0, b1, mask) == 0.0);
+    // One channel of one pixel changes: it counts for a third of that pixel over the pixels in the mask.
+    ImageF c1 = b1;
+    c1.at(2, 3, 1) += 0.75f;
+    std::fill(mask.begin(), mask.end(), 0);
+    mask[3 * 8 + 2] = mask[0] = 1;
+    CHECK(temporalError(b0, c1, b0, b1, mask) == Approx(0.75 / 6.0));
+    CHECK(std::isnan(temporalError(b0, c1, b0, b1, std::vector<std::uint8_t>(64, 0))));
+    CHECK_THROWS_WITH(temporalError(a0, constantImage(4, 4, 4, 0.0f), b0, b1, mask), Contains("same shape"));
+}

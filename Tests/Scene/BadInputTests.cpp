@@ -64,6 +64,16 @@ TEST_CASE("an unsupported required extension is named", "[scene][errors]") {
                      Contains("KHR_draco_mesh_compression") && Contains("LF_light_field"));
 }
 
+namespace {
+
+const nlohmann::json kIdentity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+nlohmann::json withSource(const nlohmann::json& source) {
+    return {{"asset", "garden"}, {"size", {1, 1}}, {"source", source}};
+}
+
+} // namespace
+
 TEST_CASE("invalid LF_light_field fields are named with their path", "[scene][errors][extension]") {
     const auto folder = test::freshFolder("scene-bad-fields");
     std::filesystem::create_directories(folder / "garden");
@@ -85,7 +95,32 @@ TEST_CASE("invalid LF_light_field fields are named with their path", "[scene][er
          "LF_light_field.options.scan",
          "expected a string, number or boolean"},
         {{{"asset", "no-such-asset.lfa"}, {"size", {1, 1}}}, "LF_light_field.asset", "no such file"},
+        // The captured scene (issue 11): an object with the scene, the capture's rigid transform and its
+        // folder.
+        {withSource(3), "LF_light_field.source", "expected an object"},
+        {withSource({{"transform", kIdentity}}), "LF_light_field.source.scene", "required"},
+        {withSource({{"scene", "captured.glb"}}), "LF_light_field.source.transform", "required"},
+        {withSource({{"scene", "missing.glb"}, {"transform", kIdentity}}), "LF_light_field.source.scene",
+         "no such file"},
+        {withSource({{"scene", "captured.glb"}, {"transform", {1, 0, 0}}}), "LF_light_field.source.transform",
+         "16 numbers"},
+        {withSource(
+             {{"scene", "captured.glb"}, {"transform", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, "x", 0, 1}}}),
+         "LF_light_field.source.transform[13]", "finite number"},
+        {withSource(
+             {{"scene", "captured.glb"}, {"transform", {2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}),
+         "LF_light_field.source.transform", "not a rigid transform"},
+        {withSource(
+             {{"scene", "captured.glb"}, {"transform", {-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}),
+         "LF_light_field.source.transform", "not a rigid transform"},
+        {withSource({{"scene", "captured.glb"}, {"transform", kIdentity}, {"capture", "garden"}}),
+         "LF_light_field.source.capture", "no capture.json"},
+        {withSource({{"scene", "captured.glb"}, {"transform", kIdentity}, {"capture", "elsewhere"}}),
+         "LF_light_field.source.capture", "no such file"},
+        {withSource({{"scene", "captured.glb"}, {"transform", kIdentity}, {"time", 2}}),
+         "LF_light_field.source.time", "unknown field (fields: scene, transform, capture)"},
     };
+    test::writeText(folder / "captured.glb", "a captured scene (only its existence is checked at load)");
     for (const Case& c : cases) {
         GltfBuilder builder;
         NodeDesc node;

@@ -114,6 +114,43 @@ TEST_CASE("camera paths read and reject bad fields by name", "[scene][host][erro
     REQUIRE_THROWS_WITH(host::jsonCameraPath(folder / "bad.json"), Contains("keys[0].position"));
     test::writeText(folder / "bad.json", R"({"keys": [], "speed": 3})");
     REQUIRE_THROWS_WITH(host::jsonCameraPath(folder / "bad.json"), Contains("bad.json"));
+
+    // Frame rate, clip planes and keys: malformed or out of range, each named (issue 11 must-show 6).
+    const std::string key = R"({"time": 0, "position": [0, 1, 5], "target": [0, 1, 0]})";
+    const std::pair<std::string, std::string> cases[] = {
+        {R"({"fps": 0, "keys": [)" + key + "]}", "fps"},
+        {R"({"fps": "24", "keys": [)" + key + "]}", "fps"},
+        {R"({"fps": 1e39, "keys": [)" + key + "]}", "fps"},
+        {R"({"znear": -1, "keys": [)" + key + "]}", "znear"},
+        {R"({"znear": 10, "zfar": 5, "keys": [)" + key + "]}", "zfar"},
+        {R"({"yfov_degrees": 180, "keys": [)" + key + "]}", "yfov_degrees"},
+        {R"({"keys": [{"time": 0, "position": [0, 1, 5], "target": [0, 9, 5]}]})", "keys[0].target"},
+        {R"({"keys": [{"time": 0, "position": [0, 1, 1e39], "target": [0, 1, 0]}]})", "keys[0].position[2]"},
+        {R"({"keys": [{"time": "soon", "position": [0, 1, 5], "target": [0, 1, 0]}]})", "keys[0].time"},
+        {R"({"keys": [{"time": 0, "position": [0, 1, 5], "target": [0, 1, 0], "roll": 3}]})", "keys[0].roll"},
+        {R"({"keys": [3]})", "keys[0].time"},
+        {R"([1, 2])", "top level"},
+        {"not json", "not valid JSON"},
+    };
+    for (const auto& [text, field] : cases) {
+        INFO(text);
+        test::writeText(folder / "bad.json", text);
+        REQUIRE_THROWS_WITH(host::jsonCameraPath(folder / "bad.json"),
+                            Contains("bad.json") && Contains(field));
+    }
+
+    // The frame rate and clip planes are kept, and a path written back reads the same.
+    test::writeText(folder / "path.json", R"({"fps": 24, "znear": 0.5, "zfar": 900, "keys": [
+        {"time": 0, "position": [0, 1, 5], "target": [0, 1, 0]},
+        {"time": 2, "position": [4, 1, 5], "target": [0, 1, 0]}]})");
+    const host::PathKeys keys = host::readCameraPath(folder / "path.json");
+    REQUIRE(keys.fps == Approx(24.0f));
+    host::writeCameraPath(folder / "again.json", keys);
+    const host::CameraPath again = host::jsonCameraPath(folder / "again.json");
+    REQUIRE(again.fps == Approx(24.0f));
+    REQUIRE(again.at(1.0f, {}).znear == Approx(0.5f));
+    REQUIRE(again.at(1.0f, {}).zfar == Approx(900.0f));
+    REQUIRE(again.at(1.0f, {}).position().x == Approx(2.0f));
 }
 
 TEST_CASE("host draws a placed light field through the node, depth-tested (golden)",

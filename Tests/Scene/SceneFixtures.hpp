@@ -2,8 +2,12 @@
 // A tiny glTF scene written by the tests themselves (GltfBuilder): a checker-textured floor, a metallic
 // sphere, an alpha-masked double-sided fence, a back-facing quad that culling must hide, and a camera.
 #include "Core/Image.hpp"
+#include "Gpu/Context.hpp"
+#include "Scene/Capture.hpp"
 #include "Scene/GltfBuilder.hpp"
+#include "Scene/GltfLoader.hpp"
 #include "Scene/MeshShapes.hpp"
+#include "Scene/SceneAnimation.hpp"
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -76,6 +80,22 @@ inline scene::GltfBuilder testScene() {
     camera.rotation = glm::angleAxis(-0.38f, glm::vec3(1, 0, 0));
     builder.addRoot(builder.addNode(camera));
     return builder;
+}
+
+// The test scene written to FOLDER/captured.glb and captured 3 x 3 at 48 x 48 (supersampled 2 x 2) from its
+// camera into FOLDER/capture.
+inline scene::CaptureReport captureTestScene(gpu::Context& context, const std::filesystem::path& folder) {
+    using namespace scene;
+    testScene().write(folder / "captured.glb", GltfLayout::Binary);
+    const Scene captured = loadGltf(folder / "captured.glb");
+    CaptureSettings capture;
+    capture.columns = capture.rows = 3;
+    capture.width = capture.height = 48;
+    capture.supersample = 2;
+    capture.overlapFraction = 0.95;
+    capture.reference =
+        cameraOfNode(captured, captured.firstCameraNode(), worldTransformsAt(captured, -1, 0.0f));
+    return captureLightField(context, captured, capture, folder / "capture");
 }
 
 } // namespace lf::test

@@ -1,6 +1,7 @@
 // lightfield bench focus: the configuration strings, the Pareto front, the plot, and one small run of the
 // real tool on the build-time content writing JSON, CSV and PNG.
 #include "Core/ImageIO.hpp"
+#include "Core/PlotAxes.hpp"
 #include "Core/TestFiles.hpp"
 #include "Tools/ArgumentParser.hpp"
 #include "Tools/BenchConfig.hpp"

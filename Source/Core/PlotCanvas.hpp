@@ -1,13 +1,13 @@
 #pragma once
 // A minimal raster canvas for plots written as PNG: filled rectangles, lines, dots, rings and text in
-// the built-in bitmap font (Tools/PlotFont.hpp). Coordinates are pixels, origin top-left; anything
+// the built-in bitmap font (Core/PlotFont.hpp). Coordinates are pixels, origin top-left; anything
 // outside the canvas is clipped.
 #include "Core/Image.hpp"
 
 #include <cstdint>
 #include <string_view>
 
-namespace lf::tools {
+namespace lf {
 
 struct Colour {
     std::uint8_t r = 0, g = 0, b = 0;
@@ -38,4 +38,4 @@ private:
     ImageRGBA8 image_;
 };
 
-} // namespace lf::tools
+} // namespace lf

@@ -1,11 +1,11 @@
-#include "Tools/PlotCanvas.hpp"
+#include "Core/PlotCanvas.hpp"
 
-#include "Tools/PlotFont.hpp"
+#include "Core/PlotFont.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace lf::tools {
+namespace lf {
 
 PlotCanvas::PlotCanvas(int width, int height, Colour background) : image_(width, height) {
     fillRect(0, 0, width - 1, height - 1, background);
@@ -107,4 +107,4 @@ int PlotCanvas::textHeight(int scale) {
     return kGlyphHeight * scale;
 }
 
-} // namespace lf::tools
+} // namespace lf

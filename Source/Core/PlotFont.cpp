@@ -1,6 +1,6 @@
-#include "Tools/PlotFont.hpp"
+#include "Core/PlotFont.hpp"
 
-namespace lf::tools {
+namespace lf {
 
 namespace {
 
@@ -51,4 +51,4 @@ std::array<std::uint8_t, kGlyphWidth> glyph(char c) {
     return columns;
 }
 
-} // namespace lf::tools
+} // namespace lf

@@ -3,7 +3,7 @@
 #include <array>
 #include <cstdint>
 
-namespace lf::tools {
+namespace lf {
 
 constexpr int kGlyphWidth = 5;
 constexpr int kGlyphHeight = 8; // 7 rows plus one for descenders
@@ -13,4 +13,4 @@ constexpr int kGlyphAdvance = 6;
 // the glyph of '?'.
 std::array<std::uint8_t, kGlyphWidth> glyph(char c);
 
-} // namespace lf::tools
+} // namespace lf

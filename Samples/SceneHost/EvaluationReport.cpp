@@ -1,0 +1,335 @@
+#include "EvaluationReport.hpp"
+
+#include "Core/Error.hpp"
+#include "Core/ImageIO.hpp"
+#include "Core/Metrics.hpp"
+#include "Core/PlotLines.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+
+namespace lf::host {
+namespace {
+
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<double> finiteValues(const PathResult& path,
+                                 const std::function<double(const FrameMetrics&)>& get) {
+    std::vector<double> values;
+    for (const FrameMetrics& frame : path.frames) {
+        const double v = get(frame);
+        if (!std::isnan(v))
+            values.push_back(v);
+    }
+    return values;
+}
+
+double meanOf(const std::vector<double>& values) {
+    if (values.empty())
+        return kNone;
+    double sum = 0.0;
+    for (const double v : values)
+        sum += v;
+    return sum / double(values.size());
+}
+
+double minOf(const std::vector<double>& values) {
+    return values.empty() ? kNone : *std::min_element(values.begin(), values.end());
+}
+
+double maxOf(const std::vector<double>& values) {
+    return values.empty() ? kNone : *std::max_element(values.begin(), values.end());
+}
+
+double medianOf(const std::vector<double>& values) {
+    return values.empty() ? kNone : median(values);
+}
+
+// The mean over frames of a - b, over the frames where both were measured.
+double meanDifference(const PathResult& path, double FrameMetrics::*a, double FrameMetrics::*b) {
+    std::vector<double> differences;
+    for (const FrameMetrics& frame : path.frames)
+        if (!std::isnan(frame.*a) && !std::isnan(frame.*b))
+            differences.push_back(frame.*a - frame.*b);
+    return meanOf(differences);
+}
+
+// The largest relative distance of a value from the median: |x / median - 1|.
+double spreadAroundMedian(const std::vector<double>& values) {
+    const double middle = medianOf(values);
+    if (std::isnan(middle) || middle <= 0.0)
+        return kNone;
+    double spread = 0.0;
+    for (const double v : values)
+        spread = std::max(spread, std::abs(v / middle - 1.0));
+    return spread;
+}
+
+const std::vector<std::string>& summaryNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (const auto& [name, value] : summarise(PathResult{}))
+            out.push_back(name);
+        return out;
+    }();
+    return names;
+}
+
+std::string number(double value, const char* format = "%.2f") {
+    if (std::isnan(value))
+        return "-";
+    char text[32];
+    std::snprintf(text, sizeof(text), format, value);
+    return text;
+}
+
+} // namespace
+
+Summary summarise(const PathResult& path) {
+    const auto values = [&](double FrameMetrics::*field) {
+        return finiteValues(path, [field](const FrameMetrics& f) { return f.*field; });
+    };
+    const auto psnrSeen = values(&FrameMetrics::psnrSeen);
+    const auto psnrCovered = values(&FrameMetrics::psnrCovered);
+    const auto blendSeen = values(&FrameMetrics::blendPsnrSeen);
+    const auto blendCovered = values(&FrameMetrics::blendPsnrCovered);
+    const auto msPerMpx = finiteValues(path, [](const FrameMetrics& f) { return f.msPerCoveredMegapixel(); });
+    const auto offFraction = finiteValues(
+        path, [](const FrameMetrics& f) { return f.seen ? double(f.seenOff) / double(f.seen) : kNone; });
+    std::size_t seen = 0, off = 0;
+    for (const FrameMetrics& frame : path.frames) {
+        seen += frame.seen;
+        off += frame.seenOff;
+    }
+    return {
+        {"frames", double(path.frames.size())},
+        {"coverage_mean", meanOf(finiteValues(path, [](const FrameMetrics& f) { return f.coverage(); }))},
+        {"seen_of_covered_mean", meanOf(finiteValues(path,
+                                                     [](const FrameMetrics& f) {
+                                                         return f.covered ? double(f.seen) / double(f.covered)
+                                                                          : kNone;
+                                                     }))},
+        {"psnr_seen_median", medianOf(psnrSeen)},
+        {"psnr_seen_min", minOf(psnrSeen)},
+        {"psnr_seen_mean", meanOf(psnrSeen)},
+        {"ssim_seen_mean", meanOf(values(&FrameMetrics::ssimSeen))},
+        {"blend_psnr_seen_mean", meanOf(blendSeen)},
+        {"gain_over_blend_seen_db",
+         meanDifference(path, &FrameMetrics::psnrSeen, &FrameMetrics::blendPsnrSeen)},
+        {"psnr_covered_median", medianOf(psnrCovered)},
+        {"psnr_covered_min", minOf(psnrCovered)},
+        {"psnr_covered_mean", meanOf(psnrCovered)},
+        {"ssim_covered_mean", meanOf(values(&FrameMetrics::ssimCovered))},
+        {"blend_psnr_covered_mean", meanOf(blendCovered)},
+        {"gain_over_blend_covered_db",
+         meanDifference(path, &FrameMetrics::psnrCovered, &FrameMetrics::blendPsnrCovered)},
+        {"seen_off_fraction", seen ? double(off) / double(seen) : kNone},
+        {"seen_off_fraction_max", maxOf(offFraction)},
+        {"temporal_error_mean", meanOf(values(&FrameMetrics::temporal))},
+        {"temporal_error_seen_mean", meanOf(values(&FrameMetrics::temporalSeen))},
+        {"blend_temporal_error_mean", meanOf(values(&FrameMetrics::blendTemporal))},
+        {"gpu_ms_median", medianOf(values(&FrameMetrics::gpuMs))},
+        {"ms_per_covered_mpx_median", medianOf(msPerMpx)},
+        {"ms_per_covered_mpx_spread", spreadAroundMedian(msPerMpx)},
+    };
+}
+
+Requirement parseRequirement(const std::string& text) {
+    Requirement requirement;
+    requirement.text = text;
+    std::size_t at = text.find(">=");
+    requirement.atLeast = at != std::string::npos;
+    if (at == std::string::npos)
+        at = text.find("<=");
+    if (at == std::string::npos || at == 0)
+        fail("requirement '", text, "': expected NAME>=VALUE or NAME<=VALUE");
+    requirement.name = text.substr(0, at);
+    const std::string value = text.substr(at + 2);
+    try {
+        std::size_t used = 0;
+        requirement.value = std::stod(value, &used);
+        if (used != value.size() || !std::isfinite(requirement.value))
+            throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+        fail("requirement '", text, "': '", value, "' is not a number");
+    }
+    const auto& names = summaryNames();
+    if (std::find(names.begin(), names.end(), requirement.name) == names.end()) {
+        std::string list;
+        for (const std::string& name : names)
+            list += (list.empty() ? "" : ", ") + name;
+        fail("requirement '", text, "': no figure named '", requirement.name, "' (figures: ", list, ")");
+    }
+    return requirement;
+}
+
+std::vector<RequirementResult> checkRequirements(const EvaluationResult& result,
+                                                 const std::vector<Requirement>& requirements) {
+    std::vector<RequirementResult> out;
+    for (const PathResult& path : result.paths) {
+        const Summary summary = summarise(path);
+        for (const Requirement& requirement : requirements) {
+            RequirementResult r{path.name, requirement, kNone, false};
+            for (const auto& [name, value] : summary)
+                if (name == requirement.name)
+                    r.measured = value;
+            r.met = requirement.atLeast ? r.measured >= requirement.value : r.measured <= requirement.value;
+            out.push_back(r);
+        }
+    }
+    return out;
+}
+
+std::string evaluationTable(const EvaluationResult& result) {
+    std::string out;
+    char line[256];
+    for (const PathResult& path : result.paths) {
+        std::snprintf(line, sizeof(line), "\npath %s: %zu frames at %.4g fps\n", path.name.c_str(),
+                      path.frames.size(), double(path.fps));
+        out += line;
+        std::snprintf(line, sizeof(line), "%5s %7s %6s %6s %8s %8s %8s %8s %6s %6s %8s %8s %9s\n", "frame",
+                      "time", "cov%", "seen%", "PSNRseen", "blend", "PSNRcov", "blend", "SSIMs", "off%",
+                      "temporal", "gpu ms", "ms/Mpx");
+        out += line;
+        for (const FrameMetrics& f : path.frames) {
+            std::snprintf(line, sizeof(line), "%5d %7.3f %6.2f %6.2f %8s %8s %8s %8s %6s %6s %8s %8s %9s\n",
+                          f.index, double(f.time), 100.0 * f.coverage(),
+                          f.covered ? 100.0 * double(f.seen) / double(f.covered) : 0.0,
+                          number(f.psnrSeen).c_str(), number(f.blendPsnrSeen).c_str(),
+                          number(f.psnrCovered).c_str(), number(f.blendPsnrCovered).c_str(),
+                          number(f.ssimSeen, "%.3f").c_str(),
+                          number(f.seen ? 100.0 * double(f.seenOff) / double(f.seen) : kNone).c_str(),
+                          number(f.temporal, "%.4f").c_str(), number(f.gpuMs, "%.1f").c_str(),
+                          number(f.msPerCoveredMegapixel(), "%.0f").c_str());
+            out += line;
+        }
+    }
+    out += "\nsummary (seen: pixels some grid view saw; covered: every pixel a proxy covers)\n";
+    std::snprintf(line, sizeof(line), "%-12s %6s %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s\n", "path", "frames",
+                  "seen med", "seen min", "seen avg", "blend", "gain dB", "cov med", "off%", "temporal",
+                  "ms/Mpx", "spread");
+    out += line;
+    for (const PathResult& path : result.paths) {
+        const Summary s = summarise(path);
+        const auto get = [&](const char* name) {
+            for (const auto& [key, value] : s)
+                if (key == name)
+                    return value;
+            return kNone;
+        };
+        std::snprintf(
+            line, sizeof(line), "%-12s %6zu %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s\n", path.name.c_str(),
+            path.frames.size(), number(get("psnr_seen_median")).c_str(), number(get("psnr_seen_min")).c_str(),
+            number(get("psnr_seen_mean")).c_str(), number(get("blend_psnr_seen_mean")).c_str(),
+            number(get("gain_over_blend_seen_db")).c_str(), number(get("psnr_covered_median")).c_str(),
+            number(100.0 * get("seen_off_fraction")).c_str(),
+            number(get("temporal_error_mean"), "%.4f").c_str(),
+            number(get("ms_per_covered_mpx_median"), "%.0f").c_str(),
+            number(get("ms_per_covered_mpx_spread"), "%.2f").c_str());
+        out += line;
+    }
+    return out;
+}
+
+void writeEvaluationJson(const std::filesystem::path& file, const EvaluationResult& result,
+                         const std::vector<RequirementResult>& requirements) {
+    using nlohmann::json;
+    json paths = json::array();
+    for (const PathResult& path : result.paths) {
+        json frames = json::array();
+        for (const FrameMetrics& f : path.frames)
+            frames.push_back({{"index", f.index},
+                              {"time", f.time},
+                              {"camera_position", {f.position.x, f.position.y, f.position.z}},
+                              {"pixels", f.pixels},
+                              {"covered_pixels", f.covered},
+                              {"seen_pixels", f.seen},
+                              {"coverage", f.coverage()},
+                              {"psnr_covered_db", f.psnrCovered},
+                              {"ssim_covered", f.ssimCovered},
+                              {"psnr_seen_db", f.psnrSeen},
+                              {"ssim_seen", f.ssimSeen},
+                              {"blend_psnr_covered_db", f.blendPsnrCovered},
+                              {"blend_ssim_covered", f.blendSsimCovered},
+                              {"blend_psnr_seen_db", f.blendPsnrSeen},
+                              {"blend_ssim_seen", f.blendSsimSeen},
+                              {"seen_off_pixels", f.seenOff},
+                              {"temporal_error", f.temporal},
+                              {"temporal_error_seen", f.temporalSeen},
+                              {"blend_temporal_error", f.blendTemporal},
+                              {"gpu_ms", f.gpuMs},
+                              {"blend_gpu_ms", f.blendGpuMs},
+                              {"ms_per_covered_mpx", f.msPerCoveredMegapixel()}});
+        json summary = json::object();
+        for (const auto& [name, value] : summarise(path))
+            summary[name] = value;
+        paths.push_back({{"name", path.name}, {"fps", path.fps}, {"summary", summary}, {"frames", frames}});
+    }
+    json goals = json::array();
+    bool allMet = true;
+    for (const RequirementResult& r : requirements) {
+        goals.push_back({{"path", r.path},
+                         {"requirement", r.requirement.text},
+                         {"measured", r.measured},
+                         {"met", r.met}});
+        allMet = allMet && r.met;
+    }
+    const json root = {{"scene", result.scene},
+                       {"device", result.device},
+                       {"light_fields", result.lightFields},
+                       {"size", {result.width, result.height}},
+                       {"supersample", result.supersample},
+                       {"seen_decided", result.seenDecided},
+                       {"blend_focus_px", result.blendFocus},
+                       {"off_threshold", 0.1},
+                       {"paths", paths},
+                       {"requirements", goals},
+                       {"all_met", allMet}};
+    const std::string text = root.dump(2) + "\n";
+    writeFileAtomically(file, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+}
+
+void writeEvaluationPlot(const std::filesystem::path& file, const PathResult& path) {
+    std::vector<double> x;
+    const auto series = [&](double (*get)(const FrameMetrics&)) {
+        std::vector<double> y;
+        for (const FrameMetrics& f : path.frames)
+            y.push_back(get(f));
+        return y;
+    };
+    for (const FrameMetrics& f : path.frames)
+        x.push_back(f.index);
+    constexpr Colour kNode{40, 90, 200}, kBlend{220, 120, 30}, kCovered{120, 170, 230};
+    const std::string xLabel = "frame (" + number(path.fps, "%.4g") + " fps)";
+    const LinePanel panels[] = {
+        {"PSNR along '" + path.name + "'",
+         xLabel,
+         "dB",
+         x,
+         {{"node, seen", kNode, series([](const FrameMetrics& f) { return f.psnrSeen; })},
+          {"node, covered", kCovered, series([](const FrameMetrics& f) { return f.psnrCovered; })},
+          {"blend, seen", kBlend, series([](const FrameMetrics& f) { return f.blendPsnrSeen; })}}},
+        {"temporal error (covered in both frames)",
+         xLabel,
+         "mean abs",
+         x,
+         {{"node", kNode, series([](const FrameMetrics& f) { return f.temporal; })},
+          {"blend", kBlend, series([](const FrameMetrics& f) { return f.blendTemporal; })}}},
+        {"GPU time of the node", xLabel, "ms", x, {{"node", kNode, series([](const FrameMetrics& f) {
+                                                        return f.gpuMs;
+                                                    })}}},
+        {"GPU time per covered megapixel",
+         xLabel,
+         "ms/Mpx",
+         x,
+         {{"node", kNode, series([](const FrameMetrics& f) { return f.msPerCoveredMegapixel(); })}}},
+    };
+    writePng(file, renderLinePanels(panels, 960, 260));
+}
+
+} // namespace lf::host

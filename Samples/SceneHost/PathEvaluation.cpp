@@ -1,0 +1,281 @@
+#include "PathEvaluation.hpp"
+
+#include "Core/Error.hpp"
+#include "Core/ImageIO.hpp"
+#include "Core/Metrics.hpp"
+#include "Gpu/TimestampQueries.hpp"
+#include "Gpu/Transfer.hpp"
+#include "InSceneTruth.hpp"
+#include "LightFieldPass.hpp"
+#include "Scene/GltfLoader.hpp"
+#include "Scene/SceneAnimation.hpp"
+#include "Scene/SceneRasteriser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace lf::host {
+namespace {
+
+constexpr double kOffBy = 0.1; // a pixel is "off" when some channel differs by more than this (RGB in [0, 1])
+
+struct ResolvedPath {
+    std::string name;
+    CameraPath camera;
+    std::optional<PathKeys> keys; // when the path is made of keys (to write it)
+    int animation = -1;           // the scene's animation played along it
+    float fps = 24.0f;
+    int frames = 1;
+};
+
+int cameraAnimation(const scene::Scene& scene, int cameraNode) {
+    for (std::size_t a = 0; a < scene.animations.size(); ++a)
+        for (const scene::AnimationChannel& channel : scene.animations[a].channels)
+            if (channel.node == cameraNode)
+                return int(a);
+    return scene.animations.empty() ? -1 : 0;
+}
+
+ResolvedPath resolvePath(const std::string& spec, const scene::Scene& scene, const DrawnPlacement& anchor,
+                         const EvaluationSettings& settings) {
+    ResolvedPath path;
+    if (isGeneratedPath(spec)) {
+        const PathAnchor frame{anchor.assetToWorld, float(anchor.grid.spacingX * (anchor.grid.columns - 1))};
+        GeneratedPathSettings generated = settings.generated;
+        if (settings.fps)
+            generated.fps = *settings.fps;
+        path.name = spec;
+        path.keys = generatePath(spec, frame, generated);
+        path.camera = keyedCameraPath(*path.keys);
+    } else if (spec == "camera") {
+        const int node = scene::findCameraNode(scene, std::nullopt);
+        path.name = spec;
+        path.animation = cameraAnimation(scene, node);
+        path.camera = gltfCameraPath(scene, node, path.animation);
+    } else {
+        if (std::filesystem::path(spec).extension() != ".json")
+            fail("camera path '", spec, "' is not a generated path (", kGeneratedPathNames,
+                 "), 'camera' or a .json file");
+        path.name = std::filesystem::path(spec).stem().string();
+        path.keys = readCameraPath(spec);
+        path.camera = keyedCameraPath(*path.keys);
+    }
+    path.fps = settings.fps ? *settings.fps : path.camera.fps.value_or(24.0f);
+    path.frames = int(std::floor(double(path.camera.duration) * path.fps + 1e-3)) + 1;
+    if (path.frames > 100000)
+        fail("camera path '", spec, "': ", path.frames, " frames at ", path.fps, " fps is too many");
+    return path;
+}
+
+// One frame to look at, side by side: the node's, the blend's, the truth, the masks (white: seen, grey: only
+// covered) and the node's error (|node - truth| x 4 on the covered pixels, dark blue elsewhere).
+ImageRGBA8 comparisonStrip(const ImageRGBA8& node, const ImageRGBA8& blend, const TruthFrame& truth) {
+    const int w = node.width, h = node.height, gap = 2;
+    ImageRGBA8 strip(5 * w + 4 * gap, h);
+    const auto put = [&](int panel, int x, int y, const std::uint8_t* rgb) {
+        std::uint8_t* p = strip.pixel(panel * (w + gap) + x, y);
+        p[0] = rgb[0];
+        p[1] = rgb[1];
+        p[2] = rgb[2];
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+            put(0, x, y, node.pixel(x, y));
+            put(1, x, y, blend.pixel(x, y));
+            put(2, x, y, truth.colour.pixel(x, y));
+            const std::uint8_t m = truth.seen[i] ? 255 : truth.covered[i] ? 110 : 0;
+            const std::uint8_t mask[3] = {m, m, m};
+            put(3, x, y, mask);
+            std::uint8_t error[3] = {20, 20, 60};
+            if (truth.covered[i])
+                for (int c = 0; c < 3; ++c)
+                    error[c] = std::uint8_t(std::min(
+                        255, 4 * std::abs(int(node.pixel(x, y)[c]) - int(truth.colour.pixel(x, y)[c]))));
+            put(4, x, y, error);
+        }
+    return strip;
+}
+
+std::size_t count(const std::vector<std::uint8_t>& mask) {
+    std::size_t n = 0;
+    for (const std::uint8_t m : mask)
+        n += m != 0;
+    return n;
+}
+
+std::vector<std::uint8_t> both(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+    std::vector<std::uint8_t> out(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        out[i] = a[i] && b[i];
+    return out;
+}
+
+std::size_t countOff(const ImageF& a, const ImageF& b, const std::vector<std::uint8_t>& mask) {
+    std::size_t off = 0;
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        if (!mask[i])
+            continue;
+        bool differs = false;
+        for (std::size_t c = 0; c < 3; ++c)
+            differs = differs || std::abs(double(a.data[4 * i + c]) - double(b.data[4 * i + c])) > kOffBy;
+        off += differs;
+    }
+    return off;
+}
+
+// One frame of the host with the light field pass: opaque scene, then the pass, timed on the GPU.
+class NodeFrames {
+public:
+    NodeFrames(gpu::Context& context, const scene::Scene& scene, int width, int height)
+        : context_(&context), rasteriser_(context, scene),
+          target_(rasteriser_.createTarget(std::uint32_t(width), std::uint32_t(height))),
+          timestamps_(context, 2) {}
+
+    ImageRGBA8 render(LightFieldPass& pass, std::uint64_t frame, const scene::Camera& camera,
+                      const std::vector<glm::mat4>& world, double& gpuMs) {
+        const FrameInfo info{frame, frame - 1};
+        context_->submitAndWait([&](VkCommandBuffer cmd) {
+            timestamps_.reset(cmd);
+            rasteriser_.record(cmd, *target_, camera, world, scene::Lighting{});
+            timestamps_.write(cmd, 0, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+            pass.record(cmd, *target_, camera, world, info);
+            timestamps_.write(cmd, 1, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+        });
+        gpuMs = timestamps_.elapsedMs(0, 1).value_or(std::numeric_limits<double>::quiet_NaN());
+        return gpu::readbackRGBA8(*context_, target_->colour());
+    }
+
+private:
+    gpu::Context* context_;
+    scene::SceneRasteriser rasteriser_;
+    std::unique_ptr<scene::RenderTarget> target_;
+    gpu::TimestampQueries timestamps_;
+};
+
+std::string frameName(const char* kind, int index) {
+    char name[48];
+    std::snprintf(name, sizeof(name), "%s_%04d.png", kind, index);
+    return name;
+}
+
+} // namespace
+
+double FrameMetrics::msPerCoveredMegapixel() const {
+    return covered ? gpuMs / (double(covered) * 1e-6) : std::numeric_limits<double>::quiet_NaN();
+}
+
+EvaluationResult evaluateScene(const EvaluationSettings& settings, const ProgressCallback& progress) {
+    if (settings.width < 16 || settings.height < 16 || settings.width > 4096 || settings.height > 4096)
+        fail("frame size ", settings.width, "x", settings.height, " is not within 16..4096 px a side");
+    if (settings.paths.empty())
+        fail("no camera path to evaluate");
+    const scene::Scene scene = scene::loadGltf(settings.scene);
+    if (scene.lightFields.empty())
+        fail(settings.scene.string(), ": no LF_light_field placement to evaluate");
+    if (settings.anchor >= scene.lightFields.size())
+        fail("placement ", settings.anchor, " does not exist (the scene places ", scene.lightFields.size(),
+             ")");
+
+    gpu::Context context(settings.device);
+    NodeFrames frames(context, scene, settings.width, settings.height);
+    std::unique_ptr<LightFieldPass> firstPass = createLightFieldPass(context, scene);
+    const std::vector<DrawnPlacement> rest = firstPass->placements(scene::worldTransformsAt(scene, -1, 0.0f));
+    InSceneTruth truth(context, scene, rest, settings.supersample);
+
+    EvaluationResult result;
+    result.device = context.deviceName();
+    result.scene = settings.scene.string();
+    result.lightFields = firstPass->description();
+    result.width = settings.width;
+    result.height = settings.height;
+    result.supersample = truth.supersample();
+    result.seenDecided = truth.decidesSeen();
+    PassOptions blendOptions;
+    for (std::size_t i = 0; i < scene.lightFields.size(); ++i)
+        blendOptions.fixedFocus.push_back(truth.blendFocus(i));
+    result.blendFocus = blendOptions.fixedFocus;
+
+    std::vector<ResolvedPath> paths;
+    int totalFrames = 0;
+    for (const std::string& spec : settings.paths) {
+        paths.push_back(resolvePath(spec, scene, rest[settings.anchor], settings));
+        totalFrames += paths.back().frames;
+        if (settings.writePaths && paths.back().keys) {
+            std::filesystem::create_directories(*settings.writePaths);
+            writeCameraPath(*settings.writePaths / (paths.back().name + ".json"), *paths.back().keys);
+        }
+    }
+
+    int done = 0;
+    for (ResolvedPath& path : paths) {
+        // A fresh node per path: each path is measured as if it ran alone.
+        std::unique_ptr<LightFieldPass> pass =
+            firstPass ? std::move(firstPass) : createLightFieldPass(context, scene);
+        std::unique_ptr<LightFieldPass> blend = createLightFieldPass(context, scene, blendOptions);
+        std::optional<std::filesystem::path> save;
+        if (settings.saveFolder) {
+            save = *settings.saveFolder / path.name;
+            std::filesystem::create_directories(*save);
+        }
+        PathResult pathResult;
+        pathResult.name = path.name;
+        pathResult.fps = path.fps;
+        ImageF previousNode, previousBlend, previousTruth;
+        std::vector<std::uint8_t> previousCovered, previousSeen;
+        for (int k = 0; k < path.frames; ++k) {
+            const float time = float(k) / path.fps;
+            const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, path.animation, time);
+            const scene::Camera camera = path.camera.at(time, world);
+            FrameMetrics m;
+            m.index = k;
+            m.time = time;
+            m.position = camera.position();
+            const ImageRGBA8 nodeFrame = frames.render(*pass, std::uint64_t(k + 1), camera, world, m.gpuMs);
+            const ImageRGBA8 blendFrame =
+                frames.render(*blend, std::uint64_t(k + 1), camera, world, m.blendGpuMs);
+            const TruthFrame truthFrame =
+                truth.render(camera, world, pass->placements(world), settings.width, settings.height);
+            const ImageF node = toFloat(nodeFrame), blended = toFloat(blendFrame),
+                         truthImage = toFloat(truthFrame.colour);
+            m.pixels = truthFrame.covered.size();
+            m.covered = count(truthFrame.covered);
+            m.seen = count(truthFrame.seen);
+            m.psnrCovered = maskedPsnr(node, truthImage, truthFrame.covered);
+            m.ssimCovered = maskedSsim(node, truthImage, truthFrame.covered);
+            m.psnrSeen = maskedPsnr(node, truthImage, truthFrame.seen);
+            m.ssimSeen = maskedSsim(node, truthImage, truthFrame.seen);
+            m.blendPsnrCovered = maskedPsnr(blended, truthImage, truthFrame.covered);
+            m.blendSsimCovered = maskedSsim(blended, truthImage, truthFrame.covered);
+            m.blendPsnrSeen = maskedPsnr(blended, truthImage, truthFrame.seen);
+            m.blendSsimSeen = maskedSsim(blended, truthImage, truthFrame.seen);
+            m.seenOff = countOff(node, truthImage, truthFrame.seen);
+            const double none = std::numeric_limits<double>::quiet_NaN();
+            m.temporal = m.temporalSeen = m.blendTemporal = none;
+            if (k > 0) {
+                const auto covered = both(previousCovered, truthFrame.covered);
+                const auto seen = both(previousSeen, truthFrame.seen);
+                m.temporal = temporalError(previousNode, node, previousTruth, truthImage, covered);
+                m.temporalSeen = temporalError(previousNode, node, previousTruth, truthImage, seen);
+                m.blendTemporal = temporalError(previousBlend, blended, previousTruth, truthImage, covered);
+            }
+            if (save) {
+                writePng(*save / frameName("frame", k), comparisonStrip(nodeFrame, blendFrame, truthFrame));
+            }
+            previousNode = node;
+            previousBlend = blended;
+            previousTruth = truthImage;
+            previousCovered = truthFrame.covered;
+            previousSeen = truthFrame.seen;
+            pathResult.frames.push_back(m);
+            reportProgress(progress, ++done, totalFrames);
+        }
+        result.paths.push_back(std::move(pathResult));
+    }
+    result.validationMessages = context.validationErrorCount() + context.validationWarningCount();
+    return result;
+}
+
+} // namespace lf::host
