@@ -5,6 +5,7 @@ lf_add_test(lf_tests_scene
         BadInputTests.cpp
         RasteriserTests.cpp
         CaptureTests.cpp
+        DepthWarpTests.cpp
         HostTests.cpp
         GroundTruthTests.cpp
         EvaluationTests.cpp

@@ -227,6 +227,7 @@ TEST_CASE("a malformed capture names the file and the field", "[scene][truth][er
         {R"(, "d0": 1.5)", "d0"},
         {R"(, "supersample": 0.5)", "supersample"},
         {R"(, "asset_to_world": [1, 2])", "asset_to_world"},
+        {R"(, "depth_warp": {"factor": 0.5, "focus_distance": 2})", "depth-warped"},
     };
     for (const auto& [override, field] : cases) {
         INFO(override);
