@@ -29,113 +29,57 @@ layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; }
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
 
-#include "colour_space.glsl"
-#include "cost_curve.glsl"
-#include "dispersion.glsl"
+// The texel being scanned: its target pixel and grid cell, the layers of the cell's four views; the scan's
+// constants (gScan.rangeMin/rangeMax/hypotheses are the texel's interval: a box clips the ray).
+ScanConstants gScan;
+vec2 gPixel;
+vec4 gCell;
+float gLayer[4];
+vec2 gCornerView[4]; // column, row of each corner
+
+#include "colour_distance.h"
+#include "colour_space.h"
+#include "cost_curve.h"
 #include "edges.glsl"
 #include "node_ray.glsl"
-#include "scans.glsl"
+#include "dispersion.h"
+#include "scan_cost.h"
+#include "scans.h"
 
-const vec2 kTaps[5] = vec2[5](vec2(0.0, 0.0), vec2(-1.0, 0.5), vec2(0.5, 1.0), vec2(1.0, -0.5), vec2(-0.5, -1.0));
 const bool kCoarse = kScan == LF_SCAN_PYRAMID_COARSE;
-
-// The texel being scanned: its target pixel, grid cell and the hypotheses [gLow, gHigh] (gCount of them);
-// the sampled level's size in px (the coarse level is half size, rounded up).
-vec2 gPixel;
-vec2 gLevelSize;
-vec4 gCell;
-float gLow;
-float gHigh;
-int gCount;
-
-float hypothesis(int k) { return gLow + (gHigh - gLow) * float(k) / float(max(gCount - 1, 1)); }
 
 // The scale from view px to the sampled level's px.
 float levelScale() { return kCoarse ? 0.5 : 1.0; }
 
-vec3 levelSample(float layer, vec2 s) {
-    vec3 rgb = kCoarse ? sampleView(coarseViews, layer, s, gLevelSize, kEdges) : sampleView(views, layer, s, gLevelSize, kEdges);
+// The ray through the tap's pixel at the hypothesis' depth, projected into the four views.
+void gatherTap(vec2 offset, float d) {
+    Ray tap = rayThrough(gPixel + offset);
+    vec3 p = tap.origin + rayAtDepth(tap, depthOfDisparity(d)) * tap.direction;
+    for (int i = 0; i < 4; ++i) {
+        gSamplePosition[i] = projectIntoView(p, gCornerView[i].x, gCornerView[i].y) * levelScale();
+    }
+}
+
+vec3 fetchSample(int v, vec2 s) {
+    vec3 rgb = kCoarse ? sampleView(coarseViews, gLayer[v], s, gScan.levelSize, kEdges)
+                       : sampleView(views, gLayer[v], s, gScan.levelSize, kEdges);
     // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
     // serves both the scan and the composite.
     return kYuv ? rgbToYuv(rgb) : rgb;
 }
 
-// Dispersion of the four views at the asset-space point p. Blend edges: samples outside their view are
-// left out while at least two remain inside.
-float tapDispersion(vec3 p) {
-    vec2 at[4];
-    float layer[4];
-    int inside = 0;
-    for (int i = 0; i < 4; ++i) {
-        vec4 corner = cellCorner(gCell, i);
-        layer[i] = corner.x;
-        at[i] = projectIntoView(p, corner.y, corner.z) * levelScale();
-        inside += insideImage(at[i], gLevelSize) ? 1 : 0;
-    }
-    bool dropOutside = kEdges == LF_EDGE_BLEND && inside >= 2;
-    Dispersion dispersion = dispersionBegin();
-    for (int i = 0; i < 4; ++i) {
-        if (dropOutside && !insideImage(at[i], gLevelSize)) {
-            continue;
-        }
-        dispersionAdd(dispersion, levelSample(layer[i], at[i]), kMetric, params.distanceWeights);
-    }
-    return dispersionValue(dispersion, kMetric, params.distanceWeights);
-}
-
-// Hypothesis k of the texel, averaged over the block taps (the rays through the taps' pixels).
-float hypothesisCost(int k) {
-    float z = depthOfDisparity(hypothesis(k));
-    float sum = 0.0;
-    for (int t = 0; t < params.taps; ++t) {
-        Ray tap = rayThrough(gPixel + kTaps[t] * params.blockRadius);
-        sum += tapDispersion(tap.origin + rayAtDepth(tap, z) * tap.direction);
-    }
-    return sum / float(params.taps);
-}
-
-// Every hypothesis into the streaming curve (saddle, border, argmin), as focus_scan.comp's brute force.
-int scanBruteForce() {
-    bool saddle = (params.flags & LF_NODE_FLAG_SADDLE) != 0;
-    bool border = (params.flags & LF_NODE_FLAG_BORDER) != 0;
-    CurveChoice curve = curveBegin();
-    for (int k = 0; k < gCount; ++k) {
-        curveAdd(curve, hypothesisCost(k), gCount, saddle, params.saddleSensitivity, params.borderCheckCount,
-                 params.borderTolerance);
-    }
-    return curveFinish(curve, gCount, border, params.borderCheckCount, params.borderThreshold,
-                       params.borderTolerance);
-}
-
 // The live scan of kScan over the hypotheses of the texel; returns a disparity.
 float liveScan(ivec2 texel) {
-    if (kScan == LF_SCAN_BRUTE || kCoarse) {
-        return hypothesis(scanBruteForce());
-    }
-    int n = gCount;
-    if (kScan == LF_SCAN_EARLY) {
-        scanForward(n, false, true, params.earlyTerminationSteps);
-    } else if (kScan == LF_SCAN_VARIABLE) {
-        scanForward(n, true, false, params.earlyTerminationSteps);
-    } else if (kScan == LF_SCAN_VARIABLE_EARLY) {
-        scanForward(n, true, true, params.earlyTerminationSteps);
-    } else if (kScan == LF_SCAN_RANDOM) {
-        scanRandom(texel, n, params.earlyTerminationSteps);
-    } else if (kScan == LF_SCAN_TOP_DOWN) {
-        scanTopDown(n);
-    } else if (kScan == LF_SCAN_HIERARCHICAL) {
-        scanHierarchical(n);
-    } else if (kScan == LF_SCAN_GRADIENT) {
-        scanGradient(n, params.gradientStarts);
-    } else {
-        // Refinement: the coarse texel's disparity as the nearest of this texel's hypotheses (the two
-        // texels' disparity intervals differ only where a box clips the ray), then ± refine steps.
+    int centre = 0;
+    if (kScan == LF_SCAN_PYRAMID_REFINE) {
+        // The coarse texel's disparity as the nearest of this texel's hypotheses (the two texels' disparity
+        // intervals differ only where a box clips the ray), then ± refine steps.
         float coarse = imageLoad(coarseMap, texel / 2).r;
-        float span = max(gHigh - gLow, 1e-9);
-        int centre = clamp(int(floor((coarse - gLow) / span * float(n - 1) + 0.5)), 0, n - 1);
-        scanRefine(n, centre, params.pyramidRefineSteps);
+        float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
+        centre = clamp(int(floor((coarse - gScan.rangeMin) / span * float(gScan.hypotheses - 1) + 0.5)), 0,
+                       gScan.hypotheses - 1);
     }
-    return hypothesis(gBest.index);
+    return hypothesis(scanHypotheses(kScan, texel, centre));
 }
 
 float cellMapAt(float layer, vec2 texelPosition) {
@@ -173,7 +117,20 @@ void main() {
     if (any(greaterThanEqual(texel, mapSize))) {
         return;
     }
-    gLevelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : rays.viewSize;
+    gScan.distance = vec4(params.distanceWeights, 0.0);
+    gScan.levelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : rays.viewSize;
+    gScan.radius = params.blockRadius;
+    gScan.tapCount = params.taps;
+    gScan.viewCount = 4;
+    gScan.flags = ((params.flags & LF_NODE_FLAG_SADDLE) != 0 ? LF_FLAG_SADDLE : 0u) |
+                  ((params.flags & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u);
+    gScan.saddleSensitivity = params.saddleSensitivity;
+    gScan.borderThreshold = params.borderThreshold;
+    gScan.borderTolerance = params.borderTolerance;
+    gScan.borderCheckCount = params.borderCheckCount;
+    gScan.earlySteps = params.earlyTerminationSteps;
+    gScan.gradientStarts = params.gradientStarts;
+    gScan.refineSteps = params.pyramidRefineSteps;
     float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
     gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
@@ -186,11 +143,16 @@ void main() {
         c.tMax = 3.4e38;
     }
     gCell = gridCell(c.position);
+    for (int i = 0; i < 4; ++i) {
+        vec4 corner = cellCorner(gCell, i);
+        gLayer[i] = corner.x;
+        gCornerView[i] = corner.yz;
+    }
     float d;
     if (params.focusMode == LF_NODE_FOCUS_LIVE) {
-        gLow = interval.x;
-        gHigh = interval.y;
-        gCount = params.hypotheses;
+        gScan.rangeMin = interval.x;
+        gScan.rangeMax = interval.y;
+        gScan.hypotheses = params.hypotheses;
         bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
         d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : liveScan(texel);
     } else {
@@ -198,10 +160,10 @@ void main() {
         if (params.focusMode == LF_NODE_FOCUS_HYBRID) {
             float step = (rays.rangeMax - rays.rangeMin) / float(max(params.hypotheses - 1, 1));
             float halfWidth = float(params.hybridSteps) * step;
-            gLow = clamp(d - halfWidth, interval.x, interval.y);
-            gHigh = clamp(d + halfWidth, interval.x, interval.y);
-            gCount = 2 * params.hybridSteps + 1;
-            d = gHigh > gLow ? hypothesis(scanBruteForce()) : d;
+            gScan.rangeMin = clamp(d - halfWidth, interval.x, interval.y);
+            gScan.rangeMax = clamp(d + halfWidth, interval.x, interval.y);
+            gScan.hypotheses = 2 * params.hybridSteps + 1;
+            d = gScan.rangeMax > gScan.rangeMin ? hypothesis(scanHypotheses(LF_SCAN_BRUTE, texel, 0)) : d;
         }
     }
     imageStore(focusMap, texel, vec4(d));
