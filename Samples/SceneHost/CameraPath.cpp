@@ -112,7 +112,7 @@ void writeCameraPath(const std::filesystem::path& file, const PathKeys& path) {
         root["fps"] = *path.fps;
     root["keys"] = keys;
     const std::string text = root.dump(2) + "\n";
-    writeFileAtomically(file, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    writeTextFileAtomically(file, text);
 }
 
 CameraPath keyedCameraPath(const PathKeys& path) {

@@ -291,7 +291,7 @@ void writeEvaluationJson(const std::filesystem::path& file, const EvaluationResu
                        {"requirements", goals},
                        {"all_met", allMet}};
     const std::string text = root.dump(2) + "\n";
-    writeFileAtomically(file, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    writeTextFileAtomically(file, text);
 }
 
 void writeEvaluationPlot(const std::filesystem::path& file, const PathResult& path) {
@@ -304,7 +304,7 @@ void writeEvaluationPlot(const std::filesystem::path& file, const PathResult& pa
     };
     for (const FrameMetrics& f : path.frames)
         x.push_back(f.index);
-    constexpr Colour kNode{40, 90, 200}, kBlend{220, 120, 30}, kCovered{120, 170, 230};
+    constexpr PlotColour kNode{40, 90, 200}, kBlend{220, 120, 30}, kCovered{120, 170, 230};
     const std::string xLabel = "frame (" + number(path.fps, "%.4g") + " fps)";
     const LinePanel panels[] = {
         {"PSNR along '" + path.name + "'",

@@ -7,8 +7,8 @@
 namespace lf {
 namespace {
 
-constexpr Colour kInk{30, 30, 30};
-constexpr Colour kGrid{225, 225, 225};
+constexpr PlotColour kInk{30, 30, 30};
+constexpr PlotColour kGrid{225, 225, 225};
 
 // Margins around the plot area of a panel, px.
 constexpr int kLeft = 70;

@@ -8,8 +8,8 @@
 namespace lf {
 namespace {
 
-constexpr Colour kBackground{255, 255, 255};
-constexpr Colour kInk{30, 30, 30};
+constexpr PlotColour kBackground{255, 255, 255};
+constexpr PlotColour kInk{30, 30, 30};
 constexpr std::size_t kDotsUpTo = 48; // points are marked when a series has at most this many
 
 void drawPanel(PlotCanvas& canvas, const LinePanel& panel, int top, int width, int height) {

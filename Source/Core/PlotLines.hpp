@@ -13,7 +13,7 @@ namespace lf {
 
 struct LineSeries {
     std::string name;
-    Colour colour;
+    PlotColour colour;
     std::vector<double> y; // one value per x of the panel
 };
 

@@ -29,7 +29,7 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
         --require psnr_seen_median>=35 --require psnr_seen_min>=31 --require gain_over_blend_seen_db>=3)
     add_test(NAME lf_scene_eval_window
              COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/window_eval.gltf --path dolly --path sweep
-                     ${LF_EVAL_ARGS} --json ${LF_EVAL_OUT}/window.json ${LF_EVAL_WINDOW_TODAY})
+                     ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-window.json ${LF_EVAL_WINDOW_TODAY})
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
     set(LF_EVAL_BOX_TODAY
         --require psnr_seen_median>=10.5 --require psnr_seen_min>=6.5 --require seen_off_fraction<=0.65)
@@ -37,7 +37,7 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box
              COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/box_eval.gltf --path orbit
-                     ${LF_EVAL_ARGS} --json ${LF_EVAL_OUT}/box.json ${LF_EVAL_BOX_TODAY})
+                     ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-box.json ${LF_EVAL_BOX_TODAY})
     set_tests_properties(lf_scene_eval_window lf_scene_eval_box PROPERTIES TIMEOUT 300
                          LABELS "scene;end-to-end" ENVIRONMENT "LF_DEVICE=cpu")
 endif()

@@ -1,14 +1,15 @@
 #pragma once
-// Scatter plots rasterised with PlotCanvas (Core/PlotAxes.hpp draws their axes): one panel per data set,
-// stacked vertically; axes with ticks, labelled points, and the highlighted points (e.g. a Pareto front)
-// drawn red and joined by a line.
+// Scatter plots rasterised with PlotCanvas (their axes drawn by Core/PlotAxes.hpp, whose niceTicks the
+// callers may use too): one panel per data set, stacked vertically; axes with ticks,
+// labelled points, and the highlighted points (e.g. a Pareto front) drawn red and joined by a line.
 #include "Core/Image.hpp"
+#include "Core/PlotAxes.hpp"
 
 #include <span>
 #include <string>
 #include <vector>
 
-namespace lf::tools {
+namespace lf {
 
 struct ScatterPoint {
     double x = 0.0;
@@ -28,4 +29,4 @@ struct ScatterPanel {
 ImageRGBA8 renderScatterPanels(std::span<const ScatterPanel> panels, int panelWidth = 960,
                                int panelHeight = 540);
 
-} // namespace lf::tools
+} // namespace lf

@@ -1,4 +1,4 @@
-#include "Tools/PlotScatter.hpp"
+#include "Core/PlotScatter.hpp"
 
 #include "Core/PlotAxes.hpp"
 
@@ -6,14 +6,14 @@
 #include <cmath>
 #include <cstdio>
 
-namespace lf::tools {
+namespace lf {
 
 namespace {
 
-constexpr Colour kBackground{255, 255, 255};
-constexpr Colour kInk{30, 30, 30};
-constexpr Colour kPoint{70, 110, 180};
-constexpr Colour kFront{210, 40, 40};
+constexpr PlotColour kBackground{255, 255, 255};
+constexpr PlotColour kInk{30, 30, 30};
+constexpr PlotColour kPoint{70, 110, 180};
+constexpr PlotColour kFront{210, 40, 40};
 
 void drawPanel(PlotCanvas& canvas, const ScatterPanel& panel, int top, int width, int height) {
     std::vector<const ScatterPoint*> points;
@@ -57,7 +57,7 @@ void drawPanel(PlotCanvas& canvas, const ScatterPanel& panel, int top, int width
         });
     };
     for (const ScatterPoint* p : points) {
-        const Colour colour = p->highlighted ? kFront : kPoint;
+        const PlotColour colour = p->highlighted ? kFront : kPoint;
         canvas.dot(px(p->x), py(p->y), 4, colour);
         if (p->highlighted) {
             canvas.ring(px(p->x), py(p->y), 7, kFront);
@@ -93,4 +93,4 @@ ImageRGBA8 renderScatterPanels(std::span<const ScatterPanel> panels, int panelWi
     return canvas.image();
 }
 
-} // namespace lf::tools
+} // namespace lf
