@@ -81,7 +81,8 @@ CaptureVisibility::CaptureVisibility(const std::filesystem::path& folder) {
         if (!(fovX > 0.0 && fovX < 179.0) || !(fovY > 0.0 && fovY < 179.0))
             fail("fov_x_degrees, fov_y_degrees: expected angles in (0, 179), got ", fovX, ", ", fovY);
         if (root.contains("depth_warp"))
-            fail("depth_warp: the capture was depth-warped (thesis Eq. 4.17-4.19), so its views are not of the "
+            fail("depth_warp: the capture was depth-warped (thesis Eq. 4.17-4.19), so its views are not of "
+                 "the "
                  "scene as it is and the scene is no ground truth for them");
         if (finite(member(root, "d0"), "d0") != 0.0)
             fail("d0: the capture's views are parallel and unshifted (d0 = 0), got ", root["d0"].dump());
