@@ -2,6 +2,7 @@
 
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
+#include "Core/ProgressBar.hpp"
 #include "FrameTimings.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/TimestampQueries.hpp"
@@ -10,7 +11,6 @@
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
 #include "Scene/SceneRasteriser.hpp"
-#include "Core/ProgressBar.hpp"
 #include "VideoEncoder.hpp"
 
 #include <algorithm>
