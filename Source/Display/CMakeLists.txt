@@ -9,6 +9,7 @@ add_library(lf_display STATIC
     QuiltLayout.hpp QuiltLayout.cpp
     DisplayPresets.hpp DisplayPresets.cpp
     DisplayCamera.hpp DisplayCamera.cpp
+    DisplayRig.hpp DisplayRig.cpp
     QuiltCompose.hpp QuiltCompose.cpp
     DisplayViews.hpp DisplayViews.cpp
     Calibration.hpp Calibration.cpp
@@ -18,6 +19,7 @@ add_library(lf_display STATIC
     EdgeEnergyFocus.hpp EdgeEnergyFocus.cpp
     FocusPoint.hpp FocusPoint.cpp
     Autofocus.hpp Autofocus.cpp
+    QuiltMaker.hpp QuiltMaker.cpp
 )
 add_library(LightField::Display ALIAS lf_display)
 target_link_libraries(lf_display PUBLIC lf_core lf_gpu lf_render lf_display_shaders
