@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace lf::node {
 
@@ -81,38 +82,92 @@ glm::dvec2 projectIntoView(const GridMetadata& grid, const glm::dvec3& point, do
     return principal + grid.focalLengthX() * glm::dvec2(point.x - camera.x, camera.y - point.y) / z;
 }
 
-std::vector<glm::vec3> proxyCorners(const GridMetadata& grid, bool box, float marginCells, float boxDepth) {
-    const float hx = float(0.5 * (grid.columns - 1 + 2.0 * marginCells) * grid.spacingX);
-    const float hy = float(0.5 * (grid.rows - 1 + 2.0 * marginCells) * grid.spacingY);
-    std::vector<glm::vec3> corners;
-    for (float z : {0.0f, -boxDepth}) {
-        corners.insert(corners.end(), {{-hx, -hy, z}, {hx, -hy, z}, {-hx, hy, z}, {hx, hy, z}});
-        if (!box)
-            break;
-    }
-    return corners;
+ProxyShape proxyShape(const GridMetadata& grid, bool box, float marginCells, float boxDepth) {
+    ProxyShape shape;
+    shape.halfWidth = float(0.5 * (grid.columns - 1 + 2.0 * marginCells) * grid.spacingX);
+    shape.halfHeight = float(0.5 * (grid.rows - 1 + 2.0 * marginCells) * grid.spacingY);
+    shape.box = box;
+    shape.depth = box ? boxDepth : 0.0f;
+    return shape;
 }
 
-ScreenRect screenRect(std::span<const glm::vec3> corners, const glm::mat4& assetToClip,
-                      const ScreenRect& viewport) {
-    float x0 = std::numeric_limits<float>::max(), y0 = x0;
-    float x1 = -x0, y1 = -x0;
-    for (const glm::vec3& corner : corners) {
-        const glm::vec4 clip = assetToClip * glm::vec4(corner, 1.0f);
-        if (clip.w <= 1e-6f)
-            return viewport;
-        const float px = float(viewport.x) + (clip.x / clip.w * 0.5f + 0.5f) * float(viewport.width);
-        const float py = float(viewport.y) + (clip.y / clip.w * 0.5f + 0.5f) * float(viewport.height);
-        x0 = std::min(x0, px);
-        y0 = std::min(y0, py);
-        x1 = std::max(x1, px);
-        y1 = std::max(y1, py);
+namespace {
+
+using Polygon = std::vector<glm::dvec3>;
+
+// The part of a convex polygon (asset-space points or homogeneous clip-space ones) where dot(plane, p) > 0,
+// p extended by w = 1 in asset space (Sutherland-Hodgman, one plane).
+template <typename Point>
+std::vector<Point> clipPolygon(const std::vector<Point>& polygon, const glm::dvec4& plane) {
+    std::vector<Point> kept;
+    const auto side = [&](const Point& p) {
+        if constexpr (std::is_same_v<Point, glm::dvec3>)
+            return glm::dot(plane, glm::dvec4(p, 1.0));
+        else
+            return glm::dot(plane, p);
+    };
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const Point& a = polygon[i];
+        const Point& b = polygon[(i + 1) % polygon.size()];
+        const double sa = side(a);
+        const double sb = side(b);
+        if (sa > 0.0)
+            kept.push_back(a);
+        if ((sa > 0.0) != (sb > 0.0))
+            kept.push_back(a + (b - a) * (sa / (sa - sb)));
     }
+    return kept;
+}
+
+// The window quad, or the box's six faces.
+std::vector<Polygon> proxyFaces(const ProxyShape& proxy) {
+    const double x = proxy.halfWidth, y = proxy.halfHeight, z = -double(proxy.depth);
+    const Polygon front{{-x, -y, 0.0}, {x, -y, 0.0}, {x, y, 0.0}, {-x, y, 0.0}};
+    if (!proxy.box)
+        return {front};
+    return {front,
+            {{-x, -y, z}, {-x, y, z}, {x, y, z}, {x, -y, z}},
+            {{-x, -y, 0.0}, {-x, y, 0.0}, {-x, y, z}, {-x, -y, z}},
+            {{x, -y, 0.0}, {x, -y, z}, {x, y, z}, {x, y, 0.0}},
+            {{-x, -y, 0.0}, {-x, -y, z}, {x, -y, z}, {x, -y, 0.0}},
+            {{-x, y, 0.0}, {x, y, 0.0}, {x, y, z}, {-x, y, z}}};
+}
+
+} // namespace
+
+ScreenRect proxyScreenRect(const ProxyShape& proxy, const glm::mat4& assetToClip,
+                           const glm::vec3& cameraAsset, const ScreenRect& viewport) {
+    const glm::dmat4 m(assetToClip);
+    // Rays into the scene reach only points below the camera's z (the shaders take no other ray); of those,
+    // the part inside the view frustum's sides and in front of the camera (clip space: |x|, |y| <= w, w > 0)
+    // is what the screen shows, so its bounds are the bounds of the covered pixels.
+    const glm::dvec4 reachable(0.0, 0.0, -1.0, double(cameraAsset.z));
+    const glm::dvec4 frustum[] = {{0, 0, 0, 1}, {1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1}};
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    for (const Polygon& face : proxyFaces(proxy)) {
+        std::vector<glm::dvec4> clipped;
+        for (const glm::dvec3& p : clipPolygon(face, reachable))
+            clipped.push_back(m * glm::dvec4(p, 1.0));
+        for (const glm::dvec4& plane : frustum)
+            clipped = clipPolygon(clipped, plane);
+        for (const glm::dvec4& clip : clipped) {
+            const double w = std::max(clip.w, 1e-12);
+            x0 = std::min(x0, viewport.x + (clip.x / w * 0.5 + 0.5) * viewport.width);
+            x1 = std::max(x1, viewport.x + (clip.x / w * 0.5 + 0.5) * viewport.width);
+            y0 = std::min(y0, viewport.y + (clip.y / w * 0.5 + 0.5) * viewport.height);
+            y1 = std::max(y1, viewport.y + (clip.y / w * 0.5 + 0.5) * viewport.height);
+        }
+    }
+    if (!(x1 >= x0 && y1 >= y0))
+        return {}; // nothing of the proxy is in front of the camera and reachable
     // One pixel of slack for the bilinear footprint of the map at the rectangle's border.
-    const int left = std::max(viewport.x, int(std::floor(x0)) - 1);
-    const int top = std::max(viewport.y, int(std::floor(y0)) - 1);
-    const int right = std::min(viewport.x + viewport.width, int(std::ceil(x1)) + 1);
-    const int bottom = std::min(viewport.y + viewport.height, int(std::ceil(y1)) + 1);
+    const auto bound = [](double value, int lo, int hi) {
+        return int(std::clamp(value, double(lo), double(hi)));
+    };
+    const int left = bound(std::floor(x0) - 1.0, viewport.x, viewport.x + viewport.width);
+    const int top = bound(std::floor(y0) - 1.0, viewport.y, viewport.y + viewport.height);
+    const int right = bound(std::ceil(x1) + 1.0, viewport.x, viewport.x + viewport.width);
+    const int bottom = bound(std::ceil(y1) + 1.0, viewport.y, viewport.y + viewport.height);
     return {left, top, right - left, bottom - top};
 }
 

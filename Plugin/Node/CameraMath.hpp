@@ -36,8 +36,14 @@ glm::vec3 viewPosition(const GridMetadata& grid, float column, float row);
 // model the node's shaders use (node_ray.glsl projectIntoView).
 glm::dvec2 projectIntoView(const GridMetadata& grid, const glm::dvec3& point, double column, double row);
 
-// Corners of the window quad (4) or the box (8) in asset space.
-std::vector<glm::vec3> proxyCorners(const GridMetadata& grid, bool box, float marginCells, float boxDepth);
+// The proxy's extent: the window quad (the grid's extent plus a margin) at z = 0, and for a box its depth.
+struct ProxyShape {
+    float halfWidth = 0.0f;  // m, asset space
+    float halfHeight = 0.0f; //
+    bool box = false;
+    float depth = 0.0f; // m behind the plane (box)
+};
+ProxyShape proxyShape(const GridMetadata& grid, bool box, float marginCells, float boxDepth);
 
 struct ScreenRect {
     int x = 0;
@@ -47,10 +53,13 @@ struct ScreenRect {
     bool empty() const { return width <= 0 || height <= 0; }
 };
 
-// The target-pixel bounding rectangle of the corners seen through assetToClip, clipped to the viewport; the
-// whole viewport when a corner is behind the camera (the proxy may then cover any part of the screen).
-ScreenRect screenRect(std::span<const glm::vec3> corners, const glm::mat4& assetToClip,
-                      const ScreenRect& viewport);
+// The target-pixel bounding rectangle of the pixels whose rays can meet the proxy, clipped to the viewport:
+// the proxy's faces, each clipped to the part in front of the camera (clip w > 0) and to the part a ray
+// heading into the scene can reach (asset z below the camera's: the shaders take no other ray), projected.
+// Tight for any pose (a proxy partly behind the camera, a rotated camera, a camera inside the box), and
+// empty when no pixel can show it: off-screen, behind the camera, or a window seen from behind.
+ScreenRect proxyScreenRect(const ProxyShape& proxy, const glm::mat4& assetToClip,
+                           const glm::vec3& cameraAsset, const ScreenRect& viewport);
 
 // View-space distance along −Z of a depth-buffer value (inverse of the projection's depth mapping).
 double viewDepthFromBuffer(const glm::mat4& projection, double bufferDepth);

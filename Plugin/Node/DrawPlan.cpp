@@ -25,6 +25,11 @@ float boxDepthOf(const InstanceDesc& desc) {
                                 : float(desc.asset->grid().depthFromDisparity(desc.asset->range().min));
 }
 
+ProxyShape shapeOf(const InstanceDesc& desc) {
+    return proxyShape(desc.asset->grid(), desc.proxy == ProxyKind::Box, desc.edges.marginCells,
+                      boxDepthOf(desc));
+}
+
 ScreenRect viewportOf(const ViewTarget& view) {
     if (view.viewport.extent.width == 0 || view.viewport.extent.height == 0)
         return {0, 0, int(view.extent.width), int(view.extent.height)};
@@ -46,14 +51,11 @@ std::vector<int> predictNextViews(const InstanceState& instance, const CameraSta
     const glm::mat4 nextModelView = extrapolateView(*state.previousModelView, modelView);
     const glm::mat4 nextAssetToClip = view.camera.projection * nextModelView;
     const glm::vec4 nextCamera = glm::inverse(nextModelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    const std::vector<glm::vec3> corners =
-        proxyCorners(grid, desc.proxy == ProxyKind::Box, desc.edges.marginCells, boxDepthOf(desc));
-    const ScreenRect nextRect = screenRect(corners, nextAssetToClip, viewport);
+    const glm::vec3 camera = glm::vec3(nextCamera) / nextCamera.w;
+    const ScreenRect nextRect = proxyScreenRect(shapeOf(desc), nextAssetToClip, camera, viewport);
     if (nextRect.empty())
         return {};
-    return viewsNotIn(viewsForRect(grid, glm::inverse(nextAssetToClip), glm::vec3(nextCamera) / nextCamera.w,
-                                   nextRect, viewport),
-                      needed);
+    return viewsNotIn(viewsForRect(grid, glm::inverse(nextAssetToClip), camera, nextRect, viewport), needed);
 }
 
 } // namespace
@@ -67,11 +69,11 @@ std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, co
     const glm::mat4 modelView = view.camera.view * desc.model;
     const glm::mat4 assetToClip = view.camera.projection * modelView;
     const float boxDepth = boxDepthOf(desc);
-    const std::vector<glm::vec3> corners =
-        proxyCorners(grid, desc.proxy == ProxyKind::Box, desc.edges.marginCells, boxDepth);
-    const ScreenRect rect = screenRect(corners, assetToClip, viewport);
+    const glm::vec4 position = glm::inverse(modelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const glm::vec3 cameraAsset = glm::vec3(position) / position.w;
+    const ScreenRect rect = proxyScreenRect(shapeOf(desc), assetToClip, cameraAsset, viewport);
     if (rect.empty())
-        return std::nullopt;
+        return std::nullopt; // off-screen, behind the camera or seen from behind: no pass at all
 
     DrawItem item;
     item.instance = &instance;
@@ -83,11 +85,10 @@ std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, co
     item.focus.mapWidth = int(std::ceil(float(rect.width) / scale));
     item.focus.mapHeight = int(std::ceil(float(rect.height) / scale));
 
-    const glm::vec4 position = glm::inverse(modelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     shader::ProxyRays& r = item.rays;
     r.clipToAsset = glm::inverse(assetToClip);
     r.assetToClip = assetToClip;
-    r.camera = glm::vec3(position) / position.w;
+    r.camera = cameraAsset;
     r.boxDepth = boxDepth;
     r.viewportOrigin = {viewport.x, viewport.y};
     r.viewportSize = {viewport.width, viewport.height};

@@ -45,6 +45,8 @@ struct DrawItem {
 
 // The depth behind the plane of an instance's box: its own, or the far end of the asset's focus range.
 float boxDepthOf(const InstanceDesc& desc);
+// The instance's window quad or box.
+ProxyShape shapeOf(const InstanceDesc& desc);
 
 // The instance seen through `view` (camera index `camera`): its rectangle, rays and views; nothing when the
 // proxy covers no pixel of the viewport.

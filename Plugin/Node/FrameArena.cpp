@@ -18,6 +18,11 @@ VkDeviceSize offsetAlignment(const gpu::Context& context) {
                     context.limits().minStorageBufferOffsetAlignment);
 }
 
+std::uint32_t queryCount(std::size_t items) {
+    return std::uint32_t(
+        2 + 3 * items); // start, uploads; focus, filter per item; a composite per camera (<= items)
+}
+
 VkDeviceSize tableStrideFor(const gpu::Context& context, int maxViews) {
     return roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), offsetAlignment(context));
 }
@@ -38,15 +43,55 @@ FrameArena::FrameArena(const gpu::Context& context, const ArenaSize& size)
     focusSets = poolFor(context, size.focus, items);
     filterSets = poolFor(context, size.filter, items);
     compositeSets = poolFor(context, size.composite, items);
+    if (size.timestamps)
+        queries = gpu::TimestampQueries(context, queryCount(items));
 }
 
 bool FrameArena::holds(const ArenaSize& size) const {
     return items >= size.items && tableStride >= VkDeviceSize(size.maxViews) * sizeof(std::int32_t) &&
-           filterPerItem >= size.filter.perItem;
+           filterPerItem >= size.filter.perItem && (queries.count() > 0) == size.timestamps;
+}
+
+void FrameArena::stamp(VkCommandBuffer cmd, PassKind kind) {
+    if (queries.count() == 0)
+        return;
+    if (stamps.empty())
+        queries.reset(cmd);
+    queries.write(cmd, std::uint32_t(stamps.size()));
+    stamps.push_back(kind);
+}
+
+std::optional<PassTimes> FrameArena::times() const {
+    if (stamps.size() < 2 || !queries.supported())
+        return std::nullopt;
+    PassTimes times;
+    times.items = itemsRecorded;
+    for (std::uint32_t i = 1; i < stamps.size(); ++i) {
+        const double ms = queries.elapsedMs(i - 1, i).value_or(0.0);
+        switch (stamps[i]) {
+        case PassKind::Upload:
+            times.uploadMs += ms;
+            break;
+        case PassKind::Focus:
+            times.focusMs += ms;
+            break;
+        case PassKind::Filter:
+            times.filterMs += ms;
+            break;
+        case PassKind::Composite:
+            times.compositeMs += ms;
+            break;
+        case PassKind::Start:
+            break;
+        }
+    }
+    return times;
 }
 
 void FrameArena::reset() {
     used = 0;
+    stamps.clear();
+    itemsRecorded = 0;
     focusSets.reset();
     filterSets.reset();
     compositeSets.reset();
@@ -91,6 +136,13 @@ std::unique_ptr<FrameArena> FrameArenas::take(const gpu::Context& context, const
 
 void FrameArenas::submitted(std::uint64_t frame, std::unique_ptr<FrameArena> arena) {
     inFlight_.emplace_back(frame, std::move(arena));
+}
+
+std::optional<PassTimes> FrameArenas::times(std::uint64_t frame) const {
+    for (auto it = inFlight_.rbegin(); it != inFlight_.rend(); ++it)
+        if (it->first == frame)
+            return it->second->times();
+    return std::nullopt;
 }
 
 void FrameArenas::giveBack(std::unique_ptr<FrameArena> arena) {

@@ -10,11 +10,14 @@
 #include "Gpu/Context.hpp"
 #include "Gpu/Descriptors.hpp"
 #include "Gpu/RenderPass.hpp"
+#include "Gpu/TimestampQueries.hpp"
 #include "Node/FocusPass/FocusPass.hpp"
+#include "Node/NodeTypes.hpp"
 
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,7 +39,11 @@ struct ArenaSize {
     PassSets focus;
     PassSets filter;
     PassSets composite;
+    bool timestamps = false; // NodeSettings::passTimestamps
 };
+
+// Which pass the time up to a timestamp belongs to.
+enum class PassKind { Start, Upload, Focus, Filter, Composite };
 
 struct FrameArena {
     FrameArena(const gpu::Context& context, const ArenaSize& size);
@@ -57,6 +64,16 @@ struct FrameArena {
     gpu::DescriptorAllocator compositeSets;
     std::vector<gpu::Framebuffer> framebuffers;
     std::vector<std::shared_ptr<const NodeAsset>> assets; // kept alive while the GPU reads them
+
+    // Pass timestamps: 2 + 2 per item + 1 per camera (start, uploads; focus and filter per item; each
+    // composite render pass), each closing the time since the previous one.
+    gpu::TimestampQueries queries;
+    std::vector<PassKind> stamps; // what each written query closes
+    int itemsRecorded = 0;
+    // Records the next timestamp (outside a render pass; nothing without timestamps).
+    void stamp(VkCommandBuffer cmd, PassKind kind);
+    // The times between the stamps written, once the frame completed.
+    std::optional<PassTimes> times() const;
 };
 
 class FrameArenas {
@@ -66,6 +83,8 @@ public:
                                      std::uint64_t completedFrame);
     // The frame recorded with `arena` (in flight until the host completes it).
     void submitted(std::uint64_t frame, std::unique_ptr<FrameArena> arena);
+    // The pass times of `frame` while its arena is kept (it completed, and no later take() recycled it).
+    std::optional<PassTimes> times(std::uint64_t frame) const;
     // An arena taken for a frame that was never recorded: free again at once.
     void giveBack(std::unique_ptr<FrameArena> arena);
     // Arenas hold sets of the passes' layouts: when a pass is rebuilt, every arena goes, those in flight to

@@ -191,6 +191,10 @@ const InstanceState& LightFieldNode::instance(InstanceId id) const {
     return *found->second;
 }
 
+std::optional<PassTimes> LightFieldNode::passTimes(std::uint64_t frame) const {
+    return arenas_->times(frame);
+}
+
 const InstanceDesc& LightFieldNode::instanceDesc(InstanceId id) const {
     return instance(id).desc;
 }
@@ -222,6 +226,7 @@ ArenaSize LightFieldNode::arenaSize(std::size_t cameras) const {
     size.filter = {filter_->setLayout(), FilterPass::bindings(),
                    FilterPass::setsPerItem(settings_.focus.filters)};
     size.composite = {composite_->setLayout(), CompositePass::bindings(), CompositePass::kSetsPerItem};
+    size.timestamps = settings_.passTimestamps;
     return size;
 }
 
@@ -280,7 +285,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     f.maps = &maps;
     f.mode = desc.focus;
     f.buffers = buffers;
-    f.params = focus_->params(settings_, desc.focus, radius, asset);
+    f.params = focus_->params(settings_, desc.focus, radius, desc.mapScale, asset);
     focus_->writeSets(f, arena.focusSets);
 
     item.filtered = desc.focus == FocusMode::Hybrid || focus_->scansLive(desc.focus);
@@ -297,9 +302,11 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
 void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
                             std::vector<std::vector<DrawItem>>& items) {
     const VkCommandBuffer cmd = ctx.commandBuffer;
+    arena.stamp(cmd, PassKind::Start);
     // Every view the frame needs is uploaded first, once per asset.
     for (auto& [id, inst] : instances_)
         inst->desc.asset->recordStaged(cmd);
+    arena.stamp(cmd, PassKind::Upload);
     std::size_t framebuffer = 0;
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {
         if (items[v].empty())
@@ -307,11 +314,15 @@ void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
         std::vector<CompositeItem> composites;
         for (DrawItem& item : items[v]) {
             focus_->record(cmd, item.focus);
+            arena.stamp(cmd, PassKind::Focus);
             filter_->record(cmd, settings_.focus.filters, item.filtered, item.focus, arena.filterSets);
             CompositePass::prepare(cmd, item.composite);
+            arena.stamp(cmd, PassKind::Filter);
             composites.push_back(item.composite);
+            ++arena.itemsRecorded;
         }
         composite_->record(cmd, arena.framebuffers[framebuffer++], viewportOf(ctx.views[v]), composites);
+        arena.stamp(cmd, PassKind::Composite);
     }
 }
 

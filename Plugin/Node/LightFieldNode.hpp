@@ -19,6 +19,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace lf::node {
@@ -69,6 +70,10 @@ public:
     // Objects waiting for the host's completed frame to pass the frame that last used them.
     std::size_t pendingDestructions() const { return retired_.pending(); }
     const FrameViewStats& lastFrameViews() const { return frameViews_; }
+    // The GPU time of `frame`'s passes (NodeSettings::passTimestamps), once the host has completed it and
+    // until the node recycles that frame's objects (the next execute after it completes); nullopt when
+    // the frame was recorded without timestamps or the queue has none.
+    std::optional<PassTimes> passTimes(std::uint64_t frame) const;
 
     // Draws every instance for each camera of `context` (1 or 2). The targets must be in the states
     // reflect() declares; they are left in them. Throws lf::Error, having recorded nothing, when the input

@@ -113,6 +113,18 @@ struct NodeSettings {
     FocusSettings focus;
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
+    // Write GPU timestamps around each pass (LightFieldNode::passTimes); off: no queries are recorded.
+    bool passTimestamps = false;
+};
+
+// GPU time of one execute's passes, from timestamps between them (NodeSettings::passTimestamps).
+struct PassTimes {
+    double uploadMs = 0.0;    // views streamed in, with their coarse level
+    double focusMs = 0.0;     // the focus passes of every item
+    double filterMs = 0.0;    // their filter chains
+    double compositeMs = 0.0; // the composite render passes
+    int items = 0;            // instances × cameras recorded (an instance that shows nothing is none)
+    double totalMs() const { return uploadMs + focusMs + filterMs + compositeMs; }
 };
 
 // What the latest execute asked of the assets' views (all instances and cameras together).

@@ -27,6 +27,14 @@ gpu::Image makeMap(const gpu::Context& context, int width, int height, const cha
     return gpu::Image(context, desc);
 }
 
+// Texels a filter chain reads around each texel, in total (median 3 x 3 and SNN: 1; Kuwahara 5 x 5: 2).
+int filterReach(std::span<const MapFilter> chain) {
+    int reach = 0;
+    for (const MapFilter filter : chain)
+        reach += filter == MapFilter::Kuwahara ? 2 : 1;
+    return reach;
+}
+
 } // namespace
 
 bool FocusMaps::fits(int width, int height, bool pyramid) const {
@@ -107,7 +115,7 @@ std::vector<int> FocusPass::dispatchScans(FocusMode mode) const {
 }
 
 shader::FocusParams FocusPass::params(const NodeSettings& settings, FocusMode mode, float blockRadius,
-                                      const NodeAsset& asset) const {
+                                      float mapScale, const NodeAsset& asset) const {
     const FocusSettings& f = settings_;
     shader::FocusParams p{};
     p.distanceWeights = distanceWeights(f.colourDistance, f.lumaWeight);
@@ -130,6 +138,8 @@ shader::FocusParams FocusPass::params(const NodeSettings& settings, FocusMode mo
     p.cellMapSize = {asset.cellMapWidth(), asset.cellMapHeight()};
     p.gradientStarts = f.gradientStarts;
     p.pyramidRefineSteps = f.pyramidRefineSteps;
+    // The filters' reach plus the composite's bilinear read (one texel), plus half a texel of slack.
+    p.neededRadius = (float(filterReach(f.filters)) + 1.5f) * mapScale;
     return p;
 }
 

@@ -64,9 +64,9 @@ public:
     const FocusSettings& settings() const { return settings_; }
 
     // The push constants of an instance: the node's settings, its focus mode and the asset's cell maps;
-    // `blockRadius` in target px.
+    // `blockRadius` in target px, `mapScale` target px per map texel.
     shader::FocusParams params(const NodeSettings& settings, FocusMode mode, float blockRadius,
-                               const NodeAsset& asset) const;
+                               float mapScale, const NodeAsset& asset) const;
     // Whether the item's map is scanned live (and so filtered by the filter pass).
     bool scansLive(FocusMode mode) const;
     // Focus maps for a map of up to width x height texels (replacing `maps` when too small; the old images

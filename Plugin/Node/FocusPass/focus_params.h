@@ -40,8 +40,13 @@ struct FocusParams {
     ivec2 cellMapSize;         // texels of the asset's per-cell focus maps
     int gradientStarts;        // gradient descent
     int pyramidRefineSteps;    // pyramid: ± full-resolution hypotheses around the coarse optimum
+    float neededRadius;        // target px: a texel whose ray misses the proxy is scanned only when a covered
+                               // pixel lies this close (the filter chain's and the bilinear read's reach)
+    int pad0;
+    int pad1;
+    int pad2;
 };
-LF_NODE_STATIC_ASSERT_SIZE(FocusParams, 80)
+LF_NODE_STATIC_ASSERT_SIZE(FocusParams, 96)
 
 #ifdef __cplusplus
 } // namespace lf::node::shader

@@ -110,6 +110,19 @@ float precomputed(Ray ray, Coverage c, vec2 interval) {
     return d;
 }
 
+// Whether a covered pixel lies within `radius` target px of `pixel` (a 5 x 5 lattice over the square; the
+// covered region is convex, so only a sliver thinner than a lattice step could slip between the samples).
+bool nearCoverage(vec2 pixel, float radius) {
+    for (int y = -2; y <= 2; ++y) {
+        for (int x = -2; x <= 2; ++x) {
+            if (coverageOf(rayThrough(pixel + vec2(x, y) * (0.5 * radius))).valid) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
     // The coarse pass covers the map with texels of twice the size (each the centre of a 2 x 2 block).
@@ -139,7 +152,14 @@ void main() {
     if (c.valid) {
         interval = disparityInterval(ray, c);
     } else {
-        c.tMin = -3.4e38; // a texel the proxy does not cover still gets a value the map can be filtered with
+        // A texel the proxy does not cover is read only by covered pixels' filters and bilinear reads: it
+        // is scanned (over the whole range) when one is near, else it costs nothing but this test.
+        float reach = params.neededRadius + (kCoarse ? rays.mapScale : 0.0); // a coarse texel spans two
+        if (!nearCoverage(gPixel, reach)) {
+            imageStore(focusMap, texel, vec4(0.5 * (rays.rangeMin + rays.rangeMax)));
+            return;
+        }
+        c.tMin = -3.4e38;
         c.tMax = 3.4e38;
     }
     gCell = gridCell(c.position);
