@@ -149,13 +149,10 @@ public:
             placement.range = range;
             const float boxDepth =
                 desc.boxDepth > 0.0f ? desc.boxDepth : float(placement.grid.depthFromDisparity(range.min));
-            const std::vector<glm::vec3> corners =
-                node::proxyCorners(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
-            placement.proxyMin = placement.proxyMax = corners.front();
-            for (const glm::vec3& corner : corners) {
-                placement.proxyMin = glm::min(placement.proxyMin, corner);
-                placement.proxyMax = glm::max(placement.proxyMax, corner);
-            }
+            const node::ProxyShape shape =
+                node::proxyShape(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
+            placement.proxyMin = glm::vec3(-shape.halfWidth, -shape.halfHeight, -shape.depth);
+            placement.proxyMax = glm::vec3(shape.halfWidth, shape.halfHeight, 0.0f);
             drawn.push_back(placement);
         }
         return drawn;
