@@ -137,11 +137,17 @@ std::vector<Polygon> proxyFaces(const ProxyShape& proxy) {
 
 ScreenRect proxyScreenRect(const ProxyShape& proxy, const glm::mat4& assetToClip,
                            const glm::vec3& cameraAsset, const ScreenRect& viewport) {
+    // A camera on the window's plane, inside it (a capture camera): every ray into the scene meets the window
+    // where it starts, so every pixel whose ray heads into the scene is covered (the quad itself projects to
+    // a line).
+    if (!proxy.box && std::abs(cameraAsset.z) <= 1e-6f && std::abs(cameraAsset.x) <= proxy.halfWidth &&
+        std::abs(cameraAsset.y) <= proxy.halfHeight)
+        return viewport;
     const glm::dmat4 m(assetToClip);
     // Rays into the scene reach only points below the camera's z (the shaders take no other ray); of those,
     // the part inside the view frustum's sides and in front of the camera (clip space: |x|, |y| <= w, w > 0)
     // is what the screen shows, so its bounds are the bounds of the covered pixels.
-    const glm::dvec4 reachable(0.0, 0.0, -1.0, double(cameraAsset.z));
+    const glm::dvec4 reachable(0.0, 0.0, -1.0, double(cameraAsset.z) + 1e-6);
     const glm::dvec4 frustum[] = {{0, 0, 0, 1}, {1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1}};
     double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
     for (const Polygon& face : proxyFaces(proxy)) {

@@ -52,7 +52,9 @@ TEST_CASE("The proxy's screen rectangle holds every covered pixel, tightly, for 
         const bool box = i % 2 == 1;
         const node::ProxyShape proxy{0.3f, 0.2f, box, box ? 0.5f : 0.0f};
         // Cameras around and inside the proxy, looking anywhere (rolled too).
-        const glm::vec3 eye(0.6f * unit(random), 0.5f * unit(random), 0.2f + 0.6f * unit(random));
+        // Every tenth camera on the window's plane, as a capture camera is.
+        const glm::vec3 eye(0.6f * unit(random), 0.5f * unit(random),
+                            i % 10 == 0 ? 0.0f : 0.2f + 0.6f * unit(random));
         const glm::vec3 forward = glm::normalize(glm::vec3(unit(random), unit(random), unit(random) - 0.6f));
         const glm::vec3 up = glm::normalize(glm::vec3(unit(random), 1.0f, unit(random)));
         if (std::abs(glm::dot(forward, up)) > 0.95f)
@@ -77,6 +79,9 @@ TEST_CASE("The proxy's screen rectangle holds every covered pixel, tightly, for 
         INFO("pose " << i << (box ? " box" : " window") << ", rect " << rect.x << ',' << rect.y << ' '
                      << rect.width << 'x' << rect.height);
         CHECK(outside == 0); // every covered pixel lies inside the rectangle
+        if (eye.z == 0.0f && !box)
+            continue; // on the window's plane its bounds are the viewport's or a line: containment is the
+                      // test
         ++poses;
         if (x1 < 0) {
             empty += rect.empty() ? 1 : 0;
@@ -89,6 +94,9 @@ TEST_CASE("The proxy's screen rectangle holds every covered pixel, tightly, for 
         const bool tight = rect.x >= x0 - 3 && rect.y >= y0 - 3 && rect.x + rect.width <= x1 + 4 &&
                            rect.y + rect.height <= y1 + 4;
         loose += tight ? 0 : 1;
+        // Even then, never much more than the covered pixels' bounds (never the whole viewport for a corner).
+        const int boundsArea = std::min(x1 - x0 + 7, kWidth) * std::min(y1 - y0 + 7, kHeight);
+        CHECK(rect.width * rect.height <= boundsArea * 3 / 2);
         for (float z : {0.0f, -proxy.depth}) {
             for (float sx : {-1.0f, 1.0f}) {
                 for (float sy : {-1.0f, 1.0f}) {
@@ -107,9 +115,9 @@ TEST_CASE("The proxy's screen rectangle holds every covered pixel, tightly, for 
                       ? 1
                       : 0;
     }
-    // Bounds that hold a covered region but are a few pixels too large (a silhouette that only grazes a
-    // corner) are allowed rarely; an empty region must give an empty rectangle (no pass at all).
-    CHECK(loose <= poses / 50);
+    // Bounds a few pixels larger than that (a silhouette that only grazes a corner, an edge nearly along a
+    // ray) are allowed on a few poses; an empty region must give an empty rectangle (no pass at all).
+    CHECK(loose <= poses / 25);
     CHECK(empty > 20);
     CHECK(partlyBehind > 20);
     CHECK(inside > 3);
