@@ -38,9 +38,11 @@ enum class DepthMode {
 
 // What rays that meet the plane outside the grid, or samples that leave a view, show.
 struct EdgeOptions {
-    float marginCells = 0.0f;    // the window quad / box extends this many grid cells beyond the outer views
-    float fadeCells = 0.0f;      // fade to transparent over this many cells outside the grid; 0 = clamp
-    float viewFadePixels = 0.0f; // fade a view's weight over this many px outside its image; 0 = clamp
+    float marginCells = 0.0f; // the window quad / box extends this many grid cells beyond the outer views
+    float fadeCells = 0.0f;   // fade to transparent over this many cells outside the grid; 0 = clamp
+    float viewFadePixels =
+        0.0f; // a view hands its weight to views that saw the point over this many px inside its
+              // image border (at least 1: a view never stretches its edge texels)
 };
 
 struct InstanceDesc {

@@ -3,9 +3,8 @@
 // bilinearly; it may be coarser than the target), the four nearest views blended at that 3D point, and a depth
 // written to gl_FragDepth (the point's, the proxy surface's, or the far value for a backdrop; always inside
 // the host's range), so the ordinary depth test composites it with the host's geometry.
-// Samples leaving a view follow the focus settings' edge sampling as the renderer's synthesis does (blend:
-// views whose sample falls outside are dropped and the rest renormalised, all kept when none is inside),
-// then the instance's view fade.
+// A view contributes only where it saw the point (inside its image): near its border its weight passes to the
+// nearest view that saw it, and where none did the pixel fades (node_ray.glsl "captured aperture").
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "composite_params.h"
@@ -41,31 +40,37 @@ void main() {
         discard;
     }
     float d = sampleMap((pixel - rays.rectOrigin) / rays.mapScale);
+    if (beyondBox(ray, c, d)) {
+        discard; // the ray crosses the box empty: the host's scene behind it shows
+    }
     vec3 p = pointOfDisparity(ray, c, d);
     vec4 cell = gridCell(c.position);
     int edges = params.edges;
-    vec4 corners[4];
-    vec2 at[4];
-    float insideWeight = 0.0;
-    for (int i = 0; i < 4; ++i) {
-        corners[i] = cellCorner(cell, i);
-        at[i] = projectIntoView(p, corners[i].y, corners[i].z);
-        insideWeight += insideImage(at[i], rays.viewSize) ? corners[i].w : 0.0;
-    }
-    bool dropOutside = edges == LF_EDGE_BLEND && insideWeight > 0.0;
+    // Each of the cell's four views contributes its bilinear weight where it saw the point, handing it over
+    // to its corner of the cell slid into the views that did as the point nears its image border; a share no
+    // view can take is lost, and the pixel fades by it (DESIGN §3 "Captured aperture": no stretched edge
+    // texels).
+    float band = apertureBand();
+    Aperture aperture = apertureOf(p, band);
     vec3 sum = vec3(0.0);
-    float weight = 0.0; // of the kept views, faded
-    float kept = 0.0;   // of the kept views
+    float weight = 0.0;
     for (int i = 0; i < 4; ++i) {
-        if (dropOutside && !insideImage(at[i], rays.viewSize)) {
-            continue;
+        vec4 corner = cellCorner(cell, i);
+        vec2 at = projectIntoView(p, corner.y, corner.z);
+        float seen = corner.x >= 0.0 ? seenAt(at, band) : 0.0;
+        if (seen > 0.0) {
+            sum += corner.w * seen * sampleView(views, corner.x, at, rays.viewSize, edges);
+            weight += corner.w * seen;
         }
-        float w = corners[i].w * viewFade(at[i]);
-        sum += w * sampleView(views, corners[i].x, at[i], rays.viewSize, edges);
-        weight += w;
-        kept += corners[i].w;
+        vec2 other;
+        if (seen < 1.0 && seeingCorner(aperture, cell, i, other)) {
+            float layer = float(slotOf[int(other.y * rays.gridSize.x + other.x)]);
+            float w = corner.w * (1.0 - seen);
+            sum += w * sampleView(views, layer, projectIntoView(p, other.x, other.y), rays.viewSize, edges);
+            weight += w;
+        }
     }
-    if (weight <= 0.0) {
+    if (weight <= 1e-4) {
         discard;
     }
     // The depth of the chosen point or of the proxy's surface (where the ray enters it), kept inside the
@@ -74,5 +79,5 @@ void main() {
     vec4 clip = rays.assetToClip * vec4(params.depthMode == LF_NODE_DEPTH_PROXY ? surface : p, 1.0);
     float depth = clip.w > 0.0 ? clip.z / clip.w : params.depthNear;
     gl_FragDepth = clamp(depth, params.depthMin, params.depthMax);
-    colour = vec4(sum / weight, c.alpha * min(weight / kept, 1.0));
+    colour = vec4(sum / weight, c.alpha * min(weight, 1.0));
 }

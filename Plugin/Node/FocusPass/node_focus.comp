@@ -35,7 +35,9 @@ ScanConstants gScan;
 vec2 gPixel;
 vec4 gCell;
 float gLayer[4];
-vec2 gCornerView[4]; // column, row of each corner
+vec2 gCornerView[4];  // column, row of each corner
+float gSampleLayer[4]; // the layer and view each gathered sample reads: its corner's, or one that saw the point
+vec2 gSampleView[4];
 
 #include "colour_distance.h"
 #include "colour_space.h"
@@ -52,17 +54,41 @@ const bool kCoarse = kScan == LF_SCAN_PYRAMID_COARSE;
 float levelScale() { return kCoarse ? 0.5 : 1.0; }
 
 // The ray through the tap's pixel at the hypothesis' depth, projected into the four views.
+// When a corner view did not see the point (its sample within the aperture band of its border), the cell
+// slides into the views that did, so the dispersion compares distinct views that saw the same point (DESIGN
+// §3 "Captured aperture"); where fewer than two did, the corners keep their own samples and the edge mode.
 void gatherTap(vec2 offset, float d) {
     Ray tap = rayThrough(gPixel + offset);
     vec3 p = tap.origin + rayAtDepth(tap, depthOfDisparity(d)) * tap.direction;
+    float band = apertureBand();
+    bool allSeen = true;
     for (int i = 0; i < 4; ++i) {
-        gSamplePosition[i] = projectIntoView(p, gCornerView[i].x, gCornerView[i].y) * levelScale();
+        gSampleView[i] = gCornerView[i];
+        gSampleLayer[i] = gLayer[i];
+        allSeen = allSeen && gLayer[i] >= 0.0 && seenAt(projectIntoView(p, gCornerView[i].x, gCornerView[i].y), band) >= 0.5;
+    }
+    if (!allSeen) {
+        Aperture aperture = apertureOf(p, band);
+        vec2 slid[4];
+        bool found = true;
+        for (int i = 0; i < 4; ++i) {
+            found = found && seeingCorner(aperture, gCell, i, slid[i]);
+        }
+        if (found && slid[0] != slid[3]) {
+            for (int i = 0; i < 4; ++i) {
+                gSampleView[i] = slid[i];
+                gSampleLayer[i] = float(slotOf[int(slid[i].y * rays.gridSize.x + slid[i].x)]);
+            }
+        }
+    }
+    for (int i = 0; i < 4; ++i) {
+        gSamplePosition[i] = projectIntoView(p, gSampleView[i].x, gSampleView[i].y) * levelScale();
     }
 }
 
 vec3 fetchSample(int v, vec2 s) {
-    vec3 rgb = kCoarse ? sampleView(coarseViews, gLayer[v], s, gScan.levelSize, kEdges)
-                       : sampleView(views, gLayer[v], s, gScan.levelSize, kEdges);
+    vec3 rgb = kCoarse ? sampleView(coarseViews, gSampleLayer[v], s, gScan.levelSize, kEdges)
+                       : sampleView(views, gSampleLayer[v], s, gScan.levelSize, kEdges);
     // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
     // serves both the scan and the composite.
     return kYuv ? rgbToYuv(rgb) : rgb;

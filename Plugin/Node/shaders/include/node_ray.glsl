@@ -73,6 +73,64 @@ struct Coverage {
     float alpha;
 };
 
+// The captured aperture (DESIGN §3): which grid views saw a point. View (c, r) sees p at
+// u = u0 − d·dc, v = v0 − ρ·d·dr (dc, dr: offsets from the grid centre, d: p's disparity), so along a row the
+// projection moves linearly with the column, and the columns whose image holds p form an interval, as do
+// the rows. `band` px: a view sees p fully only this far inside its border (its weight fades over the band).
+struct Aperture {
+    vec2 lo; // lowest column, row (continuous) that sees p fully
+    vec2 hi; // highest
+};
+
+Aperture apertureOf(vec3 p, float band) {
+    float z = max(-p.z, 1e-9);
+    float d = disparityOfDepth(z);
+    vec2 centre = vec2(gridCentreColumn(), gridCentreRow());
+    vec2 at0 = 0.5 * rays.viewSize + rays.focalLength * vec2(p.x, -p.y) / z; // seen from the grid centre
+    vec2 slope = -d * vec2(1.0, rays.rowRatio);                              // px per column, row
+    vec2 lo = vec2(band), hi = rays.viewSize - band;
+    Aperture a = Aperture(vec2(0.0), rays.gridSize - 1.0);
+    for (int k = 0; k < 2; ++k) {
+        if (abs(slope[k]) < 1e-6) {
+            if (at0[k] < lo[k] || at0[k] > hi[k]) {
+                a.lo[k] = 1e9; // no view sees it
+            }
+            continue;
+        }
+        float e0 = (lo[k] - at0[k]) / slope[k], e1 = (hi[k] - at0[k]) / slope[k];
+        a.lo[k] = max(a.lo[k], min(e0, e1) + centre[k]);
+        a.hi[k] = min(a.hi[k], max(e0, e1) + centre[k]);
+    }
+    return a;
+}
+
+// How fully a view sees the sample at `at` (its px): 1 at least `band` px inside its image, 0 at the border.
+float seenAt(vec2 at, float band) {
+    vec2 inside = min(at, rays.viewSize - at);
+    return clamp(min(inside.x, inside.y) / band, 0.0, 1.0);
+}
+
+// The band of seenAt: the instance's view fade, at least a pixel (a view never stretches its edge texels).
+float apertureBand() { return max(rays.viewFadePixels, 1.0); }
+
+// Along one axis of the grid: the index that takes the place of `index` (a corner of the cell whose lower
+// index is `lower`) among the indices [lo, hi] that see the point: the cell slid into that span, so its two
+// corners stay two distinct views, or the one index when only one sees it. False when none does.
+bool slideIntoAperture(float index, float lower, float lo, float hi, out float slid) {
+    lo = ceil(lo - 1e-4);
+    hi = floor(hi + 1e-4);
+    slid = hi - lo >= 1.0 ? index - lower + clamp(lower, lo, hi - 1.0) : clamp(index, lo, hi);
+    return lo <= hi;
+}
+
+// Corner i of `cell` slid into the aperture (both axes): a view that sees p fully, resident; false when none.
+bool seeingCorner(Aperture a, vec4 cell, int i, out vec2 cr) {
+    vec2 own = cell.xy + vec2(float(i & 1), float(i >> 1));
+    bool found = slideIntoAperture(own.x, cell.x, a.lo.x, a.hi.x, cr.x) &&
+                 slideIntoAperture(own.y, cell.y, a.lo.y, a.hi.y, cr.y);
+    return found && slotOf[int(cr.y * rays.gridSize.x + cr.x)] >= 0;
+}
+
 // Fade factor of a distance outside [lo, hi] over `width` (0: a hard edge that keeps everything, i.e. clamp).
 float edgeFade(vec2 position, vec2 lo, vec2 hi, float width) {
     vec2 outside = max(lo - position, vec2(0.0)) + max(position - hi, vec2(0.0));
@@ -118,17 +176,26 @@ Coverage coverageOf(Ray ray) {
     return c;
 }
 
-// The disparities the part [tMin, tMax] of the ray can hold, intersected with the focus range.
+// The disparities the ray can hold from where it enters the proxy to the focus range's far end. For a box the
+// scan runs on past where the ray leaves it, so content the views saw beyond the box (a backdrop seen past
+// its sides or its back) is recognised as such and left to the host (beyondBox) instead of being forced onto
+// the box's faces, where the views disagree about it (ghosts).
 vec2 disparityInterval(Ray ray, Coverage c) {
     float zNear = max(-(ray.origin.z + c.tMin * ray.direction.z), 0.0);
     float dHigh = zNear > 1e-9 ? disparityOfDepth(zNear) : 3.4e38;
-    float dLow = -3.4e38;
-    if (c.tMax < 3.0e38) {
-        dLow = disparityOfDepth(max(-(ray.origin.z + c.tMax * ray.direction.z), 1e-9));
-    }
-    float lo = clamp(dLow, rays.rangeMin, rays.rangeMax);
+    float lo = rays.rangeMin;
     float hi = clamp(dHigh, rays.rangeMin, rays.rangeMax);
     return vec2(lo, max(lo, hi));
+}
+
+// Whether disparity d lies beyond where the ray leaves the box (by more than 2 % in depth, a little over a
+// hypothesis step of the default scan): what the ray sees there is not the box's content.
+bool beyondBox(Ray ray, Coverage c, float d) {
+    if (rays.proxy != LF_NODE_PROXY_BOX) {
+        return false;
+    }
+    float zExit = -(ray.origin.z + c.tMax * ray.direction.z);
+    return depthOfDisparity(d) > 1.02 * zExit + 1e-6;
 }
 
 // The asset-space point of disparity d on the ray, kept inside [tMin, tMax].
@@ -137,7 +204,5 @@ vec3 pointOfDisparity(Ray ray, Coverage c, float d) {
     return ray.origin + t * ray.direction;
 }
 
-// Fade of a sample position leaving its view (0 fade width: clamp to the edge texel, weight 1).
-float viewFade(vec2 uv) { return edgeFade(uv, vec2(0.0), rays.viewSize, rays.viewFadePixels); }
 
 #endif
