@@ -3,6 +3,7 @@
 #include "Node/NodeAsset.hpp"
 #include "Node/ViewSelection.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lf::node {
@@ -37,11 +38,28 @@ ScreenRect viewportOf(const ViewTarget& view) {
             int(view.viewport.extent.height)};
 }
 
+RayReach rayReach(const InstanceDesc& desc, float hostFocal, float blockRadius) {
+    const GridMetadata& grid = desc.asset->grid();
+    const FocusRange& range = desc.asset->range();
+    // As the shaders' depthOfDisparity: a disparity at or past −d0 lies (almost) at infinity.
+    const auto depthOf = [&](double d) {
+        return grid.spacingX * grid.focalLengthX() / std::max(d + grid.d0, 1e-6);
+    };
+    RayReach reach;
+    reach.nearDepth = depthOf(range.max);
+    reach.farDepth = depthOf(range.min);
+    // The scan's taps reach a block radius (view px, in target px here) past a texel; a texel's centre lies
+    // up to two map texels (a coarse one) past the rectangle.
+    reach.marginPixels = blockRadius * hostFocal / float(grid.focalLengthX()) + 2.0f * desc.mapScale;
+    reach.band = std::max(desc.edges.viewFadePixels, 1.0f);
+    return reach;
+}
+
 namespace {
 
 // The views the next frame's rays will need at constant camera motion, less those needed now.
 std::vector<int> predictNextViews(const InstanceState& instance, const CameraState& state,
-                                  const ViewTarget& view, const glm::mat4& modelView,
+                                  const ViewTarget& view, const glm::mat4& modelView, const RayReach& reach,
                                   const std::vector<int>& needed) {
     if (!state.previousModelView)
         return {};
@@ -55,12 +73,14 @@ std::vector<int> predictNextViews(const InstanceState& instance, const CameraSta
     const ScreenRect nextRect = proxyScreenRect(shapeOf(desc), nextAssetToClip, camera, viewport);
     if (nextRect.empty())
         return {};
-    return viewsNotIn(viewsForRect(grid, glm::inverse(nextAssetToClip), camera, nextRect, viewport), needed);
+    return viewsNotIn(viewsForRect(grid, glm::inverse(nextAssetToClip), camera, nextRect, viewport, reach),
+                      needed);
 }
 
 } // namespace
 
-std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, const ViewTarget& view) {
+std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, const ViewTarget& view,
+                                 float blockRadius) {
     const InstanceDesc& desc = instance.desc;
     const NodeAsset& asset = *desc.asset;
     const GridMetadata& grid = asset.grid();
@@ -108,8 +128,9 @@ std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, co
     r.proxy = desc.proxy == ProxyKind::Box ? LF_NODE_PROXY_BOX : LF_NODE_PROXY_WINDOW;
     r.mapSize = {item.focus.mapWidth, item.focus.mapHeight};
 
-    item.views = viewsForRect(grid, r.clipToAsset, r.camera, rect, viewport);
-    item.nextViews = predictNextViews(instance, instance.camera(camera), view, modelView, item.views);
+    const RayReach reach = rayReach(desc, item.hostFocal, blockRadius);
+    item.views = viewsForRect(grid, r.clipToAsset, r.camera, rect, viewport, reach);
+    item.nextViews = predictNextViews(instance, instance.camera(camera), view, modelView, reach, item.views);
     return item;
 }
 

@@ -5,6 +5,7 @@
 #include "Node/CompositePass/CompositePass.hpp"
 #include "Node/FocusPass/FocusPass.hpp"
 #include "Node/NodeTypes.hpp"
+#include "Node/ViewSelection.hpp"
 #include "node_shared.h"
 
 #include <glm/glm.hpp>
@@ -50,7 +51,13 @@ ProxyShape shapeOf(const InstanceDesc& desc);
 
 // The instance seen through `view` (camera index `camera`): its rectangle, rays and views; nothing when the
 // proxy covers no pixel of the viewport.
-std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, const ViewTarget& view);
+// `blockRadius`: the focus scan's block radius in view px (blockRadiusFor).
+std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, const ViewTarget& view,
+                                 float blockRadius);
+
+// How far the instance's rays reach (ViewSelection.hpp), seen by a camera of focal length `hostFocal`
+// (target px) with the scan's block radius `blockRadius` (view px).
+RayReach rayReach(const InstanceDesc& desc, float hostFocal, float blockRadius);
 
 // The viewport of a camera's targets (its whole extent when the viewport's size is zero).
 ScreenRect viewportOf(const ViewTarget& view);

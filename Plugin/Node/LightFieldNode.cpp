@@ -235,7 +235,9 @@ std::vector<std::vector<DrawItem>> LightFieldNode::plan(const ExecuteContext& ct
     std::vector<std::vector<DrawItem>> items(ctx.views.size());
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {
         for (auto& [id, inst] : instances_) {
-            std::optional<DrawItem> item = planDraw(*inst, v, ctx.views[v]);
+            const GridMetadata& grid = inst->desc.asset->grid();
+            std::optional<DrawItem> item =
+                planDraw(*inst, v, ctx.views[v], blockRadiusFor(settings_.focus, grid.width, grid.height));
             if (!item)
                 continue;
             NodeAsset& asset = *inst->desc.asset;

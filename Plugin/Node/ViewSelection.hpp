@@ -12,10 +12,22 @@
 
 namespace lf::node {
 
-// Grid view indices (row * columns + column), ascending.
+// How far the rays of a rectangle reach: the depths (m in front of the plane) their points lie between (the
+// focus range), how far (target px) beyond the rectangle the focus scan's taps and texels reach, and the
+// captured aperture's band (view px, node_ray.glsl apertureBand).
+struct RayReach {
+    double nearDepth = 0.0;
+    double farDepth = 0.0;
+    float marginPixels = 0.0f;
+    float band = 1.0f;
+};
+
+// Grid view indices (row * columns + column), ascending: the views of the cells the rays cross, and those the
+// shaders slide a cell into where its own views did not see a ray's point (the captured aperture), so a
+// streamed asset holds every view a resident one would read.
 std::vector<int> viewsForRect(const GridMetadata& grid, const glm::mat4& clipToAsset,
                               const glm::vec3& cameraAsset, const ScreenRect& rect,
-                              const ScreenRect& viewport);
+                              const ScreenRect& viewport, const RayReach& reach);
 
 // The view matrix one frame ahead at constant motion: V · V_prev⁻¹ · V (the pose's change applied once more).
 glm::mat4 extrapolateView(const glm::mat4& previous, const glm::mat4& current);

@@ -65,8 +65,11 @@ TEST_CASE("Precomputed focus from a cooked .lfa's stored maps, views streamed fr
                      : 0;
     INFO("depth within 1 %: " << agree << " of " << fromFile.depth.data.size());
     CHECK(agree >= int(fromFile.depth.data.size() * 95 / 100));
-    CHECK(node->lastFrameViews().uploaded == 4);
-    CHECK(lfa->cacheStats().decodes >= 4);
+    // Decoded on demand: the views its rays need, the cell's four and those its border rays slide into (a
+    // capture camera's border rays meet points the cell's views did not see): all nine of this grid.
+    CHECK(node->lastFrameViews().needed == 9);
+    CHECK(node->lastFrameViews().uploaded == 9);
+    CHECK(lfa->cacheStats().decodes >= 9);
     requireCleanValidation(runner, *node);
 }
 

@@ -56,6 +56,16 @@ std::unique_ptr<Pair> makePair() {
     return pair;
 }
 
+// A capture camera with half the views' field of view: every point its rays reach (the test scene's depths)
+// is seen by its cell's four views, so it needs no view past them.
+node::Camera narrowCapture(const GridMetadata& grid, float column, float row) {
+    node::Camera camera =
+        node::captureCamera(grid, column, row, 0.05f, 50.0f, node::DepthConvention::Standard);
+    camera.projection[0][0] *= 2.0f;
+    camera.projection[1][1] *= 2.0f;
+    return camera;
+}
+
 bool sameColour(const node::RunnerFrame& a, const node::RunnerFrame& b) {
     return a.colour.data == b.colour.data && a.depth.data == b.depth.data;
 }
@@ -76,16 +86,23 @@ TEST_CASE("A streaming asset uploads the views the rays need and renders like a 
         return node::captureCamera(grid, c, r, 0.05f, 50.0f, node::DepthConvention::Standard);
     };
 
-    // On the plane in cell (0, 0): its four views.
-    CHECK(sameColour(render(*pair->streamed, capture(0.5f, 0.5f)), render(*pair->full, capture(0.5f, 0.5f))));
+    // On the plane in cell (0, 0), with half the views' field of view: its cell's four views.
+    const auto narrow = [&](float c, float r) {
+        return narrowCapture(grid, c, r);
+    };
+    CHECK(sameColour(render(*pair->streamed, narrow(0.5f, 0.5f)), render(*pair->full, narrow(0.5f, 0.5f))));
     CHECK(pair->streamed->lastFrameViews().needed == 4);
     CHECK(pair->streamed->lastFrameViews().uploaded == 4);
-    render(*pair->streamed, capture(0.5f, 0.5f));
+    render(*pair->streamed, narrow(0.5f, 0.5f));
     CHECK(pair->streamed->lastFrameViews().uploaded == 0); // resident already
     // Cell (1, 1) shares view (1, 1) with cell (0, 0): three uploads, evicting the least recently used.
-    CHECK(sameColour(render(*pair->streamed, capture(1.5f, 1.5f)), render(*pair->full, capture(1.5f, 1.5f))));
+    CHECK(sameColour(render(*pair->streamed, narrow(1.5f, 1.5f)), render(*pair->full, narrow(1.5f, 1.5f))));
     CHECK(pair->streamed->lastFrameViews().uploaded == 3);
     CHECK(pair->streamedAsset->residency().slots == 4);
+    // With the views' own field of view, the points at its image's right and lower borders are seen only by
+    // views past the cell (the captured aperture): the cell slides into them, and the frame needs them too.
+    CHECK(sameColour(render(*pair->streamed, capture(0.5f, 0.5f)), render(*pair->full, capture(0.5f, 0.5f))));
+    CHECK(pair->streamed->lastFrameViews().needed == 9);
     // A camera off the plane whose rays cross every cell: the array grows to hold all nine.
     const node::Camera wide{
         glm::lookAt(glm::vec3(0.0f, 0.0f, 0.5f), glm::vec3(0.0f, 0.0f, -2.0f), glm::vec3(0, 1, 0)),
@@ -101,8 +118,7 @@ TEST_CASE("The views the camera motion leads to are prefetched", "[node][gpu]") 
     const GridMetadata grid = nodeGrid(64);
     // Moving right along row 0.5 in steps of half a cell: frame 3 will be in cell (1, 0).
     for (float column : {0.3f, 0.8f}) {
-        const node::RunnerView view{
-            node::captureCamera(grid, column, 0.5f, 0.05f, 50.0f, node::DepthConvention::Standard), {}};
+        const node::RunnerView view{narrowCapture(grid, column, 0.5f), {}};
         pair->runner.render(*pair->streamed, std::span(&view, 1));
     }
     CHECK(pair->streamed->lastFrameViews().prefetched == 2);
