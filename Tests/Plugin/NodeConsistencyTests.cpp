@@ -31,6 +31,18 @@ struct WindowScene {
     }
 };
 
+// PSNR inside the frame's outer 2 px. There some corner view's sample lies within its 1 px aperture band
+// (node_ray.glsl apertureBand), where the node hands its weight to views that saw the point fully or fades
+// (DESIGN §3 "Captured aperture"), while the renderer reads the view's edge texels as its edge mode says.
+double interiorPsnr(const ImageF& a, const ImageF& b) {
+    constexpr int kBorder = 2;
+    std::vector<std::uint8_t> mask(std::size_t(a.width) * std::size_t(a.height), 0);
+    for (int y = kBorder; y < a.height - kBorder; ++y)
+        for (int x = kBorder; x < a.width - kBorder; ++x)
+            mask[std::size_t(y) * std::size_t(a.width) + std::size_t(x)] = 1;
+    return maskedPsnr(a, b, mask);
+}
+
 } // namespace
 
 TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[node][gpu]") {
@@ -106,7 +118,7 @@ TEST_CASE(
         FocusSettings reference = settings.focus;
         reference.range = *grid.focusRange;
         const ImageF frame = runner.render(*node, std::span(&view, 1)).colour;
-        const double p = psnr(frame, renderer.render({1.3f, 0.7f}, reference).colour);
+        const double p = interiorPsnr(frame, renderer.render({1.3f, 0.7f}, reference).colour);
         const double fromDefaults = psnr(frame, defaults);
         INFO(label << ": PSNR " << p << " dB against the renderer, " << fromDefaults
                    << " dB against the node's defaults");
@@ -149,8 +161,8 @@ TEST_CASE("Precomputed and hybrid modes reproduce lightfield render at a cell ce
     settings.range = *grid.focusRange;
     const node::RunnerView view{
         node::captureCamera(grid, 1.5f, 0.5f, 0.05f, 100.0f, node::DepthConvention::Standard), {}};
-    const double p = psnr(runner.render(*node, std::span(&view, 1)).colour,
-                          renderer.render({1.5f, 0.5f}, settings).colour);
+    const double p = interiorPsnr(runner.render(*node, std::span(&view, 1)).colour,
+                                  renderer.render({1.5f, 0.5f}, settings).colour);
     INFO("focus mode " << int(focus) << ": PSNR " << p << " dB");
     CHECK(p >= 50.0);
     // Between cell centres the reprojected maps still give a close view.

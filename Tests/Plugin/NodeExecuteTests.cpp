@@ -252,19 +252,25 @@ TEST_CASE("Focus options without a meaning per ray are refused with where to set
 
 namespace lf::test {
 
-TEST_CASE("A camera inside the box sees the content around it; a window seen from behind shows nothing",
-          "[node][gpu]") {
+TEST_CASE(
+    "A camera inside a box that holds the content sees the content around it; a window seen from behind "
+    "shows nothing",
+    "[node][gpu]") {
     node::HostlessRunner runner(runnerOptions(48, VK_FORMAT_R8G8B8A8_UNORM));
     auto node = makeNode(runner);
     node::LightFieldSource source(makeSyntheticLightField(layeredScene(32, 32), nodeGrid(32)));
     node::InstanceDesc desc;
     desc.asset = node->createAsset(source);
     desc.proxy = node::ProxyKind::Box;
+    // A box shows only its content: six cells past the grid, it holds what the camera inside sees of the
+    // layers (0.2 m of grid, 0.9 rad wide, 0.4 to 1.4 m ahead of it), and the views saw that.
+    desc.edges.marginCells = 6.0f;
     const node::InstanceId box = node->createInstance(desc);
     const node::RunnerView inside{lookAt({0.0f, 0.0f, -0.5f}, {0.0f, 0.0f, -3.0f}), {}};
     CHECK(drawn(runner.render(*node, std::span(&inside, 1)).depth) > 48 * 48 / 2);
     node->destroyInstance(box, runner.frame());
     desc.proxy = node::ProxyKind::Window;
+    desc.edges.marginCells = 0.0f;
     node->createInstance(desc);
     const node::RunnerView behind{lookAt({0.0f, 0.0f, -1.0f}, {0.0f, 0.0f, 1.0f}), {}};
     CHECK(drawn(runner.render(*node, std::span(&behind, 1)).depth) == 0);
