@@ -12,6 +12,14 @@ endif()
 option(LF_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(LF_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(LF_BUILD_TOOLS "Build the lightfield command line" ON)
+# Core/Assert.hpp: on in Debug builds and in any build with the tests, so the suite runs with them.
+if(LF_BUILD_TESTS OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+    set(lf_assertions_default ON)
+else()
+    set(lf_assertions_default OFF)
+endif()
+option(LF_ASSERTIONS "Check the library's internal invariants (LF_ASSERT); a failure throws an internal error"
+       ${lf_assertions_default})
 option(LF_BUILD_FUZZERS "Build the libFuzzer targets with ASan/UBSan (clang; Tests/Fuzz, scripts/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)

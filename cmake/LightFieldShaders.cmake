@@ -144,7 +144,7 @@ std::span<const std::uint32_t> spirv(std::string_view name) {
     std::string known;
     for (std::string_view n : kNames)
         known += (known.empty() ? "" : ", ") + std::string(n);
-    throw Error("unknown shader '" + std::string(name) + "' in shader library @name@ (has: " +
+    throw Error(Errc::InvalidArgument, "unknown shader '" + std::string(name) + "' in shader library @name@ (has: " +
                 (known.empty() ? std::string("none") : known) + ")");
 }
 

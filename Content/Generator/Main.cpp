@@ -20,7 +20,7 @@ std::map<std::string, std::string> parseOptions(int argc, char** argv) {
     for (int i = 2; i + 1 < argc; i += 2) {
         const std::string name = argv[i];
         if (name.rfind("--", 0) != 0)
-            lf::fail("lf-scene-content: expected an option, got '", name, "'");
+            lf::fail(lf::Errc::InvalidArgument, "lf-scene-content: expected an option, got '", name, "'");
         options[name.substr(2)] = argv[i + 1];
     }
     return options;
@@ -29,7 +29,7 @@ std::map<std::string, std::string> parseOptions(int argc, char** argv) {
 const std::string& require(const std::map<std::string, std::string>& options, const std::string& name) {
     const auto it = options.find(name);
     if (it == options.end())
-        lf::fail("lf-scene-content: --", name, " is required");
+        lf::fail(lf::Errc::InvalidArgument, "lf-scene-content: --", name, " is required");
     return it->second;
 }
 
@@ -38,7 +38,8 @@ const std::string& require(const std::map<std::string, std::string>& options, co
 int main(int argc, char** argv) {
     try {
         if (argc < 2)
-            lf::fail("usage: lf-scene-content OUT --capture-grid S --capture-size W --capture-distance D "
+            lf::fail(lf::Errc::InvalidArgument,
+                     "usage: lf-scene-content OUT --capture-grid S --capture-size W --capture-distance D "
                      "--capture-overlap F --yfov A --window-asset PATH --box-asset PATH --box-distance D "
                      "--box-overlap F --box-depth Z");
         const std::filesystem::path out = argv[1];

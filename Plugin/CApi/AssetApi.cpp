@@ -31,11 +31,10 @@ node::InstanceDesc instanceDesc(const lf_instance_create_info& info) {
     node::InstanceDesc desc;
     desc.asset = asset.asset;
     if (info.proxy != LF_PROXY_WINDOW && info.proxy != LF_PROXY_BOX)
-        throw AbiError{LF_ERROR_INVALID_VALUE,
-                       "proxy " + std::to_string(int(info.proxy)) + " (window 0, box 1)"};
+        fail(Errc::InvalidArgument, "proxy " + std::to_string(int(info.proxy)) + " (window 0, box 1)");
     if (info.focus != LF_FOCUS_LIVE && info.focus != LF_FOCUS_PRECOMPUTED && info.focus != LF_FOCUS_HYBRID)
-        throw AbiError{LF_ERROR_INVALID_VALUE, "focus mode " + std::to_string(int(info.focus)) +
-                                                   " (live 0, precomputed 1, hybrid 2)"};
+        fail(Errc::InvalidArgument,
+             "focus mode " + std::to_string(int(info.focus)) + " (live 0, precomputed 1, hybrid 2)");
     desc.proxy = info.proxy == LF_PROXY_BOX ? node::ProxyKind::Box : node::ProxyKind::Window;
     desc.focus = info.focus == LF_FOCUS_LIVE          ? node::FocusMode::Live
                  : info.focus == LF_FOCUS_PRECOMPUTED ? node::FocusMode::Precomputed
@@ -54,7 +53,7 @@ node::InstanceDesc instanceDesc(const lf_instance_create_info& info) {
 extern "C" {
 
 lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_asset* out) {
-    return guarded(logOf(node), LF_ERROR_ASSET, "lf_asset_create", [&] {
+    return guarded(logOf(node), "lf_asset_create", [&] {
         lf_node_T& n = requireNode(node);
         requireStruct(info, "lf_asset_create_info");
         if (!out)
@@ -78,11 +77,11 @@ lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_ass
         } else {
 #if LF_CAPI_LFA
             if (!lfa::looksLikeLfa(path))
-                throw AbiError{LF_ERROR_ASSET,
-                               "'" + path.string() + "' is neither a light field folder nor an .lfa file"};
+                fail(Errc::BadAsset,
+                     "'" + path.string() + "' is neither a light field folder nor an .lfa file");
             source = std::make_shared<node::LfaAssetSource>(path, load);
 #else
-            throw AbiError{LF_ERROR_ASSET, "'" + path.string() + "' is not a light field folder (this build reads no .lfa)"};
+            fail(Errc::Unsupported, "'" + path.string() + "' is not a light field folder (this build reads no .lfa)");
 #endif
         }
         node::AssetOptions options;
@@ -109,7 +108,7 @@ void lf_asset_destroy(lf_asset asset) {
 
 lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info) {
     const Log log = asset && asset->magic == kAssetMagic ? logOf(asset->owner) : Log{};
-    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_asset_get_info", [&] {
+    return guarded(log, "lf_asset_get_info", [&] {
         lf_asset_T& a = requireAsset(asset);
         requireStruct(info, "lf_asset_info");
         const GridMetadata& grid = a.asset->grid();
@@ -129,7 +128,7 @@ lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info) {
 lf_result lf_asset_capture_camera(lf_asset asset, float column, float row, float near_plane, float far_plane,
                                   uint32_t reverse_z, float view[16], float projection[16]) {
     const Log log = asset && asset->magic == kAssetMagic ? logOf(asset->owner) : Log{};
-    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_asset_capture_camera", [&] {
+    return guarded(log, "lf_asset_capture_camera", [&] {
         lf_asset_T& a = requireAsset(asset);
         if (!view || !projection)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "view or projection is NULL"};
@@ -143,7 +142,7 @@ lf_result lf_asset_capture_camera(lf_asset asset, float column, float row, float
 }
 
 lf_result lf_instance_create(lf_node node, const lf_instance_create_info* info, lf_instance* out) {
-    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_create", [&] {
+    return guarded(logOf(node), "lf_instance_create", [&] {
         lf_node_T& n = requireNode(node);
         requireStruct(info, "lf_instance_create_info");
         if (!out)
@@ -158,7 +157,7 @@ lf_result lf_instance_create(lf_node node, const lf_instance_create_info* info, 
 }
 
 lf_result lf_instance_set_transform(lf_node node, lf_instance instance, const float model[16]) {
-    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_set_transform", [&] {
+    return guarded(logOf(node), "lf_instance_set_transform", [&] {
         lf_node_T& n = requireNode(node);
         if (!model)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "model is NULL"};
@@ -170,14 +169,14 @@ lf_result lf_instance_set_transform(lf_node node, lf_instance instance, const fl
 }
 
 lf_result lf_instance_destroy(lf_node node, lf_instance instance, uint64_t frame) {
-    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_destroy", [&] {
+    return guarded(logOf(node), "lf_instance_destroy", [&] {
         requireNode(node).node->destroyInstance(instance, frame);
         return LF_SUCCESS;
     });
 }
 
 lf_result lf_instance_memory(lf_node node, lf_instance instance, uint64_t* bytes) {
-    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_memory", [&] {
+    return guarded(logOf(node), "lf_instance_memory", [&] {
         lf_node_T& n = requireNode(node);
         if (!bytes)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "bytes is NULL"};

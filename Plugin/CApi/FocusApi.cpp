@@ -23,9 +23,8 @@ const Log kNoLog{};
 template <typename E>
 E enumerated(std::uint32_t value, std::uint32_t last, const char* field) {
     if (value > last)
-        throw AbiError{LF_ERROR_INVALID_VALUE, std::string("lf_focus_settings.") + field + " is " +
-                                                   std::to_string(value) + " (0.." + std::to_string(last) +
-                                                   ")"};
+        fail(Errc::InvalidArgument, std::string("lf_focus_settings.") + field + " is " +
+                                        std::to_string(value) + " (0.." + std::to_string(last) + ")");
     return E(value);
 }
 
@@ -57,8 +56,8 @@ FocusSettings fromC(const lf_focus_settings& s) {
     f.pyramidRefineSteps = int(s.pyramid_refine_steps);
     f.fixedFocus = s.fixed_focus;
     if (s.filter_count > LF_MAX_FOCUS_FILTERS)
-        throw AbiError{LF_ERROR_INVALID_VALUE,
-                       "lf_focus_settings.filter_count is " + std::to_string(s.filter_count) + " (0..8)"};
+        fail(Errc::InvalidArgument,
+             "lf_focus_settings.filter_count is " + std::to_string(s.filter_count) + " (0..8)");
     f.filters.clear();
     for (std::uint32_t i = 0; i < s.filter_count; ++i)
         f.filters.push_back(enumerated<MapFilter>(s.filters[i], LF_FOCUS_FILTER_SNN, "filters[i]"));
@@ -99,7 +98,7 @@ extern "C" {
 
 lf_result lf_node_get_focus(lf_node node, lf_focus_settings* settings) {
     const Log log = node && node->magic == kNodeMagic ? node->log : kNoLog;
-    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_node_get_focus", [&] {
+    return guarded(log, "lf_node_get_focus", [&] {
         lf_node_T& n = requireNode(node);
         requireStruct(settings, "lf_focus_settings");
         *settings = toC(n.node->settings().focus);
@@ -109,7 +108,7 @@ lf_result lf_node_get_focus(lf_node node, lf_focus_settings* settings) {
 
 lf_result lf_node_set_focus(lf_node node, const lf_focus_settings* settings) {
     const Log log = node && node->magic == kNodeMagic ? node->log : kNoLog;
-    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_node_set_focus", [&] {
+    return guarded(log, "lf_node_set_focus", [&] {
         lf_node_T& n = requireNode(node);
         requireStruct(settings, "lf_focus_settings");
         node::NodeSettings next = n.node->settings();

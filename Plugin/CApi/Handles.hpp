@@ -1,6 +1,7 @@
 #pragma once
 // What the C ABI's opaque handles are, and the guard every entry point runs its body in: C++ exceptions
 // become result codes plus one log line, never cross the ABI.
+#include "Core/Error.hpp"
 #include "Node/LightFieldNode.hpp"
 #include "Runner/HostlessRunner.hpp"
 #include "lightfield/lightfield.h"
@@ -45,7 +46,9 @@ struct lf_runner_T {
 
 namespace lf::capi {
 
-// An error with its result code (bad input found by the ABI layer itself).
+// An error of the ABI layer itself, with a code no lf::Errc has: a NULL pointer, a handle that is not one, a
+// struct size, a declared resource not given, a node not compiled. Everything else is an lf::Error, whose
+// category gives the code (resultOf).
 struct AbiError {
     lf_result result;
     std::string message;
@@ -57,11 +60,13 @@ gpu::LogCallback forwardLog(const Log& log);
 // Records the calling thread's latest error and logs it.
 lf_result report(const Log& log, lf_result result, const std::string& message);
 
-// Runs `body` (which returns lf_result), turning AbiError, lf::Error and other exceptions into results.
-// `fallback` is the code for an lf::Error (bad input the C++ core found: LF_ERROR_INVALID_VALUE, or
-// LF_ERROR_ASSET while reading an asset).
+// The result code of an lf::Error's category: the one place the C ABI maps them.
+lf_result resultOf(Errc category);
+
+// Runs `body` (which returns lf_result), turning AbiError, lf::Error (by its category) and other exceptions
+// (std::bad_alloc: out of memory; anything else: internal) into results.
 template <typename Body>
-lf_result guarded(const Log& log, lf_result fallback, const char* function, Body&& body) noexcept;
+lf_result guarded(const Log& log, const char* function, Body&& body) noexcept;
 
 // Validation helpers; each throws AbiError.
 void requireSize(std::uint32_t size, std::size_t versionOneSize, const char* structName);

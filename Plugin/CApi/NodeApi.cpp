@@ -56,7 +56,7 @@ node::ViewTarget viewTarget(const lf_view& view, std::uint32_t index) {
 extern "C" {
 
 lf_result lf_get_requirements(lf_requirements* requirements) {
-    return guarded(kNoLog, LF_ERROR_INVALID_VALUE, "lf_get_requirements", [&] {
+    return guarded(kNoLog, "lf_get_requirements", [&] {
         requireStruct(requirements, "lf_requirements");
         const node::NodeRequirements r = node::LightFieldNode::requirements();
         requirements->api_version = r.apiVersion;
@@ -67,7 +67,7 @@ lf_result lf_get_requirements(lf_requirements* requirements) {
 }
 
 lf_result lf_enumerate_device_extensions(uint32_t* count, const char** names) {
-    return guarded(kNoLog, LF_ERROR_INVALID_VALUE, "lf_enumerate_device_extensions", [&] {
+    return guarded(kNoLog, "lf_enumerate_device_extensions", [&] {
         if (!count)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "count is NULL"};
         const node::NodeRequirements r = node::LightFieldNode::requirements();
@@ -86,7 +86,7 @@ lf_result lf_enumerate_device_extensions(uint32_t* count, const char** names) {
 
 lf_result lf_node_create(const lf_node_create_info* info, lf_node* out) {
     const Log log = info ? Log{info->log, info->log_user_data} : Log{};
-    return guarded(log, LF_ERROR_DEVICE, "lf_node_create", [&] {
+    return guarded(log, "lf_node_create", [&] {
         requireStruct(info, "lf_node_create_info");
         if (!out)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "the output handle pointer is NULL"};
@@ -134,7 +134,7 @@ void lf_node_destroy(lf_node node) {
 
 lf_result lf_node_enumerate_resources(lf_node node, uint32_t* count, lf_resource_desc* resources) {
     const Log log = node && node->magic == kNodeMagic ? node->log : Log{};
-    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_node_enumerate_resources", [&] {
+    return guarded(log, "lf_node_enumerate_resources", [&] {
         lf_node_T& n = requireNode(node);
         if (!count)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "count is NULL"};
@@ -167,7 +167,7 @@ lf_result lf_node_enumerate_resources(lf_node node, uint32_t* count, lf_resource
 
 lf_result lf_node_compile(lf_node node, const lf_compile_info* info) {
     const Log log = node && node->magic == kNodeMagic ? node->log : Log{};
-    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_node_compile", [&] {
+    return guarded(log, "lf_node_compile", [&] {
         lf_node_T& n = requireNode(node);
         requireStruct(info, "lf_compile_info");
         node::CompileDesc desc;
@@ -181,7 +181,7 @@ lf_result lf_node_compile(lf_node node, const lf_compile_info* info) {
 
 lf_result lf_node_execute(lf_node node, const lf_execute_info* info) {
     const Log log = node && node->magic == kNodeMagic ? node->log : Log{};
-    return guarded(log, LF_ERROR_INVALID_VALUE, "lf_node_execute", [&] {
+    return guarded(log, "lf_node_execute", [&] {
         lf_node_T& n = requireNode(node);
         requireStruct(info, "lf_execute_info");
         if (!n.node->compiled())
@@ -191,8 +191,7 @@ lf_result lf_node_execute(lf_node node, const lf_execute_info* info) {
         if (info->view_count == 0 || !info->views)
             throw AbiError{LF_ERROR_MISSING_RESOURCE, "no camera (view_count 0 or views NULL)"};
         if (info->view_count > 2)
-            throw AbiError{LF_ERROR_INVALID_VALUE,
-                           "view_count " + std::to_string(info->view_count) + " (1 or 2)"};
+            fail(Errc::InvalidArgument, "view_count " + std::to_string(info->view_count) + " (1 or 2)");
         std::vector<node::ViewTarget> targets;
         for (std::uint32_t i = 0; i < info->view_count; ++i)
             targets.push_back(viewTarget(info->views[i], i));

@@ -24,17 +24,16 @@ extern "C" {
 
 lf_result lf_runner_create(const lf_runner_create_info* info, lf_runner* out) {
     const Log log = info ? Log{info->log, info->log_user_data} : Log{};
-    return guarded(log, LF_ERROR_DEVICE, "lf_runner_create", [&] {
+    return guarded(log, "lf_runner_create", [&] {
         requireStruct(info, "lf_runner_create_info");
         if (!out)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "the output handle pointer is NULL"};
         *out = nullptr;
         if (info->device > 2)
-            throw AbiError{LF_ERROR_INVALID_VALUE,
-                           "device " + std::to_string(info->device) + " (0 auto, 1 GPU, 2 CPU)"};
+            fail(Errc::InvalidArgument, "device " + std::to_string(info->device) + " (0 auto, 1 GPU, 2 CPU)");
         if (info->width == 0 || info->height == 0 || info->width > 8192 || info->height > 8192)
-            throw AbiError{LF_ERROR_INVALID_VALUE, "target size " + std::to_string(info->width) + " x " +
-                                                       std::to_string(info->height) + " (1..8192 each)"};
+            fail(Errc::InvalidArgument, "target size " + std::to_string(info->width) + " x " +
+                                            std::to_string(info->height) + " (1..8192 each)");
         node::RunnerOptions options;
         options.width = info->width;
         options.height = info->height;
@@ -60,7 +59,7 @@ void lf_runner_destroy(lf_runner runner) {
 }
 
 lf_result lf_runner_vulkan(lf_runner runner, lf_vulkan_handles* handles) {
-    return guarded(logOf(runner), LF_ERROR_INVALID_VALUE, "lf_runner_vulkan", [&] {
+    return guarded(logOf(runner), "lf_runner_vulkan", [&] {
         lf_runner_T& r = requireRunner(runner);
         requireStruct(handles, "lf_vulkan_handles");
         const gpu::HostVulkan host = r.runner->hostVulkan();
@@ -77,7 +76,7 @@ lf_result lf_runner_vulkan(lf_runner runner, lf_vulkan_handles* handles) {
 }
 
 lf_result lf_runner_compile_info(lf_runner runner, lf_compile_info* info) {
-    return guarded(logOf(runner), LF_ERROR_INVALID_VALUE, "lf_runner_compile_info", [&] {
+    return guarded(logOf(runner), "lf_runner_compile_info", [&] {
         lf_runner_T& r = requireRunner(runner);
         requireStruct(info, "lf_compile_info");
         const node::CompileDesc desc = r.runner->compileDesc();
@@ -90,14 +89,13 @@ lf_result lf_runner_compile_info(lf_runner runner, lf_compile_info* info) {
 
 lf_result lf_runner_render(lf_runner runner, lf_node node, uint32_t camera_count,
                            const lf_runner_camera* cameras, uint8_t* rgba, float* depth) {
-    return guarded(logOf(runner), LF_ERROR_INVALID_VALUE, "lf_runner_render", [&] {
+    return guarded(logOf(runner), "lf_runner_render", [&] {
         lf_runner_T& r = requireRunner(runner);
         lf_node_T& n = requireNode(node);
         if (camera_count == 0 || !cameras)
             throw AbiError{LF_ERROR_MISSING_RESOURCE, "no camera (camera_count 0 or cameras NULL)"};
         if (camera_count > 2)
-            throw AbiError{LF_ERROR_INVALID_VALUE,
-                           "camera_count " + std::to_string(camera_count) + " (1 or 2)"};
+            fail(Errc::InvalidArgument, "camera_count " + std::to_string(camera_count) + " (1 or 2)");
         if (!n.node->compiled())
             throw AbiError{LF_ERROR_NOT_COMPILED, "the node is not compiled (lf_node_compile first)"};
         const std::uint32_t width = r.runner->options().width;
@@ -123,7 +121,7 @@ lf_result lf_runner_render(lf_runner runner, lf_node node, uint32_t camera_count
 }
 
 lf_result lf_runner_validation_messages(lf_runner runner, uint32_t* count) {
-    return guarded(logOf(runner), LF_ERROR_INVALID_VALUE, "lf_runner_validation_messages", [&] {
+    return guarded(logOf(runner), "lf_runner_validation_messages", [&] {
         lf_runner_T& r = requireRunner(runner);
         if (!count)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "count is NULL"};

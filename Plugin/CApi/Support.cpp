@@ -26,6 +26,24 @@ gpu::LogCallback forwardLog(const Log& log) {
     };
 }
 
+lf_result resultOf(Errc category) {
+    switch (category) {
+    case Errc::InvalidArgument:
+        return LF_ERROR_INVALID_VALUE;
+    case Errc::BadAsset:
+        return LF_ERROR_ASSET;
+    case Errc::OutOfMemory:
+        return LF_ERROR_OUT_OF_MEMORY;
+    case Errc::DeviceLost:
+        return LF_ERROR_DEVICE;
+    case Errc::Unsupported:
+        return LF_ERROR_UNSUPPORTED;
+    case Errc::Internal:
+        return LF_ERROR_INTERNAL;
+    }
+    return LF_ERROR_INTERNAL;
+}
+
 lf_result report(const Log& log, lf_result result, const std::string& message) {
     lastError = message;
     log(LF_LOG_ERROR, message);
@@ -109,6 +127,8 @@ const char* lf_result_name(lf_result result) {
         return "LF_ERROR_OUT_OF_MEMORY";
     case LF_ERROR_INTERNAL:
         return "LF_ERROR_INTERNAL";
+    case LF_ERROR_UNSUPPORTED:
+        return "LF_ERROR_UNSUPPORTED";
     }
     return "unknown lf_result";
 }

@@ -14,7 +14,7 @@ namespace {
 void setDepthRows(glm::mat4& m, float near, float far, DepthConvention depth) {
     if (depth == DepthConvention::Standard) {
         if (!std::isfinite(far))
-            fail("a standard-depth projection needs a finite far plane");
+            fail(Errc::InvalidArgument, "a standard-depth projection needs a finite far plane");
         m[2][2] = far / (near - far);
         m[3][2] = near * far / (near - far);
     } else if (std::isinf(far)) {
@@ -31,8 +31,8 @@ void setDepthRows(glm::mat4& m, float near, float far, DepthConvention depth) {
 
 glm::mat4 perspective(float fovY, float aspect, float near, float far, DepthConvention depth) {
     if (!(fovY > 0.0f && fovY < 3.14f) || !(aspect > 0.0f) || !(near > 0.0f) || !(far > near))
-        fail("perspective: field of view ", fovY, " rad, aspect ", aspect, ", near ", near, ", far ", far,
-             " (needs 0 < fov < pi, aspect > 0, 0 < near < far)");
+        fail(Errc::InvalidArgument, "perspective: field of view ", fovY, " rad, aspect ", aspect, ", near ",
+             near, ", far ", far, " (needs 0 < fov < pi, aspect > 0, 0 < near < far)");
     const float f = 1.0f / std::tan(0.5f * fovY);
     glm::mat4 m(0.0f);
     m[0][0] = f / aspect;
@@ -50,7 +50,7 @@ Camera captureCamera(const GridMetadata& grid, float column, float row, float ne
                      DepthConvention depth) {
     const double fx = grid.focalLengthX();
     if (fx <= 0.0)
-        fail("captureCamera: the grid has no field of view (fovX)");
+        fail(Errc::InvalidArgument, "captureCamera: the grid has no field of view (fovX)");
     const double dc = column - 0.5 * (grid.columns - 1);
     const double dr = row - 0.5 * (grid.rows - 1);
     const double cx = 0.5 * grid.width + grid.d0 * dc;
@@ -65,7 +65,7 @@ Camera captureCamera(const GridMetadata& grid, float column, float row, float ne
     m[2][0] = float(-(2.0 * cx / grid.width - 1.0));
     m[2][1] = float(-(2.0 * cy / grid.height - 1.0));
     if (!(near > 0.0f) || !(far > near))
-        fail("captureCamera: near ", near, " and far ", far, " need 0 < near < far");
+        fail(Errc::InvalidArgument, "captureCamera: near ", near, " and far ", far, " need 0 < near < far");
     setDepthRows(m, near, far, depth);
     camera.projection = m;
     return camera;

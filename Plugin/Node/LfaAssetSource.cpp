@@ -33,14 +33,15 @@ LfaAssetSource::~LfaAssetSource() = default;
 
 ImageRGBA8 LfaAssetSource::view(int column, int row) {
     if (column < 0 || row < 0 || column >= grid_.columns || row >= grid_.rows)
-        fail(name_, ": no view (", column, ", ", row, ") in a grid of ", grid_.columns, " x ", grid_.rows);
+        fail(Errc::InvalidArgument, name_, ": no view (", column, ", ", row, ") in a grid of ", grid_.columns,
+             " x ", grid_.rows);
     const std::shared_ptr<const codec::YuvFrame> frame =
         cache_->request(std::uint32_t(row * grid_.columns + column));
     const codec::StreamDescription& stream = views_->reader().metadata().stream;
     ImageRGBA8 rgba = codec::yuvToRgb(*frame, stream.matrix, stream.range);
     if (rgba.width != grid_.width || rgba.height != grid_.height)
-        fail(name_, ": view (", column, ", ", row, ") decoded to ", rgba.width, " x ", rgba.height,
-             " px, the metadata says ", grid_.width, " x ", grid_.height);
+        fail(Errc::BadAsset, name_, ": view (", column, ", ", row, ") decoded to ", rgba.width, " x ",
+             rgba.height, " px, the metadata says ", grid_.width, " x ", grid_.height);
     return rgba;
 }
 

@@ -119,28 +119,34 @@ LightFieldNode::~LightFieldNode() {
 void LightFieldNode::setSettings(const NodeSettings& settings) {
     validate(settings.focus);
     if (settings.hybridSteps < 1 || settings.hybridSteps > 16)
-        fail("node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
+        fail(Errc::InvalidArgument, "node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
     if (settings.fixedPointIterations < 1 || settings.fixedPointIterations > 16)
-        fail("node settings: fixedPointIterations must be 1..16, got ", settings.fixedPointIterations);
+        fail(Errc::InvalidArgument, "node settings: fixedPointIterations must be 1..16, got ",
+             settings.fixedPointIterations);
     // The live scan is the renderer's optimised pipeline along each ray (every scan, metric, colour distance,
     // edge mode, block, saddle/border and filter chain). What has no meaning per ray, or is set elsewhere in
     // the node, is refused with the place to set it; nothing is silently ignored.
     const FocusSettings& f = settings.focus;
     if (f.dispersionViews != 4)
-        fail("node settings: the node measures dispersion over the 4 nearest views of each ray, got ",
+        fail(Errc::InvalidArgument,
+             "node settings: the node measures dispersion over the 4 nearest views of each ray, got ",
              f.dispersionViews);
     if (f.method == FocusMethod::Global)
-        fail("node settings: the best single focus (method global) is a whole-image choice of the renderer; "
+        fail(Errc::InvalidArgument,
+             "node settings: the best single focus (method global) is a whole-image choice of the renderer; "
              "the node's live focus is per pixel or fixed (method blend)");
     if (f.depthOfField.enabled)
-        fail("node settings: depth of field is not applied by the node: it writes depth from the focus, so "
+        fail(Errc::InvalidArgument,
+             "node settings: depth of field is not applied by the node: it writes depth from the focus, so "
              "apply the host's depth-of-field pass to its output");
     if (f.mapDivisor != 1)
-        fail("node settings: the focus map's resolution is per instance (InstanceDesc::mapScale), got "
+        fail(Errc::InvalidArgument,
+             "node settings: the focus map's resolution is per instance (InstanceDesc::mapScale), got "
              "mapDivisor ",
              f.mapDivisor);
     if (f.range || f.autoRange)
-        fail("node settings: the focus range is the asset's (AssetOptions::range when it is created)");
+        fail(Errc::InvalidArgument,
+             "node settings: the focus range is the asset's (AssetOptions::range when it is created)");
     if (pipelinesBuilt_)
         buildFocusPipelines(f); // before the settings change: a failure leaves the node as it was
     settings_ = settings;
@@ -182,7 +188,7 @@ void LightFieldNode::buildFocusPipelines(const FocusSettings& f) {
 gpu::ComputePipeline& LightFieldNode::focusPipeline(int scan) {
     const auto found = focus_.find(scan);
     if (found == focus_.end())
-        fail("lf::node: no focus pipeline for scan ", scan, " (internal)");
+        fail(Errc::Internal, "lf::node: no focus pipeline for scan ", scan);
     return found->second;
 }
 
@@ -219,15 +225,17 @@ std::vector<ResourceDecl> LightFieldNode::reflect() const {
 void LightFieldNode::compile(const CompileDesc& desc) {
     if (gpu::aspectOf(desc.colourFormat) != VK_IMAGE_ASPECT_COLOR_BIT ||
         desc.colourFormat == VK_FORMAT_UNDEFINED)
-        fail("compile: colour format ", int(desc.colourFormat), " is not a colour format");
+        fail(Errc::InvalidArgument, "compile: colour format ", int(desc.colourFormat),
+             " is not a colour format");
     if ((gpu::aspectOf(desc.depthFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) == 0)
-        fail("compile: depth format ", int(desc.depthFormat), " is not a depth format");
+        fail(Errc::InvalidArgument, "compile: depth format ", int(desc.depthFormat),
+             " is not a depth format");
     if (!context_->formatSupports(desc.colourFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
-        fail("compile: colour format ", int(desc.colourFormat), " cannot be blended into on ",
-             context_->deviceName());
+        fail(Errc::Unsupported, "compile: colour format ", int(desc.colourFormat),
+             " cannot be blended into on ", context_->deviceName());
     if (!context_->formatSupports(desc.depthFormat, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
-        fail("compile: depth format ", int(desc.depthFormat), " is not a depth attachment on ",
-             context_->deviceName());
+        fail(Errc::Unsupported, "compile: depth format ", int(desc.depthFormat),
+             " is not a depth attachment on ", context_->deviceName());
     if (!pipelinesBuilt_)
         buildFocusPipelines(settings_.focus);
     gpu::RenderPass renderPass(
@@ -270,20 +278,22 @@ std::shared_ptr<NodeAsset> LightFieldNode::createAsset(AssetSource& source, cons
 
 void LightFieldNode::validateInstance(const InstanceDesc& desc) const {
     if (!desc.asset)
-        fail("instance: no asset");
+        fail(Errc::InvalidArgument, "instance: no asset");
     if ((desc.focus == FocusMode::Precomputed || desc.focus == FocusMode::Hybrid) &&
         !desc.asset->hasCellMaps())
-        fail("instance: focus mode ", desc.focus == FocusMode::Precomputed ? "precomputed" : "hybrid",
+        fail(Errc::InvalidArgument, "instance: focus mode ",
+             desc.focus == FocusMode::Precomputed ? "precomputed" : "hybrid",
              " needs an asset with cell focus maps; '", desc.asset->name(), "' has none");
     if (!(desc.mapScale >= 1.0f && desc.mapScale <= 16.0f))
-        fail("instance: mapScale must be 1..16 target px per focus-map texel, got ", desc.mapScale);
+        fail(Errc::InvalidArgument, "instance: mapScale must be 1..16 target px per focus-map texel, got ",
+             desc.mapScale);
     if (!(desc.edges.marginCells >= 0.0f) || !(desc.edges.fadeCells >= 0.0f) ||
         !(desc.edges.viewFadePixels >= 0.0f))
-        fail("instance: edge margin, fade and view fade must be >= 0");
+        fail(Errc::InvalidArgument, "instance: edge margin, fade and view fade must be >= 0");
     if (!(desc.boxDepth >= 0.0f))
-        fail("instance: boxDepth must be >= 0, got ", desc.boxDepth);
+        fail(Errc::InvalidArgument, "instance: boxDepth must be >= 0, got ", desc.boxDepth);
     if (!finite(desc.model))
-        fail("instance: the model matrix has a value that is not finite");
+        fail(Errc::InvalidArgument, "instance: the model matrix has a value that is not finite");
 }
 
 InstanceId LightFieldNode::createInstance(const InstanceDesc& desc) {
@@ -296,14 +306,14 @@ InstanceId LightFieldNode::createInstance(const InstanceDesc& desc) {
 LightFieldNode::Instance& LightFieldNode::instance(InstanceId id) {
     const auto found = instances_.find(id);
     if (found == instances_.end())
-        fail("no instance ", id, " in this node");
+        fail(Errc::InvalidArgument, "no instance ", id, " in this node");
     return found->second;
 }
 
 const LightFieldNode::Instance& LightFieldNode::instance(InstanceId id) const {
     const auto found = instances_.find(id);
     if (found == instances_.end())
-        fail("no instance ", id, " in this node");
+        fail(Errc::InvalidArgument, "no instance ", id, " in this node");
     return found->second;
 }
 
@@ -593,27 +603,29 @@ std::unique_ptr<LightFieldNode::FrameArena> LightFieldNode::takeArena(std::size_
 
 void LightFieldNode::execute(const ExecuteContext& ctx) {
     if (!compiled())
-        fail("execute: the node is not compiled (call compile with the targets' formats first)");
+        fail(Errc::InvalidArgument,
+             "execute: the node is not compiled (call compile with the targets' formats first)");
     if (ctx.commandBuffer == VK_NULL_HANDLE)
-        fail("execute: no command buffer");
+        fail(Errc::InvalidArgument, "execute: no command buffer");
     if (ctx.views.empty() || ctx.views.size() > 2)
-        fail("execute: 1 or 2 cameras, got ", ctx.views.size());
+        fail(Errc::InvalidArgument, "execute: 1 or 2 cameras, got ", ctx.views.size());
     if (ctx.completedFrame >= ctx.frame && ctx.frame != 0)
-        fail("execute: completed frame ", ctx.completedFrame, " is not before the frame being recorded ",
-             ctx.frame);
+        fail(Errc::InvalidArgument, "execute: completed frame ", ctx.completedFrame,
+             " is not before the frame being recorded ", ctx.frame);
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {
         const ViewTarget& view = ctx.views[v];
         if (view.colour == VK_NULL_HANDLE || view.depth == VK_NULL_HANDLE)
-            fail("execute: camera ", v, " has no ", view.colour == VK_NULL_HANDLE ? "colour" : "depth",
+            fail(Errc::InvalidArgument, "execute: camera ", v, " has no ",
+                 view.colour == VK_NULL_HANDLE ? "colour" : "depth",
                  " target (both are declared by reflect)");
         if (view.extent.width == 0 || view.extent.height == 0)
-            fail("execute: camera ", v, " has an empty target extent");
+            fail(Errc::InvalidArgument, "execute: camera ", v, " has an empty target extent");
         const ScreenRect viewport = viewportOf(view);
         if (viewport.x < 0 || viewport.y < 0 || viewport.x + viewport.width > int(view.extent.width) ||
             viewport.y + viewport.height > int(view.extent.height))
-            fail("execute: camera ", v, " viewport lies outside its targets");
+            fail(Errc::InvalidArgument, "execute: camera ", v, " viewport lies outside its targets");
         if (!finite(view.camera.view) || !finite(view.camera.projection))
-            fail("execute: camera ", v, " has a matrix value that is not finite");
+            fail(Errc::InvalidArgument, "execute: camera ", v, " has a matrix value that is not finite");
     }
     retired_.collect(ctx.completedFrame);
 

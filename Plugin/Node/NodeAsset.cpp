@@ -40,13 +40,14 @@ void uploadFloatLayers(gpu::Context& context, gpu::Image& image, const std::vect
 NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourcePointer,
                      const AssetOptions& options) {
     if (!sourcePointer)
-        fail("NodeAsset: no asset source");
+        fail(Errc::InvalidArgument, "NodeAsset: no asset source");
     AssetSource& source = *sourcePointer;
     name_ = source.name();
     grid_ = source.grid();
     validateNodeGrid(grid_, name_);
     if (options.residentViews < 0)
-        fail(name_, ": residentViews must be >= 0 (0 = every view), got ", options.residentViews);
+        fail(Errc::InvalidArgument, name_, ": residentViews must be >= 0 (0 = every view), got ",
+             options.residentViews);
     const bool streamed = options.residentViews > 0 && options.residentViews < grid_.viewCount();
     // The whole grid is read up front only when it is needed: uploading every view, the automatic range,
     // or cell maps computed in memory.
@@ -55,7 +56,7 @@ NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourceP
         !streamed || (!options.range && !grid_.focusRange) || (options.computeCellMaps && !maps);
     const LightField lightField = needsAll ? gatherViews(source) : LightField{grid_, {}};
     if (std::uint32_t(grid_.viewCount()) > context.limits().maxImageArrayLayers)
-        fail(name_, ": ", grid_.viewCount(), " views exceed the device's ",
+        fail(Errc::Unsupported, name_, ": ", grid_.viewCount(), " views exceed the device's ",
              context.limits().maxImageArrayLayers, " array layers");
 
     std::optional<GpuRenderer> renderer; // only for what the source does not provide
@@ -68,9 +69,9 @@ NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourceP
         range_ = renderer->automaticRange();
     }
     if (!(range_.max > range_.min))
-        fail(name_, ": focus range [", range_.min, ", ", range_.max, "] is empty");
+        fail(Errc::BadAsset, name_, ": focus range [", range_.min, ", ", range_.max, "] is empty");
     if (range_.min + grid_.d0 <= 0.0)
-        fail(name_, ": focus range minimum ", range_.min, " with d0 = ", grid_.d0,
+        fail(Errc::BadAsset, name_, ": focus range minimum ", range_.min, " with d0 = ", grid_.d0,
              " is at or beyond infinity (the node needs d + d0 > 0 to place points at a depth)");
 
     residency_ = ViewResidency(

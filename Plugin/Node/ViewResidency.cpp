@@ -158,7 +158,8 @@ void ViewResidency::grow(int slots) {
 void ViewResidency::require(VkCommandBuffer cmd, std::span<const int> views, const ViewReader& read) {
     for (int v : views) {
         if (v < 0 || v >= viewCount_)
-            fail(name_, ": view index ", v, " outside the grid's ", viewCount_, " views");
+            fail(Errc::InvalidArgument, name_, ": view index ", v, " outside the grid's ", viewCount_,
+                 " views");
         if (!neededThisFrame_[std::size_t(v)]) {
             neededThisFrame_[std::size_t(v)] = 1;
             ++frameNeeded_;
@@ -174,7 +175,8 @@ void ViewResidency::require(VkCommandBuffer cmd, std::span<const int> views, con
         if (slot < 0) {
             const int s = freeSlot();
             if (s < 0)
-                fail(name_, ": no free view slot (", slots_, " slots, ", frameNeeded_, " views needed)");
+                fail(Errc::InvalidArgument, name_, ": no free view slot (", slots_, " slots, ", frameNeeded_,
+                     " views needed)");
             if (const int old = viewIn_[std::size_t(s)]; old >= 0)
                 slotOf_[std::size_t(old)] = -1;
             gpu::recordUploadRGBA8(cmd, ring_, image_, std::uint32_t(s), read(v));

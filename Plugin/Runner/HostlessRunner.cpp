@@ -42,7 +42,8 @@ void toAttachmentStates(VkCommandBuffer cmd, gpu::Image& colour, gpu::Image& dep
 HostlessRunner::HostlessRunner(const RunnerOptions& options)
     : options_(options), context_(options.context), timestamps_(context_, kStampCount) {
     if (options.width == 0 || options.height == 0)
-        fail("runner: target size ", options.width, " x ", options.height, " is empty");
+        fail(Errc::InvalidArgument, "runner: target size ", options.width, " x ", options.height,
+             " is empty");
     colour_ = makeTarget(context_, options_, false);
     depth_ = makeTarget(context_, options_, true);
     occluderPass_ =
@@ -137,7 +138,8 @@ RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerV
 
 ImageF readbackDepth(gpu::Context& context, gpu::Image& depth) {
     if (depth.format() != VK_FORMAT_D32_SFLOAT)
-        fail("readbackDepth: only D32_SFLOAT is read back, the image has format ", int(depth.format()));
+        fail(Errc::InvalidArgument, "readbackDepth: only D32_SFLOAT is read back, the image has format ",
+             int(depth.format()));
     const VkDeviceSize bytes = VkDeviceSize(depth.width()) * depth.height() * sizeof(float);
     gpu::Buffer staging(context, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryKind::Readback,
                                   "lf::node depth readback"});

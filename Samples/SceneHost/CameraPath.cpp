@@ -21,7 +21,7 @@ struct Key {
 glm::vec3 readVec3(const nlohmann::json& value, const std::string& field) {
     if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
         !value[2].is_number())
-        fail(field, ": expected [x, y, z], got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected [x, y, z], got ", value.dump());
     return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
 }
 
@@ -41,42 +41,44 @@ CameraPath gltfCameraPath(const scene::Scene& scene, int node, int animation) {
 CameraPath jsonCameraPath(const std::filesystem::path& file) {
     std::ifstream stream(file);
     if (!stream)
-        fail(file.string(), ": cannot open the camera path");
+        fail(Errc::BadAsset, file.string(), ": cannot open the camera path");
     try {
         nlohmann::json root;
         try {
             root = nlohmann::json::parse(stream);
         } catch (const nlohmann::json::exception& error) {
-            fail("not valid JSON: ", error.what());
+            fail(Errc::BadAsset, "not valid JSON: ", error.what());
         }
         if (!root.is_object())
-            fail("the top level is not an object");
+            fail(Errc::BadAsset, "the top level is not an object");
         float yfov = 0.9f;
         if (root.contains("yfov_degrees")) {
             if (!root["yfov_degrees"].is_number() || root["yfov_degrees"].get<float>() <= 0.0f ||
                 root["yfov_degrees"].get<float>() >= 179.0f)
-                fail("yfov_degrees: expected a number in (0, 179), got ", root["yfov_degrees"].dump());
+                fail(Errc::BadAsset, "yfov_degrees: expected a number in (0, 179), got ",
+                     root["yfov_degrees"].dump());
             yfov = glm::radians(root["yfov_degrees"].get<float>());
         }
         for (const auto& [key, value] : root.items())
             if (key != "yfov_degrees" && key != "keys")
-                fail(key, ": unknown field (fields: yfov_degrees, keys)");
+                fail(Errc::BadAsset, key, ": unknown field (fields: yfov_degrees, keys)");
         if (!root.contains("keys") || !root["keys"].is_array() || root["keys"].empty())
-            fail("keys: expected a non-empty array of {time, position, target}");
+            fail(Errc::BadAsset, "keys: expected a non-empty array of {time, position, target}");
         std::vector<Key> keys;
         for (std::size_t i = 0; i < root["keys"].size(); ++i) {
             const nlohmann::json& entry = root["keys"][i];
             const std::string field = "keys[" + std::to_string(i) + "]";
             if (!entry.is_object() || !entry.contains("time") || !entry["time"].is_number())
-                fail(field, ".time: required number is missing");
+                fail(Errc::BadAsset, field, ".time: required number is missing");
             Key key;
             key.time = entry["time"].get<float>();
             key.position = readVec3(entry.value("position", nlohmann::json()), field + ".position");
             key.target = readVec3(entry.value("target", nlohmann::json()), field + ".target");
             if (glm::length(key.target - key.position) <= 0.0f)
-                fail(field, ".target: equals the position");
+                fail(Errc::BadAsset, field, ".target: equals the position");
             if (!keys.empty() && key.time <= keys.back().time)
-                fail(field, ".time: ", key.time, " is not after the previous key's ", keys.back().time);
+                fail(Errc::BadAsset, field, ".time: ", key.time, " is not after the previous key's ",
+                     keys.back().time);
             keys.push_back(key);
         }
         CameraPath path;
@@ -93,7 +95,7 @@ CameraPath jsonCameraPath(const std::filesystem::path& file) {
         };
         return path;
     } catch (const Error& error) {
-        fail(file.string(), ": ", error.what());
+        fail(error.category(), file.string(), ": ", error.what());
     }
 }
 

@@ -19,7 +19,7 @@ namespace {
 
 glm::mat4 readMatrix(const nlohmann::json& value, const std::string& field) {
     if (!value.is_array() || value.size() != 16)
-        fail(field, ": expected 16 numbers (column-major matrix)");
+        fail(Errc::BadAsset, field, ": expected 16 numbers (column-major matrix)");
     glm::mat4 m;
     for (int i = 0; i < 16; ++i)
         glm::value_ptr(m)[i] = value[std::size_t(i)].get<float>();
@@ -46,7 +46,7 @@ CaptureFile readCapture(const std::filesystem::path& folder) {
     const auto file = folder / "capture.json";
     std::ifstream stream(file);
     if (!stream)
-        fail(file.string(), ": cannot open (run `lightfield capture` first)");
+        fail(Errc::BadAsset, file.string(), ": cannot open (run `lightfield capture` first)");
     try {
         const nlohmann::json root = nlohmann::json::parse(stream);
         CaptureFile capture;
@@ -71,12 +71,12 @@ CaptureFile readCapture(const std::filesystem::path& folder) {
             capture.poses.push_back(pose);
         }
         if (capture.poses.empty())
-            fail("ground_truth: no poses (capture with --on-plane / --off-plane)");
+            fail(Errc::BadAsset, "ground_truth: no poses (capture with --on-plane / --off-plane)");
         return capture;
     } catch (const nlohmann::json::exception& error) {
-        fail(file.string(), ": ", error.what());
+        fail(Errc::BadAsset, file.string(), ": ", error.what());
     } catch (const Error& error) {
-        fail(file.string(), ": ", error.what());
+        fail(error.category(), file.string(), ": ", error.what());
     }
 }
 
@@ -87,7 +87,7 @@ scene::FocusMode focusMode(const std::string& name) {
         return scene::FocusMode::Precomputed;
     if (name == "hybrid")
         return scene::FocusMode::Hybrid;
-    fail("focus mode '", name, "' is not live, precomputed or hybrid");
+    fail(Errc::InvalidArgument, "focus mode '", name, "' is not live, precomputed or hybrid");
 }
 
 // A scene with nothing but the window, placed where the grid was.

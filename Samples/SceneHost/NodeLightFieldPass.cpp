@@ -39,7 +39,7 @@ float numberOption(const std::string& field, const std::string& text, float min,
             return value;
     } catch (const std::exception&) {
     }
-    fail(field, ": '", text, "' is not a number in ", min, "..", max);
+    fail(Errc::BadAsset, field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
 class NodeLightFieldPass final : public LightFieldPass {
@@ -67,8 +67,9 @@ public:
                 else if (key == "hypotheses")
                     settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
                 else
-                    fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                                      "hypotheses)");
+                    fail(Errc::BadAsset, optionField,
+                         ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
+                         "hypotheses)");
             }
             auto& asset = assets[placement.asset];
             if (!asset || options.fixedFocus) {

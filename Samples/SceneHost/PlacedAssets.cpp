@@ -15,7 +15,7 @@ std::shared_ptr<node::AssetSource> openPlacedAsset(const scene::Scene& scene,
     return withPlacementContext(scene, placement, [&]() -> std::shared_ptr<node::AssetSource> {
         std::error_code error;
         if (!std::filesystem::exists(placement.asset, error))
-            fail("no such file or folder");
+            fail(Errc::BadAsset, "no such file or folder");
         if (std::filesystem::is_directory(placement.asset, error))
             return std::make_shared<node::LightFieldSource>(node::loadFolderSource(placement.asset));
         return std::make_shared<node::LfaAssetSource>(placement.asset);

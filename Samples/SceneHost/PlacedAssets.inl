@@ -4,12 +4,13 @@
 namespace lf::host {
 
 template <typename Action>
-auto withPlacementContext(const scene::Scene& scene, const scene::LightFieldPlacement& placement, Action action) {
+auto withPlacementContext(const scene::Scene& scene, const scene::LightFieldPlacement& placement,
+                          Action action) {
     try {
         return action();
     } catch (const Error& error) {
-        fail(scene.source.string(), ": ", placementField(placement), ".asset '", placement.asset.string(),
-             "': ", error.what());
+        fail(error.category(), scene.source.string(), ": ", placementField(placement), ".asset '",
+             placement.asset.string(), "': ", error.what());
     }
 }
 

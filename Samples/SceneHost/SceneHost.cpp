@@ -30,8 +30,8 @@ double since(std::chrono::steady_clock::time_point start) {
 int animationOf(const scene::Scene& scene, const std::optional<int>& given, int cameraNode) {
     if (given) {
         if (*given < 0 || std::size_t(*given) >= scene.animations.size())
-            fail(scene.source.string(), ": animation ", *given, " does not exist (the scene has ",
-                 scene.animations.size(), ")");
+            fail(Errc::InvalidArgument, scene.source.string(), ": animation ", *given,
+                 " does not exist (the scene has ", scene.animations.size(), ")");
         return *given;
     }
     for (std::size_t a = 0; a < scene.animations.size(); ++a)
@@ -45,7 +45,7 @@ int animationOf(const scene::Scene& scene, const std::optional<int>& given, int 
 
 HostResult runHost(const HostSettings& settings) {
     if (settings.frames < 1)
-        fail("--frames must be at least 1");
+        fail(Errc::InvalidArgument, "--frames must be at least 1");
     const scene::Scene scene = scene::loadGltf(settings.scene);
     const int cameraNode = settings.cameraPath ? -1 : scene::findCameraNode(scene, settings.cameraNode);
     const int animation = animationOf(scene, settings.animation, cameraNode);

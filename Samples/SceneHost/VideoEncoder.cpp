@@ -22,7 +22,7 @@ std::string avError(int code) {
 
 void checkAv(int code, const char* what, const std::filesystem::path& file) {
     if (code < 0)
-        fail(file.string(), ": ", what, " failed: ", avError(code));
+        fail(Errc::BadAsset, file.string(), ": ", what, " failed: ", avError(code));
 }
 
 } // namespace
@@ -81,16 +81,18 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
     s.width = width;
     s.height = height;
     if (width <= 0 || height <= 0 || width % 2 || height % 2)
-        fail(file.string(), ": video size ", width, "x", height, " must be even and positive");
+        fail(Errc::InvalidArgument, file.string(), ": video size ", width, "x", height,
+             " must be even and positive");
     const AVCodec* encoder = nullptr;
     if (codecChoice == "auto" || codecChoice == "h264")
         encoder = avcodec_find_encoder_by_name("libx264");
     if (!encoder && codecChoice == "h264")
-        fail(file.string(), ": this FFmpeg has no libx264 encoder (use --video-codec mpeg4)");
+        fail(Errc::Unsupported, file.string(),
+             ": this FFmpeg has no libx264 encoder (use --video-codec mpeg4)");
     if (!encoder)
         encoder = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
     if (!encoder)
-        fail(file.string(), ": this FFmpeg has neither a libx264 nor an MPEG-4 encoder");
+        fail(Errc::Unsupported, file.string(), ": this FFmpeg has neither a libx264 nor an MPEG-4 encoder");
     s.codecName = encoder->name;
     s.temporary = file;
     s.temporary += ".tmp-" + std::to_string(getpid()) + ".mp4";
@@ -99,7 +101,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
     s.stream = avformat_new_stream(s.format, nullptr);
     s.codec = avcodec_alloc_context3(encoder);
     if (!s.stream || !s.codec)
-        fail(file.string(), ": out of memory creating the video encoder");
+        fail(Errc::OutOfMemory, file.string(), ": out of memory creating the video encoder");
     s.codec->width = width;
     s.codec->height = height;
     s.codec->time_base = AVRational{1, fps};
@@ -123,7 +125,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
     s.frame = av_frame_alloc();
     s.packet = av_packet_alloc();
     if (!s.frame || !s.packet)
-        fail(file.string(), ": out of memory creating video frames");
+        fail(Errc::OutOfMemory, file.string(), ": out of memory creating video frames");
     s.frame->format = AV_PIX_FMT_YUV420P;
     s.frame->width = width;
     s.frame->height = height;
@@ -131,7 +133,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
     s.scaler = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P, SWS_BICUBIC,
                               nullptr, nullptr, nullptr);
     if (!s.scaler)
-        fail(file.string(), ": cannot create the RGBA -> YUV converter");
+        fail(Errc::Unsupported, file.string(), ": cannot create the RGBA -> YUV converter");
 }
 
 VideoEncoder::~VideoEncoder() = default;
@@ -139,8 +141,8 @@ VideoEncoder::~VideoEncoder() = default;
 void VideoEncoder::add(const ImageRGBA8& image) {
     State& s = *state_;
     if (image.width != s.width || image.height != s.height)
-        fail(s.file.string(), ": frame of ", image.width, "x", image.height, " in a ", s.width, "x", s.height,
-             " video");
+        fail(Errc::InvalidArgument, s.file.string(), ": frame of ", image.width, "x", image.height, " in a ",
+             s.width, "x", s.height, " video");
     checkAv(av_frame_make_writable(s.frame), "making a frame writable", s.file);
     const std::uint8_t* source[1] = {image.rgba.data()};
     const int stride[1] = {image.width * 4};
@@ -161,7 +163,8 @@ void VideoEncoder::finish() {
     std::error_code error;
     std::filesystem::rename(s.temporary, s.file, error);
     if (error)
-        fail(s.file.string(), ": cannot move the finished video into place: ", error.message());
+        fail(Errc::BadAsset, s.file.string(),
+             ": cannot move the finished video into place: ", error.message());
     s.finished = true;
 }
 

@@ -30,8 +30,8 @@ double parseNumber(const std::string& text, const Location& where) {
     double value = 0.0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-        fail(where.file.string(), " line ", where.line, ": '", where.key, "' must be a number, got '", text,
-             "'");
+        fail(Errc::BadAsset, where.file.string(), " line ", where.line, ": '", where.key,
+             "' must be a number, got '", text, "'");
     }
     return value;
 }
@@ -39,8 +39,8 @@ double parseNumber(const std::string& text, const Location& where) {
 double parsePositive(const std::string& text, const Location& where) {
     const double value = parseNumber(text, where);
     if (!(value > 0.0)) {
-        fail(where.file.string(), " line ", where.line, ": '", where.key, "' must be greater than 0, got ",
-             text);
+        fail(Errc::BadAsset, where.file.string(), " line ", where.line, ": '", where.key,
+             "' must be greater than 0, got ", text);
     }
     return value;
 }
@@ -49,7 +49,7 @@ int parseCount(const std::string& text, const Location& where) {
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size() || value < 1) {
-        fail(where.file.string(), " line ", where.line, ": '", where.key,
+        fail(Errc::BadAsset, where.file.string(), " line ", where.line, ": '", where.key,
              "' must be a positive integer, got '", text, "'");
     }
     return value;
@@ -60,7 +60,7 @@ int parseCount(const std::string& text, const Location& where) {
 HciParameters readHciParameters(const std::filesystem::path& file) {
     std::ifstream in(file);
     if (!in) {
-        fail("cannot read ", file.string());
+        fail(Errc::BadAsset, "cannot read ", file.string());
     }
     HciParameters parameters;
     std::string section;
@@ -72,19 +72,22 @@ HciParameters readHciParameters(const std::filesystem::path& file) {
         }
         if (line.front() == '[') {
             if (line.back() != ']') {
-                fail(file.string(), " line ", lineNumber, ": malformed section header '", line, "'");
+                fail(Errc::BadAsset, file.string(), " line ", lineNumber, ": malformed section header '",
+                     line, "'");
             }
             section = trim(line.substr(1, line.size() - 2));
             continue;
         }
         const auto equals = line.find('=');
         if (equals == std::string::npos) {
-            fail(file.string(), " line ", lineNumber, ": expected 'key = value', got '", line, "'");
+            fail(Errc::BadAsset, file.string(), " line ", lineNumber, ": expected 'key = value', got '", line,
+                 "'");
         }
         const std::string key = trim(line.substr(0, equals));
         const std::string value = trim(line.substr(equals + 1));
         if (key.empty()) {
-            fail(file.string(), " line ", lineNumber, ": expected 'key = value', got '", line, "'");
+            fail(Errc::BadAsset, file.string(), " line ", lineNumber, ": expected 'key = value', got '", line,
+                 "'");
         }
         const Location where{file, lineNumber, key};
         // Keys are matched within their section, so an unrelated key of the same name elsewhere is
@@ -113,8 +116,8 @@ HciParameters readHciParameters(const std::filesystem::path& file) {
     }
     if (parameters.disparityMin && parameters.disparityMax &&
         *parameters.disparityMin > *parameters.disparityMax) {
-        fail(file.string(), ": disp_min (", *parameters.disparityMin, ") is greater than disp_max (",
-             *parameters.disparityMax, ")");
+        fail(Errc::BadAsset, file.string(), ": disp_min (", *parameters.disparityMin,
+             ") is greater than disp_max (", *parameters.disparityMax, ")");
     }
     return parameters;
 }

@@ -20,23 +20,23 @@ namespace {
 void requireFolder(const fs::path& folder) {
     std::error_code error;
     if (!fs::exists(folder, error)) {
-        fail("light field folder ", folder.string(), " does not exist");
+        fail(Errc::BadAsset, "light field folder ", folder.string(), " does not exist");
     }
     if (!fs::is_directory(folder, error)) {
-        fail("light field path ", folder.string(), " is not a folder");
+        fail(Errc::BadAsset, "light field path ", folder.string(), " is not a folder");
     }
     if (fs::is_empty(folder, error)) {
-        fail("light field folder ", folder.string(), " is empty");
+        fail(Errc::BadAsset, "light field folder ", folder.string(), " is empty");
     }
 }
 
 void requireSaneGrid(const fs::path& folder, GridSize size) {
     if (size.columns > kMaxGridSide || size.rows > kMaxGridSide) {
-        fail("light field ", folder.string(), " has a ", size.columns, " x ", size.rows,
+        fail(Errc::BadAsset, "light field ", folder.string(), " has a ", size.columns, " x ", size.rows,
              " grid, more than the ", kMaxGridSide, " x ", kMaxGridSide, " views this loader accepts");
     }
     if (size.columns < kMinGridSide || size.rows < kMinGridSide) {
-        fail("light field ", folder.string(), " has a ", size.columns, " x ", size.rows,
+        fail(Errc::BadAsset, "light field ", folder.string(), " has a ", size.columns, " x ", size.rows,
              " grid, fewer than the ", kMinGridSide, " x ", kMinGridSide, " views a light field needs");
     }
 }
@@ -57,22 +57,23 @@ const char* formatName(ImageFileFormat format) {
 ImageFileInfo checkViewFiles(const fs::path& folder, const std::vector<fs::path>& files) {
     for (const fs::path& file : files) {
         if (isJpegName(file) != isJpegName(files.front())) {
-            fail("mixed image formats in ", folder.string(), ": ", files.front().filename().string(), " and ",
-                 file.filename().string(), " (a grid must be all PNG or all JPEG)");
+            fail(Errc::BadAsset, "mixed image formats in ", folder.string(), ": ",
+                 files.front().filename().string(), " and ", file.filename().string(),
+                 " (a grid must be all PNG or all JPEG)");
         }
     }
     const ImageFileInfo first = probeImage(files.front());
     for (const fs::path& file : files) {
         const ImageFileInfo info = probeImage(file);
         if (info.format != first.format) {
-            fail("mixed image formats in ", folder.string(), ": ", files.front().filename().string(),
-                 " holds ", formatName(first.format), " but ", file.filename().string(), " holds ",
-                 formatName(info.format));
+            fail(Errc::BadAsset, "mixed image formats in ", folder.string(), ": ",
+                 files.front().filename().string(), " holds ", formatName(first.format), " but ",
+                 file.filename().string(), " holds ", formatName(info.format));
         }
         if (info.width != first.width || info.height != first.height) {
-            fail("mixed image sizes in ", folder.string(), ": ", files.front().filename().string(), " is ",
-                 first.width, " x ", first.height, " but ", file.filename().string(), " is ", info.width,
-                 " x ", info.height);
+            fail(Errc::BadAsset, "mixed image sizes in ", folder.string(), ": ",
+                 files.front().filename().string(), " is ", first.width, " x ", first.height, " but ",
+                 file.filename().string(), " is ", info.width, " x ", info.height);
         }
     }
     return first;
@@ -153,8 +154,8 @@ LightField loadLightField(const fs::path& folder, const LoadOptions& options) {
         (unsigned long long)(size.columns) * (unsigned long long)(size.rows) *
         (unsigned long long)(info.width) * (unsigned long long)(info.height) * 4;
     if (decodedBytes > kMaxDecodedBytes) {
-        fail("light field ", folder.string(), " would decode to ", decodedBytes >> 20, " MiB (", size.columns,
-             " x ", size.rows, " views of ", info.width, " x ", info.height,
+        fail(Errc::BadAsset, "light field ", folder.string(), " would decode to ", decodedBytes >> 20,
+             " MiB (", size.columns, " x ", size.rows, " views of ", info.width, " x ", info.height,
              "), more than the 8 GiB this loader accepts");
     }
 
@@ -187,7 +188,7 @@ LightField loadLightField(const fs::path& folder, const LoadOptions& options) {
                 files[std::size_t(storedRow) * std::size_t(grid.columns) + std::size_t(storedColumn)];
             ImageRGBA8 image = loadImage(file);
             if (image.width != grid.width || image.height != grid.height) {
-                fail("view ", file.string(), " decoded to ", image.width, " x ", image.height,
+                fail(Errc::BadAsset, "view ", file.string(), " decoded to ", image.width, " x ", image.height,
                      " but its header said ", grid.width, " x ", grid.height);
             }
             const int column = grid.flipColumns ? grid.columns - 1 - storedColumn : storedColumn;

@@ -16,13 +16,13 @@ namespace {
 void requireConsistent(const fs::path& folder, const LightField& lightField) {
     const GridMetadata& grid = lightField.grid;
     if (grid.columns < 1 || grid.rows < 1 || lightField.views.size() != std::size_t(grid.viewCount())) {
-        fail("cannot write ", folder.string(), ": the light field has ", lightField.views.size(),
-             " views for a ", grid.columns, " x ", grid.rows, " grid");
+        fail(Errc::InvalidArgument, "cannot write ", folder.string(), ": the light field has ",
+             lightField.views.size(), " views for a ", grid.columns, " x ", grid.rows, " grid");
     }
     for (const ImageRGBA8& view : lightField.views) {
         if (view.width != grid.width || view.height != grid.height) {
-            fail("cannot write ", folder.string(), ": a view is ", view.width, " x ", view.height,
-                 " but the grid says ", grid.width, " x ", grid.height);
+            fail(Errc::InvalidArgument, "cannot write ", folder.string(), ": a view is ", view.width, " x ",
+                 view.height, " but the grid says ", grid.width, " x ", grid.height);
         }
     }
 }
@@ -33,16 +33,17 @@ void prepareFolder(const fs::path& folder, const GridMetadata& grid) {
     std::error_code error;
     if (fs::exists(folder, error)) {
         if (!fs::is_directory(folder, error)) {
-            fail("cannot write a light field to ", folder.string(), ": it exists and is not a folder");
+            fail(Errc::InvalidArgument, "cannot write a light field to ", folder.string(),
+                 ": it exists and is not a folder");
         }
         if (!fs::is_empty(folder, error) && !fs::exists(folder / kSidecarFileName, error)) {
-            fail("refusing to write a light field into ", folder.string(),
+            fail(Errc::InvalidArgument, "refusing to write a light field into ", folder.string(),
                  ": the folder is not empty and holds no ", kSidecarFileName);
         }
     }
     fs::create_directories(folder, error);
     if (error) {
-        fail("cannot create folder ", folder.string(), ": ", error.message());
+        fail(Errc::BadAsset, "cannot create folder ", folder.string(), ": ", error.message());
     }
     // Views of an earlier, larger grid would make the folder inconsistent with the new sidecar.
     static const std::regex viewName(R"((\d{1,6})_(\d{1,6})\.png)");
@@ -53,7 +54,8 @@ void prepareFolder(const fs::path& folder, const GridMetadata& grid) {
             (std::stoi(match[1].str()) >= grid.rows || std::stoi(match[2].str()) >= grid.columns)) {
             fs::remove(entry.path(), error);
             if (error) {
-                fail("cannot remove stale view ", entry.path().string(), ": ", error.message());
+                fail(Errc::BadAsset, "cannot remove stale view ", entry.path().string(), ": ",
+                     error.message());
             }
         }
     }

@@ -21,18 +21,18 @@ const char* typeName(const json& value) {
 
 int integerField(const json& value, const char* name, const std::string& source) {
     if (!value.is_number_integer()) {
-        fail(source, ": field '", name, "' must be an integer, got ", typeName(value));
+        fail(Errc::BadAsset, source, ": field '", name, "' must be an integer, got ", typeName(value));
     }
     const auto number = value.get<long long>();
     if (number < 1 || number > 1'000'000) {
-        fail(source, ": field '", name, "' must be a positive view count, got ", number);
+        fail(Errc::BadAsset, source, ": field '", name, "' must be a positive view count, got ", number);
     }
     return int(number);
 }
 
 double numberField(const json& value, const char* name, const std::string& source) {
     if (!value.is_number()) {
-        fail(source, ": field '", name, "' must be a number, got ", typeName(value));
+        fail(Errc::BadAsset, source, ": field '", name, "' must be a number, got ", typeName(value));
     }
     return value.get<double>();
 }
@@ -40,14 +40,14 @@ double numberField(const json& value, const char* name, const std::string& sourc
 double positiveField(const json& value, const char* name, const std::string& source) {
     const double number = numberField(value, name, source);
     if (!(number > 0.0) || !std::isfinite(number)) {
-        fail(source, ": field '", name, "' must be greater than 0, got ", number);
+        fail(Errc::BadAsset, source, ": field '", name, "' must be greater than 0, got ", number);
     }
     return number;
 }
 
 bool booleanField(const json& value, const char* name, const std::string& source) {
     if (!value.is_boolean()) {
-        fail(source, ": field '", name, "' must be true or false, got ", typeName(value));
+        fail(Errc::BadAsset, source, ": field '", name, "' must be true or false, got ", typeName(value));
     }
     return value.get<bool>();
 }
@@ -59,10 +59,10 @@ Sidecar parseSidecar(std::string_view text, const std::string& source) {
     try {
         document = json::parse(text);
     } catch (const json::parse_error& error) {
-        fail(source, " is not valid JSON: ", error.what());
+        fail(Errc::BadAsset, source, " is not valid JSON: ", error.what());
     }
     if (!document.is_object()) {
-        fail(source, " must hold a JSON object, got ", typeName(document));
+        fail(Errc::BadAsset, source, " must hold a JSON object, got ", typeName(document));
     }
     Sidecar sidecar;
     std::optional<float> focusMin, focusMax;
@@ -78,7 +78,8 @@ Sidecar parseSidecar(std::string_view text, const std::string& source) {
         } else if (key == "fov_x_deg") {
             const double degrees = numberField(value, "fov_x_deg", source);
             if (!(degrees > 0.0 && degrees < 180.0)) {
-                fail(source, ": field 'fov_x_deg' must be between 0 and 180 degrees, got ", degrees);
+                fail(Errc::BadAsset, source, ": field 'fov_x_deg' must be between 0 and 180 degrees, got ",
+                     degrees);
             }
             sidecar.fovX = degrees * std::numbers::pi / 180.0;
         } else if (key == "d0") {
@@ -92,18 +93,18 @@ Sidecar parseSidecar(std::string_view text, const std::string& source) {
         } else if (key == "focus_max") {
             focusMax = float(numberField(value, "focus_max", source));
         } else {
-            fail(source, ": unknown field '", key,
+            fail(Errc::BadAsset, source, ": unknown field '", key,
                  "' (known: columns, rows, spacing_x, spacing_y, fov_x_deg, d0, flip_columns, flip_rows, "
                  "focus_min, focus_max)");
         }
     }
     if (focusMin.has_value() != focusMax.has_value()) {
-        fail(source, ": fields 'focus_min' and 'focus_max' must be given together");
+        fail(Errc::BadAsset, source, ": fields 'focus_min' and 'focus_max' must be given together");
     }
     if (focusMin) {
         if (*focusMin > *focusMax) {
-            fail(source, ": field 'focus_min' (", *focusMin, ") is greater than 'focus_max' (", *focusMax,
-                 ")");
+            fail(Errc::BadAsset, source, ": field 'focus_min' (", *focusMin,
+                 ") is greater than 'focus_max' (", *focusMax, ")");
         }
         sidecar.focusRange = FocusRange{*focusMin, *focusMax};
     }
@@ -113,7 +114,7 @@ Sidecar parseSidecar(std::string_view text, const std::string& source) {
 Sidecar readSidecar(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) {
-        fail("cannot read ", file.string());
+        fail(Errc::BadAsset, "cannot read ", file.string());
     }
     std::ostringstream text;
     text << in.rdbuf();

@@ -28,11 +28,12 @@ struct SplitMix64 {
 void requireRenderableGrid(const GridMetadata& grid) {
     if (grid.columns < 1 || grid.rows < 1 || grid.width < 1 || grid.height < 1 ||
         grid.width > kMaxImageSide || grid.height > kMaxImageSide) {
-        fail("cannot render a synthetic light field of ", grid.columns, " x ", grid.rows, " views of ",
-             grid.width, " x ", grid.height, " px");
+        fail(Errc::InvalidArgument, "cannot render a synthetic light field of ", grid.columns, " x ",
+             grid.rows, " views of ", grid.width, " x ", grid.height, " px");
     }
     if (!(grid.spacingX > 0.0) || !(grid.spacingY > 0.0)) {
-        fail("cannot render a synthetic light field with spacing ", grid.spacingX, " x ", grid.spacingY);
+        fail(Errc::InvalidArgument, "cannot render a synthetic light field with spacing ", grid.spacingX,
+             " x ", grid.spacingY);
     }
 }
 
@@ -83,7 +84,8 @@ std::array<float, 3> SyntheticTexture::colourAt(double x, double y) const {
 
 SyntheticTexture randomTexture(std::uint64_t seed, int waveCount, double minPeriod, double maxPeriod) {
     if (waveCount < 0 || !(minPeriod >= 2.0) || maxPeriod < minPeriod) {
-        fail("randomTexture needs waveCount >= 0 and 2 <= minPeriod <= maxPeriod, got ", waveCount, ", ",
+        fail(Errc::InvalidArgument,
+             "randomTexture needs waveCount >= 0 and 2 <= minPeriod <= maxPeriod, got ", waveCount, ", ",
              minPeriod, ", ", maxPeriod);
     }
     SplitMix64 random{seed};

@@ -122,7 +122,7 @@ DetectedViews detectViews(const fs::path& folder) {
                 detected = DetectedViews{
                     pattern.scheme, {}, int(match[1].length()), lowerCase(path.extension().string())};
             } else if (detected->scheme != pattern.scheme) {
-                fail("mixed view namings in ", folder.string(), ": ",
+                fail(Errc::BadAsset, "mixed view namings in ", folder.string(), ": ",
                      detected->files.front().path.filename().string(), " is ", namingName(detected->scheme),
                      " but ", path.filename().string(), " is ", namingName(pattern.scheme));
             }
@@ -138,7 +138,7 @@ DetectedViews detectViews(const fs::path& folder) {
         }
     }
     if (!detected) {
-        fail("no light field views found in ", folder.string(),
+        fail(Errc::BadAsset, "no light field views found in ", folder.string(),
              ": expected input_CamNNN.png, out_RR_CC_*.jpg or {row}_{col}.png");
     }
     return *detected;
@@ -150,7 +150,7 @@ GridSize inferGridSize(const DetectedViews& views, const fs::path& folder) {
         const int count = int(views.files.size());
         const int side = int(std::lround(std::sqrt(double(count))));
         if (side * side != count) {
-            fail("cannot infer the grid of ", folder.string(), ": ", count,
+            fail(Errc::BadAsset, "cannot infer the grid of ", folder.string(), ": ", count,
                  " input_CamNNN views are not a square number; add parameters.cfg (num_cams_x, num_cams_y) "
                  "or lightfield.json (columns, rows)");
         }
@@ -174,12 +174,12 @@ std::vector<fs::path> arrangeViews(const DetectedViews& views, GridSize size, co
             row = file.index / size.columns;
         }
         if (column >= size.columns || row >= size.rows) {
-            fail("view file ", file.path.string(), " is outside the ", size.columns, " x ", size.rows,
-                 " grid (column ", column, ", row ", row, ")");
+            fail(Errc::BadAsset, "view file ", file.path.string(), " is outside the ", size.columns, " x ",
+                 size.rows, " grid (column ", column, ", row ", row, ")");
         }
         fs::path& slot = arranged[std::size_t(row) * std::size_t(size.columns) + std::size_t(column)];
         if (!slot.empty()) {
-            fail("duplicate view (", column, ", ", row, ") in ", folder.string(), ": ",
+            fail(Errc::BadAsset, "duplicate view (", column, ", ", row, ") in ", folder.string(), ": ",
                  slot.filename().string(), " and ", file.path.filename().string());
         }
         slot = file.path;
@@ -187,7 +187,7 @@ std::vector<fs::path> arrangeViews(const DetectedViews& views, GridSize size, co
     for (int row = 0; row < size.rows; ++row) {
         for (int column = 0; column < size.columns; ++column) {
             if (arranged[std::size_t(row) * std::size_t(size.columns) + std::size_t(column)].empty()) {
-                fail("view (", column, ", ", row, ") is missing: expected file ",
+                fail(Errc::BadAsset, "view (", column, ", ", row, ") is missing: expected file ",
                      (folder / expectedName(views, column, row, size.columns)).string());
             }
         }

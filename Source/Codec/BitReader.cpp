@@ -7,16 +7,18 @@ namespace lf::codec {
 BitReader::BitReader(std::span<const uint8_t> bytes, size_t bitPosition)
     : bytes_(bytes), position_(bitPosition) {
     if (bitPosition > bytes.size() * 8) {
-        fail("bit reader start ", bitPosition, " lies beyond the ", bytes.size(), "-byte buffer");
+        fail(Errc::BadAsset, "bit reader start ", bitPosition, " lies beyond the ", bytes.size(),
+             "-byte buffer");
     }
 }
 
 uint32_t BitReader::bits(int count) {
     if (count < 0 || count > 32) {
-        fail("cannot read ", count, " bits at once");
+        fail(Errc::InvalidArgument, "cannot read ", count, " bits at once");
     }
     if (size_t(count) > remaining()) {
-        fail("bitstream truncated: needed ", count, " bits at bit ", position_, " of ", bytes_.size() * 8);
+        fail(Errc::BadAsset, "bitstream truncated: needed ", count, " bits at bit ", position_, " of ",
+             bytes_.size() * 8);
     }
     uint32_t value = 0;
     for (int i = 0; i < count; ++i) {
@@ -31,7 +33,8 @@ uint32_t BitReader::ue() {
     int leadingZeros = 0;
     while (!flag()) {
         if (++leadingZeros > 31) {
-            fail("invalid exp-Golomb code at bit ", position_, " (more than 31 leading zeros)");
+            fail(Errc::BadAsset, "invalid exp-Golomb code at bit ", position_,
+                 " (more than 31 leading zeros)");
         }
     }
     if (leadingZeros == 0) {
@@ -48,7 +51,7 @@ int32_t BitReader::se() {
 
 void BitReader::skip(size_t count) {
     if (count > remaining()) {
-        fail("bitstream truncated: cannot skip ", count, " bits at bit ", position_);
+        fail(Errc::BadAsset, "bitstream truncated: cannot skip ", count, " bits at bit ", position_);
     }
     position_ += count;
 }

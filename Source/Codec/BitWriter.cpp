@@ -6,7 +6,7 @@ namespace lf::codec {
 
 void BitWriter::bits(uint32_t value, int count) {
     if (count < 0 || count > 32) {
-        fail("cannot write ", count, " bits at once");
+        fail(Errc::InvalidArgument, "cannot write ", count, " bits at once");
     }
     for (int i = count - 1; i >= 0; --i) {
         if ((position_ & 7) == 0) {
@@ -21,7 +21,7 @@ void BitWriter::bits(uint32_t value, int count) {
 
 void BitWriter::ue(uint32_t value) {
     if (value == 0xFFFFFFFFu) {
-        fail("exp-Golomb value ", value, " is too large");
+        fail(Errc::InvalidArgument, "exp-Golomb value ", value, " is too large");
     }
     const uint64_t coded = uint64_t(value) + 1;
     int length = 0;
@@ -38,7 +38,8 @@ void BitWriter::se(int32_t value) {
 
 void BitWriter::copy(std::span<const uint8_t> source, size_t from, size_t to) {
     if (from > to || to > source.size() * 8) {
-        fail("bit copy [", from, ", ", to, ") lies outside the ", source.size(), "-byte source");
+        fail(Errc::InvalidArgument, "bit copy [", from, ", ", to, ") lies outside the ", source.size(),
+             "-byte source");
     }
     for (size_t position = from; position < to; ++position) {
         flag(((source[position >> 3] >> (7 - (position & 7))) & 1) != 0);
@@ -54,7 +55,8 @@ void BitWriter::trailingBits() {
 
 void overwriteBits(std::span<uint8_t> bytes, size_t position, uint32_t value, int count) {
     if (count < 0 || count > 32 || position + size_t(count) > bytes.size() * 8) {
-        fail("bit field of ", count, " bits at bit ", position, " does not fit ", bytes.size(), " bytes");
+        fail(Errc::InvalidArgument, "bit field of ", count, " bits at bit ", position, " does not fit ",
+             bytes.size(), " bytes");
     }
     for (int i = 0; i < count; ++i) {
         const size_t bit = position + size_t(i);

@@ -29,7 +29,7 @@ Enum parse(const std::array<std::pair<Enum, const char*>, N>& table, std::string
         }
         accepted += (accepted.empty() ? "" : ", ") + std::string(name);
     }
-    fail(field, " '", text, "' is not one of: ", accepted);
+    fail(Errc::InvalidArgument, field, " '", text, "' is not one of: ", accepted);
 }
 
 constexpr std::array<std::pair<VideoCodec, const char*>, 2> kCodecs{{

@@ -146,12 +146,13 @@ struct DecoderSession::Impl {
         const bool interleaved = format == AV_PIX_FMT_NV12 || format == AV_PIX_FMT_P010LE;
         if (!interleaved && format != ffmpeg::pixelFormat(description.chroma, description.bitDepth)) {
             const char* name = av_get_pix_fmt_name(format);
-            fail("decoded picture is ", name ? name : "of an unknown format", ", the stream describes ",
+            fail(Errc::BadAsset, "decoded picture is ", name ? name : "of an unknown format",
+                 ", the stream describes ",
                  av_get_pix_fmt_name(ffmpeg::pixelFormat(description.chroma, description.bitDepth)));
         }
         if (interleaved &&
             (description.chroma != ChromaFormat::Yuv420 || (format == AV_PIX_FMT_P010LE) != sixteenBit)) {
-            fail("hardware decoder returned ", av_get_pix_fmt_name(format),
+            fail(Errc::Unsupported, "hardware decoder returned ", av_get_pix_fmt_name(format),
                  " for a stream of a different format");
         }
         copyPlane(picture, 0, out.width, out.height, sixteenBit, out);
@@ -177,11 +178,12 @@ DecoderSession::DecoderSession(const StreamDescription& description, std::span<c
     impl.description = description;
     impl.options = options;
     if (description.width <= 0 || description.height <= 0) {
-        fail("stream describes an invalid view size ", description.width, " x ", description.height);
+        fail(Errc::BadAsset, "stream describes an invalid view size ", description.width, " x ",
+             description.height);
     }
     const AVCodec* codec = avcodec_find_decoder_by_name(decoderName(description.codec));
     if (!codec) {
-        fail("this FFmpeg build has no ", decoderName(description.codec), " decoder");
+        fail(Errc::Unsupported, "this FFmpeg build has no ", decoderName(description.codec), " decoder");
     }
     impl.context = ffmpeg::allocateContext(codec);
     AVCodecContext* context = impl.context.get();
@@ -192,7 +194,7 @@ DecoderSession::DecoderSession(const StreamDescription& description, std::span<c
         context->extradata =
             static_cast<uint8_t*>(av_mallocz(extradata.size() + AV_INPUT_BUFFER_PADDING_SIZE));
         if (!context->extradata) {
-            fail("out of memory for the decoder's parameter sets");
+            fail(Errc::OutOfMemory, "out of memory for the decoder's parameter sets");
         }
         std::memcpy(context->extradata, extradata.data(), extradata.size());
         context->extradata_size = int(extradata.size());
@@ -201,7 +203,7 @@ DecoderSession::DecoderSession(const StreamDescription& description, std::span<c
         impl.tryHardware(codec);
     }
     ffmpeg::check(avcodec_open2(context, codec, nullptr),
-                  std::string("opening the ") + decoderName(description.codec) + " decoder");
+                  std::string("opening the ") + decoderName(description.codec) + " decoder", Errc::BadAsset);
     impl.packet = ffmpeg::allocatePacket();
     impl.frame = ffmpeg::allocateFrame();
     impl.transfer = ffmpeg::allocateFrame();
@@ -216,36 +218,37 @@ bool DecoderSession::usingHardware() const {
 YuvFrame DecoderSession::decode(std::span<const uint8_t> bytes) {
     Impl& impl = *impl_;
     if (bytes.empty()) {
-        fail("cannot decode an empty packet");
+        fail(Errc::BadAsset, "cannot decode an empty packet");
     }
     AVPacket* packet = impl.packet.get();
     av_packet_unref(packet);
-    ffmpeg::check(av_new_packet(packet, int(bytes.size())), "allocating a decoder packet");
+    ffmpeg::check(av_new_packet(packet, int(bytes.size())), "allocating a decoder packet", Errc::BadAsset);
     std::memcpy(packet->data, bytes.data(), bytes.size());
     const std::string name = decoderName(impl.description.codec);
-    ffmpeg::check(avcodec_send_packet(impl.context.get(), packet), name + " decoder rejected a packet");
+    ffmpeg::check(avcodec_send_packet(impl.context.get(), packet), name + " decoder rejected a packet",
+                  Errc::BadAsset);
     AVFrame* frame = impl.frame.get();
     const int received = avcodec_receive_frame(impl.context.get(), frame);
     if (received == AVERROR(EAGAIN)) {
-        fail(name, " decoder gave no picture for a ", bytes.size(),
+        fail(Errc::BadAsset, name, " decoder gave no picture for a ", bytes.size(),
              "-byte packet (corrupt or incomplete data)");
     }
-    ffmpeg::check(received, name + " decoder failed");
+    ffmpeg::check(received, name + " decoder failed", Errc::BadAsset);
     if (frame->decode_error_flags != 0 || (frame->flags & AV_FRAME_FLAG_CORRUPT)) {
         av_frame_unref(frame);
-        fail(name, " decoder found corrupt data in a ", bytes.size(), "-byte packet");
+        fail(Errc::BadAsset, name, " decoder found corrupt data in a ", bytes.size(), "-byte packet");
     }
     if (frame->width != impl.description.width || frame->height != impl.description.height) {
         const int width = frame->width, height = frame->height;
         av_frame_unref(frame);
-        fail("decoded picture is ", width, " x ", height, ", the stream describes ", impl.description.width,
-             " x ", impl.description.height);
+        fail(Errc::BadAsset, "decoded picture is ", width, " x ", height, ", the stream describes ",
+             impl.description.width, " x ", impl.description.height);
     }
     const AVFrame* picture = frame;
     if (frame->hw_frames_ctx) {
         av_frame_unref(impl.transfer.get());
         ffmpeg::check(av_hwframe_transfer_data(impl.transfer.get(), frame, 0),
-                      "copying a hardware picture to memory");
+                      "copying a hardware picture to memory", Errc::BadAsset);
         picture = impl.transfer.get();
     }
     YuvFrame out = impl.convert(picture);

@@ -20,42 +20,43 @@ struct Plan {
 
 Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const EncodeSettings& settings) {
     if (columns <= 0 || rows <= 0 || views.size() != size_t(columns) * size_t(rows)) {
-        fail("encoder needs columns x rows views: got ", views.size(), " views for a ", columns, " x ", rows,
-             " grid");
+        fail(Errc::InvalidArgument, "encoder needs columns x rows views: got ", views.size(), " views for a ",
+             columns, " x ", rows, " grid");
     }
     Plan plan;
     plan.settings = settings;
     plan.width = views[0].width;
     plan.height = views[0].height;
     if (plan.width <= 0 || plan.height <= 0) {
-        fail("encoder: view 0 is empty");
+        fail(Errc::InvalidArgument, "encoder: view 0 is empty");
     }
     for (size_t i = 0; i < views.size(); ++i) {
         if (views[i].width != plan.width || views[i].height != plan.height) {
-            fail("encoder: view ", i, " is ", views[i].width, " x ", views[i].height, ", view 0 is ",
-                 plan.width, " x ", plan.height);
+            fail(Errc::InvalidArgument, "encoder: view ", i, " is ", views[i].width, " x ", views[i].height,
+                 ", view 0 is ", plan.width, " x ", plan.height);
         }
     }
     if (settings.chroma == ChromaFormat::Yuv420 && (plan.width % 2 != 0 || plan.height % 2 != 0)) {
-        fail("encoder: 4:2:0 needs an even view size, not ", plan.width, " x ", plan.height);
+        fail(Errc::InvalidArgument, "encoder: 4:2:0 needs an even view size, not ", plan.width, " x ",
+             plan.height);
     }
     if (settings.bitDepth != 8 && settings.bitDepth != 10) {
-        fail("encoder: bit depth ", settings.bitDepth, " is not supported (8 or 10)");
+        fail(Errc::InvalidArgument, "encoder: bit depth ", settings.bitDepth, " is not supported (8 or 10)");
     }
     const int maxCrf = settings.codec == VideoCodec::Hevc ? 51 : 63;
     if (settings.crf < 0 || settings.crf > maxCrf) {
-        fail("encoder: crf ", settings.crf, " is out of range for ", encoderName(settings.codec),
-             " (0 = default, 1..", maxCrf, ")");
+        fail(Errc::InvalidArgument, "encoder: crf ", settings.crf, " is out of range for ",
+             encoderName(settings.codec), " (0 = default, 1..", maxCrf, ")");
     }
     plan.settings.crf = resolvedCrf(settings);
     if (settings.scheme == Scheme::Gop && settings.gopLength < 1) {
-        fail("encoder: GOP length ", settings.gopLength, " must be at least 1");
+        fail(Errc::InvalidArgument, "encoder: GOP length ", settings.gopLength, " must be at least 1");
     }
     plan.reference = defaultReferenceView(columns, rows);
     if (settings.referenceView) {
         if (*settings.referenceView < 0 || size_t(*settings.referenceView) >= views.size()) {
-            fail("encoder: reference view ", *settings.referenceView, " is outside the ", views.size(),
-                 " views");
+            fail(Errc::InvalidArgument, "encoder: reference view ", *settings.referenceView,
+                 " is outside the ", views.size(), " views");
         }
         plan.reference = uint32_t(*settings.referenceView);
     }
@@ -101,7 +102,7 @@ EncodedPacket makePacket(EncoderOutput&& output, FrameType type, uint32_t view, 
 
 void requireFrameType(const EncoderOutput& output, FrameType expected, uint32_t view, const char* encoder) {
     if (output.key != (expected == FrameType::Intra)) {
-        fail(encoder, " made view ", view, " ", output.key ? "an intra" : "a predicted",
+        fail(Errc::Unsupported, encoder, " made view ", view, " ", output.key ? "an intra" : "a predicted",
              " frame where the scheme needs ", expected == FrameType::Intra ? "an intra" : "a predicted",
              " frame");
     }
@@ -127,8 +128,8 @@ EncodedStream encodeSequence(const std::vector<ImageRGBA8>& views, const Plan& p
         outputs.push_back(std::move(output));
     }
     if (outputs.size() != views.size()) {
-        fail(encoderName(plan.settings.codec), " gave ", outputs.size(), " packets for ", views.size(),
-             " views");
+        fail(Errc::Unsupported, encoderName(plan.settings.codec), " gave ", outputs.size(), " packets for ",
+             views.size(), " views");
     }
     EncodedStream stream;
     stream.description = describe(plan);
@@ -171,7 +172,7 @@ EncodedStream encodeSingleIVp9(const std::vector<ImageRGBA8>& views, const Plan&
         outputs.push_back(std::move(output));
     }
     if (outputs.size() != views.size()) {
-        fail("libvpx-vp9 gave ", outputs.size(), " packets for ", views.size(), " views");
+        fail(Errc::Unsupported, "libvpx-vp9 gave ", outputs.size(), " packets for ", views.size(), " views");
     }
     EncodedStream stream;
     stream.description = describe(plan);
@@ -207,7 +208,7 @@ EncodedStream encodeSingleIHevc(const std::vector<ImageRGBA8>& views, const Plan
             outputs.push_back(std::move(output));
         }
         if (outputs.size() != (view ? 2u : 1u)) {
-            fail("libx265 gave ", outputs.size(), " packets for a single-I pair");
+            fail(Errc::Unsupported, "libx265 gave ", outputs.size(), " packets for a single-I pair");
         }
         const std::vector<uint8_t> extradata = session.extradata();
         if (stream.packets.empty()) {
@@ -216,7 +217,8 @@ EncodedStream encodeSingleIHevc(const std::vector<ImageRGBA8>& views, const Plan
             stream.packets.push_back(makePacket(std::move(outputs[0]), FrameType::Intra, plan.reference, -1));
         } else if (outputs[0].bytes != stream.packets[0].bytes ||
                    extradata != stream.description.codecPrivate) {
-            fail("libx265 encoded the reference view differently in two single-I pairs; the scheme needs a "
+            fail(Errc::Unsupported,
+                 "libx265 encoded the reference view differently in two single-I pairs; the scheme needs a "
                  "deterministic encoder");
         }
         outputs.erase(outputs.begin());
@@ -269,7 +271,7 @@ EncodedStream encodeViews(const std::vector<ImageRGBA8>& views, int columns, int
     case Scheme::OneGop:
         return encodeSequence(views, plan, kOneGopInterval, progress);
     }
-    fail("encoder: unknown scheme ", int(settings.scheme));
+    fail(Errc::InvalidArgument, "encoder: unknown scheme ", int(settings.scheme));
 }
 
 } // namespace lf::codec

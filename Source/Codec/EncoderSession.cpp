@@ -20,7 +20,7 @@ namespace {
 const AVCodec* findEncoder(VideoCodec codec) {
     const AVCodec* encoder = avcodec_find_encoder_by_name(encoderName(codec));
     if (!encoder) {
-        fail("this FFmpeg build has no ", encoderName(codec), " encoder");
+        fail(Errc::Unsupported, "this FFmpeg build has no ", encoderName(codec), " encoder");
     }
     return encoder;
 }
@@ -38,7 +38,7 @@ std::string x265Parameters(int keyInterval) {
 
 void setOption(AVCodecContext* context, const char* name, const std::string& value) {
     ffmpeg::check(av_opt_set(context->priv_data, name, value.c_str(), 0),
-                  std::string("setting encoder option ") + name + "=" + value);
+                  std::string("setting encoder option ") + name + "=" + value, Errc::InvalidArgument);
 }
 
 void configureVp9(AVCodecContext* context, const EncoderConfig& config) {
@@ -121,7 +121,8 @@ struct EncoderSession::Impl {
             if (result == AVERROR(EAGAIN) || result == AVERROR_EOF) {
                 return outputs;
             }
-            ffmpeg::check(result, std::string(encoderName(config.codec)) + " failed to encode");
+            ffmpeg::check(result, std::string(encoderName(config.codec)) + " failed to encode",
+                          Errc::InvalidArgument);
             EncoderOutput output;
             output.bytes.assign(packet->data, packet->data + packet->size);
             output.key = (packet->flags & AV_PKT_FLAG_KEY) != 0;
@@ -134,7 +135,7 @@ struct EncoderSession::Impl {
 EncoderSession::EncoderSession(const EncoderConfig& config) : impl_(std::make_unique<Impl>()) {
     impl_->config = config;
     if (!encoderSupports(config.codec, config.format.chroma, config.format.bitDepth)) {
-        fail("this FFmpeg build's ", encoderName(config.codec), " does not encode ",
+        fail(Errc::Unsupported, "this FFmpeg build's ", encoderName(config.codec), " does not encode ",
              av_get_pix_fmt_name(ffmpeg::pixelFormat(config.format.chroma, config.format.bitDepth)));
     }
     const AVCodec* encoder = findEncoder(config.codec);
@@ -160,7 +161,7 @@ EncoderSession::EncoderSession(const EncoderConfig& config) : impl_(std::make_un
         configureVp9(context, config);
     }
     ffmpeg::check(avcodec_open2(context, encoder, nullptr),
-                  std::string("opening ") + encoderName(config.codec));
+                  std::string("opening ") + encoderName(config.codec), Errc::InvalidArgument);
 
     impl_->frame = ffmpeg::allocateFrame();
     impl_->packet = ffmpeg::allocatePacket();
@@ -172,15 +173,15 @@ std::vector<EncoderOutput> EncoderSession::encode(const YuvFrame& source, FrameR
     Impl& impl = *impl_;
     if (source.width != impl.config.width || source.height != impl.config.height ||
         source.chroma != impl.config.format.chroma || source.bitDepth != impl.config.format.bitDepth) {
-        fail("frame ", source.width, " x ", source.height, " does not match the encoder's ",
-             impl.config.width, " x ", impl.config.height);
+        fail(Errc::InvalidArgument, "frame ", source.width, " x ", source.height,
+             " does not match the encoder's ", impl.config.width, " x ", impl.config.height);
     }
     AVFrame* frame = impl.frame.get();
     av_frame_unref(frame);
     frame->format = impl.context->pix_fmt;
     frame->width = source.width;
     frame->height = source.height;
-    ffmpeg::check(av_frame_get_buffer(frame, 0), "allocating an encoder frame");
+    ffmpeg::check(av_frame_get_buffer(frame, 0), "allocating an encoder frame", Errc::InvalidArgument);
     // Row padding is never part of the picture, but an encoder may read it: keep it defined.
     for (AVBufferRef* buffer : frame->buf) {
         if (buffer) {
@@ -193,15 +194,16 @@ std::vector<EncoderOutput> EncoderSession::encode(const YuvFrame& source, FrameR
     if (role == FrameRole::PredictedFromKey) {
         ffmpeg::check(
             av_dict_set(&frame->metadata, "vp8-flags", std::to_string(kPredictedFromKeyFlags).c_str(), 0),
-            "setting the per-frame vp8-flags");
+            "setting the per-frame vp8-flags", Errc::InvalidArgument);
     }
     ffmpeg::check(avcodec_send_frame(impl.context.get(), frame),
-                  std::string(encoderName(impl.config.codec)) + " refused a frame");
+                  std::string(encoderName(impl.config.codec)) + " refused a frame", Errc::InvalidArgument);
     return impl.drain();
 }
 
 std::vector<EncoderOutput> EncoderSession::finish() {
-    ffmpeg::check(avcodec_send_frame(impl_->context.get(), nullptr), "flushing the encoder");
+    ffmpeg::check(avcodec_send_frame(impl_->context.get(), nullptr), "flushing the encoder",
+                  Errc::InvalidArgument);
     return impl_->drain();
 }
 

@@ -7,7 +7,7 @@ namespace lf::codec::ffmpeg {
 CodecContextPtr allocateContext(const AVCodec* codec) {
     CodecContextPtr context(avcodec_alloc_context3(codec));
     if (!context) {
-        fail("out of memory allocating an FFmpeg codec context");
+        fail(Errc::OutOfMemory, "out of memory allocating an FFmpeg codec context");
     }
     return context;
 }
@@ -15,7 +15,7 @@ CodecContextPtr allocateContext(const AVCodec* codec) {
 FramePtr allocateFrame() {
     FramePtr frame(av_frame_alloc());
     if (!frame) {
-        fail("out of memory allocating an FFmpeg frame");
+        fail(Errc::OutOfMemory, "out of memory allocating an FFmpeg frame");
     }
     return frame;
 }
@@ -23,7 +23,7 @@ FramePtr allocateFrame() {
 PacketPtr allocatePacket() {
     PacketPtr packet(av_packet_alloc());
     if (!packet) {
-        fail("out of memory allocating an FFmpeg packet");
+        fail(Errc::OutOfMemory, "out of memory allocating an FFmpeg packet");
     }
     return packet;
 }
@@ -36,9 +36,22 @@ std::string errorText(int code) {
     return text;
 }
 
-int check(int code, const std::string& what) {
+namespace {
+
+Errc errcOf(int code, Errc otherwise) {
+    if (code == AVERROR(ENOMEM))
+        return Errc::OutOfMemory;
+    if (code == AVERROR_DECODER_NOT_FOUND || code == AVERROR_ENCODER_NOT_FOUND ||
+        code == AVERROR_OPTION_NOT_FOUND || code == AVERROR_PATCHWELCOME || code == AVERROR(ENOSYS))
+        return Errc::Unsupported;
+    return otherwise;
+}
+
+} // namespace
+
+int check(int code, const std::string& what, Errc otherwise) {
     if (code < 0) {
-        fail(what, ": ", errorText(code));
+        fail(errcOf(code, otherwise), what, ": ", errorText(code));
     }
     return code;
 }
@@ -51,7 +64,7 @@ AVPixelFormat pixelFormat(ChromaFormat chroma, int bitDepth) {
     if (bitDepth == 10) {
         return yuv444 ? AV_PIX_FMT_YUV444P10LE : AV_PIX_FMT_YUV420P10LE;
     }
-    fail("bit depth ", bitDepth, " is not supported (8 or 10)");
+    fail(Errc::InvalidArgument, "bit depth ", bitDepth, " is not supported (8 or 10)");
 }
 
 AVColorSpace colourSpace(YuvMatrix matrix) {

@@ -9,6 +9,7 @@ extern "C" {
 }
 
 #include "Codec/CodecTypes.hpp"
+#include "Core/Error.hpp"
 
 #include <memory>
 #include <string>
@@ -38,8 +39,10 @@ PacketPtr allocatePacket();
 
 // FFmpeg's message for an error code.
 std::string errorText(int code);
-// Throws lf::Error("<what>: <FFmpeg's message>") when `code` < 0; returns it otherwise.
-int check(int code, const std::string& what);
+// Throws lf::Error("<what>: <FFmpeg's message>") when `code` < 0; returns it otherwise. The category: out of
+// memory for ENOMEM; unsupported where FFmpeg lacks the codec, option or feature; `otherwise` for the rest
+// (BadAsset where FFmpeg read a packet, InvalidArgument where it was given settings or frames).
+int check(int code, const std::string& what, Errc otherwise);
 
 // The planar pixel format of a chroma format and bit depth (8 or 10).
 AVPixelFormat pixelFormat(ChromaFormat chroma, int bitDepth);

@@ -61,8 +61,8 @@ std::size_t GpuYuvToRgb::stagedBytes(const YuvFrame& frame) {
 void GpuYuvToRgb::stage(const YuvFrame& frame, std::span<std::byte> destination) {
     validateFrame(frame);
     if (destination.size() < stagedBytes(frame)) {
-        fail("staging ", stagedBytes(frame), " bytes of YUV planes into a ", destination.size(),
-             "-byte buffer");
+        fail(Errc::InvalidArgument, "staging ", stagedBytes(frame), " bytes of YUV planes into a ",
+             destination.size(), "-byte buffer");
     }
     std::byte* out = destination.data();
     for (int plane = 0; plane < 3; ++plane) {
@@ -81,15 +81,18 @@ void GpuYuvToRgb::record(VkCommandBuffer cmd, const gpu::Buffer& planes, VkDevic
                          std::uint32_t layer) {
     if (target.format() != VK_FORMAT_R8G8B8A8_UNORM || !(target.usage() & VK_IMAGE_USAGE_STORAGE_BIT) ||
         target.viewType() != VK_IMAGE_VIEW_TYPE_2D_ARRAY) {
-        fail("YUV -> RGB target must be an R8G8B8A8_UNORM storage image with a 2D-array view");
+        fail(Errc::InvalidArgument,
+             "YUV -> RGB target must be an R8G8B8A8_UNORM storage image with a 2D-array view");
     }
     if (target.width() != std::uint32_t(frame.width) || target.height() != std::uint32_t(frame.height) ||
         layer >= target.layers()) {
-        fail("YUV -> RGB: a ", frame.width, " x ", frame.height, " frame does not fit layer ", layer,
-             " of a ", target.width(), " x ", target.height(), " x ", target.layers(), " image");
+        fail(Errc::InvalidArgument, "YUV -> RGB: a ", frame.width, " x ", frame.height,
+             " frame does not fit layer ", layer, " of a ", target.width(), " x ", target.height(), " x ",
+             target.layers(), " image");
     }
     if (offset % 4 != 0 || offset + stagedBytes(frame) > planes.size()) {
-        fail("YUV -> RGB: planes at offset ", offset, " do not fit the ", planes.size(), "-byte buffer");
+        fail(Errc::InvalidArgument, "YUV -> RGB: planes at offset ", offset, " do not fit the ",
+             planes.size(), "-byte buffer");
     }
     target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
     const gpu::DescriptorWrite writes[] = {

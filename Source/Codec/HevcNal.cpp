@@ -21,7 +21,8 @@ size_t startCodeAt(std::span<const uint8_t> s, size_t i) {
 
 std::vector<std::span<const uint8_t>> splitAnnexB(std::span<const uint8_t> stream) {
     if (startCodeAt(stream, 0) == 0) {
-        fail("HEVC data does not start with an Annex B start code (", stream.size(), " bytes)");
+        fail(Errc::BadAsset, "HEVC data does not start with an Annex B start code (", stream.size(),
+             " bytes)");
     }
     std::vector<std::span<const uint8_t>> units;
     size_t begin = startCodeAt(stream, 0);
@@ -44,7 +45,7 @@ std::vector<std::span<const uint8_t>> splitAnnexB(std::span<const uint8_t> strea
             unit = unit.first(unit.size() - 1);
         }
         if (unit.size() < kNalHeaderBytes) {
-            fail("HEVC NAL unit of ", unit.size(), " bytes is shorter than its header");
+            fail(Errc::BadAsset, "HEVC NAL unit of ", unit.size(), " bytes is shorter than its header");
         }
     }
     return units;
@@ -52,7 +53,7 @@ std::vector<std::span<const uint8_t>> splitAnnexB(std::span<const uint8_t> strea
 
 int nalType(std::span<const uint8_t> nal) {
     if (nal.size() < kNalHeaderBytes) {
-        fail("HEVC NAL unit of ", nal.size(), " bytes is shorter than its header");
+        fail(Errc::BadAsset, "HEVC NAL unit of ", nal.size(), " bytes is shorter than its header");
     }
     return (nal[0] >> 1) & 0x3F;
 }

@@ -13,7 +13,7 @@ namespace {
 uint32_t ueInRange(BitReader& reader, const char* field, uint32_t max) {
     const uint32_t value = reader.ue();
     if (value > max) {
-        fail("HEVC ", field, " = ", value, " is out of range (at most ", max, ")");
+        fail(Errc::BadAsset, "HEVC ", field, " = ", value, " is out of range (at most ", max, ")");
     }
     return value;
 }
@@ -62,7 +62,8 @@ SpsInfo parseSps(std::span<const uint8_t> rbsp) {
     reader.skip(4); // sps_video_parameter_set_id
     const uint32_t maxSubLayersMinus1 = reader.bits(3);
     if (maxSubLayersMinus1 > 6) {
-        fail("HEVC sps_max_sub_layers_minus1 = ", maxSubLayersMinus1, " is out of range (at most 6)");
+        fail(Errc::BadAsset, "HEVC sps_max_sub_layers_minus1 = ", maxSubLayersMinus1,
+             " is out of range (at most 6)");
     }
     reader.skip(1); // sps_temporal_id_nesting_flag
     skipProfileTierLevel(reader, maxSubLayersMinus1);
@@ -127,11 +128,12 @@ int referenceSetIndexBits(uint32_t count) {
 std::vector<uint8_t> rewriteSpsReferenceSets(std::span<const uint8_t> rbsp, const SpsInfo& sps,
                                              std::span<const SingleReferenceRps> sets) {
     if (sps.shortTermRefPicSets != 0) {
-        fail("HEVC SPS already carries ", sps.shortTermRefPicSets,
+        fail(Errc::BadAsset, "HEVC SPS already carries ", sps.shortTermRefPicSets,
              " short-term reference picture sets; the single-I decoder expects libx265's none");
     }
     if (sets.empty() || sets.size() > 64) {
-        fail("an HEVC SPS holds 1 to 64 short-term reference picture sets, not ", sets.size());
+        fail(Errc::BadAsset, "an HEVC SPS holds 1 to 64 short-term reference picture sets, not ",
+             sets.size());
     }
     // The RBSP ends with the stop bit: the last set bit.
     size_t stopBit = rbsp.size() * 8;
@@ -143,7 +145,7 @@ std::vector<uint8_t> rewriteSpsReferenceSets(std::span<const uint8_t> rbsp, cons
     }
     const size_t afterCount = sps.shortTermRefPicSetsPosition + 1; // ue(0) is a single '1'
     if (stopBit < afterCount) {
-        fail("HEVC SPS has no rbsp_stop_one_bit after num_short_term_ref_pic_sets");
+        fail(Errc::BadAsset, "HEVC SPS has no rbsp_stop_one_bit after num_short_term_ref_pic_sets");
     }
     BitWriter writer;
     writer.copy(rbsp, 0, sps.shortTermRefPicSetsPosition);

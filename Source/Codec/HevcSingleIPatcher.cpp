@@ -3,6 +3,7 @@
 #include "Codec/BitReader.hpp"
 #include "Codec/BitWriter.hpp"
 #include "Codec/HevcNal.hpp"
+#include "Core/Assert.hpp"
 #include "Core/Error.hpp"
 
 #include <array>
@@ -37,7 +38,8 @@ SingleIPatcher::SingleIPatcher(std::span<const uint8_t> parameterSets) {
         learn(nal);
     }
     if (sps_.empty() || pps_.empty()) {
-        fail("HEVC parameter sets lack an SPS or a PPS (", sps_.size(), " SPS, ", pps_.size(), " PPS)");
+        fail(Errc::BadAsset, "HEVC parameter sets lack an SPS or a PPS (", sps_.size(), " SPS, ", pps_.size(),
+             " PPS)");
     }
     for (const auto nal : splitAnnexB(parameterSets)) {
         appendAnnexB(parameterSets_, patchNal(nal, 0));
@@ -69,7 +71,7 @@ std::vector<uint8_t> SingleIPatcher::patchNal(std::span<const uint8_t> nal, int 
     }
     if (poc != 0 && isSlice(type)) {
         if (isIrap(type)) {
-            fail("HEVC P packet holds an intra slice (NAL type ", type, ")");
+            fail(Errc::BadAsset, "HEVC P packet holds an intra slice (NAL type ", type, ")");
         }
         return patchSlice(nal, poc);
     }
@@ -80,21 +82,23 @@ std::vector<uint8_t> SingleIPatcher::patchSlice(std::span<const uint8_t> nal, in
     std::vector<uint8_t> rbsp = rbspOf(nal);
     BitReader reader(rbsp);
     if (!reader.flag()) {
-        fail("HEVC P-frame has more than one slice segment; the single-I decoder needs one per picture");
+        fail(Errc::Unsupported,
+             "HEVC P-frame has more than one slice segment; the single-I decoder needs one per picture");
     }
     const uint32_t ppsId = reader.ue();
     const auto pps = pps_.find(ppsId);
     if (pps == pps_.end()) {
-        fail("HEVC slice refers to PPS ", ppsId, ", which the stream's parameter sets do not hold");
+        fail(Errc::BadAsset, "HEVC slice refers to PPS ", ppsId,
+             ", which the stream's parameter sets do not hold");
     }
     const auto sps = sps_.find(pps->second.spsId);
     if (sps == sps_.end()) {
-        fail("HEVC PPS ", ppsId, " refers to SPS ", pps->second.spsId, ", which is missing");
+        fail(Errc::BadAsset, "HEVC PPS ", ppsId, " refers to SPS ", pps->second.spsId, ", which is missing");
     }
     reader.skip(size_t(pps->second.extraSliceHeaderBits));
     const uint32_t sliceType = reader.ue();
     if (sliceType != kSliceTypeP) {
-        fail("HEVC single-I packet holds slice type ", sliceType, ", expected P (1)");
+        fail(Errc::BadAsset, "HEVC single-I packet holds slice type ", sliceType, ", expected P (1)");
     }
     if (pps->second.outputFlagPresent) {
         reader.skip(1);
@@ -113,7 +117,8 @@ std::vector<uint8_t> SingleIPatcher::patchSlice(std::span<const uint8_t> nal, in
     const int indexBits = referenceSetIndexBits(kReferenceSets);
     if (fromSps || negative != 1 || positive != 0 || deltaMinus1 != 0 || !used ||
         reader.position() - rpsPosition != size_t(1 + indexBits)) {
-        fail("HEVC P slice does not reference exactly the previous picture with an inline RPS; "
+        fail(Errc::Unsupported,
+             "HEVC P slice does not reference exactly the previous picture with an inline RPS; "
              "not a single-I pair as the encoder writes them");
     }
     overwriteBits(rbsp, pocPosition, uint32_t(poc), sps->second.log2MaxPocLsb);
@@ -131,9 +136,7 @@ std::vector<uint8_t> SingleIPatcher::patchIntra(std::span<const uint8_t> packet)
 }
 
 std::vector<uint8_t> SingleIPatcher::patchPredicted(std::span<const uint8_t> packet, int poc) const {
-    if (poc != 1 && poc != 2) {
-        fail("single-I P-frames are decoded as POC 1 or 2, not ", poc);
-    }
+    LF_ASSERT(poc == 1 || poc == 2, "single-I P-frames are decoded as POC 1 or 2, not ", poc);
     std::vector<uint8_t> out;
     for (const auto nal : splitAnnexB(packet)) {
         appendAnnexB(out, patchNal(nal, poc));

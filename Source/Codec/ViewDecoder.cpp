@@ -15,24 +15,24 @@ namespace {
 // without further checks. Returns the packet of each view (-1: none).
 std::vector<int32_t> indexViews(const StreamDescription& d, std::span<const PacketInfo> packets) {
     if (packets.empty()) {
-        fail("stream holds no packets");
+        fail(Errc::BadAsset, "stream holds no packets");
     }
     uint32_t maxView = 0;
     for (const PacketInfo& p : packets) {
         maxView = std::max(maxView, p.view);
     }
     if (maxView >= (1u << 20)) {
-        fail("stream names view ", maxView, ", beyond any grid");
+        fail(Errc::BadAsset, "stream names view ", maxView, ", beyond any grid");
     }
     std::vector<int32_t> packetOfView(size_t(maxView) + 1, -1);
     for (size_t i = 0; i < packets.size(); ++i) {
         const PacketInfo& p = packets[i];
         const bool intra = p.type == FrameType::Intra;
         if (p.type != FrameType::Intra && p.type != FrameType::Predicted) {
-            fail("packet ", i, " has an unknown frame type ", int(p.type));
+            fail(Errc::BadAsset, "packet ", i, " has an unknown frame type ", int(p.type));
         }
         if (intra != (p.dependsOn == -1)) {
-            fail("packet ", i,
+            fail(Errc::BadAsset, "packet ", i,
                  ": an intra packet depends on nothing and a predicted one on an earlier packet "
                  "(type ",
                  intra ? "intra" : "predicted", ", depends on ", p.dependsOn, ")");
@@ -54,19 +54,19 @@ std::vector<int32_t> indexViews(const StreamDescription& d, std::span<const Pack
             break;
         }
         if (intra != expectIntra || (!intra && p.dependsOn != expected)) {
-            fail("packet ", i, " (view ", p.view, ") does not fit the ", int(d.scheme),
+            fail(Errc::BadAsset, "packet ", i, " (view ", p.view, ") does not fit the ", int(d.scheme),
                  " scheme: ", intra ? "intra" : "predicted", ", depends on ", p.dependsOn);
         }
         if (p.time != 0) {
             continue; // time frames are reserved; the decoder serves time 0
         }
         if (packetOfView[p.view] != -1) {
-            fail("packets ", packetOfView[p.view], " and ", i, " both hold view ", p.view);
+            fail(Errc::BadAsset, "packets ", packetOfView[p.view], " and ", i, " both hold view ", p.view);
         }
         packetOfView[p.view] = int32_t(i);
     }
     if (d.scheme == Scheme::SingleI && packets[0].view != d.referenceView) {
-        fail("single-I stream's intra packet holds view ", packets[0].view,
+        fail(Errc::BadAsset, "single-I stream's intra packet holds view ", packets[0].view,
              ", the stream's reference is view ", d.referenceView);
     }
     return packetOfView;
@@ -104,12 +104,13 @@ struct ViewDecoder::Impl {
     std::vector<uint8_t> packet(int32_t index) {
         std::vector<uint8_t> bytes = fetch(uint32_t(index));
         if (bytes.empty()) {
-            fail("packet ", index, " is empty");
+            fail(Errc::BadAsset, "packet ", index, " is empty");
         }
         const uint32_t expected = packets[size_t(index)].size;
         if (expected != 0 && bytes.size() != expected) {
-            fail("packet ", index, " (view ", packets[size_t(index)].view, ") holds ", bytes.size(),
-                 " bytes, the stream recorded ", expected, bytes.size() < expected ? " (truncated)" : "");
+            fail(Errc::BadAsset, "packet ", index, " (view ", packets[size_t(index)].view, ") holds ",
+                 bytes.size(), " bytes, the stream recorded ", expected,
+                 bytes.size() < expected ? " (truncated)" : "");
         }
         return bytes;
     }
@@ -165,7 +166,7 @@ ViewDecoder::ViewDecoder(const StreamDescription& description, std::span<const P
                          PacketFetcher fetch, const DecoderOptions& options)
     : impl_(std::make_unique<Impl>()) {
     if (!fetch) {
-        fail("view decoder needs a packet fetcher");
+        fail(Errc::InvalidArgument, "view decoder needs a packet fetcher");
     }
     validateStreamDescription(description);
     impl_->description = description;
@@ -175,7 +176,7 @@ ViewDecoder::ViewDecoder(const StreamDescription& description, std::span<const P
     impl_->packetOfView = indexViews(description, packets);
     if (description.codec == VideoCodec::Hevc && description.scheme == Scheme::SingleI) {
         if (description.codecPrivate.empty()) {
-            fail("HEVC single-I stream has no parameter sets (codecPrivate is empty)");
+            fail(Errc::BadAsset, "HEVC single-I stream has no parameter sets (codecPrivate is empty)");
         }
         impl_->patcher.emplace(description.codecPrivate);
     }
@@ -186,7 +187,8 @@ ViewDecoder::~ViewDecoder() = default;
 YuvFrame ViewDecoder::decode(uint32_t view) {
     Impl& impl = *impl_;
     if (view >= impl.packetOfView.size() || impl.packetOfView[view] < 0) {
-        fail("view ", view, " has no packet in the stream (", impl.packetOfView.size(), " views)");
+        fail(Errc::BadAsset, "view ", view, " has no packet in the stream (", impl.packetOfView.size(),
+             " views)");
     }
     const int32_t target = impl.packetOfView[view];
     try {
@@ -199,7 +201,7 @@ YuvFrame ViewDecoder::decode(uint32_t view) {
         case Scheme::OneGop:
             return impl.decodeFromGopStart(target);
         }
-        fail("unknown scheme ", int(impl.description.scheme));
+        fail(Errc::BadAsset, "unknown scheme ", int(impl.description.scheme));
     } catch (...) {
         // A failed decode may leave FFmpeg's state anywhere: start again from an intra frame next time.
         impl.reset();

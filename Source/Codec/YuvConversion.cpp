@@ -126,10 +126,10 @@ uint8_t toByte(float value) {
 
 YuvFrame rgbToYuv(const ImageRGBA8& image, const YuvFormat& format) {
     if (image.empty()) {
-        fail("cannot convert an empty image to YUV");
+        fail(Errc::InvalidArgument, "cannot convert an empty image to YUV");
     }
     if (format.bitDepth != 8 && format.bitDepth != 10) {
-        fail("YUV bit depth ", format.bitDepth, " is not supported (8 or 10)");
+        fail(Errc::InvalidArgument, "YUV bit depth ", format.bitDepth, " is not supported (8 or 10)");
     }
     YuvFrame frame;
     frame.width = image.width;
@@ -197,16 +197,17 @@ YuvToRgbTransform yuvToRgbTransform(YuvMatrix matrix, YuvRange range, int bitDep
 
 void validateFrame(const YuvFrame& frame) {
     if (frame.width <= 0 || frame.height <= 0) {
-        fail("decoded frame has an invalid size ", frame.width, " x ", frame.height);
+        fail(Errc::BadAsset, "decoded frame has an invalid size ", frame.width, " x ", frame.height);
     }
     if (frame.bitDepth != 8 && frame.bitDepth != 10) {
-        fail("decoded frame has an unsupported bit depth ", frame.bitDepth);
+        fail(Errc::BadAsset, "decoded frame has an unsupported bit depth ", frame.bitDepth);
     }
     for (int plane = 0; plane < 3; ++plane) {
         const size_t samples = size_t(frame.planeWidth(plane)) * size_t(frame.planeHeight(plane));
         const size_t held = frame.bitDepth > 8 ? frame.planes16[plane].size() : frame.planes8[plane].size();
         if (held != samples) {
-            fail("decoded frame plane ", plane, " holds ", held, " samples, expected ", samples);
+            fail(Errc::BadAsset, "decoded frame plane ", plane, " holds ", held, " samples, expected ",
+                 samples);
         }
     }
 }

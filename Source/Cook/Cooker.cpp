@@ -24,8 +24,8 @@ codec::EncodeSettings encodeSettingsFor(const GridMetadata& grid, const CookSett
     if (settings.reference) {
         const auto [column, row] = *settings.reference;
         if (column < 0 || row < 0 || column >= grid.columns || row >= grid.rows) {
-            fail("reference view ", column, ",", row, " is outside the ", grid.columns, " x ", grid.rows,
-                 " grid");
+            fail(Errc::InvalidArgument, "reference view ", column, ",", row, " is outside the ", grid.columns,
+                 " x ", grid.rows, " grid");
         }
         encode.referenceView = row * grid.columns + column;
     }

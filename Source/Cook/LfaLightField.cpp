@@ -12,8 +12,8 @@ LfaViews::LfaViews(lfa::Reader reader, const codec::DecoderOptions& options)
 std::uint32_t LfaViews::viewIndex(int column, int row) const {
     const GridMetadata& g = grid();
     if (column < 0 || row < 0 || column >= g.columns || row >= g.rows) {
-        fail(reader_.name(), ": view ", column, ",", row, " is outside the ", g.columns, " x ", g.rows,
-             " grid (columns 0..", g.columns - 1, ", rows 0..", g.rows - 1, ")");
+        fail(Errc::InvalidArgument, reader_.name(), ": view ", column, ",", row, " is outside the ",
+             g.columns, " x ", g.rows, " grid (columns 0..", g.columns - 1, ", rows 0..", g.rows - 1, ")");
     }
     return std::uint32_t(row * g.columns + column);
 }
@@ -26,8 +26,8 @@ ImageRGBA8 LfaViews::decodeRgba(int column, int row) {
     const codec::StreamDescription& stream = reader_.metadata().stream;
     ImageRGBA8 view = codec::yuvToRgb(decodeYuv(column, row), stream.matrix, stream.range);
     if (view.width != grid().width || view.height != grid().height) {
-        fail(reader_.name(), ": view ", column, ",", row, " decoded to ", view.width, " x ", view.height,
-             " px, the metadata says ", grid().width, " x ", grid().height);
+        fail(Errc::BadAsset, reader_.name(), ": view ", column, ",", row, " decoded to ", view.width, " x ",
+             view.height, " px, the metadata says ", grid().width, " x ", grid().height);
     }
     return view;
 }

@@ -36,7 +36,8 @@ void cellAlong(float position, int count, int& lower, float& fraction) {
 
 std::array<WeightedView, 4> nearestFourViews(const GridMetadata& grid, float column, float row) {
     if (grid.columns < 2 || grid.rows < 2) {
-        fail("a grid of ", grid.columns, " x ", grid.rows, " views has no cell of four views (needs 2 x 2)");
+        fail(Errc::InvalidArgument, "a grid of ", grid.columns, " x ", grid.rows,
+             " views has no cell of four views (needs 2 x 2)");
     }
     int c0 = 0, r0 = 0;
     float fc = 0, fr = 0;
@@ -69,7 +70,7 @@ std::vector<WeightedView> dispersionViews(const GridMetadata& grid, float column
         return {views.begin(), views.end()};
     }
     if (count != 4) {
-        fail("dispersion views must be 4 or 16, got ", count);
+        fail(Errc::InvalidArgument, "dispersion views must be 4 or 16, got ", count);
     }
     const auto views = nearestFourViews(grid, column, row);
     return {views.begin(), views.end()};
@@ -78,15 +79,15 @@ std::vector<WeightedView> dispersionViews(const GridMetadata& grid, float column
 LightField subGrid(const LightField& lightField, int stride) {
     const GridMetadata& full = lightField.grid;
     if (stride < 1) {
-        fail("stride must be at least 1, got ", stride);
+        fail(Errc::InvalidArgument, "stride must be at least 1, got ", stride);
     }
     LightField result;
     result.grid = full;
     result.grid.columns = (full.columns - 1) / stride + 1;
     result.grid.rows = (full.rows - 1) / stride + 1;
     if (result.grid.columns < 2 || result.grid.rows < 2) {
-        fail("stride ", stride, " leaves fewer than 2 x 2 views of the ", full.columns, " x ", full.rows,
-             " grid");
+        fail(Errc::InvalidArgument, "stride ", stride, " leaves fewer than 2 x 2 views of the ", full.columns,
+             " x ", full.rows, " grid");
     }
     result.grid.spacingX = full.spacingX * stride;
     result.grid.spacingY = full.spacingY * stride;

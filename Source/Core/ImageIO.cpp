@@ -43,14 +43,14 @@ using FileHandle = std::unique_ptr<std::FILE, FileCloser>;
 FileHandle openForReading(const fs::path& path) {
     std::error_code error;
     if (!fs::exists(path, error)) {
-        fail("cannot read ", path.string(), ": the file does not exist");
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": the file does not exist");
     }
     if (fs::is_directory(path, error)) {
-        fail("cannot read ", path.string(), ": it is a folder, not a file");
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": it is a folder, not a file");
     }
     FileHandle file(std::fopen(path.string().c_str(), "rb"));
     if (!file) {
-        fail("cannot read ", path.string(), ": ", std::strerror(errno));
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": ", std::strerror(errno));
     }
     return file;
 }
@@ -67,7 +67,7 @@ std::vector<std::uint8_t> readWholeFile(const fs::path& path) {
         }
     }
     if (std::ferror(file.get())) {
-        fail("cannot read ", path.string(), ": ", std::strerror(errno));
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": ", std::strerror(errno));
     }
     return bytes;
 }
@@ -87,18 +87,20 @@ std::optional<ImageFileFormat> detectFormat(std::span<const std::uint8_t> head) 
 ImageFileFormat requireFormat(const fs::path& path, std::span<const std::uint8_t> head) {
     const auto format = detectFormat(head);
     if (!format) {
-        fail("cannot read ", path.string(), ": unsupported image format (expected PNG or JPEG)");
+        fail(Errc::BadAsset, "cannot read ", path.string(),
+             ": unsupported image format (expected PNG or JPEG)");
     }
     return *format;
 }
 
 void requireSaneSize(const fs::path& path, int width, int height) {
     if (width <= 0 || height <= 0) {
-        fail("cannot read ", path.string(), ": the image has no pixels (", width, " x ", height, ")");
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": the image has no pixels (", width, " x ",
+             height, ")");
     }
     if (width > kMaxImageSide || height > kMaxImageSide) {
-        fail("cannot read ", path.string(), ": the image is ", width, " x ", height, " px, larger than the ",
-             kMaxImageSide, " px a side this loader accepts");
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": the image is ", width, " x ", height,
+             " px, larger than the ", kMaxImageSide, " px a side this loader accepts");
     }
 }
 
@@ -111,7 +113,7 @@ void writeFileAtomically(const fs::path& path, std::span<const std::uint8_t> byt
     auto abandon = [&](const std::string& reason) {
         std::error_code ignored;
         fs::remove(temporary, ignored);
-        fail("cannot write ", path.string(), ": ", reason);
+        fail(Errc::BadAsset, "cannot write ", path.string(), ": ", reason);
     };
     {
         FileHandle file(std::fopen(temporary.string().c_str(), "wb"));
@@ -145,7 +147,7 @@ ImageFileInfo probeImage(const fs::path& path) {
     std::rewind(file.get());
     int channels = 0;
     if (!stbi_info_from_file(file.get(), &info.width, &info.height, &channels)) {
-        fail("cannot read ", path.string(), ": corrupt ",
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": corrupt ",
              info.format == ImageFileFormat::Png ? "PNG" : "JPEG", " header (", stbi_failure_reason(), ")");
     }
     requireSaneSize(path, info.width, info.height);
@@ -157,20 +159,21 @@ ImageRGBA8 loadImage(const fs::path& path) {
     const ImageFileFormat format = requireFormat(path, bytes);
     const char* formatName = format == ImageFileFormat::Png ? "PNG" : "JPEG";
     if (bytes.size() > std::size_t(std::numeric_limits<int>::max())) {
-        fail("cannot read ", path.string(), ": the file is larger than 2 GiB");
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": the file is larger than 2 GiB");
     }
     const int length = int(bytes.size());
     int width = 0, height = 0, channels = 0;
     // Check the size before decoding so a hostile header cannot make stb allocate gigabytes.
     if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
-        fail("cannot read ", path.string(), ": corrupt ", formatName, " header (", stbi_failure_reason(),
-             ")");
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": corrupt ", formatName, " header (",
+             stbi_failure_reason(), ")");
     }
     requireSaneSize(path, width, height);
     std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
         stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4), stbi_image_free);
     if (!pixels) {
-        fail("cannot read ", path.string(), ": corrupt ", formatName, " data (", stbi_failure_reason(), ")");
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": corrupt ", formatName, " data (",
+             stbi_failure_reason(), ")");
     }
     ImageRGBA8 image(width, height);
     std::memcpy(image.rgba.data(), pixels.get(), image.rgba.size());
@@ -179,8 +182,8 @@ ImageRGBA8 loadImage(const fs::path& path) {
 
 void writePng(const fs::path& path, const ImageRGBA8& image) {
     if (image.empty() || image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4) {
-        fail("cannot write ", path.string(), ": the image is empty or its pixel buffer does not match ",
-             image.width, " x ", image.height);
+        fail(Errc::InvalidArgument, "cannot write ", path.string(),
+             ": the image is empty or its pixel buffer does not match ", image.width, " x ", image.height);
     }
     std::vector<std::uint8_t> encoded;
     auto append = [](void* context, void* data, int size) {
@@ -190,15 +193,15 @@ void writePng(const fs::path& path, const ImageRGBA8& image) {
     };
     if (!stbi_write_png_to_func(append, &encoded, image.width, image.height, 4, image.rgba.data(),
                                 image.width * 4)) {
-        fail("cannot write ", path.string(), ": PNG encoding failed");
+        fail(Errc::BadAsset, "cannot write ", path.string(), ": PNG encoding failed");
     }
     writeFileAtomically(path, encoded);
 }
 
 void writePng(const fs::path& path, const ImageF& image) {
     if (image.channels != 1 && image.channels != 3 && image.channels != 4) {
-        fail("cannot write ", path.string(), ": PNG needs 1, 3 or 4 channels, the image has ",
-             image.channels);
+        fail(Errc::InvalidArgument, "cannot write ", path.string(),
+             ": PNG needs 1, 3 or 4 channels, the image has ", image.channels);
     }
     ImageRGBA8 quantised(image.width, image.height);
     // NaN fails every comparison, so test for it before clamping.
@@ -239,8 +242,8 @@ struct PfmHeaderReader {
 
     void skipSpace(const char* before) {
         if (position >= bytes.size() || !isPfmSpace(bytes[position])) {
-            fail("cannot read ", path.string(), ": malformed PFM header (expected white space before the ",
-                 before, ")");
+            fail(Errc::BadAsset, "cannot read ", path.string(),
+                 ": malformed PFM header (expected white space before the ", before, ")");
         }
         while (position < bytes.size() && isPfmSpace(bytes[position])) {
             ++position;
@@ -261,7 +264,7 @@ struct PfmHeaderReader {
         const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
         if (text.empty() || error != std::errc() || end != text.data() + text.size() || value <= 0 ||
             value > kMaxImageSide) {
-            fail("cannot read ", path.string(), ": malformed PFM header (", name, " '", text,
+            fail(Errc::BadAsset, "cannot read ", path.string(), ": malformed PFM header (", name, " '", text,
                  "' is not a size from 1 to ", kMaxImageSide, ")");
         }
         return value;
@@ -272,10 +275,11 @@ struct PfmHeaderReader {
 
 void writePfm(const fs::path& path, const ImageF& image) {
     if (image.channels != 1 && image.channels != 3) {
-        fail("cannot write ", path.string(), ": PFM stores 1 or 3 channels, the image has ", image.channels);
+        fail(Errc::InvalidArgument, "cannot write ", path.string(),
+             ": PFM stores 1 or 3 channels, the image has ", image.channels);
     }
     if (image.empty()) {
-        fail("cannot write ", path.string(), ": the image is empty");
+        fail(Errc::InvalidArgument, "cannot write ", path.string(), ": the image is empty");
     }
     const std::string header =
         concat(image.channels == 3 ? "PF" : "Pf", "\n", image.width, " ", image.height, "\n-1\n");
@@ -302,7 +306,8 @@ ImageF readPfm(const fs::path& path) {
     const std::vector<std::uint8_t> bytes = readWholeFile(path);
     PfmHeaderReader reader{path, bytes};
     if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != 'f' && bytes[1] != 'F')) {
-        fail("cannot read ", path.string(), ": not a PFM file (expected 'PF' or 'Pf' at the start)");
+        fail(Errc::BadAsset, "cannot read ", path.string(),
+             ": not a PFM file (expected 'PF' or 'Pf' at the start)");
     }
     const int channels = bytes[1] == 'F' ? 3 : 1;
     reader.position = 2;
@@ -316,19 +321,20 @@ ImageF readPfm(const fs::path& path) {
     const auto [end, error] = std::from_chars(scaleText.data(), scaleText.data() + scaleText.size(), scale);
     if (scaleText.empty() || error != std::errc() || end != scaleText.data() + scaleText.size() ||
         !std::isfinite(scale) || scale == 0.0) {
-        fail("cannot read ", path.string(), ": malformed PFM header (scale '", scaleText,
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": malformed PFM header (scale '", scaleText,
              "' is not a non-zero number)");
     }
     // Exactly one white-space byte separates the header from the data (the data may start with one).
     if (reader.position >= bytes.size() || !isPfmSpace(bytes[reader.position])) {
-        fail("cannot read ", path.string(), ": malformed PFM header (expected a line break after the scale)");
+        fail(Errc::BadAsset, "cannot read ", path.string(),
+             ": malformed PFM header (expected a line break after the scale)");
     }
     ++reader.position;
     const std::size_t floatCount = std::size_t(width) * std::size_t(height) * std::size_t(channels);
     const std::size_t available = bytes.size() - reader.position;
     if (available != floatCount * 4) {
-        fail("cannot read ", path.string(), ": ", width, " x ", height, " x ", channels, " PFM needs ",
-             floatCount * 4, " data bytes, the file has ", available);
+        fail(Errc::BadAsset, "cannot read ", path.string(), ": ", width, " x ", height, " x ", channels,
+             " PFM needs ", floatCount * 4, " data bytes, the file has ", available);
     }
     const bool fileLittle = scale < 0.0;
     const bool swap = fileLittle != (std::endian::native == std::endian::little);
@@ -368,7 +374,8 @@ std::array<float, 3> turbo(float t) {
 
 ImageRGBA8 falseColour(const ImageF& map, float min, float max) {
     if (map.channels != 1) {
-        fail("falseColour needs a 1-channel map, this one has ", map.channels, " channels");
+        fail(Errc::InvalidArgument, "falseColour needs a 1-channel map, this one has ", map.channels,
+             " channels");
     }
     ImageRGBA8 result(map.width, map.height);
     const bool degenerate = !(max > min);

@@ -15,11 +15,11 @@ namespace {
 
 void requireSameShape(const char* metric, const ImageF& a, const ImageF& b) {
     if (a.width != b.width || a.height != b.height || a.channels != b.channels) {
-        fail(metric, " needs images of the same shape, got ", a.width, " x ", a.height, " x ", a.channels,
-             " and ", b.width, " x ", b.height, " x ", b.channels);
+        fail(Errc::InvalidArgument, metric, " needs images of the same shape, got ", a.width, " x ", a.height,
+             " x ", a.channels, " and ", b.width, " x ", b.height, " x ", b.channels);
     }
     if (a.empty()) {
-        fail(metric, " needs non-empty images");
+        fail(Errc::InvalidArgument, metric, " needs non-empty images");
     }
 }
 
@@ -90,7 +90,8 @@ std::vector<double> filterValid(const std::vector<double>& plane, int width, int
 double psnr(const ImageF& a, const ImageF& b) {
     requireSameShape("PSNR", a, b);
     if (a.channels < 3) {
-        fail("PSNR compares RGB and needs at least 3 channels, the images have ", a.channels);
+        fail(Errc::InvalidArgument, "PSNR compares RGB and needs at least 3 channels, the images have ",
+             a.channels);
     }
     double squaredError = 0.0;
     const std::size_t pixels = std::size_t(a.width) * std::size_t(a.height);
@@ -111,11 +112,11 @@ double psnr(const ImageF& a, const ImageF& b) {
 double ssim(const ImageF& a, const ImageF& b) {
     requireSameShape("SSIM", a, b);
     if (a.channels == 2) {
-        fail("SSIM needs 1 (luma), 3 or 4 channels, the images have 2");
+        fail(Errc::InvalidArgument, "SSIM needs 1 (luma), 3 or 4 channels, the images have 2");
     }
     if (a.width < kWindow || a.height < kWindow) {
-        fail("SSIM needs images of at least ", kWindow, " x ", kWindow, " px, got ", a.width, " x ",
-             a.height);
+        fail(Errc::InvalidArgument, "SSIM needs images of at least ", kWindow, " x ", kWindow, " px, got ",
+             a.width, " x ", a.height);
     }
     const std::vector<double> ya = luma(a);
     const std::vector<double> yb = luma(b);

@@ -23,20 +23,21 @@ AutofocusMethod parseAutofocusMethod(std::string_view name) {
          {AutofocusMethod::EdgeEnergy, AutofocusMethod::Ghost, AutofocusMethod::GhostCentre})
         if (name == autofocusMethodName(method))
             return method;
-    fail("unknown autofocus method '", name, "' (methods: edges, ghost, ghost-centre)");
+    fail(Errc::InvalidArgument, "unknown autofocus method '", name,
+         "' (methods: edges, ghost, ghost-centre)");
 }
 
 AutofocusResult autofocus(AutofocusMethod method, const AutofocusContext& context,
                           const std::vector<float>& hypotheses) {
     if (!context.views)
-        fail("autofocus without rendered views");
+        fail(Errc::InvalidArgument, "autofocus without rendered views");
     const DisplayViewSet& set = *context.views;
     const float ghostScale = ghostPixelsPerDisparity(set.views, context.layout, context.grid, context.fit);
     const auto start = std::chrono::steady_clock::now();
     AutofocusResult result;
     if (method == AutofocusMethod::EdgeEnergy) {
         if (!context.interleave)
-            fail("the edge-energy autofocus needs an interleave (a calibration)");
+            fail(Errc::InvalidArgument, "the edge-energy autofocus needs an interleave (a calibration)");
         const float tileScale =
             tilePixelsPerViewPixel(context.layout, context.grid.width, context.grid.height, context.fit);
         result.choice = edgeEnergyFocus(

@@ -24,29 +24,31 @@ std::optional<double> number(const json& root, const char* field, const std::str
     if (value->is_object()) {
         const auto inner = value->find("value");
         if (inner == value->end())
-            fail("calibration ", source, ": field '", field, "' is an object without a \"value\"");
+            fail(Errc::BadAsset, "calibration ", source, ": field '", field,
+                 "' is an object without a \"value\"");
         value = &*inner;
     }
     if (!value->is_number())
-        fail("calibration ", source, ": field '", field, "' is not a number (", value->dump(), ")");
+        fail(Errc::BadAsset, "calibration ", source, ": field '", field, "' is not a number (", value->dump(),
+             ")");
     const double result = value->get<double>();
     if (!std::isfinite(result))
-        fail("calibration ", source, ": field '", field, "' is not finite");
+        fail(Errc::BadAsset, "calibration ", source, ": field '", field, "' is not finite");
     return result;
 }
 
 double required(const json& root, const char* field, const std::string& source) {
     const auto value = number(root, field, source);
     if (!value)
-        fail("calibration ", source, ": field '", field, "' is missing");
+        fail(Errc::BadAsset, "calibration ", source, ": field '", field, "' is missing");
     return *value;
 }
 
 int wholeSide(const json& root, const char* field, const std::string& source) {
     const double value = required(root, field, source);
     if (value != std::floor(value) || value < 1.0 || value > double(kMaxImageSide))
-        fail("calibration ", source, ": field '", field, "' must be a whole number of px in 1..",
-             kMaxImageSide, ", got ", value);
+        fail(Errc::BadAsset, "calibration ", source, ": field '", field,
+             "' must be a whole number of px in 1..", kMaxImageSide, ", got ", value);
     return int(value);
 }
 
@@ -55,7 +57,7 @@ bool zeroOrOne(const json& root, const char* field, const std::string& source) {
     if (!value)
         return false;
     if (*value != 0.0 && *value != 1.0)
-        fail("calibration ", source, ": field '", field, "' must be 0 or 1, got ", *value);
+        fail(Errc::BadAsset, "calibration ", source, ": field '", field, "' must be 0 or 1, got ", *value);
     return *value == 1.0;
 }
 
@@ -66,10 +68,10 @@ Calibration parseCalibration(std::string_view text, const std::string& source) {
     try {
         root = json::parse(text);
     } catch (const json::parse_error& error) {
-        fail("calibration ", source, " is not valid JSON: ", error.what());
+        fail(Errc::BadAsset, "calibration ", source, " is not valid JSON: ", error.what());
     }
     if (!root.is_object())
-        fail("calibration ", source, ": expected a JSON object");
+        fail(Errc::BadAsset, "calibration ", source, ": expected a JSON object");
     Calibration calibration;
     calibration.pitch = required(root, "pitch", source);
     calibration.slope = required(root, "slope", source);
@@ -81,22 +83,23 @@ Calibration parseCalibration(std::string_view text, const std::string& source) {
     calibration.bgr = zeroOrOne(root, "flipSubp", source);
     if (const auto order = root.find("subpixelOrder"); order != root.end()) {
         if (!order->is_string() || (*order != "RGB" && *order != "BGR"))
-            fail("calibration ", source, ": field 'subpixelOrder' must be \"RGB\" or \"BGR\", got ",
-                 order->dump());
+            fail(Errc::BadAsset, "calibration ", source,
+                 ": field 'subpixelOrder' must be \"RGB\" or \"BGR\", got ", order->dump());
         calibration.bgr = *order == "BGR";
     }
     if (const auto cone = number(root, "viewCone", source))
         calibration.viewConeDegrees = *cone;
 
     if (!(calibration.pitch > 0.0))
-        fail("calibration ", source, ": field 'pitch' must be positive, got ", calibration.pitch);
+        fail(Errc::BadAsset, "calibration ", source, ": field 'pitch' must be positive, got ",
+             calibration.pitch);
     if (calibration.slope == 0.0)
-        fail("calibration ", source,
+        fail(Errc::BadAsset, "calibration ", source,
              ": field 'slope' must not be 0 (vertical lenticules have no slope value)");
     if (!(calibration.dpi > 0.0))
-        fail("calibration ", source, ": field 'DPI' must be positive, got ", calibration.dpi);
+        fail(Errc::BadAsset, "calibration ", source, ": field 'DPI' must be positive, got ", calibration.dpi);
     if (!(calibration.viewConeDegrees > 0.0 && calibration.viewConeDegrees < 180.0))
-        fail("calibration ", source, ": field 'viewCone' must be in (0, 180) degrees, got ",
+        fail(Errc::BadAsset, "calibration ", source, ": field 'viewCone' must be in (0, 180) degrees, got ",
              calibration.viewConeDegrees);
     return calibration;
 }
@@ -104,11 +107,11 @@ Calibration parseCalibration(std::string_view text, const std::string& source) {
 Calibration loadCalibration(const std::filesystem::path& path) {
     std::ifstream file(path, std::ios::binary);
     if (!file)
-        fail("cannot open calibration ", path.string());
+        fail(Errc::BadAsset, "cannot open calibration ", path.string());
     std::ostringstream text;
     text << file.rdbuf();
     if (file.bad())
-        fail("cannot read calibration ", path.string());
+        fail(Errc::BadAsset, "cannot read calibration ", path.string());
     return parseCalibration(text.str(), path.string());
 }
 

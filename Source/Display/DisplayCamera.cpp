@@ -9,20 +9,22 @@ namespace lf::display {
 
 void validate(const DisplayCameraSettings& settings, const GridMetadata& grid) {
     if (!(settings.viewConeDegrees > 0.0 && settings.viewConeDegrees < 180.0))
-        fail("view cone ", settings.viewConeDegrees, " degrees is not in (0, 180)");
+        fail(Errc::InvalidArgument, "view cone ", settings.viewConeDegrees, " degrees is not in (0, 180)");
     if (!(settings.baseline > 0.0f && settings.baseline <= 1.0f))
-        fail("baseline ", settings.baseline, " is not a fraction of the grid's width in (0, 1]");
+        fail(Errc::InvalidArgument, "baseline ", settings.baseline,
+             " is not a fraction of the grid's width in (0, 1]");
     if (grid.columns < 2)
-        fail("the grid has ", grid.columns, " column; views along a row need at least 2");
+        fail(Errc::InvalidArgument, "the grid has ", grid.columns,
+             " column; views along a row need at least 2");
     if (settings.row && !(*settings.row >= 0.0f && *settings.row <= float(grid.rows - 1)))
-        fail("row ", *settings.row, " is outside the grid's rows 0..", grid.rows - 1);
+        fail(Errc::InvalidArgument, "row ", *settings.row, " is outside the grid's rows 0..", grid.rows - 1);
 }
 
 std::vector<DisplayView> displayViews(const GridMetadata& grid, int viewCount,
                                       const DisplayCameraSettings& settings) {
     validate(settings, grid);
     if (viewCount < 1)
-        fail("a display needs at least one view, got ", viewCount);
+        fail(Errc::InvalidArgument, "a display needs at least one view, got ", viewCount);
     const double centre = double(grid.columns - 1) / 2.0;
     const double halfSpan = double(settings.baseline) * centre;
     const double halfCone = settings.viewConeDegrees * std::numbers::pi / 360.0;

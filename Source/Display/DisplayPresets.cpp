@@ -53,7 +53,7 @@ const DisplayPreset& findPreset(std::string_view name) {
     for (const DisplayPreset& preset : kPresets)
         if (preset.name == name)
             return preset;
-    fail("unknown display preset '", name, "' (presets: ", presetNames(), ")");
+    fail(Errc::InvalidArgument, "unknown display preset '", name, "' (presets: ", presetNames(), ")");
 }
 
 } // namespace lf::display

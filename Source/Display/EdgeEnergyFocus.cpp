@@ -54,9 +54,9 @@ std::vector<float> blur(const std::vector<float>& plane, int width, int height,
 
 double differenceOfGaussiansEnergy(const ImageRGBA8& image, const DifferenceOfGaussians& dog) {
     if (image.empty())
-        fail("the DoG energy of an empty image");
+        fail(Errc::InvalidArgument, "the DoG energy of an empty image");
     if (dog.radius < 0 || dog.sigma1 < 0.0f || dog.sigma2 < 0.0f)
-        fail("DoG radius and sigmas must not be negative");
+        fail(Errc::InvalidArgument, "DoG radius and sigmas must not be negative");
     const std::vector<float> narrow = gaussianKernel(dog.radius, dog.sigma1);
     const std::vector<float> wide = gaussianKernel(dog.radius, dog.sigma2);
     const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
@@ -77,7 +77,7 @@ double differenceOfGaussiansEnergy(const ImageRGBA8& image, const DifferenceOfGa
 std::pair<int, int> trimmedBorders(std::span<const double> energies) {
     const int n = int(energies.size());
     if (n == 0)
-        fail("no energies to trim");
+        fail(Errc::InvalidArgument, "no energies to trim");
     const double mean = std::accumulate(energies.begin(), energies.end(), 0.0) / n;
     int first = 0;
     while (first < n && !(energies[std::size_t(first)] > mean))
@@ -94,7 +94,7 @@ FocusChoice edgeEnergyFocus(const std::vector<float>& hypotheses,
                             const std::function<ImageRGBA8(float focus)>& interleaved,
                             const DifferenceOfGaussians& dog) {
     if (hypotheses.size() < 2)
-        fail("the edge-energy autofocus needs at least 2 hypotheses");
+        fail(Errc::InvalidArgument, "the edge-energy autofocus needs at least 2 hypotheses");
     FocusChoice choice;
     choice.hypotheses = hypotheses;
     for (float focus : hypotheses)

@@ -9,9 +9,9 @@ namespace lf::display {
 
 std::vector<float> focusHypotheses(const FocusRange& range, int count) {
     if (count < 2)
-        fail("an autofocus needs at least 2 hypotheses, got ", count);
+        fail(Errc::InvalidArgument, "an autofocus needs at least 2 hypotheses, got ", count);
     if (!(range.max > range.min))
-        fail("autofocus range ", range.min, "..", range.max, " is empty");
+        fail(Errc::InvalidArgument, "autofocus range ", range.min, "..", range.max, " is empty");
     std::vector<float> hypotheses(static_cast<std::size_t>(count));
     for (int k = 0; k < count; ++k)
         hypotheses[std::size_t(k)] = range.min + (range.max - range.min) * float(k) / float(count - 1);
@@ -45,11 +45,11 @@ GhostStatistics ghostStatistics(const ImageF& focusMap, float zeroParallax, floa
 FocusChoice ghostFocus(const ImageF& focusMap, const std::vector<float>& hypotheses, float pixelsPerDisparity,
                        const GhostFocusOptions& options) {
     if (hypotheses.size() < 2)
-        fail("the ghost autofocus needs at least 2 hypotheses");
+        fail(Errc::InvalidArgument, "the ghost autofocus needs at least 2 hypotheses");
     if (focusMap.channels != 1 || focusMap.empty())
-        fail("the ghost autofocus needs a one-channel focus map");
+        fail(Errc::InvalidArgument, "the ghost autofocus needs a one-channel focus map");
     if (options.histogramBins < 2)
-        fail("the ghost autofocus needs at least 2 histogram bins");
+        fail(Errc::InvalidArgument, "the ghost autofocus needs at least 2 histogram bins");
     // The map's weighted histogram over the span of its values and the hypotheses.
     float low = std::min(hypotheses.front(), hypotheses.back());
     float high = std::max(hypotheses.front(), hypotheses.back());

@@ -30,7 +30,8 @@ gpu::Image makeImage(const gpu::Context& context, int width, int height, VkImage
                      const char* name) {
     const std::uint32_t maxSide = context.limits().maxImageDimension2D;
     if (std::uint32_t(width) > maxSide || std::uint32_t(height) > maxSide)
-        fail("an image of ", width, "x", height, " px exceeds the device's ", maxSide, " px limit");
+        fail(Errc::Unsupported, "an image of ", width, "x", height, " px exceeds the device's ", maxSide,
+             " px limit");
     gpu::ImageDesc desc;
     desc.width = std::uint32_t(width);
     desc.height = std::uint32_t(height);
@@ -62,14 +63,14 @@ void GpuInterleave::record(VkCommandBuffer cmd, gpu::Image& quilt, gpu::Image& p
                            const gpu::Buffer& shifts) {
     const shader::InterleavePush push = interleaveConstants(layout, calibration);
     if (quilt.width() != std::uint32_t(layout.width) || quilt.height() != std::uint32_t(layout.height))
-        fail("interleave: the quilt image is ", quilt.width(), "x", quilt.height(), " px, its layout says ",
-             layout.width, "x", layout.height);
+        fail(Errc::InvalidArgument, "interleave: the quilt image is ", quilt.width(), "x", quilt.height(),
+             " px, its layout says ", layout.width, "x", layout.height);
     if (panel.width() != std::uint32_t(push.screenSize.x) ||
         panel.height() != std::uint32_t(push.screenSize.y))
-        fail("interleave: the panel image is ", panel.width(), "x", panel.height(), " px, the calibration's ",
-             push.screenSize.x, "x", push.screenSize.y);
+        fail(Errc::InvalidArgument, "interleave: the panel image is ", panel.width(), "x", panel.height(),
+             " px, the calibration's ", push.screenSize.x, "x", push.screenSize.y);
     if (shifts.size() < sizeof(float) * std::size_t(push.views))
-        fail("interleave: the shift buffer holds fewer than ", push.views, " views");
+        fail(Errc::InvalidArgument, "interleave: the shift buffer holds fewer than ", push.views, " views");
     quilt.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
     panel.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
     const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, quilt),
@@ -83,8 +84,8 @@ void GpuInterleave::record(VkCommandBuffer cmd, gpu::Image& quilt, gpu::Image& p
 void GpuInterleave::setQuilt(const ImageRGBA8& quilt, const QuiltLayout& layout) {
     validate(layout);
     if (quilt.width != layout.width || quilt.height != layout.height)
-        fail("quilt image is ", quilt.width, "x", quilt.height, " px, its layout says ", layout.width, "x",
-             layout.height);
+        fail(Errc::InvalidArgument, "quilt image is ", quilt.width, "x", quilt.height,
+             " px, its layout says ", layout.width, "x", layout.height);
     if (!quilt_.valid() || quilt_.width() != std::uint32_t(quilt.width) ||
         quilt_.height() != std::uint32_t(quilt.height))
         quilt_ = makeImage(context_, quilt.width, quilt.height, VK_IMAGE_USAGE_TRANSFER_DST_BIT,
@@ -96,9 +97,10 @@ void GpuInterleave::setQuilt(const ImageRGBA8& quilt, const QuiltLayout& layout)
 
 ImageRGBA8 GpuInterleave::interleave(const Calibration& calibration, std::span<const float> viewShifts) {
     if (!quilt_.valid())
-        fail("GpuInterleave::interleave before setQuilt");
+        fail(Errc::InvalidArgument, "GpuInterleave::interleave before setQuilt");
     if (!viewShifts.empty() && int(viewShifts.size()) != layout_.viewCount())
-        fail("interleave: ", viewShifts.size(), " view shifts for ", layout_.viewCount(), " views");
+        fail(Errc::InvalidArgument, "interleave: ", viewShifts.size(), " view shifts for ",
+             layout_.viewCount(), " views");
     std::vector<float> shifts(std::size_t(layout_.viewCount()), 0.0f);
     std::copy(viewShifts.begin(), viewShifts.end(), shifts.begin());
     shifts_.write(std::as_bytes(std::span(shifts)));

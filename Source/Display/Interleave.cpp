@@ -97,10 +97,11 @@ ImageRGBA8 interleave(const ImageRGBA8& quilt, const QuiltLayout& layout, const 
                       std::span<const float> viewShifts) {
     const shader::InterleavePush pc = interleaveConstants(layout, calibration);
     if (quilt.width != layout.width || quilt.height != layout.height)
-        fail("quilt image is ", quilt.width, "x", quilt.height, " px, its layout says ", layout.width, "x",
-             layout.height);
+        fail(Errc::InvalidArgument, "quilt image is ", quilt.width, "x", quilt.height,
+             " px, its layout says ", layout.width, "x", layout.height);
     if (!viewShifts.empty() && int(viewShifts.size()) != pc.views)
-        fail("interleave: ", viewShifts.size(), " view shifts for ", pc.views, " views");
+        fail(Errc::InvalidArgument, "interleave: ", viewShifts.size(), " view shifts for ", pc.views,
+             " views");
     const Sampler sampler{quilt, pc, viewShifts};
     ImageRGBA8 panel(pc.screenSize.x, pc.screenSize.y);
     parallelFor(pc.screenSize.y, [&](int py) {

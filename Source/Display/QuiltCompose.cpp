@@ -42,7 +42,7 @@ float tilePixelsPerViewPixel(const QuiltLayout& layout, int viewWidth, int viewH
 ImageRGBA8 viewToTile(const ImageRGBA8& view, float shift, const QuiltLayout& layout, TileFit fit) {
     validate(layout);
     if (view.empty())
-        fail("an empty view cannot fill a quilt tile");
+        fail(Errc::InvalidArgument, "an empty view cannot fill a quilt tile");
     const int tileWidth = layout.tileWidth();
     const int tileHeight = layout.tileHeight();
     const FrameMapping m = frameMapping(layout, view.width, view.height, fit);
@@ -80,8 +80,8 @@ ImageRGBA8 composeQuilt(std::span<const ImageRGBA8> views, std::span<const float
                         const QuiltLayout& layout, TileFit fit) {
     validate(layout);
     if (int(views.size()) != layout.viewCount() || shifts.size() != views.size())
-        fail("a quilt of ", layout.columns, "x", layout.rows, " needs ", layout.viewCount(),
-             " views and shifts, got ", views.size(), " and ", shifts.size());
+        fail(Errc::InvalidArgument, "a quilt of ", layout.columns, "x", layout.rows, " needs ",
+             layout.viewCount(), " views and shifts, got ", views.size(), " and ", shifts.size());
     std::vector<ImageRGBA8> tiles(views.size());
     parallelFor(int(views.size()), [&](int i) {
         tiles[std::size_t(i)] = viewToTile(views[std::size_t(i)], shifts[std::size_t(i)], layout, fit);

@@ -12,18 +12,19 @@ namespace lf::display {
 
 void validate(const QuiltLayout& layout) {
     if (layout.columns < 1 || layout.rows < 1)
-        fail("quilt layout ", layout.columns, "x", layout.rows, ": columns and rows must be at least 1");
+        fail(Errc::InvalidArgument, "quilt layout ", layout.columns, "x", layout.rows,
+             ": columns and rows must be at least 1");
     if (layout.viewCount() > kMaxQuiltViews)
-        fail("quilt layout ", layout.columns, "x", layout.rows, " has ", layout.viewCount(),
-             " views; at most ", kMaxQuiltViews);
+        fail(Errc::InvalidArgument, "quilt layout ", layout.columns, "x", layout.rows, " has ",
+             layout.viewCount(), " views; at most ", kMaxQuiltViews);
     if (layout.width > kMaxImageSide || layout.height > kMaxImageSide)
-        fail("quilt size ", layout.width, "x", layout.height, " is larger than ", kMaxImageSide,
-             " px a side");
+        fail(Errc::InvalidArgument, "quilt size ", layout.width, "x", layout.height, " is larger than ",
+             kMaxImageSide, " px a side");
     if (layout.tileWidth() < 1 || layout.tileHeight() < 1)
-        fail("quilt size ", layout.width, "x", layout.height, " leaves no pixel per tile for ",
-             layout.columns, "x", layout.rows, " tiles");
+        fail(Errc::InvalidArgument, "quilt size ", layout.width, "x", layout.height,
+             " leaves no pixel per tile for ", layout.columns, "x", layout.rows, " tiles");
     if (!(layout.aspect > 0.0) || !std::isfinite(layout.aspect))
-        fail("quilt aspect ", layout.aspect, " must be a positive number");
+        fail(Errc::InvalidArgument, "quilt aspect ", layout.aspect, " must be a positive number");
 }
 
 QuiltLayout layoutForTiles(int columns, int rows, int tileWidth, int tileHeight) {
@@ -39,7 +40,8 @@ QuiltLayout layoutForTiles(int columns, int rows, int tileWidth, int tileHeight)
 
 TileRect tileRect(const QuiltLayout& layout, int index) {
     if (index < 0 || index >= layout.viewCount())
-        fail("quilt view ", index, " is outside the ", layout.viewCount(), " views of the layout");
+        fail(Errc::InvalidArgument, "quilt view ", index, " is outside the ", layout.viewCount(),
+             " views of the layout");
     TileRect rect;
     rect.width = layout.tileWidth();
     rect.height = layout.tileHeight();
@@ -54,8 +56,8 @@ TileRect tileRect(const QuiltLayout& layout, int index) {
 ImageRGBA8 assembleQuilt(const QuiltLayout& layout, std::span<const ImageRGBA8> tiles) {
     validate(layout);
     if (int(tiles.size()) != layout.viewCount())
-        fail("quilt of ", layout.columns, "x", layout.rows, " needs ", layout.viewCount(), " views, got ",
-             tiles.size());
+        fail(Errc::InvalidArgument, "quilt of ", layout.columns, "x", layout.rows, " needs ",
+             layout.viewCount(), " views, got ", tiles.size());
     ImageRGBA8 quilt(layout.width, layout.height);
     for (std::size_t i = 0; i < quilt.rgba.size(); i += 4) {
         quilt.rgba[i] = quilt.rgba[i + 1] = quilt.rgba[i + 2] = 0;
@@ -65,8 +67,8 @@ ImageRGBA8 assembleQuilt(const QuiltLayout& layout, std::span<const ImageRGBA8> 
         const TileRect rect = tileRect(layout, index);
         const ImageRGBA8& tile = tiles[std::size_t(index)];
         if (tile.width != rect.width || tile.height != rect.height)
-            fail("quilt view ", index, " is ", tile.width, "x", tile.height, " px, the tiles are ",
-                 rect.width, "x", rect.height);
+            fail(Errc::InvalidArgument, "quilt view ", index, " is ", tile.width, "x", tile.height,
+                 " px, the tiles are ", rect.width, "x", rect.height);
         for (int y = 0; y < rect.height; ++y)
             std::memcpy(quilt.pixel(rect.x, rect.y + y), tile.pixel(0, y), std::size_t(rect.width) * 4);
     }
@@ -75,8 +77,8 @@ ImageRGBA8 assembleQuilt(const QuiltLayout& layout, std::span<const ImageRGBA8> 
 
 ImageRGBA8 extractTile(const ImageRGBA8& quilt, const QuiltLayout& layout, int index) {
     if (quilt.width != layout.width || quilt.height != layout.height)
-        fail("quilt image is ", quilt.width, "x", quilt.height, " px, its layout says ", layout.width, "x",
-             layout.height);
+        fail(Errc::InvalidArgument, "quilt image is ", quilt.width, "x", quilt.height,
+             " px, its layout says ", layout.width, "x", layout.height);
     const TileRect rect = tileRect(layout, index);
     ImageRGBA8 tile(rect.width, rect.height);
     for (int y = 0; y < rect.height; ++y)

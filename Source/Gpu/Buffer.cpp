@@ -11,7 +11,7 @@ namespace lf::gpu {
 
 Buffer::Buffer(const Context& context, const BufferDesc& desc) : context_(&context), size_(desc.size) {
     if (desc.size == 0)
-        fail("Buffer '", desc.name, "': size must be > 0");
+        fail(Errc::InvalidArgument, "Buffer '", desc.name, "': size must be > 0");
     const DeviceFunctions& vk = context.vk();
     VkBufferCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
@@ -73,10 +73,11 @@ void Buffer::release() noexcept {
 
 void Buffer::checkHostRange(std::size_t bytes, VkDeviceSize offset, const char* what) const {
     if (!mapped_)
-        fail("Buffer::", what, ": the buffer is not host-visible (use MemoryKind::Upload or Readback)");
+        fail(Errc::InvalidArgument, "Buffer::", what,
+             ": the buffer is not host-visible (use MemoryKind::Upload or Readback)");
     if (offset > size_ || bytes > size_ - offset)
-        fail("Buffer::", what, ": ", bytes, " bytes at offset ", offset, " exceed the buffer's ", size_,
-             " bytes");
+        fail(Errc::InvalidArgument, "Buffer::", what, ": ", bytes, " bytes at offset ", offset,
+             " exceed the buffer's ", size_, " bytes");
 }
 
 void Buffer::write(std::span<const std::byte> data, VkDeviceSize offset) {

@@ -1,5 +1,6 @@
 #include "Gpu/ComputePipeline.hpp"
 
+#include "Core/Assert.hpp"
 #include "Core/Error.hpp"
 #include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
@@ -12,8 +13,9 @@ namespace lf::gpu {
 ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDesc& desc)
     : handles_(context), pushConstantSize_(desc.pushConstantSize), name_(desc.name) {
     if (desc.pushConstantSize % 4 != 0 || desc.pushConstantSize > context.limits().maxPushConstantsSize)
-        fail("ComputePipeline '", desc.name, "': push-constant size ", desc.pushConstantSize,
-             " must be a multiple of 4 and at most ", context.limits().maxPushConstantsSize);
+        fail(Errc::InvalidArgument, "ComputePipeline '", desc.name, "': push-constant size ",
+             desc.pushConstantSize, " must be a multiple of 4 and at most ",
+             context.limits().maxPushConstantsSize);
     const DeviceFunctions& vk = context.vk();
     const VkDevice device = context.device();
     handles_.createLayout(std::span(&desc.bindings, 1), VK_SHADER_STAGE_COMPUTE_BIT, desc.pushConstantSize,
@@ -61,9 +63,8 @@ void ComputePipeline::writeSet(VkDescriptorSet set, std::span<const DescriptorWr
 
 void ComputePipeline::dispatch(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData,
                                std::uint32_t groupsX, std::uint32_t groupsY, std::uint32_t groupsZ) const {
-    if (pushData.size() != pushConstantSize_)
-        fail("ComputePipeline '", name_, "': ", pushData.size(), " bytes of push constants, the layout has ",
-             pushConstantSize_);
+    LF_ASSERT(pushData.size() == pushConstantSize_, "ComputePipeline '", name_, "': ", pushData.size(),
+              " bytes of push constants, the layout has ", pushConstantSize_);
     const DeviceFunctions& vk = handles_.context->vk();
     vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, handles_.pipeline);
     if (set != VK_NULL_HANDLE)

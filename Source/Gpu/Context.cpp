@@ -74,9 +74,11 @@ void Context::adopt(const HostVulkan& host) {
     adopted_ = true;
     if (host.instance == VK_NULL_HANDLE || host.physicalDevice == VK_NULL_HANDLE ||
         host.device == VK_NULL_HANDLE || host.queue == VK_NULL_HANDLE || !host.getInstanceProcAddr)
-        fail("HostVulkan: instance, physicalDevice, device, queue and getInstanceProcAddr must all be set");
+        fail(Errc::InvalidArgument,
+             "HostVulkan: instance, physicalDevice, device, queue and getInstanceProcAddr must all be set");
     if (host.apiVersion < VK_API_VERSION_1_1)
-        fail("HostVulkan: the light field module needs an instance created with apiVersion >= 1.1");
+        fail(Errc::Unsupported,
+             "HostVulkan: the light field module needs an instance created with apiVersion >= 1.1");
     instance_ = host.instance;
     physicalDevice_ = host.physicalDevice;
     device_ = host.device;
@@ -105,7 +107,7 @@ void Context::adopt(const HostVulkan& host) {
     instanceFunctions_.vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount,
                                                                 families.data());
     if (queueFamily_ >= familyCount || (families[queueFamily_].queueFlags & VK_QUEUE_COMPUTE_BIT) == 0)
-        fail("HostVulkan: queue family ", queueFamily_, " does not support compute");
+        fail(Errc::InvalidArgument, "HostVulkan: queue family ", queueFamily_, " does not support compute");
 }
 
 void Context::queryDevice() {
@@ -169,8 +171,8 @@ std::uint32_t Context::findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFl
             fallback = i;
     }
     if (!fallback)
-        fail("no Vulkan memory type with property flags 0x", std::hex, required, " (allowed types 0x",
-             typeBits, ") on ", deviceName_);
+        fail(Errc::Unsupported, "no Vulkan memory type with property flags 0x", std::hex, required,
+             " (allowed types 0x", typeBits, ") on ", deviceName_);
     return *fallback;
 }
 

@@ -81,14 +81,15 @@ void Context::createOwn(const ContextOptions& options) {
     std::uint32_t loaderVersion = VK_API_VERSION_1_0;
     check(global.vkEnumerateInstanceVersion(&loaderVersion), "vkEnumerateInstanceVersion");
     if (loaderVersion < VK_API_VERSION_1_1)
-        fail("the Vulkan loader is version ", VK_API_VERSION_MAJOR(loaderVersion), ".",
+        fail(Errc::Unsupported, "the Vulkan loader is version ", VK_API_VERSION_MAJOR(loaderVersion), ".",
              VK_API_VERSION_MINOR(loaderVersion), "; the light field module needs Vulkan 1.1");
 
     std::vector<const char*> layers;
     std::vector<const char*> extensions;
     if (validation_) {
         if (!hasLayer(global, kValidationLayer))
-            fail("Vulkan validation was requested (ContextOptions::validation or LF_VALIDATION=1) but ",
+            fail(Errc::Unsupported,
+                 "Vulkan validation was requested (ContextOptions::validation or LF_VALIDATION=1) but ",
                  kValidationLayer, " is not installed; install vulkan-validationlayers");
         layers.push_back(kValidationLayer);
     }
@@ -98,7 +99,8 @@ void Context::createOwn(const ContextOptions& options) {
     if (debugUtils)
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     else if (validation_)
-        fail("Vulkan validation was requested but VK_EXT_debug_utils is unavailable, so validation messages "
+        fail(Errc::Unsupported,
+             "Vulkan validation was requested but VK_EXT_debug_utils is unavailable, so validation messages "
              "could not be counted");
     if (validation_)
         messenger_ = std::make_unique<ValidationMessenger>(log_);
@@ -125,7 +127,8 @@ void Context::createOwn(const ContextOptions& options) {
     instanceInfo.ppEnabledExtensionNames = extensions.data();
     const VkResult created = global.vkCreateInstance(&instanceInfo, nullptr, &instance_);
     if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
-        fail("no Vulkan device found; install mesa-vulkan-drivers for the CPU device (lavapipe) "
+        fail(Errc::Unsupported,
+             "no Vulkan device found; install mesa-vulkan-drivers for the CPU device (lavapipe) "
              "(vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER)");
     check(created, "vkCreateInstance");
     instanceFunctions_ = loadInstanceFunctions(library_->getInstanceProcAddr(), instance_);

@@ -1,5 +1,6 @@
 #include "Gpu/Descriptors.hpp"
 
+#include "Core/Assert.hpp"
 #include "Core/Error.hpp"
 #include "Gpu/Buffer.hpp"
 #include "Gpu/Check.hpp"
@@ -74,8 +75,7 @@ void writeDescriptorSet(const Context& context, VkDescriptorSet set,
 DescriptorAllocator::DescriptorAllocator(const Context& context, VkDescriptorSetLayout layout,
                                          std::span<const BindingDesc> bindings, std::uint32_t maxSets)
     : context_(&context), layout_(layout), maxSets_(maxSets) {
-    if (maxSets == 0)
-        fail("DescriptorAllocator: maxSets must be > 0");
+    LF_ASSERT(maxSets > 0, "DescriptorAllocator: maxSets must be > 0");
     std::map<VkDescriptorType, std::uint32_t> counts;
     for (const BindingDesc& binding : bindings)
         counts[binding.type] += binding.count * maxSets;
@@ -119,11 +119,11 @@ void DescriptorAllocator::release() noexcept {
 }
 
 VkDescriptorSet DescriptorAllocator::allocate() {
-    if (pool_ == VK_NULL_HANDLE)
-        fail("DescriptorAllocator::allocate on an empty allocator");
+    LF_ASSERT(pool_ != VK_NULL_HANDLE, "DescriptorAllocator::allocate on an empty allocator");
     // Checked here: exhausting a pool is otherwise reported differently by every driver.
     if (used_ >= maxSets_)
-        fail("DescriptorAllocator: all ", maxSets_, " descriptor sets are in use; raise maxSets or reset()");
+        fail(Errc::OutOfMemory, "DescriptorAllocator: all ", maxSets_,
+             " descriptor sets are in use; raise maxSets or reset()");
     VkDescriptorSetAllocateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
     info.descriptorPool = pool_;

@@ -65,12 +65,14 @@ DevicePreference resolveDevicePreference(DevicePreference requested, const char*
         return requested;
     if (auto parsed = parseDevicePreference(environmentValue))
         return *parsed;
-    fail("LF_DEVICE='", environmentValue, "' is not a device choice: use auto, gpu or cpu");
+    fail(Errc::InvalidArgument, "LF_DEVICE='", environmentValue,
+         "' is not a device choice: use auto, gpu or cpu");
 }
 
 std::size_t chooseDevice(std::span<const DeviceCandidate> candidates, DevicePreference preference) {
     if (candidates.empty())
-        fail("no Vulkan device found; install mesa-vulkan-drivers for the CPU device (lavapipe)");
+        fail(Errc::Unsupported,
+             "no Vulkan device found; install mesa-vulkan-drivers for the CPU device (lavapipe)");
     std::optional<std::size_t> best;
     int bestRank = 0;
     for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -92,7 +94,7 @@ std::size_t chooseDevice(std::span<const DeviceCandidate> candidates, DevicePref
                         ", Vulkan ", VK_API_VERSION_MAJOR(candidate.apiVersion), ".",
                         VK_API_VERSION_MINOR(candidate.apiVersion),
                         candidate.hasComputeQueue ? "" : ", no compute queue", ")");
-    fail("no Vulkan device matches device preference '", devicePreferenceName(preference),
+    fail(Errc::Unsupported, "no Vulkan device matches device preference '", devicePreferenceName(preference),
          "' (needs Vulkan 1.1 and a compute queue; found: ", found,
          "); set LF_DEVICE=auto, or install mesa-vulkan-drivers for the CPU device (lavapipe)");
 }

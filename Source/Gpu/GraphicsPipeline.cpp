@@ -1,5 +1,6 @@
 #include "Gpu/GraphicsPipeline.hpp"
 
+#include "Core/Assert.hpp"
 #include "Core/Error.hpp"
 #include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
@@ -33,13 +34,14 @@ VkPipelineColorBlendAttachmentState blendState(bool alphaBlend) {
 GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelineDesc& desc)
     : handles_(context), pushConstantSize_(desc.pushConstantSize), name_(desc.name) {
     if ((context.queueFlags() & VK_QUEUE_GRAPHICS_BIT) == 0)
-        fail("GraphicsPipeline '", desc.name, "' needs a graphics queue; queue family ",
+        fail(Errc::Unsupported, "GraphicsPipeline '", desc.name, "' needs a graphics queue; queue family ",
              context.queueFamily(), " of ", context.deviceName(), " is compute only");
     if (desc.pushConstantSize % 4 != 0 || desc.pushConstantSize > context.limits().maxPushConstantsSize)
-        fail("GraphicsPipeline '", desc.name, "': push-constant size ", desc.pushConstantSize,
-             " must be a multiple of 4 and at most ", context.limits().maxPushConstantsSize);
+        fail(Errc::InvalidArgument, "GraphicsPipeline '", desc.name, "': push-constant size ",
+             desc.pushConstantSize, " must be a multiple of 4 and at most ",
+             context.limits().maxPushConstantsSize);
     if (!desc.renderPass || !desc.renderPass->valid())
-        fail("GraphicsPipeline '", desc.name, "': no render pass");
+        fail(Errc::InvalidArgument, "GraphicsPipeline '", desc.name, "': no render pass");
     const DeviceFunctions& vk = context.vk();
     const VkDevice device = context.device();
     handles_.createLayout(desc.sets, kStages, desc.pushConstantSize, desc.name);
@@ -124,9 +126,8 @@ void GraphicsPipeline::bindSet(VkCommandBuffer cmd, std::uint32_t index, VkDescr
 }
 
 void GraphicsPipeline::push(VkCommandBuffer cmd, std::span<const std::byte> pushData) const {
-    if (pushData.size() != pushConstantSize_)
-        fail("GraphicsPipeline '", name_, "': ", pushData.size(), " bytes of push constants, the layout has ",
-             pushConstantSize_);
+    LF_ASSERT(pushData.size() == pushConstantSize_, "GraphicsPipeline '", name_, "': ", pushData.size(),
+              " bytes of push constants, the layout has ", pushConstantSize_);
     if (!pushData.empty())
         handles_.context->vk().vkCmdPushConstants(
             cmd, handles_.layout, kStages, 0, static_cast<std::uint32_t>(pushData.size()), pushData.data());

@@ -76,17 +76,17 @@ Image::Image(const Context& context, const ImageDesc& desc)
     : context_(&context), format_(desc.format), usage_(desc.usage), width_(desc.width), height_(desc.height),
       layers_(desc.layers) {
     if (desc.width == 0 || desc.height == 0 || desc.layers == 0)
-        fail("Image '", desc.name, "': size ", desc.width, "x", desc.height, "x", desc.layers,
-             " must be non-zero");
+        fail(Errc::InvalidArgument, "Image '", desc.name, "': size ", desc.width, "x", desc.height, "x",
+             desc.layers, " must be non-zero");
     const VkPhysicalDeviceLimits& limits = context.limits();
     if (desc.width > limits.maxImageDimension2D || desc.height > limits.maxImageDimension2D ||
         desc.layers > limits.maxImageArrayLayers)
-        fail("Image '", desc.name, "': ", desc.width, "x", desc.height, "x", desc.layers,
+        fail(Errc::Unsupported, "Image '", desc.name, "': ", desc.width, "x", desc.height, "x", desc.layers,
              " exceeds the device limits (", limits.maxImageDimension2D, " px, ", limits.maxImageArrayLayers,
              " layers)");
     if (!context.formatSupports(desc.format, requiredFeatures(desc.usage)))
-        fail("Image '", desc.name, "': format ", static_cast<int>(desc.format), " does not support usage 0x",
-             std::hex, desc.usage, " on ", context.deviceName());
+        fail(Errc::Unsupported, "Image '", desc.name, "': format ", static_cast<int>(desc.format),
+             " does not support usage 0x", std::hex, desc.usage, " on ", context.deviceName());
 
     const DeviceFunctions& vk = context.vk();
     VkImageCreateInfo info{};

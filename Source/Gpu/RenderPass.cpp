@@ -1,5 +1,6 @@
 #include "Gpu/RenderPass.hpp"
 
+#include "Core/Assert.hpp"
 #include "Core/Error.hpp"
 #include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
@@ -79,9 +80,9 @@ RenderPass::RenderPass(const Context& context, const RenderPassDesc& desc)
 
 void RenderPass::begin(VkCommandBuffer cmd, VkFramebuffer framebuffer, const VkRect2D& area,
                        std::span<const VkClearValue> clears) const {
-    if (clears.empty() == clears_ || (!clears.empty() && clears.size() != attachmentCount()))
-        fail("RenderPass '", name_, "': ", clears.size(), " clear values for ", attachmentCount(),
-             " attachments", clears_ ? " (some are cleared)" : " (none is cleared)");
+    LF_ASSERT(clears_ ? clears.size() == attachmentCount() : clears.empty(), "RenderPass '", name_,
+              "': ", clears.size(), " clear values for ", attachmentCount(), " attachments",
+              clears_ ? " (some are cleared)" : " (none is cleared)");
     VkRenderPassBeginInfo info{};
     info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
     info.renderPass = renderPass_;
@@ -128,12 +129,11 @@ Framebuffer::Framebuffer(const Context& context, const RenderPass& pass,
                          std::span<const VkImageView> attachments, std::uint32_t width, std::uint32_t height)
     : context_(&context) {
     const std::size_t expected = pass.attachmentCount();
-    if (attachments.size() != expected)
-        fail("Framebuffer: the render pass has ", expected, " attachments, got ", attachments.size(),
-             " views");
+    LF_ASSERT(attachments.size() == expected, "Framebuffer: the render pass has ", expected,
+              " attachments, got ", attachments.size(), " views");
     for (VkImageView view : attachments)
         if (view == VK_NULL_HANDLE)
-            fail("Framebuffer: an attachment image view is null");
+            fail(Errc::InvalidArgument, "Framebuffer: an attachment image view is null");
     VkFramebufferCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
     info.renderPass = pass.handle();

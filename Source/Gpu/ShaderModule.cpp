@@ -14,7 +14,7 @@ ShaderModule::ShaderModule(const Context& context, std::span<const std::uint32_t
                            const std::string& owner)
     : context_(context) {
     if (spirv.size() < 5 || spirv[0] != kSpirvMagic)
-        fail(owner, ": the code is not SPIR-V (", spirv.size(), " words",
+        fail(Errc::InvalidArgument, owner, ": the code is not SPIR-V (", spirv.size(), " words",
              spirv.empty() ? "" : ", wrong magic number", ")");
     VkShaderModuleCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;

@@ -1,5 +1,6 @@
 #include "Gpu/TimestampQueries.hpp"
 
+#include "Core/Assert.hpp"
 #include "Core/Error.hpp"
 #include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
@@ -18,8 +19,7 @@ double timestampDeltaMs(std::uint64_t begin, std::uint64_t end, std::uint32_t va
 
 TimestampQueries::TimestampQueries(const Context& context, std::uint32_t count)
     : context_(&context), count_(count) {
-    if (count == 0)
-        fail("TimestampQueries: count must be > 0");
+    LF_ASSERT(count > 0, "TimestampQueries: count must be > 0");
     if (!context.timestampsSupported()) {
         context.log(LogLevel::Info,
                     concat("GPU timestamps unsupported on ", context.deviceName(), "'s queue"));
@@ -62,16 +62,15 @@ void TimestampQueries::reset(VkCommandBuffer cmd) {
 }
 
 void TimestampQueries::write(VkCommandBuffer cmd, std::uint32_t index, VkPipelineStageFlagBits stage) {
-    if (index >= count_)
-        fail("TimestampQueries::write: query ", index, " of ", count_);
+    LF_ASSERT(index < count_, "TimestampQueries::write: query ", index, " of ", count_);
     if (supported())
         context_->vk().vkCmdWriteTimestamp(cmd, stage, pool_, index);
 }
 
 std::optional<std::vector<std::uint64_t>> TimestampQueries::ticks(std::uint32_t first,
                                                                   std::uint32_t n) const {
-    if (first >= count_ || n > count_ - first)
-        fail("TimestampQueries::ticks: queries ", first, "..", first + n, " of ", count_);
+    LF_ASSERT(first < count_ && n <= count_ - first, "TimestampQueries::ticks: queries ", first, "..",
+              first + n, " of ", count_);
     if (!supported())
         return std::nullopt;
     std::vector<std::uint64_t> values(n);

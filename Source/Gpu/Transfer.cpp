@@ -19,7 +19,7 @@ bool isBGRA8(VkFormat format) {
 
 void checkLayer(const Image& image, std::uint32_t layer, const char* what) {
     if (layer >= image.layers())
-        fail(what, ": layer ", layer, " of an image with ", image.layers(), " layers");
+        fail(Errc::InvalidArgument, what, ": layer ", layer, " of an image with ", image.layers(), " layers");
 }
 
 VkBufferImageCopy layerCopy(const Image& image, std::uint32_t layer, VkDeviceSize bufferOffset) {
@@ -41,13 +41,13 @@ void stagePixels(std::span<std::byte> destination, const Image& image, const Ima
 void checkUpload(const Image& image, std::uint32_t layer, const ImageRGBA8& pixels) {
     checkLayer(image, layer, "upload");
     if (!isRGBA8(image.format()) && !isBGRA8(image.format()))
-        fail("upload of an RGBA8 view into an image of format ", static_cast<int>(image.format()),
-             ": only 8-bit RGBA/BGRA images take RGBA8 views");
+        fail(Errc::InvalidArgument, "upload of an RGBA8 view into an image of format ",
+             static_cast<int>(image.format()), ": only 8-bit RGBA/BGRA images take RGBA8 views");
     if (pixels.width != static_cast<int>(image.width()) ||
         pixels.height != static_cast<int>(image.height()) ||
         pixels.rgba.size() != std::size_t(pixels.width) * std::size_t(pixels.height) * 4)
-        fail("upload of a ", pixels.width, "x", pixels.height, " view into a ", image.width(), "x",
-             image.height(), " image");
+        fail(Errc::InvalidArgument, "upload of a ", pixels.width, "x", pixels.height, " view into a ",
+             image.width(), "x", image.height(), " image");
 }
 
 // Copies one layer into a new readback buffer and returns it once the GPU finished.
@@ -55,9 +55,10 @@ Buffer readLayer(Context& context, Image& image, std::uint32_t layer) {
     checkLayer(image, layer, "readback");
     const std::uint32_t bytesPerTexel = texelSize(image.format());
     if (bytesPerTexel == 0)
-        fail("readback: unsupported image format ", static_cast<int>(image.format()));
+        fail(Errc::InvalidArgument, "readback: unsupported image format ", static_cast<int>(image.format()));
     if ((image.usage() & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) == 0)
-        fail("readback: the image was not created with VK_IMAGE_USAGE_TRANSFER_SRC_BIT");
+        fail(Errc::InvalidArgument,
+             "readback: the image was not created with VK_IMAGE_USAGE_TRANSFER_SRC_BIT");
     const VkDeviceSize size = VkDeviceSize(image.width()) * image.height() * bytesPerTexel;
     Buffer readback(context,
                     {size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback, "lf::gpu readback"});
@@ -123,7 +124,7 @@ void uploadImage(Context& context, UploadRing& ring, Image& image, std::uint32_t
 
 ImageRGBA8 readbackRGBA8(Context& context, Image& image, std::uint32_t layer) {
     if (!isRGBA8(image.format()) && !isBGRA8(image.format()))
-        fail("readbackRGBA8: image format ", static_cast<int>(image.format()),
+        fail(Errc::InvalidArgument, "readbackRGBA8: image format ", static_cast<int>(image.format()),
              " is not 8-bit RGBA/BGRA (use readbackFloat)");
     const Buffer readback = readLayer(context, image, layer);
     ImageRGBA8 result(static_cast<int>(image.width()), static_cast<int>(image.height()));
@@ -152,8 +153,8 @@ ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer) {
     case VK_FORMAT_B8G8R8A8_SRGB:
         return toFloat(readbackRGBA8(context, image, layer));
     default:
-        fail("readbackFloat: unsupported image format ", static_cast<int>(image.format()),
-             " (R32, R32G32, R32G32B32A32 float or 8-bit RGBA)");
+        fail(Errc::InvalidArgument, "readbackFloat: unsupported image format ",
+             static_cast<int>(image.format()), " (R32, R32G32, R32G32B32A32 float or 8-bit RGBA)");
     }
     const Buffer readback = readLayer(context, image, layer);
     ImageF result(static_cast<int>(image.width()), static_cast<int>(image.height()), channels);
@@ -166,8 +167,8 @@ void uploadBuffer(Context& context, UploadRing& ring, Buffer& destination, std::
     if (bytes.empty())
         return;
     if (offset > destination.size() || bytes.size() > destination.size() - offset)
-        fail("uploadBuffer: ", bytes.size(), " bytes at offset ", offset, " exceed the buffer's ",
-             destination.size(), " bytes");
+        fail(Errc::InvalidArgument, "uploadBuffer: ", bytes.size(), " bytes at offset ", offset,
+             " exceed the buffer's ", destination.size(), " bytes");
     Buffer temporary;
     VkBuffer source = VK_NULL_HANDLE;
     VkDeviceSize sourceOffset = 0;
@@ -195,12 +196,13 @@ void uploadBuffer(Context& context, UploadRing& ring, Buffer& destination, std::
 std::vector<std::byte> readbackBuffer(Context& context, const Buffer& source, VkDeviceSize offset,
                                       VkDeviceSize size) {
     if (offset > source.size())
-        fail("readbackBuffer: offset ", offset, " beyond the buffer's ", source.size(), " bytes");
+        fail(Errc::InvalidArgument, "readbackBuffer: offset ", offset, " beyond the buffer's ", source.size(),
+             " bytes");
     if (size == VK_WHOLE_SIZE)
         size = source.size() - offset;
     if (size > source.size() - offset)
-        fail("readbackBuffer: ", size, " bytes at offset ", offset, " exceed the buffer's ", source.size(),
-             " bytes");
+        fail(Errc::InvalidArgument, "readbackBuffer: ", size, " bytes at offset ", offset,
+             " exceed the buffer's ", source.size(), " bytes");
     std::vector<std::byte> bytes(static_cast<std::size_t>(size));
     if (size == 0)
         return bytes;

@@ -1,5 +1,6 @@
 #include "Gpu/UploadRing.hpp"
 
+#include "Core/Assert.hpp"
 #include "Core/Error.hpp"
 
 #include <cstring>
@@ -14,14 +15,13 @@ UploadRing::UploadRing(const Context& context, VkDeviceSize capacity, const std:
 
 UploadAllocation UploadRing::allocate(VkDeviceSize size, VkDeviceSize alignment) {
     const VkDeviceSize capacity = buffer_.size();
-    if (!buffer_.valid())
-        fail("UploadRing::allocate on an empty ring");
-    if (alignment == 0 || (alignment & (alignment - 1)) != 0)
-        fail("UploadRing::allocate: alignment ", alignment, " is not a power of two");
-    if (size == 0)
-        fail("UploadRing::allocate: size must be > 0");
+    LF_ASSERT(buffer_.valid(), "UploadRing::allocate on an empty ring");
+    LF_ASSERT(alignment != 0 && (alignment & (alignment - 1)) == 0, "UploadRing::allocate: alignment ",
+              alignment, " is not a power of two");
+    LF_ASSERT(size > 0, "UploadRing::allocate: size must be > 0");
     if (size > capacity)
-        fail("UploadRing: an upload of ", size, " bytes is larger than the whole ring (", capacity,
+        fail(Errc::InvalidArgument, "UploadRing: an upload of ", size,
+             " bytes is larger than the whole ring (", capacity,
              " bytes); create a larger ring or upload through a temporary buffer");
     if (empty())
         head_ = tail_ = 0; // nothing in flight: start over at the front, no fragmentation
@@ -39,8 +39,8 @@ UploadAllocation UploadRing::allocate(VkDeviceSize size, VkDeviceSize alignment)
         offset = aligned;
     }
     if (!offset)
-        fail("UploadRing: no room for ", size, " bytes (", bytesInFlight(), " of ", capacity,
-             " bytes still in flight); release() completed frames first or create a larger ring");
+        fail(Errc::OutOfMemory, "UploadRing: no room for ", size, " bytes (", bytesInFlight(), " of ",
+             capacity, " bytes still in flight); release() completed frames first or create a larger ring");
     head_ = *offset + size;
     if (!openFrameUsed_)
         openFrameStart_ = *offset;
@@ -59,8 +59,8 @@ void UploadRing::endFrame(std::uint64_t frame) {
     if (!openFrameUsed_)
         return;
     if (!pending_.empty() && frame < pending_.back().frame)
-        fail("UploadRing::endFrame(", frame, "): frame numbers must not decrease (last ",
-             pending_.back().frame, ")");
+        fail(Errc::InvalidArgument, "UploadRing::endFrame(", frame,
+             "): frame numbers must not decrease (last ", pending_.back().frame, ")");
     pending_.push_back({frame, openFrameStart_});
     openFrameUsed_ = false;
 }

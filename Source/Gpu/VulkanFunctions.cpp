@@ -16,13 +16,14 @@ void assign(Pfn& target, PFN_vkVoidFunction function) {
 
 GlobalFunctions loadGlobalFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr) {
     if (!getInstanceProcAddr)
-        fail("Vulkan: vkGetInstanceProcAddr is null");
+        fail(Errc::InvalidArgument, "Vulkan: vkGetInstanceProcAddr is null");
     GlobalFunctions table;
     table.vkGetInstanceProcAddr = getInstanceProcAddr;
 #define LF_VK_LOAD(name)                                                                                     \
     assign(table.name, getInstanceProcAddr(nullptr, #name));                                                 \
     if (!table.name)                                                                                         \
-        fail("Vulkan loader does not provide " #name " (a Vulkan 1.1 loader is required)");
+        fail(Errc::Unsupported, "Vulkan loader does not provide " #name " (a Vulkan 1.1 loader is "          \
+                                                                        "required)");
     LF_VK_GLOBAL_FUNCTIONS(LF_VK_LOAD)
 #undef LF_VK_LOAD
     return table;
@@ -30,13 +31,15 @@ GlobalFunctions loadGlobalFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAdd
 
 InstanceFunctions loadInstanceFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr, VkInstance instance) {
     if (!getInstanceProcAddr || instance == VK_NULL_HANDLE)
-        fail("Vulkan: loading instance functions needs vkGetInstanceProcAddr and a VkInstance");
+        fail(Errc::InvalidArgument,
+             "Vulkan: loading instance functions needs vkGetInstanceProcAddr and a VkInstance");
     InstanceFunctions table;
     table.vkGetInstanceProcAddr = getInstanceProcAddr;
 #define LF_VK_LOAD(name)                                                                                     \
     assign(table.name, getInstanceProcAddr(instance, #name));                                                \
     if (!table.name)                                                                                         \
-        fail("Vulkan instance does not provide " #name " (create the instance with apiVersion >= 1.1)");
+        fail(Errc::Unsupported,                                                                              \
+             "Vulkan instance does not provide " #name " (create the instance with apiVersion >= 1.1)");
     LF_VK_INSTANCE_FUNCTIONS(LF_VK_LOAD)
 #undef LF_VK_LOAD
 #define LF_VK_LOAD_OPTIONAL(name) assign(table.name, getInstanceProcAddr(instance, #name));
@@ -47,13 +50,14 @@ InstanceFunctions loadInstanceFunctions(PFN_vkGetInstanceProcAddr getInstancePro
 
 DeviceFunctions loadDeviceFunctions(const InstanceFunctions& instanceFunctions, VkDevice device) {
     if (!instanceFunctions.vkGetDeviceProcAddr || device == VK_NULL_HANDLE)
-        fail("Vulkan: loading device functions needs vkGetDeviceProcAddr and a VkDevice");
+        fail(Errc::InvalidArgument,
+             "Vulkan: loading device functions needs vkGetDeviceProcAddr and a VkDevice");
     DeviceFunctions table;
     // Device-level pointers skip the loader trampoline: one indirection less on every command.
 #define LF_VK_LOAD(name)                                                                                     \
     assign(table.name, instanceFunctions.vkGetDeviceProcAddr(device, #name));                                \
     if (!table.name)                                                                                         \
-        fail("Vulkan device does not provide " #name);
+        fail(Errc::Unsupported, "Vulkan device does not provide " #name);
     LF_VK_DEVICE_FUNCTIONS(LF_VK_LOAD)
 #undef LF_VK_LOAD
     return table;

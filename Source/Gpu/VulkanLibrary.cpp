@@ -15,7 +15,8 @@ VulkanLibrary::VulkanLibrary() {
             break;
     }
     if (!handle_)
-        fail("no Vulkan loader found (libvulkan.so.1); install libvulkan1, and mesa-vulkan-drivers for the "
+        fail(Errc::Unsupported,
+             "no Vulkan loader found (libvulkan.so.1); install libvulkan1, and mesa-vulkan-drivers for the "
              "CPU "
              "device (lavapipe)");
     getInstanceProcAddr_ =
@@ -23,7 +24,7 @@ VulkanLibrary::VulkanLibrary() {
     if (!getInstanceProcAddr_) {
         dlclose(handle_);
         handle_ = nullptr;
-        fail("the Vulkan loader libvulkan.so.1 does not export vkGetInstanceProcAddr");
+        fail(Errc::Unsupported, "the Vulkan loader libvulkan.so.1 does not export vkGetInstanceProcAddr");
     }
 }
 

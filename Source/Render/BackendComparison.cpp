@@ -13,8 +13,8 @@ namespace {
 void requireSameShape(const ImageF& a, const ImageF& b, const char* what) {
     if (a.width != b.width || a.height != b.height || a.channels != b.channels ||
         a.data.size() != b.data.size()) {
-        fail("cannot compare ", what, ": ", a.width, " x ", a.height, " x ", a.channels, " against ", b.width,
-             " x ", b.height, " x ", b.channels);
+        fail(Errc::InvalidArgument, "cannot compare ", what, ": ", a.width, " x ", a.height, " x ",
+             a.channels, " against ", b.width, " x ", b.height, " x ", b.channels);
     }
 }
 

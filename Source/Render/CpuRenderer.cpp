@@ -30,7 +30,7 @@ glm::vec2 synthesisSample(int x, int y, float d, const WeightedView& v, const No
 
 std::vector<CpuView> floatViews(const LightField& lightField) {
     if (lightField.views.size() != std::size_t(lightField.grid.viewCount())) {
-        fail("light field has ", lightField.views.size(), " views, its grid needs ",
+        fail(Errc::InvalidArgument, "light field has ", lightField.views.size(), " views, its grid needs ",
              lightField.grid.viewCount());
     }
     std::vector<CpuView> views;

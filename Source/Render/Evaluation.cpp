@@ -58,15 +58,16 @@ TargetResult evaluateTarget(const LightField& full, int stride, const Evaluation
 
 std::vector<EvaluationTarget> strideTargets(const GridMetadata& grid, int stride) {
     if (stride < 2) {
-        fail("stride must be at least 2, got ", stride, " (stride 1 has no views between the inputs)");
+        fail(Errc::InvalidArgument, "stride must be at least 2, got ", stride,
+             " (stride 1 has no views between the inputs)");
     }
     // The last input index along an axis; a target needs an input cell around it, i.e. the input at
     // the next multiple of the stride must exist.
     const int lastColumn = (grid.columns - 1) / stride * stride;
     const int lastRow = (grid.rows - 1) / stride * stride;
     if (lastColumn < stride || lastRow < stride) {
-        fail("stride ", stride, " leaves fewer than 2 x 2 input views of the ", grid.columns, " x ",
-             grid.rows, " grid");
+        fail(Errc::InvalidArgument, "stride ", stride, " leaves fewer than 2 x 2 input views of the ",
+             grid.columns, " x ", grid.rows, " grid");
     }
     std::vector<EvaluationTarget> targets;
     const int offset = stride / 2;
@@ -97,7 +98,7 @@ EvaluationResult evaluateStride(const LightField& full, int stride, const Render
     const LightField inputs = subGrid(full, stride);
     const std::unique_ptr<Renderer> renderer = makeRenderer(inputs);
     if (!renderer) {
-        fail("the renderer factory returned no renderer");
+        fail(Errc::InvalidArgument, "the renderer factory returned no renderer");
     }
     return evaluate(full, stride, inputs.grid, *renderer, settings, progress);
 }

@@ -63,7 +63,7 @@ E parseOption(std::string_view what, std::string_view text) {
             return v;
         }
     }
-    throw Error(concat(what, " must be one of ", optionChoices<E>(), ", got '", text, "'"));
+    fail(Errc::InvalidArgument, what, " must be one of ", optionChoices<E>(), ", got '", text, "'");
 }
 
 } // namespace lf

@@ -26,7 +26,8 @@ FocusRange rangeFromBlockCosts(std::span<const float> blockCosts, std::span<cons
                                float zLimit) {
     const std::size_t n = disparities.size();
     if (n < 2 || blockCosts.empty() || blockCosts.size() % n != 0) {
-        fail("automatic focus range: ", blockCosts.size(), " block costs do not match ", n, " hypotheses");
+        fail(Errc::InvalidArgument, "automatic focus range: ", blockCosts.size(),
+             " block costs do not match ", n, " hypotheses");
     }
     const std::size_t blocks = blockCosts.size() / n;
     std::vector<int> best(blocks);
@@ -61,7 +62,8 @@ FocusRange rangeFromBlockCosts(std::span<const float> blockCosts, std::span<cons
 float globalFocusFromBlockCosts(std::span<const float> blockCosts, std::span<const float> disparities) {
     const std::size_t n = disparities.size();
     if (n == 0 || blockCosts.size() % n != 0) {
-        fail("best single focus: ", blockCosts.size(), " block costs do not match ", n, " hypotheses");
+        fail(Errc::InvalidArgument, "best single focus: ", blockCosts.size(), " block costs do not match ", n,
+             " hypotheses");
     }
     std::vector<double> totals(n, 0.0);
     for (std::size_t i = 0; i < blockCosts.size(); ++i) {

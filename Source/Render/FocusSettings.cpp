@@ -31,54 +31,57 @@ std::optional<FocusRange> configuredRange(const FocusSettings& settings, const G
 
 void validate(const FocusSettings& s) {
     if (s.hypotheses < 2 || s.hypotheses > 256) {
-        fail("hypotheses must be 2..256, got ", s.hypotheses);
+        fail(Errc::InvalidArgument, "hypotheses must be 2..256, got ", s.hypotheses);
     }
     if (s.dispersionViews != 4 && s.dispersionViews != 16) {
-        fail("dispersion views must be 4 or 16, got ", s.dispersionViews);
+        fail(Errc::InvalidArgument, "dispersion views must be 4 or 16, got ", s.dispersionViews);
     }
     if (s.mapDivisor != 1 && s.mapDivisor != 2 && s.mapDivisor != 4 && s.mapDivisor != 8) {
-        fail("focus map divisor must be 1, 2, 4 or 8, got ", s.mapDivisor);
+        fail(Errc::InvalidArgument, "focus map divisor must be 1, 2, 4 or 8, got ", s.mapDivisor);
     }
     if (s.filters.size() > kMaxMapFilters) {
-        fail("at most ", kMaxMapFilters, " focus-map filters, got ", s.filters.size());
+        fail(Errc::InvalidArgument, "at most ", kMaxMapFilters, " focus-map filters, got ", s.filters.size());
     }
     if (s.depthOfField.enabled) {
         const DepthOfField& dof = s.depthOfField;
         if (!(dof.range >= 0.0f) || !std::isfinite(dof.range) || !std::isfinite(dof.focusDisparity)) {
-            fail("depth of field needs a finite focus and a range >= 0, got focus ", dof.focusDisparity,
-                 ", range ", dof.range);
+            fail(Errc::InvalidArgument, "depth of field needs a finite focus and a range >= 0, got focus ",
+                 dof.focusDisparity, ", range ", dof.range);
         }
         if (dof.maxKernelRadius < 0 || dof.maxKernelRadius > kMaxDepthOfFieldRadius) {
-            fail("depth-of-field kernel radius must be 0..", kMaxDepthOfFieldRadius, ", got ",
-                 dof.maxKernelRadius);
+            fail(Errc::InvalidArgument, "depth-of-field kernel radius must be 0..", kMaxDepthOfFieldRadius,
+                 ", got ", dof.maxKernelRadius);
         }
     }
     if (s.blockRadius < 0.0f || s.blockRadius > 64.0f) {
-        fail("block radius must be 0..64 px, got ", s.blockRadius);
+        fail(Errc::InvalidArgument, "block radius must be 0..64 px, got ", s.blockRadius);
     }
     if (s.range && !(s.range->min < s.range->max)) {
-        fail("focus range must have min < max, got ", s.range->min, "..", s.range->max);
+        fail(Errc::InvalidArgument, "focus range must have min < max, got ", s.range->min, "..",
+             s.range->max);
     }
     if (s.borderCheckCount < 2 || s.borderCheckCount > s.hypotheses) {
-        fail("border check count must be 2..hypotheses, got ", s.borderCheckCount);
+        fail(Errc::InvalidArgument, "border check count must be 2..hypotheses, got ", s.borderCheckCount);
     }
     if (s.earlyTerminationSteps < 1 || s.earlyTerminationSteps > s.hypotheses) {
-        fail("early termination steps must be 1..hypotheses, got ", s.earlyTerminationSteps);
+        fail(Errc::InvalidArgument, "early termination steps must be 1..hypotheses, got ",
+             s.earlyTerminationSteps);
     }
     if (s.gradientStarts < 1 || s.gradientStarts > s.hypotheses) {
-        fail("gradient descent starts must be 1..hypotheses, got ", s.gradientStarts);
+        fail(Errc::InvalidArgument, "gradient descent starts must be 1..hypotheses, got ", s.gradientStarts);
     }
     if (s.pyramidRefineSteps < 0 || s.pyramidRefineSteps > s.hypotheses) {
-        fail("pyramid refine steps must be 0..hypotheses, got ", s.pyramidRefineSteps);
+        fail(Errc::InvalidArgument, "pyramid refine steps must be 0..hypotheses, got ", s.pyramidRefineSteps);
     }
     if (!(s.lumaWeight >= 0.0f && s.lumaWeight <= 16.0f)) {
-        fail("luma weight must be 0..16, got ", s.lumaWeight);
+        fail(Errc::InvalidArgument, "luma weight must be 0..16, got ", s.lumaWeight);
     }
     // Saddle and border detection edit a whole cost curve: only the scans that cost every hypothesis
     // (brute force, and the pyramid's coarse pass) have one.
     const bool wholeCurve = s.scan == ScanMethod::BruteForce || s.scan == ScanMethod::Pyramid;
     if ((s.saddleDetection || s.borderDetection) && !wholeCurve) {
-        fail("saddle and border detection need the brute or pyramid scan (a whole cost curve), got scan ",
+        fail(Errc::InvalidArgument,
+             "saddle and border detection need the brute or pyramid scan (a whole cost curve), got scan ",
              optionName(s.scan));
     }
 }

@@ -37,8 +37,8 @@ gpu::Buffer makeViewSetBuffer(const gpu::Context& context, const char* name) {
 
 void requireFocusMap(const ImageF& map) {
     if (map.channels != 1 || map.empty()) {
-        fail("a focus map has one channel and at least one texel, got ", map.width, " x ", map.height, " x ",
-             map.channels);
+        fail(Errc::InvalidArgument, "a focus map has one channel and at least one texel, got ", map.width,
+             " x ", map.height, " x ", map.channels);
     }
 }
 
@@ -52,15 +52,16 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
       timestamps_(context, kStampCount), filters_(context), depthOfField_(context) {
     const std::size_t count = lightField.views.size();
     if (count != std::size_t(grid_.viewCount())) {
-        fail("light field has ", count, " views, its grid needs ", grid_.viewCount());
+        fail(Errc::InvalidArgument, "light field has ", count, " views, its grid needs ", grid_.viewCount());
     }
     if (count > context.limits().maxImageArrayLayers) {
-        fail("light field has ", count, " views; the device '", context.deviceName(), "' holds at most ",
-             context.limits().maxImageArrayLayers, " layers in one image");
+        fail(Errc::Unsupported, "light field has ", count, " views; the device '", context.deviceName(),
+             "' holds at most ", context.limits().maxImageArrayLayers, " layers in one image");
     }
     const std::uint32_t maxSide = context.limits().maxImageDimension2D;
     if (std::uint32_t(grid_.width) > maxSide || std::uint32_t(grid_.height) > maxSide) {
-        fail("views of ", grid_.width, " x ", grid_.height, " px exceed the device's ", maxSide, " px limit");
+        fail(Errc::Unsupported, "views of ", grid_.width, " x ", grid_.height, " px exceed the device's ",
+             maxSide, " px limit");
     }
     gpu::ImageDesc desc;
     desc.width = std::uint32_t(grid_.width);

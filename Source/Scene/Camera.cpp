@@ -29,18 +29,18 @@ int findCameraNode(const Scene& scene, const std::optional<std::string>& name) {
     if (!name) {
         const int node = scene.firstCameraNode();
         if (node < 0)
-            fail(scene.source.string(), ": the scene has no camera node");
+            fail(Errc::BadAsset, scene.source.string(), ": the scene has no camera node");
         return node;
     }
     for (std::size_t i = 0; i < scene.nodes.size(); ++i)
         if (scene.nodes[i].name == *name && scene.nodes[i].camera >= 0)
             return int(i);
-    fail(scene.source.string(), ": no node named '", *name, "' carries a camera");
+    fail(Errc::InvalidArgument, scene.source.string(), ": no node named '", *name, "' carries a camera");
 }
 
 Camera cameraOfNode(const Scene& scene, int node, const std::vector<glm::mat4>& world) {
     if (node < 0 || std::size_t(node) >= scene.nodes.size() || scene.nodes[std::size_t(node)].camera < 0)
-        fail("node ", node, " carries no camera");
+        fail(Errc::InvalidArgument, "node ", node, " carries no camera");
     const PerspectiveCamera& source = scene.cameras[std::size_t(scene.nodes[std::size_t(node)].camera)];
     const glm::mat4& m = world[std::size_t(node)];
     Camera camera;

@@ -75,9 +75,10 @@ Camera cameraInAssetFrame(const Camera& reference, const glm::vec3& assetPositio
 CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const CaptureSettings& settings,
                                 const std::filesystem::path& out, const ProgressCallback& progress) {
     if (settings.columns < 2 || settings.rows < 2)
-        fail("capture: the grid needs at least 2 x 2 views, got ", settings.columns, "x", settings.rows);
+        fail(Errc::InvalidArgument, "capture: the grid needs at least 2 x 2 views, got ", settings.columns,
+             "x", settings.rows);
     if (settings.supersample < 1 || settings.supersample > 8)
-        fail("capture: supersampling ", settings.supersample, " is not in 1..8");
+        fail(Errc::InvalidArgument, "capture: supersampling ", settings.supersample, " is not in 1..8");
     const int factor = settings.supersample;
     const auto world = worldTransformsAt(scene, settings.animation, settings.time);
     SceneRasteriser rasteriser(context, scene);
@@ -155,7 +156,7 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
             reportProgress(progress, r * grid.columns + c + 1, total);
         }
     if (!std::isfinite(nearest))
-        fail("capture: no view of the grid sees any geometry");
+        fail(Errc::InvalidArgument, "capture: no view of the grid sees any geometry");
     report.nearestDepth = nearest;
     report.farthestDepth = farthest;
     // d(z) = sx fx / z - d0 (DESIGN §2): the nearest surface has the largest disparity, the farthest the

@@ -9,13 +9,14 @@ namespace lf::scene {
 
 GridSpacing optimalGridSpacing(double horizontalFov, int width, int height, double distance, double overlap) {
     if (!(horizontalFov > 0.0 && horizontalFov < 3.14159))
-        fail("capture: horizontal field of view ", horizontalFov, " rad is not in (0, pi)");
+        fail(Errc::InvalidArgument, "capture: horizontal field of view ", horizontalFov,
+             " rad is not in (0, pi)");
     if (width <= 0 || height <= 0)
-        fail("capture: view size ", width, "x", height, " is not positive");
+        fail(Errc::InvalidArgument, "capture: view size ", width, "x", height, " is not positive");
     if (!(distance > 0.0) || !std::isfinite(distance))
-        fail("capture: scene distance ", distance, " m is not positive");
+        fail(Errc::InvalidArgument, "capture: scene distance ", distance, " m is not positive");
     if (!(overlap >= 0.0) || !std::isfinite(overlap))
-        fail("capture: overlap ", overlap, " m is negative");
+        fail(Errc::InvalidArgument, "capture: overlap ", overlap, " m is negative");
     const double tanH = std::tan(horizontalFov / 2.0);
     const double tanV = tanH * double(height) / double(width); // Eq. 3.9
     GridSpacing spacing;
@@ -23,7 +24,7 @@ GridSpacing optimalGridSpacing(double horizontalFov, int width, int height, doub
     spacing.horizontal = 2.0 * tanH * distance - overlap; // Eq. 3.16
     spacing.vertical = 2.0 * tanV * distance - overlap;   // Eq. 3.17 with o_v = o_h (3.18)
     if (spacing.horizontal <= 0.0 || spacing.vertical <= 0.0)
-        fail("capture: an overlap of ", overlap, " m at ", distance,
+        fail(Errc::InvalidArgument, "capture: an overlap of ", overlap, " m at ", distance,
              " m is not smaller than the view's extent (", 2.0 * tanH * distance, " x ",
              2.0 * tanV * distance, " m): the spacing would be ", spacing.horizontal, " x ", spacing.vertical,
              " m");
@@ -34,7 +35,7 @@ GridSpacing optimalGridSpacing(double horizontalFov, int width, int height, doub
 
 double overlapFromFraction(double fraction, double horizontalFov, int width, int height, double distance) {
     if (!(fraction >= 0.0 && fraction < 1.0))
-        fail("capture: overlap fraction ", fraction, " is not in [0, 1)");
+        fail(Errc::InvalidArgument, "capture: overlap fraction ", fraction, " is not in [0, 1)");
     const double tanH = std::tan(horizontalFov / 2.0);
     const double shortSide = 2.0 * tanH * distance * double(std::min(width, height)) / double(width);
     return fraction * shortSide;
@@ -42,7 +43,8 @@ double overlapFromFraction(double fraction, double horizontalFov, int width, int
 
 double estimateSceneDistance(const ImageF& positions, const Camera& camera) {
     if (positions.channels != 4)
-        fail("capture: the position render has ", positions.channels, " channels, expected 4");
+        fail(Errc::InvalidArgument, "capture: the position render has ", positions.channels,
+             " channels, expected 4");
     glm::dvec3 sum(0.0);
     std::size_t count = 0;
     for (int y = 0; y < positions.height; ++y)
@@ -54,13 +56,15 @@ double estimateSceneDistance(const ImageF& positions, const Camera& camera) {
             }
         }
     if (count == 0)
-        fail("capture: the reference camera sees no geometry, so the scene distance cannot be estimated "
+        fail(Errc::InvalidArgument,
+             "capture: the reference camera sees no geometry, so the scene distance cannot be estimated "
              "(give --distance)");
     const glm::dvec3 mean = sum / double(count);
     const glm::dvec3 forward = -glm::normalize(glm::dvec3(camera.cameraToWorld[2]));
     const double distance = glm::dot(mean - glm::dvec3(camera.position()), forward);
     if (!(distance > 0.0))
-        fail("capture: the average visible geometry is ", distance, " m along the view axis, not in front");
+        fail(Errc::InvalidArgument, "capture: the average visible geometry is ", distance,
+             " m along the view axis, not in front");
     return distance;
 }
 

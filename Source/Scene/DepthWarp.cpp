@@ -9,10 +9,10 @@ namespace lf::scene {
 
 void validate(const DepthWarp& warp) {
     if (!(warp.factor > 0.0 && warp.factor <= 1.0))
-        fail("depth warp factor ", warp.factor,
+        fail(Errc::InvalidArgument, "depth warp factor ", warp.factor,
              " is not in (0, 1] (1 keeps the depth, 0.5 halves its range)");
     if (!(warp.focus > 0.0) || !std::isfinite(warp.focus))
-        fail("depth warp focus distance ", warp.focus, " m must be positive");
+        fail(Errc::InvalidArgument, "depth warp focus distance ", warp.focus, " m must be positive");
 }
 
 glm::vec3 warpCameraPoint(const glm::vec3& point, const DepthWarp& warp) {
@@ -55,7 +55,8 @@ Scene warpSceneDepth(const Scene& scene, const std::vector<glm::mat4>& world, co
                      const DepthWarp& warp) {
     validate(warp);
     if (world.size() != scene.nodes.size())
-        fail("depth warp: ", world.size(), " node matrices for ", scene.nodes.size(), " nodes");
+        fail(Errc::InvalidArgument, "depth warp: ", world.size(), " node matrices for ", scene.nodes.size(),
+             " nodes");
     Scene result = scene;
     result.animations.clear();
     result.meshes.clear();

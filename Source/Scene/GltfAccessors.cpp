@@ -51,11 +51,11 @@ struct AccessorView {
 AccessorView viewOf(const tinygltf::Model& model, int index, const std::string& usage) {
     const std::string name = "accessors[" + std::to_string(index) + "] (" + usage + ")";
     if (index < 0 || std::size_t(index) >= model.accessors.size())
-        fail(usage, ": accessor index ", index, " does not exist (the file has ", model.accessors.size(),
-             ")");
+        fail(Errc::BadAsset, usage, ": accessor index ", index, " does not exist (the file has ",
+             model.accessors.size(), ")");
     const tinygltf::Accessor& accessor = model.accessors[std::size_t(index)];
     if (accessor.sparse.isSparse)
-        fail(name, ": sparse accessors are not supported");
+        fail(Errc::Unsupported, name, ": sparse accessors are not supported");
     AccessorView view;
     view.components = componentCount(accessor.type);
     view.componentType = accessor.componentType;
@@ -63,13 +63,14 @@ AccessorView viewOf(const tinygltf::Model& model, int index, const std::string& 
     view.count = accessor.count;
     const int size = componentSize(accessor.componentType);
     if (view.components == 0 || size == 0)
-        fail(name, ": type ", accessor.type, " / componentType ", accessor.componentType,
+        fail(Errc::BadAsset, name, ": type ", accessor.type, " / componentType ", accessor.componentType,
              " is not a scalar or vector of a glTF component type");
     if (accessor.bufferView < 0 || std::size_t(accessor.bufferView) >= model.bufferViews.size())
-        fail(name, ".bufferView ", accessor.bufferView, " does not exist");
+        fail(Errc::BadAsset, name, ".bufferView ", accessor.bufferView, " does not exist");
     const tinygltf::BufferView& bufferView = model.bufferViews[std::size_t(accessor.bufferView)];
     if (bufferView.buffer < 0 || std::size_t(bufferView.buffer) >= model.buffers.size())
-        fail("bufferViews[", accessor.bufferView, "].buffer ", bufferView.buffer, " does not exist");
+        fail(Errc::BadAsset, "bufferViews[", accessor.bufferView, "].buffer ", bufferView.buffer,
+             " does not exist");
     const tinygltf::Buffer& buffer = model.buffers[std::size_t(bufferView.buffer)];
     const std::size_t elementSize = std::size_t(view.components) * std::size_t(size);
     view.stride = bufferView.byteStride ? bufferView.byteStride : elementSize;
@@ -77,9 +78,9 @@ AccessorView viewOf(const tinygltf::Model& model, int index, const std::string& 
     const std::size_t end = view.count == 0 ? begin : begin + view.stride * (view.count - 1) + elementSize;
     if (bufferView.byteOffset + bufferView.byteLength > buffer.data.size() ||
         end > bufferView.byteOffset + bufferView.byteLength)
-        fail(name, ": reads bytes ", begin, "..", end, " beyond bufferViews[", accessor.bufferView, "] (",
-             bufferView.byteLength, " bytes at ", bufferView.byteOffset, " in buffers[", bufferView.buffer,
-             "] of ", buffer.data.size(), " bytes)");
+        fail(Errc::BadAsset, name, ": reads bytes ", begin, "..", end, " beyond bufferViews[",
+             accessor.bufferView, "] (", bufferView.byteLength, " bytes at ", bufferView.byteOffset,
+             " in buffers[", bufferView.buffer, "] of ", buffer.data.size(), " bytes)");
     view.data = buffer.data.data() + begin;
     return view;
 }
@@ -122,8 +123,8 @@ std::vector<glm::vec4> readFloats(const tinygltf::Model& model, int accessor, in
                                   const std::string& usage) {
     const AccessorView view = viewOf(model, accessor, usage);
     if (view.components != components)
-        fail("accessors[", accessor, "] (", usage, "): has ", view.components, " components, expected ",
-             components);
+        fail(Errc::BadAsset, "accessors[", accessor, "] (", usage, "): has ", view.components,
+             " components, expected ", components);
     const std::size_t size = std::size_t(componentSize(view.componentType));
     std::vector<glm::vec4> values(view.count, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     for (std::size_t i = 0; i < view.count; ++i) {
@@ -139,7 +140,8 @@ std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accesso
     if (view.components != 1 || view.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
         view.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
         view.componentType == TINYGLTF_COMPONENT_TYPE_SHORT)
-        fail("accessors[", accessor, "] (", usage, "): indices must be unsigned integer scalars");
+        fail(Errc::BadAsset, "accessors[", accessor, "] (", usage,
+             "): indices must be unsigned integer scalars");
     std::vector<std::uint32_t> indices(view.count);
     for (std::size_t i = 0; i < view.count; ++i) {
         const std::uint8_t* p = view.data + i * view.stride;

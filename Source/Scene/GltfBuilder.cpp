@@ -55,7 +55,7 @@ std::vector<std::uint8_t> encodePng(const ImageRGBA8& image) {
     };
     if (!stbi_write_png_to_func(sink, &bytes, image.width, image.height, 4, image.rgba.data(),
                                 image.width * 4))
-        fail("PNG encoding of a ", image.width, "x", image.height, " image failed");
+        fail(Errc::InvalidArgument, "PNG encoding of a ", image.width, "x", image.height, " image failed");
     return bytes;
 }
 
@@ -180,7 +180,8 @@ int GltfBuilder::addNode(const NodeDesc& node) {
 void GltfBuilder::addAnimation(const std::string& name, int node, AnimatedPath path,
                                const std::vector<float>& times, const std::vector<glm::vec4>& values) {
     if (times.size() != values.size() || times.empty())
-        fail("GltfBuilder::addAnimation: ", times.size(), " times for ", values.size(), " values");
+        fail(Errc::InvalidArgument, "GltfBuilder::addAnimation: ", times.size(), " times for ", values.size(),
+             " values");
     const bool rotation = path == AnimatedPath::Rotation;
     std::vector<float> flat;
     for (const glm::vec4& v : values) {

@@ -78,7 +78,8 @@ void loadImagesAndTextures(const tinygltf::Model& model, Scene& scene) {
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const tinygltf::Image& image = model.images[i];
         if (image.image.empty())
-            fail(at("images", i), image.uri.empty() ? std::string() : " (uri '" + image.uri + "')",
+            fail(Errc::BadAsset, at("images", i),
+                 image.uri.empty() ? std::string() : " (uri '" + image.uri + "')",
                  ": no image data (file not found or unreadable)");
         ImageRGBA8 pixels(image.width, image.height);
         std::memcpy(pixels.rgba.data(), image.image.data(), pixels.rgba.size());
@@ -88,11 +89,12 @@ void loadImagesAndTextures(const tinygltf::Model& model, Scene& scene) {
         const tinygltf::Texture& source = model.textures[i];
         Texture texture;
         if (source.source < 0 || std::size_t(source.source) >= model.images.size())
-            fail(at("textures", i), ".source: image ", source.source, " does not exist");
+            fail(Errc::BadAsset, at("textures", i), ".source: image ", source.source, " does not exist");
         texture.image = source.source;
         if (source.sampler >= 0) {
             if (std::size_t(source.sampler) >= model.samplers.size())
-                fail(at("textures", i), ".sampler: sampler ", source.sampler, " does not exist");
+                fail(Errc::BadAsset, at("textures", i), ".sampler: sampler ", source.sampler,
+                     " does not exist");
             const tinygltf::Sampler& sampler = model.samplers[std::size_t(source.sampler)];
             texture.nearest = sampler.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
             texture.clampToEdge = sampler.wrapS == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
@@ -118,15 +120,17 @@ void loadMaterials(const tinygltf::Model& model, Scene& scene) {
         else if (source.alphaMode == "BLEND")
             material.alphaMode = AlphaMode::Blend;
         else if (source.alphaMode != "OPAQUE" && !source.alphaMode.empty())
-            fail(at("materials", i), ".alphaMode: '", source.alphaMode, "' is not OPAQUE, MASK or BLEND");
+            fail(Errc::BadAsset, at("materials", i), ".alphaMode: '", source.alphaMode,
+                 "' is not OPAQUE, MASK or BLEND");
         const int texture = pbr.baseColorTexture.index;
         if (texture >= 0) {
             if (std::size_t(texture) >= model.textures.size())
-                fail(at("materials", i), ".pbrMetallicRoughness.baseColorTexture.index: texture ", texture,
-                     " does not exist");
+                fail(Errc::BadAsset, at("materials", i),
+                     ".pbrMetallicRoughness.baseColorTexture.index: texture ", texture, " does not exist");
             if (pbr.baseColorTexture.texCoord != 0)
-                fail(at("materials", i), ".pbrMetallicRoughness.baseColorTexture.texCoord: only TEXCOORD_0 "
-                                         "is supported");
+                fail(Errc::Unsupported, at("materials", i),
+                     ".pbrMetallicRoughness.baseColorTexture.texCoord: only TEXCOORD_0 "
+                     "is supported");
             material.baseColorTexture = texture;
         }
         scene.materials.push_back(material);
@@ -157,10 +161,11 @@ void loadMeshes(const tinygltf::Model& model, Scene& scene) {
             const tinygltf::Primitive& primitive = source.primitives[p];
             const std::string field = at("meshes", m) + "." + at("primitives", p);
             if (primitive.mode != TINYGLTF_MODE_TRIANGLES && primitive.mode != -1)
-                fail(field, ".mode: ", primitive.mode, " is not supported (only 4, TRIANGLES)");
+                fail(Errc::Unsupported, field, ".mode: ", primitive.mode,
+                     " is not supported (only 4, TRIANGLES)");
             const auto position = primitive.attributes.find("POSITION");
             if (position == primitive.attributes.end())
-                fail(field, ".attributes.POSITION: required attribute is missing");
+                fail(Errc::BadAsset, field, ".attributes.POSITION: required attribute is missing");
             const std::vector<glm::vec4> positions =
                 gltf::readFloats(model, position->second, 3, field + ".attributes.POSITION");
             std::vector<Vertex> vertices(positions.size());
@@ -169,8 +174,8 @@ void loadMeshes(const tinygltf::Model& model, Scene& scene) {
             if (auto it = primitive.attributes.find("TEXCOORD_0"); it != primitive.attributes.end()) {
                 const auto uvs = gltf::readFloats(model, it->second, 2, field + ".attributes.TEXCOORD_0");
                 if (uvs.size() != vertices.size())
-                    fail(field, ".attributes.TEXCOORD_0: ", uvs.size(), " values for ", vertices.size(),
-                         " positions");
+                    fail(Errc::BadAsset, field, ".attributes.TEXCOORD_0: ", uvs.size(), " values for ",
+                         vertices.size(), " positions");
                 for (std::size_t v = 0; v < uvs.size(); ++v)
                     vertices[v].uv = glm::vec2(uvs[v]);
             }
@@ -184,19 +189,20 @@ void loadMeshes(const tinygltf::Model& model, Scene& scene) {
             }
             for (std::uint32_t index : indices)
                 if (index >= vertices.size())
-                    fail(field, ".indices: index ", index, " beyond the ", vertices.size(), " vertices");
+                    fail(Errc::BadAsset, field, ".indices: index ", index, " beyond the ", vertices.size(),
+                         " vertices");
             if (auto it = primitive.attributes.find("NORMAL"); it != primitive.attributes.end()) {
                 const auto normals = gltf::readFloats(model, it->second, 3, field + ".attributes.NORMAL");
                 if (normals.size() != vertices.size())
-                    fail(field, ".attributes.NORMAL: ", normals.size(), " values for ", vertices.size(),
-                         " positions");
+                    fail(Errc::BadAsset, field, ".attributes.NORMAL: ", normals.size(), " values for ",
+                         vertices.size(), " positions");
                 for (std::size_t v = 0; v < normals.size(); ++v)
                     vertices[v].normal = glm::vec3(normals[v]);
             } else {
                 computeNormals(vertices, indices);
             }
             if (primitive.material >= 0 && std::size_t(primitive.material) >= model.materials.size())
-                fail(field, ".material: material ", primitive.material, " does not exist");
+                fail(Errc::BadAsset, field, ".material: material ", primitive.material, " does not exist");
             Primitive out;
             out.firstIndex = std::uint32_t(scene.indices.size());
             out.indexCount = std::uint32_t(indices.size() - indices.size() % 3);
@@ -214,7 +220,8 @@ void loadCameras(const tinygltf::Model& model, Scene& scene) {
     for (std::size_t i = 0; i < model.cameras.size(); ++i) {
         const tinygltf::Camera& source = model.cameras[i];
         if (source.type != "perspective")
-            fail(at("cameras", i), ".type: '", source.type, "' is not supported (only perspective)");
+            fail(Errc::Unsupported, at("cameras", i), ".type: '", source.type,
+                 "' is not supported (only perspective)");
         PerspectiveCamera camera;
         camera.name = source.name;
         camera.yfov = float(source.perspective.yfov);
@@ -224,9 +231,11 @@ void loadCameras(const tinygltf::Model& model, Scene& scene) {
         if (source.perspective.zfar > 0.0)
             camera.zfar = float(source.perspective.zfar);
         if (!(camera.yfov > 0.0f && camera.yfov < 3.1f))
-            fail(at("cameras", i), ".perspective.yfov: ", camera.yfov, " is not in (0, pi) radians");
+            fail(Errc::BadAsset, at("cameras", i), ".perspective.yfov: ", camera.yfov,
+                 " is not in (0, pi) radians");
         if (!(camera.znear > 0.0f))
-            fail(at("cameras", i), ".perspective.znear: must be positive, got ", camera.znear);
+            fail(Errc::BadAsset, at("cameras", i), ".perspective.znear: must be positive, got ",
+                 camera.znear);
         scene.cameras.push_back(camera);
     }
 }
@@ -252,16 +261,17 @@ void loadNodes(const tinygltf::Model& model, Scene& scene) {
             node.rotation = glm::normalize(glm::quat(q.w, q.x, q.y, q.z));
         }
         if (source.mesh >= int(model.meshes.size()))
-            fail(at("nodes", i), ".mesh: mesh ", source.mesh, " does not exist");
+            fail(Errc::BadAsset, at("nodes", i), ".mesh: mesh ", source.mesh, " does not exist");
         if (source.camera >= int(model.cameras.size()))
-            fail(at("nodes", i), ".camera: camera ", source.camera, " does not exist");
+            fail(Errc::BadAsset, at("nodes", i), ".camera: camera ", source.camera, " does not exist");
         node.mesh = source.mesh;
         node.camera = source.camera;
         for (int child : source.children) {
             if (child < 0 || std::size_t(child) >= model.nodes.size())
-                fail(at("nodes", i), ".children: node ", child, " does not exist");
+                fail(Errc::BadAsset, at("nodes", i), ".children: node ", child, " does not exist");
             if (scene.nodes[std::size_t(child)].parent >= 0 || std::size_t(child) == i)
-                fail(at("nodes", i), ".children: node ", child, " has two parents or is its own child");
+                fail(Errc::BadAsset, at("nodes", i), ".children: node ", child,
+                     " has two parents or is its own child");
             scene.nodes[std::size_t(child)].parent = int(i);
             node.children.push_back(child);
         }
@@ -278,7 +288,8 @@ void loadNodes(const tinygltf::Model& model, Scene& scene) {
     if (std::size_t(sceneIndex) < model.scenes.size()) {
         for (int root : model.scenes[std::size_t(sceneIndex)].nodes) {
             if (root < 0 || std::size_t(root) >= model.nodes.size())
-                fail(at("scenes", std::size_t(sceneIndex)), ".nodes: node ", root, " does not exist");
+                fail(Errc::BadAsset, at("scenes", std::size_t(sceneIndex)), ".nodes: node ", root,
+                     " does not exist");
             scene.rootNodes.push_back(root);
         }
     } else {
@@ -306,13 +317,13 @@ void loadAnimations(const tinygltf::Model& model, Scene& scene) {
             else if (channel.target_path == "scale")
                 out.path = AnimatedPath::Scale;
             else
-                fail(field, ".target.path: '", channel.target_path, "' is not supported");
+                fail(Errc::Unsupported, field, ".target.path: '", channel.target_path, "' is not supported");
             if (channel.target_node < 0 || std::size_t(channel.target_node) >= model.nodes.size())
-                fail(field, ".target.node: node ", channel.target_node, " does not exist");
+                fail(Errc::BadAsset, field, ".target.node: node ", channel.target_node, " does not exist");
             if (channel.sampler < 0 || std::size_t(channel.sampler) >= source.samplers.size())
-                fail(field, ".sampler: sampler ", channel.sampler, " does not exist");
+                fail(Errc::BadAsset, field, ".sampler: sampler ", channel.sampler, " does not exist");
             if (scene.nodes[std::size_t(channel.target_node)].matrix)
-                fail(field, ".target.node: node ", channel.target_node,
+                fail(Errc::BadAsset, field, ".target.node: node ", channel.target_node,
                      " has a matrix and cannot be animated");
             const tinygltf::AnimationSampler& sampler = source.samplers[std::size_t(channel.sampler)];
             const std::string samplerField =
@@ -322,12 +333,12 @@ void loadAnimations(const tinygltf::Model& model, Scene& scene) {
             if (sampler.interpolation == "STEP")
                 out.interpolation = Interpolation::Step;
             else if (sampler.interpolation != "LINEAR" && !cubic && !sampler.interpolation.empty())
-                fail(samplerField, ".interpolation: '", sampler.interpolation,
+                fail(Errc::BadAsset, samplerField, ".interpolation: '", sampler.interpolation,
                      "' is not LINEAR, STEP or CUBICSPLINE");
             for (const glm::vec4& t : gltf::readFloats(model, sampler.input, 1, samplerField + ".input"))
                 out.times.push_back(t.x);
             if (!std::is_sorted(out.times.begin(), out.times.end()))
-                fail(samplerField, ".input: key times must increase");
+                fail(Errc::BadAsset, samplerField, ".input: key times must increase");
             const int components = out.path == AnimatedPath::Rotation ? 4 : 3;
             std::vector<glm::vec4> values =
                 gltf::readFloats(model, sampler.output, components, samplerField + ".output");
@@ -340,8 +351,8 @@ void loadAnimations(const tinygltf::Model& model, Scene& scene) {
                 values = std::move(keys);
             }
             if (values.size() != out.times.size())
-                fail(samplerField, ".output: ", values.size(), " values for ", out.times.size(),
-                     " key times");
+                fail(Errc::BadAsset, samplerField, ".output: ", values.size(), " values for ",
+                     out.times.size(), " key times");
             out.values = std::move(values);
             animation.channels.push_back(std::move(out));
         }
@@ -369,7 +380,7 @@ Scene loadGltf(const std::filesystem::path& file) {
         if (!loaded || !error.empty()) {
             while (!error.empty() && (error.back() == '\n' || error.back() == '\r'))
                 error.pop_back();
-            fail(error.empty() ? std::string("tinygltf could not parse the file") : error);
+            fail(Errc::BadAsset, error.empty() ? std::string("tinygltf could not parse the file") : error);
         }
         Scene scene;
         scene.source = file;
@@ -381,7 +392,7 @@ Scene loadGltf(const std::filesystem::path& file) {
         loadAnimations(model, scene);
         return scene;
     } catch (const Error& error) {
-        fail(file.string(), ": ", error.what());
+        fail(error.category(), file.string(), ": ", error.what());
     }
 }
 

@@ -16,10 +16,10 @@ namespace {
 std::vector<char> readBytes(const std::filesystem::path& file) {
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error))
-        fail("no such file");
+        fail(Errc::BadAsset, "no such file");
     std::ifstream stream(file, std::ios::binary);
     if (!stream)
-        fail("cannot open the file for reading");
+        fail(Errc::BadAsset, "cannot open the file for reading");
     return {std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
 }
 
@@ -32,16 +32,18 @@ std::uint32_t readU32(const std::vector<char>& bytes, std::size_t offset) {
 // The JSON chunk of a .glb (glTF 2.0 §4.4).
 std::string glbJson(const std::vector<char>& bytes) {
     if (bytes.size() < 20)
-        fail("GLB header: the file is ", bytes.size(), " bytes, shorter than a header and a chunk header");
+        fail(Errc::BadAsset, "GLB header: the file is ", bytes.size(),
+             " bytes, shorter than a header and a chunk header");
     const std::uint32_t version = readU32(bytes, 4);
     if (version != 2)
-        fail("GLB header: version ", version, " is not 2");
+        fail(Errc::BadAsset, "GLB header: version ", version, " is not 2");
     const std::uint32_t length = readU32(bytes, 12);
     const std::uint32_t type = readU32(bytes, 16);
     if (type != 0x4E4F534Au)
-        fail("GLB chunk 0: the first chunk is not JSON");
+        fail(Errc::BadAsset, "GLB chunk 0: the first chunk is not JSON");
     if (20ull + length > bytes.size())
-        fail("GLB chunk 0: length ", length, " runs past the end of the ", bytes.size(), "-byte file");
+        fail(Errc::BadAsset, "GLB chunk 0: length ", length, " runs past the end of the ", bytes.size(),
+             "-byte file");
     return {bytes.data() + 20, length};
 }
 
@@ -72,7 +74,8 @@ void checkExternalFiles(const nlohmann::json& root, const char* array, const std
         std::error_code error;
         const std::filesystem::path path = folder / urlDecode(uri);
         if (!std::filesystem::is_regular_file(path, error))
-            fail(array, "[", i, "].uri: '", uri, "': file not found (looked for ", path.string(), ")");
+            fail(Errc::BadAsset, array, "[", i, "].uri: '", uri, "': file not found (looked for ",
+                 path.string(), ")");
     }
 }
 
@@ -86,16 +89,16 @@ bool preflightGltf(const std::filesystem::path& file, const std::vector<std::str
     try {
         root = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& error) {
-        fail("not valid JSON: ", error.what());
+        fail(Errc::BadAsset, "not valid JSON: ", error.what());
     }
     if (!root.is_object())
-        fail("the top level is not a JSON object");
+        fail(Errc::BadAsset, "the top level is not a JSON object");
     const auto asset = root.find("asset");
     if (asset == root.end() || !asset->is_object() || !asset->contains("version"))
-        fail("asset.version: required field is missing");
+        fail(Errc::BadAsset, "asset.version: required field is missing");
     const nlohmann::json& version = (*asset)["version"];
     if (!version.is_string() || version.get<std::string>().rfind("2.", 0) != 0)
-        fail("asset.version: ", version.dump(), " is not a glTF 2.x version");
+        fail(Errc::BadAsset, "asset.version: ", version.dump(), " is not a glTF 2.x version");
     if (const auto required = root.find("extensionsRequired");
         required != root.end() && required->is_array()) {
         for (std::size_t i = 0; i < required->size(); ++i) {
@@ -105,7 +108,8 @@ bool preflightGltf(const std::filesystem::path& file, const std::vector<std::str
                 std::string known;
                 for (const std::string& s : supportedRequired)
                     known += (known.empty() ? "" : ", ") + s;
-                fail("extensionsRequired[", i, "]: '", name, "' is not supported (supported: ", known, ")");
+                fail(Errc::Unsupported, "extensionsRequired[", i, "]: '", name,
+                     "' is not supported (supported: ", known, ")");
             }
         }
     }

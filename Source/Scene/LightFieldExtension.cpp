@@ -13,16 +13,16 @@ using nlohmann::json;
 
 float positiveNumber(const json& value, const std::string& field) {
     if (!value.is_number())
-        fail(field, ": expected a number, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected a number, got ", value.dump());
     const double number = value.get<double>();
     if (!std::isfinite(number) || number <= 0.0)
-        fail(field, ": must be a positive number, got ", value.dump());
+        fail(Errc::BadAsset, field, ": must be a positive number, got ", value.dump());
     return float(number);
 }
 
 std::string text(const json& value, const std::string& field) {
     if (!value.is_string())
-        fail(field, ": expected a string, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected a string, got ", value.dump());
     return value.get<std::string>();
 }
 
@@ -32,7 +32,7 @@ ProxyKind parseProxy(const json& value, const std::string& field) {
         return ProxyKind::Window;
     if (name == "box")
         return ProxyKind::Box;
-    fail(field, ": '", name, "' is not a proxy kind (window, box)");
+    fail(Errc::BadAsset, field, ": '", name, "' is not a proxy kind (window, box)");
 }
 
 FocusMode parseFocus(const json& value, const std::string& field) {
@@ -43,18 +43,18 @@ FocusMode parseFocus(const json& value, const std::string& field) {
         return FocusMode::Precomputed;
     if (name == "hybrid")
         return FocusMode::Hybrid;
-    fail(field, ": '", name, "' is not a focus mode (live, precomputed, hybrid)");
+    fail(Errc::BadAsset, field, ": '", name, "' is not a focus mode (live, precomputed, hybrid)");
 }
 
 glm::vec2 parseSize(const json& value, const std::string& field) {
     if (!value.is_array() || value.size() != 2)
-        fail(field, ": expected [width, height] in metres, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected [width, height] in metres, got ", value.dump());
     return {positiveNumber(value[0], field + "[0]"), positiveNumber(value[1], field + "[1]")};
 }
 
 std::map<std::string, std::string> parseOptions(const json& value, const std::string& field) {
     if (!value.is_object())
-        fail(field, ": expected an object of renderer options, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected an object of renderer options, got ", value.dump());
     std::map<std::string, std::string> options;
     for (const auto& [key, option] : value.items()) {
         if (option.is_string())
@@ -62,7 +62,8 @@ std::map<std::string, std::string> parseOptions(const json& value, const std::st
         else if (option.is_number() || option.is_boolean())
             options[key] = option.dump();
         else
-            fail(field, ".", key, ": expected a string, number or boolean, got ", option.dump());
+            fail(Errc::BadAsset, field, ".", key, ": expected a string, number or boolean, got ",
+                 option.dump());
     }
     return options;
 }
@@ -87,7 +88,7 @@ const char* focusModeName(FocusMode mode) {
 LightFieldPlacement parseLightFieldExtension(const json& value, const std::string& field,
                                              const std::filesystem::path& baseFolder) {
     if (!value.is_object())
-        fail(field, ": expected an object, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected an object, got ", value.dump());
     LightFieldPlacement placement;
     bool hasAsset = false;
     bool hasSize = false;
@@ -96,7 +97,7 @@ LightFieldPlacement parseLightFieldExtension(const json& value, const std::strin
         if (key == "asset") {
             const std::string path = text(member, name);
             if (path.empty())
-                fail(name, ": must not be empty");
+                fail(Errc::BadAsset, name, ": must not be empty");
             placement.asset =
                 std::filesystem::path(path).is_absolute() ? std::filesystem::path(path) : baseFolder / path;
             hasAsset = true;
@@ -114,20 +115,21 @@ LightFieldPlacement parseLightFieldExtension(const json& value, const std::strin
         } else if (key == "extensions" || key == "extras") {
             continue; // allowed on every glTF object
         } else {
-            fail(name, ": unknown field (fields: asset, proxy, size, depth, focus, options)");
+            fail(Errc::BadAsset, name, ": unknown field (fields: asset, proxy, size, depth, focus, options)");
         }
     }
     if (!hasAsset)
-        fail(field, ".asset: required field is missing");
+        fail(Errc::BadAsset, field, ".asset: required field is missing");
     if (!hasSize)
-        fail(field, ".size: required field is missing");
+        fail(Errc::BadAsset, field, ".size: required field is missing");
     if (placement.proxy == ProxyKind::Box && placement.depth <= 0.0f)
-        fail(field, ".depth: required for proxy 'box' (the box's depth behind the window, metres)");
+        fail(Errc::BadAsset, field,
+             ".depth: required for proxy 'box' (the box's depth behind the window, metres)");
     if (placement.proxy == ProxyKind::Window && placement.depth > 0.0f)
-        fail(field, ".depth: only a 'box' proxy has a depth");
+        fail(Errc::BadAsset, field, ".depth: only a 'box' proxy has a depth");
     std::error_code error;
     if (!std::filesystem::exists(placement.asset, error))
-        fail(field, ".asset: '", placement.asset.string(), "': no such file or folder");
+        fail(Errc::BadAsset, field, ".asset: '", placement.asset.string(), "': no such file or folder");
     return placement;
 }
 

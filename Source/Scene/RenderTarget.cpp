@@ -11,9 +11,10 @@ RenderTarget::RenderTarget(const gpu::Context& context, const gpu::RenderPass& r
                            std::uint32_t width, std::uint32_t height)
     : width_(width), height_(height) {
     if (width == 0 || height == 0 || width > 16384 || height > 16384)
-        fail("render target size ", width, "x", height, " is not in 1..16384");
+        fail(Errc::InvalidArgument, "render target size ", width, "x", height, " is not in 1..16384");
     if (!context.formatSupports(kDepthFormat, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
-        fail("the depth format D32_SFLOAT is not a depth attachment on ", context.deviceName());
+        fail(Errc::Unsupported, "the depth format D32_SFLOAT is not a depth attachment on ",
+             context.deviceName());
     colour_ = gpu::Image(context, {width, height, 1, kColourFormat,
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                        VK_IMAGE_USAGE_SAMPLED_BIT,

@@ -67,8 +67,8 @@ std::unique_ptr<RenderTarget> SceneRasteriser::createTarget(std::uint32_t width,
 void SceneRasteriser::record(VkCommandBuffer cmd, RenderTarget& target, const Camera& camera,
                              const std::vector<glm::mat4>& world, const Lighting& lighting) {
     if (world.size() != scene_->nodes.size())
-        fail("SceneRasteriser::record: ", world.size(), " node matrices for ", scene_->nodes.size(),
-             " nodes");
+        fail(Errc::InvalidArgument, "SceneRasteriser::record: ", world.size(), " node matrices for ",
+             scene_->nodes.size(), " nodes");
     const float aspect = float(target.width()) / float(target.height());
     shader::SceneFrame frame{};
     frame.view = camera.view();

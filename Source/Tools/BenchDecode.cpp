@@ -150,7 +150,7 @@ std::string datasetName(const std::string& folder) {
 
 std::vector<uint32_t> randomViews(uint32_t viewCount, uint32_t reference, int count, uint32_t seed) {
     if (viewCount < 2) {
-        fail("random-view timing needs at least 2 views, the grid has ", viewCount);
+        fail(Errc::InvalidArgument, "random-view timing needs at least 2 views, the grid has ", viewCount);
     }
     uint64_t state = seed;
     std::vector<uint32_t> views;

@@ -108,8 +108,8 @@ void compareWithinGroups(std::vector<BenchRow>& rows) {
         const auto baseline = std::find_if(rows.begin() + long(begin), rows.begin() + long(end),
                                            [](const BenchRow& r) { return r.config == kBaselineName; });
         if (baseline == rows.begin() + long(end)) {
-            fail("benchmark group ", rows[begin].dataset, " stride ", rows[begin].stride, " has no '",
-                 kBaselineName, "' configuration to compare with");
+            fail(Errc::InvalidArgument, "benchmark group ", rows[begin].dataset, " stride ",
+                 rows[begin].stride, " has no '", kBaselineName, "' configuration to compare with");
         }
         std::vector<CostQuality> points;
         for (std::size_t i = begin; i < end; ++i) {
@@ -129,7 +129,8 @@ void compareWithinGroups(std::vector<BenchRow>& rows) {
 BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& progress) {
 #if LF_TOOLS_GPU_BACKEND
     if (plan.configs.empty() || plan.datasets.empty() || plan.strides.empty() || plan.repeats < 1) {
-        fail("a benchmark needs at least one configuration, dataset, stride and repeat");
+        fail(Errc::InvalidArgument,
+             "a benchmark needs at least one configuration, dataset, stride and repeat");
     }
     std::vector<LoadedDataset> datasets;
     int total = 0;
@@ -178,7 +179,7 @@ BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& pr
 #else
     (void)plan;
     (void)progress;
-    fail("this build has no GPU renderer; 'lightfield bench focus' measures GPU time");
+    fail(Errc::Unsupported, "this build has no GPU renderer; 'lightfield bench focus' measures GPU time");
 #endif
 }
 

@@ -259,7 +259,8 @@ std::optional<std::string> readOutputPath(const ParsedArguments& arguments, cons
     const std::filesystem::path parent = std::filesystem::absolute(*path).parent_path();
     std::error_code error;
     if (!std::filesystem::is_directory(parent, error)) {
-        fail("cannot write --", option, " ", *path, ": folder ", parent.string(), " does not exist");
+        fail(Errc::InvalidArgument, "cannot write --", option, " ", *path, ": folder ", parent.string(),
+             " does not exist");
     }
     return path;
 }
@@ -267,9 +268,9 @@ std::optional<std::string> readOutputPath(const ParsedArguments& arguments, cons
 void requireInsideGrid(const NovelView& view, const GridMetadata& grid) {
     if (view.column < 0.0f || view.row < 0.0f || view.column > float(grid.columns - 1) ||
         view.row > float(grid.rows - 1)) {
-        fail("view ", formatNumber(view.column), ",", formatNumber(view.row), " is outside the ",
-             grid.columns, " x ", grid.rows, " grid (columns 0..", grid.columns - 1, ", rows 0..",
-             grid.rows - 1, ")");
+        fail(Errc::InvalidArgument, "view ", formatNumber(view.column), ",", formatNumber(view.row),
+             " is outside the ", grid.columns, " x ", grid.rows, " grid (columns 0..", grid.columns - 1,
+             ", rows 0..", grid.rows - 1, ")");
     }
 }
 

@@ -43,11 +43,11 @@ ImageF expandedMap(const ImageF& map, const GridMetadata& grid, int divisor) {
 void prepareOutputFolder(const fs::path& folder) {
     std::error_code error;
     if (fs::exists(folder, error) && !fs::is_directory(folder, error)) {
-        fail("output path ", folder.string(), " exists and is not a folder");
+        fail(Errc::InvalidArgument, "output path ", folder.string(), " exists and is not a folder");
     }
     fs::create_directories(folder, error);
     if (error) {
-        fail("cannot create output folder ", folder.string(), ": ", error.message());
+        fail(Errc::BadAsset, "cannot create output folder ", folder.string(), ": ", error.message());
     }
 }
 

@@ -66,8 +66,8 @@ RendererBackend::RendererBackend(Backend backend, DeviceChoice device) : backend
     gpu_ = std::make_unique<GpuState>(options);
     deviceName_ = gpu_->context.deviceName();
 #else
-    fail("this build of lightfield has no GPU renderer (device '", deviceChoiceName(device),
-         "' requested); use --backend cpu");
+    fail(Errc::Unsupported, "this build of lightfield has no GPU renderer (device '",
+         deviceChoiceName(device), "' requested); use --backend cpu");
 #endif
 }
 

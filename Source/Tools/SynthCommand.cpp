@@ -71,8 +71,9 @@ int runSynth(std::span<const std::string> arguments) {
                                      (unsigned long long)(grid.rows) * (unsigned long long)(grid.width) *
                                      (unsigned long long)(grid.height);
     if (bytes > kMaxSynthBytes) {
-        fail("a ", grid.columns, " x ", grid.rows, " grid of ", grid.width, " x ", grid.height, " views is ",
-             bytes >> 20, " MiB, more than the ", kMaxSynthBytes >> 20, " MiB synth writes");
+        fail(Errc::InvalidArgument, "a ", grid.columns, " x ", grid.rows, " grid of ", grid.width, " x ",
+             grid.height, " views is ", bytes >> 20, " MiB, more than the ", kMaxSynthBytes >> 20,
+             " MiB synth writes");
     }
     if (!plane && parsed.has("disparity")) {
         throw UsageError("--disparity applies to --scene plane only");

@@ -91,7 +91,7 @@ TEST_CASE("Fetch failures, missing views and inconsistent packet lists give erro
     std::vector<PacketInfo> infos = test::packetInfos(stream);
     {
         ViewDecoder decoder(stream.description, infos, [](uint32_t index) -> std::vector<uint8_t> {
-            fail("packet ", index, " failed its checksum");
+            fail(Errc::BadAsset, "packet ", index, " failed its checksum");
         });
         CHECK_THROWS_WITH(decoder.decode(3), Catch::Contains("checksum"));
     }

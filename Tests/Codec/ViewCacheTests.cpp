@@ -30,7 +30,7 @@ struct FakeDecoder {
             std::this_thread::sleep_for(delay);
             if (view == 666) {
                 --concurrent;
-                fail("view 666 is corrupt");
+                fail(Errc::BadAsset, "view 666 is corrupt");
             }
             YuvFrame frame;
             frame.width = frame.height = side;

@@ -1,3 +1,3 @@
 lf_add_test(lf_tests_core
-    SOURCES ImageIOTests.cpp PfmTests.cpp MetricsTests.cpp
+    SOURCES ErrorTests.cpp ImageIOTests.cpp PfmTests.cpp MetricsTests.cpp
     LIBRARIES lf_core)

@@ -2,6 +2,7 @@
 
 #include "Core/Error.hpp"
 #include "Gpu/Barriers.hpp"
+#include "Gpu/Check.hpp"
 #include "Gpu/Image.hpp"
 
 #include <cstdlib>
@@ -44,7 +45,8 @@ TEST_CASE("Context: two contexts coexist", "[gpu][context]") {
 
 TEST_CASE("Context: submitAndWait propagates exceptions and stays usable", "[gpu][context]") {
     Context context(test::testContextOptions());
-    CHECK_THROWS_WITH(context.submitAndWait([](VkCommandBuffer) { throw Error("recording failed"); }),
+    CHECK_THROWS_WITH(context.submitAndWait(
+                          [](VkCommandBuffer) { throw Error(Errc::InvalidArgument, "recording failed"); }),
                       "recording failed");
     CHECK(context.submitAndWait([](VkCommandBuffer) {}) == 1);
     test::requireNoValidationErrors(context);
@@ -119,4 +121,26 @@ TEST_CASE("Context: explicit validation without the layer fails clearly", "[gpu]
 TEST_CASE("Context: a bad LF_DEVICE value is an error, not a silent choice", "[gpu][context]") {
     const ScopedEnvironment device("LF_DEVICE", "quantum");
     CHECK_THROWS_WITH(Context(test::testContextOptions()), Catch::Contains("LF_DEVICE='quantum'"));
+}
+
+TEST_CASE("Vulkan results become error categories in one place (Gpu/Check)", "[gpu][error]") {
+    CHECK(categoryOf(VK_ERROR_OUT_OF_HOST_MEMORY) == Errc::OutOfMemory);
+    CHECK(categoryOf(VK_ERROR_OUT_OF_DEVICE_MEMORY) == Errc::OutOfMemory);
+    CHECK(categoryOf(VK_ERROR_OUT_OF_POOL_MEMORY) == Errc::OutOfMemory);
+    CHECK(categoryOf(VK_ERROR_DEVICE_LOST) == Errc::DeviceLost);
+    CHECK(categoryOf(VK_ERROR_INITIALIZATION_FAILED) == Errc::DeviceLost);
+    CHECK(categoryOf(VK_ERROR_UNKNOWN) == Errc::DeviceLost);
+    CHECK(categoryOf(VK_ERROR_FORMAT_NOT_SUPPORTED) == Errc::Unsupported);
+    CHECK(categoryOf(VK_ERROR_EXTENSION_NOT_PRESENT) == Errc::Unsupported);
+    CHECK(categoryOf(VK_ERROR_INCOMPATIBLE_DRIVER) == Errc::Unsupported);
+    CHECK(categoryOf(VK_ERROR_VALIDATION_FAILED_EXT) == Errc::Internal);
+    CHECK(categoryOf(VK_TIMEOUT) == Errc::Internal); // a status where the library waits without a timeout
+    try {
+        check(VK_ERROR_DEVICE_LOST, "vkQueueSubmit");
+        FAIL("check accepted VK_ERROR_DEVICE_LOST");
+    } catch (const Error& error) {
+        CHECK(error.category() == Errc::DeviceLost);
+        CHECK_THAT(error.what(), Catch::Contains("vkQueueSubmit failed: VK_ERROR_DEVICE_LOST"));
+    }
+    CHECK_NOTHROW(check(VK_SUCCESS, "vkQueueSubmit"));
 }

@@ -85,6 +85,76 @@ static int coveredPixels(const unsigned char* rgba, const float* depth, int coun
     return covered;
 }
 
+/* A host's dispatch table that simulates what a test device cannot do on demand (a host may hand the node
+ * its own vkGetInstanceProcAddr; the node loads every entry point through it): a device lost, or a result
+ * no correct call gets, while pipelines are created; device memory running out; a colour format the
+ * device cannot blend into. The failures happen above the validation layer, which never sees them. */
+static PFN_vkGetInstanceProcAddr realGetInstanceProcAddr;
+static PFN_vkGetDeviceProcAddr realGetDeviceProcAddr;
+static PFN_vkCreateGraphicsPipelines realCreateGraphicsPipelines;
+static PFN_vkAllocateMemory realAllocateMemory;
+static PFN_vkGetPhysicalDeviceFormatProperties realGetFormatProperties;
+static VkResult simulatedPipelineResult = VK_SUCCESS; /* returned by vkCreateGraphicsPipelines instead */
+static int simulateOutOfMemory = 0;
+static VkFormat simulatedUnsupported = VK_FORMAT_UNDEFINED; /* reported without any format feature */
+
+static VKAPI_ATTR VkResult VKAPI_CALL simulatedCreateGraphicsPipelines(
+    VkDevice device, VkPipelineCache cache, uint32_t count, const VkGraphicsPipelineCreateInfo* infos,
+    const VkAllocationCallbacks* allocator, VkPipeline* pipelines) {
+    if (simulatedPipelineResult != VK_SUCCESS) {
+        for (uint32_t i = 0; i < count; ++i)
+            pipelines[i] = VK_NULL_HANDLE;
+        return simulatedPipelineResult;
+    }
+    return realCreateGraphicsPipelines(device, cache, count, infos, allocator, pipelines);
+}
+
+static VKAPI_ATTR VkResult VKAPI_CALL simulatedAllocateMemory(VkDevice device,
+                                                              const VkMemoryAllocateInfo* info,
+                                                              const VkAllocationCallbacks* allocator,
+                                                              VkDeviceMemory* memory) {
+    if (simulateOutOfMemory) {
+        *memory = VK_NULL_HANDLE;
+        return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+    }
+    return realAllocateMemory(device, info, allocator, memory);
+}
+
+static VKAPI_ATTR void VKAPI_CALL simulatedFormatProperties(VkPhysicalDevice physicalDevice, VkFormat format,
+                                                            VkFormatProperties* properties) {
+    realGetFormatProperties(physicalDevice, format, properties);
+    if (format == simulatedUnsupported)
+        memset(properties, 0, sizeof *properties);
+}
+
+static VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL simulatedGetDeviceProcAddr(VkDevice device,
+                                                                           const char* name) {
+    PFN_vkVoidFunction real = realGetDeviceProcAddr(device, name);
+    if (strcmp(name, "vkCreateGraphicsPipelines") == 0) {
+        realCreateGraphicsPipelines = (PFN_vkCreateGraphicsPipelines)real;
+        return (PFN_vkVoidFunction)simulatedCreateGraphicsPipelines;
+    }
+    if (strcmp(name, "vkAllocateMemory") == 0) {
+        realAllocateMemory = (PFN_vkAllocateMemory)real;
+        return (PFN_vkVoidFunction)simulatedAllocateMemory;
+    }
+    return real;
+}
+
+static VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL simulatedGetInstanceProcAddr(VkInstance instance,
+                                                                             const char* name) {
+    PFN_vkVoidFunction real = realGetInstanceProcAddr(instance, name);
+    if (strcmp(name, "vkGetDeviceProcAddr") == 0) {
+        realGetDeviceProcAddr = (PFN_vkGetDeviceProcAddr)real;
+        return (PFN_vkVoidFunction)simulatedGetDeviceProcAddr;
+    }
+    if (strcmp(name, "vkGetPhysicalDeviceFormatProperties") == 0) {
+        realGetFormatProperties = (PFN_vkGetPhysicalDeviceFormatProperties)real;
+        return (PFN_vkVoidFunction)simulatedFormatProperties;
+    }
+    return real;
+}
+
 int main(int argc, char** argv) {
     if (argc != 4) {
         fprintf(stderr, "usage: lf_c_api_test LIGHT_FIELD_FOLDER COOKED_LFA SCRATCH_FOLDER\n");
@@ -353,6 +423,48 @@ int main(int argc, char** argv) {
                  "lf_asset_create_info.size is 8");
     EXPECT(badAsset == NULL);
     EXPECT(errorsLogged > 10); /* the errors with a handle went to its log callback too */
+
+    /* The codes the library's error categories give, each produced through the ABI: a second node on the
+     * same device whose dispatch table simulates the device's failures (see simulatedGetInstanceProcAddr). */
+    lf_vulkan_handles simulatedVulkan = vulkan;
+    realGetInstanceProcAddr = vulkan.get_instance_proc_addr;
+    simulatedVulkan.get_instance_proc_addr = simulatedGetInstanceProcAddr;
+    lf_node_create_info simulatedInfo = nodeInfo;
+    simulatedInfo.vulkan = &simulatedVulkan;
+    lf_node simulated = NULL;
+    REQUIRE_OK(lf_node_create(&simulatedInfo, &simulated));
+    lf_execute_info early;
+    memset(&early, 0, sizeof early);
+    early.size = sizeof early;
+    EXPECT_ERROR(lf_node_execute(simulated, &early), LF_ERROR_NOT_COMPILED, "not compiled");
+    simulatedPipelineResult = VK_ERROR_DEVICE_LOST;
+    EXPECT_ERROR(lf_node_compile(simulated, &compile), LF_ERROR_DEVICE, "VK_ERROR_DEVICE_LOST");
+    simulatedPipelineResult = VK_ERROR_VALIDATION_FAILED_EXT; /* no correct call gets it: a library bug */
+    EXPECT_ERROR(lf_node_compile(simulated, &compile), LF_ERROR_INTERNAL, "VK_ERROR_VALIDATION_FAILED_EXT");
+    simulatedPipelineResult = VK_SUCCESS;
+    simulatedUnsupported = VK_FORMAT_B8G8R8A8_UNORM;
+    lf_compile_info unblendable = compile;
+    unblendable.colour_format = VK_FORMAT_B8G8R8A8_UNORM;
+    EXPECT_ERROR(lf_node_compile(simulated, &unblendable), LF_ERROR_UNSUPPORTED, "cannot be blended into");
+    simulatedUnsupported = VK_FORMAT_UNDEFINED;
+    REQUIRE_OK(lf_node_compile(simulated, &compile)); /* a failed compile leaves the node usable */
+    info = assetInfo(argv[1]);
+    simulateOutOfMemory = 1;
+    EXPECT_ERROR(lf_asset_create(simulated, &info, &badAsset), LF_ERROR_OUT_OF_MEMORY,
+                 "VK_ERROR_OUT_OF_DEVICE_MEMORY");
+    simulateOutOfMemory = 0;
+    EXPECT(badAsset == NULL);
+    lf_asset simulatedAsset = NULL;
+    REQUIRE_OK(lf_asset_create(simulated, &info, &simulatedAsset));
+    lf_instance_create_info simulatedInstanceInfo = instanceInfo;
+    simulatedInstanceInfo.asset = simulatedAsset;
+    lf_instance simulatedInstance = 0;
+    REQUIRE_OK(lf_instance_create(simulated, &simulatedInstanceInfo, &simulatedInstance));
+    REQUIRE_OK(lf_runner_render(runner, simulated, 1, cameras, rgba, depth));
+    EXPECT(coveredPixels(rgba, depth, SIZE * SIZE) == covered); /* the same frame as the first node's */
+    REQUIRE_OK(lf_instance_destroy(simulated, simulatedInstance, 0));
+    lf_asset_destroy(simulatedAsset);
+    lf_node_destroy(simulated);
 
     /* Frames still render after all that, with the validation layer quiet. */
     REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));

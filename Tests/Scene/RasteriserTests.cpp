@@ -1,5 +1,6 @@
 // The rasteriser on lavapipe: golden images with a stated tolerance, culling, alpha mask, and the position
 // render the capture reads. Validation on: any message fails.
+#include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
 #include "Core/TestFiles.hpp"
@@ -137,8 +138,13 @@ TEST_CASE("a creation failing at any step of the rasteriser releases everything 
         int pipelineFailures = 0;
         for (int n = 1; n <= calls; ++n) {
             device.failCreation(n);
-            REQUIRE_THROWS_WITH(SceneRasteriser(device.context(), scene),
-                                Catch::Contains("VK_ERROR_OUT_OF_DEVICE_MEMORY"));
+            try {
+                SceneRasteriser rasteriser(device.context(), scene);
+                FAIL("creation call " << n << " was made to fail, yet the rasteriser was built");
+            } catch (const Error& error) { // the failed call's result decides the category (Gpu/Check)
+                CHECK(error.category() == Errc::OutOfMemory);
+                CHECK_THAT(error.what(), Catch::Contains("VK_ERROR_OUT_OF_DEVICE_MEMORY"));
+            }
             INFO("creation call " << n << " (" << device.failedCall()
                                   << ") failed; still alive: " << device.liveByKind());
             REQUIRE(device.liveObjects() == idle);

@@ -36,19 +36,23 @@ typedef struct lf_asset_T* lf_asset;   /* a light field asset uploaded for a nod
 typedef struct lf_runner_T* lf_runner; /* the hostless runner: own device and targets */
 typedef uint32_t lf_instance;          /* a proxy instance of a node (0 is never valid) */
 
+/* Codes -1 .. -3, -5 and -8 come from the ABI's own checks; the others are the category of the library's
+ * error (docs/c-api.md, "Results"). A later version may add codes: treat any negative value as a failure. */
 typedef enum lf_result {
     LF_SUCCESS = 0,
     LF_INCOMPLETE = 1, /* two-call enumeration: more items than the array holds; the array is filled */
     LF_ERROR_NULL_ARGUMENT = -1,
     LF_ERROR_INVALID_HANDLE = -2,
     LF_ERROR_STRUCT_SIZE = -3,
-    LF_ERROR_INVALID_VALUE = -4,
+    LF_ERROR_INVALID_VALUE = -4,    /* a value out of range or inconsistent (a setting, size, format, id) */
     LF_ERROR_MISSING_RESOURCE = -5, /* a declared resource (target, camera) was not given */
-    LF_ERROR_ASSET = -6,            /* the asset could not be read: missing, corrupt, unsupported */
-    LF_ERROR_DEVICE = -7,           /* Vulkan failed or the device lacks what the node needs */
+    LF_ERROR_ASSET = -6,            /* the asset could not be read: missing, unreadable, corrupt, truncated */
+    LF_ERROR_DEVICE = -7,           /* the Vulkan device was lost or failed */
     LF_ERROR_NOT_COMPILED = -8,
-    LF_ERROR_OUT_OF_MEMORY = -9,
-    LF_ERROR_INTERNAL = -10
+    LF_ERROR_OUT_OF_MEMORY = -9, /* host or device memory ran out */
+    LF_ERROR_INTERNAL = -10,     /* a bug in the library (a broken invariant); the message names the place */
+    LF_ERROR_UNSUPPORTED = -11   /* valid, but this build or device cannot do it (a format, a feature, a
+                                    newer .lfa version, a codec FFmpeg lacks) */
 } lf_result;
 
 typedef enum lf_log_level {
@@ -80,10 +84,10 @@ typedef struct lf_vulkan_handles {
     VkInstance instance;
     VkPhysicalDevice physical_device;
     VkDevice device;
-    uint32_t queue_family;
+    uint32_t queue_family; /* supports graphics and compute (lf_requirements.queue_flags) */
     VkQueue queue;
-    PFN_vkGetInstanceProcAddr get_instance_proc_addr;
-    uint32_t api_version; /* the instance's */
+    PFN_vkGetInstanceProcAddr get_instance_proc_addr; /* the node loads every Vulkan entry point through it */
+    uint32_t api_version; /* the instance's, >= VK_API_VERSION_1_1; 0 = VK_API_VERSION_1_1 */
     uint32_t debug_utils; /* the instance enabled VK_EXT_debug_utils */
 } lf_vulkan_handles;
 
@@ -92,9 +96,9 @@ typedef struct lf_node_create_info {
     const lf_vulkan_handles* vulkan;
     lf_log_callback log; /* may be NULL */
     void* log_user_data;
-    uint32_t hypotheses;             /* live scan hypotheses; 0 = default (32) */
-    uint32_t hybrid_steps;           /* 0 = default (2) */
-    uint32_t fixed_point_iterations; /* 0 = default (4) */
+    uint32_t hypotheses;             /* live scan hypotheses, 2..256; 0 = default (32) */
+    uint32_t hybrid_steps;           /* 1..16; 0 = default (2) */
+    uint32_t fixed_point_iterations; /* 1..16; 0 = default (4) */
 } lf_node_create_info;
 LF_API lf_result lf_node_create(const lf_node_create_info* info, lf_node* node);
 /* The host must have finished every frame the node recorded. Destroying NULL does nothing. */
@@ -206,16 +210,17 @@ LF_API lf_result lf_node_enumerate_resources(lf_node node, uint32_t* count, lf_r
 
 typedef struct lf_compile_info {
     uint32_t size;
-    VkFormat colour_format;
-    VkFormat depth_format;
-    uint32_t reverse_z; /* depth 1 near, 0 far; test GREATER */
+    VkFormat colour_format; /* a colour format the device can blend into (else LF_ERROR_UNSUPPORTED) */
+    VkFormat depth_format;  /* a depth format the device can attach (else LF_ERROR_UNSUPPORTED) */
+    uint32_t reverse_z;     /* depth 1 near, 0 far; test GREATER */
 } lf_compile_info;
 LF_API lf_result lf_node_compile(lf_node node, const lf_compile_info* info);
 
 /* ---- Assets --------------------------------------------------------------------------------------- */
 typedef struct lf_asset_create_info {
     uint32_t size;
-    const char* path; /* a light field folder (docs/datasets.md namings) */
+    const char* path; /* a light field folder (docs/datasets.md namings) or a cooked .lfa file (recognised by
+                         its magic bytes; its stored focus maps serve the precomputed mode) */
     /* Overrides of the asset's metadata; 0 keeps the asset's value. */
     float fov_x;     /* radians */
     float spacing_x; /* metres */
@@ -248,11 +253,11 @@ typedef struct lf_instance_create_info {
     lf_proxy proxy;
     lf_focus_mode focus;
     float model[16];        /* asset space -> world; all zero is taken as identity */
-    float map_scale;        /* target px per focus-map texel; 0 = 1 */
-    float margin_cells;     /* proxy extent beyond the outer views */
-    float fade_cells;       /* edge fade outside the grid; 0 = clamp */
-    float view_fade_pixels; /* fade of samples leaving a view; 0 = clamp */
-    float box_depth;        /* m; 0 = far end of the focus range */
+    float map_scale;        /* target px per focus-map texel, 1..16; 0 = 1 */
+    float margin_cells;     /* proxy extent beyond the outer views, >= 0 */
+    float fade_cells;       /* edge fade outside the grid, >= 0; 0 = clamp */
+    float view_fade_pixels; /* fade of samples leaving a view, >= 0; 0 = clamp */
+    float box_depth;        /* m, >= 0; 0 = far end of the focus range */
 } lf_instance_create_info;
 LF_API lf_result lf_instance_create(lf_node node, const lf_instance_create_info* info, lf_instance* instance);
 LF_API lf_result lf_instance_set_transform(lf_node node, lf_instance instance, const float model[16]);
@@ -283,7 +288,8 @@ typedef struct lf_execute_info {
 /* Records only: never submits or waits. */
 LF_API lf_result lf_node_execute(lf_node node, const lf_execute_info* info);
 
-/* The camera that captured grid position (column, row) of an asset (on the plane, capture orientation). */
+/* The camera that captured grid position (column, row) of an asset (on the plane, capture orientation);
+ * 0 < near_plane < far_plane. */
 LF_API lf_result lf_asset_capture_camera(lf_asset asset, float column, float row, float near_plane,
                                          float far_plane, uint32_t reverse_z, float view[16],
                                          float projection[16]);
@@ -291,9 +297,9 @@ LF_API lf_result lf_asset_capture_camera(lf_asset asset, float column, float row
 /* ---- Hostless runner ------------------------------------------------------------------------------ */
 typedef struct lf_runner_create_info {
     uint32_t size;
-    uint32_t width, height;
-    uint32_t device;     /* 0 auto, 1 GPU, 2 CPU (lavapipe) */
-    uint32_t validation; /* Vulkan validation layer */
+    uint32_t width, height; /* 1..8192 each */
+    uint32_t device;        /* 0 auto, 1 GPU, 2 CPU (lavapipe) */
+    uint32_t validation;    /* Vulkan validation layer */
     uint32_t reverse_z;
     lf_log_callback log;
     void* log_user_data;

@@ -70,7 +70,8 @@ public:
     std::span<const std::uint8_t> blob(const char* field, std::uint32_t maxSize) {
         const std::uint32_t size = u32(field);
         if (size > maxSize) {
-            fail(block_, ": field '", field, "' is ", size, " bytes, more than the limit of ", maxSize);
+            fail(Errc::BadAsset, block_, ": field '", field, "' is ", size, " bytes, more than the limit of ",
+                 maxSize);
         }
         return take(size, field);
     }
@@ -82,8 +83,8 @@ public:
 private:
     void require(std::size_t count, const char* field) const {
         if (count > remaining()) {
-            fail(block_, " is truncated: field '", field, "' needs ", count, " bytes at offset ", position_,
-                 ", the block has ", bytes_.size());
+            fail(Errc::BadAsset, block_, " is truncated: field '", field, "' needs ", count,
+                 " bytes at offset ", position_, ", the block has ", bytes_.size());
         }
     }
     std::uint64_t little(const char* field, int count) {

@@ -23,7 +23,7 @@ std::vector<std::uint8_t> deflate(std::span<const std::uint8_t> bytes) {
     uLongf size = compressBound(uLong(bytes.size()));
     std::vector<std::uint8_t> out(size);
     if (compress2(out.data(), &size, bytes.data(), uLong(bytes.size()), 9) != Z_OK) {
-        fail("cannot compress ", bytes.size(), " bytes with zlib");
+        fail(Errc::OutOfMemory, "cannot compress ", bytes.size(), " bytes with zlib");
     }
     out.resize(size);
     return out;
@@ -34,7 +34,7 @@ std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std:
     std::vector<std::uint8_t> out(expectedSize);
     z_stream stream{};
     if (inflateInit(&stream) != Z_OK) {
-        fail(what, ": cannot start zlib");
+        fail(Errc::OutOfMemory, what, ": cannot start zlib");
     }
     stream.next_in = const_cast<Bytef*>(compressed.data());
     stream.avail_in = uInt(compressed.size());
@@ -49,17 +49,17 @@ std::vector<std::uint8_t> inflate(std::span<const std::uint8_t> compressed, std:
         return out;
     }
     if (status == Z_STREAM_END) {
-        fail(what, ": inflates to ", produced, " bytes", trailing ? " followed by extra data" : "",
-             ", expected ", expectedSize);
+        fail(Errc::BadAsset, what, ": inflates to ", produced, " bytes",
+             trailing ? " followed by extra data" : "", ", expected ", expectedSize);
     }
     if (status == Z_BUF_ERROR && produced == expectedSize) {
-        fail(what, ": inflates to more than the ", expectedSize, " bytes declared");
+        fail(Errc::BadAsset, what, ": inflates to more than the ", expectedSize, " bytes declared");
     }
     if (status == Z_BUF_ERROR || status == Z_OK) {
-        fail(what, ": the compressed data is truncated (", produced, " of ", expectedSize,
+        fail(Errc::BadAsset, what, ": the compressed data is truncated (", produced, " of ", expectedSize,
              " bytes inflated)");
     }
-    fail(what, ": corrupt compressed data (zlib: ", message, ")");
+    fail(Errc::BadAsset, what, ": corrupt compressed data (zlib: ", message, ")");
 }
 
 } // namespace lf::lfa

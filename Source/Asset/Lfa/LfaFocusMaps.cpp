@@ -26,18 +26,18 @@ std::size_t focusMapTableSize(const GridMetadata& grid) {
 
 std::vector<std::uint8_t> encodeFocusMaps(const FocusMaps& maps, const GridMetadata& grid) {
     if (int(maps.maps.size()) != cellCount(grid)) {
-        fail("focus maps: ", maps.maps.size(), " maps given, the ", grid.columns, " x ", grid.rows,
-             " grid has ", cellCount(grid), " cells");
+        fail(Errc::InvalidArgument, "focus maps: ", maps.maps.size(), " maps given, the ", grid.columns,
+             " x ", grid.rows, " grid has ", cellCount(grid), " cells");
     }
     if (maps.width < 1 || maps.height < 1 || maps.width > grid.width || maps.height > grid.height) {
-        fail("focus maps: map size ", maps.width, " x ", maps.height, " must be within the view size ",
-             grid.width, " x ", grid.height);
+        fail(Errc::InvalidArgument, "focus maps: map size ", maps.width, " x ", maps.height,
+             " must be within the view size ", grid.width, " x ", grid.height);
     }
     std::vector<std::vector<std::uint8_t>> compressed;
     for (const ImageF& map : maps.maps) {
         if (map.width != maps.width || map.height != maps.height || map.channels != 1) {
-            fail("focus maps: a map is ", map.width, " x ", map.height, " x ", map.channels, ", expected ",
-                 maps.width, " x ", maps.height, " x 1");
+            fail(Errc::InvalidArgument, "focus maps: a map is ", map.width, " x ", map.height, " x ",
+                 map.channels, ", expected ", maps.width, " x ", maps.height, " x 1");
         }
         ByteWriter samples;
         for (float value : map.data) {
@@ -75,27 +75,27 @@ FocusMapTable decodeFocusMapTable(std::span<const std::uint8_t> table, std::uint
         std::fill_n(zeroed.begin() + kTableCrcOffset, 4, 0);
         ByteReader crcField(table.subspan(kTableCrcOffset, 4), in.block());
         if (!checksumMatches(zeroed, crcField.u32("table CRC"))) {
-            fail(in.block(), ": table checksum mismatch (the focus-map table is corrupt)");
+            fail(Errc::BadAsset, in.block(), ": table checksum mismatch (the focus-map table is corrupt)");
         }
     }
     FocusMapTable t;
     t.cellColumns = int(in.u32("cell columns"));
     t.cellRows = int(in.u32("cell rows"));
     if (t.cellColumns != grid.columns - 1 || t.cellRows != grid.rows - 1) {
-        fail(in.block(), ": ", t.cellColumns, " x ", t.cellRows, " cells do not match the ", grid.columns,
-             " x ", grid.rows, " grid");
+        fail(Errc::BadAsset, in.block(), ": ", t.cellColumns, " x ", t.cellRows, " cells do not match the ",
+             grid.columns, " x ", grid.rows, " grid");
     }
     const std::uint32_t width = in.u32("map width");
     const std::uint32_t height = in.u32("map height");
     if (width < 1 || height < 1 || width > std::uint32_t(grid.width) || height > std::uint32_t(grid.height)) {
-        fail(in.block(), ": map size ", width, " x ", height, " must be within the view size ", grid.width,
-             " x ", grid.height);
+        fail(Errc::BadAsset, in.block(), ": map size ", width, " x ", height,
+             " must be within the view size ", grid.width, " x ", grid.height);
     }
     t.width = int(width);
     t.height = int(height);
     const std::uint8_t format = in.u8("sample format");
     if (format != std::uint8_t(SampleFormat::Float32)) {
-        fail(in.block(), ": sample format ", int(format), " is unknown (2 = float32)");
+        fail(Errc::BadAsset, in.block(), ": sample format ", int(format), " is unknown (2 = float32)");
     }
     in.skip(3, "reserved");
     in.skip(4, "table CRC");
@@ -106,7 +106,7 @@ FocusMapTable decodeFocusMapTable(std::span<const std::uint8_t> table, std::uint
         e.size = in.u32("map size");
         e.crc32 = in.u32("map CRC");
         if (e.offset < tableEnd || e.offset > sectionSize || e.size > sectionSize - e.offset || e.size == 0) {
-            fail(in.block(), ": map of cell ", i, " (offset ", e.offset, ", ", e.size,
+            fail(Errc::BadAsset, in.block(), ": map of cell ", i, " (offset ", e.offset, ", ", e.size,
                  " bytes) lies outside the section of ", sectionSize, " bytes");
         }
         t.entries.push_back(e);
@@ -123,7 +123,7 @@ ImageF decodeFocusMap(std::span<const std::uint8_t> compressed, const FocusMapTa
     for (float& value : map.data) {
         value = in.f32("sample");
         if (!std::isfinite(value)) {
-            fail(what, ": holds a sample that is not a finite number");
+            fail(Errc::BadAsset, what, ": holds a sample that is not a finite number");
         }
     }
     return map;

@@ -13,12 +13,12 @@ namespace {
 void requireSection(const std::string& name, const char* section, std::uint64_t offset, std::uint64_t size,
                     std::uint64_t& end, std::uint64_t fileSize) {
     if (offset < end) {
-        fail(name, ": ", section, " offset ", offset, " overlaps the section before it (which ends at ", end,
-             ")");
+        fail(Errc::BadAsset, name, ": ", section, " offset ", offset,
+             " overlaps the section before it (which ends at ", end, ")");
     }
     if (offset > fileSize || size > fileSize - offset) {
-        fail(name, ": ", section, " (offset ", offset, ", ", size, " bytes) lies outside the file of ",
-             fileSize, " bytes");
+        fail(Errc::BadAsset, name, ": ", section, " (offset ", offset, ", ", size,
+             " bytes) lies outside the file of ", fileSize, " bytes");
     }
     end = offset + size;
 }
@@ -55,10 +55,10 @@ std::vector<std::uint8_t> encodeHeader(const Header& h) {
 
 Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize, const std::string& name) {
     if (fileSize < 16 || bytes.size() < 16) {
-        fail(name, ": not an .lfa file: it is ", fileSize, " bytes, shorter than the header");
+        fail(Errc::BadAsset, name, ": not an .lfa file: it is ", fileSize, " bytes, shorter than the header");
     }
     if (!std::equal(kMagic.begin(), kMagic.end(), bytes.begin())) {
-        fail(name, ": not an .lfa file: bad magic bytes (expected \\x89LFA\\r\\n\\x1a\\n)");
+        fail(Errc::BadAsset, name, ": not an .lfa file: bad magic bytes (expected \\x89LFA\\r\\n\\x1a\\n)");
     }
     ByteReader in(bytes, name + ": header");
     in.skip(kMagic.size(), "magic");
@@ -66,31 +66,31 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     h.major = in.u16("major version");
     h.minor = in.u16("minor version");
     if (h.major > kMajorVersion) {
-        fail(name, ": format version ", h.major, ".", h.minor, " is newer than this reader (", kMajorVersion,
-             ".", kMinorVersion,
+        fail(Errc::Unsupported, name, ": format version ", h.major, ".", h.minor,
+             " is newer than this reader (", kMajorVersion, ".", kMinorVersion,
              "): a new major version is not readable by this build; update lightfield or "
              "re-cook the asset");
     }
     if (h.major < kMajorVersion) {
-        fail(name, ": format version ", h.major, ".", h.minor, " is not supported (this reader reads ",
-             kMajorVersion, ".x)");
+        fail(Errc::Unsupported, name, ": format version ", h.major, ".", h.minor,
+             " is not supported (this reader reads ", kMajorVersion, ".x)");
     }
     h.headerSize = in.u32("header size");
     const bool exactMinor = h.minor == kMinorVersion;
     if (h.headerSize < kHeaderSize || h.headerSize > kMaxHeaderSize ||
         (exactMinor && h.headerSize != kHeaderSize)) {
-        fail(name, ": header size ", h.headerSize, " is invalid for version ", h.major, ".", h.minor,
-             " (expected ", kHeaderSize, exactMinor ? "" : concat(" to ", kMaxHeaderSize), ")");
+        fail(Errc::BadAsset, name, ": header size ", h.headerSize, " is invalid for version ", h.major, ".",
+             h.minor, " (expected ", kHeaderSize, exactMinor ? "" : concat(" to ", kMaxHeaderSize), ")");
     }
     if (h.headerSize > fileSize || h.headerSize > bytes.size()) {
-        fail(name, ": truncated: the file is ", fileSize, " bytes, shorter than its ", h.headerSize,
-             "-byte header");
+        fail(Errc::BadAsset, name, ": truncated: the file is ", fileSize, " bytes, shorter than its ",
+             h.headerSize, "-byte header");
     }
     const std::uint32_t storedCrc = in.u32("header CRC");
     std::vector<std::uint8_t> zeroed(bytes.begin(), bytes.begin() + h.headerSize);
     std::fill_n(zeroed.begin() + kHeaderCrcOffset, 4, 0);
     if (!checksumMatches(zeroed, storedCrc)) {
-        fail(name, ": header checksum mismatch (the header is corrupt)");
+        fail(Errc::BadAsset, name, ": header checksum mismatch (the header is corrupt)");
     }
     h.flags = in.u32("flags");
     h.fileSize = in.u64("file size");
@@ -110,36 +110,38 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     h.focusMapsSize = in.u64("focus maps size");
 
     if (h.fileSize != fileSize) {
-        fail(name,
+        fail(Errc::BadAsset, name,
              fileSize < h.fileSize ? ": truncated: " : ": trailing data: ", "the header says the file is ",
              h.fileSize, " bytes, it is ", fileSize);
     }
     if (exactMinor && (h.flags & ~kFlagFocusMaps) != 0) {
-        fail(name, ": unknown header flags 0x", std::hex, h.flags);
+        fail(Errc::BadAsset, name, ": unknown header flags 0x", std::hex, h.flags);
     }
     if (h.metadataSize > kMaxMetadataSize) {
-        fail(name, ": metadata size ", h.metadataSize, " is more than the limit of ", kMaxMetadataSize,
-             " bytes");
+        fail(Errc::BadAsset, name, ": metadata size ", h.metadataSize, " is more than the limit of ",
+             kMaxMetadataSize, " bytes");
     }
     if (h.indexCompressedSize > kMaxIndexCompressedSize) {
-        fail(name, ": compressed index size ", h.indexCompressedSize, " is more than the limit of ",
-             kMaxIndexCompressedSize, " bytes");
+        fail(Errc::BadAsset, name, ": compressed index size ", h.indexCompressedSize,
+             " is more than the limit of ", kMaxIndexCompressedSize, " bytes");
     }
     if (h.indexEntrySize < kIndexEntrySize || h.indexEntrySize > kMaxIndexEntrySize ||
         (exactMinor && h.indexEntrySize != kIndexEntrySize)) {
-        fail(name, ": index entry size ", h.indexEntrySize, " is invalid (expected ", kIndexEntrySize, ")");
+        fail(Errc::BadAsset, name, ": index entry size ", h.indexEntrySize, " is invalid (expected ",
+             kIndexEntrySize, ")");
     }
     const std::uint64_t maxPackets = std::uint64_t(kMaxGridSide) * kMaxGridSide * kMaxTimeFrames;
     if (h.packetCount == 0 || h.packetCount > maxPackets) {
-        fail(name, ": packet count ", h.packetCount, " is outside 1..", maxPackets);
+        fail(Errc::BadAsset, name, ": packet count ", h.packetCount, " is outside 1..", maxPackets);
     }
     if (std::uint64_t(h.packetCount) * h.indexEntrySize != h.indexUncompressedSize) {
-        fail(name, ": index size ", h.indexUncompressedSize, " does not match ", h.packetCount,
-             " entries of ", h.indexEntrySize, " bytes");
+        fail(Errc::BadAsset, name, ": index size ", h.indexUncompressedSize, " does not match ",
+             h.packetCount, " entries of ", h.indexEntrySize, " bytes");
     }
     const bool hasMaps = (h.flags & kFlagFocusMaps) != 0;
     if (hasMaps != (h.focusMapsSize != 0)) {
-        fail(name, ": the focus-map flag and the focus-map section size (", h.focusMapsSize, ") disagree");
+        fail(Errc::BadAsset, name, ": the focus-map flag and the focus-map section size (", h.focusMapsSize,
+             ") disagree");
     }
     std::uint64_t end = h.headerSize;
     requireSection(name, "metadata", h.metadataOffset, h.metadataSize, end, fileSize);
@@ -148,7 +150,8 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     if (hasMaps) {
         requireSection(name, "focus-map section", h.focusMapsOffset, h.focusMapsSize, end, fileSize);
     } else if (h.focusMapsOffset != 0) {
-        fail(name, ": focus-map offset ", h.focusMapsOffset, " given without a focus-map section");
+        fail(Errc::BadAsset, name, ": focus-map offset ", h.focusMapsOffset,
+             " given without a focus-map section");
     }
     return h;
 }

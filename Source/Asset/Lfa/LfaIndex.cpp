@@ -27,8 +27,9 @@ std::vector<PacketEntry> decodeIndex(std::span<const std::uint8_t> bytes, const 
     const std::uint32_t views = std::uint32_t(metadata.grid.viewCount());
     const std::uint64_t expected = std::uint64_t(views) * metadata.timeFrames;
     if (header.packetCount != expected) {
-        fail(name, ": index has ", header.packetCount, " packets, the ", metadata.grid.columns, " x ",
-             metadata.grid.rows, " grid with ", metadata.timeFrames, " time frame(s) needs ", expected);
+        fail(Errc::BadAsset, name, ": index has ", header.packetCount, " packets, the ",
+             metadata.grid.columns, " x ", metadata.grid.rows, " grid with ", metadata.timeFrames,
+             " time frame(s) needs ", expected);
     }
     std::vector<bool> seen(expected, false);
     std::vector<PacketEntry> entries(header.packetCount);
@@ -47,31 +48,33 @@ std::vector<PacketEntry> decodeIndex(std::span<const std::uint8_t> bytes, const 
         e.info.size = e.size; // lets the decoder refuse a fetch of another length
         // Trailing bytes of a newer minor version's longer entries are skipped.
         if (type != std::uint8_t(FrameType::Intra) && type != std::uint8_t(FrameType::Predicted)) {
-            fail(block, ": frame type ", int(type), " is unknown");
+            fail(Errc::BadAsset, block, ": frame type ", int(type), " is unknown");
         }
         e.info.type = FrameType(type);
         if (e.size == 0 || e.size > kMaxPacketSize) {
-            fail(block, ": packet size ", e.size, " is outside 1..", kMaxPacketSize);
+            fail(Errc::BadAsset, block, ": packet size ", e.size, " is outside 1..", kMaxPacketSize);
         }
         if (e.offset > header.packetsSize || e.size > header.packetsSize - e.offset) {
-            fail(block, ": packet (offset ", e.offset, ", ", e.size,
+            fail(Errc::BadAsset, block, ": packet (offset ", e.offset, ", ", e.size,
                  " bytes) lies outside the packet section of ", header.packetsSize,
                  " bytes (the file ends before it)");
         }
         if (e.info.view >= views) {
-            fail(block, ": view ", e.info.view, " is outside the grid's ", views, " views");
+            fail(Errc::BadAsset, block, ": view ", e.info.view, " is outside the grid's ", views, " views");
         }
         if (e.info.time >= metadata.timeFrames) {
-            fail(block, ": time ", e.info.time, " is outside the ", metadata.timeFrames, " time frame(s)");
+            fail(Errc::BadAsset, block, ": time ", e.info.time, " is outside the ", metadata.timeFrames,
+                 " time frame(s)");
         }
         const bool intra = e.info.type == FrameType::Intra;
         if (intra ? e.info.dependsOn != -1 : (e.info.dependsOn < 0 || std::uint32_t(e.info.dependsOn) >= i)) {
-            fail(block, ": depends on ", e.info.dependsOn,
+            fail(Errc::BadAsset, block, ": depends on ", e.info.dependsOn,
                  intra ? ", but an intra packet depends on none (-1)" : ", which is not an earlier packet");
         }
         const std::size_t slot = std::size_t(e.info.time) * views + e.info.view;
         if (seen[slot]) {
-            fail(block, ": view ", e.info.view, " at time ", e.info.time, " has a second packet");
+            fail(Errc::BadAsset, block, ": view ", e.info.view, " at time ", e.info.time,
+                 " has a second packet");
         }
         seen[slot] = true;
     }

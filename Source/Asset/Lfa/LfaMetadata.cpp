@@ -22,7 +22,7 @@ std::string asText(std::span<const std::uint8_t> bytes) {
 std::uint32_t checkedCount(ByteReader& in, const char* field, std::uint32_t min, std::uint32_t max) {
     const std::uint32_t value = in.u32(field);
     if (value < min || value > max) {
-        fail(in.block(), ": ", field, " ", value, " is outside ", min, "..", max);
+        fail(Errc::BadAsset, in.block(), ": ", field, " ", value, " is outside ", min, "..", max);
     }
     return value;
 }
@@ -30,8 +30,8 @@ std::uint32_t checkedCount(ByteReader& in, const char* field, std::uint32_t min,
 double checkedReal(ByteReader& in, const char* field, double min, double max, bool minExclusive) {
     const double value = in.f64(field);
     if (!std::isfinite(value) || value < min || (minExclusive && value == min) || value > max) {
-        fail(in.block(), ": ", field, " ", value, " is outside ", minExclusive ? "(" : "[", min, ", ", max,
-             "]");
+        fail(Errc::BadAsset, in.block(), ": ", field, " ", value, " is outside ", minExclusive ? "(" : "[",
+             min, ", ", max, "]");
     }
     return value;
 }
@@ -44,7 +44,7 @@ Enum checkedEnum(ByteReader& in, const char* field, std::initializer_list<Enum> 
             return candidate;
         }
     }
-    fail(in.block(), ": ", field, " has the unknown value ", int(value));
+    fail(Errc::BadAsset, in.block(), ": ", field, " has the unknown value ", int(value));
 }
 
 } // namespace
@@ -100,11 +100,12 @@ Metadata decodeMetadata(std::span<const std::uint8_t> bytes, std::uint16_t minor
     const float focusMax = in.f32("focus max");
     const std::uint8_t hasRange = in.u8("has focus range");
     if (hasRange > 1) {
-        fail(in.block(), ": has focus range is ", int(hasRange), ", expected 0 or 1");
+        fail(Errc::BadAsset, in.block(), ": has focus range is ", int(hasRange), ", expected 0 or 1");
     }
     if (hasRange == 1) {
         if (!std::isfinite(focusMin) || !std::isfinite(focusMax) || !(focusMin < focusMax)) {
-            fail(in.block(), ": focus range ", focusMin, " .. ", focusMax, " is not a finite MIN < MAX");
+            fail(Errc::BadAsset, in.block(), ": focus range ", focusMin, " .. ", focusMax,
+                 " is not a finite MIN < MAX");
         }
         g.focusRange = FocusRange{focusMin, focusMax};
     }
@@ -113,21 +114,21 @@ Metadata decodeMetadata(std::span<const std::uint8_t> bytes, std::uint16_t minor
     s.chroma = checkedEnum(in, "chroma format", {ChromaFormat::Yuv420, ChromaFormat::Yuv444});
     s.bitDepth = in.u8("bit depth");
     if (s.bitDepth != 8 && s.bitDepth != 10) {
-        fail(in.block(), ": bit depth ", s.bitDepth, " is not 8 or 10");
+        fail(Errc::BadAsset, in.block(), ": bit depth ", s.bitDepth, " is not 8 or 10");
     }
     s.matrix = checkedEnum(in, "YUV matrix", {YuvMatrix::Bt601, YuvMatrix::Bt709});
     s.range = checkedEnum(in, "YUV range", {YuvRange::Limited, YuvRange::Full});
     in.skip(1, "reserved");
     s.gopLength = in.u32("GOP length");
     if (s.scheme == Scheme::Gop && (s.gopLength < 1 || s.gopLength > std::uint32_t(g.viewCount()))) {
-        fail(in.block(), ": GOP length ", s.gopLength, " is outside 1..", g.viewCount());
+        fail(Errc::BadAsset, in.block(), ": GOP length ", s.gopLength, " is outside 1..", g.viewCount());
     }
     const auto codecPrivate = in.blob("codec private data", kMaxBlobSize);
     s.codecPrivate.assign(codecPrivate.begin(), codecPrivate.end());
     m.cookerVersion = asText(in.blob("cooker version", kMaxBlobSize));
     m.cookerParameters = asText(in.blob("cooker parameters", kMaxBlobSize));
     if (minor == kMinorVersion && in.remaining() != 0) {
-        fail(in.block(), ": ", in.remaining(), " unexpected bytes after the last field");
+        fail(Errc::BadAsset, in.block(), ": ", in.remaining(), " unexpected bytes after the last field");
     }
     // A newer minor version may have appended fields: they are skipped.
     s.width = g.width;

@@ -26,7 +26,7 @@ std::vector<std::uint8_t> verifiedBlock(const ByteSource& source, const std::str
                                         std::uint64_t offset, std::uint32_t size, std::uint32_t crc) {
     std::vector<std::uint8_t> bytes = source.read(offset, size, what);
     if (!checksumMatches(bytes, crc)) {
-        fail(name, ": ", what, " checksum mismatch (the ", what, " is corrupt)");
+        fail(Errc::BadAsset, name, ": ", what, " checksum mismatch (the ", what, " is corrupt)");
     }
     return bytes;
 }
@@ -52,8 +52,8 @@ std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, s
         const GridMetadata& grid = state->metadata.grid;
         const std::size_t tableSize = focusMapTableSize(grid);
         if (tableSize > h.focusMapsSize) {
-            fail(name, ": focus-map section of ", h.focusMapsSize, " bytes is too short for its table of ",
-                 tableSize, " bytes");
+            fail(Errc::BadAsset, name, ": focus-map section of ", h.focusMapsSize,
+                 " bytes is too short for its table of ", tableSize, " bytes");
         }
         const auto table = source->read(h.focusMapsOffset, tableSize, "focus-map table");
         state->focusMaps = decodeFocusMapTable(table, h.focusMapsSize, grid, name);
@@ -65,13 +65,15 @@ std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, s
 
 std::vector<std::uint8_t> readPacket(const Reader::State& state, std::uint32_t index) {
     if (index >= state.entries.size()) {
-        fail(state.name, ": packet ", index, " does not exist (the file has ", state.entries.size(), ")");
+        fail(Errc::InvalidArgument, state.name, ": packet ", index, " does not exist (the file has ",
+             state.entries.size(), ")");
     }
     const PacketEntry& e = state.entries[index];
     const std::string what = concat("packet ", index, " (view ", e.info.view, ")");
     std::vector<std::uint8_t> bytes = state.source->read(state.header.packetsOffset + e.offset, e.size, what);
     if (!checksumMatches(bytes, e.crc32)) {
-        fail(state.name, ": ", what, " checksum mismatch: the packet is corrupt and is not decoded");
+        fail(Errc::BadAsset, state.name, ": ", what,
+             " checksum mismatch: the packet is corrupt and is not decoded");
     }
     return bytes;
 }
@@ -141,18 +143,19 @@ int Reader::focusMapHeight() const {
 
 ImageF Reader::focusMap(int cellColumn, int cellRow) const {
     if (!state_->focusMaps) {
-        fail(state_->name, ": the asset holds no focus maps (cook it with --focus-maps)");
+        fail(Errc::InvalidArgument, state_->name,
+             ": the asset holds no focus maps (cook it with --focus-maps)");
     }
     const FocusMapTable& table = *state_->focusMaps;
     if (cellColumn < 0 || cellRow < 0 || cellColumn >= table.cellColumns || cellRow >= table.cellRows) {
-        fail(state_->name, ": focus-map cell ", cellColumn, ",", cellRow, " is outside the ",
-             table.cellColumns, " x ", table.cellRows, " cells");
+        fail(Errc::InvalidArgument, state_->name, ": focus-map cell ", cellColumn, ",", cellRow,
+             " is outside the ", table.cellColumns, " x ", table.cellRows, " cells");
     }
     const FocusMapTable::Entry& e = table.entries[std::size_t(cellRow) * table.cellColumns + cellColumn];
     const std::string what = concat(state_->name, ": focus map of cell ", cellColumn, ",", cellRow);
     const auto bytes = state_->source->read(state_->header.focusMapsOffset + e.offset, e.size, what);
     if (!checksumMatches(bytes, e.crc32)) {
-        fail(what, ": checksum mismatch (the map is corrupt)");
+        fail(Errc::BadAsset, what, ": checksum mismatch (the map is corrupt)");
     }
     return decodeFocusMap(bytes, table, what);
 }

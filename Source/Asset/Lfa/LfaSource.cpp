@@ -25,7 +25,7 @@ public:
 
     void read(std::uint64_t offset, std::span<std::uint8_t> out, const std::string& what) const override {
         if (offset > size_ || out.size() > size_ - offset) {
-            fail(name_, ": ", what, " (offset ", offset, ", ", out.size(),
+            fail(Errc::BadAsset, name_, ": ", what, " (offset ", offset, ", ", out.size(),
                  " bytes) lies outside the file of ", size_, " bytes");
         }
         std::size_t done = 0;
@@ -36,7 +36,7 @@ public:
                 continue;
             }
             if (got <= 0) {
-                fail(name_, ": cannot read ", what, ": ",
+                fail(Errc::BadAsset, name_, ": cannot read ", what, ": ",
                      got < 0 ? std::strerror(errno) : "the file got shorter");
             }
             done += std::size_t(got);
@@ -55,8 +55,8 @@ public:
     std::uint64_t size() const override { return bytes_.size(); }
     void read(std::uint64_t offset, std::span<std::uint8_t> out, const std::string& what) const override {
         if (offset > bytes_.size() || out.size() > bytes_.size() - offset) {
-            fail(what, " (offset ", offset, ", ", out.size(), " bytes) lies outside the ", bytes_.size(),
-                 " bytes given");
+            fail(Errc::BadAsset, what, " (offset ", offset, ", ", out.size(), " bytes) lies outside the ",
+                 bytes_.size(), " bytes given");
         }
         std::copy_n(bytes_.begin() + std::ptrdiff_t(offset), out.size(), out.begin());
     }
@@ -71,20 +71,20 @@ std::unique_ptr<ByteSource> openFileSource(const std::filesystem::path& path) {
     const std::string name = path.string();
     std::error_code error;
     if (!std::filesystem::exists(path, error)) {
-        fail("cannot read ", name, ": the file does not exist");
+        fail(Errc::BadAsset, "cannot read ", name, ": the file does not exist");
     }
     if (!std::filesystem::is_regular_file(path, error)) {
-        fail("cannot read ", name, ": it is not a regular file");
+        fail(Errc::BadAsset, "cannot read ", name, ": it is not a regular file");
     }
     const int descriptor = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
     if (descriptor < 0) {
-        fail("cannot read ", name, ": ", std::strerror(errno));
+        fail(Errc::BadAsset, "cannot read ", name, ": ", std::strerror(errno));
     }
     struct stat info {};
     if (::fstat(descriptor, &info) != 0) {
         const int code = errno;
         ::close(descriptor);
-        fail("cannot read ", name, ": ", std::strerror(code));
+        fail(Errc::BadAsset, "cannot read ", name, ": ", std::strerror(code));
     }
     return std::make_unique<FileSource>(descriptor, std::uint64_t(info.st_size), name);
 }

@@ -14,20 +14,21 @@ void requireConsistent(const Contents& c) {
     const GridMetadata& g = c.metadata.grid;
     const codec::StreamDescription& s = c.metadata.stream;
     if (g.flipColumns || g.flipRows) {
-        fail(".lfa writer: the grid must be in the DESIGN order (no flips); reorder the views first");
+        fail(Errc::InvalidArgument,
+             ".lfa writer: the grid must be in the DESIGN order (no flips); reorder the views first");
     }
     if (s.width != g.width || s.height != g.height) {
-        fail(".lfa writer: the stream is ", s.width, " x ", s.height, " px, the views ", g.width, " x ",
-             g.height);
+        fail(Errc::InvalidArgument, ".lfa writer: the stream is ", s.width, " x ", s.height,
+             " px, the views ", g.width, " x ", g.height);
     }
     for (const codec::EncodedPacket& packet : c.packets) {
         if (packet.info.size != 0 && packet.info.size != packet.bytes.size()) {
-            fail(".lfa writer: packet of view ", packet.info.view, " holds ", packet.bytes.size(),
-                 " bytes, its info says ", packet.info.size);
+            fail(Errc::InvalidArgument, ".lfa writer: packet of view ", packet.info.view, " holds ",
+                 packet.bytes.size(), " bytes, its info says ", packet.info.size);
         }
         if (packet.bytes.size() > kMaxPacketSize) {
-            fail(".lfa writer: packet of view ", packet.info.view, " is ", packet.bytes.size(),
-                 " bytes, more than the limit of ", kMaxPacketSize);
+            fail(Errc::InvalidArgument, ".lfa writer: packet of view ", packet.info.view, " is ",
+                 packet.bytes.size(), " bytes, more than the limit of ", kMaxPacketSize);
         }
     }
 }
