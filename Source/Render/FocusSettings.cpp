@@ -31,8 +31,9 @@ std::optional<FocusRange> configuredRange(const FocusSettings& settings, const G
 }
 
 void validate(const FocusSettings& s) {
-    if (s.hypotheses < 2 || s.hypotheses > 256) {
-        fail(Errc::InvalidArgument, "hypotheses must be 2..256, got ", s.hypotheses);
+    if (s.hypotheses < kMinHypotheses || s.hypotheses > kMaxHypotheses) {
+        fail(Errc::InvalidArgument, "hypotheses must be ", kMinHypotheses, "..", kMaxHypotheses, ", got ",
+             s.hypotheses);
     }
     if (s.dispersionViews != 4 && s.dispersionViews != 16) {
         fail(Errc::InvalidArgument, "dispersion views must be 4 or 16, got ", s.dispersionViews);
@@ -54,8 +55,8 @@ void validate(const FocusSettings& s) {
                  ", got ", dof.maxKernelRadius);
         }
     }
-    if (s.blockRadius < 0.0f || s.blockRadius > 64.0f) {
-        fail(Errc::InvalidArgument, "block radius must be 0..64 px, got ", s.blockRadius);
+    if (s.blockRadius < 0.0f || s.blockRadius > kMaxBlockRadius) {
+        fail(Errc::InvalidArgument, "block radius must be 0..", kMaxBlockRadius, " px, got ", s.blockRadius);
     }
     if (s.range && !(s.range->min < s.range->max)) {
         fail(Errc::InvalidArgument, "focus range must have min < max, got ", s.range->min, "..",
@@ -74,8 +75,8 @@ void validate(const FocusSettings& s) {
     if (s.pyramidRefineSteps < 0 || s.pyramidRefineSteps > s.hypotheses) {
         fail(Errc::InvalidArgument, "pyramid refine steps must be 0..hypotheses, got ", s.pyramidRefineSteps);
     }
-    if (!(s.lumaWeight >= 0.0f && s.lumaWeight <= 16.0f)) {
-        fail(Errc::InvalidArgument, "luma weight must be 0..16, got ", s.lumaWeight);
+    if (!(s.lumaWeight >= 0.0f && s.lumaWeight <= kMaxLumaWeight)) {
+        fail(Errc::InvalidArgument, "luma weight must be 0..", kMaxLumaWeight, ", got ", s.lumaWeight);
     }
     // Saddle and border detection edit a whole cost curve: only the scans that cost every hypothesis
     // (brute force, and the pyramid's coarse pass) have one.
