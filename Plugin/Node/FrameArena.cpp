@@ -22,34 +22,25 @@ VkDeviceSize tableStrideFor(const gpu::Context& context, int maxViews) {
     return roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), offsetAlignment(context));
 }
 
-gpu::DescriptorAllocator poolFor(const gpu::Context& context, const PassSets& pass, std::size_t items) {
-    return gpu::DescriptorAllocator(context, pass.layout, pass.bindings, std::uint32_t(items) * pass.perItem);
-}
-
 } // namespace
 
 FrameArena::FrameArena(const gpu::Context& context, const ArenaSize& size)
-    : items(size.items), filterPerItem(size.filter.perItem),
-      stride(roundUp(sizeof(shader::ProxyRays), offsetAlignment(context))),
+    : items(size.items), stride(roundUp(sizeof(shader::ProxyRays), offsetAlignment(context))),
       tableStride(tableStrideFor(context, size.maxViews)) {
     uniforms = gpu::Buffer(context, {(stride + tableStride) * items,
                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                      gpu::MemoryKind::Upload, "lf::node frame uniforms"});
-    focusSets = poolFor(context, size.focus, items);
-    filterSets = poolFor(context, size.filter, items);
-    compositeSets = poolFor(context, size.composite, items);
+    sets = gpu::DescriptorArena(context, std::uint32_t(items) * size.setsPerItem, "lf::node frame sets");
 }
 
 bool FrameArena::holds(const ArenaSize& size) const {
     return items >= size.items && tableStride >= VkDeviceSize(size.maxViews) * sizeof(std::int32_t) &&
-           filterPerItem >= size.filter.perItem;
+           sets.setsPerPool() >= std::uint32_t(size.items) * size.setsPerItem;
 }
 
 void FrameArena::reset() {
     used = 0;
-    focusSets.reset();
-    filterSets.reset();
-    compositeSets.reset();
+    sets.reset();
 }
 
 ItemBuffers FrameArena::push(std::span<const std::byte> rays, std::span<const std::int32_t> slotTable) {

@@ -1,11 +1,8 @@
 #pragma once
 // Everything one execute uses of its own: a uniform buffer (per item: its ProxyRays block, then its view ->
-// slot table), one descriptor pool per pass, the framebuffers over the host's views and references to the
-// assets drawn. FrameArenas recycles them once the host's completed frame passes their frame, so steady
-// frames allocate no device memory.
-//
-// Descriptor allocation lives here, one pool per pass sized by the pass' sets per item: the one place to
-// change when the passes share a descriptor allocator.
+// slot table), the descriptor arena every pass takes its sets from, the framebuffers over the host's views
+// and references to the assets drawn. FrameArenas recycles them once the host's completed frame passes their
+// frame, so steady frames allocate no device memory and no descriptor pool.
 #include "Gpu/Buffer.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/Descriptors.hpp"
@@ -22,20 +19,11 @@ namespace lf::node {
 
 class NodeAsset;
 
-// A pass' descriptor layout and how many sets one item takes.
-struct PassSets {
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    std::span<const gpu::BindingDesc> bindings;
-    std::uint32_t perItem = 1;
-};
-
 // What a frame needs room for.
 struct ArenaSize {
-    std::size_t items = 1; // instances × cameras
-    int maxViews = 1;      // views of the largest grid (its slot table)
-    PassSets focus;
-    PassSets filter;
-    PassSets composite;
+    std::size_t items = 1;         // instances × cameras
+    int maxViews = 1;              // views of the largest grid (its slot table)
+    std::uint32_t setsPerItem = 1; // descriptor sets one item takes, all passes together
 };
 
 struct FrameArena {
@@ -47,14 +35,11 @@ struct FrameArena {
     ItemBuffers push(std::span<const std::byte> rays, std::span<const std::int32_t> slotTable);
 
     std::size_t items;
-    std::uint32_t filterPerItem;
     gpu::Buffer uniforms;
     VkDeviceSize stride;      // ProxyRays, aligned
     VkDeviceSize tableStride; // slot table, aligned
     VkDeviceSize used = 0;
-    gpu::DescriptorAllocator focusSets;
-    gpu::DescriptorAllocator filterSets;
-    gpu::DescriptorAllocator compositeSets;
+    gpu::DescriptorArena sets; // one pool of items × setsPerItem sets: a frame the arena holds needs no other
     std::vector<gpu::Framebuffer> framebuffers;
     std::vector<std::shared_ptr<const NodeAsset>> assets; // kept alive while the GPU reads them
 };

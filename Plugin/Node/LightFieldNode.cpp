@@ -226,10 +226,8 @@ ArenaSize LightFieldNode::arenaSize(std::size_t cameras) const {
     size.items = std::max<std::size_t>(1, instances_.size() * cameras);
     for (const auto& [id, inst] : instances_)
         size.maxViews = std::max(size.maxViews, inst->desc.asset->grid().viewCount());
-    size.focus = {focus_->setLayout(), FocusPass::bindings(), FocusPass::kSetsPerItem};
-    size.filter = {filter_->setLayout(), FilterPass::bindings(),
-                   FilterPass::setsPerItem(settings_.focus.filters)};
-    size.composite = {composite_->setLayout(), CompositePass::bindings(), CompositePass::kSetsPerItem};
+    size.setsPerItem = FocusPass::kSetsPerItem + FilterPass::setsPerItem(settings_.focus.filters) +
+                       CompositePass::kSetsPerItem;
     return size;
 }
 
@@ -289,7 +287,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     f.mode = desc.focus;
     f.buffers = buffers;
     f.params = focus_->params(settings_, desc.focus, radius, asset);
-    focus_->writeSets(f, arena.focusSets);
+    focus_->writeSets(f, arena.sets);
 
     item.filtered = desc.focus == FocusMode::Hybrid || focus_->scansLive(desc.focus);
     CompositeItem& c = item.composite;
@@ -298,7 +296,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     c.rect = item.rect;
     c.params = composite_->params(settings_.focus);
     c.buffers = buffers;
-    composite_->writeSet(c, arena.compositeSets);
+    composite_->writeSet(c, arena.sets);
 }
 
 void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
@@ -314,7 +312,7 @@ void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
         std::vector<CompositeItem> composites;
         for (DrawItem& item : items[v]) {
             focus_->record(cmd, item.focus);
-            filter_->record(cmd, settings_.focus.filters, item.filtered, item.focus, arena.filterSets);
+            filter_->record(cmd, settings_.focus.filters, item.filtered, item.focus, arena.sets);
             CompositePass::prepare(cmd, item.composite);
             composites.push_back(item.composite);
         }

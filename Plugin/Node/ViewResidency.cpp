@@ -17,16 +17,12 @@ constexpr VkPipelineStageFlags kShaders =
     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
 constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
 constexpr int kFramesOfStaging = 3; // frames in flight whose uploads the staging ring holds
-// Sets of view_prepare.comp, one per pair of arrays: the first and one per grow(), which at least doubles
-// the slots up to the view count, so 2^31 views would be needed to run out.
-constexpr std::uint32_t kPrepareSets = 32;
 
 gpu::ComputePipeline makePrepare(const gpu::Context& context, const std::string& name) {
     gpu::ComputePipelineDesc desc;
     desc.spirv = shaders::lf_shaders::spirv("view_prepare");
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
     desc.pushConstantSize = sizeof(shader::ViewPreparePush);
-    desc.maxSets = kPrepareSets;
     desc.name = name + " pyramid level";
     return gpu::ComputePipeline(context, desc);
 }
@@ -38,8 +34,8 @@ ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int v
     : context_(&context), name_(name), width_(width), height_(height), viewCount_(viewCount),
       slots_(std::clamp(slots, 1, viewCount)), streaming_(slots_ < viewCount),
       prepare_(makePrepare(context, name)),
-      nearest_(context, gpu::Filter::Nearest, name + " pyramid sampler"), slotOf_(std::size_t(viewCount), -1),
-      neededThisFrame_(std::size_t(viewCount), 0) {
+      nearest_(context, gpu::Filter::Nearest, name + " pyramid sampler"), sets_(context, 4, name + " sets"),
+      slotOf_(std::size_t(viewCount), -1), neededThisFrame_(std::size_t(viewCount), 0) {
     const VkDeviceSize viewBytes = VkDeviceSize(width) * VkDeviceSize(height) * 4;
     makeImages(slots_);
     viewIn_.assign(std::size_t(slots_), -1);
@@ -81,7 +77,7 @@ void ViewResidency::makeImages(int slots) {
     coarse_ = gpu::Image(*context_, desc);
     const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::sampledImage(0, image_, nearest_),
                                            gpu::DescriptorWrite::storageImage(1, coarse_)};
-    prepareSet_ = prepare_.allocateSet(writes);
+    prepareSet_ = prepare_.allocateSet(sets_, writes);
 }
 
 void ViewResidency::recordCoarse(VkCommandBuffer cmd, std::span<const int> slots) {

@@ -76,6 +76,7 @@ private:
     gpu::Image coarse_;
     gpu::ComputePipeline prepare_; // view_prepare.comp
     gpu::Sampler nearest_;
+    gpu::DescriptorArena sets_; // prepareSet_ and those of the arrays before a grow(), never reset
     VkDescriptorSet prepareSet_ = VK_NULL_HANDLE; // image_ -> coarse_; one per pair of arrays
     gpu::UploadRing ring_;
     std::vector<std::int32_t> slotOf_;   // per view

@@ -28,7 +28,6 @@ gpu::ComputePipeline makePipeline(const gpu::Context& context) {
     desc.spirv = shaders::lf_shaders::spirv("yuv_to_rgb");
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
     desc.pushConstantSize = sizeof(sh::YuvToRgbPush);
-    desc.maxSets = 64;
     desc.name = "lf::codec::GpuYuvToRgb";
     return gpu::ComputePipeline(context, desc);
 }
@@ -51,7 +50,8 @@ sh::YuvToRgbPush pushFor(const YuvFrame& frame, YuvMatrix matrix, YuvRange range
 
 } // namespace
 
-GpuYuvToRgb::GpuYuvToRgb(gpu::Context& context) : context_(context), pipeline_(makePipeline(context)) {}
+GpuYuvToRgb::GpuYuvToRgb(gpu::Context& context)
+    : context_(context), pipeline_(makePipeline(context)), sets_(context, 1, "lf::codec::GpuYuvToRgb sets") {}
 
 std::size_t GpuYuvToRgb::stagedBytes(const YuvFrame& frame) {
     const size_t bytes = (planeSamples(frame, 0) + 2 * planeSamples(frame, 1)) * bytesPerSample(frame);
@@ -78,7 +78,7 @@ void GpuYuvToRgb::stage(const YuvFrame& frame, std::span<std::byte> destination)
 
 void GpuYuvToRgb::record(VkCommandBuffer cmd, const gpu::Buffer& planes, VkDeviceSize offset,
                          const YuvFrame& frame, YuvMatrix matrix, YuvRange range, gpu::Image& target,
-                         std::uint32_t layer) {
+                         std::uint32_t layer, gpu::DescriptorArena& sets) {
     if (target.format() != VK_FORMAT_R8G8B8A8_UNORM || !(target.usage() & VK_IMAGE_USAGE_STORAGE_BIT) ||
         target.viewType() != VK_IMAGE_VIEW_TYPE_2D_ARRAY) {
         fail(Errc::InvalidArgument,
@@ -99,7 +99,7 @@ void GpuYuvToRgb::record(VkCommandBuffer cmd, const gpu::Buffer& planes, VkDevic
         gpu::DescriptorWrite::storageBuffer(0, planes, offset, stagedBytes(frame)),
         gpu::DescriptorWrite::storageImage(1, target),
     };
-    const VkDescriptorSet set = pipeline_.allocateSet(writes);
+    const VkDescriptorSet set = pipeline_.allocateSet(sets, writes);
     pipeline_.dispatch(cmd, set, pushFor(frame, matrix, range, layer),
                        gpu::groupCount(std::uint32_t(frame.width), LF_YUV_GROUP),
                        gpu::groupCount(std::uint32_t(frame.height), LF_YUV_GROUP));
@@ -113,9 +113,9 @@ void GpuYuvToRgb::convert(const YuvFrame& frame, YuvMatrix matrix, YuvRange rang
                                           gpu::MemoryKind::Upload, "lf::codec::GpuYuvToRgb planes"});
     }
     stage(frame, staging_.bytes());
-    pipeline_.resetSets();
+    sets_.reset();
     context_.submitAndWait([&](VkCommandBuffer cmd) {
-        record(cmd, staging_, 0, frame, matrix, range, target, layer);
+        record(cmd, staging_, 0, frame, matrix, range, target, layer, sets_);
         target.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
     });
 }

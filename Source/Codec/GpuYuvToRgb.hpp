@@ -25,11 +25,11 @@ public:
 
     // Records the conversion of planes staged at `offset` of `planes` (a storage buffer) with the shape of
     // `frame` into `layer` of `target` (R8G8B8A8_UNORM, storage usage, 2D-array view). Transitions the
-    // target to GENERAL for the write; the caller makes the result visible to its next use. Uses one
-    // descriptor set per call: call resetSets() once the recorded work has completed.
+    // target to GENERAL for the write; the caller makes the result visible to its next use. Takes one
+    // descriptor set from `sets`, the arena of the submission it records into.
     void record(VkCommandBuffer cmd, const gpu::Buffer& planes, VkDeviceSize offset, const YuvFrame& frame,
-                YuvMatrix matrix, YuvRange range, gpu::Image& target, std::uint32_t layer);
-    void resetSets() { pipeline_.resetSets(); }
+                YuvMatrix matrix, YuvRange range, gpu::Image& target, std::uint32_t layer,
+                gpu::DescriptorArena& sets);
 
     // Hostless: stages, converts, waits, and leaves `target` ready for compute-shader sampling.
     void convert(const YuvFrame& frame, YuvMatrix matrix, YuvRange range, gpu::Image& target,
@@ -38,7 +38,8 @@ public:
 private:
     gpu::Context& context_;
     gpu::ComputePipeline pipeline_;
-    gpu::Buffer staging_; // host-visible storage buffer of convert(), grown on demand
+    gpu::Buffer staging_;       // host-visible storage buffer of convert(), grown on demand
+    gpu::DescriptorArena sets_; // convert()'s
 };
 
 } // namespace lf::codec

@@ -21,7 +21,6 @@ gpu::ComputePipeline makePipeline(const gpu::Context& context) {
                      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
                      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}};
     desc.pushConstantSize = sizeof(shader::InterleavePush);
-    desc.maxSets = 16;
     desc.name = "interleave";
     return gpu::ComputePipeline(context, desc);
 }
@@ -45,7 +44,8 @@ gpu::Image makeImage(const gpu::Context& context, int width, int height, VkImage
 
 GpuInterleave::GpuInterleave(gpu::Context& context)
     : context_(context), pipeline_(makePipeline(context)),
-      ring_(context, kRingBytes, "lf::GpuInterleave ring"), timestamps_(context, 2) {
+      ring_(context, kRingBytes, "lf::GpuInterleave ring"), timestamps_(context, 2),
+      sets_(context, 1, "lf::GpuInterleave descriptor sets") {
     gpu::BufferDesc desc;
     desc.size = sizeof(float) * kMaxQuiltViews;
     desc.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
@@ -54,13 +54,9 @@ GpuInterleave::GpuInterleave(gpu::Context& context)
     shifts_ = gpu::Buffer(context, desc);
 }
 
-void GpuInterleave::resetSets() {
-    pipeline_.resetSets();
-}
-
 void GpuInterleave::record(VkCommandBuffer cmd, gpu::Image& quilt, gpu::Image& panel,
                            const QuiltLayout& layout, const Calibration& calibration,
-                           const gpu::Buffer& shifts) {
+                           const gpu::Buffer& shifts, gpu::DescriptorArena& sets) {
     const shader::InterleavePush push = interleaveConstants(layout, calibration);
     if (quilt.width() != std::uint32_t(layout.width) || quilt.height() != std::uint32_t(layout.height))
         fail(Errc::InvalidArgument, "interleave: the quilt image is ", quilt.width(), "x", quilt.height(),
@@ -76,7 +72,7 @@ void GpuInterleave::record(VkCommandBuffer cmd, gpu::Image& quilt, gpu::Image& p
     const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, quilt),
                                            gpu::DescriptorWrite::storageImage(1, panel),
                                            gpu::DescriptorWrite::storageBuffer(2, shifts)};
-    pipeline_.dispatch(cmd, pipeline_.allocateSet(writes), push,
+    pipeline_.dispatch(cmd, pipeline_.allocateSet(sets, writes), push,
                        gpu::groupCount(std::uint32_t(push.screenSize.x), LF_DISPLAY_GROUP),
                        gpu::groupCount(std::uint32_t(push.screenSize.y), LF_DISPLAY_GROUP));
 }
@@ -108,11 +104,11 @@ ImageRGBA8 GpuInterleave::interleave(const Calibration& calibration, std::span<c
         panel_.height() != std::uint32_t(calibration.screenHeight))
         panel_ = makeImage(context_, calibration.screenWidth, calibration.screenHeight,
                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "lf::GpuInterleave panel");
-    pipeline_.resetSets();
+    sets_.reset();
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
         timestamps_.write(cmd, 0, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-        record(cmd, quilt_, panel_, layout_, calibration, shifts_);
+        record(cmd, quilt_, panel_, layout_, calibration, shifts_, sets_);
         timestamps_.write(cmd, 1);
     });
     lastPassMs_ = timestamps_.elapsedMs(0, 1).value_or(0.0);

@@ -21,10 +21,9 @@ public:
 
     // Records the pass: `quilt` (RGBA8, storage) of `layout` → `panel` (RGBA8, storage, the calibration's
     // screen size). `shifts` holds one float per view (zero-parallax shift, tile px). Leaves both images in
-    // GENERAL for compute. Uses one descriptor set of this pass per call until resetSets().
+    // GENERAL for compute. Takes one descriptor set from `sets`, the arena of the submission it records into.
     void record(VkCommandBuffer cmd, gpu::Image& quilt, gpu::Image& panel, const QuiltLayout& layout,
-                const Calibration& calibration, const gpu::Buffer& shifts);
-    void resetSets();
+                const Calibration& calibration, const gpu::Buffer& shifts, gpu::DescriptorArena& sets);
 
     // Hostless: uploads the quilt (kept for later calls with the same one) ...
     void setQuilt(const ImageRGBA8& quilt, const QuiltLayout& layout);
@@ -38,6 +37,7 @@ private:
     gpu::ComputePipeline pipeline_;
     gpu::UploadRing ring_;
     gpu::TimestampQueries timestamps_;
+    gpu::DescriptorArena sets_; // interleave()'s
     QuiltLayout layout_;
     gpu::Image quilt_;
     gpu::Image panel_;

@@ -46,15 +46,7 @@ ComputePipeline::ComputePipeline(const Context& context, const ComputePipelineDe
     check(vk.vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &handles_.pipeline),
           concat("vkCreateComputePipelines (", desc.name, ")"));
 
-    if (!desc.bindings.empty())
-        descriptors_ = DescriptorAllocator(context, setLayout(), desc.bindings, desc.maxSets);
     context.setDebugName(VK_OBJECT_TYPE_PIPELINE, handles_.pipeline, desc.name);
-}
-
-VkDescriptorSet ComputePipeline::allocateSet(std::span<const DescriptorWrite> writes) {
-    const VkDescriptorSet set = allocateSet();
-    writeSet(set, writes);
-    return set;
 }
 
 void ComputePipeline::writeSet(VkDescriptorSet set, std::span<const DescriptorWrite> writes) const {

@@ -1,6 +1,7 @@
 #pragma once
 // A compute pipeline from SPIR-V: entry point "main", specialisation constants, one descriptor set layout and
-// one push-constant range, plus the descriptor sets it is dispatched with.
+// one push-constant range. Its descriptor sets come from the DescriptorArena of the submission it is
+// dispatched in.
 #include "Gpu/Descriptors.hpp"
 #include "Gpu/PipelineHandles.hpp"
 
@@ -36,7 +37,6 @@ struct ComputePipelineDesc {
     std::vector<SpecConstant> specConstants;
     std::vector<BindingDesc> bindings;  // set 0
     std::uint32_t pushConstantSize = 0; // bytes, multiple of 4, <= maxPushConstantsSize (>= 128 everywhere)
-    std::uint32_t maxSets = 8;          // descriptor sets allocateSet() can hand out
     std::string name;                   // debug name; also used in error messages
 };
 
@@ -57,11 +57,11 @@ public:
     std::uint32_t pushConstantSize() const { return pushConstantSize_; }
     const std::string& name() const { return name_; }
 
-    // A set of this pipeline's layout, from its own pool; write it with writeSet / writeDescriptorSet.
-    VkDescriptorSet allocateSet() { return descriptors_.allocate(); }
-    VkDescriptorSet allocateSet(std::span<const DescriptorWrite> writes);
+    // A set of this pipeline's layout from `sets`, written with `writes` (or later with writeSet).
+    VkDescriptorSet allocateSet(DescriptorArena& sets, std::span<const DescriptorWrite> writes = {}) const {
+        return handles_.allocateSet(sets, 0, writes);
+    }
     void writeSet(VkDescriptorSet set, std::span<const DescriptorWrite> writes) const;
-    void resetSets() { descriptors_.reset(); }
 
     // Binds the pipeline and set, pushes `pushData` (size must equal pushConstantSize) and dispatches.
     void dispatch(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData,
@@ -74,7 +74,6 @@ public:
 
 private:
     PipelineHandles handles_;
-    DescriptorAllocator descriptors_; // destroyed before the set layout it allocates from
     std::uint32_t pushConstantSize_ = 0;
     std::string name_;
 };

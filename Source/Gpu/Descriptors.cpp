@@ -8,7 +8,8 @@
 #include "Gpu/Image.hpp"
 #include "Gpu/Sampler.hpp"
 
-#include <map>
+#include <algorithm>
+#include <array>
 #include <utility>
 
 namespace lf::gpu {
@@ -72,74 +73,134 @@ void writeDescriptorSet(const Context& context, VkDescriptorSet set,
                                         infos.data(), 0, nullptr);
 }
 
-DescriptorAllocator::DescriptorAllocator(const Context& context, VkDescriptorSetLayout layout,
-                                         std::span<const BindingDesc> bindings, std::uint32_t maxSets)
-    : context_(&context), layout_(layout), maxSets_(maxSets) {
-    LF_ASSERT(maxSets > 0, "DescriptorAllocator: maxSets must be > 0");
-    std::map<VkDescriptorType, std::uint32_t> counts;
-    for (const BindingDesc& binding : bindings)
-        counts[binding.type] += binding.count * maxSets;
-    std::vector<VkDescriptorPoolSize> sizes;
-    for (const auto& [type, count] : counts)
-        sizes.push_back({type, count});
-    VkDescriptorPoolCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-    info.maxSets = maxSets;
-    info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
-    info.pPoolSizes = sizes.data();
-    check(context.vk().vkCreateDescriptorPool(context.device(), &info, nullptr, &pool_),
-          "vkCreateDescriptorPool");
+namespace {
+
+constexpr std::array<VkDescriptorType, 6> kPoolTypes{
+    VK_DESCRIPTOR_TYPE_SAMPLER,        VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+    VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE,  VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+    VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+
+std::size_t typeIndex(VkDescriptorType type) {
+    for (std::size_t i = 0; i < kPoolTypes.size(); ++i)
+        if (kPoolTypes[i] == type)
+            return i;
+    LF_ASSERT(false, "DescriptorArena: descriptor type ", int(type), " is not one a pool holds");
+    return 0;
 }
 
-DescriptorAllocator::~DescriptorAllocator() {
+// Descriptors of each type one set of `bindings` takes.
+DescriptorArena::Counts needOf(std::span<const BindingDesc> bindings) {
+    DescriptorArena::Counts need{};
+    for (const BindingDesc& binding : bindings)
+        need[typeIndex(binding.type)] += binding.count;
+    return need;
+}
+
+} // namespace
+
+DescriptorArena::DescriptorArena(const Context& context, std::uint32_t setsPerPool, std::string name)
+    : context_(&context), setsPerPool_(setsPerPool), name_(std::move(name)) {
+    static_assert(kPoolTypes.size() == kTypeCount);
+    LF_ASSERT(setsPerPool > 0, "DescriptorArena '", name_, "': setsPerPool must be > 0");
+}
+
+DescriptorArena::~DescriptorArena() {
     release();
 }
 
-DescriptorAllocator::DescriptorAllocator(DescriptorAllocator&& other) noexcept
-    : context_(std::exchange(other.context_, nullptr)), layout_(std::exchange(other.layout_, VK_NULL_HANDLE)),
-      pool_(std::exchange(other.pool_, VK_NULL_HANDLE)), maxSets_(std::exchange(other.maxSets_, 0)),
-      used_(std::exchange(other.used_, 0)) {}
+DescriptorArena::DescriptorArena(DescriptorArena&& other) noexcept
+    : context_(std::exchange(other.context_, nullptr)), setsPerPool_(std::exchange(other.setsPerPool_, 0)),
+      name_(std::move(other.name_)), pools_(std::exchange(other.pools_, {})),
+      current_(std::exchange(other.current_, 0)) {}
 
-DescriptorAllocator& DescriptorAllocator::operator=(DescriptorAllocator&& other) noexcept {
+DescriptorArena& DescriptorArena::operator=(DescriptorArena&& other) noexcept {
     if (this != &other) {
         release();
         context_ = std::exchange(other.context_, nullptr);
-        layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
-        pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-        maxSets_ = std::exchange(other.maxSets_, 0);
-        used_ = std::exchange(other.used_, 0);
+        setsPerPool_ = std::exchange(other.setsPerPool_, 0);
+        name_ = std::move(other.name_);
+        pools_ = std::exchange(other.pools_, {});
+        current_ = std::exchange(other.current_, 0);
     }
     return *this;
 }
 
-void DescriptorAllocator::release() noexcept {
-    if (context_ && pool_ != VK_NULL_HANDLE)
-        context_->vk().vkDestroyDescriptorPool(context_->device(), pool_, nullptr);
-    pool_ = VK_NULL_HANDLE;
+void DescriptorArena::release() noexcept {
+    if (context_)
+        for (const Pool& pool : pools_)
+            context_->vk().vkDestroyDescriptorPool(context_->device(), pool.handle, nullptr);
+    pools_.clear();
+    current_ = 0;
 }
 
-VkDescriptorSet DescriptorAllocator::allocate() {
-    LF_ASSERT(pool_ != VK_NULL_HANDLE, "DescriptorAllocator::allocate on an empty allocator");
-    // Checked here: exhausting a pool is otherwise reported differently by every driver.
-    if (used_ >= maxSets_)
-        fail(Errc::OutOfMemory, "DescriptorAllocator: all ", maxSets_,
-             " descriptor sets are in use; raise maxSets or reset()");
+std::size_t DescriptorArena::poolFor(const Counts& need) {
+    const auto fits = [&](const Pool& pool) {
+        if (pool.setsLeft == 0)
+            return false;
+        for (std::size_t t = 0; t < kTypeCount; ++t)
+            if (pool.left[t] < need[t])
+                return false;
+        return true;
+    };
+    // Pools before current_ are full; the last pool may be one made for an outsized set.
+    for (std::size_t i = current_; i < pools_.size(); ++i)
+        if (fits(pools_[i]))
+            return i;
+
+    Pool pool;
+    pool.setsLeft = setsPerPool_;
+    std::vector<VkDescriptorPoolSize> sizes;
+    for (std::size_t t = 0; t < kTypeCount; ++t) {
+        pool.capacity[t] = std::max(setsPerPool_ * kDescriptorsPerSet, need[t]);
+        sizes.push_back({kPoolTypes[t], pool.capacity[t]});
+    }
+    pool.left = pool.capacity;
+    pools_.reserve(pools_.size() + 1); // so that the pool cannot leak between creation and push_back
+    VkDescriptorPoolCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+    info.maxSets = setsPerPool_;
+    info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
+    info.pPoolSizes = sizes.data();
+    check(context_->vk().vkCreateDescriptorPool(context_->device(), &info, nullptr, &pool.handle),
+          concat("vkCreateDescriptorPool (", name_, ")"));
+    context_->setDebugName(VK_OBJECT_TYPE_DESCRIPTOR_POOL, pool.handle, name_);
+    pools_.push_back(pool);
+    return pools_.size() - 1;
+}
+
+VkDescriptorSet DescriptorArena::allocate(VkDescriptorSetLayout layout, std::span<const BindingDesc> bindings,
+                                          std::span<const DescriptorWrite> writes) {
+    LF_ASSERT(valid(), "DescriptorArena::allocate on an empty arena");
+    LF_ASSERT(layout != VK_NULL_HANDLE, "DescriptorArena '", name_, "': a set of a null layout");
+    const Counts need = needOf(bindings);
+    Pool& pool = pools_[poolFor(need)];
     VkDescriptorSetAllocateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-    info.descriptorPool = pool_;
+    info.descriptorPool = pool.handle;
     info.descriptorSetCount = 1;
-    info.pSetLayouts = &layout_;
+    info.pSetLayouts = &layout;
     VkDescriptorSet set = VK_NULL_HANDLE;
     check(context_->vk().vkAllocateDescriptorSets(context_->device(), &info, &set),
-          "vkAllocateDescriptorSets");
-    ++used_;
+          concat("vkAllocateDescriptorSets (", name_, ")"));
+    --pool.setsLeft;
+    for (std::size_t t = 0; t < kTypeCount; ++t)
+        pool.left[t] -= need[t];
+    // Only a pool with no set left is skipped from now on: one short of a type may still fit a smaller set.
+    while (current_ < pools_.size() && pools_[current_].setsLeft == 0)
+        ++current_;
+    if (!writes.empty())
+        writeDescriptorSet(*context_, set, writes);
     return set;
 }
 
-void DescriptorAllocator::reset() {
-    if (pool_ != VK_NULL_HANDLE)
-        check(context_->vk().vkResetDescriptorPool(context_->device(), pool_, 0), "vkResetDescriptorPool");
-    used_ = 0;
+void DescriptorArena::reset() {
+    for (Pool& pool : pools_) {
+        check(context_->vk().vkResetDescriptorPool(context_->device(), pool.handle, 0),
+              concat("vkResetDescriptorPool (", name_, ")"));
+        pool.setsLeft = setsPerPool_;
+        pool.left = pool.capacity;
+    }
+    current_ = 0;
 }
 
 } // namespace lf::gpu

@@ -50,6 +50,11 @@ public:
     VkPipelineLayout layout() const { return handles_.layout; }
     VkDescriptorSetLayout setLayout(std::size_t set = 0) const { return handles_.setLayouts.at(set); }
     bool valid() const { return handles_.pipeline != VK_NULL_HANDLE; }
+    // A set of layout `set` from `sets`, written with `writes`.
+    VkDescriptorSet allocateSet(DescriptorArena& sets, std::size_t set,
+                                std::span<const DescriptorWrite> writes = {}) const {
+        return handles_.allocateSet(sets, set, writes);
+    }
 
     // The steps of a draw, for passes that draw several times with one pipeline (vertex and index buffers and
     // vkCmdDraw* are the caller's). All must be recorded inside a render pass compatible with the pipeline's.

@@ -1,5 +1,6 @@
 #include "Gpu/PipelineHandles.hpp"
 
+#include "Core/Assert.hpp"
 #include "Core/Error.hpp"
 #include "Gpu/Check.hpp"
 #include "Gpu/Context.hpp"
@@ -10,7 +11,7 @@ namespace lf::gpu {
 
 PipelineHandles::PipelineHandles(PipelineHandles&& other) noexcept
     : context(std::exchange(other.context, nullptr)), setLayouts(std::exchange(other.setLayouts, {})),
-      layout(std::exchange(other.layout, VK_NULL_HANDLE)),
+      setBindings(std::exchange(other.setBindings, {})), layout(std::exchange(other.layout, VK_NULL_HANDLE)),
       pipeline(std::exchange(other.pipeline, VK_NULL_HANDLE)) {}
 
 PipelineHandles& PipelineHandles::operator=(PipelineHandles&& other) noexcept {
@@ -18,6 +19,7 @@ PipelineHandles& PipelineHandles::operator=(PipelineHandles&& other) noexcept {
         reset();
         context = std::exchange(other.context, nullptr);
         setLayouts = std::exchange(other.setLayouts, {});
+        setBindings = std::exchange(other.setBindings, {});
         layout = std::exchange(other.layout, VK_NULL_HANDLE);
         pipeline = std::exchange(other.pipeline, VK_NULL_HANDLE);
     }
@@ -40,6 +42,7 @@ void PipelineHandles::createLayout(std::span<const std::vector<BindingDesc>> set
         check(vk.vkCreateDescriptorSetLayout(context->device(), &setInfo, nullptr, &setLayout),
               concat("vkCreateDescriptorSetLayout (", name, ")"));
         setLayouts.push_back(setLayout);
+        setBindings.push_back(bindings);
         context->setDebugName(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, setLayout, name);
     }
 
@@ -68,6 +71,14 @@ void PipelineHandles::reset() noexcept {
     pipeline = VK_NULL_HANDLE;
     layout = VK_NULL_HANDLE;
     setLayouts.clear();
+    setBindings.clear();
+}
+
+VkDescriptorSet PipelineHandles::allocateSet(DescriptorArena& sets, std::size_t set,
+                                             std::span<const DescriptorWrite> writes) const {
+    LF_ASSERT(set < setLayouts.size(), "a set ", set, " of a pipeline with ", setLayouts.size(),
+              " set layouts");
+    return sets.allocate(setLayouts[set], setBindings[set], writes);
 }
 
 } // namespace lf::gpu

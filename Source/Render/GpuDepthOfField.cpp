@@ -13,10 +13,6 @@ GpuDepthOfField::GpuDepthOfField(const gpu::Context& context)
                                                    {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
                                                   sizeof(shader::DepthOfFieldPush))) {}
 
-void GpuDepthOfField::resetSets() {
-    blur_.resetSets();
-}
-
 gpu::Image& GpuDepthOfField::scratch(const gpu::Image& colour) {
     if (!scratch_.valid() || scratch_.width() != colour.width() || scratch_.height() != colour.height()) {
         gpu::ImageDesc desc;
@@ -31,7 +27,7 @@ gpu::Image& GpuDepthOfField::scratch(const gpu::Image& colour) {
 }
 
 void GpuDepthOfField::record(VkCommandBuffer cmd, const DefocusKernel& kernel, gpu::Image& map,
-                             gpu::Image& colour) {
+                             gpu::Image& colour, gpu::DescriptorArena& sets) {
     gpu::Image& middle = scratch(colour);
     const int width = int(colour.width());
     const int height = int(colour.height());
@@ -53,7 +49,7 @@ void GpuDepthOfField::record(VkCommandBuffer cmd, const DefocusKernel& kernel, g
                                                gpu::DescriptorWrite::storageImage(1, source),
                                                gpu::DescriptorWrite::storageImage(2, destination)};
         push.axis = axis == 0 ? shader::ivec2(1, 0) : shader::ivec2(0, 1);
-        dispatchPerTexel(blur_, cmd, blur_.allocateSet(writes), push, width, height);
+        dispatchPerTexel(blur_, cmd, blur_.allocateSet(sets, writes), push, width, height);
     }
 }
 

@@ -4,6 +4,7 @@
 // CPU reference and states the formula.
 #include "Gpu/ComputePipeline.hpp"
 #include "Gpu/Context.hpp"
+#include "Gpu/Descriptors.hpp"
 #include "Gpu/Image.hpp"
 #include "Render/DepthOfFieldBlur.hpp"
 
@@ -13,10 +14,10 @@ class GpuDepthOfField {
 public:
     explicit GpuDepthOfField(const gpu::Context& context);
 
-    void resetSets();
-    // Records both passes; `colour` (rgba32f storage) holds the blurred image afterwards. `map` is the
-    // focus map the synthesis read (any size up to the colour's).
-    void record(VkCommandBuffer cmd, const DefocusKernel& kernel, gpu::Image& map, gpu::Image& colour);
+    // Records both passes (their sets from `sets`); `colour` (rgba32f storage) holds the blurred image
+    // afterwards. `map` is the focus map the synthesis read (any size up to the colour's).
+    void record(VkCommandBuffer cmd, const DefocusKernel& kernel, gpu::Image& map, gpu::Image& colour,
+                gpu::DescriptorArena& sets);
 
 private:
     gpu::Image& scratch(const gpu::Image& colour);

@@ -9,28 +9,18 @@ namespace lf {
 namespace {
 
 gpu::ComputePipeline makeFilter(const gpu::Context& context, const char* shader) {
-    return makeShaderPipeline(context, shader, GpuMapFilters::bindings(), sizeof(shader::MapFilterPush));
+    return makeShaderPipeline(context, shader,
+                              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
+                              sizeof(shader::MapFilterPush));
 }
 
 } // namespace
-
-const std::vector<gpu::BindingDesc>& GpuMapFilters::bindings() {
-    static const std::vector<gpu::BindingDesc> kBindings{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
-    return kBindings;
-}
 
 GpuMapFilters::GpuMapFilters(const gpu::Context& context)
     : median_(makeFilter(context, "median3x3")), kuwahara_(makeFilter(context, "kuwahara")),
       snn_(makeFilter(context, "snn")) {}
 
-void GpuMapFilters::resetSets() {
-    median_.resetSets();
-    kuwahara_.resetSets();
-    snn_.resetSets();
-}
-
-gpu::ComputePipeline& GpuMapFilters::pipeline(MapFilter filter) {
+const gpu::ComputePipeline& GpuMapFilters::pipeline(MapFilter filter) const {
     switch (filter) {
     case MapFilter::Median:
         return median_;
@@ -43,21 +33,8 @@ gpu::ComputePipeline& GpuMapFilters::pipeline(MapFilter filter) {
 }
 
 int GpuMapFilters::record(VkCommandBuffer cmd, std::span<const MapFilter> filters,
-                          std::span<gpu::Image, 2> maps, int current) {
-    return recordWith(cmd, filters, maps, current, int(maps[0].width()), int(maps[0].height()),
-                      [](gpu::ComputePipeline& p) { return p.allocateSet(); });
-}
-
-int GpuMapFilters::record(VkCommandBuffer cmd, std::span<const MapFilter> filters,
                           std::span<gpu::Image, 2> maps, int current, int width, int height,
-                          gpu::DescriptorAllocator& sets) {
-    return recordWith(cmd, filters, maps, current, width, height,
-                      [&](gpu::ComputePipeline&) { return sets.allocate(); });
-}
-
-int GpuMapFilters::recordWith(VkCommandBuffer cmd, std::span<const MapFilter> filters,
-                              std::span<gpu::Image, 2> maps, int current, int width, int height,
-                              const SetSource& allocate) {
+                          gpu::DescriptorArena& sets) const {
     const shader::MapFilterPush push{{width, height}};
     for (const MapFilter filter : filters) {
         gpu::Image& source = maps[current];
@@ -66,9 +43,8 @@ int GpuMapFilters::recordWith(VkCommandBuffer cmd, std::span<const MapFilter> fi
         destination.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kComputeStage, VK_ACCESS_SHADER_WRITE_BIT);
         const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
                                                gpu::DescriptorWrite::storageImage(1, destination)};
-        gpu::ComputePipeline& filterPipeline = pipeline(filter);
-        const VkDescriptorSet set = allocate(filterPipeline);
-        filterPipeline.writeSet(set, writes);
+        const gpu::ComputePipeline& filterPipeline = pipeline(filter);
+        const VkDescriptorSet set = filterPipeline.allocateSet(sets, writes);
         dispatchPerTexel(filterPipeline, cmd, set, push, width, height);
         current = 1 - current;
     }

@@ -1,12 +1,13 @@
 #pragma once
 // The focus-map filter chain on the GPU (median3x3.comp, kuwahara.comp, snn.comp): each filter reads
-// one of two same-size maps and writes the other. The CPU reference is Render/MapFilters.hpp.
+// one of two same-size maps and writes the other. The CPU reference is Render/MapFilters.hpp. Used by the
+// renderer and the node's filter pass alike.
 #include "Gpu/ComputePipeline.hpp"
 #include "Gpu/Context.hpp"
+#include "Gpu/Descriptors.hpp"
 #include "Gpu/Image.hpp"
 #include "Render/FocusSettings.hpp"
 
-#include <functional>
 #include <span>
 #include <vector>
 
@@ -16,24 +17,14 @@ class GpuMapFilters {
 public:
     explicit GpuMapFilters(const gpu::Context& context);
 
-    // Forgets the descriptor sets of the previous submission (call before recording a new one).
-    void resetSets();
-    // Records `filters` in order, ping-ponging between maps[0] and maps[1] starting from maps[current];
-    // returns the index of the map holding the result. At most kMaxMapFilters filters.
+    // Records `filters` in order over the top-left width x height texels of the maps, ping-ponging between
+    // maps[0] and maps[1] starting from maps[current], one set per filter from `sets`; returns the index of
+    // the map holding the result. At most kMaxMapFilters filters.
     int record(VkCommandBuffer cmd, std::span<const MapFilter> filters, std::span<gpu::Image, 2> maps,
-               int current);
-    // The same over the top-left width x height texels of the maps, with the sets taken from `sets` (a pool
-    // of bindings(): every filter's layout is defined the same), e.g. one per frame in flight.
-    int record(VkCommandBuffer cmd, std::span<const MapFilter> filters, std::span<gpu::Image, 2> maps,
-               int current, int width, int height, gpu::DescriptorAllocator& sets);
-    VkDescriptorSetLayout setLayout() const { return median_.setLayout(); }
-    static const std::vector<gpu::BindingDesc>& bindings();
+               int current, int width, int height, gpu::DescriptorArena& sets) const;
 
 private:
-    using SetSource = std::function<VkDescriptorSet(gpu::ComputePipeline&)>;
-    int recordWith(VkCommandBuffer cmd, std::span<const MapFilter> filters, std::span<gpu::Image, 2> maps,
-                   int current, int width, int height, const SetSource& allocate);
-    gpu::ComputePipeline& pipeline(MapFilter filter);
+    const gpu::ComputePipeline& pipeline(MapFilter filter) const;
     gpu::ComputePipeline median_;
     gpu::ComputePipeline kuwahara_;
     gpu::ComputePipeline snn_;

@@ -12,7 +12,6 @@ gpu::ComputePipeline makeShaderPipeline(const gpu::Context& context, const char*
     desc.spirv = shaders::lf_shaders::spirv(shader);
     desc.bindings = std::move(bindings);
     desc.pushConstantSize = pushSize;
-    desc.maxSets = 16;
     desc.name = shader;
     return gpu::ComputePipeline(context, desc);
 }

@@ -18,7 +18,7 @@ gpu::ComputePipeline makeShaderPipeline(const gpu::Context& context, const char*
 
 // Dispatches `pipeline` over width x height with the LF_SCAN_GROUP square work group.
 template <class Push>
-void dispatchPerTexel(gpu::ComputePipeline& pipeline, VkCommandBuffer cmd, VkDescriptorSet set,
+void dispatchPerTexel(const gpu::ComputePipeline& pipeline, VkCommandBuffer cmd, VkDescriptorSet set,
                       const Push& push, int width, int height);
 
 } // namespace lf
@@ -28,7 +28,7 @@ void dispatchPerTexel(gpu::ComputePipeline& pipeline, VkCommandBuffer cmd, VkDes
 namespace lf {
 
 template <class Push>
-void dispatchPerTexel(gpu::ComputePipeline& pipeline, VkCommandBuffer cmd, VkDescriptorSet set,
+void dispatchPerTexel(const gpu::ComputePipeline& pipeline, VkCommandBuffer cmd, VkDescriptorSet set,
                       const Push& push, int width, int height) {
     pipeline.dispatch(cmd, set, push, gpu::groupCount(std::uint32_t(width), LF_SCAN_GROUP),
                       gpu::groupCount(std::uint32_t(height), LF_SCAN_GROUP));

@@ -51,7 +51,8 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
       scanUniforms_(context, {sizeof(sh::FocusScanUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                               gpu::MemoryKind::Upload, "lf::GpuRenderer scan uniforms"}),
       synthesisViews_(makeViewSetBuffer(context, "lf::GpuRenderer synthesis views")),
-      timestamps_(context, kStampCount), filters_(context), depthOfField_(context) {
+      timestamps_(context, kStampCount), sets_(context, 32, "lf::GpuRenderer descriptor sets"),
+      filters_(context), depthOfField_(context) {
     const std::size_t count = lightField.views.size();
     if (count != std::size_t(grid_.viewCount())) {
         fail(Errc::InvalidArgument, "light field has ", count, " views, its grid needs ", grid_.viewCount());
@@ -135,7 +136,7 @@ void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu:
         gpu::DescriptorWrite::storageImage(2, map),
         gpu::DescriptorWrite::storageImage(3, colour),
     };
-    const VkDescriptorSet set = synthesis_.allocateSet(writes);
+    const VkDescriptorSet set = synthesis_.allocateSet(sets_, writes);
     sh::SynthesisPush push{};
     push.outputSize = {grid_.width, grid_.height};
     push.mapSize = {int(map.width()), int(map.height())};
@@ -161,14 +162,14 @@ std::vector<float> GpuRenderer::blockCosts(const NovelView& at, std::span<const 
     const auto four = nearestFourViews(grid_, at.column, at.row);
     writeViewSet(scanViews_, four, at);
 
-    blockCost_.resetSets();
+    sets_.reset();
     const gpu::DescriptorWrite writes[] = {
         gpu::DescriptorWrite::sampledImage(0, views_, linear_),
         gpu::DescriptorWrite::uniformBuffer(1, scanViews_),
         gpu::DescriptorWrite::storageBuffer(2, disparityBuffer),
         gpu::DescriptorWrite::storageBuffer(3, costBuffer),
     };
-    const VkDescriptorSet set = blockCost_.allocateSet(writes);
+    const VkDescriptorSet set = blockCost_.allocateSet(sets_, writes);
     sh::BlockCostPush push{};
     push.imageSize = {grid_.width, grid_.height};
     push.blocksX = blocksX;
@@ -202,8 +203,7 @@ ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, Edge
     gpu::Image map = makeMap(focusMap.width, focusMap.height, "lf::GpuRenderer given focus map");
     gpu::Image& colour = colour_;
     const gpu::UploadAllocation staged = ring_.upload(std::as_bytes(std::span(focusMap.data)));
-    synthesis_.resetSets();
-    depthOfField_.resetSets();
+    sets_.reset();
     const std::uint64_t submission = context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
@@ -212,7 +212,7 @@ ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, Edge
         recordSynthesis(cmd, at, map, colour, edges);
         timestamps_.write(cmd, kSynthesised);
         if (depthOfField) {
-            depthOfField_.record(cmd, *depthOfField, map, colour);
+            depthOfField_.record(cmd, *depthOfField, map, colour, sets_);
         }
         timestamps_.write(cmd, kPostEffects);
     });
@@ -227,11 +227,11 @@ ImageF GpuRenderer::filterMap(const ImageF& map, std::span<const MapFilter> filt
     requireFocusMap(map);
     const std::span<gpu::Image, 2> maps = scanMaps(map.width, map.height);
     const gpu::UploadAllocation staged = ring_.upload(std::as_bytes(std::span(map.data)));
-    filters_.resetSets();
+    sets_.reset();
     int current = 0;
     const std::uint64_t submission = context_.submitAndWait([&](VkCommandBuffer cmd) {
         gpu::recordImageUpload(cmd, staged.buffer, staged.offset, maps[0], 0);
-        current = filters_.record(cmd, filters, maps, 0);
+        current = filters_.record(cmd, filters, maps, 0, map.width, map.height, sets_);
     });
     ring_.endFrame(submission);
     ring_.release(submission);
@@ -240,7 +240,7 @@ ImageF GpuRenderer::filterMap(const ImageF& map, std::span<const MapFilter> filt
 
 double GpuRenderer::singleTextureCopyMs() {
     gpu::Image& colour = colour_;
-    copy_.resetSets();
+    sets_.reset();
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
         colour.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
@@ -250,7 +250,7 @@ double GpuRenderer::singleTextureCopyMs() {
         push.size = {grid_.width, grid_.height};
         push.nativeSize = {float(grid_.width), float(grid_.height)};
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-        dispatchPerTexel(copy_, cmd, copy_.allocateSet(writes), push, grid_.width, grid_.height);
+        dispatchPerTexel(copy_, cmd, copy_.allocateSet(sets_, writes), push, grid_.width, grid_.height);
         timestamps_.write(cmd, kSynthesised);
     });
     return timestamps_.elapsedMs(kBegin, kSynthesised).value_or(0.0);
@@ -329,9 +329,7 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
         scanLevel(yuv, true);
         coarseIndices(mapWidth, mapHeight);
     }
-    filters_.resetSets();
-    synthesis_.resetSets();
-    depthOfField_.resetSets();
+    sets_.reset();
     const std::optional<DefocusKernel> depthOfField = depthOfFieldKernel(settings, result.range);
 
     int current = 0; // index of the map that holds the latest result
@@ -340,12 +338,12 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
         recordScan(cmd, settings, maps[0]);
         timestamps_.write(cmd, kScanned);
-        current = filters_.record(cmd, settings.filters, maps, current);
+        current = filters_.record(cmd, settings.filters, maps, current, mapWidth, mapHeight, sets_);
         timestamps_.write(cmd, kFiltered);
         recordSynthesis(cmd, at, maps[current], colour, settings.edges);
         timestamps_.write(cmd, kSynthesised);
         if (depthOfField) {
-            depthOfField_.record(cmd, *depthOfField, maps[current], colour);
+            depthOfField_.record(cmd, *depthOfField, maps[current], colour, sets_);
         }
         timestamps_.write(cmd, kPostEffects);
     });
@@ -372,7 +370,6 @@ gpu::ComputePipeline& GpuRenderer::scanPipeline(int scan, DispersionMetric metri
                          {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
                          {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
         desc.pushConstantSize = sizeof(sh::FocusScanPush);
-        desc.maxSets = 16;
         desc.name = "focus_scan";
         found = scanPipelines_.emplace(key, gpu::ComputePipeline(context_, desc)).first;
     }
@@ -405,10 +402,10 @@ gpu::Image& GpuRenderer::scanLevel(bool yuv, bool coarse) {
     push.targetSize = {int(width), int(height)};
     push.toYuv = yuv ? 1 : 0;
     push.downsample = coarse ? 1 : 0;
-    prepare_.resetSets();
+    sets_.reset();
     const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::sampledImage(0, views_, linear_),
                                            gpu::DescriptorWrite::storageImage(1, level)};
-    const VkDescriptorSet set = prepare_.allocateSet(writes);
+    const VkDescriptorSet set = prepare_.allocateSet(sets_, writes);
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         level.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
         prepare_.dispatch(cmd, set, push, gpu::groupCount(width, LF_SCAN_GROUP),
@@ -438,7 +435,6 @@ void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings,
     auto pass = [&](int scan, gpu::Image& level, gpu::Image& target, gpu::Image& indices,
                     const sh::FocusScanPush& constants) {
         gpu::ComputePipeline& pipeline = scanPipeline(scan, settings.dispersion, settings.edges);
-        pipeline.resetSets();
         const gpu::DescriptorWrite writes[] = {
             gpu::DescriptorWrite::sampledImage(0, level, linear_),
             gpu::DescriptorWrite::uniformBuffer(1, scanUniforms_),
@@ -446,7 +442,7 @@ void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings,
             gpu::DescriptorWrite::storageImage(3, indices),
         };
         target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-        pipeline.dispatch(cmd, pipeline.allocateSet(writes), constants,
+        pipeline.dispatch(cmd, pipeline.allocateSet(sets_, writes), constants,
                           gpu::groupCount(std::uint32_t(constants.mapSize.x), LF_SCAN_GROUP),
                           gpu::groupCount(std::uint32_t(constants.mapSize.y), LF_SCAN_GROUP));
     };

@@ -83,6 +83,7 @@ private:
     gpu::Buffer scanUniforms_;   // FocusScanUniforms of focus_scan.comp
     gpu::Buffer synthesisViews_; // ViewSet of the four nearest views
     gpu::TimestampQueries timestamps_;
+    gpu::DescriptorArena sets_; // every pass's sets for the submission being recorded; reset before each
     std::map<std::uint32_t, gpu::ComputePipeline> scanPipelines_; // by variant, see scanPipeline()
     gpu::ComputePipeline prepare_;                                // view_prepare.comp
     gpu::Image levels_[2][2];                                     // [yuv][coarse]; [0][0] is views_

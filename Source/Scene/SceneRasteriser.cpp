@@ -58,7 +58,7 @@ SceneRasteriser::SceneRasteriser(gpu::Context& context, const Scene& scene)
     : context_(&context), scene_(&scene), renderPass_(context, renderPassDesc()),
       culled_(context, pipelineDesc(renderPass_, VK_CULL_MODE_BACK_BIT, "lf::scene culled")),
       doubleSided_(context, pipelineDesc(renderPass_, VK_CULL_MODE_NONE, "lf::scene double-sided")),
-      resources_(context, scene, culled_.setLayout(0), culled_.setLayout(1)) {}
+      resources_(context, scene, culled_) {}
 
 std::unique_ptr<RenderTarget> SceneRasteriser::createTarget(std::uint32_t width, std::uint32_t height) const {
     return std::make_unique<RenderTarget>(*context_, renderPass_, width, height);

@@ -59,8 +59,8 @@ std::vector<DrawItem> collectDraws(const Scene& scene) {
     return draws;
 }
 
-SceneResources::SceneResources(gpu::Context& context, const Scene& scene, VkDescriptorSetLayout frameLayout,
-                               VkDescriptorSetLayout materialLayout)
+SceneResources::SceneResources(gpu::Context& context, const Scene& scene,
+                               const gpu::GraphicsPipeline& pipeline)
     : context_(&context), draws_(collectDraws(scene)) {
     vertices_ = hostBuffer(context, scene.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "lf::scene vertices");
     indices_ = hostBuffer(context, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "lf::scene indices");
@@ -93,20 +93,11 @@ SceneResources::SceneResources(gpu::Context& context, const Scene& scene, VkDesc
         for (const gpu::Addressing addressing : {gpu::Addressing::Repeat, gpu::Addressing::ClampToEdge})
             samplers_.emplace_back(context, filter, "lf::scene texture sampler", addressing);
 
-    const std::array<gpu::BindingDesc, 3> frameBindings{{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
-                                                         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}}};
-    frameSets_ = gpu::DescriptorAllocator(context, frameLayout, frameBindings, 1);
-    frameSet_ = frameSets_.allocate();
+    sets_ = gpu::DescriptorArena(context, std::uint32_t(materials.size()) + 1, "lf::scene descriptor sets");
     const std::array<gpu::DescriptorWrite, 3> frameWrites{
         gpu::DescriptorWrite::uniformBuffer(0, frame_), gpu::DescriptorWrite::storageBuffer(1, drawMatrices_),
         gpu::DescriptorWrite::storageBuffer(2, materials_)};
-    gpu::writeDescriptorSet(context, frameSet_, frameWrites);
-
-    const std::array<gpu::BindingDesc, 1> materialBindings{
-        {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}}};
-    materialSetPool_ =
-        gpu::DescriptorAllocator(context, materialLayout, materialBindings, std::uint32_t(materials.size()));
+    frameSet_ = pipeline.allocateSet(sets_, 0, frameWrites);
     for (std::size_t m = 0; m < materials.size(); ++m) {
         std::size_t image = textures_.size() - 1; // white
         std::size_t sampler = 0;
@@ -120,9 +111,7 @@ SceneResources::SceneResources(gpu::Context& context, const Scene& scene, VkDesc
         write.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         write.image = textures_[image].descriptor(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                                   samplers_[sampler].handle());
-        const VkDescriptorSet set = materialSetPool_.allocate();
-        gpu::writeDescriptorSet(context, set, std::span(&write, 1));
-        materialSets_.push_back(set);
+        materialSets_.push_back(pipeline.allocateSet(sets_, 1, std::span(&write, 1)));
     }
 }
 

@@ -5,6 +5,7 @@
 // host and the capture wait for each frame).
 #include "Gpu/Buffer.hpp"
 #include "Gpu/Descriptors.hpp"
+#include "Gpu/GraphicsPipeline.hpp"
 #include "Gpu/Image.hpp"
 #include "Gpu/Sampler.hpp"
 #include "Scene/SceneModel.hpp"
@@ -26,9 +27,8 @@ std::vector<DrawItem> collectDraws(const Scene& scene);
 
 class SceneResources {
 public:
-    // `frameLayout`: set 0 (frame UBO, draws, materials); `materialLayout`: set 1 (base colour texture).
-    SceneResources(gpu::Context& context, const Scene& scene, VkDescriptorSetLayout frameLayout,
-                   VkDescriptorSetLayout materialLayout);
+    // The sets are of `pipeline`'s layouts: set 0 (frame UBO, draws, materials), set 1 (base colour texture).
+    SceneResources(gpu::Context& context, const Scene& scene, const gpu::GraphicsPipeline& pipeline);
     SceneResources(const SceneResources&) = delete;
     SceneResources& operator=(const SceneResources&) = delete;
 
@@ -50,8 +50,7 @@ private:
     gpu::Buffer frame_;
     std::vector<gpu::Image> textures_;   // scene images, then a white 1x1 for untextured materials
     std::vector<gpu::Sampler> samplers_; // index: nearest * 2 + clamp
-    gpu::DescriptorAllocator frameSets_;
-    gpu::DescriptorAllocator materialSetPool_;
+    gpu::DescriptorArena sets_;          // the frame's set and one per material, as long as the scene lives
     VkDescriptorSet frameSet_ = VK_NULL_HANDLE;
     std::vector<VkDescriptorSet> materialSets_;
 };

@@ -123,7 +123,6 @@ TEST_CASE("Context: adopts a host's objects, records into the host's command buf
                       {SpecConstant::fromUint(0, 2)},
                       {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
                       sizeof(test::PatternPush),
-                      1,
                       "adopted fill"});
         Image image(context, {width, height, 1, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT,
                               false, "adopted image"});
@@ -132,7 +131,8 @@ TEST_CASE("Context: adopts a host's objects, records into the host's command buf
                                 MemoryKind::DeviceLocal, "adopted values"});
         const DescriptorWrite writes[] = {DescriptorWrite::storageImage(0, image),
                                           DescriptorWrite::storageBuffer(1, values)};
-        const VkDescriptorSet set = pipeline.allocateSet(writes);
+        DescriptorArena sets(context, 1, "adopted sets");
+        const VkDescriptorSet set = pipeline.allocateSet(sets, writes);
 
         // The host's frame: its own pool, command buffer, fence and submit.
         VkCommandPoolCreateInfo poolInfo{};

@@ -13,6 +13,7 @@ lf_add_test(lf_tests_gpu
         ResourceTests.cpp
         UploadRingTests.cpp
         PipelineTests.cpp
+        DescriptorArenaTests.cpp
         TimestampTests.cpp
         AdoptTests.cpp
         ShaderLibraryTests.cpp

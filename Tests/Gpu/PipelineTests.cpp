@@ -28,7 +28,6 @@ TEST_CASE("ComputePipeline: spec constants and push constants reach the shader",
                               {SpecConstant::fromUint(0, scale), SpecConstant::fromFloat(1, factor)},
                               {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
                               sizeof(test::PatternPush),
-                              2,
                               "fill_pattern"});
     Image image(context,
                 {width, height, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
@@ -38,7 +37,8 @@ TEST_CASE("ComputePipeline: spec constants and push constants reach the shader",
                             MemoryKind::DeviceLocal, "pattern values"});
     const DescriptorWrite writes[] = {DescriptorWrite::storageImage(0, image),
                                       DescriptorWrite::storageBuffer(1, values)};
-    const VkDescriptorSet set = pipeline.allocateSet(writes);
+    DescriptorArena sets(context, 2, "pattern sets");
+    const VkDescriptorSet set = pipeline.allocateSet(sets, writes);
 
     const test::PatternPush push{width, height, 1000, 0.25f};
     context.submitAndWait([&](VkCommandBuffer cmd) {
@@ -98,12 +98,11 @@ TEST_CASE("ComputePipeline: sampling a 2D array layer returns the uploaded view"
                   {},
                   {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
                   sizeof(test::SamplePush),
-                  1,
                   "sample_array"});
     const DescriptorWrite writes[] = {DescriptorWrite::sampledImage(0, views, sampler),
                                       DescriptorWrite::storageImage(1, output)};
-    const VkDescriptorSet set = pipeline.allocateSet(writes);
-    CHECK_THROWS_WITH(pipeline.allocateSet(), Catch::Contains("all 1 descriptor sets are in use"));
+    DescriptorArena sets(context, 1, "sample sets");
+    const VkDescriptorSet set = pipeline.allocateSet(sets, writes);
 
     context.submitAndWait([&](VkCommandBuffer cmd) {
         output.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
@@ -122,10 +121,10 @@ TEST_CASE("ComputePipeline: sampling a 2D array layer returns the uploaded view"
 TEST_CASE("ComputePipeline: bad input is rejected before it reaches the driver", "[gpu][pipeline]") {
     Context context(test::testContextOptions());
     const std::vector<std::uint32_t> garbage = {1, 2, 3, 4, 5, 6};
-    CHECK_THROWS_WITH(ComputePipeline(context, {garbage, {}, {}, 0, 1, "garbage"}),
+    CHECK_THROWS_WITH(ComputePipeline(context, {garbage, {}, {}, 0, "garbage"}),
                       Catch::Contains("'garbage': the code is not SPIR-V"));
     CHECK_THROWS_WITH(
-        ComputePipeline(context, {testShaders::spirv("fill_pattern"), {}, {}, 6, 1, "odd push"}),
+        ComputePipeline(context, {testShaders::spirv("fill_pattern"), {}, {}, 6, "odd push"}),
         Catch::Contains("push-constant size 6 must be a multiple of 4"));
 
     ComputePipeline pipeline(context,
@@ -133,7 +132,6 @@ TEST_CASE("ComputePipeline: bad input is rejected before it reaches the driver",
                               {},
                               {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
                               sizeof(test::PatternPush),
-                              1,
                               "fill_pattern"});
     const std::uint32_t tooShort = 7;
     CHECK_THROWS_WITH(context.submitAndWait(

@@ -50,7 +50,7 @@ shader::CompositeParams CompositePass::params(const FocusSettings& focus) const 
     return p;
 }
 
-void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets) const {
+void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorArena& sets) const {
     const ItemBuffers& b = item.buffers;
     const gpu::DescriptorWrite writes[] = {
         gpu::DescriptorWrite::sampledImage(0, item.asset->views(), linear_),
@@ -58,8 +58,7 @@ void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets
         gpu::DescriptorWrite::sampledImage(2, *item.focusMap, nearest_),
         gpu::DescriptorWrite::storageBuffer(3, *b.buffer, b.tableOffset, b.tableBytes),
     };
-    item.set = sets.allocate();
-    gpu::writeDescriptorSet(*context_, item.set, writes);
+    item.set = pipeline_.allocateSet(sets, 0, writes);
 }
 
 gpu::Framebuffer CompositePass::framebuffer(const ViewTarget& view) const {

@@ -38,13 +38,12 @@ public:
     CompositePass(const gpu::Context& context, const CompileDesc& desc);
 
     static const std::vector<gpu::BindingDesc>& bindings();
-    VkDescriptorSetLayout setLayout() const { return pipeline_.setLayout(); }
     const CompileDesc& compiled() const { return compiled_; }
 
     shader::CompositeParams params(const FocusSettings& focus) const;
 
     // Allocates and writes the item's descriptor set (plan time: may throw).
-    void writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets) const;
+    void writeSet(CompositeItem& item, gpu::DescriptorArena& sets) const;
     // A framebuffer over the camera's targets (plan time; kept by the frame until it completes).
     gpu::Framebuffer framebuffer(const ViewTarget& view) const;
     // Makes the item's focus map readable by the fragment stage (outside the render pass).

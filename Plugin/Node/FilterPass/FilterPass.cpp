@@ -15,7 +15,7 @@ int FilterPass::resultIndex(std::span<const MapFilter> chain, bool filtered) {
 }
 
 void FilterPass::record(VkCommandBuffer cmd, std::span<const MapFilter> chain, bool filtered, FocusItem& item,
-                        gpu::DescriptorAllocator& sets) {
+                        gpu::DescriptorArena& sets) const {
     if (filtered)
         filters_.record(cmd, chain, item.maps->maps, 0, item.mapWidth, item.mapHeight, sets);
 }

@@ -16,17 +16,16 @@ class FilterPass {
 public:
     explicit FilterPass(const gpu::Context& context);
 
-    static const std::vector<gpu::BindingDesc>& bindings() { return GpuMapFilters::bindings(); }
-    VkDescriptorSetLayout setLayout() const { return filters_.setLayout(); }
     // Descriptor sets one item takes: one per filter (at least one, so a pool is never empty).
     static std::uint32_t setsPerItem(std::span<const MapFilter> chain);
 
     // Which of the item's two maps holds its result after `chain` (0 when it is not filtered): known at
     // plan time, so the composite's set can be written before recording.
     static int resultIndex(std::span<const MapFilter> chain, bool filtered);
-    // Records the chain over the item's map (its sets from `sets`, sized by setsPerItem) when `filtered`.
+    // Records the chain over the item's map (setsPerItem sets from `sets`, the frame's arena) when
+    // `filtered`.
     void record(VkCommandBuffer cmd, std::span<const MapFilter> chain, bool filtered, FocusItem& item,
-                gpu::DescriptorAllocator& sets);
+                gpu::DescriptorArena& sets) const;
 
 private:
     GpuMapFilters filters_;

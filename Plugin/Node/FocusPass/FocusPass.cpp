@@ -77,14 +77,9 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
         };
         desc.bindings = bindings();
         desc.pushConstantSize = sizeof(shader::FocusParams);
-        desc.maxSets = 1; // sets come from each frame's own pools
         desc.name = "lf::node focus " + std::to_string(scan);
         pipelines_.emplace(scan, gpu::ComputePipeline(context, desc));
     }
-}
-
-VkDescriptorSetLayout FocusPass::setLayout() const {
-    return pipeline(LF_SCAN_BRUTE).setLayout();
 }
 
 const gpu::ComputePipeline& FocusPass::pipeline(int scan) const {
@@ -147,7 +142,7 @@ void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, std::vector<F
     maps = std::move(made);
 }
 
-void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const {
+void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
     const std::vector<int> scans = dispatchScans(item.mode);
     const NodeAsset& asset = *item.asset;
     for (std::size_t i = 0; i < scans.size(); ++i) {
@@ -167,8 +162,7 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const
             gpu::DescriptorWrite::sampledImage(5, asset.coarseViews(), linear_),
             gpu::DescriptorWrite::storageImage(6, coarse),
         };
-        item.sets[i] = sets.allocate();
-        pipeline(scans[i]).writeSet(item.sets[i], writes);
+        item.sets[i] = pipeline(scans[i]).allocateSet(sets, writes);
     }
 }
 

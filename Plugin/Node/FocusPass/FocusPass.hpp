@@ -60,7 +60,6 @@ public:
     FocusPass(const gpu::Context& context, const FocusSettings& focus);
 
     static const std::vector<gpu::BindingDesc>& bindings();
-    VkDescriptorSetLayout setLayout() const;
     const FocusSettings& settings() const { return settings_; }
 
     // The push constants of an instance: the node's settings, its focus mode and the asset's cell maps;
@@ -73,8 +72,9 @@ public:
     // go to `retired`, which the caller keeps until the frames that used them complete).
     void ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const;
 
-    // Allocates and writes the item's descriptor sets (plan time: may throw).
-    void writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const;
+    // Allocates the item's descriptor sets from `sets` (the frame's arena) and writes them (plan time: may
+    // throw).
+    void writeSets(FocusItem& item, gpu::DescriptorArena& sets) const;
     // Records the item's dispatches, which write maps[0] (record time: commands only, every input resolved
     // by writeSets).
     void record(VkCommandBuffer cmd, FocusItem& item) const;
