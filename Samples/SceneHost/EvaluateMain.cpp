@@ -43,10 +43,10 @@ Command evaluationCommand(EvaluationArguments& a) {
         }
     };
     command.argument("SCENE", a.scene, "glTF 2.0 scene whose placements name their source")
-        .values(
-            "path", "NAME|FILE", s.paths, asText,
-            "dolly, sweep, orbit (generated along --placement), camera (the scene's animated camera) or a "
-            "JSON camera path; repeatable")
+        .values("path", "NAME|FILE", s.paths, asText,
+                "dolly, sweep, orbit, away (generated along --placement), camera (the scene's animated "
+                "camera) or a "
+                "JSON camera path; repeatable")
         .required()
         .size("size", "WxH", s.width, s.height, {16, 4096}, "frame size in px")
         .section("generated paths")

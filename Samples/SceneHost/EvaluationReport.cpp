@@ -101,6 +101,8 @@ Summary summarise(const PathResult& path) {
     const auto msPerMpx = finiteValues(path, [](const FrameMetrics& f) { return f.msPerCoveredMegapixel(); });
     const auto offFraction = finiteValues(
         path, [](const FrameMetrics& f) { return f.seen ? double(f.seenOff) / double(f.seen) : kNone; });
+    const auto uncoveredMs =
+        finiteValues(path, [](const FrameMetrics& f) { return f.covered ? kNone : f.gpuMs; });
     std::size_t seen = 0, off = 0;
     for (const FrameMetrics& frame : path.frames) {
         seen += frame.seen;
@@ -136,6 +138,10 @@ Summary summarise(const PathResult& path) {
         {"gpu_ms_median", medianOf(values(&FrameMetrics::gpuMs))},
         {"ms_per_covered_mpx_median", medianOf(msPerMpx)},
         {"ms_per_covered_mpx_spread", spreadAroundMedian(msPerMpx)},
+        // What an instance costs where it covers nothing (issue 11 must-show 4: <= 0.3 ms).
+        {"uncovered_frames", double(uncoveredMs.size())},
+        {"gpu_ms_uncovered_median", medianOf(uncoveredMs)},
+        {"gpu_ms_uncovered_max", maxOf(uncoveredMs)},
     };
 }
 
@@ -210,9 +216,9 @@ std::string evaluationTable(const EvaluationResult& result) {
         }
     }
     out += "\nsummary (seen: pixels some grid view saw; covered: every pixel a proxy covers)\n";
-    std::snprintf(line, sizeof(line), "%-12s %6s %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s\n", "path", "frames",
-                  "seen med", "seen min", "seen avg", "blend", "gain dB", "cov med", "off%", "temporal",
-                  "ms/Mpx", "spread");
+    std::snprintf(line, sizeof(line), "%-12s %6s %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s %9s\n", "path",
+                  "frames", "seen med", "seen min", "seen avg", "blend", "gain dB", "cov med", "off%",
+                  "temporal", "ms/Mpx", "spread", "idle ms");
     out += line;
     for (const PathResult& path : result.paths) {
         const Summary s = summarise(path);
@@ -223,14 +229,15 @@ std::string evaluationTable(const EvaluationResult& result) {
             return kNone;
         };
         std::snprintf(
-            line, sizeof(line), "%-12s %6zu %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s\n", path.name.c_str(),
+            line, sizeof(line), "%-12s %6zu %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s %9s\n", path.name.c_str(),
             path.frames.size(), number(get("psnr_seen_median")).c_str(), number(get("psnr_seen_min")).c_str(),
             number(get("psnr_seen_mean")).c_str(), number(get("blend_psnr_seen_mean")).c_str(),
             number(get("gain_over_blend_seen_db")).c_str(), number(get("psnr_covered_median")).c_str(),
             number(100.0 * get("seen_off_fraction")).c_str(),
             number(get("temporal_error_mean"), "%.4f").c_str(),
             number(get("ms_per_covered_mpx_median"), "%.0f").c_str(),
-            number(get("ms_per_covered_mpx_spread"), "%.2f").c_str());
+            number(get("ms_per_covered_mpx_spread"), "%.2f").c_str(),
+            number(get("gpu_ms_uncovered_max"), "%.3f").c_str());
         out += line;
     }
     return out;

@@ -55,13 +55,28 @@ PathShape shapeOf(const std::string& name, float distance) {
             return std::pair{onSphere(centre, radius, -60.0f + 120.0f * u, 0.0f), centre};
         };
     }
+    if (name == "away") // three legs of equal length; the proxy out of sight in each
+        return [=](float u) {
+            const float leg = std::min(std::floor(u * 3.0f), 2.0f), t = u * 3.0f - leg;
+            if (leg == 0.0f) { // 2 w in front, looking away from the window (it is behind the camera)
+                const glm::vec3 p(-1.0f + 2.0f * t, 0.0f, 2.0f);
+                return std::pair{p, p + glm::vec3(0, 0, 1)};
+            }
+            if (leg == 1.0f) { // 2 w in front, looking along +X (the window 90 degrees off the view axis)
+                const glm::vec3 p(0.0f, 0.0f, 2.0f + t);
+                return std::pair{p, p + glm::vec3(1, 0, 0)};
+            }
+            // 2 w behind the window's plane, looking at its back
+            const glm::vec3 p(-0.5f + t, 0.0f, -2.0f);
+            return std::pair{p, glm::vec3(p.x, 0.0f, 0.0f)};
+        };
     fail("camera path '", name, "' is not a generated path (", kGeneratedPathNames, ") or a .json file");
 }
 
 } // namespace
 
 bool isGeneratedPath(const std::string& name) {
-    return name == "dolly" || name == "sweep" || name == "orbit";
+    return name == "dolly" || name == "sweep" || name == "orbit" || name == "away";
 }
 
 PathKeys generatePath(const std::string& name, const PathAnchor& anchor,

@@ -8,7 +8,11 @@
 //   sweep  at `distance` grid widths from the window's centre, looking at it, the viewing direction turning
 //          0 -> -30 -> +30 -> 0 degrees of yaw (about +Y), then 0 -> -15 -> +15 -> 0 degrees of pitch;
 //   orbit  at `distance` grid widths from the box's front-face centre, looking at it, -60 -> +60 degrees of
-//          yaw around it.
+//          yaw around it;
+//   away   the proxy out of sight (issue 11 must-show 4: what an instance with no covered pixel costs): 2x
+//          the grid width in front of it looking away (behind the camera), then looking sideways (90 degrees
+//          off the view axis), then 2x behind its plane looking at its back (a
+//          window's back; a box's content would be in sight there).
 #include "CameraPath.hpp"
 
 #include <string>
@@ -28,7 +32,7 @@ struct PathAnchor {
     float gridWidth = 1.0f;
 };
 
-inline constexpr const char* kGeneratedPathNames = "dolly, sweep, orbit";
+inline constexpr const char* kGeneratedPathNames = "dolly, sweep, orbit, away";
 bool isGeneratedPath(const std::string& name);
 // Keys of the named path; lf::Error for an unknown name or settings out of range.
 PathKeys generatePath(const std::string& name, const PathAnchor& anchor,

@@ -38,6 +38,14 @@ int cameraAnimation(const scene::Scene& scene, int cameraNode) {
     return scene.animations.empty() ? -1 : 0;
 }
 
+// A camera path file's keys; lf::Error naming the spec when it is neither a path name nor a .json file.
+PathKeys readPathFile(const std::string& spec) {
+    if (std::filesystem::path(spec).extension() != ".json")
+        fail("camera path '", spec, "' is not a generated path (", kGeneratedPathNames,
+             "), 'camera' or a .json file");
+    return readCameraPath(spec);
+}
+
 ResolvedPath resolvePath(const std::string& spec, const scene::Scene& scene, const DrawnPlacement& anchor,
                          const EvaluationSettings& settings) {
     ResolvedPath path;
@@ -55,11 +63,8 @@ ResolvedPath resolvePath(const std::string& spec, const scene::Scene& scene, con
         path.animation = cameraAnimation(scene, node);
         path.camera = gltfCameraPath(scene, node, path.animation);
     } else {
-        if (std::filesystem::path(spec).extension() != ".json")
-            fail("camera path '", spec, "' is not a generated path (", kGeneratedPathNames,
-                 "), 'camera' or a .json file");
         path.name = std::filesystem::path(spec).stem().string();
-        path.keys = readCameraPath(spec);
+        path.keys = readPathFile(spec);
         path.camera = keyedCameraPath(*path.keys);
     }
     path.fps = settings.fps ? *settings.fps : path.camera.fps.value_or(24.0f);
@@ -178,6 +183,11 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
     if (settings.anchor >= scene.lightFields.size())
         fail("placement ", settings.anchor, " does not exist (the scene places ", scene.lightFields.size(),
              ")");
+
+    // Path names and files are checked before any GPU work, so a misspelt or malformed one fails at once.
+    for (const std::string& spec : settings.paths)
+        if (!isGeneratedPath(spec) && spec != "camera")
+            readPathFile(spec);
 
     gpu::Context context(settings.device);
     NodeFrames frames(context, scene, settings.width, settings.height);

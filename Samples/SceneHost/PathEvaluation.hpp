@@ -17,7 +17,7 @@ namespace lf::host {
 
 struct EvaluationSettings {
     std::filesystem::path scene;
-    // Each: a generated path (dolly, sweep, orbit) along placement `anchor`, "camera" (the scene's animated
+    // Each: a generated path (dolly, sweep, orbit, away) along placement `anchor`, "camera" (the scene's animated
     // glTF camera), or a JSON camera path file.
     std::vector<std::string> paths;
     std::size_t anchor = 0; // the placement generated paths are relative to

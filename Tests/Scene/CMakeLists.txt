@@ -40,4 +40,11 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
                      ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-box.json ${LF_EVAL_BOX_TODAY})
     set_tests_properties(lf_scene_eval_window lf_scene_eval_box PROPERTIES TIMEOUT 300
                          LABELS "scene;end-to-end" ENVIRONMENT "LF_DEVICE=cpu")
+    # Must-show 6 as users meet it: an out-of-range path file is one error line naming the file and the field,
+    # given before any GPU work.
+    add_test(NAME lf_scene_eval_bad_path
+             COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/window_eval.gltf
+                     --path ${PROJECT_SOURCE_DIR}/Tests/Data/camera-paths/fps_out_of_range.json)
+    set_tests_properties(lf_scene_eval_bad_path PROPERTIES TIMEOUT 60 LABELS "scene" ENVIRONMENT "LF_DEVICE=cpu"
+        PASS_REGULAR_EXPRESSION "lightfield-scene-eval: error: [^\n]*fps_out_of_range.json: fps: expected a number in \\(0, 1000\\), got 2000")
 endif()

@@ -109,6 +109,31 @@ TEST_CASE("the in-scene evaluation scores a placement along a dolly and a JSON p
         REQUIRE(replay.paths[0].frames[i].psnrSeen == Approx(dolly.frames[i].psnrSeen).margin(0.05));
     }
 
+    // The window out of sight (behind the camera, 90 degrees off the view axis, seen from behind): no pixel
+    // is covered, and the node's time there is what an idle instance costs (issue 11 must-show 4).
+    settings.paths = {"away"};
+    settings.generated.duration = 5.0f; // 6 frames: two on each leg
+    const host::EvaluationResult away = host::evaluateScene(settings);
+    REQUIRE(away.paths[0].frames.size() == 6);
+    for (const host::FrameMetrics& frame : away.paths[0].frames) {
+        INFO("frame " << frame.index);
+        REQUIRE(frame.covered == 0);
+        REQUIRE(std::isnan(frame.psnrCovered));
+        REQUIRE(std::isfinite(frame.gpuMs));
+    }
+    const host::Summary awaySummary = host::summarise(away.paths[0]);
+    const auto figure = [&](const std::string& name) {
+        for (const auto& [key, value] : awaySummary)
+            if (key == name)
+                return value;
+        FAIL("no figure " << name);
+        return 0.0;
+    };
+    REQUIRE(figure("uncovered_frames") == 6.0);
+    REQUIRE(figure("gpu_ms_uncovered_max") >= figure("gpu_ms_uncovered_median"));
+    REQUIRE(std::isnan(figure("ms_per_covered_mpx_median")));
+    settings.generated.duration = 2.0f;
+
     // The summary and its goals, the JSON.
     const host::Summary summary = host::summarise(dolly);
     REQUIRE(summary.front().first == "frames");

@@ -129,6 +129,8 @@ TEST_CASE("camera paths read and reject bad fields by name", "[scene][host][erro
         {R"({"keys": [{"time": "soon", "position": [0, 1, 5], "target": [0, 1, 0]}]})", "keys[0].time"},
         {R"({"keys": [{"time": 0, "position": [0, 1, 5], "target": [0, 1, 0], "roll": 3}]})", "keys[0].roll"},
         {R"({"keys": [3]})", "keys[0].time"},
+        {R"({"keys": []})", "keys: expected a non-empty array"},
+        {R"({"speed": 3, "keys": [)" + key + "]}", "speed: unknown field"},
         {R"([1, 2])", "top level"},
         {"not json", "not valid JSON"},
     };
