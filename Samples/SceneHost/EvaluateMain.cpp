@@ -61,6 +61,10 @@ Command evaluationCommand(EvaluationArguments& a) {
         .section("ground truth")
         .integer("supersample", "N", s.supersample, {1, 8}, "render the truth at N x N samples a pixel")
         .defaultText("the captures'")
+        .section("cost")
+        .integer("timing-runs", "N", s.timingRuns, {1, 100},
+                 "draw the node N times along each path (a fresh node each time); a frame's GPU time is its "
+                 "least")
         .section("output")
         .outputFile("json", a.json, "every frame's figures and each path's summary as JSON")
         .text("plots", "DIR", a.plots, "DIR/<path>.png: PSNR, temporal error and GPU time along each path")

@@ -175,6 +175,8 @@ double FrameMetrics::msPerCoveredMegapixel() const {
 EvaluationResult evaluateScene(const EvaluationSettings& settings, const ProgressCallback& progress) {
     if (settings.width < 16 || settings.height < 16 || settings.width > 4096 || settings.height > 4096)
         fail("frame size ", settings.width, "x", settings.height, " is not within 16..4096 px a side");
+    if (settings.timingRuns < 1 || settings.timingRuns > 100)
+        fail("timing runs ", settings.timingRuns, " is not in 1..100");
     if (settings.paths.empty())
         fail("no camera path to evaluate");
     const scene::Scene scene = scene::loadGltf(settings.scene);
@@ -212,7 +214,7 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
     int totalFrames = 0;
     for (const std::string& spec : settings.paths) {
         paths.push_back(resolvePath(spec, scene, rest[settings.anchor], settings));
-        totalFrames += paths.back().frames;
+        totalFrames += paths.back().frames * settings.timingRuns;
         if (settings.writePaths && paths.back().keys) {
             std::filesystem::create_directories(*settings.writePaths);
             writeCameraPath(*settings.writePaths / (paths.back().name + ".json"), *paths.back().keys);
@@ -281,6 +283,20 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
             previousSeen = truthFrame.seen;
             pathResult.frames.push_back(m);
             reportProgress(progress, ++done, totalFrames);
+        }
+        // More runs of the node alone along the same path, each with a fresh node (so a node that keeps state
+        // from frame to frame goes through the same states): every frame keeps its least GPU time, since what
+        // other processes take from a shared machine only ever adds to it.
+        for (int run = 1; run < settings.timingRuns; ++run) {
+            std::unique_ptr<LightFieldPass> timed = createLightFieldPass(context, scene);
+            for (FrameMetrics& m : pathResult.frames) {
+                const float time = float(m.index) / path.fps;
+                const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, path.animation, time);
+                double ms = 0.0;
+                frames.render(*timed, std::uint64_t(m.index + 1), path.camera.at(time, world), world, ms);
+                m.gpuMs = std::min(m.gpuMs, ms);
+                reportProgress(progress, ++done, totalFrames);
+            }
         }
         result.paths.push_back(std::move(pathResult));
     }

@@ -17,8 +17,8 @@ namespace lf::host {
 
 struct EvaluationSettings {
     std::filesystem::path scene;
-    // Each: a generated path (dolly, sweep, orbit, away) along placement `anchor`, "camera" (the scene's animated
-    // glTF camera), or a JSON camera path file.
+    // Each: a generated path (dolly, sweep, orbit, away) along placement `anchor`, "camera" (the scene's
+    // animated glTF camera), or a JSON camera path file.
     std::vector<std::string> paths;
     std::size_t anchor = 0; // the placement generated paths are relative to
     GeneratedPathSettings generated;
@@ -28,6 +28,9 @@ struct EvaluationSettings {
     int supersample = 0;                             // of the ground truth; 0: the captures'
     std::optional<std::filesystem::path> saveFolder; // every frame as PNG: node, blend, truth, masks, error
     std::optional<std::filesystem::path> writePaths; // each path's keys as JSON camera paths
+    // Runs of the node along each path for its GPU time: a frame's time is its least over the runs (the first
+    // run is the one scored; the others draw the node alone).
+    int timingRuns = 1;
     gpu::ContextOptions device;
 };
 
@@ -47,7 +50,7 @@ struct FrameMetrics {
     double temporal = 0.0;      // issue 12: over pixels covered in this frame and the previous one
     double temporalSeen = 0.0;  // the same over pixels seen in both
     double blendTemporal = 0.0; // the fixed-focus blend's, over the covered pixels
-    double gpuMs = 0.0;         // the node's commands (timestamps around execute)
+    double gpuMs = 0.0;         // the node's commands (timestamps around execute), least over timing runs
     double blendGpuMs = 0.0;
     double coverage() const { return pixels ? double(covered) / double(pixels) : 0.0; }
     double msPerCoveredMegapixel() const;

@@ -113,7 +113,9 @@ TEST_CASE("the in-scene evaluation scores a placement along a dolly and a JSON p
     // is covered, and the node's time there is what an idle instance costs (issue 11 must-show 4).
     settings.paths = {"away"};
     settings.generated.duration = 5.0f; // 6 frames: two on each leg
+    settings.timingRuns = 2;            // a frame's GPU time: the least of two runs
     const host::EvaluationResult away = host::evaluateScene(settings);
+    settings.timingRuns = 1;
     REQUIRE(away.paths[0].frames.size() == 6);
     for (const host::FrameMetrics& frame : away.paths[0].frames) {
         INFO("frame " << frame.index);
@@ -172,6 +174,9 @@ TEST_CASE("the evaluation's bad input names the file and the field", "[scene][ev
     settings.generated.fps = 0.0f;
     REQUIRE_THROWS_WITH(host::evaluateScene(settings), Contains("frame rate"));
     settings.generated.fps = 24.0f;
+    settings.timingRuns = 0;
+    REQUIRE_THROWS_WITH(host::evaluateScene(settings), Contains("timing runs 0"));
+    settings.timingRuns = 1;
     settings.width = 4;
     REQUIRE_THROWS_WITH(host::evaluateScene(settings), Contains("frame size"));
 
