@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -80,6 +81,12 @@ TEST_CASE("Alg. 10 discards low border energies up to the first value above the 
     });
     CHECK(choice.index == 4); // not the global minimum at either end
     CHECK(choice.focus == 0.0f);
+    // A narrow range without defocus tails: the right end is below the mean only because it is the rising
+    // branch of the dip; the thesis' trim alone would keep [0, 3] and choose 3.
+    const std::vector<double> vShape = {8.0, 7.0, 6.0, 5.0, 4.0, 3.0, 2.0, 1.0, 2.0, 3.0, 4.0};
+    CHECK(trimmedBorders(vShape) == std::pair<int, int>{0, 3});
+    CHECK(edgeEnergyMinimum(vShape) == 7);
+    CHECK(edgeEnergyMinimum(energies) == 4);
     const std::vector<double> flat = {1.0, 1.0, 1.0};
     CHECK(trimmedBorders(flat) == std::pair<int, int>{0, 2});
 }
@@ -129,4 +136,42 @@ TEST_CASE("Alg. 12's focus point lies inside a concave focused region", "[displa
     CHECK(std::abs(map.at(point->x, point->y) - 1.0f) < 0.25f);
     CHECK(point->disparity == map.at(point->x, point->y));
     CHECK_FALSE(depthOfFieldFocusPoint(map, 10.0f, 0.25f));
+}
+
+TEST_CASE("the DoG energy matches a direct evaluation of its definition", "[display][autofocus]") {
+    ImageRGBA8 image(23, 17);
+    std::uint32_t state = 5;
+    for (std::size_t i = 0; i < image.rgba.size(); ++i) {
+        state = state * 1664525u + 1013904223u;
+        image.rgba[i] = std::uint8_t(state >> 24);
+    }
+    const DifferenceOfGaussians dog{3, 0.8f, 2.5f};
+    // Direct: each Gaussian as a 2D sum over the clamped (2r+1)² window, normalised per axis.
+    auto kernel = [&](float sigma) {
+        std::vector<double> k(7);
+        double sum = 0.0;
+        for (int i = -3; i <= 3; ++i)
+            sum += k[std::size_t(i + 3)] = std::exp(-double(i * i) / (2.0 * sigma * sigma));
+        for (double& w : k)
+            w /= sum;
+        return k;
+    };
+    const std::vector<double> k1 = kernel(0.8f), k2 = kernel(2.5f);
+    double energy = 0.0;
+    for (int y = 0; y < 17; ++y)
+        for (int x = 0; x < 23; ++x)
+            for (int c = 0; c < 3; ++c) {
+                double a = 0.0, b = 0.0;
+                for (int dy = -3; dy <= 3; ++dy)
+                    for (int dx = -3; dx <= 3; ++dx) {
+                        const double v =
+                            image.pixel(std::clamp(x + dx, 0, 22), std::clamp(y + dy, 0, 16))[c] / 255.0;
+                        a += k1[std::size_t(dx + 3)] * k1[std::size_t(dy + 3)] * v;
+                        b += k2[std::size_t(dx + 3)] * k2[std::size_t(dy + 3)] * v;
+                    }
+                energy += (a - b) * (a - b);
+            }
+    CHECK(differenceOfGaussiansEnergy(image, dog) == Approx(energy / (23.0 * 17.0 * 3.0)).epsilon(1e-4));
+    ImageRGBA8 flat(8, 8);
+    CHECK(differenceOfGaussiansEnergy(flat) == Approx(0.0).margin(1e-12));
 }
