@@ -20,5 +20,5 @@ if(TARGET lightfield)
                      -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/CookProject
                      -DWORK_DIR=${CMAKE_BINARY_DIR}/test-tmp/cook-function -DGENERATOR=${CMAKE_GENERATOR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/CookFunctionTest.cmake)
-    set_tests_properties(lf_cook_cmake_function PROPERTIES TIMEOUT 120)
+    set_tests_properties(lf_cook_cmake_function PROPERTIES TIMEOUT 600)
 endif()

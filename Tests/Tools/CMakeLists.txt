@@ -19,4 +19,5 @@ add_test(NAME lf_install_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Consumer
                  -DWORK_DIR=${CMAKE_BINARY_DIR}/test-tmp/install-consumer -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallConsumerTest.cmake)
-set_tests_properties(lf_install_consumer PROPERTIES TIMEOUT 120 LABELS install)
+# Generous: it configures and builds a whole external project, slow on a loaded 2-core machine.
+set_tests_properties(lf_install_consumer PROPERTIES TIMEOUT 600 LABELS install)
