@@ -42,6 +42,16 @@ float numberOption(const std::string& field, const std::string& text, float min,
     fail(Errc::BadAsset, field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
+node::DepthMode depthModeOption(const std::string& field, const std::string& text) {
+    if (text == "exact")
+        return node::DepthMode::Exact;
+    if (text == "proxy")
+        return node::DepthMode::Proxy;
+    if (text == "none")
+        return node::DepthMode::None;
+    fail(Errc::BadAsset, field, ": '", text, "' is not a depth mode (exact, proxy, none)");
+}
+
 class NodeLightFieldPass final : public LightFieldPass {
 public:
     NodeLightFieldPass(gpu::Context& context, const scene::Scene& scene, const PassOptions& options)
@@ -71,10 +81,12 @@ public:
                     desc.edges.viewFadePixels = numberOption(optionField, value, 0.0f, 256.0f);
                 else if (key == "hypotheses")
                     settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
+                else if (key == "depth_mode")
+                    desc.depth = depthModeOption(optionField, value);
                 else
                     fail(Errc::BadAsset, optionField,
                          ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                         "hypotheses)");
+                         "hypotheses, depth_mode)");
             }
             auto& asset = assets[placement.asset];
             if (!asset || fixed) {
@@ -138,13 +150,10 @@ public:
             placement.range = range;
             const float boxDepth =
                 desc.boxDepth > 0.0f ? desc.boxDepth : float(placement.grid.depthFromDisparity(range.min));
-            const std::vector<glm::vec3> corners =
-                node::proxyCorners(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
-            placement.proxyMin = placement.proxyMax = corners.front();
-            for (const glm::vec3& corner : corners) {
-                placement.proxyMin = glm::min(placement.proxyMin, corner);
-                placement.proxyMax = glm::max(placement.proxyMax, corner);
-            }
+            const node::ProxyShape shape =
+                node::proxyShape(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
+            placement.proxyMin = glm::vec3(-shape.halfWidth, -shape.halfHeight, -shape.depth);
+            placement.proxyMax = glm::vec3(shape.halfWidth, shape.halfHeight, 0.0f);
             drawn.push_back(placement);
         }
         return drawn;
