@@ -22,7 +22,9 @@ cli::CommandGroup makeCommands() {
         .add(cookCommand())
         .add(extractCommand())
         .add(std::move(bench))
-        .add(nodeRenderCommand());
+        .add(nodeRenderCommand())
+        .add(quiltCommand())
+        .add(lenticularCommand());
     return tool;
 }
 

@@ -20,6 +20,8 @@ std::unique_ptr<cli::Subcommand> captureCommand();
 std::unique_ptr<cli::Subcommand> cookCommand();
 std::unique_ptr<cli::Subcommand> extractCommand();
 std::unique_ptr<cli::Subcommand> nodeRenderCommand();
+std::unique_ptr<cli::Subcommand> quiltCommand();
+std::unique_ptr<cli::Subcommand> lenticularCommand();
 // `lightfield bench <benchmark>`.
 std::unique_ptr<cli::Subcommand> benchDecodeCommand();
 std::unique_ptr<cli::Subcommand> benchNodeCommand();

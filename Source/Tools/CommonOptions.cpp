@@ -119,15 +119,11 @@ void addDatasetOptions(Command& command, LoadOptions& load) {
                "focus range, disparity in px per column step of the dataset grid (MIN < MAX)");
 }
 
-void addFocusOptions(Command& command, FocusSettings& settings) {
-    const auto choice = std::make_shared<MethodChoice>(); // owned by the check below, so by the command
-    command.section("focus")
-        .choice("method", choice->method, names<FocusMethod>(),
-                "perpixel: per-pixel focus scan, blend: one fixed focus, global: the best single focus")
-        .defaultText(std::string(optionName(settings.method)))
-        .number("focus", "D", choice->blendFocus, {-kMaxDisparity, kMaxDisparity},
-                "the disparity of --method blend, which it implies")
-        .defaultText(cli::formatNumber(settings.fixedFocus))
+namespace {
+
+// The per-pixel scan's options, with the renderer's depth of field (--dof) when `depthOfField`.
+void addScanFocusOptions(Command& command, FocusSettings& settings, bool depthOfField) {
+    command
         .flag("auto-range", settings.autoRange,
               "estimate the focus range (Alg. 4) even when the dataset has one")
         .integer("hypotheses", "N", settings.hypotheses, {kMinHypotheses, kMaxHypotheses},
@@ -142,18 +138,32 @@ void addFocusOptions(Command& command, FocusSettings& settings) {
         .flag("border", settings.borderDetection, "border detection (Alg. 3)")
         .value("filters", "LIST", settings.filters, parseFilters,
                "focus-map filters in order, from median|kuwahara|snn joined by ',' or '+', or none")
-        .defaultText(filterList(settings.filters))
-        .value(
-            "dof", "FOCUS,RANGE[,TAPS]", settings.depthOfField, parseDepthOfField,
-            concat(
-                "depth of field (Alg. 5): disparity FOCUS and RANGE around it stay sharp, the blur reaches "
-                "TAPS taps per side (0..",
-                kMaxDepthOfFieldRadius, ", default ", DepthOfField{}.maxKernelRadius,
-                ") at the largest defocus"))
-        .defaultText("off")
-        .choice("map-scale", settings.mapDivisor, mapScaleNames(),
-                "focus map resolution relative to the output");
+        .defaultText(filterList(settings.filters));
+    if (depthOfField)
+        command
+            .value("dof", "FOCUS,RANGE[,TAPS]", settings.depthOfField, parseDepthOfField,
+                   concat("depth of field (Alg. 5): disparity FOCUS and RANGE around it stay sharp, the blur "
+                          "reaches TAPS taps per side (0..",
+                          kMaxDepthOfFieldRadius, ", default ", DepthOfField{}.maxKernelRadius,
+                          ") at the largest defocus"))
+            .defaultText("off");
+    command.choice("map-scale", settings.mapDivisor, mapScaleNames(),
+                   "focus map resolution relative to the output");
     addScanOptions(command, settings);
+}
+
+} // namespace
+
+void addFocusOptions(Command& command, FocusSettings& settings) {
+    const auto choice = std::make_shared<MethodChoice>(); // owned by the check below, so by the command
+    command.section("focus")
+        .choice("method", choice->method, names<FocusMethod>(),
+                "perpixel: per-pixel focus scan, blend: one fixed focus, global: the best single focus")
+        .defaultText(std::string(optionName(settings.method)))
+        .number("focus", "D", choice->blendFocus, {-kMaxDisparity, kMaxDisparity},
+                "the disparity of --method blend, which it implies")
+        .defaultText(cli::formatNumber(settings.fixedFocus));
+    addScanFocusOptions(command, settings, true);
     command.check([choice, &settings] {
         if (choice->blendFocus) {
             if (choice->method && *choice->method != FocusMethod::Blend) {
@@ -167,6 +177,12 @@ void addFocusOptions(Command& command, FocusSettings& settings) {
         }
         validate(settings);
     });
+}
+
+void addPerPixelFocusOptions(Command& command, FocusSettings& settings) {
+    command.section("focus (of every view, per pixel)");
+    addScanFocusOptions(command, settings, false);
+    command.check([&settings] { validate(settings); });
 }
 
 void addDeviceOption(Command& command, DeviceChoice& device) {

@@ -25,6 +25,10 @@ void addDatasetOptions(Command& command, LoadOptions& load);
 // Every focus option (docs/cli.md "Focus", "Focus scan variants"), with `settings`' values as defaults;
 // after parsing --focus implies --method blend and the settings are validated (lf::Error naming the field).
 void addFocusOptions(Command& command, FocusSettings& settings);
+// The same without --method, --focus and --dof (the renderer's fixed focus and depth of field): for commands
+// whose views are always rendered per pixel and whose --focus and --dof mean something else (lightfield
+// quilt).
+void addPerPixelFocusOptions(Command& command, FocusSettings& settings);
 
 struct BackendChoice {
     Backend backend = Backend::Gpu;
