@@ -12,6 +12,8 @@ add_library(lf_scene_host STATIC
     LightFieldPass.hpp
     NodeLightFieldPass.cpp
     SceneHost.hpp SceneHost.cpp
+    QuiltFrames.hpp QuiltFrames.cpp
+    QuiltHost.hpp QuiltHost.cpp
     ToolError.hpp
     GeneratedPaths.hpp GeneratedPaths.cpp
     ProxyCoverage.hpp ProxyCoverage.cpp
@@ -20,7 +22,7 @@ add_library(lf_scene_host STATIC
     EvaluationReport.hpp EvaluationReport.cpp
 )
 target_include_directories(lf_scene_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lf_scene_host PUBLIC lf_scene lf_node lf_node_lfa lf_command_line PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
+target_link_libraries(lf_scene_host PUBLIC lf_scene lf_display lf_node lf_node_lfa lf_command_line PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
 lf_set_warnings(lf_scene_host)
 
 add_executable(lightfield-scene Main.cpp)

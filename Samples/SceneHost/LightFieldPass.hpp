@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,13 +38,25 @@ struct DrawnPlacement {
     glm::vec3 proxyMax{0.0f}; // margins included, as the node intersects it
 };
 
+// One camera of a frame drawn by several (a multi-view display's quilt: each camera a viewport, its tile).
+struct PassCamera {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    VkRect2D viewport{{0, 0}, {0, 0}}; // inside the targets; a zero size means the whole extent
+};
+
 class LightFieldPass {
 public:
     virtual ~LightFieldPass() = default;
     // Records into `cmd` after the opaque pass. The colour and depth targets are in the states
     // scene/RenderTarget.hpp describes and must be left in them.
-    virtual void record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
-                        const std::vector<glm::mat4>& world, const FrameInfo& frame) = 0;
+    void record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
+                const std::vector<glm::mat4>& world, const FrameInfo& frame);
+    // The same for 1..100 cameras in one node execute, each drawing into its viewport of targets of
+    // `extent` (kColourFormat and kDepthFormat, in those states).
+    virtual void recordViews(VkCommandBuffer cmd, VkImageView colour, VkImageView depth, VkExtent2D extent,
+                             std::span<const PassCamera> cameras, const std::vector<glm::mat4>& world,
+                             const FrameInfo& frame) = 0;
     virtual std::size_t instanceCount() const = 0;
     // Every placement as drawn at the node matrices `world`.
     virtual std::vector<DrawnPlacement> placements(const std::vector<glm::mat4>& world) const = 0;

@@ -3,6 +3,7 @@
 // stills and an MP4, printing per-stage frame timings.
 #include "CommandLine/Command.hpp"
 #include "Core/Error.hpp"
+#include "Display/DisplayPresets.hpp"
 #include "SceneHost.hpp"
 #include "ToolError.hpp"
 
@@ -57,12 +58,29 @@ Command hostCommand(HostArguments& a) {
             "H.264 (libx264) when present, else MPEG-4")
         .text("timings-json", "FILE", s.timingsJson, "per-stage timings of every frame as JSON")
         .flag("no-light-fields", a.noLightFields, "draw only the opaque scene")
+        .section("3D displays (docs/scene-host.md \"Quilts\")")
+        .text("quilt", "PRESET|CxR", s.quilt,
+              "each frame a quilt of a multi-view display's cameras: a device preset (" +
+                  lf::display::presetNames() + ") or CxR tiles of --size")
+        .number("quilt-focus", "M", s.quiltFocus, {0.001, 1e5},
+                "the zero-parallax plane's distance from the camera, metres")
+        .defaultText("the nearest light field's")
+        .number("quilt-cone", "DEG", s.quiltCone, {1.0, 179.0}, "the view cone")
+        .defaultText("the preset's, else 40")
+        .flag("quilt-check", s.quiltCheck,
+              "also draw every camera alone and compare its tile with it (PSNR, GPU time per view)")
+        .text("lenticular", "CALIBRATION", s.lenticular,
+              "with --quilt: also write each still interleaved for this device calibration")
         .check([&a] {
             if (a.settings.width % 2 || a.settings.height % 2) {
                 throw UsageError("--size must be even in both sides (4:2:0 video), got '" +
                                  std::to_string(a.settings.width) + "x" + std::to_string(a.settings.height) +
                                  "'");
             }
+            if ((a.settings.quiltFocus || a.settings.quiltCone || a.settings.quiltCheck ||
+                 a.settings.lenticular) &&
+                !a.settings.quilt)
+                throw UsageError("--quilt-focus, --quilt-cone, --quilt-check and --lenticular need --quilt");
             a.settings.scene = a.scene;
             a.settings.out = a.out;
             a.settings.lightFields = !a.noLightFields;
@@ -86,6 +104,19 @@ int main(int argc, char** argv) {
                         settings.fps);
         for (const auto& still : result.stills)
             std::printf("still: %s\n", still.string().c_str());
+        for (const auto& panel : result.panels)
+            std::printf("interleaved: %s\n", panel.string().c_str());
+        if (result.quilt) {
+            const lf::host::QuiltSummary& quilt = *result.quilt;
+            std::printf("quilt %s, zero-parallax plane %.3f m\n", quilt.layout.c_str(), quilt.focusDistance);
+            std::printf("light fields, GPU per view: %.3f ms in one %d-camera execute",
+                        quilt.lightFieldMsPerView, quilt.views);
+            if (settings.quiltCheck)
+                std::printf(", %.3f ms drawn alone (a single-view frame of the tile's size); worst tile %d "
+                            "against its camera alone: PSNR %.2f dB",
+                            quilt.aloneMsPerView, quilt.worstTile, quilt.minPsnr);
+            std::printf("\n");
+        }
         std::printf("\nframe timings over %d frames:\n%s", result.frames, result.timingTable.c_str());
         return 0;
     } catch (const UsageError& error) {

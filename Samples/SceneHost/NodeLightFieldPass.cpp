@@ -101,8 +101,9 @@ public:
                        std::to_string(assets.size()) + " assets)";
     }
 
-    void record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
-                const std::vector<glm::mat4>& world, const FrameInfo& frame) override {
+    void recordViews(VkCommandBuffer cmd, VkImageView colour, VkImageView depth, VkExtent2D extent,
+                     std::span<const PassCamera> cameras, const std::vector<glm::mat4>& world,
+                     const FrameInfo& frame) override {
         for (const Instance& instance : instances_) {
             node::InstanceDesc desc = node_.instanceDesc(instance.id);
             const glm::mat4 model =
@@ -112,13 +113,19 @@ public:
                 node_.updateInstance(instance.id, desc);
             }
         }
-        node::ViewTarget view;
-        view.camera.view = camera.view();
-        view.camera.projection = camera.projection(float(target.width()) / float(target.height()));
-        view.colour = target.colour().view();
-        view.depth = target.depth().view();
-        view.extent = {target.width(), target.height()};
-        node_.execute({cmd, frame.frame, frame.completedFrame, std::span(&view, 1)});
+        std::vector<node::ViewTarget> views;
+        views.reserve(cameras.size());
+        for (const PassCamera& camera : cameras) {
+            node::ViewTarget view;
+            view.camera.view = camera.view;
+            view.camera.projection = camera.projection;
+            view.colour = colour;
+            view.depth = depth;
+            view.extent = extent;
+            view.viewport = camera.viewport;
+            views.push_back(view);
+        }
+        node_.execute({cmd, frame.frame, frame.completedFrame, views});
     }
 
     std::size_t instanceCount() const override { return instances_.size(); }
@@ -163,6 +170,14 @@ private:
 };
 
 } // namespace
+
+void LightFieldPass::record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
+                            const std::vector<glm::mat4>& world, const FrameInfo& frame) {
+    const PassCamera view{
+        camera.view(), camera.projection(float(target.width()) / float(target.height())), {}};
+    recordViews(cmd, target.colour().view(), target.depth().view(), {target.width(), target.height()},
+                std::span(&view, 1), world, frame);
+}
 
 std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context& context, const scene::Scene& scene,
                                                      const PassOptions& options) {

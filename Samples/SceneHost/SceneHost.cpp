@@ -8,6 +8,7 @@
 #include "Gpu/TimestampQueries.hpp"
 #include "Gpu/Transfer.hpp"
 #include "LightFieldPass.hpp"
+#include "QuiltHost.hpp"
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
 #include "Scene/SceneRasteriser.hpp"
@@ -54,6 +55,9 @@ HostResult runHost(const HostSettings& settings) {
     const float duration = settings.cameraPath ? path.duration
                            : animation >= 0    ? scene.animations[std::size_t(animation)].duration()
                                                : 0.0f;
+
+    if (settings.quilt)
+        return runQuiltHost(settings, scene, path, animation, duration);
 
     gpu::Context context(settings.device);
     scene::SceneRasteriser rasteriser(context, scene);

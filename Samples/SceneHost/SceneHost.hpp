@@ -29,6 +29,26 @@ struct HostSettings {
     bool lightFields = true;
     std::optional<std::filesystem::path> timingsJson;
     gpu::ContextOptions device; // LF_DEVICE / LF_VALIDATION apply
+
+    // A multi-view display's quilt per frame instead of one view (docs/scene-host.md "Quilts"): a device
+    // preset (its quilt size, layout, aspect and cone) or CxR tiles of --size.
+    std::optional<std::string> quilt;
+    std::optional<float>
+        quiltFocus; // the zero-parallax plane's distance, metres (default: nearest light field)
+    std::optional<double> quiltCone; // degrees (default: the preset's, else 40)
+    bool quiltCheck = false;         // draw every camera alone too and compare its tile (PSNR)
+    std::optional<std::filesystem::path> lenticular; // a calibration: the stills are also interleaved
+};
+
+// What a quilt run measured (medians over the frames).
+struct QuiltSummary {
+    std::string layout; // "5x9 = 45 views of 819 x 455 px (preset 16)"
+    int views = 0;
+    double lightFieldMsPerView = 0; // the one N-camera execute's GPU time / N
+    double aloneMsPerView = 0; // with quiltCheck: the centre camera's execute alone in a tile-sized target
+    double minPsnr = 0;        // with quiltCheck: the worst tile against its camera drawn alone
+    int worstTile = -1;
+    float focusDistance = 0; // the zero-parallax plane of the first frame, metres
 };
 
 struct HostResult {
@@ -40,6 +60,8 @@ struct HostResult {
     std::string deviceName;
     std::string lightFields;              // what the light field pass drew
     std::uint32_t validationMessages = 0; // errors + warnings, when validation was on
+    std::optional<QuiltSummary> quilt;
+    std::vector<std::filesystem::path> panels; // with lenticular: the interleaved stills
 };
 
 HostResult runHost(const HostSettings& settings);

@@ -92,6 +92,7 @@
     X(vkCmdPipelineBarrier)                                                                                  \
     X(vkCmdCopyBuffer)                                                                                       \
     X(vkCmdCopyBufferToImage)                                                                                \
+    X(vkCmdCopyImage)                                                                                        \
     X(vkCmdCopyImageToBuffer)                                                                                \
     X(vkCmdFillBuffer)                                                                                       \
     X(vkCmdUpdateBuffer)                                                                                     \

@@ -15,6 +15,7 @@ glm::mat4 Camera::view() const {
 glm::mat4 Camera::projection(float aspect) const {
     glm::mat4 projection = glm::perspectiveRH_ZO(yfov, aspect, znear, zfar);
     projection[1][1] *= -1.0f; // Vulkan's clip space has y down; the image stays upright
+    projection[2][0] -= projection[0][0] * frustumShift;
     return projection;
 }
 

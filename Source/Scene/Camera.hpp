@@ -16,6 +16,9 @@ struct Camera {
     float yfov = 0.7f;             // vertical field of view, radians
     float znear = 0.05f;
     float zfar = 500.0f;
+    // An off-axis (sheared) frustum, as a multi-view display's cameras have (Display/DisplayRig.hpp): the
+    // frustum's centre line moves by −frustumShift·d along the camera's X at distance d (P20 −= P00·shift).
+    float frustumShift = 0.0f;
 
     glm::vec3 position() const { return glm::vec3(cameraToWorld[3]); }
     glm::mat4 view() const;

@@ -21,7 +21,9 @@ RenderTarget::RenderTarget(const gpu::Context& context, const gpu::RenderPass& r
     position_ = gpu::Image(context, {width, height, 1, kPositionFormat,
                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                      false, "lf::scene position"});
-    VkImageUsageFlags depthUsage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    // TRANSFER_SRC: a host copies tiles of depth into a quilt (Samples/SceneHost/QuiltFrames).
+    VkImageUsageFlags depthUsage =
+        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     if (context.formatSupports(kDepthFormat, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
         depthUsage |= VK_IMAGE_USAGE_SAMPLED_BIT; // a later pass may read the scene's depth
     depth_ = gpu::Image(context, {width, height, 1, kDepthFormat, depthUsage, false, "lf::scene depth"});

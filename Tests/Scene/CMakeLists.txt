@@ -7,10 +7,12 @@ lf_add_test(lf_tests_scene
         CaptureTests.cpp
         DepthWarpTests.cpp
         HostTests.cpp
+        HostQuiltTests.cpp
         GroundTruthTests.cpp
         EvaluationTests.cpp
     LIBRARIES lf_scene lf_scene_host nlohmann_json::nlohmann_json)
-target_compile_definitions(lf_tests_scene PRIVATE LF_TEST_DATA="${PROJECT_SOURCE_DIR}/Tests/Data")
+target_compile_definitions(lf_tests_scene PRIVATE LF_TEST_DATA="${PROJECT_SOURCE_DIR}/Tests/Data"
+    LF_CONTENT_SCENES="${LF_CONTENT_DIR}/scenes")
 
 # The in-scene evaluation (issue 11 item 5, issue 12 item 1) on the build's own content: lightfield-scene-eval
 # renders the evaluation scenes along generated camera paths (128 x 128, 6 frames a path) with the light field
