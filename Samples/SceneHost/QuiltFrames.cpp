@@ -36,7 +36,7 @@ QuiltFrames::QuiltFrames(gpu::Context& context, scene::SceneRasteriser& rasteris
       options_(options), timestamps_(context, 4) {
     display::validate(options_.layout);
     if (options_.check && !alonePass_ && quiltPass_)
-        fail("the quilt check needs a second light field pass");
+        fail(Errc::InvalidArgument, "the quilt check needs a second light field pass");
     const display::QuiltLayout& layout = options_.layout;
     tile_ = rasteriser.createTarget(std::uint32_t(layout.tileWidth()), std::uint32_t(layout.tileHeight()));
     const auto width = std::uint32_t(layout.width), height = std::uint32_t(layout.height);
