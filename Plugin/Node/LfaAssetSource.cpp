@@ -62,7 +62,7 @@ std::optional<CellFocusMaps> LfaAssetSource::cellFocusMaps() {
     maps.divisor = maps.width > 0 ? std::max(1, grid_.width / maps.width) : 1;
     for (int r = 0; r + 1 < grid_.rows; ++r)
         for (int c = 0; c + 1 < grid_.columns; ++c)
-            maps.maps.push_back(reader.focusMap(c, r));
+            maps.maps.push_back(views_->focusMap(c, r));
     return maps;
 }
 

@@ -117,37 +117,126 @@ void applyOptions(const LoadOptions& options, GridMetadata& grid) {
 
 } // namespace
 
-LightField loadLightField(const fs::path& folder, const LoadOptions& options) {
-    requireFolder(folder);
-    const DetectedViews detected = detectViews(folder);
+namespace {
 
+// What a folder says about its grid before any view is decoded: the views' files, the grid size, flips
+// and the sidecars' metadata.
+struct Folder {
+    DetectedViews detected;
     std::optional<Sidecar> sidecar;
-    if (fs::exists(folder / kSidecarFileName)) {
-        sidecar = readSidecar(folder / kSidecarFileName);
-    }
     std::optional<HciParameters> hci;
+    GridMetadata grid; // size and flips; the metadata needs the view size (describe())
+};
+
+Folder openFolder(const fs::path& folder, const LoadOptions& options) {
+    requireFolder(folder);
+    Folder f;
+    f.detected = detectViews(folder);
+    if (fs::exists(folder / kSidecarFileName)) {
+        f.sidecar = readSidecar(folder / kSidecarFileName);
+    }
     if (fs::exists(folder / kHciParametersFileName)) {
-        hci = readHciParameters(folder / kHciParametersFileName);
+        f.hci = readHciParameters(folder / kHciParametersFileName);
     }
 
     // The grid size: the sidecar, else parameters.cfg, else what the names imply (only then, because
     // HCI names alone cannot give a non-square grid).
-    std::optional<int> columns = sidecar ? sidecar->columns : std::nullopt;
-    std::optional<int> rows = sidecar ? sidecar->rows : std::nullopt;
-    if (hci) {
-        columns = columns ? columns : hci->columns;
-        rows = rows ? rows : hci->rows;
+    std::optional<int> columns = f.sidecar ? f.sidecar->columns : std::nullopt;
+    std::optional<int> rows = f.sidecar ? f.sidecar->rows : std::nullopt;
+    if (f.hci) {
+        columns = columns ? columns : f.hci->columns;
+        rows = rows ? rows : f.hci->rows;
     }
     GridSize size;
     if (columns && rows) {
         size = {*columns, *rows};
+    } else if (options.onlyViews) {
+        fail("light field ", folder.string(), ": reading only some views needs the grid size from ",
+             kSidecarFileName, " or ", kHciParametersFileName, " (the files present cannot tell it)");
     } else {
-        const GridSize inferred = inferGridSize(detected, folder);
+        const GridSize inferred = inferGridSize(f.detected, folder);
         size = {columns.value_or(inferred.columns), rows.value_or(inferred.rows)};
     }
     requireSaneGrid(folder, size);
-    const std::vector<fs::path> files = arrangeViews(detected, size, folder);
-    const ImageFileInfo info = checkViewFiles(folder, files);
+    f.grid.columns = size.columns;
+    f.grid.rows = size.rows;
+    const NamingDefaults defaults = namingDefaults(f.detected.scheme);
+    const auto& sidecar = f.sidecar;
+    f.grid.flipColumns = options.flipColumns.value_or(sidecar && sidecar->flipColumns ? *sidecar->flipColumns
+                                                                                      : defaults.flipColumns);
+    f.grid.flipRows =
+        options.flipRows.value_or(sidecar && sidecar->flipRows ? *sidecar->flipRows : defaults.flipRows);
+    return f;
+}
+
+// The grid's metadata once the view size is known (HCI disparities and field of view depend on it).
+void describe(const Folder& f, const LoadOptions& options, int width, int height, GridMetadata& grid) {
+    grid = f.grid;
+    grid.width = width;
+    grid.height = height;
+    if (f.hci) {
+        applyHciParameters(*f.hci, grid);
+    }
+    if (f.sidecar) {
+        applySidecar(*f.sidecar, grid);
+    }
+    applyOptions(options, grid);
+}
+
+void listSidecars(const fs::path& folder, std::vector<fs::path>& files) {
+    for (const char* name : {kSidecarFileName, kHciParametersFileName}) {
+        if (fs::exists(folder / name)) {
+            files.push_back(folder / name);
+        }
+    }
+}
+
+} // namespace
+
+GridMetadata loadGridMetadata(const fs::path& folder, const LoadOptions& options) {
+    const Folder f = openFolder(folder, options);
+    if (f.detected.files.empty()) {
+        fail("light field folder ", folder.string(), " holds no view");
+    }
+    const ImageFileInfo info = probeImage(f.detected.files.front().path);
+    GridMetadata grid;
+    describe(f, options, info.width, info.height, grid);
+    if (options.filesRead) {
+        listSidecars(folder, *options.filesRead);
+        options.filesRead->push_back(f.detected.files.front().path);
+    }
+    return grid;
+}
+
+LightField loadLightField(const fs::path& folder, const LoadOptions& options) {
+    const Folder f = openFolder(folder, options);
+    const GridSize size{f.grid.columns, f.grid.rows};
+    // Storage position -> DESIGN position.
+    const auto placed = [&f](int storedColumn, int storedRow) {
+        return std::pair{f.grid.flipColumns ? f.grid.columns - 1 - storedColumn : storedColumn,
+                         f.grid.flipRows ? f.grid.rows - 1 - storedRow : storedRow};
+    };
+    const auto wanted = [&](int storedColumn, int storedRow) {
+        const auto [column, row] = placed(storedColumn, storedRow);
+        return !options.onlyViews || options.onlyViews(column, row);
+    };
+    std::vector<fs::path> files = arrangeViews(f.detected, size, folder, wanted);
+    std::vector<fs::path> read;
+    for (int storedRow = 0; storedRow < size.rows; ++storedRow) {
+        for (int storedColumn = 0; storedColumn < size.columns; ++storedColumn) {
+            fs::path& file =
+                files[std::size_t(storedRow) * std::size_t(size.columns) + std::size_t(storedColumn)];
+            if (wanted(storedColumn, storedRow)) {
+                read.push_back(file);
+            } else {
+                file.clear();
+            }
+        }
+    }
+    if (read.empty()) {
+        fail("light field ", folder.string(), ": no view was asked for");
+    }
+    const ImageFileInfo info = checkViewFiles(folder, read);
 
     const unsigned long long decodedBytes =
         (unsigned long long)(size.columns) * (unsigned long long)(size.rows) *
@@ -160,42 +249,34 @@ LightField loadLightField(const fs::path& folder, const LoadOptions& options) {
 
     LightField result;
     GridMetadata& grid = result.grid;
-    grid.columns = size.columns;
-    grid.rows = size.rows;
-    grid.width = info.width;
-    grid.height = info.height;
-    if (hci) {
-        applyHciParameters(*hci, grid);
-    }
-    if (sidecar) {
-        applySidecar(*sidecar, grid);
-    }
-    applyOptions(options, grid);
-    const NamingDefaults defaults = namingDefaults(detected.scheme);
-    grid.flipColumns = options.flipColumns.value_or(sidecar && sidecar->flipColumns ? *sidecar->flipColumns
-                                                                                    : defaults.flipColumns);
-    grid.flipRows =
-        options.flipRows.value_or(sidecar && sidecar->flipRows ? *sidecar->flipRows : defaults.flipRows);
+    describe(f, options, info.width, info.height, grid);
 
     // Decode in storage order and place each view where the DESIGN convention puts it.
-    const int total = grid.viewCount();
-    result.views.resize(std::size_t(total));
+    const int total = int(read.size());
+    result.views.resize(std::size_t(grid.viewCount()));
     reportProgress(options.progress, 0, total);
+    int decoded = 0;
     for (int storedRow = 0; storedRow < grid.rows; ++storedRow) {
         for (int storedColumn = 0; storedColumn < grid.columns; ++storedColumn) {
             const fs::path& file =
                 files[std::size_t(storedRow) * std::size_t(grid.columns) + std::size_t(storedColumn)];
+            if (file.empty()) {
+                continue;
+            }
             ImageRGBA8 image = loadImage(file);
             if (image.width != grid.width || image.height != grid.height) {
                 fail("view ", file.string(), " decoded to ", image.width, " x ", image.height,
                      " but its header said ", grid.width, " x ", grid.height);
             }
-            const int column = grid.flipColumns ? grid.columns - 1 - storedColumn : storedColumn;
-            const int row = grid.flipRows ? grid.rows - 1 - storedRow : storedRow;
+            const auto [column, row] = placed(storedColumn, storedRow);
             result.views[std::size_t(row) * std::size_t(grid.columns) + std::size_t(column)] =
                 std::move(image);
-            reportProgress(options.progress, storedRow * grid.columns + storedColumn + 1, total);
+            reportProgress(options.progress, ++decoded, total);
         }
+    }
+    if (options.filesRead) {
+        listSidecars(folder, *options.filesRead);
+        options.filesRead->insert(options.filesRead->end(), read.begin(), read.end());
     }
     return result;
 }

@@ -4,7 +4,9 @@
 #include "Core/Progress.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
+#include <vector>
 
 namespace lf {
 
@@ -19,12 +21,22 @@ struct LoadOptions {
     std::optional<double> fovX; // radians
     std::optional<double> d0;   // px
     ProgressCallback progress;  // called after each decoded view (and once with 0 before the first)
+    // When set, only the views it accepts (grid position in the DESIGN order) are read and decoded; the
+    // others stay empty and their files need not exist, so a job that needs a few views (a cook shard)
+    // depends on those files only. The grid size must then come from lightfield.json or parameters.cfg.
+    std::function<bool(int column, int row)> onlyViews;
+    // When set, receives every file the loader read (views, sidecars), for a build's dependency file.
+    std::vector<std::filesystem::path>* filesRead = nullptr;
 };
 
 // Finds the views by their names, validates the whole folder before decoding anything big, then
 // decodes every view to RGBA8 in the DESIGN order (flips applied, flags set). Throws lf::Error, one
 // line naming the folder, file or field, for any problem.
 LightField loadLightField(const std::filesystem::path& folder, const LoadOptions& options = {});
+
+// The grid the folder describes (size, view size, camera, flips), as loadLightField would give it, without
+// decoding any view: the view size is read from the header of one view file present.
+GridMetadata loadGridMetadata(const std::filesystem::path& folder, const LoadOptions& options = {});
 
 // Refusal limits: real grids are far smaller, and a mistaken folder must not exhaust memory.
 inline constexpr int kMaxGridSide = 64;

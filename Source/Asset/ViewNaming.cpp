@@ -164,7 +164,8 @@ GridSize inferGridSize(const DetectedViews& views, const fs::path& folder) {
     return size;
 }
 
-std::vector<fs::path> arrangeViews(const DetectedViews& views, GridSize size, const fs::path& folder) {
+std::vector<fs::path> arrangeViews(const DetectedViews& views, GridSize size, const fs::path& folder,
+                                   const std::function<bool(int storedColumn, int storedRow)>& required) {
     std::vector<fs::path> arranged(std::size_t(size.columns) * std::size_t(size.rows));
     for (const ViewFile& file : views.files) {
         int column = file.column;
@@ -186,7 +187,8 @@ std::vector<fs::path> arrangeViews(const DetectedViews& views, GridSize size, co
     }
     for (int row = 0; row < size.rows; ++row) {
         for (int column = 0; column < size.columns; ++column) {
-            if (arranged[std::size_t(row) * std::size_t(size.columns) + std::size_t(column)].empty()) {
+            if (arranged[std::size_t(row) * std::size_t(size.columns) + std::size_t(column)].empty() &&
+                (!required || required(column, row))) {
                 fail("view (", column, ", ", row, ") is missing: expected file ",
                      (folder / expectedName(views, column, row, size.columns)).string());
             }

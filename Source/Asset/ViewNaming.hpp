@@ -2,6 +2,7 @@
 // Finding the views of a light field folder by their file names. Each naming scheme maps a file name to
 // its place in the grid *as stored*; the loader then applies flips to reach the DESIGN convention.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,8 +55,10 @@ struct GridSize {
 GridSize inferGridSize(const DetectedViews& views, const std::filesystem::path& folder);
 
 // The file of each view in storage order (index = row * columns + column). Throws lf::Error for
-// a missing view (naming the file it expected), a duplicate, or a file outside the grid.
-std::vector<std::filesystem::path> arrangeViews(const DetectedViews& views, GridSize size,
-                                                const std::filesystem::path& folder);
+// a missing view (naming the file it expected), a duplicate, or a file outside the grid. With `required`,
+// only the views (as stored) it accepts must be present; the others' slots may be empty.
+std::vector<std::filesystem::path>
+arrangeViews(const DetectedViews& views, GridSize size, const std::filesystem::path& folder,
+             const std::function<bool(int storedColumn, int storedRow)>& required = {});
 
 } // namespace lf

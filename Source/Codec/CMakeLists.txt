@@ -21,6 +21,8 @@ add_library(lf_codec STATIC
     FfmpegSupport.hpp FfmpegSupport.cpp
     FfmpegLog.hpp FfmpegLog.cpp
     EncoderSession.hpp EncoderSession.cpp
+    LibvpxSession.hpp LibvpxSession.cpp
+    SingleIEncoder.hpp SingleIEncoder.cpp
     Encoder.hpp Encoder.cpp
     DecoderSession.hpp DecoderSession.cpp
     ViewDecoder.hpp ViewDecoder.cpp

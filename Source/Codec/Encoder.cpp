@@ -1,6 +1,7 @@
 #include "Codec/Encoder.hpp"
 
 #include "Codec/EncoderSession.hpp"
+#include "Codec/SingleIEncoder.hpp"
 #include "Core/Error.hpp"
 
 #include <algorithm>
@@ -24,33 +25,15 @@ Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const
              " grid");
     }
     Plan plan;
-    plan.settings = settings;
     plan.width = views[0].width;
     plan.height = views[0].height;
-    if (plan.width <= 0 || plan.height <= 0) {
-        fail("encoder: view 0 is empty");
-    }
     for (size_t i = 0; i < views.size(); ++i) {
         if (views[i].width != plan.width || views[i].height != plan.height) {
             fail("encoder: view ", i, " is ", views[i].width, " x ", views[i].height, ", view 0 is ",
                  plan.width, " x ", plan.height);
         }
     }
-    if (settings.chroma == ChromaFormat::Yuv420 && (plan.width % 2 != 0 || plan.height % 2 != 0)) {
-        fail("encoder: 4:2:0 needs an even view size, not ", plan.width, " x ", plan.height);
-    }
-    if (settings.bitDepth != 8 && settings.bitDepth != 10) {
-        fail("encoder: bit depth ", settings.bitDepth, " is not supported (8 or 10)");
-    }
-    const int maxCrf = settings.codec == VideoCodec::Hevc ? 51 : 63;
-    if (settings.crf < 0 || settings.crf > maxCrf) {
-        fail("encoder: crf ", settings.crf, " is out of range for ", encoderName(settings.codec),
-             " (0 = default, 1..", maxCrf, ")");
-    }
-    plan.settings.crf = resolvedCrf(settings);
-    if (settings.scheme == Scheme::Gop && settings.gopLength < 1) {
-        fail("encoder: GOP length ", settings.gopLength, " must be at least 1");
-    }
+    plan.settings = checkedSettings(settings, plan.width, plan.height);
     plan.reference = defaultReferenceView(columns, rows);
     if (settings.referenceView) {
         if (*settings.referenceView < 0 || size_t(*settings.referenceView) >= views.size()) {
@@ -62,7 +45,7 @@ Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const
     return plan;
 }
 
-EncoderConfig configFor(const Plan& plan, int keyInterval, bool errorResilient) {
+EncoderConfig configFor(const Plan& plan, int keyInterval) {
     EncoderConfig config;
     config.codec = plan.settings.codec;
     config.width = plan.width;
@@ -70,7 +53,6 @@ EncoderConfig configFor(const Plan& plan, int keyInterval, bool errorResilient) 
     config.format = {plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix, plan.settings.range};
     config.crf = plan.settings.crf;
     config.keyInterval = keyInterval;
-    config.errorResilient = errorResilient;
     return config;
 }
 
@@ -111,7 +93,7 @@ void requireFrameType(const EncoderOutput& output, FrameType expected, uint32_t 
 // frames (1: all-intra). Each P depends on the packet before it.
 EncodedStream encodeSequence(const std::vector<ImageRGBA8>& views, const Plan& plan, int interval,
                              const ProgressCallback& progress) {
-    EncoderSession session(configFor(plan, std::min(interval, kOneGopInterval), false));
+    EncoderSession session(configFor(plan, std::min(interval, kOneGopInterval)));
     const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix,
                            plan.settings.range};
     std::vector<EncoderOutput> outputs;
@@ -143,101 +125,19 @@ EncodedStream encodeSequence(const std::vector<ImageRGBA8>& views, const Plan& p
     return stream;
 }
 
-// VP9 single-I: one encoder; the reference first as the key frame, then every other view with flags that
-// forbid updating any reference slot, in error-resilient mode. Every P then predicts from the key frame
-// alone and leaves the decoder's state as the key frame left it.
-EncodedStream encodeSingleIVp9(const std::vector<ImageRGBA8>& views, const Plan& plan,
-                               const ProgressCallback& progress) {
-    EncoderSession session(configFor(plan, kOneGopInterval, true));
-    const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix,
-                           plan.settings.range};
-    std::vector<EncoderOutput> outputs =
-        session.encode(rgbToYuv(views[plan.reference], format), FrameRole::Intra);
-    std::vector<uint32_t> order{plan.reference};
-    int done = 1;
-    reportProgress(progress, done, int(views.size()));
-    for (uint32_t view = 0; view < views.size(); ++view) {
-        if (view == plan.reference) {
-            continue;
-        }
-        for (EncoderOutput& output :
-             session.encode(rgbToYuv(views[view], format), FrameRole::PredictedFromKey)) {
-            outputs.push_back(std::move(output));
-        }
-        order.push_back(view);
-        reportProgress(progress, ++done, int(views.size()));
-    }
-    for (EncoderOutput& output : session.finish()) {
-        outputs.push_back(std::move(output));
-    }
-    if (outputs.size() != views.size()) {
-        fail("libvpx-vp9 gave ", outputs.size(), " packets for ", views.size(), " views");
-    }
+// Single-I, view by view (SingleIEncoder.hpp): every P depends on the reference, its view and the settings.
+EncodedStream encodeSingleI(const std::vector<ImageRGBA8>& views, const Plan& plan,
+                            const ProgressCallback& progress) {
+    SingleIEncoder encoder(views[plan.reference], plan.reference, plan.settings);
     EncodedStream stream;
-    stream.description = describe(plan);
-    for (size_t i = 0; i < outputs.size(); ++i) {
-        const FrameType type = i == 0 ? FrameType::Intra : FrameType::Predicted;
-        requireFrameType(outputs[i], type, order[i], "libvpx-vp9");
-        stream.packets.push_back(makePacket(std::move(outputs[i]), type, order[i], i == 0 ? -1 : 0));
-    }
-    return stream;
-}
-
-// HEVC single-I: every other view as a 2-frame sequence (reference, view) of a fresh encoder. The
-// encoder is deterministic, so every pair's I-frame is the same bytes: keep it once, and each pair's P.
-// ViewDecoder patches the P slices so FFmpeg decodes them after that one I (HevcSingleIPatcher.hpp).
-EncodedStream encodeSingleIHevc(const std::vector<ImageRGBA8>& views, const Plan& plan,
-                                const ProgressCallback& progress) {
-    const EncoderConfig config = configFor(plan, kOneGopInterval, false);
-    const YuvFormat format{plan.settings.chroma, plan.settings.bitDepth, plan.settings.matrix,
-                           plan.settings.range};
-    const YuvFrame reference = rgbToYuv(views[plan.reference], format);
-    EncodedStream stream;
-    stream.description = describe(plan);
-
-    auto encodePair = [&](const YuvFrame* view) {
-        EncoderSession session(config);
-        std::vector<EncoderOutput> outputs = session.encode(reference, FrameRole::Intra);
-        if (view) {
-            for (EncoderOutput& output : session.encode(*view, FrameRole::Predicted)) {
-                outputs.push_back(std::move(output));
-            }
-        }
-        for (EncoderOutput& output : session.finish()) {
-            outputs.push_back(std::move(output));
-        }
-        if (outputs.size() != (view ? 2u : 1u)) {
-            fail("libx265 gave ", outputs.size(), " packets for a single-I pair");
-        }
-        const std::vector<uint8_t> extradata = session.extradata();
-        if (stream.packets.empty()) {
-            stream.description.codecPrivate = extradata;
-            requireFrameType(outputs[0], FrameType::Intra, plan.reference, "libx265");
-            stream.packets.push_back(makePacket(std::move(outputs[0]), FrameType::Intra, plan.reference, -1));
-        } else if (outputs[0].bytes != stream.packets[0].bytes ||
-                   extradata != stream.description.codecPrivate) {
-            fail("libx265 encoded the reference view differently in two single-I pairs; the scheme needs a "
-                 "deterministic encoder");
-        }
-        outputs.erase(outputs.begin());
-        return outputs;
-    };
-
-    if (views.size() == 1) {
-        encodePair(nullptr);
-        reportProgress(progress, 1, 1);
-        return stream;
-    }
-    int done = 1;
+    stream.description = encoder.description();
+    stream.packets.push_back(encoder.referencePacket());
+    reportProgress(progress, 1, int(views.size()));
     for (uint32_t view = 0; view < views.size(); ++view) {
-        if (view == plan.reference) {
-            continue;
+        if (view != plan.reference) {
+            stream.packets.push_back(encoder.encode(view, views[view]));
+            reportProgress(progress, int(stream.packets.size()), int(views.size()));
         }
-        const YuvFrame frame = rgbToYuv(views[view], format);
-        std::vector<EncoderOutput> outputs = encodePair(&frame);
-        requireFrameType(outputs[0], FrameType::Predicted, view, "libx265");
-        stream.packets.push_back(makePacket(std::move(outputs[0]), FrameType::Predicted, view, 0));
-        reportProgress(progress, ++done, int(views.size()));
     }
     return stream;
 }
@@ -246,6 +146,29 @@ EncodedStream encodeSingleIHevc(const std::vector<ImageRGBA8>& views, const Plan
 
 uint32_t defaultReferenceView(int columns, int rows) {
     return uint32_t((rows / 2) * columns + columns / 2);
+}
+
+EncodeSettings checkedSettings(const EncodeSettings& settings, int width, int height) {
+    if (width <= 0 || height <= 0) {
+        fail("encoder: the views are empty");
+    }
+    if (settings.chroma == ChromaFormat::Yuv420 && (width % 2 != 0 || height % 2 != 0)) {
+        fail("encoder: 4:2:0 needs an even view size, not ", width, " x ", height);
+    }
+    if (settings.bitDepth != 8 && settings.bitDepth != 10) {
+        fail("encoder: bit depth ", settings.bitDepth, " is not supported (8 or 10)");
+    }
+    const int maxCrf = settings.codec == VideoCodec::Hevc ? 51 : 63;
+    if (settings.crf < 0 || settings.crf > maxCrf) {
+        fail("encoder: crf ", settings.crf, " is out of range for ", encoderName(settings.codec),
+             " (0 = default, 1..", maxCrf, ")");
+    }
+    if (settings.scheme == Scheme::Gop && settings.gopLength < 1) {
+        fail("encoder: GOP length ", settings.gopLength, " must be at least 1");
+    }
+    EncodeSettings checked = settings;
+    checked.crf = resolvedCrf(settings);
+    return checked;
 }
 
 int resolvedCrf(const EncodeSettings& settings) {
@@ -260,8 +183,7 @@ EncodedStream encodeViews(const std::vector<ImageRGBA8>& views, int columns, int
     const Plan plan = validate(views, columns, rows, settings);
     switch (settings.scheme) {
     case Scheme::SingleI:
-        return settings.codec == VideoCodec::Hevc ? encodeSingleIHevc(views, plan, progress)
-                                                  : encodeSingleIVp9(views, plan, progress);
+        return encodeSingleI(views, plan, progress);
     case Scheme::AllIntra:
         return encodeSequence(views, plan, 1, progress);
     case Scheme::Gop:

@@ -18,6 +18,9 @@ EncodedStream encodeViews(const std::vector<ImageRGBA8>& views, int columns, int
 inline constexpr int kDefaultVp9Crf = 32;
 inline constexpr int kDefaultHevcCrf = 28;
 int resolvedCrf(const EncodeSettings& settings);
+// `settings` checked for views of `width` x `height` (lf::Error naming the problem: odd 4:2:0 size, bit
+// depth, crf out of range, GOP length), with the crf resolved.
+EncodeSettings checkedSettings(const EncodeSettings& settings, int width, int height);
 
 // The view encodeViews uses as the single-I reference when none is chosen: the grid centre
 // (column columns / 2, row rows / 2), in view order.

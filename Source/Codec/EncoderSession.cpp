@@ -4,11 +4,9 @@
 #include "Core/Error.hpp"
 
 extern "C" {
-#include <libavutil/dict.h>
 #include <libavutil/opt.h>
 #include <libavutil/pixdesc.h>
 }
-#include <vpx/vp8cx.h>
 
 #include <cstring>
 #include <string>
@@ -50,9 +48,6 @@ void configureVp9(AVCodecContext* context, const EncoderConfig& config) {
     setOption(context, "auto-alt-ref", "0");
     setOption(context, "row-mt", "0");
     setOption(context, "tile-columns", "0");
-    if (config.errorResilient) {
-        setOption(context, "error-resilient", "default");
-    }
 }
 
 void configureHevc(AVCodecContext* context, const EncoderConfig& config) {
@@ -77,12 +72,6 @@ void copyPlanes(const YuvFrame& source, AVFrame* frame) {
         }
     }
 }
-
-// The per-frame libvpx flags of a single-I P-frame, passed through FFmpeg's "vp8-flags" frame metadata:
-// predict from LAST (the key frame) only, update no reference slot and no entropy context.
-constexpr unsigned long kPredictedFromKeyFlags = VP8_EFLAG_NO_REF_GF | VP8_EFLAG_NO_REF_ARF |
-                                                 VP8_EFLAG_NO_UPD_LAST | VP8_EFLAG_NO_UPD_GF |
-                                                 VP8_EFLAG_NO_UPD_ARF | VP8_EFLAG_NO_UPD_ENTROPY;
 
 } // namespace
 
@@ -190,11 +179,6 @@ std::vector<EncoderOutput> EncoderSession::encode(const YuvFrame& source, FrameR
     copyPlanes(source, frame);
     frame->pts = impl.nextPts++;
     frame->pict_type = role == FrameRole::Intra ? AV_PICTURE_TYPE_I : AV_PICTURE_TYPE_NONE;
-    if (role == FrameRole::PredictedFromKey) {
-        ffmpeg::check(
-            av_dict_set(&frame->metadata, "vp8-flags", std::to_string(kPredictedFromKeyFlags).c_str(), 0),
-            "setting the per-frame vp8-flags");
-    }
     ffmpeg::check(avcodec_send_frame(impl.context.get(), frame),
                   std::string(encoderName(impl.config.codec)) + " refused a frame");
     return impl.drain();

@@ -1,7 +1,7 @@
 #pragma once
 // One FFmpeg encoder (libvpx-vp9 or libx265) configured the way every scheme needs it: constant
 // quality, no B-frames, no look-ahead reordering, one thread (so the bytes are the same run to run).
-// Private to Source/Codec; Encoder.cpp arranges the frames of each scheme.
+// Private to Source/Codec; Encoder.cpp arranges the frames of each scheme (VP9 single-I uses LibvpxSession).
 #include "Codec/CodecTypes.hpp"
 #include "Codec/YuvConversion.hpp"
 
@@ -17,14 +17,11 @@ struct EncoderConfig {
     YuvFormat format;
     int crf = 0;         // already resolved (never 0 = default here)
     int keyInterval = 1; // frames between automatic intra frames
-    // VP9 single-I: every frame error resilient (no probability or motion-vector carry-over between frames).
-    bool errorResilient = false;
 };
 
 enum class FrameRole {
-    Intra,           // forced key frame (IDR for HEVC)
-    Predicted,       // whatever the encoder chooses inside the key interval (P, no B)
-    PredictedFromKey // VP9 single-I: predicts from the reference slots, updates none of them
+    Intra,    // forced key frame (IDR for HEVC)
+    Predicted // whatever the encoder chooses inside the key interval (P, no B)
 };
 
 struct EncoderOutput {

@@ -2,7 +2,10 @@
 # .lfa (decode views back into a LightField). Depends on Asset, Lfa, Codec and Render (focus maps).
 add_library(lf_cook STATIC
     CookSettings.hpp CookSettings.cpp
+    CookShard.hpp CookShard.cpp
+    CellMaps.hpp CellMaps.cpp
     Cooker.hpp Cooker.cpp
+    CookMerge.hpp CookMerge.cpp
     LfaLightField.hpp LfaLightField.cpp
 )
 add_library(LightField::Cook ALIAS lf_cook)

@@ -13,12 +13,14 @@ struct CookSettings {
     codec::EncodeSettings encode;
     // Grid position of the single-I reference view (column, row); unset = the grid centre.
     std::optional<std::pair<int, int>> reference;
-    bool focusMaps = false;  // store one focus map per grid cell (docs/asset-format.md)
-    int focusMapDivisor = 1; // their resolution: the view size / divisor (1, 2, 4 or 8)
+    bool focusMaps = false; // store one focus map per grid cell (docs/asset-format.md)
+    int focusMapDivisor =
+        4; // their resolution: the view size / divisor (1, 2, 4 or 8; 4 chosen by measurement)
 };
 
-// "codec=vp9 scheme=single-i crf=0 chroma=420 bit-depth=8 matrix=bt709 range=limited reference=centre
-// focus-maps=no": fixed order, every field, so equal settings give equal text.
+// "codec=vp9 scheme=single-i crf=32 chroma=420 bit-depth=8 matrix=bt709 range=limited reference=centre
+// focus-maps=no": fixed order, every field, the quality actually used (the codec's default resolved), so
+// equal settings give equal text.
 std::string parametersText(const CookSettings& settings);
 
 } // namespace lf::cook

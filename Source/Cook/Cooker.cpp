@@ -2,9 +2,12 @@
 
 #include "Asset/Lfa/LfaWriter.hpp"
 #include "Codec/Encoder.hpp"
+#include "Codec/SingleIEncoder.hpp"
+#include "Cook/CellMaps.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
-#include "Render/CpuRenderer.hpp"
+
+#include <algorithm>
 
 namespace lf::cook {
 
@@ -19,17 +22,89 @@ ProgressCallback stage(const CookProgress& progress, const char* name) {
     };
 }
 
-codec::EncodeSettings encodeSettingsFor(const GridMetadata& grid, const CookSettings& settings) {
-    codec::EncodeSettings encode = settings.encode;
-    if (settings.reference) {
-        const auto [column, row] = *settings.reference;
-        if (column < 0 || row < 0 || column >= grid.columns || row >= grid.rows) {
-            fail("reference view ", column, ",", row, " is outside the ", grid.columns, " x ", grid.rows,
-                 " grid");
-        }
-        encode.referenceView = row * grid.columns + column;
+std::uint32_t referenceOf(const GridMetadata& grid, const CookSettings& settings) {
+    if (!settings.reference) {
+        return codec::defaultReferenceView(grid.columns, grid.rows);
     }
-    return encode;
+    const auto [column, row] = *settings.reference;
+    if (column < 0 || row < 0 || column >= grid.columns || row >= grid.rows) {
+        fail("reference view ", column, ",", row, " is outside the ", grid.columns, " x ", grid.rows,
+             " grid");
+    }
+    return std::uint32_t(row * grid.columns + column);
+}
+
+lfa::Metadata metadataFor(const GridMetadata& grid, const CookSettings& settings) {
+    lfa::Metadata metadata;
+    metadata.grid = grid;
+    // The loader has already reordered flipped sources: the file records the DESIGN order only.
+    metadata.grid.flipColumns = false;
+    metadata.grid.flipRows = false;
+    metadata.cookerVersion = cookerVersion();
+    metadata.cookerParameters = parametersText(settings);
+    return metadata;
+}
+
+// The maps of `cells` (and of the reference cell, the stream's intra frame), coded as a grey single-I stream.
+lfa::CodedFocusMaps codeFocusMaps(const LightField& lightField, std::uint32_t referenceView,
+                                  std::span<const std::uint32_t> cells, int divisor,
+                                  const CookProgress& progress) {
+    const GridMetadata& grid = lightField.grid;
+    const FocusRange range = cellMapRange(lightField);
+    const std::uint32_t reference = referenceCell(grid, referenceView);
+    const int total =
+        int(cells.size()) + (std::find(cells.begin(), cells.end(), reference) == cells.end() ? 1 : 0);
+    const ProgressCallback report = stage(progress, "focus maps");
+    int done = 0;
+    reportProgress(report, done, total);
+
+    lfa::CodedFocusMaps coded;
+    coded.codeMin = range.min;
+    coded.codeMax = range.max;
+    const ImageF referenceMap = cellFocusMap(lightField, reference, range, divisor);
+    reportProgress(report, ++done, total);
+    const codec::EncodeSettings settings = focusMapEncodeSettings(referenceMap.width, referenceMap.height);
+    coded.stream.width = referenceMap.width;
+    coded.stream.height = referenceMap.height;
+    coded.stream.chroma = settings.chroma;
+    codec::SingleIEncoder encoder(lfa::quantiseFocusMap(referenceMap, coded), reference, settings);
+    coded.stream = encoder.description();
+    coded.packets.push_back(encoder.referencePacket());
+    for (const std::uint32_t cell : cells) {
+        if (cell != reference) {
+            const ImageF map = cellFocusMap(lightField, cell, range, divisor);
+            coded.packets.push_back(encoder.encode(cell, lfa::quantiseFocusMap(map, coded)));
+            reportProgress(report, ++done, total);
+        }
+    }
+    return coded;
+}
+
+// The packets of the reference and of `views`, each a function of the reference, that view and the settings.
+std::vector<codec::EncodedPacket> encodeSingleI(const LightField& lightField, std::uint32_t reference,
+                                                std::span<const std::uint32_t> views,
+                                                const codec::EncodeSettings& settings,
+                                                codec::StreamDescription& stream,
+                                                const CookProgress& progress) {
+    const ProgressCallback report = stage(progress, "encoding");
+    const int total = int(views.size()) + 1;
+    codec::SingleIEncoder encoder(lightField.views.at(reference), reference, settings);
+    stream = encoder.description();
+    std::vector<codec::EncodedPacket> packets{encoder.referencePacket()};
+    reportProgress(report, 1, total);
+    for (const std::uint32_t view : views) {
+        packets.push_back(encoder.encode(view, lightField.views.at(view)));
+        reportProgress(report, int(packets.size()), total);
+    }
+    return packets;
+}
+
+std::vector<std::uint32_t> allCells(const GridMetadata& grid) {
+    std::vector<std::uint32_t> cells(std::size_t((grid.columns - 1) * (grid.rows - 1)));
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        cells[i] = std::uint32_t(i);
+    }
+    return cells;
 }
 
 } // namespace
@@ -38,59 +113,107 @@ std::string cookerVersion() {
     return "lightfield " LF_COOK_VERSION;
 }
 
-lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor, const ProgressCallback& progress) {
-    const GridMetadata& grid = lightField.grid;
-    CpuRenderer renderer(lightField);
-    FocusSettings settings; // the defaults: what the node's live mode computes unless told otherwise
-    settings.mapDivisor = divisor;
-    validate(settings);
-    lfa::FocusMaps maps;
-    const int cells = (grid.columns - 1) * (grid.rows - 1);
-    reportProgress(progress, 0, cells);
-    for (int row = 0; row + 1 < grid.rows; ++row) {
-        for (int column = 0; column + 1 < grid.columns; ++column) {
-            const NovelView centre{float(column) + 0.5f, float(row) + 0.5f};
-            ImageF map = renderer.render(centre, settings).focusMap;
-            if (map.width == 1 && map.height == 1) { // a method with one focus for the whole view
-                map = ImageF((grid.width + divisor - 1) / divisor, (grid.height + divisor - 1) / divisor, 1,
-                             map.data[0]);
-            }
-            maps.width = map.width;
-            maps.height = map.height;
-            maps.maps.push_back(std::move(map));
-            reportProgress(progress, int(maps.maps.size()), cells);
+std::uint64_t viewHash(const ImageRGBA8& view) {
+    std::uint64_t hash = 0xcbf29ce484222325ull; // FNV-1a 64 offset basis
+    const auto mix = [&hash](std::uint8_t byte) {
+        hash = (hash ^ byte) * 0x100000001b3ull;
+    };
+    for (const int side : {view.width, view.height}) {
+        for (int i = 0; i < 4; ++i) {
+            mix(std::uint8_t(std::uint32_t(side) >> (8 * i)));
         }
     }
+    for (const std::uint8_t byte : view.rgba) {
+        mix(byte);
+    }
+    return hash;
+}
+
+lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor, const ProgressCallback& progress) {
+    lfa::FocusMaps maps;
+    maps.maps = cellFocusMaps(lightField, allCells(lightField.grid), divisor, progress);
+    maps.width = maps.maps.front().width;
+    maps.height = maps.maps.front().height;
     return maps;
 }
 
 lfa::Contents cookContents(const LightField& lightField, const CookSettings& settings,
                            const CookProgress& progress) {
     const GridMetadata& grid = lightField.grid;
-    codec::EncodedStream stream =
-        codec::encodeViews(lightField.views, grid.columns, grid.rows, encodeSettingsFor(grid, settings),
-                           stage(progress, "encoding"));
+    const std::uint32_t reference = referenceOf(grid, settings);
     lfa::Contents contents;
-    contents.metadata.grid = grid;
-    // The loader has already reordered flipped sources: the file records the DESIGN order only.
-    contents.metadata.grid.flipColumns = false;
-    contents.metadata.grid.flipRows = false;
-    contents.metadata.stream = std::move(stream.description);
-    contents.metadata.cookerVersion = cookerVersion();
-    contents.metadata.cookerParameters = parametersText(settings);
-    contents.packets = std::move(stream.packets);
+    contents.metadata = metadataFor(grid, settings);
+    if (settings.encode.scheme == codec::Scheme::SingleI) {
+        // Exactly what the shards of a sharded cook encode, so their merge gives these bytes.
+        const ShardWork work = shardWork(grid, reference, false, Shard{});
+        contents.packets = encodeSingleI(lightField, reference, work.views, settings.encode,
+                                         contents.metadata.stream, progress);
+    } else {
+        codec::EncodeSettings encode = settings.encode;
+        encode.referenceView = int(reference);
+        codec::EncodedStream stream = codec::encodeViews(lightField.views, grid.columns, grid.rows, encode,
+                                                         stage(progress, "encoding"));
+        contents.metadata.stream = std::move(stream.description);
+        contents.packets = std::move(stream.packets);
+    }
     if (settings.focusMaps) {
-        contents.focusMaps =
-            computeFocusMaps(lightField, settings.focusMapDivisor, stage(progress, "focus maps"));
+        contents.codedMaps =
+            codeFocusMaps(lightField, reference, allCells(grid), settings.focusMapDivisor, progress);
     }
     return contents;
 }
 
+lfa::Contents cookShardContents(const LightField& lightField, const CookSettings& settings, Shard shard,
+                                const CookProgress& progress) {
+    if (settings.encode.scheme != codec::Scheme::SingleI) {
+        fail("a sharded cook needs the single-i scheme (only there does every view depend on the reference "
+             "alone)");
+    }
+    const GridMetadata& grid = lightField.grid;
+    const std::uint32_t reference = referenceOf(grid, settings);
+    const ShardWork work = shardWork(grid, reference, settings.focusMaps, shard);
+    lfa::Contents contents;
+    contents.metadata = metadataFor(grid, settings);
+    contents.packets =
+        encodeSingleI(lightField, reference, work.views, settings.encode, contents.metadata.stream, progress);
+    if (settings.focusMaps) {
+        contents.codedMaps =
+            codeFocusMaps(lightField, reference, work.cells, settings.focusMapDivisor, progress);
+    }
+    lfa::ShardInfo info;
+    info.index = std::uint32_t(shard.index);
+    info.count = std::uint32_t(shard.count);
+    info.referenceHash = viewHash(lightField.views.at(reference));
+    for (const std::uint32_t view : work.views) {
+        info.views.push_back({view, viewHash(lightField.views[view])});
+    }
+    info.cells = work.cells;
+    contents.shard = std::move(info);
+    return contents;
+}
+
 CookResult cookFolder(const std::filesystem::path& input, const std::filesystem::path& output,
-                      const CookSettings& settings, LoadOptions load, const CookProgress& progress) {
+                      const CookSettings& settings, LoadOptions load, const CookProgress& progress,
+                      std::optional<Shard> shard) {
+    CookResult result;
     load.progress = stage(progress, "loading");
+    load.filesRead = &result.inputs;
+    std::vector<bool> read;
+    if (shard) {
+        // Only the views this shard needs: the grid (and so the split) comes from the folder's metadata.
+        LoadOptions metadataOnly = load;
+        metadataOnly.filesRead = nullptr;
+        const GridMetadata grid = loadGridMetadata(input, metadataOnly);
+        const std::uint32_t reference = referenceOf(grid, settings);
+        read = viewsRead(grid, reference, settings.focusMaps,
+                         shardWork(grid, reference, settings.focusMaps, *shard));
+        load.onlyViews = [&read, columns = grid.columns](int column, int row) {
+            return bool(read[std::size_t(row * columns + column)]);
+        };
+    }
     const LightField lightField = loadLightField(input, load);
-    const lfa::Contents contents = cookContents(lightField, settings, progress);
+    const lfa::Contents contents = shard ? cookShardContents(lightField, settings, *shard, progress)
+                                         : cookContents(lightField, settings, progress);
     if (progress) {
         progress("writing", 0, 1);
     }
@@ -99,12 +222,18 @@ CookResult cookFolder(const std::filesystem::path& input, const std::filesystem:
     if (progress) {
         progress("writing", 1, 1);
     }
-    CookResult result;
     result.fileBytes = bytes.size();
     for (const codec::EncodedPacket& packet : contents.packets) {
         result.packetBytes += packet.bytes.size();
     }
-    result.decodedBytes = std::uint64_t(lightField.grid.viewCount()) * std::uint64_t(lightField.grid.width) *
+    if (contents.codedMaps) {
+        for (const codec::EncodedPacket& packet : contents.codedMaps->packets) {
+            result.focusMapBytes += packet.bytes.size();
+        }
+        result.cells = int(contents.codedMaps->packets.size());
+    }
+    result.views = int(contents.packets.size());
+    result.decodedBytes = std::uint64_t(result.views) * std::uint64_t(lightField.grid.width) *
                           std::uint64_t(lightField.grid.height) * 4u;
     return result;
 }

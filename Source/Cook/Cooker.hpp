@@ -1,13 +1,17 @@
 #pragma once
-// The cooking pipeline (DESIGN §4): a light field folder -> encoded views (Codec::encodeViews) ->
-// optional focus maps (the CPU renderer at every grid cell's centre) -> an .lfa file, written
-// atomically. Deterministic: the same folder and settings give the same bytes.
+// The cooking pipeline (DESIGN §4): a light field folder -> encoded views -> optional focus maps (the CPU
+// renderer at every grid cell's centre, coded like the views) -> an .lfa file, written atomically.
+// Deterministic: the same folder and settings give the same bytes, and so does a cook split into shards
+// and merged (CookShard.hpp, CookMerge.hpp): a whole cook is shard 1 of 1 without its shard section.
 #include "Asset/Lfa/LfaFormat.hpp"
 #include "Asset/LightFieldLoader.hpp"
 #include "Cook/CookSettings.hpp"
+#include "Cook/CookShard.hpp"
 
 #include <filesystem>
 #include <functional>
+#include <optional>
+#include <vector>
 
 namespace lf::cook {
 
@@ -18,22 +22,36 @@ using CookProgress = std::function<void(const char* stage, int done, int total)>
 lfa::Contents cookContents(const LightField& lightField, const CookSettings& settings,
                            const CookProgress& progress = {});
 
-// One focus map per grid cell: the novel view at (c + 0.5, r + 0.5) rendered with default focus
-// settings (and `divisor` as the map resolution) by the CPU reference renderer.
+// The contents of shard `shard`'s partial cook: the reference's packet, the shard's views and cells, and its
+// shard section. Only the views viewsRead() lists need be loaded. Single-I only (lf::Error otherwise).
+lfa::Contents cookShardContents(const LightField& lightField, const CookSettings& settings, Shard shard,
+                                const CookProgress& progress = {});
+
+// The per-cell maps of every cell at 1 / `divisor` of the view size, as floats (what coded maps quantise).
 lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor,
                                 const ProgressCallback& progress = {});
 
 struct CookResult {
     std::uint64_t fileBytes = 0;
-    std::uint64_t packetBytes = 0;
-    std::uint64_t decodedBytes = 0; // every view as RGBA8, for the compression ratio
+    std::uint64_t packetBytes = 0;   // the views' packets
+    std::uint64_t focusMapBytes = 0; // the coded focus-map section
+    std::uint64_t decodedBytes = 0;  // every view (of the shard) as RGBA8, for the compression ratio
+    int views = 0;                   // views encoded
+    int cells = 0;                   // focus maps computed
+    std::vector<std::filesystem::path> inputs; // every file read (a build's dependency file)
 };
 
-// Loads `input` (a light field folder, docs/datasets.md), cooks it and writes `output` atomically.
+// Loads `input` (a light field folder, docs/datasets.md), cooks it — whole, or only shard `shard` reading
+// only the views that shard needs — and writes `output` atomically (an .lfa, or a partial cook).
 CookResult cookFolder(const std::filesystem::path& input, const std::filesystem::path& output,
-                      const CookSettings& settings, LoadOptions load = {}, const CookProgress& progress = {});
+                      const CookSettings& settings, LoadOptions load = {}, const CookProgress& progress = {},
+                      std::optional<Shard> shard = std::nullopt);
 
 // "lightfield <version>": the cooker version stored in every file.
 std::string cookerVersion();
+
+// FNV-1a 64 of a view's size (two u32, little-endian) and RGBA8 pixels, rows top to bottom: the input hash
+// a partial cook records for each view it encoded.
+std::uint64_t viewHash(const ImageRGBA8& view);
 
 } // namespace lf::cook

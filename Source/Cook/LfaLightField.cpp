@@ -32,6 +32,41 @@ ImageRGBA8 LfaViews::decodeRgba(int column, int row) {
     return view;
 }
 
+ImageF LfaViews::focusMap(int cellColumn, int cellRow) {
+    if (!reader_.hasCodedFocusMaps()) {
+        return reader_.focusMap(cellColumn, cellRow); // float32 maps, or the reader's error
+    }
+    const GridMetadata& g = grid();
+    if (cellColumn < 0 || cellRow < 0 || cellColumn >= g.columns - 1 || cellRow >= g.rows - 1) {
+        fail(reader_.name(), ": focus-map cell ", cellColumn, ",", cellRow, " is outside the ", g.columns - 1,
+             " x ", g.rows - 1, " cells");
+    }
+    const lfa::CodedFocusMaps& maps = reader_.codedFocusMaps();
+    if (!mapDecoder_) {
+        for (const codec::EncodedPacket& packet : maps.packets) {
+            mapPackets_.push_back(packet.info);
+        }
+        mapDecoder_ =
+            std::make_unique<codec::ViewDecoder>(maps.stream, mapPackets_, reader_.codedMapFetcher());
+    }
+    const auto cell = std::uint32_t(cellRow * (g.columns - 1) + cellColumn);
+    return lfa::dequantiseFocusMap(mapDecoder_->decode(cell), maps,
+                                   concat(reader_.name(), ": focus map of cell ", cellColumn, ",", cellRow));
+}
+
+lfa::FocusMaps decodeFocusMaps(const lfa::Reader& reader) {
+    LfaViews views(reader);
+    lfa::FocusMaps maps;
+    maps.width = reader.focusMapWidth();
+    maps.height = reader.focusMapHeight();
+    for (int row = 0; row + 1 < views.grid().rows; ++row) {
+        for (int column = 0; column + 1 < views.grid().columns; ++column) {
+            maps.maps.push_back(views.focusMap(column, row));
+        }
+    }
+    return maps;
+}
+
 LightField decodeLightField(const lfa::Reader& reader, const ProgressCallback& progress) {
     LfaViews views(reader);
     LightField lightField;

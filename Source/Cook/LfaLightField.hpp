@@ -19,13 +19,21 @@ public:
     const GridMetadata& grid() const { return reader_.metadata().grid; }
     codec::YuvFrame decodeYuv(int column, int row);
     ImageRGBA8 decodeRgba(int column, int row);
+    // The stored focus map of cell (c, r), whichever kind the file holds (coded maps through their own
+    // decoder, made on first use). lf::Error without maps or for a cell outside the grid.
+    ImageF focusMap(int cellColumn, int cellRow);
 
 private:
     std::uint32_t viewIndex(int column, int row) const;
     lfa::Reader reader_;
     std::vector<codec::PacketInfo> packets_;
     codec::ViewDecoder decoder_;
+    std::vector<codec::PacketInfo> mapPackets_;
+    std::unique_ptr<codec::ViewDecoder> mapDecoder_;
 };
+
+// Every cell's stored map, row-major; lf::Error when the file holds none.
+lfa::FocusMaps decodeFocusMaps(const lfa::Reader& reader);
 
 // Every view decoded, in the DESIGN order; progress after each view.
 LightField decodeLightField(const lfa::Reader& reader, const ProgressCallback& progress = {});

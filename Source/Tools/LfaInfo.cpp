@@ -72,7 +72,20 @@ void printLfaInfo(const std::string& path, double cacheMiB) {
     }
     std::printf("packets      %u, %llu bytes (%.2f MiB)\n", reader.packetCount(),
                 (unsigned long long)packetBytes, mib(packetBytes));
-    if (reader.hasFocusMaps()) {
+    if (reader.hasCodedFocusMaps()) {
+        const lfa::CodedFocusMaps& maps = reader.codedFocusMaps();
+        std::uint64_t mapBytes = maps.stream.codecPrivate.size();
+        for (std::uint32_t i = 0; i < maps.packets.size(); ++i) {
+            mapBytes += maps.packets[i].info.size;
+        }
+        std::printf(
+            "focus maps   %d cells of %d x %d, 8-bit codes over %g..%g px, %s single-I from cell %u: %llu "
+            "bytes (%.0f%% of the views' packets)\n",
+            (g.columns - 1) * (g.rows - 1), reader.focusMapWidth(), reader.focusMapHeight(),
+            double(maps.codeMin), double(maps.codeMax), codec::codecName(maps.stream.codec),
+            maps.stream.referenceView, (unsigned long long)mapBytes,
+            100.0 * double(mapBytes) / double(std::max<std::uint64_t>(packetBytes, 1)));
+    } else if (reader.hasFocusMaps()) {
         std::printf("focus maps   %d cells of %d x %d float32\n", (g.columns - 1) * (g.rows - 1),
                     reader.focusMapWidth(), reader.focusMapHeight());
     } else {

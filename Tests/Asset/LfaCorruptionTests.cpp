@@ -41,7 +41,7 @@ TEST_CASE("lfa: newer major version is refused", "[lfa][corrupt]") {
         h.major = lfa::kMajorVersion + 1;
     };
     CHECK_THAT(openError(buildFile(test::syntheticContents(), tamper)),
-               Catch::Contains("format version 2.0 is newer than this reader (1.0)") &&
+               Catch::Contains("format version 2.1 is newer than this reader (1.1)") &&
                    Catch::Contains("update lightfield or re-cook"));
 }
 
@@ -178,27 +178,16 @@ TEST_CASE("lfa: inconsistent index entries", "[lfa][corrupt]") {
 
 TEST_CASE("lfa: every truncation and every single-byte flip is refused with an lf::Error", "[lfa][corrupt]") {
     const std::vector<std::uint8_t> file = lfa::serialize(test::syntheticContents(2, 2, true));
-    for (std::size_t size = 0; size < file.size(); ++size) {
-        CHECK_THROWS_AS(lfa::Reader::fromBytes(
-                            std::vector<std::uint8_t>(file.begin(), file.begin() + std::ptrdiff_t(size))),
-                        Error);
-    }
-    int refused = 0;
-    for (std::size_t i = 0; i < file.size(); ++i) {
-        std::vector<std::uint8_t> flipped = file;
-        flipped[i] ^= 0x5a;
-        try {
-            const lfa::Reader reader = lfa::Reader::fromBytes(flipped);
-            for (std::uint32_t p = 0; p < reader.packetCount(); ++p) {
-                reader.packet(p);
-            }
-            reader.focusMap(0, 0);
-        } catch (const Error&) {
-            ++refused;
+    const test::Refusals refused = test::refusedCorruptions(file, [](std::vector<std::uint8_t> bytes) {
+        const lfa::Reader reader = lfa::Reader::fromBytes(std::move(bytes));
+        for (std::uint32_t p = 0; p < reader.packetCount(); ++p) {
+            reader.packet(p);
         }
-    }
+        reader.focusMap(0, 0);
+    });
+    CHECK(refused.truncations == file.size());
     // Every byte of the file is covered by a checksum (header, metadata, index, packets, map table, maps).
-    CHECK(refused == int(file.size()));
+    CHECK(refused.flips == file.size());
 }
 
 } // namespace lf

@@ -5,7 +5,9 @@
 #include "Asset/Lfa/LfaCompression.hpp"
 #include "Asset/Lfa/LfaFormat.hpp"
 #include "Asset/Lfa/LfaSections.hpp"
+#include "Core/Error.hpp"
 
+#include <algorithm>
 #include <functional>
 
 namespace lf::test {
@@ -60,6 +62,68 @@ inline lfa::Contents syntheticContents(int columns = 3, int rows = 2, bool withF
         c.focusMaps = maps;
     }
     return c;
+}
+
+// Coded focus maps with synthetic packets for `contents`' grid (2 x 1 px maps, the reference cell first).
+inline lfa::CodedFocusMaps syntheticCodedMaps(const GridMetadata& g, std::vector<std::uint32_t> cells = {}) {
+    lfa::CodedFocusMaps maps;
+    maps.codeMin = -1.5f;
+    maps.codeMax = 2.0f;
+    maps.stream.codec = codec::VideoCodec::Vp9;
+    maps.stream.width = 4;
+    maps.stream.height = 2;
+    maps.stream.range = codec::YuvRange::Full;
+    maps.stream.referenceView = 0;
+    const auto cellCount = std::uint32_t((g.columns - 1) * (g.rows - 1));
+    if (cells.empty()) {
+        for (std::uint32_t cell = 0; cell < cellCount; ++cell) {
+            cells.push_back(cell);
+        }
+    }
+    auto packetFor = [](std::uint32_t cell, codec::FrameType type) {
+        codec::EncodedPacket p;
+        p.info = {type, cell, 0, type == codec::FrameType::Intra ? -1 : 0};
+        for (std::uint32_t i = 0; i < 10 + cell; ++i) {
+            p.bytes.push_back(std::uint8_t(cell * 17 + i + 3));
+        }
+        p.info.size = std::uint32_t(p.bytes.size());
+        return p;
+    };
+    maps.packets.push_back(packetFor(0, codec::FrameType::Intra));
+    for (const std::uint32_t cell : cells) {
+        if (cell != 0) {
+            maps.packets.push_back(packetFor(cell, codec::FrameType::Predicted));
+        }
+    }
+    return maps;
+}
+
+// A partial cook of syntheticContents(columns, rows): shard `index` of `count` holding `views` (not the
+// reference) and, with maps, `cells`.
+inline lfa::Contents syntheticPartial(int columns, int rows, std::uint32_t index, std::uint32_t count,
+                                      const std::vector<std::uint32_t>& views,
+                                      const std::vector<std::uint32_t>& cells = {}, bool withMaps = false) {
+    lfa::Contents whole = syntheticContents(columns, rows);
+    lfa::Contents part;
+    part.metadata = whole.metadata;
+    part.packets.push_back(whole.packets[0]);
+    lfa::ShardInfo shard;
+    shard.index = index;
+    shard.count = count;
+    shard.referenceHash = 0x1234;
+    for (const codec::EncodedPacket& p : whole.packets) {
+        if (std::find(views.begin(), views.end(), p.info.view) != views.end()) {
+            part.packets.push_back(p);
+            shard.views.push_back({p.info.view, 0x1000u + p.info.view});
+        }
+    }
+    if (withMaps) {
+        part.codedMaps =
+            syntheticCodedMaps(whole.metadata.grid, cells.empty() ? std::vector<std::uint32_t>{0} : cells);
+        shard.cells = cells;
+    }
+    part.shard = shard;
+    return part;
 }
 
 // Hooks on the pieces of a file before they are laid out; each runs after the writer's values are set.
@@ -119,6 +183,35 @@ inline std::vector<std::uint8_t> buildFile(const lfa::Contents& c, const Tamper&
     file.insert(file.end(), packets.begin(), packets.end());
     file.insert(file.end(), maps.begin(), maps.end());
     return file;
+}
+
+// Counts how many of the file's truncations and single-byte flips `readAll` (open and read every part)
+// refuses with an lf::Error; the caller expects every one of them (every byte is under a checksum).
+struct Refusals {
+    std::size_t truncations = 0;
+    std::size_t flips = 0;
+};
+inline Refusals refusedCorruptions(const std::vector<std::uint8_t>& file,
+                                   const std::function<void(std::vector<std::uint8_t>)>& readAll,
+                                   std::size_t truncationStep = 1) {
+    Refusals refused;
+    for (std::size_t size = 0; size < file.size(); size += truncationStep) {
+        try {
+            readAll(std::vector<std::uint8_t>(file.begin(), file.begin() + std::ptrdiff_t(size)));
+        } catch (const Error&) {
+            ++refused.truncations;
+        }
+    }
+    for (std::size_t i = 0; i < file.size(); ++i) {
+        std::vector<std::uint8_t> flipped = file;
+        flipped[i] ^= 0x5a;
+        try {
+            readAll(std::move(flipped));
+        } catch (const Error&) {
+            ++refused.flips;
+        }
+    }
+    return refused;
 }
 
 // Overwrites a little-endian u32 at `offset`.

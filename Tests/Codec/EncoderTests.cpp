@@ -4,9 +4,13 @@
 
 #include "Codec/CodecNames.hpp"
 #include "Codec/EncoderSession.hpp"
+#include "Codec/LibvpxSession.hpp"
+#include "Codec/SingleIEncoder.hpp"
 #include "Core/Error.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 
 using namespace lf;
 using namespace lf::codec;
@@ -93,6 +97,88 @@ TEST_CASE("Single-I puts the centre view first as the only intra frame", "[codec
     CHECK(corner.packets[0].info.view == 0);
     const auto decoder = test::makeDecoder(corner);
     CHECK(test::psnrRgb(test::toRgb(decoder->decode(24), corner.description), test::codecViews()[24]) > 27.0);
+}
+
+TEST_CASE("A single-I P packet depends on the reference, its view and the settings only",
+          "[codec][encoder]") {
+    // What sharded cooks rely on: whichever views an encoder saw before, and in whatever order, a view's
+    // packet is the same bytes. With one libvpx session for the whole grid this failed (rate control and
+    // adaptive search state carried from one P to the next).
+    const VideoCodec codec = GENERATE(VideoCodec::Vp9, VideoCodec::Hevc);
+    const auto chroma = GENERATE(ChromaFormat::Yuv420, ChromaFormat::Yuv444);
+    EncodeSettings settings;
+    settings.codec = codec;
+    settings.chroma = chroma;
+    INFO(codecName(codec) << " " << chromaName(chroma));
+    const EncodedStream whole = test::encodeTestGrid(settings);
+    const auto& views = test::codecViews();
+    const uint32_t reference = whole.description.referenceView;
+    SingleIEncoder alone(views[reference], reference, settings);
+    CHECK(alone.referencePacket().bytes == whole.packets[0].bytes);
+    CHECK(alone.description().codecPrivate == whole.description.codecPrivate);
+    // Packet i + 1 holds view i (or i + 1 past the reference); a few, backwards, skipping most.
+    for (const uint32_t view : {24u, 13u, 3u, 0u}) {
+        const auto packet = std::find_if(whole.packets.begin(), whole.packets.end(),
+                                         [view](const EncodedPacket& p) { return p.info.view == view; });
+        REQUIRE(packet != whole.packets.end());
+        const EncodedPacket again = alone.encode(view, views[view]);
+        CHECK(again.bytes == packet->bytes);
+        CHECK(again.info.dependsOn == 0);
+        CHECK(again.info.type == FrameType::Predicted);
+    }
+    CHECK_THROWS_WITH(alone.encode(reference, views[reference]), Catch::Contains("is the reference"));
+}
+
+TEST_CASE("A VP9 P encoded against a set reference decodes to the encoder's own reconstruction",
+          "[codec][encoder]") {
+    // The single-I protocol (docs/codec.md): the reference's key frame and reconstruction from one session;
+    // each P from a fresh session whose LAST slot is set to that reconstruction after a placeholder key
+    // frame. FFmpeg, decoding the stored key frame and then the P, must give exactly what the encoder
+    // reconstructed, or the views would drift. (The P refreshes LAST here, so libvpx loop-filters its
+    // reconstruction as a decoder does; the stored P-frames refresh nothing, and a fresh decoder per view
+    // keeps that aside.)
+    struct Case {
+        int width, height;
+        ChromaFormat chroma;
+        int bitDepth;
+    };
+    const Case c = GENERATE(Case{48, 48, ChromaFormat::Yuv420, 8}, Case{52, 36, ChromaFormat::Yuv420, 8},
+                            Case{66, 34, ChromaFormat::Yuv444, 8}, Case{40, 24, ChromaFormat::Yuv420, 10});
+    INFO(c.width << " x " << c.height << " " << chromaName(c.chroma) << " " << c.bitDepth << "-bit");
+    const GridMetadata grid = test::smallGrid(3, 3, c.width, c.height);
+    const LightField lightField = makeSyntheticLightField(layeredScene(c.width, c.height), grid);
+    const YuvFormat format{c.chroma, c.bitDepth, YuvMatrix::Bt709, YuvRange::Limited};
+    const LibvpxConfig config{c.width, c.height, format, 32};
+    LibvpxSession first(config);
+    const std::vector<uint8_t> key = first.encodeKey(rgbToYuv(lightField.views[4], format));
+    const YuvFrame reconstruction = first.lastReference();
+    for (const uint32_t view : {0u, 8u}) {
+        LibvpxSession session(config);
+        session.encodeKey(rgbToYuv(lightField.views[1], format), true); // any picture of the right size
+        session.setLastReference(reconstruction);
+        const std::vector<uint8_t> p =
+            session.encodePredictedFromLast(rgbToYuv(lightField.views[view], format), true);
+        EncodedStream stream;
+        stream.description.width = c.width;
+        stream.description.height = c.height;
+        stream.description.chroma = c.chroma;
+        stream.description.bitDepth = c.bitDepth;
+        stream.description.referenceView = 4;
+        stream.packets.push_back({{FrameType::Intra, 4, 0, -1, uint32_t(key.size())}, key});
+        stream.packets.push_back({{FrameType::Predicted, view, 0, 0, uint32_t(p.size())}, p});
+        const auto decoder = test::makeDecoder(stream);
+        const YuvFrame decodedKey = decoder->decode(4);
+        const YuvFrame decoded = decoder->decode(view);
+        const YuvFrame own = session.lastReconstruction();
+        for (int plane = 0; plane < 3; ++plane) {
+            CHECK(decodedKey.planes8[plane] == reconstruction.planes8[plane]);
+            CHECK(decodedKey.planes16[plane] == reconstruction.planes16[plane]);
+            CHECK(decoded.planes8[plane] == own.planes8[plane]);
+            CHECK(decoded.planes16[plane] == own.planes16[plane]);
+        }
+        CHECK(test::psnrRgb(test::toRgb(decoded, stream.description), lightField.views[view]) >
+              25.0); // not garbage (a wrong reference gives 10-15 dB)
+    }
 }
 
 TEST_CASE("GOP schemes place intra frames every N views in grid order", "[codec][encoder]") {

@@ -42,9 +42,10 @@ TEST_CASE("lightfield cook writes an asset that info describes", "[tools][cook]"
     const auto run = test::runTool({"info", asset.string()}, root);
     INFO(run.err);
     REQUIRE(run.status == 0);
-    CHECK_THAT(run.out, Contains(".lfa 1.0") && Contains("3 x 3 views") && Contains("hevc, gop-4") &&
+    CHECK_THAT(run.out, Contains(".lfa 1.1") && Contains("3 x 3 views") && Contains("hevc, gop-4") &&
                             Contains("crf=30") && Contains("packet bytes per view") &&
-                            Contains("focus maps   4 cells of 8 x 8") && Contains("every view decoded"));
+                            Contains("focus maps   4 cells of 8 x 8, 8-bit codes over") &&
+                            Contains("vp9 single-I from cell 0") && Contains("every view decoded"));
     const auto playback =
         test::runTool({"info", asset.string(), "--playback", "--cache-mib", "1", "--frame-ms", "0"}, root);
     INFO(playback.err);

@@ -4,15 +4,18 @@
 #include "Asset/Lfa/LfaWriter.hpp"
 #include "Asset/LightFieldWriter.hpp"
 #include "Asset/SyntheticScene.hpp"
+#include "Cook/CellMaps.hpp"
 #include "Cook/Cooker.hpp"
 #include "Cook/LfaLightField.hpp"
 #include "Core/Metrics.hpp"
 #include "Core/TestFiles.hpp"
+#include "Render/CpuRenderer.hpp"
 #include "TestGrids.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace lf {
 namespace {
@@ -95,6 +98,7 @@ TEST_CASE("cooked focus maps hold the scene's disparity at each cell centre", "[
     constexpr float kDisparity = 0.75f;
     LightField original = makeSyntheticLightField(planeScene(kDisparity), smallGrid(3, 48));
     const lfa::FocusMaps maps = cook::computeFocusMaps(original, 2);
+    REQUIRE(original.grid.focusRange);
     REQUIRE(maps.maps.size() == 4);
     CHECK(maps.width == 24);
     CHECK(maps.height == 24);
@@ -103,18 +107,59 @@ TEST_CASE("cooked focus maps hold the scene's disparity at each cell centre", "[
         std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2), values.end());
         CHECK(values[values.size() / 2] == Approx(kDisparity).margin(0.15));
     }
-    // They survive the file byte for byte.
+    // Stored quantised to the focus range and coded like the views: each sample within a code step plus the
+    // codec's error of the computed one (docs/asset-format.md, "Coded focus-map section").
     cook::CookSettings settings;
     settings.focusMaps = true;
     settings.focusMapDivisor = 2;
     const lfa::Reader reader = lfa::Reader::fromBytes(lfa::serialize(cook::cookContents(original, settings)));
-    CHECK(reader.focusMap(1, 0).data == maps.maps[1].data);
+    REQUIRE(reader.hasCodedFocusMaps());
+    const FocusRange range = *original.grid.focusRange;
+    const float step = (range.max - range.min) / 255.0f;
+    CHECK(reader.codedFocusMaps().codeMin == range.min);
+    CHECK(reader.codedFocusMaps().codeMax == range.max);
+    const lfa::FocusMaps stored = cook::decodeFocusMaps(reader);
+    REQUIRE(stored.maps.size() == 4);
+    CHECK(stored.width == 24);
+    for (std::size_t cell = 0; cell < 4; ++cell) {
+        double error = 0.0;
+        for (std::size_t i = 0; i < maps.maps[cell].data.size(); ++i) {
+            error += std::abs(stored.maps[cell].data[i] - maps.maps[cell].data[i]);
+        }
+        error /= double(maps.maps[cell].data.size());
+        INFO("cell " << cell << ": mean |stored - computed| " << error << " px (code step " << step << ")");
+        CHECK(error < 4.0 * step);
+    }
+}
+
+TEST_CASE("a cell's map from its four views alone is the map of the whole grid at the cell centre",
+          "[cook]") {
+    // What lets a shard compute its cells' maps without the other views (Cook/CellMaps.hpp).
+    LightField lightField = makeSyntheticLightField(layeredScene(40, 40), smallGrid(4, 40));
+    for (const bool withRange : {true, false}) {
+        if (!withRange) {
+            lightField.grid.focusRange.reset(); // the automatic range, from the central cell's views
+        }
+        INFO((withRange ? "the grid's range" : "the automatic range"));
+        CpuRenderer whole(lightField);
+        const FocusRange range = cook::cellMapRange(lightField);
+        if (!withRange) {
+            CHECK(range == whole.automaticRange());
+        }
+        for (const std::uint32_t cell : {0u, 4u, 8u}) {
+            FocusSettings settings;
+            settings.mapDivisor = 2;
+            const ImageF expected =
+                whole.render({float(cell % 3) + 0.5f, float(cell / 3) + 0.5f}, settings).focusMap;
+            CHECK(cook::cellFocusMap(lightField, cell, range, 2).data == expected.data);
+        }
+    }
 }
 
 TEST_CASE("cook settings have one text form", "[cook]") {
     cook::CookSettings settings;
     CHECK(cook::parametersText(settings) ==
-          "codec=vp9 scheme=single-i crf=0 chroma=420 bit-depth=8 matrix=bt709 "
+          "codec=vp9 scheme=single-i crf=32 chroma=420 bit-depth=8 matrix=bt709 "
           "range=limited reference=centre focus-maps=no");
     settings.encode.scheme = codec::Scheme::Gop;
     settings.encode.gopLength = 5;

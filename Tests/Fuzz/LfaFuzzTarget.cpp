@@ -7,6 +7,7 @@
 #include "Core/Error.hpp"
 #include "FuzzInputs.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -34,6 +35,25 @@ void decodeSome(const lfa::Reader& reader) {
     }
 }
 
+// Coded focus maps go through their own decoder (as cook::LfaViews::focusMap does it).
+void decodeSomeMaps(const lfa::Reader& reader) {
+    const lfa::CodedFocusMaps& maps = reader.codedFocusMaps();
+    std::vector<codec::PacketInfo> infos;
+    for (const codec::EncodedPacket& packet : maps.packets) {
+        infos.push_back(packet.info);
+    }
+    codec::ViewDecoder decoder(maps.stream, infos, reader.codedMapFetcher());
+    for (std::uint32_t i = 0; i < infos.size() && i < kMaxDecodes; ++i) {
+        try {
+            const ImageF map = lfa::dequantiseFocusMap(decoder.decode(infos[i].view), maps, "map");
+            if (map.width != maps.stream.width || map.height != maps.stream.height) {
+                __builtin_trap();
+            }
+        } catch (const Error&) {
+        }
+    }
+}
+
 void readEverything(const lfa::Reader& reader) {
     for (std::uint32_t i = 0; i < reader.packetCount(); ++i) {
         try {
@@ -41,7 +61,12 @@ void readEverything(const lfa::Reader& reader) {
         } catch (const Error&) {
         }
     }
-    if (reader.hasFocusMaps()) {
+    if (reader.hasCodedFocusMaps()) {
+        try {
+            decodeSomeMaps(reader);
+        } catch (const Error&) {
+        }
+    } else if (reader.hasFocusMaps()) {
         const GridMetadata& grid = reader.metadata().grid;
         for (int r = 0; r + 1 < grid.rows && r < 2; ++r) {
             for (int c = 0; c + 1 < grid.columns && c < 2; ++c) {
@@ -56,8 +81,11 @@ void readEverything(const lfa::Reader& reader) {
 }
 
 void fileMode(const std::uint8_t* data, std::size_t size) {
-    const lfa::Reader reader =
-        lfa::Reader::fromBytes(std::vector<std::uint8_t>(data, data + size), "fuzz.lfa");
+    std::vector<std::uint8_t> bytes(data, data + size);
+    const bool partial = size >= lfa::kPartialMagic.size() &&
+                         std::equal(lfa::kPartialMagic.begin(), lfa::kPartialMagic.end(), bytes.begin());
+    const lfa::Reader reader = partial ? lfa::Reader::partialFromBytes(std::move(bytes), "fuzz.lfp")
+                                       : lfa::Reader::fromBytes(std::move(bytes), "fuzz.lfa");
     readEverything(reader);
 }
 

@@ -23,6 +23,17 @@ inline bool checksumMatches(std::span<const std::uint8_t> bytes, std::uint32_t e
 #endif
 }
 
+// The same test for a block that holds its own CRC: `expected` against the CRC-32 of `bytes` with the four
+// bytes at `fieldOffset` (the CRC field itself) taken as zero.
+inline bool checksumMatchesWithFieldZeroed(std::span<const std::uint8_t> bytes, std::size_t fieldOffset,
+                                           std::uint32_t expected) {
+    std::vector<std::uint8_t> zeroed(bytes.begin(), bytes.end());
+    for (std::size_t i = fieldOffset; i < fieldOffset + 4 && i < zeroed.size(); ++i) {
+        zeroed[i] = 0;
+    }
+    return checksumMatches(zeroed, expected);
+}
+
 // Level 9, so the same input always gives the same bytes (zlib is deterministic for a given level).
 std::vector<std::uint8_t> deflate(std::span<const std::uint8_t> bytes);
 

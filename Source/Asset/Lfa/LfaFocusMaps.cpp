@@ -71,10 +71,8 @@ FocusMapTable decodeFocusMapTable(std::span<const std::uint8_t> table, std::uint
                                   const GridMetadata& grid, const std::string& name) {
     ByteReader in(table, name + ": focus-map section");
     if (table.size() >= kFocusMapHeaderSize) {
-        std::vector<std::uint8_t> zeroed(table.begin(), table.end());
-        std::fill_n(zeroed.begin() + kTableCrcOffset, 4, 0);
         ByteReader crcField(table.subspan(kTableCrcOffset, 4), in.block());
-        if (!checksumMatches(zeroed, crcField.u32("table CRC"))) {
+        if (!checksumMatchesWithFieldZeroed(table, kTableCrcOffset, crcField.u32("table CRC"))) {
             fail(in.block(), ": table checksum mismatch (the focus-map table is corrupt)");
         }
     }

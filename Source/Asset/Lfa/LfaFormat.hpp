@@ -15,17 +15,23 @@ namespace lf::lfa {
 
 // "\x89LFA\r\n\x1a\n": the high byte catches 7-bit transfers, CR LF and ^Z catch text-mode conversion.
 inline constexpr std::array<std::uint8_t, 8> kMagic = {0x89, 'L', 'F', 'A', '\r', '\n', 0x1a, '\n'};
+// "\x89LFP\r\n\x1a\n": a partial cook (one shard's packets, docs/asset-format.md "Partial cooks"). Its own
+// magic, so no player mistakes a part for an asset: a reader of either kind refuses the other by name.
+inline constexpr std::array<std::uint8_t, 8> kPartialMagic = {0x89, 'L', 'F', 'P', '\r', '\n', 0x1a, '\n'};
 
 // A reader reads every file of its major version; a newer minor only adds fields after the ones it
 // knows (longer header, metadata or index entries), which it skips. A newer major is refused.
 inline constexpr std::uint16_t kMajorVersion = 1;
-inline constexpr std::uint16_t kMinorVersion = 0;
+inline constexpr std::uint16_t kMinorVersion = 1; // 1.1: coded focus maps, partial cooks (1.0 still reads)
 
-inline constexpr std::uint32_t kHeaderSize = 128;    // v1.0 header; newer minors may be longer
-inline constexpr std::uint32_t kIndexEntrySize = 32; // v1.0 entry; newer minors may be longer
+inline constexpr std::uint32_t kHeaderSizeV1_0 = 128; // 1.0 header
+inline constexpr std::uint32_t kHeaderSize = 160;     // 1.1 header: 1.0's + the coded-map and shard sections
+inline constexpr std::uint32_t kIndexEntrySize = 32;  // 1.0 and 1.1 entry; newer minors may be longer
 inline constexpr std::uint32_t kFocusMapHeaderSize = 24;
 inline constexpr std::uint32_t kFocusMapEntrySize = 16;
-inline constexpr std::uint32_t kFlagFocusMaps = 1u; // header flags bit 0
+inline constexpr std::uint32_t kFlagFocusMaps = 1u;      // bit 0: float32 focus-map section (1.0)
+inline constexpr std::uint32_t kFlagCodedFocusMaps = 2u; // bit 1: coded focus-map section (1.1)
+inline constexpr std::uint32_t kFlagShard = 4u;          // bit 2: shard section (1.1, partial cooks only)
 
 // Refusal limits: far above any real asset, low enough that a hostile file cannot make the reader
 // allocate more than a few hundred MiB before a checksum has been verified.
@@ -37,7 +43,9 @@ inline constexpr std::uint32_t kMaxBlobSize = 64u << 10; // codec private data, 
 inline constexpr std::uint32_t kMaxIndexEntrySize = 256;
 inline constexpr std::uint32_t kMaxIndexCompressedSize = 16u << 20;
 inline constexpr std::uint32_t kMaxPacketSize = 64u << 20;
-inline constexpr std::uint32_t kMaxTimeFrames = 1; // time frames are reserved in the layout; v1.0 plays 1
+inline constexpr std::uint32_t kMaxTimeFrames = 1; // time frames are reserved in the layout; v1.x plays 1
+inline constexpr std::uint32_t kCodedMapHeaderSize = 40;
+inline constexpr std::uint32_t kCodedMapEntrySize = 24;
 
 enum class SampleFormat : std::uint8_t { Float32 = 2 }; // 1 is reserved for float16
 
@@ -60,11 +68,49 @@ struct FocusMaps {
     std::vector<ImageF> maps; // 1 channel each, width x height
 };
 
+// Focus maps coded like the views (1.1, docs/asset-format.md "Coded focus-map section"): each cell's map
+// quantised to 8-bit codes over [codeMin, codeMax] (code k is codeMin + k (codeMax - codeMin) / 255) and
+// stored as the luma of a single-I video stream of the cells (cell index r (columns - 1) + c in place of
+// the view index): the reference cell's map is the intra frame, every other map a P-frame predicted from it
+// alone. Chroma is constant mid-grey.
+struct CodedFocusMaps {
+    float codeMin = 0.0f;
+    float codeMax = 0.0f;
+    codec::StreamDescription stream; // width x height = the map size; referenceView = the reference cell
+    // Decode order: the reference cell's intra packet, then the other cells ascending (a partial cook: those
+    // of its shard).
+    std::vector<codec::EncodedPacket> packets;
+};
+
+// One map as the stream's picture (8-bit codes in luma, mid-grey chroma) and back. Non-finite samples become
+// code 0; values outside the range are clamped.
+codec::YuvFrame quantiseFocusMap(const ImageF& map, const CodedFocusMaps& maps);
+// lf::Error naming `what` when the frame is not the stream's size and depth.
+ImageF dequantiseFocusMap(const codec::YuvFrame& frame, const CodedFocusMaps& maps, const std::string& what);
+
+// A partial cook's shard section (docs/asset-format.md, "Partial cooks"): which shard it is, the views and
+// cells it holds, and a hash of each input view's pixels (Cook's viewHash) so parts can be checked against
+// each other and against their inputs.
+struct ShardInfo {
+    std::uint32_t index = 1; // shard K of N, from 1
+    std::uint32_t count = 1;
+    std::uint64_t referenceHash = 0;
+    struct View {
+        std::uint32_t view = 0; // view order
+        std::uint64_t hash = 0;
+        bool operator==(const View&) const = default;
+    };
+    std::vector<View> views;          // ascending, never the reference
+    std::vector<std::uint32_t> cells; // focus-map cells, ascending
+};
+
 // A whole file's contents, for the writer; the reader hands out the same parts on demand.
 struct Contents {
     Metadata metadata;
     std::vector<codec::EncodedPacket> packets; // decode order
-    std::optional<FocusMaps> focusMaps;
+    std::optional<FocusMaps> focusMaps;        // float32 (the 1.0 section); the cooker writes codedMaps
+    std::optional<CodedFocusMaps> codedMaps;
+    std::optional<ShardInfo> shard; // a partial cook (kPartialMagic): the views and cells it holds
 };
 
 // An index entry as stored: where a packet lies and how to check it.

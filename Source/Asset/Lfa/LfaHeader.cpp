@@ -27,7 +27,7 @@ void requireSection(const std::string& name, const char* section, std::uint64_t 
 
 std::vector<std::uint8_t> encodeHeader(const Header& h) {
     ByteWriter out;
-    out.append(kMagic);
+    out.append(h.kind == FileKind::Partial ? kPartialMagic : kMagic);
     out.u16(h.major);
     out.u16(h.minor);
     out.u32(h.headerSize);
@@ -48,21 +48,43 @@ std::vector<std::uint8_t> encodeHeader(const Header& h) {
     out.u64(h.packetsSize);
     out.u64(h.focusMapsOffset);
     out.u64(h.focusMapsSize);
+    out.zeros(16); // reserved
+    if (h.minor >= 1) {
+        out.u64(h.codedMapsOffset);
+        out.u64(h.codedMapsSize);
+        out.u64(h.shardOffset);
+        out.u64(h.shardSize);
+    }
     out.zeros(h.headerSize - out.size()); // reserved to the declared size
     out.patchU32(kHeaderCrcOffset, crc32(out.bytes()));
     return std::move(out.bytes());
 }
 
-Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize, const std::string& name) {
+Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize, const std::string& name,
+                    FileKind expected) {
+    const bool partial = expected == FileKind::Partial;
     if (fileSize < 16 || bytes.size() < 16) {
-        fail(name, ": not an .lfa file: it is ", fileSize, " bytes, shorter than the header");
+        fail(name, ": not ", partial ? "a partial cook" : "an .lfa file", ": it is ", fileSize,
+             " bytes, shorter than the header");
     }
-    if (!std::equal(kMagic.begin(), kMagic.end(), bytes.begin())) {
-        fail(name, ": not an .lfa file: bad magic bytes (expected \\x89LFA\\r\\n\\x1a\\n)");
+    const auto magicIs = [&bytes](const auto& magic) {
+        return std::equal(magic.begin(), magic.end(), bytes.begin());
+    };
+    if (!partial && magicIs(kPartialMagic)) {
+        fail(name, ": is a partial cook (one shard of a sharded cook), not an asset: join the parts with "
+                   "'lightfield cook --merge PARTS... OUT.lfa'");
+    }
+    if (partial && magicIs(kMagic)) {
+        fail(name, ": is an .lfa asset, not a partial cook (lightfield cook --shard K/N writes those)");
+    }
+    if (!magicIs(partial ? kPartialMagic : kMagic)) {
+        fail(name, partial ? ": not a partial cook: bad magic bytes (expected \\x89LFP\\r\\n\\x1a\\n)"
+                           : ": not an .lfa file: bad magic bytes (expected \\x89LFA\\r\\n\\x1a\\n)");
     }
     ByteReader in(bytes, name + ": header");
     in.skip(kMagic.size(), "magic");
     Header h;
+    h.kind = expected;
     h.major = in.u16("major version");
     h.minor = in.u16("minor version");
     if (h.major > kMajorVersion) {
@@ -76,20 +98,23 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
              kMajorVersion, ".x)");
     }
     h.headerSize = in.u32("header size");
-    const bool exactMinor = h.minor == kMinorVersion;
-    if (h.headerSize < kHeaderSize || h.headerSize > kMaxHeaderSize ||
-        (exactMinor && h.headerSize != kHeaderSize)) {
+    // A minor this reader knows has its exact header; a newer one may be longer (it only appends).
+    const bool knownMinor = h.minor <= kMinorVersion;
+    const std::uint32_t minorHeader = h.minor == 0 ? kHeaderSizeV1_0 : kHeaderSize;
+    if (h.headerSize < minorHeader || h.headerSize > kMaxHeaderSize ||
+        (knownMinor && h.headerSize != minorHeader)) {
         fail(name, ": header size ", h.headerSize, " is invalid for version ", h.major, ".", h.minor,
-             " (expected ", kHeaderSize, exactMinor ? "" : concat(" to ", kMaxHeaderSize), ")");
+             " (expected ", minorHeader, knownMinor ? "" : concat(" to ", kMaxHeaderSize), ")");
+    }
+    if (partial && h.minor < 1) {
+        fail(name, ": partial cooks exist from version 1.1, this one says ", h.major, ".", h.minor);
     }
     if (h.headerSize > fileSize || h.headerSize > bytes.size()) {
         fail(name, ": truncated: the file is ", fileSize, " bytes, shorter than its ", h.headerSize,
              "-byte header");
     }
     const std::uint32_t storedCrc = in.u32("header CRC");
-    std::vector<std::uint8_t> zeroed(bytes.begin(), bytes.begin() + h.headerSize);
-    std::fill_n(zeroed.begin() + kHeaderCrcOffset, 4, 0);
-    if (!checksumMatches(zeroed, storedCrc)) {
+    if (!checksumMatchesWithFieldZeroed(bytes.first(h.headerSize), kHeaderCrcOffset, storedCrc)) {
         fail(name, ": header checksum mismatch (the header is corrupt)");
     }
     h.flags = in.u32("flags");
@@ -108,14 +133,27 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     h.packetsSize = in.u64("packets size");
     h.focusMapsOffset = in.u64("focus maps offset");
     h.focusMapsSize = in.u64("focus maps size");
+    in.skip(16, "reserved");
+    if (h.minor >= 1) {
+        h.codedMapsOffset = in.u64("coded focus maps offset");
+        h.codedMapsSize = in.u64("coded focus maps size");
+        h.shardOffset = in.u64("shard section offset");
+        h.shardSize = in.u64("shard section size");
+    }
 
     if (h.fileSize != fileSize) {
         fail(name,
              fileSize < h.fileSize ? ": truncated: " : ": trailing data: ", "the header says the file is ",
              h.fileSize, " bytes, it is ", fileSize);
     }
-    if (exactMinor && (h.flags & ~kFlagFocusMaps) != 0) {
-        fail(name, ": unknown header flags 0x", std::hex, h.flags);
+    const std::uint32_t knownFlags =
+        h.minor == 0 ? kFlagFocusMaps : kFlagFocusMaps | kFlagCodedFocusMaps | (partial ? kFlagShard : 0u);
+    if (knownMinor && (h.flags & ~knownFlags) != 0) {
+        fail(name, ": unknown header flags 0x", std::hex, h.flags, " for ",
+             partial ? "a partial cook" : "an asset", " of version ", std::dec, h.major, ".", h.minor);
+    }
+    if (partial && (h.flags & kFlagShard) == 0) {
+        fail(name, ": a partial cook without its shard section (flag bit 2)");
     }
     if (h.metadataSize > kMaxMetadataSize) {
         fail(name, ": metadata size ", h.metadataSize, " is more than the limit of ", kMaxMetadataSize,
@@ -126,7 +164,7 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
              kMaxIndexCompressedSize, " bytes");
     }
     if (h.indexEntrySize < kIndexEntrySize || h.indexEntrySize > kMaxIndexEntrySize ||
-        (exactMinor && h.indexEntrySize != kIndexEntrySize)) {
+        (knownMinor && h.indexEntrySize != kIndexEntrySize)) {
         fail(name, ": index entry size ", h.indexEntrySize, " is invalid (expected ", kIndexEntrySize, ")");
     }
     const std::uint64_t maxPackets = std::uint64_t(kMaxGridSide) * kMaxGridSide * kMaxTimeFrames;
@@ -137,18 +175,29 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
         fail(name, ": index size ", h.indexUncompressedSize, " does not match ", h.packetCount,
              " entries of ", h.indexEntrySize, " bytes");
     }
-    const bool hasMaps = (h.flags & kFlagFocusMaps) != 0;
-    if (hasMaps != (h.focusMapsSize != 0)) {
-        fail(name, ": the focus-map flag and the focus-map section size (", h.focusMapsSize, ") disagree");
-    }
     std::uint64_t end = h.headerSize;
     requireSection(name, "metadata", h.metadataOffset, h.metadataSize, end, fileSize);
     requireSection(name, "index", h.indexOffset, h.indexCompressedSize, end, fileSize);
     requireSection(name, "packet section", h.packetsOffset, h.packetsSize, end, fileSize);
-    if (hasMaps) {
-        requireSection(name, "focus-map section", h.focusMapsOffset, h.focusMapsSize, end, fileSize);
-    } else if (h.focusMapsOffset != 0) {
-        fail(name, ": focus-map offset ", h.focusMapsOffset, " given without a focus-map section");
+    // The optional sections, each present exactly when its flag is set, in this order after the packets.
+    const struct {
+        std::uint32_t flag;
+        const char* section;
+        std::uint64_t offset;
+        std::uint64_t size;
+    } optional[] = {{kFlagFocusMaps, "focus-map section", h.focusMapsOffset, h.focusMapsSize},
+                    {kFlagCodedFocusMaps, "coded focus-map section", h.codedMapsOffset, h.codedMapsSize},
+                    {kFlagShard, "shard section", h.shardOffset, h.shardSize}};
+    for (const auto& o : optional) {
+        const bool flagged = (h.flags & o.flag) != 0;
+        if (flagged != (o.size != 0)) {
+            fail(name, ": the ", o.section, " flag and the ", o.section, " size (", o.size, ") disagree");
+        }
+        if (flagged) {
+            requireSection(name, o.section, o.offset, o.size, end, fileSize);
+        } else if (o.offset != 0) {
+            fail(name, ": ", o.section, " offset ", o.offset, " given without a ", o.section);
+        }
     }
     return h;
 }

@@ -4,6 +4,8 @@
 #include "Asset/Lfa/LfaBytes.hpp"
 #include "Asset/Lfa/LfaSections.hpp"
 
+#include <algorithm>
+
 namespace lf::lfa {
 
 std::vector<std::uint8_t> encodeIndex(std::span<const PacketEntry> entries) {
@@ -22,15 +24,25 @@ std::vector<std::uint8_t> encodeIndex(std::span<const PacketEntry> entries) {
 }
 
 std::vector<PacketEntry> decodeIndex(std::span<const std::uint8_t> bytes, const Header& header,
-                                     const Metadata& metadata, const std::string& name) {
+                                     const Metadata& metadata, const std::string& name,
+                                     const std::vector<bool>* partViews) {
     using codec::FrameType;
     const std::uint32_t views = std::uint32_t(metadata.grid.viewCount());
-    const std::uint64_t expected = std::uint64_t(views) * metadata.timeFrames;
+    if (partViews && partViews->size() != views) {
+        fail(name, ": index: the part's view list does not match the grid"); // a caller's error
+    }
+    const std::uint64_t present =
+        partViews ? std::uint64_t(std::count(partViews->begin(), partViews->end(), true)) : views;
+    const std::uint64_t expected = present * metadata.timeFrames;
     if (header.packetCount != expected) {
+        if (partViews) {
+            fail(name, ": index has ", header.packetCount, " packets, the part's shard section lists ",
+                 present, " views (with the reference)");
+        }
         fail(name, ": index has ", header.packetCount, " packets, the ", metadata.grid.columns, " x ",
              metadata.grid.rows, " grid with ", metadata.timeFrames, " time frame(s) needs ", expected);
     }
-    std::vector<bool> seen(expected, false);
+    std::vector<bool> seen(std::size_t(views) * metadata.timeFrames, false);
     std::vector<PacketEntry> entries(header.packetCount);
     for (std::uint32_t i = 0; i < header.packetCount; ++i) {
         const std::string block = concat(name, ": index entry ", i);
@@ -60,6 +72,9 @@ std::vector<PacketEntry> decodeIndex(std::span<const std::uint8_t> bytes, const 
         }
         if (e.info.view >= views) {
             fail(block, ": view ", e.info.view, " is outside the grid's ", views, " views");
+        }
+        if (partViews && !(*partViews)[e.info.view]) {
+            fail(block, ": view ", e.info.view, " is not one the part's shard section lists");
         }
         if (e.info.time >= metadata.timeFrames) {
             fail(block, ": time ", e.info.time, " is outside the ", metadata.timeFrames, " time frame(s)");

@@ -126,7 +126,7 @@ Metadata decodeMetadata(std::span<const std::uint8_t> bytes, std::uint16_t minor
     s.codecPrivate.assign(codecPrivate.begin(), codecPrivate.end());
     m.cookerVersion = asText(in.blob("cooker version", kMaxBlobSize));
     m.cookerParameters = asText(in.blob("cooker parameters", kMaxBlobSize));
-    if (minor == kMinorVersion && in.remaining() != 0) {
+    if (minor <= kMinorVersion && in.remaining() != 0) {
         fail(in.block(), ": ", in.remaining(), " unexpected bytes after the last field");
     }
     // A newer minor version may have appended fields: they are skipped.

@@ -16,7 +16,9 @@ struct Reader::State {
     Header header;
     Metadata metadata;
     std::vector<PacketEntry> entries;
-    std::optional<FocusMapTable> focusMaps;
+    std::optional<FocusMapTable> focusMaps; // float32 (1.0)
+    std::optional<CodedMapTable> codedMaps; // 1.1
+    std::optional<ShardInfo> shard;         // a partial cook
 };
 
 namespace {
@@ -31,25 +33,48 @@ std::vector<std::uint8_t> verifiedBlock(const ByteSource& source, const std::str
     return bytes;
 }
 
-std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, std::string name) {
+// The most a shard section can take (every view and cell of the largest grid), checked before reading it.
+constexpr std::uint64_t kMaxShardSectionSize = 32 + 64 * 64 * 16 + 64 * 64 * 4;
+
+std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, std::string name,
+                                           FileKind kind) {
     auto state = std::make_shared<Reader::State>();
     const std::uint64_t fileSize = source->size();
     const auto first =
         source->read(0, std::size_t(std::min<std::uint64_t>(fileSize, kMaxHeaderSize)), "header");
-    state->header = decodeHeader(first, fileSize, name);
+    state->header = decodeHeader(first, fileSize, name, kind);
     const Header& h = state->header;
 
     const auto metadata =
         verifiedBlock(*source, name, "metadata", h.metadataOffset, h.metadataSize, h.metadataCrc);
     state->metadata = decodeMetadata(metadata, h.minor, name);
+    const GridMetadata& grid = state->metadata.grid;
+
+    // A partial cook: which views and cells it holds, before the index is checked against them.
+    std::vector<bool> partViews;
+    if (h.shardSize != 0) {
+        if (h.shardSize > kMaxShardSectionSize) {
+            fail(name, ": shard section of ", h.shardSize, " bytes is more than the limit of ",
+                 kMaxShardSectionSize);
+        }
+        const auto shard = source->read(h.shardOffset, std::size_t(h.shardSize), "shard section");
+        state->shard = decodeShardSection(shard, grid, state->metadata.stream.referenceView, name);
+        partViews.assign(std::size_t(grid.viewCount()), false);
+        partViews[state->metadata.stream.referenceView] = true;
+        for (const ShardInfo::View& view : state->shard->views) {
+            partViews[view.view] = true;
+        }
+    }
 
     const auto compressed =
         verifiedBlock(*source, name, "index", h.indexOffset, h.indexCompressedSize, h.indexCrc);
     const auto index = inflate(compressed, h.indexUncompressedSize, name + ": index");
-    state->entries = decodeIndex(index, h, state->metadata, name);
+    state->entries = decodeIndex(index, h, state->metadata, name, state->shard ? &partViews : nullptr);
 
     if (h.focusMapsSize != 0) {
-        const GridMetadata& grid = state->metadata.grid;
+        if (state->shard) {
+            fail(name, ": a partial cook holds coded focus maps only, not a float32 section");
+        }
         const std::size_t tableSize = focusMapTableSize(grid);
         if (tableSize > h.focusMapsSize) {
             fail(name, ": focus-map section of ", h.focusMapsSize, " bytes is too short for its table of ",
@@ -57,6 +82,20 @@ std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, s
         }
         const auto table = source->read(h.focusMapsOffset, tableSize, "focus-map table");
         state->focusMaps = decodeFocusMapTable(table, h.focusMapsSize, grid, name);
+    }
+    if (h.codedMapsSize != 0) {
+        if (state->focusMaps) {
+            fail(name, ": holds both a float32 and a coded focus-map section (a file has one kind)");
+        }
+        const auto table =
+            source->read(h.codedMapsOffset,
+                         std::size_t(std::min<std::uint64_t>(h.codedMapsSize, codedMapTableBound(grid))),
+                         "coded focus-map table");
+        state->codedMaps = decodeCodedMaps(table, h.codedMapsSize, grid,
+                                           state->shard ? &state->shard->cells : nullptr, name);
+    } else if (state->shard && !state->shard->cells.empty()) {
+        fail(name, ": the shard section lists ", state->shard->cells.size(),
+             " focus-map cells, the part holds no maps");
     }
     state->source = std::move(source);
     state->name = std::move(name);
@@ -76,16 +115,39 @@ std::vector<std::uint8_t> readPacket(const Reader::State& state, std::uint32_t i
     return bytes;
 }
 
+std::vector<std::uint8_t> readCodedMapPacket(const Reader::State& state, std::uint32_t index) {
+    if (!state.codedMaps || index >= state.codedMaps->entries.size()) {
+        fail(state.name, ": coded focus-map packet ", index, " does not exist");
+    }
+    const CodedMapTable::Entry& e = state.codedMaps->entries[index];
+    const std::string what =
+        concat("focus-map packet ", index, " (cell ", state.codedMaps->maps.packets[index].info.view, ")");
+    std::vector<std::uint8_t> bytes =
+        state.source->read(state.header.codedMapsOffset + e.offset, e.size, what);
+    if (!checksumMatches(bytes, e.crc32)) {
+        fail(state.name, ": ", what, " checksum mismatch: the map is corrupt and is not decoded");
+    }
+    return bytes;
+}
+
 } // namespace
 
 Reader::Reader(std::shared_ptr<const State> state) : state_(std::move(state)) {}
 
 Reader Reader::open(const std::filesystem::path& path) {
-    return Reader(parse(openFileSource(path), path.string()));
+    return Reader(parse(openFileSource(path), path.string(), FileKind::Asset));
 }
 
 Reader Reader::fromBytes(std::vector<std::uint8_t> bytes, std::string name) {
-    return Reader(parse(memorySource(std::move(bytes)), std::move(name)));
+    return Reader(parse(memorySource(std::move(bytes)), std::move(name), FileKind::Asset));
+}
+
+Reader Reader::openPartial(const std::filesystem::path& path) {
+    return Reader(parse(openFileSource(path), path.string(), FileKind::Partial));
+}
+
+Reader Reader::partialFromBytes(std::vector<std::uint8_t> bytes, std::string name) {
+    return Reader(parse(memorySource(std::move(bytes)), std::move(name), FileKind::Partial));
 }
 
 const Metadata& Reader::metadata() const {
@@ -129,17 +191,59 @@ codec::PacketFetcher Reader::fetcher() const {
     };
 }
 
+bool Reader::isPartial() const {
+    return state_->shard.has_value();
+}
+const ShardInfo& Reader::shard() const {
+    if (!state_->shard) {
+        fail(state_->name, ": is an asset, not a partial cook");
+    }
+    return *state_->shard;
+}
+
 bool Reader::hasFocusMaps() const {
-    return state_->focusMaps.has_value();
+    return state_->focusMaps.has_value() || state_->codedMaps.has_value();
+}
+bool Reader::hasCodedFocusMaps() const {
+    return state_->codedMaps.has_value();
 }
 int Reader::focusMapWidth() const {
-    return state_->focusMaps ? state_->focusMaps->width : 0;
+    return state_->focusMaps   ? state_->focusMaps->width
+           : state_->codedMaps ? state_->codedMaps->maps.stream.width
+                               : 0;
 }
 int Reader::focusMapHeight() const {
-    return state_->focusMaps ? state_->focusMaps->height : 0;
+    return state_->focusMaps   ? state_->focusMaps->height
+           : state_->codedMaps ? state_->codedMaps->maps.stream.height
+                               : 0;
+}
+
+const CodedFocusMaps& Reader::codedFocusMaps() const {
+    if (!state_->codedMaps) {
+        fail(state_->name, ": holds no coded focus maps");
+    }
+    return state_->codedMaps->maps;
+}
+
+std::int32_t Reader::codedMapPacketOfCell(std::uint32_t cell) const {
+    const CodedMapTable& table = state_->codedMaps.value();
+    return cell < table.packetOfCell.size() ? table.packetOfCell[cell] : -1;
+}
+
+std::vector<std::uint8_t> Reader::codedMapPacket(std::uint32_t index) const {
+    return readCodedMapPacket(*state_, index);
+}
+
+codec::PacketFetcher Reader::codedMapFetcher() const {
+    return [state = state_](std::uint32_t index) {
+        return readCodedMapPacket(*state, index);
+    };
 }
 
 ImageF Reader::focusMap(int cellColumn, int cellRow) const {
+    if (state_->codedMaps) {
+        fail(state_->name, ": its focus maps are coded as video: decode them with cook::LfaViews::focusMap");
+    }
     if (!state_->focusMaps) {
         fail(state_->name, ": the asset holds no focus maps (cook it with --focus-maps)");
     }

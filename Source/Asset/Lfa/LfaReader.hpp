@@ -22,6 +22,13 @@ public:
     static Reader open(const std::filesystem::path& path);
     // The same from bytes in memory (tests, fuzzing); `name` prefixes the messages.
     static Reader fromBytes(std::vector<std::uint8_t> bytes, std::string name = "<memory>");
+    // A partial cook (docs/asset-format.md, "Partial cooks"): the same validation, with the index and the
+    // coded maps checked against its shard section. open() refuses partials and openPartial() assets, by
+    // name.
+    static Reader openPartial(const std::filesystem::path& path);
+    static Reader partialFromBytes(std::vector<std::uint8_t> bytes, std::string name = "<memory>");
+    bool isPartial() const;
+    const ShardInfo& shard() const; // lf::Error for an asset
 
     const Metadata& metadata() const;
     std::uint16_t majorVersion() const;
@@ -38,11 +45,20 @@ public:
     // packet() as a ViewDecoder fetcher; it keeps the file open as long as it lives.
     codec::PacketFetcher fetcher() const;
 
-    bool hasFocusMaps() const;
+    bool hasFocusMaps() const; // either kind
     int focusMapWidth() const; // 0 without focus maps
     int focusMapHeight() const;
-    // The focus map of grid cell (c, r): the novel view at (c + 0.5, r + 0.5). Verified like a packet.
+    // Float32 maps (the 1.0 section): the focus map of grid cell (c, r), the novel view at (c + 0.5, r +
+    // 0.5), verified like a packet. Coded maps are video: cook::LfaViews::focusMap decodes them.
     ImageF focusMap(int cellColumn, int cellRow) const;
+
+    // Coded maps (1.1): the stream (packet infos in decode order, bytes empty), each packet verified like a
+    // view's, and the packet that holds a cell's map (-1 where a partial holds none).
+    bool hasCodedFocusMaps() const;
+    const CodedFocusMaps& codedFocusMaps() const;
+    std::vector<std::uint8_t> codedMapPacket(std::uint32_t index) const;
+    codec::PacketFetcher codedMapFetcher() const;
+    std::int32_t codedMapPacketOfCell(std::uint32_t cell) const;
 
     struct State; // the parsed file, shared by copies and fetchers (defined in LfaReader.cpp)
 

@@ -11,7 +11,11 @@
 
 namespace lf::lfa {
 
+// Which kind of file the magic says it is.
+enum class FileKind { Asset, Partial };
+
 struct Header {
+    FileKind kind = FileKind::Asset;
     std::uint16_t major = kMajorVersion;
     std::uint16_t minor = kMinorVersion;
     std::uint32_t headerSize = kHeaderSize;
@@ -28,18 +32,24 @@ struct Header {
     std::uint32_t indexEntrySize = kIndexEntrySize;
     std::uint64_t packetsOffset = 0;
     std::uint64_t packetsSize = 0;
-    std::uint64_t focusMapsOffset = 0;
+    std::uint64_t focusMapsOffset = 0; // float32 maps (1.0)
     std::uint64_t focusMapsSize = 0;
+    std::uint64_t codedMapsOffset = 0; // 1.1
+    std::uint64_t codedMapsSize = 0;
+    std::uint64_t shardOffset = 0; // 1.1, partial cooks
+    std::uint64_t shardSize = 0;
 };
 
 // Byte offset of the header CRC field (computed with the field itself zero).
 inline constexpr std::size_t kHeaderCrcOffset = 16;
 
+// A 1.0 header (minor 0, 128 bytes) ends before the 1.1 fields; the writer writes 1.1.
 std::vector<std::uint8_t> encodeHeader(const Header& header);
 // `bytes` holds the first bytes of the file (at least the header's declared size when the file is that
-// long); `fileSize` is the real size. Checks magic, version, CRC, sizes and that every section lies inside
-// the file, in order, without overlapping.
-Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize, const std::string& name);
+// long); `fileSize` is the real size. Checks magic (the kind expected; the other kind is refused by name),
+// version, CRC, sizes and that every section lies inside the file, in order, without overlapping.
+Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize, const std::string& name,
+                    FileKind expected = FileKind::Asset);
 
 std::vector<std::uint8_t> encodeMetadata(const Metadata& metadata);
 // `minor` is the file's minor version: a newer one may carry trailing fields, which are skipped.
@@ -50,8 +60,16 @@ std::vector<std::uint8_t> encodeIndex(std::span<const PacketEntry> entries);
 // Decodes and validates the entries against the metadata and the packet section: offsets inside it,
 // sizes bounded, valid frame types, views and times inside the grid, dependencies on earlier packets,
 // and one packet per view and time frame.
+// `partViews` (a partial cook: the reference and its shard's views) narrows "every view" to those views.
 std::vector<PacketEntry> decodeIndex(std::span<const std::uint8_t> bytes, const Header& header,
-                                     const Metadata& metadata, const std::string& name);
+                                     const Metadata& metadata, const std::string& name,
+                                     const std::vector<bool>* partViews = nullptr);
+
+// A partial cook's shard section, with its own CRC. Decoding checks it against the grid: K in 1..N, views
+// ascending inside the grid and not the reference, cells ascending inside the grid's cells, exact size.
+std::vector<std::uint8_t> encodeShardSection(const ShardInfo& shard);
+ShardInfo decodeShardSection(std::span<const std::uint8_t> bytes, const GridMetadata& grid,
+                             std::uint32_t referenceView, const std::string& name);
 
 // The whole focus-map section; offsets inside it are relative to its start.
 std::vector<std::uint8_t> encodeFocusMaps(const FocusMaps& maps, const GridMetadata& grid);
@@ -77,5 +95,31 @@ FocusMapTable decodeFocusMapTable(std::span<const std::uint8_t> table, std::uint
 // One cell's map from its verified compressed bytes.
 ImageF decodeFocusMap(std::span<const std::uint8_t> compressed, const FocusMapTable& table,
                       const std::string& what);
+
+// The coded focus-map section (1.1): a header, the map stream's codec private data, a table of its packets
+// (offsets from the section start) and the packets. `cells` (a partial cook's) are the cells whose P packets
+// it holds besides the reference cell's intra packet; empty for an asset, which holds every cell.
+std::vector<std::uint8_t> encodeCodedMaps(const CodedFocusMaps& maps, const GridMetadata& grid);
+
+struct CodedMapTable {
+    CodedFocusMaps maps; // packets' bytes empty; their infos filled
+    struct Entry {
+        std::uint64_t offset = 0; // from the start of the section
+        std::uint32_t size = 0;
+        std::uint32_t crc32 = 0;
+    };
+    std::vector<Entry> entries;             // per packet, decode order
+    std::vector<std::int32_t> packetOfCell; // -1 where the file holds no map of that cell (a partial)
+};
+// The most bytes the header, private data and table of a grid's section take: what a reader reads first.
+std::size_t codedMapTableBound(const GridMetadata& grid);
+// `bytes` is the start of a section of `sectionSize` bytes (at least its table). Checks the header against
+// the grid (cells, map size within the view size, a finite MIN < MAX, codec, chroma), the private data, the
+// table CRC, and every entry: inside the section, the reference cell's intra packet first, then P-frames of
+// distinct cells in ascending order; with `partCells`, exactly those cells (and the reference), otherwise
+// every cell.
+CodedMapTable decodeCodedMaps(std::span<const std::uint8_t> bytes, std::uint64_t sectionSize,
+                              const GridMetadata& grid, const std::vector<std::uint32_t>* partCells,
+                              const std::string& name);
 
 } // namespace lf::lfa

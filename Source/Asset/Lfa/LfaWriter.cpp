@@ -40,6 +40,7 @@ std::vector<std::uint8_t> serialize(const Contents& contents) {
     const std::vector<std::uint8_t> metadata = encodeMetadata(contents.metadata);
 
     Header header;
+    header.kind = contents.shard ? FileKind::Partial : FileKind::Asset;
     header.metadataOffset = kHeaderSize;
     header.metadataSize = std::uint32_t(metadata.size());
     header.metadataCrc = crc32(metadata);
@@ -58,14 +59,27 @@ std::vector<std::uint8_t> serialize(const Contents& contents) {
     header.packetsOffset = header.indexOffset + index.size();
     header.packetsSize = offset;
 
-    std::vector<std::uint8_t> maps;
+    // The optional sections after the packets, in the format's order.
+    std::vector<std::uint8_t> tail;
+    const auto place = [&](std::uint32_t flag, std::vector<std::uint8_t> bytes, std::uint64_t& sectionOffset,
+                           std::uint64_t& sectionSize) {
+        header.flags |= flag;
+        sectionOffset = header.packetsOffset + header.packetsSize + tail.size();
+        sectionSize = bytes.size();
+        tail.insert(tail.end(), bytes.begin(), bytes.end());
+    };
     if (contents.focusMaps) {
-        maps = encodeFocusMaps(*contents.focusMaps, grid);
-        header.flags |= kFlagFocusMaps;
-        header.focusMapsOffset = header.packetsOffset + header.packetsSize;
-        header.focusMapsSize = maps.size();
+        place(kFlagFocusMaps, encodeFocusMaps(*contents.focusMaps, grid), header.focusMapsOffset,
+              header.focusMapsSize);
     }
-    header.fileSize = header.packetsOffset + header.packetsSize + maps.size();
+    if (contents.codedMaps) {
+        place(kFlagCodedFocusMaps, encodeCodedMaps(*contents.codedMaps, grid), header.codedMapsOffset,
+              header.codedMapsSize);
+    }
+    if (contents.shard) {
+        place(kFlagShard, encodeShardSection(*contents.shard), header.shardOffset, header.shardSize);
+    }
+    header.fileSize = header.packetsOffset + header.packetsSize + tail.size();
 
     std::vector<std::uint8_t> file = encodeHeader(header);
     file.insert(file.end(), metadata.begin(), metadata.end());
@@ -73,12 +87,18 @@ std::vector<std::uint8_t> serialize(const Contents& contents) {
     for (const codec::EncodedPacket& packet : contents.packets) {
         file.insert(file.end(), packet.bytes.begin(), packet.bytes.end());
     }
-    file.insert(file.end(), maps.begin(), maps.end());
+    file.insert(file.end(), tail.begin(), tail.end());
 
     // What we wrote must be what we read: the reader's full validation, checksums included.
-    const Reader check = Reader::fromBytes(file, ".lfa writer output");
+    const Reader check = contents.shard ? Reader::partialFromBytes(file, ".lfa writer output")
+                                        : Reader::fromBytes(file, ".lfa writer output");
     for (std::uint32_t i = 0; i < check.packetCount(); ++i) {
         check.packet(i);
+    }
+    if (check.hasCodedFocusMaps()) {
+        for (std::uint32_t i = 0; i < check.codedFocusMaps().packets.size(); ++i) {
+            check.codedMapPacket(i);
+        }
     }
     return file;
 }
