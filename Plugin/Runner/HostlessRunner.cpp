@@ -45,11 +45,9 @@ HostlessRunner::HostlessRunner(const RunnerOptions& options)
         fail("runner: target size ", options.width, " x ", options.height, " is empty");
     colour_ = makeTarget(context_, options_, false);
     depth_ = makeTarget(context_, options_, true);
-    gpu::RenderPassDesc pass;
-    pass.colourFormat = options.colourFormat;
-    pass.depthFormat = options.depthFormat;
-    pass.name = "lf::node runner occluders";
-    occluderPass_ = gpu::RenderPass(context_, pass);
+    occluderPass_ =
+        gpu::RenderPass(context_, gpu::RenderPassDesc::drawOver(options.colourFormat, options.depthFormat,
+                                                                "lf::node runner occluders"));
     const VkImageView views[] = {colour_.view(), depth_.view()};
     occluderFramebuffer_ = gpu::Framebuffer(context_, occluderPass_, views, options.width, options.height);
 }
@@ -64,19 +62,8 @@ CompileDesc HostlessRunner::compileDesc() const {
     return {options_.colourFormat, options_.depthFormat, options_.depth};
 }
 
-RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerView> views,
-                                   std::span<const Occluder> occluders) {
-    std::vector<ViewTarget> targets;
-    for (const RunnerView& view : views) {
-        ViewTarget target;
-        target.camera = view.camera;
-        target.colour = colour_.view();
-        target.depth = depth_.view();
-        target.extent = {options_.width, options_.height};
-        target.viewport = view.viewport;
-        targets.push_back(target);
-    }
-    const std::uint64_t frame = ++frame_;
+void HostlessRunner::record(LightFieldNode& node, std::span<const ViewTarget> targets,
+                            std::span<const Occluder> occluders, std::uint64_t frame) {
     const gpu::DeviceFunctions& vk = context_.vk();
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
@@ -97,12 +84,8 @@ RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerV
                                        &clearDepth, 1, &depthRange);
         toAttachmentStates(cmd, colour_, depth_);
         if (!occluders.empty()) {
-            VkRenderPassBeginInfo begin{};
-            begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-            begin.renderPass = occluderPass_.handle();
-            begin.framebuffer = occluderFramebuffer_.handle();
-            begin.renderArea = {{0, 0}, {options_.width, options_.height}};
-            vk.vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+            occluderPass_.begin(cmd, occluderFramebuffer_.handle(),
+                                {{0, 0}, {options_.width, options_.height}});
             for (const Occluder& o : occluders) {
                 VkClearAttachment clears[2]{};
                 clears[0].aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
@@ -114,7 +97,7 @@ RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerV
                 const VkClearRect rect{{{o.x, o.y}, {std::uint32_t(o.width), std::uint32_t(o.height)}}, 0, 1};
                 vk.vkCmdClearAttachments(cmd, 2, clears, 1, &rect);
             }
-            vk.vkCmdEndRenderPass(cmd);
+            occluderPass_.end(cmd);
             colour_.assumeState({VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                                  VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, kColourAccess});
             depth_.assumeState(
@@ -134,6 +117,31 @@ RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerV
                              VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, kColourAccess});
         depth_.assumeState({VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, kFragmentTests, kDepthAccess});
     });
+}
+
+RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerView> views,
+                                   std::span<const Occluder> occluders) {
+    std::vector<ViewTarget> targets;
+    for (const RunnerView& view : views) {
+        ViewTarget target;
+        target.camera = view.camera;
+        target.colour = colour_.view();
+        target.depth = depth_.view();
+        target.extent = {options_.width, options_.height};
+        target.viewport = view.viewport;
+        targets.push_back(target);
+    }
+    const std::uint64_t frame = ++frame_;
+    // A frame that throws while recording is never submitted: its transitions did not happen.
+    const gpu::ImageState colourBefore = colour_.state();
+    const gpu::ImageState depthBefore = depth_.state();
+    try {
+        record(node, targets, occluders, frame);
+    } catch (...) {
+        colour_.assumeState(colourBefore);
+        depth_.assumeState(depthBefore);
+        throw;
+    }
     RunnerFrame result;
     result.nodeMs = timestamps_.elapsedMs(kNodeBegin, kNodeEnd).value_or(0.0);
     result.colour = gpu::readbackFloat(context_, colour_);

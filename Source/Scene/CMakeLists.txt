@@ -16,7 +16,6 @@ add_library(lf_scene STATIC
     GltfLoader.hpp GltfLoader.cpp
     LightFieldExtension.hpp LightFieldExtension.cpp
     Camera.hpp Camera.cpp
-    GraphicsFunctions.hpp GraphicsFunctions.cpp
     RenderTarget.hpp RenderTarget.cpp
     SceneResources.hpp SceneResources.cpp
     SceneRasteriser.hpp SceneRasteriser.cpp
@@ -24,6 +23,7 @@ add_library(lf_scene STATIC
     MeshShapes.hpp MeshShapes.cpp
     CaptureGrid.hpp CaptureGrid.cpp
     CaptureFiles.hpp CaptureFiles.cpp
+    DepthWarp.hpp DepthWarp.cpp
     Capture.hpp Capture.cpp
 )
 add_library(LightField::Scene ALIAS lf_scene)

@@ -1,0 +1,170 @@
+#version 450
+// The node's focus pass: one thread per texel of the screen-space focus map that covers a proxy's screen
+// rectangle. Live: the per-pixel scan of thesis Alg. 1 along the host camera's ray (each hypothesis is a
+// depth, i.e. a 3D point projected into the four nearest views), with the renderer's scans, dispersion
+// metrics, colour distances and edge sampling (Shaders/focus_scan.comp does the same for a novel view on the
+// plane). The pyramid is two dispatches: a brute-force scan of a half-resolution map on the views' coarse
+// level, then ±refineSteps hypotheses at full resolution around it. Precomputed: the cell's stored focus map
+// reprojected to the ray by fixed-point iteration (parallax-mapping style). Hybrid: the precomputed value
+// refined by a narrow brute-force scan around it. The scan, metric, edges and colour space are
+// specialisation constants; loop counts are push constants (FocusParams, focus_params.h).
+#extension GL_GOOGLE_include_directive : require
+#include "lf_shared.h"
+#include "focus_params.h"
+
+layout(local_size_x = LF_NODE_GROUP, local_size_y = LF_NODE_GROUP) in;
+
+layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
+layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
+layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
+layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
+
+layout(set = 0, binding = 0) uniform sampler2DArray views;
+layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
+layout(push_constant, std430) uniform ParamsBlock { FocusParams params; };
+// Disparities: the focus map, or the pyramid's half-resolution map in its coarse pass.
+layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
+layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
+layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
+layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
+layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
+
+// The texel being scanned: its target pixel and grid cell, the layers of the cell's four views; the scan's
+// constants (gScan.rangeMin/rangeMax/hypotheses are the texel's interval: a box clips the ray).
+ScanConstants gScan;
+vec2 gPixel;
+vec4 gCell;
+float gLayer[4];
+vec2 gCornerView[4]; // column, row of each corner
+
+#include "colour_distance.h"
+#include "colour_space.h"
+#include "cost_curve.h"
+#include "edges.glsl"
+#include "node_ray.glsl"
+#include "dispersion.h"
+#include "scan_cost.h"
+#include "scans.h"
+
+const bool kCoarse = kScan == LF_SCAN_PYRAMID_COARSE;
+
+// The scale from view px to the sampled level's px.
+float levelScale() { return kCoarse ? 0.5 : 1.0; }
+
+// The ray through the tap's pixel at the hypothesis' depth, projected into the four views.
+void gatherTap(vec2 offset, float d) {
+    Ray tap = rayThrough(gPixel + offset);
+    vec3 p = tap.origin + rayAtDepth(tap, depthOfDisparity(d)) * tap.direction;
+    for (int i = 0; i < 4; ++i) {
+        gSamplePosition[i] = projectIntoView(p, gCornerView[i].x, gCornerView[i].y) * levelScale();
+    }
+}
+
+vec3 fetchSample(int v, vec2 s) {
+    vec3 rgb = kCoarse ? sampleView(coarseViews, gLayer[v], s, gScan.levelSize, kEdges)
+                       : sampleView(views, gLayer[v], s, gScan.levelSize, kEdges);
+    // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
+    // serves both the scan and the composite.
+    return kYuv ? rgbToYuv(rgb) : rgb;
+}
+
+// The live scan of kScan over the hypotheses of the texel; returns a disparity.
+float liveScan(ivec2 texel) {
+    int centre = 0;
+    if (kScan == LF_SCAN_PYRAMID_REFINE) {
+        // The coarse texel's disparity as the nearest of this texel's hypotheses (the two texels' disparity
+        // intervals differ only where a box clips the ray), then ± refine steps.
+        float coarse = imageLoad(coarseMap, texel / 2).r;
+        float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
+        centre = clamp(int(floor((coarse - gScan.rangeMin) / span * float(gScan.hypotheses - 1) + 0.5)), 0,
+                       gScan.hypotheses - 1);
+    }
+    return hypothesis(scanHypotheses(kScan, texel, centre));
+}
+
+float cellMapAt(float layer, vec2 texelPosition) {
+    ivec2 size = params.cellMapSize;
+    vec2 f = texelPosition - 0.5;
+    vec2 base = floor(f);
+    vec2 a = f - base;
+    ivec2 i0 = clamp(ivec2(base), ivec2(0), size - 1);
+    ivec2 i1 = clamp(ivec2(base) + 1, ivec2(0), size - 1);
+    int l = int(layer);
+    float top = mix(texelFetch(cellMaps, ivec3(i0, l), 0).r, texelFetch(cellMaps, ivec3(i1.x, i0.y, l), 0).r, a.x);
+    float bottom = mix(texelFetch(cellMaps, ivec3(i0.x, i1.y, l), 0).r, texelFetch(cellMaps, ivec3(i1, l), 0).r, a.x);
+    return mix(top, bottom, a.y);
+}
+
+// The stored focus map of the ray's grid cell (computed at the cell centre), reprojected: start in the
+// middle of the interval, find where the ray's point of that disparity appears in the cell camera, read
+// the disparity stored there, repeat. On the plane at the cell centre the first step is already exact.
+float precomputed(Ray ray, Coverage c, vec2 interval) {
+    vec2 centre = gCell.xy + 0.5;
+    float layer = gCell.y * (rays.gridSize.x - 1.0) + gCell.x;
+    vec2 toMap = vec2(params.cellMapSize) / rays.viewSize;
+    float d = 0.5 * (interval.x + interval.y);
+    for (int i = 0; i < params.fixedPointIterations; ++i) {
+        vec3 p = pointOfDisparity(ray, c, d);
+        d = clamp(cellMapAt(layer, projectIntoView(p, centre.x, centre.y) * toMap), interval.x, interval.y);
+    }
+    return d;
+}
+
+void main() {
+    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    // The coarse pass covers the map with texels of twice the size (each the centre of a 2 x 2 block).
+    ivec2 mapSize = kCoarse ? (rays.mapSize + 1) / 2 : rays.mapSize;
+    if (any(greaterThanEqual(texel, mapSize))) {
+        return;
+    }
+    gScan.distance = vec4(params.distanceWeights, 0.0);
+    gScan.levelSize = kCoarse ? vec2(textureSize(coarseViews, 0).xy) : rays.viewSize;
+    gScan.radius = params.blockRadius;
+    gScan.tapCount = params.taps;
+    gScan.viewCount = 4;
+    gScan.flags = ((params.flags & LF_NODE_FLAG_SADDLE) != 0 ? LF_FLAG_SADDLE : 0u) |
+                  ((params.flags & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u);
+    gScan.saddleSensitivity = params.saddleSensitivity;
+    gScan.borderThreshold = params.borderThreshold;
+    gScan.borderTolerance = params.borderTolerance;
+    gScan.borderCheckCount = params.borderCheckCount;
+    gScan.earlySteps = params.earlyTerminationSteps;
+    gScan.gradientStarts = params.gradientStarts;
+    gScan.refineSteps = params.pyramidRefineSteps;
+    float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
+    gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
+    Ray ray = rayThrough(gPixel);
+    Coverage c = coverageOf(ray);
+    vec2 interval = vec2(rays.rangeMin, rays.rangeMax);
+    if (c.valid) {
+        interval = disparityInterval(ray, c);
+    } else {
+        c.tMin = -3.4e38; // a texel the proxy does not cover still gets a value the map can be filtered with
+        c.tMax = 3.4e38;
+    }
+    gCell = gridCell(c.position);
+    for (int i = 0; i < 4; ++i) {
+        vec4 corner = cellCorner(gCell, i);
+        gLayer[i] = corner.x;
+        gCornerView[i] = corner.yz;
+    }
+    float d;
+    if (params.focusMode == LF_NODE_FOCUS_LIVE) {
+        gScan.rangeMin = interval.x;
+        gScan.rangeMax = interval.y;
+        gScan.hypotheses = params.hypotheses;
+        bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
+        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : liveScan(texel);
+    } else {
+        d = precomputed(ray, c, interval);
+        if (params.focusMode == LF_NODE_FOCUS_HYBRID) {
+            float step = (rays.rangeMax - rays.rangeMin) / float(max(params.hypotheses - 1, 1));
+            float halfWidth = float(params.hybridSteps) * step;
+            gScan.rangeMin = clamp(d - halfWidth, interval.x, interval.y);
+            gScan.rangeMax = clamp(d + halfWidth, interval.x, interval.y);
+            gScan.hypotheses = 2 * params.hybridSteps + 1;
+            d = gScan.rangeMax > gScan.rangeMin ? hypothesis(scanHypotheses(LF_SCAN_BRUTE, texel, 0)) : d;
+        }
+    }
+    imageStore(focusMap, texel, vec4(d));
+}
