@@ -254,7 +254,8 @@ int main(int argc, char** argv) {
     memset(&lfaDetails, 0, sizeof lfaDetails);
     lfaDetails.size = sizeof lfaDetails;
     REQUIRE_OK(lf_asset_get_info(lfaAsset, &lfaDetails));
-    EXPECT(lfaDetails.columns == 3 && lfaDetails.cell_map_bytes == 4ull * SIZE * SIZE * 4);
+    /* four cells' maps at the cook's default resolution, a quarter of the view's, as float32 on the device */
+    EXPECT(lfaDetails.columns == 3 && lfaDetails.cell_map_bytes == 4ull * (SIZE / 4) * (SIZE / 4) * 4);
     EXPECT(lfaDetails.view_bytes == 4ull * SIZE * SIZE * 4 + 4ull * (SIZE / 2) * (SIZE / 2) * 8);
     lf_instance_create_info lfaInstanceInfo = instanceInfo;
     lfaInstanceInfo.asset = lfaAsset;
