@@ -158,10 +158,9 @@ EncodeSettings checkedSettings(const EncodeSettings& settings, int width, int he
     if (settings.bitDepth != 8 && settings.bitDepth != 10) {
         fail("encoder: bit depth ", settings.bitDepth, " is not supported (8 or 10)");
     }
-    const int maxCrf = settings.codec == VideoCodec::Hevc ? 51 : 63;
-    if (settings.crf < 0 || settings.crf > maxCrf) {
+    if (settings.crf < 0 || settings.crf > maxCrf(settings.codec)) {
         fail("encoder: crf ", settings.crf, " is out of range for ", encoderName(settings.codec),
-             " (0 = default, 1..", maxCrf, ")");
+             " (0 = default, 1..", maxCrf(settings.codec), ")");
     }
     if (settings.scheme == Scheme::Gop && settings.gopLength < 1) {
         fail("encoder: GOP length ", settings.gopLength, " must be at least 1");
