@@ -3,7 +3,12 @@
 #   lightfield_cook(TARGET name INPUT folder OUTPUT file.lfa
 #                   [CODEC vp9|hevc] [SCHEME single-i|all-i|gop:N|one-gop] [CRF n] [REFERENCE C,R]
 #                   [FOCUS_MAPS] [FOCUS_MAP_SCALE 1|1/2|1/4|1/8] [OPTIONS extra cook arguments...]
-#                   [DEPENDS files or targets that produce the input...] [ALL])
+#                   [SHARDS n] [DEPENDS files or targets that produce the input...] [ALL])
+#
+# SHARDS n (single-I): n build steps `lightfield cook --shard K/n`, each writing a partial cook beside the
+# output and a dependency file listing exactly the views it read, then one `lightfield cook --merge` step.
+# The build tool runs the shards in parallel, and after a view changes re-runs only the shard that read it
+# (and the merge). The merged file is byte-identical to an unsharded cook (docs/asset-format.md).
 #
 # Re-cooks only when an input changes: the view files and sidecar in INPUT (or, when INPUT is generated
 # during the build, the DEPENDS that produce it), the cooking tool, and a stamp file
@@ -11,7 +16,7 @@
 # the in-tree target, or the imported executable of an installed package (find_package(LightField)); without
 # either, LIGHTFIELD_EXECUTABLE (found on PATH by default).
 function(lightfield_cook)
-    cmake_parse_arguments(ARG "FOCUS_MAPS;ALL" "TARGET;INPUT;OUTPUT;CODEC;SCHEME;CRF;REFERENCE;FOCUS_MAP_SCALE"
+    cmake_parse_arguments(ARG "FOCUS_MAPS;ALL" "TARGET;INPUT;OUTPUT;CODEC;SCHEME;CRF;REFERENCE;FOCUS_MAP_SCALE;SHARDS"
                           "OPTIONS;DEPENDS" ${ARGN})
     foreach(required TARGET INPUT OUTPUT)
         if(NOT ARG_${required})
@@ -59,7 +64,8 @@ function(lightfield_cook)
     # unchanged file untouched.
     set(stamp ${CMAKE_CURRENT_BINARY_DIR}/lightfield_cook/${ARG_TARGET}.settings)
     string(REPLACE ";" " " settings_text "${settings}")
-    file(CONFIGURE OUTPUT ${stamp} CONTENT "input=${ARG_INPUT}\nsettings=${settings_text}\n" @ONLY)
+    file(CONFIGURE OUTPUT ${stamp} CONTENT "input=${ARG_INPUT}\nsettings=${settings_text}\nshards=${ARG_SHARDS}\n"
+         @ONLY)
 
     # An INPUT that exists at configure time: its files, re-globbed at build time so added views count.
     # An INPUT the build generates: DEPENDS names what produces it (globbing it would re-run CMake).
@@ -69,13 +75,42 @@ function(lightfield_cook)
              ${ARG_INPUT}/*.PNG ${ARG_INPUT}/*.JPG ${ARG_INPUT}/lightfield.json ${ARG_INPUT}/parameters.cfg)
     endif()
     get_filename_component(output_dir ${ARG_OUTPUT} DIRECTORY)
-    add_custom_command(
-        OUTPUT ${ARG_OUTPUT}
-        COMMAND ${CMAKE_COMMAND} -E make_directory ${output_dir}
-        COMMAND ${tool} cook ${ARG_INPUT} ${ARG_OUTPUT} ${settings}
-        DEPENDS ${inputs} ${ARG_DEPENDS} ${stamp} ${tool_dependency}
-        COMMENT "Cooking light field ${ARG_INPUT} -> ${ARG_OUTPUT}"
-        VERBATIM)
+    if(ARG_SHARDS)
+        if(NOT ARG_SHARDS MATCHES "^[1-9][0-9]*$")
+            message(FATAL_ERROR "lightfield_cook: SHARDS must be a whole number of shards, got '${ARG_SHARDS}'")
+        endif()
+        # Each shard depends on the views it read (its dependency file, written by the tool), the sidecar,
+        # the settings and the tool; not on the other shards' views.
+        get_filename_component(name ${ARG_OUTPUT} NAME_WE)
+        set(parts "")
+        foreach(index RANGE 1 ${ARG_SHARDS})
+            set(part ${output_dir}/${name}.shard-${index}-of-${ARG_SHARDS}.lfp)
+            list(APPEND parts ${part})
+            add_custom_command(
+                OUTPUT ${part}
+                COMMAND ${CMAKE_COMMAND} -E make_directory ${output_dir}
+                COMMAND ${tool} cook ${ARG_INPUT} ${part} --shard ${index}/${ARG_SHARDS} --depfile ${part}.d
+                        ${settings}
+                DEPFILE ${part}.d
+                DEPENDS ${ARG_DEPENDS} ${stamp} ${tool_dependency}
+                COMMENT "Cooking shard ${index}/${ARG_SHARDS} of light field ${ARG_INPUT}"
+                VERBATIM)
+        endforeach()
+        add_custom_command(
+            OUTPUT ${ARG_OUTPUT}
+            COMMAND ${tool} cook --merge ${parts} ${ARG_OUTPUT}
+            DEPENDS ${parts} ${tool_dependency}
+            COMMENT "Merging ${ARG_SHARDS} shards of light field ${ARG_INPUT} -> ${ARG_OUTPUT}"
+            VERBATIM)
+    else()
+        add_custom_command(
+            OUTPUT ${ARG_OUTPUT}
+            COMMAND ${CMAKE_COMMAND} -E make_directory ${output_dir}
+            COMMAND ${tool} cook ${ARG_INPUT} ${ARG_OUTPUT} ${settings}
+            DEPENDS ${inputs} ${ARG_DEPENDS} ${stamp} ${tool_dependency}
+            COMMENT "Cooking light field ${ARG_INPUT} -> ${ARG_OUTPUT}"
+            VERBATIM)
+    endif()
     if(ARG_ALL)
         add_custom_target(${ARG_TARGET} ALL DEPENDS ${ARG_OUTPUT})
     else()

@@ -29,6 +29,7 @@ add_library(lf_tools_cli STATIC
     ParetoFront.hpp ParetoFront.cpp
     BenchConfig.hpp BenchConfig.cpp
     BenchFocus.hpp BenchFocus.cpp
+    BenchMaps.hpp BenchMaps.cpp BenchMapsCommand.cpp
     BenchReport.hpp BenchReport.cpp
 )
 target_link_libraries(lf_tools_cli PUBLIC lf_command_line lf_render lf_asset lf_scene lf_codec lf_cook lf_view_cache lf_runner lf_node_lfa

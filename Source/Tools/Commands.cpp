@@ -11,7 +11,7 @@ constexpr const char* kEpilogue =
 cli::CommandGroup makeCommands() {
     auto bench = std::make_unique<cli::CommandGroup>(
         "lightfield bench", "benchmarks: tables with JSON and CSV (docs/benchmarks.md)", "benchmark");
-    bench->add(benchDecodeCommand()).add(benchNodeCommand()).add(benchFocusCommand());
+    bench->add(benchDecodeCommand()).add(benchNodeCommand()).add(benchFocusCommand()).add(benchMapsCommand());
     cli::CommandGroup tool("lightfield", "Light field rendering engine command line.", "command", kEpilogue);
     tool.add(renderCommand())
         .add(evalCommand())

@@ -24,5 +24,6 @@ std::unique_ptr<cli::Subcommand> nodeRenderCommand();
 std::unique_ptr<cli::Subcommand> benchDecodeCommand();
 std::unique_ptr<cli::Subcommand> benchNodeCommand();
 std::unique_ptr<cli::Subcommand> benchFocusCommand();
+std::unique_ptr<cli::Subcommand> benchMapsCommand();
 
 } // namespace lf::tools

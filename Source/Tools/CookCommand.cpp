@@ -1,8 +1,11 @@
-// lightfield cook: a light field folder -> an .lfa asset (docs/asset-format.md), for build pipelines.
+// lightfield cook: a light field folder -> an .lfa asset (docs/asset-format.md), for build pipelines; or one
+// shard of it (a partial cook, --shard K/N), or the merge of the partials (--merge).
 #include "Codec/CodecNames.hpp"
+#include "Cook/CookMerge.hpp"
 #include "Cook/Cooker.hpp"
 #include "Cook/LfaLightField.hpp"
 #include "Core/Error.hpp"
+#include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
 #include "Core/ProgressBar.hpp"
 #include "Tools/CodecOptions.hpp"
@@ -10,23 +13,66 @@
 #include "Tools/CommonOptions.hpp"
 
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace lf::tools {
 
 namespace {
 
 struct CookArguments {
-    std::string input;
-    std::string output;
+    std::vector<std::string> paths; // IN OUT; with --merge PARTS... OUT
     cook::CookSettings settings;
     SchemeChoice scheme;
     std::optional<int> focusMapDivisor;
     bool verify = false;
     LoadOptions load;
+    std::optional<cook::Shard> shard;
+    bool merge = false;
+    std::optional<std::string> depfile;
 };
+
+cook::Shard readShard(const std::string& text) {
+    try {
+        return cook::parseShard(text);
+    } catch (const Error& error) {
+        throw UsageError(std::string("--") + error.what());
+    }
+}
+
+// The rules between the positionals and the sharding options.
+void checkShardingUsage(CookArguments& a) {
+    if (!a.merge) {
+        if (a.paths.size() != 2) {
+            throw UsageError(concat("'lightfield cook' takes IN and OUT (or --merge PARTS... OUT), got ",
+                                    a.paths.size(), " argument(s)"));
+        }
+        if (a.shard && a.settings.encode.scheme != codec::Scheme::SingleI) {
+            throw UsageError(
+                "--shard needs --scheme single-i (only there does every view depend on the reference alone)");
+        }
+        if (a.shard && a.verify) {
+            throw UsageError("--verify checks a whole asset: verify the merged file, not a shard");
+        }
+        return;
+    }
+    if (a.paths.size() < 2) {
+        throw UsageError("--merge takes the partial cooks, then the .lfa to write (PARTS... OUT)");
+    }
+    if (a.shard || a.verify || a.depfile) {
+        throw UsageError(concat("--",
+                                a.shard    ? "shard"
+                                : a.verify ? "verify"
+                                           : "depfile",
+                                " does not apply to --merge"));
+    }
+    if (cook::parametersText(a.settings) != cook::parametersText(cook::CookSettings{})) {
+        throw UsageError("--merge takes no cook settings: the parts carry theirs (and must agree)");
+    }
+}
 
 Command declare(CookArguments& a) {
     codec::EncodeSettings& e = a.settings.encode;
@@ -35,8 +81,19 @@ Command declare(CookArguments& a) {
         "Encodes a light field folder into one .lfa asset: every view one packet of a video stream\n"
         "(single-I scheme: the reference view is the only intra frame), with optional precomputed\n"
         "focus maps. Cooking the same folder with the same options gives the same bytes.");
-    command.argument("IN", a.input, "light field folder (see docs/datasets.md)")
-        .argument("OUT", a.output, "the .lfa file to write (atomically)")
+    command
+        .arguments("IN OUT", a.paths,
+                   "the light field folder (see docs/datasets.md) and the .lfa to write (atomically); with "
+                   "--shard OUT is the partial cook; with --merge: the partial cooks, then the .lfa")
+        .required()
+        .section("sharding (docs/asset-format.md, \"Partial cooks\")")
+        .value("shard", "K/N", a.shard, readShard,
+               "cook only shard K of N (single-I): the reference, the K-th run of the other views and of the "
+               "cells, reading only the views those need; OUT is a partial cook for --merge")
+        .flag("merge", a.merge,
+              "join partial cooks (every shard 1..N once, any order) into OUT; refuses parts that disagree")
+        .outputFile("depfile", a.depfile,
+                    "also write a Makefile-style dependency file: OUT and every input file the cook read")
         .section("codec")
         .choice("codec", e.codec, codec::codecNames(), "video codec")
         .value(
@@ -63,7 +120,7 @@ Command declare(CookArguments& a) {
               "store one focus map per grid cell (the view at each cell centre, CPU renderer)")
         .choice("focus-map-scale", a.focusMapDivisor, mapScaleNames(),
                 "their resolution relative to the view")
-        .defaultText("1")
+        .defaultText(concat("1/", a.settings.focusMapDivisor))
         .check([&a] {
             requireCrfFits("crf", a.settings.encode.crf, a.settings.encode.codec);
             a.settings.encode.scheme = a.scheme.scheme;
@@ -76,29 +133,101 @@ Command declare(CookArguments& a) {
                 }
                 a.settings.focusMapDivisor = *a.focusMapDivisor;
             }
+            checkShardingUsage(a);
         });
     addDatasetOptions(command, a.load);
     return command;
 }
 
-// One bar per stage, replaced when the stage changes.
+// One bar per stage, replaced when the stage changes (count, rate and time left on a terminal), and what
+// each stage did, for the one-line summary a log gets instead of the bars.
 class StageBars {
 public:
+    ~StageBars() { finishStage(); }
+
     cook::CookProgress callback() {
         return [this](const char* stage, int done, int total) {
             if (stage != stage_) {
-                bar_.reset();
-                bar_ = std::make_unique<ProgressBar>(std::string(stage));
+                finishStage();
+                const std::string name(stage);
+                const char* unit = name == "focus maps" ? "cells" : name == "writing" ? "" : "views";
+                bar_ = std::make_unique<ProgressBar>(name, ProgressStyle{unit, false});
                 stage_ = stage;
             }
+            done_ = done;
             bar_->update(done, total);
         };
     }
+    ProgressCallback callback(const char* stage) {
+        return [this, stage, progress = callback()](int done, int total) {
+            progress(stage, done, total);
+        };
+    }
+
+    // "loading 1.2 s (81 views), encoding 12.0 s (81 views, 6.8/s), writing 0.1 s; 13.4 s in all"
+    std::string summary() {
+        finishStage();
+        std::string text;
+        double total = 0.0;
+        for (const Stage& s : stages_) {
+            text += concat(text.empty() ? "" : ", ", s.name, " ", formatSeconds(s.seconds));
+            if (!s.unit.empty()) {
+                text += concat(" (", s.done, " ", s.unit);
+                if (s.seconds > 0.0 && s.name != "loading") {
+                    char rate[32];
+                    std::snprintf(rate, sizeof rate, ", %.1f/s", double(s.done) / s.seconds);
+                    text += rate;
+                }
+                text += ")";
+            }
+            total += s.seconds;
+        }
+        return text + "; " + formatSeconds(total) + " in all";
+    }
 
 private:
+    struct Stage {
+        std::string name, unit;
+        int done = 0;
+        double seconds = 0.0;
+    };
+    static std::string formatSeconds(double seconds) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.1f s", seconds);
+        return text;
+    }
+    void finishStage() {
+        if (bar_) {
+            const std::string unit = stage_ == "focus maps" ? "cells" : stage_ == "writing" ? "" : "views";
+            stages_.push_back({stage_, unit, done_, bar_->seconds()});
+            bar_.reset();
+        }
+    }
     std::string stage_;
+    int done_ = 0;
     std::unique_ptr<ProgressBar> bar_;
+    std::vector<Stage> stages_;
 };
+
+// "OUT: in1 in2 ...": what a build tool (Ninja, Make) re-runs the step for.
+void writeDependencyFile(const std::string& path, const std::string& output,
+                         const std::vector<std::filesystem::path>& inputs) {
+    const auto escaped = [](const std::string& text) {
+        std::string out;
+        for (const char c : text) {
+            if (c == ' ' || c == '#' || c == '\\') {
+                out += '\\';
+            }
+            out += c == '$' ? std::string("$$") : std::string(1, c);
+        }
+        return out;
+    };
+    std::string text = escaped(std::filesystem::absolute(output).string()) + ":";
+    for (const std::filesystem::path& input : inputs) {
+        text += " \\\n  " + escaped(std::filesystem::absolute(input).string());
+    }
+    writeTextFileAtomically(path, text + "\n");
+}
 
 // Decoded views against the inputs: what the codec settings cost in quality.
 void verify(const std::string& input, const std::string& output, LoadOptions load) {
@@ -123,19 +252,46 @@ void verify(const std::string& input, const std::string& output, LoadOptions loa
                 sum / double(original.views.size()), worst, worstView % columns, worstView / columns);
 }
 
+int runMerge(const CookArguments& a) {
+    const std::vector<std::filesystem::path> parts(a.paths.begin(), a.paths.end() - 1);
+    const std::string& output = a.paths.back();
+    StageBars bars;
+    const cook::MergeResult result = cook::mergeFiles(parts, output, bars.callback("merging"));
+    std::printf("merged %d parts into %s: %llu bytes, %d views, %d focus-map cells\n", result.parts,
+                output.c_str(), (unsigned long long)result.fileBytes, result.views, result.cells);
+    std::printf("time: %s\n", bars.summary().c_str());
+    return 0;
+}
+
 int run(const CookArguments& a) {
-    const cook::CookSettings& settings = a.settings;
-    const std::string& input = a.input;
-    const std::string& output = a.output;
-    cook::CookResult result;
-    {
-        StageBars bars;
-        result = cook::cookFolder(input, output, settings, a.load, bars.callback());
+    if (a.merge) {
+        return runMerge(a);
     }
-    std::printf("wrote %s: %llu bytes (%llu in packets), %.1fx smaller than the views as RGBA8\n",
-                output.c_str(), (unsigned long long)result.fileBytes, (unsigned long long)result.packetBytes,
-                double(result.decodedBytes) / double(std::max<std::uint64_t>(result.fileBytes, 1)));
+    const cook::CookSettings& settings = a.settings;
+    const std::string& input = a.paths[0];
+    const std::string& output = a.paths[1];
+    cook::CookResult result;
+    StageBars bars;
+    result = cook::cookFolder(input, output, settings, a.load, bars.callback(), a.shard);
+    if (a.shard) {
+        std::printf(
+            "wrote shard %d/%d of %s to %s: %llu bytes, %d views (with the reference), %d focus-map cells, "
+            "from %zu input files\n",
+            a.shard->index, a.shard->count, input.c_str(), output.c_str(),
+            (unsigned long long)result.fileBytes, result.views, result.cells, result.inputs.size());
+    } else {
+        std::printf(
+            "wrote %s: %llu bytes (%llu in the views' packets, %llu in focus maps), %.1fx smaller than the "
+            "views as RGBA8\n",
+            output.c_str(), (unsigned long long)result.fileBytes, (unsigned long long)result.packetBytes,
+            (unsigned long long)result.focusMapBytes,
+            double(result.decodedBytes) / double(std::max<std::uint64_t>(result.fileBytes, 1)));
+    }
     std::printf("settings: %s\n", cook::parametersText(settings).c_str());
+    std::printf("time: %s\n", bars.summary().c_str());
+    if (a.depfile) {
+        writeDependencyFile(*a.depfile, output, result.inputs);
+    }
     if (a.verify) {
         verify(input, output, a.load);
     }

@@ -1,5 +1,6 @@
 // lightfield info: what the loader makes of a folder (grid, view size, metadata), for checking a
 // dataset's flips and range before rendering it; for an .lfa file, what the asset holds (LfaInfo).
+#include "Asset/Lfa/LfaReader.hpp"
 #include "Asset/LightFieldLoader.hpp"
 #include "Asset/ViewNaming.hpp"
 #include "Tools/Commands.hpp"
@@ -45,6 +46,10 @@ const char* yesNo(bool value) {
 
 int run(const InfoArguments& a) {
     const std::string& folder = a.dataset;
+    if (lfa::looksLikePartial(folder)) {
+        printPartialInfo(folder);
+        return 0;
+    }
     if (isAssetFile(folder)) {
         printLfaInfo(folder, a.cacheMiB);
         if (a.playback) {

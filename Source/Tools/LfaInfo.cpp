@@ -101,4 +101,31 @@ void printLfaInfo(const std::string& path, double cacheMiB) {
         mib(memory.allDecodedBytes));
 }
 
+void printPartialInfo(const std::string& path) {
+    const lfa::Reader reader = lfa::Reader::openPartial(path);
+    const lfa::ShardInfo& shard = reader.shard();
+    const lfa::Metadata& m = reader.metadata();
+    const GridMetadata& g = m.grid;
+    std::printf(
+        "partial cook %s (.lfa %u.%u, %llu bytes): shard %u of %u, merge with 'lightfield cook --merge'\n",
+        path.c_str(), reader.majorVersion(), reader.minorVersion(), (unsigned long long)reader.fileSize(),
+        shard.index, shard.count);
+    std::printf("grid         %d x %d views (%d), reference view %u\n", g.columns, g.rows, g.viewCount(),
+                m.stream.referenceView);
+    if (shard.views.empty()) {
+        std::printf("views        none besides the reference\n");
+    } else {
+        std::printf("views        %zu besides the reference: %u .. %u\n", shard.views.size(),
+                    shard.views.front().view, shard.views.back().view);
+    }
+    std::printf("focus maps   %zu cells%s\n", shard.cells.size(),
+                reader.hasCodedFocusMaps() ? "" : " (none stored)");
+    std::printf("cooker       %s: %s\n", m.cookerVersion.c_str(), m.cookerParameters.c_str());
+    std::printf("inputs       reference %016llx", (unsigned long long)shard.referenceHash);
+    for (std::size_t i = 0; i < shard.views.size() && i < 3; ++i) {
+        std::printf(", view %u %016llx", shard.views[i].view, (unsigned long long)shard.views[i].hash);
+    }
+    std::printf("%s (FNV-1a 64 of each view's pixels)\n", shard.views.size() > 3 ? ", ..." : "");
+}
+
 } // namespace lf::tools

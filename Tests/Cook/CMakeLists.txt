@@ -21,4 +21,13 @@ if(TARGET lightfield)
                      -DWORK_DIR=${CMAKE_BINARY_DIR}/test-tmp/cook-function -DGENERATOR=${CMAKE_GENERATOR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/CookFunctionTest.cmake)
     set_tests_properties(lf_cook_cmake_function PROPERTIES TIMEOUT 120)
+    # lightfield_cook(... SHARDS 4): shards in parallel, the merge equal to an unsharded cook, and a changed
+    # view re-cooking only its shard.
+    add_test(NAME lf_cook_cmake_function_shards
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:lightfield>
+                     -DMODULE=${PROJECT_SOURCE_DIR}/cmake/LightFieldCook.cmake
+                     -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/CookProject
+                     -DWORK_DIR=${CMAKE_BINARY_DIR}/test-tmp/cook-function-shards -DGENERATOR=${CMAKE_GENERATOR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/CookShardsFunctionTest.cmake)
+    set_tests_properties(lf_cook_cmake_function_shards PROPERTIES TIMEOUT 180)
 endif()

@@ -120,3 +120,48 @@ TEST_CASE("lightfield cook and info give one clear error line for bad input", "[
     CHECK(missing.errorLines() == 1);
     CHECK_FALSE(std::filesystem::exists(root / "x.lfa"));
 }
+
+TEST_CASE("lightfield cook --shard and --merge: the merge equals the whole cook, bad parts are refused",
+          "[tools][cook][shard]") {
+    const auto root = test::freshFolder("cli-cook-shards");
+    const auto whole = cookedAsset(root);
+    const std::string views = (root / "lf").string();
+    for (const char* k : {"1/2", "2/2"}) {
+        const std::string part = (root / (std::string("p") + k[0] + ".lfp")).string();
+        const auto shard = test::runTool({"cook", views, part, "--shard", k, "--depfile", part + ".d"}, root);
+        INFO(shard.err);
+        REQUIRE(shard.status == 0);
+        CHECK_THAT(shard.out, Contains(std::string("wrote shard ") + k));
+        CHECK_THAT(test::readText(part + ".d"), Contains("0_0.png"));
+    }
+    const std::string p1 = (root / "p1.lfp").string(), p2 = (root / "p2.lfp").string();
+    const std::string merged = (root / "merged.lfa").string();
+    const auto info = test::runTool({"info", p1}, root);
+    CHECK(info.status == 0);
+    CHECK_THAT(info.out, Contains("shard 1 of 2"));
+
+    const auto duplicate = test::runTool({"cook", "--merge", p1, p1, p2, merged}, root);
+    CHECK(duplicate.status == 1);
+    CHECK(duplicate.errorLines() == 1);
+    CHECK_THAT(duplicate.err, Contains("p1.lfp: is shard 1 of 2 again"));
+    const auto missing = test::runTool({"cook", "--merge", p2, merged}, root);
+    CHECK(missing.status == 1);
+    CHECK_THAT(missing.err, Contains("shard 1 of 2 is missing"));
+    CHECK_FALSE(std::filesystem::exists(merged));
+
+    const auto usage = test::runTool({"cook", "--merge", p1, p2, merged, "--crf", "20"}, root);
+    CHECK(usage.status == 2);
+    CHECK_THAT(usage.err, Contains("--merge takes no cook settings"));
+    const auto scheme = test::runTool({"cook", views, p1, "--shard", "1/2", "--scheme", "all-i"}, root);
+    CHECK(scheme.status == 2);
+    CHECK_THAT(scheme.err, Contains("--shard needs --scheme single-i"));
+    const auto badShard = test::runTool({"cook", views, p1, "--shard", "3/2"}, root);
+    CHECK(badShard.status == 2);
+    CHECK_THAT(badShard.err, Contains("needs 1 <= K <= N"));
+
+    const auto merge = test::runTool({"cook", "--merge", p2, p1, merged}, root);
+    INFO(merge.err);
+    REQUIRE(merge.status == 0);
+    CHECK_THAT(merge.out, Contains("merged 2 parts"));
+    CHECK(test::readBytes(merged) == test::readBytes(whole));
+}

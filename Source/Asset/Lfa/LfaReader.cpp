@@ -261,17 +261,29 @@ ImageF Reader::focusMap(int cellColumn, int cellRow) const {
     return decodeFocusMap(bytes, table, what);
 }
 
-bool looksLikeLfa(const std::filesystem::path& path) {
+namespace {
+
+bool startsWith(const std::filesystem::path& path, const std::array<std::uint8_t, 8>& magic) {
     std::error_code error;
     if (!std::filesystem::is_regular_file(path, error)) {
         return false;
     }
     std::ifstream in(path, std::ios::binary);
-    std::array<char, kMagic.size()> start{};
+    std::array<char, 8> start{};
     in.read(start.data(), std::streamsize(start.size()));
     return in.gcount() == std::streamsize(start.size()) &&
-           std::equal(kMagic.begin(), kMagic.end(), start.begin(),
+           std::equal(magic.begin(), magic.end(), start.begin(),
                       [](std::uint8_t a, char b) { return a == std::uint8_t(b); });
+}
+
+} // namespace
+
+bool looksLikeLfa(const std::filesystem::path& path) {
+    return startsWith(path, kMagic);
+}
+
+bool looksLikePartial(const std::filesystem::path& path) {
+    return startsWith(path, kPartialMagic);
 }
 
 } // namespace lf::lfa

@@ -67,7 +67,9 @@ private:
     std::shared_ptr<const State> state_;
 };
 
-// True when `path` starts with the .lfa magic (used by the tools to accept a file or a folder).
+// True when `path` starts with the .lfa magic (used by the tools to accept a file or a folder), or with a
+// partial cook's.
 bool looksLikeLfa(const std::filesystem::path& path);
+bool looksLikePartial(const std::filesystem::path& path);
 
 } // namespace lf::lfa

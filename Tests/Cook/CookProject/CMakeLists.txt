@@ -1,6 +1,10 @@
-# A project that cooks one asset at build time with lightfield_cook(), as a game's build would
-# (driven by Tests/Cook/CookFunctionTest.cmake).
+# A project that cooks one asset at build time with lightfield_cook(), as a game's build would (driven by
+# Tests/Cook/CookFunctionTest.cmake): whole, or in SHARDS build steps and a merge when SHARDS is set.
 cmake_minimum_required(VERSION 3.25)
 project(CookProject NONE)
 include(${LIGHTFIELD_COOK_MODULE})
-lightfield_cook(TARGET cooked ALL INPUT ${INPUT} OUTPUT ${CMAKE_BINARY_DIR}/asset.lfa CRF ${CRF})
+if(SHARDS)
+    lightfield_cook(TARGET cooked ALL INPUT ${INPUT} OUTPUT ${CMAKE_BINARY_DIR}/asset.lfa CRF ${CRF} SHARDS ${SHARDS})
+else()
+    lightfield_cook(TARGET cooked ALL INPUT ${INPUT} OUTPUT ${CMAKE_BINARY_DIR}/asset.lfa CRF ${CRF})
+endif()
