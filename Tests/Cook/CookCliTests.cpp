@@ -132,7 +132,7 @@ TEST_CASE("lightfield cook --shard and --merge: the merge equals the whole cook,
         INFO(shard.err);
         REQUIRE(shard.status == 0);
         CHECK_THAT(shard.out, Contains(std::string("wrote shard ") + k));
-        CHECK_THAT(test::readText(part + ".d"), Contains("0_0.png"));
+        CHECK_THAT(test::readText(part + ".d"), Contains("1_1.png")); // the reference: every shard reads it
     }
     const std::string p1 = (root / "p1.lfp").string(), p2 = (root / "p2.lfp").string();
     const std::string merged = (root / "merged.lfa").string();
