@@ -4,6 +4,7 @@
 #include "CommandLine/Command.hpp"
 #include "Core/Error.hpp"
 #include "SceneHost.hpp"
+#include "ToolError.hpp"
 
 #include <array>
 #include <cstdio>
@@ -69,15 +70,6 @@ Command hostCommand(HostArguments& a) {
     return command;
 }
 
-int printError(std::string message, int status) {
-    for (char& c : message)
-        if (c == '\n' || c == '\r')
-            c = ' ';
-    std::fflush(stdout);
-    std::fprintf(stderr, "lightfield-scene: error: %s\n", message.c_str());
-    return status;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -97,8 +89,8 @@ int main(int argc, char** argv) {
         std::printf("\nframe timings over %d frames:\n%s", result.frames, result.timingTable.c_str());
         return 0;
     } catch (const UsageError& error) {
-        return printError(error.what(), 2);
+        return lf::host::printToolError("lightfield-scene", error.what(), 2);
     } catch (const std::exception& error) {
-        return printError(error.what(), 1);
+        return lf::host::printToolError("lightfield-scene", error.what(), 1);
     }
 }

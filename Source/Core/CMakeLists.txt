@@ -10,6 +10,8 @@ add_library(lf_core STATIC
     ProgressBar.hpp ProgressBar.cpp
     PlotFont.hpp PlotFont.cpp
     PlotCanvas.hpp PlotCanvas.cpp
+    PlotAxes.hpp PlotAxes.cpp
+    PlotLines.hpp PlotLines.cpp
     PlotScatter.hpp PlotScatter.cpp
 )
 add_library(LightField::Core ALIAS lf_core)
