@@ -253,7 +253,7 @@ TEST_CASE("every command's help is generated from its declarations", "[tools][pa
     REQUIRE(bench != nullptr);
     const std::string top = flat(tool.help());
     const std::string benchHelp = flat(bench->help());
-    CHECK_THAT(top, Contains("bench decode|node|focus ..."));
+    CHECK_THAT(top, Contains("bench decode|node|focus|maps ..."));
     const auto check = [](const lf::cli::Subcommand& subcommand, const std::string& list,
                           const std::string& path) {
         INFO(path);
@@ -273,7 +273,7 @@ TEST_CASE("every command's help is generated from its declarations", "[tools][pa
          {"render", "eval", "synth", "info", "compare", "capture", "cook", "extract", "node-render"}) {
         check(command(name), top, "lightfield " + name);
     }
-    for (const std::string name : {"decode", "node", "focus"}) {
+    for (const std::string name : {"decode", "node", "focus", "maps"}) {
         REQUIRE(bench->find(name) != nullptr);
         check(*bench->find(name), benchHelp, "lightfield bench " + name);
     }
