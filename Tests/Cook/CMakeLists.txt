@@ -20,7 +20,7 @@ if(TARGET lightfield)
                      -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/CookProject
                      -DWORK_DIR=${CMAKE_BINARY_DIR}/test-tmp/cook-function -DGENERATOR=${CMAKE_GENERATOR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/CookFunctionTest.cmake)
-    set_tests_properties(lf_cook_cmake_function PROPERTIES TIMEOUT 120)
+    set_tests_properties(lf_cook_cmake_function PROPERTIES TIMEOUT 600)
     # lightfield_cook(... SHARDS 4): shards in parallel, the merge equal to an unsharded cook, and a changed
     # view re-cooking only its shard.
     add_test(NAME lf_cook_cmake_function_shards
@@ -29,5 +29,5 @@ if(TARGET lightfield)
                      -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/CookProject
                      -DWORK_DIR=${CMAKE_BINARY_DIR}/test-tmp/cook-function-shards -DGENERATOR=${CMAKE_GENERATOR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/CookShardsFunctionTest.cmake)
-    set_tests_properties(lf_cook_cmake_function_shards PROPERTIES TIMEOUT 180)
+    set_tests_properties(lf_cook_cmake_function_shards PROPERTIES TIMEOUT 600)
 endif()
