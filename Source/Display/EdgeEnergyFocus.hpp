@@ -5,10 +5,10 @@
 // ends of a wide range the image is so defocused that its energy drops again (thesis Fig. 4.27), so before
 // taking the minimum, values are discarded from each end of the range up to the first one above the mean
 // (the thesis' text: "removed until they are higher than the average"; Alg. 10's second loop). Those low
-// tails lie beyond a shoulder above the mean. When the range is not that wide (a small baseline never defocuses
-// that far), an end can be below the mean because it is the rising branch of the dip itself; discarding it
-// would cut the dip off, so when the kept minimum sits on the edge of what was kept and the curve keeps falling
-// into the discarded part, that part is kept after all (our addition; docs/display.md).
+// tails lie beyond a shoulder above the mean. When the range is not that wide (a small baseline never
+// defocuses that far), an end can be below the mean because it is the rising branch of the dip itself;
+// discarding it would cut the dip off, so when the kept minimum sits on the edge of what was kept and the
+// curve keeps falling into the discarded part, that part is kept after all (our addition; docs/display.md).
 #include "Core/Image.hpp"
 #include "Display/GhostWidth.hpp"
 

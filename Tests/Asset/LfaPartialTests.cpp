@@ -266,7 +266,8 @@ TEST_CASE("lfa 1.1: corrupt coded focus-map sections are refused by name", "[lfa
     }
 }
 
-TEST_CASE("lfa 1.1: every truncation and single-byte flip of a partial with maps is refused", "[lfa][corrupt]") {
+TEST_CASE("lfa 1.1: every truncation and single-byte flip of a partial with maps is refused",
+          "[lfa][corrupt]") {
     const std::vector<std::uint8_t> file = lfa::serialize(partTwo());
     const test::Refusals refused = test::refusedCorruptions(
         file,
