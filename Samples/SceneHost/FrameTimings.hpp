@@ -2,6 +2,7 @@
 // Per-stage frame timings of the host: each stage's milliseconds per frame, summarised at the end as a table
 // (mean, median, 95th percentile, max) and optionally as JSON. The frame total sums the stages that do
 // not overlap.
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -12,6 +13,16 @@ struct StageSpec {
     std::string name;
     bool inFrameTotal = true; // false for a stage measured inside another (GPU time inside submit+wait)
 };
+
+// Milliseconds from `start` to now: a stage's time.
+inline double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The animation time of frame `frame` of `frames` spread evenly over [0, duration] (0 for one frame).
+inline float frameTime(int frame, int frames, float duration) {
+    return frames > 1 ? duration * float(frame) / float(frames - 1) : 0.0f;
+}
 
 class FrameTimings {
 public:

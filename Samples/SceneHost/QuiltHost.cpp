@@ -3,6 +3,7 @@
 #include "CommandLine/ValueParsing.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
+#include "Core/Metrics.hpp"
 #include "Core/ProgressBar.hpp"
 #include "Display/Calibration.hpp"
 #include "Display/DisplayPresets.hpp"
@@ -18,17 +19,6 @@
 
 namespace lf::host {
 namespace {
-
-double since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-double median(std::vector<double> values) {
-    if (values.empty())
-        return 0.0;
-    std::sort(values.begin(), values.end());
-    return values[values.size() / 2];
-}
 
 struct QuiltChoice {
     display::QuiltLayout layout;
@@ -127,15 +117,15 @@ HostResult runQuiltHost(const HostSettings& settings, const scene::Scene& scene,
     ProgressBar bar("rendering quilts");
     for (int frame = 0; frame < settings.frames; ++frame) {
         auto start = std::chrono::steady_clock::now();
-        const float time = settings.frames > 1 ? duration * float(frame) / float(settings.frames - 1) : 0.0f;
+        const float time = frameTime(frame, settings.frames, duration);
         const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, animation, time);
         const scene::Camera camera = path.at(time, world);
-        timings.add(Animate, since(start));
+        timings.add(Animate, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         QuiltFrameStats stats;
         const ImageRGBA8 pixels = frames.render(camera, world, lighting, stats);
-        timings.add(Render, since(start));
+        timings.add(Render, millisecondsSince(start));
         timings.add(Opaque, stats.opaqueMs);
         timings.add(LightFields, stats.lightFieldMs);
         timings.add(Alone, stats.aloneMs);
@@ -156,7 +146,7 @@ HostResult runQuiltHost(const HostSettings& settings, const scene::Scene& scene,
             interleave->setQuilt(pixels, layout);
             panel = interleave->interleave(*calibration);
         }
-        timings.add(Interleave, since(start));
+        timings.add(Interleave, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         if (still) {
@@ -171,12 +161,12 @@ HostResult runQuiltHost(const HostSettings& settings, const scene::Scene& scene,
                 result.panels.push_back(panelFile);
             }
         }
-        timings.add(Stills, since(start));
+        timings.add(Stills, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         if (video)
             video->add(evenForVideo(pixels));
-        timings.add(Encode, since(start));
+        timings.add(Encode, millisecondsSince(start));
         timings.endFrame();
         bar.update(frame + 1, settings.frames);
     }

@@ -23,10 +23,6 @@ namespace {
 
 enum Stage : std::size_t { Animate, Opaque, LightFields, SubmitWait, Readback, Stills, Encode };
 
-double since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The animation to play: the one given, else the first that moves the camera node, else the first.
 int animationOf(const scene::Scene& scene, const std::optional<int>& given, int cameraNode) {
     if (given) {
@@ -90,10 +86,10 @@ HostResult runHost(const HostSettings& settings) {
     ProgressBar bar("rendering");
     for (int frame = 0; frame < settings.frames; ++frame) {
         auto start = std::chrono::steady_clock::now();
-        const float time = settings.frames > 1 ? duration * float(frame) / float(settings.frames - 1) : 0.0f;
+        const float time = frameTime(frame, settings.frames, duration);
         const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, animation, time);
         const scene::Camera camera = path.at(time, world);
-        timings.add(Animate, since(start));
+        timings.add(Animate, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         const FrameInfo info{context.completedSubmissions() + 1, context.completedSubmissions()};
@@ -106,13 +102,13 @@ HostResult runHost(const HostSettings& settings) {
                 lightFields->record(cmd, *target, camera, world, info);
             timestamps.write(cmd, 2, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
         });
-        timings.add(SubmitWait, since(start));
+        timings.add(SubmitWait, millisecondsSince(start));
         timings.add(Opaque, timestamps.elapsedMs(0, 1).value_or(0.0));
         timings.add(LightFields, timestamps.elapsedMs(1, 2).value_or(0.0));
 
         start = std::chrono::steady_clock::now();
         const ImageRGBA8 pixels = gpu::readbackRGBA8(context, target->colour());
-        timings.add(Readback, since(start));
+        timings.add(Readback, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         if (settings.allFrames ||
@@ -122,12 +118,12 @@ HostResult runHost(const HostSettings& settings) {
             writePng(settings.out / name, pixels);
             result.stills.push_back(settings.out / name);
         }
-        timings.add(Stills, since(start));
+        timings.add(Stills, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         if (video)
             video->add(pixels);
-        timings.add(Encode, since(start));
+        timings.add(Encode, millisecondsSince(start));
         timings.endFrame();
         bar.update(frame + 1, settings.frames);
     }

@@ -2,13 +2,7 @@
 #       [-DGENERATOR=Ninja] -P CookFunctionTest.cmake
 # lightfield_cook() cooks at build time and re-cooks only when an input or a setting changes: builds a
 # small project and checks, build after build, whether the asset was cooked again.
-function(run_step what)
-    execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-    if(NOT status EQUAL 0)
-        message(FATAL_ERROR "${what} failed (${status}):\n${out}\n${err}")
-    endif()
-    set(last_output "${out}${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/CookTestSteps.cmake)
 
 # build(what expect): builds and checks that it cooked (expect TRUE) or did not (FALSE).
 function(build what expect)

@@ -3,13 +3,7 @@
 # lightfield_cook(... SHARDS 4) on a 16 x 16 grid: the first build cooks four shards and merges them into
 # the bytes of an unsharded cook; a second build does nothing; a changed view re-cooks only the shard that
 # read it (and the merge); a changed reference view, which every shard reads, re-cooks all four.
-function(run_step what)
-    execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-    if(NOT status EQUAL 0)
-        message(FATAL_ERROR "${what} failed (${status}):\n${out}\n${err}")
-    endif()
-    set(last_output "${out}${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/CookTestSteps.cmake)
 
 # build(what shards merged): builds, then checks which shards were cooked (a list of K, or none) and
 # whether the merge ran.
