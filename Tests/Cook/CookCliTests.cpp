@@ -42,9 +42,10 @@ TEST_CASE("lightfield cook writes an asset that info describes", "[tools][cook]"
     const auto run = test::runTool({"info", asset.string()}, root);
     INFO(run.err);
     REQUIRE(run.status == 0);
-    CHECK_THAT(run.out, Contains(".lfa 1.0") && Contains("3 x 3 views") && Contains("hevc, gop-4") &&
+    CHECK_THAT(run.out, Contains(".lfa 1.1") && Contains("3 x 3 views") && Contains("hevc, gop-4") &&
                             Contains("crf=30") && Contains("packet bytes per view") &&
-                            Contains("focus maps   4 cells of 8 x 8") && Contains("every view decoded"));
+                            Contains("focus maps   4 cells of 8 x 8, 8-bit codes over") &&
+                            Contains("vp9 single-I from cell 0") && Contains("every view decoded"));
     const auto playback =
         test::runTool({"info", asset.string(), "--playback", "--cache-mib", "1", "--frame-ms", "0"}, root);
     INFO(playback.err);
@@ -118,4 +119,49 @@ TEST_CASE("lightfield cook and info give one clear error line for bad input", "[
     CHECK(missing.status == 1);
     CHECK(missing.errorLines() == 1);
     CHECK_FALSE(std::filesystem::exists(root / "x.lfa"));
+}
+
+TEST_CASE("lightfield cook --shard and --merge: the merge equals the whole cook, bad parts are refused",
+          "[tools][cook][shard]") {
+    const auto root = test::freshFolder("cli-cook-shards");
+    const auto whole = cookedAsset(root);
+    const std::string views = (root / "lf").string();
+    for (const char* k : {"1/2", "2/2"}) {
+        const std::string part = (root / (std::string("p") + k[0] + ".lfp")).string();
+        const auto shard = test::runTool({"cook", views, part, "--shard", k, "--depfile", part + ".d"}, root);
+        INFO(shard.err);
+        REQUIRE(shard.status == 0);
+        CHECK_THAT(shard.out, Contains(std::string("wrote shard ") + k));
+        CHECK_THAT(test::readText(part + ".d"), Contains("1_1.png")); // the reference: every shard reads it
+    }
+    const std::string p1 = (root / "p1.lfp").string(), p2 = (root / "p2.lfp").string();
+    const std::string merged = (root / "merged.lfa").string();
+    const auto info = test::runTool({"info", p1}, root);
+    CHECK(info.status == 0);
+    CHECK_THAT(info.out, Contains("shard 1 of 2"));
+
+    const auto duplicate = test::runTool({"cook", "--merge", p1, p1, p2, merged}, root);
+    CHECK(duplicate.status == 1);
+    CHECK(duplicate.errorLines() == 1);
+    CHECK_THAT(duplicate.err, Contains("p1.lfp: is shard 1 of 2 again"));
+    const auto missing = test::runTool({"cook", "--merge", p2, merged}, root);
+    CHECK(missing.status == 1);
+    CHECK_THAT(missing.err, Contains("shard 1 of 2 is missing"));
+    CHECK_FALSE(std::filesystem::exists(merged));
+
+    const auto usage = test::runTool({"cook", "--merge", p1, p2, merged, "--crf", "20"}, root);
+    CHECK(usage.status == 2);
+    CHECK_THAT(usage.err, Contains("--merge takes no cook settings"));
+    const auto scheme = test::runTool({"cook", views, p1, "--shard", "1/2", "--scheme", "all-i"}, root);
+    CHECK(scheme.status == 2);
+    CHECK_THAT(scheme.err, Contains("--shard needs --scheme single-i"));
+    const auto badShard = test::runTool({"cook", views, p1, "--shard", "3/2"}, root);
+    CHECK(badShard.status == 2);
+    CHECK_THAT(badShard.err, Contains("needs 1 <= K <= N"));
+
+    const auto merge = test::runTool({"cook", "--merge", p2, p1, merged}, root);
+    INFO(merge.err);
+    REQUIRE(merge.status == 0);
+    CHECK_THAT(merge.out, Contains("merged 2 parts"));
+    CHECK(test::readBytes(merged) == test::readBytes(whole));
 }
