@@ -23,7 +23,7 @@ GlobalFunctions loadGlobalFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAdd
     assign(table.name, getInstanceProcAddr(nullptr, #name));                                                 \
     if (!table.name)                                                                                         \
         fail(Errc::Unsupported, "Vulkan loader does not provide " #name " (a Vulkan 1.1 loader is "          \
-                                                                        "required)");
+                                "required)");
     LF_VK_GLOBAL_FUNCTIONS(LF_VK_LOAD)
 #undef LF_VK_LOAD
     return table;

@@ -123,9 +123,8 @@ TEST_CASE("ComputePipeline: bad input is rejected before it reaches the driver",
     const std::vector<std::uint32_t> garbage = {1, 2, 3, 4, 5, 6};
     CHECK_THROWS_WITH(ComputePipeline(context, {garbage, {}, {}, 0, "garbage"}),
                       Catch::Contains("'garbage': the code is not SPIR-V"));
-    CHECK_THROWS_WITH(
-        ComputePipeline(context, {testShaders::spirv("fill_pattern"), {}, {}, 6, "odd push"}),
-        Catch::Contains("push-constant size 6 must be a multiple of 4"));
+    CHECK_THROWS_WITH(ComputePipeline(context, {testShaders::spirv("fill_pattern"), {}, {}, 6, "odd push"}),
+                      Catch::Contains("push-constant size 6 must be a multiple of 4"));
 
     ComputePipeline pipeline(context,
                              {testShaders::spirv("fill_pattern"),
