@@ -39,7 +39,7 @@ float numberOption(const std::string& field, const std::string& text, float min,
             return value;
     } catch (const std::exception&) {
     }
-    fail(field, ": '", text, "' is not a number in ", min, "..", max);
+    fail(Errc::BadAsset, field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
 node::DepthMode depthModeOption(const std::string& field, const std::string& text) {
@@ -49,7 +49,7 @@ node::DepthMode depthModeOption(const std::string& field, const std::string& tex
         return node::DepthMode::Proxy;
     if (text == "none")
         return node::DepthMode::None;
-    fail(field, ": '", text, "' is not a depth mode (exact, proxy, none)");
+    fail(Errc::BadAsset, field, ": '", text, "' is not a depth mode (exact, proxy, none)");
 }
 
 class NodeLightFieldPass final : public LightFieldPass {
@@ -60,8 +60,8 @@ public:
         std::map<std::filesystem::path, std::shared_ptr<node::NodeAsset>> assets;
         const std::vector<glm::mat4> rest = scene::worldTransformsAt(scene, -1, 0.0f);
         if (!options.fixedFocus.empty() && options.fixedFocus.size() != scene.lightFields.size())
-            fail("light field pass: ", options.fixedFocus.size(), " fixed focus values for ",
-                 scene.lightFields.size(), " placements");
+            fail(Errc::InvalidArgument, "light field pass: ", options.fixedFocus.size(),
+                 " fixed focus values for ", scene.lightFields.size(), " placements");
         const bool fixed = !options.fixedFocus.empty();
         for (std::size_t index = 0; index < scene.lightFields.size(); ++index) {
             const scene::LightFieldPlacement& placement = scene.lightFields[index];
@@ -84,8 +84,9 @@ public:
                 else if (key == "depth_mode")
                     desc.depth = depthModeOption(optionField, value);
                 else
-                    fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                                      "hypotheses, depth_mode)");
+                    fail(Errc::BadAsset, optionField,
+                         ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
+                         "hypotheses, depth_mode)");
             }
             auto& asset = assets[placement.asset];
             if (!asset || fixed) {
@@ -113,8 +114,9 @@ public:
                        std::to_string(assets.size()) + " assets)";
     }
 
-    void record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
-                const std::vector<glm::mat4>& world, const FrameInfo& frame) override {
+    void recordViews(VkCommandBuffer cmd, VkImageView colour, VkImageView depth, VkExtent2D extent,
+                     std::span<const PassCamera> cameras, const std::vector<glm::mat4>& world,
+                     const FrameInfo& frame) override {
         for (const Instance& instance : instances_) {
             node::InstanceDesc desc = node_.instanceDesc(instance.id);
             const glm::mat4 model =
@@ -124,13 +126,19 @@ public:
                 node_.updateInstance(instance.id, desc);
             }
         }
-        node::ViewTarget view;
-        view.camera.view = camera.view();
-        view.camera.projection = camera.projection(float(target.width()) / float(target.height()));
-        view.colour = target.colour().view();
-        view.depth = target.depth().view();
-        view.extent = {target.width(), target.height()};
-        node_.execute({cmd, frame.frame, frame.completedFrame, std::span(&view, 1)});
+        std::vector<node::ViewTarget> views;
+        views.reserve(cameras.size());
+        for (const PassCamera& camera : cameras) {
+            node::ViewTarget view;
+            view.camera.view = camera.view;
+            view.camera.projection = camera.projection;
+            view.colour = colour;
+            view.depth = depth;
+            view.extent = extent;
+            view.viewport = camera.viewport;
+            views.push_back(view);
+        }
+        node_.execute({cmd, frame.frame, frame.completedFrame, views});
     }
 
     std::size_t instanceCount() const override { return instances_.size(); }
@@ -172,6 +180,14 @@ private:
 };
 
 } // namespace
+
+void LightFieldPass::record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
+                            const std::vector<glm::mat4>& world, const FrameInfo& frame) {
+    const PassCamera view{
+        camera.view(), camera.projection(float(target.width()) / float(target.height())), {}};
+    recordViews(cmd, target.colour().view(), target.depth().view(), {target.width(), target.height()},
+                std::span(&view, 1), world, frame);
+}
 
 std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context& context, const scene::Scene& scene,
                                                      const PassOptions& options) {

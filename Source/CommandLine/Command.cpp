@@ -58,7 +58,8 @@ void requireWritableFolder(const std::string& option, const std::string& path) {
     const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
     std::error_code error;
     if (!std::filesystem::is_directory(parent, error)) {
-        fail("cannot write --", option, " ", path, ": folder ", parent.string(), " does not exist");
+        fail(Errc::InvalidArgument, "cannot write --", option, " ", path, ": folder ", parent.string(),
+             " does not exist");
     }
 }
 

@@ -15,11 +15,11 @@ namespace {
 
 void requireSameShape(const char* metric, const ImageF& a, const ImageF& b) {
     if (a.width != b.width || a.height != b.height || a.channels != b.channels) {
-        fail(metric, " needs images of the same shape, got ", a.width, " x ", a.height, " x ", a.channels,
-             " and ", b.width, " x ", b.height, " x ", b.channels);
+        fail(Errc::InvalidArgument, metric, " needs images of the same shape, got ", a.width, " x ", a.height,
+             " x ", a.channels, " and ", b.width, " x ", b.height, " x ", b.channels);
     }
     if (a.empty()) {
-        fail(metric, " needs non-empty images");
+        fail(Errc::InvalidArgument, metric, " needs non-empty images");
     }
 }
 
@@ -88,7 +88,8 @@ std::vector<double> filterValid(const std::vector<double>& plane, int width, int
 std::size_t requireMask(const char* metric, const ImageF& a, std::span<const std::uint8_t> mask) {
     const std::size_t pixels = std::size_t(a.width) * std::size_t(a.height);
     if (mask.size() != pixels)
-        fail(metric, " needs a mask of ", a.width, " x ", a.height, " entries, got ", mask.size());
+        fail(Errc::InvalidArgument, metric, " needs a mask of ", a.width, " x ", a.height, " entries, got ",
+             mask.size());
     return pixels;
 }
 
@@ -112,7 +113,8 @@ std::size_t forMaskedRgb(std::span<const std::uint8_t> mask, int channels, F f) 
 double psnr(const ImageF& a, const ImageF& b) {
     requireSameShape("PSNR", a, b);
     if (a.channels < 3) {
-        fail("PSNR compares RGB and needs at least 3 channels, the images have ", a.channels);
+        fail(Errc::InvalidArgument, "PSNR compares RGB and needs at least 3 channels, the images have ",
+             a.channels);
     }
     double squaredError = 0.0;
     const std::size_t pixels = std::size_t(a.width) * std::size_t(a.height);
@@ -133,11 +135,11 @@ double psnr(const ImageF& a, const ImageF& b) {
 double ssim(const ImageF& a, const ImageF& b) {
     requireSameShape("SSIM", a, b);
     if (a.channels == 2) {
-        fail("SSIM needs 1 (luma), 3 or 4 channels, the images have 2");
+        fail(Errc::InvalidArgument, "SSIM needs 1 (luma), 3 or 4 channels, the images have 2");
     }
     if (a.width < kWindow || a.height < kWindow) {
-        fail("SSIM needs images of at least ", kWindow, " x ", kWindow, " px, got ", a.width, " x ",
-             a.height);
+        fail(Errc::InvalidArgument, "SSIM needs images of at least ", kWindow, " x ", kWindow, " px, got ",
+             a.width, " x ", a.height);
     }
     const std::vector<double> ya = luma(a);
     const std::vector<double> yb = luma(b);
@@ -168,7 +170,8 @@ double ssim(const ImageF& a, const ImageF& b) {
 double maskedPsnr(const ImageF& a, const ImageF& b, std::span<const std::uint8_t> mask) {
     requireSameShape("PSNR", a, b);
     if (a.channels < 3)
-        fail("PSNR compares RGB and needs at least 3 channels, the images have ", a.channels);
+        fail(Errc::InvalidArgument, "PSNR compares RGB and needs at least 3 channels, the images have ",
+             a.channels);
     requireMask("masked PSNR", a, mask);
     double squaredError = 0.0;
     const std::size_t counted = forMaskedRgb(mask, a.channels, [&](std::size_t k) {
@@ -184,7 +187,7 @@ double maskedPsnr(const ImageF& a, const ImageF& b, std::span<const std::uint8_t
 double maskedSsim(const ImageF& a, const ImageF& b, std::span<const std::uint8_t> mask) {
     requireSameShape("SSIM", a, b);
     if (a.channels == 2)
-        fail("SSIM needs 1 (luma), 3 or 4 channels, the images have 2");
+        fail(Errc::InvalidArgument, "SSIM needs 1 (luma), 3 or 4 channels, the images have 2");
     requireMask("masked SSIM", a, mask);
     static const auto weights = gaussianWeights();
     const std::vector<double> ya = luma(a);
@@ -233,7 +236,8 @@ double temporalError(const ImageF& a0, const ImageF& a1, const ImageF& b0, const
     requireSameShape("temporal error", a0, b0);
     requireSameShape("temporal error", a0, b1);
     if (a0.channels < 3)
-        fail("the temporal error compares RGB and needs at least 3 channels, the images have ", a0.channels);
+        fail(Errc::InvalidArgument,
+             "the temporal error compares RGB and needs at least 3 channels, the images have ", a0.channels);
     requireMask("temporal error", a0, mask);
     double sum = 0.0;
     const std::size_t counted = forMaskedRgb(mask, a0.channels, [&](std::size_t k) {

@@ -21,7 +21,6 @@ gpu::ComputePipeline makePipeline(const gpu::Context& context) {
                      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
                      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}};
     desc.pushConstantSize = sizeof(shader::InterleavePush);
-    desc.maxSets = 16;
     desc.name = "interleave";
     return gpu::ComputePipeline(context, desc);
 }
@@ -30,7 +29,8 @@ gpu::Image makeImage(const gpu::Context& context, int width, int height, VkImage
                      const char* name) {
     const std::uint32_t maxSide = context.limits().maxImageDimension2D;
     if (std::uint32_t(width) > maxSide || std::uint32_t(height) > maxSide)
-        fail("an image of ", width, "x", height, " px exceeds the device's ", maxSide, " px limit");
+        fail(Errc::Unsupported, "an image of ", width, "x", height, " px exceeds the device's ", maxSide,
+             " px limit");
     gpu::ImageDesc desc;
     desc.width = std::uint32_t(width);
     desc.height = std::uint32_t(height);
@@ -44,7 +44,8 @@ gpu::Image makeImage(const gpu::Context& context, int width, int height, VkImage
 
 GpuInterleave::GpuInterleave(gpu::Context& context)
     : context_(context), pipeline_(makePipeline(context)),
-      ring_(context, kRingBytes, "lf::GpuInterleave ring"), timestamps_(context, 2) {
+      ring_(context, kRingBytes, "lf::GpuInterleave ring"), timestamps_(context, 2),
+      sets_(context, 1, "lf::GpuInterleave descriptor sets") {
     gpu::BufferDesc desc;
     desc.size = sizeof(float) * kMaxQuiltViews;
     desc.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
@@ -53,29 +54,25 @@ GpuInterleave::GpuInterleave(gpu::Context& context)
     shifts_ = gpu::Buffer(context, desc);
 }
 
-void GpuInterleave::resetSets() {
-    pipeline_.resetSets();
-}
-
 void GpuInterleave::record(VkCommandBuffer cmd, gpu::Image& quilt, gpu::Image& panel,
                            const QuiltLayout& layout, const Calibration& calibration,
-                           const gpu::Buffer& shifts) {
+                           const gpu::Buffer& shifts, gpu::DescriptorArena& sets) {
     const shader::InterleavePush push = interleaveConstants(layout, calibration);
     if (quilt.width() != std::uint32_t(layout.width) || quilt.height() != std::uint32_t(layout.height))
-        fail("interleave: the quilt image is ", quilt.width(), "x", quilt.height(), " px, its layout says ",
-             layout.width, "x", layout.height);
+        fail(Errc::InvalidArgument, "interleave: the quilt image is ", quilt.width(), "x", quilt.height(),
+             " px, its layout says ", layout.width, "x", layout.height);
     if (panel.width() != std::uint32_t(push.screenSize.x) ||
         panel.height() != std::uint32_t(push.screenSize.y))
-        fail("interleave: the panel image is ", panel.width(), "x", panel.height(), " px, the calibration's ",
-             push.screenSize.x, "x", push.screenSize.y);
+        fail(Errc::InvalidArgument, "interleave: the panel image is ", panel.width(), "x", panel.height(),
+             " px, the calibration's ", push.screenSize.x, "x", push.screenSize.y);
     if (shifts.size() < sizeof(float) * std::size_t(push.views))
-        fail("interleave: the shift buffer holds fewer than ", push.views, " views");
+        fail(Errc::InvalidArgument, "interleave: the shift buffer holds fewer than ", push.views, " views");
     quilt.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
     panel.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
     const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, quilt),
                                            gpu::DescriptorWrite::storageImage(1, panel),
                                            gpu::DescriptorWrite::storageBuffer(2, shifts)};
-    pipeline_.dispatch(cmd, pipeline_.allocateSet(writes), push,
+    pipeline_.dispatch(cmd, pipeline_.allocateSet(sets, writes), push,
                        gpu::groupCount(std::uint32_t(push.screenSize.x), LF_DISPLAY_GROUP),
                        gpu::groupCount(std::uint32_t(push.screenSize.y), LF_DISPLAY_GROUP));
 }
@@ -83,8 +80,8 @@ void GpuInterleave::record(VkCommandBuffer cmd, gpu::Image& quilt, gpu::Image& p
 void GpuInterleave::setQuilt(const ImageRGBA8& quilt, const QuiltLayout& layout) {
     validate(layout);
     if (quilt.width != layout.width || quilt.height != layout.height)
-        fail("quilt image is ", quilt.width, "x", quilt.height, " px, its layout says ", layout.width, "x",
-             layout.height);
+        fail(Errc::InvalidArgument, "quilt image is ", quilt.width, "x", quilt.height,
+             " px, its layout says ", layout.width, "x", layout.height);
     if (!quilt_.valid() || quilt_.width() != std::uint32_t(quilt.width) ||
         quilt_.height() != std::uint32_t(quilt.height))
         quilt_ = makeImage(context_, quilt.width, quilt.height, VK_IMAGE_USAGE_TRANSFER_DST_BIT,
@@ -96,9 +93,10 @@ void GpuInterleave::setQuilt(const ImageRGBA8& quilt, const QuiltLayout& layout)
 
 ImageRGBA8 GpuInterleave::interleave(const Calibration& calibration, std::span<const float> viewShifts) {
     if (!quilt_.valid())
-        fail("GpuInterleave::interleave before setQuilt");
+        fail(Errc::InvalidArgument, "GpuInterleave::interleave before setQuilt");
     if (!viewShifts.empty() && int(viewShifts.size()) != layout_.viewCount())
-        fail("interleave: ", viewShifts.size(), " view shifts for ", layout_.viewCount(), " views");
+        fail(Errc::InvalidArgument, "interleave: ", viewShifts.size(), " view shifts for ",
+             layout_.viewCount(), " views");
     std::vector<float> shifts(std::size_t(layout_.viewCount()), 0.0f);
     std::copy(viewShifts.begin(), viewShifts.end(), shifts.begin());
     shifts_.write(std::as_bytes(std::span(shifts)));
@@ -106,11 +104,11 @@ ImageRGBA8 GpuInterleave::interleave(const Calibration& calibration, std::span<c
         panel_.height() != std::uint32_t(calibration.screenHeight))
         panel_ = makeImage(context_, calibration.screenWidth, calibration.screenHeight,
                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "lf::GpuInterleave panel");
-    pipeline_.resetSets();
+    sets_.reset();
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
         timestamps_.write(cmd, 0, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-        record(cmd, quilt_, panel_, layout_, calibration, shifts_);
+        record(cmd, quilt_, panel_, layout_, calibration, shifts_, sets_);
         timestamps_.write(cmd, 1);
     });
     lastPassMs_ = timestamps_.elapsedMs(0, 1).value_or(0.0);

@@ -58,7 +58,7 @@ RendererBackend::RendererBackend(Backend backend, DeviceChoice device) : backend
     gpu_ = std::make_unique<GpuState>(options);
     deviceName_ = gpu_->context.deviceName();
 #else
-    fail("this build of lightfield has no GPU renderer (device '",
+    fail(Errc::Unsupported, "this build of lightfield has no GPU renderer (device '",
          kDeviceChoiceNames[std::size_t(device)].second, "' requested); use --backend cpu");
 #endif
 }

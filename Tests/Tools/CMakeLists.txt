@@ -4,7 +4,7 @@ if(NOT TARGET lightfield)
     return()
 endif()
 lf_add_test(lf_tests_tools
-    SOURCES CommandLineTests.cpp CliErrorTests.cpp CliCommandTests.cpp CaptureCliTests.cpp BenchDecodeTests.cpp BenchTests.cpp
+    SOURCES CommandLineTests.cpp CliErrorTests.cpp CliCommandTests.cpp CaptureCliTests.cpp BenchDecodeTests.cpp BenchTests.cpp QuiltCliTests.cpp
     LIBRARIES lf_tools_cli lf_asset nlohmann_json::nlohmann_json)
 target_include_directories(lf_tests_tools PRIVATE ${PROJECT_SOURCE_DIR}/Source)
 target_compile_definitions(lf_tests_tools PRIVATE LF_TOOL_PATH="$<TARGET_FILE:lightfield>")
@@ -19,4 +19,5 @@ add_test(NAME lf_install_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Consumer
                  -DWORK_DIR=${CMAKE_BINARY_DIR}/test-tmp/install-consumer -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallConsumerTest.cmake)
-set_tests_properties(lf_install_consumer PROPERTIES TIMEOUT 120 LABELS install)
+# Generous: it configures and builds a whole external project, slow on a loaded 2-core machine.
+set_tests_properties(lf_install_consumer PROPERTIES TIMEOUT 600 LABELS install)
