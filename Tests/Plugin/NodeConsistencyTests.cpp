@@ -31,18 +31,6 @@ struct WindowScene {
     }
 };
 
-// PSNR inside the frame's outer 2 px. There some corner view's sample lies within its 1 px aperture band
-// (node_ray.glsl apertureBand), where the node hands its weight to views that saw the point fully or fades
-// (DESIGN §3 "Captured aperture"), while the renderer reads the view's edge texels as its edge mode says.
-double interiorPsnr(const ImageF& a, const ImageF& b) {
-    constexpr int kBorder = 2;
-    std::vector<std::uint8_t> mask(std::size_t(a.width) * std::size_t(a.height), 0);
-    for (int y = kBorder; y < a.height - kBorder; ++y)
-        for (int x = kBorder; x < a.width - kBorder; ++x)
-            mask[std::size_t(y) * std::size_t(a.width) + std::size_t(x)] = 1;
-    return maskedPsnr(a, b, mask);
-}
-
 } // namespace
 
 TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[node][gpu]") {

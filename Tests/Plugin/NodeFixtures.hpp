@@ -1,12 +1,15 @@
 #pragma once
 // Light fields, runners and nodes for the node tests: the CPU device with validation on, as every GPU test.
 #include "Asset/SyntheticScene.hpp"
+#include "Core/Metrics.hpp"
 #include "Gpu/GpuTestSupport.hpp"
 #include "Node/LightFieldNode.hpp"
 #include "Runner/HostlessRunner.hpp"
 #include "TestGrids.hpp"
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace lf::test {
 
@@ -44,6 +47,19 @@ inline std::unique_ptr<node::LightFieldNode> makeNode(node::HostlessRunner& runn
 inline void requireCleanValidation(node::HostlessRunner& runner, node::LightFieldNode& node) {
     requireNoValidationErrors(runner.context());
     requireNoValidationErrors(node.context());
+}
+
+// PSNR inside the frame's outer 2 px. There some corner view's sample lies within its 1 px aperture band
+// (node_ray.glsl apertureBand), where the node hands its weight to views that saw the point fully or fades
+// (DESIGN §3 "Captured aperture"): the alpha there depends on the exact depth, and the renderer, which reads
+// the view's edge texels as its edge mode says, differs there by design.
+inline double interiorPsnr(const ImageF& a, const ImageF& b) {
+    constexpr int kBorder = 2;
+    std::vector<std::uint8_t> mask(std::size_t(a.width) * std::size_t(a.height), 0);
+    for (int y = kBorder; y < a.height - kBorder; ++y)
+        for (int x = kBorder; x < a.width - kBorder; ++x)
+            mask[std::size_t(y) * std::size_t(a.width) + std::size_t(x)] = 1;
+    return maskedPsnr(a, b, mask);
 }
 
 } // namespace lf::test

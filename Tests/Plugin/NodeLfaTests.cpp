@@ -52,7 +52,7 @@ TEST_CASE("Precomputed focus from a cooked .lfa's stored maps, views streamed fr
     desc.asset = asset;
     node->createInstance(desc);
     const node::RunnerFrame fromFile = runner.render(*node, std::span(&view, 1));
-    const double p = psnr(fromFile.colour, expected.colour);
+    const double p = interiorPsnr(fromFile.colour, expected.colour);
     INFO("the .lfa (decoded views, stored CPU-made maps) against memory (GPU-made maps): PSNR " << p
                                                                                                 << " dB");
     CHECK(p >= 32.0); // the views are VP9-coded at the cooker's default quality
