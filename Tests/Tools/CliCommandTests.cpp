@@ -195,10 +195,11 @@ TEST_CASE("lightfield node-render writes a frame of a proxy seen by a camera", "
     const auto png = root / "box.png";
     const auto pfm = root / "box.pfm";
     const auto run =
-        test::runTool({"node-render", folder.string(), "--fov",        "0.8",         "--d0",     "3",
-                       "--proxy",     "box",           "--eye",        "0.2,0.1,0.5", "--target", "0,0,-1.5",
-                       "--size",      "40x30",         "--hypotheses", "8",           "--device", "cpu",
-                       "--out",       png.string(),    "--depth-out",  pfm.string()},
+        test::runTool({"node-render", folder.string(), "--fov",       "0.8",       "--d0",
+                       "3",           "--proxy",       "box",         "--eye",     "0.2,0.1,0.5",
+                       "--target",    "0,0,-1.5",      "--size",      "40x30",     "--hypotheses",
+                       "8",           "--device",      "cpu",         "--margin",  "6",
+                       "--out",       png.string(),    "--depth-out", pfm.string()},
                       root);
     INFO(run.out << run.err);
     REQUIRE(run.status == 0);
@@ -210,7 +211,9 @@ TEST_CASE("lightfield node-render writes a frame of a proxy seen by a camera", "
     int drawn = 0;
     for (float value : depth.data)
         drawn += value < 1.0f ? 1 : 0;
-    CHECK(drawn > 40 * 30 / 10); // the box covers part of the frame and wrote its depth
+    // The box covers part of the frame and wrote its depth (a box shows only its content: six cells past the
+    // grid it holds the layers this camera sees).
+    CHECK(drawn > 40 * 30 / 10);
     const auto bad = test::runTool({"node-render", folder.string(), "--out", png.string()}, root);
     CHECK(bad.status == 1);
     CHECK_THAT(bad.err, Contains("needs the capture field of view"));
