@@ -2,6 +2,7 @@
 # .lfa (decode views back into a LightField). Depends on Asset, Lfa, Codec and Render (focus maps).
 add_library(lf_cook STATIC
     CookSettings.hpp CookSettings.cpp
+    CookQuality.hpp CookQuality.cpp
     CookShard.hpp CookShard.cpp
     CellMaps.hpp CellMaps.cpp
     Cooker.hpp Cooker.cpp

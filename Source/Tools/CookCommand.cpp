@@ -2,6 +2,7 @@
 // shard of it (a partial cook, --shard K/N), or the merge of the partials (--merge).
 #include "Codec/CodecNames.hpp"
 #include "Cook/CookMerge.hpp"
+#include "Cook/CookQuality.hpp"
 #include "Cook/Cooker.hpp"
 #include "Cook/LfaLightField.hpp"
 #include "Core/Error.hpp"
@@ -288,6 +289,7 @@ int run(const CookArguments& a) {
             double(result.decodedBytes) / double(std::max<std::uint64_t>(result.fileBytes, 1)));
     }
     std::printf("settings: %s\n", cook::parametersText(settings).c_str());
+    std::printf("quality: %s\n", cook::expectedLossText(settings.encode).c_str());
     std::printf("time: %s\n", bars.summary().c_str());
     if (a.depfile) {
         writeDependencyFile(*a.depfile, output, result.inputs);

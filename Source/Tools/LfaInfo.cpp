@@ -3,6 +3,7 @@
 #include "Asset/Lfa/LfaReader.hpp"
 #include "Codec/CodecNames.hpp"
 #include "Codec/ViewCache.hpp"
+#include "Cook/CookQuality.hpp"
 #include "Tools/GridReport.hpp"
 
 #include <algorithm>
@@ -66,6 +67,7 @@ void printLfaInfo(const std::string& path, double cacheMiB) {
                 codec::rangeName(s.range), s.referenceView, s.referenceView % std::uint32_t(g.columns),
                 s.referenceView / std::uint32_t(g.columns));
     std::printf("cooker       %s: %s\n", m.cookerVersion.c_str(), m.cookerParameters.c_str());
+    std::printf("quality      %s\n", cook::expectedLossText(s, m.cookerParameters).c_str());
     std::uint64_t packetBytes = 0;
     for (const lfa::PacketEntry& e : reader.entries()) {
         packetBytes += e.size;
