@@ -13,8 +13,14 @@ namespace {
 using codec::ChromaFormat;
 
 // From docs/benchmarks.md "Cook quality" (lightfield bench decode, the commands there): keep the two in step.
+// capturesLossDb: the worse of depth_study and still_life.
 constexpr std::array kMeasured{
-    MeasuredQuality{20, ChromaFormat::Yuv444, 8, 0.0, 0.0, 0.0, 0.0},
+    MeasuredQuality{14, ChromaFormat::Yuv420, 8, 3.04, 0.47, 0.0, 128.0}, // captures not measured at 14/420
+    MeasuredQuality{20, ChromaFormat::Yuv420, 8, 3.64, 0.56, 1.35, 92.1},
+    MeasuredQuality{32, ChromaFormat::Yuv420, 8, 5.68, 1.03, 1.75, 42.6},
+    MeasuredQuality{14, ChromaFormat::Yuv444, 8, 2.94, 0.15, 0.14, 136.7},
+    MeasuredQuality{20, ChromaFormat::Yuv444, 8, 3.49, 0.24, 0.20, 97.8},
+    MeasuredQuality{26, ChromaFormat::Yuv444, 8, 4.27, 0.39, 0.27, 67.5},
 };
 
 } // namespace
