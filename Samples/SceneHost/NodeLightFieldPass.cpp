@@ -42,6 +42,16 @@ float numberOption(const std::string& field, const std::string& text, float min,
     fail(field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
+node::DepthMode depthModeOption(const std::string& field, const std::string& text) {
+    if (text == "exact")
+        return node::DepthMode::Exact;
+    if (text == "proxy")
+        return node::DepthMode::Proxy;
+    if (text == "none")
+        return node::DepthMode::None;
+    fail(field, ": '", text, "' is not a depth mode (exact, proxy, none)");
+}
+
 class NodeLightFieldPass final : public LightFieldPass {
 public:
     NodeLightFieldPass(gpu::Context& context, const scene::Scene& scene, const PassOptions& options)
@@ -71,9 +81,11 @@ public:
                     desc.edges.viewFadePixels = numberOption(optionField, value, 0.0f, 256.0f);
                 else if (key == "hypotheses")
                     settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
+                else if (key == "depth_mode")
+                    desc.depth = depthModeOption(optionField, value);
                 else
                     fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                                      "hypotheses)");
+                                      "hypotheses, depth_mode)");
             }
             auto& asset = assets[placement.asset];
             if (!asset || fixed) {
@@ -101,8 +113,9 @@ public:
                        std::to_string(assets.size()) + " assets)";
     }
 
-    void record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
-                const std::vector<glm::mat4>& world, const FrameInfo& frame) override {
+    void recordViews(VkCommandBuffer cmd, VkImageView colour, VkImageView depth, VkExtent2D extent,
+                     std::span<const PassCamera> cameras, const std::vector<glm::mat4>& world,
+                     const FrameInfo& frame) override {
         for (const Instance& instance : instances_) {
             node::InstanceDesc desc = node_.instanceDesc(instance.id);
             const glm::mat4 model =
@@ -112,13 +125,19 @@ public:
                 node_.updateInstance(instance.id, desc);
             }
         }
-        node::ViewTarget view;
-        view.camera.view = camera.view();
-        view.camera.projection = camera.projection(float(target.width()) / float(target.height()));
-        view.colour = target.colour().view();
-        view.depth = target.depth().view();
-        view.extent = {target.width(), target.height()};
-        node_.execute({cmd, frame.frame, frame.completedFrame, std::span(&view, 1)});
+        std::vector<node::ViewTarget> views;
+        views.reserve(cameras.size());
+        for (const PassCamera& camera : cameras) {
+            node::ViewTarget view;
+            view.camera.view = camera.view;
+            view.camera.projection = camera.projection;
+            view.colour = colour;
+            view.depth = depth;
+            view.extent = extent;
+            view.viewport = camera.viewport;
+            views.push_back(view);
+        }
+        node_.execute({cmd, frame.frame, frame.completedFrame, views});
     }
 
     std::size_t instanceCount() const override { return instances_.size(); }
@@ -137,13 +156,10 @@ public:
             placement.range = range;
             const float boxDepth =
                 desc.boxDepth > 0.0f ? desc.boxDepth : float(placement.grid.depthFromDisparity(range.min));
-            const std::vector<glm::vec3> corners =
-                node::proxyCorners(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
-            placement.proxyMin = placement.proxyMax = corners.front();
-            for (const glm::vec3& corner : corners) {
-                placement.proxyMin = glm::min(placement.proxyMin, corner);
-                placement.proxyMax = glm::max(placement.proxyMax, corner);
-            }
+            const node::ProxyShape shape =
+                node::proxyShape(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
+            placement.proxyMin = glm::vec3(-shape.halfWidth, -shape.halfHeight, -shape.depth);
+            placement.proxyMax = glm::vec3(shape.halfWidth, shape.halfHeight, 0.0f);
             drawn.push_back(placement);
         }
         return drawn;
@@ -163,6 +179,14 @@ private:
 };
 
 } // namespace
+
+void LightFieldPass::record(VkCommandBuffer cmd, scene::RenderTarget& target, const scene::Camera& camera,
+                            const std::vector<glm::mat4>& world, const FrameInfo& frame) {
+    const PassCamera view{
+        camera.view(), camera.projection(float(target.width()) / float(target.height())), {}};
+    recordViews(cmd, target.colour().view(), target.depth().view(), {target.width(), target.height()},
+                std::span(&view, 1), world, frame);
+}
 
 std::unique_ptr<LightFieldPass> createLightFieldPass(gpu::Context& context, const scene::Scene& scene,
                                                      const PassOptions& options) {

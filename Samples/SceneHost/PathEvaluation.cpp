@@ -38,6 +38,14 @@ int cameraAnimation(const scene::Scene& scene, int cameraNode) {
     return scene.animations.empty() ? -1 : 0;
 }
 
+// A camera path file's keys; lf::Error naming the spec when it is neither a path name nor a .json file.
+PathKeys readPathFile(const std::string& spec) {
+    if (std::filesystem::path(spec).extension() != ".json")
+        fail("camera path '", spec, "' is not a generated path (", kGeneratedPathNames,
+             "), 'camera' or a .json file");
+    return readCameraPath(spec);
+}
+
 ResolvedPath resolvePath(const std::string& spec, const scene::Scene& scene, const DrawnPlacement& anchor,
                          const EvaluationSettings& settings) {
     ResolvedPath path;
@@ -55,11 +63,8 @@ ResolvedPath resolvePath(const std::string& spec, const scene::Scene& scene, con
         path.animation = cameraAnimation(scene, node);
         path.camera = gltfCameraPath(scene, node, path.animation);
     } else {
-        if (std::filesystem::path(spec).extension() != ".json")
-            fail("camera path '", spec, "' is not a generated path (", kGeneratedPathNames,
-                 "), 'camera' or a .json file");
         path.name = std::filesystem::path(spec).stem().string();
-        path.keys = readCameraPath(spec);
+        path.keys = readPathFile(spec);
         path.camera = keyedCameraPath(*path.keys);
     }
     path.fps = settings.fps ? *settings.fps : path.camera.fps.value_or(24.0f);
@@ -170,6 +175,8 @@ double FrameMetrics::msPerCoveredMegapixel() const {
 EvaluationResult evaluateScene(const EvaluationSettings& settings, const ProgressCallback& progress) {
     if (settings.width < 16 || settings.height < 16 || settings.width > 4096 || settings.height > 4096)
         fail("frame size ", settings.width, "x", settings.height, " is not within 16..4096 px a side");
+    if (settings.timingRuns < 1 || settings.timingRuns > 100)
+        fail("timing runs ", settings.timingRuns, " is not in 1..100");
     if (settings.paths.empty())
         fail("no camera path to evaluate");
     const scene::Scene scene = scene::loadGltf(settings.scene);
@@ -178,6 +185,11 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
     if (settings.anchor >= scene.lightFields.size())
         fail("placement ", settings.anchor, " does not exist (the scene places ", scene.lightFields.size(),
              ")");
+
+    // Path names and files are checked before any GPU work, so a misspelt or malformed one fails at once.
+    for (const std::string& spec : settings.paths)
+        if (!isGeneratedPath(spec) && spec != "camera")
+            readPathFile(spec);
 
     gpu::Context context(settings.device);
     NodeFrames frames(context, scene, settings.width, settings.height);
@@ -202,7 +214,7 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
     int totalFrames = 0;
     for (const std::string& spec : settings.paths) {
         paths.push_back(resolvePath(spec, scene, rest[settings.anchor], settings));
-        totalFrames += paths.back().frames;
+        totalFrames += paths.back().frames * settings.timingRuns;
         if (settings.writePaths && paths.back().keys) {
             std::filesystem::create_directories(*settings.writePaths);
             writeCameraPath(*settings.writePaths / (paths.back().name + ".json"), *paths.back().keys);
@@ -271,6 +283,20 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
             previousSeen = truthFrame.seen;
             pathResult.frames.push_back(m);
             reportProgress(progress, ++done, totalFrames);
+        }
+        // More runs of the node alone along the same path, each with a fresh node (so a node that keeps state
+        // from frame to frame goes through the same states): every frame keeps its least GPU time, since what
+        // other processes take from a shared machine only ever adds to it.
+        for (int run = 1; run < settings.timingRuns; ++run) {
+            std::unique_ptr<LightFieldPass> timed = createLightFieldPass(context, scene);
+            for (FrameMetrics& m : pathResult.frames) {
+                const float time = float(m.index) / path.fps;
+                const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, path.animation, time);
+                double ms = 0.0;
+                frames.render(*timed, std::uint64_t(m.index + 1), path.camera.at(time, world), world, ms);
+                m.gpuMs = std::min(m.gpuMs, ms);
+                reportProgress(progress, ++done, totalFrames);
+            }
         }
         result.paths.push_back(std::move(pathResult));
     }
