@@ -14,8 +14,10 @@ namespace lf::codec {
 EncodedStream encodeViews(const std::vector<ImageRGBA8>& views, int columns, int rows,
                           const EncodeSettings& settings, const ProgressCallback& progress = {});
 
-// The quality used for crf = 0 (docs/codec.md).
-inline constexpr int kDefaultVp9Crf = 32;
+// The quality used for crf = 0 (docs/codec.md). VP9's is the cook's, chosen by measurement with 4:4:4 chroma
+// (docs/benchmarks.md "Cook quality": the smallest measured setting whose rendered novel views stay within
+// 0.5 dB of the uncooked ones on lego and the bundled captures); HEVC's is x265's own, not measured.
+inline constexpr int kDefaultVp9Crf = 26;
 inline constexpr int kDefaultHevcCrf = 28;
 int resolvedCrf(const EncodeSettings& settings);
 // `settings` checked for views of `width` x `height` (lf::Error naming the problem: odd 4:2:0 size, bit

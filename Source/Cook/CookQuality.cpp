@@ -3,8 +3,8 @@
 #include "Codec/Encoder.hpp"
 
 #include <array>
+#include <charconv>
 #include <cstdio>
-#include <cstdlib>
 
 namespace lf::cook {
 
@@ -12,16 +12,36 @@ namespace {
 
 using codec::ChromaFormat;
 
-// From docs/benchmarks.md "Cook quality" (lightfield bench decode, the commands there): keep the two in step.
-// capturesLossDb: the worse of depth_study and still_life.
+// docs/benchmarks.md "Cook quality" (the two `bench decode` commands there and the captures' run), as
+// losses in dB: keep the two in step. The captures' figure is the worse of depth_study and still_life.
 constexpr std::array kMeasured{
-    MeasuredQuality{14, ChromaFormat::Yuv420, 8, 3.04, 0.47, 0.0, 128.0}, // captures not measured at 14/420
-    MeasuredQuality{20, ChromaFormat::Yuv420, 8, 3.64, 0.56, 1.35, 92.1},
-    MeasuredQuality{32, ChromaFormat::Yuv420, 8, 5.68, 1.03, 1.75, 42.6},
-    MeasuredQuality{14, ChromaFormat::Yuv444, 8, 2.94, 0.15, 0.14, 136.7},
-    MeasuredQuality{20, ChromaFormat::Yuv444, 8, 3.49, 0.24, 0.20, 97.8},
-    MeasuredQuality{26, ChromaFormat::Yuv444, 8, 4.27, 0.39, 0.27, 67.5},
+    MeasuredQuality{14, ChromaFormat::Yuv420, 8, 3.04, 0.47, std::nullopt},
+    MeasuredQuality{20, ChromaFormat::Yuv420, 8, 3.64, 0.56, 1.35},
+    MeasuredQuality{32, ChromaFormat::Yuv420, 8, 5.68, 1.03, 1.75},
+    MeasuredQuality{14, ChromaFormat::Yuv444, 8, 2.94, 0.15, 0.14},
+    MeasuredQuality{20, ChromaFormat::Yuv444, 8, 3.49, 0.24, 0.20},
+    MeasuredQuality{26, ChromaFormat::Yuv444, 8, 4.27, 0.39, 0.27},
 };
+
+// The integer after "crf=" in the cooker's parameters text (CookSettings.hpp's parametersText).
+std::optional<int> parameterCrf(const std::string& parameters) {
+    const std::string key = "crf=";
+    std::size_t at = parameters.find(key);
+    while (at != std::string::npos && at != 0 && parameters[at - 1] != ' ') {
+        at = parameters.find(key, at + 1);
+    }
+    if (at == std::string::npos) {
+        return std::nullopt;
+    }
+    const char* first = parameters.data() + at + key.size();
+    const char* last = parameters.data() + parameters.size();
+    int crf = 0;
+    const auto [end, error] = std::from_chars(first, last, crf);
+    if (error != std::errc{} || (end != last && *end != ' ')) {
+        return std::nullopt;
+    }
+    return crf;
+}
 
 } // namespace
 
@@ -45,27 +65,32 @@ std::optional<MeasuredQuality> measuredQuality(const codec::EncodeSettings& sett
 std::string expectedLossText(const codec::EncodeSettings& settings) {
     const std::optional<MeasuredQuality> row = measuredQuality(settings);
     if (!row) {
-        return "not measured at these settings (docs/benchmarks.md \"Cook quality\" lists the measured ones)";
+        return "expected loss not measured at these settings (docs/benchmarks.md \"Cook quality\" lists the "
+               "measured ones)";
+    }
+    char captures[64] = "not measured on the bundled captures";
+    if (row->capturesLossDb) {
+        std::snprintf(captures, sizeof captures, "%.2f dB on the bundled captures", *row->capturesLossDb);
     }
     char text[256];
     std::snprintf(text, sizeof text,
-                  "rendered novel views lose %.2f dB (hci-cotton), %.2f dB (lego), %.2f dB (bundled captures) "
-                  "against the uncooked views (measured, docs/benchmarks.md \"Cook quality\")",
-                  row->cottonLossDb, row->legoLossDb, row->capturesLossDb);
+                  "rendered novel views lose %.2f dB on hci-cotton, %.2f dB on lego, %s against the uncooked "
+                  "views (measured: docs/benchmarks.md \"Cook quality\")",
+                  row->cottonLossDb, row->legoLossDb, captures);
     return text;
 }
 
 std::string expectedLossText(const codec::StreamDescription& stream, const std::string& cookerParameters) {
-    const std::size_t at = cookerParameters.find("crf=");
-    if (at == std::string::npos) {
-        return "unknown: the cooker parameters give no CRF";
+    const std::optional<int> crf = parameterCrf(cookerParameters);
+    if (!crf) {
+        return "expected loss unknown: the cooker parameters give no CRF";
     }
     codec::EncodeSettings settings;
     settings.codec = stream.codec;
     settings.scheme = stream.scheme;
     settings.chroma = stream.chroma;
     settings.bitDepth = stream.bitDepth;
-    settings.crf = std::atoi(cookerParameters.c_str() + at + 4);
+    settings.crf = *crf;
     return expectedLossText(settings);
 }
 

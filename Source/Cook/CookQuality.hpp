@@ -1,8 +1,8 @@
 #pragma once
 // What a cook's quality costs where it matters, in rendered novel views, as measured by `lightfield bench
-// decode` (docs/benchmarks.md, "Cook quality"): for VP9 single-I at each measured CRF and pixel format, the
-// mean PSNR that stride-k novel views rendered from the decoded inputs lose against the same views rendered
-// from the uncooked inputs, on each dataset. The cook's default settings are the row chosen from this table;
+// decode` (docs/benchmarks.md, "Cook quality"): for VP9 single-I at each measured CRF and pixel format, how
+// much PSNR the stride-k novel views rendered from the decoded inputs lose against the same views rendered
+// from the uncooked inputs, per dataset. The cook's default (CookSettings.hpp) is a row of this table;
 // `lightfield cook` and `lightfield info` print the row of the settings an asset was cooked with.
 #include "Codec/CodecTypes.hpp"
 
@@ -16,21 +16,22 @@ struct MeasuredQuality {
     int crf = 0;
     codec::ChromaFormat chroma = codec::ChromaFormat::Yuv420;
     int bitDepth = 8;
-    double cottonLossDb = 0.0;   // hci-cotton, stride 4
-    double legoLossDb = 0.0;     // stanford-lego-knights-256, stride 4
-    double capturesLossDb = 0.0; // the worse of the two bundled captures, stride 2
-    double cottonKiB = 0.0;      // the cotton grid's views' packets, for scale
+    double cottonLossDb = 0.0; // hci-cotton, stride 4 (positive: worse than uncooked)
+    double legoLossDb = 0.0;   // stanford-lego-knights-256, stride 4
+    // The worse of the two bundled captures (depth_study, still_life), stride 2; empty where not measured.
+    std::optional<double> capturesLossDb;
 };
 
 std::span<const MeasuredQuality> measuredQualities();
 
-// The row for these settings, when they were measured (VP9, single-I, 8-bit, the CRF resolved).
+// The row for these settings, when they were measured (VP9, single-I, the CRF resolved).
 std::optional<MeasuredQuality> measuredQuality(const codec::EncodeSettings& settings);
 
-// "rendered novel views lose 0.21 dB (hci-cotton), 0.08 dB (lego), 0.30 dB (captures) against the uncooked
-// views (measured, docs/benchmarks.md "Cook quality")", or a line that says these settings were not measured.
+// "rendered novel views lose 4.27 dB on hci-cotton, 0.39 dB on lego, 0.27 dB on the bundled captures
+// (measured: docs/benchmarks.md "Cook quality")", or a line that says these settings were not measured.
 std::string expectedLossText(const codec::EncodeSettings& settings);
-// The same for an asset: its stream, and the CRF from its cooker parameters ("... crf=20 ...").
+// The same for an asset: its stream and the CRF of its cooker parameters ("... crf=26 ..."). An asset
+// whose parameters give no CRF (not cooked by this cooker) gets a line that says so.
 std::string expectedLossText(const codec::StreamDescription& stream, const std::string& cookerParameters);
 
 } // namespace lf::cook

@@ -6,6 +6,12 @@
 
 namespace lf::cook {
 
+codec::EncodeSettings defaultCookEncoding() {
+    codec::EncodeSettings settings;
+    settings.chroma = codec::ChromaFormat::Yuv444;
+    return settings;
+}
+
 std::string parametersText(const CookSettings& s) {
     const codec::EncodeSettings& e = s.encode;
     const std::string reference =

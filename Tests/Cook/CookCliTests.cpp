@@ -45,7 +45,8 @@ TEST_CASE("lightfield cook writes an asset that info describes", "[tools][cook]"
     CHECK_THAT(run.out, Contains(".lfa 1.1") && Contains("3 x 3 views") && Contains("hevc, gop-4") &&
                             Contains("crf=30") && Contains("packet bytes per view") &&
                             Contains("focus maps   4 cells of 8 x 8, 8-bit codes over") &&
-                            Contains("vp9 single-I from cell 0") && Contains("every view decoded"));
+                            Contains("vp9 single-I from cell 0") && Contains("every view decoded") &&
+                            Contains("quality      expected loss not measured at these settings"));
     const auto playback =
         test::runTool({"info", asset.string(), "--playback", "--cache-mib", "1", "--frame-ms", "0"}, root);
     INFO(playback.err);
@@ -54,6 +55,19 @@ TEST_CASE("lightfield cook writes an asset that info describes", "[tools][cook]"
                Contains("playback sweep: 4 cells") && Contains("16 requests") && Contains("peak"));
     // Folders keep working.
     CHECK(test::runTool({"info", (root / "lf").string()}, root).status == 0);
+}
+
+TEST_CASE("cook and info print the measured loss of the default quality", "[tools][cook]") {
+    const auto root = test::freshFolder("cli-cook-quality");
+    const auto asset = cookedAsset(root);
+    const auto run = test::runTool({"info", asset.string()}, root);
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    // docs/benchmarks.md "Cook quality", the CRF 26 / 4:4:4 row.
+    CHECK_THAT(run.out,
+               Contains("crf=26 chroma=444") &&
+                   Contains("quality      rendered novel views lose 4.27 dB on hci-cotton, 0.39 dB on "
+                            "lego, 0.27 dB on the bundled captures"));
 }
 
 TEST_CASE("lightfield extract decodes one view to a PNG", "[tools][cook]") {

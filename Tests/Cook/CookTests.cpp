@@ -5,6 +5,7 @@
 #include "Asset/LightFieldWriter.hpp"
 #include "Asset/SyntheticScene.hpp"
 #include "Cook/CellMaps.hpp"
+#include "Cook/CookQuality.hpp"
 #include "Cook/Cooker.hpp"
 #include "Cook/LfaLightField.hpp"
 #include "Core/Metrics.hpp"
@@ -156,10 +157,32 @@ TEST_CASE("a cell's map from its four views alone is the map of the whole grid a
     }
 }
 
+TEST_CASE("the cook's default quality is a measured one", "[cook]") {
+    const cook::CookSettings defaults;
+    const std::optional<cook::MeasuredQuality> row = cook::measuredQuality(defaults.encode);
+    REQUIRE(row);
+    // The goal it was chosen by (issue 15): within 0.5 dB on lego and the captures; cotton misses everywhere.
+    CHECK(row->legoLossDb <= 0.5);
+    REQUIRE(row->capturesLossDb);
+    CHECK(*row->capturesLossDb <= 0.5);
+    CHECK_THAT(cook::expectedLossText(defaults.encode), Catch::Contains("lose 4.27 dB on hci-cotton"));
+    codec::EncodeSettings hevc = defaults.encode;
+    hevc.codec = codec::VideoCodec::Hevc;
+    CHECK_THAT(cook::expectedLossText(hevc), Catch::Contains("not measured"));
+    codec::StreamDescription stream;
+    stream.chroma = codec::ChromaFormat::Yuv420;
+    CHECK_THAT(cook::expectedLossText(stream, "codec=vp9 scheme=single-i crf=32 chroma=420"),
+               Catch::Contains("lose 5.68 dB on hci-cotton, 1.03 dB on lego, 1.75 dB"));
+    CHECK_THAT(cook::expectedLossText(stream, "codec=vp9 scheme=single-i crf=14 chroma=420"),
+               Catch::Contains("not measured on the bundled captures"));
+    CHECK_THAT(cook::expectedLossText(stream, "made elsewhere"), Catch::Contains("give no CRF"));
+    CHECK_THAT(cook::expectedLossText(stream, "crf=3x"), Catch::Contains("give no CRF"));
+}
+
 TEST_CASE("cook settings have one text form", "[cook]") {
     cook::CookSettings settings;
     CHECK(cook::parametersText(settings) ==
-          "codec=vp9 scheme=single-i crf=32 chroma=420 bit-depth=8 matrix=bt709 "
+          "codec=vp9 scheme=single-i crf=26 chroma=444 bit-depth=8 matrix=bt709 "
           "range=limited reference=centre focus-maps=no");
     settings.encode.scheme = codec::Scheme::Gop;
     settings.encode.gopLength = 5;
