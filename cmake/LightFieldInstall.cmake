@@ -43,7 +43,8 @@ install(TARGETS ${LF_INSTALLED_TARGETS} EXPORT LightFieldTargets
 foreach(module Core Asset Codec Gpu Render Cook)
     if(EXISTS ${PROJECT_SOURCE_DIR}/Source/${module})
         install(DIRECTORY ${PROJECT_SOURCE_DIR}/Source/${module}/ DESTINATION ${LF_INSTALL_HEADERDIR}/${module}
-                FILES_MATCHING PATTERN "*.hpp")
+                FILES_MATCHING PATTERN "*.hpp"
+                PATTERN "VideoFile*.hpp" EXCLUDE) # lf_video_file is not exported
     endif()
 endforeach()
 

@@ -2,12 +2,10 @@
 # fields are drawn by the render-graph node through its public API (NodeLightFieldPass.cpp behind the
 # LightFieldPass.hpp seam); cooked .lfa assets are the node's LfaAssetSource.
 # Its options are declared with CommandLine (lf_command_line), its progress bar is Core's.
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
 add_library(lf_scene_host STATIC
     CameraPath.hpp CameraPath.cpp
     FrameTimings.hpp FrameTimings.cpp
-    VideoEncoder.hpp VideoEncoder.cpp
     PlacedAssets.hpp PlacedAssets.inl PlacedAssets.cpp
     LightFieldPass.hpp
     NodeLightFieldPass.cpp
@@ -22,7 +20,7 @@ add_library(lf_scene_host STATIC
     EvaluationReport.hpp EvaluationReport.cpp
 )
 target_include_directories(lf_scene_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lf_scene_host PUBLIC lf_scene lf_display lf_node lf_node_lfa lf_command_line PRIVATE PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
+target_link_libraries(lf_scene_host PUBLIC lf_scene lf_display lf_node lf_node_lfa lf_command_line PRIVATE lf_video_file nlohmann_json::nlohmann_json)
 lf_set_warnings(lf_scene_host)
 
 add_executable(lightfield-scene Main.cpp)

@@ -1,5 +1,6 @@
 #include "QuiltHost.hpp"
 
+#include "Codec/VideoFileWriter.hpp"
 #include "CommandLine/ValueParsing.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
@@ -11,7 +12,6 @@
 #include "FrameTimings.hpp"
 #include "QuiltFrames.hpp"
 #include "Scene/SceneAnimation.hpp"
-#include "VideoEncoder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -43,18 +43,6 @@ QuiltChoice chooseQuilt(const HostSettings& settings) {
         choice.cone = *settings.quiltCone;
     display::validate(choice.layout);
     return choice;
-}
-
-// The quilt with a black column at the right and a row at the top when a side is odd (4:2:0 video needs even
-// sides; the convention's padding is right and top, so the tiles stay where they are).
-ImageRGBA8 evenForVideo(const ImageRGBA8& quilt) {
-    if (quilt.width % 2 == 0 && quilt.height % 2 == 0)
-        return quilt;
-    ImageRGBA8 padded(quilt.width + quilt.width % 2, quilt.height + quilt.height % 2);
-    const int top = quilt.height % 2;
-    for (int y = 0; y < quilt.height; ++y)
-        std::copy_n(quilt.pixel(0, y), std::size_t(quilt.width) * 4, padded.pixel(0, y + top));
-    return padded;
 }
 
 } // namespace
@@ -90,13 +78,13 @@ HostResult runQuiltHost(const HostSettings& settings, const scene::Scene& scene,
     result.deviceName = context.deviceName();
     result.lightFields = quiltPass ? quiltPass->description() : "none placed";
     const std::string suffix = display::quiltSuffix(layout);
-    std::unique_ptr<VideoEncoder> video;
+    std::unique_ptr<codec::VideoFileWriter> video;
     if (!settings.noVideo) {
         result.video =
             settings.video.value_or(settings.out / (settings.scene.stem().string() + suffix + ".mp4"));
-        video = std::make_unique<VideoEncoder>(result.video, layout.width + layout.width % 2,
-                                               layout.height + layout.height % 2, settings.fps,
-                                               settings.videoCodec);
+        video = std::make_unique<codec::VideoFileWriter>(result.video, layout.width + layout.width % 2,
+                                                         layout.height + layout.height % 2, settings.fps,
+                                                         settings.videoCodec);
         result.videoCodec = video->codecName();
     }
 
@@ -165,7 +153,7 @@ HostResult runQuiltHost(const HostSettings& settings, const scene::Scene& scene,
 
         start = std::chrono::steady_clock::now();
         if (video)
-            video->add(evenForVideo(pixels));
+            video->add(display::evenSidedQuilt(pixels));
         timings.add(Encode, millisecondsSince(start));
         timings.endFrame();
         bar.update(frame + 1, settings.frames);

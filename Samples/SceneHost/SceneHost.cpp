@@ -1,5 +1,6 @@
 #include "SceneHost.hpp"
 
+#include "Codec/VideoFileWriter.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 #include "Core/ProgressBar.hpp"
@@ -12,7 +13,6 @@
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
 #include "Scene/SceneRasteriser.hpp"
-#include "VideoEncoder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -67,11 +67,11 @@ HostResult runHost(const HostSettings& settings) {
     HostResult result;
     result.deviceName = context.deviceName();
     result.lightFields = lightFields ? lightFields->description() : "none placed";
-    std::unique_ptr<VideoEncoder> video;
+    std::unique_ptr<codec::VideoFileWriter> video;
     if (!settings.noVideo) {
         result.video = settings.video.value_or(settings.out / (settings.scene.stem().string() + ".mp4"));
-        video = std::make_unique<VideoEncoder>(result.video, settings.width, settings.height, settings.fps,
-                                               settings.videoCodec);
+        video = std::make_unique<codec::VideoFileWriter>(result.video, settings.width, settings.height,
+                                                         settings.fps, settings.videoCodec);
         result.videoCodec = video->codecName();
     }
 

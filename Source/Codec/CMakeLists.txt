@@ -46,3 +46,10 @@ add_library(lf_view_cache STATIC
 add_library(LightField::ViewCache ALIAS lf_view_cache)
 target_link_libraries(lf_view_cache PUBLIC lf_core Threads::Threads)
 lf_set_warnings(lf_view_cache)
+
+# lf_video_file: frames into an MP4 file (libavformat, libswscale), for what writes videos: the scene host and
+# `lightfield quilt`'s animated quilts; the reader checks them in the tests. Not in the installed package.
+pkg_check_modules(LF_VIDEO_FILE_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+add_library(lf_video_file STATIC VideoFileWriter.hpp VideoFileWriter.cpp VideoFileReader.hpp VideoFileReader.cpp)
+target_link_libraries(lf_video_file PUBLIC lf_core PRIVATE PkgConfig::LF_VIDEO_FILE_FFMPEG)
+lf_set_warnings(lf_video_file)

@@ -20,6 +20,7 @@ add_library(lf_display STATIC
     FocusPoint.hpp FocusPoint.cpp
     Autofocus.hpp Autofocus.cpp
     QuiltMaker.hpp QuiltMaker.cpp
+    QuiltPath.hpp QuiltPath.cpp
 )
 add_library(LightField::Display ALIAS lf_display)
 target_link_libraries(lf_display PUBLIC lf_core lf_gpu lf_render lf_display_shaders

@@ -3,6 +3,7 @@
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -82,6 +83,16 @@ ImageRGBA8 extractTile(const ImageRGBA8& quilt, const QuiltLayout& layout, int i
     for (int y = 0; y < rect.height; ++y)
         std::memcpy(tile.pixel(0, y), quilt.pixel(rect.x, rect.y + y), std::size_t(rect.width) * 4);
     return tile;
+}
+
+ImageRGBA8 evenSidedQuilt(const ImageRGBA8& quilt) {
+    if (quilt.width % 2 == 0 && quilt.height % 2 == 0)
+        return quilt;
+    ImageRGBA8 padded(quilt.width + quilt.width % 2, quilt.height + quilt.height % 2);
+    const int top = quilt.height % 2;
+    for (int y = 0; y < quilt.height; ++y)
+        std::copy_n(quilt.pixel(0, y), std::size_t(quilt.width) * 4, padded.pixel(0, y + top));
+    return padded;
 }
 
 std::string quiltSuffix(const QuiltLayout& layout) {

@@ -53,6 +53,9 @@ TileRect tileRect(const QuiltLayout& layout, int index);
 ImageRGBA8 assembleQuilt(const QuiltLayout& layout, std::span<const ImageRGBA8> tiles);
 // View `index` of a quilt image of the layout's size.
 ImageRGBA8 extractTile(const ImageRGBA8& quilt, const QuiltLayout& layout, int index);
+// The quilt with a black column at the right and a row at the top where a side is odd (4:2:0 video needs even
+// sides; the convention's padding is right and top, so every tile stays where a reader of the layout looks).
+ImageRGBA8 evenSidedQuilt(const ImageRGBA8& quilt);
 
 // "_qs8x6a0.75": the suffix a quilt file's stem ends with; the aspect as the shortest decimal of at most 6
 // significant digits (1.77778, 0.5625).

@@ -36,7 +36,7 @@ add_library(lf_tools_cli STATIC
     LenticularCommand.cpp
 )
 target_link_libraries(lf_tools_cli PUBLIC lf_command_line lf_render lf_asset lf_scene lf_codec lf_cook lf_view_cache lf_runner lf_node_lfa lf_display
-                                    PRIVATE nlohmann_json::nlohmann_json)
+                                    PRIVATE lf_video_file nlohmann_json::nlohmann_json)
 # The GPU backend is compiled in when lf_render holds the GpuRenderer (it links the Vulkan module then);
 # a build without it still works, and `--backend gpu` reports that this build has no GPU renderer.
 get_target_property(lf_render_sources lf_render SOURCES)

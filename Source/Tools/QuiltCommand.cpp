@@ -1,10 +1,13 @@
 // lightfield quilt: the views of a multi-view 3D display rendered from a light field and tiled into a quilt
 // (docs/display.md), the zero-parallax plane given or chosen automatically, and optionally the panel image
-// of a lenticular calibration. A shell around Display/QuiltMaker.hpp.
+// of a lenticular calibration; or, along a camera path (Display/QuiltPath.hpp), an MP4 of quilts. A shell
+// around Display/QuiltMaker.hpp.
+#include "Codec/VideoFileWriter.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 #include "Core/ProgressBar.hpp"
 #include "Display/QuiltMaker.hpp"
+#include "Display/QuiltPath.hpp"
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
 #include "Tools/DisplayOptions.hpp"
@@ -28,6 +31,10 @@ constexpr std::array kAutofocusMethods{std::pair{display::AutofocusMethod::Ghost
 // Far beyond any light field's disparities (px per column step); they only keep typos finite.
 constexpr double kMaxDisparity = 1000.0;
 
+bool isVideo(const std::filesystem::path& out) {
+    return out.extension() == ".mp4";
+}
+
 struct QuiltArguments {
     std::string dataset;
     std::string out;
@@ -46,6 +53,8 @@ struct QuiltArguments {
     int depthOfFieldTaps = 8;
     std::optional<std::string> calibration;
     std::optional<std::string> lenticular;
+    display::QuiltPath path;
+    int fps = 24;
     FocusSettings focusSettings;
     BackendChoice backend;
 };
@@ -97,7 +106,20 @@ Command declare(QuiltArguments& a) {
         .section("lenticular panel")
         .text("calibration", "FILE", a.calibration,
               "device calibration JSON (docs/display.md); needed by --autofocus edges and --lenticular")
-        .outputFile("lenticular", a.lenticular, "also write the quilt interleaved for --calibration");
+        .outputFile("lenticular", a.lenticular, "also write the quilt interleaved for --calibration")
+        .section("camera path (an MP4 of quilts: --out NAME.mp4)")
+        .integer("frames", "N", a.path.frames, {1, display::kMaxPathFrames}, "quilts along the path")
+        .value(
+            "path-rows", "A,B", a.path.rows,
+            [](const std::string& text) { return cli::parseFloatPair("path-rows", text); },
+            "the rig moves from grid row A at the first frame to row B at the last")
+        .defaultText("stays at --row")
+        .value(
+            "path-focus", "F0,F1", a.path.focus,
+            [](const std::string& text) { return cli::parseFloatPair("path-focus", text); },
+            "the zero-parallax plane is pulled from disparity F0 to F1")
+        .defaultText("the first frame's plane throughout")
+        .integer("fps", "N", a.fps, {1, 240}, "frames per second of the MP4");
     addDatasetOptions(command, a.load);
     addPerPixelFocusOptions(command, a.focusSettings);
     addBackendOptions(command, a.backend);
@@ -108,6 +130,16 @@ Command declare(QuiltArguments& a) {
                                      display::AutofocusMethod::EdgeEnergy) != a.autofocus.end();
         if (!a.focus && edges && !a.calibration)
             throw UsageError("--autofocus edges measures the interleaved image: it needs --calibration FILE");
+        const bool video = isVideo(a.out);
+        if (!video && (a.path.frames > 1 || a.path.rows || a.path.focus))
+            throw UsageError(
+                "a camera path (--frames, --path-rows, --path-focus) writes an MP4: give --out NAME.mp4");
+        if (video && a.lenticular)
+            throw UsageError("--lenticular writes the panel image of one quilt, not of an MP4's");
+        if (a.path.focus && a.focus)
+            throw UsageError("--path-focus pulls the zero-parallax plane; it replaces --focus");
+        if ((a.path.rows || a.path.focus) && a.path.frames < 2)
+            throw UsageError("a path (--path-rows, --path-focus) needs --frames N of at least 2");
     });
     return command;
 }
@@ -118,6 +150,61 @@ std::string ghostText(const display::GhostStatistics& ghost) {
         text, sizeof text, "ghost width median %.2f px, p90 %.2f px, max %.2f px, %.1f%% of pixels >= 1 px",
         double(ghost.median), double(ghost.p90), double(ghost.max), 100.0 * double(ghost.visibleFraction));
     return text;
+}
+
+// What frame 0 (or the one quilt) chose: the renderer's time, each autofocus method, the plane, the DoF
+// point.
+void printProduct(const display::QuiltProduct& product, const QuiltArguments& a) {
+    std::printf("views rendered in %.1f ms (renderer time; scan range %s..%s px)\n", product.renderMs,
+                formatNumber(product.range.min).c_str(), formatNumber(product.range.max).c_str());
+    for (const auto& [method, result] : product.autofocus)
+        std::printf("autofocus %s: focus %s px, %s, %.1f ms (median of %d)\n",
+                    display::autofocusMethodName(method), formatNumber(result.choice.focus).c_str(),
+                    ghostText(result.ghost).c_str(), result.milliseconds, a.repeats);
+    std::printf("zero-parallax plane: %s px (%s); %s (%.3f px per px of disparity)\n",
+                formatNumber(product.zeroParallax).c_str(),
+                a.focus        ? "--focus"
+                : a.path.focus ? "--path-focus"
+                               : display::autofocusMethodName(product.autofocus.front().first),
+                ghostText(product.ghost).c_str(), double(product.ghostPixelsPerDisparity));
+    if (a.depthOfField)
+        std::printf("depth of field focused on %s\n",
+                    product.depthOfFieldPoint
+                        ? concat("focus-map texel ", product.depthOfFieldPoint->x, ",",
+                                 product.depthOfFieldPoint->y, " (disparity ",
+                                 formatNumber(product.depthOfFieldPoint->disparity), " px)")
+                              .c_str()
+                        : "the zero-parallax plane (no texel in focus)");
+}
+
+// Frame 0's quilt, then the path's other frames, into an MP4 (odd quilt sides padded at the right and top, as
+// the convention pads). Every frame renders its views anew; the plane is frame 0's unless the path pulls it.
+void writeVideo(const std::filesystem::path& out, const display::QuiltProduct& first, Renderer& renderer,
+                const GridMetadata& grid, const display::QuiltRequest& request, const QuiltArguments& a,
+                display::GpuInterleave* interleaver) {
+    const ImageRGBA8 even = display::evenSidedQuilt(first.quilt);
+    codec::VideoFileWriter writer(out, even.width, even.height, a.fps);
+    writer.add(even);
+    double renderMs = first.renderMs;
+    ProgressBar bar("rendering quilt frames", {.unit = "frames"});
+    bar.update(1, a.path.frames);
+    for (int frame = 1; frame < a.path.frames; ++frame) {
+        const display::QuiltProduct product = display::makeQuilt(
+            renderer, grid, display::frameRequest(request, a.path, frame, first.zeroParallax), interleaver);
+        writer.add(display::evenSidedQuilt(product.quilt));
+        renderMs += product.renderMs;
+        bar.update(frame + 1, a.path.frames);
+    }
+    writer.finish();
+    const auto ends = [](const std::optional<std::pair<float, float>>& range, const std::string& fixed) {
+        return range ? concat(formatNumber(range->first), " -> ", formatNumber(range->second)) : fixed;
+    };
+    std::printf("path: %d frames, row %s, zero-parallax plane %s px; views rendered in %.1f ms\n",
+                a.path.frames,
+                ends(a.path.rows, a.row ? formatNumber(*a.row) : std::string("centre")).c_str(),
+                ends(a.path.focus, formatNumber(first.zeroParallax)).c_str(), renderMs);
+    std::printf("video: %s (%s, %d x %d px, %d frames, %d fps)\n", out.string().c_str(),
+                writer.codecName().c_str(), even.width, even.height, writer.frameCount(), a.fps);
 }
 
 int run(const QuiltArguments& a) {
@@ -160,29 +247,18 @@ int run(const QuiltArguments& a) {
                 request.layout.tileHeight(), formatNumber(request.layout.aspect).c_str(),
                 formatNumber(request.cameras.viewConeDegrees).c_str());
 
+    const bool video = isVideo(a.out);
+    display::validate(a.path, grid);
     const display::QuiltProduct product = [&] {
-        ProgressBar bar("rendering views");
-        return display::makeQuilt(*renderer, grid, request, interleaver ? interleaver->gpu() : nullptr,
-                                  bar.callback());
+        ProgressBar bar(video ? "rendering the first frame's views" : "rendering views");
+        return display::makeQuilt(*renderer, grid, display::frameRequest(request, a.path, 0, std::nullopt),
+                                  interleaver ? interleaver->gpu() : nullptr, bar.callback());
     }();
-    std::printf("views rendered in %.1f ms (renderer time; scan range %s..%s px)\n", product.renderMs,
-                formatNumber(product.range.min).c_str(), formatNumber(product.range.max).c_str());
-    for (const auto& [method, result] : product.autofocus)
-        std::printf("autofocus %s: focus %s px, %s, %.1f ms (median of %d)\n",
-                    display::autofocusMethodName(method), formatNumber(result.choice.focus).c_str(),
-                    ghostText(result.ghost).c_str(), result.milliseconds, a.repeats);
-    std::printf("zero-parallax plane: %s px (%s); %s (%.3f px per px of disparity)\n",
-                formatNumber(product.zeroParallax).c_str(),
-                a.focus ? "--focus" : display::autofocusMethodName(product.autofocus.front().first),
-                ghostText(product.ghost).c_str(), double(product.ghostPixelsPerDisparity));
-    if (a.depthOfField)
-        std::printf("depth of field focused on %s\n",
-                    product.depthOfFieldPoint
-                        ? concat("focus-map texel ", product.depthOfFieldPoint->x, ",",
-                                 product.depthOfFieldPoint->y, " (disparity ",
-                                 formatNumber(product.depthOfFieldPoint->disparity), " px)")
-                              .c_str()
-                        : "the zero-parallax plane (no texel in focus)");
+    printProduct(product, a);
+    if (video) {
+        writeVideo(out, product, *renderer, grid, request, a, interleaver ? interleaver->gpu() : nullptr);
+        return 0;
+    }
     writePng(out, product.quilt);
     std::printf("quilt: %s (%d x %d px)\n", out.string().c_str(), product.quilt.width, product.quilt.height);
     if (product.panel) {

@@ -6,6 +6,11 @@ lf_add_test(lf_tests_codec
             DecoderErrorTests.cpp GpuYuvToRgbTests.cpp
     LIBRARIES lf_codec lf_codec_gpu lf_asset)
 
+# lf_video_file: MP4s written and read back.
+lf_add_test(lf_tests_video_file
+    SOURCES VideoFileTests.cpp
+    LIBRARIES lf_video_file)
+
 # The view cache with a fake decode function (no codec needed).
 lf_add_test(lf_tests_view_cache
     SOURCES ViewCacheTests.cpp

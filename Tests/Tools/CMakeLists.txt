@@ -5,7 +5,7 @@ if(NOT TARGET lightfield)
 endif()
 lf_add_test(lf_tests_tools
     SOURCES CommandLineTests.cpp CliErrorTests.cpp CliCommandTests.cpp CaptureCliTests.cpp BenchDecodeTests.cpp BenchTests.cpp QuiltCliTests.cpp
-    LIBRARIES lf_tools_cli lf_asset nlohmann_json::nlohmann_json)
+    LIBRARIES lf_tools_cli lf_asset lf_video_file nlohmann_json::nlohmann_json)
 target_include_directories(lf_tests_tools PRIVATE ${PROJECT_SOURCE_DIR}/Source)
 target_compile_definitions(lf_tests_tools PRIVATE LF_TOOL_PATH="$<TARGET_FILE:lightfield>")
 add_dependencies(lf_tests_tools lightfield)

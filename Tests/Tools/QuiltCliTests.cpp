@@ -2,7 +2,9 @@
 // file name and size, the printed focus, ghost width and time, the panel image, and bad input named.
 #include "Asset/LightFieldWriter.hpp"
 #include "Asset/SyntheticScene.hpp"
+#include "Codec/VideoFileReader.hpp"
 #include "Core/ImageIO.hpp"
+#include "Core/Metrics.hpp"
 #include "Core/TestFiles.hpp"
 #include "Tools/ToolRunner.hpp"
 
@@ -114,6 +116,58 @@ TEST_CASE("lightfield quilt: a preset gives the device's quilt and name; --focus
     const ImageRGBA8 quilt = loadImage(root / "p_qs8x6a0.75.png");
     CHECK(quilt.width == 3360);
     CHECK(quilt.height == 3360);
+}
+
+TEST_CASE("lightfield quilt along a camera path writes an MP4 of the path's quilts",
+          "[tools][cli][display]") {
+    const auto root = test::freshFolder("cli-quilt-video");
+    const std::string folder = smallLightField(root);
+    const std::vector<std::string> common{"--layout",  "3x2", "--focus",      "0.25",
+                                          "--backend", "cpu", "--hypotheses", "4"};
+    auto quilt = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args{"quilt", folder};
+        args.insert(args.end(), common.begin(), common.end());
+        args.insert(args.end(), extra.begin(), extra.end());
+        return test::runTool(args, root);
+    };
+    // 3 frames, the rig moving from the top row to the bottom one; the 3 x 2 tiles of 32 x 24 are 96 x 48.
+    const auto run = quilt({"--frames", "3", "--path-rows", "0,2", "--out", (root / "walk.mp4").string()});
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    CHECK_THAT(run.out, Contains("path: 3 frames, row 0 -> 2") && Contains("3 frames, 24 fps"));
+    const std::vector<ImageRGBA8> frames = codec::readVideoFrames(root / "walk_qs3x2a1.33333.mp4");
+    REQUIRE(frames.size() == 3);
+    CHECK(frames[0].width == 96);
+    CHECK(frames[0].height == 48);
+    // Each frame is the quilt of its row (the PNG of that row, through a lossy 4:2:0 video).
+    for (const auto& [frame, row] : {std::pair{0, "0"}, std::pair{2, "2"}}) {
+        const std::string png = (root / (std::string("row") + row + ".png")).string();
+        REQUIRE(quilt({"--row", row, "--out", png}).status == 0);
+        const ImageRGBA8 still = loadImage(root / (std::string("row") + row + "_qs3x2a1.33333.png"));
+        INFO("frame " << frame);
+        CHECK(psnr(toFloat(frames[std::size_t(frame)]), toFloat(still)) >
+              26.0); // x264 CRF 18 on fine texture
+        const ImageRGBA8& other = frames[std::size_t(2 - frame)];
+        CHECK(psnr(toFloat(frames[std::size_t(frame)]), toFloat(still)) >
+              psnr(toFloat(other), toFloat(still)) + 1.0); // the path really moves
+    }
+
+    // Odd quilt sides are padded at the right and the top for 4:2:0 video; the tiles stay in place.
+    const auto odd = quilt(
+        {"--frames", "2", "--path-rows", "0,1", "--tile", "17x13", "--out", (root / "odd.mp4").string()});
+    INFO(odd.err);
+    REQUIRE(odd.status == 0);
+    const std::vector<ImageRGBA8> padded = codec::readVideoFrames(root / "odd_qs3x2a1.30769.mp4");
+    REQUIRE(padded.size() == 2);
+    CHECK(padded[0].width == 52);
+    CHECK(padded[0].height == 26);
+
+    requireError(quilt({"--frames", "3", "--out", (root / "a.png").string()}), 2, "give --out NAME.mp4");
+    requireError(quilt({"--path-rows", "0,2", "--out", (root / "b.mp4").string()}), 2,
+                 "--frames N of at least 2");
+    requireError(quilt({"--frames", "2", "--path-rows", "0,5", "--out", (root / "c.mp4").string()}), 1,
+                 "path row 5 is outside the grid's rows 0..2");
+    CHECK_FALSE(std::filesystem::exists(root / "c_qs3x2a1.33333.mp4"));
 }
 
 TEST_CASE("lightfield quilt and lenticular: bad options and calibrations are named",

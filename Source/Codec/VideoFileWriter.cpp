@@ -1,4 +1,4 @@
-#include "VideoEncoder.hpp"
+#include "Codec/VideoFileWriter.hpp"
 
 #include "Core/Error.hpp"
 
@@ -11,7 +11,7 @@ extern "C" {
 
 #include <unistd.h>
 
-namespace lf::host {
+namespace lf::codec {
 namespace {
 
 std::string avError(int code) {
@@ -27,7 +27,7 @@ void checkAv(int code, const char* what, const std::filesystem::path& file) {
 
 } // namespace
 
-struct VideoEncoder::State {
+struct VideoFileWriter::State {
     std::filesystem::path file;
     std::filesystem::path temporary;
     AVFormatContext* format = nullptr;
@@ -72,8 +72,8 @@ struct VideoEncoder::State {
     }
 };
 
-VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int height, int fps,
-                           const std::string& codecChoice)
+VideoFileWriter::VideoFileWriter(const std::filesystem::path& file, int width, int height, int fps,
+                                 const std::string& codecChoice)
     : state_(std::make_unique<State>()) {
     av_log_set_level(AV_LOG_ERROR); // x264's statistics are not ours to print
     State& s = *state_;
@@ -134,9 +134,9 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
         fail(file.string(), ": cannot create the RGBA -> YUV converter");
 }
 
-VideoEncoder::~VideoEncoder() = default;
+VideoFileWriter::~VideoFileWriter() = default;
 
-void VideoEncoder::add(const ImageRGBA8& image) {
+void VideoFileWriter::add(const ImageRGBA8& image) {
     State& s = *state_;
     if (image.width != s.width || image.height != s.height)
         fail(s.file.string(), ": frame of ", image.width, "x", image.height, " in a ", s.width, "x", s.height,
@@ -150,7 +150,7 @@ void VideoEncoder::add(const ImageRGBA8& image) {
     s.drain(false);
 }
 
-void VideoEncoder::finish() {
+void VideoFileWriter::finish() {
     State& s = *state_;
     if (s.finished)
         return;
@@ -165,11 +165,11 @@ void VideoEncoder::finish() {
     s.finished = true;
 }
 
-const std::string& VideoEncoder::codecName() const {
+const std::string& VideoFileWriter::codecName() const {
     return state_->codecName;
 }
-int VideoEncoder::frameCount() const {
+int VideoFileWriter::frameCount() const {
     return state_->frames;
 }
 
-} // namespace lf::host
+} // namespace lf::codec
