@@ -18,20 +18,20 @@ using nlohmann::json;
 // A number that stays finite as a float (paths are kept in floats).
 double finiteNumber(const json& value, const std::string& field) {
     if (!value.is_number() || !std::isfinite(float(value.get<double>())))
-        fail(field, ": expected a finite number, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected a finite number, got ", value.dump());
     return value.get<double>();
 }
 
 double numberIn(const json& value, const std::string& field, double min, double max) {
     const double number = finiteNumber(value, field);
     if (!(number > min && number < max))
-        fail(field, ": expected a number in (", min, ", ", max, "), got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected a number in (", min, ", ", max, "), got ", value.dump());
     return number;
 }
 
 glm::vec3 readVec3(const json& value, const std::string& field) {
     if (!value.is_array() || value.size() != 3)
-        fail(field, ": expected [x, y, z], got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected [x, y, z], got ", value.dump());
     glm::vec3 v;
     for (int i = 0; i < 3; ++i)
         v[i] = float(finiteNumber(value[std::size_t(i)], field + "[" + std::to_string(i) + "]"));
@@ -62,7 +62,7 @@ PathKeys readCameraPath(const std::filesystem::path& file) {
         for (const auto& [key, value] : root.items())
             if (std::find_if(std::begin(kFields), std::end(kFields),
                              [&](const char* f) { return key == f; }) == std::end(kFields))
-                fail(key, ": unknown field (fields: yfov_degrees, znear, zfar, fps, keys)");
+                fail(Errc::BadAsset, key, ": unknown field (fields: yfov_degrees, znear, zfar, fps, keys)");
         PathKeys path;
         if (root.contains("yfov_degrees"))
             path.yfov = glm::radians(float(numberIn(root["yfov_degrees"], "yfov_degrees", 0.0, 179.0)));
@@ -71,35 +71,37 @@ PathKeys readCameraPath(const std::filesystem::path& file) {
         if (root.contains("zfar"))
             path.zfar = float(numberIn(root["zfar"], "zfar", 0.0, 1e12));
         if (!(path.zfar > path.znear))
-            fail("zfar: ", path.zfar, " is not beyond znear ", path.znear);
+            fail(Errc::BadAsset, "zfar: ", path.zfar, " is not beyond znear ", path.znear);
         if (root.contains("fps"))
             path.fps = float(numberIn(root["fps"], "fps", 0.0, 1000.0));
         if (!root.contains("keys") || !root["keys"].is_array() || root["keys"].empty())
-            fail("keys: expected a non-empty array of {time, position, target}");
+            fail(Errc::BadAsset, "keys: expected a non-empty array of {time, position, target}");
         for (std::size_t i = 0; i < root["keys"].size(); ++i) {
             const json& entry = root["keys"][i];
             const std::string field = "keys[" + std::to_string(i) + "]";
             if (!entry.is_object() || !entry.contains("time"))
-                fail(field, ".time: required number is missing");
+                fail(Errc::BadAsset, field, ".time: required number is missing");
             for (const auto& [key, value] : entry.items())
                 if (key != "time" && key != "position" && key != "target")
-                    fail(field, ".", key, ": unknown field (fields: time, position, target)");
+                    fail(Errc::BadAsset, field, ".", key, ": unknown field (fields: time, position, target)");
             PathKey key;
             key.time = float(finiteNumber(entry["time"], field + ".time"));
             key.position = readVec3(entry.value("position", json()), field + ".position");
             key.target = readVec3(entry.value("target", json()), field + ".target");
             const glm::vec3 direction = key.target - key.position;
             if (!(glm::length(direction) > 0.0f))
-                fail(field, ".target: equals the position");
+                fail(Errc::BadAsset, field, ".target: equals the position");
             if (std::abs(glm::normalize(direction).y) > 0.9999f)
-                fail(field, ".target: straight above or below the position (the camera's up is +Y)");
+                fail(Errc::BadAsset, field,
+                     ".target: straight above or below the position (the camera's up is +Y)");
             if (!path.keys.empty() && !(key.time > path.keys.back().time))
-                fail(field, ".time: ", key.time, " is not after the previous key's ", path.keys.back().time);
+                fail(Errc::BadAsset, field, ".time: ", key.time, " is not after the previous key's ",
+                     path.keys.back().time);
             path.keys.push_back(key);
         }
         return path;
     } catch (const Error& error) {
-        fail(file.string(), ": ", error.what());
+        fail(Errc::BadAsset, file.string(), ": ", error.what());
     }
 }
 

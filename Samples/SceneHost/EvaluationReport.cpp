@@ -153,7 +153,7 @@ Requirement parseRequirement(const std::string& text) {
     if (at == std::string::npos)
         at = text.find("<=");
     if (at == std::string::npos || at == 0)
-        fail("requirement '", text, "': expected NAME>=VALUE or NAME<=VALUE");
+        fail(Errc::InvalidArgument, "requirement '", text, "': expected NAME>=VALUE or NAME<=VALUE");
     requirement.name = text.substr(0, at);
     const std::string value = text.substr(at + 2);
     try {
@@ -162,14 +162,15 @@ Requirement parseRequirement(const std::string& text) {
         if (used != value.size() || !std::isfinite(requirement.value))
             throw std::invalid_argument(value);
     } catch (const std::exception&) {
-        fail("requirement '", text, "': '", value, "' is not a number");
+        fail(Errc::InvalidArgument, "requirement '", text, "': '", value, "' is not a number");
     }
     const auto& names = summaryNames();
     if (std::find(names.begin(), names.end(), requirement.name) == names.end()) {
         std::string list;
         for (const std::string& name : names)
             list += (list.empty() ? "" : ", ") + name;
-        fail("requirement '", text, "': no figure named '", requirement.name, "' (figures: ", list, ")");
+        fail(Errc::InvalidArgument, "requirement '", text, "': no figure named '", requirement.name,
+             "' (figures: ", list, ")");
     }
     return requirement;
 }

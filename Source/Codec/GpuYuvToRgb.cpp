@@ -28,7 +28,6 @@ gpu::ComputePipeline makePipeline(const gpu::Context& context) {
     desc.spirv = shaders::lf_shaders::spirv("yuv_to_rgb");
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
     desc.pushConstantSize = sizeof(sh::YuvToRgbPush);
-    desc.maxSets = 64;
     desc.name = "lf::codec::GpuYuvToRgb";
     return gpu::ComputePipeline(context, desc);
 }
@@ -51,7 +50,8 @@ sh::YuvToRgbPush pushFor(const YuvFrame& frame, YuvMatrix matrix, YuvRange range
 
 } // namespace
 
-GpuYuvToRgb::GpuYuvToRgb(gpu::Context& context) : context_(context), pipeline_(makePipeline(context)) {}
+GpuYuvToRgb::GpuYuvToRgb(gpu::Context& context)
+    : context_(context), pipeline_(makePipeline(context)), sets_(context, 1, "lf::codec::GpuYuvToRgb sets") {}
 
 std::size_t GpuYuvToRgb::stagedBytes(const YuvFrame& frame) {
     const size_t bytes = (planeSamples(frame, 0) + 2 * planeSamples(frame, 1)) * bytesPerSample(frame);
@@ -61,8 +61,8 @@ std::size_t GpuYuvToRgb::stagedBytes(const YuvFrame& frame) {
 void GpuYuvToRgb::stage(const YuvFrame& frame, std::span<std::byte> destination) {
     validateFrame(frame);
     if (destination.size() < stagedBytes(frame)) {
-        fail("staging ", stagedBytes(frame), " bytes of YUV planes into a ", destination.size(),
-             "-byte buffer");
+        fail(Errc::InvalidArgument, "staging ", stagedBytes(frame), " bytes of YUV planes into a ",
+             destination.size(), "-byte buffer");
     }
     std::byte* out = destination.data();
     for (int plane = 0; plane < 3; ++plane) {
@@ -78,25 +78,28 @@ void GpuYuvToRgb::stage(const YuvFrame& frame, std::span<std::byte> destination)
 
 void GpuYuvToRgb::record(VkCommandBuffer cmd, const gpu::Buffer& planes, VkDeviceSize offset,
                          const YuvFrame& frame, YuvMatrix matrix, YuvRange range, gpu::Image& target,
-                         std::uint32_t layer) {
+                         std::uint32_t layer, gpu::DescriptorArena& sets) {
     if (target.format() != VK_FORMAT_R8G8B8A8_UNORM || !(target.usage() & VK_IMAGE_USAGE_STORAGE_BIT) ||
         target.viewType() != VK_IMAGE_VIEW_TYPE_2D_ARRAY) {
-        fail("YUV -> RGB target must be an R8G8B8A8_UNORM storage image with a 2D-array view");
+        fail(Errc::InvalidArgument,
+             "YUV -> RGB target must be an R8G8B8A8_UNORM storage image with a 2D-array view");
     }
     if (target.width() != std::uint32_t(frame.width) || target.height() != std::uint32_t(frame.height) ||
         layer >= target.layers()) {
-        fail("YUV -> RGB: a ", frame.width, " x ", frame.height, " frame does not fit layer ", layer,
-             " of a ", target.width(), " x ", target.height(), " x ", target.layers(), " image");
+        fail(Errc::InvalidArgument, "YUV -> RGB: a ", frame.width, " x ", frame.height,
+             " frame does not fit layer ", layer, " of a ", target.width(), " x ", target.height(), " x ",
+             target.layers(), " image");
     }
     if (offset % 4 != 0 || offset + stagedBytes(frame) > planes.size()) {
-        fail("YUV -> RGB: planes at offset ", offset, " do not fit the ", planes.size(), "-byte buffer");
+        fail(Errc::InvalidArgument, "YUV -> RGB: planes at offset ", offset, " do not fit the ",
+             planes.size(), "-byte buffer");
     }
     target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
     const gpu::DescriptorWrite writes[] = {
         gpu::DescriptorWrite::storageBuffer(0, planes, offset, stagedBytes(frame)),
         gpu::DescriptorWrite::storageImage(1, target),
     };
-    const VkDescriptorSet set = pipeline_.allocateSet(writes);
+    const VkDescriptorSet set = pipeline_.allocateSet(sets, writes);
     pipeline_.dispatch(cmd, set, pushFor(frame, matrix, range, layer),
                        gpu::groupCount(std::uint32_t(frame.width), LF_YUV_GROUP),
                        gpu::groupCount(std::uint32_t(frame.height), LF_YUV_GROUP));
@@ -110,9 +113,9 @@ void GpuYuvToRgb::convert(const YuvFrame& frame, YuvMatrix matrix, YuvRange rang
                                           gpu::MemoryKind::Upload, "lf::codec::GpuYuvToRgb planes"});
     }
     stage(frame, staging_.bytes());
-    pipeline_.resetSets();
+    sets_.reset();
     context_.submitAndWait([&](VkCommandBuffer cmd) {
-        record(cmd, staging_, 0, frame, matrix, range, target, layer);
+        record(cmd, staging_, 0, frame, matrix, range, target, layer, sets_);
         target.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
     });
 }

@@ -36,9 +36,10 @@ YuvFrame greyFrame(const YuvFormat& format, int width, int height) {
 void requireFormat(const YuvFrame& frame, const YuvFormat& format, const std::string& what) {
     validateFrame(frame);
     if (frame.chroma != format.chroma || frame.bitDepth != format.bitDepth) {
-        fail("encoder: ", what, " is ", frame.chroma == ChromaFormat::Yuv444 ? "4:4:4" : "4:2:0", " ",
-             frame.bitDepth, "-bit, the settings say ",
-             format.chroma == ChromaFormat::Yuv444 ? "4:4:4" : "4:2:0", " ", format.bitDepth, "-bit");
+        fail(Errc::InvalidArgument, "encoder: ", what, " is ",
+             frame.chroma == ChromaFormat::Yuv444 ? "4:4:4" : "4:2:0", " ", frame.bitDepth,
+             "-bit, the settings say ", format.chroma == ChromaFormat::Yuv444 ? "4:4:4" : "4:2:0", " ",
+             format.bitDepth, "-bit");
     }
 }
 
@@ -92,15 +93,16 @@ struct SingleIEncoder::Impl {
         }
         const std::size_t expected = view ? 2 : 1;
         if (outputs.size() != expected || !outputs[0].key || (view && outputs[1].key)) {
-            fail("libx265 gave ", outputs.size(), " packets where a single-I pair needs an intra frame",
-                 view ? " and a predicted one" : "");
+            fail(Errc::Unsupported, "libx265 gave ", outputs.size(),
+                 " packets where a single-I pair needs an intra frame", view ? " and a predicted one" : "");
         }
         if (parameterSets) {
             *parameterSets = session.extradata();
         }
         if (view &&
             (outputs[0].bytes != reference.bytes || session.extradata() != description.codecPrivate)) {
-            fail("libx265 encoded the reference view differently in two single-I pairs; the scheme needs a "
+            fail(Errc::Unsupported,
+                 "libx265 encoded the reference view differently in two single-I pairs; the scheme needs a "
                  "deterministic encoder");
         }
         return outputs;
@@ -126,7 +128,7 @@ SingleIEncoder::SingleIEncoder(const YuvFrame& referencePlanes, std::uint32_t re
     : impl_(std::make_unique<Impl>()) {
     Impl& impl = *impl_;
     if (requested.scheme != Scheme::SingleI) {
-        fail("single-I encoder: the scheme must be single-i");
+        fail(Errc::InvalidArgument, "single-I encoder: the scheme must be single-i");
     }
     impl.settings = checkedSettings(requested, referencePlanes.width, referencePlanes.height);
     const EncodeSettings& s = impl.settings;
@@ -170,8 +172,8 @@ const EncodedPacket& SingleIEncoder::referencePacket() const {
 
 EncodedPacket SingleIEncoder::encode(std::uint32_t view, const ImageRGBA8& image) {
     if (image.width != impl_->description.width || image.height != impl_->description.height) {
-        fail("encoder: view ", view, " is ", image.width, " x ", image.height, ", the reference is ",
-             impl_->description.width, " x ", impl_->description.height);
+        fail(Errc::InvalidArgument, "encoder: view ", view, " is ", image.width, " x ", image.height,
+             ", the reference is ", impl_->description.width, " x ", impl_->description.height);
     }
     return encode(view, rgbToYuv(image, impl_->format));
 }
@@ -179,12 +181,13 @@ EncodedPacket SingleIEncoder::encode(std::uint32_t view, const ImageRGBA8& image
 EncodedPacket SingleIEncoder::encode(std::uint32_t view, const YuvFrame& planes) {
     Impl& impl = *impl_;
     if (view == impl.description.referenceView) {
-        fail("single-I encoder: view ", view, " is the reference, which is the intra packet");
+        fail(Errc::InvalidArgument, "single-I encoder: view ", view,
+             " is the reference, which is the intra packet");
     }
     requireFormat(planes, impl.format, concat("view ", view));
     if (planes.width != impl.description.width || planes.height != impl.description.height) {
-        fail("encoder: view ", view, " is ", planes.width, " x ", planes.height, ", the reference is ",
-             impl.description.width, " x ", impl.description.height);
+        fail(Errc::InvalidArgument, "encoder: view ", view, " is ", planes.width, " x ", planes.height,
+             ", the reference is ", impl.description.width, " x ", impl.description.height);
     }
     if (impl.settings.codec == VideoCodec::Hevc) {
         return makePacket(std::move(impl.encodeHevc(&planes, nullptr)[1].bytes), FrameType::Predicted, view);

@@ -24,7 +24,7 @@ LightField cellLightField(const LightField& lightField, int column, int row) {
             const ImageRGBA8& view =
                 lightField.views.at(std::size_t(r) * std::size_t(grid.columns) + std::size_t(c));
             if (view.width != grid.width || view.height != grid.height) {
-                fail("focus maps: view ", c, ",", r, " is not loaded");
+                fail(Errc::InvalidArgument, "focus maps: view ", c, ",", r, " is not loaded");
             }
             cell.views.push_back(view);
         }
@@ -58,7 +58,8 @@ FocusRange cellMapRange(const LightField& lightField) {
 std::array<std::uint32_t, 4> cellCorners(const GridMetadata& grid, std::uint32_t cell) {
     const int cellColumns = grid.columns - 1;
     if (cell >= std::uint32_t(cellColumns * (grid.rows - 1))) {
-        fail("focus maps: cell ", cell, " is outside the ", cellColumns, " x ", grid.rows - 1, " cells");
+        fail(Errc::InvalidArgument, "focus maps: cell ", cell, " is outside the ", cellColumns, " x ",
+             grid.rows - 1, " cells");
     }
     const int column = int(cell) % cellColumns;
     const int row = int(cell) / cellColumns;

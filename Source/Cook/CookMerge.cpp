@@ -23,35 +23,36 @@ void requireSameMetadata(const lfa::Reader& a, const lfa::Reader& b) {
     const lfa::Metadata& y = b.metadata();
     if (x.grid.columns != y.grid.columns || x.grid.rows != y.grid.rows || x.grid.width != y.grid.width ||
         x.grid.height != y.grid.height) {
-        fail(b.name(), ": its grid (", gridText(y.grid), ") differs from ", a.name(), "'s (",
+        fail(Errc::BadAsset, b.name(), ": its grid (", gridText(y.grid), ") differs from ", a.name(), "'s (",
              gridText(x.grid), "): the parts are of different light fields");
     }
     if (x.cookerParameters != y.cookerParameters) {
-        fail(b.name(), ": cooked with other settings than ", a.name(), " (", y.cookerParameters, " against ",
-             x.cookerParameters, ")");
+        fail(Errc::BadAsset, b.name(), ": cooked with other settings than ", a.name(), " (",
+             y.cookerParameters, " against ", x.cookerParameters, ")");
     }
     if (x.stream.referenceView != y.stream.referenceView) {
-        fail(b.name(), ": its reference view ", y.stream.referenceView, " differs from ", a.name(), "'s ",
-             x.stream.referenceView);
+        fail(Errc::BadAsset, b.name(), ": its reference view ", y.stream.referenceView, " differs from ",
+             a.name(), "'s ", x.stream.referenceView);
     }
     if (x.cookerVersion != y.cookerVersion) {
-        fail(b.name(), ": cooked by ", y.cookerVersion, ", ", a.name(), " by ", x.cookerVersion,
-             " (a merge needs one cooker: its bytes may differ between versions)");
+        fail(Errc::BadAsset, b.name(), ": cooked by ", y.cookerVersion, ", ", a.name(), " by ",
+             x.cookerVersion, " (a merge needs one cooker: its bytes may differ between versions)");
     }
     if (lfa::encodeMetadata(x) != lfa::encodeMetadata(y)) {
-        fail(b.name(), ": its metadata (camera, focus range, colour or codec parameters) differs from ",
-             a.name(), "'s: the parts are of different inputs");
+        fail(Errc::BadAsset, b.name(),
+             ": its metadata (camera, focus range, colour or codec parameters) differs from ", a.name(),
+             "'s: the parts are of different inputs");
     }
 }
 
 void requireSameReference(const lfa::Reader& a, const lfa::Reader& b) {
     if (a.shard().referenceHash != b.shard().referenceHash || a.packet(0) != b.packet(0)) {
-        fail(b.name(), ": its reference view differs from ", a.name(),
+        fail(Errc::BadAsset, b.name(), ": its reference view differs from ", a.name(),
              "'s (other input pixels, or another encoder): the parts are of different inputs");
     }
     if (a.hasCodedFocusMaps() != b.hasCodedFocusMaps()) {
-        fail(b.name(), b.hasCodedFocusMaps() ? " holds" : " holds no", " focus maps, ", a.name(),
-             a.hasCodedFocusMaps() ? " does" : " does not");
+        fail(Errc::BadAsset, b.name(), b.hasCodedFocusMaps() ? " holds" : " holds no", " focus maps, ",
+             a.name(), a.hasCodedFocusMaps() ? " does" : " does not");
     }
     if (a.hasCodedFocusMaps()) {
         const lfa::CodedFocusMaps& x = a.codedFocusMaps();
@@ -59,8 +60,8 @@ void requireSameReference(const lfa::Reader& a, const lfa::Reader& b) {
         if (x.codeMin != y.codeMin || x.codeMax != y.codeMax || x.stream.width != y.stream.width ||
             x.stream.height != y.stream.height || x.stream.referenceView != y.stream.referenceView ||
             x.stream.codecPrivate != y.stream.codecPrivate || a.codedMapPacket(0) != b.codedMapPacket(0)) {
-            fail(b.name(), ": its focus-map stream (range, size or reference map) differs from ", a.name(),
-                 "'s");
+            fail(Errc::BadAsset, b.name(),
+                 ": its focus-map stream (range, size or reference map) differs from ", a.name(), "'s");
         }
     }
 }
@@ -76,7 +77,7 @@ void requireOwnShare(const lfa::Reader& part) {
         views.push_back(view.view);
     }
     if (views != work.views || shard.cells != work.cells) {
-        fail(part.name(), ": holds ", views.size(), " views and ", shard.cells.size(),
+        fail(Errc::BadAsset, part.name(), ": holds ", views.size(), " views and ", shard.cells.size(),
              " cells that are not shard ", shard.index, " of ", shard.count, "'s share (", work.views.size(),
              " views, ", work.cells.size(), " cells) of the ", grid.columns, " x ", grid.rows, " grid");
     }
@@ -86,7 +87,7 @@ void requireOwnShare(const lfa::Reader& part) {
 
 lfa::Contents mergeParts(std::span<const lfa::Reader> parts, const ProgressCallback& progress) {
     if (parts.empty()) {
-        fail("merge: no partial cook given");
+        fail(Errc::InvalidArgument, "merge: no partial cook given");
     }
     const lfa::Reader& first = parts.front();
     const std::uint32_t count = first.shard().count;
@@ -94,13 +95,14 @@ lfa::Contents mergeParts(std::span<const lfa::Reader> parts, const ProgressCallb
     for (const lfa::Reader& part : parts) {
         const lfa::ShardInfo& shard = part.shard();
         if (shard.count != count) {
-            fail(part.name(), ": is shard ", shard.index, " of ", shard.count, ", ", first.name(),
-                 " is shard ", first.shard().index, " of ", count, ": the parts are of different splits");
+            fail(Errc::InvalidArgument, part.name(), ": is shard ", shard.index, " of ", shard.count, ", ",
+                 first.name(), " is shard ", first.shard().index, " of ", count,
+                 ": the parts are of different splits");
         }
         const auto [where, added] = byIndex.emplace(shard.index, &part);
         if (!added) {
-            fail(part.name(), ": is shard ", shard.index, " of ", count, " again (", where->second->name(),
-                 " is that shard too)");
+            fail(Errc::InvalidArgument, part.name(), ": is shard ", shard.index, " of ", count, " again (",
+                 where->second->name(), " is that shard too)");
         }
         requireSameMetadata(first, part);
         requireSameReference(first, part);
@@ -112,7 +114,8 @@ lfa::Contents mergeParts(std::span<const lfa::Reader> parts, const ProgressCallb
             for (const auto& [k, part] : byIndex) {
                 given += concat(given.empty() ? "" : ", ", part->name(), " (", k, "/", count, ")");
             }
-            fail("merge: shard ", index, " of ", count, " is missing (given: ", given, ")");
+            fail(Errc::InvalidArgument, "merge: shard ", index, " of ", count, " is missing (given: ", given,
+                 ")");
         }
     }
 

@@ -28,8 +28,8 @@ std::uint32_t referenceOf(const GridMetadata& grid, const CookSettings& settings
     }
     const auto [column, row] = *settings.reference;
     if (column < 0 || row < 0 || column >= grid.columns || row >= grid.rows) {
-        fail("reference view ", column, ",", row, " is outside the ", grid.columns, " x ", grid.rows,
-             " grid");
+        fail(Errc::InvalidArgument, "reference view ", column, ",", row, " is outside the ", grid.columns,
+             " x ", grid.rows, " grid");
     }
     return std::uint32_t(row * grid.columns + column);
 }
@@ -166,7 +166,8 @@ lfa::Contents cookContents(const LightField& lightField, const CookSettings& set
 lfa::Contents cookShardContents(const LightField& lightField, const CookSettings& settings, Shard shard,
                                 const CookProgress& progress) {
     if (settings.encode.scheme != codec::Scheme::SingleI) {
-        fail("a sharded cook needs the single-i scheme (only there does every view depend on the reference "
+        fail(Errc::InvalidArgument,
+             "a sharded cook needs the single-i scheme (only there does every view depend on the reference "
              "alone)");
     }
     const GridMetadata& grid = lightField.grid;

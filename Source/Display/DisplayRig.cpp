@@ -11,11 +11,12 @@ namespace lf::display {
 std::vector<RigCamera> displayRig(const glm::mat4& cameraToWorld, float focusDistance, double viewConeDegrees,
                                   int count) {
     if (count < 1 || count > kMaxQuiltViews)
-        fail("a display rig has 1..", kMaxQuiltViews, " cameras, got ", count);
+        fail(Errc::InvalidArgument, "a display rig has 1..", kMaxQuiltViews, " cameras, got ", count);
     if (!(viewConeDegrees > 0.0 && viewConeDegrees < 180.0))
-        fail("view cone ", viewConeDegrees, " degrees is not in (0, 180)");
+        fail(Errc::InvalidArgument, "view cone ", viewConeDegrees, " degrees is not in (0, 180)");
     if (!(focusDistance > 0.0f) || !std::isfinite(focusDistance))
-        fail("the zero-parallax plane's distance must be positive, got ", focusDistance);
+        fail(Errc::InvalidArgument, "the zero-parallax plane's distance must be positive, got ",
+             focusDistance);
     const double halfCone = viewConeDegrees * std::numbers::pi / 360.0;
     const glm::vec3 right = glm::vec3(cameraToWorld[0]);
     std::vector<RigCamera> rig;

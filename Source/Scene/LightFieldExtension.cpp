@@ -26,7 +26,7 @@ template <typename Result, std::size_t N>
 void parseMembers(const json& value, const std::string& field, const path& baseFolder,
                   const Field<Result> (&fields)[N], Result& result) {
     if (!value.is_object())
-        fail(field, ": expected an object, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected an object, got ", value.dump());
     for (const auto& [key, member] : value.items()) {
         if (key == "extensions" || key == "extras")
             continue;
@@ -38,7 +38,7 @@ void parseMembers(const json& value, const std::string& field, const path& baseF
             std::string names;
             for (const Field<Result>& candidate : fields)
                 names += std::string(names.empty() ? "" : ", ") + candidate.name;
-            fail(field, ".", key, ": unknown field (fields: ", names, ")");
+            fail(Errc::BadAsset, field, ".", key, ": unknown field (fields: ", names, ")");
         }
         known->parse(member, field + "." + key, baseFolder, result);
     }
@@ -46,16 +46,16 @@ void parseMembers(const json& value, const std::string& field, const path& baseF
 
 float positiveNumber(const json& value, const std::string& field) {
     if (!value.is_number())
-        fail(field, ": expected a number, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected a number, got ", value.dump());
     const double number = value.get<double>();
     if (!std::isfinite(number) || number <= 0.0)
-        fail(field, ": must be a positive number, got ", value.dump());
+        fail(Errc::BadAsset, field, ": must be a positive number, got ", value.dump());
     return float(number);
 }
 
 std::string text(const json& value, const std::string& field) {
     if (!value.is_string())
-        fail(field, ": expected a string, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected a string, got ", value.dump());
     return value.get<std::string>();
 }
 
@@ -63,11 +63,11 @@ std::string text(const json& value, const std::string& field) {
 path existingPath(const json& value, const std::string& field, const path& baseFolder) {
     const std::string name = text(value, field);
     if (name.empty())
-        fail(field, ": must not be empty");
+        fail(Errc::BadAsset, field, ": must not be empty");
     const path resolved = path(name).is_absolute() ? path(name) : baseFolder / name;
     std::error_code error;
     if (!std::filesystem::exists(resolved, error))
-        fail(field, ": '", resolved.string(), "': no such file or folder");
+        fail(Errc::BadAsset, field, ": '", resolved.string(), "': no such file or folder");
     return resolved;
 }
 
@@ -77,7 +77,7 @@ ProxyKind parseProxy(const json& value, const std::string& field) {
         return ProxyKind::Window;
     if (name == "box")
         return ProxyKind::Box;
-    fail(field, ": '", name, "' is not a proxy kind (window, box)");
+    fail(Errc::BadAsset, field, ": '", name, "' is not a proxy kind (window, box)");
 }
 
 FocusMode parseFocus(const json& value, const std::string& field) {
@@ -88,18 +88,18 @@ FocusMode parseFocus(const json& value, const std::string& field) {
         return FocusMode::Precomputed;
     if (name == "hybrid")
         return FocusMode::Hybrid;
-    fail(field, ": '", name, "' is not a focus mode (live, precomputed, hybrid)");
+    fail(Errc::BadAsset, field, ": '", name, "' is not a focus mode (live, precomputed, hybrid)");
 }
 
 glm::vec2 parseSize(const json& value, const std::string& field) {
     if (!value.is_array() || value.size() != 2)
-        fail(field, ": expected [width, height] in metres, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected [width, height] in metres, got ", value.dump());
     return {positiveNumber(value[0], field + "[0]"), positiveNumber(value[1], field + "[1]")};
 }
 
 std::map<std::string, std::string> parseOptions(const json& value, const std::string& field) {
     if (!value.is_object())
-        fail(field, ": expected an object of renderer options, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected an object of renderer options, got ", value.dump());
     std::map<std::string, std::string> options;
     for (const auto& [key, option] : value.items()) {
         if (option.is_string())
@@ -107,7 +107,8 @@ std::map<std::string, std::string> parseOptions(const json& value, const std::st
         else if (option.is_number() || option.is_boolean())
             options[key] = option.dump();
         else
-            fail(field, ".", key, ": expected a string, number or boolean, got ", option.dump());
+            fail(Errc::BadAsset, field, ".", key, ": expected a string, number or boolean, got ",
+                 option.dump());
     }
     return options;
 }
@@ -115,13 +116,13 @@ std::map<std::string, std::string> parseOptions(const json& value, const std::st
 // A column-major 4 x 4 rigid transform (rotation and translation): the capture's asset frame in its scene.
 glm::mat4 parseRigidTransform(const json& value, const std::string& field) {
     if (!value.is_array() || value.size() != 16)
-        fail(field, ": expected 16 numbers (a column-major 4x4 matrix, as glTF node matrices), got ",
-             value.dump());
+        fail(Errc::BadAsset, field,
+             ": expected 16 numbers (a column-major 4x4 matrix, as glTF node matrices), got ", value.dump());
     glm::mat4 m;
     for (int i = 0; i < 16; ++i) {
         const json& element = value[std::size_t(i)];
         if (!element.is_number() || !std::isfinite(element.get<double>()))
-            fail(field, "[", i, "]: expected a finite number, got ", element.dump());
+            fail(Errc::BadAsset, field, "[", i, "]: expected a finite number, got ", element.dump());
         m[i / 4][i % 4] = element.get<float>();
     }
     constexpr float kTolerance = 1e-3f;
@@ -134,8 +135,9 @@ glm::mat4 parseRigidTransform(const json& value, const std::string& field) {
         for (int r = 0; r < 3; ++r)
             rigid = rigid && std::abs(product[c][r] - (c == r ? 1.0f : 0.0f)) < kTolerance;
     if (!rigid)
-        fail(field, ": not a rigid transform (a rotation and a translation; the capture camera's "
-                    "camera-to-world matrix, capture.json's asset_to_world)");
+        fail(Errc::BadAsset, field,
+             ": not a rigid transform (a rotation and a translation; the capture camera's "
+             "camera-to-world matrix, capture.json's asset_to_world)");
     return m;
 }
 
@@ -153,7 +155,7 @@ const Field<CapturedSource> kSourceFields[] = {
          s.capture = existingPath(v, f, base);
          std::error_code error;
          if (!std::filesystem::exists(*s.capture / "capture.json", error))
-             fail(f, ": '", s.capture->string(),
+             fail(Errc::BadAsset, f, ": '", s.capture->string(),
                   "' holds no capture.json (the output of `lightfield capture`)");
      }},
 };
@@ -167,9 +169,10 @@ CapturedSource parseSource(const json& value, const std::string& field, const pa
     }
     parseMembers(value, field, baseFolder, kSourceFields, source);
     if (!hasScene)
-        fail(field, ".scene: required field is missing (the captured glTF scene)");
+        fail(Errc::BadAsset, field, ".scene: required field is missing (the captured glTF scene)");
     if (!hasTransform)
-        fail(field, ".transform: required field is missing (the capture's asset frame in that scene)");
+        fail(Errc::BadAsset, field,
+             ".transform: required field is missing (the capture's asset frame in that scene)");
     return source;
 }
 
@@ -226,13 +229,14 @@ LightFieldPlacement parseLightFieldExtension(const json& value, const std::strin
     LightFieldPlacement placement;
     parseMembers(value, field, baseFolder, kPlacementFields, placement);
     if (!value.contains("asset"))
-        fail(field, ".asset: required field is missing");
+        fail(Errc::BadAsset, field, ".asset: required field is missing");
     if (!value.contains("size"))
-        fail(field, ".size: required field is missing");
+        fail(Errc::BadAsset, field, ".size: required field is missing");
     if (placement.proxy == ProxyKind::Box && placement.depth <= 0.0f)
-        fail(field, ".depth: required for proxy 'box' (the box's depth behind the window, metres)");
+        fail(Errc::BadAsset, field,
+             ".depth: required for proxy 'box' (the box's depth behind the window, metres)");
     if (placement.proxy == ProxyKind::Window && placement.depth > 0.0f)
-        fail(field, ".depth: only a 'box' proxy has a depth");
+        fail(Errc::BadAsset, field, ".depth: only a 'box' proxy has a depth");
     return placement;
 }
 

@@ -22,16 +22,17 @@ std::uint32_t cellCount(const GridMetadata& grid) {
 std::vector<std::uint8_t> encodeCodedMaps(const CodedFocusMaps& maps, const GridMetadata& grid) {
     const codec::StreamDescription& s = maps.stream;
     if (s.width < 1 || s.height < 1 || s.width > grid.width || s.height > grid.height) {
-        fail("coded focus maps: map size ", s.width, " x ", s.height, " must be within the view size ",
-             grid.width, " x ", grid.height);
+        fail(Errc::InvalidArgument, "coded focus maps: map size ", s.width, " x ", s.height,
+             " must be within the view size ", grid.width, " x ", grid.height);
     }
     if (!std::isfinite(maps.codeMin) || !std::isfinite(maps.codeMax) || !(maps.codeMin < maps.codeMax)) {
-        fail("coded focus maps: code range ", maps.codeMin, " .. ", maps.codeMax,
+        fail(Errc::InvalidArgument, "coded focus maps: code range ", maps.codeMin, " .. ", maps.codeMax,
              " is not a finite MIN < MAX");
     }
     if (maps.packets.empty() || maps.packets.front().info.type != codec::FrameType::Intra ||
         maps.packets.front().info.view != s.referenceView) {
-        fail("coded focus maps: the first packet must be the reference cell's intra frame");
+        fail(Errc::InvalidArgument,
+             "coded focus maps: the first packet must be the reference cell's intra frame");
     }
     ByteWriter out;
     out.u32(std::uint32_t(grid.columns - 1));
@@ -80,32 +81,34 @@ CodedMapTable decodeCodedMaps(std::span<const std::uint8_t> bytes, std::uint64_t
     const std::uint32_t cellColumns = in.u32("cell columns");
     const std::uint32_t cellRows = in.u32("cell rows");
     if (cellColumns != std::uint32_t(grid.columns - 1) || cellRows != std::uint32_t(grid.rows - 1)) {
-        fail(in.block(), ": ", cellColumns, " x ", cellRows, " cells do not match the ", grid.columns, " x ",
-             grid.rows, " grid");
+        fail(Errc::BadAsset, in.block(), ": ", cellColumns, " x ", cellRows, " cells do not match the ",
+             grid.columns, " x ", grid.rows, " grid");
     }
     const std::uint32_t width = in.u32("map width");
     const std::uint32_t height = in.u32("map height");
     if (width < 1 || height < 1 || width > std::uint32_t(grid.width) || height > std::uint32_t(grid.height)) {
-        fail(in.block(), ": map size ", width, " x ", height, " must be within the view size ", grid.width,
-             " x ", grid.height);
+        fail(Errc::BadAsset, in.block(), ": map size ", width, " x ", height,
+             " must be within the view size ", grid.width, " x ", grid.height);
     }
     m.codeMin = in.f32("code min");
     m.codeMax = in.f32("code max");
     if (!std::isfinite(m.codeMin) || !std::isfinite(m.codeMax) || !(m.codeMin < m.codeMax)) {
-        fail(in.block(), ": code range ", m.codeMin, " .. ", m.codeMax, " is not a finite MIN < MAX");
+        fail(Errc::BadAsset, in.block(), ": code range ", m.codeMin, " .. ", m.codeMax,
+             " is not a finite MIN < MAX");
     }
     const std::uint8_t videoCodec = in.u8("codec");
     if (videoCodec != std::uint8_t(codec::VideoCodec::Vp9) &&
         videoCodec != std::uint8_t(codec::VideoCodec::Hevc)) {
-        fail(in.block(), ": codec has the unknown value ", int(videoCodec));
+        fail(Errc::BadAsset, in.block(), ": codec has the unknown value ", int(videoCodec));
     }
     const std::uint8_t chroma = in.u8("chroma format");
     if (chroma != std::uint8_t(codec::ChromaFormat::Yuv420) &&
         chroma != std::uint8_t(codec::ChromaFormat::Yuv444)) {
-        fail(in.block(), ": chroma format has the unknown value ", int(chroma));
+        fail(Errc::BadAsset, in.block(), ": chroma format has the unknown value ", int(chroma));
     }
     if (chroma == std::uint8_t(codec::ChromaFormat::Yuv420) && (width % 2 != 0 || height % 2 != 0)) {
-        fail(in.block(), ": map size ", width, " x ", height, " is odd, which 4:2:0 maps never are");
+        fail(Errc::BadAsset, in.block(), ": map size ", width, " x ", height,
+             " is odd, which 4:2:0 maps never are");
     }
     in.skip(2, "reserved");
     s.codec = codec::VideoCodec(videoCodec);
@@ -118,7 +121,8 @@ CodedMapTable decodeCodedMaps(std::span<const std::uint8_t> bytes, std::uint64_t
     s.range = codec::YuvRange::Full;
     s.referenceView = in.u32("reference cell");
     if (s.referenceView >= cells) {
-        fail(in.block(), ": reference cell ", s.referenceView, " is outside the ", cells, " cells");
+        fail(Errc::BadAsset, in.block(), ": reference cell ", s.referenceView, " is outside the ", cells,
+             " cells");
     }
     const std::uint32_t packets = in.u32("packet count");
     const std::uint32_t expected =
@@ -126,7 +130,7 @@ CodedMapTable decodeCodedMaps(std::span<const std::uint8_t> bytes, std::uint64_t
                         std::uint32_t(std::count(partCells->begin(), partCells->end(), s.referenceView))
                   : cells;
     if (packets != expected) {
-        fail(in.block(), ": ", packets, " packets, ",
+        fail(Errc::BadAsset, in.block(), ": ", packets, " packets, ",
              partCells ? "the part's cells and the reference need " : "the ",
              partCells ? "" : concat(cells, " cells need "), expected);
     }
@@ -135,17 +139,17 @@ CodedMapTable decodeCodedMaps(std::span<const std::uint8_t> bytes, std::uint64_t
     s.codecPrivate.assign(codecPrivate.begin(), codecPrivate.end());
     const std::size_t tableEnd = in.position() + std::size_t(packets) * kCodedMapEntrySize;
     if (tableEnd > bytes.size()) {
-        fail(in.block(), " is truncated: its table of ", packets, " packets ends at ", tableEnd,
-             ", the section has ", sectionSize, " bytes");
+        fail(Errc::BadAsset, in.block(), " is truncated: its table of ", packets, " packets ends at ",
+             tableEnd, ", the section has ", sectionSize, " bytes");
     }
     if (!checksumMatchesWithFieldZeroed(bytes.first(tableEnd), kTableCrcOffset, storedCrc)) {
-        fail(in.block(), ": table checksum mismatch (the coded focus-map table is corrupt)");
+        fail(Errc::BadAsset, in.block(), ": table checksum mismatch (the coded focus-map table is corrupt)");
     }
     std::vector<bool> wanted(cells, partCells == nullptr);
     if (partCells) {
         for (const std::uint32_t cell : *partCells) {
             if (cell >= cells) {
-                fail(in.block(), ": the part's cell ", cell, " is outside the ", cells,
+                fail(Errc::InvalidArgument, in.block(), ": the part's cell ", cell, " is outside the ", cells,
                      " cells"); // caller's error
             }
             wanted[cell] = true;
@@ -165,20 +169,20 @@ CodedMapTable decodeCodedMaps(std::span<const std::uint8_t> bytes, std::uint64_t
         in.skip(3, "reserved");
         if (e.size == 0 || e.size > kMaxPacketSize || e.offset < tableEnd || e.offset > sectionSize ||
             e.size > sectionSize - e.offset) {
-            fail(block, ": packet (offset ", e.offset, ", ", e.size, " bytes) lies outside the section of ",
-                 sectionSize, " bytes");
+            fail(Errc::BadAsset, block, ": packet (offset ", e.offset, ", ", e.size,
+                 " bytes) lies outside the section of ", sectionSize, " bytes");
         }
         const bool first = i == 0;
         const FrameType expectedType = first ? FrameType::Intra : FrameType::Predicted;
         if (type != std::uint8_t(expectedType) || (first && packet.info.view != s.referenceView)) {
-            fail(block, ": frame type ", int(type), " of cell ", packet.info.view,
+            fail(Errc::BadAsset, block, ": frame type ", int(type), " of cell ", packet.info.view,
                  ": the reference cell's intra frame comes first, then predicted frames");
         }
         // Predicted cells ascending: one layout for the same maps, so the same cook gives the same bytes.
         const bool ascending = first || i == 1 || packet.info.view > m.packets.back().info.view;
         if (packet.info.view >= cells || !wanted[packet.info.view] ||
             t.packetOfCell[packet.info.view] != -1 || !ascending) {
-            fail(block, ": cell ", packet.info.view, " is outside the ", cells,
+            fail(Errc::BadAsset, block, ": cell ", packet.info.view, " is outside the ", cells,
                  " cells, not one of this file's, out of ascending order, or has a second packet");
         }
         t.packetOfCell[packet.info.view] = std::int32_t(i);
@@ -194,8 +198,8 @@ CodedMapTable decodeCodedMaps(std::span<const std::uint8_t> bytes, std::uint64_t
 codec::YuvFrame quantiseFocusMap(const ImageF& map, const CodedFocusMaps& maps) {
     const codec::StreamDescription& s = maps.stream;
     if (map.width != s.width || map.height != s.height || map.channels != 1) {
-        fail("coded focus maps: a map is ", map.width, " x ", map.height, " x ", map.channels,
-             ", the stream ", s.width, " x ", s.height, " x 1");
+        fail(Errc::InvalidArgument, "coded focus maps: a map is ", map.width, " x ", map.height, " x ",
+             map.channels, ", the stream ", s.width, " x ", s.height, " x 1");
     }
     codec::YuvFrame frame;
     frame.width = s.width;
@@ -222,7 +226,7 @@ ImageF dequantiseFocusMap(const codec::YuvFrame& frame, const CodedFocusMaps& ma
     const codec::StreamDescription& s = maps.stream;
     if (frame.width != s.width || frame.height != s.height || frame.bitDepth != 8 ||
         frame.planes8[0].size() != std::size_t(s.width) * std::size_t(s.height)) {
-        fail(what, ": decoded to ", frame.width, " x ", frame.height, " (", frame.bitDepth,
+        fail(Errc::BadAsset, what, ": decoded to ", frame.width, " x ", frame.height, " (", frame.bitDepth,
              "-bit), the section says ", s.width, " x ", s.height, " 8-bit");
     }
     ImageF map(s.width, s.height, 1);

@@ -13,12 +13,12 @@ namespace {
 void requireSection(const std::string& name, const char* section, std::uint64_t offset, std::uint64_t size,
                     std::uint64_t& end, std::uint64_t fileSize) {
     if (offset < end) {
-        fail(name, ": ", section, " offset ", offset, " overlaps the section before it (which ends at ", end,
-             ")");
+        fail(Errc::BadAsset, name, ": ", section, " offset ", offset,
+             " overlaps the section before it (which ends at ", end, ")");
     }
     if (offset > fileSize || size > fileSize - offset) {
-        fail(name, ": ", section, " (offset ", offset, ", ", size, " bytes) lies outside the file of ",
-             fileSize, " bytes");
+        fail(Errc::BadAsset, name, ": ", section, " (offset ", offset, ", ", size,
+             " bytes) lies outside the file of ", fileSize, " bytes");
     }
     end = offset + size;
 }
@@ -64,22 +64,25 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
                     FileKind expected) {
     const bool partial = expected == FileKind::Partial;
     if (fileSize < 16 || bytes.size() < 16) {
-        fail(name, ": not ", partial ? "a partial cook" : "an .lfa file", ": it is ", fileSize,
-             " bytes, shorter than the header");
+        fail(Errc::BadAsset, name, ": not ", partial ? "a partial cook" : "an .lfa file", ": it is ",
+             fileSize, " bytes, shorter than the header");
     }
     const auto magicIs = [&bytes](const auto& magic) {
         return std::equal(magic.begin(), magic.end(), bytes.begin());
     };
     if (!partial && magicIs(kPartialMagic)) {
-        fail(name, ": is a partial cook (one shard of a sharded cook), not an asset: join the parts with "
-                   "'lightfield cook --merge PARTS... OUT.lfa'");
+        fail(Errc::BadAsset, name,
+             ": is a partial cook (one shard of a sharded cook), not an asset: join the parts with "
+             "'lightfield cook --merge PARTS... OUT.lfa'");
     }
     if (partial && magicIs(kMagic)) {
-        fail(name, ": is an .lfa asset, not a partial cook (lightfield cook --shard K/N writes those)");
+        fail(Errc::BadAsset, name,
+             ": is an .lfa asset, not a partial cook (lightfield cook --shard K/N writes those)");
     }
     if (!magicIs(partial ? kPartialMagic : kMagic)) {
-        fail(name, partial ? ": not a partial cook: bad magic bytes (expected \\x89LFP\\r\\n\\x1a\\n)"
-                           : ": not an .lfa file: bad magic bytes (expected \\x89LFA\\r\\n\\x1a\\n)");
+        fail(Errc::BadAsset, name,
+             partial ? ": not a partial cook: bad magic bytes (expected \\x89LFP\\r\\n\\x1a\\n)"
+                     : ": not an .lfa file: bad magic bytes (expected \\x89LFA\\r\\n\\x1a\\n)");
     }
     ByteReader in(bytes, name + ": header");
     in.skip(kMagic.size(), "magic");
@@ -88,14 +91,14 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     h.major = in.u16("major version");
     h.minor = in.u16("minor version");
     if (h.major > kMajorVersion) {
-        fail(name, ": format version ", h.major, ".", h.minor, " is newer than this reader (", kMajorVersion,
-             ".", kMinorVersion,
+        fail(Errc::Unsupported, name, ": format version ", h.major, ".", h.minor,
+             " is newer than this reader (", kMajorVersion, ".", kMinorVersion,
              "): a new major version is not readable by this build; update lightfield or "
              "re-cook the asset");
     }
     if (h.major < kMajorVersion) {
-        fail(name, ": format version ", h.major, ".", h.minor, " is not supported (this reader reads ",
-             kMajorVersion, ".x)");
+        fail(Errc::Unsupported, name, ": format version ", h.major, ".", h.minor,
+             " is not supported (this reader reads ", kMajorVersion, ".x)");
     }
     h.headerSize = in.u32("header size");
     // A minor this reader knows has its exact header; a newer one may be longer (it only appends).
@@ -103,19 +106,20 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     const std::uint32_t minorHeader = h.minor == 0 ? kHeaderSizeV1_0 : kHeaderSize;
     if (h.headerSize < minorHeader || h.headerSize > kMaxHeaderSize ||
         (knownMinor && h.headerSize != minorHeader)) {
-        fail(name, ": header size ", h.headerSize, " is invalid for version ", h.major, ".", h.minor,
-             " (expected ", minorHeader, knownMinor ? "" : concat(" to ", kMaxHeaderSize), ")");
+        fail(Errc::BadAsset, name, ": header size ", h.headerSize, " is invalid for version ", h.major, ".",
+             h.minor, " (expected ", minorHeader, knownMinor ? "" : concat(" to ", kMaxHeaderSize), ")");
     }
     if (partial && h.minor < 1) {
-        fail(name, ": partial cooks exist from version 1.1, this one says ", h.major, ".", h.minor);
+        fail(Errc::BadAsset, name, ": partial cooks exist from version 1.1, this one says ", h.major, ".",
+             h.minor);
     }
     if (h.headerSize > fileSize || h.headerSize > bytes.size()) {
-        fail(name, ": truncated: the file is ", fileSize, " bytes, shorter than its ", h.headerSize,
-             "-byte header");
+        fail(Errc::BadAsset, name, ": truncated: the file is ", fileSize, " bytes, shorter than its ",
+             h.headerSize, "-byte header");
     }
     const std::uint32_t storedCrc = in.u32("header CRC");
     if (!checksumMatchesWithFieldZeroed(bytes.first(h.headerSize), kHeaderCrcOffset, storedCrc)) {
-        fail(name, ": header checksum mismatch (the header is corrupt)");
+        fail(Errc::BadAsset, name, ": header checksum mismatch (the header is corrupt)");
     }
     h.flags = in.u32("flags");
     h.fileSize = in.u64("file size");
@@ -142,38 +146,39 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     }
 
     if (h.fileSize != fileSize) {
-        fail(name,
+        fail(Errc::BadAsset, name,
              fileSize < h.fileSize ? ": truncated: " : ": trailing data: ", "the header says the file is ",
              h.fileSize, " bytes, it is ", fileSize);
     }
     const std::uint32_t knownFlags =
         h.minor == 0 ? kFlagFocusMaps : kFlagFocusMaps | kFlagCodedFocusMaps | (partial ? kFlagShard : 0u);
     if (knownMinor && (h.flags & ~knownFlags) != 0) {
-        fail(name, ": unknown header flags 0x", std::hex, h.flags, " for ",
+        fail(Errc::BadAsset, name, ": unknown header flags 0x", std::hex, h.flags, " for ",
              partial ? "a partial cook" : "an asset", " of version ", std::dec, h.major, ".", h.minor);
     }
     if (partial && (h.flags & kFlagShard) == 0) {
-        fail(name, ": a partial cook without its shard section (flag bit 2)");
+        fail(Errc::BadAsset, name, ": a partial cook without its shard section (flag bit 2)");
     }
     if (h.metadataSize > kMaxMetadataSize) {
-        fail(name, ": metadata size ", h.metadataSize, " is more than the limit of ", kMaxMetadataSize,
-             " bytes");
+        fail(Errc::BadAsset, name, ": metadata size ", h.metadataSize, " is more than the limit of ",
+             kMaxMetadataSize, " bytes");
     }
     if (h.indexCompressedSize > kMaxIndexCompressedSize) {
-        fail(name, ": compressed index size ", h.indexCompressedSize, " is more than the limit of ",
-             kMaxIndexCompressedSize, " bytes");
+        fail(Errc::BadAsset, name, ": compressed index size ", h.indexCompressedSize,
+             " is more than the limit of ", kMaxIndexCompressedSize, " bytes");
     }
     if (h.indexEntrySize < kIndexEntrySize || h.indexEntrySize > kMaxIndexEntrySize ||
         (knownMinor && h.indexEntrySize != kIndexEntrySize)) {
-        fail(name, ": index entry size ", h.indexEntrySize, " is invalid (expected ", kIndexEntrySize, ")");
+        fail(Errc::BadAsset, name, ": index entry size ", h.indexEntrySize, " is invalid (expected ",
+             kIndexEntrySize, ")");
     }
     const std::uint64_t maxPackets = std::uint64_t(kMaxGridSide) * kMaxGridSide * kMaxTimeFrames;
     if (h.packetCount == 0 || h.packetCount > maxPackets) {
-        fail(name, ": packet count ", h.packetCount, " is outside 1..", maxPackets);
+        fail(Errc::BadAsset, name, ": packet count ", h.packetCount, " is outside 1..", maxPackets);
     }
     if (std::uint64_t(h.packetCount) * h.indexEntrySize != h.indexUncompressedSize) {
-        fail(name, ": index size ", h.indexUncompressedSize, " does not match ", h.packetCount,
-             " entries of ", h.indexEntrySize, " bytes");
+        fail(Errc::BadAsset, name, ": index size ", h.indexUncompressedSize, " does not match ",
+             h.packetCount, " entries of ", h.indexEntrySize, " bytes");
     }
     std::uint64_t end = h.headerSize;
     requireSection(name, "metadata", h.metadataOffset, h.metadataSize, end, fileSize);
@@ -191,12 +196,13 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     for (const auto& o : optional) {
         const bool flagged = (h.flags & o.flag) != 0;
         if (flagged != (o.size != 0)) {
-            fail(name, ": the ", o.section, " flag and the ", o.section, " size (", o.size, ") disagree");
+            fail(Errc::BadAsset, name, ": the ", o.section, " flag and the ", o.section, " size (", o.size,
+                 ") disagree");
         }
         if (flagged) {
             requireSection(name, o.section, o.offset, o.size, end, fileSize);
         } else if (o.offset != 0) {
-            fail(name, ": ", o.section, " offset ", o.offset, " given without a ", o.section);
+            fail(Errc::BadAsset, name, ": ", o.section, " offset ", o.offset, " given without a ", o.section);
         }
     }
     return h;
