@@ -33,7 +33,7 @@ void check(int code, const char* what, const std::filesystem::path& file) {
     if (code < 0) {
         char text[AV_ERROR_MAX_STRING_SIZE] = {};
         av_strerror(code, text, sizeof(text));
-        fail(file.string(), ": ", what, " failed: ", text);
+        fail(Errc::BadAsset, file.string(), ": ", what, " failed: ", text);
     }
 }
 
@@ -50,7 +50,7 @@ std::vector<ImageRGBA8> readVideoFrames(const std::filesystem::path& file) {
     r.frame = av_frame_alloc();
     r.packet = av_packet_alloc();
     if (!r.codec || !r.frame || !r.packet)
-        fail(file.string(), ": out of memory reading the video");
+        fail(Errc::OutOfMemory, file.string(), ": out of memory reading the video");
     check(avcodec_parameters_to_context(r.codec, r.format->streams[stream]->codecpar),
           "configuring the decoder", file);
     check(avcodec_open2(r.codec, decoder, nullptr), "opening the decoder", file);
@@ -63,7 +63,7 @@ std::vector<ImageRGBA8> readVideoFrames(const std::filesystem::path& file) {
                                             AVPixelFormat(r.frame->format), image.width, image.height,
                                             AV_PIX_FMT_RGBA, SWS_BICUBIC, nullptr, nullptr, nullptr);
             if (!r.scaler)
-                fail(file.string(), ": cannot convert its frames to RGBA");
+                fail(Errc::Unsupported, file.string(), ": cannot convert its frames to RGBA");
             std::uint8_t* target[1] = {image.rgba.data()};
             const int stride[1] = {image.width * 4};
             sws_scale(r.scaler, r.frame->data, r.frame->linesize, 0, r.frame->height, target, stride);

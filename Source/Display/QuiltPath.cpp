@@ -14,11 +14,12 @@ float along(const std::pair<float, float>& ends, int frame, int frames) {
 
 void validate(const QuiltPath& path, const GridMetadata& grid) {
     if (path.frames < 1 || path.frames > kMaxPathFrames)
-        fail("a quilt path of ", path.frames, " frames is not in 1..", kMaxPathFrames);
+        fail(Errc::InvalidArgument, "a quilt path of ", path.frames, " frames is not in 1..", kMaxPathFrames);
     if (path.rows)
         for (const float row : {path.rows->first, path.rows->second})
             if (!(row >= 0.0f && row <= float(grid.rows - 1)))
-                fail("path row ", row, " is outside the grid's rows 0..", grid.rows - 1);
+                fail(Errc::InvalidArgument, "path row ", row, " is outside the grid's rows 0..",
+                     grid.rows - 1);
 }
 
 QuiltRequest frameRequest(const QuiltRequest& base, const QuiltPath& path, int frame,
