@@ -5,7 +5,7 @@
 lf_add_shader_library(TARGET lf_node_shaders
     SOURCES Node/FocusPass/node_focus.comp
             Node/CompositePass/node_composite_vs.vert Node/CompositePass/node_composite_fs.frag
-    INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass ${PROJECT_SOURCE_DIR}/Shaders/include)
+    INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass Node/ViewLevels Node/TemporalPrior ${PROJECT_SOURCE_DIR}/Shaders/include)
 
 add_library(lf_node STATIC
     Node/AssetSource.hpp Node/AssetSource.cpp
@@ -13,6 +13,9 @@ add_library(lf_node STATIC
     Node/NodeAsset.hpp Node/NodeAsset.cpp
     Node/CameraMath.hpp Node/CameraMath.cpp
     Node/ViewResidency.hpp Node/ViewResidency.cpp
+    Node/ViewLevels/ViewLevels.hpp Node/ViewLevels/ViewLevels.cpp
+    Node/TemporalPrior/TemporalPrior.hpp Node/TemporalPrior/TemporalPrior.cpp
+    Node/TemporalPrior/temporal_prior.h
     Node/ViewSelection.hpp Node/ViewSelection.cpp
     Node/NodeTypes.hpp Node/FetchCounts.cpp
     Node/DeferredDestruction.hpp Node/SampledArray.hpp

@@ -16,7 +16,7 @@ CameraState& InstanceState::camera(std::size_t index) {
 std::uint64_t InstanceState::focusMapBytes() const {
     std::uint64_t bytes = 0;
     for (const CameraState& state : cameras)
-        bytes += state.focusMaps.bytes();
+        bytes += state.focusMaps.bytes() + state.temporal.previous.bytes();
     return bytes;
 }
 
@@ -106,6 +106,7 @@ std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, co
     r.viewFadePixels = desc.edges.viewFadePixels;
     r.proxy = desc.proxy == ProxyKind::Box ? LF_NODE_PROXY_BOX : LF_NODE_PROXY_WINDOW;
     r.mapSize = {item.focus.mapWidth, item.focus.mapHeight};
+    r.viewLevels = asset.viewLevelCount();
 
     item.views = viewsForRect(grid, r.clipToAsset, r.camera, rect, viewport);
     item.nextViews = predictNextViews(instance, instance.camera(camera), view, modelView, item.views);

@@ -5,6 +5,7 @@
 #include "Node/CompositePass/CompositePass.hpp"
 #include "Node/FocusPass/FocusPass.hpp"
 #include "Node/NodeTypes.hpp"
+#include "Node/TemporalPrior/TemporalPrior.hpp"
 #include "node_shared.h"
 
 #include <glm/glm.hpp>
@@ -19,6 +20,7 @@ namespace lf::node {
 struct CameraState {
     FocusMaps focusMaps;
     std::optional<glm::mat4> previousModelView; // the last frame's, to predict the next frame's views
+    TemporalHistory temporal;                   // the previous frame's focus, for the temporal prior
 };
 
 struct InstanceState {
@@ -39,6 +41,7 @@ struct DrawItem {
     std::vector<int> views;     // grid views its rays need this frame
     std::vector<int> nextViews; // and the next frame's not among them (to decode ahead)
     bool filtered = false;      // the filter pass runs over its map
+    int resultIndex = 0;        // the focus map holding the result (after the filter chain)
     FocusItem focus;
     CompositeItem composite;
 };

@@ -2,6 +2,7 @@
 
 #include "Core/Error.hpp"
 #include "node_shared.h"
+#include "temporal_prior.h"
 
 #include <algorithm>
 
@@ -31,8 +32,9 @@ gpu::DescriptorAllocator poolFor(const gpu::Context& context, const PassSets& pa
 FrameArena::FrameArena(const gpu::Context& context, const ArenaSize& size)
     : items(size.items), filterPerItem(size.filter.perItem),
       stride(roundUp(sizeof(shader::ProxyRays), offsetAlignment(context))),
+      priorStride(roundUp(sizeof(shader::PriorRays), offsetAlignment(context))),
       tableStride(tableStrideFor(context, size.maxViews)) {
-    uniforms = gpu::Buffer(context, {(stride + tableStride) * items,
+    uniforms = gpu::Buffer(context, {(stride + priorStride + tableStride) * items,
                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                      gpu::MemoryKind::Upload, "lf::node frame uniforms"});
     focusSets = poolFor(context, size.focus, items);
@@ -52,15 +54,19 @@ void FrameArena::reset() {
     compositeSets.reset();
 }
 
-ItemBuffers FrameArena::push(std::span<const std::byte> rays, std::span<const std::int32_t> slotTable) {
-    if (used + stride + tableStride > uniforms.size() || rays.size() > stride ||
-        slotTable.size_bytes() > tableStride)
+ItemBuffers FrameArena::push(std::span<const std::byte> rays, std::span<const std::byte> prior,
+                             std::span<const std::int32_t> slotTable) {
+    if (used + stride + priorStride + tableStride > uniforms.size() || rays.size() > stride ||
+        prior.size() > priorStride || slotTable.size_bytes() > tableStride)
         fail("lf::node: frame arena full (internal)");
     ItemBuffers b;
     b.buffer = &uniforms;
     b.raysOffset = used;
     uniforms.write(rays, used);
     used += stride;
+    b.priorOffset = used;
+    uniforms.write(prior, used);
+    used += priorStride;
     b.tableOffset = used;
     b.tableBytes = slotTable.size_bytes();
     uniforms.write(std::as_bytes(slotTable), used);

@@ -1,8 +1,8 @@
 #pragma once
-// Everything one execute uses of its own: a uniform buffer (per item: its ProxyRays block, then its view ->
-// slot table), one descriptor pool per pass, the framebuffers over the host's views and references to the
-// assets drawn. FrameArenas recycles them once the host's completed frame passes their frame, so steady
-// frames allocate no device memory.
+// Everything one execute uses of its own: a uniform buffer (per item: its ProxyRays block, its PriorRays
+// block, then its view -> slot table), one descriptor pool per pass, the framebuffers over the host's views
+// and references to the assets drawn. FrameArenas recycles them once the host's completed frame passes their
+// frame, so steady frames allocate no device memory.
 //
 // Descriptor allocation lives here, one pool per pass sized by the pass' sets per item: the one place to
 // change when the passes share a descriptor allocator.
@@ -43,13 +43,16 @@ struct FrameArena {
 
     bool holds(const ArenaSize& size) const;
     void reset(); // for a new frame: every set and byte free
-    // Appends the item's ProxyRays block and slot table (plan time; throws when the arena is full).
-    ItemBuffers push(std::span<const std::byte> rays, std::span<const std::int32_t> slotTable);
+    // Appends the item's ProxyRays and PriorRays blocks and slot table (plan time; throws when the arena is
+    // full).
+    ItemBuffers push(std::span<const std::byte> rays, std::span<const std::byte> prior,
+                     std::span<const std::int32_t> slotTable);
 
     std::size_t items;
     std::uint32_t filterPerItem;
     gpu::Buffer uniforms;
     VkDeviceSize stride;      // ProxyRays, aligned
+    VkDeviceSize priorStride; // PriorRays, aligned
     VkDeviceSize tableStride; // slot table, aligned
     VkDeviceSize used = 0;
     gpu::DescriptorAllocator focusSets;

@@ -50,6 +50,15 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
         fail("node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
     if (settings.fixedPointIterations < 1 || settings.fixedPointIterations > 16)
         fail("node settings: fixedPointIterations must be 1..16, got ", settings.fixedPointIterations);
+    const TemporalSettings& t = settings.temporal;
+    if (t.steps < 1 || t.steps > 16)
+        fail("node settings: temporal.steps must be 1..16, got ", t.steps);
+    if (t.iterations < 1 || t.iterations > 16)
+        fail("node settings: temporal.iterations must be 1..16, got ", t.iterations);
+    if (!(t.cutDistance > 0.0f && t.cutDistance <= 10.0f))
+        fail("node settings: temporal.cutDistance must be in (0, 10], got ", t.cutDistance);
+    if (!(t.cutAngle > 0.0f && t.cutAngle <= 3.1416f))
+        fail("node settings: temporal.cutAngle must be in (0, pi] radians, got ", t.cutAngle);
     // The live scan is the renderer's optimised pipeline along each ray (every scan, metric, colour distance,
     // edge mode, block, saddle/border and filter chain). What has no meaning per ray, or is set elsewhere in
     // the node, is refused with the place to set it; nothing is silently ignored.
@@ -196,6 +205,9 @@ const InstanceDesc& LightFieldNode::instanceDesc(InstanceId id) const {
 void LightFieldNode::updateInstance(InstanceId id, const InstanceDesc& desc) {
     InstanceState& target = instance(id);
     validateInstance(desc);
+    if (desc.asset != target.desc.asset) // the previous focus was another light field's
+        for (CameraState& state : target.cameras)
+            state.temporal.drop();
     target.desc = desc;
 }
 
@@ -243,14 +255,32 @@ std::vector<std::vector<DrawItem>> LightFieldNode::plan(const ExecuteContext& ct
     // Then the resources and sets of each item, over the views' final slots.
     for (std::vector<DrawItem>& cameraItems : items)
         for (DrawItem& item : cameraItems)
-            resolve(item, arena, ctx.frame);
+            resolve(item, arena, ctx.frame, ctx.cameraCut);
     for (std::size_t v = 0; v < ctx.views.size(); ++v)
         if (!items[v].empty())
             arena.framebuffers.push_back(composite_->framebuffer(ctx.views[v]));
     return items;
 }
 
-void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t frame) {
+shader::PriorRays LightFieldNode::resolvePrior(DrawItem& item, bool cameraCut) {
+    InstanceState& inst = *item.instance;
+    CameraState& state = inst.camera(item.camera);
+    TemporalHistory& history = state.temporal;
+    const bool wanted = inst.desc.temporalPrior && focus_->scansAroundPrior(inst.desc.focus);
+    if (!wanted || cameraCut || !state.previousModelView ||
+        isCameraCut(settings_.temporal, *state.previousModelView, item.modelView, inst.desc.asset->grid()))
+        history.drop();
+    item.focus.prior = history.valid;
+    item.focus.previousMap = history.valid ? &history.previous.maps[history.resultIndex] : nullptr;
+    if (!history.valid)
+        return {};
+    focus_->preparePrior();
+    const FocusRange& range = inst.desc.asset->range();
+    return priorRays(history, settings_.temporal,
+                     (range.max - range.min) / float(std::max(settings_.focus.hypotheses - 1, 1)));
+}
+
+void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t frame, bool cameraCut) {
     InstanceState& inst = *item.instance;
     const InstanceDesc& desc = inst.desc;
     const NodeAsset& asset = *desc.asset;
@@ -267,7 +297,9 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
         retired_.retire(frame, std::move(old));
 
     // This item's snapshot of the asset's view -> slot table (the frame's views are all staged by now).
-    const ItemBuffers buffers = arena.push(std::as_bytes(std::span(&item.rays, 1)), asset.slotTable());
+    const shader::PriorRays prior = resolvePrior(item, cameraCut);
+    const ItemBuffers buffers = arena.push(std::as_bytes(std::span(&item.rays, 1)),
+                                           std::as_bytes(std::span(&prior, 1)), asset.slotTable());
     arena.assets.push_back(desc.asset);
 
     // The block's radius, from the views' px to the target's (the ratio of the two focal lengths).
@@ -284,7 +316,8 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     item.filtered = desc.focus == FocusMode::Hybrid || focus_->scansLive(desc.focus);
     CompositeItem& c = item.composite;
     c.asset = &asset;
-    c.focusMap = &maps.maps[FilterPass::resultIndex(settings_.focus.filters, item.filtered)];
+    item.resultIndex = FilterPass::resultIndex(settings_.focus.filters, item.filtered);
+    c.focusMap = &maps.maps[item.resultIndex];
     c.rect = item.rect;
     c.params = composite_->params(settings_.focus);
     c.buffers = buffers;
@@ -359,6 +392,16 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
         }
     }
     record(ctx, *arena, items);
+    // Recorded: the maps each prior-scanning item wrote are its next frame's history.
+    for (std::vector<DrawItem>& cameraItems : items) {
+        for (DrawItem& item : cameraItems) {
+            InstanceState& inst = *item.instance;
+            if (inst.desc.temporalPrior && focus_->scansAroundPrior(inst.desc.focus)) {
+                CameraState& state = inst.camera(item.camera);
+                commitHistory(state.focusMaps, state.temporal, item.rays, item.resultIndex);
+            }
+        }
+    }
     arenas_->submitted(ctx.frame, std::move(arena));
     lastFrame_ = ctx.frame;
 }

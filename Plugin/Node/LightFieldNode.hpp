@@ -31,6 +31,9 @@ struct FrameArena;
 struct ArenaSize;
 struct InstanceState;
 struct DrawItem;
+namespace shader {
+struct PriorRays;
+}
 
 class LightFieldNode {
 public:
@@ -81,7 +84,10 @@ private:
     const InstanceState& instance(InstanceId id) const;
     // Plan: every instance for every camera, with all resources, views and sets it needs (may throw).
     std::vector<std::vector<DrawItem>> plan(const ExecuteContext& context, FrameArena& arena);
-    void resolve(DrawItem& item, FrameArena& arena, std::uint64_t frame);
+    void resolve(DrawItem& item, FrameArena& arena, std::uint64_t frame, bool cameraCut);
+    // The temporal prior of the item's instance for this frame (dropped by a cut), as its focus pass reads
+    // it.
+    shader::PriorRays resolvePrior(DrawItem& item, bool cameraCut);
     // Record: commands only.
     void record(const ExecuteContext& context, FrameArena& arena, std::vector<std::vector<DrawItem>>& items);
     ArenaSize arenaSize(std::size_t cameras) const;

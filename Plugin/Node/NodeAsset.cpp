@@ -76,7 +76,7 @@ NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourceP
     residency_ = ViewResidency(
         context, grid_.width, grid_.height, grid_.viewCount(),
         streamed ? options.residentViews : grid_.viewCount(),
-        [&](int v) { return lightField.views[std::size_t(v)]; }, name_);
+        [&](int v) { return lightField.views[std::size_t(v)]; }, name_, options.levelOfDetail);
     if (streamed)
         source_ = std::move(sourcePointer);
 
@@ -116,6 +116,7 @@ AssetMemory NodeAsset::memory() const {
     memory.views = std::uint64_t(views.width()) * views.height() * views.layers() * 4;
     const gpu::Image& coarse = residency_.coarse();
     memory.coarseViews = std::uint64_t(coarse.width()) * coarse.height() * coarse.layers() * 8;
+    memory.viewLevels = residency_.levels().bytes();
     memory.cellMaps = std::uint64_t(cellMaps_.width()) * cellMaps_.height() * cellMaps_.layers() * 4;
     return memory;
 }

@@ -24,16 +24,21 @@ struct AssetOptions {
     // GPU slots for views: 0 = every view, uploaded at creation. Fewer: views are streamed in as the
     // frames' rays need them (the source is kept and read on demand; the array grows if a frame needs more).
     int residentViews = 0;
+    // View level of detail (issue 12): make the views' mip chain on the GPU at upload (ViewLevels: levels
+    // down to 1/16, streamed views included) and sample, per ray, the level whose texels match the target
+    // pixel, in the focus scan and the composite. Off: level 0 only, as before (and ~1/6 less view memory).
+    bool levelOfDetail = false;
 };
 
 // Device memory of one asset, bytes.
 struct AssetMemory {
     std::uint64_t views = 0;       // the GPU view array: every view, or the streaming slots
     std::uint64_t coarseViews = 0; // their pyramid levels (the live scan's coarse pass), RGBA16F
+    std::uint64_t viewLevels = 0;  // the level-of-detail chain beyond them (AssetOptions::levelOfDetail)
     std::uint64_t cellMaps = 0;    // per-cell focus maps (a 1-texel placeholder when there are none)
     int viewsResident = 0;
     int viewCount = 0;
-    std::uint64_t total() const { return views + coarseViews + cellMaps; }
+    std::uint64_t total() const { return views + coarseViews + viewLevels + cellMaps; }
 };
 
 class NodeAsset {
@@ -51,6 +56,10 @@ public:
     int cellMapHeight() const { return int(cellMaps_.height()); }
     const gpu::Image& views() const { return residency_.image(); }
     const gpu::Image& coarseViews() const { return residency_.coarse(); }
+    // Level 2 + i of the views' level-of-detail chain (the coarse level when the asset has none), and the
+    // levels the shaders may sample (1: level 0 only).
+    const gpu::Image& viewLevel(int i) const { return residency_.levels().level(i, residency_.coarse()); }
+    int viewLevelCount() const { return residency_.levels().valid() ? ViewLevels::kLevels : 1; }
     bool streaming() const { return residency_.streaming(); }
     ResidencyStats residency() const { return residency_.stats(); }
     // Per frame (LightFieldNode::execute): the views this frame's rays need, read from the source and

@@ -43,6 +43,10 @@ struct InstanceDesc {
     float mapScale = 1.0f; // target px per focus-map texel (1 = full resolution; 2, 4: coarser, cheaper)
     EdgeOptions edges;
     float boxDepth = 0.0f; // m behind the plane; 0 = the depth of the far end of the asset's focus range
+    // Live and hybrid focus: scan around the previous frame's focus, reprojected (NodeSettings::temporal,
+    // docs/node.md "Temporal prior"), instead of scanning the whole range every frame. Precomputed focus
+    // has no scan to narrow and is unaffected.
+    bool temporalPrior = false;
 };
 
 using InstanceId = std::uint32_t;
@@ -95,6 +99,17 @@ struct ExecuteContext {
     std::uint64_t frame = 0;           // the host's number of the frame being recorded (increasing)
     std::uint64_t completedFrame = 0;  // every frame <= this one has finished on the GPU
     std::span<const ViewTarget> views; // 1 or 2
+    // A camera cut (a new shot, a teleport): the instances' temporal priors are dropped, so this frame is
+    // exactly what a fresh node draws. Moves beyond NodeSettings::temporal's thresholds count as cuts too.
+    bool cameraCut = false;
+};
+
+// The temporal prior (InstanceDesc::temporalPrior).
+struct TemporalSettings {
+    int steps = 2;             // ± hypotheses (of the live scan's spacing) scanned around the prior
+    int iterations = 3;        // fixed-point iterations of the reprojection
+    float cutDistance = 0.25f; // a move beyond this fraction of the camera's distance to the grid is a cut
+    float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
 };
 
 struct NodeSettings {
@@ -104,6 +119,7 @@ struct NodeSettings {
     FocusSettings focus;
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
+    TemporalSettings temporal;
 };
 
 // What the latest execute asked of the assets' views (all instances and cameras together).

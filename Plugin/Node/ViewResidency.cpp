@@ -34,10 +34,10 @@ gpu::ComputePipeline makePrepare(const gpu::Context& context, const std::string&
 } // namespace
 
 ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int viewCount, int slots,
-                             const ViewReader& read, const std::string& name)
+                             const ViewReader& read, const std::string& name, bool levelsOfDetail)
     : context_(&context), name_(name), width_(width), height_(height), viewCount_(viewCount),
       slots_(std::clamp(slots, 1, viewCount)), streaming_(slots_ < viewCount),
-      prepare_(makePrepare(context, name)),
+      levelsOfDetail_(levelsOfDetail), prepare_(makePrepare(context, name)),
       nearest_(context, gpu::Filter::Nearest, name + " pyramid sampler"), slotOf_(std::size_t(viewCount), -1),
       neededThisFrame_(std::size_t(viewCount), 0) {
     const VkDeviceSize viewBytes = VkDeviceSize(width) * VkDeviceSize(height) * 4;
@@ -63,8 +63,9 @@ ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int v
     // The arrays start empty; make them shader-readable so a frame that needs nothing new still binds them.
     context.submitAndWait([&](VkCommandBuffer cmd) {
         image_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
-        coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute,
+        coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders,
                            VK_ACCESS_SHADER_READ_BIT);
+        levels_.record(cmd, {}); // no slot yet: only the layouts
     });
 }
 
@@ -75,13 +76,15 @@ void ViewResidency::makeImages(int slots) {
     desc.height = std::uint32_t(height_ + 1) / 2;
     desc.layers = std::uint32_t(slots);
     desc.format = VK_FORMAT_R16G16B16A16_SFLOAT; // the renderer's coarse level's format (same values)
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     desc.arrayView = true;
     desc.name = name_ + " coarse views";
     coarse_ = gpu::Image(*context_, desc);
     const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::sampledImage(0, image_, nearest_),
                                            gpu::DescriptorWrite::storageImage(1, coarse_)};
     prepareSet_ = prepare_.allocateSet(writes);
+    if (levelsOfDetail_)
+        levels_ = ViewLevels(*context_, coarse_, name_);
 }
 
 void ViewResidency::recordCoarse(VkCommandBuffer cmd, std::span<const int> slots) {
@@ -100,7 +103,9 @@ void ViewResidency::recordCoarse(VkCommandBuffer cmd, std::span<const int> slots
                           gpu::groupCount(coarse_.height(), LF_SCAN_GROUP), std::uint32_t(end - i));
         i = end;
     }
-    coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+    // Level 1 of the level-of-detail chain too (the composite pass samples it): compute and fragment.
+    coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
+    levels_.record(cmd, slots);
 }
 
 ResidencyStats ViewResidency::stats() const {
@@ -145,6 +150,7 @@ void ViewResidency::grow(int slots) {
     // still be read by frames in flight: the node keeps it alive through the frame that replaced it.
     retired_.retire(frame_, std::move(image_));
     retired_.retire(frame_, std::move(coarse_));
+    retired_.retire(frame_, std::move(levels_));
     retired_.retire(frame_, std::move(ring_));
     makeImages(slots);
     const VkDeviceSize viewBytes = VkDeviceSize(width_) * VkDeviceSize(height_) * 4;

@@ -6,7 +6,8 @@
 // recently used first). The shaders find a view's slot through a per-frame table (view index -> layer).
 // Each slot also holds the view's pyramid level (2x down-sampled with the [1 3 3 1]/8 kernel, as
 // Shaders/view_prepare.comp makes it for the renderer), made on the GPU right after the view's upload, so the
-// live scan's coarse pass samples it like the renderer's.
+// live scan's coarse pass samples it like the renderer's; with level of detail, the rest of the views' chain
+// (ViewLevels) is made right after it.
 #include "Core/Image.hpp"
 #include "Gpu/ComputePipeline.hpp"
 #include "Gpu/Context.hpp"
@@ -14,6 +15,7 @@
 #include "Gpu/Sampler.hpp"
 #include "Gpu/UploadRing.hpp"
 #include "Node/DeferredDestruction.hpp"
+#include "Node/ViewLevels/ViewLevels.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -36,13 +38,15 @@ public:
 
     ViewResidency() = default;
     // slots == viewCount: every view uploaded now (hostless submission). Fewer: streamed on demand.
+    // `levelsOfDetail`: make the views' chain beyond the coarse level (ViewLevels) for every slot.
     ViewResidency(gpu::Context& context, int width, int height, int viewCount, int slots,
-                  const ViewReader& read, const std::string& name);
+                  const ViewReader& read, const std::string& name, bool levelsOfDetail = false);
 
     // Views are read on demand (made with fewer slots than views; stays so after the array grows).
     bool streaming() const { return streaming_; }
     const gpu::Image& image() const { return image_; }
     const gpu::Image& coarse() const { return coarse_; } // the slots' pyramid levels (RGBA16F)
+    const ViewLevels& levels() const { return levels_; } // the chain beyond them (empty without LOD)
     ResidencyStats stats() const;
 
     // Starts a frame: frees staging of completed frames, resets the per-frame counters.
@@ -74,6 +78,8 @@ private:
     bool streaming_ = false;
     gpu::Image image_;
     gpu::Image coarse_;
+    bool levelsOfDetail_ = false;
+    ViewLevels levels_;
     gpu::ComputePipeline prepare_; // view_prepare.comp
     gpu::Sampler nearest_;
     VkDescriptorSet prepareSet_ = VK_NULL_HANDLE; // image_ -> coarse_; one per pair of arrays

@@ -63,7 +63,7 @@ CompileDesc HostlessRunner::compileDesc() const {
 }
 
 void HostlessRunner::record(LightFieldNode& node, std::span<const ViewTarget> targets,
-                            std::span<const Occluder> occluders, std::uint64_t frame) {
+                            std::span<const Occluder> occluders, std::uint64_t frame, bool cameraCut) {
     const gpu::DeviceFunctions& vk = context_.vk();
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
@@ -110,6 +110,7 @@ void HostlessRunner::record(LightFieldNode& node, std::span<const ViewTarget> ta
         execute.frame = frame;
         execute.completedFrame = frame - 1; // every earlier frame was waited for
         execute.views = targets;
+        execute.cameraCut = cameraCut;
         node.execute(execute);
         timestamps_.write(cmd, kNodeEnd);
         // The node leaves its targets in the declared states; they were written.
@@ -120,7 +121,7 @@ void HostlessRunner::record(LightFieldNode& node, std::span<const ViewTarget> ta
 }
 
 RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerView> views,
-                                   std::span<const Occluder> occluders) {
+                                   std::span<const Occluder> occluders, bool cameraCut) {
     std::vector<ViewTarget> targets;
     for (const RunnerView& view : views) {
         ViewTarget target;
@@ -136,7 +137,7 @@ RunnerFrame HostlessRunner::render(LightFieldNode& node, std::span<const RunnerV
     const gpu::ImageState colourBefore = colour_.state();
     const gpu::ImageState depthBefore = depth_.state();
     try {
-        record(node, targets, occluders, frame);
+        record(node, targets, occluders, frame, cameraCut);
     } catch (...) {
         colour_.assumeState(colourBefore);
         depth_.assumeState(depthBefore);

@@ -64,14 +64,14 @@ public:
     std::uint64_t frame() const { return frame_; }
 
     // Clears the targets, draws the occluders, records node.execute for the cameras, submits, waits and reads
-    // both targets back.
+    // both targets back. `cameraCut` is passed to the node (ExecuteContext::cameraCut).
     RunnerFrame render(LightFieldNode& node, std::span<const RunnerView> views,
-                       std::span<const Occluder> occluders = {});
+                       std::span<const Occluder> occluders = {}, bool cameraCut = false);
 
 private:
     // Clears, draws the occluders and records node.execute into one submission, and waits for it.
     void record(LightFieldNode& node, std::span<const ViewTarget> targets,
-                std::span<const Occluder> occluders, std::uint64_t frame);
+                std::span<const Occluder> occluders, std::uint64_t frame, bool cameraCut);
 
     RunnerOptions options_;
     gpu::Context context_;

@@ -23,6 +23,7 @@ struct EvaluationArguments {
     int placement = 0;
     std::optional<std::string> json, plots, save, writePaths;
     std::vector<Requirement> requirements;
+    bool prior = false, lod = false, comparePrior = false, compareLod = false;
 };
 
 Command evaluationCommand(EvaluationArguments& a) {
@@ -58,6 +59,13 @@ Command evaluationCommand(EvaluationArguments& a) {
                 "grid widths from the proxy of the sweep / orbit")
         .defaultText("1.5 / 3")
         .number("yfov", "DEG", s.generated.yfovDegrees, {1.0, 170.0}, "vertical field of view of a path")
+        .section("node (issue 12)")
+        .flag("temporal-prior", a.prior, "every placement's live and hybrid focus scans around its prior")
+        .flag("lod", a.lod, "every placement samples its views' level-of-detail chain")
+        .flag("compare-prior", a.comparePrior,
+              "also measure each path with the temporal prior toggled (\"<path> [prior]\"), interleaved")
+        .flag("compare-lod", a.compareLod,
+              "also measure each path with level of detail toggled (\"<path> [lod]\"), interleaved")
         .section("ground truth")
         .integer("supersample", "N", s.supersample, {1, 8}, "render the truth at N x N samples a pixel")
         .defaultText("the captures'")
@@ -69,6 +77,22 @@ Command evaluationCommand(EvaluationArguments& a) {
         .values("require", "NAME>=V|NAME<=V", a.requirements, asRequirement,
                 "a goal on every path's summary (exit 3 when missed); repeatable")
         .check([&a] {
+            PassOptions base;
+            if (a.prior)
+                base.temporalPrior = true;
+            if (a.lod)
+                base.levelOfDetail = true;
+            a.settings.variants = {{"", base}};
+            if (a.comparePrior) {
+                PassOptions other = base;
+                other.temporalPrior = !a.prior;
+                a.settings.variants.push_back({a.prior ? "no prior" : "prior", other});
+            }
+            if (a.compareLod) {
+                PassOptions other = base;
+                other.levelOfDetail = !a.lod;
+                a.settings.variants.push_back({a.lod ? "no lod" : "lod", other});
+            }
             a.settings.scene = a.scene;
             a.settings.anchor = std::size_t(a.placement);
             if (a.save)

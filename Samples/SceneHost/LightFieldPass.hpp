@@ -54,6 +54,10 @@ struct PassOptions {
     // Per placement (Scene::lightFields order): draw it at this one disparity (the fixed-focus blend the
     // per-pixel focus is compared with) instead of its focus mode. Empty: every placement's own mode.
     std::vector<float> fixedFocus;
+    // Issue 12, for every placement whatever its options say: the temporal prior of the live and hybrid
+    // focus (InstanceDesc::temporalPrior) and the views' level of detail (AssetOptions::levelOfDetail).
+    std::optional<bool> temporalPrior;
+    std::optional<bool> levelOfDetail;
 };
 
 // Loads every asset the scene places and prepares their instances. Errors name the glTF file and the

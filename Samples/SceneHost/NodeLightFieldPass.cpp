@@ -57,6 +57,7 @@ public:
             const scene::LightFieldPlacement& placement = scene.lightFields[index];
             const std::string field = scene.source.string() + ": " + placementField(placement);
             node::InstanceDesc desc;
+            bool levelOfDetail = node::AssetOptions{}.levelOfDetail;
             desc.proxy = proxyOf(placement.proxy);
             desc.focus = fixed ? node::FocusMode::Live : focusOf(placement.focus);
             for (const auto& [key, value] : placement.options) {
@@ -71,14 +72,21 @@ public:
                     desc.edges.viewFadePixels = numberOption(optionField, value, 0.0f, 256.0f);
                 else if (key == "hypotheses")
                     settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
+                else if (key == "temporal_prior")
+                    desc.temporalPrior = numberOption(optionField, value, 0.0f, 1.0f) == 1.0f;
+                else if (key == "level_of_detail")
+                    levelOfDetail = numberOption(optionField, value, 0.0f, 1.0f) == 1.0f;
                 else
                     fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                                      "hypotheses)");
+                                      "hypotheses, temporal_prior, level_of_detail)");
             }
+            desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);
+            levelOfDetail = options.levelOfDetail.value_or(levelOfDetail);
             auto& asset = assets[placement.asset];
             if (!asset || fixed) {
                 node::AssetOptions assetOptions;
                 assetOptions.computeCellMaps = desc.focus != node::FocusMode::Live;
+                assetOptions.levelOfDetail = levelOfDetail;
                 if (fixed) // one disparity: the fixed-focus blend
                     assetOptions.range =
                         FocusRange{options.fixedFocus[index], options.fixedFocus[index] + 1e-3f};

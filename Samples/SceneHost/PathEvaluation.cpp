@@ -210,69 +210,90 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
     }
 
     int done = 0;
+    totalFrames *= int(settings.variants.size());
     for (ResolvedPath& path : paths) {
-        // A fresh node per path: each path is measured as if it ran alone.
-        std::unique_ptr<LightFieldPass> pass =
-            firstPass ? std::move(firstPass) : createLightFieldPass(context, scene);
+        // A fresh node per path and variant: each path is measured as if it ran alone, the variants
+        // interleaved frame by frame.
+        struct Measured {
+            std::unique_ptr<LightFieldPass> pass;
+            PathResult result;
+            ImageF previous;
+        };
+        std::vector<Measured> measured;
+        for (const EvaluationSettings::Variant& variant : settings.variants) {
+            Measured m;
+            const bool plain = !variant.options.temporalPrior && !variant.options.levelOfDetail;
+            m.pass = plain && firstPass ? std::move(firstPass)
+                                        : createLightFieldPass(context, scene, variant.options);
+            m.result.name = variant.label.empty() ? path.name : path.name + " [" + variant.label + "]";
+            m.result.fps = path.fps;
+            measured.push_back(std::move(m));
+        }
         std::unique_ptr<LightFieldPass> blend = createLightFieldPass(context, scene, blendOptions);
         std::optional<std::filesystem::path> save;
         if (settings.saveFolder) {
             save = *settings.saveFolder / path.name;
             std::filesystem::create_directories(*save);
         }
-        PathResult pathResult;
-        pathResult.name = path.name;
-        pathResult.fps = path.fps;
-        ImageF previousNode, previousBlend, previousTruth;
+        ImageF previousBlend, previousTruth;
         std::vector<std::uint8_t> previousCovered, previousSeen;
         for (int k = 0; k < path.frames; ++k) {
             const float time = float(k) / path.fps;
             const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, path.animation, time);
             const scene::Camera camera = path.camera.at(time, world);
-            FrameMetrics m;
-            m.index = k;
-            m.time = time;
-            m.position = camera.position();
-            const ImageRGBA8 nodeFrame = frames.render(*pass, std::uint64_t(k + 1), camera, world, m.gpuMs);
+            double blendGpuMs = 0.0;
             const ImageRGBA8 blendFrame =
-                frames.render(*blend, std::uint64_t(k + 1), camera, world, m.blendGpuMs);
-            const TruthFrame truthFrame =
-                truth.render(camera, world, pass->placements(world), settings.width, settings.height);
-            const ImageF node = toFloat(nodeFrame), blended = toFloat(blendFrame),
-                         truthImage = toFloat(truthFrame.colour);
-            m.pixels = truthFrame.covered.size();
-            m.covered = count(truthFrame.covered);
-            m.seen = count(truthFrame.seen);
-            m.psnrCovered = maskedPsnr(node, truthImage, truthFrame.covered);
-            m.ssimCovered = maskedSsim(node, truthImage, truthFrame.covered);
-            m.psnrSeen = maskedPsnr(node, truthImage, truthFrame.seen);
-            m.ssimSeen = maskedSsim(node, truthImage, truthFrame.seen);
-            m.blendPsnrCovered = maskedPsnr(blended, truthImage, truthFrame.covered);
-            m.blendSsimCovered = maskedSsim(blended, truthImage, truthFrame.covered);
-            m.blendPsnrSeen = maskedPsnr(blended, truthImage, truthFrame.seen);
-            m.blendSsimSeen = maskedSsim(blended, truthImage, truthFrame.seen);
-            m.seenOff = countOff(node, truthImage, truthFrame.seen);
+                frames.render(*blend, std::uint64_t(k + 1), camera, world, blendGpuMs);
+            const TruthFrame truthFrame = truth.render(camera, world, measured[0].pass->placements(world),
+                                                       settings.width, settings.height);
+            const ImageF blended = toFloat(blendFrame), truthImage = toFloat(truthFrame.colour);
             const double none = std::numeric_limits<double>::quiet_NaN();
-            m.temporal = m.temporalSeen = m.blendTemporal = none;
-            if (k > 0) {
-                const auto covered = both(previousCovered, truthFrame.covered);
-                const auto seen = both(previousSeen, truthFrame.seen);
-                m.temporal = temporalError(previousNode, node, previousTruth, truthImage, covered);
-                m.temporalSeen = temporalError(previousNode, node, previousTruth, truthImage, seen);
-                m.blendTemporal = temporalError(previousBlend, blended, previousTruth, truthImage, covered);
+            const auto covered = both(previousCovered, truthFrame.covered);
+            const auto seen = both(previousSeen, truthFrame.seen);
+            for (std::size_t v = 0; v < measured.size(); ++v) {
+                Measured& variant = measured[v];
+                FrameMetrics m;
+                m.index = k;
+                m.time = time;
+                m.position = camera.position();
+                m.blendGpuMs = blendGpuMs;
+                const ImageRGBA8 nodeFrame =
+                    frames.render(*variant.pass, std::uint64_t(k + 1), camera, world, m.gpuMs);
+                const ImageF node = toFloat(nodeFrame);
+                m.pixels = truthFrame.covered.size();
+                m.covered = count(truthFrame.covered);
+                m.seen = count(truthFrame.seen);
+                m.psnrCovered = maskedPsnr(node, truthImage, truthFrame.covered);
+                m.ssimCovered = maskedSsim(node, truthImage, truthFrame.covered);
+                m.psnrSeen = maskedPsnr(node, truthImage, truthFrame.seen);
+                m.ssimSeen = maskedSsim(node, truthImage, truthFrame.seen);
+                m.blendPsnrCovered = maskedPsnr(blended, truthImage, truthFrame.covered);
+                m.blendSsimCovered = maskedSsim(blended, truthImage, truthFrame.covered);
+                m.blendPsnrSeen = maskedPsnr(blended, truthImage, truthFrame.seen);
+                m.blendSsimSeen = maskedSsim(blended, truthImage, truthFrame.seen);
+                m.seenOff = countOff(node, truthImage, truthFrame.seen);
+                m.temporal = m.temporalSeen = m.blendTemporal = none;
+                if (k > 0) {
+                    m.temporal = temporalError(variant.previous, node, previousTruth, truthImage, covered);
+                    m.temporalSeen = temporalError(variant.previous, node, previousTruth, truthImage, seen);
+                    m.blendTemporal =
+                        temporalError(previousBlend, blended, previousTruth, truthImage, covered);
+                }
+                if (save && v == 0) {
+                    writePng(*save / frameName("frame", k),
+                             comparisonStrip(nodeFrame, blendFrame, truthFrame));
+                }
+                variant.previous = node;
+                variant.result.frames.push_back(m);
+                reportProgress(progress, ++done, totalFrames);
             }
-            if (save) {
-                writePng(*save / frameName("frame", k), comparisonStrip(nodeFrame, blendFrame, truthFrame));
-            }
-            previousNode = node;
             previousBlend = blended;
             previousTruth = truthImage;
             previousCovered = truthFrame.covered;
             previousSeen = truthFrame.seen;
-            pathResult.frames.push_back(m);
-            reportProgress(progress, ++done, totalFrames);
         }
-        result.paths.push_back(std::move(pathResult));
+        for (Measured& variant : measured)
+            result.paths.push_back(std::move(variant.result));
     }
     result.validationMessages = context.validationErrorCount() + context.validationWarningCount();
     return result;

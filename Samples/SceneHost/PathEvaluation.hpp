@@ -7,6 +7,7 @@
 #include "Core/Progress.hpp"
 #include "GeneratedPaths.hpp"
 #include "Gpu/Context.hpp"
+#include "LightFieldPass.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -29,6 +30,13 @@ struct EvaluationSettings {
     std::optional<std::filesystem::path> saveFolder; // every frame as PNG: node, blend, truth, masks, error
     std::optional<std::filesystem::path> writePaths; // each path's keys as JSON camera paths
     gpu::ContextOptions device;
+    // The node configurations measured, interleaved frame by frame on the same path (issue 12: ratios in one
+    // run); each gives its own path result, named "<path>" for the first and "<path> [label]" for the rest.
+    struct Variant {
+        std::string label;
+        PassOptions options;
+    };
+    std::vector<Variant> variants{Variant{}};
 };
 
 // One frame's figures. Values that have no pixels to be taken over are NaN (JSON null).

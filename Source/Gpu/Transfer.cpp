@@ -4,6 +4,8 @@
 #include "Gpu/Barriers.hpp"
 #include "Gpu/Context.hpp"
 
+#include <glm/gtc/packing.hpp>
+
 #include <cstring>
 
 namespace lf::gpu {
@@ -146,6 +148,14 @@ ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer) {
     case VK_FORMAT_R32G32B32A32_SFLOAT:
         channels = 4;
         break;
+    case VK_FORMAT_R16G16B16A16_SFLOAT: {
+        const Buffer readback = readLayer(context, image, layer);
+        ImageF result(static_cast<int>(image.width()), static_cast<int>(image.height()), 4);
+        const auto* halves = reinterpret_cast<const std::uint16_t*>(readback.mapped());
+        for (std::size_t i = 0; i < result.data.size(); ++i)
+            result.data[i] = glm::unpackHalf1x16(halves[i]);
+        return result;
+    }
     case VK_FORMAT_R8G8B8A8_UNORM:
     case VK_FORMAT_R8G8B8A8_SRGB:
     case VK_FORMAT_B8G8R8A8_UNORM:
@@ -153,7 +163,7 @@ ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer) {
         return toFloat(readbackRGBA8(context, image, layer));
     default:
         fail("readbackFloat: unsupported image format ", static_cast<int>(image.format()),
-             " (R32, R32G32, R32G32B32A32 float or 8-bit RGBA)");
+             " (R32, R32G32, R32G32B32A32 float, R16G16B16A16 float or 8-bit RGBA)");
     }
     const Buffer readback = readLayer(context, image, layer);
     ImageF result(static_cast<int>(image.width()), static_cast<int>(image.height()), channels);

@@ -37,7 +37,7 @@ void uploadImage(Context& context, UploadRing& ring, Image& image, std::uint32_t
 
 // Hostless readback of one layer. The image returns to the layout it was in (TRANSFER_SRC if it was
 // UNDEFINED). readbackRGBA8: 8-bit RGBA/BGRA formats. readbackFloat: R32, RG32, RGBA32 float (1, 2, 4
-// channels) and 8-bit RGBA (4 channels scaled to [0, 1]).
+// channels), RGBA16 float and 8-bit RGBA (4 channels scaled to [0, 1]).
 ImageRGBA8 readbackRGBA8(Context& context, Image& image, std::uint32_t layer = 0);
 ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer = 0);
 

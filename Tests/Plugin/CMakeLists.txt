@@ -1,6 +1,6 @@
 lf_add_test(lf_tests_node
     SOURCES NodeFixtures.hpp NodeConsistencyTests.cpp NodeGeometryTests.cpp NodeGoldenTests.cpp NodeExecuteTests.cpp
-             NodeStreamingTests.cpp NodePlanTests.cpp
+             NodeStreamingTests.cpp NodePlanTests.cpp NodeViewLevelTests.cpp NodeTemporalPriorTests.cpp
     LIBRARIES lf_runner lf_asset $<TARGET_NAME_IF_EXISTS:lf_node_lfa>)
 if(TARGET lf_node_lfa)
     target_sources(lf_tests_node PRIVATE NodeLfaTests.cpp)

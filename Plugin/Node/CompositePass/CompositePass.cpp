@@ -21,6 +21,10 @@ const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
         {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // ProxyRays
         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the focus map
         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // view -> slot table
+        {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the views' levels 1..4 (view_levels.glsl)
+        {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
+        {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
+        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
     };
     return kBindings;
 }
@@ -57,6 +61,10 @@ void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets
         gpu::DescriptorWrite::uniformBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
         gpu::DescriptorWrite::sampledImage(2, *item.focusMap, nearest_),
         gpu::DescriptorWrite::storageBuffer(3, *b.buffer, b.tableOffset, b.tableBytes),
+        gpu::DescriptorWrite::sampledImage(4, item.asset->coarseViews(), linear_),
+        gpu::DescriptorWrite::sampledImage(5, item.asset->viewLevel(0), linear_),
+        gpu::DescriptorWrite::sampledImage(6, item.asset->viewLevel(1), linear_),
+        gpu::DescriptorWrite::sampledImage(7, item.asset->viewLevel(2), linear_),
     };
     item.set = sets.allocate();
     gpu::writeDescriptorSet(*context_, item.set, writes);
@@ -68,8 +76,10 @@ gpu::Framebuffer CompositePass::framebuffer(const ViewTarget& view) const {
 }
 
 void CompositePass::prepare(VkCommandBuffer cmd, CompositeItem& item) {
+    // Compute too: the temporal prior reads the map in the next frame's focus pass.
     item.focusMap->transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                              VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+                              VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                              VK_ACCESS_SHADER_READ_BIT);
 }
 
 void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuffer,

@@ -14,11 +14,14 @@ layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
 layout(push_constant, std430) uniform ParamsBlock { CompositeParams params; };
 layout(set = 0, binding = 2) uniform sampler2D focusMap;
 layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; };
+layout(set = 0, binding = 4) uniform sampler2DArray coarseViews; // the views' level 1
+#define LF_NODE_VIEW_LEVEL_BINDING 5                             // 5, 6, 7: levels 2..4 (view_levels.glsl)
 
 layout(location = 0) out vec4 colour;
 
 #include "edges.glsl"
 #include "node_ray.glsl"
+#include "view_levels.glsl"
 
 float sampleMap(vec2 position) {
     ivec2 size = rays.mapSize;
@@ -42,6 +45,8 @@ void main() {
     float d = sampleMap((pixel - rays.rectOrigin) / rays.mapScale);
     vec3 p = pointOfDisparity(ray, c, d);
     vec4 cell = gridCell(c.position);
+    // The views' level whose texels match this pixel at the point's depth (level 0 without a chain).
+    float level = viewLevelAt(viewLevelSpread(pixel), -p.z);
     int edges = params.edges;
     vec4 corners[4];
     vec2 at[4];
@@ -60,7 +65,7 @@ void main() {
             continue;
         }
         float w = corners[i].w * viewFade(at[i]);
-        sum += w * sampleView(views, corners[i].x, at[i], rays.viewSize, edges);
+        sum += w * sampleViewAtLevel(level, corners[i].x, at[i], edges);
         weight += w;
         kept += corners[i].w;
     }

@@ -7,6 +7,7 @@
 #include "Render/ColourSpace.hpp"
 #include "lf_node_shaders/Shaders.hpp"
 #include "lf_shared.h"
+#include "temporal_prior.h"
 
 #include <string>
 #include <utility>
@@ -16,6 +17,8 @@ namespace lf::node {
 namespace {
 
 constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+// The key of the temporal prior's pipeline among the LF_SCAN_* ones.
+constexpr int kPriorScan = 1000;
 
 gpu::Image makeMap(const gpu::Context& context, int width, int height, const char* name) {
     gpu::ImageDesc desc;
@@ -44,13 +47,18 @@ std::uint64_t FocusMaps::bytes() const {
 
 const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
     static const std::vector<gpu::BindingDesc> kBindings{
-        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // views
-        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // ProxyRays
-        {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the map written
-        {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // per-cell focus maps
-        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // view -> slot table
-        {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the views' coarse level
-        {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the pyramid's coarse map (read by the refinement)
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // views
+        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},          // ProxyRays
+        {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},           // the map written
+        {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // per-cell focus maps
+        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // view -> slot table
+        {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // the views' coarse level
+        {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},           // the pyramid's coarse map (read by the refinement)
+        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // the views' levels 2, 3, 4 (view_levels.glsl)
+        {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
+        {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
+        {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the previous frame's focus map (temporal prior)
+        {11, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // its rays (PriorRays)
     };
     return kBindings;
 }
@@ -66,21 +74,46 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
     } else if (f.scan != ScanMethod::BruteForce) {
         scans.push_back(int(f.scan));
     }
-    for (const int scan : scans) {
-        gpu::ComputePipelineDesc desc;
-        desc.spirv = shaders::lf_node_shaders::spirv("node_focus");
-        desc.specConstants = {
-            gpu::SpecConstant::fromInt(LF_SPEC_SCAN, scan),
-            gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(f.dispersion)),
-            gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(f.edges)),
-            gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
-        };
-        desc.bindings = bindings();
-        desc.pushConstantSize = sizeof(shader::FocusParams);
-        desc.maxSets = 1; // sets come from each frame's own pools
-        desc.name = "lf::node focus " + std::to_string(scan);
-        pipelines_.emplace(scan, gpu::ComputePipeline(context, desc));
-    }
+    for (const int scan : scans)
+        pipelines_.emplace(scan, makePipeline(scan, false));
+    gpu::ImageDesc none;
+    none.width = 1;
+    none.height = 1;
+    none.format = VK_FORMAT_R32_SFLOAT;
+    none.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+    none.name = "lf::node no previous focus map";
+    noPrevious_ = gpu::Image(context, none);
+}
+
+gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior) const {
+    const FocusSettings& f = settings_;
+    gpu::ComputePipelineDesc desc;
+    desc.spirv = shaders::lf_node_shaders::spirv("node_focus");
+    desc.specConstants = {
+        gpu::SpecConstant::fromInt(LF_SPEC_SCAN, scan),
+        gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(f.dispersion)),
+        gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(f.edges)),
+        gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
+        gpu::SpecConstant::fromBool(LF_NODE_SPEC_PRIOR, prior),
+    };
+    desc.bindings = bindings();
+    desc.pushConstantSize = sizeof(shader::FocusParams);
+    desc.maxSets = 1; // sets come from each frame's own pools
+    desc.name = "lf::node focus " + std::to_string(scan) + (prior ? " around the prior" : "");
+    return gpu::ComputePipeline(*context_, desc);
+}
+
+void FocusPass::preparePrior() {
+    if (pipelines_.count(kPriorScan))
+        return;
+    // Where the prior is missing, the full scan: the settings' scan in one dispatch, brute force for the
+    // pyramid (whose coarse pass would cost a dispatch over every texel).
+    const int full = settings_.scan == ScanMethod::Pyramid ? LF_SCAN_BRUTE : int(settings_.scan);
+    pipelines_.emplace(kPriorScan, makePipeline(full, true));
+}
+
+bool FocusPass::scansAroundPrior(FocusMode mode) const {
+    return scansLive(mode) || mode == FocusMode::Hybrid;
 }
 
 VkDescriptorSetLayout FocusPass::setLayout() const {
@@ -98,7 +131,10 @@ bool FocusPass::scansLive(FocusMode mode) const {
     return mode == FocusMode::Live && settings_.method == FocusMethod::PerPixel;
 }
 
-std::vector<int> FocusPass::dispatchScans(FocusMode mode) const {
+std::vector<int> FocusPass::dispatchScans(const FocusItem& item) const {
+    const FocusMode mode = item.mode;
+    if (item.prior)
+        return {kPriorScan};
     if (!scansLive(mode))
         return {LF_SCAN_BRUTE}; // precomputed, hybrid (its narrow scan) and the fixed focus
     if (settings_.scan == ScanMethod::Pyramid)
@@ -148,7 +184,7 @@ void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, std::vector<F
 }
 
 void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const {
-    const std::vector<int> scans = dispatchScans(item.mode);
+    const std::vector<int> scans = dispatchScans(item);
     const NodeAsset& asset = *item.asset;
     for (std::size_t i = 0; i < scans.size(); ++i) {
         // The pyramid's coarse pass writes the coarse map; every other dispatch writes maps[0] (and the
@@ -166,6 +202,11 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const
             gpu::DescriptorWrite::storageBuffer(4, *b.buffer, b.tableOffset, b.tableBytes),
             gpu::DescriptorWrite::sampledImage(5, asset.coarseViews(), linear_),
             gpu::DescriptorWrite::storageImage(6, coarse),
+            gpu::DescriptorWrite::sampledImage(7, asset.viewLevel(0), linear_),
+            gpu::DescriptorWrite::sampledImage(8, asset.viewLevel(1), linear_),
+            gpu::DescriptorWrite::sampledImage(9, asset.viewLevel(2), linear_),
+            gpu::DescriptorWrite::sampledImage(10, item.prior ? *item.previousMap : noPrevious_, nearest_),
+            gpu::DescriptorWrite::uniformBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
         };
         item.sets[i] = sets.allocate();
         pipeline(scans[i]).writeSet(item.sets[i], writes);
@@ -173,7 +214,10 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const
 }
 
 void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
-    const std::vector<int> scans = dispatchScans(item.mode);
+    const std::vector<int> scans = dispatchScans(item);
+    // The previous map was left readable by the fragment stage (the composite); the pass reads it here.
+    gpu::Image& previous = const_cast<gpu::Image&>(item.prior ? *item.previousMap : noPrevious_);
+    previous.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
     for (std::size_t i = 0; i < scans.size(); ++i) {
         const bool coarsePass = scans[i] == LF_SCAN_PYRAMID_COARSE;
         const bool refine = scans[i] == LF_SCAN_PYRAMID_REFINE;

@@ -38,6 +38,7 @@ struct ItemBuffers {
     VkDeviceSize raysOffset = 0;  // shader::ProxyRays
     VkDeviceSize tableOffset = 0; // the asset's view -> slot table (int32 per view)
     VkDeviceSize tableBytes = 0;
+    VkDeviceSize priorOffset = 0; // shader::PriorRays (temporal_prior.h)
 };
 
 // One instance seen by one camera, as the focus pass sees it.
@@ -48,6 +49,9 @@ struct FocusItem {
     int mapHeight = 0;
     FocusMode mode = FocusMode::Live;
     shader::FocusParams params{};
+    // The temporal prior: one dispatch around the previous frame's focus (its result map), reprojected.
+    bool prior = false;
+    const gpu::Image* previousMap = nullptr;
     ItemBuffers buffers;
     std::array<VkDescriptorSet, 2> sets{}; // per dispatch, from writeSets
 };
@@ -69,6 +73,10 @@ public:
                                const NodeAsset& asset) const;
     // Whether the item's map is scanned live (and so filtered by the filter pass).
     bool scansLive(FocusMode mode) const;
+    // Whether an instance in `mode` can scan around a temporal prior (live per-pixel and hybrid).
+    bool scansAroundPrior(FocusMode mode) const;
+    // Builds the temporal prior's pipeline once it is first needed (plan time).
+    void preparePrior();
     // Focus maps for a map of up to width x height texels (replacing `maps` when too small; the old images
     // go to `retired`, which the caller keeps until the frames that used them complete).
     void ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const;
@@ -81,13 +89,15 @@ public:
 
 private:
     const gpu::ComputePipeline& pipeline(int scan) const;
-    std::vector<int> dispatchScans(FocusMode mode) const; // LF_SCAN_* of each dispatch
+    std::vector<int> dispatchScans(const FocusItem& item) const; // LF_SCAN_* (or kPriorScan) per dispatch
+    gpu::ComputePipeline makePipeline(int scan, bool prior) const;
 
     const gpu::Context* context_;
     FocusSettings settings_;
     gpu::Sampler linear_;
     gpu::Sampler nearest_;
-    std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*
+    std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*, and kPriorScan
+    gpu::Image noPrevious_;                         // bound as the previous map where there is none
 };
 
 } // namespace lf::node

@@ -11,6 +11,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "focus_params.h"
+#include "temporal_prior.h"
 
 layout(local_size_x = LF_NODE_GROUP, local_size_y = LF_NODE_GROUP) in;
 
@@ -18,6 +19,9 @@ layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
 layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
 layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
 layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
+// The temporal prior's dispatch: a narrow scan around the previous frame's focus, reprojected; kScan is then
+// the full scan of the texels where the prior is missing or no longer fits.
+layout(constant_id = LF_NODE_SPEC_PRIOR) const bool kPrior = false;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
@@ -28,6 +32,8 @@ layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
 layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
+#define LF_NODE_VIEW_LEVEL_BINDING 7 // 7, 8, 9: the views' levels 2..4 (view_levels.glsl)
+#define LF_NODE_PRIOR_BINDING 10     // 10, 11: the previous focus map and its rays (temporal_prior.glsl)
 
 // The texel being scanned: its target pixel and grid cell, the layers of the cell's four views; the scan's
 // constants (gScan.rangeMin/rangeMax/hypotheses are the texel's interval: a box clips the ray).
@@ -36,12 +42,16 @@ vec2 gPixel;
 vec4 gCell;
 float gLayer[4];
 vec2 gCornerView[4]; // column, row of each corner
+float gSpread;       // the target pixel's footprint growth (view_levels.glsl)
+float gLevel;        // the views' level of the hypothesis being gathered
 
 #include "colour_distance.h"
 #include "colour_space.h"
 #include "cost_curve.h"
 #include "edges.glsl"
 #include "node_ray.glsl"
+#include "view_levels.glsl"
+#include "temporal_prior.glsl"
 #include "dispersion.h"
 #include "scan_cost.h"
 #include "scans.h"
@@ -54,15 +64,23 @@ float levelScale() { return kCoarse ? 0.5 : 1.0; }
 // The ray through the tap's pixel at the hypothesis' depth, projected into the four views.
 void gatherTap(vec2 offset, float d) {
     Ray tap = rayThrough(gPixel + offset);
-    vec3 p = tap.origin + rayAtDepth(tap, depthOfDisparity(d)) * tap.direction;
+    float z = depthOfDisparity(d);
+    vec3 p = tap.origin + rayAtDepth(tap, z) * tap.direction;
+    // The coarse pass scans one level below the fine pass' (levelScale 0.5).
+    gLevel = min(viewLevelAt(gSpread, z) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
     for (int i = 0; i < 4; ++i) {
         gSamplePosition[i] = projectIntoView(p, gCornerView[i].x, gCornerView[i].y) * levelScale();
     }
 }
 
 vec3 fetchSample(int v, vec2 s) {
-    vec3 rgb = kCoarse ? sampleView(coarseViews, gLayer[v], s, gScan.levelSize, kEdges)
-                       : sampleView(views, gLayer[v], s, gScan.levelSize, kEdges);
+    vec3 rgb;
+    if (rays.viewLevels > 1) {
+        rgb = sampleViewAtLevel(gLevel, gLayer[v], s / levelScale(), kEdges); // level 0 px
+    } else {
+        rgb = kCoarse ? sampleView(coarseViews, gLayer[v], s, gScan.levelSize, kEdges)
+                      : sampleView(views, gLayer[v], s, gScan.levelSize, kEdges);
+    }
     // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
     // serves both the scan and the composite.
     return kYuv ? rgbToYuv(rgb) : rgb;
@@ -80,6 +98,26 @@ float liveScan(ivec2 texel) {
                        gScan.hypotheses - 1);
     }
     return hypothesis(scanHypotheses(kScan, texel, centre));
+}
+
+// The live scan with the temporal prior: ± priorRays.steps hypotheses (of the live spacing, on the full scan's
+// own hypotheses) around the reprojected prior; the full scan where the prior is missing or where the lowest
+// cost lies at an end of that window (the minimum has moved beyond it: the prior no longer fits).
+float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
+    float prior;
+    if (reprojectPrior(ray, c, interval, prior)) {
+        int n = gScan.hypotheses;
+        float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
+        int centre = clamp(int(floor((prior - gScan.rangeMin) / span * float(n - 1) + 0.5)), 0, n - 1);
+        int steps = priorRays.steps;
+        gScan.refineSteps = steps;
+        int k = scanHypotheses(LF_SCAN_PYRAMID_REFINE, texel, centre);
+        bool beyond = (k == centre - steps && k > 0) || (k == centre + steps && k < n - 1);
+        if (!beyond) {
+            return hypothesis(k);
+        }
+    }
+    return hypothesis(scanHypotheses(kScan, texel, 0));
 }
 
 float cellMapAt(float layer, vec2 texelPosition) {
@@ -134,6 +172,7 @@ void main() {
     float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
     gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
+    gSpread = viewLevelSpread(gPixel);
     Coverage c = coverageOf(ray);
     vec2 interval = vec2(rays.rangeMin, rays.rangeMax);
     if (c.valid) {
@@ -154,9 +193,14 @@ void main() {
         gScan.rangeMax = interval.y;
         gScan.hypotheses = params.hypotheses;
         bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
-        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : liveScan(texel);
+        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y)
+                       : (kPrior ? priorScan(texel, ray, c, interval) : liveScan(texel));
     } else {
         d = precomputed(ray, c, interval);
+        float prior;
+        if (kPrior && reprojectPrior(ray, c, interval, prior)) {
+            d = prior; // hybrid: the narrow scan around the previous frame's focus where there is one
+        }
         if (params.focusMode == LF_NODE_FOCUS_HYBRID) {
             float step = (rays.rangeMax - rays.rangeMin) / float(max(params.hypotheses - 1, 1));
             float halfWidth = float(params.hybridSteps) * step;

@@ -23,6 +23,10 @@ using mat4 = glm::mat4;
 
 #define LF_NODE_GROUP 8
 
+// The views' level-of-detail chain (ViewLevels/ViewLevels.hpp): level 0 the views, 1 their coarse level,
+// 2 .. LF_NODE_VIEW_LEVELS − 1 each half the size of the one above.
+#define LF_NODE_VIEW_LEVELS 5
+
 // ProxyRays::proxy
 #define LF_NODE_PROXY_WINDOW 0
 #define LF_NODE_PROXY_BOX 1
@@ -53,7 +57,7 @@ struct ProxyRays {
     float viewFadePixels; // fade a view's weight over this many px outside its image; 0 = clamp
     int proxy;            // LF_NODE_PROXY_*
     ivec2 mapSize;        // focus-map texels in use (over the rectangle)
-    int pad0;             // (std140: the struct's size is a multiple of 16 bytes)
+    int viewLevels;       // levels of the views sampled by footprint: 1 = level 0 only (no chain)
     int pad1;
     int pad2;
     int pad3;

@@ -1,0 +1,42 @@
+#pragma once
+// The temporal prior of the live and hybrid focus modes (issue 12 item 2; docs/node.md "Temporal prior").
+// Each instance keeps, per camera, the focus maps the previous frame wrote and that frame's rays; the focus
+// pass reprojects that map into the current frame (temporal_prior.glsl) and scans a few hypotheses around it
+// instead of the whole range, falling back to the full scan per texel where the prior is missing or no
+// longer fits. A camera cut — a host flag, or a move or turn beyond the settings' thresholds — drops the
+// history, so the frame is exactly a fresh node's.
+#include "Core/Grid.hpp"
+#include "Node/FocusPass/FocusPass.hpp"
+#include "Node/NodeTypes.hpp"
+#include "node_shared.h"
+#include "temporal_prior.h"
+
+#include <glm/glm.hpp>
+
+namespace lf::node {
+
+// What one instance seen by one camera keeps of the previous frame.
+struct TemporalHistory {
+    FocusMaps previous;       // the maps the previous frame wrote; its result is previous.maps[resultIndex]
+    int resultIndex = 0;      // after the filter chain
+    shader::ProxyRays rays{}; // the previous frame's rays
+    bool valid = false;       // false: no previous frame, or dropped by a cut
+    void drop() { valid = false; }
+};
+
+// Whether the camera moved (in the asset's space: camera or instance motion) between two frames by more
+// than the settings allow: the distance moved beyond cutDistance times the camera's distance from the
+// grid's centre (the grid's width at least), or a turn of the view direction beyond cutAngle.
+bool isCameraCut(const TemporalSettings& settings, const glm::mat4& previousModelView,
+                 const glm::mat4& modelView, const GridMetadata& grid);
+
+// The prior's block for this frame, from the history.
+shader::PriorRays priorRays(const TemporalHistory& history, const TemporalSettings& settings,
+                            float hypothesisStep);
+
+// After the frame is recorded: the maps it wrote become the history and the history's maps are written
+// next (double buffering, so the pass never reads the map it writes).
+void commitHistory(FocusMaps& written, TemporalHistory& history, const shader::ProxyRays& rays,
+                   int resultIndex);
+
+} // namespace lf::node

@@ -1,0 +1,56 @@
+// The temporal prior of the focus pass (TemporalPrior.hpp): the previous frame's focus map, reprojected into
+// the current frame. A disparity is a depth behind the camera plane (DESIGN §2), the same whichever ray sees
+// the point, so the previous map is the depth of what each previous ray saw. For a current ray the prior is
+// found as the precomputed mode reprojects its cell maps (parallax-mapping style): take a disparity, put its
+// point on the current ray, project the point into the previous frame, read the previous map there, repeat.
+// It is missing where the point falls outside the previous map or the previous ray there missed the proxy
+// (new coverage), or where the iteration does not settle (a disocclusion: the previous frame saw something
+// else there). Needs `rays` (node_shared.h), node_ray.glsl, `gPixel`, and defines the previous map's bindings.
+#ifndef LF_NODE_TEMPORAL_PRIOR_GLSL
+#define LF_NODE_TEMPORAL_PRIOR_GLSL
+
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 0) uniform sampler2D previousMap;
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 1, std140) uniform PriorBlock { PriorRays priorRays; };
+
+// The previous map's texel under a target pixel of the previous frame.
+bool previousTexel(vec2 pixel, out ivec2 texel) {
+    texel = ivec2(floor((pixel - priorRays.rectOrigin) / priorRays.mapScale));
+    return all(greaterThanEqual(texel, ivec2(0))) && all(lessThan(texel, priorRays.mapSize));
+}
+
+// Where the previous frame saw an asset-space point: its target pixel (false behind the previous camera).
+bool previousPixel(vec3 p, out vec2 pixel) {
+    vec4 q = priorRays.assetToClip * vec4(p, 1.0);
+    pixel = (q.xy / max(q.w, 1e-9) * 0.5 + 0.5) * priorRays.viewportSize + priorRays.viewportOrigin;
+    return q.w > 1e-9;
+}
+
+// The prior disparity of the current ray, clamped to its interval; false where it is missing.
+bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior) {
+    ivec2 texel;
+    bool inside = previousTexel(gPixel, texel);
+    prior = inside ? clamp(texelFetch(previousMap, texel, 0).r, interval.x, interval.y) : 0.0;
+    if (!c.valid) {
+        return inside; // a texel the proxy does not cover only needs a value the map can be filtered with
+    }
+    float d = inside ? prior : 0.5 * (interval.x + interval.y);
+    float step = 3.4e38;
+    for (int i = 0; i < priorRays.iterations; ++i) {
+        vec3 p = pointOfDisparity(ray, c, d);
+        vec2 pixel;
+        if (!previousPixel(p, pixel) || !previousTexel(pixel, texel)) {
+            return false;
+        }
+        // The previous frame's ray towards the point must have met the proxy for its map to hold it.
+        if (!coverageOf(Ray(priorRays.camera, p - priorRays.camera)).valid) {
+            return false;
+        }
+        float next = clamp(texelFetch(previousMap, texel, 0).r, interval.x, interval.y);
+        step = abs(next - d);
+        d = next;
+    }
+    prior = d;
+    return step <= priorRays.tolerance;
+}
+
+#endif

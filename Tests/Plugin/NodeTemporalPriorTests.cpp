@@ -1,0 +1,208 @@
+// The temporal prior of the live and hybrid focus (issue 12 item 2, must-show 4): a camera cut (host flag or
+// a jump) gives exactly a fresh node's frame; a static camera converges to the full scan's focus on every
+// pixel the full scan resolves; stereo, several instances and a streamed asset draw with the prior as each
+// camera, instance and resident asset does alone; and with the prior off, every frame of a moving camera is
+// exactly a fresh node's (nothing is carried between frames).
+//
+// A new instance has no history, so "a fresh node" is a new instance in a node of its own (pipelines are
+// compiled once per node: the tests keep their nodes few).
+#include "NodeFixtures.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace lf::test {
+namespace {
+
+constexpr int kSize = 64;
+
+// A camera 0.3 m in front of the window, `x` m to the right, looking at the grid's centre.
+node::Camera cameraAt(float x, float y = 0.0f) {
+    return {glm::lookAt(glm::vec3(x, y, 0.3f), glm::vec3(0.0f, 0.0f, -2.0f), glm::vec3(0, 1, 0)),
+            node::perspective(0.9f, 1.0f, 0.05f, 50.0f, node::DepthConvention::Standard)};
+}
+
+// A node, its asset and the instances drawn now.
+struct Rig {
+    std::unique_ptr<node::LightFieldNode> node;
+    std::shared_ptr<node::NodeAsset> asset;
+    std::vector<node::InstanceId> instances;
+
+    Rig(node::HostlessRunner& runner, const LightField& lightField, bool hybrid, int residentViews = 0,
+        const node::NodeSettings& settings = {})
+        : node(makeNode(runner, settings)) {
+        node::AssetOptions options;
+        options.residentViews = residentViews;
+        options.computeCellMaps = hybrid;
+        asset = node->createAsset(std::make_shared<node::LightFieldSource>(lightField), options);
+    }
+    // Replaces the instances with `count` new ones (side by side), so the next frame starts with no history.
+    void reset(bool prior, node::FocusMode mode, int count = 1) {
+        for (node::InstanceId id : instances)
+            node->destroyInstance(id, 0);
+        instances.clear();
+        for (int i = 0; i < count; ++i) {
+            node::InstanceDesc desc;
+            desc.asset = asset;
+            desc.focus = mode;
+            desc.temporalPrior = prior;
+            desc.model = glm::translate(glm::mat4(1.0f), glm::vec3(0.12f * float(i), 0.0f, 0.0f));
+            instances.push_back(node->createInstance(desc));
+        }
+    }
+};
+
+struct Scene {
+    LightField lightField = makeSyntheticLightField(layeredScene(kSize, kSize), nodeGrid(kSize));
+    node::HostlessRunner runner{runnerOptions(kSize)};
+
+    node::RunnerFrame draw(Rig& rig, const node::Camera& camera, bool cut = false) {
+        const node::RunnerView view{camera, {}};
+        return runner.render(*rig.node, std::span(&view, 1), {}, cut);
+    }
+};
+
+bool same(const node::RunnerFrame& a, const node::RunnerFrame& b) {
+    return a.colour.data == b.colour.data && a.depth.data == b.depth.data;
+}
+
+// The camera's distance along its axis to what a pixel's depth-buffer value shows (0 where nothing is).
+float viewDepth(const node::Camera& camera, const ImageF& depth, int x, int y) {
+    const float value = depth.at(x, y);
+    if (value >= 1.0f)
+        return 0.0f;
+    const glm::vec4 ndc{(float(x) + 0.5f) / float(depth.width) * 2.0f - 1.0f,
+                        (float(y) + 0.5f) / float(depth.height) * 2.0f - 1.0f, value, 1.0f};
+    const glm::vec4 view = glm::inverse(camera.projection) * ndc;
+    return -view.z / view.w;
+}
+
+// 4 mm steps: about a hypothesis step of parallax for the nearest layer per frame.
+const std::vector<float> kPath{0.0f, 0.004f, 0.008f, 0.012f};
+
+} // namespace
+
+TEST_CASE("A camera cut with the temporal prior gives the frame of a fresh node", "[node][gpu][temporal]") {
+    Scene scene;
+    for (const node::FocusMode mode : {node::FocusMode::Live, node::FocusMode::Hybrid}) {
+        const bool hybrid = mode == node::FocusMode::Hybrid;
+        Rig moving(scene.runner, scene.lightField, hybrid);
+        Rig fresh(scene.runner, scene.lightField, hybrid);
+        const node::Camera next = cameraAt(0.016f);
+        // Without a cut the prior is used at the next pose, and the frame differs from a fresh node's (so
+        // the checks below can fail).
+        moving.reset(true, mode);
+        for (float x : kPath)
+            scene.draw(moving, cameraAt(x));
+        const node::RunnerFrame followed = scene.draw(moving, next);
+        fresh.reset(true, mode);
+        const node::RunnerFrame first = scene.draw(fresh, next);
+        CHECK_FALSE(same(followed, first));
+        // The host's flag, at a pose the prior would otherwise follow.
+        moving.reset(true, mode);
+        for (float x : kPath)
+            scene.draw(moving, cameraAt(x));
+        CHECK(same(scene.draw(moving, next, true), first));
+        // A jump beyond the cut distance (a quarter of the camera's distance to the grid) is a cut too.
+        const node::Camera far = cameraAt(-0.15f, 0.1f);
+        fresh.reset(true, mode);
+        CHECK(same(scene.draw(moving, far), scene.draw(fresh, far)));
+        requireCleanValidation(scene.runner, *moving.node);
+    }
+}
+
+TEST_CASE("A static camera with the temporal prior converges to the full scan's focus",
+          "[node][gpu][temporal]") {
+    Scene scene;
+    const node::Camera camera = cameraAt(0.01f);
+    Rig prior(scene.runner, scene.lightField, false);
+    prior.reset(true, node::FocusMode::Live);
+    // Start from another pose, so the frames at the camera scan around a reprojected prior.
+    scene.draw(prior, cameraAt(0.0f));
+    node::RunnerFrame converged;
+    for (int frame = 0; frame < 4; ++frame)
+        converged = scene.draw(prior, camera);
+    Rig full(scene.runner, scene.lightField, false);
+    full.reset(false, node::FocusMode::Live);
+    const node::RunnerFrame reference = scene.draw(full, camera);
+    // The pixels the full scan resolves: where the default pyramid finds what a brute-force scan of every
+    // hypothesis finds.
+    node::NodeSettings bruteSettings;
+    bruteSettings.focus.scan = ScanMethod::BruteForce;
+    Rig brute(scene.runner, scene.lightField, false, 0, bruteSettings);
+    brute.reset(false, node::FocusMode::Live);
+    const node::RunnerFrame exhaustive = scene.draw(brute, camera);
+    int resolved = 0;
+    int agree = 0;
+    float worst = 0.0f;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const float z = viewDepth(camera, reference.depth, x, y);
+            const float zBrute = viewDepth(camera, exhaustive.depth, x, y);
+            if (z <= 0.0f || std::abs(z - zBrute) > 1e-4f * z)
+                continue;
+            ++resolved;
+            const float error = std::abs(viewDepth(camera, converged.depth, x, y) - z) / z;
+            worst = std::max(worst, error);
+            agree += error <= 1e-4f ? 1 : 0;
+        }
+    INFO(resolved << " resolved pixels, " << agree << " identical, worst relative depth error " << worst);
+    REQUIRE(resolved >= kSize * kSize / 2);
+    CHECK(worst <= 0.02f);
+    CHECK(agree >= resolved * 99 / 100);
+    requireCleanValidation(scene.runner, *prior.node);
+}
+
+TEST_CASE("Stereo, instances and streamed views with the temporal prior draw as each alone; with it off "
+          "every frame is a fresh node's",
+          "[node][gpu][temporal]") {
+    Scene scene;
+    Rig pair(scene.runner, scene.lightField, false);
+    Rig alone(scene.runner, scene.lightField, false);
+    Rig streamed(scene.runner, scene.lightField, false, 4);
+    Rig fresh(scene.runner, scene.lightField, false);
+    for (const bool prior : {true, false}) {
+        INFO("prior " << prior);
+        // Stereo: both eyes in one execute = each eye alone, along the same path (each eye has its history).
+        pair.reset(prior, node::FocusMode::Live);
+        std::vector<node::RunnerFrame> left, right, both;
+        for (float x : kPath) {
+            const node::RunnerView eyes[] = {{cameraAt(x - 0.03f), {{0, 0}, {kSize / 2, kSize}}},
+                                             {cameraAt(x + 0.03f), {{kSize / 2, 0}, {kSize / 2, kSize}}}};
+            both.push_back(scene.runner.render(*pair.node, eyes));
+        }
+        for (int eye = 0; eye < 2; ++eye) {
+            alone.reset(prior, node::FocusMode::Live);
+            for (std::size_t f = 0; f < kPath.size(); ++f) {
+                const float x = kPath[f] + (eye == 0 ? -0.03f : 0.03f);
+                const node::RunnerView view{cameraAt(x), {{eye * kSize / 2, 0}, {kSize / 2, kSize}}};
+                const node::RunnerFrame single = scene.runner.render(*alone.node, std::span(&view, 1));
+                for (int y = 0; y < kSize; ++y)
+                    for (int px = eye * kSize / 2; px < (eye + 1) * kSize / 2; ++px)
+                        for (int c = 0; c < 4; ++c)
+                            REQUIRE(both[f].colour.at(px, y, c) == single.colour.at(px, y, c));
+            }
+        }
+        // Two instances in one node = the same two instances every frame from scratch when the prior is off;
+        // a streamed asset = a resident one.
+        pair.reset(prior, node::FocusMode::Live, 2);
+        streamed.reset(prior, node::FocusMode::Live);
+        alone.reset(prior, node::FocusMode::Live);
+        for (float x : kPath) {
+            const node::RunnerFrame two = scene.draw(pair, cameraAt(x));
+            CHECK(same(scene.draw(streamed, cameraAt(x)), scene.draw(alone, cameraAt(x))));
+            if (!prior) {
+                fresh.reset(false, node::FocusMode::Live, 2);
+                CHECK(same(two, scene.draw(fresh, cameraAt(x))));
+            }
+        }
+    }
+    requireCleanValidation(scene.runner, *pair.node);
+    requireCleanValidation(scene.runner, *streamed.node);
+}
+
+} // namespace lf::test
