@@ -7,6 +7,7 @@
 #endif
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
 
@@ -56,7 +57,7 @@ extern "C" {
 lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_asset* out) {
     return guarded(logOf(node), LF_ERROR_ASSET, "lf_asset_create", [&] {
         lf_node_T& n = requireNode(node);
-        requireStruct(info, "lf_asset_create_info");
+        requireStruct(info, "lf_asset_create_info", offsetof(lf_asset_create_info, level_of_detail));
         if (!out)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "the output handle pointer is NULL"};
         *out = nullptr;
@@ -89,6 +90,9 @@ lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_ass
         options.computeCellMaps = info->compute_cell_maps != 0;
         options.cellMapSettings = n.node->settings().focus;
         options.residentViews = int(info->resident_views);
+        if (holdsMember(info->size, offsetof(lf_asset_create_info, level_of_detail),
+                        sizeof(info->level_of_detail)))
+            options.levelOfDetail = info->level_of_detail != 0;
         auto handle = std::make_unique<lf_asset_T>();
         handle->owner = node;
         handle->asset = n.node->createAsset(source, options);
@@ -120,7 +124,7 @@ lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info) {
         info->focus_min = a.asset->range().min;
         info->focus_max = a.asset->range().max;
         const node::AssetMemory memory = a.asset->memory();
-        info->view_bytes = memory.views + memory.coarseViews;
+        info->view_bytes = memory.views + memory.coarseViews + memory.viewLevels;
         info->cell_map_bytes = memory.cellMaps;
         return LF_SUCCESS;
     });
@@ -164,6 +168,18 @@ lf_result lf_instance_set_transform(lf_node node, lf_instance instance, const fl
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "model is NULL"};
         node::InstanceDesc desc = n.node->instanceDesc(instance);
         desc.model = matrixFrom(model);
+        n.node->updateInstance(instance, desc);
+        return LF_SUCCESS;
+    });
+}
+
+lf_result lf_instance_set_temporal_prior(lf_node node, lf_instance instance, uint32_t enabled) {
+    return guarded(logOf(node), LF_ERROR_INVALID_VALUE, "lf_instance_set_temporal_prior", [&] {
+        lf_node_T& n = requireNode(node);
+        if (enabled > 1)
+            throw AbiError{LF_ERROR_INVALID_VALUE, "enabled " + std::to_string(enabled) + " (0 or 1)"};
+        node::InstanceDesc desc = n.node->instanceDesc(instance);
+        desc.temporalPrior = enabled != 0;
         n.node->updateInstance(instance, desc);
         return LF_SUCCESS;
     });

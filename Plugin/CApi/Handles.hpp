@@ -5,6 +5,7 @@
 #include "Runner/HostlessRunner.hpp"
 #include "lightfield/lightfield.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <set>
@@ -65,11 +66,17 @@ lf_result guarded(const Log& log, lf_result fallback, const char* function, Body
 
 // Validation helpers; each throws AbiError.
 void requireSize(std::uint32_t size, std::size_t versionOneSize, const char* structName);
+// `versionOneSize`: the size of the struct's first version (later versions append members; a caller built
+// against an older header passes its smaller size).
 template <typename T>
-void requireStruct(const T* value, const char* structName) {
+void requireStruct(const T* value, const char* structName, std::size_t versionOneSize = sizeof(T)) {
     if (!value)
         throw AbiError{LF_ERROR_NULL_ARGUMENT, std::string(structName) + " pointer is NULL"};
-    requireSize(value->size, sizeof(T), structName);
+    requireSize(value->size, versionOneSize, structName);
+}
+// Whether a caller's struct of `size` bytes holds the member at `offset` (appended in a later version).
+inline bool holdsMember(std::uint32_t size, std::size_t offset, std::size_t memberSize) {
+    return size >= offset + memberSize;
 }
 lf_node_T& requireNode(lf_node node);
 lf_asset_T& requireAsset(lf_asset asset);

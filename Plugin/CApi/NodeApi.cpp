@@ -2,6 +2,7 @@
 #include "CApi/Handles.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 using namespace lf;
@@ -183,7 +184,7 @@ lf_result lf_node_execute(lf_node node, const lf_execute_info* info) {
     const Log log = node && node->magic == kNodeMagic ? node->log : Log{};
     return guarded(log, LF_ERROR_INVALID_VALUE, "lf_node_execute", [&] {
         lf_node_T& n = requireNode(node);
-        requireStruct(info, "lf_execute_info");
+        requireStruct(info, "lf_execute_info", offsetof(lf_execute_info, camera_cut));
         if (!n.node->compiled())
             throw AbiError{LF_ERROR_NOT_COMPILED, "the node is not compiled (lf_node_compile first)"};
         if (info->command_buffer == VK_NULL_HANDLE)
@@ -201,6 +202,9 @@ lf_result lf_node_execute(lf_node node, const lf_execute_info* info) {
         context.frame = info->frame;
         context.completedFrame = info->completed_frame;
         context.views = targets;
+        context.cameraCut =
+            holdsMember(info->size, offsetof(lf_execute_info, camera_cut), sizeof(info->camera_cut)) &&
+            info->camera_cut != 0;
         n.node->execute(context);
         return LF_SUCCESS;
     });

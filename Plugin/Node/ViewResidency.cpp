@@ -89,20 +89,7 @@ void ViewResidency::makeImages(int slots) {
 
 void ViewResidency::recordCoarse(VkCommandBuffer cmd, std::span<const int> slots) {
     coarse_.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-    shader::ViewPreparePush push{};
-    push.sourceSize = {width_, height_};
-    push.targetSize = {int(coarse_.width()), int(coarse_.height())};
-    push.downsample = 1;
-    // One dispatch per run of consecutive slots (the whole array when every view is resident).
-    for (std::size_t i = 0; i < slots.size();) {
-        std::size_t end = i + 1;
-        while (end < slots.size() && slots[end] == slots[end - 1] + 1)
-            ++end;
-        push.firstLayer = slots[i];
-        prepare_.dispatch(cmd, prepareSet_, push, gpu::groupCount(coarse_.width(), LF_SCAN_GROUP),
-                          gpu::groupCount(coarse_.height(), LF_SCAN_GROUP), std::uint32_t(end - i));
-        i = end;
-    }
+    recordDownsample(cmd, prepare_, prepareSet_, width_, height_, coarse_, slots);
     // Level 1 of the level-of-detail chain too (the composite pass samples it): compute and fragment.
     coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
     levels_.record(cmd, slots);

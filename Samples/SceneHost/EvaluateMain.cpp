@@ -21,9 +21,9 @@ struct EvaluationArguments {
     EvaluationSettings settings;
     std::string scene;
     int placement = 0;
-    std::optional<std::string> json, plots, save, writePaths;
+    std::optional<std::string> json, plots, save, writePaths, video;
     std::vector<Requirement> requirements;
-    bool prior = false, lod = false, comparePrior = false, compareLod = false;
+    bool prior = false, lod = false, comparePrior = false, compareLod = false, comparePrecomputed = false;
 };
 
 Command evaluationCommand(EvaluationArguments& a) {
@@ -66,6 +66,8 @@ Command evaluationCommand(EvaluationArguments& a) {
               "also measure each path with the temporal prior toggled (\"<path> [prior]\"), interleaved")
         .flag("compare-lod", a.compareLod,
               "also measure each path with level of detail toggled (\"<path> [lod]\"), interleaved")
+        .flag("compare-precomputed", a.comparePrecomputed,
+              "also measure each path with every placement's precomputed focus (\"<path> [precomputed]\")")
         .section("ground truth")
         .integer("supersample", "N", s.supersample, {1, 8}, "render the truth at N x N samples a pixel")
         .defaultText("the captures'")
@@ -74,6 +76,7 @@ Command evaluationCommand(EvaluationArguments& a) {
         .text("plots", "DIR", a.plots, "DIR/<path>.png: PSNR, temporal error and GPU time along each path")
         .text("save", "DIR", a.save, "DIR/<path>/frame_NNNN.png: node | blend | truth | masks | error")
         .text("write-paths", "DIR", a.writePaths, "DIR/<path>.json: each keyed path as a camera path file")
+        .text("video", "DIR", a.video, "DIR/<path>.mp4: the measured variants' node frames side by side")
         .values("require", "NAME>=V|NAME<=V", a.requirements, asRequirement,
                 "a goal on every path's summary (exit 3 when missed); repeatable")
         .check([&a] {
@@ -93,12 +96,19 @@ Command evaluationCommand(EvaluationArguments& a) {
                 other.levelOfDetail = !a.lod;
                 a.settings.variants.push_back({a.lod ? "no lod" : "lod", other});
             }
+            if (a.comparePrecomputed) {
+                PassOptions other = base;
+                other.focus = lf::scene::FocusMode::Precomputed;
+                a.settings.variants.push_back({"precomputed", other});
+            }
             a.settings.scene = a.scene;
             a.settings.anchor = std::size_t(a.placement);
             if (a.save)
                 a.settings.saveFolder = *a.save;
             if (a.writePaths)
                 a.settings.writePaths = *a.writePaths;
+            if (a.video)
+                a.settings.videoFolder = *a.video;
         });
     return command;
 }

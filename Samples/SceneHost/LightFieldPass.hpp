@@ -58,6 +58,7 @@ struct PassOptions {
     // focus (InstanceDesc::temporalPrior) and the views' level of detail (AssetOptions::levelOfDetail).
     std::optional<bool> temporalPrior;
     std::optional<bool> levelOfDetail;
+    std::optional<scene::FocusMode> focus; // every placement's focus mode
 };
 
 // Loads every asset the scene places and prepares their instances. Errors name the glTF file and the

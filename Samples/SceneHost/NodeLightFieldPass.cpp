@@ -42,6 +42,14 @@ float numberOption(const std::string& field, const std::string& text, float min,
     fail(field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
+bool booleanOption(const std::string& field, const std::string& text) {
+    if (text == "true" || text == "1")
+        return true;
+    if (text == "false" || text == "0")
+        return false;
+    fail(field, ": '", text, "' is not a boolean (true, false, 1 or 0)");
+}
+
 class NodeLightFieldPass final : public LightFieldPass {
 public:
     NodeLightFieldPass(gpu::Context& context, const scene::Scene& scene, const PassOptions& options)
@@ -59,7 +67,7 @@ public:
             node::InstanceDesc desc;
             bool levelOfDetail = node::AssetOptions{}.levelOfDetail;
             desc.proxy = proxyOf(placement.proxy);
-            desc.focus = fixed ? node::FocusMode::Live : focusOf(placement.focus);
+            desc.focus = fixed ? node::FocusMode::Live : focusOf(options.focus.value_or(placement.focus));
             for (const auto& [key, value] : placement.options) {
                 const std::string optionField = field + ".options." + key;
                 if (key == "map_scale")
@@ -73,9 +81,9 @@ public:
                 else if (key == "hypotheses")
                     settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
                 else if (key == "temporal_prior")
-                    desc.temporalPrior = numberOption(optionField, value, 0.0f, 1.0f) == 1.0f;
+                    desc.temporalPrior = booleanOption(optionField, value);
                 else if (key == "level_of_detail")
-                    levelOfDetail = numberOption(optionField, value, 0.0f, 1.0f) == 1.0f;
+                    levelOfDetail = booleanOption(optionField, value);
                 else
                     fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
                                       "hypotheses, temporal_prior, level_of_detail)");

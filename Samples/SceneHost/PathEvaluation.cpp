@@ -10,6 +10,7 @@
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
 #include "Scene/SceneRasteriser.hpp"
+#include "VideoEncoder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -222,7 +223,8 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
         std::vector<Measured> measured;
         for (const EvaluationSettings::Variant& variant : settings.variants) {
             Measured m;
-            const bool plain = !variant.options.temporalPrior && !variant.options.levelOfDetail;
+            const bool plain =
+                !variant.options.temporalPrior && !variant.options.levelOfDetail && !variant.options.focus;
             m.pass = plain && firstPass ? std::move(firstPass)
                                         : createLightFieldPass(context, scene, variant.options);
             m.result.name = variant.label.empty() ? path.name : path.name + " [" + variant.label + "]";
@@ -234,6 +236,13 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
         if (settings.saveFolder) {
             save = *settings.saveFolder / path.name;
             std::filesystem::create_directories(*save);
+        }
+        std::unique_ptr<VideoEncoder> video;
+        if (settings.videoFolder) {
+            std::filesystem::create_directories(*settings.videoFolder);
+            video = std::make_unique<VideoEncoder>(*settings.videoFolder / (path.name + ".mp4"),
+                                                   settings.width * int(measured.size()), settings.height,
+                                                   std::max(1, int(std::lround(path.fps))));
         }
         ImageF previousBlend, previousTruth;
         std::vector<std::uint8_t> previousCovered, previousSeen;
@@ -250,6 +259,7 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
             const double none = std::numeric_limits<double>::quiet_NaN();
             const auto covered = both(previousCovered, truthFrame.covered);
             const auto seen = both(previousSeen, truthFrame.seen);
+            ImageRGBA8 sideBySide(settings.width * int(measured.size()), settings.height);
             for (std::size_t v = 0; v < measured.size(); ++v) {
                 Measured& variant = measured[v];
                 FrameMetrics m;
@@ -283,15 +293,24 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
                     writePng(*save / frameName("frame", k),
                              comparisonStrip(nodeFrame, blendFrame, truthFrame));
                 }
+                for (int y = 0; y < settings.height; ++y)
+                    std::copy_n(
+                        nodeFrame.rgba.begin() + std::ptrdiff_t(y) * settings.width * 4, settings.width * 4,
+                        sideBySide.rgba.begin() +
+                            (std::ptrdiff_t(y) * sideBySide.width + std::ptrdiff_t(v) * settings.width) * 4);
                 variant.previous = node;
                 variant.result.frames.push_back(m);
                 reportProgress(progress, ++done, totalFrames);
             }
+            if (video)
+                video->add(sideBySide);
             previousBlend = blended;
             previousTruth = truthImage;
             previousCovered = truthFrame.covered;
             previousSeen = truthFrame.seen;
         }
+        if (video)
+            video->finish();
         for (Measured& variant : measured)
             result.paths.push_back(std::move(variant.result));
     }

@@ -29,6 +29,8 @@ struct EvaluationSettings {
     int supersample = 0;                             // of the ground truth; 0: the captures'
     std::optional<std::filesystem::path> saveFolder; // every frame as PNG: node, blend, truth, masks, error
     std::optional<std::filesystem::path> writePaths; // each path's keys as JSON camera paths
+    // DIR/<path>.mp4: the variants' node frames side by side, in the variants' order (issue 12 must-show 5)
+    std::optional<std::filesystem::path> videoFolder;
     gpu::ContextOptions device;
     // The node configurations measured, interleaved frame by frame on the same path (issue 12: ratios in one
     // run); each gives its own path result, named "<path>" for the first and "<path> [label]" for the rest.

@@ -192,6 +192,32 @@ int main(int argc, char** argv) {
     printf("stereo frame: %d of %d pixels show the light field\n", stereoCovered, SIZE * SIZE);
     EXPECT(stereoCovered > SIZE * SIZE / 2);
 
+    /* Issue 12: the temporal prior keeps the previous frame's maps (from the second frame, camera 0's maps
+     * are doubled); only 0 or 1. An asset with the views' level-of-detail chain reports its three extra
+     * RGBA16F levels (1/16, 1/64, 1/256 of the texels). */
+    uint64_t beforePrior = 0;
+    REQUIRE_OK(lf_instance_memory(node, instance, &beforePrior));
+    EXPECT_ERROR(lf_instance_set_temporal_prior(node, instance, 2), LF_ERROR_INVALID_VALUE, "enabled 2");
+    REQUIRE_OK(lf_instance_set_temporal_prior(node, instance, 1));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    uint64_t withPrior = 0;
+    REQUIRE_OK(lf_instance_memory(node, instance, &withPrior));
+    EXPECT(withPrior == beforePrior + instanceBytes);
+    REQUIRE_OK(lf_instance_set_temporal_prior(node, instance, 0));
+    lf_asset_create_info lodInfo = assetInfo(argv[1]);
+    lodInfo.level_of_detail = 1;
+    lf_asset lodAsset = NULL;
+    REQUIRE_OK(lf_asset_create(node, &lodInfo, &lodAsset));
+    lf_asset_info lodDetails;
+    memset(&lodDetails, 0, sizeof lodDetails);
+    lodDetails.size = sizeof lodDetails;
+    REQUIRE_OK(lf_asset_get_info(lodAsset, &lodDetails));
+    EXPECT(lodDetails.view_bytes ==
+           assetDetails.view_bytes + 9ull * 8 * ((SIZE / 4) * (SIZE / 4) + (SIZE / 8) * (SIZE / 8) +
+                                                 (SIZE / 16) * (SIZE / 16)));
+    lf_asset_destroy(lodAsset);
+
     /* Live focus settings: the renderer's defaults; another pipeline changes the frame; a bad value is
      * refused with its field named and the settings stay as they were. */
     lf_focus_settings focus;

@@ -82,36 +82,36 @@ float viewDepth(const node::Camera& camera, const ImageF& depth, int x, int y) {
 }
 
 // 4 mm steps: about a hypothesis step of parallax for the nearest layer per frame.
-const std::vector<float> kPath{0.0f, 0.004f, 0.008f, 0.012f};
+const std::vector<float> kPath{0.004f, 0.008f, 0.012f};
 
 } // namespace
 
 TEST_CASE("A camera cut with the temporal prior gives the frame of a fresh node", "[node][gpu][temporal]") {
     Scene scene;
     for (const node::FocusMode mode : {node::FocusMode::Live, node::FocusMode::Hybrid}) {
-        const bool hybrid = mode == node::FocusMode::Hybrid;
-        Rig moving(scene.runner, scene.lightField, hybrid);
-        Rig fresh(scene.runner, scene.lightField, hybrid);
+        INFO((mode == node::FocusMode::Live ? "live" : "hybrid"));
+        Rig rig(scene.runner, scene.lightField, mode == node::FocusMode::Hybrid);
         const node::Camera next = cameraAt(0.016f);
+        // A new instance (no history) at the next pose: a fresh node's frame.
+        rig.reset(true, mode);
+        const node::RunnerFrame first = scene.draw(rig, next);
         // Without a cut the prior is used at the next pose, and the frame differs from a fresh node's (so
         // the checks below can fail).
-        moving.reset(true, mode);
+        rig.reset(true, mode);
         for (float x : kPath)
-            scene.draw(moving, cameraAt(x));
-        const node::RunnerFrame followed = scene.draw(moving, next);
-        fresh.reset(true, mode);
-        const node::RunnerFrame first = scene.draw(fresh, next);
-        CHECK_FALSE(same(followed, first));
-        // The host's flag, at a pose the prior would otherwise follow.
-        moving.reset(true, mode);
-        for (float x : kPath)
-            scene.draw(moving, cameraAt(x));
-        CHECK(same(scene.draw(moving, next, true), first));
-        // A jump beyond the cut distance (a quarter of the camera's distance to the grid) is a cut too.
+            scene.draw(rig, cameraAt(x));
+        CHECK_FALSE(same(scene.draw(rig, next), first));
+        // A jump beyond the cut distance (a quarter of the camera's distance to the grid) is a cut.
         const node::Camera far = cameraAt(-0.15f, 0.1f);
-        fresh.reset(true, mode);
-        CHECK(same(scene.draw(moving, far), scene.draw(fresh, far)));
-        requireCleanValidation(scene.runner, *moving.node);
+        const node::RunnerFrame jumped = scene.draw(rig, far);
+        // The host's flag, at a pose the prior would otherwise follow.
+        rig.reset(true, mode);
+        for (float x : kPath)
+            scene.draw(rig, cameraAt(x));
+        CHECK(same(scene.draw(rig, next, true), first));
+        rig.reset(true, mode);
+        CHECK(same(jumped, scene.draw(rig, far)));
+        requireCleanValidation(scene.runner, *rig.node);
     }
 }
 
@@ -164,7 +164,6 @@ TEST_CASE("Stereo, instances and streamed views with the temporal prior draw as 
     Rig pair(scene.runner, scene.lightField, false);
     Rig alone(scene.runner, scene.lightField, false);
     Rig streamed(scene.runner, scene.lightField, false, 4);
-    Rig fresh(scene.runner, scene.lightField, false);
     for (const bool prior : {true, false}) {
         INFO("prior " << prior);
         // Stereo: both eyes in one execute = each eye alone, along the same path (each eye has its history).
@@ -195,9 +194,10 @@ TEST_CASE("Stereo, instances and streamed views with the temporal prior draw as 
         for (float x : kPath) {
             const node::RunnerFrame two = scene.draw(pair, cameraAt(x));
             CHECK(same(scene.draw(streamed, cameraAt(x)), scene.draw(alone, cameraAt(x))));
-            if (!prior) {
-                fresh.reset(false, node::FocusMode::Live, 2);
-                CHECK(same(two, scene.draw(fresh, cameraAt(x))));
+            if (!prior) { // nothing carried between frames: new instances draw the same
+                alone.reset(false, node::FocusMode::Live, 2);
+                CHECK(same(two, scene.draw(alone, cameraAt(x))));
+                alone.reset(false, node::FocusMode::Live);
             }
         }
     }

@@ -16,6 +16,24 @@ constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
 
 } // namespace
 
+void recordDownsample(VkCommandBuffer cmd, const gpu::ComputePipeline& prepare, VkDescriptorSet set,
+                      int sourceWidth, int sourceHeight, const gpu::Image& target,
+                      std::span<const int> slots) {
+    lf::shader::ViewPreparePush push{};
+    push.sourceSize = {sourceWidth, sourceHeight};
+    push.targetSize = {int(target.width()), int(target.height())};
+    push.downsample = 1;
+    for (std::size_t s = 0; s < slots.size();) {
+        std::size_t end = s + 1;
+        while (end < slots.size() && slots[end] == slots[end - 1] + 1)
+            ++end;
+        push.firstLayer = slots[s];
+        prepare.dispatch(cmd, set, push, gpu::groupCount(target.width(), LF_SCAN_GROUP),
+                         gpu::groupCount(target.height(), LF_SCAN_GROUP), std::uint32_t(end - s));
+        s = end;
+    }
+}
+
 ViewLevels::ViewLevels(const gpu::Context& context, const gpu::Image& coarse, const std::string& name)
     : nearest_(context, gpu::Filter::Nearest, name + " level sampler"), width1_(int(coarse.width())),
       height1_(int(coarse.height())) {
@@ -58,20 +76,7 @@ void ViewLevels::record(VkCommandBuffer cmd, std::span<const int> slots) {
     for (std::size_t i = 0; i < levels_.size(); ++i) {
         gpu::Image& target = levels_[i];
         target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-        lf::shader::ViewPreparePush push{};
-        push.sourceSize = {sourceWidth, sourceHeight};
-        push.targetSize = {int(target.width()), int(target.height())};
-        push.downsample = 1;
-        // One dispatch per run of consecutive slots (the whole array when every view is resident).
-        for (std::size_t s = 0; s < slots.size();) {
-            std::size_t end = s + 1;
-            while (end < slots.size() && slots[end] == slots[end - 1] + 1)
-                ++end;
-            push.firstLayer = slots[s];
-            prepare_.dispatch(cmd, sets_[i], push, gpu::groupCount(target.width(), LF_SCAN_GROUP),
-                              gpu::groupCount(target.height(), LF_SCAN_GROUP), std::uint32_t(end - s));
-            s = end;
-        }
+        recordDownsample(cmd, prepare_, sets_[i], sourceWidth, sourceHeight, target, slots);
         // Read by the next level's dispatch and by the passes.
         target.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
         sourceWidth = int(target.width());

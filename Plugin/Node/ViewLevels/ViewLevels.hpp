@@ -20,6 +20,13 @@
 
 namespace lf::node {
 
+// Records view_prepare.comp's 2x down-sampling of the layers `slots` (sorted) from `set`'s source (of
+// sourceWidth x sourceHeight) into `target`: one dispatch per run of consecutive slots (the whole array when
+// every view is resident). The target must be in GENERAL layout.
+void recordDownsample(VkCommandBuffer cmd, const gpu::ComputePipeline& prepare, VkDescriptorSet set,
+                      int sourceWidth, int sourceHeight, const gpu::Image& target,
+                      std::span<const int> slots);
+
 class ViewLevels {
 public:
     // Levels of the whole chain (LF_NODE_VIEW_LEVELS in node_shared.h, checked where both are seen) and

@@ -224,6 +224,8 @@ typedef struct lf_asset_create_info {
     uint32_t has_d0;
     uint32_t compute_cell_maps; /* compute per-cell focus maps in memory (precomputed / hybrid modes) */
     uint32_t resident_views;    /* GPU slots for views; 0 = every view (else streamed as frames need them) */
+    /* Version 2 (a caller built against version 1 passes the smaller size: off). */
+    uint32_t level_of_detail; /* make the views' mip chain and sample it by footprint (docs/node.md) */
 } lf_asset_create_info;
 LF_API lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_asset* asset);
 /* Instances keep the asset's data alive until they are destroyed. Destroying NULL does nothing. */
@@ -233,7 +235,7 @@ typedef struct lf_asset_info {
     uint32_t size;
     uint32_t columns, rows, width, height;
     float focus_min, focus_max; /* disparity px */
-    uint64_t view_bytes;        /* device memory of the resident views and their pyramid level */
+    uint64_t view_bytes;        /* device memory of the resident views, their pyramid level (and LOD chain) */
     uint64_t cell_map_bytes;    /* device memory of the per-cell focus maps */
 } lf_asset_info;
 LF_API lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info);
@@ -259,6 +261,9 @@ LF_API lf_result lf_instance_set_transform(lf_node node, lf_instance instance, c
 /* Its resources are released once `frame` has completed. */
 LF_API lf_result lf_instance_destroy(lf_node node, lf_instance instance, uint64_t frame);
 LF_API lf_result lf_instance_memory(lf_node node, lf_instance instance, uint64_t* bytes);
+/* Live and hybrid focus scan around the previous frame's focus, reprojected (docs/node.md "Temporal prior");
+ * enabled 0 or 1. */
+LF_API lf_result lf_instance_set_temporal_prior(lf_node node, lf_instance instance, uint32_t enabled);
 
 /* ---- Execute -------------------------------------------------------------------------------------- */
 typedef struct lf_view {
@@ -279,6 +284,8 @@ typedef struct lf_execute_info {
     uint64_t completed_frame;       /* every frame <= this has finished on the GPU */
     uint32_t view_count;            /* 1 to 100: a stereo pair, a quilt's views (viewports of one target) */
     const lf_view* views;
+    /* Version 2 (a caller built against version 1 passes the smaller size: no cut). */
+    uint32_t camera_cut; /* a new shot: the instances' temporal priors are dropped (docs/node.md) */
 } lf_execute_info;
 /* Records only: never submits or waits. */
 LF_API lf_result lf_node_execute(lf_node node, const lf_execute_info* info);
