@@ -28,6 +28,14 @@ enum class FocusMode {
     Hybrid,      // the precomputed value refined by a narrow live scan
 };
 
+// The depth an instance writes, so the host's geometry composites with it through the depth test.
+enum class DepthMode {
+    Exact, // the chosen point's depth, clamped inside the host's depth range (content beyond the far plane or
+           // before the near plane stays drawn, just inside the range)
+    Proxy, // the proxy surface's depth where the ray enters it (the window plane, the box's face), clamped
+    None,  // a backdrop: no depth written, drawn only where the host drew nothing (behind all its geometry)
+};
+
 // What rays that meet the plane outside the grid, or samples that leave a view, show.
 struct EdgeOptions {
     float marginCells = 0.0f;    // the window quad / box extends this many grid cells beyond the outer views
@@ -47,6 +55,7 @@ struct InstanceDesc {
     // docs/node.md "Temporal prior"), instead of scanning the whole range every frame. Precomputed focus
     // has no scan to narrow and is unaffected.
     bool temporalPrior = false;
+    DepthMode depth = DepthMode::Exact;
 };
 
 using InstanceId = std::uint32_t;
@@ -125,6 +134,18 @@ struct NodeSettings {
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
     TemporalSettings temporal;
+    // Write GPU timestamps around each pass (LightFieldNode::passTimes); off: no queries are recorded.
+    bool passTimestamps = false;
+};
+
+// GPU time of one execute's passes, from timestamps between them (NodeSettings::passTimestamps).
+struct PassTimes {
+    double uploadMs = 0.0;    // views streamed in, with their coarse level
+    double focusMs = 0.0;     // the focus passes of every item
+    double filterMs = 0.0;    // their filter chains
+    double compositeMs = 0.0; // the composite render passes
+    int items = 0;            // instances × cameras recorded (an instance that shows nothing is none)
+    double totalMs() const { return uploadMs + focusMs + filterMs + compositeMs; }
 };
 
 // What the latest execute asked of the assets' views (all instances and cameras together).

@@ -50,6 +50,16 @@ bool booleanOption(const std::string& field, const std::string& text) {
     fail(field, ": '", text, "' is not a boolean (true, false, 1 or 0)");
 }
 
+node::DepthMode depthModeOption(const std::string& field, const std::string& text) {
+    if (text == "exact")
+        return node::DepthMode::Exact;
+    if (text == "proxy")
+        return node::DepthMode::Proxy;
+    if (text == "none")
+        return node::DepthMode::None;
+    fail(field, ": '", text, "' is not a depth mode (exact, proxy, none)");
+}
+
 class NodeLightFieldPass final : public LightFieldPass {
 public:
     NodeLightFieldPass(gpu::Context& context, const scene::Scene& scene, const PassOptions& options)
@@ -84,9 +94,11 @@ public:
                     desc.temporalPrior = booleanOption(optionField, value);
                 else if (key == "level_of_detail")
                     levelOfDetail = booleanOption(optionField, value);
+                else if (key == "depth_mode")
+                    desc.depth = depthModeOption(optionField, value);
                 else
                     fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                                      "hypotheses, temporal_prior, level_of_detail)");
+                                      "hypotheses, depth_mode, temporal_prior, level_of_detail)");
             }
             desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);
             levelOfDetail = options.levelOfDetail.value_or(levelOfDetail);
@@ -153,13 +165,10 @@ public:
             placement.range = range;
             const float boxDepth =
                 desc.boxDepth > 0.0f ? desc.boxDepth : float(placement.grid.depthFromDisparity(range.min));
-            const std::vector<glm::vec3> corners =
-                node::proxyCorners(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
-            placement.proxyMin = placement.proxyMax = corners.front();
-            for (const glm::vec3& corner : corners) {
-                placement.proxyMin = glm::min(placement.proxyMin, corner);
-                placement.proxyMax = glm::max(placement.proxyMax, corner);
-            }
+            const node::ProxyShape shape =
+                node::proxyShape(placement.grid, placement.box, desc.edges.marginCells, boxDepth);
+            placement.proxyMin = glm::vec3(-shape.halfWidth, -shape.halfHeight, -shape.depth);
+            placement.proxyMax = glm::vec3(shape.halfWidth, shape.halfHeight, 0.0f);
             drawn.push_back(placement);
         }
         return drawn;

@@ -18,8 +18,8 @@ namespace lf::host {
 
 struct EvaluationSettings {
     std::filesystem::path scene;
-    // Each: a generated path (dolly, sweep, orbit) along placement `anchor`, "camera" (the scene's animated
-    // glTF camera), or a JSON camera path file.
+    // Each: a generated path (dolly, sweep, orbit, away) along placement `anchor`, "camera" (the scene's
+    // animated glTF camera), or a JSON camera path file.
     std::vector<std::string> paths;
     std::size_t anchor = 0; // the placement generated paths are relative to
     GeneratedPathSettings generated;
@@ -31,6 +31,9 @@ struct EvaluationSettings {
     std::optional<std::filesystem::path> writePaths; // each path's keys as JSON camera paths
     // DIR/<path>.mp4: the variants' node frames side by side, in the variants' order (issue 12 must-show 5)
     std::optional<std::filesystem::path> videoFolder;
+    // Runs of the node along each path for its GPU time: a frame's time is its least over the runs (the first
+    // run is the one scored; the others draw the node alone).
+    int timingRuns = 1;
     gpu::ContextOptions device;
     // The node configurations measured, interleaved frame by frame on the same path (issue 12: ratios in one
     // run); each gives its own path result, named "<path>" for the first and "<path> [label]" for the rest.
@@ -57,7 +60,7 @@ struct FrameMetrics {
     double temporal = 0.0;      // issue 12: over pixels covered in this frame and the previous one
     double temporalSeen = 0.0;  // the same over pixels seen in both
     double blendTemporal = 0.0; // the fixed-focus blend's, over the covered pixels
-    double gpuMs = 0.0;         // the node's commands (timestamps around execute)
+    double gpuMs = 0.0;         // the node's commands (timestamps around execute), least over timing runs
     double blendGpuMs = 0.0;
     double coverage() const { return pixels ? double(covered) / double(pixels) : 0.0; }
     double msPerCoveredMegapixel() const;

@@ -68,9 +68,9 @@ public:
     const FocusSettings& settings() const { return settings_; }
 
     // The push constants of an instance: the node's settings, its focus mode and the asset's cell maps;
-    // `blockRadius` in target px.
+    // `blockRadius` in target px, `mapScale` target px per map texel.
     shader::FocusParams params(const NodeSettings& settings, FocusMode mode, float blockRadius,
-                               const NodeAsset& asset) const;
+                               float mapScale, const NodeAsset& asset) const;
     // Whether the item's map is scanned live (and so filtered by the filter pass).
     bool scansLive(FocusMode mode) const;
     // Whether an instance in `mode` can scan around a temporal prior (live per-pixel and hybrid).
