@@ -1,8 +1,8 @@
 // The temporal prior of the live and hybrid focus (issue 12 item 2, must-show 4): a camera cut (host flag or
 // a jump) gives exactly a fresh node's frame; a static camera converges to the full scan's focus on the
-// pixels the full scan resolves (99 %: see the static test); stereo, several instances and a streamed asset draw with the prior as each
-// camera, instance and resident asset does alone; and with the prior off, every frame of a moving camera is
-// exactly a fresh node's (nothing is carried between frames).
+// pixels the full scan resolves (99 %: see the static test); stereo, several instances and a streamed asset
+// draw with the prior as each camera, instance and resident asset does alone; and with the prior off, every
+// frame of a moving camera is exactly a fresh node's (nothing is carried between frames).
 //
 // A new instance has no history, so "a fresh node" is a new instance in a node of its own (pipelines are
 // compiled once per node: the tests keep their nodes few).
@@ -159,52 +159,61 @@ TEST_CASE("A static camera with the temporal prior converges to the full scan's 
     requireCleanValidation(scene.runner, *prior.node);
 }
 
-TEST_CASE("Stereo, instances and streamed views with the temporal prior draw as each alone; with it off "
-          "every frame is a fresh node's",
-          "[node][gpu][temporal]") {
+namespace {
+
+// Stereo: both eyes in one execute = each eye alone, along the same path (each eye has its history). Two
+// instances in one node = the same two as new instances every frame when the prior is off; a streamed asset
+// = a resident one.
+void checkAlone(bool prior) {
     Scene scene;
     Rig pair(scene.runner, scene.lightField, false);
     Rig alone(scene.runner, scene.lightField, false);
     Rig streamed(scene.runner, scene.lightField, false, 4);
-    for (const bool prior : {true, false}) {
-        INFO("prior " << prior);
-        // Stereo: both eyes in one execute = each eye alone, along the same path (each eye has its history).
-        pair.reset(prior, node::FocusMode::Live);
-        std::vector<node::RunnerFrame> left, right, both;
-        for (float x : kPath) {
-            const node::RunnerView eyes[] = {{cameraAt(x - 0.03f), {{0, 0}, {kSize / 2, kSize}}},
-                                             {cameraAt(x + 0.03f), {{kSize / 2, 0}, {kSize / 2, kSize}}}};
-            both.push_back(scene.runner.render(*pair.node, eyes));
-        }
-        for (int eye = 0; eye < 2; ++eye) {
-            alone.reset(prior, node::FocusMode::Live);
-            for (std::size_t f = 0; f < kPath.size(); ++f) {
-                const float x = kPath[f] + (eye == 0 ? -0.03f : 0.03f);
-                const node::RunnerView view{cameraAt(x), {{eye * kSize / 2, 0}, {kSize / 2, kSize}}};
-                const node::RunnerFrame single = scene.runner.render(*alone.node, std::span(&view, 1));
-                for (int y = 0; y < kSize; ++y)
-                    for (int px = eye * kSize / 2; px < (eye + 1) * kSize / 2; ++px)
-                        for (int c = 0; c < 4; ++c)
-                            REQUIRE(both[f].colour.at(px, y, c) == single.colour.at(px, y, c));
-            }
-        }
-        // Two instances in one node = the same two instances every frame from scratch when the prior is off;
-        // a streamed asset = a resident one.
-        pair.reset(prior, node::FocusMode::Live, 2);
-        streamed.reset(prior, node::FocusMode::Live);
+    pair.reset(prior, node::FocusMode::Live);
+    std::vector<node::RunnerFrame> both;
+    for (float x : kPath) {
+        const node::RunnerView eyes[] = {{cameraAt(x - 0.03f), {{0, 0}, {kSize / 2, kSize}}},
+                                         {cameraAt(x + 0.03f), {{kSize / 2, 0}, {kSize / 2, kSize}}}};
+        both.push_back(scene.runner.render(*pair.node, eyes));
+    }
+    for (int eye = 0; eye < 2; ++eye) {
         alone.reset(prior, node::FocusMode::Live);
-        for (float x : kPath) {
-            const node::RunnerFrame two = scene.draw(pair, cameraAt(x));
-            CHECK(same(scene.draw(streamed, cameraAt(x)), scene.draw(alone, cameraAt(x))));
-            if (!prior) { // nothing carried between frames: new instances draw the same
-                alone.reset(false, node::FocusMode::Live, 2);
-                CHECK(same(two, scene.draw(alone, cameraAt(x))));
-                alone.reset(false, node::FocusMode::Live);
-            }
+        for (std::size_t f = 0; f < kPath.size(); ++f) {
+            const float x = kPath[f] + (eye == 0 ? -0.03f : 0.03f);
+            const node::RunnerView view{cameraAt(x), {{eye * kSize / 2, 0}, {kSize / 2, kSize}}};
+            const node::RunnerFrame single = scene.runner.render(*alone.node, std::span(&view, 1));
+            for (int y = 0; y < kSize; ++y)
+                for (int px = eye * kSize / 2; px < (eye + 1) * kSize / 2; ++px)
+                    for (int c = 0; c < 4; ++c)
+                        REQUIRE(both[f].colour.at(px, y, c) == single.colour.at(px, y, c));
+        }
+    }
+    pair.reset(prior, node::FocusMode::Live, 2);
+    streamed.reset(prior, node::FocusMode::Live);
+    alone.reset(prior, node::FocusMode::Live);
+    for (float x : kPath) {
+        const node::RunnerFrame two = scene.draw(pair, cameraAt(x));
+        CHECK(same(scene.draw(streamed, cameraAt(x)), scene.draw(alone, cameraAt(x))));
+        if (!prior) { // nothing carried between frames: new instances draw the same
+            alone.reset(false, node::FocusMode::Live, 2);
+            CHECK(same(two, scene.draw(alone, cameraAt(x))));
+            alone.reset(false, node::FocusMode::Live);
         }
     }
     requireCleanValidation(scene.runner, *pair.node);
     requireCleanValidation(scene.runner, *streamed.node);
+}
+
+} // namespace
+
+TEST_CASE("With the temporal prior, stereo and streamed views draw as each eye and a resident asset alone",
+          "[node][gpu][temporal]") {
+    checkAlone(true);
+}
+
+TEST_CASE("With the temporal prior off, stereo, two instances and streamed views draw as before",
+          "[node][gpu][temporal]") {
+    checkAlone(false);
 }
 
 } // namespace lf::test
