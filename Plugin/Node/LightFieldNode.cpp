@@ -281,7 +281,6 @@ shader::PriorRays LightFieldNode::resolvePrior(DrawItem& item, bool cameraCut) {
     item.focus.previousMap = history.valid ? &history.previous.maps[history.resultIndex] : nullptr;
     if (!history.valid)
         return {};
-    focus_->preparePrior();
     const FocusRange& range = inst.desc.asset->range();
     return priorRays(history, settings_.temporal,
                      (range.max - range.min) / float(std::max(settings_.focus.hypotheses - 1, 1)));
@@ -318,6 +317,8 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     f.mode = desc.focus;
     f.buffers = buffers;
     f.params = focus_->params(settings_, desc.focus, radius, desc.mapScale, asset);
+    f.levels = asset.viewLevelCount() > 1;
+    focus_->preparePipelines(f);
     focus_->writeSets(f, arena.focusSets);
 
     item.filtered = desc.focus == FocusMode::Hybrid || focus_->scansLive(desc.focus);

@@ -19,6 +19,8 @@ namespace {
 constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
 // The key of the temporal prior's pipeline among the LF_SCAN_* ones.
 constexpr int kPriorScan = 1000;
+// Added to a key for the pipeline of an asset with the level-of-detail chain.
+constexpr int kLevelsKey = 10000;
 
 gpu::Image makeMap(const gpu::Context& context, int width, int height, const char* name) {
     gpu::ImageDesc desc;
@@ -83,7 +85,7 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
         scans.push_back(int(f.scan));
     }
     for (const int scan : scans)
-        pipelines_.emplace(scan, makePipeline(scan, false));
+        pipelines_.emplace(scan, makePipeline(scan, false, false));
     gpu::ImageDesc none;
     none.width = 1;
     none.height = 1;
@@ -93,7 +95,11 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
     noPrevious_ = gpu::Image(context, none);
 }
 
-gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior) const {
+int FocusPass::pipelineKey(int scan, bool levels) {
+    return scan + (levels ? kLevelsKey : 0);
+}
+
+gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior, bool levels) const {
     const FocusSettings& f = settings_;
     gpu::ComputePipelineDesc desc;
     desc.spirv = shaders::lf_node_shaders::spirv("node_focus");
@@ -103,21 +109,29 @@ gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior) const {
         gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(f.edges)),
         gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
         gpu::SpecConstant::fromBool(LF_NODE_SPEC_PRIOR, prior),
+        gpu::SpecConstant::fromBool(LF_NODE_SPEC_LEVELS, levels),
     };
     desc.bindings = bindings();
     desc.pushConstantSize = sizeof(shader::FocusParams);
     desc.maxSets = 1; // sets come from each frame's own pools
-    desc.name = "lf::node focus " + std::to_string(scan) + (prior ? " around the prior" : "");
+    desc.name = "lf::node focus " + std::to_string(scan) + (prior ? " around the prior" : "") +
+                (levels ? " with view levels" : "");
     return gpu::ComputePipeline(*context_, desc);
 }
 
-void FocusPass::preparePrior() {
-    if (pipelines_.count(kPriorScan))
-        return;
-    // Where the prior is missing, the full scan: the settings' scan in one dispatch, brute force for the
-    // pyramid (whose coarse pass would cost a dispatch over every texel).
-    const int full = settings_.scan == ScanMethod::Pyramid ? LF_SCAN_BRUTE : int(settings_.scan);
-    pipelines_.emplace(kPriorScan, makePipeline(full, true));
+void FocusPass::preparePipelines(const FocusItem& item) {
+    for (const int scan : dispatchScans(item)) {
+        const int key = pipelineKey(scan, item.levels);
+        if (pipelines_.count(key))
+            continue;
+        // Where the prior is missing, the full scan: the settings' scan in one dispatch, brute force for the
+        // pyramid (whose coarse pass would cost a dispatch over every texel).
+        const bool prior = scan == kPriorScan;
+        const int shaderScan = !prior                                  ? scan
+                               : settings_.scan == ScanMethod::Pyramid ? LF_SCAN_BRUTE
+                                                                       : int(settings_.scan);
+        pipelines_.emplace(key, makePipeline(shaderScan, prior, item.levels));
+    }
 }
 
 bool FocusPass::scansAroundPrior(FocusMode mode) const {
@@ -219,7 +233,7 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const
             gpu::DescriptorWrite::uniformBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
         };
         item.sets[i] = sets.allocate();
-        pipeline(scans[i]).writeSet(item.sets[i], writes);
+        pipeline(pipelineKey(scans[i], item.levels)).writeSet(item.sets[i], writes);
     }
 }
 
@@ -238,9 +252,9 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
         // The coarse pass covers the map with texels of twice the size.
         const int width = coarsePass ? (item.mapWidth + 1) / 2 : item.mapWidth;
         const int height = coarsePass ? (item.mapHeight + 1) / 2 : item.mapHeight;
-        pipeline(scans[i]).dispatch(cmd, item.sets[i], item.params,
-                                    gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
-                                    gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
+        pipeline(pipelineKey(scans[i], item.levels))
+            .dispatch(cmd, item.sets[i], item.params, gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
+                      gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
     }
 }
 

@@ -52,6 +52,7 @@ struct FocusItem {
     // The temporal prior: one dispatch around the previous frame's focus (its result map), reprojected.
     bool prior = false;
     const gpu::Image* previousMap = nullptr;
+    bool levels = false; // the asset has the views' level-of-detail chain
     ItemBuffers buffers;
     std::array<VkDescriptorSet, 2> sets{}; // per dispatch, from writeSets
 };
@@ -75,8 +76,9 @@ public:
     bool scansLive(FocusMode mode) const;
     // Whether an instance in `mode` can scan around a temporal prior (live per-pixel and hybrid).
     bool scansAroundPrior(FocusMode mode) const;
-    // Builds the temporal prior's pipeline once it is first needed (plan time).
-    void preparePrior();
+    // Builds the pipelines the item's dispatches need that are made on first use (the temporal prior's, those
+    // of assets with the level-of-detail chain; plan time).
+    void preparePipelines(const FocusItem& item);
     // Focus maps for a map of up to width x height texels (replacing `maps` when too small; the old images
     // go to `retired`, which the caller keeps until the frames that used them complete).
     void ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const;
@@ -88,9 +90,10 @@ public:
     void record(VkCommandBuffer cmd, FocusItem& item) const;
 
 private:
-    const gpu::ComputePipeline& pipeline(int scan) const;
+    const gpu::ComputePipeline& pipeline(int key) const;
+    static int pipelineKey(int scan, bool levels);
     std::vector<int> dispatchScans(const FocusItem& item) const; // LF_SCAN_* (or kPriorScan) per dispatch
-    gpu::ComputePipeline makePipeline(int scan, bool prior) const;
+    gpu::ComputePipeline makePipeline(int scan, bool prior, bool levels) const;
 
     const gpu::Context* context_;
     FocusSettings settings_;

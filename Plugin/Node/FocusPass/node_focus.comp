@@ -22,6 +22,8 @@ layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
 // The temporal prior's dispatch: a narrow scan around the previous frame's focus, reprojected; kScan is then
 // the full scan of the texels where the prior is missing or no longer fits.
 layout(constant_id = LF_NODE_SPEC_PRIOR) const bool kPrior = false;
+// The asset has the views' level-of-detail chain (rays.viewLevels > 1).
+layout(constant_id = LF_NODE_SPEC_LEVELS) const bool kLevels = false;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
@@ -67,7 +69,9 @@ void gatherTap(vec2 offset, float d) {
     float z = depthOfDisparity(d);
     vec3 p = tap.origin + rayAtDepth(tap, z) * tap.direction;
     // The coarse pass scans one level below the fine pass' (levelScale 0.5).
-    gLevel = min(viewLevelAt(gSpread, z) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
+    if (kLevels) {
+        gLevel = min(viewLevelAt(gSpread, z) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
+    }
     for (int i = 0; i < 4; ++i) {
         gSamplePosition[i] = projectIntoView(p, gCornerView[i].x, gCornerView[i].y) * levelScale();
     }
@@ -75,7 +79,7 @@ void gatherTap(vec2 offset, float d) {
 
 vec3 fetchSample(int v, vec2 s) {
     vec3 rgb;
-    if (rays.viewLevels > 1) {
+    if (kLevels) {
         rgb = sampleViewAtLevel(gLevel, gLayer[v], s / levelScale(), kEdges); // level 0 px
     } else {
         rgb = kCoarse ? sampleView(coarseViews, gLayer[v], s, gScan.levelSize, kEdges)
@@ -185,7 +189,7 @@ void main() {
     float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
     gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
-    gSpread = viewLevelSpread(gPixel);
+    gSpread = kLevels ? viewLevelSpread(gPixel) : 0.0;
     Coverage c = coverageOf(ray);
     vec2 interval = vec2(rays.rangeMin, rays.rangeMax);
     if (c.valid) {

@@ -26,6 +26,10 @@ using mat4 = glm::mat4;
 // The views' level-of-detail chain (ViewLevels/ViewLevels.hpp): level 0 the views, 1 their coarse level,
 // 2 .. LF_NODE_VIEW_LEVELS − 1 each half the size of the one above.
 #define LF_NODE_VIEW_LEVELS 5
+// node_focus.comp's specialisation constant for assets with the chain (so pipelines for assets without it
+// compile the scan exactly as before: lavapipe compiles every pipeline, and the level sampling is inlined
+// into every hypothesis)
+#define LF_NODE_SPEC_LEVELS 5
 
 // ProxyRays::proxy
 #define LF_NODE_PROXY_WINDOW 0
