@@ -29,6 +29,7 @@ add_library(lf_tools_cli STATIC
     ParetoFront.hpp ParetoFront.cpp
     BenchConfig.hpp BenchConfig.cpp
     BenchFocus.hpp BenchFocus.cpp
+    BenchMaps.hpp BenchMaps.cpp BenchMapsCommand.cpp
     BenchReport.hpp BenchReport.cpp
     DisplayOptions.hpp DisplayOptions.cpp
     QuiltCommand.cpp

@@ -26,5 +26,6 @@ std::unique_ptr<cli::Subcommand> lenticularCommand();
 std::unique_ptr<cli::Subcommand> benchDecodeCommand();
 std::unique_ptr<cli::Subcommand> benchNodeCommand();
 std::unique_ptr<cli::Subcommand> benchFocusCommand();
+std::unique_ptr<cli::Subcommand> benchMapsCommand();
 
 } // namespace lf::tools
