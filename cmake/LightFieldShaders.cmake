@@ -1,6 +1,12 @@
 # Build-time shaders: GLSL compute shaders -> SPIR-V (glslangValidator) -> C++ arrays in a static library.
 #
-#   lf_add_shader_library(TARGET name SOURCES a.comp b.comp INCLUDE_DIRS dir...)
+#   lf_add_shader_library(TARGET name SOURCES a.comp b.comp INCLUDE_DIRS dir...
+#                         VARIANTS a_fast=a.comp:FAST a_both=a.comp:FAST+WIDE ...)
+#
+# A variant compiles a source once more with the given macros defined (glslangValidator -D), under a stem
+# of its own: for code a pipeline must not contain at all when unused (drivers such as lavapipe compile the
+# branches a false specialisation constant removes, and inlined into every call site they cost many times
+# the live code's compile time).
 #
 # Each shader is compiled by its own custom command with a depfile, so editing an included header recompiles
 # exactly the shaders that include it. The SPIR-V is embedded by cmake/EmbedSpirv.cmake (CMake script mode,
@@ -15,7 +21,7 @@
 set(LF_EMBED_SPIRV_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/EmbedSpirv.cmake)
 
 function(lf_add_shader_library)
-    cmake_parse_arguments(ARG "" "TARGET" "SOURCES;INCLUDE_DIRS" ${ARGN})
+    cmake_parse_arguments(ARG "" "TARGET" "SOURCES;INCLUDE_DIRS;VARIANTS" ${ARGN})
     if(NOT ARG_TARGET)
         message(FATAL_ERROR "lf_add_shader_library: TARGET is required")
     endif()
@@ -38,20 +44,41 @@ function(lf_add_shader_library)
         list(APPEND includeDirs "${dir}")
     endforeach()
 
-    # Sorted so the table can be searched with a binary search and the generated file is stable.
-    set(sources "")
+    # Each entry is stem|source|defines (defines separated by '+'). Sorted so the generated file is stable.
+    set(shaders "")
     foreach(source IN LISTS ARG_SOURCES)
         get_filename_component(source "${source}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-        list(APPEND sources "${source}")
+        get_filename_component(stem "${source}" NAME_WE)
+        list(APPEND shaders "${stem}|${source}|")
     endforeach()
-    list(SORT sources)
+    foreach(variant IN LISTS ARG_VARIANTS)
+        if(NOT variant MATCHES "^([A-Za-z0-9_]+)=([^:]+):([A-Za-z0-9_+]+)$")
+            message(FATAL_ERROR "lf_add_shader_library(${name}): variant '${variant}' is not stem=source:MACRO[+MACRO]")
+        endif()
+        set(stem "${CMAKE_MATCH_1}")
+        set(defines "${CMAKE_MATCH_3}")
+        get_filename_component(source "${CMAKE_MATCH_2}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+        list(APPEND shaders "${stem}|${source}|${defines}")
+    endforeach()
+    list(SORT shaders)
 
     set(includes "")
     set(arrays "")
     set(entries "")
     set(seen "")
-    foreach(source IN LISTS sources)
-        get_filename_component(stem "${source}" NAME_WE)
+    foreach(shader IN LISTS shaders)
+        string(REPLACE "|" ";" fields "${shader}")
+        list(GET fields 0 stem)
+        list(GET fields 1 source)
+        list(LENGTH fields fieldCount)
+        set(defineFlags "")
+        if(fieldCount GREATER 2)
+            list(GET fields 2 defines)
+            string(REPLACE "+" ";" defines "${defines}")
+            foreach(define IN LISTS defines)
+                list(APPEND defineFlags "-D${define}")
+            endforeach()
+        endif()
         if(stem IN_LIST seen)
             message(FATAL_ERROR "lf_add_shader_library(${name}): two shaders named '${stem}'")
         endif()
@@ -62,8 +89,8 @@ function(lf_add_shader_library)
         add_custom_command(
             OUTPUT ${spv}
             COMMAND ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE} --quiet --target-env vulkan1.1 ${includeFlags}
-                    --depfile ${spv}.d -o ${spv} ${source}
-            MAIN_DEPENDENCY ${source}
+                    ${defineFlags} --depfile ${spv}.d -o ${spv} ${source}
+            DEPENDS ${source}
             DEPFILE ${spv}.d
             COMMENT "GLSL -> SPIR-V ${stem}"
             VERBATIM)
@@ -77,7 +104,7 @@ function(lf_add_shader_library)
         string(APPEND arrays "alignas(4) constexpr std::uint32_t k_${ident}[] = {\n#include \"spv/${stem}.spv.inc\"\n};\n")
         string(APPEND entries "    Entry{\"${stem}\", k_${ident}},\n")
     endforeach()
-    list(LENGTH sources count)
+    list(LENGTH shaders count)
 
     set(header ${outDir}/Shaders.hpp)
     file(CONFIGURE OUTPUT ${header} @ONLY CONTENT [=[

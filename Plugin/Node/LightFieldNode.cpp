@@ -330,6 +330,8 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     c.params = composite_->params(settings_.focus, desc.depth);
     c.backdrop = desc.depth == DepthMode::None;
     c.buffers = buffers;
+    c.levels = f.levels;
+    composite_->preparePipelines(c);
     composite_->writeSet(c, arena.compositeSets);
 }
 

@@ -5,6 +5,7 @@
 #include "lf_node_shaders/Shaders.hpp"
 
 #include <limits>
+#include <string>
 
 namespace lf::node {
 
@@ -30,12 +31,14 @@ float farStep(VkFormat format, DepthConvention depth) {
     }
 }
 
+// `levels`: the fragment shader's variant for assets with the views' level chain (node_composite_fs.frag).
 gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::RenderPass& pass,
-                                   const CompileDesc& desc, bool backdrop) {
+                                   const CompileDesc& desc, bool backdrop, bool levels) {
     const bool standard = desc.depth == DepthConvention::Standard;
     gpu::GraphicsPipelineDesc pipeline;
     pipeline.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
-    pipeline.fragmentSpirv = shaders::lf_node_shaders::spirv("node_composite_fs");
+    pipeline.fragmentSpirv =
+        shaders::lf_node_shaders::spirv(levels ? "node_composite_fs_levels" : "node_composite_fs");
     pipeline.sets = {CompositePass::bindings()};
     pipeline.pushConstantSize = sizeof(shader::CompositeParams);
     pipeline.renderPass = &pass;
@@ -46,7 +49,8 @@ gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::Rende
                                 ? (standard ? VK_COMPARE_OP_LESS_OR_EQUAL : VK_COMPARE_OP_GREATER_OR_EQUAL)
                                 : (standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER);
     pipeline.alphaBlend = true;
-    pipeline.name = backdrop ? "lf::node composite (backdrop)" : "lf::node composite";
+    pipeline.name = std::string(backdrop ? "lf::node composite (backdrop)" : "lf::node composite") +
+                    (levels ? " with view levels" : "");
     return gpu::GraphicsPipeline(context, pipeline);
 }
 
@@ -69,8 +73,17 @@ const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
 CompositePass::CompositePass(const gpu::Context& context, const CompileDesc& desc)
     : context_(&context), compiled_(desc), linear_(context, gpu::Filter::Linear, "lf::node view sampler"),
       nearest_(context, gpu::Filter::Nearest, "lf::node map sampler"),
-      renderPass_(makeRenderPass(context, desc)), pipeline_(makePipeline(context, renderPass_, desc, false)),
-      backdrop_(makePipeline(context, renderPass_, desc, true)) {}
+      renderPass_(makeRenderPass(context, desc)) {
+    pipelines_[0] = Pipelines{makePipeline(context, renderPass_, desc, false, false),
+                              makePipeline(context, renderPass_, desc, true, false)};
+}
+
+void CompositePass::preparePipelines(const CompositeItem& item) {
+    if (!item.levels || pipelines_[1])
+        return;
+    pipelines_[1] = Pipelines{makePipeline(*context_, renderPass_, compiled_, false, true),
+                              makePipeline(*context_, renderPass_, compiled_, true, true)};
+}
 
 shader::CompositeParams CompositePass::params(const FocusSettings& focus, DepthMode depth) const {
     shader::CompositeParams p{};
@@ -132,7 +145,8 @@ void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuf
                 continue;
             const VkRect2D scissor{{item.rect.x, item.rect.y},
                                    {std::uint32_t(item.rect.width), std::uint32_t(item.rect.height)}};
-            (backdrops ? backdrop_ : pipeline_)
+            const Pipelines& pipelines = *pipelines_[item.levels ? 1 : 0];
+            (backdrops ? pipelines.backdrop : pipelines.drawn)
                 .draw(cmd, item.set, std::as_bytes(std::span(&item.params, 1)), vp, scissor, 3);
         }
     }

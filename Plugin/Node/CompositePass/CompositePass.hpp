@@ -16,6 +16,8 @@
 #include "Node/NodeTypes.hpp"
 #include "composite_params.h"
 
+#include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,6 +30,7 @@ struct CompositeItem {
     ScreenRect rect;                // scissor: the proxy's screen rectangle
     shader::CompositeParams params{};
     bool backdrop = false; // DepthMode::None: drawn first, without depth writes, where the host drew nothing
+    bool levels = false;   // the asset has the views' level-of-detail chain
     ItemBuffers buffers;
     VkDescriptorSet set = VK_NULL_HANDLE; // from writeSet
 };
@@ -39,11 +42,13 @@ public:
     CompositePass(const gpu::Context& context, const CompileDesc& desc);
 
     static const std::vector<gpu::BindingDesc>& bindings();
-    VkDescriptorSetLayout setLayout() const { return pipeline_.setLayout(); }
+    VkDescriptorSetLayout setLayout() const { return pipelines_[0]->drawn.setLayout(); }
     const CompileDesc& compiled() const { return compiled_; }
 
     shader::CompositeParams params(const FocusSettings& focus, DepthMode depth) const;
 
+    // Builds the pipelines of assets with the level chain on first use (plan time).
+    void preparePipelines(const CompositeItem& item);
     // Allocates and writes the item's descriptor set (plan time: may throw).
     void writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets) const;
     // A framebuffer over the camera's targets (plan time; kept by the frame until it completes).
@@ -60,8 +65,12 @@ private:
     gpu::Sampler linear_;
     gpu::Sampler nearest_;
     gpu::RenderPass renderPass_;
-    gpu::GraphicsPipeline pipeline_; // depth tested and written (exact and proxy depth)
-    gpu::GraphicsPipeline backdrop_; // depth tested against the cleared far value, not written
+    struct Pipelines {
+        gpu::GraphicsPipeline drawn;    // depth tested and written (exact and proxy depth)
+        gpu::GraphicsPipeline backdrop; // depth tested against the cleared far value, not written
+    };
+    // [0] for assets without the views' level chain (made at compile), [1] with it (made on first use).
+    std::array<std::optional<Pipelines>, 2> pipelines_;
 };
 
 } // namespace lf::node

@@ -102,14 +102,15 @@ int FocusPass::pipelineKey(int scan, bool levels) {
 gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior, bool levels) const {
     const FocusSettings& f = settings_;
     gpu::ComputePipelineDesc desc;
-    desc.spirv = shaders::lf_node_shaders::spirv("node_focus");
+    // The prior and the level chain are variants of the shader, not specialisation constants
+    // (node_focus.comp).
+    desc.spirv = shaders::lf_node_shaders::spirv(std::string("node_focus") + (prior ? "_prior" : "") +
+                                                 (levels ? "_levels" : ""));
     desc.specConstants = {
         gpu::SpecConstant::fromInt(LF_SPEC_SCAN, scan),
         gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(f.dispersion)),
         gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(f.edges)),
         gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
-        gpu::SpecConstant::fromBool(LF_NODE_SPEC_PRIOR, prior),
-        gpu::SpecConstant::fromBool(LF_NODE_SPEC_LEVELS, levels),
     };
     desc.bindings = bindings();
     desc.pushConstantSize = sizeof(shader::FocusParams);

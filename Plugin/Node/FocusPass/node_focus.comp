@@ -19,11 +19,13 @@ layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
 layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
 layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
 layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
-// The temporal prior's dispatch: a narrow scan around the previous frame's focus, reprojected; kScan is then
-// the full scan of the texels where the prior is missing or no longer fits.
-layout(constant_id = LF_NODE_SPEC_PRIOR) const bool kPrior = false;
-// The asset has the views' level-of-detail chain (rays.viewLevels > 1).
-layout(constant_id = LF_NODE_SPEC_LEVELS) const bool kLevels = false;
+// Variants (Plugin/CMakeLists.txt), macros rather than specialisation constants so that a pipeline without them
+// does not contain their code at all (lavapipe compiles a false constant's branches, inlined into every
+// hypothesis: several times the scan's own compile time):
+//   LF_NODE_WITH_PRIOR   the temporal prior's dispatch: a narrow scan around the previous frame's focus,
+//                        reprojected; kScan is then the full scan of the texels where the prior is missing or
+//                        no longer fits (node_focus_prior, node_focus_prior_levels);
+//   LF_NODE_WITH_LEVELS  the asset has the views' level-of-detail chain (node_focus_levels, ..._prior_levels).
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
@@ -43,17 +45,25 @@ ScanConstants gScan;
 vec2 gPixel;
 vec4 gCell;
 float gLayer[4];
-vec2 gCornerView[4]; // column, row of each corner
-float gSpread;       // the target pixel's footprint growth (view_levels.glsl)
-float gLevel;        // the views' level of the hypothesis being gathered
+vec2 gCornerView[4];  // column, row of each corner
+float gSampleLayer[4]; // the layer and view each gathered sample reads: its corner's, or one that saw the point
+vec2 gSampleView[4];
+#ifdef LF_NODE_WITH_LEVELS
+float gSpread; // the target pixel's footprint growth (view_levels.glsl)
+float gLevel;  // the views' level of the hypothesis being gathered
+#endif
 
 #include "colour_distance.h"
 #include "colour_space.h"
 #include "cost_curve.h"
 #include "edges.glsl"
 #include "node_ray.glsl"
+#ifdef LF_NODE_WITH_LEVELS
 #include "view_levels.glsl"
+#endif
+#ifdef LF_NODE_WITH_PRIOR
 #include "temporal_prior.glsl"
+#endif
 #include "dispersion.h"
 #include "scan_cost.h"
 #include "scans.h"
@@ -64,27 +74,50 @@ const bool kCoarse = kScan == LF_SCAN_PYRAMID_COARSE;
 float levelScale() { return kCoarse ? 0.5 : 1.0; }
 
 // The ray through the tap's pixel at the hypothesis' depth, projected into the four views.
+// When a corner view did not see the point (its sample within the aperture band of its border), the cell
+// slides into the views that did, so the dispersion compares distinct views that saw the same point (DESIGN
+// §3 "Captured aperture"); where fewer than two did, the corners keep their own samples and the edge mode.
 void gatherTap(vec2 offset, float d) {
     Ray tap = rayThrough(gPixel + offset);
     float z = depthOfDisparity(d);
     vec3 p = tap.origin + rayAtDepth(tap, z) * tap.direction;
+#ifdef LF_NODE_WITH_LEVELS
     // The coarse pass scans one level below the fine pass' (levelScale 0.5).
-    if (kLevels) {
-        gLevel = min(viewLevelAt(gSpread, z) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
+    gLevel = min(viewLevelAt(gSpread, z) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
+#endif
+    float band = apertureBand();
+    bool allSeen = true;
+    for (int i = 0; i < 4; ++i) {
+        gSampleView[i] = gCornerView[i];
+        gSampleLayer[i] = gLayer[i];
+        allSeen = allSeen && gLayer[i] >= 0.0 && seenAt(projectIntoView(p, gCornerView[i].x, gCornerView[i].y), band) >= 0.5;
+    }
+    if (!allSeen) {
+        Aperture aperture = apertureOf(p, band);
+        vec2 slid[4];
+        bool found = true;
+        for (int i = 0; i < 4; ++i) {
+            found = found && seeingCorner(aperture, gCell, i, slid[i]);
+        }
+        if (found && slid[0] != slid[3]) {
+            for (int i = 0; i < 4; ++i) {
+                gSampleView[i] = slid[i];
+                gSampleLayer[i] = float(slotOf[int(slid[i].y * rays.gridSize.x + slid[i].x)]);
+            }
+        }
     }
     for (int i = 0; i < 4; ++i) {
-        gSamplePosition[i] = projectIntoView(p, gCornerView[i].x, gCornerView[i].y) * levelScale();
+        gSamplePosition[i] = projectIntoView(p, gSampleView[i].x, gSampleView[i].y) * levelScale();
     }
 }
 
 vec3 fetchSample(int v, vec2 s) {
-    vec3 rgb;
-    if (kLevels) {
-        rgb = sampleViewAtLevel(gLevel, gLayer[v], s / levelScale(), kEdges); // level 0 px
-    } else {
-        rgb = kCoarse ? sampleView(coarseViews, gLayer[v], s, gScan.levelSize, kEdges)
-                      : sampleView(views, gLayer[v], s, gScan.levelSize, kEdges);
-    }
+#ifdef LF_NODE_WITH_LEVELS
+    vec3 rgb = sampleViewAtLevel(gLevel, gSampleLayer[v], s / levelScale(), kEdges); // level 0 px
+#else
+    vec3 rgb = kCoarse ? sampleView(coarseViews, gSampleLayer[v], s, gScan.levelSize, kEdges)
+                       : sampleView(views, gSampleLayer[v], s, gScan.levelSize, kEdges);
+#endif
     // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
     // serves both the scan and the composite.
     return kYuv ? rgbToYuv(rgb) : rgb;
@@ -104,6 +137,7 @@ float liveScan(ivec2 texel) {
     return hypothesis(scanHypotheses(kScan, texel, centre));
 }
 
+#ifdef LF_NODE_WITH_PRIOR
 // The live scan with the temporal prior: ± priorRays.steps hypotheses (of the live spacing, on the full scan's
 // own hypotheses) around the reprojected prior; the full scan where the prior is missing or where the lowest
 // cost lies at an end of that window (the minimum has moved beyond it: the prior no longer fits).
@@ -123,6 +157,7 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
     }
     return hypothesis(scanHypotheses(kScan, texel, 0));
 }
+#endif
 
 float cellMapAt(float layer, vec2 texelPosition) {
     ivec2 size = params.cellMapSize;
@@ -189,7 +224,9 @@ void main() {
     float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
     gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
-    gSpread = kLevels ? viewLevelSpread(gPixel) : 0.0;
+#ifdef LF_NODE_WITH_LEVELS
+    gSpread = viewLevelSpread(gPixel);
+#endif
     Coverage c = coverageOf(ray);
     vec2 interval = vec2(rays.rangeMin, rays.rangeMax);
     if (c.valid) {
@@ -217,14 +254,19 @@ void main() {
         gScan.rangeMax = interval.y;
         gScan.hypotheses = params.hypotheses;
         bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
-        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y)
-                       : (kPrior ? priorScan(texel, ray, c, interval) : liveScan(texel));
+#ifdef LF_NODE_WITH_PRIOR
+        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : priorScan(texel, ray, c, interval);
+#else
+        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : liveScan(texel);
+#endif
     } else {
         d = precomputed(ray, c, interval);
+#ifdef LF_NODE_WITH_PRIOR
         float prior;
-        if (kPrior && reprojectPrior(ray, c, interval, prior)) {
+        if (reprojectPrior(ray, c, interval, prior)) {
             d = prior; // hybrid: the narrow scan around the previous frame's focus where there is one
         }
+#endif
         if (params.focusMode == LF_NODE_FOCUS_HYBRID) {
             float step = (rays.rangeMax - rays.rangeMin) / float(max(params.hypotheses - 1, 1));
             float halfWidth = float(params.hybridSteps) * step;

@@ -10,9 +10,6 @@
 namespace lf::node::shader {
 #endif
 
-// node_focus.comp's specialisation constant beyond focus_params.h's: the dispatch scans around the prior
-#define LF_NODE_SPEC_PRIOR 4
-
 struct PriorRays {
     mat4 assetToClip;    // the previous frame's projection · view · model
     vec3 camera;         // the previous camera's position in asset space
