@@ -47,37 +47,45 @@ LightFieldNode::~LightFieldNode() {
 void LightFieldNode::setSettings(const NodeSettings& settings) {
     validate(settings.focus);
     if (settings.hybridSteps < 1 || settings.hybridSteps > 16)
-        fail("node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
+        fail(Errc::InvalidArgument, "node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
     if (settings.fixedPointIterations < 1 || settings.fixedPointIterations > 16)
-        fail("node settings: fixedPointIterations must be 1..16, got ", settings.fixedPointIterations);
+        fail(Errc::InvalidArgument, "node settings: fixedPointIterations must be 1..16, got ",
+             settings.fixedPointIterations);
     const TemporalSettings& t = settings.temporal;
     if (t.steps < 1 || t.steps > 16)
-        fail("node settings: temporal.steps must be 1..16, got ", t.steps);
+        fail(Errc::InvalidArgument, "node settings: temporal.steps must be 1..16, got ", t.steps);
     if (t.iterations < 1 || t.iterations > 16)
-        fail("node settings: temporal.iterations must be 1..16, got ", t.iterations);
+        fail(Errc::InvalidArgument, "node settings: temporal.iterations must be 1..16, got ", t.iterations);
     if (!(t.cutDistance > 0.0f && t.cutDistance <= 10.0f))
-        fail("node settings: temporal.cutDistance must be in (0, 10], got ", t.cutDistance);
+        fail(Errc::InvalidArgument, "node settings: temporal.cutDistance must be in (0, 10], got ",
+             t.cutDistance);
     if (!(t.cutAngle > 0.0f && t.cutAngle <= 3.1416f))
-        fail("node settings: temporal.cutAngle must be in (0, pi] radians, got ", t.cutAngle);
+        fail(Errc::InvalidArgument, "node settings: temporal.cutAngle must be in (0, pi] radians, got ",
+             t.cutAngle);
     // The live scan is the renderer's optimised pipeline along each ray (every scan, metric, colour distance,
     // edge mode, block, saddle/border and filter chain). What has no meaning per ray, or is set elsewhere in
     // the node, is refused with the place to set it; nothing is silently ignored.
     const FocusSettings& f = settings.focus;
     if (f.dispersionViews != 4)
-        fail("node settings: the node measures dispersion over the 4 nearest views of each ray, got ",
+        fail(Errc::InvalidArgument,
+             "node settings: the node measures dispersion over the 4 nearest views of each ray, got ",
              f.dispersionViews);
     if (f.method == FocusMethod::Global)
-        fail("node settings: the best single focus (method global) is a whole-image choice of the renderer; "
+        fail(Errc::InvalidArgument,
+             "node settings: the best single focus (method global) is a whole-image choice of the renderer; "
              "the node's live focus is per pixel or fixed (method blend)");
     if (f.depthOfField.enabled)
-        fail("node settings: depth of field is not applied by the node: it writes depth from the focus, so "
+        fail(Errc::InvalidArgument,
+             "node settings: depth of field is not applied by the node: it writes depth from the focus, so "
              "apply the host's depth-of-field pass to its output");
     if (f.mapDivisor != 1)
-        fail("node settings: the focus map's resolution is per instance (InstanceDesc::mapScale), got "
+        fail(Errc::InvalidArgument,
+             "node settings: the focus map's resolution is per instance (InstanceDesc::mapScale), got "
              "mapDivisor ",
              f.mapDivisor);
     if (f.range || f.autoRange)
-        fail("node settings: the focus range is the asset's (AssetOptions::range when it is created)");
+        fail(Errc::InvalidArgument,
+             "node settings: the focus range is the asset's (AssetOptions::range when it is created)");
     if (focus_) // before the settings change: a failure leaves the node as it was
         adoptFocusPass(std::make_unique<FocusPass>(*context_, f));
     settings_ = settings;
@@ -126,15 +134,17 @@ std::vector<ResourceDecl> LightFieldNode::reflect() const {
 void LightFieldNode::compile(const CompileDesc& desc) {
     if (gpu::aspectOf(desc.colourFormat) != VK_IMAGE_ASPECT_COLOR_BIT ||
         desc.colourFormat == VK_FORMAT_UNDEFINED)
-        fail("compile: colour format ", int(desc.colourFormat), " is not a colour format");
+        fail(Errc::InvalidArgument, "compile: colour format ", int(desc.colourFormat),
+             " is not a colour format");
     if ((gpu::aspectOf(desc.depthFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) == 0)
-        fail("compile: depth format ", int(desc.depthFormat), " is not a depth format");
+        fail(Errc::InvalidArgument, "compile: depth format ", int(desc.depthFormat),
+             " is not a depth format");
     if (!context_->formatSupports(desc.colourFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
-        fail("compile: colour format ", int(desc.colourFormat), " cannot be blended into on ",
-             context_->deviceName());
+        fail(Errc::Unsupported, "compile: colour format ", int(desc.colourFormat),
+             " cannot be blended into on ", context_->deviceName());
     if (!context_->formatSupports(desc.depthFormat, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
-        fail("compile: depth format ", int(desc.depthFormat), " is not a depth attachment on ",
-             context_->deviceName());
+        fail(Errc::Unsupported, "compile: depth format ", int(desc.depthFormat),
+             " is not a depth attachment on ", context_->deviceName());
     if (!focus_)
         adoptFocusPass(std::make_unique<FocusPass>(*context_, settings_.focus));
     if (!filter_)
@@ -161,22 +171,25 @@ std::shared_ptr<NodeAsset> LightFieldNode::createAsset(AssetSource& source, cons
 
 void LightFieldNode::validateInstance(const InstanceDesc& desc) const {
     if (!desc.asset)
-        fail("instance: no asset");
+        fail(Errc::InvalidArgument, "instance: no asset");
     if ((desc.focus == FocusMode::Precomputed || desc.focus == FocusMode::Hybrid) &&
         !desc.asset->hasCellMaps())
-        fail("instance: focus mode ", desc.focus == FocusMode::Precomputed ? "precomputed" : "hybrid",
+        fail(Errc::InvalidArgument, "instance: focus mode ",
+             desc.focus == FocusMode::Precomputed ? "precomputed" : "hybrid",
              " needs an asset with cell focus maps; '", desc.asset->name(), "' has none");
     if (!(desc.mapScale >= 1.0f && desc.mapScale <= 16.0f))
-        fail("instance: mapScale must be 1..16 target px per focus-map texel, got ", desc.mapScale);
+        fail(Errc::InvalidArgument, "instance: mapScale must be 1..16 target px per focus-map texel, got ",
+             desc.mapScale);
     if (!(desc.edges.marginCells >= 0.0f) || !(desc.edges.fadeCells >= 0.0f) ||
         !(desc.edges.viewFadePixels >= 0.0f))
-        fail("instance: edge margin, fade and view fade must be >= 0");
+        fail(Errc::InvalidArgument, "instance: edge margin, fade and view fade must be >= 0");
     if (!(desc.boxDepth >= 0.0f))
-        fail("instance: boxDepth must be >= 0, got ", desc.boxDepth);
+        fail(Errc::InvalidArgument, "instance: boxDepth must be >= 0, got ", desc.boxDepth);
     if (!finite(desc.model))
-        fail("instance: the model matrix has a value that is not finite");
+        fail(Errc::InvalidArgument, "instance: the model matrix has a value that is not finite");
     if (desc.depth != DepthMode::Exact && desc.depth != DepthMode::Proxy && desc.depth != DepthMode::None)
-        fail("instance: depth mode ", int(desc.depth), " is not exact (0), proxy (1) or none (2)");
+        fail(Errc::InvalidArgument, "instance: depth mode ", int(desc.depth),
+             " is not exact (0), proxy (1) or none (2)");
 }
 
 InstanceId LightFieldNode::createInstance(const InstanceDesc& desc) {
@@ -189,14 +202,14 @@ InstanceId LightFieldNode::createInstance(const InstanceDesc& desc) {
 InstanceState& LightFieldNode::instance(InstanceId id) {
     const auto found = instances_.find(id);
     if (found == instances_.end())
-        fail("no instance ", id, " in this node");
+        fail(Errc::InvalidArgument, "no instance ", id, " in this node");
     return *found->second;
 }
 
 const InstanceState& LightFieldNode::instance(InstanceId id) const {
     const auto found = instances_.find(id);
     if (found == instances_.end())
-        fail("no instance ", id, " in this node");
+        fail(Errc::InvalidArgument, "no instance ", id, " in this node");
     return *found->second;
 }
 
@@ -234,10 +247,8 @@ ArenaSize LightFieldNode::arenaSize(std::size_t cameras) const {
     size.items = std::max<std::size_t>(1, instances_.size() * cameras);
     for (const auto& [id, inst] : instances_)
         size.maxViews = std::max(size.maxViews, inst->desc.asset->grid().viewCount());
-    size.focus = {focus_->setLayout(), FocusPass::bindings(), FocusPass::kSetsPerItem};
-    size.filter = {filter_->setLayout(), FilterPass::bindings(),
-                   FilterPass::setsPerItem(settings_.focus.filters)};
-    size.composite = {composite_->setLayout(), CompositePass::bindings(), CompositePass::kSetsPerItem};
+    size.setsPerItem = FocusPass::kSetsPerItem + FilterPass::setsPerItem(settings_.focus.filters) +
+                       CompositePass::kSetsPerItem;
     size.timestamps = settings_.passTimestamps;
     return size;
 }
@@ -319,7 +330,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     f.params = focus_->params(settings_, desc.focus, radius, desc.mapScale, asset);
     f.levels = asset.viewLevelCount() > 1;
     focus_->preparePipelines(f);
-    focus_->writeSets(f, arena.focusSets);
+    focus_->writeSets(f, arena.sets);
 
     item.filtered = desc.focus == FocusMode::Hybrid || focus_->scansLive(desc.focus);
     CompositeItem& c = item.composite;
@@ -332,7 +343,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     c.buffers = buffers;
     c.levels = f.levels;
     composite_->preparePipelines(c);
-    composite_->writeSet(c, arena.compositeSets);
+    composite_->writeSet(c, arena.sets);
 }
 
 void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
@@ -351,7 +362,7 @@ void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
         for (DrawItem& item : items[v]) {
             focus_->record(cmd, item.focus);
             arena.stamp(cmd, PassKind::Focus);
-            filter_->record(cmd, settings_.focus.filters, item.filtered, item.focus, arena.filterSets);
+            filter_->record(cmd, settings_.focus.filters, item.filtered, item.focus, arena.sets);
             CompositePass::prepare(cmd, item.composite);
             arena.stamp(cmd, PassKind::Filter);
             composites.push_back(item.composite);
@@ -364,27 +375,29 @@ void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
 
 void LightFieldNode::execute(const ExecuteContext& ctx) {
     if (!compiled())
-        fail("execute: the node is not compiled (call compile with the targets' formats first)");
+        fail(Errc::InvalidArgument,
+             "execute: the node is not compiled (call compile with the targets' formats first)");
     if (ctx.commandBuffer == VK_NULL_HANDLE)
-        fail("execute: no command buffer");
+        fail(Errc::InvalidArgument, "execute: no command buffer");
     if (ctx.views.empty() || ctx.views.size() > kMaxCameras)
-        fail("execute: 1 to ", kMaxCameras, " cameras, got ", ctx.views.size());
+        fail(Errc::InvalidArgument, "execute: 1 to ", kMaxCameras, " cameras, got ", ctx.views.size());
     if (ctx.completedFrame >= ctx.frame && ctx.frame != 0)
-        fail("execute: completed frame ", ctx.completedFrame, " is not before the frame being recorded ",
-             ctx.frame);
+        fail(Errc::InvalidArgument, "execute: completed frame ", ctx.completedFrame,
+             " is not before the frame being recorded ", ctx.frame);
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {
         const ViewTarget& view = ctx.views[v];
         if (view.colour == VK_NULL_HANDLE || view.depth == VK_NULL_HANDLE)
-            fail("execute: camera ", v, " has no ", view.colour == VK_NULL_HANDLE ? "colour" : "depth",
+            fail(Errc::InvalidArgument, "execute: camera ", v, " has no ",
+                 view.colour == VK_NULL_HANDLE ? "colour" : "depth",
                  " target (both are declared by reflect)");
         if (view.extent.width == 0 || view.extent.height == 0)
-            fail("execute: camera ", v, " has an empty target extent");
+            fail(Errc::InvalidArgument, "execute: camera ", v, " has an empty target extent");
         const ScreenRect viewport = viewportOf(view);
         if (viewport.x < 0 || viewport.y < 0 || viewport.x + viewport.width > int(view.extent.width) ||
             viewport.y + viewport.height > int(view.extent.height))
-            fail("execute: camera ", v, " viewport lies outside its targets");
+            fail(Errc::InvalidArgument, "execute: camera ", v, " viewport lies outside its targets");
         if (!finite(view.camera.view) || !finite(view.camera.projection))
-            fail("execute: camera ", v, " has a matrix value that is not finite");
+            fail(Errc::InvalidArgument, "execute: camera ", v, " has a matrix value that is not finite");
     }
     retired_.collect(ctx.completedFrame);
     frameViews_ = {};

@@ -39,7 +39,7 @@ float numberOption(const std::string& field, const std::string& text, float min,
             return value;
     } catch (const std::exception&) {
     }
-    fail(field, ": '", text, "' is not a number in ", min, "..", max);
+    fail(Errc::BadAsset, field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
 bool booleanOption(const std::string& field, const std::string& text) {
@@ -57,7 +57,7 @@ node::DepthMode depthModeOption(const std::string& field, const std::string& tex
         return node::DepthMode::Proxy;
     if (text == "none")
         return node::DepthMode::None;
-    fail(field, ": '", text, "' is not a depth mode (exact, proxy, none)");
+    fail(Errc::BadAsset, field, ": '", text, "' is not a depth mode (exact, proxy, none)");
 }
 
 class NodeLightFieldPass final : public LightFieldPass {
@@ -68,8 +68,8 @@ public:
         std::map<std::filesystem::path, std::shared_ptr<node::NodeAsset>> assets;
         const std::vector<glm::mat4> rest = scene::worldTransformsAt(scene, -1, 0.0f);
         if (!options.fixedFocus.empty() && options.fixedFocus.size() != scene.lightFields.size())
-            fail("light field pass: ", options.fixedFocus.size(), " fixed focus values for ",
-                 scene.lightFields.size(), " placements");
+            fail(Errc::InvalidArgument, "light field pass: ", options.fixedFocus.size(),
+                 " fixed focus values for ", scene.lightFields.size(), " placements");
         const bool fixed = !options.fixedFocus.empty();
         for (std::size_t index = 0; index < scene.lightFields.size(); ++index) {
             const scene::LightFieldPlacement& placement = scene.lightFields[index];
@@ -97,8 +97,9 @@ public:
                 else if (key == "depth_mode")
                     desc.depth = depthModeOption(optionField, value);
                 else
-                    fail(optionField, ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                                      "hypotheses, depth_mode, temporal_prior, level_of_detail)");
+                    fail(Errc::BadAsset, optionField,
+                         ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
+                         "hypotheses, depth_mode, temporal_prior, level_of_detail)");
             }
             desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);
             levelOfDetail = options.levelOfDetail.value_or(levelOfDetail);

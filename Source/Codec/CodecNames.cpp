@@ -29,7 +29,7 @@ Enum parse(const std::array<std::pair<Enum, std::string_view>, N>& table, std::s
         }
         accepted += (accepted.empty() ? "" : ", ") + std::string(name);
     }
-    fail(field, " '", text, "' is not one of: ", accepted);
+    fail(Errc::InvalidArgument, field, " '", text, "' is not one of: ", accepted);
 }
 
 constexpr std::array<std::pair<VideoCodec, std::string_view>, 2> kCodecs{{

@@ -21,24 +21,24 @@ struct Plan {
 
 Plan validate(const std::vector<ImageRGBA8>& views, int columns, int rows, const EncodeSettings& settings) {
     if (columns <= 0 || rows <= 0 || views.size() != size_t(columns) * size_t(rows)) {
-        fail("encoder needs columns x rows views: got ", views.size(), " views for a ", columns, " x ", rows,
-             " grid");
+        fail(Errc::InvalidArgument, "encoder needs columns x rows views: got ", views.size(), " views for a ",
+             columns, " x ", rows, " grid");
     }
     Plan plan;
     plan.width = views[0].width;
     plan.height = views[0].height;
     for (size_t i = 0; i < views.size(); ++i) {
         if (views[i].width != plan.width || views[i].height != plan.height) {
-            fail("encoder: view ", i, " is ", views[i].width, " x ", views[i].height, ", view 0 is ",
-                 plan.width, " x ", plan.height);
+            fail(Errc::InvalidArgument, "encoder: view ", i, " is ", views[i].width, " x ", views[i].height,
+                 ", view 0 is ", plan.width, " x ", plan.height);
         }
     }
     plan.settings = checkedSettings(settings, plan.width, plan.height);
     plan.reference = defaultReferenceView(columns, rows);
     if (settings.referenceView) {
         if (*settings.referenceView < 0 || size_t(*settings.referenceView) >= views.size()) {
-            fail("encoder: reference view ", *settings.referenceView, " is outside the ", views.size(),
-                 " views");
+            fail(Errc::InvalidArgument, "encoder: reference view ", *settings.referenceView,
+                 " is outside the ", views.size(), " views");
         }
         plan.reference = uint32_t(*settings.referenceView);
     }
@@ -83,7 +83,7 @@ EncodedPacket makePacket(EncoderOutput&& output, FrameType type, uint32_t view, 
 
 void requireFrameType(const EncoderOutput& output, FrameType expected, uint32_t view, const char* encoder) {
     if (output.key != (expected == FrameType::Intra)) {
-        fail(encoder, " made view ", view, " ", output.key ? "an intra" : "a predicted",
+        fail(Errc::Unsupported, encoder, " made view ", view, " ", output.key ? "an intra" : "a predicted",
              " frame where the scheme needs ", expected == FrameType::Intra ? "an intra" : "a predicted",
              " frame");
     }
@@ -109,8 +109,8 @@ EncodedStream encodeSequence(const std::vector<ImageRGBA8>& views, const Plan& p
         outputs.push_back(std::move(output));
     }
     if (outputs.size() != views.size()) {
-        fail(encoderName(plan.settings.codec), " gave ", outputs.size(), " packets for ", views.size(),
-             " views");
+        fail(Errc::Unsupported, encoderName(plan.settings.codec), " gave ", outputs.size(), " packets for ",
+             views.size(), " views");
     }
     EncodedStream stream;
     stream.description = describe(plan);
@@ -150,20 +150,20 @@ uint32_t defaultReferenceView(int columns, int rows) {
 
 EncodeSettings checkedSettings(const EncodeSettings& settings, int width, int height) {
     if (width <= 0 || height <= 0) {
-        fail("encoder: the views are empty");
+        fail(Errc::InvalidArgument, "encoder: the views are empty");
     }
     if (settings.chroma == ChromaFormat::Yuv420 && (width % 2 != 0 || height % 2 != 0)) {
-        fail("encoder: 4:2:0 needs an even view size, not ", width, " x ", height);
+        fail(Errc::InvalidArgument, "encoder: 4:2:0 needs an even view size, not ", width, " x ", height);
     }
     if (settings.bitDepth != 8 && settings.bitDepth != 10) {
-        fail("encoder: bit depth ", settings.bitDepth, " is not supported (8 or 10)");
+        fail(Errc::InvalidArgument, "encoder: bit depth ", settings.bitDepth, " is not supported (8 or 10)");
     }
     if (settings.crf < 0 || settings.crf > maxCrf(settings.codec)) {
-        fail("encoder: crf ", settings.crf, " is out of range for ", encoderName(settings.codec),
-             " (0 = default, 1..", maxCrf(settings.codec), ")");
+        fail(Errc::InvalidArgument, "encoder: crf ", settings.crf, " is out of range for ",
+             encoderName(settings.codec), " (0 = default, 1..", maxCrf(settings.codec), ")");
     }
     if (settings.scheme == Scheme::Gop && settings.gopLength < 1) {
-        fail("encoder: GOP length ", settings.gopLength, " must be at least 1");
+        fail(Errc::InvalidArgument, "encoder: GOP length ", settings.gopLength, " must be at least 1");
     }
     EncodeSettings checked = settings;
     checked.crf = resolvedCrf(settings);
@@ -190,7 +190,7 @@ EncodedStream encodeViews(const std::vector<ImageRGBA8>& views, int columns, int
     case Scheme::OneGop:
         return encodeSequence(views, plan, kOneGopInterval, progress);
     }
-    fail("encoder: unknown scheme ", int(settings.scheme));
+    fail(Errc::InvalidArgument, "encoder: unknown scheme ", int(settings.scheme));
 }
 
 } // namespace lf::codec

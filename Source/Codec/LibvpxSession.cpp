@@ -29,6 +29,21 @@ vpx_img_fmt_t imageFormat(const YuvFormat& format) {
     return full ? VPX_IMG_FMT_I444 : VPX_IMG_FMT_I420;
 }
 
+// A libvpx result's category (docs/errors.md): it was given settings and frames, not packets.
+Errc errcOf(vpx_codec_err_t result) {
+    switch (result) {
+    case VPX_CODEC_MEM_ERROR:
+        return Errc::OutOfMemory;
+    case VPX_CODEC_ABI_MISMATCH:
+    case VPX_CODEC_INCAPABLE:
+    case VPX_CODEC_UNSUP_BITSTREAM:
+    case VPX_CODEC_UNSUP_FEATURE:
+        return Errc::Unsupported;
+    default:
+        return Errc::InvalidArgument;
+    }
+}
+
 // VP9 profiles: 0 = 8-bit 4:2:0, 1 = 8-bit 4:4:4, 2 = 10-bit 4:2:0, 3 = 10-bit 4:4:4.
 unsigned profile(const YuvFormat& format) {
     return (highBitDepth(format) ? 2u : 0u) + (format.chroma == ChromaFormat::Yuv444 ? 1u : 0u);
@@ -146,8 +161,8 @@ struct LibvpxSession::Impl {
     void check(vpx_codec_err_t result, const char* what) {
         if (result != VPX_CODEC_OK) {
             const char* detail = open ? vpx_codec_error_detail(&codec) : nullptr;
-            fail("libvpx-vp9 ", what, ": ", vpx_codec_err_to_string(result), detail ? " (" : "",
-                 detail ? detail : "", detail ? ")" : "");
+            fail(errcOf(result), "libvpx-vp9 ", what, ": ", vpx_codec_err_to_string(result),
+                 detail ? " (" : "", detail ? detail : "", detail ? ")" : "");
         }
     }
 
@@ -161,8 +176,8 @@ struct LibvpxSession::Impl {
         validateFrame(frame);
         if (frame.width != config.width || frame.height != config.height ||
             frame.chroma != config.format.chroma || frame.bitDepth != config.format.bitDepth) {
-            fail("frame ", frame.width, " x ", frame.height, " does not match the encoder's ", config.width,
-                 " x ", config.height);
+            fail(Errc::InvalidArgument, "frame ", frame.width, " x ", frame.height,
+                 " does not match the encoder's ", config.width, " x ", config.height);
         }
         picture.fill(frame);
         check(vpx_codec_encode(&codec, &picture.image, nextPts++, 1, flags, deadline), "failed to encode");
@@ -180,7 +195,7 @@ struct LibvpxSession::Impl {
             ++frames;
         }
         if (frames != 1 || key != expectKey) {
-            fail("libvpx-vp9 gave ", frames, " frame(s) (", key ? "intra" : "predicted",
+            fail(Errc::Unsupported, "libvpx-vp9 gave ", frames, " frame(s) (", key ? "intra" : "predicted",
                  ") where the scheme needs "
                  "one ",
                  expectKey ? "intra" : "predicted", " frame");
@@ -226,7 +241,7 @@ LibvpxSession::~LibvpxSession() = default;
 
 std::vector<uint8_t> LibvpxSession::encodeKey(const YuvFrame& frame, bool fast) {
     if (impl_->nextPts != 0) {
-        fail("libvpx-vp9: a key frame must be the session's first frame");
+        fail(Errc::Internal, "libvpx-vp9: a key frame must be the session's first frame");
     }
     return impl_->encode(frame, VPX_EFLAG_FORCE_KF, fast ? VPX_DL_REALTIME : VPX_DL_GOOD_QUALITY, true);
 }
@@ -254,7 +269,7 @@ void LibvpxSession::setLastReference(const YuvFrame& reconstruction) {
 YuvFrame LibvpxSession::lastReconstruction() const {
     const vpx_image_t* preview = vpx_codec_get_preview_frame(&impl_->codec);
     if (!preview) {
-        fail("libvpx-vp9 has no reconstruction to show");
+        fail(Errc::Unsupported, "libvpx-vp9 has no reconstruction to show");
     }
     Image copy(impl_->config);
     for (int plane = 0; plane < 3; ++plane) {
@@ -270,7 +285,7 @@ YuvFrame LibvpxSession::lastReconstruction() const {
 
 std::vector<uint8_t> LibvpxSession::encodePredictedFromLast(const YuvFrame& frame, bool refreshLast) {
     if (impl_->nextPts == 0) {
-        fail("libvpx-vp9: a P-frame needs a key frame first");
+        fail(Errc::Internal, "libvpx-vp9: a P-frame needs a key frame first");
     }
     const vpx_enc_frame_flags_t flags =
         refreshLast ? kPredictedFromLastFlags & ~vpx_enc_frame_flags_t(VP8_EFLAG_NO_UPD_LAST)

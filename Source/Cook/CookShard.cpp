@@ -20,7 +20,7 @@ int parseCount(std::string_view text, std::string_view whole) {
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-        fail("shard '", whole, "' is not K/N (two whole numbers, e.g. 2/4)");
+        fail(Errc::InvalidArgument, "shard '", whole, "' is not K/N (two whole numbers, e.g. 2/4)");
     }
     return value;
 }
@@ -30,22 +30,23 @@ int parseCount(std::string_view text, std::string_view whole) {
 Shard parseShard(std::string_view text) {
     const std::size_t slash = text.find('/');
     if (slash == std::string_view::npos) {
-        fail("shard '", text, "' is not K/N (two whole numbers, e.g. 2/4)");
+        fail(Errc::InvalidArgument, "shard '", text, "' is not K/N (two whole numbers, e.g. 2/4)");
     }
     const Shard shard{parseCount(text.substr(0, slash), text), parseCount(text.substr(slash + 1), text)};
     if (shard.count < 1 || shard.count > kMaxShards || shard.index < 1 || shard.index > shard.count) {
-        fail("shard ", text, " needs 1 <= K <= N <= ", kMaxShards);
+        fail(Errc::InvalidArgument, "shard ", text, " needs 1 <= K <= N <= ", kMaxShards);
     }
     return shard;
 }
 
 ShardWork shardWork(const GridMetadata& grid, std::uint32_t reference, bool focusMaps, Shard shard) {
     if (shard.count < 1 || shard.count > kMaxShards || shard.index < 1 || shard.index > shard.count) {
-        fail("shard ", shard.index, "/", shard.count, " needs 1 <= K <= N <= ", kMaxShards);
+        fail(Errc::InvalidArgument, "shard ", shard.index, "/", shard.count,
+             " needs 1 <= K <= N <= ", kMaxShards);
     }
     const auto views = std::size_t(grid.viewCount());
     if (reference >= views) {
-        fail("reference view ", reference, " is outside the ", views, " views");
+        fail(Errc::InvalidArgument, "reference view ", reference, " is outside the ", views, " views");
     }
     ShardWork work;
     const auto [first, last] = run(views - 1, shard); // positions among the views other than the reference

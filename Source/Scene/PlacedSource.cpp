@@ -33,8 +33,9 @@ float similarityScale(const glm::mat4& m, const std::string& what) {
         glm::determinant(glm::mat3(m)) > 0.0f &&
         std::abs(m[0][3]) + std::abs(m[1][3]) + std::abs(m[2][3]) + std::abs(m[3][3] - 1.0f) < kTolerance;
     if (!similar)
-        fail(what, ": not a similarity transform (rotation, translation and one uniform scale), so its "
-                   "captured scene cannot be drawn in place");
+        fail(Errc::BadAsset, what,
+             ": not a similarity transform (rotation, translation and one uniform scale), so its "
+             "captured scene cannot be drawn in place");
     return s;
 }
 
@@ -43,7 +44,7 @@ PlacedSource::PlacedSource(gpu::Context& context, const CapturedSource& source, 
     : assetToScene_(source.assetToScene) {
     const Scene scene = loadGltf(source.scene);
     if (animation >= int(scene.animations.size()))
-        fail(source.scene.string(), ": animation ", animation,
+        fail(Errc::BadAsset, source.scene.string(), ": animation ", animation,
              " of the capture does not exist (the scene has ", scene.animations.size(), ")");
     std::vector<ClipPlane> planes;
     for (const ClipPlane& plane : proxyPlanes(volume))

@@ -203,9 +203,9 @@ void addViewOption(Command& command, std::vector<NovelView>& views, const std::s
 void requireInsideGrid(const NovelView& view, const GridMetadata& grid) {
     if (view.column < 0.0f || view.row < 0.0f || view.column > float(grid.columns - 1) ||
         view.row > float(grid.rows - 1)) {
-        fail("view ", cli::formatNumber(view.column), ",", cli::formatNumber(view.row), " is outside the ",
-             grid.columns, " x ", grid.rows, " grid (columns 0..", grid.columns - 1, ", rows 0..",
-             grid.rows - 1, ")");
+        fail(Errc::InvalidArgument, "view ", cli::formatNumber(view.column), ",", cli::formatNumber(view.row),
+             " is outside the ", grid.columns, " x ", grid.rows, " grid (columns 0..", grid.columns - 1,
+             ", rows 0..", grid.rows - 1, ")");
     }
 }
 

@@ -69,8 +69,9 @@ int run(const SynthArguments& a) {
                                      (unsigned long long)(grid.rows) * (unsigned long long)(grid.width) *
                                      (unsigned long long)(grid.height);
     if (bytes > kMaxSynthBytes) {
-        fail("a ", grid.columns, " x ", grid.rows, " grid of ", grid.width, " x ", grid.height, " views is ",
-             bytes >> 20, " MiB, more than the ", kMaxSynthBytes >> 20, " MiB synth writes");
+        fail(Errc::InvalidArgument, "a ", grid.columns, " x ", grid.rows, " grid of ", grid.width, " x ",
+             grid.height, " views is ", bytes >> 20, " MiB, more than the ", kMaxSynthBytes >> 20,
+             " MiB synth writes");
     }
     const bool plane = a.scene == SceneKind::Plane;
     const SyntheticScene scene =

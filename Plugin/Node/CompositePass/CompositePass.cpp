@@ -103,7 +103,7 @@ shader::CompositeParams CompositePass::params(const FocusSettings& focus, DepthM
     return p;
 }
 
-void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets) const {
+void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorArena& sets) const {
     const ItemBuffers& b = item.buffers;
     const gpu::DescriptorWrite writes[] = {
         gpu::DescriptorWrite::sampledImage(0, item.asset->views(), linear_),
@@ -115,8 +115,7 @@ void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorAllocator& sets
         gpu::DescriptorWrite::sampledImage(6, item.asset->viewLevel(1), linear_),
         gpu::DescriptorWrite::sampledImage(7, item.asset->viewLevel(2), linear_),
     };
-    item.set = sets.allocate();
-    gpu::writeDescriptorSet(*context_, item.set, writes);
+    item.set = pipelines_[item.levels ? 1 : 0]->drawn.allocateSet(sets, 0, writes);
 }
 
 gpu::Framebuffer CompositePass::framebuffer(const ViewTarget& view) const {

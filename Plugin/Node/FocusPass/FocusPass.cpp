@@ -114,7 +114,6 @@ gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior, bool levels) 
     };
     desc.bindings = bindings();
     desc.pushConstantSize = sizeof(shader::FocusParams);
-    desc.maxSets = 1; // sets come from each frame's own pools
     desc.name = "lf::node focus " + std::to_string(scan) + (prior ? " around the prior" : "") +
                 (levels ? " with view levels" : "");
     return gpu::ComputePipeline(*context_, desc);
@@ -139,14 +138,10 @@ bool FocusPass::scansAroundPrior(FocusMode mode) const {
     return scansLive(mode) || mode == FocusMode::Hybrid;
 }
 
-VkDescriptorSetLayout FocusPass::setLayout() const {
-    return pipeline(LF_SCAN_BRUTE).setLayout();
-}
-
 const gpu::ComputePipeline& FocusPass::pipeline(int scan) const {
     const auto found = pipelines_.find(scan);
     if (found == pipelines_.end())
-        fail("lf::node: no focus pipeline for scan ", scan, " (internal)");
+        fail(Errc::Internal, "lf::node: no focus pipeline for scan ", scan);
     return found->second;
 }
 
@@ -208,7 +203,7 @@ void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, std::vector<F
     maps = std::move(made);
 }
 
-void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const {
+void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
     const std::vector<int> scans = dispatchScans(item);
     const NodeAsset& asset = *item.asset;
     for (std::size_t i = 0; i < scans.size(); ++i) {
@@ -233,8 +228,7 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const
             gpu::DescriptorWrite::sampledImage(10, item.prior ? *item.previousMap : noPrevious_, nearest_),
             gpu::DescriptorWrite::uniformBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
         };
-        item.sets[i] = sets.allocate();
-        pipeline(pipelineKey(scans[i], item.levels)).writeSet(item.sets[i], writes);
+        item.sets[i] = pipeline(pipelineKey(scans[i], item.levels)).allocateSet(sets, writes);
     }
 }
 

@@ -35,13 +35,13 @@ void recordDownsample(VkCommandBuffer cmd, const gpu::ComputePipeline& prepare, 
 }
 
 ViewLevels::ViewLevels(const gpu::Context& context, const gpu::Image& coarse, const std::string& name)
-    : nearest_(context, gpu::Filter::Nearest, name + " level sampler"), width1_(int(coarse.width())),
+    : nearest_(context, gpu::Filter::Nearest, name + " level sampler"),
+      arena_(context, kMadeLevels, name + " level sets"), width1_(int(coarse.width())),
       height1_(int(coarse.height())) {
     gpu::ComputePipelineDesc desc;
     desc.spirv = shaders::lf_shaders::spirv("view_prepare");
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
     desc.pushConstantSize = sizeof(lf::shader::ViewPreparePush);
-    desc.maxSets = kMadeLevels;
     desc.name = name + " view levels";
     prepare_ = gpu::ComputePipeline(context, desc);
     std::uint32_t width = coarse.width();
@@ -63,7 +63,7 @@ ViewLevels::ViewLevels(const gpu::Context& context, const gpu::Image& coarse, co
         const gpu::DescriptorWrite writes[] = {
             gpu::DescriptorWrite::sampledImage(0, *above, nearest_),
             gpu::DescriptorWrite::storageImage(1, levels_[std::size_t(i)])};
-        sets_[std::size_t(i)] = prepare_.allocateSet(writes);
+        sets_[std::size_t(i)] = prepare_.allocateSet(arena_, writes);
         above = &levels_[std::size_t(i)];
     }
 }

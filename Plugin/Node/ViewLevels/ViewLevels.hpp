@@ -9,6 +9,7 @@
 // distant proxy samples pre-filtered views instead of aliasing; an asset made without the chain samples
 // level 0 only, exactly as before.
 #include "Gpu/ComputePipeline.hpp"
+#include "Gpu/Descriptors.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/Image.hpp"
 #include "Gpu/Sampler.hpp"
@@ -51,6 +52,7 @@ private:
     gpu::ComputePipeline prepare_; // view_prepare.comp, one set per level
     gpu::Sampler nearest_;
     std::array<gpu::Image, kMadeLevels> levels_;
+    gpu::DescriptorArena arena_; // the sets below, made once and never reset
     std::array<VkDescriptorSet, kMadeLevels> sets_{};
     int width1_ = 0; // level 1's size
     int height1_ = 0;

@@ -28,7 +28,7 @@ std::vector<std::uint8_t> verifiedBlock(const ByteSource& source, const std::str
                                         std::uint64_t offset, std::uint32_t size, std::uint32_t crc) {
     std::vector<std::uint8_t> bytes = source.read(offset, size, what);
     if (!checksumMatches(bytes, crc)) {
-        fail(name, ": ", what, " checksum mismatch (the ", what, " is corrupt)");
+        fail(Errc::BadAsset, name, ": ", what, " checksum mismatch (the ", what, " is corrupt)");
     }
     return bytes;
 }
@@ -54,8 +54,8 @@ std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, s
     std::vector<bool> partViews;
     if (h.shardSize != 0) {
         if (h.shardSize > kMaxShardSectionSize) {
-            fail(name, ": shard section of ", h.shardSize, " bytes is more than the limit of ",
-                 kMaxShardSectionSize);
+            fail(Errc::BadAsset, name, ": shard section of ", h.shardSize,
+                 " bytes is more than the limit of ", kMaxShardSectionSize);
         }
         const auto shard = source->read(h.shardOffset, std::size_t(h.shardSize), "shard section");
         state->shard = decodeShardSection(shard, grid, state->metadata.stream.referenceView, name);
@@ -73,19 +73,20 @@ std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, s
 
     if (h.focusMapsSize != 0) {
         if (state->shard) {
-            fail(name, ": a partial cook holds coded focus maps only, not a float32 section");
+            fail(Errc::BadAsset, name, ": a partial cook holds coded focus maps only, not a float32 section");
         }
         const std::size_t tableSize = focusMapTableSize(grid);
         if (tableSize > h.focusMapsSize) {
-            fail(name, ": focus-map section of ", h.focusMapsSize, " bytes is too short for its table of ",
-                 tableSize, " bytes");
+            fail(Errc::BadAsset, name, ": focus-map section of ", h.focusMapsSize,
+                 " bytes is too short for its table of ", tableSize, " bytes");
         }
         const auto table = source->read(h.focusMapsOffset, tableSize, "focus-map table");
         state->focusMaps = decodeFocusMapTable(table, h.focusMapsSize, grid, name);
     }
     if (h.codedMapsSize != 0) {
         if (state->focusMaps) {
-            fail(name, ": holds both a float32 and a coded focus-map section (a file has one kind)");
+            fail(Errc::BadAsset, name,
+                 ": holds both a float32 and a coded focus-map section (a file has one kind)");
         }
         const auto table =
             source->read(h.codedMapsOffset,
@@ -94,7 +95,7 @@ std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, s
         state->codedMaps = decodeCodedMaps(table, h.codedMapsSize, grid,
                                            state->shard ? &state->shard->cells : nullptr, name);
     } else if (state->shard && !state->shard->cells.empty()) {
-        fail(name, ": the shard section lists ", state->shard->cells.size(),
+        fail(Errc::BadAsset, name, ": the shard section lists ", state->shard->cells.size(),
              " focus-map cells, the part holds no maps");
     }
     state->source = std::move(source);
@@ -104,20 +105,22 @@ std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, s
 
 std::vector<std::uint8_t> readPacket(const Reader::State& state, std::uint32_t index) {
     if (index >= state.entries.size()) {
-        fail(state.name, ": packet ", index, " does not exist (the file has ", state.entries.size(), ")");
+        fail(Errc::InvalidArgument, state.name, ": packet ", index, " does not exist (the file has ",
+             state.entries.size(), ")");
     }
     const PacketEntry& e = state.entries[index];
     const std::string what = concat("packet ", index, " (view ", e.info.view, ")");
     std::vector<std::uint8_t> bytes = state.source->read(state.header.packetsOffset + e.offset, e.size, what);
     if (!checksumMatches(bytes, e.crc32)) {
-        fail(state.name, ": ", what, " checksum mismatch: the packet is corrupt and is not decoded");
+        fail(Errc::BadAsset, state.name, ": ", what,
+             " checksum mismatch: the packet is corrupt and is not decoded");
     }
     return bytes;
 }
 
 std::vector<std::uint8_t> readCodedMapPacket(const Reader::State& state, std::uint32_t index) {
     if (!state.codedMaps || index >= state.codedMaps->entries.size()) {
-        fail(state.name, ": coded focus-map packet ", index, " does not exist");
+        fail(Errc::InvalidArgument, state.name, ": coded focus-map packet ", index, " does not exist");
     }
     const CodedMapTable::Entry& e = state.codedMaps->entries[index];
     const std::string what =
@@ -125,7 +128,8 @@ std::vector<std::uint8_t> readCodedMapPacket(const Reader::State& state, std::ui
     std::vector<std::uint8_t> bytes =
         state.source->read(state.header.codedMapsOffset + e.offset, e.size, what);
     if (!checksumMatches(bytes, e.crc32)) {
-        fail(state.name, ": ", what, " checksum mismatch: the map is corrupt and is not decoded");
+        fail(Errc::BadAsset, state.name, ": ", what,
+             " checksum mismatch: the map is corrupt and is not decoded");
     }
     return bytes;
 }
@@ -196,7 +200,7 @@ bool Reader::isPartial() const {
 }
 const ShardInfo& Reader::shard() const {
     if (!state_->shard) {
-        fail(state_->name, ": is an asset, not a partial cook");
+        fail(Errc::InvalidArgument, state_->name, ": is an asset, not a partial cook");
     }
     return *state_->shard;
 }
@@ -220,7 +224,7 @@ int Reader::focusMapHeight() const {
 
 const CodedFocusMaps& Reader::codedFocusMaps() const {
     if (!state_->codedMaps) {
-        fail(state_->name, ": holds no coded focus maps");
+        fail(Errc::InvalidArgument, state_->name, ": holds no coded focus maps");
     }
     return state_->codedMaps->maps;
 }
@@ -242,21 +246,23 @@ codec::PacketFetcher Reader::codedMapFetcher() const {
 
 ImageF Reader::focusMap(int cellColumn, int cellRow) const {
     if (state_->codedMaps) {
-        fail(state_->name, ": its focus maps are coded as video: decode them with cook::LfaViews::focusMap");
+        fail(Errc::InvalidArgument, state_->name,
+             ": its focus maps are coded as video: decode them with cook::LfaViews::focusMap");
     }
     if (!state_->focusMaps) {
-        fail(state_->name, ": the asset holds no focus maps (cook it with --focus-maps)");
+        fail(Errc::InvalidArgument, state_->name,
+             ": the asset holds no focus maps (cook it with --focus-maps)");
     }
     const FocusMapTable& table = *state_->focusMaps;
     if (cellColumn < 0 || cellRow < 0 || cellColumn >= table.cellColumns || cellRow >= table.cellRows) {
-        fail(state_->name, ": focus-map cell ", cellColumn, ",", cellRow, " is outside the ",
-             table.cellColumns, " x ", table.cellRows, " cells");
+        fail(Errc::InvalidArgument, state_->name, ": focus-map cell ", cellColumn, ",", cellRow,
+             " is outside the ", table.cellColumns, " x ", table.cellRows, " cells");
     }
     const FocusMapTable::Entry& e = table.entries[std::size_t(cellRow) * table.cellColumns + cellColumn];
     const std::string what = concat(state_->name, ": focus map of cell ", cellColumn, ",", cellRow);
     const auto bytes = state_->source->read(state_->header.focusMapsOffset + e.offset, e.size, what);
     if (!checksumMatches(bytes, e.crc32)) {
-        fail(what, ": checksum mismatch (the map is corrupt)");
+        fail(Errc::BadAsset, what, ": checksum mismatch (the map is corrupt)");
     }
     return decodeFocusMap(bytes, table, what);
 }

@@ -44,14 +44,14 @@ ShardInfo decodeShardSection(std::span<const std::uint8_t> bytes, const GridMeta
     if (bytes.size() >= kShardHeaderSize) {
         ByteReader crcField(bytes.subspan(kShardCrcOffset, 4), in.block());
         if (!checksumMatchesWithFieldZeroed(bytes, kShardCrcOffset, crcField.u32("CRC"))) {
-            fail(in.block(), ": checksum mismatch (the shard section is corrupt)");
+            fail(Errc::BadAsset, in.block(), ": checksum mismatch (the shard section is corrupt)");
         }
     }
     ShardInfo shard;
     shard.index = in.u32("shard index");
     shard.count = in.u32("shard count");
     if (shard.count < 1 || shard.count > kMaxShardCount || shard.index < 1 || shard.index > shard.count) {
-        fail(in.block(), ": shard ", shard.index, " of ", shard.count,
+        fail(Errc::BadAsset, in.block(), ": shard ", shard.index, " of ", shard.count,
              " is not 1 <= K <= N <= ", kMaxShardCount);
     }
     const std::uint32_t views = std::uint32_t(grid.viewCount());
@@ -59,14 +59,14 @@ ShardInfo decodeShardSection(std::span<const std::uint8_t> bytes, const GridMeta
     const std::uint32_t viewCount = in.u32("view count");
     const std::uint32_t cellCount = in.u32("cell count");
     if (viewCount >= views || cellCount > cells) {
-        fail(in.block(), ": ", viewCount, " views and ", cellCount, " cells do not fit the ", grid.columns,
-             " x ", grid.rows, " grid (at most ", views - 1, " views besides the reference, ", cells,
-             " cells)");
+        fail(Errc::BadAsset, in.block(), ": ", viewCount, " views and ", cellCount, " cells do not fit the ",
+             grid.columns, " x ", grid.rows, " grid (at most ", views - 1, " views besides the reference, ",
+             cells, " cells)");
     }
     const std::size_t size = kShardHeaderSize + viewCount * kShardViewSize + cellCount * 4;
     if (bytes.size() != size) {
-        fail(in.block(), " is ", bytes.size(), " bytes, its ", viewCount, " views and ", cellCount,
-             " cells take ", size);
+        fail(Errc::BadAsset, in.block(), " is ", bytes.size(), " bytes, its ", viewCount, " views and ",
+             cellCount, " cells take ", size);
     }
     shard.referenceHash = in.u64("reference hash");
     in.skip(8, "CRC and reserved");
@@ -77,16 +77,17 @@ ShardInfo decodeShardSection(std::span<const std::uint8_t> bytes, const GridMeta
         view.hash = in.u64("view hash");
         if (view.view >= views || view.view == referenceView ||
             (!shard.views.empty() && view.view <= shard.views.back().view)) {
-            fail(in.block(), ": view ", view.view, " (entry ", i, ") is not an ascending view of the grid's ",
-                 views, " other than the reference ", referenceView);
+            fail(Errc::BadAsset, in.block(), ": view ", view.view, " (entry ", i,
+                 ") is not an ascending view of the grid's ", views, " other than the reference ",
+                 referenceView);
         }
         shard.views.push_back(view);
     }
     for (std::uint32_t i = 0; i < cellCount; ++i) {
         const std::uint32_t cell = in.u32("cell");
         if (cell >= cells || (!shard.cells.empty() && cell <= shard.cells.back())) {
-            fail(in.block(), ": cell ", cell, " (entry ", i, ") is not an ascending cell of the grid's ",
-                 cells);
+            fail(Errc::BadAsset, in.block(), ": cell ", cell, " (entry ", i,
+                 ") is not an ascending cell of the grid's ", cells);
         }
         shard.cells.push_back(cell);
     }
