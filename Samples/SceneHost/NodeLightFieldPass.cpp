@@ -47,7 +47,7 @@ bool booleanOption(const std::string& field, const std::string& text) {
         return true;
     if (text == "false" || text == "0")
         return false;
-    fail(field, ": '", text, "' is not a boolean (true, false, 1 or 0)");
+    fail(Errc::BadAsset, field, ": '", text, "' is not a boolean (true, false, 1 or 0)");
 }
 
 node::DepthMode depthModeOption(const std::string& field, const std::string& text) {

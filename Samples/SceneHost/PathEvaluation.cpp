@@ -306,6 +306,10 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
                 if (save && v == 0) {
                     writePng(*save / frameName("frame", k),
                              comparisonStrip(nodeFrame, blendFrame, truthFrame));
+                } else if (save) { // the other variants' node frames, beside the strips
+                    std::string kind = "node_" + settings.variants[v].label;
+                    std::replace(kind.begin(), kind.end(), ' ', '_');
+                    writePng(*save / frameName(kind.c_str(), k), nodeFrame);
                 }
                 for (int y = 0; y < settings.height; ++y)
                     std::copy_n(
@@ -334,7 +338,8 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
                     createLightFieldPass(context, scene, settings.variants[v].options);
                 for (FrameMetrics& m : measured[v].result.frames) {
                     const float time = float(m.index) / path.fps;
-                    const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, path.animation, time);
+                    const std::vector<glm::mat4> world =
+                        scene::worldTransformsAt(scene, path.animation, time);
                     double ms = 0.0;
                     frames.render(*timed, std::uint64_t(m.index + 1), path.camera.at(time, world), world, ms);
                     m.gpuMs = std::min(m.gpuMs, ms);

@@ -18,7 +18,8 @@
 namespace lf::test {
 namespace {
 
-constexpr int kSize = 64;
+// Small frames: every check is exact equality or a count over the frame, and the suite runs on lavapipe.
+constexpr int kSize = 32;
 
 // A camera 0.3 m in front of the window, `x` m to the right, looking at the grid's centre.
 node::Camera cameraAt(float x, float y = 0.0f) {
@@ -57,8 +58,11 @@ struct Rig {
 };
 
 struct Scene {
-    LightField lightField = makeSyntheticLightField(layeredScene(kSize, kSize), nodeGrid(kSize));
-    node::HostlessRunner runner{runnerOptions(kSize)};
+    explicit Scene(int size = kSize)
+        : lightField(makeSyntheticLightField(layeredScene(size, size), nodeGrid(size))),
+          runner(runnerOptions(size)) {}
+    LightField lightField;
+    node::HostlessRunner runner;
 
     node::RunnerFrame draw(Rig& rig, const node::Camera& camera, bool cut = false) {
         const node::RunnerView view{camera, {}};
@@ -81,8 +85,8 @@ float viewDepth(const node::Camera& camera, const ImageF& depth, int x, int y) {
     return -view.z / view.w;
 }
 
-// 4 mm steps: about a hypothesis step of parallax for the nearest layer per frame.
-const std::vector<float> kPath{0.004f, 0.008f, 0.012f};
+// 8 mm steps: about a hypothesis step of parallax for the nearest layer per frame (at 32 px).
+const std::vector<float> kPath{0.008f, 0.016f, 0.024f};
 
 } // namespace
 
@@ -91,7 +95,7 @@ TEST_CASE("A camera cut with the temporal prior gives the frame of a fresh node"
     for (const node::FocusMode mode : {node::FocusMode::Live, node::FocusMode::Hybrid}) {
         INFO((mode == node::FocusMode::Live ? "live" : "hybrid"));
         Rig rig(scene.runner, scene.lightField, mode == node::FocusMode::Hybrid);
-        const node::Camera next = cameraAt(0.016f);
+        const node::Camera next = cameraAt(0.032f);
         // A new instance (no history) at the next pose: a fresh node's frame.
         rig.reset(true, mode);
         const node::RunnerFrame first = scene.draw(rig, next);
@@ -117,7 +121,9 @@ TEST_CASE("A camera cut with the temporal prior gives the frame of a fresh node"
 
 TEST_CASE("A static camera with the temporal prior converges to the full scan's focus",
           "[node][gpu][temporal]") {
-    Scene scene;
+    // 64 px: at 32 the views' texture leaves too few pixels that the pyramid and brute force agree on.
+    constexpr int size = 64;
+    Scene scene(size);
     const node::Camera camera = cameraAt(0.01f);
     Rig prior(scene.runner, scene.lightField, false);
     prior.reset(true, node::FocusMode::Live);
@@ -139,8 +145,8 @@ TEST_CASE("A static camera with the temporal prior converges to the full scan's 
     int resolved = 0;
     int agree = 0;
     float worst = 0.0f;
-    for (int y = 0; y < kSize; ++y)
-        for (int x = 0; x < kSize; ++x) {
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
             const float z = viewDepth(camera, reference.depth, x, y);
             const float zBrute = viewDepth(camera, exhaustive.depth, x, y);
             if (z <= 0.0f || std::abs(z - zBrute) > 1e-4f * z)
@@ -151,7 +157,7 @@ TEST_CASE("A static camera with the temporal prior converges to the full scan's 
             agree += error <= 1e-4f ? 1 : 0;
         }
     INFO(resolved << " resolved pixels, " << agree << " identical, worst relative depth error " << worst);
-    REQUIRE(resolved >= kSize * kSize / 3);
+    REQUIRE(resolved >= size * size / 3);
     // Issue 12 asks for every resolved pixel; measured: 1707 of 1723 identical, the other 16 held by a local
     // minimum inside the narrow window around the filtered prior (worst 16 % in depth) — a miss, reported in
     // docs/benchmarks.md. The check states what holds: at least 99 % identical.

@@ -140,7 +140,8 @@ TEST_CASE("Level of detail changes nothing where view texels cover the target's 
 
 TEST_CASE("Level of detail brings a minified window closer to a supersampled reference", "[node][gpu][lod]") {
     // 128 px views seen on a 64 px target from 1 m: 2.5 .. 3.3 view texels per target pixel (levels 1.3 ..
-    // 1.7). The reference is the same window rendered at 8x the resolution (level 0 everywhere) and averaged.
+    // 1.7). The reference is the same window rendered at 4x the resolution (under one view texel per pixel:
+    // level 0 everywhere) and averaged.
     const LightField lightField = makeSyntheticLightField(layeredScene(128, 128), nodeGrid(128));
     const node::Camera camera = backedOff(1.0f);
     node::HostlessRunner small(runnerOptions(64));
@@ -151,12 +152,12 @@ TEST_CASE("Level of detail brings a minified window closer to a supersampled ref
     ImageF reference;
     std::vector<bool> mask;
     {
-        node::HostlessRunner large(runnerOptions(512));
+        node::HostlessRunner large(runnerOptions(256));
         auto referenceNode = makeNode(large);
         const node::RunnerFrame frame =
             renderOne(large, *referenceNode, makeAsset(*referenceNode, lightField, false), camera);
-        reference = boxDown(frame.colour, 8);
-        mask = fullyCovered(frame.depth, 8);
+        reference = boxDown(frame.colour, 4);
+        mask = fullyCovered(frame.depth, 4);
         requireCleanValidation(large, *referenceNode);
     }
     int covered = 0;
