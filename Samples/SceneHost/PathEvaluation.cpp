@@ -1,5 +1,6 @@
 #include "PathEvaluation.hpp"
 
+#include "Codec/VideoFileWriter.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
@@ -10,7 +11,6 @@
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
 #include "Scene/SceneRasteriser.hpp"
-#include "VideoEncoder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -251,12 +251,12 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
             save = *settings.saveFolder / path.name;
             std::filesystem::create_directories(*save);
         }
-        std::unique_ptr<VideoEncoder> video;
+        std::unique_ptr<codec::VideoFileWriter> video;
         if (settings.videoFolder) {
             std::filesystem::create_directories(*settings.videoFolder);
-            video = std::make_unique<VideoEncoder>(*settings.videoFolder / (path.name + ".mp4"),
-                                                   settings.width * int(measured.size()), settings.height,
-                                                   std::max(1, int(std::lround(path.fps))));
+            video = std::make_unique<codec::VideoFileWriter>(
+                *settings.videoFolder / (path.name + ".mp4"), settings.width * int(measured.size()),
+                settings.height, std::max(1, int(std::lround(path.fps))));
         }
         ImageF previousBlend, previousTruth;
         std::vector<std::uint8_t> previousCovered, previousSeen;
