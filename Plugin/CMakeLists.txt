@@ -5,7 +5,12 @@
 lf_add_shader_library(TARGET lf_node_shaders
     SOURCES Node/FocusPass/node_focus.comp
             Node/CompositePass/node_composite_vs.vert Node/CompositePass/node_composite_fs.frag
-    INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass ${PROJECT_SOURCE_DIR}/Shaders/include)
+    # The temporal prior's focus dispatch and assets with the views' level chain (macros: see node_focus.comp).
+    VARIANTS node_focus_prior=Node/FocusPass/node_focus.comp:LF_NODE_WITH_PRIOR
+             node_focus_levels=Node/FocusPass/node_focus.comp:LF_NODE_WITH_LEVELS
+             node_focus_prior_levels=Node/FocusPass/node_focus.comp:LF_NODE_WITH_PRIOR+LF_NODE_WITH_LEVELS
+             node_composite_fs_levels=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS
+    INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass Node/ViewLevels Node/TemporalPrior ${PROJECT_SOURCE_DIR}/Shaders/include)
 
 add_library(lf_node STATIC
     Node/AssetSource.hpp Node/AssetSource.cpp
@@ -13,6 +18,9 @@ add_library(lf_node STATIC
     Node/NodeAsset.hpp Node/NodeAsset.cpp
     Node/CameraMath.hpp Node/CameraMath.cpp
     Node/ViewResidency.hpp Node/ViewResidency.cpp
+    Node/ViewLevels/ViewLevels.hpp Node/ViewLevels/ViewLevels.cpp
+    Node/TemporalPrior/TemporalPrior.hpp Node/TemporalPrior/TemporalPrior.cpp
+    Node/TemporalPrior/temporal_prior.h
     Node/ViewSelection.hpp Node/ViewSelection.cpp
     Node/NodeTypes.hpp Node/FetchCounts.cpp
     Node/DeferredDestruction.hpp Node/SampledArray.hpp

@@ -42,6 +42,14 @@ float numberOption(const std::string& field, const std::string& text, float min,
     fail(Errc::BadAsset, field, ": '", text, "' is not a number in ", min, "..", max);
 }
 
+bool booleanOption(const std::string& field, const std::string& text) {
+    if (text == "true" || text == "1")
+        return true;
+    if (text == "false" || text == "0")
+        return false;
+    fail(Errc::BadAsset, field, ": '", text, "' is not a boolean (true, false, 1 or 0)");
+}
+
 node::DepthMode depthModeOption(const std::string& field, const std::string& text) {
     if (text == "exact")
         return node::DepthMode::Exact;
@@ -67,8 +75,9 @@ public:
             const scene::LightFieldPlacement& placement = scene.lightFields[index];
             const std::string field = scene.source.string() + ": " + placementField(placement);
             node::InstanceDesc desc;
+            bool levelOfDetail = node::AssetOptions{}.levelOfDetail;
             desc.proxy = proxyOf(placement.proxy);
-            desc.focus = fixed ? node::FocusMode::Live : focusOf(placement.focus);
+            desc.focus = fixed ? node::FocusMode::Live : focusOf(options.focus.value_or(placement.focus));
             for (const auto& [key, value] : placement.options) {
                 const std::string optionField = field + ".options." + key;
                 if (key == "map_scale")
@@ -81,17 +90,24 @@ public:
                     desc.edges.viewFadePixels = numberOption(optionField, value, 0.0f, 256.0f);
                 else if (key == "hypotheses")
                     settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
+                else if (key == "temporal_prior")
+                    desc.temporalPrior = booleanOption(optionField, value);
+                else if (key == "level_of_detail")
+                    levelOfDetail = booleanOption(optionField, value);
                 else if (key == "depth_mode")
                     desc.depth = depthModeOption(optionField, value);
                 else
                     fail(Errc::BadAsset, optionField,
                          ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                         "hypotheses, depth_mode)");
+                         "hypotheses, depth_mode, temporal_prior, level_of_detail)");
             }
+            desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);
+            levelOfDetail = options.levelOfDetail.value_or(levelOfDetail);
             auto& asset = assets[placement.asset];
             if (!asset || fixed) {
                 node::AssetOptions assetOptions;
                 assetOptions.computeCellMaps = desc.focus != node::FocusMode::Live;
+                assetOptions.levelOfDetail = levelOfDetail;
                 if (fixed) // one disparity: the fixed-focus blend
                     assetOptions.range =
                         FocusRange{options.fixedFocus[index], options.fixedFocus[index] + 1e-3f};

@@ -1,5 +1,6 @@
 #include "PathEvaluation.hpp"
 
+#include "Codec/VideoFileWriter.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 #include "Core/Metrics.hpp"
@@ -224,83 +225,130 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
     }
 
     int done = 0;
+    totalFrames *= int(settings.variants.size());
     for (ResolvedPath& path : paths) {
-        // A fresh node per path: each path is measured as if it ran alone.
-        std::unique_ptr<LightFieldPass> pass =
-            firstPass ? std::move(firstPass) : createLightFieldPass(context, scene);
+        // A fresh node per path and variant: each path is measured as if it ran alone, the variants
+        // interleaved frame by frame.
+        struct Measured {
+            std::unique_ptr<LightFieldPass> pass;
+            PathResult result;
+            ImageF previous;
+        };
+        std::vector<Measured> measured;
+        for (const EvaluationSettings::Variant& variant : settings.variants) {
+            Measured m;
+            const bool plain =
+                !variant.options.temporalPrior && !variant.options.levelOfDetail && !variant.options.focus;
+            m.pass = plain && firstPass ? std::move(firstPass)
+                                        : createLightFieldPass(context, scene, variant.options);
+            m.result.name = variant.label.empty() ? path.name : path.name + " [" + variant.label + "]";
+            m.result.fps = path.fps;
+            measured.push_back(std::move(m));
+        }
         std::unique_ptr<LightFieldPass> blend = createLightFieldPass(context, scene, blendOptions);
         std::optional<std::filesystem::path> save;
         if (settings.saveFolder) {
             save = *settings.saveFolder / path.name;
             std::filesystem::create_directories(*save);
         }
-        PathResult pathResult;
-        pathResult.name = path.name;
-        pathResult.fps = path.fps;
-        ImageF previousNode, previousBlend, previousTruth;
+        std::unique_ptr<codec::VideoFileWriter> video;
+        if (settings.videoFolder) {
+            std::filesystem::create_directories(*settings.videoFolder);
+            video = std::make_unique<codec::VideoFileWriter>(
+                *settings.videoFolder / (path.name + ".mp4"), settings.width * int(measured.size()),
+                settings.height, std::max(1, int(std::lround(path.fps))));
+        }
+        ImageF previousBlend, previousTruth;
         std::vector<std::uint8_t> previousCovered, previousSeen;
         for (int k = 0; k < path.frames; ++k) {
             const float time = float(k) / path.fps;
             const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, path.animation, time);
             const scene::Camera camera = path.camera.at(time, world);
-            FrameMetrics m;
-            m.index = k;
-            m.time = time;
-            m.position = camera.position();
-            const ImageRGBA8 nodeFrame = frames.render(*pass, std::uint64_t(k + 1), camera, world, m.gpuMs);
+            double blendGpuMs = 0.0;
             const ImageRGBA8 blendFrame =
-                frames.render(*blend, std::uint64_t(k + 1), camera, world, m.blendGpuMs);
-            const TruthFrame truthFrame =
-                truth.render(camera, world, pass->placements(world), settings.width, settings.height);
-            const ImageF node = toFloat(nodeFrame), blended = toFloat(blendFrame),
-                         truthImage = toFloat(truthFrame.colour);
-            m.pixels = truthFrame.covered.size();
-            m.covered = count(truthFrame.covered);
-            m.seen = count(truthFrame.seen);
-            m.psnrCovered = maskedPsnr(node, truthImage, truthFrame.covered);
-            m.ssimCovered = maskedSsim(node, truthImage, truthFrame.covered);
-            m.psnrSeen = maskedPsnr(node, truthImage, truthFrame.seen);
-            m.ssimSeen = maskedSsim(node, truthImage, truthFrame.seen);
-            m.blendPsnrCovered = maskedPsnr(blended, truthImage, truthFrame.covered);
-            m.blendSsimCovered = maskedSsim(blended, truthImage, truthFrame.covered);
-            m.blendPsnrSeen = maskedPsnr(blended, truthImage, truthFrame.seen);
-            m.blendSsimSeen = maskedSsim(blended, truthImage, truthFrame.seen);
-            m.seenOff = countOff(node, truthImage, truthFrame.seen);
+                frames.render(*blend, std::uint64_t(k + 1), camera, world, blendGpuMs);
+            const TruthFrame truthFrame = truth.render(camera, world, measured[0].pass->placements(world),
+                                                       settings.width, settings.height);
+            const ImageF blended = toFloat(blendFrame), truthImage = toFloat(truthFrame.colour);
             const double none = std::numeric_limits<double>::quiet_NaN();
-            m.temporal = m.temporalSeen = m.blendTemporal = none;
-            if (k > 0) {
-                const auto covered = both(previousCovered, truthFrame.covered);
-                const auto seen = both(previousSeen, truthFrame.seen);
-                m.temporal = temporalError(previousNode, node, previousTruth, truthImage, covered);
-                m.temporalSeen = temporalError(previousNode, node, previousTruth, truthImage, seen);
-                m.blendTemporal = temporalError(previousBlend, blended, previousTruth, truthImage, covered);
+            const auto covered = both(previousCovered, truthFrame.covered);
+            const auto seen = both(previousSeen, truthFrame.seen);
+            ImageRGBA8 sideBySide(settings.width * int(measured.size()), settings.height);
+            for (std::size_t v = 0; v < measured.size(); ++v) {
+                Measured& variant = measured[v];
+                FrameMetrics m;
+                m.index = k;
+                m.time = time;
+                m.position = camera.position();
+                m.blendGpuMs = blendGpuMs;
+                const ImageRGBA8 nodeFrame =
+                    frames.render(*variant.pass, std::uint64_t(k + 1), camera, world, m.gpuMs);
+                const ImageF node = toFloat(nodeFrame);
+                m.pixels = truthFrame.covered.size();
+                m.covered = count(truthFrame.covered);
+                m.seen = count(truthFrame.seen);
+                m.psnrCovered = maskedPsnr(node, truthImage, truthFrame.covered);
+                m.ssimCovered = maskedSsim(node, truthImage, truthFrame.covered);
+                m.psnrSeen = maskedPsnr(node, truthImage, truthFrame.seen);
+                m.ssimSeen = maskedSsim(node, truthImage, truthFrame.seen);
+                m.blendPsnrCovered = maskedPsnr(blended, truthImage, truthFrame.covered);
+                m.blendSsimCovered = maskedSsim(blended, truthImage, truthFrame.covered);
+                m.blendPsnrSeen = maskedPsnr(blended, truthImage, truthFrame.seen);
+                m.blendSsimSeen = maskedSsim(blended, truthImage, truthFrame.seen);
+                m.seenOff = countOff(node, truthImage, truthFrame.seen);
+                m.temporal = m.temporalSeen = m.blendTemporal = none;
+                if (k > 0) {
+                    m.temporal = temporalError(variant.previous, node, previousTruth, truthImage, covered);
+                    m.temporalSeen = temporalError(variant.previous, node, previousTruth, truthImage, seen);
+                    m.blendTemporal =
+                        temporalError(previousBlend, blended, previousTruth, truthImage, covered);
+                }
+                if (save && v == 0) {
+                    writePng(*save / frameName("frame", k),
+                             comparisonStrip(nodeFrame, blendFrame, truthFrame));
+                } else if (save) { // the other variants' node frames, beside the strips
+                    std::string kind = "node_" + settings.variants[v].label;
+                    std::replace(kind.begin(), kind.end(), ' ', '_');
+                    writePng(*save / frameName(kind.c_str(), k), nodeFrame);
+                }
+                for (int y = 0; y < settings.height; ++y)
+                    std::copy_n(
+                        nodeFrame.rgba.begin() + std::ptrdiff_t(y) * settings.width * 4, settings.width * 4,
+                        sideBySide.rgba.begin() +
+                            (std::ptrdiff_t(y) * sideBySide.width + std::ptrdiff_t(v) * settings.width) * 4);
+                variant.previous = node;
+                variant.result.frames.push_back(m);
+                reportProgress(progress, ++done, totalFrames);
             }
-            if (save) {
-                writePng(*save / frameName("frame", k), comparisonStrip(nodeFrame, blendFrame, truthFrame));
-            }
-            previousNode = node;
+            if (video)
+                video->add(sideBySide);
             previousBlend = blended;
             previousTruth = truthImage;
             previousCovered = truthFrame.covered;
             previousSeen = truthFrame.seen;
-            pathResult.frames.push_back(m);
-            reportProgress(progress, ++done, totalFrames);
         }
-        // More runs of the node alone along the same path, each with a fresh node (so a node that keeps state
-        // from frame to frame goes through the same states): every frame keeps its least GPU time, since what
-        // other processes take from a shared machine only ever adds to it.
+        if (video)
+            video->finish();
+        // More runs of each variant alone along the same path, each with a fresh node (so a node that keeps
+        // state from frame to frame goes through the same states): every frame keeps its least GPU time,
+        // since what other processes take from a shared machine only ever adds to it.
         for (int run = 1; run < settings.timingRuns; ++run) {
-            std::unique_ptr<LightFieldPass> timed = createLightFieldPass(context, scene);
-            for (FrameMetrics& m : pathResult.frames) {
-                const float time = float(m.index) / path.fps;
-                const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, path.animation, time);
-                double ms = 0.0;
-                frames.render(*timed, std::uint64_t(m.index + 1), path.camera.at(time, world), world, ms);
-                m.gpuMs = std::min(m.gpuMs, ms);
-                reportProgress(progress, ++done, totalFrames);
+            for (std::size_t v = 0; v < measured.size(); ++v) {
+                std::unique_ptr<LightFieldPass> timed =
+                    createLightFieldPass(context, scene, settings.variants[v].options);
+                for (FrameMetrics& m : measured[v].result.frames) {
+                    const float time = float(m.index) / path.fps;
+                    const std::vector<glm::mat4> world =
+                        scene::worldTransformsAt(scene, path.animation, time);
+                    double ms = 0.0;
+                    frames.render(*timed, std::uint64_t(m.index + 1), path.camera.at(time, world), world, ms);
+                    m.gpuMs = std::min(m.gpuMs, ms);
+                    reportProgress(progress, ++done, totalFrames);
+                }
             }
         }
-        result.paths.push_back(std::move(pathResult));
+        for (Measured& variant : measured)
+            result.paths.push_back(std::move(variant.result));
     }
     result.validationMessages = context.validationErrorCount() + context.validationWarningCount();
     return result;

@@ -7,6 +7,7 @@
 #include "Core/Progress.hpp"
 #include "GeneratedPaths.hpp"
 #include "Gpu/Context.hpp"
+#include "LightFieldPass.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -28,10 +29,19 @@ struct EvaluationSettings {
     int supersample = 0;                             // of the ground truth; 0: the captures'
     std::optional<std::filesystem::path> saveFolder; // every frame as PNG: node, blend, truth, masks, error
     std::optional<std::filesystem::path> writePaths; // each path's keys as JSON camera paths
+    // DIR/<path>.mp4: the variants' node frames side by side, in the variants' order (issue 12 must-show 5)
+    std::optional<std::filesystem::path> videoFolder;
     // Runs of the node along each path for its GPU time: a frame's time is its least over the runs (the first
     // run is the one scored; the others draw the node alone).
     int timingRuns = 1;
     gpu::ContextOptions device;
+    // The node configurations measured, interleaved frame by frame on the same path (issue 12: ratios in one
+    // run); each gives its own path result, named "<path>" for the first and "<path> [label]" for the rest.
+    struct Variant {
+        std::string label;
+        PassOptions options;
+    };
+    std::vector<Variant> variants{Variant{}};
 };
 
 // One frame's figures. Values that have no pixels to be taken over are NaN (JSON null).

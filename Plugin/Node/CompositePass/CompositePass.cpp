@@ -5,6 +5,7 @@
 #include "lf_node_shaders/Shaders.hpp"
 
 #include <limits>
+#include <string>
 
 namespace lf::node {
 
@@ -30,12 +31,14 @@ float farStep(VkFormat format, DepthConvention depth) {
     }
 }
 
+// `levels`: the fragment shader's variant for assets with the views' level chain (node_composite_fs.frag).
 gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::RenderPass& pass,
-                                   const CompileDesc& desc, bool backdrop) {
+                                   const CompileDesc& desc, bool backdrop, bool levels) {
     const bool standard = desc.depth == DepthConvention::Standard;
     gpu::GraphicsPipelineDesc pipeline;
     pipeline.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
-    pipeline.fragmentSpirv = shaders::lf_node_shaders::spirv("node_composite_fs");
+    pipeline.fragmentSpirv =
+        shaders::lf_node_shaders::spirv(levels ? "node_composite_fs_levels" : "node_composite_fs");
     pipeline.sets = {CompositePass::bindings()};
     pipeline.pushConstantSize = sizeof(shader::CompositeParams);
     pipeline.renderPass = &pass;
@@ -46,7 +49,8 @@ gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::Rende
                                 ? (standard ? VK_COMPARE_OP_LESS_OR_EQUAL : VK_COMPARE_OP_GREATER_OR_EQUAL)
                                 : (standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER);
     pipeline.alphaBlend = true;
-    pipeline.name = backdrop ? "lf::node composite (backdrop)" : "lf::node composite";
+    pipeline.name = std::string(backdrop ? "lf::node composite (backdrop)" : "lf::node composite") +
+                    (levels ? " with view levels" : "");
     return gpu::GraphicsPipeline(context, pipeline);
 }
 
@@ -58,6 +62,10 @@ const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
         {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // ProxyRays
         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the focus map
         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // view -> slot table
+        {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the views' levels 1..4 (view_levels.glsl)
+        {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
+        {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
+        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
     };
     return kBindings;
 }
@@ -65,8 +73,17 @@ const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
 CompositePass::CompositePass(const gpu::Context& context, const CompileDesc& desc)
     : context_(&context), compiled_(desc), linear_(context, gpu::Filter::Linear, "lf::node view sampler"),
       nearest_(context, gpu::Filter::Nearest, "lf::node map sampler"),
-      renderPass_(makeRenderPass(context, desc)), pipeline_(makePipeline(context, renderPass_, desc, false)),
-      backdrop_(makePipeline(context, renderPass_, desc, true)) {}
+      renderPass_(makeRenderPass(context, desc)) {
+    pipelines_[0] = Pipelines{makePipeline(context, renderPass_, desc, false, false),
+                              makePipeline(context, renderPass_, desc, true, false)};
+}
+
+void CompositePass::preparePipelines(const CompositeItem& item) {
+    if (!item.levels || pipelines_[1])
+        return;
+    pipelines_[1] = Pipelines{makePipeline(*context_, renderPass_, compiled_, false, true),
+                              makePipeline(*context_, renderPass_, compiled_, true, true)};
+}
 
 shader::CompositeParams CompositePass::params(const FocusSettings& focus, DepthMode depth) const {
     shader::CompositeParams p{};
@@ -93,8 +110,12 @@ void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorArena& sets) co
         gpu::DescriptorWrite::uniformBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
         gpu::DescriptorWrite::sampledImage(2, *item.focusMap, nearest_),
         gpu::DescriptorWrite::storageBuffer(3, *b.buffer, b.tableOffset, b.tableBytes),
+        gpu::DescriptorWrite::sampledImage(4, item.asset->coarseViews(), linear_),
+        gpu::DescriptorWrite::sampledImage(5, item.asset->viewLevel(0), linear_),
+        gpu::DescriptorWrite::sampledImage(6, item.asset->viewLevel(1), linear_),
+        gpu::DescriptorWrite::sampledImage(7, item.asset->viewLevel(2), linear_),
     };
-    item.set = pipeline_.allocateSet(sets, 0, writes);
+    item.set = pipelines_[item.levels ? 1 : 0]->drawn.allocateSet(sets, 0, writes);
 }
 
 gpu::Framebuffer CompositePass::framebuffer(const ViewTarget& view) const {
@@ -103,8 +124,10 @@ gpu::Framebuffer CompositePass::framebuffer(const ViewTarget& view) const {
 }
 
 void CompositePass::prepare(VkCommandBuffer cmd, CompositeItem& item) {
+    // Compute too: the temporal prior reads the map in the next frame's focus pass.
     item.focusMap->transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                              VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+                              VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                              VK_ACCESS_SHADER_READ_BIT);
 }
 
 void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuffer,
@@ -121,7 +144,8 @@ void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuf
                 continue;
             const VkRect2D scissor{{item.rect.x, item.rect.y},
                                    {std::uint32_t(item.rect.width), std::uint32_t(item.rect.height)}};
-            (backdrops ? backdrop_ : pipeline_)
+            const Pipelines& pipelines = *pipelines_[item.levels ? 1 : 0];
+            (backdrops ? pipelines.backdrop : pipelines.drawn)
                 .draw(cmd, item.set, std::as_bytes(std::span(&item.params, 1)), vp, scissor, 3);
         }
     }

@@ -5,6 +5,8 @@
 // the host's range), so the ordinary depth test composites it with the host's geometry.
 // A view contributes only where it saw the point (inside its image): near its border its weight passes to the
 // nearest view that saw it, and where none did the pixel fades (node_ray.glsl "captured aperture").
+// Variant node_composite_fs_levels (LF_NODE_WITH_LEVELS, Plugin/CMakeLists.txt): an asset with the views'
+// level-of-detail chain, sampled at the level matching the pixel's footprint (view_levels.glsl).
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "composite_params.h"
@@ -14,11 +16,25 @@ layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
 layout(push_constant, std430) uniform ParamsBlock { CompositeParams params; };
 layout(set = 0, binding = 2) uniform sampler2D focusMap;
 layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; };
+layout(set = 0, binding = 4) uniform sampler2DArray coarseViews; // the views' level 1
+#define LF_NODE_VIEW_LEVEL_BINDING 5                             // 5, 6, 7: levels 2..4 (view_levels.glsl)
 
 layout(location = 0) out vec4 colour;
 
 #include "edges.glsl"
 #include "node_ray.glsl"
+#ifdef LF_NODE_WITH_LEVELS
+#include "view_levels.glsl"
+float gLevel; // the views' level whose texels match this pixel at the point's depth
+#endif
+
+vec3 viewSample(float layer, vec2 at, int edges) {
+#ifdef LF_NODE_WITH_LEVELS
+    return sampleViewAtLevel(gLevel, layer, at, edges);
+#else
+    return sampleView(views, layer, at, rays.viewSize, edges);
+#endif
+}
 
 float sampleMap(vec2 position) {
     ivec2 size = rays.mapSize;
@@ -45,6 +61,9 @@ void main() {
     }
     vec3 p = pointOfDisparity(ray, c, d);
     vec4 cell = gridCell(c.position);
+#ifdef LF_NODE_WITH_LEVELS
+    gLevel = viewLevelAt(viewLevelSpread(pixel), -p.z);
+#endif
     int edges = params.edges;
     // Each of the cell's four views contributes its bilinear weight where it saw the point, handing it over
     // to its corner of the cell slid into the views that did as the point nears its image border; a share no
@@ -59,14 +78,14 @@ void main() {
         vec2 at = projectIntoView(p, corner.y, corner.z);
         float seen = corner.x >= 0.0 ? seenAt(at, band) : 0.0;
         if (seen > 0.0) {
-            sum += corner.w * seen * sampleView(views, corner.x, at, rays.viewSize, edges);
+            sum += corner.w * seen * viewSample(corner.x, at, edges);
             weight += corner.w * seen;
         }
         vec2 other;
         if (seen < 1.0 && seeingCorner(aperture, cell, i, other)) {
             float layer = float(slotOf[int(other.y * rays.gridSize.x + other.x)]);
             float w = corner.w * (1.0 - seen);
-            sum += w * sampleView(views, layer, projectIntoView(p, other.x, other.y), rays.viewSize, edges);
+            sum += w * viewSample(layer, projectIntoView(p, other.x, other.y), edges);
             weight += w;
         }
     }

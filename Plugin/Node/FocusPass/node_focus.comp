@@ -11,6 +11,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "focus_params.h"
+#include "temporal_prior.h"
 
 layout(local_size_x = LF_NODE_GROUP, local_size_y = LF_NODE_GROUP) in;
 
@@ -18,6 +19,13 @@ layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
 layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
 layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
 layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
+// Variants (Plugin/CMakeLists.txt), macros rather than specialisation constants so that a pipeline without them
+// does not contain their code at all (lavapipe compiles a false constant's branches, inlined into every
+// hypothesis: several times the scan's own compile time):
+//   LF_NODE_WITH_PRIOR   the temporal prior's dispatch: a narrow scan around the previous frame's focus,
+//                        reprojected; kScan is then the full scan of the texels where the prior is missing or
+//                        no longer fits (node_focus_prior, node_focus_prior_levels);
+//   LF_NODE_WITH_LEVELS  the asset has the views' level-of-detail chain (node_focus_levels, ..._prior_levels).
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
@@ -28,6 +36,8 @@ layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
 layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
+#define LF_NODE_VIEW_LEVEL_BINDING 7 // 7, 8, 9: the views' levels 2..4 (view_levels.glsl)
+#define LF_NODE_PRIOR_BINDING 10     // 10, 11: the previous focus map and its rays (temporal_prior.glsl)
 
 // The texel being scanned: its target pixel and grid cell, the layers of the cell's four views; the scan's
 // constants (gScan.rangeMin/rangeMax/hypotheses are the texel's interval: a box clips the ray).
@@ -38,12 +48,22 @@ float gLayer[4];
 vec2 gCornerView[4];  // column, row of each corner
 float gSampleLayer[4]; // the layer and view each gathered sample reads: its corner's, or one that saw the point
 vec2 gSampleView[4];
+#ifdef LF_NODE_WITH_LEVELS
+float gSpread; // the target pixel's footprint growth (view_levels.glsl)
+float gLevel;  // the views' level of the hypothesis being gathered
+#endif
 
 #include "colour_distance.h"
 #include "colour_space.h"
 #include "cost_curve.h"
 #include "edges.glsl"
 #include "node_ray.glsl"
+#ifdef LF_NODE_WITH_LEVELS
+#include "view_levels.glsl"
+#endif
+#ifdef LF_NODE_WITH_PRIOR
+#include "temporal_prior.glsl"
+#endif
 #include "dispersion.h"
 #include "scan_cost.h"
 #include "scans.h"
@@ -59,7 +79,12 @@ float levelScale() { return kCoarse ? 0.5 : 1.0; }
 // §3 "Captured aperture"); where fewer than two did, the corners keep their own samples and the edge mode.
 void gatherTap(vec2 offset, float d) {
     Ray tap = rayThrough(gPixel + offset);
-    vec3 p = tap.origin + rayAtDepth(tap, depthOfDisparity(d)) * tap.direction;
+    float z = depthOfDisparity(d);
+    vec3 p = tap.origin + rayAtDepth(tap, z) * tap.direction;
+#ifdef LF_NODE_WITH_LEVELS
+    // The coarse pass scans one level below the fine pass' (levelScale 0.5).
+    gLevel = min(viewLevelAt(gSpread, z) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
+#endif
     float band = apertureBand();
     bool allSeen = true;
     for (int i = 0; i < 4; ++i) {
@@ -87,8 +112,12 @@ void gatherTap(vec2 offset, float d) {
 }
 
 vec3 fetchSample(int v, vec2 s) {
+#ifdef LF_NODE_WITH_LEVELS
+    vec3 rgb = sampleViewAtLevel(gLevel, gSampleLayer[v], s / levelScale(), kEdges); // level 0 px
+#else
     vec3 rgb = kCoarse ? sampleView(coarseViews, gSampleLayer[v], s, gScan.levelSize, kEdges)
                        : sampleView(views, gSampleLayer[v], s, gScan.levelSize, kEdges);
+#endif
     // Linear, so converting after the bilinear fetch equals fetching converted views; one view array then
     // serves both the scan and the composite.
     return kYuv ? rgbToYuv(rgb) : rgb;
@@ -107,6 +136,28 @@ float liveScan(ivec2 texel) {
     }
     return hypothesis(scanHypotheses(kScan, texel, centre));
 }
+
+#ifdef LF_NODE_WITH_PRIOR
+// The live scan with the temporal prior: ± priorRays.steps hypotheses (of the live spacing, on the full scan's
+// own hypotheses) around the reprojected prior; the full scan where the prior is missing or where the lowest
+// cost lies at an end of that window (the minimum has moved beyond it: the prior no longer fits).
+float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
+    float prior;
+    if (reprojectPrior(ray, c, interval, prior)) {
+        int n = gScan.hypotheses;
+        float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
+        int centre = clamp(int(floor((prior - gScan.rangeMin) / span * float(n - 1) + 0.5)), 0, n - 1);
+        int steps = priorRays.steps;
+        gScan.refineSteps = steps;
+        int k = scanHypotheses(LF_SCAN_PYRAMID_REFINE, texel, centre);
+        bool beyond = (k == centre - steps && k > 0) || (k == centre + steps && k < n - 1);
+        if (!beyond) {
+            return hypothesis(k);
+        }
+    }
+    return hypothesis(scanHypotheses(kScan, texel, 0));
+}
+#endif
 
 float cellMapAt(float layer, vec2 texelPosition) {
     ivec2 size = params.cellMapSize;
@@ -173,6 +224,9 @@ void main() {
     float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
     gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
+#ifdef LF_NODE_WITH_LEVELS
+    gSpread = viewLevelSpread(gPixel);
+#endif
     Coverage c = coverageOf(ray);
     vec2 interval = vec2(rays.rangeMin, rays.rangeMax);
     if (c.valid) {
@@ -200,9 +254,19 @@ void main() {
         gScan.rangeMax = interval.y;
         gScan.hypotheses = params.hypotheses;
         bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
+#ifdef LF_NODE_WITH_PRIOR
+        d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : priorScan(texel, ray, c, interval);
+#else
         d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : liveScan(texel);
+#endif
     } else {
         d = precomputed(ray, c, interval);
+#ifdef LF_NODE_WITH_PRIOR
+        float prior;
+        if (reprojectPrior(ray, c, interval, prior)) {
+            d = prior; // hybrid: the narrow scan around the previous frame's focus where there is one
+        }
+#endif
         if (params.focusMode == LF_NODE_FOCUS_HYBRID) {
             float step = (rays.rangeMax - rays.rangeMin) / float(max(params.hypotheses - 1, 1));
             float halfWidth = float(params.hybridSteps) * step;
