@@ -87,7 +87,7 @@ add_custom_command(
 add_custom_target(lf_scene_content ALL
     DEPENDS ${LF_SCENE_DIR}/gallery.gltf ${LF_CAPTURE_DIR}/capture.json ${LF_BOX_CAPTURE_DIR}/capture.json)
 # The example of cooking in a build pipeline: the captured depth_study light field becomes the .lfa the
-# gallery's window shows (VP9, single I-frame, CRF 20, 4:4:4: 142 KiB; the default quality costs 3 dB). The display box shows the still life's folder directly.
+# gallery's window shows (VP9, single I-frame, CRF 20, 4:4:4: 142 KiB; the cook's default CRF 26 / 4:4:4 would lose 0.07 dB more in rendered views, docs/benchmarks.md "Cook quality"). The display box shows the still life's folder directly.
 lightfield_cook(TARGET lf_content_depth_study_lfa ALL
                 INPUT ${LF_CAPTURE_DIR}/lightfield OUTPUT ${LF_SCENE_DIR}/depth_study.lfa
                 CODEC vp9 SCHEME single-i CRF 20 OPTIONS --chroma 444
