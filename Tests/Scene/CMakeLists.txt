@@ -33,8 +33,9 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
              COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/window_eval.gltf --path dolly --path sweep
                      ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-window.json ${LF_EVAL_WINDOW_TODAY})
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
+    # (After the captured aperture: 23.37 / 18.21 dB, 7.0 % off at this size; the goals are not met yet.)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=10.5 --require psnr_seen_min>=6.5 --require seen_off_fraction<=0.65)
+        --require psnr_seen_median>=22.5 --require psnr_seen_min>=17.5 --require seen_off_fraction<=0.08)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box
