@@ -16,6 +16,7 @@ layout(push_constant) uniform Push { BlockCostPush pc; };
 const int kMetric = LF_METRIC_VARIANCE;
 
 #include "colour_distance.h"
+#include "welford.h"
 #include "dispersion.h"
 
 shared float partial[LF_BLOCK_SIZE * LF_BLOCK_SIZE];
@@ -35,7 +36,7 @@ void main() {
         float d = disparities[k];
         float variance = 0.0;
         if (inside) {
-            Dispersion w = dispersionBegin();
+            Dispersion w = dispersionBegin(0);
             for (int v = 0; v < 4; ++v) {
                 vec4 view = viewSet.views[v];
                 vec3 x = textureLod(views, vec3((centre - d * view.yz) / nativeSize, view.x), 0.0).rgb;

@@ -13,6 +13,7 @@ layout(local_size_x = LF_SCAN_GROUP, local_size_y = LF_SCAN_GROUP) in;
 layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
 layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
 layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
+layout(constant_id = LF_SPEC_OCCLUSION) const bool kOcclusion = false;
 
 // The level the scan samples: the views (RGB or YUV), or the pyramid's coarse level of them.
 layout(set = 0, binding = 0) uniform sampler2DArray views;
@@ -21,12 +22,15 @@ layout(set = 0, binding = 1, std140) uniform ScanBlock { FocusScanUniforms scan;
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
 // Pyramid refinement: the coarse pass' hypothesis indices (other scans do not read it).
 layout(set = 0, binding = 3, r32f) uniform readonly image2D coarseIndices;
+// The consensus colour at the chosen focus, where LF_FLAG_GUIDE asks for it (the guided filters' guide).
+layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D guide;
 layout(push_constant) uniform Push { FocusScanPush pc; };
 
 ScanConstants gScan;
 vec2 gCentre; // the texel's centre, native px
 
 #include "colour_distance.h"
+#include "welford.h"
 #include "cost_curve.h"
 #include "edges.glsl"
 #include "dispersion.h"
@@ -50,9 +54,20 @@ void main() {
     }
     gScan = scan.scan;
     gScan.levelSize = vec2(textureSize(views, 0).xy);
+    for (int v = 0; v < gScan.viewCount; ++v) {
+        gViewSide[v] = scan.viewSides[v / 4][v % 4];
+    }
     gCentre = (vec2(texel) + 0.5) * pc.mapToNative;
 
     int coarse = kScan == LF_SCAN_PYRAMID_REFINE ? int(imageLoad(coarseIndices, texel / 2).r + 0.5) : 0;
     int best = scanHypotheses(kScan, texel, coarse);
-    imageStore(focusMap, texel, vec4(kScan == LF_SCAN_PYRAMID_COARSE ? float(best) : hypothesis(best)));
+    if (kScan == LF_SCAN_PYRAMID_COARSE) {
+        imageStore(focusMap, texel, vec4(float(best)));
+        return;
+    }
+    float d = hypothesisAt(chosenIndex(best));
+    imageStore(focusMap, texel, vec4(d));
+    if ((gScan.flags & LF_FLAG_GUIDE) != 0u) {
+        imageStore(guide, texel, vec4(consensusColour(d), 1.0));
+    }
 }

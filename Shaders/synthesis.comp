@@ -4,7 +4,8 @@
 // output's size, + 4 map loads when it is smaller (focus_map.glsl); a view sample past the border with
 // alternate edges reads its 4 texels one by one (edges.glsl). Out-of-image samples follow pc.edges; with
 // blend edges, views whose sample falls outside are dropped and the remaining weights renormalised (all
-// kept when none is inside). Mirrors CpuRenderer::synthesise.
+// kept when none is inside). Occlusion-aware blending (pc.blendSigma > 0) also weights each view by its
+// agreement with the consensus colour (view_blend.h, shared with CpuRenderer::synthesise and the node).
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 
@@ -20,8 +21,11 @@ layout(push_constant) uniform Push {
     SynthesisPush pc;
 };
 
+#include "colour_distance.h"
 #include "edges.glsl"
 #include "focus_map.glsl"
+#include "welford.h"
+#include "view_blend.h"
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -30,22 +34,20 @@ void main() {
     }
     vec2 centre = vec2(pixel) + 0.5;
     float d = focusAt(pixel, pc.outputSize, pc.mapSize);
-    float insideWeight = 0.0;
-    if (pc.edges == LF_EDGE_BLEND) {
-        for (int v = 0; v < 4; ++v) {
-            vec4 view = viewSet.views[v];
-            insideWeight += insideImage(centre - d * view.yz, pc.nativeSize) ? view.w : 0.0;
-        }
-    }
-    bool dropOutside = insideWeight > 0.0;
-    vec3 sum = vec3(0.0);
+    vec3 x[4];
+    vec4 weights;
+    vec4 inside;
     for (int v = 0; v < 4; ++v) {
         vec4 view = viewSet.views[v];
         vec2 s = centre - d * view.yz;
-        if (dropOutside && !insideImage(s, pc.nativeSize)) {
-            continue;
-        }
-        sum += view.w * sampleView(views, view.x, s, pc.nativeSize, pc.edges);
+        weights[v] = view.w;
+        inside[v] = insideImage(s, pc.nativeSize) ? 1.0 : 0.0;
+        x[v] = sampleView(views, view.x, s, pc.nativeSize, pc.edges);
     }
-    imageStore(colour, pixel, vec4(dropOutside ? sum / insideWeight : sum, 1.0));
+    bool dropOutside = pc.edges == LF_EDGE_BLEND && dot(weights, inside) > 0.0;
+    vec4 keep = dropOutside ? inside : vec4(1.0);
+    vec4 w = weights * agreementWeights(x[0], x[1], x[2], x[3], weights, keep, pc.blendSigma, pc.blendPenalty);
+    vec3 sum = w.x * x[0] + w.y * x[1] + w.z * x[2] + w.w * x[3];
+    bool renormalise = dropOutside || pc.blendSigma > 0.0;
+    imageStore(colour, pixel, vec4(renormalise ? sum / (w.x + w.y + w.z + w.w) : sum, 1.0));
 }

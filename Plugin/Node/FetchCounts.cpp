@@ -15,6 +15,8 @@ double filterLoads(MapFilter filter) {
         return 72.0; // four 3 x 3 quadrants, each read for its mean and again for its variance
     case MapFilter::SymmetricNearestNeighbour:
         return 9.0;
+    case MapFilter::WeightedMedian:
+        return 50.0; // 5 x 5 map values and their guide colours
     }
     return 0.0;
 }

@@ -19,6 +19,10 @@ struct CurveChoice {
     int bestIndex;
     bool headFlat; // edited values 0 .. checkCount-1 step by at most the tolerance
     bool tailFlat; // edited values N-checkCount .. N-1 likewise
+    // Raw values of the best so far and of its neighbours (-1: none), for sub-step refinement.
+    float bestRaw;
+    float bestLeft;
+    float bestRight;
 };
 
 LF_INLINE CurveChoice curveBegin() {
@@ -32,12 +36,16 @@ LF_INLINE CurveChoice curveBegin() {
     c.bestIndex = 0;
     c.headFlat = true;
     c.tailFlat = true;
+    c.bestRaw = LF_HUGE;
+    c.bestLeft = -1.0f;
+    c.bestRight = -1.0f;
     return c;
 }
 
-// Records the final (edited) value of hypothesis k.
-LF_INLINE void curveDecide(LF_INOUT(CurveChoice) c, int k, float edited, int n, int checkCount,
-                           float tolerance) {
+// Records the final (edited) value of hypothesis k, whose raw value is `raw` between raw neighbours `left`
+// and `right` (-1 where there is none).
+LF_INLINE void curveDecide(LF_INOUT(CurveChoice) c, int k, float edited, float left, float raw, float right, int n,
+                           int checkCount, float tolerance) {
     if (k > 0) {
         float step = abs(edited - c.lastEdited);
         if (k < checkCount && step > tolerance) {
@@ -51,6 +59,9 @@ LF_INLINE void curveDecide(LF_INOUT(CurveChoice) c, int k, float edited, int n, 
     if (edited < c.bestValue) {
         c.bestValue = edited;
         c.bestIndex = k;
+        c.bestRaw = raw;
+        c.bestLeft = left;
+        c.bestRight = right;
     }
 }
 
@@ -66,7 +77,7 @@ LF_INLINE void curveAdd(LF_INOUT(CurveChoice) c, float value, int n, bool saddle
         if (saddle && k >= 2 && c.current < c.previous && c.current < value) {
             edited = c.current - sensitivity * (abs(c.current - c.previous) + abs(c.current - value));
         }
-        curveDecide(c, k - 1, edited, n, checkCount, tolerance);
+        curveDecide(c, k - 1, edited, k >= 2 ? c.previous : -1.0f, c.current, value, n, checkCount, tolerance);
     }
     c.previous = c.current;
     c.current = value;
@@ -78,7 +89,8 @@ LF_INLINE void curveAdd(LF_INOUT(CurveChoice) c, float value, int n, bool saddle
 // counts as −1 (the stored-curve formulation: that end wins unless an edited value is lower still).
 LF_INLINE int curveFinish(LF_INOUT(CurveChoice) c, int n, bool border, int checkCount, float threshold,
                           float tolerance) {
-    curveDecide(c, n - 1, c.current, n, checkCount, tolerance); // the last value is never a saddle
+    // The last value is never a saddle.
+    curveDecide(c, n - 1, c.current, n >= 2 ? c.previous : -1.0f, c.current, -1.0f, n, checkCount, tolerance);
     if (border && checkCount >= 2 && checkCount <= n) {
         bool atEnd = c.first > c.current;
         float extreme = atEnd ? c.current : c.first;
@@ -91,6 +103,17 @@ LF_INLINE int curveFinish(LF_INOUT(CurveChoice) c, int n, bool border, int check
         }
     }
     return c.bestIndex;
+}
+
+// Sub-step refinement: the offset, in hypothesis steps, of the vertex of the parabola through a minimum's
+// cost `centre` and its neighbours' `left` and `right`, within half a step; 0 where the three do not bend
+// upwards (or a neighbour is unknown, -1).
+LF_INLINE float parabolaVertex(float left, float centre, float right) {
+    float curvature = left - 2.0f * centre + right;
+    if (left < 0.0f || right < 0.0f || !(curvature > 0.0f)) {
+        return 0.0f;
+    }
+    return clamp(0.5f * (left - right) / curvature, -0.5f, 0.5f);
 }
 
 #ifdef __cplusplus

@@ -14,6 +14,7 @@
 #define LF_SHARED_H
 
 #ifdef __cplusplus
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
 namespace lf::shader {
@@ -26,6 +27,8 @@ using ivec4 = glm::ivec4;
 // The GLSL built-ins the shared headers use.
 using glm::abs;
 using glm::all;
+using glm::dot;
+using std::exp;
 using glm::clamp;
 using glm::floor;
 using glm::greaterThanEqual;
@@ -51,12 +54,20 @@ using glm::mix;
 // Flags of ScanConstants::flags.
 #define LF_FLAG_SADDLE 1u
 #define LF_FLAG_BORDER 2u
+#define LF_FLAG_SUB_STEP 4u // sub-step refinement of the chosen hypothesis (parabola through its neighbours)
+#define LF_FLAG_GUIDE 8u    // also write the consensus colour at the chosen focus (the guided filters' guide)
 
 // Specialisation constants of focus_scan.comp (ids) and their values: the variant switches, folded away by
 // the driver. Never loop trip counts (see FocusScanPush).
 #define LF_SPEC_SCAN 0
 #define LF_SPEC_METRIC 1
 #define LF_SPEC_EDGES 2
+#define LF_SPEC_OCCLUSION 4 // bool: occlusion-aware dispersion (3 is the node's YUV switch)
+
+// Which half-sets of the dispersion views a view belongs to (occlusion-aware dispersion): its column is right
+// of the novel position's cell's left column, its row below the cell's top row; otherwise left, top.
+#define LF_SIDE_RIGHT 1
+#define LF_SIDE_BOTTOM 2
 
 // Scans: the values of lf::ScanMethod (checked by Render/ShaderEnumChecks.hpp). The pyramid runs as two
 // passes, the first with the value of ScanMethod::Pyramid.
@@ -128,16 +139,21 @@ struct ScanConstants {
     int borderCheckCount;
     int earlySteps; // visits without a new best that end an early-terminating scan
     int gradientStarts;
-    int refineSteps; // pyramid: +- hypotheses around the coarse optimum
+    int refineSteps;         // pyramid: +- hypotheses around the coarse optimum
+    float occlusionPenalty;  // occlusion-aware dispersion: a half-set's cost is multiplied by this
+    float tapSigma;          // edge-aware aggregation: tap weight exp(-d / tapSigma); 0 = plain mean
+    vec2 pad;
 };
-LF_STATIC_ASSERT_SIZE(ScanConstants, 80)
+LF_STATIC_ASSERT_SIZE(ScanConstants, 96)
 
-// focus_scan.comp's uniform block: the dispersion views and the scan's constants.
+// focus_scan.comp's uniform block: the dispersion views, their sides (LF_SIDE_* of view 4i + j in
+// viewSides[i][j]) and the scan's constants.
 struct FocusScanUniforms {
     ViewSet viewSet;
+    ivec4 viewSides[LF_MAX_VIEWS / 4];
     ScanConstants scan;
 };
-LF_STATIC_ASSERT_SIZE(FocusScanUniforms, 336)
+LF_STATIC_ASSERT_SIZE(FocusScanUniforms, 416)
 
 // focus_scan.comp: one thread per focus-map texel, the scan's hypotheses in a loop; what differs between the
 // pyramid's two passes (the rest is FocusScanUniforms). Counts are never specialisation constants: constant
@@ -164,11 +180,14 @@ struct ViewPreparePush {
 };
 LF_STATIC_ASSERT_SIZE(ViewPreparePush, 32)
 
-// The focus-map filters: median3x3.comp, kuwahara.comp, snn.comp (source -> destination, same size).
+// The focus-map filters: median3x3.comp, kuwahara.comp, snn.comp, weighted_median.comp (source ->
+// destination, same size; the weighted median also reads the scan's guide colours).
 struct MapFilterPush {
     ivec2 size;
+    float guideSigma; // weighted_median.comp: FocusSettings::guideSigma
+    float pad;
 };
-LF_STATIC_ASSERT_SIZE(MapFilterPush, 8)
+LF_STATIC_ASSERT_SIZE(MapFilterPush, 16)
 
 // depth_of_field.comp: one separable pass of Alg. 5 along `axis` (Render/DepthOfFieldBlur.hpp).
 struct DepthOfFieldPush {
@@ -198,11 +217,13 @@ LF_STATIC_ASSERT_SIZE(CopyPush, 32)
 struct SynthesisPush {
     ivec2 outputSize;
     ivec2 mapSize;
-    vec2 nativeSize; // view size in px, for texture coordinates
-    int edges;       // LF_EDGE_*: out-of-image sampling of the views
+    vec2 nativeSize;    // view size in px, for texture coordinates
+    int edges;          // LF_EDGE_*: out-of-image sampling of the views
+    float blendSigma;   // occlusion-aware blending (view_blend.h); 0 = plain bilinear weights
+    float blendPenalty; // its half-set penalty (FocusSettings::occlusionPenalty)
     int pad;
 };
-LF_STATIC_ASSERT_SIZE(SynthesisPush, 32)
+LF_STATIC_ASSERT_SIZE(SynthesisPush, 40)
 
 // block_cost.comp: mean single-tap dispersion per 16 x 16 block and hypothesis (automatic range,
 // best single focus).

@@ -13,6 +13,12 @@ struct ScanBest {
     int index;
     int sinceBest; // visits since the latest new best (0 right after one)
     int visits;    // hypotheses costed (the CPU reference reports them; the GPU drops the count)
+    // Sub-step refinement: the costs of index - 1 and index + 1 where visited (-1 where not), and the
+    // latest visit.
+    float left;
+    float right;
+    int lastIndex;
+    float lastCost;
 };
 ScanBest gBest;
 
@@ -21,18 +27,35 @@ void scanBegin() {
     gBest.index = 0;
     gBest.sinceBest = 0;
     gBest.visits = 0;
+    gBest.left = -1.0f;
+    gBest.right = -1.0f;
+    gBest.lastIndex = -2;
+    gBest.lastCost = 0.0f;
 }
 
 float visit(int k) {
     float cost = hypothesisCost(k);
     gBest.visits += 1;
     if (cost < gBest.cost) {
+        bool hadBest = gBest.cost < LF_HUGE;
+        // The new best's neighbours: the previous best where it is one, else the latest visit.
+        float left = gBest.lastIndex == k - 1 ? gBest.lastCost : -1.0f;
+        gBest.left = hadBest && gBest.index == k - 1 ? gBest.cost : left;
+        gBest.right = hadBest && gBest.index == k + 1 ? gBest.cost : -1.0f;
         gBest.cost = cost;
         gBest.index = k;
         gBest.sinceBest = 0;
     } else {
+        if (k == gBest.index - 1) {
+            gBest.left = cost;
+        }
+        if (k == gBest.index + 1) {
+            gBest.right = cost;
+        }
         gBest.sinceBest += 1;
     }
+    gBest.lastIndex = k;
+    gBest.lastCost = cost;
     return cost;
 }
 
@@ -51,8 +74,14 @@ int scanBruteForce() {
                  gScan.borderTolerance);
     }
     gBest.visits += n;
-    return curveFinish(curve, n, border, gScan.borderCheckCount, gScan.borderThreshold,
-                       gScan.borderTolerance);
+    int chosen =
+        curveFinish(curve, n, border, gScan.borderCheckCount, gScan.borderThreshold, gScan.borderTolerance);
+    gBest.index = chosen;
+    gBest.cost = curve.bestRaw;
+    // Border detection may choose an end that is not the curve's best: no neighbours to refine with.
+    gBest.left = chosen == curve.bestIndex ? curve.bestLeft : -1.0f;
+    gBest.right = chosen == curve.bestIndex ? curve.bestRight : -1.0f;
+    return chosen;
 }
 
 // In order from 0; `variable`: the step returns to 1 after a new best and doubles (up to
@@ -251,4 +280,21 @@ int scanHypotheses(int scan, ivec2 texel, int coarse) {
         scanRefine(n, coarse, gScan.refineSteps);
     }
     return gBest.index;
+}
+
+// The chosen index `best` (scanHypotheses' result) as a fractional index. With sub-step refinement
+// (LF_FLAG_SUB_STEP) it moves to the vertex of the parabola through the cost of `best` and its neighbours',
+// within half a step (docs/method.md "Sub-step refinement"); a neighbour the scan did not visit is costed
+// now. The range's ends stay where they are.
+float chosenIndex(int best) {
+    float k = float(best);
+    bool refine = (gScan.flags & LF_FLAG_SUB_STEP) != 0u;
+    if (refine && best > 0 && best < gScan.hypotheses - 1 && best == gBest.index) {
+        float centre = gBest.cost;
+        float left = gBest.left >= 0.0f ? gBest.left : hypothesisCost(best - 1);
+        float right = gBest.right >= 0.0f ? gBest.right : hypothesisCost(best + 1);
+        gBest.visits += (gBest.left >= 0.0f ? 0 : 1) + (gBest.right >= 0.0f ? 0 : 1);
+        k += parabolaVertex(left, centre, right);
+    }
+    return k;
 }

@@ -5,6 +5,7 @@
 #include "Render/ScanKernel.hpp"
 #include "Render/ScanSettings.hpp"
 
+#include <array>
 #include <atomic>
 
 namespace lf {
@@ -40,6 +41,8 @@ struct LevelScan {
     float scale = 1.0f; // level px per native px
     DispersionMetric metric = DispersionMetric::Variance;
     EdgeSampling edges = EdgeSampling::Clamp;
+    bool occlusion = false;
+    std::array<int, LF_MAX_VIEWS> sides{};
     shader::ScanConstants constants{};
 };
 
@@ -54,7 +57,12 @@ namespace {
 class CpuScanKernel {
 public:
     explicit CpuScanKernel(const LevelScan& level)
-        : kMetric(int(level.metric)), kEdges(int(level.edges)), gScan(level.constants), level_(level) {}
+        : kMetric(int(level.metric)), kEdges(int(level.edges)), kOcclusion(level.occlusion),
+          gScan(level.constants), level_(level) {
+        for (std::size_t v = 0; v < level.sides.size(); ++v) {
+            gViewSide[v] = level.sides[v];
+        }
+    }
 
     // The chosen hypothesis index of the texel centred on native `centre` (scanHypotheses).
     int scan(int method, glm::vec2 centre, glm::ivec2 texel, int coarse) {
@@ -65,6 +73,7 @@ public:
 
     const int kMetric;
     const int kEdges;
+    const bool kOcclusion;
     ScanConstants gScan;
     // Shift-sum positions: a point at native p is at p − d·(c − c*, ρ(r − r*)) in view (c, r).
     void gatherTap(vec2 offset, float d) {
@@ -94,13 +103,16 @@ LevelScan makeLevelScan(const std::vector<CpuView>& images, const GridMetadata& 
                         const FocusSettings& settings, const FocusRange& range, float scale) {
     LevelScan scan;
     const float rho = float(grid.rowRatio());
-    for (const WeightedView& v : dispersionViews(grid, at.column, at.row, settings.dispersionViews)) {
+    const std::vector<WeightedView> views = dispersionViews(grid, at.column, at.row, settings.dispersionViews);
+    for (const WeightedView& v : views) {
         scan.views.push_back({&images[std::size_t(v.row) * grid.columns + v.column],
                               {float(v.column) - at.column, (float(v.row) - at.row) * rho}});
     }
     scan.scale = scale;
     scan.metric = settings.dispersion;
     scan.edges = settings.edges;
+    scan.occlusion = settings.occlusionDispersion;
+    scan.sides = viewSides(views);
     scan.constants = scanConstants(settings, range, grid.width, grid.height, int(scan.views.size()));
     scan.constants.levelSize = glm::vec2(float(images.front().width()), float(images.front().height()));
     return scan;
@@ -120,7 +132,7 @@ CpuFocusScanResult cpuFocusScan(CpuViewLevels& levels, const GridMetadata& grid,
     const bool yuv = usesYuv(settings.colourDistance);
     const bool pyramid = settings.scan == ScanMethod::Pyramid;
     const LevelScan full = makeLevelScan(levels.level(yuv, false), grid, at, settings, range, 1.0f);
-    CpuFocusScanResult result{ImageF(mapWidth, mapHeight, 1), 0};
+    CpuFocusScanResult result{ImageF(mapWidth, mapHeight, 1), ImageF(), 0};
     std::atomic<std::uint64_t> evaluations{0};
 
     // The pyramid's coarse pass: brute force (with the robustness steps) on the coarse level, one texel per
@@ -142,13 +154,25 @@ CpuFocusScanResult cpuFocusScan(CpuViewLevels& levels, const GridMetadata& grid,
     }
 
     const int scan = pyramid ? LF_SCAN_PYRAMID_REFINE : int(settings.scan);
+    const bool guide = (full.constants.flags & LF_FLAG_GUIDE) != 0u;
+    if (guide) {
+        result.guide = ImageF(mapWidth, mapHeight, 3);
+    }
     parallelFor(mapHeight, [&](int y) {
         shader::CpuScanKernel kernel(full);
         std::uint64_t rowEvaluations = 0;
         for (int x = 0; x < mapWidth; ++x) {
             const int centreIndex = pyramid ? int(coarse.at(x / 2, y / 2) + 0.5f) : 0;
             const int best = kernel.scan(scan, texelCentre(x, y, float(divisor)), {x, y}, centreIndex);
-            result.map.at(x, y) = kernel.hypothesis(best);
+            const float d = kernel.hypothesisAt(kernel.chosenIndex(best));
+            result.map.at(x, y) = d;
+            if (guide) {
+                const glm::vec3 colour = kernel.consensusColour(d);
+                float* out = result.guide.pixel(x, y);
+                out[0] = colour.x;
+                out[1] = colour.y;
+                out[2] = colour.z;
+            }
             rowEvaluations += std::uint64_t(kernel.visits());
         }
         evaluations += rowEvaluations;

@@ -7,6 +7,9 @@
 #include "Render/FocusRangeEstimate.hpp"
 #include "Render/MapFilters.hpp"
 #include "Render/ParallelFor.hpp"
+#include "Render/ScanKernel.hpp"
+
+#include "view_blend.h"
 
 #include <algorithm>
 #include <chrono>
@@ -102,35 +105,34 @@ ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings
     return std::move(scan.map);
 }
 
-ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, EdgeSampling edges) const {
+ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, const ViewBlending& blending) const {
     const auto four = nearestFourViews(grid_, at.column, at.row);
     const float rho = float(grid_.rowRatio());
     const float scaleX = float(focusMap.width) / float(grid_.width);
     const float scaleY = float(focusMap.height) / float(grid_.height);
     const glm::vec2 size(float(grid_.width), float(grid_.height));
+    const glm::vec4 weights(four[0].weight, four[1].weight, four[2].weight, four[3].weight);
     ImageF colour(grid_.width, grid_.height, 4, 1.0f);
     parallelFor(grid_.height, [&](int y) {
         for (int x = 0; x < grid_.width; ++x) {
             const float d = sampleMap(focusMap, (float(x) + 0.5f) * scaleX, (float(y) + 0.5f) * scaleY);
-            // Blend edges: views whose sample falls outside are dropped, the other weights renormalised.
-            float insideWeight = 0.0f;
-            if (edges == EdgeSampling::Blend) {
-                for (const WeightedView& v : four) {
-                    const glm::vec2 s = synthesisSample(x, y, d, v, at, rho);
-                    insideWeight += insideImage(s, size) ? v.weight : 0.0f;
-                }
+            // As synthesis.comp: blend edges drop the views whose sample falls outside and renormalise; the
+            // occlusion-aware factors are Shaders/include/view_blend.h's.
+            glm::vec3 samples[4];
+            glm::vec4 inside(0.0f);
+            for (int v = 0; v < 4; ++v) {
+                const glm::vec2 s = synthesisSample(x, y, d, four[std::size_t(v)], at, rho);
+                inside[v] = insideImage(s, size) ? 1.0f : 0.0f;
+                samples[v] = view(four[std::size_t(v)].column, four[std::size_t(v)].row).sample(s.x, s.y,
+                                                                                             blending.edges);
             }
-            const bool dropOutside = insideWeight > 0.0f;
-            glm::vec3 sum(0.0f);
-            for (const WeightedView& v : four) {
-                const glm::vec2 s = synthesisSample(x, y, d, v, at, rho);
-                if (dropOutside && !insideImage(s, size)) {
-                    continue;
-                }
-                sum += v.weight * view(v.column, v.row).sample(s.x, s.y, edges);
-            }
-            if (dropOutside) {
-                sum /= insideWeight;
+            const bool dropOutside = blending.edges == EdgeSampling::Blend && glm::dot(weights, inside) > 0.0f;
+            const glm::vec4 keep = dropOutside ? inside : glm::vec4(1.0f);
+            const glm::vec4 w = weights * shader::agreementWeights(samples[0], samples[1], samples[2], samples[3],
+                                                                   weights, keep, blending.sigma, blending.penalty);
+            glm::vec3 sum = w.x * samples[0] + w.y * samples[1] + w.z * samples[2] + w.w * samples[3];
+            if (dropOutside || blending.sigma > 0.0f) {
+                sum /= w.x + w.y + w.z + w.w;
             }
             float* out = colour.pixel(x, y);
             out[0] = sum.x;
@@ -153,10 +155,15 @@ RenderResult CpuRenderer::render(const NovelView& at, const FocusSettings& setti
     }
 
     start = std::chrono::steady_clock::now();
+    ImageF guide;
     switch (settings.method) {
-    case FocusMethod::PerPixel:
-        result.focusMap = focusScan(at, settings, result.range, &result.costEvaluations);
+    case FocusMethod::PerPixel: {
+        CpuFocusScanResult scan = cpuFocusScan(levels_, grid_, at, settings, result.range);
+        result.focusMap = std::move(scan.map);
+        result.costEvaluations = scan.costEvaluations;
+        guide = halfPrecision(std::move(scan.guide));
         break;
+    }
     case FocusMethod::Blend:
         result.focusMap = ImageF(1, 1, 1, settings.fixedFocus);
         break;
@@ -174,12 +181,13 @@ RenderResult CpuRenderer::render(const NovelView& at, const FocusSettings& setti
 
     start = std::chrono::steady_clock::now();
     if (settings.method == FocusMethod::PerPixel) {
-        result.focusMap = applyMapFilters(std::move(result.focusMap), settings.filters);
+        result.focusMap =
+            applyMapFilters(std::move(result.focusMap), settings.filters, {&guide, settings.guideSigma});
     }
     result.timings.filterMs = millisecondsSince(start);
 
     start = std::chrono::steady_clock::now();
-    result.colour = synthesise(at, result.focusMap, settings.edges);
+    result.colour = synthesise(at, result.focusMap, viewBlending(settings));
     result.timings.synthesisMs = millisecondsSince(start);
 
     if (settings.depthOfField.enabled) {

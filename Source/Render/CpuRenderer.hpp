@@ -27,8 +27,7 @@ public:
     // The scan's focus map and the hypotheses it costed (RenderResult::costEvaluations).
     ImageF focusScan(const NovelView& view, const FocusSettings& settings, const FocusRange& range,
                      std::uint64_t* costEvaluations = nullptr);
-    ImageF synthesise(const NovelView& view, const ImageF& focusMap,
-                      EdgeSampling edges = EdgeSampling::Clamp) const;
+    ImageF synthesise(const NovelView& view, const ImageF& focusMap, const ViewBlending& blending = {}) const;
 
 private:
     const CpuView& view(int column, int row) const;

@@ -11,7 +11,7 @@ namespace lf {
 class Dispersion {
 public:
     Dispersion(DispersionMetric metric, const glm::vec3& weights)
-        : metric_(int(metric)), weights_(weights), state_(kernel_.dispersionBegin()) {}
+        : metric_(int(metric)), weights_(weights), state_(kernel_.dispersionBegin(0)) {}
 
     void add(const glm::vec3& x) { kernel_.dispersionAdd(state_, x, metric_, weights_); }
     float value() { return kernel_.dispersionValue(state_, metric_, weights_); }

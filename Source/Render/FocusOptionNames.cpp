@@ -40,6 +40,7 @@ constexpr std::array filterNames{
     std::pair{MapFilter::Median, "median"sv},
     std::pair{MapFilter::Kuwahara, "kuwahara"sv},
     std::pair{MapFilter::SymmetricNearestNeighbour, "snn"sv},
+    std::pair{MapFilter::WeightedMedian, "wmedian"sv},
 };
 constexpr std::array methodNames{
     std::pair{FocusMethod::PerPixel, "perpixel"sv},

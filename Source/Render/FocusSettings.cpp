@@ -75,6 +75,18 @@ void validate(const FocusSettings& s) {
     if (!(s.lumaWeight >= 0.0f && s.lumaWeight <= 16.0f)) {
         fail("luma weight must be 0..16, got ", s.lumaWeight);
     }
+    if (!(s.occlusionPenalty >= 1.0f && s.occlusionPenalty <= 16.0f)) {
+        fail("occlusion penalty must be 1..16, got ", s.occlusionPenalty);
+    }
+    if (!(s.tapSigma >= 0.0f && s.tapSigma <= 16.0f)) {
+        fail("tap sigma must be 0..16, got ", s.tapSigma);
+    }
+    if (!(s.guideSigma > 0.0f && s.guideSigma <= 16.0f)) {
+        fail("guide sigma must be above 0 and at most 16, got ", s.guideSigma);
+    }
+    if (!(s.blendSigma >= 0.0f && s.blendSigma <= 16.0f)) {
+        fail("blend sigma must be 0..16, got ", s.blendSigma);
+    }
     // Saddle and border detection edit a whole cost curve: only the scans that cost every hypothesis
     // (brute force, and the pyramid's coarse pass) have one.
     const bool wholeCurve = s.scan == ScanMethod::BruteForce || s.scan == ScanMethod::Pyramid;

@@ -62,9 +62,10 @@ enum class EdgeSampling {
 
 // Filters applied to the focus map, in order.
 enum class MapFilter {
-    Median,                   // 3 x 3 median
-    Kuwahara,                 // Kuwahara: mean of the least-variant of four quadrants
-    SymmetricNearestNeighbour // SNN: mean of the closer of each symmetric neighbour pair
+    Median,                    // 3 x 3 median
+    Kuwahara,                  // Kuwahara: mean of the least-variant of four quadrants
+    SymmetricNearestNeighbour, // SNN: mean of the closer of each symmetric neighbour pair
+    WeightedMedian,            // 5 x 5 median weighted by colour similarity to the centre (guided by the views)
 };
 
 // Depth-of-field post-effect driven by the focus map (thesis Alg. 5).
@@ -105,6 +106,23 @@ struct FocusSettings {
     int earlyTerminationSteps = 3;            // rising steps that end an early-terminating scan
     int gradientStarts = 4;                   // starts of ScanMethod::GradientDescent
     int pyramidRefineSteps = 4;               // ± full-resolution hypotheses around the coarse optimum
+    // Sub-step refinement: the chosen hypothesis moves to the vertex of the parabola through its cost and
+    // its neighbours' (within half a step), so the focus is continuous rather than on the hypothesis grid.
+    bool subStep = false;
+    // Occlusion-aware dispersion: each hypothesis is also costed over each half-set of the views (left,
+    // right, top, bottom of the novel position); a half wins where its cost times the penalty is lower.
+    bool occlusionDispersion = false;
+    float occlusionPenalty = 1.5f; // >= 1: how much better a half must agree than all the views
+    // Edge-aware aggregation: tap t of the block counts exp(-d / tapSigma), d the colour distance of its
+    // mean from the centre tap's; 0 = every tap counts the same.
+    float tapSigma = 0.0f;
+    // The weighted median filter: a neighbour counts exp(-d / guideSigma), d the Chebyshev distance of its
+    // guide colour (the views' consensus at the scanned focus) from the centre's.
+    float guideSigma = 0.05f;
+    // Occlusion-aware blending: each view's bilinear weight is also multiplied by exp(-(d / blendSigma)²), d
+    // its colour distance from the consensus of the views (the best-agreeing half-set, chosen with
+    // occlusionPenalty); 0 = plain bilinear blending.
+    float blendSigma = 0.0f;
     // Focus-map filters, applied in order (docs/method.md: windows and radii). Default: one 3 x 3 median.
     std::vector<MapFilter> filters{MapFilter::Median};
     DepthOfField depthOfField;

@@ -10,6 +10,9 @@
 #include "lf_shaders/Shaders.hpp"
 #include "lf_shared.h"
 
+#include <glm/gtc/packing.hpp>
+
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -123,7 +126,7 @@ gpu::Image GpuRenderer::makeMap(int width, int height, const char* name) const {
 }
 
 void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map,
-                                  gpu::Image& colour, EdgeSampling edges) {
+                                  gpu::Image& colour, const ViewBlending& blending) {
     const auto four = nearestFourViews(grid_, at.column, at.row);
     writeViewSet(synthesisViews_, four, at);
     map.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
@@ -139,7 +142,9 @@ void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu:
     push.outputSize = {grid_.width, grid_.height};
     push.mapSize = {int(map.width()), int(map.height())};
     push.nativeSize = {float(grid_.width), float(grid_.height)};
-    push.edges = int(edges);
+    push.edges = int(blending.edges);
+    push.blendSigma = blending.sigma;
+    push.blendPenalty = blending.penalty;
     synthesis_.dispatch(cmd, set, push, gpu::groupCount(std::uint32_t(grid_.width), LF_SCAN_GROUP),
                         gpu::groupCount(std::uint32_t(grid_.height), LF_SCAN_GROUP));
 }
@@ -195,7 +200,7 @@ FocusRange GpuRenderer::automaticRange() {
     return *automaticRange_;
 }
 
-ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, EdgeSampling edges,
+ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, const ViewBlending& blending,
                                const std::optional<DefocusKernel>& depthOfField) {
     requireFocusMap(focusMap);
     gpu::Image map = makeMap(focusMap.width, focusMap.height, "lf::GpuRenderer given focus map");
@@ -208,7 +213,7 @@ ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, Edge
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
         gpu::recordImageUpload(cmd, staged.buffer, staged.offset, map, 0);
         timestamps_.write(cmd, kFiltered);
-        recordSynthesis(cmd, at, map, colour, edges);
+        recordSynthesis(cmd, at, map, colour, blending);
         timestamps_.write(cmd, kSynthesised);
         if (depthOfField) {
             depthOfField_.record(cmd, *depthOfField, map, colour);
@@ -222,15 +227,37 @@ ImageF GpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, Edge
     return gpu::readbackFloat(context_, colour);
 }
 
-ImageF GpuRenderer::filterMap(const ImageF& map, std::span<const MapFilter> filters) {
+ImageF GpuRenderer::filterMap(const ImageF& map, std::span<const MapFilter> filters, const ImageF* guide,
+                              float guideSigma) {
     requireFocusMap(map);
     const std::span<gpu::Image, 2> maps = scanMaps(map.width, map.height);
     const gpu::UploadAllocation staged = ring_.upload(std::as_bytes(std::span(map.data)));
+    std::vector<std::uint16_t> halves;
+    if (guide) {
+        if (guide->width != map.width || guide->height != map.height || guide->channels < 3) {
+            fail("a guide of ", guide->width, " x ", guide->height, " x ", guide->channels,
+                 " for a map of ", map.width, " x ", map.height, " (it needs 3 channels at the map's size)");
+        }
+        for (int y = 0; y < guide->height; ++y) {
+            for (int x = 0; x < guide->width; ++x) {
+                const float* p = guide->pixel(x, y);
+                for (int c = 0; c < 4; ++c) {
+                    halves.push_back(glm::packHalf1x16(c < 3 ? p[c] : 1.0f));
+                }
+            }
+        }
+    }
+    const gpu::UploadAllocation stagedGuide =
+        guide ? ring_.upload(std::as_bytes(std::span(halves))) : gpu::UploadAllocation{};
     filters_.resetSets();
     int current = 0;
     const std::uint64_t submission = context_.submitAndWait([&](VkCommandBuffer cmd) {
         gpu::recordImageUpload(cmd, staged.buffer, staged.offset, maps[0], 0);
-        current = filters_.record(cmd, filters, maps, 0);
+        if (guide) {
+            gpu::recordImageUpload(cmd, stagedGuide.buffer, stagedGuide.offset, guide_, 0);
+            guide_.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+        }
+        current = filters_.record(cmd, filters, maps, 0, {guide ? &guide_ : nullptr, guideSigma});
     });
     ring_.endFrame(submission);
     ring_.release(submission);
@@ -260,6 +287,13 @@ std::span<gpu::Image, 2> GpuRenderer::scanMaps(int width, int height) {
         scanMaps_[0].height() != std::uint32_t(height)) {
         scanMaps_[0] = makeMap(width, height, "lf::GpuRenderer focus map");
         scanMaps_[1] = makeMap(width, height, "lf::GpuRenderer filtered focus map");
+        gpu::ImageDesc desc;
+        desc.width = std::uint32_t(width);
+        desc.height = std::uint32_t(height);
+        desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+        desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        desc.name = "lf::GpuRenderer guide colours";
+        guide_ = gpu::Image(context_, desc);
     }
     return scanMaps_;
 }
@@ -305,7 +339,7 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
         }
         result.focusMap = ImageF(1, 1, 1, focus);
         result.colour =
-            synthesise(at, result.focusMap, settings.edges, depthOfFieldKernel(settings, result.range));
+            synthesise(at, result.focusMap, viewBlending(settings), depthOfFieldKernel(settings, result.range));
         result.timings.synthesisMs = lastSynthesisMs_;
         result.timings.postEffectsMs = lastPostEffectsMs_;
         return result;
@@ -318,9 +352,13 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
 
     const std::vector<WeightedView> dispersion =
         dispersionViews(grid_, at.column, at.row, settings.dispersionViews);
-    const sh::FocusScanUniforms uniforms{
-        viewSet(dispersion, at),
-        scanConstants(settings, result.range, grid_.width, grid_.height, int(dispersion.size()))};
+    sh::FocusScanUniforms uniforms{};
+    uniforms.viewSet = viewSet(dispersion, at);
+    const std::array<int, LF_MAX_VIEWS> sides = viewSides(dispersion);
+    for (std::size_t v = 0; v < sides.size(); ++v) {
+        uniforms.viewSides[v / 4][int(v % 4)] = sides[v];
+    }
+    uniforms.scan = scanConstants(settings, result.range, grid_.width, grid_.height, int(dispersion.size()));
     scanUniforms_.write(std::as_bytes(std::span(&uniforms, 1)));
     const bool yuv = usesYuv(settings.colourDistance);
     scanLevel(yuv, false); // converted views are made before the timed submission
@@ -339,9 +377,9 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
         recordScan(cmd, settings, maps[0]);
         timestamps_.write(cmd, kScanned);
-        current = filters_.record(cmd, settings.filters, maps, current);
+        current = filters_.record(cmd, settings.filters, maps, current, {&guide_, settings.guideSigma});
         timestamps_.write(cmd, kFiltered);
-        recordSynthesis(cmd, at, maps[current], colour, settings.edges);
+        recordSynthesis(cmd, at, maps[current], colour, viewBlending(settings));
         timestamps_.write(cmd, kSynthesised);
         if (depthOfField) {
             depthOfField_.record(cmd, *depthOfField, maps[current], colour);
@@ -357,19 +395,23 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
     return result;
 }
 
-gpu::ComputePipeline& GpuRenderer::scanPipeline(int scan, DispersionMetric metric, EdgeSampling edges) {
-    const std::uint32_t key = std::uint32_t(scan) * 256u + std::uint32_t(metric) * 16u + std::uint32_t(edges);
+gpu::ComputePipeline& GpuRenderer::scanPipeline(int scan, DispersionMetric metric, EdgeSampling edges,
+                                                bool occlusion) {
+    const std::uint32_t key = std::uint32_t(scan) * 256u + std::uint32_t(metric) * 16u + std::uint32_t(edges) +
+                              (occlusion ? 1u << 16 : 0u);
     auto found = scanPipelines_.find(key);
     if (found == scanPipelines_.end()) {
         gpu::ComputePipelineDesc desc;
         desc.spirv = spirv("focus_scan");
         desc.specConstants = {gpu::SpecConstant::fromInt(LF_SPEC_SCAN, scan),
                               gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(metric)),
-                              gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(edges))};
+                              gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(edges)),
+                              gpu::SpecConstant::fromBool(LF_SPEC_OCCLUSION, occlusion)};
         desc.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
                          {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
                          {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                         {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
+                         {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                         {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
         desc.pushConstantSize = sizeof(sh::FocusScanPush);
         desc.maxSets = 16;
         desc.name = "focus_scan";
@@ -436,15 +478,18 @@ void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings,
     // One pass: `level` sampled, `target` written, `indices` read by the pyramid's refinement.
     auto pass = [&](int scan, gpu::Image& level, gpu::Image& target, gpu::Image& indices,
                     const sh::FocusScanPush& constants) {
-        gpu::ComputePipeline& pipeline = scanPipeline(scan, settings.dispersion, settings.edges);
+        gpu::ComputePipeline& pipeline =
+            scanPipeline(scan, settings.dispersion, settings.edges, settings.occlusionDispersion);
         pipeline.resetSets();
         const gpu::DescriptorWrite writes[] = {
             gpu::DescriptorWrite::sampledImage(0, level, linear_),
             gpu::DescriptorWrite::uniformBuffer(1, scanUniforms_),
             gpu::DescriptorWrite::storageImage(2, target),
             gpu::DescriptorWrite::storageImage(3, indices),
+            gpu::DescriptorWrite::storageImage(4, guide_),
         };
         target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        guide_.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
         pipeline.dispatch(cmd, pipeline.allocateSet(writes), constants,
                           gpu::groupCount(std::uint32_t(constants.mapSize.x), LF_SCAN_GROUP),
                           gpu::groupCount(std::uint32_t(constants.mapSize.y), LF_SCAN_GROUP));

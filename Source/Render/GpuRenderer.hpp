@@ -34,10 +34,12 @@ public:
     // Depends only on the light field (its central cell), so it is computed once and kept.
     FocusRange automaticRange();
     // Synthesis only, from a given focus map (uploaded), then the depth of field when given.
-    ImageF synthesise(const NovelView& at, const ImageF& focusMap, EdgeSampling edges = EdgeSampling::Clamp,
+    ImageF synthesise(const NovelView& at, const ImageF& focusMap, const ViewBlending& blending = {},
                       const std::optional<DefocusKernel>& depthOfField = std::nullopt);
-    // The filter chain alone on a given map (uploaded).
-    ImageF filterMap(const ImageF& map, std::span<const MapFilter> filters);
+    // The filter chain alone on a given map (uploaded), with the guide colours (3 channels at the map's size,
+    // stored as RGBA16F) that a weighted median needs.
+    ImageF filterMap(const ImageF& map, std::span<const MapFilter> filters, const ImageF* guide = nullptr,
+                     float guideSigma = 0.05f);
     // GPU time of the latest synthesise(): the synthesis pass alone, without the map's upload.
     double lastSynthesisMs() const { return lastSynthesisMs_; }
     // GPU time of a copy of one view into an image of the output's size, one fetch per pixel: the unit
@@ -59,14 +61,14 @@ private:
     void writeViewSet(gpu::Buffer& buffer, std::span<const WeightedView> views, const NovelView& at) const;
     gpu::Image makeMap(int width, int height, const char* name) const;
     gpu::Image makeColour() const;
-    // The scan's two focus maps (scan + filter ping-pong) at the given size, kept between renders.
+    // The scan's two focus maps (scan + filter ping-pong) and guide at the given size, kept between renders.
     std::span<gpu::Image, 2> scanMaps(int width, int height);
     static std::optional<DefocusKernel> depthOfFieldKernel(const FocusSettings& settings,
                                                            const FocusRange& range);
     void recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map, gpu::Image& colour,
-                         EdgeSampling edges);
-    // The focus-scan variant (LF_SCAN_*, metric, edges), built on first use.
-    gpu::ComputePipeline& scanPipeline(int scan, DispersionMetric metric, EdgeSampling edges);
+                         const ViewBlending& blending);
+    // The focus-scan variant (LF_SCAN_*, metric, edges, occlusion-aware dispersion), built on first use.
+    gpu::ComputePipeline& scanPipeline(int scan, DispersionMetric metric, EdgeSampling edges, bool occlusion);
     // The level the scan samples: the RGB views, or their YUV / coarse copy made on first use.
     gpu::Image& scanLevel(bool yuv, bool coarse);
     // The pyramid's coarse hypothesis indices for a focus map of the given size, kept between renders.
@@ -89,6 +91,7 @@ private:
     gpu::Image coarseIndices_;
     gpu::Image colour_;      // the novel view, native size, kept between renders
     gpu::Image scanMaps_[2]; // see scanMaps()
+    gpu::Image guide_;       // the scan's consensus colours at the map's size (RGBA16F), for guided filters
     GpuMapFilters filters_;
     GpuDepthOfField depthOfField_;
     gpu::ComputePipeline synthesis_;

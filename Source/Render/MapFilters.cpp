@@ -1,6 +1,13 @@
 #include "Render/MapFilters.hpp"
 
+#include "Core/Error.hpp"
 #include "Render/ParallelFor.hpp"
+#include "lf_shared.h"
+
+#include "colour_distance.h"
+#include "weighted_median.h"
+
+#include <glm/gtc/packing.hpp>
 
 #include <algorithm>
 #include <array>
@@ -86,7 +93,39 @@ ImageF symmetricNearestNeighbourFilter(const ImageF& map) {
     });
 }
 
-ImageF applyMapFilter(const ImageF& map, MapFilter filter) {
+ImageF weightedMedianFilter(const ImageF& map, const ImageF& guide, float sigma) {
+    if (guide.width != map.width || guide.height != map.height || guide.channels < 3) {
+        fail("the weighted median's guide is ", guide.width, " x ", guide.height, " x ", guide.channels,
+             ", the map ", map.width, " x ", map.height, " (it needs the scan's colours at the map's size)");
+    }
+    auto colourAt = [&](int x, int y) {
+        const float* p = guide.pixel(std::clamp(x, 0, guide.width - 1), std::clamp(y, 0, guide.height - 1));
+        return glm::vec3(p[0], p[1], p[2]);
+    };
+    return filterEachTexel(map, [&](int x, int y) {
+        float values[LF_WEIGHTED_MEDIAN_TAPS];
+        float weights[LF_WEIGHTED_MEDIAN_TAPS];
+        const glm::vec3 centre = colourAt(x, y);
+        int n = 0;
+        for (int dy = -LF_WEIGHTED_MEDIAN_RADIUS; dy <= LF_WEIGHTED_MEDIAN_RADIUS; ++dy) {
+            for (int dx = -LF_WEIGHTED_MEDIAN_RADIUS; dx <= LF_WEIGHTED_MEDIAN_RADIUS; ++dx) {
+                values[n] = clampedAt(map, x + dx, y + dy);
+                weights[n] = shader::guideWeight(centre, colourAt(x + dx, y + dy), sigma);
+                ++n;
+            }
+        }
+        return shader::weightedMedian(values, weights, n);
+    });
+}
+
+ImageF halfPrecision(ImageF image) {
+    for (float& v : image.data) {
+        v = glm::unpackHalf1x16(glm::packHalf1x16(v));
+    }
+    return image;
+}
+
+ImageF applyMapFilter(const ImageF& map, MapFilter filter, const MapGuide& guide) {
     switch (filter) {
     case MapFilter::Median:
         return medianFilter3x3(map);
@@ -94,13 +133,18 @@ ImageF applyMapFilter(const ImageF& map, MapFilter filter) {
         return kuwaharaFilter(map);
     case MapFilter::SymmetricNearestNeighbour:
         return symmetricNearestNeighbourFilter(map);
+    case MapFilter::WeightedMedian:
+        if (!guide.colours) {
+            fail("the weighted median filter needs the scan's guide colours");
+        }
+        return weightedMedianFilter(map, *guide.colours, guide.sigma);
     }
     return map;
 }
 
-ImageF applyMapFilters(ImageF map, std::span<const MapFilter> filters) {
+ImageF applyMapFilters(ImageF map, std::span<const MapFilter> filters, const MapGuide& guide) {
     for (const MapFilter filter : filters) {
-        map = applyMapFilter(map, filter);
+        map = applyMapFilter(map, filter, guide);
     }
     return map;
 }

@@ -20,8 +20,21 @@ ImageF kuwaharaFilter(const ImageF& map);
 // the mean of those four.
 ImageF symmetricNearestNeighbourFilter(const ImageF& map);
 
-ImageF applyMapFilter(const ImageF& map, MapFilter filter);
-// The chain, in order; an empty chain returns the map unchanged.
-ImageF applyMapFilters(ImageF map, std::span<const MapFilter> filters);
+// Colour-guided weighted median, window 5 x 5 (Shaders/include/weighted_median.h): `guide` holds, at the map's
+// size, the views' consensus colour at each texel's scanned focus (channels 0..2).
+ImageF weightedMedianFilter(const ImageF& map, const ImageF& guide, float sigma);
+// The image rounded to 16-bit floats, as the GPU stores the guide (RGBA16F), so both filter the same colours.
+ImageF halfPrecision(ImageF image);
+
+// What guides the guided filters: the scan's colours and FocusSettings::guideSigma.
+struct MapGuide {
+    const ImageF* colours = nullptr;
+    float sigma = 0.05f;
+};
+
+ImageF applyMapFilter(const ImageF& map, MapFilter filter, const MapGuide& guide = {});
+// The chain, in order; an empty chain returns the map unchanged. Throws lf::Error for a guided filter
+// without a guide.
+ImageF applyMapFilters(ImageF map, std::span<const MapFilter> filters, const MapGuide& guide = {});
 
 } // namespace lf

@@ -15,6 +15,17 @@ struct NovelView {
     float row = 0.0f;
 };
 
+// How synthesis blends the four nearest views: the edge mode, and occlusion-aware blending (sigma > 0,
+// FocusSettings::blendSigma with the half-set penalty FocusSettings::occlusionPenalty).
+struct ViewBlending {
+    EdgeSampling edges = EdgeSampling::Clamp;
+    float sigma = 0.0f;
+    float penalty = 1.5f;
+};
+inline ViewBlending viewBlending(const FocusSettings& settings) {
+    return {settings.edges, settings.blendSigma, settings.occlusionPenalty};
+}
+
 struct Timings {
     double rangeMs = 0.0;     // automatic range (0 when not run: known range, or kept from an earlier render)
     double focusMs = 0.0;     // focus scan

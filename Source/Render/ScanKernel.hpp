@@ -6,6 +6,7 @@
 #include "lf_shared.h"
 
 #include "colour_distance.h"
+#include "welford.h"
 #include "cost_curve.h"
 #include "edge_addressing.h"
 

@@ -48,7 +48,31 @@ void addScanOptions(ArgumentParser& parser) {
         .option("starts", "N", concat("starts of --scan gradient (default ", defaults.gradientStarts, ")"))
         .option("refine", "N",
                 concat("--scan pyramid: +-N full-resolution hypotheses around the coarse optimum (default ",
-                       defaults.pyramidRefineSteps, ")"));
+                       defaults.pyramidRefineSteps, ")"))
+        .option("sub-step", "on|off",
+                concat("sub-step refinement: the parabola through the best hypothesis and its neighbours (default ",
+                       defaults.subStep ? "on" : "off", ")"))
+        .option("occlusion", "on|off",
+                concat("occlusion-aware dispersion: also cost each half-set of the views, keep the best (default ",
+                       defaults.occlusionDispersion ? "on" : "off", ")"))
+        .option("occlusion-penalty", "P",
+                concat("how much better a half-set must agree than all views, 1..16 (default ",
+                       defaults.occlusionPenalty, ")"))
+        .option("tap-sigma", "S",
+                concat("edge-aware aggregation: tap weight exp(-d/S) by colour distance from the centre tap, "
+                       "0 = off, 0..16 (default ",
+                       defaults.tapSigma, ")"))
+        .option("guide-sigma", "S",
+                concat("--filters wmedian: neighbour weight exp(-d/S) by guide colour distance, (0, 16] (default ",
+                       defaults.guideSigma, ")"))
+        .option("blend-sigma", "S",
+                concat("occlusion-aware blending: view weight exp(-(d/S)^2) by distance from the consensus colour, "
+                       "0 = off, 0..16 (default ",
+                       defaults.blendSigma, ")"));
+}
+
+bool parseOnOff(const char* option, const std::string& text) {
+    return parseChoice(option, text, "on|off") == 0;
 }
 
 // A bad name is a usage error like every other bad option value.
@@ -86,6 +110,24 @@ void readScanOptions(const ParsedArguments& arguments, FocusSettings& settings) 
     if (const auto text = arguments.value("refine")) {
         settings.pyramidRefineSteps = parseInt("refine", *text, 0, 256);
     }
+    if (const auto text = arguments.value("sub-step")) {
+        settings.subStep = parseOnOff("sub-step", *text);
+    }
+    if (const auto text = arguments.value("occlusion")) {
+        settings.occlusionDispersion = parseOnOff("occlusion", *text);
+    }
+    if (const auto text = arguments.value("occlusion-penalty")) {
+        settings.occlusionPenalty = parseFloat("occlusion-penalty", *text, 1.0f, 16.0f);
+    }
+    if (const auto text = arguments.value("tap-sigma")) {
+        settings.tapSigma = parseFloat("tap-sigma", *text, 0.0f, 16.0f);
+    }
+    if (const auto text = arguments.value("guide-sigma")) {
+        settings.guideSigma = parseFloat("guide-sigma", *text, 1e-6f, 16.0f);
+    }
+    if (const auto text = arguments.value("blend-sigma")) {
+        settings.blendSigma = parseFloat("blend-sigma", *text, 0.0f, 16.0f);
+    }
 }
 
 } // namespace
@@ -104,7 +146,7 @@ void addFocusOptions(ArgumentParser& parser) {
         .optionalValue("saddle", "SENS", "saddle detection (Alg. 2), sensitivity SENS (default 1)")
         .flag("border", "border detection (Alg. 3)")
         .option("filters", "LIST",
-                "focus-map filters in order, from median|kuwahara|snn separated by ',' or '+', or none "
+                "focus-map filters in order, from median|kuwahara|snn|wmedian separated by ',' or '+', or none "
                 "(default median)")
         .option("dof", "FOCUS,RANGE[,TAPS]",
                 "depth of field (Alg. 5): disparity FOCUS and RANGE around it stay sharp, blur reaches TAPS "

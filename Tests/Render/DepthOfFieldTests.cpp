@@ -98,7 +98,7 @@ TEST_CASE("GPU depth of field matches the CPU reference", "[render][gpu][dof]") 
         map = halfAndHalfMap(20, 16);
     }
     const ImageF expected = applyDepthOfField(cpu.synthesise(at, map), map, kernel);
-    const ImageF actual = gpu.synthesise(at, map, EdgeSampling::Clamp, kernel);
+    const ImageF actual = gpu.synthesise(at, map, {}, kernel);
     // Synthesis differs by ~1/255 (lavapipe's fixed-point filter weights); the blur only averages that.
     CHECK(maxAbsDifference(actual, expected) < 2.5 / 255.0);
     // And the blur did something: the GPU result differs from the unblurred view on the defocused half.

@@ -212,8 +212,8 @@ TEST_CASE("blend edges drop out-of-image views from the synthesis and renormalis
     }
     CpuRenderer renderer(lightField);
     const ImageF map(1, 1, 1, 8.0f);
-    const float clampValue = renderer.synthesise({0.5f, 0.5f}, map, EdgeSampling::Clamp).pixel(2, 8)[0];
-    const float blendValue = renderer.synthesise({0.5f, 0.5f}, map, EdgeSampling::Blend).pixel(2, 8)[0];
+    const float clampValue = renderer.synthesise({0.5f, 0.5f}, map, {EdgeSampling::Clamp}).pixel(2, 8)[0];
+    const float blendValue = renderer.synthesise({0.5f, 0.5f}, map, {EdgeSampling::Blend}).pixel(2, 8)[0];
     CHECK(clampValue == Approx((40 + 80 + 120 + 200) / 4.0 / 255.0));
     CHECK(blendValue == Approx((40 + 120) / 2.0 / 255.0)); // views (0, 0) and (0, 1)
 }
@@ -293,4 +293,32 @@ TEST_CASE("saddle and border detection need a scan with a whole cost curve", "[r
     settings = {};
     settings.gradientStarts = 0;
     CHECK_THROWS_WITH(validate(settings), Catch::Contains("starts"));
+}
+
+TEST_CASE("sub-step refinement puts a plane between hypotheses at its disparity", "[render][cpu][substep]") {
+    // Hypotheses 0.25 apart; the plane lies between two of them.
+    const float truth = 0.37f;
+    GridMetadata grid = test::smallGrid(3, 3, 64, 64);
+    grid.focusRange = FocusRange{-1.0f, 1.0f};
+    const LightField lightField = makeSyntheticLightField(planeScene(truth, 3), grid);
+    CpuRenderer renderer(lightField);
+    FocusSettings settings;
+    settings.hypotheses = 9;
+    settings.filters.clear();
+    // Within a quarter step: the quantised map never is (it is 0.12 or 0.13 px off); the parabola through a
+    // bilinearly sampled variance is biased by a few hundredths of a pixel (8-bit views: 89 % within).
+    const float quarterStep = 0.0625f;
+    for (const ScanMethod scan : {ScanMethod::BruteForce, ScanMethod::Pyramid, ScanMethod::GradientDescent}) {
+        settings.scan = scan;
+        settings.subStep = false;
+        const MapAccuracy quantised = accuracy(renderer.render({1.0f, 1.0f}, settings).focusMap, truth, quarterStep);
+        settings.subStep = true;
+        const MapAccuracy refined = accuracy(renderer.render({1.0f, 1.0f}, settings).focusMap, truth, quarterStep);
+        INFO("scan " << optionName(scan) << ": median " << quantised.median << " on the hypothesis grid, "
+                     << refined.median << " refined; within a quarter step " << quantised.withinFraction * 100.0
+                     << " % and " << refined.withinFraction * 100.0 << " %");
+        CHECK(quantised.withinFraction == 0.0);
+        CHECK(refined.median == Approx(truth).margin(0.03));
+        CHECK(refined.withinFraction > 0.85);
+    }
 }

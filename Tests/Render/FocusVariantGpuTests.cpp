@@ -109,7 +109,7 @@ TEST_CASE("GPU synthesis follows the edge mode like the CPU reference", "[render
     const NovelView at{0.5f, 1.5f};
     for (const auto& [edges, name] : names<EdgeSampling>()) {
         INFO("edges " << name);
-        CHECK(maxAbsDifference(gpu.synthesise(at, map, edges), cpu.synthesise(at, map, edges)) < 2.5 / 255.0);
+        CHECK(maxAbsDifference(gpu.synthesise(at, map, {edges}), cpu.synthesise(at, map, {edges})) < 2.5 / 255.0);
     }
     test::requireNoValidationErrors(context);
 }

@@ -18,6 +18,7 @@ layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
 layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
 layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
 layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
+const bool kOcclusion = false;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
@@ -38,6 +39,7 @@ float gLayer[4];
 vec2 gCornerView[4]; // column, row of each corner
 
 #include "colour_distance.h"
+#include "welford.h"
 #include "colour_space.h"
 #include "cost_curve.h"
 #include "edges.glsl"
@@ -131,6 +133,8 @@ void main() {
     gScan.earlySteps = params.earlyTerminationSteps;
     gScan.gradientStarts = params.gradientStarts;
     gScan.refineSteps = params.pyramidRefineSteps;
+    gScan.occlusionPenalty = 1.0;
+    gScan.tapSigma = 0.0;
     float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
     gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
@@ -147,6 +151,7 @@ void main() {
         vec4 corner = cellCorner(gCell, i);
         gLayer[i] = corner.x;
         gCornerView[i] = corner.yz;
+        gViewSide[i] = ((i & 1) != 0 ? LF_SIDE_RIGHT : 0) | (i >= 2 ? LF_SIDE_BOTTOM : 0);
     }
     float d;
     if (params.focusMode == LF_NODE_FOCUS_LIVE) {
