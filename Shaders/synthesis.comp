@@ -24,7 +24,6 @@ layout(push_constant) uniform Push {
 #include "colour_distance.h"
 #include "edges.glsl"
 #include "focus_map.glsl"
-#include "welford.h"
 #include "view_blend.h"
 
 void main() {
@@ -46,7 +45,7 @@ void main() {
     }
     bool dropOutside = pc.edges == LF_EDGE_BLEND && dot(weights, inside) > 0.0;
     vec4 keep = dropOutside ? inside : vec4(1.0);
-    vec4 w = weights * agreementWeights(x[0], x[1], x[2], x[3], weights, keep, pc.blendSigma, pc.blendPenalty);
+    vec4 w = weights * agreementWeights(x[0], x[1], x[2], x[3], weights, keep, pc.blendSigma);
     vec3 sum = w.x * x[0] + w.y * x[1] + w.z * x[2] + w.w * x[3];
     bool renormalise = dropOutside || pc.blendSigma > 0.0;
     imageStore(colour, pixel, vec4(renormalise ? sum / (w.x + w.y + w.z + w.w) : sum, 1.0));

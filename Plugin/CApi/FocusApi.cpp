@@ -39,6 +39,7 @@ LF_CHECK_C_ENUM(LF_FOCUS_BLOCK_PINWHEEL5, BlockPattern::Pinwheel5);
 LF_CHECK_C_ENUM(LF_FOCUS_FILTER_MEDIAN, MapFilter::Median);
 LF_CHECK_C_ENUM(LF_FOCUS_FILTER_KUWAHARA, MapFilter::Kuwahara);
 LF_CHECK_C_ENUM(LF_FOCUS_FILTER_SNN, MapFilter::SymmetricNearestNeighbour);
+LF_CHECK_C_ENUM(LF_FOCUS_FILTER_WEIGHTED_MEDIAN, MapFilter::WeightedMedian);
 static_assert(LF_MAX_FOCUS_FILTERS == kMaxMapFilters);
 
 const Log kNoLog{};
@@ -79,12 +80,19 @@ FocusSettings fromC(const lf_focus_settings& s) {
     f.gradientStarts = int(s.gradient_starts);
     f.pyramidRefineSteps = int(s.pyramid_refine_steps);
     f.fixedFocus = s.fixed_focus;
+    f.subStep = flag(s.sub_step, "sub_step");
+    f.occlusionDispersion = flag(s.occlusion_dispersion, "occlusion_dispersion");
+    f.occlusionPenalty = s.occlusion_penalty;
+    f.tapSigma = s.tap_sigma;
+    f.guideSigma = s.guide_sigma;
+    f.blendSigma = s.blend_sigma;
     if (s.filter_count > LF_MAX_FOCUS_FILTERS)
         throw AbiError{LF_ERROR_INVALID_VALUE,
                        "lf_focus_settings.filter_count is " + std::to_string(s.filter_count) + " (0..8)"};
     f.filters.clear();
     for (std::uint32_t i = 0; i < s.filter_count; ++i)
-        f.filters.push_back(enumerated<MapFilter>(s.filters[i], LF_FOCUS_FILTER_SNN, "filters[i]"));
+        f.filters.push_back(
+            enumerated<MapFilter>(s.filters[i], LF_FOCUS_FILTER_WEIGHTED_MEDIAN, "filters[i]"));
     return f;
 }
 
@@ -110,6 +118,12 @@ lf_focus_settings toC(const FocusSettings& f) {
     s.gradient_starts = std::uint32_t(f.gradientStarts);
     s.pyramid_refine_steps = std::uint32_t(f.pyramidRefineSteps);
     s.fixed_focus = f.fixedFocus;
+    s.sub_step = f.subStep ? 1u : 0u;
+    s.occlusion_dispersion = f.occlusionDispersion ? 1u : 0u;
+    s.occlusion_penalty = f.occlusionPenalty;
+    s.tap_sigma = f.tapSigma;
+    s.guide_sigma = f.guideSigma;
+    s.blend_sigma = f.blendSigma;
     s.filter_count = std::uint32_t(f.filters.size());
     for (std::size_t i = 0; i < f.filters.size(); ++i)
         s.filters[i] = std::uint32_t(f.filters[i]);

@@ -304,7 +304,8 @@ void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
         std::vector<CompositeItem> composites;
         for (DrawItem& item : items[v]) {
             focus_->record(cmd, item.focus);
-            filter_->record(cmd, settings_.focus.filters, item.filtered, item.focus, arena.filterSets);
+            filter_->record(cmd, settings_.focus.filters, settings_.focus.guideSigma, item.filtered,
+                            item.focus, arena.filterSets);
             CompositePass::prepare(cmd, item.composite);
             composites.push_back(item.composite);
         }

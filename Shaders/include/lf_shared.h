@@ -27,15 +27,15 @@ using ivec4 = glm::ivec4;
 // The GLSL built-ins the shared headers use.
 using glm::abs;
 using glm::all;
-using glm::dot;
-using std::exp;
 using glm::clamp;
+using glm::dot;
 using glm::floor;
 using glm::greaterThanEqual;
 using glm::lessThanEqual;
 using glm::max;
 using glm::min;
 using glm::mix;
+using std::exp;
 #define LF_INOUT(T) T&
 // A function of a shared header that is not hosted is defined in every C++ unit that includes it.
 #define LF_INLINE inline
@@ -139,9 +139,9 @@ struct ScanConstants {
     int borderCheckCount;
     int earlySteps; // visits without a new best that end an early-terminating scan
     int gradientStarts;
-    int refineSteps;         // pyramid: +- hypotheses around the coarse optimum
-    float occlusionPenalty;  // occlusion-aware dispersion: a half-set's cost is multiplied by this
-    float tapSigma;          // edge-aware aggregation: tap weight exp(-d / tapSigma); 0 = plain mean
+    int refineSteps;        // pyramid: +- hypotheses around the coarse optimum
+    float occlusionPenalty; // occlusion-aware dispersion: a half-set's cost is multiplied by this
+    float tapSigma;         // edge-aware aggregation: tap weight exp(-d / tapSigma); 0 = plain mean
     vec2 pad;
 };
 LF_STATIC_ASSERT_SIZE(ScanConstants, 96)
@@ -217,13 +217,11 @@ LF_STATIC_ASSERT_SIZE(CopyPush, 32)
 struct SynthesisPush {
     ivec2 outputSize;
     ivec2 mapSize;
-    vec2 nativeSize;    // view size in px, for texture coordinates
-    int edges;          // LF_EDGE_*: out-of-image sampling of the views
-    float blendSigma;   // occlusion-aware blending (view_blend.h); 0 = plain bilinear weights
-    float blendPenalty; // its half-set penalty (FocusSettings::occlusionPenalty)
-    int pad;
+    vec2 nativeSize;  // view size in px, for texture coordinates
+    int edges;        // LF_EDGE_*: out-of-image sampling of the views
+    float blendSigma; // occlusion-aware blending (view_blend.h); 0 = plain bilinear weights
 };
-LF_STATIC_ASSERT_SIZE(SynthesisPush, 40)
+LF_STATIC_ASSERT_SIZE(SynthesisPush, 32)
 
 // block_cost.comp: mean single-tap dispersion per 16 x 16 block and hypothesis (automatic range,
 // best single focus).

@@ -20,7 +20,8 @@ LF_INLINE float guideWeight(vec3 centre, vec3 other, float sigma) {
 }
 
 // The smallest of the n values whose weight, with every value not above it, reaches half the total.
-LF_INLINE float weightedMedian(float values[LF_WEIGHTED_MEDIAN_TAPS], float weights[LF_WEIGHTED_MEDIAN_TAPS], int n) {
+LF_INLINE float weightedMedian(float values[LF_WEIGHTED_MEDIAN_TAPS], float weights[LF_WEIGHTED_MEDIAN_TAPS],
+                               int n) {
     float total = 0.0f;
     for (int i = 0; i < n; ++i) {
         total += weights[i];

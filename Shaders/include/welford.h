@@ -31,7 +31,9 @@ LF_INLINE void welfordAdd(LF_INOUT(Welford) w, vec3 x, vec3 weights) {
 }
 
 // 0 for fewer than two samples.
-LF_INLINE float welfordValue(Welford w) { return w.count < 2 ? 0.0f : w.m2 / float(w.count - 1); }
+LF_INLINE float welfordValue(Welford w) {
+    return w.count < 2 ? 0.0f : w.m2 / float(w.count - 1);
+}
 
 #ifdef __cplusplus
 } // namespace lf::shader

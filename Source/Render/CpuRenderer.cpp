@@ -105,7 +105,8 @@ ImageF CpuRenderer::focusScan(const NovelView& at, const FocusSettings& settings
     return std::move(scan.map);
 }
 
-ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, const ViewBlending& blending) const {
+ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap,
+                               const ViewBlending& blending) const {
     const auto four = nearestFourViews(grid_, at.column, at.row);
     const float rho = float(grid_.rowRatio());
     const float scaleX = float(focusMap.width) / float(grid_.width);
@@ -123,13 +124,14 @@ ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap, cons
             for (int v = 0; v < 4; ++v) {
                 const glm::vec2 s = synthesisSample(x, y, d, four[std::size_t(v)], at, rho);
                 inside[v] = insideImage(s, size) ? 1.0f : 0.0f;
-                samples[v] = view(four[std::size_t(v)].column, four[std::size_t(v)].row).sample(s.x, s.y,
-                                                                                             blending.edges);
+                samples[v] = view(four[std::size_t(v)].column, four[std::size_t(v)].row)
+                                 .sample(s.x, s.y, blending.edges);
             }
-            const bool dropOutside = blending.edges == EdgeSampling::Blend && glm::dot(weights, inside) > 0.0f;
+            const bool dropOutside =
+                blending.edges == EdgeSampling::Blend && glm::dot(weights, inside) > 0.0f;
             const glm::vec4 keep = dropOutside ? inside : glm::vec4(1.0f);
-            const glm::vec4 w = weights * shader::agreementWeights(samples[0], samples[1], samples[2], samples[3],
-                                                                   weights, keep, blending.sigma, blending.penalty);
+            const glm::vec4 w = weights * shader::agreementWeights(samples[0], samples[1], samples[2],
+                                                                   samples[3], weights, keep, blending.sigma);
             glm::vec3 sum = w.x * samples[0] + w.y * samples[1] + w.z * samples[2] + w.w * samples[3];
             if (dropOutside || blending.sigma > 0.0f) {
                 sum /= w.x + w.y + w.z + w.w;

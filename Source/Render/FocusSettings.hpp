@@ -65,7 +65,7 @@ enum class MapFilter {
     Median,                    // 3 x 3 median
     Kuwahara,                  // Kuwahara: mean of the least-variant of four quadrants
     SymmetricNearestNeighbour, // SNN: mean of the closer of each symmetric neighbour pair
-    WeightedMedian,            // 5 x 5 median weighted by colour similarity to the centre (guided by the views)
+    WeightedMedian, // 5 x 5 median weighted by colour similarity to the centre (guided by the views)
 };
 
 // Depth-of-field post-effect driven by the focus map (thesis Alg. 5).
@@ -87,7 +87,7 @@ constexpr int kMaxHypotheses = 256;
 constexpr float kMaxBlockRadius = 64.0f; // px
 constexpr float kMaxLumaWeight = 16.0f;
 constexpr float kMaxOcclusionPenalty = 16.0f;
-constexpr float kMaxSigma = 16.0f;     // tapSigma, guideSigma, blendSigma
+constexpr float kMaxSigma = 16.0f;       // tapSigma, guideSigma, blendSigma
 constexpr float kMinGuideSigma = 0.001f; // guideSigma divides
 
 struct FocusSettings {
@@ -128,8 +128,7 @@ struct FocusSettings {
     // guide colour (the views' consensus at the scanned focus) from the centre's.
     float guideSigma = 0.05f;
     // Occlusion-aware blending: each view's bilinear weight is also multiplied by exp(-(d / blendSigma)²), d
-    // its colour distance from the consensus of the views (the best-agreeing half-set, chosen with
-    // occlusionPenalty); 0 = plain bilinear blending.
+    // its colour distance from the views' consensus (iteratively reweighted means); 0 = plain bilinear.
     float blendSigma = 0.0f;
     // Focus-map filters, applied in order (docs/method.md: windows and radii). Default: one 3 x 3 median.
     std::vector<MapFilter> filters{MapFilter::Median};

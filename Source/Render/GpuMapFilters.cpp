@@ -77,6 +77,7 @@ int GpuMapFilters::recordWith(VkCommandBuffer cmd, std::span<const MapFilter> fi
             if (!guide.colours) {
                 fail("the weighted median filter needs the scan's guide colours");
             }
+            guide.colours->transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kComputeStage, VK_ACCESS_SHADER_READ_BIT);
             const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
                                                    gpu::DescriptorWrite::storageImage(1, destination),
                                                    gpu::DescriptorWrite::storageImage(2, *guide.colours)};

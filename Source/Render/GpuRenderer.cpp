@@ -144,7 +144,6 @@ void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu:
     push.nativeSize = {float(grid_.width), float(grid_.height)};
     push.edges = int(blending.edges);
     push.blendSigma = blending.sigma;
-    push.blendPenalty = blending.penalty;
     synthesis_.dispatch(cmd, set, push, gpu::groupCount(std::uint32_t(grid_.width), LF_SCAN_GROUP),
                         gpu::groupCount(std::uint32_t(grid_.height), LF_SCAN_GROUP));
 }
@@ -235,8 +234,8 @@ ImageF GpuRenderer::filterMap(const ImageF& map, std::span<const MapFilter> filt
     std::vector<std::uint16_t> halves;
     if (guide) {
         if (guide->width != map.width || guide->height != map.height || guide->channels < 3) {
-            fail("a guide of ", guide->width, " x ", guide->height, " x ", guide->channels,
-                 " for a map of ", map.width, " x ", map.height, " (it needs 3 channels at the map's size)");
+            fail("a guide of ", guide->width, " x ", guide->height, " x ", guide->channels, " for a map of ",
+                 map.width, " x ", map.height, " (it needs 3 channels at the map's size)");
         }
         for (int y = 0; y < guide->height; ++y) {
             for (int x = 0; x < guide->width; ++x) {
@@ -338,8 +337,8 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
             result.timings.focusMs = lastBlockCostMs_;
         }
         result.focusMap = ImageF(1, 1, 1, focus);
-        result.colour =
-            synthesise(at, result.focusMap, viewBlending(settings), depthOfFieldKernel(settings, result.range));
+        result.colour = synthesise(at, result.focusMap, viewBlending(settings),
+                                   depthOfFieldKernel(settings, result.range));
         result.timings.synthesisMs = lastSynthesisMs_;
         result.timings.postEffectsMs = lastPostEffectsMs_;
         return result;
@@ -397,8 +396,8 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
 
 gpu::ComputePipeline& GpuRenderer::scanPipeline(int scan, DispersionMetric metric, EdgeSampling edges,
                                                 bool occlusion) {
-    const std::uint32_t key = std::uint32_t(scan) * 256u + std::uint32_t(metric) * 16u + std::uint32_t(edges) +
-                              (occlusion ? 1u << 16 : 0u);
+    const std::uint32_t key = std::uint32_t(scan) * 256u + std::uint32_t(metric) * 16u +
+                              std::uint32_t(edges) + (occlusion ? 1u << 16 : 0u);
     auto found = scanPipelines_.find(key);
     if (found == scanPipelines_.end()) {
         gpu::ComputePipelineDesc desc;

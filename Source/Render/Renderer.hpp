@@ -16,14 +16,13 @@ struct NovelView {
 };
 
 // How synthesis blends the four nearest views: the edge mode, and occlusion-aware blending (sigma > 0,
-// FocusSettings::blendSigma with the half-set penalty FocusSettings::occlusionPenalty).
+// FocusSettings::blendSigma; Shaders/include/view_blend.h).
 struct ViewBlending {
     EdgeSampling edges = EdgeSampling::Clamp;
     float sigma = 0.0f;
-    float penalty = 1.5f;
 };
 inline ViewBlending viewBlending(const FocusSettings& settings) {
-    return {settings.edges, settings.blendSigma, settings.occlusionPenalty};
+    return {settings.edges, settings.blendSigma};
 }
 
 struct Timings {

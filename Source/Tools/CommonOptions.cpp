@@ -99,13 +99,15 @@ void addScanOptions(Command& command, FocusSettings& settings) {
         .integer("starts", "N", settings.gradientStarts, {1, kMaxHypotheses}, "starts of --scan gradient")
         .integer("refine", "N", settings.pyramidRefineSteps, {0, kMaxHypotheses},
                  "--scan pyramid: +-N full-resolution hypotheses around the coarse optimum")
-        .choice("sub-step", settings.subStep, cli::NameTable<bool>(kOnOff),
-                "sub-step refinement: the vertex of the parabola through the best hypothesis and its neighbours")
-        .choice("occlusion", settings.occlusionDispersion, cli::NameTable<bool>(kOnOff),
-                "occlusion-aware dispersion: also cost each half-set of the views (left, right, top, bottom), "
-                "keep the cheapest")
+        .choice(
+            "sub-step", settings.subStep, cli::NameTable<bool>(kOnOff),
+            "sub-step refinement: the vertex of the parabola through the best hypothesis and its neighbours")
+        .choice(
+            "occlusion", settings.occlusionDispersion, cli::NameTable<bool>(kOnOff),
+            "occlusion-aware dispersion: also cost each half-set of the views (left, right, top, bottom), "
+            "keep the cheapest")
         .number("occlusion-penalty", "P", settings.occlusionPenalty, {1.0, kMaxOcclusionPenalty},
-                "how much less a half-set must disperse than all the views to win (--occlusion, --blend-sigma)")
+                "--occlusion: how much less a half-set must disperse than all the views to win")
         .number("tap-sigma", "S", settings.tapSigma, {0.0, kMaxSigma},
                 "edge-aware aggregation: block tap weight exp(-d/S), d its colour distance from the centre "
                 "tap; 0 = off")

@@ -242,6 +242,30 @@ int main(int argc, char** argv) {
     REQUIRE_OK(lf_node_get_focus(node, &kept));
     EXPECT(kept.scan == LF_FOCUS_SCAN_BRUTE_FORCE && kept.filter_count == 2 &&
            kept.filters[1] == LF_FOCUS_FILTER_SNN);
+    /* The occlusion-aware, sub-step and guided options round-trip and render; a bad one is refused. */
+    lf_focus_settings aware = focus;
+    aware.sub_step = 1;
+    aware.occlusion_dispersion = 1;
+    aware.occlusion_penalty = 2.0f;
+    aware.tap_sigma = 0.1f;
+    aware.blend_sigma = 0.2f;
+    aware.guide_sigma = 0.04f;
+    aware.filter_count = 1;
+    aware.filters[0] = LF_FOCUS_FILTER_WEIGHTED_MEDIAN;
+    REQUIRE_OK(lf_node_set_focus(node, &aware));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, &cameras[1], rgba, depth));
+    memset(&kept, 0, sizeof kept);
+    kept.size = sizeof kept;
+    REQUIRE_OK(lf_node_get_focus(node, &kept));
+    EXPECT(kept.sub_step == 1 && kept.occlusion_dispersion == 1 && kept.occlusion_penalty == 2.0f &&
+           kept.tap_sigma == 0.1f && kept.blend_sigma == 0.2f && kept.guide_sigma == 0.04f &&
+           kept.filters[0] == LF_FOCUS_FILTER_WEIGHTED_MEDIAN);
+    bad = aware;
+    bad.occlusion_penalty = 0.5f;
+    EXPECT_ERROR(lf_node_set_focus(node, &bad), LF_ERROR_INVALID_VALUE, "occlusion penalty");
+    bad = aware;
+    bad.sub_step = 2;
+    EXPECT_ERROR(lf_node_set_focus(node, &bad), LF_ERROR_INVALID_VALUE, "lf_focus_settings.sub_step is 2");
     REQUIRE_OK(lf_node_set_focus(node, &focus)); /* back to the defaults */
 
     /* The cooked .lfa: views decoded through its view cache, the stored per-cell focus maps drive a

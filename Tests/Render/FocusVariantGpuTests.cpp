@@ -73,6 +73,41 @@ std::vector<Variant> variants() {
     s.borderDetection = true;
     s.dispersion = DispersionMetric::ElementRange;
     out.push_back({"pyramid, erange, saddle and border", s});
+    // Issue 13's options, one at a time from the defaults, then together on other scans and metrics.
+    s = {};
+    s.subStep = true;
+    out.push_back({"sub-step", s});
+    s.scan = ScanMethod::GradientDescent;
+    out.push_back({"sub-step, gradient", s});
+    s = {};
+    s.occlusionDispersion = true;
+    out.push_back({"occlusion-aware dispersion", s});
+    s.dispersionViews = 16;
+    s.dispersion = DispersionMetric::MeanAbsoluteDifference;
+    out.push_back({"occlusion-aware dispersion, mad, 16 views", s});
+    s = {};
+    s.tapSigma = 0.1f;
+    out.push_back({"edge-aware aggregation", s});
+    s = {};
+    s.filters = {MapFilter::WeightedMedian};
+    out.push_back({"weighted median", s});
+    s = {};
+    s.blendSigma = 0.1f;
+    out.push_back({"occlusion-aware blending", s});
+    s = {};
+    s.subStep = true;
+    s.occlusionDispersion = true;
+    s.tapSigma = 0.1f;
+    s.blendSigma = 0.1f;
+    s.filters = {MapFilter::WeightedMedian, MapFilter::Median};
+    s.dispersion = DispersionMetric::ElementRange;
+    s.colourDistance = ColourDistance::WeightedYuv;
+    out.push_back({"all of them, erange, weighted YUV", s});
+    s.scan = ScanMethod::BruteForce;
+    s.saddleDetection = true;
+    s.borderDetection = true;
+    s.mapDivisor = 2;
+    out.push_back({"all of them, brute force, saddle and border, half-resolution map", s});
     return out;
 }
 
@@ -109,7 +144,15 @@ TEST_CASE("GPU synthesis follows the edge mode like the CPU reference", "[render
     const NovelView at{0.5f, 1.5f};
     for (const auto& [edges, name] : names<EdgeSampling>()) {
         INFO("edges " << name);
-        CHECK(maxAbsDifference(gpu.synthesise(at, map, {edges}), cpu.synthesise(at, map, {edges})) < 2.5 / 255.0);
+        CHECK(maxAbsDifference(gpu.synthesise(at, map, {edges}), cpu.synthesise(at, map, {edges})) <
+              2.5 / 255.0);
+    }
+    // Occlusion-aware blending: the agreement factors on both sides, with each edge mode.
+    for (const auto& [edges, name] : names<EdgeSampling>()) {
+        INFO("occlusion-aware blending, edges " << name);
+        const ViewBlending blending{edges, 0.1f};
+        CHECK(maxAbsDifference(gpu.synthesise(at, map, blending), cpu.synthesise(at, map, blending)) <
+              2.5 / 255.0);
     }
     test::requireNoValidationErrors(context);
 }

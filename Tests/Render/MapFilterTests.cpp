@@ -39,7 +39,36 @@ ImageF irregularMap(int width, int height) {
     return map;
 }
 
+// A guide whose colour changes at column `edgeX`: black left of it, white from it on (3 channels).
+ImageF guideEdge(int width, int height, int edgeX) {
+    ImageF guide(width, height, 3);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                guide.pixel(x, y)[c] = x < edgeX ? 0.0f : 1.0f;
+            }
+        }
+    }
+    return guide;
+}
+
 } // namespace
+
+TEST_CASE("The weighted median moves a depth edge onto the guide's colour edge", "[render][filter]") {
+    // The map's edge is a texel left of the colour edge (a block scan rounds depth edges like this): the
+    // plain median keeps it where it is, the guided one moves it to the colour edge.
+    const ImageF map = stepEdge(14, 9, 6);
+    const ImageF guide = guideEdge(14, 9, 7);
+    const ImageF guided = weightedMedianFilter(map, guide, 0.05f);
+    CHECK(medianFilter3x3(map).data == map.data);
+    CHECK(guided.data == stepEdge(14, 9, 7).data);
+    // A guide of one colour weights every neighbour the same: a plain 5 x 5 median, which keeps the edge.
+    CHECK(weightedMedianFilter(map, ImageF(14, 9, 3, 0.5f), 0.05f).data == map.data);
+    // Without a guide, or with one of another size, it says what is missing.
+    const std::vector<MapFilter> chain{MapFilter::WeightedMedian};
+    CHECK_THROWS_WITH(applyMapFilters(map, chain), Catch::Contains("guide"));
+    CHECK_THROWS_WITH(weightedMedianFilter(map, guideEdge(7, 9, 3), 0.05f), Catch::Contains("guide"));
+}
 
 TEST_CASE("Kuwahara and SNN keep a step edge sharp", "[render][filter]") {
     const ImageF edge = stepEdge(12, 9, 6);
@@ -92,10 +121,24 @@ TEST_CASE("GPU focus-map filters match the CPU reference", "[render][gpu][filter
     SECTION("median, kuwahara, snn") {
         chain = {MapFilter::Median, MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour};
     }
+    SECTION("weighted median, median") {
+        chain = {MapFilter::WeightedMedian, MapFilter::Median};
+    }
     SECTION("none") {}
     INFO("filters: " << chain.size());
-    const ImageF expected = applyMapFilters(map, chain);
-    const ImageF actual = gpu.filterMap(map, chain);
+    // The guide the weighted median reads, stored as the GPU stores it (16-bit floats).
+    ImageF guide(map.width, map.height, 3);
+    for (int y = 0; y < map.height; ++y) {
+        for (int x = 0; x < map.width; ++x) {
+            const unsigned h = (unsigned(x) * 2654435761u) ^ (unsigned(y) * 40503u);
+            for (int c = 0; c < 3; ++c) {
+                guide.pixel(x, y)[c] = (x > y ? 0.6f : 0.2f) + 0.05f * float((h >> (8 * c)) % 100u) / 100.0f;
+            }
+        }
+    }
+    guide = halfPrecision(guide);
+    const ImageF expected = applyMapFilters(map, chain, {&guide, 0.05f});
+    const ImageF actual = gpu.filterMap(map, chain, &guide, 0.05f);
     REQUIRE(actual.width == expected.width);
     REQUIRE(actual.height == expected.height);
     // Same sums in the same order; only float contraction may differ.

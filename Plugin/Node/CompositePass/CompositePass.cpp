@@ -47,6 +47,7 @@ CompositePass::CompositePass(const gpu::Context& context, const CompileDesc& des
 shader::CompositeParams CompositePass::params(const FocusSettings& focus) const {
     shader::CompositeParams p{};
     p.edges = int(focus.edges);
+    p.blendSigma = focus.blendSigma;
     return p;
 }
 

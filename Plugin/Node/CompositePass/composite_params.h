@@ -11,10 +11,10 @@ namespace lf::node::shader {
 #endif
 
 struct CompositeParams {
-    int edges; // out-of-image sampling, LF_EDGE_* (lf_shared.h)
+    int edges;        // out-of-image sampling, LF_EDGE_* (lf_shared.h)
+    float blendSigma; // occlusion-aware blending (view_blend.h, FocusSettings::blendSigma); 0 = off
     int pad0;
     int pad1;
-    int pad2;
 };
 LF_NODE_STATIC_ASSERT_SIZE(CompositeParams, 16)
 

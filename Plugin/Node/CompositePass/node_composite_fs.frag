@@ -4,7 +4,8 @@
 // point's depth written to gl_FragDepth, so the ordinary depth test composites it with the host's geometry.
 // Samples leaving a view follow the focus settings' edge sampling as the renderer's synthesis does (blend:
 // views whose sample falls outside are dropped and the rest renormalised, all kept when none is inside),
-// then the instance's view fade.
+// then the occlusion-aware agreement factors (view_blend.h, as the renderer's synthesis) and the instance's
+// view fade.
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "composite_params.h"
@@ -17,8 +18,10 @@ layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; }
 
 layout(location = 0) out vec4 colour;
 
+#include "colour_distance.h"
 #include "edges.glsl"
 #include "node_ray.glsl"
+#include "view_blend.h"
 
 float sampleMap(vec2 position) {
     ivec2 size = rays.mapSize;
@@ -45,24 +48,30 @@ void main() {
     int edges = params.edges;
     vec4 corners[4];
     vec2 at[4];
-    float insideWeight = 0.0;
+    vec3 x[4];
+    vec4 weights;
+    vec4 inside;
     for (int i = 0; i < 4; ++i) {
         corners[i] = cellCorner(cell, i);
         at[i] = projectIntoView(p, corners[i].y, corners[i].z);
-        insideWeight += insideImage(at[i], rays.viewSize) ? corners[i].w : 0.0;
+        weights[i] = corners[i].w;
+        inside[i] = insideImage(at[i], rays.viewSize) ? 1.0 : 0.0;
+        x[i] = sampleView(views, corners[i].x, at[i], rays.viewSize, edges);
     }
-    bool dropOutside = edges == LF_EDGE_BLEND && insideWeight > 0.0;
+    bool dropOutside = edges == LF_EDGE_BLEND && dot(weights, inside) > 0.0;
+    vec4 keep = dropOutside ? inside : vec4(1.0);
+    vec4 agreement = agreementWeights(x[0], x[1], x[2], x[3], weights, keep, params.blendSigma);
     vec3 sum = vec3(0.0);
     float weight = 0.0; // of the kept views, faded
     float kept = 0.0;   // of the kept views
     for (int i = 0; i < 4; ++i) {
-        if (dropOutside && !insideImage(at[i], rays.viewSize)) {
+        if (keep[i] == 0.0) {
             continue;
         }
-        float w = corners[i].w * viewFade(at[i]);
-        sum += w * sampleView(views, corners[i].x, at[i], rays.viewSize, edges);
+        float w = corners[i].w * agreement[i] * viewFade(at[i]);
+        sum += w * x[i];
         weight += w;
-        kept += corners[i].w;
+        kept += corners[i].w * agreement[i];
     }
     if (weight <= 0.0) {
         discard;

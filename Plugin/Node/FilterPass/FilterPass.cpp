@@ -14,10 +14,11 @@ int FilterPass::resultIndex(std::span<const MapFilter> chain, bool filtered) {
     return filtered ? int(chain.size() % 2) : 0; // each filter moves the result to the other map
 }
 
-void FilterPass::record(VkCommandBuffer cmd, std::span<const MapFilter> chain, bool filtered, FocusItem& item,
-                        gpu::DescriptorAllocator& sets) {
+void FilterPass::record(VkCommandBuffer cmd, std::span<const MapFilter> chain, float guideSigma,
+                        bool filtered, FocusItem& item, gpu::DescriptorAllocator& sets) {
     if (filtered)
-        filters_.record(cmd, chain, item.maps->maps, 0, item.mapWidth, item.mapHeight, sets);
+        filters_.record(cmd, chain, item.maps->maps, 0, item.mapWidth, item.mapHeight, sets,
+                        {item.maps->guide.valid() ? &item.maps->guide : nullptr, guideSigma});
 }
 
 } // namespace lf::node

@@ -25,8 +25,8 @@ public:
     // plan time, so the composite's set can be written before recording.
     static int resultIndex(std::span<const MapFilter> chain, bool filtered);
     // Records the chain over the item's map (its sets from `sets`, sized by setsPerItem) when `filtered`.
-    void record(VkCommandBuffer cmd, std::span<const MapFilter> chain, bool filtered, FocusItem& item,
-                gpu::DescriptorAllocator& sets);
+    void record(VkCommandBuffer cmd, std::span<const MapFilter> chain, float guideSigma, bool filtered,
+                FocusItem& item, gpu::DescriptorAllocator& sets);
 
 private:
     GpuMapFilters filters_;

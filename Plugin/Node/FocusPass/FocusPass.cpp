@@ -5,6 +5,7 @@
 #include "Node/NodeAsset.hpp"
 #include "Render/BlockPattern.hpp"
 #include "Render/ColourSpace.hpp"
+#include "Render/ScanSettings.hpp"
 #include "lf_node_shaders/Shaders.hpp"
 #include "lf_shared.h"
 
@@ -27,11 +28,21 @@ gpu::Image makeMap(const gpu::Context& context, int width, int height, const cha
     return gpu::Image(context, desc);
 }
 
+gpu::Image makeGuide(const gpu::Context& context, int width, int height, const char* name) {
+    gpu::ImageDesc desc;
+    desc.width = std::uint32_t(width);
+    desc.height = std::uint32_t(height);
+    desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+    desc.usage = VK_IMAGE_USAGE_STORAGE_BIT;
+    desc.name = name;
+    return gpu::Image(context, desc);
+}
+
 } // namespace
 
-bool FocusMaps::fits(int width, int height, bool pyramid) const {
+bool FocusMaps::fits(int width, int height, bool pyramid, bool guided) const {
     return maps[0].valid() && int(maps[0].width()) >= width && int(maps[0].height()) >= height &&
-           coarse.valid() == pyramid;
+           coarse.valid() == pyramid && guide.valid() == guided;
 }
 
 std::uint64_t FocusMaps::bytes() const {
@@ -39,6 +50,8 @@ std::uint64_t FocusMaps::bytes() const {
     for (const gpu::Image* map : {&maps[0], &maps[1], &coarse})
         if (map->valid())
             total += std::uint64_t(map->width()) * map->height() * sizeof(float);
+    if (guide.valid())
+        total += std::uint64_t(guide.width()) * guide.height() * 4 * sizeof(std::uint16_t);
     return total;
 }
 
@@ -51,13 +64,15 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // view -> slot table
         {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the views' coarse level
         {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the pyramid's coarse map (read by the refinement)
+        {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the guide colours (weighted median)
     };
     return kBindings;
 }
 
 FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
     : context_(&context), settings_(f), linear_(context, gpu::Filter::Linear, "lf::node view sampler"),
-      nearest_(context, gpu::Filter::Nearest, "lf::node map sampler") {
+      nearest_(context, gpu::Filter::Nearest, "lf::node map sampler"),
+      placeholderGuide_(makeGuide(context, 1, 1, "lf::node placeholder guide")) {
     // Brute force always: the precomputed and hybrid modes use it; then the live scan's passes.
     std::vector<int> scans{LF_SCAN_BRUTE};
     if (f.scan == ScanMethod::Pyramid) {
@@ -74,6 +89,7 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
             gpu::SpecConstant::fromInt(LF_SPEC_METRIC, int(f.dispersion)),
             gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(f.edges)),
             gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
+            gpu::SpecConstant::fromBool(LF_SPEC_OCCLUSION, f.occlusionDispersion),
         };
         desc.bindings = bindings();
         desc.pushConstantSize = sizeof(shader::FocusParams);
@@ -124,18 +140,22 @@ shader::FocusParams FocusPass::params(const NodeSettings& settings, FocusMode mo
                   : mode == FocusMode::Precomputed ? LF_NODE_FOCUS_PRECOMPUTED
                                                    : LF_NODE_FOCUS_HYBRID;
     p.flags = (f.saddleDetection ? LF_NODE_FLAG_SADDLE : 0) | (f.borderDetection ? LF_NODE_FLAG_BORDER : 0) |
-              (f.method == FocusMethod::Blend ? LF_NODE_FLAG_FIXED : 0);
+              (f.method == FocusMethod::Blend ? LF_NODE_FLAG_FIXED : 0) |
+              (f.subStep ? LF_NODE_FLAG_SUB_STEP : 0) | (needsGuide(f) ? LF_NODE_FLAG_GUIDE : 0);
     p.borderCheckCount = f.borderCheckCount;
     p.earlyTerminationSteps = f.earlyTerminationSteps;
     p.cellMapSize = {asset.cellMapWidth(), asset.cellMapHeight()};
     p.gradientStarts = f.gradientStarts;
     p.pyramidRefineSteps = f.pyramidRefineSteps;
+    p.occlusionPenalty = f.occlusionPenalty;
+    p.tapSigma = f.tapSigma;
     return p;
 }
 
 void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const {
     const bool pyramid = settings_.scan == ScanMethod::Pyramid;
-    if (maps.fits(width, height, pyramid))
+    const bool guided = needsGuide(settings_);
+    if (maps.fits(width, height, pyramid, guided))
         return;
     if (maps.maps[0].valid())
         retired.push_back(std::move(maps));
@@ -144,6 +164,8 @@ void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, std::vector<F
         map = makeMap(*context_, width, height, "lf::node focus map");
     if (pyramid)
         made.coarse = makeMap(*context_, (width + 1) / 2, (height + 1) / 2, "lf::node pyramid coarse map");
+    if (guided)
+        made.guide = makeGuide(*context_, width, height, "lf::node guide colours");
     maps = std::move(made);
 }
 
@@ -166,6 +188,9 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorAllocator& sets) const
             gpu::DescriptorWrite::storageBuffer(4, *b.buffer, b.tableOffset, b.tableBytes),
             gpu::DescriptorWrite::sampledImage(5, asset.coarseViews(), linear_),
             gpu::DescriptorWrite::storageImage(6, coarse),
+            // Written only when the chain is guided; otherwise a placeholder of the declared format.
+            gpu::DescriptorWrite::storageImage(7, item.maps->guide.valid() ? item.maps->guide
+                                                                           : placeholderGuide_),
         };
         item.sets[i] = sets.allocate();
         pipeline(scans[i]).writeSet(item.sets[i], writes);
@@ -179,6 +204,8 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
         const bool refine = scans[i] == LF_SCAN_PYRAMID_REFINE;
         gpu::Image& target = coarsePass ? item.maps->coarse : item.maps->maps[0];
         target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        gpu::Image& guide = item.maps->guide.valid() ? item.maps->guide : placeholderGuide_;
+        guide.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
         if (refine)
             item.maps->coarse.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
         // The coarse pass covers the map with texels of twice the size.

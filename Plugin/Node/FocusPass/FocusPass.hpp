@@ -28,7 +28,8 @@ class NodeAsset;
 struct FocusMaps {
     gpu::Image maps[2];
     gpu::Image coarse;
-    bool fits(int width, int height, bool pyramid) const;
+    gpu::Image guide; // the scan's consensus colours (RGBA16F), where the filter chain has a weighted median
+    bool fits(int width, int height, bool pyramid, bool guided) const;
     std::uint64_t bytes() const;
 };
 
@@ -87,6 +88,9 @@ private:
     FocusSettings settings_;
     gpu::Sampler linear_;
     gpu::Sampler nearest_;
+    // Bound as the guide where the chain has no weighted median (the binding is declared RGBA16F). Its layout
+    // changes in record(), which is const towards the pass' settings.
+    mutable gpu::Image placeholderGuide_;
     std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*
 };
 

@@ -17,10 +17,12 @@ namespace lf::node::shader {
 // FocusParams::flags
 #define LF_NODE_FLAG_SADDLE 1
 #define LF_NODE_FLAG_BORDER 2
-#define LF_NODE_FLAG_FIXED 4 // FocusMethod::Blend: every texel at the fixed focus
+#define LF_NODE_FLAG_FIXED 4    // FocusMethod::Blend: every texel at the fixed focus
+#define LF_NODE_FLAG_SUB_STEP 8 // sub-step refinement of the live scan's choice (FocusSettings::subStep)
+#define LF_NODE_FLAG_GUIDE 16   // also write the consensus colour (the weighted median's guide)
 
 // node_focus.comp's specialisation constants beyond lf_shared.h's LF_SPEC_SCAN / METRIC / EDGES
-#define LF_NODE_SPEC_YUV 3 // convert samples to YUV before the colour distance
+#define LF_NODE_SPEC_YUV 3 // convert samples to YUV before the colour distance (4: LF_SPEC_OCCLUSION)
 
 struct FocusParams {
     vec3 distanceWeights;      // the colour distance: max over channels of w_c·|Δ_c|
@@ -40,8 +42,10 @@ struct FocusParams {
     ivec2 cellMapSize;         // texels of the asset's per-cell focus maps
     int gradientStarts;        // gradient descent
     int pyramidRefineSteps;    // pyramid: ± full-resolution hypotheses around the coarse optimum
+    float occlusionPenalty;    // occlusion-aware dispersion (FocusSettings::occlusionPenalty)
+    float tapSigma;            // edge-aware aggregation (FocusSettings::tapSigma); 0 = off
 };
-LF_NODE_STATIC_ASSERT_SIZE(FocusParams, 80)
+LF_NODE_STATIC_ASSERT_SIZE(FocusParams, 88)
 
 #ifdef __cplusplus
 } // namespace lf::node::shader

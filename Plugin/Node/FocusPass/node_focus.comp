@@ -18,7 +18,7 @@ layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
 layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
 layout(constant_id = LF_SPEC_EDGES) const int kEdges = LF_EDGE_CLAMP;
 layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
-const bool kOcclusion = false;
+layout(constant_id = LF_SPEC_OCCLUSION) const bool kOcclusion = false;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
@@ -29,6 +29,8 @@ layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
 layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
+// The consensus colour at the chosen focus, where LF_NODE_FLAG_GUIDE asks for it (the weighted median's guide).
+layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D guide;
 
 // The texel being scanned: its target pixel and grid cell, the layers of the cell's four views; the scan's
 // constants (gScan.rangeMin/rangeMax/hypotheses are the texel's interval: a box clips the ray).
@@ -81,7 +83,9 @@ float liveScan(ivec2 texel) {
         centre = clamp(int(floor((coarse - gScan.rangeMin) / span * float(gScan.hypotheses - 1) + 0.5)), 0,
                        gScan.hypotheses - 1);
     }
-    return hypothesis(scanHypotheses(kScan, texel, centre));
+    int best = scanHypotheses(kScan, texel, centre);
+    // The coarse pass' value is only where the refinement starts: refined at full resolution, as the renderer.
+    return kCoarse ? hypothesis(best) : hypothesisAt(chosenIndex(best));
 }
 
 float cellMapAt(float layer, vec2 texelPosition) {
@@ -125,7 +129,8 @@ void main() {
     gScan.tapCount = params.taps;
     gScan.viewCount = 4;
     gScan.flags = ((params.flags & LF_NODE_FLAG_SADDLE) != 0 ? LF_FLAG_SADDLE : 0u) |
-                  ((params.flags & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u);
+                  ((params.flags & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u) |
+                  ((params.flags & LF_NODE_FLAG_SUB_STEP) != 0 ? LF_FLAG_SUB_STEP : 0u);
     gScan.saddleSensitivity = params.saddleSensitivity;
     gScan.borderThreshold = params.borderThreshold;
     gScan.borderTolerance = params.borderTolerance;
@@ -133,8 +138,8 @@ void main() {
     gScan.earlySteps = params.earlyTerminationSteps;
     gScan.gradientStarts = params.gradientStarts;
     gScan.refineSteps = params.pyramidRefineSteps;
-    gScan.occlusionPenalty = 1.0;
-    gScan.tapSigma = 0.0;
+    gScan.occlusionPenalty = params.occlusionPenalty;
+    gScan.tapSigma = params.tapSigma;
     float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
     gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
@@ -172,4 +177,7 @@ void main() {
         }
     }
     imageStore(focusMap, texel, vec4(d));
+    if (!kCoarse && (params.flags & LF_NODE_FLAG_GUIDE) != 0) {
+        imageStore(guide, texel, vec4(consensusColour(d), 1.0));
+    }
 }

@@ -142,7 +142,8 @@ typedef enum lf_focus_block {
 typedef enum lf_focus_filter {
     LF_FOCUS_FILTER_MEDIAN = 0,
     LF_FOCUS_FILTER_KUWAHARA = 1,
-    LF_FOCUS_FILTER_SNN = 2 /* symmetric nearest neighbour */
+    LF_FOCUS_FILTER_SNN = 2,            /* symmetric nearest neighbour */
+    LF_FOCUS_FILTER_WEIGHTED_MEDIAN = 3 /* 5 x 5, weighted by the views' consensus colours (guide_sigma) */
 } lf_focus_filter;
 #define LF_MAX_FOCUS_FILTERS 8u
 
@@ -171,6 +172,12 @@ typedef struct lf_focus_settings {
     float fixed_focus;                /* LF_FOCUS_METHOD_FIXED: disparity px */
     uint32_t filter_count;            /* 0..LF_MAX_FOCUS_FILTERS, applied in order */
     uint32_t filters[LF_MAX_FOCUS_FILTERS]; /* lf_focus_filter */
+    uint32_t sub_step;             /* 0 or 1: parabola through the best hypothesis and its neighbours */
+    uint32_t occlusion_dispersion; /* 0 or 1: also cost each half-set of the four views, keep the cheapest */
+    float occlusion_penalty;       /* 1..16: how much less a half-set must disperse to win */
+    float tap_sigma;               /* 0..16: edge-aware block aggregation, 0 = off */
+    float guide_sigma;             /* 0.001..16: LF_FOCUS_FILTER_WEIGHTED_MEDIAN's colour weight */
+    float blend_sigma;             /* 0..16: occlusion-aware blending of the views, 0 = off */
 } lf_focus_settings;
 /* The node's current live focus settings (the defaults until lf_node_set_focus). */
 LF_API lf_result lf_node_get_focus(lf_node node, lf_focus_settings* settings);
