@@ -1,71 +1,121 @@
-// lightfield-scene-eval: issue 6's end-to-end check. The light field captured by `lightfield capture` (or
-// its cooked .lfa) is placed as a window proxy where its grid was and rendered through the render-graph
-// node at every ground-truth pose of capture.json; prints PSNR against the rasterised ground truth, per
-// pixel focus beside the fixed-focus blend, and the goals (on the plane >= 35 dB, off it >= 30 dB).
-#include "CaptureEvaluation.hpp"
+// lightfield-scene-eval: the in-scene evaluation (issue 11 item 5, issue 12 item 1; docs/scene-host.md). A
+// glTF scene whose LF_light_field placements name their captured scene (`source`) is rendered along camera
+// paths with the light fields drawn by the render-graph node and with the captured scenes rasterised in
+// place; prints per-frame and per-path PSNR/SSIM over the pixels the proxies cover and those some grid view
+// saw, the fixed-focus blend on the same pixels, the temporal error and the node's GPU time; writes JSON and
+// PNG plots; exits 3 when a --require goal is missed.
 #include "CommandLine/Command.hpp"
-#include "Core/ImageIO.hpp"
-
-#include <nlohmann/json.hpp>
+#include "Core/Error.hpp"
+#include "Core/ProgressBar.hpp"
+#include "EvaluationReport.hpp"
+#include "ToolError.hpp"
 
 #include <cstdio>
 
+namespace {
+
+using lf::cli::Command;
+using namespace lf::host;
+
+struct EvaluationArguments {
+    EvaluationSettings settings;
+    std::string scene;
+    int placement = 0;
+    std::optional<std::string> json, plots, save, writePaths;
+    std::vector<Requirement> requirements;
+};
+
+Command evaluationCommand(EvaluationArguments& a) {
+    EvaluationSettings& s = a.settings;
+    Command command(
+        "lightfield-scene-eval", "the in-scene evaluation along camera paths",
+        "Renders a scene along camera paths with its light fields drawn by the node and with their\n"
+        "captured scenes rasterised in place (LF_light_field.source), and scores the node's frames over\n"
+        "the pixels the proxies cover and those some grid view saw (docs/scene-host.md).");
+    const auto asText = [](const std::string& text) {
+        return text;
+    };
+    const auto asRequirement = [](const std::string& text) {
+        try {
+            return parseRequirement(text);
+        } catch (const lf::Error& error) {
+            throw lf::cli::UsageError(std::string("--require: ") + error.what());
+        }
+    };
+    command.argument("SCENE", a.scene, "glTF 2.0 scene whose placements name their source")
+        .values(
+            "path", "NAME|FILE", s.paths, asText,
+            "dolly, sweep, orbit (generated along --placement), camera (the scene's animated camera) or a "
+            "JSON camera path; repeatable")
+        .required()
+        .size("size", "WxH", s.width, s.height, {16, 4096}, "frame size in px")
+        .section("generated paths")
+        .integer("placement", "N", a.placement, {0, 1 << 20}, "the placement generated paths follow")
+        .number("fps", "F", s.fps, {0.01, 1000.0}, "frames per second of camera motion")
+        .defaultText("the path's, else 24")
+        .number("duration", "S", s.generated.duration, {0.0, 3600.0}, "seconds of camera motion of a path")
+        .number("distance", "W", s.generated.distance, {0.01, 1000.0},
+                "grid widths from the proxy of the sweep / orbit")
+        .defaultText("1.5 / 3")
+        .number("yfov", "DEG", s.generated.yfovDegrees, {1.0, 170.0}, "vertical field of view of a path")
+        .section("ground truth")
+        .integer("supersample", "N", s.supersample, {1, 8}, "render the truth at N x N samples a pixel")
+        .defaultText("the captures'")
+        .section("output")
+        .outputFile("json", a.json, "every frame's figures and each path's summary as JSON")
+        .text("plots", "DIR", a.plots, "DIR/<path>.png: PSNR, temporal error and GPU time along each path")
+        .text("save", "DIR", a.save, "DIR/<path>/frame_NNNN.png: node | blend | truth | masks | error")
+        .text("write-paths", "DIR", a.writePaths, "DIR/<path>.json: each keyed path as a camera path file")
+        .values("require", "NAME>=V|NAME<=V", a.requirements, asRequirement,
+                "a goal on every path's summary (exit 3 when missed); repeatable")
+        .check([&a] {
+            a.settings.scene = a.scene;
+            a.settings.anchor = std::size_t(a.placement);
+            if (a.save)
+                a.settings.saveFolder = *a.save;
+            if (a.writePaths)
+                a.settings.writePaths = *a.writePaths;
+        });
+    return command;
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     try {
-        lf::host::EvaluationSettings settings;
-        std::string captureFolder;
-        std::optional<std::string> json;
-        lf::cli::Command command(
-            "lightfield-scene-eval", "issue 6's end-to-end check",
-            "Renders a captured light field through a window proxy at the capture's ground-truth\n"
-            "poses and prints PSNR against them (issue 6, docs/capture.md).");
-        command.argument("CAPTURE_DIR", captureFolder, "output of `lightfield capture` (holds capture.json)")
-            .text("asset", "PATH", settings.asset, "the asset to place: a .lfa or a folder")
-            .defaultText("CAPTURE_DIR/lightfield")
-            .text("focus", "live|precomputed|hybrid", settings.focus, "the window's focus mode")
-            .outputFile("json", json, "results as JSON")
-            .text("save", "DIR", settings.saveFolder, "write the rendered views there");
-        if (!command.parse(std::vector<std::string>(argv + 1, argv + argc))) {
+        EvaluationArguments arguments;
+        if (!evaluationCommand(arguments).parse(std::vector<std::string>(argv + 1, argv + argc)))
             return 0;
+        EvaluationResult result;
+        {
+            lf::ProgressBar bar("evaluating");
+            result = evaluateScene(arguments.settings, bar.callback());
         }
-        settings.captureFolder = captureFolder;
-        const lf::host::EvaluationResult result = lf::host::evaluateCapture(settings);
-        std::printf("device %s; light fields: %s; blend at d = %.4g px (the capture distance)\n",
-                    result.device.c_str(), result.passDescription.c_str(), double(result.blendFocus));
-        std::printf("%-14s %-9s %12s %12s %10s %6s\n", "pose", "plane", "PSNR dB", "blend dB", "ms", "goal");
+        std::printf("%s: %s on %s, %dx%d, truth at %dx%d samples a pixel%s\n", result.scene.c_str(),
+                    result.lightFields.c_str(), result.device.c_str(), result.width, result.height,
+                    result.supersample, result.supersample,
+                    result.seenDecided ? "" : " (no capture: 'seen' figures are not decided)");
+        std::fputs(evaluationTable(result).c_str(), stdout);
+        const std::vector<RequirementResult> checked = checkRequirements(result, arguments.requirements);
         bool allMet = true;
-        nlohmann::json rows = nlohmann::json::array();
-        for (const auto& pose : result.poses) {
-            const double goal = pose.onPlane ? 35.0 : 30.0;
-            const bool met = pose.psnr >= goal;
-            allMet = allMet && met;
-            std::printf("%-14s %-9s %12.2f %12.2f %10.1f %6s\n", pose.name.c_str(),
-                        pose.onPlane ? "on" : "off", pose.psnr, pose.psnrBlend, pose.milliseconds,
-                        met ? "met" : "MISSED");
-            rows.push_back({{"pose", pose.name},
-                            {"on_plane", pose.onPlane},
-                            {"psnr_db", pose.psnr},
-                            {"blend_psnr_db", pose.psnrBlend},
-                            {"goal_db", goal},
-                            {"met", met},
-                            {"ms", pose.milliseconds}});
+        for (const RequirementResult& r : checked) {
+            std::printf("goal %-36s on %-10s measured %10.4g  %s\n", r.requirement.text.c_str(),
+                        r.path.c_str(), r.measured, r.met ? "met" : "MISSED");
+            allMet = allMet && r.met;
         }
-        if (const auto& file = json) {
-            const std::string text = nlohmann::json{{"device", result.device},
-                                                    {"focus", settings.focus},
-                                                    {"blend_focus_px", result.blendFocus},
-                                                    {"poses", rows},
-                                                    {"all_met", allMet}}
-                                         .dump(2) +
-                                     "\n";
-            lf::writeTextFileAtomically(*file, text);
+        if (arguments.json)
+            writeEvaluationJson(*arguments.json, result, checked);
+        if (arguments.plots) {
+            std::filesystem::create_directories(*arguments.plots);
+            for (const PathResult& path : result.paths)
+                writeEvaluationPlot(std::filesystem::path(*arguments.plots) / (path.name + ".png"), path);
         }
+        if (result.validationMessages)
+            std::printf("validation messages: %u\n", result.validationMessages);
         return allMet ? 0 : 3;
     } catch (const lf::cli::UsageError& error) {
-        std::fprintf(stderr, "lightfield-scene-eval: error: %s\n", error.what());
-        return 2;
+        return printToolError("lightfield-scene-eval", error.what(), 2);
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "lightfield-scene-eval: error: %s\n", error.what());
-        return 1;
+        return printToolError("lightfield-scene-eval", error.what(), 1);
     }
 }
