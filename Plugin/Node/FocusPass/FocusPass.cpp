@@ -38,6 +38,14 @@ gpu::Image makeGuide(const gpu::Context& context, int width, int height, const c
     return gpu::Image(context, desc);
 }
 
+// Texels a filter chain reads around each texel, in total (median 3 x 3 and SNN: 1; Kuwahara and the weighted median 5 x 5: 2).
+int filterReach(std::span<const MapFilter> chain) {
+    int reach = 0;
+    for (const MapFilter filter : chain)
+        reach += filter == MapFilter::Kuwahara || filter == MapFilter::WeightedMedian ? 2 : 1;
+    return reach;
+}
+
 } // namespace
 
 bool FocusMaps::fits(int width, int height, bool pyramid, bool guided) const {
@@ -123,7 +131,7 @@ std::vector<int> FocusPass::dispatchScans(FocusMode mode) const {
 }
 
 shader::FocusParams FocusPass::params(const NodeSettings& settings, FocusMode mode, float blockRadius,
-                                      const NodeAsset& asset) const {
+                                      float mapScale, const NodeAsset& asset) const {
     const FocusSettings& f = settings_;
     shader::FocusParams p{};
     p.distanceWeights = distanceWeights(f.colourDistance, f.lumaWeight);
@@ -149,6 +157,8 @@ shader::FocusParams FocusPass::params(const NodeSettings& settings, FocusMode mo
     p.pyramidRefineSteps = f.pyramidRefineSteps;
     p.occlusionPenalty = f.occlusionPenalty;
     p.tapSigma = f.tapSigma;
+    // The filters' reach plus the composite's bilinear read (one texel), plus half a texel of slack.
+    p.neededRadius = (float(filterReach(f.filters)) + 1.5f) * mapScale;
     return p;
 }
 
