@@ -1,6 +1,7 @@
 #version 450
 // Novel view: shift-sum of the four nearest views with bilinear weights at the focus map's disparity.
-// Texture fetches per output pixel: 4 view taps (hardware bilinear) + 1 map load when the map has the
+// Texture fetches per output pixel: 4 view taps (hardware bilinear; 4 x 16 texel fetches with Catmull-Rom
+// resampling, pc.resampling) + 1 map load when the map has the
 // output's size, + 4 map loads when it is smaller (focus_map.glsl); a view sample past the border with
 // alternate edges reads its 4 texels one by one (edges.glsl). Out-of-image samples follow pc.edges; with
 // blend edges, views whose sample falls outside are dropped and the remaining weights renormalised (all
@@ -41,7 +42,7 @@ void main() {
         vec2 s = centre - d * view.yz;
         weights[v] = view.w;
         inside[v] = insideImage(s, pc.nativeSize) ? 1.0 : 0.0;
-        x[v] = sampleView(views, view.x, s, pc.nativeSize, pc.edges);
+        x[v] = resampleView(views, view.x, s, pc.nativeSize, pc.edges, pc.resampling);
     }
     bool dropOutside = pc.edges == LF_EDGE_BLEND && dot(weights, inside) > 0.0;
     vec4 keep = dropOutside ? inside : vec4(1.0);

@@ -34,6 +34,8 @@ LF_CHECK_C_ENUM(LF_FOCUS_EDGES_CLAMP, EdgeSampling::Clamp);
 LF_CHECK_C_ENUM(LF_FOCUS_EDGES_MIRROR, EdgeSampling::Mirror);
 LF_CHECK_C_ENUM(LF_FOCUS_EDGES_BLEND, EdgeSampling::Blend);
 LF_CHECK_C_ENUM(LF_FOCUS_EDGES_ALTERNATE, EdgeSampling::Alternate);
+LF_CHECK_C_ENUM(LF_FOCUS_RESAMPLING_BILINEAR, Resampling::Bilinear);
+LF_CHECK_C_ENUM(LF_FOCUS_RESAMPLING_CUBIC, Resampling::CatmullRom);
 LF_CHECK_C_ENUM(LF_FOCUS_BLOCK_SINGLE, BlockPattern::Single);
 LF_CHECK_C_ENUM(LF_FOCUS_BLOCK_PINWHEEL5, BlockPattern::Pinwheel5);
 LF_CHECK_C_ENUM(LF_FOCUS_FILTER_MEDIAN, MapFilter::Median);
@@ -86,6 +88,7 @@ FocusSettings fromC(const lf_focus_settings& s) {
     f.tapSigma = s.tap_sigma;
     f.guideSigma = s.guide_sigma;
     f.blendSigma = s.blend_sigma;
+    f.resampling = enumerated<Resampling>(s.resampling, LF_FOCUS_RESAMPLING_CUBIC, "resampling");
     if (s.filter_count > LF_MAX_FOCUS_FILTERS)
         throw AbiError{LF_ERROR_INVALID_VALUE,
                        "lf_focus_settings.filter_count is " + std::to_string(s.filter_count) + " (0..8)"};
@@ -124,6 +127,7 @@ lf_focus_settings toC(const FocusSettings& f) {
     s.tap_sigma = f.tapSigma;
     s.guide_sigma = f.guideSigma;
     s.blend_sigma = f.blendSigma;
+    s.resampling = std::uint32_t(f.resampling);
     s.filter_count = std::uint32_t(f.filters.size());
     for (std::size_t i = 0; i < f.filters.size(); ++i)
         s.filters[i] = std::uint32_t(f.filters[i]);

@@ -16,9 +16,10 @@ struct CurveChoice {
     float first;      // raw value 0
     float lastEdited; // edited value of k - 1 once decided (for the flatness runs)
     float bestValue;  // lowest edited value decided so far
+    float highest;    // highest edited value decided so far (with bestValue: the curve's contrast)
     int bestIndex;
-    bool headFlat; // edited values 0 .. checkCount-1 step by at most the tolerance
-    bool tailFlat; // edited values N-checkCount .. N-1 likewise
+    float headStep; // largest step between edited values 0 .. checkCount-1
+    float tailStep; // largest step between edited values N-checkCount .. N-1
     // Raw values of the best so far and of its neighbours (-1: none), for sub-step refinement.
     float bestRaw;
     float bestLeft;
@@ -33,9 +34,10 @@ LF_INLINE CurveChoice curveBegin() {
     c.first = 0.0f;
     c.lastEdited = 0.0f;
     c.bestValue = LF_HUGE;
+    c.highest = -LF_HUGE;
     c.bestIndex = 0;
-    c.headFlat = true;
-    c.tailFlat = true;
+    c.headStep = 0.0f;
+    c.tailStep = 0.0f;
     c.bestRaw = LF_HUGE;
     c.bestLeft = -1.0f;
     c.bestRight = -1.0f;
@@ -45,17 +47,18 @@ LF_INLINE CurveChoice curveBegin() {
 // Records the final (edited) value of hypothesis k, whose raw value is `raw` between raw neighbours `left`
 // and `right` (-1 where there is none).
 LF_INLINE void curveDecide(LF_INOUT(CurveChoice) c, int k, float edited, float left, float raw, float right, int n,
-                           int checkCount, float tolerance) {
+                           int checkCount) {
     if (k > 0) {
         float step = abs(edited - c.lastEdited);
-        if (k < checkCount && step > tolerance) {
-            c.headFlat = false;
+        if (k < checkCount) {
+            c.headStep = max(c.headStep, step);
         }
-        if (k > n - checkCount && step > tolerance) {
-            c.tailFlat = false;
+        if (k > n - checkCount) {
+            c.tailStep = max(c.tailStep, step);
         }
     }
     c.lastEdited = edited;
+    c.highest = max(c.highest, edited);
     if (edited < c.bestValue) {
         c.bestValue = edited;
         c.bestIndex = k;
@@ -68,7 +71,7 @@ LF_INLINE void curveDecide(LF_INOUT(CurveChoice) c, int k, float edited, float l
 // The next value of the curve. Saddle (Alg. 2): a strict interior local minimum k is lowered by
 // sensitivity × (|c_k − c_{k−1}| + |c_k − c_{k+1}|), decided once value k + 1 is known.
 LF_INLINE void curveAdd(LF_INOUT(CurveChoice) c, float value, int n, bool saddle, float sensitivity,
-                        int checkCount, float tolerance) {
+                        int checkCount) {
     int k = c.count;
     if (k == 0) {
         c.first = value;
@@ -77,29 +80,30 @@ LF_INLINE void curveAdd(LF_INOUT(CurveChoice) c, float value, int n, bool saddle
         if (saddle && k >= 2 && c.current < c.previous && c.current < value) {
             edited = c.current - sensitivity * (abs(c.current - c.previous) + abs(c.current - value));
         }
-        curveDecide(c, k - 1, edited, k >= 2 ? c.previous : -1.0f, c.current, value, n, checkCount, tolerance);
+        curveDecide(c, k - 1, edited, k >= 2 ? c.previous : -1.0f, c.current, value, n, checkCount);
     }
     c.previous = c.current;
     c.current = value;
     c.count = k + 1;
 }
 
-// The chosen index once all n values are in. Border (Alg. 3): the end of the curve with the lower value, if
-// its extreme value is below `threshold` and its first `checkCount` values step by at most `tolerance`,
-// counts as −1 (the stored-curve formulation: that end wins unless an edited value is lower still).
+// The chosen index once all n values are in. Border (Alg. 3): the end of the curve with the lower value wins
+// where it ties with the minimum and lies on a flat tail, both relative to the curve's contrast C (highest
+// minus lowest edited value): its value is at most threshold·C above the minimum, and its last `checkCount`
+// values step by at most tolerance·C. So a distant, textureless background whose tail is as low as anything
+// goes to the end of the range, and a texel whose minimum stands out of its curve keeps it (docs/method.md
+// "Border detection": the thesis' absolute units fired on most texels of real captures).
 LF_INLINE int curveFinish(LF_INOUT(CurveChoice) c, int n, bool border, int checkCount, float threshold,
                           float tolerance) {
     // The last value is never a saddle.
-    curveDecide(c, n - 1, c.current, n >= 2 ? c.previous : -1.0f, c.current, -1.0f, n, checkCount, tolerance);
+    curveDecide(c, n - 1, c.current, n >= 2 ? c.previous : -1.0f, c.current, -1.0f, n, checkCount);
     if (border && checkCount >= 2 && checkCount <= n) {
         bool atEnd = c.first > c.current;
         float extreme = atEnd ? c.current : c.first;
-        bool isFlat = atEnd ? c.tailFlat : c.headFlat;
-        if (extreme < threshold && isFlat) {
-            // As on the stored curve with the extreme set to −1 and the first minimum taken.
-            if (atEnd ? (-1.0f < c.bestValue) : (-1.0f <= c.bestValue)) {
-                return atEnd ? n - 1 : 0;
-            }
+        float contrast = c.highest - c.bestValue;
+        float step = atEnd ? c.tailStep : c.headStep;
+        if (extreme - c.bestValue <= threshold * contrast && step <= tolerance * contrast) {
+            return atEnd ? n - 1 : 0;
         }
     }
     return c.bestIndex;

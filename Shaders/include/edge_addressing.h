@@ -32,6 +32,23 @@ LF_INLINE int alternateIndex(int i, int n) {
     return i;
 }
 
+// Catmull-Rom cubic resampling (docs/method.md "Synthesis"): the weights of texels i0 - 1 .. i0 + 2 for a
+// position a fraction t past texel i0's centre. They sum to 1, give texel i0 itself at t = 0 and, unlike the
+// linear filter, do not low-pass a view read half-way between its texels.
+LF_INLINE vec4 catmullRomWeights(float t) {
+    float t2 = t * t;
+    float t3 = t2 * t;
+    return vec4(0.5f * (-t3 + 2.0f * t2 - t), 0.5f * (3.0f * t3 - 5.0f * t2 + 2.0f),
+                0.5f * (-3.0f * t3 + 4.0f * t2 + t), 0.5f * (t3 - t2));
+}
+
+// The texel index i of a row of n texels that the cubic footprint reads with out-of-image sampling `edges`
+// (the mirror mode reflects the position first, like the linear filter): the alternate addressing, else the
+// edge texel.
+LF_INLINE int cubicTexelIndex(int i, int n, int edges) {
+    return edges == LF_EDGE_ALTERNATE ? alternateIndex(i, n) : clamp(i, 0, n - 1);
+}
+
 #ifdef __cplusplus
 } // namespace lf::shader
 #endif

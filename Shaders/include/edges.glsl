@@ -36,4 +36,34 @@ vec3 sampleView(sampler2DArray image, float layer, vec2 s, vec2 size, int edges)
     return textureLod(image, vec3(s / size, layer), 0.0).rgb;
 }
 
+// Catmull-Rom cubic sample (catmullRomWeights): 16 texel fetches, addressed by cubicTexelIndex.
+vec3 sampleViewCubic(sampler2DArray image, float layer, vec2 s, vec2 size, int edges) {
+    if (edges == LF_EDGE_MIRROR) {
+        s = vec2(mirrorCoordinate(s.x, size.x), mirrorCoordinate(s.y, size.y));
+    }
+    vec2 f = s - 0.5;
+    vec2 base = floor(f);
+    vec4 wx = catmullRomWeights(f.x - base.x);
+    vec4 wy = catmullRomWeights(f.y - base.y);
+    ivec2 i0 = ivec2(base);
+    ivec2 n = ivec2(size);
+    int l = int(layer);
+    vec3 sum = vec3(0.0);
+    for (int j = 0; j < 4; ++j) {
+        int y = cubicTexelIndex(i0.y - 1 + j, n.y, edges);
+        vec3 row = vec3(0.0);
+        for (int i = 0; i < 4; ++i) {
+            row += wx[i] * texelFetch(image, ivec3(cubicTexelIndex(i0.x - 1 + i, n.x, edges), y, l), 0).rgb;
+        }
+        sum += wy[j] * row;
+    }
+    return sum;
+}
+
+// The view at s read as synthesis reads it: `resampling` is LF_RESAMPLING_*.
+vec3 resampleView(sampler2DArray image, float layer, vec2 s, vec2 size, int edges, int resampling) {
+    return resampling == LF_RESAMPLING_CUBIC ? sampleViewCubic(image, layer, s, size, edges)
+                                             : sampleView(image, layer, s, size, edges);
+}
+
 #endif

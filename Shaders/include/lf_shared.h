@@ -95,6 +95,10 @@ using std::exp;
 #define LF_EDGE_BLEND 2
 #define LF_EDGE_ALTERNATE 3
 
+// How synthesis reads the views: the values of lf::Resampling.
+#define LF_RESAMPLING_BILINEAR 0
+#define LF_RESAMPLING_CUBIC 1
+
 // Largest step of the variable-step scans, in hypotheses.
 #define LF_VARIABLE_MAX_STEP 4
 
@@ -220,8 +224,11 @@ struct SynthesisPush {
     vec2 nativeSize;  // view size in px, for texture coordinates
     int edges;        // LF_EDGE_*: out-of-image sampling of the views
     float blendSigma; // occlusion-aware blending (view_blend.h); 0 = plain bilinear weights
+    int resampling;   // LF_RESAMPLING_*: how the views are read at the shifted positions
+    int pad0;
+    vec2 pad1;
 };
-LF_STATIC_ASSERT_SIZE(SynthesisPush, 32)
+LF_STATIC_ASSERT_SIZE(SynthesisPush, 48)
 
 // block_cost.comp: mean single-tap dispersion per 16 x 16 block and hypothesis (automatic range,
 // best single focus).

@@ -70,8 +70,7 @@ int scanBruteForce() {
     int n = gScan.hypotheses;
     CurveChoice curve = curveBegin();
     for (int k = 0; k < n; ++k) {
-        curveAdd(curve, hypothesisCost(k), n, saddle, gScan.saddleSensitivity, gScan.borderCheckCount,
-                 gScan.borderTolerance);
+        curveAdd(curve, hypothesisCost(k), n, saddle, gScan.saddleSensitivity, gScan.borderCheckCount);
     }
     gBest.visits += n;
     int chosen =

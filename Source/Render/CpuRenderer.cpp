@@ -124,8 +124,10 @@ ImageF CpuRenderer::synthesise(const NovelView& at, const ImageF& focusMap,
             for (int v = 0; v < 4; ++v) {
                 const glm::vec2 s = synthesisSample(x, y, d, four[std::size_t(v)], at, rho);
                 inside[v] = insideImage(s, size) ? 1.0f : 0.0f;
-                samples[v] = view(four[std::size_t(v)].column, four[std::size_t(v)].row)
-                                 .sample(s.x, s.y, blending.edges);
+                const CpuView& source = view(four[std::size_t(v)].column, four[std::size_t(v)].row);
+                samples[v] = blending.resampling == Resampling::CatmullRom
+                                 ? source.sampleCubic(s.x, s.y, blending.edges)
+                                 : source.sample(s.x, s.y, blending.edges);
             }
             const bool dropOutside =
                 blending.edges == EdgeSampling::Blend && glm::dot(weights, inside) > 0.0f;

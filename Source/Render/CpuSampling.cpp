@@ -31,6 +31,26 @@ glm::vec3 CpuView::sample(float x, float y, EdgeSampling edges) const {
     return sample(x, y);
 }
 
+glm::vec3 CpuView::sampleCubic(float x, float y, EdgeSampling edges) const {
+    if (edges == EdgeSampling::Mirror) {
+        x = mirrorCoordinate(x, float(width_));
+        y = mirrorCoordinate(y, float(height_));
+    }
+    const TexelFootprint f = texelFootprint(x, y);
+    const glm::vec4 wx = catmullRomWeights(f.ax);
+    const glm::vec4 wy = catmullRomWeights(f.ay);
+    glm::vec3 sum(0.0f);
+    for (int j = 0; j < 4; ++j) {
+        const int row = cubicTexelIndex(f.y0 - 1 + j, height_, int(edges));
+        glm::vec3 line(0.0f);
+        for (int i = 0; i < 4; ++i) {
+            line += wx[i] * texel(cubicTexelIndex(f.x0 - 1 + i, width_, int(edges)), row);
+        }
+        sum += wy[j] * line;
+    }
+    return sum;
+}
+
 CpuView toYuv(const CpuView& view) {
     std::vector<glm::vec3> texels(std::size_t(view.width()) * view.height());
     for (int y = 0; y < view.height(); ++y) {

@@ -50,6 +50,8 @@ inline BilinearFootprint bilinearFootprint(float x, float y, int width, int heig
 
 // The addressing of the edge modes: the shaders' own source (Shaders/include/edge_addressing.h).
 using shader::alternateIndex;
+using shader::catmullRomWeights;
+using shader::cubicTexelIndex;
 using shader::insideImage;
 using shader::mirrorCoordinate;
 
@@ -70,6 +72,9 @@ public:
     // Bilinear sample with the given out-of-image sampling (blend samples like clamp; the caller drops
     // samples outside the image).
     glm::vec3 sample(float x, float y, EdgeSampling edges) const;
+    // Catmull-Rom cubic sample with the given out-of-image sampling (Shaders/include/edges.glsl's
+    // sampleViewCubic).
+    glm::vec3 sampleCubic(float x, float y, EdgeSampling edges) const;
 
 private:
     glm::vec3 blend(const BilinearFootprint& f) const {

@@ -10,8 +10,20 @@ namespace lf {
 
 namespace {
 
+void requireMaskSizes(const LightField& full, std::span<const EvaluationMask> masks) {
+    const std::size_t pixels = std::size_t(full.grid.width) * std::size_t(full.grid.height);
+    for (const EvaluationMask& mask : masks) {
+        if (mask.inside.size() != pixels) {
+            fail("mask '", mask.name, "' has ", mask.inside.size(), " pixels, the views have ", full.grid.width,
+                 " x ", full.grid.height);
+        }
+    }
+}
+
 EvaluationResult evaluate(const LightField& full, int stride, const GridMetadata& inputs, Renderer& renderer,
-                          const FocusSettings& settings, const ProgressCallback& progress) {
+                          const FocusSettings& settings, const ProgressCallback& progress,
+                          std::span<const EvaluationMask> masks) {
+    requireMaskSizes(full, masks);
     const std::vector<EvaluationTarget> targets = strideTargets(full.grid, stride);
     const FocusSettings subSettings = settingsForSubGrid(settings, stride);
     validate(subSettings);
@@ -23,15 +35,22 @@ EvaluationResult evaluate(const LightField& full, int stride, const GridMetadata
     const int total = int(targets.size());
     reportProgress(progress, 0, total);
     for (const EvaluationTarget& target : targets) {
-        result.targets.push_back(evaluateTarget(full, stride, target, renderer, subSettings));
+        result.targets.push_back(evaluateTarget(full, stride, target, renderer, subSettings, masks));
         reportProgress(progress, int(result.targets.size()), total);
     }
 
     std::vector<double> totals;
+    result.meanMaskPsnr.assign(masks.size(), 0.0);
     for (const TargetResult& entry : result.targets) {
         result.meanPsnr += entry.psnr;
         result.meanSsim += entry.ssim;
         totals.push_back(entry.timings.totalMs());
+        for (std::size_t m = 0; m < masks.size(); ++m) {
+            result.meanMaskPsnr[m] += entry.maskPsnr[m] / double(total);
+        }
+    }
+    for (const EvaluationMask& mask : masks) {
+        result.maskNames.push_back(mask.name);
     }
     result.meanPsnr /= double(total);
     result.meanSsim /= double(total);
@@ -42,7 +61,8 @@ EvaluationResult evaluate(const LightField& full, int stride, const GridMetadata
 } // namespace
 
 TargetResult evaluateTarget(const LightField& full, int stride, const EvaluationTarget& target,
-                            Renderer& subGridRenderer, const FocusSettings& subGridSettings) {
+                            Renderer& subGridRenderer, const FocusSettings& subGridSettings,
+                            std::span<const EvaluationMask> masks) {
     TargetResult entry;
     entry.column = target.column;
     entry.row = target.row;
@@ -51,6 +71,9 @@ TargetResult evaluateTarget(const LightField& full, int stride, const Evaluation
     const ImageF real = toFloat(full.view(target.column, target.row));
     entry.psnr = psnr(rendered.colour, real);
     entry.ssim = ssim(rendered.colour, real);
+    for (const EvaluationMask& mask : masks) {
+        entry.maskPsnr.push_back(maskedPsnr(rendered.colour, real, mask.inside));
+    }
     entry.range = rendered.range;
     entry.timings = rendered.timings;
     return entry;
@@ -92,14 +115,16 @@ FocusSettings settingsForSubGrid(const FocusSettings& settings, int stride) {
 }
 
 EvaluationResult evaluateStride(const LightField& full, int stride, const RendererFactory& makeRenderer,
-                                const FocusSettings& settings, const ProgressCallback& progress) {
-    strideTargets(full.grid, stride); // reject a bad stride before building anything
+                                const FocusSettings& settings, const ProgressCallback& progress,
+                                std::span<const EvaluationMask> masks) {
+    strideTargets(full.grid, stride); // reject a bad stride or mask before building anything
+    requireMaskSizes(full, masks);
     const LightField inputs = subGrid(full, stride);
     const std::unique_ptr<Renderer> renderer = makeRenderer(inputs);
     if (!renderer) {
         fail("the renderer factory returned no renderer");
     }
-    return evaluate(full, stride, inputs.grid, *renderer, settings, progress);
+    return evaluate(full, stride, inputs.grid, *renderer, settings, progress, masks);
 }
 
 EvaluationResult evaluateStride(const LightField& full, int stride, Renderer& subGridRenderer,
@@ -107,7 +132,7 @@ EvaluationResult evaluateStride(const LightField& full, int stride, Renderer& su
     GridMetadata inputs = full.grid;
     inputs.columns = (full.grid.columns - 1) / stride + 1;
     inputs.rows = (full.grid.rows - 1) / stride + 1;
-    return evaluate(full, stride, inputs, subGridRenderer, settings, progress);
+    return evaluate(full, stride, inputs, subGridRenderer, settings, progress, {});
 }
 
 } // namespace lf

@@ -10,8 +10,11 @@
 #include "Core/Progress.hpp"
 #include "Render/Renderer.hpp"
 
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
+#include <string>
 #include <vector>
 
 namespace lf {
@@ -23,12 +26,22 @@ struct EvaluationTarget {
     bool operator==(const EvaluationTarget&) const = default;
 };
 
+// A region of the views over which PSNR is also reported, e.g. the HCI benchmark's evaluation masks
+// (depth discontinuities, smooth surfaces, planes: where the errors come from). `inside` holds one entry per
+// pixel of a view, row major, non-zero inside. The same region is applied to every target: the HCI masks
+// describe the centre view, which is the one target of a 9 x 9 grid at stride 8.
+struct EvaluationMask {
+    std::string name;
+    std::vector<std::uint8_t> inside;
+};
+
 struct TargetResult {
     int column = 0; // full grid
     int row = 0;
     NovelView position; // where it was rendered on the sub-grid: (column / k, row / k)
     double psnr = 0.0;  // dB; +infinity when the rendering is identical to the real view
     double ssim = 0.0;
+    std::vector<double> maskPsnr; // per EvaluationMask, in order; NaN for a mask with no pixel inside
     FocusRange range; // the range the scan used, in sub-grid disparity units
     Timings timings;
 };
@@ -40,6 +53,8 @@ struct EvaluationResult {
     std::vector<TargetResult> targets; // row by row, left to right
     double meanPsnr = 0.0;             // +infinity when any target is identical (the mean of dB is reported)
     double meanSsim = 0.0;
+    std::vector<std::string> maskNames; // the masks evaluated, in order
+    std::vector<double> meanMaskPsnr;   // mean over targets of TargetResult::maskPsnr, per mask
     // Median over targets of Timings::totalMs(): GPU time for a GPU renderer, wall clock for the CPU one.
     // The median, because the first render of a renderer may include one-off work (uploads, warm-up).
     double medianTotalMs = 0.0;
@@ -55,9 +70,11 @@ using RendererFactory = std::function<std::unique_ptr<Renderer>(const LightField
 // Runs the protocol on `full`. `settings` are in the units of the full grid (disparity per full-grid
 // column step, as the dataset's focus range is): its explicit range and fixed focus are scaled by the
 // stride for the sub-grid renderer, as subGrid() scales the grid's own range. `progress` is called with
-// (finished targets, targets), once with 0 before the first.
+// (finished targets, targets), once with 0 before the first. Each mask needs one entry per pixel of a view,
+// else lf::Error before anything renders.
 EvaluationResult evaluateStride(const LightField& full, int stride, const RendererFactory& makeRenderer,
-                                const FocusSettings& settings, const ProgressCallback& progress = {});
+                                const FocusSettings& settings, const ProgressCallback& progress = {},
+                                std::span<const EvaluationMask> masks = {});
 
 // The same with a renderer already built on subGrid(full, stride).
 EvaluationResult evaluateStride(const LightField& full, int stride, Renderer& subGridRenderer,
@@ -67,7 +84,8 @@ EvaluationResult evaluateStride(const LightField& full, int stride, Renderer& su
 // in sub-grid units (settingsForSubGrid); what evaluateStride does per target, for callers that
 // interleave targets of several configurations (the benchmark).
 TargetResult evaluateTarget(const LightField& full, int stride, const EvaluationTarget& target,
-                            Renderer& subGridRenderer, const FocusSettings& subGridSettings);
+                            Renderer& subGridRenderer, const FocusSettings& subGridSettings,
+                            std::span<const EvaluationMask> masks = {});
 
 // `settings` (full-grid units) expressed in the disparity units of the stride-k sub-grid.
 FocusSettings settingsForSubGrid(const FocusSettings& settings, int stride);

@@ -36,6 +36,10 @@ constexpr std::array edgeNames{
     std::pair{EdgeSampling::Blend, "blend"sv},
     std::pair{EdgeSampling::Alternate, "alternate"sv},
 };
+constexpr std::array resamplingNames{
+    std::pair{Resampling::Bilinear, "bilinear"sv},
+    std::pair{Resampling::CatmullRom, "cubic"sv},
+};
 constexpr std::array filterNames{
     std::pair{MapFilter::Median, "median"sv},
     std::pair{MapFilter::Kuwahara, "kuwahara"sv},
@@ -68,6 +72,10 @@ OptionNameTable<ColourDistance> names<ColourDistance>() {
 template <>
 OptionNameTable<EdgeSampling> names<EdgeSampling>() {
     return edgeNames;
+}
+template <>
+OptionNameTable<Resampling> names<Resampling>() {
+    return resamplingNames;
 }
 template <>
 OptionNameTable<MapFilter> names<MapFilter>() {

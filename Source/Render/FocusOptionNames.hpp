@@ -26,6 +26,8 @@ OptionNameTable<ColourDistance> names<ColourDistance>();
 template <>
 OptionNameTable<EdgeSampling> names<EdgeSampling>();
 template <>
+OptionNameTable<Resampling> names<Resampling>();
+template <>
 OptionNameTable<MapFilter> names<MapFilter>();
 template <>
 OptionNameTable<FocusMethod> names<FocusMethod>();

@@ -60,6 +60,13 @@ enum class EdgeSampling {
     Alternate, // alternates between the edge texel and its inner neighbour
 };
 
+// How synthesis reads the views at the shifted, fractional positions of the chosen focus (docs/method.md
+// "Synthesis"; the scan always reads them with the linear filter).
+enum class Resampling {
+    Bilinear,   // the texture unit's linear filter (4 texels): low-passes a view read between its texels
+    CatmullRom, // Catmull-Rom cubic (16 texels): keeps the views' detail
+};
+
 // Filters applied to the focus map, in order.
 enum class MapFilter {
     Median,                    // 3 x 3 median
@@ -104,13 +111,16 @@ struct FocusSettings {
     float saddleSensitivity = 1.0f;
     bool borderDetection = false;          // Alg. 3
     int borderCheckCount = 3;              // checkNum
-    float borderThreshold = 0.01f;         // dispersion below which a border tail counts as in focus
-    float borderTolerance = 0.002f;        // largest step inside the tail that still counts as flat
+    // Border detection, relative to each curve's contrast (highest − lowest cost): the end at most
+    // borderThreshold·contrast above the minimum, with steps of at most borderTolerance·contrast in its tail.
+    float borderThreshold = 0.05f;
+    float borderTolerance = 0.05f;
     ScanMethod scan = ScanMethod::Pyramid; // measured: docs/benchmarks.md "Focus options (lavapipe)"
     DispersionMetric dispersion = DispersionMetric::Variance;
     ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
     float lumaWeight = 0.25f;                 // w of ColourDistance::WeightedYuv
     EdgeSampling edges = EdgeSampling::Blend; // measured with the scan above
+    Resampling resampling = Resampling::CatmullRom; // measured: docs/benchmarks.md "Issue 13"
     int earlyTerminationSteps = 3;            // rising steps that end an early-terminating scan
     int gradientStarts = 4;                   // starts of ScanMethod::GradientDescent
     int pyramidRefineSteps = 4;               // ± full-resolution hypotheses around the coarse optimum

@@ -144,6 +144,7 @@ void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu:
     push.nativeSize = {float(grid_.width), float(grid_.height)};
     push.edges = int(blending.edges);
     push.blendSigma = blending.sigma;
+    push.resampling = int(blending.resampling);
     synthesis_.dispatch(cmd, set, push, gpu::groupCount(std::uint32_t(grid_.width), LF_SCAN_GROUP),
                         gpu::groupCount(std::uint32_t(grid_.height), LF_SCAN_GROUP));
 }

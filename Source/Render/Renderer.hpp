@@ -15,14 +15,15 @@ struct NovelView {
     float row = 0.0f;
 };
 
-// How synthesis blends the four nearest views: the edge mode, and occlusion-aware blending (sigma > 0,
-// FocusSettings::blendSigma; Shaders/include/view_blend.h).
+// How synthesis blends the four nearest views: the edge mode, occlusion-aware blending (sigma > 0,
+// FocusSettings::blendSigma; Shaders/include/view_blend.h) and how the views are read.
 struct ViewBlending {
     EdgeSampling edges = EdgeSampling::Clamp;
     float sigma = 0.0f;
+    Resampling resampling = Resampling::Bilinear;
 };
 inline ViewBlending viewBlending(const FocusSettings& settings) {
-    return {settings.edges, settings.blendSigma};
+    return {settings.edges, settings.blendSigma, settings.resampling};
 }
 
 struct Timings {

@@ -28,3 +28,6 @@ LF_CHECK_SHADER_ENUM(lf::EdgeSampling::Clamp, LF_EDGE_CLAMP);
 LF_CHECK_SHADER_ENUM(lf::EdgeSampling::Mirror, LF_EDGE_MIRROR);
 LF_CHECK_SHADER_ENUM(lf::EdgeSampling::Blend, LF_EDGE_BLEND);
 LF_CHECK_SHADER_ENUM(lf::EdgeSampling::Alternate, LF_EDGE_ALTERNATE);
+
+LF_CHECK_SHADER_ENUM(lf::Resampling::Bilinear, LF_RESAMPLING_BILINEAR);
+LF_CHECK_SHADER_ENUM(lf::Resampling::CatmullRom, LF_RESAMPLING_CUBIC);

@@ -59,8 +59,8 @@ BenchConfig parseBenchConfig(const std::string& text) {
 }
 
 std::string baselineSpec() {
-    return "scan=brute,dispersion=variance,colour=rgb,edges=clamp,views=4,block=pinwheel,hypotheses=32,"
-           "filters=median";
+    return "scan=brute,dispersion=variance,colour=rgb,edges=clamp,resampling=bilinear,views=4,block=pinwheel,"
+           "hypotheses=32,filters=median";
 }
 
 std::vector<std::string> builtInBenchConfigs() {

@@ -92,6 +92,8 @@ void addScanOptions(Command& command, FocusSettings& settings) {
         .choice("dispersion", settings.dispersion, names<DispersionMetric>(), "dispersion metric")
         .choice("colour", settings.colourDistance, names<ColourDistance>(), "colour distance")
         .choice("edges", settings.edges, names<EdgeSampling>(), "out-of-image sampling")
+        .choice("resampling", settings.resampling, names<Resampling>(),
+                "how synthesis reads the views: the linear filter, or Catmull-Rom cubic (sharper)")
         .number("luma-weight", "W", settings.lumaWeight, {0.0, kMaxLumaWeight},
                 "weight of |dY| in --colour wyuv")
         .integer("early-steps", "N", settings.earlyTerminationSteps, {1, kMaxHypotheses},

@@ -7,7 +7,9 @@
 #include "Tools/EvaluationReport.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 namespace lf::tools {
 
@@ -17,6 +19,7 @@ struct EvalArguments {
     std::string dataset;
     int stride = 0;
     std::optional<std::string> json;
+    std::vector<std::string> masks;
     LoadOptions load;
     FocusSettings focus;
     BackendChoice backend;
@@ -31,15 +34,38 @@ Command declare(EvalArguments& a) {
     addDatasetArgument(command, a.dataset);
     command.integer("stride", "K", a.stride, {2, 64}, "input spacing in views")
         .required()
-        .outputFile("json", a.json, "also write the results as JSON (fields in docs/cli.md)");
+        .outputFile("json", a.json, "also write the results as JSON (fields in docs/cli.md)")
+        .values(
+            "mask", "IMAGE", a.masks, [](const std::string& text) { return text; },
+            "also report PSNR over the pixels where this image is not black (view-sized; repeatable;\n"
+            "e.g. the HCI masks mask_discontinuities_lowres.png, which describe the centre view)")
+        .defaultText("none");
     addDatasetOptions(command, a.load);
     addFocusOptions(command, a.focus);
     addBackendOptions(command, a.backend);
     return command;
 }
 
+// A mask image as an EvaluationMask named by its file's stem: inside where any colour channel is not 0.
+EvaluationMask loadMask(const std::string& path) {
+    const ImageRGBA8 image = loadImage(path);
+    EvaluationMask mask{std::filesystem::path(path).stem().string(), {}};
+    mask.inside.reserve(std::size_t(image.width) * std::size_t(image.height));
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            mask.inside.push_back(p[0] != 0 || p[1] != 0 || p[2] != 0 ? 1 : 0);
+        }
+    }
+    return mask;
+}
+
 int run(const EvalArguments& a) {
     const LightField lightField = loadDataset(a.dataset, a.load);
+    std::vector<EvaluationMask> masks;
+    for (const std::string& path : a.masks) {
+        masks.push_back(loadMask(path));
+    }
     strideTargets(lightField.grid, a.stride); // a stride too large for the grid fails before the GPU starts
     RendererBackend backend(a.backend.backend, a.backend.device);
 
@@ -48,7 +74,7 @@ int run(const EvalArguments& a) {
         ProgressBar bar("evaluating");
         result = evaluateStride(
             lightField, a.stride, [&](const LightField& inputs) { return backend.create(inputs); }, a.focus,
-            bar.callback());
+            bar.callback(), masks);
     }
     const EvaluationContext context{a.dataset, a.focus, backend.backend(), backend.deviceName()};
     std::fputs(evaluationTable(result, context).c_str(), stdout);

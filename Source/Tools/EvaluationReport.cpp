@@ -29,6 +29,11 @@ std::string evaluationTable(const EvaluationResult& result, const EvaluationCont
     std::snprintf(line, sizeof(line), "  mean    %10s %8.4f\n", decibels(result.meanPsnr).c_str(),
                   result.meanSsim);
     out << line;
+    for (std::size_t m = 0; m < result.maskNames.size(); ++m) {
+        std::snprintf(line, sizeof(line), "  mask %s: mean psnr %s dB\n", result.maskNames[m].c_str(),
+                      decibels(result.meanMaskPsnr[m]).c_str());
+        out << line;
+    }
     std::snprintf(line, sizeof(line), "  median total time %.3f ms (%s)\n", result.medianTotalMs,
                   backendName(context.backend));
     out << line;
@@ -39,7 +44,12 @@ std::string evaluationJson(const EvaluationResult& result, const EvaluationConte
     const std::string timeKey = std::string(backendName(context.backend)) + "_ms_median";
     nlohmann::json targets = nlohmann::json::array();
     for (const TargetResult& t : result.targets) {
+        nlohmann::json maskPsnr = nlohmann::json::object();
+        for (std::size_t m = 0; m < result.maskNames.size(); ++m) {
+            maskPsnr[result.maskNames[m]] = finiteOrNull(t.maskPsnr[m]);
+        }
         targets.push_back({
+            {"mask_psnr", maskPsnr},
             {"column", t.column},
             {"row", t.row},
             {"psnr", finiteOrNull(t.psnr)},
@@ -53,6 +63,10 @@ std::string evaluationJson(const EvaluationResult& result, const EvaluationConte
             {"total_ms", t.timings.totalMs()},
         });
     }
+    nlohmann::json meanMaskPsnr = nlohmann::json::object();
+    for (std::size_t m = 0; m < result.maskNames.size(); ++m) {
+        meanMaskPsnr[result.maskNames[m]] = finiteOrNull(result.meanMaskPsnr[m]);
+    }
     const nlohmann::json json = {
         {"dataset", context.dataset},
         {"stride", result.stride},
@@ -63,6 +77,7 @@ std::string evaluationJson(const EvaluationResult& result, const EvaluationConte
         {"device", context.deviceName},
         {"mean_psnr", finiteOrNull(result.meanPsnr)},
         {"mean_ssim", result.meanSsim},
+        {"mean_mask_psnr", meanMaskPsnr},
         {timeKey, result.medianTotalMs},
         {"targets", targets},
     };

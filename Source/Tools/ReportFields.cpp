@@ -29,6 +29,7 @@ nlohmann::json settingsJson(const FocusSettings& s) {
         {"colour_distance", optionName(s.colourDistance)},
         {"luma_weight", s.lumaWeight},
         {"edges", optionName(s.edges)},
+        {"resampling", optionName(s.resampling)},
         {"early_steps", s.earlyTerminationSteps},
         {"gradient_starts", s.gradientStarts},
         {"refine_steps", s.pyramidRefineSteps},

@@ -112,13 +112,13 @@ TEST_CASE("rows use the vertical ratio rho for non-square spacing", "[render][cp
 
 namespace {
 // The shaders' streaming choice (Shaders/include/cost_curve.h) over a stored curve.
-int choose(const std::vector<float>& costs, bool saddle, bool border, float threshold = 0.06f) {
+int choose(const std::vector<float>& costs, bool saddle, bool border, float threshold = 0.05f) {
     const int n = int(costs.size());
     shader::CurveChoice curve = shader::curveBegin();
     for (const float value : costs) {
-        shader::curveAdd(curve, value, n, saddle, 1.0f, 3, 0.002f);
+        shader::curveAdd(curve, value, n, saddle, 1.0f, 3);
     }
-    return shader::curveFinish(curve, n, border, 3, threshold, 0.002f);
+    return shader::curveFinish(curve, n, border, 3, threshold, 0.05f);
 }
 } // namespace
 
@@ -137,13 +137,19 @@ TEST_CASE("saddle detection leaves a curve without strict interior minima alone"
 }
 
 TEST_CASE("border detection picks a flat low tail at the far end", "[render][curve]") {
-    // The tail's end 0.052 is not the minimum (0.05 is), but the flat low tail wins.
+    // Thresholds relative to the curve's contrast (0.45 here: 0.5 - 0.05), 5 % each.
+    // The tail's end 0.052 is not the minimum (0.05 is), but it ties with it and its tail is flat: it wins.
     CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.051f, 0.052f}, false, false) == 3);
     CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.051f, 0.052f}, false, true) == 5);
-    // Not flat: argmin.
+    // Not flat (a step of 0.03 > 0.05 x 0.48 in the tail): argmin.
     CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.02f, 0.03f}, false, true) == 4);
-    // Above the threshold: argmin.
-    CHECK(choose({0.5f, 0.2f, 0.1f, 0.089f, 0.09f, 0.09f}, false, true) == 3);
+    // A minimum that stands out of its curve (the end 0.07 above it, more than 0.05 x 0.48): argmin.
+    CHECK(choose({0.5f, 0.2f, 0.1f, 0.02f, 0.09f, 0.09f}, false, true) == 3);
+    // Units do not matter: the same curve ten times larger chooses the same.
+    CHECK(choose({5.0f, 2.0f, 1.0f, 0.5f, 0.51f, 0.52f}, false, true) == 5);
+    CHECK(choose({5.0f, 2.0f, 1.0f, 0.2f, 0.9f, 0.9f}, false, true) == 3);
+    // The head: a flat low start wins the same way.
+    CHECK(choose({0.052f, 0.051f, 0.05f, 0.1f, 0.2f, 0.5f}, false, true) == 0);
 }
 
 TEST_CASE("range from block costs drops outlier blocks by standard score", "[render][range]") {

@@ -135,3 +135,36 @@ TEST_CASE("Evaluation: the CPU reference on a layered scene beats a fixed focus"
     const EvaluationResult again = evaluateStride(full, 2, renderer, perPixel);
     CHECK(again.meanPsnr == Approx(scan.meanPsnr));
 }
+
+TEST_CASE("Evaluation: PSNR over masks splits the error by region", "[render][evaluation]") {
+    const LightField full = makeSyntheticLightField(layeredScene(32, 32), squareGrid(5, 32));
+    const RendererFactory cpu = [](const LightField& inputs) {
+        return std::make_unique<CpuRenderer>(inputs);
+    };
+    FocusSettings blend; // a fixed focus leaves errors that differ from region to region
+    blend.method = FocusMethod::Blend;
+    const std::size_t pixels = 32 * 32;
+    EvaluationMask every{"every", std::vector<std::uint8_t>(pixels, 1)};
+    EvaluationMask left{"left", std::vector<std::uint8_t>(pixels, 0)};
+    EvaluationMask right{"right", std::vector<std::uint8_t>(pixels, 0)};
+    for (std::size_t i = 0; i < pixels; ++i) {
+        (i % 32 < 16 ? left : right).inside[i] = 1;
+    }
+    const std::vector<EvaluationMask> masks{every, left, right};
+    const EvaluationResult result = evaluateStride(full, 2, cpu, blend, {}, masks);
+
+    CHECK(result.maskNames == std::vector<std::string>{"every", "left", "right"});
+    REQUIRE(result.meanMaskPsnr.size() == 3);
+    // The mask of every pixel is the whole image's PSNR; the two halves' mean squared errors average to it.
+    CHECK(result.meanMaskPsnr[0] == Approx(result.meanPsnr));
+    for (const TargetResult& target : result.targets) {
+        REQUIRE(target.maskPsnr.size() == 3);
+        const double mseLeft = std::pow(10.0, -target.maskPsnr[1] / 10.0);
+        const double mseRight = std::pow(10.0, -target.maskPsnr[2] / 10.0);
+        CHECK(-10.0 * std::log10(0.5 * (mseLeft + mseRight)) == Approx(target.psnr));
+    }
+
+    const std::vector<EvaluationMask> wrong{{"small", std::vector<std::uint8_t>(16, 1)}};
+    CHECK_THROWS_WITH(evaluateStride(full, 2, cpu, blend, {}, wrong),
+                      Contains("mask 'small' has 16 pixels, the views have 32 x 32"));
+}

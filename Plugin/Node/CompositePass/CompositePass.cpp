@@ -72,6 +72,7 @@ shader::CompositeParams CompositePass::params(const FocusSettings& focus, DepthM
     shader::CompositeParams p{};
     p.edges = int(focus.edges);
     p.blendSigma = focus.blendSigma;
+    p.resampling = int(focus.resampling);
     p.depthMode = depth == DepthMode::Proxy  ? LF_NODE_DEPTH_PROXY
                   : depth == DepthMode::None ? LF_NODE_DEPTH_NONE
                                              : LF_NODE_DEPTH_EXACT;

@@ -22,7 +22,7 @@ struct CompositeParams {
     float depthMax;  // short of the far value its depth is cleared to, so the depth test passes there
     float depthNear; // the depth of a point at or behind the camera (a camera inside the box)
     float blendSigma; // occlusion-aware blending (view_blend.h, FocusSettings::blendSigma); 0 = off
-    int pad0;
+    int resampling;   // LF_RESAMPLING_* (lf_shared.h, FocusSettings::resampling)
     int pad1;
 };
 LF_NODE_STATIC_ASSERT_SIZE(CompositeParams, 32)

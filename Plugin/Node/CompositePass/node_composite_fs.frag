@@ -57,7 +57,7 @@ void main() {
         at[i] = projectIntoView(p, corners[i].y, corners[i].z);
         weights[i] = corners[i].w;
         inside[i] = insideImage(at[i], rays.viewSize) ? 1.0 : 0.0;
-        x[i] = sampleView(views, corners[i].x, at[i], rays.viewSize, edges);
+        x[i] = resampleView(views, corners[i].x, at[i], rays.viewSize, edges, params.resampling);
     }
     bool dropOutside = edges == LF_EDGE_BLEND && dot(weights, inside) > 0.0;
     vec4 keep = dropOutside ? inside : vec4(1.0);

@@ -135,6 +135,10 @@ typedef enum lf_focus_edges {
     LF_FOCUS_EDGES_BLEND = 2, /* default */
     LF_FOCUS_EDGES_ALTERNATE = 3
 } lf_focus_edges;
+typedef enum lf_focus_resampling {
+    LF_FOCUS_RESAMPLING_BILINEAR = 0, /* the texture unit's linear filter */
+    LF_FOCUS_RESAMPLING_CUBIC = 1     /* Catmull-Rom, 16 texels per view sample (default) */
+} lf_focus_resampling;
 typedef enum lf_focus_block {
     LF_FOCUS_BLOCK_SINGLE = 0,
     LF_FOCUS_BLOCK_PINWHEEL5 = 1 /* default */
@@ -178,6 +182,7 @@ typedef struct lf_focus_settings {
     float tap_sigma;               /* 0..16: edge-aware block aggregation, 0 = off */
     float guide_sigma;             /* 0.001..16: LF_FOCUS_FILTER_WEIGHTED_MEDIAN's colour weight */
     float blend_sigma;             /* 0..16: occlusion-aware blending of the views, 0 = off */
+    uint32_t resampling;           /* lf_focus_resampling: how the composite reads the views */
 } lf_focus_settings;
 /* The node's current live focus settings (the defaults until lf_node_set_focus). */
 LF_API lf_result lf_node_get_focus(lf_node node, lf_focus_settings* settings);
