@@ -70,7 +70,8 @@ PathShape shapeOf(const std::string& name, float distance) {
             const glm::vec3 p(-0.5f + t, 0.0f, -2.0f);
             return std::pair{p, glm::vec3(p.x, 0.0f, 0.0f)};
         };
-    fail("camera path '", name, "' is not a generated path (", kGeneratedPathNames, ") or a .json file");
+    fail(Errc::InvalidArgument, "camera path '", name, "' is not a generated path (", kGeneratedPathNames,
+         ") or a .json file");
 }
 
 } // namespace
@@ -82,15 +83,16 @@ bool isGeneratedPath(const std::string& name) {
 PathKeys generatePath(const std::string& name, const PathAnchor& anchor,
                       const GeneratedPathSettings& settings) {
     if (!(settings.duration >= 0.0f && settings.duration <= 3600.0f))
-        fail("path duration ", settings.duration, " s is not in 0..3600");
+        fail(Errc::InvalidArgument, "path duration ", settings.duration, " s is not in 0..3600");
     if (!(settings.fps > 0.0f && settings.fps <= 1000.0f))
-        fail("path frame rate ", settings.fps, " is not in (0, 1000]");
+        fail(Errc::InvalidArgument, "path frame rate ", settings.fps, " is not in (0, 1000]");
     if (!(settings.yfovDegrees > 0.0f && settings.yfovDegrees < 179.0f))
-        fail("path field of view ", settings.yfovDegrees, " degrees is not in (0, 179)");
+        fail(Errc::InvalidArgument, "path field of view ", settings.yfovDegrees,
+             " degrees is not in (0, 179)");
     if (!(settings.distance >= 0.0f && settings.distance <= 1000.0f))
-        fail("path distance ", settings.distance, " grid widths is not in 0..1000");
+        fail(Errc::InvalidArgument, "path distance ", settings.distance, " grid widths is not in 0..1000");
     if (!(anchor.gridWidth > 0.0f))
-        fail("the placement's grid has no width");
+        fail(Errc::InvalidArgument, "the placement's grid has no width");
     const PathShape shape = shapeOf(name, settings.distance);
     const float worldPerWidth = anchor.gridWidth * glm::length(glm::vec3(anchor.assetToWorld[0]));
     PathKeys path;

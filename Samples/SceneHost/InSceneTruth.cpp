@@ -17,7 +17,7 @@ const DrawnPlacement& drawnOf(const std::vector<DrawnPlacement>& drawn, std::siz
     for (const DrawnPlacement& d : drawn)
         if (d.placement == placement)
             return d;
-    fail("light field placement ", placement, " is not drawn by the pass");
+    fail(Errc::InvalidArgument, "light field placement ", placement, " is not drawn by the pass");
 }
 
 scene::ProxyVolume volumeOf(const DrawnPlacement& drawn) {
@@ -36,8 +36,8 @@ void requireSameGrid(const GridMetadata& asset, const GridMetadata& capture) {
     if (asset.columns != capture.columns || asset.rows != capture.rows || asset.width != capture.width ||
         asset.height != capture.height || !close(asset.spacingX, capture.spacingX) ||
         !close(asset.spacingY, capture.spacingY))
-        fail("the capture's grid (", capture.columns, "x", capture.rows, " views of ", capture.width, "x",
-             capture.height, ", spacing ", capture.spacingX, " x ", capture.spacingY,
+        fail(Errc::BadAsset, "the capture's grid (", capture.columns, "x", capture.rows, " views of ",
+             capture.width, "x", capture.height, ", spacing ", capture.spacingX, " x ", capture.spacingY,
              " m) is not the asset's (", asset.columns, "x", asset.rows, " views of ", asset.width, "x",
              asset.height, ", spacing ", asset.spacingX, " x ", asset.spacingY, " m)");
 }
@@ -51,7 +51,7 @@ InSceneTruth::InSceneTruth(gpu::Context& context, const scene::Scene& host,
         const scene::LightFieldPlacement& placement = host.lightFields[i];
         const std::string field = host.source.string() + ": " + placementField(placement) + ".source";
         if (!placement.source)
-            fail(field,
+            fail(Errc::BadAsset, field,
                  ": required for the in-scene evaluation (the captured scene and the capture's transform, "
                  "docs/gltf-extension.md)");
         const DrawnPlacement& d = drawnOf(drawn, i);
@@ -73,7 +73,7 @@ InSceneTruth::InSceneTruth(gpu::Context& context, const scene::Scene& host,
             source.scene = std::make_unique<scene::PlacedSource>(context, *placement.source, volumeOf(d),
                                                                  animation, time);
         } catch (const Error& error) {
-            fail(field, ": ", error.what());
+            fail(error.category(), field, ": ", error.what());
         }
         sources_.push_back(std::move(source));
     }

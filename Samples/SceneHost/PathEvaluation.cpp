@@ -41,7 +41,7 @@ int cameraAnimation(const scene::Scene& scene, int cameraNode) {
 // A camera path file's keys; lf::Error naming the spec when it is neither a path name nor a .json file.
 PathKeys readPathFile(const std::string& spec) {
     if (std::filesystem::path(spec).extension() != ".json")
-        fail("camera path '", spec, "' is not a generated path (", kGeneratedPathNames,
+        fail(Errc::InvalidArgument, "camera path '", spec, "' is not a generated path (", kGeneratedPathNames,
              "), 'camera' or a .json file");
     return readCameraPath(spec);
 }
@@ -70,7 +70,8 @@ ResolvedPath resolvePath(const std::string& spec, const scene::Scene& scene, con
     path.fps = settings.fps ? *settings.fps : path.camera.fps.value_or(24.0f);
     path.frames = int(std::floor(double(path.camera.duration) * path.fps + 1e-3)) + 1;
     if (path.frames > 100000)
-        fail("camera path '", spec, "': ", path.frames, " frames at ", path.fps, " fps is too many");
+        fail(Errc::InvalidArgument, "camera path '", spec, "': ", path.frames, " frames at ", path.fps,
+             " fps is too many");
     return path;
 }
 
@@ -174,17 +175,18 @@ double FrameMetrics::msPerCoveredMegapixel() const {
 
 EvaluationResult evaluateScene(const EvaluationSettings& settings, const ProgressCallback& progress) {
     if (settings.width < 16 || settings.height < 16 || settings.width > 4096 || settings.height > 4096)
-        fail("frame size ", settings.width, "x", settings.height, " is not within 16..4096 px a side");
+        fail(Errc::InvalidArgument, "frame size ", settings.width, "x", settings.height,
+             " is not within 16..4096 px a side");
     if (settings.timingRuns < 1 || settings.timingRuns > 100)
-        fail("timing runs ", settings.timingRuns, " is not in 1..100");
+        fail(Errc::InvalidArgument, "timing runs ", settings.timingRuns, " is not in 1..100");
     if (settings.paths.empty())
-        fail("no camera path to evaluate");
+        fail(Errc::InvalidArgument, "no camera path to evaluate");
     const scene::Scene scene = scene::loadGltf(settings.scene);
     if (scene.lightFields.empty())
-        fail(settings.scene.string(), ": no LF_light_field placement to evaluate");
+        fail(Errc::BadAsset, settings.scene.string(), ": no LF_light_field placement to evaluate");
     if (settings.anchor >= scene.lightFields.size())
-        fail("placement ", settings.anchor, " does not exist (the scene places ", scene.lightFields.size(),
-             ")");
+        fail(Errc::InvalidArgument, "placement ", settings.anchor, " does not exist (the scene places ",
+             scene.lightFields.size(), ")");
 
     // Path names and files are checked before any GPU work, so a misspelt or malformed one fails at once.
     for (const std::string& spec : settings.paths)

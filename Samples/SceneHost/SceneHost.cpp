@@ -8,6 +8,7 @@
 #include "Gpu/TimestampQueries.hpp"
 #include "Gpu/Transfer.hpp"
 #include "LightFieldPass.hpp"
+#include "QuiltHost.hpp"
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
 #include "Scene/SceneRasteriser.hpp"
@@ -22,16 +23,12 @@ namespace {
 
 enum Stage : std::size_t { Animate, Opaque, LightFields, SubmitWait, Readback, Stills, Encode };
 
-double since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The animation to play: the one given, else the first that moves the camera node, else the first.
 int animationOf(const scene::Scene& scene, const std::optional<int>& given, int cameraNode) {
     if (given) {
         if (*given < 0 || std::size_t(*given) >= scene.animations.size())
-            fail(scene.source.string(), ": animation ", *given, " does not exist (the scene has ",
-                 scene.animations.size(), ")");
+            fail(Errc::InvalidArgument, scene.source.string(), ": animation ", *given,
+                 " does not exist (the scene has ", scene.animations.size(), ")");
         return *given;
     }
     for (std::size_t a = 0; a < scene.animations.size(); ++a)
@@ -45,7 +42,7 @@ int animationOf(const scene::Scene& scene, const std::optional<int>& given, int 
 
 HostResult runHost(const HostSettings& settings) {
     if (settings.frames < 1)
-        fail("--frames must be at least 1");
+        fail(Errc::InvalidArgument, "--frames must be at least 1");
     const scene::Scene scene = scene::loadGltf(settings.scene);
     const int cameraNode = settings.cameraPath ? -1 : scene::findCameraNode(scene, settings.cameraNode);
     const int animation = animationOf(scene, settings.animation, cameraNode);
@@ -54,6 +51,9 @@ HostResult runHost(const HostSettings& settings) {
     const float duration = settings.cameraPath ? path.duration
                            : animation >= 0    ? scene.animations[std::size_t(animation)].duration()
                                                : 0.0f;
+
+    if (settings.quilt)
+        return runQuiltHost(settings, scene, path, animation, duration);
 
     gpu::Context context(settings.device);
     scene::SceneRasteriser rasteriser(context, scene);
@@ -86,10 +86,10 @@ HostResult runHost(const HostSettings& settings) {
     ProgressBar bar("rendering");
     for (int frame = 0; frame < settings.frames; ++frame) {
         auto start = std::chrono::steady_clock::now();
-        const float time = settings.frames > 1 ? duration * float(frame) / float(settings.frames - 1) : 0.0f;
+        const float time = frameTime(frame, settings.frames, duration);
         const std::vector<glm::mat4> world = scene::worldTransformsAt(scene, animation, time);
         const scene::Camera camera = path.at(time, world);
-        timings.add(Animate, since(start));
+        timings.add(Animate, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         const FrameInfo info{context.completedSubmissions() + 1, context.completedSubmissions()};
@@ -102,13 +102,13 @@ HostResult runHost(const HostSettings& settings) {
                 lightFields->record(cmd, *target, camera, world, info);
             timestamps.write(cmd, 2, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
         });
-        timings.add(SubmitWait, since(start));
+        timings.add(SubmitWait, millisecondsSince(start));
         timings.add(Opaque, timestamps.elapsedMs(0, 1).value_or(0.0));
         timings.add(LightFields, timestamps.elapsedMs(1, 2).value_or(0.0));
 
         start = std::chrono::steady_clock::now();
         const ImageRGBA8 pixels = gpu::readbackRGBA8(context, target->colour());
-        timings.add(Readback, since(start));
+        timings.add(Readback, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         if (settings.allFrames ||
@@ -118,12 +118,12 @@ HostResult runHost(const HostSettings& settings) {
             writePng(settings.out / name, pixels);
             result.stills.push_back(settings.out / name);
         }
-        timings.add(Stills, since(start));
+        timings.add(Stills, millisecondsSince(start));
 
         start = std::chrono::steady_clock::now();
         if (video)
             video->add(pixels);
-        timings.add(Encode, since(start));
+        timings.add(Encode, millisecondsSince(start));
         timings.endFrame();
         bar.update(frame + 1, settings.frames);
     }

@@ -24,11 +24,12 @@ QuiltProduct makeQuilt(Renderer& renderer, const GridMetadata& grid, const Quilt
                                      std::find(request.autofocus.begin(), request.autofocus.end(),
                                                AutofocusMethod::EdgeEnergy) != request.autofocus.end());
     if (needsCalibration && !request.calibration)
-        fail(request.interleaveResult
+        fail(Errc::InvalidArgument,
+             request.interleaveResult
                  ? "an interleaved image needs a calibration"
                  : "the edge-energy autofocus needs a calibration (it measures the interleaved image)");
     if (!request.zeroParallax && request.autofocus.empty())
-        fail("no zero-parallax plane: give one or an autofocus method");
+        fail(Errc::InvalidArgument, "no zero-parallax plane: give one or an autofocus method");
 
     QuiltProduct product;
     const int views = request.layout.viewCount();

@@ -9,31 +9,23 @@ namespace lf {
 
 namespace {
 
-gpu::ComputePipeline makeFilter(const gpu::Context& context, const char* shader) {
-    return makeShaderPipeline(context, shader, GpuMapFilters::bindings(), sizeof(shader::MapFilterPush));
+// Source and destination maps; the weighted median also reads the guide colours (binding 2).
+gpu::ComputePipeline makeFilter(const gpu::Context& context, const char* shader, bool guided = false) {
+    std::vector<gpu::BindingDesc> bindings{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                                           {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
+    if (guided) {
+        bindings.push_back({2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
+    }
+    return makeShaderPipeline(context, shader, bindings, sizeof(shader::MapFilterPush));
 }
 
 } // namespace
 
-const std::vector<gpu::BindingDesc>& GpuMapFilters::bindings() {
-    static const std::vector<gpu::BindingDesc> kBindings{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                                         {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
-    return kBindings;
-}
-
 GpuMapFilters::GpuMapFilters(const gpu::Context& context)
     : median_(makeFilter(context, "median3x3")), kuwahara_(makeFilter(context, "kuwahara")),
-      snn_(makeFilter(context, "snn")), weightedMedian_(makeFilter(context, "weighted_median")) {}
+      snn_(makeFilter(context, "snn")), weightedMedian_(makeFilter(context, "weighted_median", true)) {}
 
-void GpuMapFilters::resetSets() {
-    median_.resetSets();
-    kuwahara_.resetSets();
-    snn_.resetSets();
-    weightedMedian_.resetSets();
-}
-
-gpu::ComputePipeline& GpuMapFilters::pipeline(MapFilter filter) {
+const gpu::ComputePipeline& GpuMapFilters::pipeline(MapFilter filter) const {
     switch (filter) {
     case MapFilter::Median:
         return median_;
@@ -48,44 +40,29 @@ gpu::ComputePipeline& GpuMapFilters::pipeline(MapFilter filter) {
 }
 
 int GpuMapFilters::record(VkCommandBuffer cmd, std::span<const MapFilter> filters,
-                          std::span<gpu::Image, 2> maps, int current, const MapFilterGuide& guide) {
-    return recordWith(
-        cmd, filters, maps, current, int(maps[0].width()), int(maps[0].height()),
-        [](gpu::ComputePipeline& p) { return p.allocateSet(); }, guide);
-}
-
-int GpuMapFilters::record(VkCommandBuffer cmd, std::span<const MapFilter> filters,
                           std::span<gpu::Image, 2> maps, int current, int width, int height,
-                          gpu::DescriptorAllocator& sets, const MapFilterGuide& guide) {
-    return recordWith(
-        cmd, filters, maps, current, width, height, [&](gpu::ComputePipeline&) { return sets.allocate(); },
-        guide);
-}
-
-int GpuMapFilters::recordWith(VkCommandBuffer cmd, std::span<const MapFilter> filters,
-                              std::span<gpu::Image, 2> maps, int current, int width, int height,
-                              const SetSource& allocate, const MapFilterGuide& guide) {
+                          gpu::DescriptorArena& sets, const MapFilterGuide& guide) const {
     const shader::MapFilterPush push{{width, height}, guide.sigma, 0.0f};
     for (const MapFilter filter : filters) {
         gpu::Image& source = maps[current];
         gpu::Image& destination = maps[1 - current];
         source.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kComputeStage, VK_ACCESS_SHADER_READ_BIT);
         destination.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kComputeStage, VK_ACCESS_SHADER_WRITE_BIT);
-        gpu::ComputePipeline& filterPipeline = pipeline(filter);
-        const VkDescriptorSet set = allocate(filterPipeline);
+        const gpu::ComputePipeline& filterPipeline = pipeline(filter);
+        VkDescriptorSet set = VK_NULL_HANDLE;
         if (filter == MapFilter::WeightedMedian) {
             if (!guide.colours) {
-                fail("the weighted median filter needs the scan's guide colours");
+                fail(Errc::Internal, "the weighted median filter needs the scan's guide colours");
             }
             guide.colours->transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kComputeStage, VK_ACCESS_SHADER_READ_BIT);
             const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
                                                    gpu::DescriptorWrite::storageImage(1, destination),
                                                    gpu::DescriptorWrite::storageImage(2, *guide.colours)};
-            filterPipeline.writeSet(set, writes);
+            set = filterPipeline.allocateSet(sets, writes);
         } else {
             const gpu::DescriptorWrite writes[] = {gpu::DescriptorWrite::storageImage(0, source),
                                                    gpu::DescriptorWrite::storageImage(1, destination)};
-            filterPipeline.writeSet(set, writes);
+            set = filterPipeline.allocateSet(sets, writes);
         }
         dispatchPerTexel(filterPipeline, cmd, set, push, width, height);
         current = 1 - current;

@@ -95,7 +95,7 @@ ImageF symmetricNearestNeighbourFilter(const ImageF& map) {
 
 ImageF weightedMedianFilter(const ImageF& map, const ImageF& guide, float sigma) {
     if (guide.width != map.width || guide.height != map.height || guide.channels < 3) {
-        fail("the weighted median's guide is ", guide.width, " x ", guide.height, " x ", guide.channels,
+        fail(Errc::InvalidArgument, "the weighted median's guide is ", guide.width, " x ", guide.height, " x ", guide.channels,
              ", the map ", map.width, " x ", map.height, " (it needs the scan's colours at the map's size)");
     }
     auto colourAt = [&](int x, int y) {
@@ -135,7 +135,7 @@ ImageF applyMapFilter(const ImageF& map, MapFilter filter, const MapGuide& guide
         return symmetricNearestNeighbourFilter(map);
     case MapFilter::WeightedMedian:
         if (!guide.colours) {
-            fail("the weighted median filter needs the scan's guide colours");
+            fail(Errc::InvalidArgument, "the weighted median filter needs the scan's guide colours");
         }
         return weightedMedianFilter(map, *guide.colours, guide.sigma);
     }

@@ -19,13 +19,13 @@ constexpr double kDepthTolerance = 0.01; // relative: depth maps are box-filtere
 
 const json& member(const json& root, const char* name) {
     if (!root.contains(name))
-        fail(name, ": required field is missing");
+        fail(Errc::BadAsset, name, ": required field is missing");
     return root[name];
 }
 
 double finite(const json& value, const std::string& field) {
     if (!value.is_number() || !std::isfinite(value.get<double>()))
-        fail(field, ": expected a finite number, got ", value.dump());
+        fail(Errc::BadAsset, field, ": expected a finite number, got ", value.dump());
     return value.get<double>();
 }
 
@@ -33,11 +33,11 @@ double finite(const json& value, const std::string& field) {
 std::pair<double, double> positivePair(const json& root, const char* name) {
     const json& value = member(root, name);
     if (!value.is_array() || value.size() != 2)
-        fail(name, ": expected two numbers, got ", value.dump());
+        fail(Errc::BadAsset, name, ": expected two numbers, got ", value.dump());
     const double a = finite(value[0], std::string(name) + "[0]");
     const double b = finite(value[1], std::string(name) + "[1]");
     if (!(a > 0.0) || !(b > 0.0))
-        fail(name, ": expected two positive numbers, got ", value.dump());
+        fail(Errc::BadAsset, name, ": expected two positive numbers, got ", value.dump());
     return {a, b};
 }
 
@@ -72,32 +72,38 @@ CaptureVisibility::CaptureVisibility(const std::filesystem::path& folder) {
         const auto [width, height] = positivePair(root, "size");
         if (columns != std::floor(columns) || rows != std::floor(rows) || columns < 2 || rows < 2 ||
             columns > 64 || rows > 64)
-            fail("grid: expected whole numbers of columns and rows in 2..64, got ", root["grid"].dump());
+            fail(Errc::BadAsset, "grid: expected whole numbers of columns and rows in 2..64, got ",
+                 root["grid"].dump());
         if (width != std::floor(width) || height != std::floor(height) || width > 16384 || height > 16384)
-            fail("size: expected whole numbers of pixels up to 16384, got ", root["size"].dump());
+            fail(Errc::BadAsset, "size: expected whole numbers of pixels up to 16384, got ",
+                 root["size"].dump());
         const auto [spacingX, spacingY] = positivePair(root, "spacing");
         const double fovX = finite(member(root, "fov_x_degrees"), "fov_x_degrees");
         const double fovY = finite(member(root, "fov_y_degrees"), "fov_y_degrees");
         if (!(fovX > 0.0 && fovX < 179.0) || !(fovY > 0.0 && fovY < 179.0))
-            fail("fov_x_degrees, fov_y_degrees: expected angles in (0, 179), got ", fovX, ", ", fovY);
+            fail(Errc::BadAsset, "fov_x_degrees, fov_y_degrees: expected angles in (0, 179), got ", fovX,
+                 ", ", fovY);
         if (root.contains("depth_warp"))
-            fail("depth_warp: the capture was depth-warped (thesis Eq. 4.17-4.19), so its views are not of "
+            fail(Errc::BadAsset,
+                 "depth_warp: the capture was depth-warped (thesis Eq. 4.17-4.19), so its views are not of "
                  "the "
                  "scene as it is and the scene is no ground truth for them");
         if (finite(member(root, "d0"), "d0") != 0.0)
-            fail("d0: the capture's views are parallel and unshifted (d0 = 0), got ", root["d0"].dump());
+            fail(Errc::BadAsset, "d0: the capture's views are parallel and unshifted (d0 = 0), got ",
+                 root["d0"].dump());
         distance_ = finite(member(root, "distance"), "distance");
         if (!(distance_ > 0.0))
-            fail("distance: expected a positive number, got ", root["distance"].dump());
+            fail(Errc::BadAsset, "distance: expected a positive number, got ", root["distance"].dump());
         const double supersample = finite(member(root, "supersample"), "supersample");
         if (supersample != std::floor(supersample) || supersample < 1 || supersample > 8)
-            fail("supersample: expected a whole number in 1..8, got ", root["supersample"].dump());
+            fail(Errc::BadAsset, "supersample: expected a whole number in 1..8, got ",
+                 root["supersample"].dump());
         supersample_ = int(supersample);
         animation_ = int(finite(member(root, "animation"), "animation"));
         time_ = float(finite(member(root, "time"), "time"));
         const json& matrix = member(root, "asset_to_world");
         if (!matrix.is_array() || matrix.size() != 16)
-            fail("asset_to_world: expected 16 numbers, got ", matrix.dump());
+            fail(Errc::BadAsset, "asset_to_world: expected 16 numbers, got ", matrix.dump());
         for (int i = 0; i < 16; ++i)
             assetToWorld_[i / 4][i % 4] =
                 float(finite(matrix[std::size_t(i)], "asset_to_world[" + std::to_string(i) + "]"));
@@ -112,7 +118,7 @@ CaptureVisibility::CaptureVisibility(const std::filesystem::path& folder) {
         fx_ = width / (2.0 * std::tan(grid_.fovX / 2.0));
         fy_ = height / (2.0 * std::tan(glm::radians(fovY) / 2.0));
     } catch (const Error& error) {
-        fail(file.string(), ": ", error.what());
+        fail(error.category(), file.string(), ": ", error.what());
     }
     for (int r = 0; r < grid_.rows; ++r)
         for (int c = 0; c < grid_.columns; ++c) {
@@ -120,12 +126,14 @@ CaptureVisibility::CaptureVisibility(const std::filesystem::path& folder) {
                 folder / "depth" / (std::to_string(r) + "_" + std::to_string(c) + "_span.pfm");
             std::error_code error;
             if (!std::filesystem::exists(map, error))
-                fail(map.string(), ": missing (the depth spans of every view; captures made before they were "
-                                   "written need `lightfield capture` again)");
+                fail(Errc::BadAsset, map.string(),
+                     ": missing (the depth spans of every view; captures made before they were "
+                     "written need `lightfield capture` again)");
             ImageF span = readPfm(map);
             if (span.width != grid_.width || span.height != grid_.height || span.channels != 3)
-                fail(map.string(), ": ", span.width, "x", span.height, "x", span.channels, ", expected ",
-                     grid_.width, "x", grid_.height, "x3 (the view size of ", file.string(), ")");
+                fail(Errc::BadAsset, map.string(), ": ", span.width, "x", span.height, "x", span.channels,
+                     ", expected ", grid_.width, "x", grid_.height, "x3 (the view size of ", file.string(),
+                     ")");
             spans_.push_back(std::move(span));
         }
 }

@@ -80,7 +80,7 @@ public:
     const GridMetadata& grid() const override { return inner_.grid(); }
     ImageRGBA8 view(int column, int row) override {
         if (failing && column == 2)
-            fail("flaky source: cannot read view (", column, ", ", row, ")");
+            fail(Errc::BadAsset, "flaky source: cannot read view (", column, ", ", row, ")");
         return inner_.view(column, row);
     }
     std::string name() const override { return "flaky source"; }

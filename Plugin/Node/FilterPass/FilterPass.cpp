@@ -15,7 +15,7 @@ int FilterPass::resultIndex(std::span<const MapFilter> chain, bool filtered) {
 }
 
 void FilterPass::record(VkCommandBuffer cmd, std::span<const MapFilter> chain, float guideSigma,
-                        bool filtered, FocusItem& item, gpu::DescriptorAllocator& sets) {
+                        bool filtered, FocusItem& item, gpu::DescriptorArena& sets) const {
     if (filtered)
         filters_.record(cmd, chain, item.maps->maps, 0, item.mapWidth, item.mapHeight, sets,
                         {item.maps->guide.valid() ? &item.maps->guide : nullptr, guideSigma});
