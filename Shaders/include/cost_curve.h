@@ -46,8 +46,8 @@ LF_INLINE CurveChoice curveBegin() {
 
 // Records the final (edited) value of hypothesis k, whose raw value is `raw` between raw neighbours `left`
 // and `right` (-1 where there is none).
-LF_INLINE void curveDecide(LF_INOUT(CurveChoice) c, int k, float edited, float left, float raw, float right, int n,
-                           int checkCount) {
+LF_INLINE void curveDecide(LF_INOUT(CurveChoice) c, int k, float edited, float left, float raw, float right,
+                           int n, int checkCount) {
     if (k > 0) {
         float step = abs(edited - c.lastEdited);
         if (k < checkCount) {

@@ -26,7 +26,9 @@ vec3 fetchSample(int v, vec2 s);
 float hypothesisAt(float k) {
     return gScan.rangeMin + (gScan.rangeMax - gScan.rangeMin) * k / float(max(gScan.hypotheses - 1, 1));
 }
-float hypothesis(int k) { return hypothesisAt(float(k)); }
+float hypothesis(int k) {
+    return hypothesisAt(float(k));
+}
 
 // One tap's dispersion over all its samples and over each leave-one-quadrant-out subset of the views (all
 // but the views in quadrant q of the block around the novel position, LF_SIDE_* bits: for 4 views, each
@@ -97,8 +99,9 @@ TapCost tapCost() {
         c.subsetMean[q] = c.mean;
     }
     if (kOcclusion) {
-        c.subsets = vec4(dispersionValue(subset0, kMetric, weights), dispersionValue(subset1, kMetric, weights),
-                         dispersionValue(subset2, kMetric, weights), dispersionValue(subset3, kMetric, weights));
+        c.subsets =
+            vec4(dispersionValue(subset0, kMetric, weights), dispersionValue(subset1, kMetric, weights),
+                 dispersionValue(subset2, kMetric, weights), dispersionValue(subset3, kMetric, weights));
         c.missing = vec4(subset0.count < 3 ? 1.0f : 0.0f, subset1.count < 3 ? 1.0f : 0.0f,
                          subset2.count < 3 ? 1.0f : 0.0f, subset3.count < 3 ? 1.0f : 0.0f);
         c.subsetMean[0] = (sum - quadrantSum[0]) / float(max(subset0.count, 1));

@@ -103,7 +103,8 @@ LevelScan makeLevelScan(const std::vector<CpuView>& images, const GridMetadata& 
                         const FocusSettings& settings, const FocusRange& range, float scale) {
     LevelScan scan;
     const float rho = float(grid.rowRatio());
-    const std::vector<WeightedView> views = dispersionViews(grid, at.column, at.row, settings.dispersionViews);
+    const std::vector<WeightedView> views =
+        dispersionViews(grid, at.column, at.row, settings.dispersionViews);
     for (const WeightedView& v : views) {
         scan.views.push_back({&images[std::size_t(v.row) * grid.columns + v.column],
                               {float(v.column) - at.column, (float(v.row) - at.row) * rho}});

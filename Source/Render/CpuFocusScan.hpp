@@ -26,8 +26,8 @@ private:
 };
 
 struct CpuFocusScanResult {
-    ImageF map;                        // disparities, 1 channel
-    ImageF guide;                      // the consensus colour at each texel's focus (when the filters need it)
+    ImageF map;   // disparities, 1 channel
+    ImageF guide; // the consensus colour at each texel's focus (when the filters need it)
     std::uint64_t costEvaluations = 0; // hypotheses costed over the whole map (both pyramid levels)
 };
 

@@ -14,8 +14,8 @@ void requireMaskSizes(const LightField& full, std::span<const EvaluationMask> ma
     const std::size_t pixels = std::size_t(full.grid.width) * std::size_t(full.grid.height);
     for (const EvaluationMask& mask : masks) {
         if (mask.inside.size() != pixels) {
-            fail(Errc::InvalidArgument, "mask '", mask.name, "' has ", mask.inside.size(), " pixels, the views have ", full.grid.width,
-                 " x ", full.grid.height);
+            fail(Errc::InvalidArgument, "mask '", mask.name, "' has ", mask.inside.size(),
+                 " pixels, the views have ", full.grid.width, " x ", full.grid.height);
         }
     }
 }

@@ -42,7 +42,7 @@ struct TargetResult {
     double psnr = 0.0;  // dB; +infinity when the rendering is identical to the real view
     double ssim = 0.0;
     std::vector<double> maskPsnr; // per EvaluationMask, in order; NaN for a mask with no pixel inside
-    FocusRange range; // the range the scan used, in sub-grid disparity units
+    FocusRange range;             // the range the scan used, in sub-grid disparity units
     Timings timings;
 };
 

@@ -79,13 +79,15 @@ void validate(const FocusSettings& s) {
         fail(Errc::InvalidArgument, "luma weight must be 0..", kMaxLumaWeight, ", got ", s.lumaWeight);
     }
     if (!(s.occlusionPenalty >= 1.0f && s.occlusionPenalty <= kMaxOcclusionPenalty)) {
-        fail(Errc::InvalidArgument, "occlusion penalty must be 1..", kMaxOcclusionPenalty, ", got ", s.occlusionPenalty);
+        fail(Errc::InvalidArgument, "occlusion penalty must be 1..", kMaxOcclusionPenalty, ", got ",
+             s.occlusionPenalty);
     }
     if (!(s.tapSigma >= 0.0f && s.tapSigma <= kMaxSigma)) {
         fail(Errc::InvalidArgument, "tap sigma must be 0..", kMaxSigma, ", got ", s.tapSigma);
     }
     if (!(s.guideSigma >= kMinGuideSigma && s.guideSigma <= kMaxSigma)) {
-        fail(Errc::InvalidArgument, "guide sigma must be ", kMinGuideSigma, "..", kMaxSigma, ", got ", s.guideSigma);
+        fail(Errc::InvalidArgument, "guide sigma must be ", kMinGuideSigma, "..", kMaxSigma, ", got ",
+             s.guideSigma);
     }
     if (!(s.blendSigma >= 0.0f && s.blendSigma <= kMaxSigma)) {
         fail(Errc::InvalidArgument, "blend sigma must be 0..", kMaxSigma, ", got ", s.blendSigma);

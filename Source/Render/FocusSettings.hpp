@@ -109,8 +109,8 @@ struct FocusSettings {
     float blockRadius = 0.0f;     // px at native resolution; 0 = automatic (see blockRadiusFor)
     bool saddleDetection = false; // Alg. 2
     float saddleSensitivity = 1.0f;
-    bool borderDetection = false;          // Alg. 3
-    int borderCheckCount = 3;              // checkNum
+    bool borderDetection = false; // Alg. 3
+    int borderCheckCount = 3;     // checkNum
     // Border detection, relative to each curve's contrast (highest − lowest cost): the end at most
     // borderThreshold·contrast above the minimum, with steps of at most borderTolerance·contrast in its tail.
     float borderThreshold = 0.05f;
@@ -118,12 +118,12 @@ struct FocusSettings {
     ScanMethod scan = ScanMethod::Pyramid; // measured: docs/benchmarks.md "Focus options (lavapipe)"
     DispersionMetric dispersion = DispersionMetric::Variance;
     ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
-    float lumaWeight = 0.25f;                 // w of ColourDistance::WeightedYuv
-    EdgeSampling edges = EdgeSampling::Blend; // measured with the scan above
+    float lumaWeight = 0.25f;                       // w of ColourDistance::WeightedYuv
+    EdgeSampling edges = EdgeSampling::Blend;       // measured with the scan above
     Resampling resampling = Resampling::CatmullRom; // measured: docs/benchmarks.md "Issue 13"
-    int earlyTerminationSteps = 3;            // rising steps that end an early-terminating scan
-    int gradientStarts = 4;                   // starts of ScanMethod::GradientDescent
-    int pyramidRefineSteps = 4;               // ± full-resolution hypotheses around the coarse optimum
+    int earlyTerminationSteps = 3;                  // rising steps that end an early-terminating scan
+    int gradientStarts = 4;                         // starts of ScanMethod::GradientDescent
+    int pyramidRefineSteps = 4;                     // ± full-resolution hypotheses around the coarse optimum
     // Sub-step refinement: the chosen hypothesis moves to the vertex of the parabola through its cost and
     // its neighbours' (within half a step), so the focus is continuous rather than on the hypothesis grid.
     bool subStep = false;

@@ -236,8 +236,9 @@ ImageF GpuRenderer::filterMap(const ImageF& map, std::span<const MapFilter> filt
     std::vector<std::uint16_t> halves;
     if (guide) {
         if (guide->width != map.width || guide->height != map.height || guide->channels < 3) {
-            fail(Errc::InvalidArgument, "a guide of ", guide->width, " x ", guide->height, " x ", guide->channels, " for a map of ",
-                 map.width, " x ", map.height, " (it needs 3 channels at the map's size)");
+            fail(Errc::InvalidArgument, "a guide of ", guide->width, " x ", guide->height, " x ",
+                 guide->channels, " for a map of ", map.width, " x ", map.height,
+                 " (it needs 3 channels at the map's size)");
         }
         for (int y = 0; y < guide->height; ++y) {
             for (int x = 0; x < guide->width; ++x) {

@@ -95,8 +95,9 @@ ImageF symmetricNearestNeighbourFilter(const ImageF& map) {
 
 ImageF weightedMedianFilter(const ImageF& map, const ImageF& guide, float sigma) {
     if (guide.width != map.width || guide.height != map.height || guide.channels < 3) {
-        fail(Errc::InvalidArgument, "the weighted median's guide is ", guide.width, " x ", guide.height, " x ", guide.channels,
-             ", the map ", map.width, " x ", map.height, " (it needs the scan's colours at the map's size)");
+        fail(Errc::InvalidArgument, "the weighted median's guide is ", guide.width, " x ", guide.height,
+             " x ", guide.channels, ", the map ", map.width, " x ", map.height,
+             " (it needs the scan's colours at the map's size)");
     }
     auto colourAt = [&](int x, int y) {
         const float* p = guide.pixel(std::clamp(x, 0, guide.width - 1), std::clamp(y, 0, guide.height - 1));

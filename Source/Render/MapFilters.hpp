@@ -20,8 +20,8 @@ ImageF kuwaharaFilter(const ImageF& map);
 // the mean of those four.
 ImageF symmetricNearestNeighbourFilter(const ImageF& map);
 
-// Colour-guided weighted median, window 5 x 5 (Shaders/include/weighted_median.h): `guide` holds, at the map's
-// size, the views' consensus colour at each texel's scanned focus (channels 0..2).
+// Colour-guided weighted median, window 5 x 5 (Shaders/include/weighted_median.h): `guide` holds, at the
+// map's size, the views' consensus colour at each texel's scanned focus (channels 0..2).
 ImageF weightedMedianFilter(const ImageF& map, const ImageF& guide, float sigma);
 // The image rounded to 16-bit floats, as the GPU stores the guide (RGBA16F), so both filter the same colours.
 ImageF halfPrecision(ImageF image);

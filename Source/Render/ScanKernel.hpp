@@ -6,9 +6,9 @@
 #include "lf_shared.h"
 
 #include "colour_distance.h"
-#include "welford.h"
 #include "cost_curve.h"
 #include "edge_addressing.h"
+#include "welford.h"
 
 namespace lf::shader {
 

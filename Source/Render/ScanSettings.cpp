@@ -36,8 +36,9 @@ shader::ScanConstants scanConstants(const FocusSettings& settings, const FocusRa
     c.radius = blockRadiusFor(settings, nativeWidth, nativeHeight);
     c.tapCount = int(blockTaps(settings.block).size());
     c.viewCount = viewCount;
-    c.flags = (settings.saddleDetection ? LF_FLAG_SADDLE : 0u) | (settings.borderDetection ? LF_FLAG_BORDER : 0u) |
-              (settings.subStep ? LF_FLAG_SUB_STEP : 0u) | (needsGuide(settings) ? LF_FLAG_GUIDE : 0u);
+    c.flags = (settings.saddleDetection ? LF_FLAG_SADDLE : 0u) |
+              (settings.borderDetection ? LF_FLAG_BORDER : 0u) | (settings.subStep ? LF_FLAG_SUB_STEP : 0u) |
+              (needsGuide(settings) ? LF_FLAG_GUIDE : 0u);
     c.saddleSensitivity = settings.saddleSensitivity;
     c.borderThreshold = settings.borderThreshold;
     c.borderTolerance = settings.borderTolerance;

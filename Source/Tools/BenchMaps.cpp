@@ -63,7 +63,7 @@ MapBenchRow benchFocusMaps(const std::string& dataset, const LoadOptions& load, 
         lfa::Reader::fromBytes(lfa::serialize(cook::cookContents(inputs, withMaps(divisor)))));
     const lfa::FocusMaps reference = cook::computeFocusMaps(inputs, 1);
     CpuRenderer renderer(inputs);
-    const EdgeSampling edges = FocusSettings{}.edges;
+    const ViewBlending blending = viewBlending(FocusSettings{}); // the default synthesis
     const int cellColumns = inputs.grid.columns - 1;
     for (std::size_t cell = 0; cell < stored.maps.size(); ++cell) {
         const int column = int(cell) % cellColumns;
@@ -71,8 +71,8 @@ MapBenchRow benchFocusMaps(const std::string& dataset, const LoadOptions& load, 
         const NovelView at{float(column) + 0.5f, float(r) + 0.5f};
         const ImageF truth = toFloat(full.views.at(
             std::size_t((r * stride + stride / 2) * full.grid.columns + column * stride + stride / 2)));
-        row.psnrFloatMaps += psnr(renderer.synthesise(at, reference.maps[cell], edges), truth);
-        row.psnrStoredMaps += psnr(renderer.synthesise(at, stored.maps[cell], edges), truth);
+        row.psnrFloatMaps += psnr(renderer.synthesise(at, reference.maps[cell], blending), truth);
+        row.psnrStoredMaps += psnr(renderer.synthesise(at, stored.maps[cell], blending), truth);
         ++row.targets;
     }
     row.psnrFloatMaps /= row.targets;

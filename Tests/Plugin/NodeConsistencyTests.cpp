@@ -81,6 +81,7 @@ TEST_CASE(
     eachValue("metric", &FocusSettings::dispersion);
     eachValue("distance", &FocusSettings::colourDistance);
     eachValue("edges", &FocusSettings::edges);
+    eachValue("resampling", &FocusSettings::resampling);
     variants.emplace_back("filters kuwahara, snn, median", [](FocusSettings& f) {
         f.filters = {MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour, MapFilter::Median};
     });
@@ -90,6 +91,14 @@ TEST_CASE(
         f.borderDetection = true;
     });
     variants.emplace_back("single tap", [](FocusSettings& f) { f.block = BlockPattern::Single; });
+    // Issue 13's options (docs/method.md), each alone.
+    variants.emplace_back("sub-step", [](FocusSettings& f) { f.subStep = true; });
+    variants.emplace_back("occlusion-aware dispersion",
+                          [](FocusSettings& f) { f.occlusionDispersion = true; });
+    variants.emplace_back("edge-aware aggregation", [](FocusSettings& f) { f.tapSigma = 0.1f; });
+    variants.emplace_back("weighted median",
+                          [](FocusSettings& f) { f.filters = {MapFilter::WeightedMedian}; });
+    variants.emplace_back("occlusion-aware blending", [](FocusSettings& f) { f.blendSigma = 0.1f; });
     variants.emplace_back("fixed focus (method blend)", [](FocusSettings& f) {
         f.method = FocusMethod::Blend;
         f.fixedFocus = 0.4f;
@@ -117,7 +126,9 @@ TEST_CASE(
         const bool asDefaults = f.scan == d.scan && f.dispersion == d.dispersion &&
                                 f.colourDistance == d.colourDistance && f.edges == d.edges &&
                                 f.filters == d.filters && f.block == d.block && f.method == d.method &&
-                                f.saddleDetection == d.saddleDetection;
+                                f.saddleDetection == d.saddleDetection && f.resampling == d.resampling &&
+                                f.subStep == d.subStep && f.occlusionDispersion == d.occlusionDispersion &&
+                                f.tapSigma == d.tapSigma && f.blendSigma == d.blendSigma;
         CHECK(std::isinf(fromDefaults) == asDefaults);
     }
     requireCleanValidation(runner, *node);

@@ -2,6 +2,7 @@
 #include "Asset/SyntheticScene.hpp"
 #include "Core/Metrics.hpp"
 #include "Render/CpuRenderer.hpp"
+#include "Render/CpuSampling.hpp"
 #include "Render/FocusRangeEstimate.hpp"
 #include "Render/MapFilters.hpp"
 #include "Render/ScanKernel.hpp"
@@ -188,4 +189,39 @@ TEST_CASE("bad settings name the field", "[render][settings]") {
     settings = {};
     settings.range = FocusRange{1.0f, -1.0f};
     CHECK_THROWS_WITH(renderer.render({0.5f, 0.5f}, settings), Catch::Contains("min < max"));
+}
+
+TEST_CASE("Catmull-Rom resampling reproduces texels and ramps and keeps detail", "[render][sampling]") {
+    // Weights: they sum to 1 and give the texel itself at t = 0.
+    for (const float t : {0.0f, 0.25f, 0.5f, 0.9f}) {
+        const glm::vec4 w = shader::catmullRomWeights(t);
+        CHECK(w.x + w.y + w.z + w.w == Approx(1.0f));
+    }
+    CHECK(shader::catmullRomWeights(0.0f) == glm::vec4(0.0f, 1.0f, 0.0f, 0.0f));
+
+    // A horizontal ramp: read exactly between texel centres away from the edges (a cubic reproduces it).
+    std::vector<glm::vec3> ramp;
+    std::vector<glm::vec3> stripes;
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 8; ++x) {
+            ramp.emplace_back(float(x) / 8.0f);
+            stripes.emplace_back(x % 2 == 0 ? 0.0f : 1.0f);
+        }
+    }
+    const CpuView rampView(8, 8, ramp);
+    for (const EdgeSampling edges : {EdgeSampling::Clamp, EdgeSampling::Mirror, EdgeSampling::Alternate}) {
+        CHECK(rampView.sampleCubic(3.7f, 4.2f, edges).x == Approx(3.2f / 8.0f));
+        CHECK(rampView.sampleCubic(2.5f, 4.5f, edges).x == Approx(rampView.texel(2, 4).x));
+    }
+    // At the edge texel's centre the footprint reaches past the edge (clamped) and still gives the texel.
+    CHECK(rampView.sampleCubic(0.5f, 4.5f, EdgeSampling::Clamp).x == Approx(0.0f).margin(1e-6));
+    CHECK(rampView.sampleCubic(7.5f, 4.5f, EdgeSampling::Clamp).x == Approx(7.0f / 8.0f));
+
+    // Alternating columns a quarter texel off their centres: the linear filter mixes them 3:1, the cubic
+    // keeps more of the contrast.
+    const CpuView stripeView(8, 8, stripes);
+    const float linear = stripeView.sample(3.75f, 4.5f).x; // between column 3 (1) and 4 (0)
+    const float cubic = stripeView.sampleCubic(3.75f, 4.5f, EdgeSampling::Clamp).x;
+    CHECK(linear == Approx(0.75f));
+    CHECK(cubic > 0.8f);
 }

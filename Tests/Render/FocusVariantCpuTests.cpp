@@ -311,12 +311,15 @@ TEST_CASE("sub-step refinement puts a plane between hypotheses at its disparity"
     for (const ScanMethod scan : {ScanMethod::BruteForce, ScanMethod::Pyramid, ScanMethod::GradientDescent}) {
         settings.scan = scan;
         settings.subStep = false;
-        const MapAccuracy quantised = accuracy(renderer.render({1.0f, 1.0f}, settings).focusMap, truth, quarterStep);
+        const MapAccuracy quantised =
+            accuracy(renderer.render({1.0f, 1.0f}, settings).focusMap, truth, quarterStep);
         settings.subStep = true;
-        const MapAccuracy refined = accuracy(renderer.render({1.0f, 1.0f}, settings).focusMap, truth, quarterStep);
+        const MapAccuracy refined =
+            accuracy(renderer.render({1.0f, 1.0f}, settings).focusMap, truth, quarterStep);
         INFO("scan " << optionName(scan) << ": median " << quantised.median << " on the hypothesis grid, "
-                     << refined.median << " refined; within a quarter step " << quantised.withinFraction * 100.0
-                     << " % and " << refined.withinFraction * 100.0 << " %");
+                     << refined.median << " refined; within a quarter step "
+                     << quantised.withinFraction * 100.0 << " % and " << refined.withinFraction * 100.0
+                     << " %");
         CHECK(quantised.withinFraction == 0.0);
         CHECK(refined.median == Approx(truth).margin(0.03));
         CHECK(refined.withinFraction > 0.85);

@@ -38,7 +38,8 @@ gpu::Image makeGuide(const gpu::Context& context, int width, int height, const c
     return gpu::Image(context, desc);
 }
 
-// Texels a filter chain reads around each texel, in total (median 3 x 3 and SNN: 1; Kuwahara and the weighted median 5 x 5: 2).
+// Texels a filter chain reads around each texel, in total (median 3 x 3 and SNN: 1; Kuwahara and the weighted
+// median 5 x 5: 2).
 int filterReach(std::span<const MapFilter> chain) {
     int reach = 0;
     for (const MapFilter filter : chain)
