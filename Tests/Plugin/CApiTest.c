@@ -345,7 +345,7 @@ int main(int argc, char** argv) {
     aware.guide_sigma = 0.04f;
     aware.filter_count = 1;
     aware.filters[0] = LF_FOCUS_FILTER_WEIGHTED_MEDIAN;
-    aware.resampling = LF_FOCUS_RESAMPLING_BILINEAR;
+    aware.resampling = LF_FOCUS_RESAMPLING_CUBIC;
     REQUIRE_OK(lf_node_set_focus(node, &aware));
     REQUIRE_OK(lf_runner_render(runner, node, 1, &cameras[1], rgba, depth));
     memset(&kept, 0, sizeof kept);
@@ -354,8 +354,8 @@ int main(int argc, char** argv) {
     EXPECT(kept.sub_step == 1 && kept.occlusion_dispersion == 1 && kept.occlusion_penalty == 2.0f &&
            kept.tap_sigma == 0.1f && kept.blend_sigma == 0.2f && kept.guide_sigma == 0.04f &&
            kept.filters[0] == LF_FOCUS_FILTER_WEIGHTED_MEDIAN &&
-           kept.resampling == LF_FOCUS_RESAMPLING_BILINEAR);
-    EXPECT(focus.resampling == LF_FOCUS_RESAMPLING_CUBIC); /* the default */
+           kept.resampling == LF_FOCUS_RESAMPLING_CUBIC);
+    EXPECT(focus.resampling == LF_FOCUS_RESAMPLING_BILINEAR); /* the node's default */
     bad = aware;
     bad.resampling = 2;
     EXPECT_ERROR(lf_node_set_focus(node, &bad), LF_ERROR_INVALID_VALUE, "lf_focus_settings.resampling is 2");

@@ -121,7 +121,7 @@ TEST_CASE(
                    << " dB against the node's defaults");
         CHECK(p >= 50.0);
         // The comparison can fail: every option that differs from the defaults changes the frame.
-        const FocusSettings d;
+        const FocusSettings d = node::NodeSettings{}.focus;
         const FocusSettings& f = settings.focus;
         const bool asDefaults = f.scan == d.scan && f.dispersion == d.dispersion &&
                                 f.colourDistance == d.colourDistance && f.edges == d.edges &&

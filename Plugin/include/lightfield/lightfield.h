@@ -140,8 +140,8 @@ typedef enum lf_focus_edges {
     LF_FOCUS_EDGES_ALTERNATE = 3
 } lf_focus_edges;
 typedef enum lf_focus_resampling {
-    LF_FOCUS_RESAMPLING_BILINEAR = 0, /* the texture unit's linear filter */
-    LF_FOCUS_RESAMPLING_CUBIC = 1     /* Catmull-Rom, 16 texels per view sample (default) */
+    LF_FOCUS_RESAMPLING_BILINEAR = 0, /* the texture unit's linear filter (the node's default) */
+    LF_FOCUS_RESAMPLING_CUBIC = 1     /* Catmull-Rom, 16 texels per view sample (the renderer's default) */
 } lf_focus_resampling;
 typedef enum lf_focus_block {
     LF_FOCUS_BLOCK_SINGLE = 0,
