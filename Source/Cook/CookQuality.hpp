@@ -1,0 +1,37 @@
+#pragma once
+// What a cook's quality costs where it matters, in rendered novel views, as measured by `lightfield bench
+// decode` (docs/benchmarks.md, "Cook quality"): for VP9 single-I at each measured CRF and pixel format, how
+// much PSNR the stride-k novel views rendered from the decoded inputs lose against the same views rendered
+// from the uncooked inputs, per dataset. The cook's default (CookSettings.hpp) is a row of this table;
+// `lightfield cook` and `lightfield info` print the row of the settings an asset was cooked with.
+#include "Codec/CodecTypes.hpp"
+
+#include <optional>
+#include <span>
+#include <string>
+
+namespace lf::cook {
+
+struct MeasuredQuality {
+    int crf = 0;
+    codec::ChromaFormat chroma = codec::ChromaFormat::Yuv420;
+    int bitDepth = 8;
+    double cottonLossDb = 0.0; // hci-cotton, stride 4 (positive: worse than uncooked)
+    double legoLossDb = 0.0;   // stanford-lego-knights-256, stride 4
+    // The worse of the two bundled captures (depth_study, still_life), stride 2; empty where not measured.
+    std::optional<double> capturesLossDb;
+};
+
+std::span<const MeasuredQuality> measuredQualities();
+
+// The row for these settings, when they were measured (VP9, single-I, the CRF resolved).
+std::optional<MeasuredQuality> measuredQuality(const codec::EncodeSettings& settings);
+
+// "rendered novel views lose 4.27 dB on hci-cotton, 0.39 dB on lego, 0.27 dB on the bundled captures
+// (measured: docs/benchmarks.md "Cook quality")", or a line that says these settings were not measured.
+std::string expectedLossText(const codec::EncodeSettings& settings);
+// The same for an asset: its stream and the CRF of its cooker parameters ("... crf=26 ..."). An asset
+// whose parameters give no CRF (not cooked by this cooker) gets a line that says so.
+std::string expectedLossText(const codec::StreamDescription& stream, const std::string& cookerParameters);
+
+} // namespace lf::cook
