@@ -364,7 +364,8 @@ void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
         for (DrawItem& item : items[v]) {
             focus_->record(cmd, item.focus);
             arena.stamp(cmd, PassKind::Focus);
-            filter_->record(cmd, settings_.focus.filters, item.filtered, item.focus, arena.sets);
+            filter_->record(cmd, settings_.focus.filters, settings_.focus.guideSigma, item.filtered,
+                            item.focus, arena.sets);
             CompositePass::prepare(cmd, item.composite);
             arena.stamp(cmd, PassKind::Filter);
             composites.push_back(item.composite);

@@ -78,6 +78,20 @@ void validate(const FocusSettings& s) {
     if (!(s.lumaWeight >= 0.0f && s.lumaWeight <= kMaxLumaWeight)) {
         fail(Errc::InvalidArgument, "luma weight must be 0..", kMaxLumaWeight, ", got ", s.lumaWeight);
     }
+    if (!(s.occlusionPenalty >= 1.0f && s.occlusionPenalty <= kMaxOcclusionPenalty)) {
+        fail(Errc::InvalidArgument, "occlusion penalty must be 1..", kMaxOcclusionPenalty, ", got ",
+             s.occlusionPenalty);
+    }
+    if (!(s.tapSigma >= 0.0f && s.tapSigma <= kMaxSigma)) {
+        fail(Errc::InvalidArgument, "tap sigma must be 0..", kMaxSigma, ", got ", s.tapSigma);
+    }
+    if (!(s.guideSigma >= kMinGuideSigma && s.guideSigma <= kMaxSigma)) {
+        fail(Errc::InvalidArgument, "guide sigma must be ", kMinGuideSigma, "..", kMaxSigma, ", got ",
+             s.guideSigma);
+    }
+    if (!(s.blendSigma >= 0.0f && s.blendSigma <= kMaxSigma)) {
+        fail(Errc::InvalidArgument, "blend sigma must be 0..", kMaxSigma, ", got ", s.blendSigma);
+    }
     // Saddle and border detection edit a whole cost curve: only the scans that cost every hypothesis
     // (brute force, and the pyramid's coarse pass) have one.
     const bool wholeCurve = s.scan == ScanMethod::BruteForce || s.scan == ScanMethod::Pyramid;

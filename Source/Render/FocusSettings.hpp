@@ -60,11 +60,19 @@ enum class EdgeSampling {
     Alternate, // alternates between the edge texel and its inner neighbour
 };
 
+// How synthesis reads the views at the shifted, fractional positions of the chosen focus (docs/method.md
+// "Synthesis"; the scan always reads them with the linear filter).
+enum class Resampling {
+    Bilinear,   // the texture unit's linear filter (4 texels): low-passes a view read between its texels
+    CatmullRom, // Catmull-Rom cubic (16 texels): keeps the views' detail
+};
+
 // Filters applied to the focus map, in order.
 enum class MapFilter {
-    Median,                   // 3 x 3 median
-    Kuwahara,                 // Kuwahara: mean of the least-variant of four quadrants
-    SymmetricNearestNeighbour // SNN: mean of the closer of each symmetric neighbour pair
+    Median,                    // 3 x 3 median
+    Kuwahara,                  // Kuwahara: mean of the least-variant of four quadrants
+    SymmetricNearestNeighbour, // SNN: mean of the closer of each symmetric neighbour pair
+    WeightedMedian, // 5 x 5 median weighted by colour similarity to the centre (guided by the views)
 };
 
 // Depth-of-field post-effect driven by the focus map (thesis Alg. 5).
@@ -85,6 +93,9 @@ constexpr int kMinHypotheses = 2;
 constexpr int kMaxHypotheses = 256;
 constexpr float kMaxBlockRadius = 64.0f; // px
 constexpr float kMaxLumaWeight = 16.0f;
+constexpr float kMaxOcclusionPenalty = 16.0f;
+constexpr float kMaxSigma = 16.0f;       // tapSigma, guideSigma, blendSigma
+constexpr float kMinGuideSigma = 0.001f; // guideSigma divides
 
 struct FocusSettings {
     FocusMethod method = FocusMethod::PerPixel;
@@ -98,18 +109,37 @@ struct FocusSettings {
     float blockRadius = 0.0f;     // px at native resolution; 0 = automatic (see blockRadiusFor)
     bool saddleDetection = false; // Alg. 2
     float saddleSensitivity = 1.0f;
-    bool borderDetection = false;          // Alg. 3
-    int borderCheckCount = 3;              // checkNum
-    float borderThreshold = 0.01f;         // dispersion below which a border tail counts as in focus
-    float borderTolerance = 0.002f;        // largest step inside the tail that still counts as flat
+    bool borderDetection = false; // Alg. 3
+    int borderCheckCount = 3;     // checkNum
+    // Border detection, relative to each curve's contrast (highest − lowest cost): the end at most
+    // borderThreshold·contrast above the minimum, with steps of at most borderTolerance·contrast in its tail.
+    float borderThreshold = 0.05f;
+    float borderTolerance = 0.05f;
     ScanMethod scan = ScanMethod::Pyramid; // measured: docs/benchmarks.md "Focus options (lavapipe)"
     DispersionMetric dispersion = DispersionMetric::Variance;
     ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
-    float lumaWeight = 0.25f;                 // w of ColourDistance::WeightedYuv
-    EdgeSampling edges = EdgeSampling::Blend; // measured with the scan above
-    int earlyTerminationSteps = 3;            // rising steps that end an early-terminating scan
-    int gradientStarts = 4;                   // starts of ScanMethod::GradientDescent
-    int pyramidRefineSteps = 4;               // ± full-resolution hypotheses around the coarse optimum
+    float lumaWeight = 0.25f;                       // w of ColourDistance::WeightedYuv
+    EdgeSampling edges = EdgeSampling::Blend;       // measured with the scan above
+    Resampling resampling = Resampling::CatmullRom; // measured: docs/benchmarks.md "Issue 13"
+    int earlyTerminationSteps = 3;                  // rising steps that end an early-terminating scan
+    int gradientStarts = 4;                         // starts of ScanMethod::GradientDescent
+    int pyramidRefineSteps = 4;                     // ± full-resolution hypotheses around the coarse optimum
+    // Sub-step refinement: the chosen hypothesis moves to the vertex of the parabola through its cost and
+    // its neighbours' (within half a step), so the focus is continuous rather than on the hypothesis grid.
+    bool subStep = false;
+    // Occlusion-aware dispersion: each hypothesis is also costed over each half-set of the views (left,
+    // right, top, bottom of the novel position); a half wins where its cost times the penalty is lower.
+    bool occlusionDispersion = false;
+    float occlusionPenalty = 1.5f; // >= 1: how much better a half must agree than all the views
+    // Edge-aware aggregation: tap t of the block counts exp(-d / tapSigma), d the colour distance of its
+    // mean from the centre tap's; 0 = every tap counts the same.
+    float tapSigma = 0.0f;
+    // The weighted median filter: a neighbour counts exp(-d / guideSigma), d the Chebyshev distance of its
+    // guide colour (the views' consensus at the scanned focus) from the centre's.
+    float guideSigma = 0.05f;
+    // Occlusion-aware blending: each view's bilinear weight is also multiplied by exp(-(d / blendSigma)²), d
+    // its colour distance from the views' consensus (iteratively reweighted means); 0 = plain bilinear.
+    float blendSigma = 0.0f;
     // Focus-map filters, applied in order (docs/method.md: windows and radii). Default: one 3 x 3 median.
     std::vector<MapFilter> filters{MapFilter::Median};
     DepthOfField depthOfField;

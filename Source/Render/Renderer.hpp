@@ -15,6 +15,17 @@ struct NovelView {
     float row = 0.0f;
 };
 
+// How synthesis blends the four nearest views: the edge mode, occlusion-aware blending (sigma > 0,
+// FocusSettings::blendSigma; Shaders/include/view_blend.h) and how the views are read.
+struct ViewBlending {
+    EdgeSampling edges = EdgeSampling::Clamp;
+    float sigma = 0.0f;
+    Resampling resampling = Resampling::Bilinear;
+};
+inline ViewBlending viewBlending(const FocusSettings& settings) {
+    return {settings.edges, settings.blendSigma, settings.resampling};
+}
+
 struct Timings {
     double rangeMs = 0.0;     // automatic range (0 when not run: known range, or kept from an earlier render)
     double focusMs = 0.0;     // focus scan

@@ -8,6 +8,7 @@
 #include "colour_distance.h"
 #include "cost_curve.h"
 #include "edge_addressing.h"
+#include "welford.h"
 
 namespace lf::shader {
 

@@ -20,6 +20,7 @@ namespace {
 constexpr std::array kMapScales{std::pair{1, "1"sv}, std::pair{2, "1/2"sv}, std::pair{4, "1/4"sv},
                                 std::pair{8, "1/8"sv}};
 constexpr std::array kDispersionViewCounts{std::pair{4, "4"sv}, std::pair{16, "16"sv}};
+constexpr std::array kOnOff{std::pair{false, "off"sv}, std::pair{true, "on"sv}};
 
 // Outer bounds of the disparities typed on the command line (px per column step): far beyond any real
 // light field, they only keep typos finite.
@@ -91,13 +92,32 @@ void addScanOptions(Command& command, FocusSettings& settings) {
         .choice("dispersion", settings.dispersion, names<DispersionMetric>(), "dispersion metric")
         .choice("colour", settings.colourDistance, names<ColourDistance>(), "colour distance")
         .choice("edges", settings.edges, names<EdgeSampling>(), "out-of-image sampling")
+        .choice("resampling", settings.resampling, names<Resampling>(),
+                "how synthesis reads the views: the linear filter, or Catmull-Rom cubic (sharper)")
         .number("luma-weight", "W", settings.lumaWeight, {0.0, kMaxLumaWeight},
                 "weight of |dY| in --colour wyuv")
         .integer("early-steps", "N", settings.earlyTerminationSteps, {1, kMaxHypotheses},
                  "visits without a new best that end the early, variable-early and random scans")
         .integer("starts", "N", settings.gradientStarts, {1, kMaxHypotheses}, "starts of --scan gradient")
         .integer("refine", "N", settings.pyramidRefineSteps, {0, kMaxHypotheses},
-                 "--scan pyramid: +-N full-resolution hypotheses around the coarse optimum");
+                 "--scan pyramid: +-N full-resolution hypotheses around the coarse optimum")
+        .choice(
+            "sub-step", settings.subStep, cli::NameTable<bool>(kOnOff),
+            "sub-step refinement: the vertex of the parabola through the best hypothesis and its neighbours")
+        .choice(
+            "occlusion", settings.occlusionDispersion, cli::NameTable<bool>(kOnOff),
+            "occlusion-aware dispersion: also cost each half-set of the views (left, right, top, bottom), "
+            "keep the cheapest")
+        .number("occlusion-penalty", "P", settings.occlusionPenalty, {1.0, kMaxOcclusionPenalty},
+                "--occlusion: how much less a half-set must disperse than all the views to win")
+        .number("tap-sigma", "S", settings.tapSigma, {0.0, kMaxSigma},
+                "edge-aware aggregation: block tap weight exp(-d/S), d its colour distance from the centre "
+                "tap; 0 = off")
+        .number("guide-sigma", "S", settings.guideSigma, {kMinGuideSigma, kMaxSigma},
+                "--filters wmedian: neighbour weight exp(-d/S), d the distance of the guide colours")
+        .number("blend-sigma", "S", settings.blendSigma, {0.0, kMaxSigma},
+                "occlusion-aware blending: view weight exp(-(d/S)^2), d its distance from the consensus "
+                "colour; 0 = off");
 }
 
 } // namespace
@@ -137,7 +157,7 @@ void addScanFocusOptions(Command& command, FocusSettings& settings, bool depthOf
                         {0.0, kMaxDisparity}, "saddle detection (Alg. 2) with sensitivity SENS")
         .flag("border", settings.borderDetection, "border detection (Alg. 3)")
         .value("filters", "LIST", settings.filters, parseFilters,
-               "focus-map filters in order, from median|kuwahara|snn joined by ',' or '+', or none")
+               "focus-map filters in order, from median|kuwahara|snn|wmedian joined by ',' or '+', or none")
         .defaultText(filterList(settings.filters));
     if (depthOfField)
         command

@@ -88,6 +88,8 @@ void CompositePass::preparePipelines(const CompositeItem& item) {
 shader::CompositeParams CompositePass::params(const FocusSettings& focus, DepthMode depth) const {
     shader::CompositeParams p{};
     p.edges = int(focus.edges);
+    p.blendSigma = focus.blendSigma;
+    p.resampling = int(focus.resampling);
     p.depthMode = depth == DepthMode::Proxy  ? LF_NODE_DEPTH_PROXY
                   : depth == DepthMode::None ? LF_NODE_DEPTH_NONE
                                              : LF_NODE_DEPTH_EXACT;

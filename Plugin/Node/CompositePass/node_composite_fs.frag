@@ -7,6 +7,8 @@
 // nearest view that saw it, and where none did the pixel fades (node_ray.glsl "captured aperture").
 // Variant node_composite_fs_levels (LF_NODE_WITH_LEVELS, Plugin/CMakeLists.txt): an asset with the views'
 // level-of-detail chain, sampled at the level matching the pixel's footprint (view_levels.glsl).
+// Views are resampled as the focus settings say (bilinear or Catmull-Rom) and weighted by the
+// occlusion-aware agreement factors (view_blend.h, as the renderer's synthesis) where blend sigma is set.
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "composite_params.h"
@@ -21,6 +23,7 @@ layout(set = 0, binding = 4) uniform sampler2DArray coarseViews; // the views' l
 
 layout(location = 0) out vec4 colour;
 
+#include "colour_distance.h"
 #include "edges.glsl"
 #include "node_ray.glsl"
 #ifdef LF_NODE_WITH_LEVELS
@@ -32,9 +35,11 @@ vec3 viewSample(float layer, vec2 at, int edges) {
 #ifdef LF_NODE_WITH_LEVELS
     return sampleViewAtLevel(gLevel, layer, at, edges);
 #else
-    return sampleView(views, layer, at, rays.viewSize, edges);
+    return resampleView(views, layer, at, rays.viewSize, edges, params.resampling);
 #endif
 }
+
+#include "view_blend.h"
 
 float sampleMap(vec2 position) {
     ivec2 size = rays.mapSize;
@@ -72,22 +77,32 @@ void main() {
     float band = apertureBand();
     Aperture aperture = apertureOf(p, band);
     vec3 sum = vec3(0.0);
-    float weight = 0.0;
+    float weight = 0.0;  // of the views, agreement included: normalises the colour
+    float covered = 0.0; // of the views, agreement not included: an outlier view does not fade the pixel
+    vec3 x[4];      // each corner's colour: its own view where it saw the point, the slid view's where not
+    vec4 weights;   // each corner's bilinear weight, less the share no view could take
     for (int i = 0; i < 4; ++i) {
         vec4 corner = cellCorner(cell, i);
         vec2 at = projectIntoView(p, corner.y, corner.z);
         float seen = corner.x >= 0.0 ? seenAt(at, band) : 0.0;
-        if (seen > 0.0) {
-            sum += corner.w * seen * viewSample(corner.x, at, edges);
-            weight += corner.w * seen;
-        }
+        vec3 own = seen > 0.0 ? viewSample(corner.x, at, edges) : vec3(0.0);
+        x[i] = seen * own;
+        weights[i] = corner.w * seen;
         vec2 other;
         if (seen < 1.0 && seeingCorner(aperture, cell, i, other)) {
             float layer = float(slotOf[int(other.y * rays.gridSize.x + other.x)]);
-            float w = corner.w * (1.0 - seen);
-            sum += w * viewSample(layer, projectIntoView(p, other.x, other.y), edges);
-            weight += w;
+            x[i] += (1.0 - seen) * viewSample(layer, projectIntoView(p, other.x, other.y), edges);
+            weights[i] = corner.w;
+        } else if (seen > 0.0) {
+            x[i] = own; // the share no view can take is lost: the pixel fades by it
         }
+    }
+    vec4 keep = vec4(greaterThan(weights, vec4(0.0)));
+    vec4 agreement = agreementWeights(x[0], x[1], x[2], x[3], weights, keep, params.blendSigma);
+    for (int i = 0; i < 4; ++i) {
+        sum += weights[i] * agreement[i] * x[i];
+        weight += weights[i] * agreement[i];
+        covered += weights[i];
     }
     if (weight <= 1e-4) {
         discard;
@@ -98,5 +113,5 @@ void main() {
     vec4 clip = rays.assetToClip * vec4(params.depthMode == LF_NODE_DEPTH_PROXY ? surface : p, 1.0);
     float depth = clip.w > 0.0 ? clip.z / clip.w : params.depthNear;
     gl_FragDepth = clamp(depth, params.depthMin, params.depthMax);
-    colour = vec4(sum / weight, c.alpha * min(weight, 1.0));
+    colour = vec4(sum / weight, c.alpha * min(covered, 1.0));
 }

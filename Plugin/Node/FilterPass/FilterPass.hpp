@@ -24,8 +24,8 @@ public:
     static int resultIndex(std::span<const MapFilter> chain, bool filtered);
     // Records the chain over the item's map (setsPerItem sets from `sets`, the frame's arena) when
     // `filtered`.
-    void record(VkCommandBuffer cmd, std::span<const MapFilter> chain, bool filtered, FocusItem& item,
-                gpu::DescriptorArena& sets) const;
+    void record(VkCommandBuffer cmd, std::span<const MapFilter> chain, float guideSigma, bool filtered,
+                FocusItem& item, gpu::DescriptorArena& sets) const;
 
 private:
     GpuMapFilters filters_;

@@ -26,6 +26,7 @@ layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
 //                        reprojected; kScan is then the full scan of the texels where the prior is missing or
 //                        no longer fits (node_focus_prior, node_focus_prior_levels);
 //   LF_NODE_WITH_LEVELS  the asset has the views' level-of-detail chain (node_focus_levels, ..._prior_levels).
+layout(constant_id = LF_SPEC_OCCLUSION) const bool kOcclusion = false;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
 layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
@@ -38,6 +39,8 @@ layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' p
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
 #define LF_NODE_VIEW_LEVEL_BINDING 7 // 7, 8, 9: the views' levels 2..4 (view_levels.glsl)
 #define LF_NODE_PRIOR_BINDING 10     // 10, 11: the previous focus map and its rays (temporal_prior.glsl)
+// The consensus colour at the chosen focus, where LF_NODE_FLAG_GUIDE asks for it (the weighted median's guide).
+layout(set = 0, binding = 12, rgba16f) uniform writeonly image2D guide;
 
 // The texel being scanned: its target pixel and grid cell, the layers of the cell's four views; the scan's
 // constants (gScan.rangeMin/rangeMax/hypotheses are the texel's interval: a box clips the ray).
@@ -54,6 +57,7 @@ float gLevel;  // the views' level of the hypothesis being gathered
 #endif
 
 #include "colour_distance.h"
+#include "welford.h"
 #include "colour_space.h"
 #include "cost_curve.h"
 #include "edges.glsl"
@@ -134,7 +138,9 @@ float liveScan(ivec2 texel) {
         centre = clamp(int(floor((coarse - gScan.rangeMin) / span * float(gScan.hypotheses - 1) + 0.5)), 0,
                        gScan.hypotheses - 1);
     }
-    return hypothesis(scanHypotheses(kScan, texel, centre));
+    int best = scanHypotheses(kScan, texel, centre);
+    // The coarse pass' value is only where the refinement starts: refined at full resolution, as the renderer.
+    return kCoarse ? hypothesis(best) : hypothesisAt(chosenIndex(best));
 }
 
 #ifdef LF_NODE_WITH_PRIOR
@@ -213,7 +219,8 @@ void main() {
     gScan.tapCount = params.taps;
     gScan.viewCount = 4;
     gScan.flags = ((params.flags & LF_NODE_FLAG_SADDLE) != 0 ? LF_FLAG_SADDLE : 0u) |
-                  ((params.flags & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u);
+                  ((params.flags & LF_NODE_FLAG_BORDER) != 0 ? LF_FLAG_BORDER : 0u) |
+                  ((params.flags & LF_NODE_FLAG_SUB_STEP) != 0 ? LF_FLAG_SUB_STEP : 0u);
     gScan.saddleSensitivity = params.saddleSensitivity;
     gScan.borderThreshold = params.borderThreshold;
     gScan.borderTolerance = params.borderTolerance;
@@ -221,6 +228,8 @@ void main() {
     gScan.earlySteps = params.earlyTerminationSteps;
     gScan.gradientStarts = params.gradientStarts;
     gScan.refineSteps = params.pyramidRefineSteps;
+    gScan.occlusionPenalty = params.occlusionPenalty;
+    gScan.tapSigma = params.tapSigma;
     float texelPixels = kCoarse ? 2.0 * rays.mapScale : rays.mapScale;
     gPixel = rays.rectOrigin + (vec2(texel) + 0.5) * texelPixels;
     Ray ray = rayThrough(gPixel);
@@ -247,6 +256,7 @@ void main() {
         vec4 corner = cellCorner(gCell, i);
         gLayer[i] = corner.x;
         gCornerView[i] = corner.yz;
+        gViewSide[i] = ((i & 1) != 0 ? LF_SIDE_RIGHT : 0) | (i >= 2 ? LF_SIDE_BOTTOM : 0);
     }
     float d;
     if (params.focusMode == LF_NODE_FOCUS_LIVE) {
@@ -277,4 +287,7 @@ void main() {
         }
     }
     imageStore(focusMap, texel, vec4(d));
+    if (!kCoarse && (params.flags & LF_NODE_FLAG_GUIDE) != 0) {
+        imageStore(guide, texel, vec4(consensusColour(d), 1.0));
+    }
 }
