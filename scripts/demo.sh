@@ -17,8 +17,9 @@ mkdir -p out/demo
     --timings-json out/demo/timings.json
 ./build/Source/Tools/lightfield render build/Content/layered --view 1.5,1.5 --view 2.5,2.5 --view 3.25,1.75 --out out/demo
 # The render-graph node on the same content (it needs the capture field of view and a d0 that puts the
-# whole focus range at finite depth): through a window from off the camera plane, and beside a box.
+# whole focus range at finite depth): through a window from off the camera plane, and beside a box. A box
+# shows only the content inside it, so it reaches 6 cells beyond the outer views to hold the layers.
 node="./build/Source/Tools/lightfield node-render build/Content/layered --fov 0.8 --d0 3 --size 256x256"
 $node --eye 0.15,0.1,0.4 --target -0.1,-0.05,-3 --out out/demo/node_window.png
-$node --proxy box --margin 1 --eye 0.5,0.3,0.5 --target 0,0,-1.5 --out out/demo/node_box.png
+$node --proxy box --margin 6 --eye 0.5,0.3,0.5 --target 0,0,-1.5 --out out/demo/node_box.png
 echo "demo: video, stills and images written to out/demo"
