@@ -11,9 +11,9 @@ struct Dispersion {
     int slot; // the region of gDispersionSamples this set's samples go to (mean absolute difference)
     int count;
     Welford variance; // variance (welford.h)
-    vec3 low;  // element range: per-channel minimum; range: x = smallest distance from the origin
-    vec3 high; // element range: per-channel maximum; range: x = largest distance from the origin
-    float sum; // mean absolute difference: sum of the pairwise distances
+    vec3 low;         // element range: per-channel minimum; range: x = smallest distance from the origin
+    vec3 high;        // element range: per-channel maximum; range: x = largest distance from the origin
+    float sum;        // mean absolute difference: sum of the pairwise distances
 };
 
 vec3 gDispersionSamples[LF_DISPERSION_SLOTS * LF_MAX_VIEWS]; // mean absolute difference: the samples so far

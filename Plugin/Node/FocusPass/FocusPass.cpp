@@ -83,7 +83,7 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
         {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
         {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the previous frame's focus map (temporal prior)
         {11, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // its rays (PriorRays)
-        {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},         // the guide colours (weighted median)
+        {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the guide colours (weighted median)
     };
     return kBindings;
 }
@@ -252,7 +252,7 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
             gpu::DescriptorWrite::uniformBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
             // Written only when the chain is guided; otherwise a placeholder of the declared format.
             gpu::DescriptorWrite::storageImage(12, item.maps->guide.valid() ? item.maps->guide
-                                                                           : placeholderGuide_),
+                                                                            : placeholderGuide_),
         };
         item.sets[i] = pipeline(pipelineKey(scans[i], item.levels)).allocateSet(sets, writes);
     }

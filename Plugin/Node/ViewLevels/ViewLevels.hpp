@@ -9,8 +9,8 @@
 // distant proxy samples pre-filtered views instead of aliasing; an asset made without the chain samples
 // level 0 only, exactly as before.
 #include "Gpu/ComputePipeline.hpp"
-#include "Gpu/Descriptors.hpp"
 #include "Gpu/Context.hpp"
+#include "Gpu/Descriptors.hpp"
 #include "Gpu/Image.hpp"
 #include "Gpu/Sampler.hpp"
 

@@ -276,7 +276,8 @@ typedef struct lf_instance_create_info {
     float map_scale;        /* target px per focus-map texel, 1..16; 0 = 1 */
     float margin_cells;     /* proxy extent beyond the outer views, >= 0 */
     float fade_cells;       /* edge fade outside the grid, >= 0; 0 = clamp */
-    float view_fade_pixels; /* >= 0: a view hands its weight to views that saw the point over this many px inside its border (at least 1) */
+    float view_fade_pixels; /* >= 0: a view hands its weight to views that saw the point over this many px
+                               inside its border (at least 1) */
     float box_depth;        /* m, >= 0; 0 = far end of the focus range */
     /* Version 2 (a caller built against version 1 passes the smaller size: LF_DEPTH_EXACT). */
     uint32_t depth_mode; /* lf_depth_mode */
