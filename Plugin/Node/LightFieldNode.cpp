@@ -311,7 +311,8 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     std::vector<FocusMaps> replaced;
     focus_->ensureMaps(
         maps, std::max(item.focus.mapWidth, int(std::ceil(float(viewport.width) / desc.mapScale))),
-        std::max(item.focus.mapHeight, int(std::ceil(float(viewport.height) / desc.mapScale))), replaced);
+        std::max(item.focus.mapHeight, int(std::ceil(float(viewport.height) / desc.mapScale))),
+        desc.temporalPrior && focus_->scansLive(desc.focus), replaced); // the prior's fallback list
     for (FocusMaps& old : replaced)
         retired_.retire(frame, std::move(old));
 

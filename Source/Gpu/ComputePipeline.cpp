@@ -53,8 +53,8 @@ void ComputePipeline::writeSet(VkDescriptorSet set, std::span<const DescriptorWr
     writeDescriptorSet(*handles_.context, set, writes);
 }
 
-void ComputePipeline::dispatch(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData,
-                               std::uint32_t groupsX, std::uint32_t groupsY, std::uint32_t groupsZ) const {
+void ComputePipeline::bind(VkCommandBuffer cmd, VkDescriptorSet set,
+                           std::span<const std::byte> pushData) const {
     LF_ASSERT(pushData.size() == pushConstantSize_, "ComputePipeline '", name_, "': ", pushData.size(),
               " bytes of push constants, the layout has ", pushConstantSize_);
     const DeviceFunctions& vk = handles_.context->vk();
@@ -65,7 +65,19 @@ void ComputePipeline::dispatch(VkCommandBuffer cmd, VkDescriptorSet set, std::sp
     if (!pushData.empty())
         vk.vkCmdPushConstants(cmd, handles_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0,
                               static_cast<std::uint32_t>(pushData.size()), pushData.data());
-    vk.vkCmdDispatch(cmd, groupsX, groupsY, groupsZ);
+}
+
+void ComputePipeline::dispatch(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData,
+                               std::uint32_t groupsX, std::uint32_t groupsY, std::uint32_t groupsZ) const {
+    bind(cmd, set, pushData);
+    handles_.context->vk().vkCmdDispatch(cmd, groupsX, groupsY, groupsZ);
+}
+
+void ComputePipeline::dispatchIndirect(VkCommandBuffer cmd, VkDescriptorSet set,
+                                       std::span<const std::byte> pushData, VkBuffer args,
+                                       VkDeviceSize offset) const {
+    bind(cmd, set, pushData);
+    handles_.context->vk().vkCmdDispatchIndirect(cmd, args, offset);
 }
 
 } // namespace lf::gpu

@@ -72,7 +72,19 @@ public:
         dispatch(cmd, set, std::as_bytes(std::span(&push, 1)), groupsX, groupsY, groupsZ);
     }
 
+    // As dispatch, with the group counts read by the device from `args` at `offset` (a
+    // VkDispatchIndirectCommand a previous pass wrote; the buffer needs VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT).
+    template <typename Push>
+    void dispatchIndirect(VkCommandBuffer cmd, VkDescriptorSet set, const Push& push, VkBuffer args,
+                          VkDeviceSize offset = 0) const {
+        dispatchIndirect(cmd, set, std::as_bytes(std::span(&push, 1)), args, offset);
+    }
+    void dispatchIndirect(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData,
+                          VkBuffer args, VkDeviceSize offset) const;
+
 private:
+    void bind(VkCommandBuffer cmd, VkDescriptorSet set, std::span<const std::byte> pushData) const;
+
     PipelineHandles handles_;
     std::uint32_t pushConstantSize_ = 0;
     std::string name_;

@@ -89,6 +89,7 @@
     X(vkCmdBindDescriptorSets)                                                                               \
     X(vkCmdPushConstants)                                                                                    \
     X(vkCmdDispatch)                                                                                         \
+    X(vkCmdDispatchIndirect)                                                                                 \
     X(vkCmdPipelineBarrier)                                                                                  \
     X(vkCmdCopyBuffer)                                                                                       \
     X(vkCmdCopyBufferToImage)                                                                                \

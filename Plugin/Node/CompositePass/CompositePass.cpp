@@ -59,7 +59,7 @@ gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::Rende
 const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
     static const std::vector<gpu::BindingDesc> kBindings{
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // views
-        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // ProxyRays
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // ProxyRays
         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the focus map
         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // view -> slot table
         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the views' levels 1..4 (view_levels.glsl)
@@ -109,7 +109,7 @@ void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorArena& sets) co
     const ItemBuffers& b = item.buffers;
     const gpu::DescriptorWrite writes[] = {
         gpu::DescriptorWrite::sampledImage(0, item.asset->views(), linear_),
-        gpu::DescriptorWrite::uniformBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
+        gpu::DescriptorWrite::storageBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
         gpu::DescriptorWrite::sampledImage(2, *item.focusMap, nearest_),
         gpu::DescriptorWrite::storageBuffer(3, *b.buffer, b.tableOffset, b.tableBytes),
         gpu::DescriptorWrite::sampledImage(4, item.asset->coarseViews(), linear_),

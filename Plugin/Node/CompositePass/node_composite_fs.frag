@@ -14,7 +14,7 @@
 #include "composite_params.h"
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
+layout(set = 0, binding = 1, std430) readonly buffer RaysBlock { ProxyRays rays; };
 layout(push_constant, std430) uniform ParamsBlock { CompositeParams params; };
 layout(set = 0, binding = 2) uniform sampler2D focusMap;
 layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; };

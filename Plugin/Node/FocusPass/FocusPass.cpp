@@ -1,6 +1,7 @@
 #include "Node/FocusPass/FocusPass.hpp"
 
 #include "Core/Error.hpp"
+#include "Gpu/Barriers.hpp"
 #include "Gpu/Descriptors.hpp"
 #include "Node/NodeAsset.hpp"
 #include "Render/BlockPattern.hpp"
@@ -18,8 +19,14 @@ namespace lf::node {
 namespace {
 
 constexpr VkPipelineStageFlags kCompute = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
-// The key of the temporal prior's pipeline among the LF_SCAN_* ones.
+// The keys of the temporal prior's pipelines among the LF_SCAN_* ones: the narrow scan around the prior, then
+// the full scan of the texels it left (temporal_prior.h).
 constexpr int kPriorScan = 1000;
+constexpr int kPriorFallback = 1001;
+
+bool isPrior(int scan) {
+    return scan == kPriorScan || scan == kPriorFallback;
+}
 // Added to a key for the pipeline of an asset with the level-of-detail chain.
 constexpr int kLevelsKey = 10000;
 
@@ -54,9 +61,9 @@ int filterReach(std::span<const MapFilter> chain) {
 
 } // namespace
 
-bool FocusMaps::fits(int width, int height, bool pyramid, bool guided) const {
+bool FocusMaps::fits(int width, int height, bool pyramid, bool guided, bool listed) const {
     return maps[0].valid() && int(maps[0].width()) >= width && int(maps[0].height()) >= height &&
-           coarse.valid() == pyramid && guide.valid() == guided;
+           coarse.valid() == pyramid && guide.valid() == guided && (!listed || priorList.valid());
 }
 
 std::uint64_t FocusMaps::bytes() const {
@@ -66,13 +73,15 @@ std::uint64_t FocusMaps::bytes() const {
             total += std::uint64_t(map->width()) * map->height() * sizeof(float);
     if (guide.valid())
         total += std::uint64_t(guide.width()) * guide.height() * 4 * sizeof(std::uint16_t);
+    if (priorList.valid())
+        total += priorList.size();
     return total;
 }
 
 const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
     static const std::vector<gpu::BindingDesc> kBindings{
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // views
-        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},          // ProxyRays
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // ProxyRays
         {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},           // the map written
         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // per-cell focus maps
         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // view -> slot table
@@ -82,8 +91,10 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
         {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
         {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
         {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the previous frame's focus map (temporal prior)
-        {11, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // its rays (PriorRays)
-        {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the guide colours (weighted median)
+        {11,
+         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, // its rays (PriorRays; temporal_prior.glsl says why not a UBO)
+        {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},  // the guide colours (weighted median)
+        {13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, // the prior's fallback list (temporal_prior.h)
     };
     return kBindings;
 }
@@ -101,7 +112,7 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
         scans.push_back(int(f.scan));
     }
     for (const int scan : scans)
-        pipelines_.emplace(scan, makePipeline(scan, false, false));
+        pipelines_.emplace(scan, makePipeline(scan, 0, false));
     gpu::ImageDesc none;
     none.width = 1;
     none.height = 1;
@@ -109,13 +120,17 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
     none.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     none.name = "lf::node no previous focus map";
     noPrevious_ = gpu::Image(context, none);
+    noList_ = gpu::Buffer(context, {LF_NODE_PRIOR_LIST_HEADER_BYTES + sizeof(std::uint32_t),
+                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryKind::DeviceLocal,
+                                    "lf::node no prior fallback list"});
 }
 
 int FocusPass::pipelineKey(int scan, bool levels) {
     return scan + (levels ? kLevelsKey : 0);
 }
 
-gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior, bool levels) const {
+gpu::ComputePipeline FocusPass::makePipeline(int scan, int priorKey, bool levels) const {
+    const bool prior = isPrior(priorKey);
     const FocusSettings& f = settings_;
     gpu::ComputePipelineDesc desc;
     // The prior and the level chain are variants of the shader, not specialisation constants
@@ -129,9 +144,16 @@ gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior, bool levels) 
         gpu::SpecConstant::fromBool(LF_NODE_SPEC_YUV, usesYuv(f.colourDistance)),
         gpu::SpecConstant::fromBool(LF_SPEC_OCCLUSION, f.occlusionDispersion),
     };
+    if (prior)
+        desc.specConstants.push_back(gpu::SpecConstant::fromInt(
+            LF_NODE_SPEC_PRIOR_PASS,
+            priorKey == kPriorFallback ? LF_NODE_PRIOR_PASS_FALLBACK : LF_NODE_PRIOR_PASS_NARROW));
     desc.bindings = bindings();
     desc.pushConstantSize = sizeof(shader::FocusParams);
-    desc.name = "lf::node focus " + std::to_string(scan) + (prior ? " around the prior" : "") +
+    desc.name = "lf::node focus " + std::to_string(scan) +
+                (priorKey == kPriorScan       ? " around the prior"
+                 : priorKey == kPriorFallback ? " where the prior failed"
+                                              : "") +
                 (levels ? " with view levels" : "");
     return gpu::ComputePipeline(*context_, desc);
 }
@@ -141,13 +163,12 @@ void FocusPass::preparePipelines(const FocusItem& item) {
         const int key = pipelineKey(scan, item.levels);
         if (pipelines_.count(key))
             continue;
-        // Where the prior is missing, the full scan: the settings' scan in one dispatch, brute force for the
-        // pyramid (whose coarse pass would cost a dispatch over every texel).
-        const bool prior = scan == kPriorScan;
-        const int shaderScan = !prior                                  ? scan
+        // Where the prior is missing, the fallback dispatch's full scan: the settings' scan, brute force for
+        // the pyramid (whose coarse pass would cost a dispatch over every texel).
+        const int shaderScan = !isPrior(scan)                          ? scan
                                : settings_.scan == ScanMethod::Pyramid ? LF_SCAN_BRUTE
                                                                        : int(settings_.scan);
-        pipelines_.emplace(key, makePipeline(shaderScan, prior, item.levels));
+        pipelines_.emplace(key, makePipeline(shaderScan, scan, item.levels));
     }
 }
 
@@ -168,8 +189,10 @@ bool FocusPass::scansLive(FocusMode mode) const {
 
 std::vector<int> FocusPass::dispatchScans(const FocusItem& item) const {
     const FocusMode mode = item.mode;
+    if (item.prior && scansLive(mode))
+        return {kPriorScan, kPriorFallback};
     if (item.prior)
-        return {kPriorScan};
+        return {kPriorScan}; // hybrid: the narrow scan around the prior or the precomputed value
     if (!scansLive(mode))
         return {LF_SCAN_BRUTE}; // precomputed, hybrid (its narrow scan) and the fixed focus
     if (settings_.scan == ScanMethod::Pyramid)
@@ -209,10 +232,11 @@ shader::FocusParams FocusPass::params(const NodeSettings& settings, FocusMode mo
     return p;
 }
 
-void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const {
+void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, bool prior,
+                           std::vector<FocusMaps>& retired) const {
     const bool pyramid = settings_.scan == ScanMethod::Pyramid;
     const bool guided = needsGuide(settings_);
-    if (maps.fits(width, height, pyramid, guided))
+    if (maps.fits(width, height, pyramid, guided, prior))
         return;
     if (maps.maps[0].valid())
         retired.push_back(std::move(maps));
@@ -223,6 +247,13 @@ void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, std::vector<F
         made.coarse = makeMap(*context_, (width + 1) / 2, (height + 1) / 2, "lf::node pyramid coarse map");
     if (guided)
         made.guide = makeGuide(*context_, width, height, "lf::node guide colours");
+    if (prior) // every texel may be listed once
+        made.priorList =
+            gpu::Buffer(*context_, {LF_NODE_PRIOR_LIST_HEADER_BYTES +
+                                        VkDeviceSize(width) * height * sizeof(std::uint32_t),
+                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                    gpu::MemoryKind::DeviceLocal, "lf::node prior fallback list"});
     maps = std::move(made);
 }
 
@@ -239,7 +270,7 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
         const ItemBuffers& b = item.buffers;
         const gpu::DescriptorWrite writes[] = {
             gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
-            gpu::DescriptorWrite::uniformBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
+            gpu::DescriptorWrite::storageBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
             gpu::DescriptorWrite::storageImage(2, target),
             gpu::DescriptorWrite::sampledImage(3, asset.cellMaps(), nearest_),
             gpu::DescriptorWrite::storageBuffer(4, *b.buffer, b.tableOffset, b.tableBytes),
@@ -249,13 +280,36 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
             gpu::DescriptorWrite::sampledImage(8, asset.viewLevel(1), linear_),
             gpu::DescriptorWrite::sampledImage(9, asset.viewLevel(2), linear_),
             gpu::DescriptorWrite::sampledImage(10, item.prior ? *item.previousMap : noPrevious_, nearest_),
-            gpu::DescriptorWrite::uniformBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
+            gpu::DescriptorWrite::storageBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
             // Written only when the chain is guided; otherwise a placeholder of the declared format.
             gpu::DescriptorWrite::storageImage(12, item.maps->guide.valid() ? item.maps->guide
                                                                             : placeholderGuide_),
+            gpu::DescriptorWrite::storageBuffer(13, item.maps->priorList.valid() ? item.maps->priorList
+                                                                                 : noList_),
         };
         item.sets[i] = pipeline(pipelineKey(scans[i], item.levels)).allocateSet(sets, writes);
     }
+}
+
+void FocusPass::startPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const {
+    // Empty, with the indirect dispatch's y and z at 1: {groups x, y, z, texels} = {0, 1, 1, 0}. Its last
+    // frame's use (two frames ago: the maps alternate with the history) is over first.
+    const gpu::DeviceFunctions& vk = context_->vk();
+    gpu::bufferBarrier(vk, cmd, list.handle(), kCompute | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                           VK_ACCESS_INDIRECT_COMMAND_READ_BIT,
+                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+    vk.vkCmdFillBuffer(cmd, list.handle(), 0, LF_NODE_PRIOR_LIST_HEADER_BYTES, 0u);
+    vk.vkCmdFillBuffer(cmd, list.handle(), sizeof(std::uint32_t), 2 * sizeof(std::uint32_t), 1u);
+    gpu::bufferBarrier(vk, cmd, list.handle(), VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                       kCompute, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+}
+
+void FocusPass::finishPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const {
+    // The narrow dispatch's list and group count, read as the fallback's indirect arguments and texels.
+    gpu::bufferBarrier(context_->vk(), cmd, list.handle(), kCompute, VK_ACCESS_SHADER_WRITE_BIT,
+                       kCompute | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_INDIRECT_COMMAND_READ_BIT);
 }
 
 void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
@@ -275,9 +329,17 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
         // The coarse pass covers the map with texels of twice the size.
         const int width = coarsePass ? (item.mapWidth + 1) / 2 : item.mapWidth;
         const int height = coarsePass ? (item.mapHeight + 1) / 2 : item.mapHeight;
-        pipeline(pipelineKey(scans[i], item.levels))
-            .dispatch(cmd, item.sets[i], item.params, gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
-                      gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
+        const gpu::ComputePipeline& dispatched = pipeline(pipelineKey(scans[i], item.levels));
+        if (scans[i] == kPriorScan && scans.size() > 1)
+            startPriorList(cmd, item.maps->priorList);
+        if (scans[i] == kPriorFallback) {
+            finishPriorList(cmd, item.maps->priorList);
+            dispatched.dispatchIndirect(cmd, item.sets[i], item.params, item.maps->priorList.handle());
+            continue;
+        }
+        dispatched.dispatch(cmd, item.sets[i], item.params,
+                            gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
+                            gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
     }
 }
 

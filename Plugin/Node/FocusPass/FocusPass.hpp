@@ -29,7 +29,8 @@ struct FocusMaps {
     gpu::Image maps[2];
     gpu::Image coarse;
     gpu::Image guide; // the scan's consensus colours (RGBA16F), where the filter chain has a weighted median
-    bool fits(int width, int height, bool pyramid, bool guided) const;
+    gpu::Buffer priorList; // the temporal prior's fallback list (temporal_prior.h), where the prior is on
+    bool fits(int width, int height, bool pyramid, bool guided, bool listed) const;
     std::uint64_t bytes() const;
 };
 
@@ -50,7 +51,8 @@ struct FocusItem {
     int mapHeight = 0;
     FocusMode mode = FocusMode::Live;
     shader::FocusParams params{};
-    // The temporal prior: one dispatch around the previous frame's focus (its result map), reprojected.
+    // The temporal prior: a narrow scan around the previous frame's focus (its result map), reprojected, then
+    // (live) the full scan of the texels where it is missing or no longer fits.
     bool prior = false;
     const gpu::Image* previousMap = nullptr;
     bool levels = false; // the asset has the views' level-of-detail chain
@@ -79,9 +81,11 @@ public:
     // Builds the pipelines the item's dispatches need that are made on first use (the temporal prior's, those
     // of assets with the level-of-detail chain; plan time).
     void preparePipelines(const FocusItem& item);
-    // Focus maps for a map of up to width x height texels (replacing `maps` when too small; the old images
-    // go to `retired`, which the caller keeps until the frames that used them complete).
-    void ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const;
+    // Focus maps for a map of up to width x height texels, with the prior's fallback list where `prior`
+    // (replacing `maps` when too small; the old images go to `retired`, which the caller keeps until the
+    // frames that used them complete).
+    void ensureMaps(FocusMaps& maps, int width, int height, bool prior,
+                    std::vector<FocusMaps>& retired) const;
 
     // Allocates the item's descriptor sets from `sets` (the frame's arena) and writes them (plan time: may
     // throw).
@@ -92,9 +96,12 @@ public:
 
 private:
     const gpu::ComputePipeline& pipeline(int key) const;
+    // The temporal prior's fallback list: emptied before the narrow dispatch, handed to the fallback's after.
+    void startPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
+    void finishPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
     static int pipelineKey(int scan, bool levels);
     std::vector<int> dispatchScans(const FocusItem& item) const; // LF_SCAN_* (or kPriorScan) per dispatch
-    gpu::ComputePipeline makePipeline(int scan, bool prior, bool levels) const;
+    gpu::ComputePipeline makePipeline(int scan, int priorKey, bool levels) const; // priorKey 0: none
 
     const gpu::Context* context_;
     FocusSettings settings_;
@@ -103,8 +110,9 @@ private:
     // Bound as the guide where the chain has no weighted median (the binding is declared RGBA16F). Its layout
     // changes in record(), which is const towards the pass' settings.
     mutable gpu::Image placeholderGuide_;
-    std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*, and kPriorScan
+    std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*, and the prior's keys
     gpu::Image noPrevious_;                         // bound as the previous map where there is none
+    gpu::Buffer noList_;                            // bound as the fallback list where there is none
 };
 
 } // namespace lf::node

@@ -27,9 +27,12 @@ layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
 //                        no longer fits (node_focus_prior, node_focus_prior_levels);
 //   LF_NODE_WITH_LEVELS  the asset has the views' level-of-detail chain (node_focus_levels, ..._prior_levels).
 layout(constant_id = LF_SPEC_OCCLUSION) const bool kOcclusion = false;
+#ifdef LF_NODE_WITH_PRIOR
+layout(constant_id = LF_NODE_SPEC_PRIOR_PASS) const int kPriorPass = LF_NODE_PRIOR_PASS_NARROW; // temporal_prior.h
+#endif
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
+layout(set = 0, binding = 1, std430) readonly buffer RaysBlock { ProxyRays rays; };
 layout(push_constant, std430) uniform ParamsBlock { FocusParams params; };
 // Disparities: the focus map, or the pyramid's half-resolution map in its coarse pass.
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
@@ -38,7 +41,7 @@ layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; }
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
 #define LF_NODE_VIEW_LEVEL_BINDING 7 // 7, 8, 9: the views' levels 2..4 (view_levels.glsl)
-#define LF_NODE_PRIOR_BINDING 10     // 10, 11: the previous focus map and its rays (temporal_prior.glsl)
+#define LF_NODE_PRIOR_BINDING 10     // 10, 11, 13: the previous map, its rays, the fallback list (temporal_prior.glsl)
 // The consensus colour at the chosen focus, where LF_NODE_FLAG_GUIDE asks for it (the weighted median's guide).
 layout(set = 0, binding = 12, rgba16f) uniform writeonly image2D guide;
 
@@ -145,9 +148,15 @@ float liveScan(ivec2 texel) {
 
 #ifdef LF_NODE_WITH_PRIOR
 // The live scan with the temporal prior: ± priorRays.steps hypotheses (of the live spacing, on the full scan's
-// own hypotheses) around the reprojected prior; the full scan where the prior is missing or where the lowest
-// cost lies at an end of that window (the minimum has moved beyond it: the prior no longer fits).
+// own hypotheses) around the reprojected prior. Where the lowest cost lies at an end of that window the minimum
+// has moved: the scan follows the descent beyond it, a hypothesis at a time, for up to as many steps again.
+// Where the prior is missing, or the cost of a covered texel still falls after those, the prior no longer fits:
+// the narrow dispatch lists the texel (kListed: nothing written) and the fallback dispatch scans it in full.
+const float kListed = -3.0e38;
 float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
+    if (kPriorPass == LF_NODE_PRIOR_PASS_FALLBACK) {
+        return hypothesis(scanHypotheses(kScan, texel, 0));
+    }
     float prior;
     if (reprojectPrior(ray, c, interval, prior)) {
         int n = gScan.hypotheses;
@@ -156,12 +165,24 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
         int steps = priorRays.steps;
         gScan.refineSteps = steps;
         int k = scanHypotheses(LF_SCAN_PYRAMID_REFINE, texel, centre);
-        bool beyond = (k == centre - steps && k > 0) || (k == centre + steps && k < n - 1);
-        if (!beyond) {
+        int towards = k == centre - steps && k > 0 ? -1 : (k == centre + steps && k < n - 1 ? 1 : 0);
+        for (int extra = 0; extra < 3 && towards != 0; ++extra) {
+            visit(k + towards); // gBest moves there only where the cost is lower
+            if (gBest.index != k + towards) {
+                towards = 0; // the cost rose: k is the minimum
+            } else {
+                k += towards;
+                towards = k > 0 && k < n - 1 ? towards : 0;
+            }
+        }
+        // A texel the proxy does not cover only feeds its covered neighbours' filters and bilinear reads: the
+        // narrow scan's choice will do.
+        if (towards == 0 || !c.valid) {
             return hypothesis(k);
         }
     }
-    return hypothesis(scanHypotheses(kScan, texel, 0));
+    listForFullScan(texel);
+    return kListed;
 }
 #endif
 
@@ -208,6 +229,12 @@ bool nearCoverage(vec2 pixel, float radius) {
 
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+#ifdef LF_NODE_WITH_PRIOR
+    // The prior's fallback dispatch runs over the list of texels the narrow one left.
+    if (kPriorPass == LF_NODE_PRIOR_PASS_FALLBACK && !listedTexel(texel)) {
+        return;
+    }
+#endif
     // The coarse pass covers the map with texels of twice the size (each the centre of a 2 x 2 block).
     ivec2 mapSize = kCoarse ? (rays.mapSize + 1) / 2 : rays.mapSize;
     if (any(greaterThanEqual(texel, mapSize))) {
@@ -286,6 +313,11 @@ void main() {
             d = gScan.rangeMax > gScan.rangeMin ? hypothesis(scanHypotheses(LF_SCAN_BRUTE, texel, 0)) : d;
         }
     }
+#ifdef LF_NODE_WITH_PRIOR
+    if (d == kListed) {
+        return; // the fallback dispatch writes it
+    }
+#endif
     imageStore(focusMap, texel, vec4(d));
     if (!kCoarse && (params.flags & LF_NODE_FLAG_GUIDE) != 0) {
         imageStore(guide, texel, vec4(consensusColour(d), 1.0));

@@ -2,9 +2,10 @@
 // The temporal prior of the live and hybrid focus modes (issue 12 item 2; docs/node.md "Temporal prior").
 // Each instance keeps, per camera, the focus maps the previous frame wrote and that frame's rays; the focus
 // pass reprojects that map into the current frame (temporal_prior.glsl) and scans a few hypotheses around it
-// instead of the whole range, falling back to the full scan per texel where the prior is missing or no
-// longer fits. A camera cut — a host flag, or a move or turn beyond the settings' thresholds — drops the
-// history, so the frame is exactly a fresh node's.
+// instead of the whole range; the texels where the prior is missing or no longer fits are listed and scanned
+// in full by a second, indirect dispatch over the list (node_focus.comp, temporal_prior.h). A camera cut — a
+// host flag, or a move or turn beyond the settings' thresholds — drops the history, so the frame is exactly a
+// fresh node's.
 #include "Core/Grid.hpp"
 #include "Node/FocusPass/FocusPass.hpp"
 #include "Node/NodeTypes.hpp"

@@ -3,19 +3,54 @@
 // the point, so the previous map is the depth of what each previous ray saw. For a current ray the prior is
 // found as the precomputed mode reprojects its cell maps (parallax-mapping style): take a disparity, put its
 // point on the current ray, project the point into the previous frame, read the previous map there, repeat.
-// It is missing where the point falls outside the previous map or the previous ray there missed the proxy
-// (new coverage), or where the iteration does not settle (a disocclusion: the previous frame saw something
-// else there). Needs `rays` (node_shared.h), node_ray.glsl, `gPixel`, and defines the previous map's bindings.
+// It is missing where the point falls beyond the previous map's edge or where the iteration does not settle (a
+// disocclusion: the previous frame saw something else there); where the previous ray missed the proxy (new
+// coverage at its edge) the neighbouring value it falls on is taken as a start, which the narrow scan checks. Needs `rays` (node_shared.h), node_ray.glsl, `gPixel`, and defines the previous map's bindings
+// (LF_NODE_PRIOR_BINDING + 0, 1) and the fallback list's (+ 3).
 #ifndef LF_NODE_TEMPORAL_PRIOR_GLSL
 #define LF_NODE_TEMPORAL_PRIOR_GLSL
 
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 0) uniform sampler2D previousMap;
-layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 1, std140) uniform PriorBlock { PriorRays priorRays; };
+// A storage buffer, not a uniform block: lavapipe (Mesa 22) inlines the uniform-block values that steer the
+// prior's loops and branches into the shader and so compiles the pipeline anew whenever they change, inside
+// the frame's GPU time (seconds a frame on a moving camera); values read from a storage buffer are never inlined.
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 1, std430) readonly buffer PriorBlock { PriorRays priorRays; };
 
-// The previous map's texel under a target pixel of the previous frame.
+// The texels the narrow dispatch leaves to the fallback dispatch (temporal_prior.h).
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 3, std430) buffer PriorList {
+    uvec4 priorListHeader; // groups x, y, z (the fallback's indirect dispatch), texels listed
+    uint priorListTexels[];
+};
+
+// Leaves `texel` to the fallback dispatch.
+void listForFullScan(ivec2 texel) {
+    uint i = atomicAdd(priorListHeader.w, 1u);
+    if (i % uint(LF_NODE_GROUP * LF_NODE_GROUP) == 0u) {
+        atomicAdd(priorListHeader.x, 1u);
+    }
+    priorListTexels[i] = uint(texel.x) | (uint(texel.y) << 16u);
+}
+
+// The fallback dispatch's texel for this invocation; false past the end of the list.
+bool listedTexel(out ivec2 texel) {
+    uint i = gl_WorkGroupID.x * uint(LF_NODE_GROUP * LF_NODE_GROUP) + gl_LocalInvocationIndex;
+    texel = ivec2(0);
+    if (i >= priorListHeader.w) {
+        return false;
+    }
+    uint packed = priorListTexels[i];
+    texel = ivec2(packed & 0xffffu, packed >> 16u);
+    return true;
+}
+
+// The previous map's texel under a target pixel of the previous frame, clamped to the map: false only beyond
+// kPriorReach texels outside it (the rectangle moves with the camera; its edge texels hold the prior of a
+// texel or two beyond, as good a start for the narrow scan as any, which checks it).
+const float kPriorReach = 2.0;
 bool previousTexel(vec2 pixel, out ivec2 texel) {
-    texel = ivec2(floor((pixel - priorRays.rectOrigin) / priorRays.mapScale));
-    return all(greaterThanEqual(texel, ivec2(0))) && all(lessThan(texel, priorRays.mapSize));
+    vec2 t = floor((pixel - priorRays.rectOrigin) / priorRays.mapScale);
+    texel = clamp(ivec2(t), ivec2(0), priorRays.mapSize - 1);
+    return all(lessThanEqual(abs(t - vec2(texel)), vec2(kPriorReach)));
 }
 
 // Where the previous frame saw an asset-space point: its target pixel (false behind the previous camera).
@@ -31,7 +66,7 @@ bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior) {
     bool inside = previousTexel(gPixel, texel);
     prior = inside ? clamp(texelFetch(previousMap, texel, 0).r, interval.x, interval.y) : 0.0;
     if (!c.valid) {
-        return inside; // a texel the proxy does not cover only needs a value the map can be filtered with
+        return true; // a texel the proxy does not cover only needs a value the map can be filtered with
     }
     float d = inside ? prior : 0.5 * (interval.x + interval.y);
     float step = 3.4e38;
@@ -41,9 +76,11 @@ bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior) {
         if (!previousPixel(p, pixel) || !previousTexel(pixel, texel)) {
             return false;
         }
-        // The previous frame's ray towards the point must have met the proxy for its map to hold it.
+        // The previous frame's ray towards the point missed the proxy (new coverage at its edge): the map's
+        // value there is a neighbour's, a start for the narrow scan, which checks it, but no fixed point.
         if (!coverageOf(Ray(priorRays.camera, p - priorRays.camera)).valid) {
-            return false;
+            prior = clamp(texelFetch(previousMap, texel, 0).r, interval.x, interval.y);
+            return true;
         }
         float next = clamp(texelFetch(previousMap, texel, 0).r, interval.x, interval.y);
         step = abs(next - d);

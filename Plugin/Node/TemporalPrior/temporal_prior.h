@@ -6,6 +6,18 @@
 
 #include "node_shared.h"
 
+// node_focus.comp's specialisation constant for the prior's two dispatches (beside focus_params.h's): the
+// narrow scan around the prior, which lists the texels it leaves (the prior missing or no longer fitting),
+// then the full scan of the listed texels alone, dispatched indirectly over the list, so that the few texels
+// that need the whole range run side by side instead of holding up the SIMD lanes of neighbours that do not.
+#define LF_NODE_SPEC_PRIOR_PASS 5
+#define LF_NODE_PRIOR_PASS_NARROW 0
+#define LF_NODE_PRIOR_PASS_FALLBACK 1
+// The list (a storage buffer per focus map): a VkDispatchIndirectCommand (groups x, y, z) and the count of
+// texels, then one uint per texel (x | y << 16). The narrow dispatch counts a group for every
+// LF_NODE_GROUP² texels it adds.
+#define LF_NODE_PRIOR_LIST_HEADER_BYTES 16
+
 #ifdef __cplusplus
 namespace lf::node::shader {
 #endif
