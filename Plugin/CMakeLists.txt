@@ -29,6 +29,7 @@ add_library(lf_node STATIC
     Node/CompositePass/CompositePass.hpp Node/CompositePass/CompositePass.cpp
     Node/CompositePass/composite_params.h
     Node/FrameArena.hpp Node/FrameArena.cpp
+    Node/PassTimestamps.hpp Node/PassTimestamps.cpp
     Node/DrawPlan.hpp Node/DrawPlan.cpp
     Node/LightFieldNode.hpp Node/LightFieldNode.cpp
 )

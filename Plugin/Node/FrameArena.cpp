@@ -19,11 +19,6 @@ VkDeviceSize offsetAlignment(const gpu::Context& context) {
                     context.limits().minStorageBufferOffsetAlignment);
 }
 
-std::uint32_t queryCount(std::size_t items) {
-    return std::uint32_t(
-        2 + 3 * items); // start, uploads; focus, filter per item; a composite per camera (<= items)
-}
-
 VkDeviceSize tableStrideFor(const gpu::Context& context, int maxViews) {
     return roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), offsetAlignment(context));
 }
@@ -38,55 +33,18 @@ FrameArena::FrameArena(const gpu::Context& context, const ArenaSize& size)
                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                      gpu::MemoryKind::Upload, "lf::node frame uniforms"});
     sets = gpu::DescriptorArena(context, std::uint32_t(items) * size.setsPerItem, "lf::node frame sets");
-    if (size.timestamps)
-        queries = gpu::TimestampQueries(context, queryCount(items));
+    timestamps = PassTimestamps(context, items, size.timestamps);
 }
 
 bool FrameArena::holds(const ArenaSize& size) const {
     return items >= size.items && tableStride >= VkDeviceSize(size.maxViews) * sizeof(std::int32_t) &&
            sets.setsPerPool() >= std::uint32_t(size.items) * size.setsPerItem &&
-           (queries.count() > 0) == size.timestamps;
-}
-
-void FrameArena::stamp(VkCommandBuffer cmd, PassKind kind) {
-    if (queries.count() == 0)
-        return;
-    if (stamps.empty())
-        queries.reset(cmd);
-    queries.write(cmd, std::uint32_t(stamps.size()));
-    stamps.push_back(kind);
-}
-
-std::optional<PassTimes> FrameArena::times() const {
-    if (stamps.size() < 2 || !queries.supported())
-        return std::nullopt;
-    PassTimes times;
-    times.items = itemsRecorded;
-    for (std::uint32_t i = 1; i < stamps.size(); ++i) {
-        const double ms = queries.elapsedMs(i - 1, i).value_or(0.0);
-        switch (stamps[i]) {
-        case PassKind::Upload:
-            times.uploadMs += ms;
-            break;
-        case PassKind::Focus:
-            times.focusMs += ms;
-            break;
-        case PassKind::Filter:
-            times.filterMs += ms;
-            break;
-        case PassKind::Composite:
-            times.compositeMs += ms;
-            break;
-        case PassKind::Start:
-            break;
-        }
-    }
-    return times;
+           timestamps.enabled() == size.timestamps;
 }
 
 void FrameArena::reset() {
     used = 0;
-    stamps.clear();
+    timestamps.reset();
     itemsRecorded = 0;
     sets.reset();
 }

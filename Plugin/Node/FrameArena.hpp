@@ -7,9 +7,9 @@
 #include "Gpu/Context.hpp"
 #include "Gpu/Descriptors.hpp"
 #include "Gpu/RenderPass.hpp"
-#include "Gpu/TimestampQueries.hpp"
 #include "Node/FocusPass/FocusPass.hpp"
 #include "Node/NodeTypes.hpp"
+#include "Node/PassTimestamps.hpp"
 
 #include <cstdint>
 #include <deque>
@@ -29,9 +29,6 @@ struct ArenaSize {
     std::uint32_t setsPerItem = 1; // descriptor sets one item takes, all passes together
     bool timestamps = false;       // NodeSettings::passTimestamps
 };
-
-// Which pass the time up to a timestamp belongs to.
-enum class PassKind { Start, Upload, Focus, Filter, Composite };
 
 struct FrameArena {
     FrameArena(const gpu::Context& context, const ArenaSize& size);
@@ -53,15 +50,9 @@ struct FrameArena {
     std::vector<gpu::Framebuffer> framebuffers;
     std::vector<std::shared_ptr<const NodeAsset>> assets; // kept alive while the GPU reads them
 
-    // Pass timestamps: 2 + 2 per item + 1 per camera (start, uploads; focus and filter per item; each
-    // composite render pass), each closing the time since the previous one.
-    gpu::TimestampQueries queries;
-    std::vector<PassKind> stamps; // what each written query closes
+    PassTimestamps timestamps; // NodeSettings::passTimestamps
     int itemsRecorded = 0;
-    // Records the next timestamp (outside a render pass; nothing without timestamps).
-    void stamp(VkCommandBuffer cmd, PassKind kind);
-    // The times between the stamps written, once the frame completed.
-    std::optional<PassTimes> times() const;
+    std::optional<PassTimes> times() const { return timestamps.times(itemsRecorded); }
 };
 
 class FrameArenas {

@@ -351,28 +351,34 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
 void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
                             std::vector<std::vector<DrawItem>>& items) {
     const VkCommandBuffer cmd = ctx.commandBuffer;
-    arena.stamp(cmd, PassKind::Start);
+    PassTimestamps& stamps = arena.timestamps;
+    stamps.stamp(cmd, PassKind::Start);
     // Every view the frame needs is uploaded first, once per asset.
     for (auto& [id, inst] : instances_)
         inst->desc.asset->recordStaged(cmd);
-    arena.stamp(cmd, PassKind::Upload);
+    stamps.stamp(cmd, PassKind::Upload);
+    const auto stampFocus = [&](FocusDispatch dispatch) {
+        stamps.stamp(cmd, dispatch == FocusDispatch::PyramidCoarse ? PassKind::FocusCoarse
+                          : dispatch == FocusDispatch::AroundPrior ? PassKind::Prior
+                                                                   : PassKind::Focus);
+    };
     std::size_t framebuffer = 0;
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {
         if (items[v].empty())
             continue;
         std::vector<CompositeItem> composites;
         for (DrawItem& item : items[v]) {
-            focus_->record(cmd, item.focus);
-            arena.stamp(cmd, PassKind::Focus);
+            focus_->record(cmd, item.focus,
+                           stamps.enabled() ? stampFocus : std::function<void(FocusDispatch)>{});
             filter_->record(cmd, settings_.focus.filters, settings_.focus.guideSigma, item.filtered,
                             item.focus, arena.sets);
             CompositePass::prepare(cmd, item.composite);
-            arena.stamp(cmd, PassKind::Filter);
+            stamps.stamp(cmd, PassKind::Filter);
             composites.push_back(item.composite);
             ++arena.itemsRecorded;
         }
         composite_->record(cmd, arena.framebuffers[framebuffer++], viewportOf(ctx.views[v]), composites);
-        arena.stamp(cmd, PassKind::Composite);
+        stamps.stamp(cmd, PassKind::Composite);
     }
 }
 

@@ -146,13 +146,17 @@ struct NodeSettings {
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
     TemporalSettings temporal;
     // Write GPU timestamps around each pass (LightFieldNode::passTimes); off: no queries are recorded.
+    // Hosts may turn it on from the environment (LF_NODE_PASS_TIMES=1, passTimesRequestedByEnvironment()).
     bool passTimestamps = false;
 };
 
-// GPU time of one execute's passes, from timestamps between them (NodeSettings::passTimestamps).
+// GPU time of one execute's passes, from timestamps between them (NodeSettings::passTimestamps;
+// PassTimestamps).
 struct PassTimes {
     double uploadMs = 0.0;    // views streamed in, with their coarse level
-    double focusMs = 0.0;     // the focus passes of every item
+    double focusMs = 0.0;     // the focus passes of every item (the two below included)
+    double coarseMs = 0.0;    //   of which the pyramid's coarse dispatches
+    double priorMs = 0.0;     //   of which the scans around the temporal prior
     double filterMs = 0.0;    // their filter chains
     double compositeMs = 0.0; // the composite render passes
     int items = 0;            // instances × cameras recorded (an instance that shows nothing is none)

@@ -8,6 +8,7 @@
 #include "Core/Error.hpp"
 #include "Core/ProgressBar.hpp"
 #include "EvaluationReport.hpp"
+#include "Node/PassTimestamps.hpp"
 #include "ToolError.hpp"
 
 #include <cstdio>
@@ -75,6 +76,9 @@ Command evaluationCommand(EvaluationArguments& a) {
         .integer("timing-runs", "N", s.timingRuns, {1, 100},
                  "draw the node N times along each path (a fresh node each time); a frame's GPU time is its "
                  "least")
+        .flag("pass-times", s.passTimes,
+              "GPU timestamps between the node's passes: ms per pass and frame in the table and the JSON "
+              "(also LF_NODE_PASS_TIMES=1)")
         .section("output")
         .outputFile("json", a.json, "every frame's figures and each path's summary as JSON")
         .text("plots", "DIR", a.plots, "DIR/<path>.png: PSNR, temporal error and GPU time along each path")
@@ -105,6 +109,7 @@ Command evaluationCommand(EvaluationArguments& a) {
                 other.focus = lf::scene::FocusMode::Precomputed;
                 a.settings.variants.push_back({"precomputed", other});
             }
+            a.settings.passTimes = a.settings.passTimes || lf::node::passTimesRequestedByEnvironment();
             a.settings.scene = a.scene;
             a.settings.anchor = std::size_t(a.placement);
             if (a.save)

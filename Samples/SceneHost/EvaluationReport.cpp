@@ -80,12 +80,40 @@ const std::vector<std::string>& summaryNames() {
     return names;
 }
 
+// The node's passes as the pass timestamps name them (FrameMetrics::passes), in the order they run.
+struct PassField {
+    const char* name;
+    double node::PassTimes::*ms;
+};
+constexpr PassField kPassFields[] = {
+    {"upload", &node::PassTimes::uploadMs}, {"focus", &node::PassTimes::focusMs},
+    {"coarse", &node::PassTimes::coarseMs}, {"prior", &node::PassTimes::priorMs},
+    {"filter", &node::PassTimes::filterMs}, {"composite", &node::PassTimes::compositeMs},
+};
+
+bool hasPassTimes(const PathResult& path) {
+    return std::any_of(path.frames.begin(), path.frames.end(),
+                       [](const FrameMetrics& f) { return f.passes.has_value(); });
+}
+
 std::string number(double value, const char* format = "%.2f") {
     if (std::isnan(value))
         return "-";
     char text[32];
     std::snprintf(text, sizeof(text), format, value);
     return text;
+}
+
+double passMedian(const PathResult& path, double node::PassTimes::*ms) {
+    return medianOf(
+        finiteValues(path, [ms](const FrameMetrics& f) { return f.passes ? *f.passes.*ms : kNone; }));
+}
+
+// " text", right-aligned in a column of the passes' width.
+std::string column(const std::string& text) {
+    char cell[32];
+    std::snprintf(cell, sizeof(cell), " %9s", text.c_str());
+    return cell;
 }
 
 } // namespace
@@ -142,6 +170,12 @@ Summary summarise(const PathResult& path) {
         {"uncovered_frames", double(uncoveredMs.size())},
         {"gpu_ms_uncovered_median", medianOf(uncoveredMs)},
         {"gpu_ms_uncovered_max", maxOf(uncoveredMs)},
+        // The node's passes (--pass-times; NaN without), medians over the frames.
+        {"pass_upload_ms_median", passMedian(path, &node::PassTimes::uploadMs)},
+        {"pass_focus_ms_median", passMedian(path, &node::PassTimes::focusMs)},
+        {"pass_prior_ms_median", passMedian(path, &node::PassTimes::priorMs)},
+        {"pass_filter_ms_median", passMedian(path, &node::PassTimes::filterMs)},
+        {"pass_composite_ms_median", passMedian(path, &node::PassTimes::compositeMs)},
     };
 }
 
@@ -203,6 +237,12 @@ std::string evaluationTable(const EvaluationResult& result) {
                       "time", "cov%", "seen%", "PSNRseen", "blend", "PSNRcov", "blend", "SSIMs", "off%",
                       "temporal", "gpu ms", "ms/Mpx");
         out += line;
+        if (hasPassTimes(path)) { // the passes' columns go on the same lines, after the frame's
+            out.pop_back();
+            for (const PassField& field : kPassFields)
+                out += column(field.name);
+            out += "\n";
+        }
         for (const FrameMetrics& f : path.frames) {
             std::snprintf(line, sizeof(line), "%5d %7.3f %6.2f %6.2f %8s %8s %8s %8s %6s %6s %8s %8s %9s\n",
                           f.index, double(f.time), 100.0 * f.coverage(),
@@ -214,6 +254,12 @@ std::string evaluationTable(const EvaluationResult& result) {
                           number(f.temporal, "%.4f").c_str(), number(f.gpuMs, "%.1f").c_str(),
                           number(f.msPerCoveredMegapixel(), "%.0f").c_str());
             out += line;
+            if (f.passes) {
+                out.pop_back();
+                for (const PassField& field : kPassFields)
+                    out += column(number(*f.passes.*field.ms, "%.1f"));
+                out += "\n";
+            }
         }
     }
     out += "\nsummary (seen: pixels some grid view saw; covered: every pixel a proxy covers)\n";
@@ -244,6 +290,20 @@ std::string evaluationTable(const EvaluationResult& result) {
     return out;
 }
 
+namespace {
+
+nlohmann::json passJson(const std::optional<node::PassTimes>& passes) {
+    if (!passes)
+        return nullptr;
+    nlohmann::json out = nlohmann::json::object();
+    for (const PassField& field : kPassFields)
+        out[field.name] = *passes.*field.ms;
+    out["items"] = passes->items;
+    return out;
+}
+
+} // namespace
+
 void writeEvaluationJson(const std::filesystem::path& file, const EvaluationResult& result,
                          const std::vector<RequirementResult>& requirements) {
     using nlohmann::json;
@@ -272,7 +332,8 @@ void writeEvaluationJson(const std::filesystem::path& file, const EvaluationResu
                               {"blend_temporal_error", f.blendTemporal},
                               {"gpu_ms", f.gpuMs},
                               {"blend_gpu_ms", f.blendGpuMs},
-                              {"ms_per_covered_mpx", f.msPerCoveredMegapixel()}});
+                              {"ms_per_covered_mpx", f.msPerCoveredMegapixel()},
+                              {"pass_ms", passJson(f.passes)}});
         json summary = json::object();
         for (const auto& [name, value] : summarise(path))
             summary[name] = value;

@@ -4,6 +4,7 @@
 // which draws every placed light field depth-tested against the scene. The implementation goes through the
 // render-graph node's public API only (NodeLightFieldPass.cpp).
 #include "Core/Grid.hpp"
+#include "Node/NodeTypes.hpp"
 #include "Scene/Camera.hpp"
 #include "Scene/RenderTarget.hpp"
 #include "Scene/SceneModel.hpp"
@@ -61,6 +62,9 @@ public:
     // Every placement as drawn at the node matrices `world`.
     virtual std::vector<DrawnPlacement> placements(const std::vector<glm::mat4>& world) const = 0;
     virtual std::string description() const = 0;
+    // The GPU time of `frame`'s light field passes, once it completed (PassOptions::passTimestamps or
+    // LF_NODE_PASS_TIMES=1; until the pass records the next frame); nullopt when not measured.
+    virtual std::optional<node::PassTimes> passTimes(std::uint64_t frame) const = 0;
 };
 
 struct PassOptions {
@@ -72,6 +76,9 @@ struct PassOptions {
     std::optional<bool> temporalPrior;
     std::optional<bool> levelOfDetail;
     std::optional<scene::FocusMode> focus; // every placement's focus mode
+    // GPU timestamps between the node's passes (NodeSettings::passTimestamps); also on with
+    // LF_NODE_PASS_TIMES=1 in the environment.
+    bool passTimestamps = false;
 };
 
 // Loads every asset the scene places and prepares their instances. Errors name the glTF file and the

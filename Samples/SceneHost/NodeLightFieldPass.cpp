@@ -6,6 +6,7 @@
 #include "LightFieldPass.hpp"
 #include "Node/AssetSource.hpp"
 #include "Node/LightFieldNode.hpp"
+#include "Node/PassTimestamps.hpp"
 #include "PlacedAssets.hpp"
 #include "Scene/SceneAnimation.hpp"
 
@@ -124,6 +125,7 @@ public:
             desc.boxDepth = placement.proxy == scene::ProxyKind::Box ? placement.depth / scale : 0.0f;
             instances_.push_back({node_.createInstance(desc), placement.node, scale, index});
         }
+        settings.passTimestamps = options.passTimestamps || node::passTimesRequestedByEnvironment();
         node_.setSettings(settings);
         node_.compile({scene::kColourFormat, scene::kDepthFormat, node::DepthConvention::Standard});
         description_ = std::to_string(instances_.size()) + " drawn by the render-graph node (" +
@@ -182,6 +184,9 @@ public:
         return drawn;
     }
     std::string description() const override { return description_; }
+    std::optional<node::PassTimes> passTimes(std::uint64_t frame) const override {
+        return node_.passTimes(frame);
+    }
 
 private:
     struct Instance {

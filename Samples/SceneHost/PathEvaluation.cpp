@@ -142,7 +142,8 @@ public:
           timestamps_(context, 2) {}
 
     ImageRGBA8 render(LightFieldPass& pass, std::uint64_t frame, const scene::Camera& camera,
-                      const std::vector<glm::mat4>& world, double& gpuMs) {
+                      const std::vector<glm::mat4>& world, double& gpuMs,
+                      std::optional<node::PassTimes>* passes = nullptr) {
         const FrameInfo info{frame, frame - 1};
         context_->submitAndWait([&](VkCommandBuffer cmd) {
             timestamps_.reset(cmd);
@@ -152,6 +153,8 @@ public:
             timestamps_.write(cmd, 1, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
         });
         gpuMs = timestamps_.elapsedMs(0, 1).value_or(std::numeric_limits<double>::quiet_NaN());
+        if (passes)
+            *passes = pass.passTimes(frame);
         return gpu::readbackRGBA8(*context_, target_->colour());
     }
 
@@ -226,6 +229,11 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
 
     int done = 0;
     totalFrames *= int(settings.variants.size());
+    const auto optionsOf = [&settings](const EvaluationSettings::Variant& variant) {
+        PassOptions options = variant.options;
+        options.passTimestamps = options.passTimestamps || settings.passTimes;
+        return options;
+    };
     for (ResolvedPath& path : paths) {
         // A fresh node per path and variant: each path is measured as if it ran alone, the variants
         // interleaved frame by frame.
@@ -237,10 +245,10 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
         std::vector<Measured> measured;
         for (const EvaluationSettings::Variant& variant : settings.variants) {
             Measured m;
-            const bool plain =
-                !variant.options.temporalPrior && !variant.options.levelOfDetail && !variant.options.focus;
+            const bool plain = !variant.options.temporalPrior && !variant.options.levelOfDetail &&
+                               !variant.options.focus && !settings.passTimes;
             m.pass = plain && firstPass ? std::move(firstPass)
-                                        : createLightFieldPass(context, scene, variant.options);
+                                        : createLightFieldPass(context, scene, optionsOf(variant));
             m.result.name = variant.label.empty() ? path.name : path.name + " [" + variant.label + "]";
             m.result.fps = path.fps;
             measured.push_back(std::move(m));
@@ -282,7 +290,7 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
                 m.position = camera.position();
                 m.blendGpuMs = blendGpuMs;
                 const ImageRGBA8 nodeFrame =
-                    frames.render(*variant.pass, std::uint64_t(k + 1), camera, world, m.gpuMs);
+                    frames.render(*variant.pass, std::uint64_t(k + 1), camera, world, m.gpuMs, &m.passes);
                 const ImageF node = toFloat(nodeFrame);
                 m.pixels = truthFrame.covered.size();
                 m.covered = count(truthFrame.covered);
@@ -335,14 +343,19 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
         for (int run = 1; run < settings.timingRuns; ++run) {
             for (std::size_t v = 0; v < measured.size(); ++v) {
                 std::unique_ptr<LightFieldPass> timed =
-                    createLightFieldPass(context, scene, settings.variants[v].options);
+                    createLightFieldPass(context, scene, optionsOf(settings.variants[v]));
                 for (FrameMetrics& m : measured[v].result.frames) {
                     const float time = float(m.index) / path.fps;
                     const std::vector<glm::mat4> world =
                         scene::worldTransformsAt(scene, path.animation, time);
                     double ms = 0.0;
-                    frames.render(*timed, std::uint64_t(m.index + 1), path.camera.at(time, world), world, ms);
-                    m.gpuMs = std::min(m.gpuMs, ms);
+                    std::optional<node::PassTimes> passes;
+                    frames.render(*timed, std::uint64_t(m.index + 1), path.camera.at(time, world), world, ms,
+                                  &passes);
+                    if (ms < m.gpuMs) {
+                        m.gpuMs = ms;
+                        m.passes = passes;
+                    }
                     reportProgress(progress, ++done, totalFrames);
                 }
             }

@@ -34,6 +34,9 @@ struct EvaluationSettings {
     // Runs of the node along each path for its GPU time: a frame's time is its least over the runs (the first
     // run is the one scored; the others draw the node alone).
     int timingRuns = 1;
+    // GPU timestamps between the node's passes (PassOptions::passTimestamps) for every variant: each frame
+    // reports them beside its GPU time (from the same run as that time).
+    bool passTimes = false;
     gpu::ContextOptions device;
     // The node configurations measured, interleaved frame by frame on the same path (issue 12: ratios in one
     // run); each gives its own path result, named "<path>" for the first and "<path> [label]" for the rest.
@@ -62,6 +65,7 @@ struct FrameMetrics {
     double blendTemporal = 0.0; // the fixed-focus blend's, over the covered pixels
     double gpuMs = 0.0;         // the node's commands (timestamps around execute), least over timing runs
     double blendGpuMs = 0.0;
+    std::optional<node::PassTimes> passes; // of the run gpuMs is from (EvaluationSettings::passTimes)
     double coverage() const { return pixels ? double(covered) / double(pixels) : 0.0; }
     double msPerCoveredMegapixel() const;
 };

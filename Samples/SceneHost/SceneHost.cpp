@@ -9,6 +9,7 @@
 #include "Gpu/TimestampQueries.hpp"
 #include "Gpu/Transfer.hpp"
 #include "LightFieldPass.hpp"
+#include "Node/PassTimestamps.hpp"
 #include "QuiltHost.hpp"
 #include "Scene/GltfLoader.hpp"
 #include "Scene/SceneAnimation.hpp"
@@ -21,7 +22,20 @@
 namespace lf::host {
 namespace {
 
-enum Stage : std::size_t { Animate, Opaque, LightFields, SubmitWait, Readback, Stills, Encode };
+enum Stage : std::size_t {
+    Animate,
+    Opaque,
+    LightFields,
+    SubmitWait,
+    Readback,
+    Stills,
+    Encode,
+    // The node's passes, with LF_NODE_PASS_TIMES=1 (parts of LightFields)
+    PassUpload,
+    PassFocus,
+    PassFilter,
+    PassComposite
+};
 
 // The animation to play: the one given, else the first that moves the camera node, else the first.
 int animationOf(const scene::Scene& scene, const std::optional<int>& given, int cameraNode) {
@@ -75,13 +89,16 @@ HostResult runHost(const HostSettings& settings) {
         result.videoCodec = video->codecName();
     }
 
-    FrameTimings timings({{"animate"},
-                          {"opaque (gpu)", false},
-                          {"lightfield (gpu)", false},
-                          {"submit+wait"},
-                          {"readback"},
-                          {"png write"},
-                          {"video encode"}});
+    std::vector<StageSpec> stages{
+        {"animate"},   {"opaque (gpu)", false}, {"lightfield (gpu)", false}, {"submit+wait"}, {"readback"},
+        {"png write"}, {"video encode"}};
+    const bool passStages = lightFields && node::passTimesRequestedByEnvironment(); // the pass sets it on
+    if (passStages)
+        stages.insert(stages.end(), {{"lf upload (gpu)", false},
+                                     {"lf focus (gpu)", false},
+                                     {"lf filter (gpu)", false},
+                                     {"lf composite (gpu)", false}});
+    FrameTimings timings(stages);
     const scene::Lighting lighting;
     ProgressBar bar("rendering");
     for (int frame = 0; frame < settings.frames; ++frame) {
@@ -105,6 +122,14 @@ HostResult runHost(const HostSettings& settings) {
         timings.add(SubmitWait, millisecondsSince(start));
         timings.add(Opaque, timestamps.elapsedMs(0, 1).value_or(0.0));
         timings.add(LightFields, timestamps.elapsedMs(1, 2).value_or(0.0));
+        if (const std::optional<node::PassTimes> passes =
+                lightFields ? lightFields->passTimes(info.frame) : std::nullopt;
+            passes && passStages) {
+            timings.add(PassUpload, passes->uploadMs);
+            timings.add(PassFocus, passes->focusMs);
+            timings.add(PassFilter, passes->filterMs);
+            timings.add(PassComposite, passes->compositeMs);
+        }
 
         start = std::chrono::steady_clock::now();
         const ImageRGBA8 pixels = gpu::readbackRGBA8(context, target->colour());

@@ -1,6 +1,6 @@
 lf_add_test(lf_tests_node
     SOURCES NodeFixtures.hpp NodeConsistencyTests.cpp NodeGeometryTests.cpp NodeGoldenTests.cpp NodeExecuteTests.cpp
-             NodeStreamingTests.cpp NodePlanTests.cpp NodeDepthRangeTests.cpp NodeMultiViewTests.cpp
+             NodePassTimestampTests.cpp NodeStreamingTests.cpp NodePlanTests.cpp NodeDepthRangeTests.cpp NodeMultiViewTests.cpp
              NodeCoverageBench.cpp NodeScreenBoundsTests.cpp NodeApertureTests.cpp
              NodeViewLevelTests.cpp NodeTemporalPriorTests.cpp NodeViewSelectionTests.cpp
     LIBRARIES lf_runner lf_asset lf_display $<TARGET_NAME_IF_EXISTS:lf_node_lfa>)

@@ -258,7 +258,8 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
     }
 }
 
-void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
+void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
+                       const std::function<void(FocusDispatch)>& dispatched) const {
     const std::vector<int> scans = dispatchScans(item);
     // The previous map was left readable by the fragment stage (the composite); the pass reads it here.
     gpu::Image& previous = const_cast<gpu::Image&>(item.prior ? *item.previousMap : noPrevious_);
@@ -278,6 +279,10 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
         pipeline(pipelineKey(scans[i], item.levels))
             .dispatch(cmd, item.sets[i], item.params, gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
                       gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
+        if (dispatched)
+            dispatched(coarsePass               ? FocusDispatch::PyramidCoarse
+                       : scans[i] == kPriorScan ? FocusDispatch::AroundPrior
+                                                : FocusDispatch::Scan);
     }
 }
 

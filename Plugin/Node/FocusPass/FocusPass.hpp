@@ -16,10 +16,14 @@
 #include "focus_params.h"
 
 #include <array>
+#include <functional>
 #include <map>
 #include <vector>
 
 namespace lf::node {
+
+// What a focus dispatch scans (the pass timestamps tell them apart).
+enum class FocusDispatch { Scan, PyramidCoarse, AroundPrior };
 
 class NodeAsset;
 
@@ -88,7 +92,9 @@ public:
     void writeSets(FocusItem& item, gpu::DescriptorArena& sets) const;
     // Records the item's dispatches, which write maps[0] (record time: commands only, every input resolved
     // by writeSets).
-    void record(VkCommandBuffer cmd, FocusItem& item) const;
+    // `dispatched` (when given) is called after each dispatch with its kind, for the pass timestamps.
+    void record(VkCommandBuffer cmd, FocusItem& item,
+                const std::function<void(FocusDispatch)>& dispatched = {}) const;
 
 private:
     const gpu::ComputePipeline& pipeline(int key) const;
