@@ -19,6 +19,8 @@ VkDeviceSize offsetAlignment(const gpu::Context& context) {
                     context.limits().minStorageBufferOffsetAlignment);
 }
 
+constexpr VkDeviceSize kBlocksPerItem = 4; // ItemBlocks
+
 VkDeviceSize tableStrideFor(const gpu::Context& context, int maxViews) {
     return roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), offsetAlignment(context));
 }
@@ -26,10 +28,12 @@ VkDeviceSize tableStrideFor(const gpu::Context& context, int maxViews) {
 } // namespace
 
 FrameArena::FrameArena(const gpu::Context& context, const ArenaSize& size)
-    : items(size.items), stride(roundUp(sizeof(shader::ProxyRays), offsetAlignment(context))),
-      priorStride(roundUp(sizeof(shader::PriorRays), offsetAlignment(context))),
+    : items(size.items),
+      blockStride(roundUp(std::max({sizeof(shader::ProxyRays), sizeof(shader::PriorRays),
+                                    sizeof(shader::FocusParams), sizeof(shader::CompositeParams)}),
+                          offsetAlignment(context))),
       tableStride(tableStrideFor(context, size.maxViews)) {
-    uniforms = gpu::Buffer(context, {(stride + priorStride + tableStride) * items,
+    uniforms = gpu::Buffer(context, {(kBlocksPerItem * blockStride + tableStride) * items,
                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                      gpu::MemoryKind::Upload, "lf::node frame uniforms"});
     sets = gpu::DescriptorArena(context, std::uint32_t(items) * size.setsPerItem, "lf::node frame sets");
@@ -49,19 +53,22 @@ void FrameArena::reset() {
     sets.reset();
 }
 
-ItemBuffers FrameArena::push(std::span<const std::byte> rays, std::span<const std::byte> prior,
-                             std::span<const std::int32_t> slotTable) {
-    if (used + stride + priorStride + tableStride > uniforms.size() || rays.size() > stride ||
-        prior.size() > priorStride || slotTable.size_bytes() > tableStride)
+ItemBuffers FrameArena::push(const ItemBlocks& blocks, std::span<const std::int32_t> slotTable) {
+    if (used + kBlocksPerItem * blockStride + tableStride > uniforms.size() ||
+        slotTable.size_bytes() > tableStride)
         fail(Errc::Internal, "lf::node: frame arena full");
     ItemBuffers b;
     b.buffer = &uniforms;
-    b.raysOffset = used;
-    uniforms.write(rays, used);
-    used += stride;
-    b.priorOffset = used;
-    uniforms.write(prior, used);
-    used += priorStride;
+    const auto put = [&](const auto& block) {
+        const VkDeviceSize at = used;
+        uniforms.write(std::as_bytes(std::span(&block, 1)), at);
+        used += blockStride;
+        return at;
+    };
+    b.raysOffset = put(blocks.rays);
+    b.priorOffset = put(blocks.prior);
+    b.focusParamsOffset = put(blocks.focus);
+    b.compositeParamsOffset = put(blocks.composite);
     b.tableOffset = used;
     b.tableBytes = slotTable.size_bytes();
     uniforms.write(std::as_bytes(slotTable), used);

@@ -1,15 +1,18 @@
 #pragma once
-// Everything one execute uses of its own: a uniform buffer (per item: its ProxyRays block, its PriorRays
-// block, then its view -> slot table), the descriptor arena every pass takes its sets from, the framebuffers
+// Everything one execute uses of its own: a buffer of the items' blocks (per item: its ProxyRays, PriorRays,
+// FocusParams and CompositeParams blocks, then its view -> slot table; the shaders read them as storage
+// buffers), the descriptor arena every pass takes its sets from, the framebuffers
 // over the host's views and references to the assets drawn. FrameArenas recycles them once the host's
 // completed frame passes their frame, so steady frames allocate no device memory and no descriptor pool.
 #include "Gpu/Buffer.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/Descriptors.hpp"
 #include "Gpu/RenderPass.hpp"
+#include "Node/CompositePass/composite_params.h"
 #include "Node/FocusPass/FocusPass.hpp"
 #include "Node/NodeTypes.hpp"
 #include "Node/PassTimestamps.hpp"
+#include "temporal_prior.h"
 
 #include <cstdint>
 #include <deque>
@@ -30,20 +33,25 @@ struct ArenaSize {
     bool timestamps = false;       // NodeSettings::passTimestamps
 };
 
+// One item's blocks as the shaders read them.
+struct ItemBlocks {
+    shader::ProxyRays rays{};
+    shader::PriorRays prior{};
+    shader::FocusParams focus{};
+    shader::CompositeParams composite{};
+};
+
 struct FrameArena {
     FrameArena(const gpu::Context& context, const ArenaSize& size);
 
     bool holds(const ArenaSize& size) const;
     void reset(); // for a new frame: every set and byte free
-    // Appends the item's ProxyRays and PriorRays blocks and slot table (plan time; throws when the arena is
-    // full).
-    ItemBuffers push(std::span<const std::byte> rays, std::span<const std::byte> prior,
-                     std::span<const std::int32_t> slotTable);
+    // Appends the item's blocks and slot table (plan time; throws when the arena is full).
+    ItemBuffers push(const ItemBlocks& blocks, std::span<const std::int32_t> slotTable);
 
     std::size_t items;
     gpu::Buffer uniforms;
-    VkDeviceSize stride;      // ProxyRays, aligned
-    VkDeviceSize priorStride; // PriorRays, aligned
+    VkDeviceSize blockStride; // the largest block, aligned: each block of an item takes one
     VkDeviceSize tableStride; // slot table, aligned
     VkDeviceSize used = 0;
     gpu::DescriptorArena sets; // one pool of items × setsPerItem sets: a frame the arena holds needs no other

@@ -315,12 +315,6 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     for (FocusMaps& old : replaced)
         retired_.retire(frame, std::move(old));
 
-    // This item's snapshot of the asset's view -> slot table (the frame's views are all staged by now).
-    const shader::PriorRays prior = resolvePrior(item, cameraCut);
-    const ItemBuffers buffers = arena.push(std::as_bytes(std::span(&item.rays, 1)),
-                                           std::as_bytes(std::span(&prior, 1)), asset.slotTable());
-    arena.assets.push_back(desc.asset);
-
     // The block's radius, from the views' px to the target's (the ratio of the two focal lengths).
     const float radius = blockRadiusFor(settings_.focus, grid.width, grid.height) * item.hostFocal /
                          float(grid.focalLengthX());
@@ -328,19 +322,30 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     f.asset = &asset;
     f.maps = &maps;
     f.mode = desc.focus;
-    f.buffers = buffers;
     f.params = focus_->params(settings_, desc.focus, radius, desc.mapScale, asset);
     f.levels = asset.viewLevelCount() > 1;
+    CompositeItem& c = item.composite;
+    c.params = composite_->params(settings_.focus, desc.depth);
+
+    // The item's blocks and its snapshot of the asset's view -> slot table (the frame's views are all staged
+    // by now).
+    ItemBlocks blocks;
+    blocks.rays = item.rays;
+    blocks.prior = resolvePrior(item, cameraCut);
+    blocks.focus = f.params;
+    blocks.composite = c.params;
+    const ItemBuffers buffers = arena.push(blocks, asset.slotTable());
+    arena.assets.push_back(desc.asset);
+
+    f.buffers = buffers;
     focus_->preparePipelines(f);
     focus_->writeSets(f, arena.sets);
 
     item.filtered = desc.focus == FocusMode::Hybrid || focus_->scansLive(desc.focus);
-    CompositeItem& c = item.composite;
     c.asset = &asset;
     item.resultIndex = FilterPass::resultIndex(settings_.focus.filters, item.filtered);
     c.focusMap = &maps.maps[item.resultIndex];
     c.rect = item.rect;
-    c.params = composite_->params(settings_.focus, desc.depth);
     c.backdrop = desc.depth == DepthMode::None;
     c.buffers = buffers;
     c.levels = f.levels;

@@ -40,7 +40,6 @@ gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::Rende
     pipeline.fragmentSpirv =
         shaders::lf_node_shaders::spirv(levels ? "node_composite_fs_levels" : "node_composite_fs");
     pipeline.sets = {CompositePass::bindings()};
-    pipeline.pushConstantSize = sizeof(shader::CompositeParams);
     pipeline.renderPass = &pass;
     pipeline.depthTest = true;
     pipeline.depthWrite = !backdrop;
@@ -59,13 +58,14 @@ gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::Rende
 const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
     static const std::vector<gpu::BindingDesc> kBindings{
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // views
-        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // ProxyRays
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, // ProxyRays (storage: node_composite_fs.frag says why)
         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the focus map
         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // view -> slot table
         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the views' levels 1..4 (view_levels.glsl)
         {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
         {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
         {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
+        {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // CompositeParams
     };
     return kBindings;
 }
@@ -109,13 +109,15 @@ void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorArena& sets) co
     const ItemBuffers& b = item.buffers;
     const gpu::DescriptorWrite writes[] = {
         gpu::DescriptorWrite::sampledImage(0, item.asset->views(), linear_),
-        gpu::DescriptorWrite::uniformBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
+        gpu::DescriptorWrite::storageBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
         gpu::DescriptorWrite::sampledImage(2, *item.focusMap, nearest_),
         gpu::DescriptorWrite::storageBuffer(3, *b.buffer, b.tableOffset, b.tableBytes),
         gpu::DescriptorWrite::sampledImage(4, item.asset->coarseViews(), linear_),
         gpu::DescriptorWrite::sampledImage(5, item.asset->viewLevel(0), linear_),
         gpu::DescriptorWrite::sampledImage(6, item.asset->viewLevel(1), linear_),
         gpu::DescriptorWrite::sampledImage(7, item.asset->viewLevel(2), linear_),
+        gpu::DescriptorWrite::storageBuffer(8, *b.buffer, b.compositeParamsOffset,
+                                            sizeof(shader::CompositeParams)),
     };
     item.set = pipelines_[item.levels ? 1 : 0]->drawn.allocateSet(sets, 0, writes);
 }
@@ -147,8 +149,7 @@ void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuf
             const VkRect2D scissor{{item.rect.x, item.rect.y},
                                    {std::uint32_t(item.rect.width), std::uint32_t(item.rect.height)}};
             const Pipelines& pipelines = *pipelines_[item.levels ? 1 : 0];
-            (backdrops ? pipelines.backdrop : pipelines.drawn)
-                .draw(cmd, item.set, std::as_bytes(std::span(&item.params, 1)), vp, scissor, 3);
+            (backdrops ? pipelines.backdrop : pipelines.drawn).draw(cmd, item.set, {}, vp, scissor, 3);
         }
     }
     renderPass_.end(cmd);

@@ -4,7 +4,7 @@
 // instance. Each fragment finds its ray's coverage analytically, reads the instance's focus map, blends the
 // views at that point and writes colour and depth, so the ordinary depth test composites the light field
 // with the host's geometry. Inputs: the instance's ProxyRays block (shared with the focus pass) and its
-// CompositeParams push constants (composite_params.h).
+// CompositeParams block (composite_params.h), both in the frame arena's buffer.
 //
 // Life cycle: made by compile() for the host's formats and depth convention; per frame writeSet() while the
 // node plans (may throw) and record() while it records (commands only).

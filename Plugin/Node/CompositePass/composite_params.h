@@ -1,4 +1,4 @@
-// The composite pass' push constants (CompositePass.cpp, node_composite_fs.frag): how one proxy instance's
+// The composite pass' parameter block (CompositePass.cpp, node_composite_fs.frag): how one proxy instance's
 // pixels are blended into the host's targets. The rays are the ProxyRays block (node_shared.h). Include
 // from GLSL or C++ as node_shared.h; the size is checked on the C++ side.
 #ifndef LF_NODE_COMPOSITE_PARAMS_H

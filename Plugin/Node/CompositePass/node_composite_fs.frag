@@ -14,8 +14,11 @@
 #include "composite_params.h"
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
-layout(push_constant, std430) uniform ParamsBlock { CompositeParams params; };
+// The per-item blocks are storage buffers, not uniform buffers or push constants: lavapipe (Mesa 22.3)
+// recompiles, at every bind, a shader whose branches or loop bounds read push constants or uniform
+// buffers (its uniform inlining; 100-250 ms a draw at 128 x 128, docs/node.md "Pass timestamps").
+layout(set = 0, binding = 1, std140) readonly buffer RaysBlock { ProxyRays rays; };
+layout(set = 0, binding = 8, std430) readonly buffer ParamsBlock { CompositeParams params; };
 layout(set = 0, binding = 2) uniform sampler2D focusMap;
 layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; };
 layout(set = 0, binding = 4) uniform sampler2DArray coarseViews; // the views' level 1

@@ -72,7 +72,7 @@ std::uint64_t FocusMaps::bytes() const {
 const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
     static const std::vector<gpu::BindingDesc> kBindings{
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // views
-        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},          // ProxyRays
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // ProxyRays (storage: node_focus.comp says why)
         {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},           // the map written
         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // per-cell focus maps
         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // view -> slot table
@@ -82,8 +82,9 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
         {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
         {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
         {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the previous frame's focus map (temporal prior)
-        {11, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         // its rays (PriorRays)
+        {11, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // its rays (PriorRays)
         {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the guide colours (weighted median)
+        {13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // FocusParams
     };
     return kBindings;
 }
@@ -130,7 +131,6 @@ gpu::ComputePipeline FocusPass::makePipeline(int scan, bool prior, bool levels) 
         gpu::SpecConstant::fromBool(LF_SPEC_OCCLUSION, f.occlusionDispersion),
     };
     desc.bindings = bindings();
-    desc.pushConstantSize = sizeof(shader::FocusParams);
     desc.name = "lf::node focus " + std::to_string(scan) + (prior ? " around the prior" : "") +
                 (levels ? " with view levels" : "");
     return gpu::ComputePipeline(*context_, desc);
@@ -239,7 +239,7 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
         const ItemBuffers& b = item.buffers;
         const gpu::DescriptorWrite writes[] = {
             gpu::DescriptorWrite::sampledImage(0, asset.views(), linear_),
-            gpu::DescriptorWrite::uniformBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
+            gpu::DescriptorWrite::storageBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
             gpu::DescriptorWrite::storageImage(2, target),
             gpu::DescriptorWrite::sampledImage(3, asset.cellMaps(), nearest_),
             gpu::DescriptorWrite::storageBuffer(4, *b.buffer, b.tableOffset, b.tableBytes),
@@ -249,10 +249,12 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
             gpu::DescriptorWrite::sampledImage(8, asset.viewLevel(1), linear_),
             gpu::DescriptorWrite::sampledImage(9, asset.viewLevel(2), linear_),
             gpu::DescriptorWrite::sampledImage(10, item.prior ? *item.previousMap : noPrevious_, nearest_),
-            gpu::DescriptorWrite::uniformBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
+            gpu::DescriptorWrite::storageBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
             // Written only when the chain is guided; otherwise a placeholder of the declared format.
             gpu::DescriptorWrite::storageImage(12, item.maps->guide.valid() ? item.maps->guide
                                                                             : placeholderGuide_),
+            gpu::DescriptorWrite::storageBuffer(13, *b.buffer, b.focusParamsOffset,
+                                                sizeof(shader::FocusParams)),
         };
         item.sets[i] = pipeline(pipelineKey(scans[i], item.levels)).allocateSet(sets, writes);
     }
@@ -277,7 +279,8 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
         const int width = coarsePass ? (item.mapWidth + 1) / 2 : item.mapWidth;
         const int height = coarsePass ? (item.mapHeight + 1) / 2 : item.mapHeight;
         pipeline(pipelineKey(scans[i], item.levels))
-            .dispatch(cmd, item.sets[i], item.params, gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
+            .dispatch(cmd, item.sets[i], std::span<const std::byte>{},
+                      gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
                       gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
         if (dispatched)
             dispatched(coarsePass               ? FocusDispatch::PyramidCoarse

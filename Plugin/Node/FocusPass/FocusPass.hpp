@@ -2,8 +2,8 @@
 // The node's focus pass (node_focus.comp beside this file): one compute dispatch per proxy instance and
 // camera (two for the pyramid scan) that writes the instance's screen-space focus map over its screen
 // rectangle: the live scan along each host ray, the precomputed per-cell maps reprojected, or both
-// (hybrid). Its inputs are the instance's ProxyRays block (node_shared.h, in the frame's uniform buffer)
-// and its FocusParams push constants (focus_params.h).
+// (hybrid). Its inputs are the instance's ProxyRays block (node_shared.h)
+// and its FocusParams block (focus_params.h), all in the frame arena's buffer.
 //
 // Life cycle: made for one FocusSettings (the node rebuilds it when they change); per frame the node calls
 // writeSets() while it plans (allocations, may throw) and record() while it records (commands only).
@@ -43,7 +43,9 @@ struct ItemBuffers {
     VkDeviceSize raysOffset = 0;  // shader::ProxyRays
     VkDeviceSize tableOffset = 0; // the asset's view -> slot table (int32 per view)
     VkDeviceSize tableBytes = 0;
-    VkDeviceSize priorOffset = 0; // shader::PriorRays (temporal_prior.h)
+    VkDeviceSize priorOffset = 0;           // shader::PriorRays (temporal_prior.h)
+    VkDeviceSize focusParamsOffset = 0;     // shader::FocusParams (focus_params.h)
+    VkDeviceSize compositeParamsOffset = 0; // shader::CompositeParams (composite_params.h)
 };
 
 // One instance seen by one camera, as the focus pass sees it.
@@ -72,7 +74,7 @@ public:
     static const std::vector<gpu::BindingDesc>& bindings();
     const FocusSettings& settings() const { return settings_; }
 
-    // The push constants of an instance: the node's settings, its focus mode and the asset's cell maps;
+    // The FocusParams block of an instance: the node's settings, its focus mode and the asset's cell maps;
     // `blockRadius` in target px, `mapScale` target px per map texel.
     shader::FocusParams params(const NodeSettings& settings, FocusMode mode, float blockRadius,
                                float mapScale, const NodeAsset& asset) const;

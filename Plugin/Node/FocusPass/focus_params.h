@@ -1,4 +1,4 @@
-// The focus pass' push constants (FocusPass.cpp, node_focus.comp): how the texels of one proxy instance's
+// The focus pass' parameter block (FocusPass.cpp, node_focus.comp): how the texels of one proxy instance's
 // focus map are chosen. The rays themselves are the ProxyRays block (node_shared.h). Include from GLSL or
 // C++ as node_shared.h; the size is checked on the C++ side.
 #ifndef LF_NODE_FOCUS_PARAMS_H

@@ -7,7 +7,7 @@
 // level, then ±refineSteps hypotheses at full resolution around it. Precomputed: the cell's stored focus map
 // reprojected to the ray by fixed-point iteration (parallax-mapping style). Hybrid: the precomputed value
 // refined by a narrow brute-force scan around it. The scan, metric, edges and colour space are
-// specialisation constants; loop counts are push constants (FocusParams, focus_params.h).
+// specialisation constants; loop counts are in the item's FocusParams block (focus_params.h).
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "focus_params.h"
@@ -29,8 +29,11 @@ layout(constant_id = LF_NODE_SPEC_YUV) const bool kYuv = false;
 layout(constant_id = LF_SPEC_OCCLUSION) const bool kOcclusion = false;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform RaysBlock { ProxyRays rays; };
-layout(push_constant, std430) uniform ParamsBlock { FocusParams params; };
+// The per-item blocks are storage buffers, not uniform buffers or push constants: lavapipe (Mesa 22.3)
+// recompiles, at every bind, a shader whose branches or loop bounds read push constants or uniform
+// buffers (its uniform inlining; 100-250 ms a draw at 128 x 128, docs/node.md "Pass timestamps").
+layout(set = 0, binding = 1, std140) readonly buffer RaysBlock { ProxyRays rays; };
+layout(set = 0, binding = 13, std430) readonly buffer ParamsBlock { FocusParams params; };
 // Disparities: the focus map, or the pyramid's half-resolution map in its coarse pass.
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
 layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;

@@ -10,7 +10,9 @@
 #define LF_NODE_TEMPORAL_PRIOR_GLSL
 
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 0) uniform sampler2D previousMap;
-layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 1, std140) uniform PriorBlock { PriorRays priorRays; };
+// A storage buffer, as the focus pass' other blocks (node_focus.comp: lavapipe recompiles shaders whose
+// branches read uniform buffers at every bind).
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 1, std140) readonly buffer PriorBlock { PriorRays priorRays; };
 
 // The previous map's texel under a target pixel of the previous frame.
 bool previousTexel(vec2 pixel, out ivec2 texel) {
