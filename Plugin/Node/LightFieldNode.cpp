@@ -316,12 +316,6 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     for (FocusMaps& old : replaced)
         retired_.retire(frame, std::move(old));
 
-    // This item's snapshot of the asset's view -> slot table (the frame's views are all staged by now).
-    const shader::PriorRays prior = resolvePrior(item, cameraCut);
-    const ItemBuffers buffers = arena.push(std::as_bytes(std::span(&item.rays, 1)),
-                                           std::as_bytes(std::span(&prior, 1)), asset.slotTable());
-    arena.assets.push_back(desc.asset);
-
     // The block's radius, from the views' px to the target's (the ratio of the two focal lengths).
     const float radius = blockRadiusFor(settings_.focus, grid.width, grid.height) * item.hostFocal /
                          float(grid.focalLengthX());
@@ -329,19 +323,30 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     f.asset = &asset;
     f.maps = &maps;
     f.mode = desc.focus;
-    f.buffers = buffers;
     f.params = focus_->params(settings_, desc.focus, radius, desc.mapScale, asset);
     f.levels = asset.viewLevelCount() > 1;
+    CompositeItem& c = item.composite;
+    c.params = composite_->params(settings_.focus, desc.depth);
+
+    // The item's blocks and its snapshot of the asset's view -> slot table (the frame's views are all staged
+    // by now).
+    ItemBlocks blocks;
+    blocks.rays = item.rays;
+    blocks.prior = resolvePrior(item, cameraCut);
+    blocks.focus = f.params;
+    blocks.composite = c.params;
+    const ItemBuffers buffers = arena.push(blocks, asset.slotTable());
+    arena.assets.push_back(desc.asset);
+
+    f.buffers = buffers;
     focus_->preparePipelines(f);
     focus_->writeSets(f, arena.sets);
 
     item.filtered = desc.focus == FocusMode::Hybrid || focus_->scansLive(desc.focus);
-    CompositeItem& c = item.composite;
     c.asset = &asset;
     item.resultIndex = FilterPass::resultIndex(settings_.focus.filters, item.filtered);
     c.focusMap = &maps.maps[item.resultIndex];
     c.rect = item.rect;
-    c.params = composite_->params(settings_.focus, desc.depth);
     c.backdrop = desc.depth == DepthMode::None;
     c.buffers = buffers;
     c.levels = f.levels;
@@ -352,28 +357,34 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
 void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
                             std::vector<std::vector<DrawItem>>& items) {
     const VkCommandBuffer cmd = ctx.commandBuffer;
-    arena.stamp(cmd, PassKind::Start);
+    PassTimestamps& stamps = arena.timestamps;
+    stamps.stamp(cmd, PassKind::Start);
     // Every view the frame needs is uploaded first, once per asset.
     for (auto& [id, inst] : instances_)
         inst->desc.asset->recordStaged(cmd);
-    arena.stamp(cmd, PassKind::Upload);
+    stamps.stamp(cmd, PassKind::Upload);
+    const auto stampFocus = [&](FocusDispatch dispatch) {
+        stamps.stamp(cmd, dispatch == FocusDispatch::PyramidCoarse ? PassKind::FocusCoarse
+                          : dispatch == FocusDispatch::AroundPrior ? PassKind::Prior
+                                                                   : PassKind::Focus);
+    };
     std::size_t framebuffer = 0;
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {
         if (items[v].empty())
             continue;
         std::vector<CompositeItem> composites;
         for (DrawItem& item : items[v]) {
-            focus_->record(cmd, item.focus);
-            arena.stamp(cmd, PassKind::Focus);
+            focus_->record(cmd, item.focus,
+                           stamps.enabled() ? stampFocus : std::function<void(FocusDispatch)>{});
             filter_->record(cmd, settings_.focus.filters, settings_.focus.guideSigma, item.filtered,
                             item.focus, arena.sets);
             CompositePass::prepare(cmd, item.composite);
-            arena.stamp(cmd, PassKind::Filter);
+            stamps.stamp(cmd, PassKind::Filter);
             composites.push_back(item.composite);
             ++arena.itemsRecorded;
         }
         composite_->record(cmd, arena.framebuffers[framebuffer++], viewportOf(ctx.views[v]), composites);
-        arena.stamp(cmd, PassKind::Composite);
+        stamps.stamp(cmd, PassKind::Composite);
     }
 }
 

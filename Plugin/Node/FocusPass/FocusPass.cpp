@@ -81,7 +81,7 @@ std::uint64_t FocusMaps::bytes() const {
 const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
     static const std::vector<gpu::BindingDesc> kBindings{
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // views
-        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // ProxyRays
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // ProxyRays (storage: node_focus.comp says why)
         {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},           // the map written
         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // per-cell focus maps
         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // view -> slot table
@@ -91,10 +91,10 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
         {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
         {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
         {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the previous frame's focus map (temporal prior)
-        {11,
-         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, // its rays (PriorRays; temporal_prior.glsl says why not a UBO)
-        {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},  // the guide colours (weighted median)
-        {13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, // the prior's fallback list (temporal_prior.h)
+        {11, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // its rays (PriorRays)
+        {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the guide colours (weighted median)
+        {13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // FocusParams
+        {14, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // the prior's fallback list (temporal_prior.h)
     };
     return kBindings;
 }
@@ -149,7 +149,6 @@ gpu::ComputePipeline FocusPass::makePipeline(int scan, int priorKey, bool levels
             LF_NODE_SPEC_PRIOR_PASS,
             priorKey == kPriorFallback ? LF_NODE_PRIOR_PASS_FALLBACK : LF_NODE_PRIOR_PASS_NARROW));
     desc.bindings = bindings();
-    desc.pushConstantSize = sizeof(shader::FocusParams);
     desc.name = "lf::node focus " + std::to_string(scan) +
                 (priorKey == kPriorScan       ? " around the prior"
                  : priorKey == kPriorFallback ? " where the prior failed"
@@ -284,7 +283,9 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
             // Written only when the chain is guided; otherwise a placeholder of the declared format.
             gpu::DescriptorWrite::storageImage(12, item.maps->guide.valid() ? item.maps->guide
                                                                             : placeholderGuide_),
-            gpu::DescriptorWrite::storageBuffer(13, item.maps->priorList.valid() ? item.maps->priorList
+            gpu::DescriptorWrite::storageBuffer(13, *b.buffer, b.focusParamsOffset,
+                                                sizeof(shader::FocusParams)),
+            gpu::DescriptorWrite::storageBuffer(14, item.maps->priorList.valid() ? item.maps->priorList
                                                                                  : noList_),
         };
         item.sets[i] = pipeline(pipelineKey(scans[i], item.levels)).allocateSet(sets, writes);
@@ -312,7 +313,8 @@ void FocusPass::finishPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) co
                        VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_INDIRECT_COMMAND_READ_BIT);
 }
 
-void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
+void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
+                       const std::function<void(FocusDispatch)>& dispatched) const {
     const std::vector<int> scans = dispatchScans(item);
     // The previous map was left readable by the fragment stage (the composite); the pass reads it here.
     gpu::Image& previous = const_cast<gpu::Image&>(item.prior ? *item.previousMap : noPrevious_);
@@ -329,17 +331,22 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item) const {
         // The coarse pass covers the map with texels of twice the size.
         const int width = coarsePass ? (item.mapWidth + 1) / 2 : item.mapWidth;
         const int height = coarsePass ? (item.mapHeight + 1) / 2 : item.mapHeight;
-        const gpu::ComputePipeline& dispatched = pipeline(pipelineKey(scans[i], item.levels));
+        const gpu::ComputePipeline& scan = pipeline(pipelineKey(scans[i], item.levels));
         if (scans[i] == kPriorScan && scans.size() > 1)
             startPriorList(cmd, item.maps->priorList);
         if (scans[i] == kPriorFallback) {
             finishPriorList(cmd, item.maps->priorList);
-            dispatched.dispatchIndirect(cmd, item.sets[i], item.params, item.maps->priorList.handle());
-            continue;
+            scan.dispatchIndirect(cmd, item.sets[i], std::span<const std::byte>{}, item.maps->priorList.handle(), 0);
+        } else {
+            scan.dispatch(cmd, item.sets[i], std::span<const std::byte>{},
+                          gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
+                          gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
         }
-        dispatched.dispatch(cmd, item.sets[i], item.params,
-                            gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
-                            gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
+        // The prior's fallback is a scan like the full scan's (PassTimes::priorMs: the narrow dispatch).
+        if (dispatched)
+            dispatched(coarsePass               ? FocusDispatch::PyramidCoarse
+                       : scans[i] == kPriorScan ? FocusDispatch::AroundPrior
+                                                : FocusDispatch::Scan);
     }
 }
 

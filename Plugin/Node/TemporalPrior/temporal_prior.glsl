@@ -6,18 +6,17 @@
 // It is missing where the point falls beyond the previous map's edge or where the iteration does not settle (a
 // disocclusion: the previous frame saw something else there); where the previous ray missed the proxy (new
 // coverage at its edge) the neighbouring value it falls on is taken as a start, which the narrow scan checks. Needs `rays` (node_shared.h), node_ray.glsl, `gPixel`, and defines the previous map's bindings
-// (LF_NODE_PRIOR_BINDING + 0, 1) and the fallback list's (+ 3).
+// (LF_NODE_PRIOR_BINDING + 0, 1) and the fallback list's (+ 4).
 #ifndef LF_NODE_TEMPORAL_PRIOR_GLSL
 #define LF_NODE_TEMPORAL_PRIOR_GLSL
 
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 0) uniform sampler2D previousMap;
-// A storage buffer, not a uniform block: lavapipe (Mesa 22) inlines the uniform-block values that steer the
-// prior's loops and branches into the shader and so compiles the pipeline anew whenever they change, inside
-// the frame's GPU time (seconds a frame on a moving camera); values read from a storage buffer are never inlined.
-layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 1, std430) readonly buffer PriorBlock { PriorRays priorRays; };
+// A storage buffer, as the focus pass' other blocks (node_focus.comp: lavapipe recompiles shaders whose
+// branches read uniform buffers at every bind).
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 1, std140) readonly buffer PriorBlock { PriorRays priorRays; };
 
 // The texels the narrow dispatch leaves to the fallback dispatch (temporal_prior.h).
-layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 3, std430) buffer PriorList {
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 4, std430) buffer PriorList {
     uvec4 priorListHeader; // groups x, y, z (the fallback's indirect dispatch), texels listed
     uint priorListTexels[];
 };
