@@ -336,7 +336,8 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
             startPriorList(cmd, item.maps->priorList);
         if (scans[i] == kPriorFallback) {
             finishPriorList(cmd, item.maps->priorList);
-            scan.dispatchIndirect(cmd, item.sets[i], std::span<const std::byte>{}, item.maps->priorList.handle(), 0);
+            scan.dispatchIndirect(cmd, item.sets[i], std::span<const std::byte>{},
+                                  item.maps->priorList.handle(), 0);
         } else {
             scan.dispatch(cmd, item.sets[i], std::span<const std::byte>{},
                           gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
