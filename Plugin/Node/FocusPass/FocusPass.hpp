@@ -2,8 +2,8 @@
 // The node's focus pass (node_focus.comp beside this file): one compute dispatch per proxy instance and
 // camera (two for the pyramid scan) that writes the instance's screen-space focus map over its screen
 // rectangle: the live scan along each host ray, the precomputed per-cell maps reprojected, or both
-// (hybrid). Its inputs are the instance's ProxyRays block (node_shared.h, in the frame's uniform buffer)
-// and its FocusParams push constants (focus_params.h).
+// (hybrid). Its inputs are the instance's ProxyRays block (node_shared.h)
+// and its FocusParams block (focus_params.h), all in the frame arena's buffer.
 //
 // Life cycle: made for one FocusSettings (the node rebuilds it when they change); per frame the node calls
 // writeSets() while it plans (allocations, may throw) and record() while it records (commands only).
@@ -16,10 +16,14 @@
 #include "focus_params.h"
 
 #include <array>
+#include <functional>
 #include <map>
 #include <vector>
 
 namespace lf::node {
+
+// What a focus dispatch scans (the pass timestamps tell them apart).
+enum class FocusDispatch { Scan, PyramidCoarse, AroundPrior };
 
 class NodeAsset;
 
@@ -29,7 +33,8 @@ struct FocusMaps {
     gpu::Image maps[2];
     gpu::Image coarse;
     gpu::Image guide; // the scan's consensus colours (RGBA16F), where the filter chain has a weighted median
-    bool fits(int width, int height, bool pyramid, bool guided) const;
+    gpu::Buffer priorList; // the temporal prior's fallback list (temporal_prior.h), where the prior is on
+    bool fits(int width, int height, bool pyramid, bool guided, bool listed) const;
     std::uint64_t bytes() const;
 };
 
@@ -39,7 +44,9 @@ struct ItemBuffers {
     VkDeviceSize raysOffset = 0;  // shader::ProxyRays
     VkDeviceSize tableOffset = 0; // the asset's view -> slot table (int32 per view)
     VkDeviceSize tableBytes = 0;
-    VkDeviceSize priorOffset = 0; // shader::PriorRays (temporal_prior.h)
+    VkDeviceSize priorOffset = 0;           // shader::PriorRays (temporal_prior.h)
+    VkDeviceSize focusParamsOffset = 0;     // shader::FocusParams (focus_params.h)
+    VkDeviceSize compositeParamsOffset = 0; // shader::CompositeParams (composite_params.h)
 };
 
 // One instance seen by one camera, as the focus pass sees it.
@@ -50,7 +57,8 @@ struct FocusItem {
     int mapHeight = 0;
     FocusMode mode = FocusMode::Live;
     shader::FocusParams params{};
-    // The temporal prior: one dispatch around the previous frame's focus (its result map), reprojected.
+    // The temporal prior: a narrow scan around the previous frame's focus (its result map), reprojected, then
+    // (live) the full scan of the texels where it is missing or no longer fits.
     bool prior = false;
     const gpu::Image* previousMap = nullptr;
     bool levels = false; // the asset has the views' level-of-detail chain
@@ -68,7 +76,7 @@ public:
     static const std::vector<gpu::BindingDesc>& bindings();
     const FocusSettings& settings() const { return settings_; }
 
-    // The push constants of an instance: the node's settings, its focus mode and the asset's cell maps;
+    // The FocusParams block of an instance: the node's settings, its focus mode and the asset's cell maps;
     // `blockRadius` in target px, `mapScale` target px per map texel.
     shader::FocusParams params(const NodeSettings& settings, FocusMode mode, float blockRadius,
                                float mapScale, const NodeAsset& asset) const;
@@ -79,22 +87,29 @@ public:
     // Builds the pipelines the item's dispatches need that are made on first use (the temporal prior's, those
     // of assets with the level-of-detail chain; plan time).
     void preparePipelines(const FocusItem& item);
-    // Focus maps for a map of up to width x height texels (replacing `maps` when too small; the old images
-    // go to `retired`, which the caller keeps until the frames that used them complete).
-    void ensureMaps(FocusMaps& maps, int width, int height, std::vector<FocusMaps>& retired) const;
+    // Focus maps for a map of up to width x height texels, with the prior's fallback list where `prior`
+    // (replacing `maps` when too small; the old images go to `retired`, which the caller keeps until the
+    // frames that used them complete).
+    void ensureMaps(FocusMaps& maps, int width, int height, bool prior,
+                    std::vector<FocusMaps>& retired) const;
 
     // Allocates the item's descriptor sets from `sets` (the frame's arena) and writes them (plan time: may
     // throw).
     void writeSets(FocusItem& item, gpu::DescriptorArena& sets) const;
     // Records the item's dispatches, which write maps[0] (record time: commands only, every input resolved
     // by writeSets).
-    void record(VkCommandBuffer cmd, FocusItem& item) const;
+    // `dispatched` (when given) is called after each dispatch with its kind, for the pass timestamps.
+    void record(VkCommandBuffer cmd, FocusItem& item,
+                const std::function<void(FocusDispatch)>& dispatched = {}) const;
 
 private:
     const gpu::ComputePipeline& pipeline(int key) const;
+    // The temporal prior's fallback list: emptied before the narrow dispatch, handed to the fallback's after.
+    void startPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
+    void finishPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
     static int pipelineKey(int scan, bool levels);
     std::vector<int> dispatchScans(const FocusItem& item) const; // LF_SCAN_* (or kPriorScan) per dispatch
-    gpu::ComputePipeline makePipeline(int scan, bool prior, bool levels) const;
+    gpu::ComputePipeline makePipeline(int scan, int priorKey, bool levels) const; // priorKey 0: none
 
     const gpu::Context* context_;
     FocusSettings settings_;
@@ -103,8 +118,9 @@ private:
     // Bound as the guide where the chain has no weighted median (the binding is declared RGBA16F). Its layout
     // changes in record(), which is const towards the pass' settings.
     mutable gpu::Image placeholderGuide_;
-    std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*, and kPriorScan
+    std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*, and the prior's keys
     gpu::Image noPrevious_;                         // bound as the previous map where there is none
+    gpu::Buffer noList_;                            // bound as the fallback list where there is none
 };
 
 } // namespace lf::node
