@@ -45,6 +45,12 @@ struct PassCamera {
     VkRect2D viewport{{0, 0}, {0, 0}}; // inside the targets; a zero size means the whole extent
 };
 
+// Device memory a pass holds, bytes (issue 14 item 4: memory per view of a quilt).
+struct PassMemory {
+    std::uint64_t assets = 0;    // the assets' views, levels and cell maps: shared by every camera
+    std::uint64_t focusMaps = 0; // the instances' per-camera focus maps (node::InstanceMemory), summed
+};
+
 class LightFieldPass {
 public:
     virtual ~LightFieldPass() = default;
@@ -61,6 +67,8 @@ public:
     // Every placement as drawn at the node matrices `world`.
     virtual std::vector<DrawnPlacement> placements(const std::vector<glm::mat4>& world) const = 0;
     virtual std::string description() const = 0;
+    // What the node holds now (per-camera state exists for every camera index it has drawn).
+    virtual PassMemory memory() const = 0;
 };
 
 struct PassOptions {

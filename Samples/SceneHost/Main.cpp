@@ -7,6 +7,7 @@
 #include "SceneHost.hpp"
 #include "ToolError.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 
@@ -116,6 +117,18 @@ int main(int argc, char** argv) {
                             "against its camera alone: PSNR %.2f dB",
                             quilt.aloneMsPerView, quilt.worstTile, quilt.minPsnr);
             std::printf("\n");
+            // Issue 14 item 4: the node's device memory per view (its focus maps are per camera; the assets'
+            // views are shared by every camera, so their share per view falls with N).
+            const auto kib = [](std::uint64_t bytes) {
+                return double(bytes) / 1024.0;
+            };
+            const double views = std::max(quilt.views, 1);
+            std::printf("light fields, memory: focus maps %.1f KiB per view (%.1f KiB for %d cameras)",
+                        kib(quilt.focusMapBytes) / views, kib(quilt.focusMapBytes), quilt.views);
+            if (settings.quiltCheck)
+                std::printf(", %.1f KiB drawn alone", kib(quilt.aloneFocusMapBytes));
+            std::printf("; assets %.1f KiB shared (%.1f KiB per view); quilt targets %.1f KiB per view\n",
+                        kib(quilt.assetBytes), kib(quilt.assetBytes) / views, kib(quilt.targetBytes) / views);
         }
         std::printf("\nframe timings over %d frames:\n%s", result.frames, result.timingTable.c_str());
         return 0;

@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <map>
+#include <set>
 
 namespace lf::host {
 namespace {
@@ -182,6 +183,18 @@ public:
         return drawn;
     }
     std::string description() const override { return description_; }
+
+    PassMemory memory() const override {
+        PassMemory memory;
+        std::set<const node::NodeAsset*> assets; // an asset placed twice is held once
+        for (const Instance& instance : instances_) {
+            memory.focusMaps += node_.instanceMemory(instance.id).total();
+            const node::NodeAsset* asset = node_.instanceDesc(instance.id).asset.get();
+            if (assets.insert(asset).second)
+                memory.assets += asset->memory().total();
+        }
+        return memory;
+    }
 
 private:
     struct Instance {

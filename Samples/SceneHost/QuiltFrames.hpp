@@ -49,6 +49,10 @@ public:
                       const scene::Lighting& lighting, QuiltFrameStats& stats);
 
     const display::QuiltLayout& layout() const { return options_.layout; }
+    // The quilt's colour (RGBA8) and depth (D32) targets, bytes (the tile-sized opaque target aside).
+    std::uint64_t targetBytes() const {
+        return std::uint64_t(options_.layout.width) * std::uint64_t(options_.layout.height) * (4 + 4);
+    }
 
 private:
     // The rig's cameras for the host camera at this frame.

@@ -167,6 +167,14 @@ HostResult runQuiltHost(const HostSettings& settings, const scene::Scene& scene,
     summary.aloneMsPerView = median(alonePerView);
     if (!settings.quiltCheck)
         summary.minPsnr = 0.0;
+    if (quiltPass) {
+        const PassMemory memory = quiltPass->memory();
+        summary.assetBytes = memory.assets;
+        summary.focusMapBytes = memory.focusMaps;
+    }
+    if (alonePass)
+        summary.aloneFocusMapBytes = alonePass->memory().focusMaps;
+    summary.targetBytes = frames.targetBytes();
     result.quilt = summary;
     result.frames = timings.frames();
     result.timingTable = timings.table();

@@ -49,6 +49,12 @@ struct QuiltSummary {
     double minPsnr = 0;        // with quiltCheck: the worst tile against its camera drawn alone
     int worstTile = -1;
     float focusDistance = 0; // the zero-parallax plane of the first frame, metres
+    // Device memory after the last frame, bytes: the quilt node's assets (shared by its cameras) and its
+    // focus maps (one set per camera), and, with quiltCheck, the alone node's focus maps (one camera).
+    std::uint64_t assetBytes = 0;
+    std::uint64_t focusMapBytes = 0;
+    std::uint64_t aloneFocusMapBytes = 0;
+    std::uint64_t targetBytes = 0; // the host's quilt colour and depth targets (one tile's share each view)
 };
 
 struct HostResult {

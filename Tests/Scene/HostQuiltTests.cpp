@@ -57,6 +57,7 @@ TEST_CASE("host --quilt: 6 cameras in one node execute, each tile equal to its c
     settings.quiltCheck = true;
     settings.device = test::testContextOptions();
     const host::HostResult result = host::runHost(settings);
+    const display::QuiltLayout layout = display::layoutForTiles(3, 2, 40, 24);
     REQUIRE(result.validationMessages == 0);
     REQUIRE(result.quilt);
     REQUIRE_THAT(result.lightFields, Contains("drawn by the render-graph node"));
@@ -65,11 +66,18 @@ TEST_CASE("host --quilt: 6 cameras in one node execute, each tile equal to its c
     CHECK(result.quilt->minPsnr >= 50.0);
     CHECK(result.quilt->lightFieldMsPerView >= 0.0);
     CHECK(result.quilt->aloneMsPerView >= 0.0);
+    // Memory per view: a camera of the quilt holds at most the focus maps of a camera drawn alone (maps at
+    // its viewport's size, for the instances it saw; the alone node drew all 6 into one camera's maps), while
+    // the assets' views are held once for all of them.
+    CHECK(result.quilt->aloneFocusMapBytes > 0);
+    CHECK(result.quilt->focusMapBytes > result.quilt->aloneFocusMapBytes);
+    CHECK(result.quilt->focusMapBytes <= 6 * result.quilt->aloneFocusMapBytes);
+    CHECK(result.quilt->assetBytes > result.quilt->focusMapBytes);
+    CHECK(result.quilt->targetBytes == std::uint64_t(layout.width) * layout.height * 8);
 
     REQUIRE(result.stills.size() == 1);
     CHECK(result.stills[0].filename() == "frame_0000_qs3x2a1.66667.png");
     const ImageRGBA8 quilt = loadImage(result.stills[0]);
-    const display::QuiltLayout layout = display::layoutForTiles(3, 2, 40, 24);
     REQUIRE(quilt.width == layout.width);
     REQUIRE(quilt.height == layout.height);
     // Every tile holds a picture, and the outermost cameras see differently (parallax): not one camera 6
