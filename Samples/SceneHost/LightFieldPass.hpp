@@ -46,6 +46,12 @@ struct PassCamera {
     VkRect2D viewport{{0, 0}, {0, 0}}; // inside the targets; a zero size means the whole extent
 };
 
+// Device memory a pass holds, bytes (issue 14 item 4: memory per view of a quilt).
+struct PassMemory {
+    std::uint64_t assets = 0;    // the assets' views, levels and cell maps: shared by every camera
+    std::uint64_t focusMaps = 0; // the instances' per-camera focus maps (node::InstanceMemory), summed
+};
+
 class LightFieldPass {
 public:
     virtual ~LightFieldPass() = default;
@@ -65,6 +71,8 @@ public:
     // The GPU time of `frame`'s light field passes, once it completed (PassOptions::passTimestamps or
     // LF_NODE_PASS_TIMES=1; until the pass records the next frame); nullopt when not measured.
     virtual std::optional<node::PassTimes> passTimes(std::uint64_t frame) const = 0;
+    // What the node holds now (per-camera state exists for every camera index it has drawn).
+    virtual PassMemory memory() const = 0;
 };
 
 struct PassOptions {
