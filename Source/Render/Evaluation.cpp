@@ -76,6 +76,8 @@ TargetResult evaluateTarget(const LightField& full, int stride, const Evaluation
     }
     entry.range = rendered.range;
     entry.timings = rendered.timings;
+    entry.colour = rendered.colour;
+    entry.focusMap = rendered.focusMap;
     return entry;
 }
 

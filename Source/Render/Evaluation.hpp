@@ -44,6 +44,8 @@ struct TargetResult {
     std::vector<double> maskPsnr; // per EvaluationMask, in order; NaN for a mask with no pixel inside
     FocusRange range;             // the range the scan used, in sub-grid disparity units
     Timings timings;
+    ImageF colour;   // the rendered view (RGBA), to look at (lightfield eval --out)
+    ImageF focusMap; // its focus map, sub-grid disparity px
 };
 
 struct EvaluationResult {

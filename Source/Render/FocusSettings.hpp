@@ -108,13 +108,17 @@ struct FocusSettings {
     BlockPattern block = BlockPattern::Pinwheel5;
     float blockRadius = 0.0f;     // px at native resolution; 0 = automatic (see blockRadiusFor)
     bool saddleDetection = false; // Alg. 2
-    float saddleSensitivity = 1.0f;
+    // 0.25, not the thesis' 1: at 1 a noise dip on a real curve beats the true, broader minimum
+    // (docs/benchmarks.md, issue 13 must-show 6: -0.26 dB on Lego Knights at stride 8; 0.25: +0.01 dB).
+    float saddleSensitivity = 0.25f;
     bool borderDetection = false; // Alg. 3
     int borderCheckCount = 3;     // checkNum
     // Border detection, relative to each curve's contrast (highest − lowest cost): the end at most
     // borderThreshold·contrast above the minimum, with steps of at most borderTolerance·contrast in its tail.
-    float borderThreshold = 0.05f;
-    float borderTolerance = 0.05f;
+    // 1 %: at 5 % the end also won where the minimum lies in a wide, shallow basin near it (-0.76 dB on
+    // cotton at stride 8; 1 %: -0.07 dB), while a flat distant tail still steps by far less than 1 %.
+    float borderThreshold = 0.01f;
+    float borderTolerance = 0.01f;
     ScanMethod scan = ScanMethod::Pyramid; // measured: docs/benchmarks.md "Focus options (lavapipe)"
     DispersionMetric dispersion = DispersionMetric::Variance;
     ColourDistance colourDistance = ColourDistance::ChebyshevRgb;
@@ -126,22 +130,24 @@ struct FocusSettings {
     int pyramidRefineSteps = 4;                     // ± full-resolution hypotheses around the coarse optimum
     // Sub-step refinement: the chosen hypothesis moves to the vertex of the parabola through its cost and
     // its neighbours' (within half a step), so the focus is continuous rather than on the hypothesis grid.
-    bool subStep = false;
-    // Occlusion-aware dispersion: each hypothesis is also costed over each half-set of the views (left,
-    // right, top, bottom of the novel position); a half wins where its cost times the penalty is lower.
+    // On by default: measured in docs/benchmarks.md "Issue 13".
+    bool subStep = true;
+    // Occlusion-aware dispersion: each hypothesis is also costed over each leave-one-quadrant-out subset of
+    // the views (for four views, each triple); a subset wins where its cost times the penalty is lower.
     bool occlusionDispersion = false;
-    float occlusionPenalty = 1.5f; // >= 1: how much better a half must agree than all the views
+    float occlusionPenalty = 1.5f; // >= 1: how much better a subset must agree than all the views
     // Edge-aware aggregation: tap t of the block counts exp(-d / tapSigma), d the colour distance of its
-    // mean from the centre tap's; 0 = every tap counts the same.
-    float tapSigma = 0.0f;
+    // mean from the centre tap's; 0 = every tap counts the same. Default 0.1: measured as subStep.
+    float tapSigma = 0.1f;
     // The weighted median filter: a neighbour counts exp(-d / guideSigma), d the Chebyshev distance of its
     // guide colour (the views' consensus at the scanned focus) from the centre's.
     float guideSigma = 0.05f;
     // Occlusion-aware blending: each view's bilinear weight is also multiplied by exp(-(d / blendSigma)²), d
     // its colour distance from the views' consensus (iteratively reweighted means); 0 = plain bilinear.
     float blendSigma = 0.0f;
-    // Focus-map filters, applied in order (docs/method.md: windows and radii). Default: one 3 x 3 median.
-    std::vector<MapFilter> filters{MapFilter::Median};
+    // Focus-map filters, applied in order (docs/method.md: windows and radii). Default: two 3 x 3 medians
+    // (measured as subStep).
+    std::vector<MapFilter> filters{MapFilter::Median, MapFilter::Median};
     DepthOfField depthOfField;
     int mapDivisor = 1; // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
 };

@@ -34,8 +34,8 @@ const BenchConfig& mapSourceConfig(const std::vector<BenchConfig>& configs) {
     return configs.front();
 }
 
-// Every configuration on one renderer. Loops run repeat, target, configuration (innermost), so a slow
-// spell of a shared machine falls on every configuration alike rather than on whichever ran then.
+// Every configuration on one renderer, after a warm-up. Loops run repeat, target, configuration (innermost),
+// so a slow spell of a shared machine falls on every configuration alike rather than on whichever ran then.
 std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, Renderer& renderer,
                                      const std::vector<BenchConfig>& configs, int repeats,
                                      const ProgressCallback& step) {
@@ -50,6 +50,12 @@ std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, R
         rows[c].dataset = dataset.folder;
         rows[c].stride = stride;
         rows[c].targets = int(targets.size());
+    }
+    // One untimed render of every configuration first: the renderer's one-off work (uploads, the
+    // automatic range, pipelines built on a variant's first use) would otherwise fall on whichever
+    // configuration runs first.
+    for (std::size_t c = 0; c < configs.size(); ++c) {
+        evaluateTarget(dataset.lightField, stride, targets.front(), renderer, settings[c]);
     }
     std::vector<std::vector<double>> times(configs.size());
     for (int repeat = 0; repeat < repeats; ++repeat) {

@@ -104,12 +104,11 @@ void addScanOptions(Command& command, FocusSettings& settings) {
         .choice(
             "sub-step", settings.subStep, cli::NameTable<bool>(kOnOff),
             "sub-step refinement: the vertex of the parabola through the best hypothesis and its neighbours")
-        .choice(
-            "occlusion", settings.occlusionDispersion, cli::NameTable<bool>(kOnOff),
-            "occlusion-aware dispersion: also cost each half-set of the views (left, right, top, bottom), "
-            "keep the cheapest")
+        .choice("occlusion", settings.occlusionDispersion, cli::NameTable<bool>(kOnOff),
+                "occlusion-aware dispersion: also cost the views without each quadrant (for 4 views, each "
+                "triple), keep the cheapest")
         .number("occlusion-penalty", "P", settings.occlusionPenalty, {1.0, kMaxOcclusionPenalty},
-                "--occlusion: how much less a half-set must disperse than all the views to win")
+                "--occlusion: how much less a subset must disperse than all the views to win")
         .number("tap-sigma", "S", settings.tapSigma, {0.0, kMaxSigma},
                 "edge-aware aggregation: block tap weight exp(-d/S), d its colour distance from the centre "
                 "tap; 0 = off")
@@ -156,6 +155,10 @@ void addScanFocusOptions(Command& command, FocusSettings& settings, bool depthOf
         .flagWithNumber("saddle", "SENS", settings.saddleDetection, settings.saddleSensitivity,
                         {0.0, kMaxDisparity}, "saddle detection (Alg. 2) with sensitivity SENS")
         .flag("border", settings.borderDetection, "border detection (Alg. 3)")
+        .number("border-threshold", "T", settings.borderThreshold, {0.0, 1.0},
+                "--border: the end wins at most T x the curve's contrast above the minimum")
+        .number("border-tolerance", "T", settings.borderTolerance, {0.0, 1.0},
+                "--border: ... and on a tail whose steps are at most T x the contrast")
         .value("filters", "LIST", settings.filters, parseFilters,
                "focus-map filters in order, from median|kuwahara|snn|wmedian joined by ',' or '+', or none")
         .defaultText(filterList(settings.filters));

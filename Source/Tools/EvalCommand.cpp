@@ -6,6 +6,8 @@
 #include "Tools/CommonOptions.hpp"
 #include "Tools/EvaluationReport.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -19,6 +21,7 @@ struct EvalArguments {
     std::string dataset;
     int stride = 0;
     std::optional<std::string> json;
+    std::optional<std::string> out;
     std::vector<std::string> masks;
     LoadOptions load;
     FocusSettings focus;
@@ -35,6 +38,10 @@ Command declare(EvalArguments& a) {
     command.integer("stride", "K", a.stride, {2, 64}, "input spacing in views")
         .required()
         .outputFile("json", a.json, "also write the results as JSON (fields in docs/cli.md)")
+        .text("out", "DIR", a.out,
+              "also write each target's render (render_C_R.png), its error against the real view\n"
+              "(error_C_R.png: |difference| x 8 per channel) and its focus map (focus_C_R.png) into\n"
+              "this folder (created when missing)")
         .values(
             "mask", "IMAGE", a.masks, [](const std::string& text) { return text; },
             "also report PSNR over the pixels where this image is not black (view-sized; repeatable;\n"
@@ -44,6 +51,21 @@ Command declare(EvalArguments& a) {
     addFocusOptions(command, a.focus);
     addBackendOptions(command, a.backend);
     return command;
+}
+
+// What --out writes for one target: the render, its error (|rendered − real| × 8, so a 1/32 error is
+// mid-grey) and its focus map in false colour over the scan range.
+void writeTargetImages(const std::filesystem::path& folder, const LightField& lightField,
+                       const TargetResult& target) {
+    const std::string name = std::to_string(target.column) + "_" + std::to_string(target.row) + ".png";
+    writePng(folder / ("render_" + name), target.colour);
+    const ImageF real = toFloat(lightField.view(target.column, target.row));
+    ImageF error = target.colour;
+    for (std::size_t i = 0; i < error.data.size(); ++i) {
+        error.data[i] = i % 4 == 3 ? 1.0f : std::min(1.0f, 8.0f * std::abs(error.data[i] - real.data[i]));
+    }
+    writePng(folder / ("error_" + name), error);
+    writePng(folder / ("focus_" + name), falseColour(target.focusMap, target.range.min, target.range.max));
 }
 
 // A mask image as an EvaluationMask named by its file's stem: inside where any colour channel is not 0.
@@ -80,6 +102,12 @@ int run(const EvalArguments& a) {
     std::fputs(evaluationTable(result, context).c_str(), stdout);
     if (a.json) {
         writeTextFileAtomically(*a.json, evaluationJson(result, context));
+    }
+    if (a.out) {
+        std::filesystem::create_directories(*a.out);
+        for (const TargetResult& target : result.targets) {
+            writeTargetImages(*a.out, lightField, target);
+        }
     }
     return 0;
 }

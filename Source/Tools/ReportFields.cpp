@@ -23,6 +23,8 @@ nlohmann::json settingsJson(const FocusSettings& s) {
         {"saddle_detection", s.saddleDetection},
         {"saddle_sensitivity", s.saddleSensitivity},
         {"border_detection", s.borderDetection},
+        {"border_threshold", s.borderThreshold},
+        {"border_tolerance", s.borderTolerance},
         {"map_divisor", s.mapDivisor},
         {"scan", optionName(s.scan)},
         {"dispersion", optionName(s.dispersion)},
@@ -33,6 +35,12 @@ nlohmann::json settingsJson(const FocusSettings& s) {
         {"early_steps", s.earlyTerminationSteps},
         {"gradient_starts", s.gradientStarts},
         {"refine_steps", s.pyramidRefineSteps},
+        {"sub_step", s.subStep},
+        {"occlusion", s.occlusionDispersion},
+        {"occlusion_penalty", s.occlusionPenalty},
+        {"tap_sigma", s.tapSigma},
+        {"guide_sigma", s.guideSigma},
+        {"blend_sigma", s.blendSigma},
     };
     nlohmann::json filters = nlohmann::json::array();
     for (const MapFilter filter : s.filters) {

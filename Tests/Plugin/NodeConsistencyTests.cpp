@@ -99,6 +99,9 @@ TEST_CASE(
     variants.emplace_back("weighted median",
                           [](FocusSettings& f) { f.filters = {MapFilter::WeightedMedian}; });
     variants.emplace_back("occlusion-aware blending", [](FocusSettings& f) { f.blendSigma = 0.1f; });
+    // The renderer's default (Catmull-Rom, sub-step, edge-aware taps, two medians), which the node offers
+    // but does not default to (NodeSettings::focus).
+    variants.emplace_back("the renderer's default", [](FocusSettings& f) { f = FocusSettings{}; });
     variants.emplace_back("fixed focus (method blend)", [](FocusSettings& f) {
         f.method = FocusMethod::Blend;
         f.fixedFocus = 0.4f;

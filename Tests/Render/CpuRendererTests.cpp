@@ -113,13 +113,14 @@ TEST_CASE("rows use the vertical ratio rho for non-square spacing", "[render][cp
 
 namespace {
 // The shaders' streaming choice (Shaders/include/cost_curve.h) over a stored curve.
-int choose(const std::vector<float>& costs, bool saddle, bool border, float threshold = 0.05f) {
+int choose(const std::vector<float>& costs, bool saddle, bool border, float threshold = 0.05f,
+           float tolerance = 0.05f) {
     const int n = int(costs.size());
     shader::CurveChoice curve = shader::curveBegin();
     for (const float value : costs) {
         shader::curveAdd(curve, value, n, saddle, 1.0f, 3);
     }
-    return shader::curveFinish(curve, n, border, 3, threshold, 0.05f);
+    return shader::curveFinish(curve, n, border, 3, threshold, tolerance);
 }
 } // namespace
 
@@ -151,9 +152,17 @@ TEST_CASE("border detection picks a flat low tail at the far end", "[render][cur
     CHECK(choose({5.0f, 2.0f, 1.0f, 0.2f, 0.9f, 0.9f}, false, true) == 3);
     // The head: a flat low start wins the same way.
     CHECK(choose({0.052f, 0.051f, 0.05f, 0.1f, 0.2f, 0.5f}, false, true) == 0);
+    // The defaults (1 %) still take a flat distant tail, and leave a tail that merely ties within 5 %.
+    const FocusSettings d;
+    CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.0502f, 0.0504f}, false, true, d.borderThreshold,
+                 d.borderTolerance) == 5);
+    CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.055f, 0.06f}, false, true) == 5);
+    CHECK(choose({0.5f, 0.2f, 0.1f, 0.05f, 0.055f, 0.06f}, false, true, d.borderThreshold,
+                 d.borderTolerance) == 3);
 }
 
-TEST_CASE("range from block costs drops outlier blocks by standard score", "[render][range]") {
+TEST_CASE("range from block costs trims outlier blocks, ignores end minima and widens by its span",
+          "[render][range]") {
     const std::vector<float> disparities = {-4, -3, -2, -1, 0, 1, 2, 3, 4};
     std::vector<float> costs;
     auto addBlock = [&](int best) {
@@ -161,13 +170,27 @@ TEST_CASE("range from block costs drops outlier blocks by standard score", "[ren
             costs.push_back(k == best ? 0.0f : 1.0f);
         }
     };
-    for (int i = 0; i < 20; ++i) {
-        addBlock(3 + i % 3); // minima at -1, 0, 1
+    for (int i = 0; i < 51; ++i) {
+        addBlock(3 + i % 3); // minima at -1, 0, 1 (a symmetric curve: the vertex is the hypothesis)
     }
-    addBlock(8); // one outlier at +4
+    addBlock(7); // one outlier at +3: the highest 2 % (one block of 52)
+    addBlock(0); // a minimum at an end of the scan found none inside it: not counted
     const FocusRange range = rangeFromBlockCosts(costs, disparities);
-    CHECK(range.min == -2.0f); // -1 widened by one step
-    CHECK(range.max == 2.0f);  // +1 widened; the +4 outlier is dropped
+    CHECK(range.min == Approx(-1.3f)); // -1 widened by 15 % of the span 2
+    CHECK(range.max == Approx(1.3f));  // +1 widened; the +3 outlier is trimmed
+    // Without trimming the outlier counts.
+    CHECK(rangeFromBlockCosts(costs, disparities, {0.0f, 0.15f}).max == Approx(3.6f));
+
+    // A block's minimum lies between the hypotheses: the parabola's vertex (costs 1, 0, 0.5 around 0:
+    // 1/6 towards the lower neighbour). One block: no span, so the range reaches the next steps outward.
+    const std::vector<float> one = {2, 2, 2, 1, 0, 0.5f, 2, 2, 2};
+    const FocusRange single = rangeFromBlockCosts(one, disparities, {0.0f, 0.5f});
+    CHECK(single.min == Approx(0.0f));
+    CHECK(single.max == Approx(1.0f));
+    const std::vector<float> two = {2, 2, 2, 1, 0, 0.5f, 2, 2, 2, 2, 2, 2, 2, 2, 1, 0, 1, 2};
+    const FocusRange pair = rangeFromBlockCosts(two, disparities, {0.0f, 0.0f});
+    CHECK(pair.min == Approx(1.0f / 6.0f));
+    CHECK(pair.max == Approx(2.0f));
 }
 
 TEST_CASE("median filter removes isolated focus errors", "[render][filter]") {

@@ -103,8 +103,11 @@ TEST_CASE("GPU and CPU renders agree for every option", "[render][gpu]") {
     const NovelView at{0.75f, 1.25f};
     const RenderResult g = gpu.render(at, settings);
     const RenderResult c = cpu.render(at, settings);
-    CHECK(g.range.min == Approx(c.range.min));
-    CHECK(g.range.max == Approx(c.range.max));
+    // The automatic range's block minima lie between the wide scan's steps (a parabola through block costs
+    // that differ by sampling rounding), so the two ranges may differ by a little of their span: 1 %.
+    const float rangeTolerance = 0.01f * (c.range.max - c.range.min);
+    CHECK(g.range.min == Approx(c.range.min).margin(rangeTolerance));
+    CHECK(g.range.max == Approx(c.range.max).margin(rangeTolerance));
     REQUIRE(g.focusMap.width == c.focusMap.width);
     REQUIRE(g.focusMap.height == c.focusMap.height);
     // Near-ties between hypotheses may flip with ~1/255 sampling differences. Stated tolerance (also in
