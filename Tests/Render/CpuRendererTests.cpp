@@ -25,6 +25,7 @@ TEST_CASE("a textured plane at known disparity is focused at that disparity ever
     FocusSettings settings;
     settings.hypotheses = 49; // step 0.125 px
     settings.filters.clear();
+    settings.subStep = false; // the scan on the hypothesis grid (refinement: FocusVariantCpuTests)
     const NovelView at = GENERATE(NovelView{0.5f, 0.5f}, NovelView{1.25f, 0.75f}, NovelView{1.0f, 1.0f});
     const RenderResult result = renderer.render(at, settings);
 
@@ -107,6 +108,7 @@ TEST_CASE("rows use the vertical ratio rho for non-square spacing", "[render][cp
     CpuRenderer renderer(lightField);
     FocusSettings settings;
     settings.hypotheses = 17;
+    settings.subStep = false; // 0.5 is a hypothesis: the grid scan must land on it exactly
     const RenderResult result = renderer.render({1.0f, 0.5f}, settings);
     CHECK(result.focusMap.at(24, 24) == Approx(0.5f));
 }

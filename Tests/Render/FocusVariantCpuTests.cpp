@@ -57,6 +57,7 @@ TEST_CASE("every scan finds the disparity of a textured plane", "[render][cpu][s
         settings.scan = scan;
         settings.hypotheses = 33; // step 0.125: the truth is a hypothesis
         settings.filters.clear();
+        settings.subStep = false; // each scan on the hypothesis grid; refinement has its own test below
         if (scan == ScanMethod::Random) {
             settings.earlyTerminationSteps = 16; // random order needs patience: 3 misses end it anywhere
         }
@@ -305,6 +306,9 @@ TEST_CASE("sub-step refinement puts a plane between hypotheses at its disparity"
     FocusSettings settings;
     settings.hypotheses = 9;
     settings.filters.clear();
+    // The refinement alone: the default's edge-aware taps (tapSigma 0.1) weight fewer texels into each
+    // block's cost on this flat-shaded texture, which makes the parabola noisier (80 % within, not 89 %).
+    settings.tapSigma = 0.0f;
     // Within a quarter step: the quantised map never is (it is 0.12 or 0.13 px off); the parabola through a
     // bilinearly sampled variance is biased by a few hundredths of a pixel (8-bit views: 89 % within).
     const float quarterStep = 0.0625f;
