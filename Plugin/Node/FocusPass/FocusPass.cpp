@@ -343,11 +343,11 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
                           gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
                           gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
         }
-        // The prior's fallback is a scan like the full scan's (PassTimes::priorMs: the narrow dispatch).
+        // The prior's time (PassTimes::priorMs) is both its dispatches: the narrow scan and the fallback.
         if (dispatched)
-            dispatched(coarsePass               ? FocusDispatch::PyramidCoarse
-                       : scans[i] == kPriorScan ? FocusDispatch::AroundPrior
-                                                : FocusDispatch::Scan);
+            dispatched(coarsePass          ? FocusDispatch::PyramidCoarse
+                       : isPrior(scans[i]) ? FocusDispatch::AroundPrior
+                                           : FocusDispatch::Scan);
     }
 }
 
