@@ -56,6 +56,8 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
         fail(Errc::InvalidArgument, "node settings: temporal.steps must be 1..16, got ", t.steps);
     if (t.iterations < 1 || t.iterations > 16)
         fail(Errc::InvalidArgument, "node settings: temporal.iterations must be 1..16, got ", t.iterations);
+    if (t.followSteps < 0 || t.followSteps > 16)
+        fail(Errc::InvalidArgument, "node settings: temporal.followSteps must be 0..16, got ", t.followSteps);
     if (!(t.cutDistance > 0.0f && t.cutDistance <= 10.0f))
         fail(Errc::InvalidArgument, "node settings: temporal.cutDistance must be in (0, 10], got ",
              t.cutDistance);

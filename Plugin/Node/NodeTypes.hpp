@@ -122,8 +122,13 @@ struct ExecuteContext {
 
 // The temporal prior (InstanceDesc::temporalPrior).
 struct TemporalSettings {
-    int steps = 2;             // ± hypotheses (of the live scan's spacing) scanned around the prior
-    int iterations = 3;        // fixed-point iterations of the reprojection
+    int steps = 2;      // ± hypotheses (of the live scan's spacing) scanned around the prior
+    int iterations = 3; // fixed-point iterations of the reprojection
+    // Where the narrow scan's minimum lies at its window's end: hypotheses followed down the cost beyond it
+    // before the texel gets the full scan. 0: the full scan at once (a static camera then converges to the
+    // full scan's map on 99.1 % of the resolved pixels, 97.8 % with 3; the steady frame costs 0.70x the full
+    // scan instead of 0.51x on the window sweep: docs/benchmarks.md issue 12).
+    int followSteps = 3;
     float cutDistance = 0.25f; // a move beyond this fraction of the camera's distance to the grid is a cut
     float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
 };

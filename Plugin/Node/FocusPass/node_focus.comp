@@ -152,10 +152,11 @@ float liveScan(ivec2 texel) {
 #ifdef LF_NODE_WITH_PRIOR
 // The live scan with the temporal prior: ± priorRays.steps hypotheses (of the live spacing, on the full scan's
 // own hypotheses) around the reprojected prior. Where the lowest cost lies at an end of that window the minimum
-// has moved: the scan follows the descent beyond it, a hypothesis at a time, for up to as many steps again.
+// has moved: the scan follows the descent beyond it, a hypothesis at a time, for up to priorRays.followSteps.
 // Where the prior is missing, or the cost of a covered texel still falls after those, the prior no longer fits:
 // the narrow dispatch lists the texel (kListed: nothing written) and the fallback dispatch scans it in full.
 const float kListed = -3.0e38;
+
 float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
     if (kPriorPass == LF_NODE_PRIOR_PASS_FALLBACK) {
         return hypothesis(scanHypotheses(kScan, texel, 0));
@@ -169,7 +170,7 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
         gScan.refineSteps = steps;
         int k = scanHypotheses(LF_SCAN_PYRAMID_REFINE, texel, centre);
         int towards = k == centre - steps && k > 0 ? -1 : (k == centre + steps && k < n - 1 ? 1 : 0);
-        for (int extra = 0; extra < 3 && towards != 0; ++extra) {
+        for (int extra = 0; extra < priorRays.followSteps && towards != 0; ++extra) {
             visit(k + towards); // gBest moves there only where the cost is lower
             if (gBest.index != k + towards) {
                 towards = 0; // the cost rose: k is the minimum

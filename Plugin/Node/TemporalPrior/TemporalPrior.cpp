@@ -46,6 +46,7 @@ shader::PriorRays priorRays(const TemporalHistory& history, const TemporalSettin
     p.mapScale = r.mapScale;
     p.steps = settings.steps;
     p.iterations = settings.iterations;
+    p.followSteps = settings.followSteps;
     return p;
 }
 

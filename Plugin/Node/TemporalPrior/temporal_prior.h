@@ -33,7 +33,7 @@ struct PriorRays {
     float mapScale;      // target px per focus-map texel
     int steps;           // ± hypothesis steps scanned around the prior
     int iterations;      // fixed-point iterations of the reprojection
-    int pad;
+    int followSteps;     // hypotheses followed down the cost past the window's end before the full scan
 };
 LF_NODE_STATIC_ASSERT_SIZE(PriorRays, 128)
 
