@@ -26,11 +26,13 @@ add_custom_target(lf_content ALL DEPENDS ${outputs})
 
 # The same content cooked into an .lfa at build time (cmake/LightFieldCook.cmake): VP9, single-I, with the
 # 16 cells' focus maps at 1/4 resolution for the precomputed focus mode; about 38 KB, 3-4 s to cook.
-# Re-cooked only when the folder, the tool or these settings change.
+# Re-cooked only when the folder, the tool or these settings change. At the fixed CRF 26 / 4:4:4 8-bit, not
+# the default --quality auto: the search renders its sample a dozen times on the CPU (about a minute here,
+# docs/benchmarks.md "Cook quality"), which every build and CI run would pay for the tests' own asset.
 include(${PROJECT_SOURCE_DIR}/cmake/LightFieldCook.cmake)
 lightfield_cook(TARGET lf_content_layered_lfa ALL
                 INPUT ${LF_CONTENT_DIR}/layered OUTPUT ${LF_CONTENT_DIR}/layered.lfa
-                CODEC vp9 SCHEME single-i FOCUS_MAPS FOCUS_MAP_SCALE 1/4
+                CODEC vp9 SCHEME single-i FOCUS_MAPS FOCUS_MAP_SCALE 1/4 OPTIONS --quality fixed
                 DEPENDS ${LF_CONTENT_DIR}/layered/lightfield.json)
 install(FILES ${LF_CONTENT_DIR}/layered.lfa DESTINATION ${CMAKE_INSTALL_DATADIR}/lightfield/Content)
 

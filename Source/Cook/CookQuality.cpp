@@ -5,6 +5,7 @@
 #include <array>
 #include <charconv>
 #include <cstdio>
+#include <string_view>
 
 namespace lf::cook {
 
@@ -22,6 +23,33 @@ constexpr std::array kMeasured{
     MeasuredQuality{20, ChromaFormat::Yuv444, 8, 3.49, 0.24, 0.20},
     MeasuredQuality{26, ChromaFormat::Yuv444, 8, 4.27, 0.39, 0.27},
 };
+
+// The text after " key=" (or at the start) in the cooker's parameters text, up to the next space.
+std::optional<std::string_view> parameterValue(const std::string& parameters, const std::string& name) {
+    const std::string key = name + "=";
+    std::size_t at = parameters.find(key);
+    while (at != std::string::npos && at != 0 && parameters[at - 1] != ' ') {
+        at = parameters.find(key, at + 1);
+    }
+    if (at == std::string::npos) {
+        return std::nullopt;
+    }
+    const std::string_view rest = std::string_view(parameters).substr(at + key.size());
+    return rest.substr(0, rest.find(' '));
+}
+
+std::optional<double> parameterNumber(const std::string& parameters, const std::string& name) {
+    const std::optional<std::string_view> text = parameterValue(parameters, name);
+    if (!text || text->empty()) {
+        return std::nullopt;
+    }
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), value);
+    if (error != std::errc{} || end != text->data() + text->size()) {
+        return std::nullopt;
+    }
+    return value;
+}
 
 // The integer after "crf=" in the cooker's parameters text (CookSettings.hpp's parametersText).
 std::optional<int> parameterCrf(const std::string& parameters) {
@@ -80,17 +108,35 @@ std::string expectedLossText(const codec::EncodeSettings& settings) {
     return text;
 }
 
+std::string expectedLossText(const CookSettings& settings) {
+    if (!settings.sampleLossDb) {
+        return expectedLossText(settings.encode);
+    }
+    const double target = settings.maxLossDb.value_or(kDefaultMaxLossDb);
+    char text[320];
+    std::snprintf(
+        text, sizeof text,
+        "chosen by measurement: CRF %d, %d-bit; novel views rendered from a sample of the decoded "
+        "views lose %.2f dB against the uncooked ones (target %.2f dB%s; docs/asset-format.md "
+        "\"Cook quality\")",
+        codec::resolvedCrf(settings.encode), settings.encode.bitDepth, *settings.sampleLossDb, target,
+        *settings.sampleLossDb <= target ? "" : ", missed: no candidate met it, this is the lowest loss");
+    return text;
+}
+
 std::string expectedLossText(const codec::StreamDescription& stream, const std::string& cookerParameters) {
     const std::optional<int> crf = parameterCrf(cookerParameters);
     if (!crf) {
         return "expected loss unknown: the cooker parameters give no CRF";
     }
-    codec::EncodeSettings settings;
-    settings.codec = stream.codec;
-    settings.scheme = stream.scheme;
-    settings.chroma = stream.chroma;
-    settings.bitDepth = stream.bitDepth;
-    settings.crf = *crf;
+    CookSettings settings;
+    settings.encode.codec = stream.codec;
+    settings.encode.scheme = stream.scheme;
+    settings.encode.chroma = stream.chroma;
+    settings.encode.bitDepth = stream.bitDepth;
+    settings.encode.crf = *crf;
+    settings.maxLossDb = parameterNumber(cookerParameters, "max-loss");
+    settings.sampleLossDb = parameterNumber(cookerParameters, "sample-loss");
     return expectedLossText(settings);
 }
 

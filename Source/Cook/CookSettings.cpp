@@ -4,6 +4,9 @@
 #include "Codec/Encoder.hpp"
 #include "Core/Error.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 namespace lf::cook {
 
 codec::EncodeSettings defaultCookEncoding() {
@@ -16,11 +19,21 @@ std::string parametersText(const CookSettings& s) {
     const codec::EncodeSettings& e = s.encode;
     const std::string reference =
         s.reference ? concat(s.reference->first, ",", s.reference->second) : std::string("centre");
+    char maxLoss[32] = "", sampleLoss[32] = "";
+    if (s.maxLossDb) {
+        std::snprintf(maxLoss, sizeof maxLoss, " quality=auto max-loss=%.2f", *s.maxLossDb);
+    }
+    if (s.sampleLossDb) {
+        const double hundredths = std::round(*s.sampleLossDb * 100.0); // never "-0.00"
+        std::snprintf(sampleLoss, sizeof sampleLoss, " sample-loss=%.2f",
+                      (hundredths == 0.0 ? 0.0 : hundredths) / 100.0);
+    }
     return concat("codec=", codec::codecName(e.codec), " scheme=", codec::schemeLabel(e.scheme, e.gopLength),
-                  " crf=", codec::resolvedCrf(e), " chroma=", codec::chromaName(e.chroma),
+                  maxLoss, " crf=", codec::resolvedCrf(e), " chroma=", codec::chromaName(e.chroma),
                   " bit-depth=", e.bitDepth, " matrix=", codec::matrixName(e.matrix),
                   " range=", codec::rangeName(e.range), " reference=", reference,
-                  " focus-maps=", s.focusMaps ? concat("1/", s.focusMapDivisor) : std::string("no"));
+                  " focus-maps=", s.focusMaps ? concat("1/", s.focusMapDivisor) : std::string("no"),
+                  sampleLoss);
 }
 
 } // namespace lf::cook

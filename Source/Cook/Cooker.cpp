@@ -4,6 +4,7 @@
 #include "Codec/Encoder.hpp"
 #include "Codec/SingleIEncoder.hpp"
 #include "Cook/CellMaps.hpp"
+#include "Cook/QualitySearch.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 
@@ -99,6 +100,25 @@ std::vector<codec::EncodedPacket> encodeSingleI(const LightField& lightField, st
     return packets;
 }
 
+// The settings the cook encodes with: `settings` with the measured CRF, bit depth and sample loss when it
+// chooses its quality, else as given (without a target: the parameters say the fixed quality).
+CookSettings resolveQuality(const LightField& lightField, std::uint32_t reference,
+                            const CookSettings& settings, const CookProgress& progress) {
+    CookSettings resolved = settings;
+    if (!choosesQuality(settings, lightField.grid)) {
+        resolved.maxLossDb.reset();
+        resolved.sampleLossDb.reset();
+        return resolved;
+    }
+    const int given[] = {settings.encode.bitDepth};
+    const QualityChoice choice = chooseQuality(
+        lightField, reference, settings.encode, *settings.maxLossDb, stage(progress, "choosing quality"),
+        settings.chooseBitDepth ? std::span<const int>() : std::span<const int>(given));
+    resolved.encode = choice.encode;
+    resolved.sampleLossDb = choice.lossDb;
+    return resolved;
+}
+
 std::vector<std::uint32_t> allCells(const GridMetadata& grid) {
     std::vector<std::uint32_t> cells(std::size_t((grid.columns - 1) * (grid.rows - 1)));
     for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -137,10 +157,26 @@ lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor, const
     return maps;
 }
 
-lfa::Contents cookContents(const LightField& lightField, const CookSettings& settings,
-                           const CookProgress& progress) {
+bool choosesQuality(const CookSettings& settings, const GridMetadata& grid) {
+    return settings.maxLossDb && settings.encode.scheme == codec::Scheme::SingleI &&
+           !qualitySampleViews(grid, referenceOf(grid, settings)).empty();
+}
+
+std::vector<std::uint32_t> qualityViewsRead(const CookSettings& settings, const GridMetadata& grid) {
+    if (!choosesQuality(settings, grid)) {
+        return {};
+    }
+    return qualitySampleViews(grid, referenceOf(grid, settings));
+}
+
+lfa::Contents cookContents(const LightField& lightField, const CookSettings& requested,
+                           const CookProgress& progress, CookSettings* chosen) {
     const GridMetadata& grid = lightField.grid;
-    const std::uint32_t reference = referenceOf(grid, settings);
+    const std::uint32_t reference = referenceOf(grid, requested);
+    const CookSettings settings = resolveQuality(lightField, reference, requested, progress);
+    if (chosen) {
+        *chosen = settings;
+    }
     lfa::Contents contents;
     contents.metadata = metadataFor(grid, settings);
     if (settings.encode.scheme == codec::Scheme::SingleI) {
@@ -163,15 +199,20 @@ lfa::Contents cookContents(const LightField& lightField, const CookSettings& set
     return contents;
 }
 
-lfa::Contents cookShardContents(const LightField& lightField, const CookSettings& settings, Shard shard,
-                                const CookProgress& progress) {
-    if (settings.encode.scheme != codec::Scheme::SingleI) {
+lfa::Contents cookShardContents(const LightField& lightField, const CookSettings& requested, Shard shard,
+                                const CookProgress& progress, CookSettings* chosen) {
+    if (requested.encode.scheme != codec::Scheme::SingleI) {
         fail(Errc::InvalidArgument,
              "a sharded cook needs the single-i scheme (only there does every view depend on the reference "
              "alone)");
     }
     const GridMetadata& grid = lightField.grid;
-    const std::uint32_t reference = referenceOf(grid, settings);
+    const std::uint32_t reference = referenceOf(grid, requested);
+    // Every shard measures the same sample and so chooses the same settings (the merge checks they do).
+    const CookSettings settings = resolveQuality(lightField, reference, requested, progress);
+    if (chosen) {
+        *chosen = settings;
+    }
     const ShardWork work = shardWork(grid, reference, settings.focusMaps, shard);
     lfa::Contents contents;
     contents.metadata = metadataFor(grid, settings);
@@ -208,13 +249,17 @@ CookResult cookFolder(const std::filesystem::path& input, const std::filesystem:
         const std::uint32_t reference = referenceOf(grid, settings);
         read = viewsRead(grid, reference, settings.focusMaps,
                          shardWork(grid, reference, settings.focusMaps, *shard));
+        for (const std::uint32_t view : qualityViewsRead(settings, grid)) {
+            read[view] = true; // the quality search's sample, the same in every shard
+        }
         load.onlyViews = [&read, columns = grid.columns](int column, int row) {
             return bool(read[std::size_t(row * columns + column)]);
         };
     }
     const LightField lightField = loadLightField(input, load);
-    const lfa::Contents contents = shard ? cookShardContents(lightField, settings, *shard, progress)
-                                         : cookContents(lightField, settings, progress);
+    const lfa::Contents contents =
+        shard ? cookShardContents(lightField, settings, *shard, progress, &result.settings)
+              : cookContents(lightField, settings, progress, &result.settings);
     if (progress) {
         progress("writing", 0, 1);
     }

@@ -15,17 +15,26 @@
 
 namespace lf::cook {
 
-// Called as each stage advances: stage is "loading", "encoding", "focus maps" or "writing".
+// Called as each stage advances: stage is "loading", "choosing quality" (candidates measured, with
+// CookSettings::maxLossDb), "encoding", "focus maps" or "writing".
 using CookProgress = std::function<void(const char* stage, int done, int total)>;
 
-// The contents of the .lfa for a loaded light field (views in the DESIGN order).
+// Whether `settings` choose the quality by measurement on this grid (CookSettings::maxLossDb set, single-I,
+// a grid with a sample to measure); otherwise the cook encodes at the fixed settings.
+bool choosesQuality(const CookSettings& settings, const GridMetadata& grid);
+// The views a cook of `settings` reads for choosing its quality (QualitySearch.hpp): every shard reads them.
+std::vector<std::uint32_t> qualityViewsRead(const CookSettings& settings, const GridMetadata& grid);
+
+// The contents of the .lfa for a loaded light field (views in the DESIGN order). `chosen`, when given, gets
+// the settings the cook encoded with (after a quality search: its CRF, bit depth and sample loss).
 lfa::Contents cookContents(const LightField& lightField, const CookSettings& settings,
-                           const CookProgress& progress = {});
+                           const CookProgress& progress = {}, CookSettings* chosen = nullptr);
 
 // The contents of shard `shard`'s partial cook: the reference's packet, the shard's views and cells, and its
-// shard section. Only the views viewsRead() lists need be loaded. Single-I only (lf::Error otherwise).
+// shard section. Only the views viewsRead() and qualityViewsRead() list need be loaded. Single-I only
+// (lf::Error otherwise).
 lfa::Contents cookShardContents(const LightField& lightField, const CookSettings& settings, Shard shard,
-                                const CookProgress& progress = {});
+                                const CookProgress& progress = {}, CookSettings* chosen = nullptr);
 
 // The per-cell maps of every cell at 1 / `divisor` of the view size, as floats (what coded maps quantise).
 lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor,
@@ -39,6 +48,7 @@ struct CookResult {
     int views = 0;                   // views encoded
     int cells = 0;                   // focus maps computed
     std::vector<std::filesystem::path> inputs; // every file read (a build's dependency file)
+    CookSettings settings;                     // what it encoded with (the quality chosen, if it was)
 };
 
 // Loads `input` (a light field folder, docs/datasets.md), cooks it — whole, or only shard `shard` reading

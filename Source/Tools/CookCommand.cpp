@@ -13,6 +13,7 @@
 #include "Tools/Commands.hpp"
 #include "Tools/CommonOptions.hpp"
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -24,9 +25,17 @@ namespace lf::tools {
 
 namespace {
 
+enum class QualityMode { Auto, Fixed };
+using namespace std::string_view_literals;
+constexpr std::array kQualityModes{std::pair{QualityMode::Auto, "auto"sv},
+                                   std::pair{QualityMode::Fixed, "fixed"sv}};
+
 struct CookArguments {
-    std::vector<std::string> paths; // IN OUT; with --merge PARTS... OUT
+    CookArguments() { settings.encode.bitDepth = 0; } // 0 until --bit-depth is given (see the check)
+    std::vector<std::string> paths;                   // IN OUT; with --merge PARTS... OUT
     cook::CookSettings settings;
+    std::optional<QualityMode> quality;
+    std::optional<double> maxLoss;
     SchemeChoice scheme;
     std::optional<int> focusMapDivisor;
     bool verify = false;
@@ -70,9 +79,33 @@ void checkShardingUsage(CookArguments& a) {
                                            : "depfile",
                                 " does not apply to --merge"));
     }
-    if (cook::parametersText(a.settings) != cook::parametersText(cook::CookSettings{})) {
+    if (a.quality || a.maxLoss ||
+        cook::parametersText(a.settings) != cook::parametersText(cook::CookSettings{})) {
         throw UsageError("--merge takes no cook settings: the parts carry theirs (and must agree)");
     }
+}
+
+// --quality auto (the default) chooses the CRF, and the bit depth unless --bit-depth is given; --crf means
+// a fixed quality.
+void checkQualityUsage(CookArguments& a) {
+    codec::EncodeSettings& e = a.settings.encode;
+    const bool bitDepthGiven = e.bitDepth != 0;
+    if (!bitDepthGiven) {
+        e.bitDepth = 8;
+    }
+    const QualityMode mode = a.quality.value_or(e.crf != 0 ? QualityMode::Fixed : QualityMode::Auto);
+    if (mode == QualityMode::Auto && e.crf != 0) {
+        throw UsageError("--crf gives a fixed quality: it does not go with --quality auto");
+    }
+    if (mode == QualityMode::Fixed) {
+        if (a.maxLoss) {
+            throw UsageError("--max-loss applies with --quality auto only");
+        }
+        a.settings.maxLossDb.reset();
+        return;
+    }
+    a.settings.maxLossDb = a.maxLoss.value_or(cook::kDefaultMaxLossDb);
+    a.settings.chooseBitDepth = !bitDepthGiven;
 }
 
 Command declare(CookArguments& a) {
@@ -95,6 +128,15 @@ Command declare(CookArguments& a) {
               "join partial cooks (every shard 1..N once, any order) into OUT; refuses parts that disagree")
         .outputFile("depfile", a.depfile,
                     "also write a Makefile-style dependency file: OUT and every input file the cook read")
+        .section("quality (docs/asset-format.md, \"Cook quality\")")
+        .choice(
+            "quality", a.quality, cli::NameTable<QualityMode>(kQualityModes),
+            "auto: the CRF and bit depth of the fewest bytes whose novel views, rendered from the decoded "
+            "views of a 5 x 5 sample about the reference, lose at most --max-loss dB against the "
+            "uncooked ones (single-I, grids of 3 x 3 views or more); fixed: --crf and --bit-depth as given")
+        .defaultText("auto, or fixed when --crf is given")
+        .number("max-loss", "DB", a.maxLoss, {0.0, 60.0}, "the loss --quality auto allows")
+        .defaultText(concat(cook::kDefaultMaxLossDb, " dB"))
         .section("codec")
         .choice("codec", e.codec, codec::codecNames(), "video codec")
         .value(
@@ -112,7 +154,8 @@ Command declare(CookArguments& a) {
             "the single-I reference view")
         .defaultText("the grid centre");
     addPixelFormatOptions(command, e.chroma, e.bitDepth);
-    command.choice("matrix", e.matrix, codec::matrixNames(), "YUV matrix")
+    command.defaultText("8, or chosen by --quality auto")
+        .choice("matrix", e.matrix, codec::matrixNames(), "YUV matrix")
         .choice("yuv-range", e.range, codec::rangeNames(), "YUV code range")
         .section("check")
         .flag("verify", a.verify, "decode every view back and report its PSNR against the input")
@@ -134,6 +177,7 @@ Command declare(CookArguments& a) {
                 }
                 a.settings.focusMapDivisor = *a.focusMapDivisor;
             }
+            checkQualityUsage(a);
             checkShardingUsage(a);
         });
     addDatasetOptions(command, a.load);
@@ -144,6 +188,12 @@ Command declare(CookArguments& a) {
 // each stage did, for the one-line summary a log gets instead of the bars.
 class StageBars {
 public:
+    static const char* unitOf(const std::string& stage) {
+        return stage == "focus maps"         ? "cells"
+               : stage == "choosing quality" ? "candidates"
+               : stage == "writing"          ? ""
+                                             : "views";
+    }
     ~StageBars() { finishStage(); }
 
     cook::CookProgress callback() {
@@ -151,7 +201,7 @@ public:
             if (stage != stage_) {
                 finishStage();
                 const std::string name(stage);
-                const char* unit = name == "focus maps" ? "cells" : name == "writing" ? "" : "views";
+                const char* unit = unitOf(name);
                 bar_ = std::make_unique<ProgressBar>(name, ProgressStyle{unit, false});
                 stage_ = stage;
             }
@@ -199,7 +249,7 @@ private:
     }
     void finishStage() {
         if (bar_) {
-            const std::string unit = stage_ == "focus maps" ? "cells" : stage_ == "writing" ? "" : "views";
+            const std::string unit = unitOf(stage_);
             stages_.push_back({stage_, unit, done_, bar_->seconds()});
             bar_.reset();
         }
@@ -288,8 +338,14 @@ int run(const CookArguments& a) {
             (unsigned long long)result.focusMapBytes,
             double(result.decodedBytes) / double(std::max<std::uint64_t>(result.fileBytes, 1)));
     }
-    std::printf("settings: %s\n", cook::parametersText(settings).c_str());
-    std::printf("quality: %s\n", cook::expectedLossText(settings.encode).c_str());
+    std::printf("settings: %s\n", cook::parametersText(result.settings).c_str());
+    if (settings.maxLossDb && !result.settings.maxLossDb) {
+        std::printf("quality: fixed (--quality auto needs single-I and a grid of 3 x 3 views or more to "
+                    "measure): ");
+    } else {
+        std::printf("quality: ");
+    }
+    std::printf("%s\n", cook::expectedLossText(result.settings).c_str());
     std::printf("time: %s\n", bars.summary().c_str());
     if (a.depfile) {
         writeDependencyFile(*a.depfile, output, result.inputs);

@@ -59,15 +59,35 @@ TEST_CASE("lightfield cook writes an asset that info describes", "[tools][cook]"
 
 TEST_CASE("cook and info print the measured loss of the default quality", "[tools][cook]") {
     const auto root = test::freshFolder("cli-cook-quality");
+    // The default, --quality auto: the CRF and bit depth this asset's sample chose, and what it measured.
     const auto asset = cookedAsset(root);
     const auto run = test::runTool({"info", asset.string()}, root);
     INFO(run.err);
     REQUIRE(run.status == 0);
-    // docs/benchmarks.md "Cook quality", the CRF 26 / 4:4:4 row.
-    CHECK_THAT(run.out,
-               Contains("crf=26 chroma=444") &&
-                   Contains("quality      rendered novel views lose 4.27 dB on hci-cotton, 0.39 dB on "
-                            "lego, 0.27 dB on the bundled captures"));
+    CHECK_THAT(run.out, Contains("quality=auto max-loss=0.50 crf=") && Contains(" sample-loss=") &&
+                            Contains("quality      chosen by measurement: CRF ") &&
+                            Contains("against the uncooked ones (target 0.50 dB"));
+    // --quality fixed: the codec's CRF 26 / 4:4:4, docs/benchmarks.md "Cook quality"'s row.
+    const auto fixed = test::runTool(
+        {"cook", (root / "lf").string(), (root / "fixed.lfa").string(), "--quality", "fixed"}, root);
+    INFO(fixed.err);
+    REQUIRE(fixed.status == 0);
+    CHECK_THAT(fixed.out, Contains("settings: codec=vp9 scheme=single-i crf=26 chroma=444") &&
+                              Contains("quality: rendered novel views lose 4.27 dB on hci-cotton"));
+    const auto info = test::runTool({"info", (root / "fixed.lfa").string()}, root);
+    CHECK_THAT(info.out, Contains("quality      rendered novel views lose 4.27 dB on hci-cotton, 0.39 dB on "
+                                  "lego, 0.27 dB on the bundled captures"));
+    // --crf means a fixed quality; it does not go with auto, nor --max-loss with fixed.
+    const auto both = test::runTool(
+        {"cook", (root / "lf").string(), (root / "x.lfa").string(), "--quality", "auto", "--crf", "20"},
+        root);
+    CHECK(both.status == 2);
+    CHECK_THAT(both.err, Contains("--crf gives a fixed quality"));
+    const auto maxLoss = test::runTool(
+        {"cook", (root / "lf").string(), (root / "x.lfa").string(), "--crf", "20", "--max-loss", "1"}, root);
+    CHECK(maxLoss.status == 2);
+    CHECK_THAT(maxLoss.err, Contains("--max-loss applies with --quality auto only"));
+    CHECK_FALSE(std::filesystem::exists(root / "x.lfa"));
 }
 
 TEST_CASE("lightfield extract decodes one view to a PNG", "[tools][cook]") {

@@ -80,7 +80,8 @@ TEST_CASE("a 16 x 16 grid cooked in 1, 2 and 4 shards merges to the unsharded fi
     const LightField original =
         makeSyntheticLightField(layeredScene(32, 32), test::smallGrid(16, 16, 32, 32));
     writeLightFieldFolder(root / "views", original);
-    const cook::CookSettings settings; // the defaults: VP9 single-I
+    cook::CookSettings settings; // the defaults, VP9 single-I, at a fixed quality (the search's shards are
+    settings.maxLossDb.reset();  // QualitySearchTests')
     cook::cookFolder(root / "views", root / "whole.lfa", settings);
     const std::vector<std::uint8_t> whole = test::readBytes(root / "whole.lfa");
     const LightField expected = cook::decodeLightField(lfa::Reader::open(root / "whole.lfa"));
@@ -111,6 +112,7 @@ TEST_CASE("a shard reads only its own views, so it cooks from a folder holding j
     const LightField original = makeSyntheticLightField(layeredScene(32, 32), test::smallGrid(5, 4, 32, 32));
     writeLightFieldFolder(root / "views", original);
     cook::CookSettings settings;
+    settings.maxLossDb.reset(); // fixed: with --quality auto every shard also reads the search's sample
     settings.focusMaps = true;
     settings.focusMapDivisor = 2;
     cook::cookFolder(root / "views", root / "whole.lfa", settings);
@@ -141,6 +143,7 @@ TEST_CASE("merging parts that do not belong together is refused, naming the part
     const LightField original = makeSyntheticLightField(layeredScene(32, 32), test::smallGrid(4, 4, 32, 32));
     writeLightFieldFolder(root / "views", original);
     cook::CookSettings settings;
+    settings.maxLossDb.reset(); // fixed, so each refusal below is the one named (not a chosen CRF's)
     settings.focusMaps = true;
     settings.focusMapDivisor = 2;
     const std::vector<fs::path> parts = cookShards(root / "views", root, 3, settings);

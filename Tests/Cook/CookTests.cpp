@@ -39,9 +39,10 @@ TEST_CASE("cooking the same folder twice gives identical files", "[cook]") {
     const auto root = test::freshFolder("cook-twice");
     writeLightFieldFolder(root / "lf", makeSyntheticLightField(layeredScene(48, 48), smallGrid()));
     cook::CookSettings settings;
-    SECTION("vp9 single-i") {}
+    SECTION("vp9 single-i, the quality chosen by measurement (the default)") {}
     SECTION("hevc single-i") {
         settings.encode.codec = codec::VideoCodec::Hevc;
+        settings.maxLossDb.reset(); // a fixed quality (the search's determinism is the section above's)
     }
     SECTION("vp9 gop:3 with focus maps") {
         settings.encode.scheme = codec::Scheme::Gop;
@@ -49,14 +50,18 @@ TEST_CASE("cooking the same folder twice gives identical files", "[cook]") {
         settings.focusMaps = true;
         settings.focusMapDivisor = 4;
     }
-    cook::cookFolder(root / "lf", root / "a.lfa", settings);
+    const cook::CookResult cooked = cook::cookFolder(root / "lf", root / "a.lfa", settings);
     cook::cookFolder(root / "lf", root / "b.lfa", settings);
     const std::vector<std::uint8_t> a = test::readBytes(root / "a.lfa");
     REQUIRE(a.size() > 200);
     CHECK(a == test::readBytes(root / "b.lfa"));
     CHECK(test::temporaryFileCount(root) == 0);
     const lfa::Reader reader = lfa::Reader::open(root / "a.lfa");
-    CHECK(reader.metadata().cookerParameters == cook::parametersText(settings));
+    // The settings it encoded with: the chosen CRF, bit depth and sample loss with --quality auto (single-I);
+    // the fixed ones otherwise (gop:3 cannot choose).
+    CHECK(reader.metadata().cookerParameters == cook::parametersText(cooked.settings));
+    CHECK(cooked.settings.sampleLossDb.has_value() ==
+          (settings.maxLossDb && settings.encode.scheme == codec::Scheme::SingleI));
     CHECK(reader.metadata().cookerVersion == cook::cookerVersion());
     CHECK(reader.hasFocusMaps() == settings.focusMaps);
 }
@@ -66,6 +71,7 @@ TEST_CASE("a cooked asset decodes back to its views", "[cook]") {
     for (codec::VideoCodec videoCodec : {codec::VideoCodec::Vp9, codec::VideoCodec::Hevc}) {
         cook::CookSettings settings;
         settings.encode.codec = videoCodec;
+        settings.maxLossDb.reset(); // fixed: what is checked here does not depend on the quality
         const lfa::Reader reader =
             lfa::Reader::fromBytes(lfa::serialize(cook::cookContents(original, settings)));
         CHECK(reader.metadata().stream.scheme == codec::Scheme::SingleI);
@@ -83,6 +89,7 @@ TEST_CASE("a cooked asset decodes back to its views", "[cook]") {
 TEST_CASE("the reference option picks the intra view", "[cook]") {
     const LightField original = makeSyntheticLightField(planeScene(0.5f), smallGrid(3, 32));
     cook::CookSettings settings;
+    settings.maxLossDb.reset(); // fixed quality (QualitySearchTests has the reference's place in the sample)
     settings.reference = std::pair{0, 2};
     const lfa::Contents contents = cook::cookContents(original, settings);
     CHECK(contents.metadata.stream.referenceView == 6);
@@ -111,6 +118,7 @@ TEST_CASE("cooked focus maps hold the scene's disparity at each cell centre", "[
     // Stored quantised to the focus range and coded like the views: each sample within a code step plus the
     // codec's error of the computed one (docs/asset-format.md, "Coded focus-map section").
     cook::CookSettings settings;
+    settings.maxLossDb.reset(); // fixed: the maps do not depend on the views' quality
     settings.focusMaps = true;
     settings.focusMapDivisor = 2;
     const lfa::Reader reader = lfa::Reader::fromBytes(lfa::serialize(cook::cookContents(original, settings)));
@@ -157,8 +165,8 @@ TEST_CASE("a cell's map from its four views alone is the map of the whole grid a
     }
 }
 
-TEST_CASE("the cook's default quality is a measured one", "[cook]") {
-    const cook::CookSettings defaults;
+TEST_CASE("the cook's fixed quality is a measured one, and a chosen one says what it measured", "[cook]") {
+    const cook::CookSettings defaults; // its encode settings are --quality fixed's
     const std::optional<cook::MeasuredQuality> row = cook::measuredQuality(defaults.encode);
     REQUIRE(row);
     // The goal it was chosen by (issue 15): within 0.5 dB on lego and the captures; cotton misses everywhere.
@@ -176,11 +184,26 @@ TEST_CASE("the cook's default quality is a measured one", "[cook]") {
     CHECK_THAT(cook::expectedLossText(stream, "codec=vp9 scheme=single-i crf=14 chroma=420"),
                Catch::Contains("not measured on the bundled captures"));
     CHECK_THAT(cook::expectedLossText(stream, "made elsewhere"), Catch::Contains("give no CRF"));
+    // A quality chosen by measurement (--quality auto) reports its own asset's figure, met or not.
+    stream.bitDepth = 10;
+    CHECK_THAT(cook::expectedLossText(stream, "codec=vp9 scheme=single-i quality=auto max-loss=0.50 crf=12 "
+                                              "chroma=444 bit-depth=10 focus-maps=no sample-loss=0.31"),
+               Catch::Contains("chosen by measurement: CRF 12, 10-bit") && Catch::Contains("lose 0.31 dB") &&
+                   Catch::Contains("(target 0.50 dB;"));
+    CHECK_THAT(cook::expectedLossText(stream, "quality=auto max-loss=0.25 crf=1 sample-loss=0.80"),
+               Catch::Contains("lose 0.80 dB") && Catch::Contains("target 0.25 dB, missed"));
     CHECK_THAT(cook::expectedLossText(stream, "crf=3x"), Catch::Contains("give no CRF"));
 }
 
 TEST_CASE("cook settings have one text form", "[cook]") {
     cook::CookSettings settings;
+    CHECK(cook::parametersText(settings) ==
+          "codec=vp9 scheme=single-i quality=auto max-loss=0.50 crf=26 chroma=444 bit-depth=8 matrix=bt709 "
+          "range=limited reference=centre focus-maps=no");
+    settings.sampleLossDb = -0.001; // what a cook measured: rounded, never "-0.00"
+    CHECK_THAT(cook::parametersText(settings), Catch::EndsWith("focus-maps=no sample-loss=0.00"));
+    settings.sampleLossDb.reset();
+    settings.maxLossDb.reset(); // --quality fixed
     CHECK(cook::parametersText(settings) ==
           "codec=vp9 scheme=single-i crf=26 chroma=444 bit-depth=8 matrix=bt709 "
           "range=limited reference=centre focus-maps=no");

@@ -22,6 +22,7 @@ TEST_CASE("Precomputed focus from a cooked .lfa's stored maps, views streamed fr
     const LightField lightField = makeSyntheticLightField(layeredScene(64, 64), grid);
     writeLightFieldFolder(root / "layered", lightField);
     cook::CookSettings settings;
+    settings.maxLossDb.reset(); // a fixed quality: the test is about the node's .lfa source
     settings.focusMaps = true;
     cook::cookFolder(root / "layered", root / "layered.lfa", settings);
 

@@ -1,0 +1,53 @@
+#pragma once
+// `--quality auto`, the cook's default (issue 15 item 4): the CRF and bit depth chosen per asset by
+// measurement. No fixed CRF suits every asset (docs/benchmarks.md "Cook quality": CRF 26 / 4:4:4 loses
+// 0.03 dB on still_life and 4.3 dB on cotton), so the cooker measures what each candidate costs where the
+// user sees it — stride-2 novel views rendered by the CPU reference from the decoded views, against the
+// same views rendered from the uncooked ones — on a sample of the grid, and keeps the candidate of the
+// fewest bytes within the target loss.
+//
+// The sample is a window of up to 5 x 5 views about the reference (qualitySampleViews): a function of the
+// grid and the reference alone. Every shard of a sharded cook reads those views too, measures the same
+// figures and so chooses the same settings; the chosen settings and the measured loss are part of the
+// cooker parameters, so a merge refuses parts that chose differently (a machine whose arithmetic differs).
+#include "Codec/CodecTypes.hpp"
+#include "Cook/CookSettings.hpp"
+#include "Core/Grid.hpp"
+#include "Core/Progress.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace lf::cook {
+
+// One candidate as measured on the sample.
+struct QualityCandidate {
+    int crf = 0;
+    int bitDepth = 8;
+    std::uint64_t sampleBytes = 0; // the sample's packets (the reference and the window's inputs)
+    double lossDb = 0.0;           // uncooked − decoded mean PSNR of the sample's rendered novel views
+};
+
+struct QualityChoice {
+    codec::EncodeSettings encode; // the settings given, with the chosen CRF and bit depth
+    double lossDb = 0.0;          // the chosen candidate's loss on the sample
+    double maxLossDb = kDefaultMaxLossDb;
+    bool met = false; // lossDb <= maxLossDb; false: no candidate met it and this is the lowest loss measured
+    std::vector<QualityCandidate> tried; // in the order measured
+};
+
+// The views the search reads, view order: the reference and the window about it, columns and rows each
+// min(5, n) rounded down to odd (inputs at the window's even offsets, targets between them). Empty when the
+// grid has fewer than 3 columns or rows: such a grid has no stride-2 novel view to measure.
+std::vector<std::uint32_t> qualitySampleViews(const GridMetadata& grid, std::uint32_t reference);
+
+// Candidates: each of `bitDepths` (8 and 10 by default) at CRF 1..the codec's maximum; for each bit depth,
+// the largest CRF within `maxLossDb` by bisection (the loss grows with the CRF), then the one of fewer sample
+// bytes. `base` gives the codec, chroma, matrix and range (single-I). The sample's views must be loaded.
+// Throws lf::Error when the grid cannot be sampled (qualitySampleViews empty). Progress per candidate.
+QualityChoice chooseQuality(const LightField& lightField, std::uint32_t reference,
+                            const codec::EncodeSettings& base, double maxLossDb,
+                            const ProgressCallback& progress = {}, std::span<const int> bitDepths = {});
+
+} // namespace lf::cook
