@@ -4,10 +4,15 @@
 # "Sharded cook wall time"). Heavy (about a gigabyte of PNGs, minutes of CPU per cook): run it on a quiet
 # machine, `uptime` first. Usage: scripts/bench-cook-shards.sh [WORK_DIR] (default /tmp/lf-cook-shards);
 # LIGHTFIELD names the tool (default build/Source/Tools/lightfield). Writes WORK_DIR/times.log and bench.log.
+# The cooks use the default settings (--quality auto: every cook and every shard runs the quality search on
+# the same sample first; the tool's "time:" line in NAME.out splits each cook's stages).
 set -eu
-L=$(realpath "${LIGHTFIELD:-build/Source/Tools/lightfield}")
 W=${1:-/tmp/lf-cook-shards}
-mkdir -p "$W" && cd "$W"
+mkdir -p "$W"
+# A copy of the tool, so a rebuild during the run cannot change what is measured.
+cp "$(realpath "${LIGHTFIELD:-build/Source/Tools/lightfield}")" "$W/lightfield-bench"
+L=$W/lightfield-bench
+cd "$W"
 log() { echo "$(date -u +%H:%M:%S) load $(cut -d' ' -f1-3 /proc/loadavg) :: $*" | tee -a bench.log; }
 timed() {
     local name=$1; shift
@@ -28,3 +33,4 @@ if cmp -s merged.lfa whole.lfa; then log "merged.lfa == whole.lfa (bytes)"; else
 timed shard1of64 "$L" cook grid27 s64.lfp --shard 1/64
 ls -l whole.lfa p1.lfp p2.lfp merged.lfa s64.lfp | tee -a bench.log
 cat times.log
+grep -h "^time:" whole.out shard1of2.out shard2of2.out merge.out shard1of64.out | tee -a bench.log

@@ -4,6 +4,7 @@
 #include "Codec/ViewDecoder.hpp"
 #include "Codec/YuvConversion.hpp"
 #include "Core/Error.hpp"
+#include "Core/Metrics.hpp"
 #include "Render/CpuRenderer.hpp"
 #include "Render/Evaluation.hpp"
 
@@ -143,11 +144,14 @@ public:
         codec::ViewDecoder decoder(stream, infos,
                                    [&packets](std::uint32_t index) { return packets.at(index).bytes; });
         LightField decoded = sample_;
+        double psnrSum = 0.0;
         for (const auto& [c, r] : inputs) {
-            decoded.views[std::size_t(r * window_.columns + c)] = cropped(
-                codec::yuvToRgb(decoder.decode(window_.gridView(c, r, grid)), stream.matrix, stream.range),
-                crop_);
+            const std::uint32_t view = window_.gridView(c, r, grid);
+            const ImageRGBA8 rgba = codec::yuvToRgb(decoder.decode(view), stream.matrix, stream.range);
+            psnrSum += std::min(psnr(toFloat(rgba), toFloat(lightField_.views[view])), 100.0);
+            decoded.views[std::size_t(r * window_.columns + c)] = cropped(rgba, crop_);
         }
+        candidate.decodedPsnr = psnrSum / double(inputs.size());
         candidate.lossDb = lossDb(meanRenderedPsnr(decoded));
         return candidate;
     }
@@ -227,7 +231,7 @@ QualityChoice chooseQuality(const LightField& lightField, std::uint32_t referenc
         if (!lowest || candidate.lossDb < lowest->lossDb) {
             lowest = candidate;
         }
-        const bool within = candidate.lossDb <= maxLossDb;
+        const bool within = candidate.lossDb <= maxLossDb && candidate.decodedPsnr >= kMinDecodedPsnr;
         if (within && (!best || candidate.sampleBytes < best->sampleBytes)) {
             best = candidate;
         }

@@ -27,7 +27,15 @@ struct QualityCandidate {
     int bitDepth = 8;
     std::uint64_t sampleBytes = 0; // the sample's packets (the reference and the window's inputs)
     double lossDb = 0.0;           // uncooked − decoded mean PSNR of the sample's rendered novel views
+    double decodedPsnr = 0.0;      // mean PSNR of the sample's decoded inputs against their views (≤ 100)
 };
+
+// A candidate is within the target only if its decoded views keep this PSNR too. The sample's few novel
+// views can miss what a coarse CRF costs where the renderer's own error is large: on still_life (28.6 dB
+// renders) they said CRF 60 gains 0.17 dB, the whole stride-2 protocol measured a 1.55 dB loss, with views
+// decoded at 29.5 dB (docs/benchmarks.md "Cook quality"). And a camera at a grid position sees nearly the
+// decoded view itself. Every other measured asset's choice decodes above this floor.
+inline constexpr double kMinDecodedPsnr = 38.0;
 
 struct QualityChoice {
     codec::EncodeSettings encode; // the settings given, with the chosen CRF and bit depth
@@ -43,9 +51,10 @@ struct QualityChoice {
 std::vector<std::uint32_t> qualitySampleViews(const GridMetadata& grid, std::uint32_t reference);
 
 // Candidates: each of `bitDepths` (8 and 10 by default) at CRF 1..the codec's maximum; for each bit depth,
-// the largest CRF within `maxLossDb` by bisection (the loss grows with the CRF), then the one of fewer sample
-// bytes. `base` gives the codec, chroma, matrix and range (single-I). The sample's views must be loaded.
-// Throws lf::Error when the grid cannot be sampled (qualitySampleViews empty). Progress per candidate.
+// the largest CRF within `maxLossDb` (and kMinDecodedPsnr) by bisection (the loss grows with the CRF), then
+// the one of fewer sample bytes. `base` gives the codec, chroma, matrix and range (single-I). The sample's
+// views must be loaded. Throws lf::Error when the grid cannot be sampled (qualitySampleViews empty). Progress
+// per candidate.
 QualityChoice chooseQuality(const LightField& lightField, std::uint32_t reference,
                             const codec::EncodeSettings& base, double maxLossDb,
                             const ProgressCallback& progress = {}, std::span<const int> bitDepths = {});

@@ -55,8 +55,9 @@ TEST_CASE("the search keeps the fewest sample bytes within the target loss", "[c
     });
     REQUIRE(chosen != choice.tried.end());
     CHECK(chosen->lossDb == choice.lossDb);
+    CHECK(chosen->decodedPsnr >= cook::kMinDecodedPsnr);
     for (const cook::QualityCandidate& candidate : choice.tried) {
-        if (candidate.lossDb <= 0.5) {
+        if (candidate.lossDb <= 0.5 && candidate.decodedPsnr >= cook::kMinDecodedPsnr) {
             CHECK(candidate.sampleBytes >= chosen->sampleBytes);
         }
     }
