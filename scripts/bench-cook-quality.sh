@@ -2,7 +2,8 @@
 # Issue 15 must-show 4: what the default `--quality auto` chooses per asset, and what that choice costs in
 # the full stride-k protocol (docs/benchmarks.md "Cook quality"). For each light field: one default cook
 # (its chosen CRF and bit depth, the sample's loss, the search's time), then `bench decode` at exactly those
-# settings (rendered PSNR of the protocol's novel views from the decoded inputs against the uncooked ones).
+# settings (rendered PSNR of the protocol's novel views from the decoded inputs against the uncooked ones),
+# and at the fixed baselines CRF 20 and 26 / 4:4:4 8-bit.
 # Heavy (minutes per dataset): run it once under nice. Usage: scripts/bench-cook-quality.sh [WORK_DIR]
 # (default /tmp/lf-cook-quality); LIGHTFIELD names the tool (default build/Source/Tools/lightfield).
 set -eu
@@ -29,6 +30,9 @@ for entry in "hci-cotton $ROOT/../shared/datasets/hci-cotton 4" \
     /usr/bin/time -f "$name bench wall %e s user %U s" -a -o "$W/times.log" \
         "$L" bench decode "$folder" --codec vp9 --scheme single-i --random-views 1 --stride "$stride" \
         --crf-vp9 "$crf" --chroma 444 --bit-depth "$depth" --json "$W/$name.json" > "$W/$name.bench.out" 2>&1
+    log "bench decode $name at the baselines crf 20 and 26 / 8-bit / 4:4:4"
+    "$L" bench decode "$folder" --codec vp9 --scheme single-i --random-views 1 --stride "$stride" \
+        --crf-vp9 20,26 --chroma 444 --bit-depth 8 --json "$W/$name.base.json" > "$W/$name.base.out" 2>&1
     log "done $name"
 done
 cat "$W/times.log"
