@@ -4,6 +4,7 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <string_view>
 
@@ -117,9 +118,10 @@ std::string expectedLossText(const CookSettings& settings) {
     std::snprintf(
         text, sizeof text,
         "chosen by measurement: CRF %d, %d-bit; novel views rendered from a sample of the decoded "
-        "views lose %.2f dB against the uncooked ones (target %.2f dB%s; docs/asset-format.md "
+        "views %s %.2f dB against the uncooked ones (target %.2f dB%s; docs/asset-format.md "
         "\"Cook quality\")",
-        codec::resolvedCrf(settings.encode), settings.encode.bitDepth, *settings.sampleLossDb, target,
+        codec::resolvedCrf(settings.encode), settings.encode.bitDepth,
+        *settings.sampleLossDb < 0.0 ? "gain" : "lose", std::abs(*settings.sampleLossDb), target,
         *settings.sampleLossDb <= target ? "" : ", missed: no candidate met it, this is the lowest loss");
     return text;
 }

@@ -192,6 +192,8 @@ TEST_CASE("the cook's fixed quality is a measured one, and a chosen one says wha
                    Catch::Contains("(target 0.50 dB;"));
     CHECK_THAT(cook::expectedLossText(stream, "quality=auto max-loss=0.25 crf=1 sample-loss=0.80"),
                Catch::Contains("lose 0.80 dB") && Catch::Contains("target 0.25 dB, missed"));
+    CHECK_THAT(cook::expectedLossText(stream, "quality=auto max-loss=0.50 crf=36 sample-loss=-0.52"),
+               Catch::Contains("views gain 0.52 dB against"));
     CHECK_THAT(cook::expectedLossText(stream, "crf=3x"), Catch::Contains("give no CRF"));
 }
 
