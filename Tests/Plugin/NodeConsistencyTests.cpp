@@ -59,54 +59,16 @@ TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[
     requireCleanValidation(runner, *node);
 }
 
-// The live scan is the renderer's optimised pipeline along each ray: with every option of it (each scan,
-// metric, colour distance, edge mode, filter, the fixed focus) the node seen from the capture camera
-// reproduces the renderer with the same settings.
-TEST_CASE(
-    "The live scan reproduces lightfield render with every scan, metric, distance, edge mode and filter",
-    "[node][gpu]") {
+namespace {
+
+using Change = std::function<void(FocusSettings&)>;
+using Variants = std::vector<std::pair<std::string, Change>>;
+
+// The node seen from the capture camera against the renderer with the same settings, for each variant of
+// the node's defaults; each variant must also change the node's frame, so the check can fail.
+void checkVariantsReproduceTheRenderer(const Variants& variants) {
     WindowScene scene;
     auto& [grid, lightField, runner, node, source, renderer] = scene;
-
-    using Change = std::function<void(FocusSettings&)>;
-    std::vector<std::pair<std::string, Change>> variants;
-    // One variant per value of an enumerated option, labelled with its spelling.
-    const auto eachValue = [&](const char* label, auto field) {
-        using E = std::remove_reference_t<decltype(FocusSettings{}.*field)>;
-        for (const auto& [value, name] : names<E>())
-            variants.emplace_back(std::string(label) + " " + std::string(name),
-                                  [field, value = value](FocusSettings& f) { f.*field = value; });
-    };
-    eachValue("scan", &FocusSettings::scan);
-    eachValue("metric", &FocusSettings::dispersion);
-    eachValue("distance", &FocusSettings::colourDistance);
-    eachValue("edges", &FocusSettings::edges);
-    eachValue("resampling", &FocusSettings::resampling);
-    variants.emplace_back("filters kuwahara, snn, median", [](FocusSettings& f) {
-        f.filters = {MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour, MapFilter::Median};
-    });
-    variants.emplace_back("saddle and border, brute force", [](FocusSettings& f) {
-        f.scan = ScanMethod::BruteForce;
-        f.saddleDetection = true;
-        f.borderDetection = true;
-    });
-    variants.emplace_back("single tap", [](FocusSettings& f) { f.block = BlockPattern::Single; });
-    // Issue 13's options (docs/method.md), each alone.
-    variants.emplace_back("sub-step", [](FocusSettings& f) { f.subStep = true; });
-    variants.emplace_back("occlusion-aware dispersion",
-                          [](FocusSettings& f) { f.occlusionDispersion = true; });
-    variants.emplace_back("edge-aware aggregation", [](FocusSettings& f) { f.tapSigma = 0.1f; });
-    variants.emplace_back("weighted median",
-                          [](FocusSettings& f) { f.filters = {MapFilter::WeightedMedian}; });
-    variants.emplace_back("occlusion-aware blending", [](FocusSettings& f) { f.blendSigma = 0.1f; });
-    // The renderer's default (Catmull-Rom, sub-step, edge-aware taps, two medians), which the node offers
-    // but does not default to (NodeSettings::focus).
-    variants.emplace_back("the renderer's default", [](FocusSettings& f) { f = FocusSettings{}; });
-    variants.emplace_back("fixed focus (method blend)", [](FocusSettings& f) {
-        f.method = FocusMethod::Blend;
-        f.fixedFocus = 0.4f;
-    });
-
     // Off the cell centres and the grid's axes, so that every view's bilinear weight and shift is non-zero.
     const node::RunnerView view{
         node::captureCamera(grid, 1.3f, 0.7f, 0.05f, 100.0f, node::DepthConvention::Standard), {}};
@@ -135,6 +97,62 @@ TEST_CASE(
         CHECK(std::isinf(fromDefaults) == asDefaults);
     }
     requireCleanValidation(runner, *node);
+}
+
+} // namespace
+
+// The live scan is the renderer's optimised pipeline along each ray: with every option of it (each scan,
+// metric, colour distance, edge mode, filter, the fixed focus) the node seen from the capture camera
+// reproduces the renderer with the same settings. Two test cases, so that each stays well inside CTest's
+// limit on a loaded machine.
+TEST_CASE(
+    "The live scan reproduces lightfield render with every scan, metric, distance, edge mode and filter",
+    "[node][gpu]") {
+    Variants variants;
+    // One variant per value of an enumerated option, labelled with its spelling.
+    const auto eachValue = [&](const char* label, auto field) {
+        using E = std::remove_reference_t<decltype(FocusSettings{}.*field)>;
+        for (const auto& [value, name] : names<E>())
+            variants.emplace_back(std::string(label) + " " + std::string(name),
+                                  [field, value = value](FocusSettings& f) { f.*field = value; });
+    };
+    eachValue("scan", &FocusSettings::scan);
+    eachValue("metric", &FocusSettings::dispersion);
+    eachValue("distance", &FocusSettings::colourDistance);
+    eachValue("edges", &FocusSettings::edges);
+    variants.emplace_back("filters kuwahara, snn, median", [](FocusSettings& f) {
+        f.filters = {MapFilter::Kuwahara, MapFilter::SymmetricNearestNeighbour, MapFilter::Median};
+    });
+    variants.emplace_back("saddle and border, brute force", [](FocusSettings& f) {
+        f.scan = ScanMethod::BruteForce;
+        f.saddleDetection = true;
+        f.borderDetection = true;
+    });
+    variants.emplace_back("single tap", [](FocusSettings& f) { f.block = BlockPattern::Single; });
+    variants.emplace_back("fixed focus (method blend)", [](FocusSettings& f) {
+        f.method = FocusMethod::Blend;
+        f.fixedFocus = 0.4f;
+    });
+    checkVariantsReproduceTheRenderer(variants);
+}
+
+// Issue 13's options (docs/method.md), each alone, and the renderer's default (Catmull-Rom, sub-step,
+// edge-aware taps, two medians), which the node offers but does not default to (NodeSettings::focus).
+TEST_CASE("The live scan reproduces lightfield render with issue 13's options and the renderer's default",
+          "[node][gpu]") {
+    Variants variants;
+    for (const auto& [value, name] : names<Resampling>())
+        variants.emplace_back("resampling " + std::string(name),
+                              [value = value](FocusSettings& f) { f.resampling = value; });
+    variants.emplace_back("sub-step", [](FocusSettings& f) { f.subStep = true; });
+    variants.emplace_back("occlusion-aware dispersion",
+                          [](FocusSettings& f) { f.occlusionDispersion = true; });
+    variants.emplace_back("edge-aware aggregation", [](FocusSettings& f) { f.tapSigma = 0.1f; });
+    variants.emplace_back("weighted median",
+                          [](FocusSettings& f) { f.filters = {MapFilter::WeightedMedian}; });
+    variants.emplace_back("occlusion-aware blending", [](FocusSettings& f) { f.blendSigma = 0.1f; });
+    variants.emplace_back("the renderer's default", [](FocusSettings& f) { f = FocusSettings{}; });
+    checkVariantsReproduceTheRenderer(variants);
 }
 
 } // namespace lf::test
