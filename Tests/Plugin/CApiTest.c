@@ -296,7 +296,10 @@ int main(int argc, char** argv) {
     REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
     uint64_t withPrior = 0;
     REQUIRE_OK(lf_instance_memory(node, instance, &withPrior));
-    EXPECT(withPrior == beforePrior + instanceBytes);
+    /* ... and the list of texels its fallback dispatch scans in full, in both sets of maps (the current and
+     * the kept ones swap every frame): a 16-byte header (the indirect arguments and count, temporal_prior.h)
+     * and one uint32 per map texel each. */
+    EXPECT(withPrior == beforePrior + instanceBytes + 2u * (16u + (uint64_t)SIZE * SIZE * 4));
     REQUIRE_OK(lf_instance_set_temporal_prior(node, instance, 0));
     lf_asset_create_info lodInfo = assetInfo(argv[1]);
     lodInfo.level_of_detail = 1;
