@@ -8,10 +8,14 @@
 layout(local_size_x = LF_BLOCK_SIZE, local_size_y = LF_BLOCK_SIZE) in;
 
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform ViewSetBlock { ViewSet viewSet; };
+// A storage buffer, not a uniform block or push constants: the hypothesis count is a loop bound (lf_shared.h
+// "Control values").
+layout(set = 0, binding = 1, std430) readonly buffer BlockCostBlock {
+    ViewSet viewSet;
+    BlockCostParams params;
+};
 layout(set = 0, binding = 2, std430) readonly buffer Disparities { float disparities[]; };
 layout(set = 0, binding = 3, std430) writeonly buffer Costs { float costs[]; };
-layout(push_constant) uniform Push { BlockCostPush pc; };
 
 const int kMetric = LF_METRIC_VARIANCE;
 
@@ -24,15 +28,15 @@ shared float partial[LF_BLOCK_SIZE * LF_BLOCK_SIZE];
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     uint lane = gl_LocalInvocationIndex;
-    bool inside = all(lessThan(pixel, pc.imageSize));
+    bool inside = all(lessThan(pixel, params.imageSize));
     ivec2 blockOrigin = ivec2(gl_WorkGroupID.xy) * LF_BLOCK_SIZE;
-    ivec2 blockExtent = min(pc.imageSize - blockOrigin, ivec2(LF_BLOCK_SIZE));
+    ivec2 blockExtent = min(params.imageSize - blockOrigin, ivec2(LF_BLOCK_SIZE));
     float pixels = float(blockExtent.x * blockExtent.y);
-    uint block = gl_WorkGroupID.y * uint(pc.blocksX) + gl_WorkGroupID.x;
-    vec2 nativeSize = vec2(pc.imageSize);
+    uint block = gl_WorkGroupID.y * uint(params.blocksX) + gl_WorkGroupID.x;
+    vec2 nativeSize = vec2(params.imageSize);
     vec2 centre = vec2(pixel) + 0.5;
 
-    for (int k = 0; k < pc.hypotheses; ++k) {
+    for (int k = 0; k < params.hypotheses; ++k) {
         float d = disparities[k];
         float variance = 0.0;
         if (inside) {
@@ -53,7 +57,7 @@ void main() {
             barrier();
         }
         if (lane == 0u) {
-            costs[block * uint(pc.hypotheses) + uint(k)] = partial[0] / pixels;
+            costs[block * uint(params.hypotheses) + uint(k)] = partial[0] / pixels;
         }
         barrier();
     }

@@ -2,7 +2,8 @@
 // Per-pixel focus scan (thesis Alg. 1) of a novel view on the camera plane: for each focus-map texel, the
 // hypotheses its scan visits, each costing the dispersion of the views' colours at the shifted positions
 // (optionally a pinwheel block of taps). One thread per texel: no assumption on subgroup size. The variant
-// switches are specialisation constants (folded by the driver); every loop count is a uniform. The
+// switches are specialisation constants (folded by the driver); every loop count is in the scan's storage
+// buffer (lf_shared.h "Control values"). The
 // maths is the shared scan_cost.h and scans.h (the CPU reference runs the same source); this file gathers
 // the samples. docs/method.md defines each variant.
 #extension GL_GOOGLE_include_directive : require
@@ -17,13 +18,14 @@ layout(constant_id = LF_SPEC_OCCLUSION) const bool kOcclusion = false;
 
 // The level the scan samples: the views (RGB or YUV), or the pyramid's coarse level of them.
 layout(set = 0, binding = 0) uniform sampler2DArray views;
-layout(set = 0, binding = 1, std140) uniform ScanBlock { FocusScanUniforms scan; };
+layout(set = 0, binding = 1, std140) readonly buffer ScanBlock { FocusScanUniforms scan; };
 // Disparities; the pyramid's coarse pass writes hypothesis indices instead.
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D focusMap;
 // Pyramid refinement: the coarse pass' hypothesis indices (other scans do not read it).
 layout(set = 0, binding = 3, r32f) uniform readonly image2D coarseIndices;
 // The consensus colour at the chosen focus, where LF_FLAG_GUIDE asks for it (the guided filters' guide).
 layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D guide;
+// Per pass; only arithmetic and the bounds check read it (lf_shared.h "Control values").
 layout(push_constant) uniform Push { FocusScanPush pc; };
 
 ScanConstants gScan;

@@ -10,6 +10,13 @@
 // keeps per-invocation globals or calls functions its includer defines; C++ includes it inside a class
 // body, one instance per thread, so the globals are members and the callbacks member functions
 // (Render/ScanKernel.hpp). A hosted header includes nothing itself and has no include guard.
+//
+// Control values: a value that decides a branch or a loop bound (counts, flags, modes) is read from a
+// storage buffer, never from a uniform buffer or push constants. lavapipe (Mesa 22.3) inlines uniform and
+// push-constant values that feed such conditions into the shader and compiles it again at every bind
+// (its uniform inlining, lvp_execute.c); focus_scan.comp's loops paid 1.3-2.3 s of compilation per render
+// that way (docs/benchmarks.md, "the lavapipe recompile trap"). Push constants stay for values that only
+// enter arithmetic or a test against the invocation's own id (the map size of a bounds check).
 #ifndef LF_SHARED_H
 #define LF_SHARED_H
 
@@ -124,7 +131,7 @@ struct ViewSet {
 LF_STATIC_ASSERT_SIZE(ViewSet, 256)
 
 // The constants of a focus scan (scan_cost.h, scans.h read them from the global `gScan`). The renderer's
-// focus_scan.comp takes them from its uniform block (FocusScanUniforms); the node fills them from its
+// focus_scan.comp takes them from its storage buffer (FocusScanUniforms); the node fills them from its
 // NodeFrame; the CPU reference from Render/ScanSettings.hpp, which also fills the renderer's block. Laid
 // out for std140 and C++ alike (16-byte members first, then 8, then 4).
 struct ScanConstants {
@@ -150,8 +157,8 @@ struct ScanConstants {
 };
 LF_STATIC_ASSERT_SIZE(ScanConstants, 96)
 
-// focus_scan.comp's uniform block: the dispersion views, their sides (LF_SIDE_* of view 4i + j in
-// viewSides[i][j]) and the scan's constants.
+// focus_scan.comp's storage buffer (std140; "Control values" above says why not a uniform block): the
+// dispersion views, their sides (LF_SIDE_* of view 4i + j in viewSides[i][j]) and the scan's constants.
 struct FocusScanUniforms {
     ViewSet viewSet;
     ivec4 viewSides[LF_MAX_VIEWS / 4];
@@ -217,8 +224,9 @@ struct CopyPush {
 };
 LF_STATIC_ASSERT_SIZE(CopyPush, 32)
 
-// synthesis.comp: shift-sum of the four nearest views at the focus map's value.
-struct SynthesisPush {
+// synthesis.comp: shift-sum of the four nearest views at the focus map's value; read from its storage
+// buffer after the ViewSet (see "Control values" above).
+struct SynthesisParams {
     ivec2 outputSize;
     ivec2 mapSize;
     vec2 nativeSize;  // view size in px, for texture coordinates
@@ -228,16 +236,16 @@ struct SynthesisPush {
     int pad0;
     vec2 pad1;
 };
-LF_STATIC_ASSERT_SIZE(SynthesisPush, 48)
+LF_STATIC_ASSERT_SIZE(SynthesisParams, 48)
 
 // block_cost.comp: mean single-tap dispersion per 16 x 16 block and hypothesis (automatic range,
-// best single focus).
-struct BlockCostPush {
+// best single focus); read from its storage buffer after the ViewSet (see "Control values" above).
+struct BlockCostParams {
     ivec2 imageSize;
     int blocksX;
     int hypotheses;
 };
-LF_STATIC_ASSERT_SIZE(BlockCostPush, 16)
+LF_STATIC_ASSERT_SIZE(BlockCostParams, 16)
 
 #ifdef __cplusplus
 } // namespace lf::shader

@@ -33,10 +33,14 @@ std::span<const std::uint32_t> spirv(std::string_view name) {
     return shaders::lf_shaders::spirv(name);
 }
 
-gpu::Buffer makeViewSetBuffer(const gpu::Context& context, const char* name) {
-    return gpu::Buffer(
-        context, {sizeof(sh::ViewSet), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryKind::Upload, name});
+// A pass' parameter block. Storage, not uniform: lavapipe recompiles a shader whose branches or loop bounds
+// read uniforms at every bind (lf_shared.h "Control values").
+gpu::Buffer makeBlockBuffer(const gpu::Context& context, VkDeviceSize bytes, const char* name) {
+    return gpu::Buffer(context, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryKind::Upload, name});
 }
+
+// Synthesis' and block cost's blocks: the ViewSet, then the pass' parameters.
+constexpr VkDeviceSize kParamsOffset = sizeof(sh::ViewSet);
 
 void requireFocusMap(const ImageF& map) {
     if (map.channels != 1 || map.empty()) {
@@ -50,10 +54,11 @@ void requireFocusMap(const ImageF& map) {
 GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
     : context_(context), grid_(lightField.grid), ring_(context, kRingBytes, "lf::GpuRenderer upload ring"),
       linear_(context, gpu::Filter::Linear, "lf::GpuRenderer view sampler"),
-      scanViews_(makeViewSetBuffer(context, "lf::GpuRenderer block-cost views")),
-      scanUniforms_(context, {sizeof(sh::FocusScanUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                              gpu::MemoryKind::Upload, "lf::GpuRenderer scan uniforms"}),
-      synthesisViews_(makeViewSetBuffer(context, "lf::GpuRenderer synthesis views")),
+      blockCostBlock_(makeBlockBuffer(context, kParamsOffset + sizeof(sh::BlockCostParams),
+                                      "lf::GpuRenderer block-cost block")),
+      scanBlock_(makeBlockBuffer(context, sizeof(sh::FocusScanUniforms), "lf::GpuRenderer scan block")),
+      synthesisBlock_(makeBlockBuffer(context, kParamsOffset + sizeof(sh::SynthesisParams),
+                                      "lf::GpuRenderer synthesis block")),
       timestamps_(context, kStampCount), sets_(context, 32, "lf::GpuRenderer descriptor sets"),
       filters_(context), depthOfField_(context) {
     const std::size_t count = lightField.views.size();
@@ -84,19 +89,16 @@ GpuRenderer::GpuRenderer(gpu::Context& context, const LightField& lightField)
     colour_ = makeColour();
 
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     const VkDescriptorType storageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     prepare_ = makeShaderPipeline(context, "view_prepare", {{0, sampled}, {1, storageImage}},
                                   sizeof(sh::ViewPreparePush));
-    synthesis_ = makeShaderPipeline(context, "synthesis",
-                                    {{0, sampled}, {1, uniform}, {2, storageImage}, {3, storageImage}},
-                                    sizeof(sh::SynthesisPush));
+    synthesis_ = makeShaderPipeline(
+        context, "synthesis", {{0, sampled}, {1, storageBuffer}, {2, storageImage}, {3, storageImage}}, 0);
     copy_ =
         makeShaderPipeline(context, "copy_texture", {{0, sampled}, {1, storageImage}}, sizeof(sh::CopyPush));
-    blockCost_ = makeShaderPipeline(context, "block_cost",
-                                    {{0, sampled}, {1, uniform}, {2, storageBuffer}, {3, storageBuffer}},
-                                    sizeof(sh::BlockCostPush));
+    blockCost_ = makeShaderPipeline(
+        context, "block_cost", {{0, sampled}, {1, storageBuffer}, {2, storageBuffer}, {3, storageBuffer}}, 0);
 }
 
 sh::ViewSet GpuRenderer::viewSet(std::span<const WeightedView> views, const NovelView& at) const {
@@ -130,24 +132,26 @@ gpu::Image GpuRenderer::makeMap(int width, int height, const char* name) const {
 void GpuRenderer::recordSynthesis(VkCommandBuffer cmd, const NovelView& at, gpu::Image& map,
                                   gpu::Image& colour, const ViewBlending& blending) {
     const auto four = nearestFourViews(grid_, at.column, at.row);
-    writeViewSet(synthesisViews_, four, at);
+    writeViewSet(synthesisBlock_, four, at);
+    sh::SynthesisParams params{};
+    params.outputSize = {grid_.width, grid_.height};
+    params.mapSize = {int(map.width()), int(map.height())};
+    params.nativeSize = {float(grid_.width), float(grid_.height)};
+    params.edges = int(blending.edges);
+    params.blendSigma = blending.sigma;
+    params.resampling = int(blending.resampling);
+    synthesisBlock_.write(std::as_bytes(std::span(&params, 1)), kParamsOffset);
     map.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
     colour.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
     const gpu::DescriptorWrite writes[] = {
         gpu::DescriptorWrite::sampledImage(0, views_, linear_),
-        gpu::DescriptorWrite::uniformBuffer(1, synthesisViews_),
+        gpu::DescriptorWrite::storageBuffer(1, synthesisBlock_),
         gpu::DescriptorWrite::storageImage(2, map),
         gpu::DescriptorWrite::storageImage(3, colour),
     };
     const VkDescriptorSet set = synthesis_.allocateSet(sets_, writes);
-    sh::SynthesisPush push{};
-    push.outputSize = {grid_.width, grid_.height};
-    push.mapSize = {int(map.width()), int(map.height())};
-    push.nativeSize = {float(grid_.width), float(grid_.height)};
-    push.edges = int(blending.edges);
-    push.blendSigma = blending.sigma;
-    push.resampling = int(blending.resampling);
-    synthesis_.dispatch(cmd, set, push, gpu::groupCount(std::uint32_t(grid_.width), LF_SCAN_GROUP),
+    synthesis_.dispatch(cmd, set, std::span<const std::byte>{},
+                        gpu::groupCount(std::uint32_t(grid_.width), LF_SCAN_GROUP),
                         gpu::groupCount(std::uint32_t(grid_.height), LF_SCAN_GROUP));
 }
 
@@ -165,24 +169,26 @@ std::vector<float> GpuRenderer::blockCosts(const NovelView& at, std::span<const 
                            {VkDeviceSize(costs.size() * sizeof(float)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                             gpu::MemoryKind::Readback, "lf::GpuRenderer block costs"});
     const auto four = nearestFourViews(grid_, at.column, at.row);
-    writeViewSet(scanViews_, four, at);
+    writeViewSet(blockCostBlock_, four, at);
+    sh::BlockCostParams params{};
+    params.imageSize = {grid_.width, grid_.height};
+    params.blocksX = blocksX;
+    params.hypotheses = int(n);
+    blockCostBlock_.write(std::as_bytes(std::span(&params, 1)), kParamsOffset);
 
     sets_.reset();
     const gpu::DescriptorWrite writes[] = {
         gpu::DescriptorWrite::sampledImage(0, views_, linear_),
-        gpu::DescriptorWrite::uniformBuffer(1, scanViews_),
+        gpu::DescriptorWrite::storageBuffer(1, blockCostBlock_),
         gpu::DescriptorWrite::storageBuffer(2, disparityBuffer),
         gpu::DescriptorWrite::storageBuffer(3, costBuffer),
     };
     const VkDescriptorSet set = blockCost_.allocateSet(sets_, writes);
-    sh::BlockCostPush push{};
-    push.imageSize = {grid_.width, grid_.height};
-    push.blocksX = blocksX;
-    push.hypotheses = int(n);
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_.reset(cmd);
         timestamps_.write(cmd, kBegin, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-        blockCost_.dispatch(cmd, set, push, std::uint32_t(blocksX), std::uint32_t(blocksY));
+        blockCost_.dispatch(cmd, set, std::span<const std::byte>{}, std::uint32_t(blocksX),
+                            std::uint32_t(blocksY));
         timestamps_.write(cmd, kScanned);
         gpu::bufferBarrier(context_.vk(), cmd, costBuffer.handle(), kCompute, VK_ACCESS_SHADER_WRITE_BIT,
                            VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
@@ -362,7 +368,7 @@ RenderResult GpuRenderer::render(const NovelView& at, const FocusSettings& setti
         uniforms.viewSides[v / 4][int(v % 4)] = sides[v];
     }
     uniforms.scan = scanConstants(settings, result.range, grid_.width, grid_.height, int(dispersion.size()));
-    scanUniforms_.write(std::as_bytes(std::span(&uniforms, 1)));
+    scanBlock_.write(std::as_bytes(std::span(&uniforms, 1)));
     const bool yuv = usesYuv(settings.colourDistance);
     scanLevel(yuv, false); // converted views are made before the timed submission
     if (settings.scan == ScanMethod::Pyramid) {
@@ -410,7 +416,7 @@ gpu::ComputePipeline& GpuRenderer::scanPipeline(int scan, DispersionMetric metri
                               gpu::SpecConstant::fromInt(LF_SPEC_EDGES, int(edges)),
                               gpu::SpecConstant::fromBool(LF_SPEC_OCCLUSION, occlusion)};
         desc.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                         {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                          {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
                          {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
                          {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
@@ -483,7 +489,7 @@ void GpuRenderer::recordScan(VkCommandBuffer cmd, const FocusSettings& settings,
             scanPipeline(scan, settings.dispersion, settings.edges, settings.occlusionDispersion);
         const gpu::DescriptorWrite writes[] = {
             gpu::DescriptorWrite::sampledImage(0, level, linear_),
-            gpu::DescriptorWrite::uniformBuffer(1, scanUniforms_),
+            gpu::DescriptorWrite::storageBuffer(1, scanBlock_),
             gpu::DescriptorWrite::storageImage(2, target),
             gpu::DescriptorWrite::storageImage(3, indices),
             gpu::DescriptorWrite::storageImage(4, guide_),

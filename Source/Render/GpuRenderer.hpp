@@ -81,9 +81,9 @@ private:
     gpu::UploadRing ring_;
     gpu::Image views_;
     gpu::Sampler linear_;
-    gpu::Buffer scanViews_;      // ViewSet of block_cost.comp's four views
-    gpu::Buffer scanUniforms_;   // FocusScanUniforms of focus_scan.comp
-    gpu::Buffer synthesisViews_; // ViewSet of the four nearest views
+    gpu::Buffer blockCostBlock_; // block_cost.comp's ViewSet (its four views) and BlockCostParams
+    gpu::Buffer scanBlock_;      // FocusScanUniforms of focus_scan.comp
+    gpu::Buffer synthesisBlock_; // synthesis.comp's ViewSet (the four nearest views) and SynthesisParams
     gpu::TimestampQueries timestamps_;
     gpu::DescriptorArena sets_; // every pass's sets for the submission being recorded; reset before each
     std::map<std::uint32_t, gpu::ComputePipeline> scanPipelines_; // by variant, see scanPipeline()
