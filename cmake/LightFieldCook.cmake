@@ -5,10 +5,14 @@
 #                   [FOCUS_MAPS] [FOCUS_MAP_SCALE 1|1/2|1/4|1/8] [OPTIONS extra cook arguments...]
 #                   [SHARDS n] [DEPENDS files or targets that produce the input...] [ALL])
 #
-# SHARDS n (single-I): n build steps `lightfield cook --shard K/n`, each writing a partial cook beside the
-# output and a dependency file listing exactly the views it read, then one `lightfield cook --merge` step.
-# The build tool runs the shards in parallel, and after a view changes re-runs only the shard that read it
-# (and the merge). The merged file is byte-identical to an unsharded cook (docs/asset-format.md).
+# SHARDS n (single-I): one step `lightfield cook --choose-quality` that chooses the quality once (with the
+# default --quality auto: the search on the grid's sample; with a fixed quality it only records that), then
+# n build steps `lightfield cook --shard K/n --quality-from` that read that choice instead of each searching,
+# each writing a partial cook beside the output and a dependency file listing exactly the views it read, then
+# one `lightfield cook --merge` step. The build tool runs the shards in parallel, and after a view changes
+# re-runs only the shard that read it (and the merge); a changed view of the quality search's sample (and the
+# reference, in every shard) re-runs the choice and every shard. The merged file is byte-identical to an
+# unsharded cook (docs/asset-format.md).
 #
 # Re-cooks only when an input changes: the view files and sidecar in INPUT (or, when INPUT is generated
 # during the build, the DEPENDS that produce it), the cooking tool, and a stamp file
@@ -79,9 +83,19 @@ function(lightfield_cook)
         if(NOT ARG_SHARDS MATCHES "^[1-9][0-9]*$")
             message(FATAL_ERROR "lightfield_cook: SHARDS must be a whole number of shards, got '${ARG_SHARDS}'")
         endif()
-        # Each shard depends on the views it read (its dependency file, written by the tool), the sidecar,
-        # the settings and the tool; not on the other shards' views.
+        # The choice depends on the sample views it read (its dependency file), the settings and the tool. Each
+        # shard depends on the choice and on the views it read (the sample's too: it checks their hashes
+        # against the choice's), the sidecar, the settings and the tool; not on the other shards' views.
         get_filename_component(name ${ARG_OUTPUT} NAME_WE)
+        set(choice ${output_dir}/${name}.quality)
+        add_custom_command(
+            OUTPUT ${choice}
+            COMMAND ${CMAKE_COMMAND} -E make_directory ${output_dir}
+            COMMAND ${tool} cook ${ARG_INPUT} ${choice} --choose-quality --depfile ${choice}.d ${settings}
+            DEPFILE ${choice}.d
+            DEPENDS ${ARG_DEPENDS} ${stamp} ${tool_dependency}
+            COMMENT "Choosing the quality of light field ${ARG_INPUT} for ${ARG_SHARDS} shards"
+            VERBATIM)
         set(parts "")
         foreach(index RANGE 1 ${ARG_SHARDS})
             set(part ${output_dir}/${name}.shard-${index}-of-${ARG_SHARDS}.lfp)
@@ -89,10 +103,10 @@ function(lightfield_cook)
             add_custom_command(
                 OUTPUT ${part}
                 COMMAND ${CMAKE_COMMAND} -E make_directory ${output_dir}
-                COMMAND ${tool} cook ${ARG_INPUT} ${part} --shard ${index}/${ARG_SHARDS} --depfile ${part}.d
-                        ${settings}
+                COMMAND ${tool} cook ${ARG_INPUT} ${part} --shard ${index}/${ARG_SHARDS} --quality-from ${choice}
+                        --depfile ${part}.d ${settings}
                 DEPFILE ${part}.d
-                DEPENDS ${ARG_DEPENDS} ${stamp} ${tool_dependency}
+                DEPENDS ${choice} ${ARG_DEPENDS} ${stamp} ${tool_dependency}
                 COMMENT "Cooking shard ${index}/${ARG_SHARDS} of light field ${ARG_INPUT}"
                 VERBATIM)
         endforeach()

@@ -4,6 +4,7 @@ add_library(lf_cook STATIC
     CookSettings.hpp CookSettings.cpp
     CookQuality.hpp CookQuality.cpp
     QualitySearch.hpp QualitySearch.cpp
+    QualityChoice.hpp QualityChoice.cpp
     CookShard.hpp CookShard.cpp
     CellMaps.hpp CellMaps.cpp
     Cooker.hpp Cooker.cpp

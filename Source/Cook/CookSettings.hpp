@@ -4,10 +4,13 @@
 // parameters") and compared by the build-time cook to decide whether to re-cook.
 #include "Codec/CodecTypes.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 
 namespace lf::cook {
+
+struct QualityRecord; // QualityChoice.hpp
 
 // The cook's codec settings unless told otherwise (with --quality auto, the default, the CRF and bit depth
 // are then chosen by measurement; these are --quality fixed's): the codec's defaults (VP9, single-I, its
@@ -29,6 +32,10 @@ struct CookSettings {
     bool chooseBitDepth = true; // with maxLossDb: 8 or 10 bits chosen too; false: encode.bitDepth kept
     // What the cook measured for the settings it chose (set by the cook, part of the parameters text).
     std::optional<double> sampleLossDb;
+    // A quality chosen before (--quality-from, QualityChoice.hpp): used instead of searching, once the cook
+    // has checked it was chosen for these settings and these views. Not part of the parameters text: the
+    // cook's bytes are those of a cook that searched.
+    std::shared_ptr<const QualityRecord> qualityFrom;
     // Grid position of the single-I reference view (column, row); unset = the grid centre.
     std::optional<std::pair<int, int>> reference;
     bool focusMaps = false; // store one focus map per grid cell (docs/asset-format.md)

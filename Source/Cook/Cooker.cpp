@@ -100,23 +100,62 @@ std::vector<codec::EncodedPacket> encodeSingleI(const LightField& lightField, st
     return packets;
 }
 
+// This cook's side of a quality record: what a record must have been made for to be used here.
+QualityRecord qualityIdentity(const LightField& lightField, std::uint32_t reference,
+                              const CookSettings& settings, std::span<const std::uint32_t> sampleViews) {
+    const GridMetadata& grid = lightField.grid;
+    QualityRecord identity;
+    identity.cooker = cookerVersion();
+    identity.request = qualityRequestText(settings);
+    identity.grid = qualityGridText(grid, reference);
+    for (const std::uint32_t view : sampleViews) {
+        identity.sample.push_back({view % std::uint32_t(grid.columns), view / std::uint32_t(grid.columns),
+                                   viewHash(lightField.views.at(view))});
+    }
+    return identity;
+}
+
+QualityChoice searchQuality(const LightField& lightField, std::uint32_t reference,
+                            const CookSettings& settings, const CookProgress& progress) {
+    const int given[] = {settings.encode.bitDepth};
+    return chooseQuality(lightField, reference, settings.encode, *settings.maxLossDb,
+                         stage(progress, "choosing quality"),
+                         settings.chooseBitDepth ? std::span<const int>() : std::span<const int>(given));
+}
+
 // The settings the cook encodes with: `settings` with the measured CRF, bit depth and sample loss when it
-// chooses its quality, else as given (without a target: the parameters say the fixed quality).
+// chooses its quality (searched now, or read from settings.qualityFrom), else as given (without a target:
+// the parameters say the fixed quality).
 CookSettings resolveQuality(const LightField& lightField, std::uint32_t reference,
                             const CookSettings& settings, const CookProgress& progress) {
     CookSettings resolved = settings;
-    if (!choosesQuality(settings, lightField.grid)) {
+    resolved.qualityFrom.reset();
+    const std::vector<std::uint32_t> sample = qualityViewsRead(settings, lightField.grid);
+    std::optional<ChosenQuality> chosen;
+    if (settings.qualityFrom) {
+        requireQualityRecordFits(*settings.qualityFrom,
+                                 qualityIdentity(lightField, reference, settings, sample));
+        chosen = settings.qualityFrom->chosen; // set exactly when the sample is not empty
+    } else if (!sample.empty()) {
+        const QualityChoice choice = searchQuality(lightField, reference, settings, progress);
+        chosen = ChosenQuality{choice.encode.crf, choice.encode.bitDepth, choice.lossDb, choice.met};
+    }
+    if (!chosen) {
         resolved.maxLossDb.reset();
         resolved.sampleLossDb.reset();
         return resolved;
     }
-    const int given[] = {settings.encode.bitDepth};
-    const QualityChoice choice = chooseQuality(
-        lightField, reference, settings.encode, *settings.maxLossDb, stage(progress, "choosing quality"),
-        settings.chooseBitDepth ? std::span<const int>() : std::span<const int>(given));
-    resolved.encode = choice.encode;
-    resolved.sampleLossDb = choice.lossDb;
+    resolved.encode.crf = chosen->crf;
+    resolved.encode.bitDepth = chosen->bitDepth;
+    resolved.sampleLossDb = chosen->lossDb;
     return resolved;
+}
+
+// The loader's filter for the views marked in `read` (view order); `read` must outlive the load.
+std::function<bool(int, int)> onlyViewsIn(const std::vector<bool>& read, int columns) {
+    return [&read, columns](int column, int row) {
+        return bool(read[std::size_t(row * columns + column)]);
+    };
 }
 
 std::vector<std::uint32_t> allCells(const GridMetadata& grid) {
@@ -167,6 +206,50 @@ std::vector<std::uint32_t> qualityViewsRead(const CookSettings& settings, const 
         return {};
     }
     return qualitySampleViews(grid, referenceOf(grid, settings));
+}
+
+QualityRecord chooseQualityRecord(const LightField& lightField, const CookSettings& settings,
+                                  const CookProgress& progress) {
+    const std::uint32_t reference = referenceOf(lightField.grid, settings);
+    const std::vector<std::uint32_t> sample = qualityViewsRead(settings, lightField.grid);
+    QualityRecord record = qualityIdentity(lightField, reference, settings, sample);
+    if (!sample.empty()) {
+        QualityChoice choice = searchQuality(lightField, reference, settings, progress);
+        record.chosen = ChosenQuality{choice.encode.crf, choice.encode.bitDepth, choice.lossDb, choice.met};
+        record.tried = std::move(choice.tried);
+    }
+    return record;
+}
+
+QualityChoiceResult chooseQualityFile(const std::filesystem::path& input, const std::filesystem::path& output,
+                                      const CookSettings& settings, LoadOptions load,
+                                      const CookProgress& progress) {
+    QualityChoiceResult result;
+    load.progress = stage(progress, "loading");
+    LoadOptions metadataOnly = load;
+    metadataOnly.filesRead = &result.inputs;
+    LightField lightField;
+    lightField.grid = loadGridMetadata(input, metadataOnly);
+    const std::vector<std::uint32_t> sample = qualityViewsRead(settings, lightField.grid);
+    if (!sample.empty()) { // else a fixed quality: the record needs the grid alone
+        std::vector<bool> read(std::size_t(lightField.grid.viewCount()), false);
+        for (const std::uint32_t view : sample) {
+            read[view] = true;
+        }
+        load.onlyViews = onlyViewsIn(read, lightField.grid.columns);
+        result.inputs.clear();
+        load.filesRead = &result.inputs;
+        lightField = loadLightField(input, load);
+    }
+    result.record = chooseQualityRecord(lightField, settings, progress);
+    if (progress) {
+        progress("writing", 0, 1);
+    }
+    writeTextFileAtomically(output, formatQualityRecord(result.record));
+    if (progress) {
+        progress("writing", 1, 1);
+    }
+    return result;
 }
 
 lfa::Contents cookContents(const LightField& lightField, const CookSettings& requested,
@@ -252,9 +335,7 @@ CookResult cookFolder(const std::filesystem::path& input, const std::filesystem:
         for (const std::uint32_t view : qualityViewsRead(settings, grid)) {
             read[view] = true; // the quality search's sample, the same in every shard
         }
-        load.onlyViews = [&read, columns = grid.columns](int column, int row) {
-            return bool(read[std::size_t(row * columns + column)]);
-        };
+        load.onlyViews = onlyViewsIn(read, grid.columns);
     }
     const LightField lightField = loadLightField(input, load);
     const lfa::Contents contents =

@@ -7,6 +7,7 @@
 #include "Asset/LightFieldLoader.hpp"
 #include "Cook/CookSettings.hpp"
 #include "Cook/CookShard.hpp"
+#include "Cook/QualityChoice.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -24,6 +25,13 @@ using CookProgress = std::function<void(const char* stage, int done, int total)>
 bool choosesQuality(const CookSettings& settings, const GridMetadata& grid);
 // The views a cook of `settings` reads for choosing its quality (QualitySearch.hpp): every shard reads them.
 std::vector<std::uint32_t> qualityViewsRead(const CookSettings& settings, const GridMetadata& grid);
+
+// The quality a cook of `settings` encodes this light field with, as a record (QualityChoice.hpp): the
+// quality search's choice on its sample (whose views must be loaded), or, where it does not choose, a record
+// that the quality is fixed. What --choose-quality writes and --quality-from (CookSettings::qualityFrom)
+// reads back.
+QualityRecord chooseQualityRecord(const LightField& lightField, const CookSettings& settings,
+                                  const CookProgress& progress = {});
 
 // The contents of the .lfa for a loaded light field (views in the DESIGN order). `chosen`, when given, gets
 // the settings the cook encoded with (after a quality search: its CRF, bit depth and sample loss).
@@ -56,6 +64,17 @@ struct CookResult {
 CookResult cookFolder(const std::filesystem::path& input, const std::filesystem::path& output,
                       const CookSettings& settings, LoadOptions load = {}, const CookProgress& progress = {},
                       std::optional<Shard> shard = std::nullopt);
+
+struct QualityChoiceResult {
+    QualityRecord record;
+    std::vector<std::filesystem::path> inputs; // every file read (a build's dependency file)
+};
+
+// `lightfield cook IN FILE --choose-quality`: loads from `input` only the views the quality search reads
+// (none when the quality is fixed), makes the record and writes it to `output` atomically.
+QualityChoiceResult chooseQualityFile(const std::filesystem::path& input, const std::filesystem::path& output,
+                                      const CookSettings& settings, LoadOptions load = {},
+                                      const CookProgress& progress = {});
 
 // "lightfield <version>": the cooker version stored in every file.
 std::string cookerVersion();

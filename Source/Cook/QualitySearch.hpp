@@ -10,6 +10,7 @@
 // grid and the reference alone. Every shard of a sharded cook reads those views too, measures the same
 // figures and so chooses the same settings; the chosen settings and the measured loss are part of the
 // cooker parameters, so a merge refuses parts that chose differently (a machine whose arithmetic differs).
+// A sharded cook had better search once, though, and hand the choice to its shards (QualityChoice.hpp).
 #include "Codec/CodecTypes.hpp"
 #include "Cook/CookSettings.hpp"
 #include "Core/Grid.hpp"

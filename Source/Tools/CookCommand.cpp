@@ -42,6 +42,8 @@ struct CookArguments {
     LoadOptions load;
     std::optional<cook::Shard> shard;
     bool merge = false;
+    bool chooseQuality = false;             // OUT is a quality choice (--choose-quality)
+    std::optional<std::string> qualityFrom; // a choice to encode with (--quality-from)
     std::optional<std::string> depfile;
 };
 
@@ -67,19 +69,26 @@ void checkShardingUsage(CookArguments& a) {
         if (a.shard && a.verify) {
             throw UsageError("--verify checks a whole asset: verify the merged file, not a shard");
         }
+        if (a.chooseQuality && (a.shard || a.verify || a.qualityFrom)) {
+            throw UsageError(concat("--choose-quality writes only the quality choice: it does not go with --",
+                                    a.shard    ? "shard"
+                                    : a.verify ? "verify"
+                                               : "quality-from"));
+        }
         return;
     }
     if (a.paths.size() < 2) {
         throw UsageError("--merge takes the partial cooks, then the .lfa to write (PARTS... OUT)");
     }
-    if (a.shard || a.verify || a.depfile) {
+    if (a.shard || a.verify || a.depfile || a.chooseQuality) {
         throw UsageError(concat("--",
-                                a.shard    ? "shard"
-                                : a.verify ? "verify"
-                                           : "depfile",
+                                a.shard     ? "shard"
+                                : a.verify  ? "verify"
+                                : a.depfile ? "depfile"
+                                            : "choose-quality",
                                 " does not apply to --merge"));
     }
-    if (a.quality || a.maxLoss ||
+    if (a.quality || a.maxLoss || a.qualityFrom ||
         cook::parametersText(a.settings) != cook::parametersText(cook::CookSettings{})) {
         throw UsageError("--merge takes no cook settings: the parts carry theirs (and must agree)");
     }
@@ -137,6 +146,13 @@ Command declare(CookArguments& a) {
         .defaultText("auto, or fixed when --crf is given")
         .number("max-loss", "DB", a.maxLoss, {0.0, 60.0}, "the loss --quality auto allows")
         .defaultText(concat(cook::kDefaultMaxLossDb, " dB"))
+        .flag(
+            "choose-quality", a.chooseQuality,
+            "run only the choice of the quality and write it to OUT (a small text file) for --quality-from: "
+            "the shards of an auto cook then need not each search (with a fixed quality the file says so)")
+        .text("quality-from", "FILE", a.qualityFrom,
+              "encode with the quality FILE chose (--choose-quality, the same settings) instead of choosing "
+              "it again; refused when FILE was chosen for other settings or other sample views")
         .section("codec")
         .choice("codec", e.codec, codec::codecNames(), "video codec")
         .value(
@@ -314,11 +330,55 @@ int runMerge(const CookArguments& a) {
     return 0;
 }
 
+// "CRF 18, 10-bit: the sample's novel views lose 0.44 dB (target 0.50 dB)", or why nothing was chosen.
+std::string choiceText(const cook::QualityRecord& record, const cook::CookSettings& settings) {
+    if (!record.chosen) {
+        return settings.maxLossDb ? "nothing to choose: this cook encodes at a fixed quality (--quality auto "
+                                    "needs single-I and a grid of 3 x 3 views or more to measure)"
+                                  : "nothing to choose: the quality is fixed (--quality fixed or --crf)";
+    }
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "CRF %d, %d-bit: the sample's novel views lose %.2f dB (target %.2f dB%s)",
+                  record.chosen->crf, record.chosen->bitDepth, record.chosen->lossDb, *settings.maxLossDb,
+                  record.chosen->met ? "" : ", not met: the lowest loss measured");
+    return text;
+}
+
+int runChooseQuality(const CookArguments& a) {
+    const std::string& input = a.paths[0];
+    const std::string& output = a.paths[1];
+    StageBars bars;
+    const cook::QualityChoiceResult result =
+        cook::chooseQualityFile(input, output, a.settings, a.load, bars.callback());
+    std::printf("wrote the quality choice for %s to %s: %s\n", input.c_str(), output.c_str(),
+                choiceText(result.record, a.settings).c_str());
+    if (!result.record.tried.empty()) {
+        std::printf("  %4s %5s %13s %9s %11s\n", "crf", "bits", "sample bytes", "loss dB", "decoded dB");
+        for (const cook::QualityCandidate& c : result.record.tried) {
+            std::printf("  %4d %5d %13llu %9.3f %11.2f\n", c.crf, c.bitDepth,
+                        (unsigned long long)c.sampleBytes, c.lossDb, c.decodedPsnr);
+        }
+    }
+    std::printf("time: %s\n", bars.summary().c_str());
+    if (a.depfile) {
+        writeDependencyFile(*a.depfile, output, result.inputs);
+    }
+    return 0;
+}
+
 int run(const CookArguments& a) {
     if (a.merge) {
         return runMerge(a);
     }
-    const cook::CookSettings& settings = a.settings;
+    if (a.chooseQuality) {
+        return runChooseQuality(a);
+    }
+    cook::CookSettings settings = a.settings;
+    if (a.qualityFrom) {
+        settings.qualityFrom =
+            std::make_shared<const cook::QualityRecord>(cook::readQualityRecord(*a.qualityFrom));
+    }
     const std::string& input = a.paths[0];
     const std::string& output = a.paths[1];
     cook::CookResult result;

@@ -155,19 +155,40 @@ TEST_CASE("lightfield cook and info give one clear error line for bad input", "[
     CHECK_FALSE(std::filesystem::exists(root / "x.lfa"));
 }
 
-TEST_CASE("lightfield cook --shard and --merge: the merge equals the whole cook, bad parts are refused",
-          "[tools][cook][shard]") {
+TEST_CASE(
+    "lightfield cook --choose-quality, --shard and --merge: the merge equals the whole (auto) cook, bad "
+    "parts are refused",
+    "[tools][cook][shard]") {
     const auto root = test::freshFolder("cli-cook-shards");
     const auto whole = cookedAsset(root);
     const std::string views = (root / "lf").string();
+    const std::string choice = (root / "q.txt").string();
+    const auto chose =
+        test::runTool({"cook", views, choice, "--choose-quality", "--depfile", choice + ".d"}, root);
+    INFO(chose.err);
+    REQUIRE(chose.status == 0);
+    CHECK_THAT(chose.out, Contains("wrote the quality choice") && Contains("choosing quality"));
+    CHECK_THAT(test::readText(choice + ".d"), Contains("2_2.png")); // the 3 x 3 sample: the whole grid
     for (const char* k : {"1/2", "2/2"}) {
         const std::string part = (root / (std::string("p") + k[0] + ".lfp")).string();
-        const auto shard = test::runTool({"cook", views, part, "--shard", k, "--depfile", part + ".d"}, root);
+        const auto shard = test::runTool(
+            {"cook", views, part, "--shard", k, "--quality-from", choice, "--depfile", part + ".d"}, root);
         INFO(shard.err);
         REQUIRE(shard.status == 0);
-        CHECK_THAT(shard.out, Contains(std::string("wrote shard ") + k));
+        CHECK_THAT(shard.out, Contains(std::string("wrote shard ") + k) && Contains("quality=auto"));
+        CHECK_THAT(shard.out, !Contains("choosing quality"));         // it read the choice
         CHECK_THAT(test::readText(part + ".d"), Contains("1_1.png")); // the reference: every shard reads it
     }
+    const auto chooseShard =
+        test::runTool({"cook", views, choice, "--choose-quality", "--shard", "1/2"}, root);
+    CHECK(chooseShard.status == 2);
+    CHECK_THAT(chooseShard.err, Contains("--choose-quality writes only the quality choice"));
+    const auto mismatched = test::runTool(
+        {"cook", views, (root / "x.lfa").string(), "--quality-from", choice, "--max-loss", "1"}, root);
+    CHECK(mismatched.status == 1);
+    CHECK(mismatched.errorLines() == 1);
+    CHECK_THAT(mismatched.err, Contains("q.txt' was chosen for 'quality=auto max-loss=0.5 "));
+    CHECK_FALSE(std::filesystem::exists(root / "x.lfa"));
     const std::string p1 = (root / "p1.lfp").string(), p2 = (root / "p2.lfp").string();
     const std::string merged = (root / "merged.lfa").string();
     const auto info = test::runTool({"info", p1}, root);
@@ -186,6 +207,10 @@ TEST_CASE("lightfield cook --shard and --merge: the merge equals the whole cook,
     const auto usage = test::runTool({"cook", "--merge", p1, p2, merged, "--crf", "20"}, root);
     CHECK(usage.status == 2);
     CHECK_THAT(usage.err, Contains("--merge takes no cook settings"));
+    const auto usageChoice =
+        test::runTool({"cook", "--merge", p1, p2, merged, "--quality-from", choice}, root);
+    CHECK(usageChoice.status == 2);
+    CHECK_THAT(usageChoice.err, Contains("--merge takes no cook settings"));
     const auto scheme = test::runTool({"cook", views, p1, "--shard", "1/2", "--scheme", "all-i"}, root);
     CHECK(scheme.status == 2);
     CHECK_THAT(scheme.err, Contains("--shard needs --scheme single-i"));
