@@ -35,7 +35,7 @@ for entry in "hci-cotton $ROOT/../shared/datasets/hci-cotton 4" \
         "$L" bench decode "$folder" --codec "$CODEC" --scheme single-i --random-views 1 --stride "$stride" \
         --crf-"$CODEC" "$crf" --chroma 444 --bit-depth "$depth" --json "$W/$name.json" > "$W/$name.bench.out" 2>&1
     log "bench decode $name at the baselines crf 20 and 26 / 8-bit / 4:4:4"
-    "$L" bench decode "$folder" --codec vp9 --scheme single-i --random-views 1 --stride "$stride" \
+    "$L" bench decode "$folder" --codec "$CODEC" --scheme single-i --random-views 1 --stride "$stride" \
         --crf-"$CODEC" 20,26 --chroma 444 --bit-depth 8 --json "$W/$name.base.json" > "$W/$name.base.out" 2>&1
     log "done $name"
 done
