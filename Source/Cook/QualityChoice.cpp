@@ -17,6 +17,7 @@ namespace lf::cook {
 namespace {
 
 constexpr std::string_view kHeader = "lightfield-quality-choice 1";
+constexpr std::uintmax_t kMaxRecordBytes = 1 << 20; // a record is a few kB: dozens of sample lines
 
 // Text that reads back as the same double (15 significant digits where they do, else 17), so a choice read
 // back gives the cooker parameters of the cook that made it.
@@ -235,6 +236,12 @@ QualityRecord parseQualityRecord(std::string_view text, const std::string& sourc
 }
 
 QualityRecord readQualityRecord(const std::filesystem::path& path) {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (!error && size > kMaxRecordBytes) {
+        fail(Errc::BadAsset, "quality choice file '", path.string(), "' is ", size,
+             " bytes: not a quality choice (those are a few kilobytes)");
+    }
     std::ifstream file(path, std::ios::binary);
     if (!file) {
         fail(Errc::BadAsset, "quality choice file '", path.string(),

@@ -89,8 +89,12 @@ TEST_CASE("a quality choice reads back exactly, and a malformed one is refused n
     refused(text + "sample 0,0 0123456789abcdef\n", "'sample' is not expected here");
     refused(text + "colour blue\n", "'colour' is not expected here");
     refused(text.substr(0, text.find("\nchosen ") + 1), "has sample views but no chosen quality");
-    CHECK_THROWS_WITH(cook::readQualityRecord(test::freshFolder("quality-choice-missing") / "none.txt"),
+    const auto folder = test::freshFolder("quality-choice-files");
+    CHECK_THROWS_WITH(cook::readQualityRecord(folder / "none.txt"),
                       Contains("none.txt") && Contains("cannot be read"));
+    test::writeText(folder / "huge.txt", text + std::string(1 << 20, '#'));
+    CHECK_THROWS_WITH(cook::readQualityRecord(folder / "huge.txt"),
+                      Contains("huge.txt") && Contains("not a quality choice"));
 }
 
 TEST_CASE("shards that read a quality chosen once merge to the auto cook's bytes, and a stale or mismatched "
