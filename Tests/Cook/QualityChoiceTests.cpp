@@ -155,6 +155,19 @@ TEST_CASE("shards that read a quality chosen once merge to the auto cook's bytes
     CHECK(test::temporaryFileCount(root) == 0);
 }
 
+TEST_CASE("a folder whose grid size comes from its file names alone is read whole to choose",
+          "[cook][quality]") {
+    namespace fs = std::filesystem;
+    const fs::path root = test::freshFolder("cook-quality-choice-names");
+    writeLightFieldFolder(root / "views",
+                          makeSyntheticLightField(planeScene(0.5f), test::smallGrid(4, 4, 16, 16)));
+    fs::remove(root / "views" / "lightfield.json"); // the 3 x 3 sample cannot tell the grid is 4 x 4
+    const cook::QualityChoiceResult choice = cook::chooseQualityFile(root / "views", root / "q.txt", {});
+    REQUIRE(choice.record.chosen);
+    CHECK(choice.record.sample.size() == 9);
+    CHECK(choice.inputs.size() == 16);
+}
+
 TEST_CASE("a fixed quality's choice records that there is nothing to choose", "[cook][quality]") {
     namespace fs = std::filesystem;
     const fs::path root = test::freshFolder("cook-quality-choice-fixed");
