@@ -10,7 +10,9 @@ lf_add_shader_library(TARGET lf_node_shaders
              node_focus_levels=Node/FocusPass/node_focus.comp:LF_NODE_WITH_LEVELS
              node_focus_prior_levels=Node/FocusPass/node_focus.comp:LF_NODE_WITH_PRIOR+LF_NODE_WITH_LEVELS
              node_composite_fs_levels=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS
-    INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass Node/ViewLevels Node/TemporalPrior ${PROJECT_SOURCE_DIR}/Shaders/include)
+             node_composite_fs_history=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_HISTORY
+             node_composite_fs_levels_history=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS+LF_NODE_WITH_HISTORY
+    INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass Node/ViewLevels Node/TemporalPrior Node/ColourHistory ${PROJECT_SOURCE_DIR}/Shaders/include)
 
 add_library(lf_node STATIC
     Node/AssetSource.hpp Node/AssetSource.cpp
@@ -21,6 +23,8 @@ add_library(lf_node STATIC
     Node/ViewLevels/ViewLevels.hpp Node/ViewLevels/ViewLevels.cpp
     Node/TemporalPrior/TemporalPrior.hpp Node/TemporalPrior/TemporalPrior.cpp
     Node/TemporalPrior/temporal_prior.h
+    Node/ColourHistory/ColourHistory.hpp Node/ColourHistory/ColourHistory.cpp
+    Node/ColourHistory/colour_history.h
     Node/ViewSelection.hpp Node/ViewSelection.cpp
     Node/NodeTypes.hpp Node/FetchCounts.cpp
     Node/DeferredDestruction.hpp Node/SampledArray.hpp
@@ -48,7 +52,7 @@ lf_set_warnings(lf_runner)
 # exported; the C++ core is linked in statically and hidden.
 add_library(lf_c_api SHARED
     include/lightfield/lightfield.h
-    CApi/Handles.hpp CApi/Guarded.inl CApi/Support.cpp CApi/NodeApi.cpp CApi/FocusApi.cpp CApi/AssetApi.cpp
+    CApi/Handles.hpp CApi/Guarded.inl CApi/Support.cpp CApi/NodeApi.cpp CApi/FocusApi.cpp CApi/TemporalApi.cpp CApi/AssetApi.cpp
     CApi/RunnerApi.cpp)
 add_library(LightField::CApi ALIAS lf_c_api)
 set_target_properties(lf_c_api PROPERTIES OUTPUT_NAME lightfield CXX_VISIBILITY_PRESET hidden

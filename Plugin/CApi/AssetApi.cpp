@@ -191,6 +191,18 @@ lf_result lf_instance_set_temporal_prior(lf_node node, lf_instance instance, uin
     });
 }
 
+lf_result lf_instance_set_colour_history(lf_node node, lf_instance instance, uint32_t enabled) {
+    return guarded(logOf(node), "lf_instance_set_colour_history", [&] {
+        lf_node_T& n = requireNode(node);
+        if (enabled > 1)
+            throw AbiError{LF_ERROR_INVALID_VALUE, "enabled " + std::to_string(enabled) + " (0 or 1)"};
+        node::InstanceDesc desc = n.node->instanceDesc(instance);
+        desc.colourHistory = enabled != 0;
+        n.node->updateInstance(instance, desc); // refuses it (unsupported) without fragment stores
+        return LF_SUCCESS;
+    });
+}
+
 lf_result lf_instance_destroy(lf_node node, lf_instance instance, uint64_t frame) {
     return guarded(logOf(node), "lf_instance_destroy", [&] {
         requireNode(node).node->destroyInstance(instance, frame);

@@ -92,7 +92,7 @@ lf_result lf_node_create(const lf_node_create_info* info, lf_node* out) {
         if (!out)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "the output handle pointer is NULL"};
         *out = nullptr;
-        requireStruct(info->vulkan, "lf_vulkan_handles");
+        requireStruct(info->vulkan, "lf_vulkan_handles", offsetof(lf_vulkan_handles, fragment_stores));
         const lf_vulkan_handles& v = *info->vulkan;
         if (!v.instance || !v.physical_device || !v.device || !v.queue || !v.get_instance_proc_addr)
             throw AbiError{LF_ERROR_NULL_ARGUMENT,
@@ -107,6 +107,9 @@ lf_result lf_node_create(const lf_node_create_info* info, lf_node* out) {
         host.getInstanceProcAddr = v.get_instance_proc_addr;
         host.apiVersion = v.api_version ? v.api_version : VK_API_VERSION_1_1;
         host.debugUtils = v.debug_utils != 0;
+        host.enabledFeatures.fragmentStoresAndAtomics =
+            holdsMember(v.size, offsetof(lf_vulkan_handles, fragment_stores), sizeof(v.fragment_stores)) &&
+            v.fragment_stores != 0;
         node::NodeSettings settings;
         if (info->hypotheses)
             settings.focus.hypotheses = int(info->hypotheses);

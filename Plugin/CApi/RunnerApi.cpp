@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 using namespace lf;
 using namespace lf::capi;
@@ -61,7 +62,7 @@ void lf_runner_destroy(lf_runner runner) {
 lf_result lf_runner_vulkan(lf_runner runner, lf_vulkan_handles* handles) {
     return guarded(logOf(runner), "lf_runner_vulkan", [&] {
         lf_runner_T& r = requireRunner(runner);
-        requireStruct(handles, "lf_vulkan_handles");
+        requireStruct(handles, "lf_vulkan_handles", offsetof(lf_vulkan_handles, fragment_stores));
         const gpu::HostVulkan host = r.runner->hostVulkan();
         handles->instance = host.instance;
         handles->physical_device = host.physicalDevice;
@@ -71,6 +72,9 @@ lf_result lf_runner_vulkan(lf_runner runner, lf_vulkan_handles* handles) {
         handles->get_instance_proc_addr = host.getInstanceProcAddr;
         handles->api_version = host.apiVersion;
         handles->debug_utils = host.debugUtils ? 1u : 0u;
+        if (holdsMember(handles->size, offsetof(lf_vulkan_handles, fragment_stores),
+                        sizeof(handles->fragment_stores)))
+            handles->fragment_stores = host.enabledFeatures.fragmentStoresAndAtomics ? 1u : 0u;
         return LF_SUCCESS;
     });
 }

@@ -21,6 +21,13 @@ std::uint64_t InstanceState::focusMapBytes() const {
     return bytes;
 }
 
+std::uint64_t InstanceState::colourHistoryBytes() const {
+    std::uint64_t bytes = 0;
+    for (const CameraState& state : cameras)
+        bytes += state.colourHistory.bytes();
+    return bytes;
+}
+
 float boxDepthOf(const InstanceDesc& desc) {
     return desc.boxDepth > 0.0f ? desc.boxDepth
                                 : float(desc.asset->grid().depthFromDisparity(desc.asset->range().min));

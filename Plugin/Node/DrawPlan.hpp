@@ -22,6 +22,7 @@ struct CameraState {
     FocusMaps focusMaps;
     std::optional<glm::mat4> previousModelView; // the last frame's, to predict the next frame's views
     TemporalHistory temporal;                   // the previous frame's focus, for the temporal prior
+    ColourHistory colourHistory;                // the colours it showed, where the colour history is on
 };
 
 struct InstanceState {
@@ -29,6 +30,7 @@ struct InstanceState {
     std::vector<CameraState> cameras; // by camera index of the executes that drew it
     CameraState& camera(std::size_t index);
     std::uint64_t focusMapBytes() const;
+    std::uint64_t colourHistoryBytes() const;
 };
 
 // One instance seen by one camera: everything its passes need, resolved before recording.

@@ -1,6 +1,7 @@
 #include "Node/FrameArena.hpp"
 
 #include "Core/Error.hpp"
+#include "colour_history.h"
 #include "node_shared.h"
 #include "temporal_prior.h"
 
@@ -19,7 +20,7 @@ VkDeviceSize offsetAlignment(const gpu::Context& context) {
                     context.limits().minStorageBufferOffsetAlignment);
 }
 
-constexpr VkDeviceSize kBlocksPerItem = 4; // ItemBlocks
+constexpr VkDeviceSize kBlocksPerItem = 5; // ItemBlocks
 
 VkDeviceSize tableStrideFor(const gpu::Context& context, int maxViews) {
     return roundUp(VkDeviceSize(maxViews) * sizeof(std::int32_t), offsetAlignment(context));
@@ -29,9 +30,10 @@ VkDeviceSize tableStrideFor(const gpu::Context& context, int maxViews) {
 
 FrameArena::FrameArena(const gpu::Context& context, const ArenaSize& size)
     : items(size.items),
-      blockStride(roundUp(std::max({sizeof(shader::ProxyRays), sizeof(shader::PriorRays),
-                                    sizeof(shader::FocusParams), sizeof(shader::CompositeParams)}),
-                          offsetAlignment(context))),
+      blockStride(
+          roundUp(std::max({sizeof(shader::ProxyRays), sizeof(shader::PriorRays), sizeof(shader::FocusParams),
+                            sizeof(shader::CompositeParams), sizeof(shader::HistoryParams)}),
+                  offsetAlignment(context))),
       tableStride(tableStrideFor(context, size.maxViews)) {
     uniforms = gpu::Buffer(context, {(kBlocksPerItem * blockStride + tableStride) * items,
                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -69,6 +71,7 @@ ItemBuffers FrameArena::push(const ItemBlocks& blocks, std::span<const std::int3
     b.priorOffset = put(blocks.prior);
     b.focusParamsOffset = put(blocks.focus);
     b.compositeParamsOffset = put(blocks.composite);
+    b.historyOffset = put(blocks.history);
     b.tableOffset = used;
     b.tableBytes = slotTable.size_bytes();
     uniforms.write(std::as_bytes(slotTable), used);

@@ -1,9 +1,9 @@
 #pragma once
 // Everything one execute uses of its own: a buffer of the items' blocks (per item: its ProxyRays, PriorRays,
-// FocusParams and CompositeParams blocks, then its view -> slot table; the shaders read them as storage
-// buffers), the descriptor arena every pass takes its sets from, the framebuffers
-// over the host's views and references to the assets drawn. FrameArenas recycles them once the host's
-// completed frame passes their frame, so steady frames allocate no device memory and no descriptor pool.
+// FocusParams, CompositeParams and HistoryParams blocks, then its view -> slot table; the shaders read them
+// as storage buffers), the descriptor arena every pass takes its sets from, the framebuffers over the host's
+// views and references to the assets drawn. FrameArenas recycles them once the host's completed frame passes
+// their frame, so steady frames allocate no device memory and no descriptor pool.
 #include "Gpu/Buffer.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/Descriptors.hpp"
@@ -12,6 +12,7 @@
 #include "Node/FocusPass/FocusPass.hpp"
 #include "Node/NodeTypes.hpp"
 #include "Node/PassTimestamps.hpp"
+#include "colour_history.h"
 #include "temporal_prior.h"
 
 #include <cstdint>
@@ -39,6 +40,7 @@ struct ItemBlocks {
     shader::PriorRays prior{};
     shader::FocusParams focus{};
     shader::CompositeParams composite{};
+    shader::HistoryParams history{};
 };
 
 struct FrameArena {

@@ -64,6 +64,15 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
     if (!(t.cutAngle > 0.0f && t.cutAngle <= 3.1416f))
         fail(Errc::InvalidArgument, "node settings: temporal.cutAngle must be in (0, pi] radians, got ",
              t.cutAngle);
+    if (!(t.historyCurrentWeight > 0.0f && t.historyCurrentWeight <= 1.0f))
+        fail(Errc::InvalidArgument, "node settings: temporal.historyCurrentWeight must be in (0, 1], got ",
+             t.historyCurrentWeight);
+    if (!(t.historyDepthTolerance > 0.0f && t.historyDepthTolerance <= 1.0f))
+        fail(Errc::InvalidArgument, "node settings: temporal.historyDepthTolerance must be in (0, 1], got ",
+             t.historyDepthTolerance);
+    if (!(t.historyClampMargin >= 0.0f && t.historyClampMargin <= 1.0f))
+        fail(Errc::InvalidArgument, "node settings: temporal.historyClampMargin must be in [0, 1], got ",
+             t.historyClampMargin);
     // The live scan is the renderer's optimised pipeline along each ray (every scan, metric, colour distance,
     // edge mode, block, saddle/border and filter chain). What has no meaning per ray, or is set elsewhere in
     // the node, is refused with the place to set it; nothing is silently ignored.
@@ -189,6 +198,11 @@ void LightFieldNode::validateInstance(const InstanceDesc& desc) const {
         fail(Errc::InvalidArgument, "instance: boxDepth must be >= 0, got ", desc.boxDepth);
     if (!finite(desc.model))
         fail(Errc::InvalidArgument, "instance: the model matrix has a value that is not finite");
+    if (desc.colourHistory && !context_->features().fragmentStoresAndAtomics)
+        fail(
+            Errc::Unsupported,
+            "instance: the colour history is written by the composite's fragment shader and needs the device "
+            "feature fragmentStoresAndAtomics, which the host did not enable (gpu::deviceRequirements)");
     if (desc.depth != DepthMode::Exact && desc.depth != DepthMode::Proxy && desc.depth != DepthMode::None)
         fail(Errc::InvalidArgument, "instance: depth mode ", int(desc.depth),
              " is not exact (0), proxy (1) or none (2)");
@@ -226,9 +240,11 @@ const InstanceDesc& LightFieldNode::instanceDesc(InstanceId id) const {
 void LightFieldNode::updateInstance(InstanceId id, const InstanceDesc& desc) {
     InstanceState& target = instance(id);
     validateInstance(desc);
-    if (desc.asset != target.desc.asset) // the previous focus was another light field's
-        for (CameraState& state : target.cameras)
+    if (desc.asset != target.desc.asset) // the previous focus and colours were another light field's
+        for (CameraState& state : target.cameras) {
             state.temporal.drop();
+            state.colourHistory.drop();
+        }
     target.desc = desc;
 }
 
@@ -241,6 +257,7 @@ void LightFieldNode::destroyInstance(InstanceId id, std::uint64_t frame) {
 InstanceMemory LightFieldNode::instanceMemory(InstanceId id) const {
     InstanceMemory memory;
     memory.focusMaps = instance(id).focusMapBytes();
+    memory.colourHistory = instance(id).colourHistoryBytes();
     return memory;
 }
 
@@ -282,6 +299,24 @@ std::vector<std::vector<DrawItem>> LightFieldNode::plan(const ExecuteContext& ct
         if (!items[v].empty())
             arena.framebuffers.push_back(composite_->framebuffer(ctx.views[v]));
     return items;
+}
+
+shader::HistoryParams LightFieldNode::resolveColourHistory(DrawItem& item, std::uint64_t frame,
+                                                           bool cameraCut) {
+    InstanceState& inst = *item.instance;
+    if (!inst.desc.colourHistory)
+        return {};
+    CameraState& state = inst.camera(item.camera);
+    ColourHistory& history = state.colourHistory;
+    ColourHistory replaced;
+    history.ensure(*context_, int(item.rays.viewportSize.x), int(item.rays.viewportSize.y), replaced);
+    if (replaced.made())
+        retired_.retire(frame, std::make_unique<ColourHistory>(std::move(replaced)));
+    // The prior's cuts; planned before this item's previousModelView is replaced by this frame's.
+    if (cameraCut || !state.previousModelView ||
+        isCameraCut(settings_.temporal, *state.previousModelView, item.modelView, inst.desc.asset->grid()))
+        history.drop();
+    return history.params(settings_.temporal, item.rays, history.usable(lastFrame_));
 }
 
 shader::PriorRays LightFieldNode::resolvePrior(DrawItem& item, bool cameraCut) {
@@ -337,6 +372,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     blocks.prior = resolvePrior(item, cameraCut);
     blocks.focus = f.params;
     blocks.composite = c.params;
+    blocks.history = resolveColourHistory(item, frame, cameraCut);
     const ItemBuffers buffers = arena.push(blocks, asset.slotTable());
     arena.assets.push_back(desc.asset);
 
@@ -352,6 +388,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     c.backdrop = desc.depth == DepthMode::None;
     c.buffers = buffers;
     c.levels = f.levels;
+    c.history = desc.colourHistory ? &inst.camera(item.camera).colourHistory : nullptr;
     composite_->preparePipelines(c);
     composite_->writeSet(c, arena.sets);
 }
@@ -443,10 +480,11 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
     for (std::vector<DrawItem>& cameraItems : items) {
         for (DrawItem& item : cameraItems) {
             InstanceState& inst = *item.instance;
-            if (inst.desc.temporalPrior && focus_->scansAroundPrior(inst.desc.focus)) {
-                CameraState& state = inst.camera(item.camera);
+            CameraState& state = inst.camera(item.camera);
+            if (inst.desc.temporalPrior && focus_->scansAroundPrior(inst.desc.focus))
                 commitHistory(state.focusMaps, state.temporal, item.rays, item.resultIndex);
-            }
+            if (inst.desc.colourHistory)
+                state.colourHistory.advance(ctx.frame, item.rays);
         }
     }
     arenas_->submitted(ctx.frame, std::move(arena));

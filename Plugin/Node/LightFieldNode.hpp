@@ -34,7 +34,8 @@ struct InstanceState;
 struct DrawItem;
 namespace shader {
 struct PriorRays;
-}
+struct HistoryParams;
+} // namespace shader
 
 class LightFieldNode {
 public:
@@ -93,6 +94,8 @@ private:
     // The temporal prior of the item's instance for this frame (dropped by a cut), as its focus pass reads
     // it.
     shader::PriorRays resolvePrior(DrawItem& item, bool cameraCut);
+    // The colour history's block for this frame (its images made; dropped by a cut or a frame not drawn).
+    shader::HistoryParams resolveColourHistory(DrawItem& item, std::uint64_t frame, bool cameraCut);
     // Record: commands only.
     void record(const ExecuteContext& context, FrameArena& arena, std::vector<std::vector<DrawItem>>& items);
     ArenaSize arenaSize(std::size_t cameras) const;

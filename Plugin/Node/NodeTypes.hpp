@@ -57,6 +57,11 @@ struct InstanceDesc {
     // docs/node.md "Temporal prior"), instead of scanning the whole range every frame. Precomputed focus
     // has no scan to narrow and is unaffected.
     bool temporalPrior = false;
+    // Every focus mode: the colour shown in the previous frame, reprojected through the chosen point, blended
+    // into this frame's (TAA-style, clamped to the views' colours; NodeSettings::temporal, docs/node.md
+    // "Colour history"). Needs the device feature fragmentStoresAndAtomics (gpu::deviceRequirements lists
+    // it).
+    bool colourHistory = false;
     DepthMode depth = DepthMode::Exact;
 };
 
@@ -131,6 +136,11 @@ struct TemporalSettings {
     int followSteps = 3;
     float cutDistance = 0.25f; // a move beyond this fraction of the camera's distance to the grid is a cut
     float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
+    // The colour history (InstanceDesc::colourHistory); its cuts are the prior's.
+    float historyCurrentWeight = 0.2f; // the current frame's share of the blend (1: the history unused)
+    float historyDepthTolerance =
+        0.05f;                       // a history texel whose view depth differs more (relative) is not used
+    float historyClampMargin = 0.0f; // the views' colour box the history is clamped to, widened by this
 };
 
 struct NodeSettings {
@@ -180,10 +190,12 @@ struct FrameViewStats {
     int prefetched = 0; // views expected next frame (from the camera motion) passed on to be decoded ahead
 };
 
-// Extra device memory of one instance, bytes (its focus maps, one pair per camera it was drawn for).
+// Extra device memory of one instance, bytes (its focus maps, one pair per camera it was drawn for, and its
+// colour history where it is on).
 struct InstanceMemory {
     std::uint64_t focusMaps = 0;
-    std::uint64_t total() const { return focusMaps; }
+    std::uint64_t colourHistory = 0; // two RGBA16F images of the viewport per camera, where it is on
+    std::uint64_t total() const { return focusMaps + colourHistory; }
 };
 
 // Texture fetches per output pixel of one instance, from the passes' loop counts. Brute force and the

@@ -25,6 +25,8 @@ struct EvaluationArguments {
     std::optional<std::string> json, plots, save, writePaths, video;
     std::vector<Requirement> requirements;
     bool prior = false, lod = false, comparePrior = false, compareLod = false, comparePrecomputed = false;
+    bool history = false, compareHistory = false;
+    std::optional<double> historyWeight;
 };
 
 Command evaluationCommand(EvaluationArguments& a) {
@@ -63,10 +65,15 @@ Command evaluationCommand(EvaluationArguments& a) {
         .section("node (issue 12)")
         .flag("temporal-prior", a.prior, "every placement's live and hybrid focus scans around its prior")
         .flag("lod", a.lod, "every placement samples its views' level-of-detail chain")
+        .flag("colour-history", a.history, "every placement blends in its reprojected colour history")
+        .number("history-weight", "W", a.historyWeight, {0.01, 1.0},
+                "the current frame's share of the colour history's blend (temporal.historyCurrentWeight)")
         .flag("compare-prior", a.comparePrior,
               "also measure each path with the temporal prior toggled (\"<path> [prior]\"), interleaved")
         .flag("compare-lod", a.compareLod,
               "also measure each path with level of detail toggled (\"<path> [lod]\"), interleaved")
+        .flag("compare-history", a.compareHistory,
+              "also measure each path with the colour history toggled (\"<path> [history]\"), interleaved")
         .flag("compare-precomputed", a.comparePrecomputed,
               "also measure each path with every placement's precomputed focus (\"<path> [precomputed]\")")
         .section("ground truth")
@@ -93,6 +100,10 @@ Command evaluationCommand(EvaluationArguments& a) {
                 base.temporalPrior = true;
             if (a.lod)
                 base.levelOfDetail = true;
+            if (a.history)
+                base.colourHistory = true;
+            if (a.historyWeight)
+                base.historyCurrentWeight = float(*a.historyWeight);
             a.settings.variants = {{"", base}};
             if (a.comparePrior) {
                 PassOptions other = base;
@@ -103,6 +114,11 @@ Command evaluationCommand(EvaluationArguments& a) {
                 PassOptions other = base;
                 other.levelOfDetail = !a.lod;
                 a.settings.variants.push_back({a.lod ? "no lod" : "lod", other});
+            }
+            if (a.compareHistory) {
+                PassOptions other = base;
+                other.colourHistory = !a.history;
+                a.settings.variants.push_back({a.history ? "no history" : "history", other});
             }
             if (a.comparePrecomputed) {
                 PassOptions other = base;

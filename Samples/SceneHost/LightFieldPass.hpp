@@ -83,7 +83,9 @@ struct PassOptions {
     // focus (InstanceDesc::temporalPrior) and the views' level of detail (AssetOptions::levelOfDetail).
     std::optional<bool> temporalPrior;
     std::optional<bool> levelOfDetail;
-    std::optional<scene::FocusMode> focus; // every placement's focus mode
+    std::optional<bool> colourHistory;         // InstanceDesc::colourHistory
+    std::optional<float> historyCurrentWeight; // NodeSettings::temporal.historyCurrentWeight
+    std::optional<scene::FocusMode> focus;     // every placement's focus mode
     // GPU timestamps between the node's passes (NodeSettings::passTimestamps); also on with
     // LF_NODE_PASS_TIMES=1 in the environment.
     bool passTimestamps = false;

@@ -94,6 +94,12 @@ public:
                     settings.focus.hypotheses = int(numberOption(optionField, value, 2.0f, 256.0f));
                 else if (key == "temporal_prior")
                     desc.temporalPrior = booleanOption(optionField, value);
+                else if (key == "temporal_follow_steps")
+                    settings.temporal.followSteps = int(numberOption(optionField, value, 0.0f, 16.0f));
+                else if (key == "colour_history")
+                    desc.colourHistory = booleanOption(optionField, value);
+                else if (key == "history_weight")
+                    settings.temporal.historyCurrentWeight = numberOption(optionField, value, 0.01f, 1.0f);
                 else if (key == "level_of_detail")
                     levelOfDetail = booleanOption(optionField, value);
                 else if (key == "depth_mode")
@@ -101,9 +107,11 @@ public:
                 else
                     fail(Errc::BadAsset, optionField,
                          ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                         "hypotheses, depth_mode, temporal_prior, level_of_detail)");
+                         "hypotheses, depth_mode, temporal_prior, temporal_follow_steps, colour_history, "
+                         "history_weight, level_of_detail)");
             }
             desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);
+            desc.colourHistory = options.colourHistory.value_or(desc.colourHistory);
             levelOfDetail = options.levelOfDetail.value_or(levelOfDetail);
             auto& asset = assets[placement.asset];
             if (!asset || fixed) {
@@ -126,6 +134,8 @@ public:
             desc.boxDepth = placement.proxy == scene::ProxyKind::Box ? placement.depth / scale : 0.0f;
             instances_.push_back({node_.createInstance(desc), placement.node, scale, index});
         }
+        if (options.historyCurrentWeight)
+            settings.temporal.historyCurrentWeight = *options.historyCurrentWeight;
         settings.passTimestamps = options.passTimestamps || node::passTimesRequestedByEnvironment();
         node_.setSettings(settings);
         node_.compile({scene::kColourFormat, scene::kDepthFormat, node::DepthConvention::Standard});

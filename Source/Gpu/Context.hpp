@@ -39,6 +39,7 @@ struct DeviceFeatures {
     bool storageImageReadWithoutFormat = false;
     bool storageImageWriteWithoutFormat = false;
     bool shaderInt16 = false;
+    bool fragmentStoresAndAtomics = false; // the node's colour history writes from a fragment shader
 };
 
 // What a host must provide before it creates its device: Vulkan 1.1, no extensions, and (optionally) the
@@ -46,7 +47,7 @@ struct DeviceFeatures {
 struct DeviceRequirements {
     std::uint32_t apiVersion = VK_API_VERSION_1_1;
     std::vector<const char*> deviceExtensions;
-    DeviceFeatures optional{true, true, true};
+    DeviceFeatures optional{true, true, true, true};
 };
 DeviceRequirements deviceRequirements();
 

@@ -161,9 +161,11 @@ void Context::createOwn(const ContextOptions& options) {
     enabled.shaderStorageImageReadWithoutFormat = available.shaderStorageImageReadWithoutFormat;
     enabled.shaderStorageImageWriteWithoutFormat = available.shaderStorageImageWriteWithoutFormat;
     enabled.shaderInt16 = available.shaderInt16;
+    enabled.fragmentStoresAndAtomics = available.fragmentStoresAndAtomics;
     features_.storageImageReadWithoutFormat = enabled.shaderStorageImageReadWithoutFormat == VK_TRUE;
     features_.storageImageWriteWithoutFormat = enabled.shaderStorageImageWriteWithoutFormat == VK_TRUE;
     features_.shaderInt16 = enabled.shaderInt16 == VK_TRUE;
+    features_.fragmentStoresAndAtomics = enabled.fragmentStoresAndAtomics == VK_TRUE;
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{};

@@ -300,7 +300,69 @@ int main(int argc, char** argv) {
      * the kept ones swap every frame): a 16-byte header (the indirect arguments and count, temporal_prior.h)
      * and one uint32 per map texel each. */
     EXPECT(withPrior == beforePrior + instanceBytes + 2u * (16u + (uint64_t)SIZE * SIZE * 4));
+    /* Its settings: the node's defaults (TemporalSettings), a change round-trips and renders, a value out of
+     * range is refused with its field named and the settings stay as they were. */
+    lf_temporal_settings temporal;
+    memset(&temporal, 0, sizeof temporal);
+    temporal.size = sizeof temporal;
+    REQUIRE_OK(lf_node_get_temporal(node, &temporal));
+    EXPECT(temporal.steps == 2 && temporal.iterations == 3 && temporal.follow_steps == 3 &&
+           temporal.cut_distance == 0.25f && temporal.cut_angle == 0.35f);
+    lf_temporal_settings changedTemporal = temporal;
+    changedTemporal.follow_steps = 0;
+    changedTemporal.steps = 4;
+    REQUIRE_OK(lf_node_set_temporal(node, &changedTemporal));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    lf_temporal_settings badTemporal = changedTemporal;
+    badTemporal.follow_steps = 17;
+    EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
+                 "followSteps must be 0..16");
+    badTemporal = changedTemporal;
+    badTemporal.steps = 0;
+    EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
+                 "temporal.steps must be 1..16");
+    badTemporal = changedTemporal;
+    badTemporal.iterations = 4000000000u;
+    EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
+                 "lf_temporal_settings.iterations is 4000000000");
+    badTemporal = changedTemporal;
+    badTemporal.cut_angle = 0.0f;
+    EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE, "cutAngle");
+    badTemporal = changedTemporal;
+    badTemporal.size = 8;
+    EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_STRUCT_SIZE,
+                 "lf_temporal_settings.size is 8");
+    EXPECT_ERROR(lf_node_set_temporal(node, NULL), LF_ERROR_NULL_ARGUMENT,
+                 "lf_temporal_settings pointer is NULL");
+    EXPECT_ERROR(lf_node_get_temporal(NULL, &temporal), LF_ERROR_INVALID_HANDLE, "node handle is NULL");
+    lf_temporal_settings keptTemporal;
+    memset(&keptTemporal, 0, sizeof keptTemporal);
+    keptTemporal.size = sizeof keptTemporal;
+    REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
+    EXPECT(keptTemporal.follow_steps == 0 && keptTemporal.steps == 4 && keptTemporal.iterations == 3);
+    REQUIRE_OK(lf_node_set_temporal(node, &temporal)); /* back to the defaults */
+    EXPECT(temporal.history_current_weight == 0.2f && temporal.history_depth_tolerance == 0.05f &&
+           temporal.history_clamp_margin == 0.0f);
     REQUIRE_OK(lf_instance_set_temporal_prior(node, instance, 0));
+
+    /* The colour history: the runner's device enables fragment stores and says so; the instance then keeps
+     * two RGBA16F images of the camera's viewport (SIZE x SIZE here), and the frame still renders with the
+     * validation layer quiet (checked at the end). */
+    EXPECT(vulkan.fragment_stores == 1);
+    uint64_t beforeHistory = 0;
+    REQUIRE_OK(lf_instance_memory(node, instance, &beforeHistory));
+    EXPECT_ERROR(lf_instance_set_colour_history(node, instance, 2), LF_ERROR_INVALID_VALUE, "enabled 2");
+    REQUIRE_OK(lf_instance_set_colour_history(node, instance, 1));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
+    EXPECT(coveredPixels(rgba, depth, SIZE * SIZE) == covered);
+    uint64_t withHistory = 0;
+    REQUIRE_OK(lf_instance_memory(node, instance, &withHistory));
+    EXPECT(withHistory == beforeHistory + 2u * (uint64_t)SIZE * SIZE * 8);
+    REQUIRE_OK(lf_instance_set_colour_history(node, instance, 0));
+    badTemporal = temporal;
+    badTemporal.history_current_weight = 0.0f;
+    EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE, "historyCurrentWeight");
     lf_asset_create_info lodInfo = assetInfo(argv[1]);
     lodInfo.level_of_detail = 1;
     lf_asset lodAsset = NULL;
@@ -513,6 +575,8 @@ int main(int argc, char** argv) {
     /* The codes the library's error categories give, each produced through the ABI: a second node on the
      * same device whose dispatch table simulates the device's failures (see simulatedGetInstanceProcAddr). */
     lf_vulkan_handles simulatedVulkan = vulkan;
+    simulatedVulkan.size = (uint32_t)offsetof(lf_vulkan_handles, fragment_stores); /* version 1 */
+    simulatedVulkan.fragment_stores = 1; /* beyond the size the caller gave: not read */
     realGetInstanceProcAddr = vulkan.get_instance_proc_addr;
     simulatedVulkan.get_instance_proc_addr = simulatedGetInstanceProcAddr;
     lf_node_create_info simulatedInfo = nodeInfo;
@@ -546,6 +610,9 @@ int main(int argc, char** argv) {
     simulatedInstanceInfo.asset = simulatedAsset;
     lf_instance simulatedInstance = 0;
     REQUIRE_OK(lf_instance_create(simulated, &simulatedInstanceInfo, &simulatedInstance));
+    /* Its handles are version 1 (no fragment_stores): the colour history is refused, naming the feature. */
+    EXPECT_ERROR(lf_instance_set_colour_history(simulated, simulatedInstance, 1), LF_ERROR_UNSUPPORTED,
+                 "fragmentStoresAndAtomics");
     REQUIRE_OK(lf_runner_render(runner, simulated, 1, cameras, rgba, depth));
     EXPECT(coveredPixels(rgba, depth, SIZE * SIZE) == covered); /* the same frame as the first node's */
     REQUIRE_OK(lf_instance_destroy(simulated, simulatedInstance, 0));

@@ -2,7 +2,7 @@ lf_add_test(lf_tests_node
     SOURCES NodeFixtures.hpp NodeConsistencyTests.cpp NodeGeometryTests.cpp NodeGoldenTests.cpp NodeExecuteTests.cpp
              NodePassTimestampTests.cpp NodeStreamingTests.cpp NodePlanTests.cpp NodeDepthRangeTests.cpp NodeMultiViewTests.cpp
              NodeCoverageBench.cpp NodeScreenBoundsTests.cpp NodeApertureTests.cpp
-             NodeViewLevelTests.cpp NodeTemporalPriorTests.cpp NodeViewSelectionTests.cpp
+             NodeViewLevelTests.cpp NodeTemporalPriorTests.cpp NodeColourHistoryTests.cpp NodeViewSelectionTests.cpp
     LIBRARIES lf_runner lf_asset lf_display $<TARGET_NAME_IF_EXISTS:lf_node_lfa>)
 if(TARGET lf_node_lfa)
     target_sources(lf_tests_node PRIVATE NodeLfaTests.cpp)

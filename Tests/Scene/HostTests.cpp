@@ -116,6 +116,29 @@ TEST_CASE("a bad depth_mode option names the glTF file and the option", "[scene]
                             Contains("'behind' is not a depth mode (exact, proxy, none)"));
 }
 
+TEST_CASE("a temporal_follow_steps option out of 0..16 names the glTF file and the option",
+          "[scene][host][errors]") {
+    const auto folder = test::freshFolder("scene-host-follow-steps");
+    std::filesystem::create_directories(folder / "lf");
+    GltfBuilder builder = test::testScene();
+    NodeDesc node;
+    node.name = "window";
+    node.extensions = {{kLightFieldExtension,
+                        {{"asset", "lf"}, {"size", {1, 1}}, {"options", {{"temporal_follow_steps", 17}}}}}};
+    builder.addRoot(builder.addNode(node));
+    builder.useExtension(kLightFieldExtension);
+    builder.write(folder / "scene.gltf", GltfLayout::Embedded);
+    host::HostSettings settings;
+    settings.scene = folder / "scene.gltf";
+    settings.out = folder / "out";
+    settings.frames = 1;
+    settings.noVideo = true;
+    REQUIRE_THROWS_WITH(host::runHost(settings),
+                        Contains("scene.gltf") &&
+                            Contains("nodes[5].extensions.LF_light_field.options.temporal_follow_steps") &&
+                            Contains("'17' is not a number in 0..16"));
+}
+
 TEST_CASE("camera paths read and reject bad fields by name", "[scene][host][errors]") {
     const auto folder = test::freshFolder("scene-host-path");
     test::writeText(folder / "path.json", R"({"yfov_degrees": 60, "keys": [

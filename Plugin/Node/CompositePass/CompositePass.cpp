@@ -31,15 +31,24 @@ float farStep(VkFormat format, DepthConvention depth) {
     }
 }
 
-// `levels`: the fragment shader's variant for assets with the views' level chain (node_composite_fs.frag).
+// The fragment shader's variants (node_composite_fs.frag) by index: bit 0 the views' level chain, bit 1 the
+// colour history.
+constexpr const char* kFragmentVariants[] = {"node_composite_fs", "node_composite_fs_levels",
+                                             "node_composite_fs_history", "node_composite_fs_levels_history"};
+
+std::size_t variantOf(const CompositeItem& item) {
+    return (item.levels ? 1u : 0u) | (item.history ? 2u : 0u);
+}
+
 gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::RenderPass& pass,
-                                   const CompileDesc& desc, bool backdrop, bool levels) {
+                                   const CompileDesc& desc, bool backdrop, std::size_t variant) {
+    const bool levels = (variant & 1u) != 0;
+    const bool history = (variant & 2u) != 0;
     const bool standard = desc.depth == DepthConvention::Standard;
     gpu::GraphicsPipelineDesc pipeline;
     pipeline.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
-    pipeline.fragmentSpirv =
-        shaders::lf_node_shaders::spirv(levels ? "node_composite_fs_levels" : "node_composite_fs");
-    pipeline.sets = {CompositePass::bindings()};
+    pipeline.fragmentSpirv = shaders::lf_node_shaders::spirv(kFragmentVariants[variant]);
+    pipeline.sets = {CompositePass::bindings(history)};
     pipeline.renderPass = &pass;
     pipeline.depthTest = true;
     pipeline.depthWrite = !backdrop;
@@ -49,13 +58,13 @@ gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::Rende
                                 : (standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER);
     pipeline.alphaBlend = true;
     pipeline.name = std::string(backdrop ? "lf::node composite (backdrop)" : "lf::node composite") +
-                    (levels ? " with view levels" : "");
+                    (levels ? " with view levels" : "") + (history ? " with colour history" : "");
     return gpu::GraphicsPipeline(context, pipeline);
 }
 
 } // namespace
 
-const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
+const std::vector<gpu::BindingDesc>& CompositePass::bindings(bool history) {
     static const std::vector<gpu::BindingDesc> kBindings{
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // views
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, // ProxyRays (storage: node_composite_fs.frag says why)
@@ -67,22 +76,30 @@ const std::vector<gpu::BindingDesc>& CompositePass::bindings() {
         {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, //
         {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // CompositeParams
     };
-    return kBindings;
+    static const std::vector<gpu::BindingDesc> kWithHistory = [] {
+        std::vector<gpu::BindingDesc> all = kBindings;
+        all.push_back({9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}); // the previous frame's colours
+        all.push_back({10, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});         // this frame's
+        all.push_back({11, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});        // HistoryParams
+        return all;
+    }();
+    return history ? kWithHistory : kBindings;
 }
 
 CompositePass::CompositePass(const gpu::Context& context, const CompileDesc& desc)
     : context_(&context), compiled_(desc), linear_(context, gpu::Filter::Linear, "lf::node view sampler"),
       nearest_(context, gpu::Filter::Nearest, "lf::node map sampler"),
       renderPass_(makeRenderPass(context, desc)) {
-    pipelines_[0] = Pipelines{makePipeline(context, renderPass_, desc, false, false),
-                              makePipeline(context, renderPass_, desc, true, false)};
+    pipelines_[0] = Pipelines{makePipeline(context, renderPass_, desc, false, 0),
+                              makePipeline(context, renderPass_, desc, true, 0)};
 }
 
 void CompositePass::preparePipelines(const CompositeItem& item) {
-    if (!item.levels || pipelines_[1])
+    const std::size_t variant = variantOf(item);
+    if (pipelines_[variant])
         return;
-    pipelines_[1] = Pipelines{makePipeline(*context_, renderPass_, compiled_, false, true),
-                              makePipeline(*context_, renderPass_, compiled_, true, true)};
+    pipelines_[variant] = Pipelines{makePipeline(*context_, renderPass_, compiled_, false, variant),
+                                    makePipeline(*context_, renderPass_, compiled_, true, variant)};
 }
 
 shader::CompositeParams CompositePass::params(const FocusSettings& focus, DepthMode depth) const {
@@ -107,7 +124,7 @@ shader::CompositeParams CompositePass::params(const FocusSettings& focus, DepthM
 
 void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorArena& sets) const {
     const ItemBuffers& b = item.buffers;
-    const gpu::DescriptorWrite writes[] = {
+    std::vector<gpu::DescriptorWrite> writes{
         gpu::DescriptorWrite::sampledImage(0, item.asset->views(), linear_),
         gpu::DescriptorWrite::storageBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
         gpu::DescriptorWrite::sampledImage(2, *item.focusMap, nearest_),
@@ -119,7 +136,13 @@ void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorArena& sets) co
         gpu::DescriptorWrite::storageBuffer(8, *b.buffer, b.compositeParamsOffset,
                                             sizeof(shader::CompositeParams)),
     };
-    item.set = pipelines_[item.levels ? 1 : 0]->drawn.allocateSet(sets, 0, writes);
+    if (item.history) {
+        writes.push_back(gpu::DescriptorWrite::sampledImage(9, item.history->previous(), nearest_));
+        writes.push_back(gpu::DescriptorWrite::storageImage(10, item.history->current()));
+        writes.push_back(gpu::DescriptorWrite::storageBuffer(11, *b.buffer, b.historyOffset,
+                                                             sizeof(shader::HistoryParams)));
+    }
+    item.set = pipelines_[variantOf(item)]->drawn.allocateSet(sets, 0, writes);
 }
 
 gpu::Framebuffer CompositePass::framebuffer(const ViewTarget& view) const {
@@ -132,6 +155,8 @@ void CompositePass::prepare(VkCommandBuffer cmd, CompositeItem& item) {
     item.focusMap->transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                               VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                               VK_ACCESS_SHADER_READ_BIT);
+    if (item.history)
+        item.history->prepare(cmd);
 }
 
 void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuffer,
@@ -148,7 +173,7 @@ void CompositePass::record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuf
                 continue;
             const VkRect2D scissor{{item.rect.x, item.rect.y},
                                    {std::uint32_t(item.rect.width), std::uint32_t(item.rect.height)}};
-            const Pipelines& pipelines = *pipelines_[item.levels ? 1 : 0];
+            const Pipelines& pipelines = *pipelines_[variantOf(item)];
             (backdrops ? pipelines.backdrop : pipelines.drawn).draw(cmd, item.set, {}, vp, scissor, 3);
         }
     }

@@ -12,6 +12,7 @@
 #include "Gpu/GraphicsPipeline.hpp"
 #include "Gpu/RenderPass.hpp"
 #include "Gpu/Sampler.hpp"
+#include "Node/ColourHistory/ColourHistory.hpp"
 #include "Node/FocusPass/FocusPass.hpp"
 #include "Node/NodeTypes.hpp"
 #include "composite_params.h"
@@ -31,6 +32,7 @@ struct CompositeItem {
     shader::CompositeParams params{};
     bool backdrop = false; // DepthMode::None: drawn first, without depth writes, where the host drew nothing
     bool levels = false;   // the asset has the views' level-of-detail chain
+    ColourHistory* history = nullptr; // the instance's colour history for this camera, where it is on
     ItemBuffers buffers;
     VkDescriptorSet set = VK_NULL_HANDLE; // from writeSet
 };
@@ -41,18 +43,21 @@ public:
 
     CompositePass(const gpu::Context& context, const CompileDesc& desc);
 
-    static const std::vector<gpu::BindingDesc>& bindings();
+    // `history`: with the colour history's bindings (9-11, colour_history.glsl).
+    static const std::vector<gpu::BindingDesc>& bindings(bool history = false);
     const CompileDesc& compiled() const { return compiled_; }
 
     shader::CompositeParams params(const FocusSettings& focus, DepthMode depth) const;
 
-    // Builds the pipelines of assets with the level chain on first use (plan time).
+    // Builds the pipelines of assets with the level chain, and of the colour history, on first use (plan
+    // time).
     void preparePipelines(const CompositeItem& item);
     // Allocates and writes the item's descriptor set (plan time: may throw).
     void writeSet(CompositeItem& item, gpu::DescriptorArena& sets) const;
     // A framebuffer over the camera's targets (plan time; kept by the frame until it completes).
     gpu::Framebuffer framebuffer(const ViewTarget& view) const;
-    // Makes the item's focus map readable by the fragment stage (outside the render pass).
+    // Makes the item's focus map readable by the fragment stage, and its colour history ready (outside the
+    // render pass).
     static void prepare(VkCommandBuffer cmd, CompositeItem& item);
     // One render pass over `viewport` of the framebuffer drawing every item, backdrops first (commands only).
     void record(VkCommandBuffer cmd, const gpu::Framebuffer& framebuffer, const ScreenRect& viewport,
@@ -68,8 +73,9 @@ private:
         gpu::GraphicsPipeline drawn;    // depth tested and written (exact and proxy depth)
         gpu::GraphicsPipeline backdrop; // depth tested against the cleared far value, not written
     };
-    // [0] for assets without the views' level chain (made at compile), [1] with it (made on first use).
-    std::array<std::optional<Pipelines>, 2> pipelines_;
+    // By variant (variantOf): [0] for assets without the views' level chain (made at compile), [1] with it,
+    // [2] and [3] the same with the colour history (made on first use).
+    std::array<std::optional<Pipelines>, 4> pipelines_;
 };
 
 } // namespace lf::node

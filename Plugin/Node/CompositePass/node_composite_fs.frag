@@ -9,6 +9,8 @@
 // level-of-detail chain, sampled at the level matching the pixel's footprint (view_levels.glsl).
 // Views are resampled as the focus settings say (bilinear or Catmull-Rom) and weighted by the
 // occlusion-aware agreement factors (view_blend.h, as the renderer's synthesis) where blend sigma is set.
+// Variants node_composite_fs_history and _levels_history (LF_NODE_WITH_HISTORY): the instance's colour history
+// steadies the blend (ColourHistory/colour_history.glsl).
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "composite_params.h"
@@ -43,6 +45,9 @@ vec3 viewSample(float layer, vec2 at, int edges) {
 }
 
 #include "view_blend.h"
+#ifdef LF_NODE_WITH_HISTORY
+#include "colour_history.glsl" // variants node_composite_fs_history*: the colour history (temporal's)
+#endif
 
 float sampleMap(vec2 position) {
     ivec2 size = rays.mapSize;
@@ -116,5 +121,9 @@ void main() {
     vec4 clip = rays.assetToClip * vec4(params.depthMode == LF_NODE_DEPTH_PROXY ? surface : p, 1.0);
     float depth = clip.w > 0.0 ? clip.z / clip.w : params.depthNear;
     gl_FragDepth = clamp(depth, params.depthMin, params.depthMax);
-    colour = vec4(sum / weight, c.alpha * min(covered, 1.0));
+    vec3 shown = sum / weight;
+#ifdef LF_NODE_WITH_HISTORY
+    shown = resolveColourHistory(pixel, p, shown, x, weights);
+#endif
+    colour = vec4(shown, c.alpha * min(covered, 1.0));
 }

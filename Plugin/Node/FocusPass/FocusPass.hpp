@@ -47,6 +47,7 @@ struct ItemBuffers {
     VkDeviceSize priorOffset = 0;           // shader::PriorRays (temporal_prior.h)
     VkDeviceSize focusParamsOffset = 0;     // shader::FocusParams (focus_params.h)
     VkDeviceSize compositeParamsOffset = 0; // shader::CompositeParams (composite_params.h)
+    VkDeviceSize historyOffset = 0;         // shader::HistoryParams (colour_history.h)
 };
 
 // One instance seen by one camera, as the focus pass sees it.

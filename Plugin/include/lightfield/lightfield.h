@@ -89,6 +89,8 @@ typedef struct lf_vulkan_handles {
     PFN_vkGetInstanceProcAddr get_instance_proc_addr; /* the node loads every Vulkan entry point through it */
     uint32_t api_version; /* the instance's, >= VK_API_VERSION_1_1; 0 = VK_API_VERSION_1_1 */
     uint32_t debug_utils; /* the instance enabled VK_EXT_debug_utils */
+    /* Version 2 (a caller built against version 1 passes the smaller size: not enabled). */
+    uint32_t fragment_stores; /* the device enabled fragmentStoresAndAtomics (the colour history needs it) */
 } lf_vulkan_handles;
 
 typedef struct lf_node_create_info {
@@ -290,6 +292,28 @@ LF_API lf_result lf_instance_memory(lf_node node, lf_instance instance, uint64_t
 /* Live and hybrid focus scan around the previous frame's focus, reprojected (docs/node.md "Temporal prior");
  * enabled 0 or 1. */
 LF_API lf_result lf_instance_set_temporal_prior(lf_node node, lf_instance instance, uint32_t enabled);
+/* Every focus mode: the colour shown in the previous frame, reprojected, blended into this frame's
+ * (docs/node.md "Colour history"); enabled 0 or 1. Needs fragmentStoresAndAtomics
+ * (lf_vulkan_handles.fragment_stores). */
+LF_API lf_result lf_instance_set_colour_history(lf_node node, lf_instance instance, uint32_t enabled);
+/* How every instance's temporal prior scans (the node's, for all its instances; docs/node.md "Temporal
+ * prior"); lf_node_get_temporal on a new node gives the defaults. */
+typedef struct lf_temporal_settings {
+    uint32_t size;
+    uint32_t steps;        /* 1..16: ± hypotheses (of the live scan's spacing) scanned around the prior */
+    uint32_t iterations;   /* 1..16: fixed-point iterations of the reprojection */
+    uint32_t follow_steps; /* 0..16: hypotheses followed down the cost past the window before the full scan */
+    float cut_distance;    /* (0, 10]: a move beyond this fraction of the distance to the grid is a cut */
+    float cut_angle;       /* (0, pi] radians: a turn beyond this is a cut */
+    /* The colour history (lf_instance_set_colour_history; its cuts are the prior's). */
+    float history_current_weight;  /* (0, 1]: the current frame's share of the blend */
+    float history_depth_tolerance; /* (0, 1]: relative view-depth difference beyond which it is not used */
+    float history_clamp_margin;    /* [0, 1]: the views' colour box it is clamped to is widened by this */
+} lf_temporal_settings;
+LF_API lf_result lf_node_get_temporal(lf_node node, lf_temporal_settings* settings);
+/* Replaces them; a value out of range gives LF_ERROR_INVALID_VALUE naming it, and the node keeps its
+ * settings. */
+LF_API lf_result lf_node_set_temporal(lf_node node, const lf_temporal_settings* settings);
 
 /* ---- Execute -------------------------------------------------------------------------------------- */
 typedef struct lf_view {
