@@ -140,7 +140,9 @@ struct TemporalSettings {
     float historyCurrentWeight = 0.2f; // the current frame's share of the blend (1: the history unused)
     float historyDepthTolerance =
         0.05f;                       // a history texel whose view depth differs more (relative) is not used
-    float historyClampMargin = 0.0f; // the views' colour box the history is clamped to, widened by this
+    // The views' colour box the history is clamped to, widened by this: 0.1 kept 0.2-1.5 dB more seen PSNR
+    // and a lower temporal error than 0 on the sweep, dolly and orbit (48², docs/benchmarks.md issue 12).
+    float historyClampMargin = 0.1f;
 };
 
 struct NodeSettings {

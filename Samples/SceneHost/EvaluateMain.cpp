@@ -26,7 +26,7 @@ struct EvaluationArguments {
     std::vector<Requirement> requirements;
     bool prior = false, lod = false, comparePrior = false, compareLod = false, comparePrecomputed = false;
     bool history = false, compareHistory = false;
-    std::optional<double> historyWeight;
+    std::optional<double> historyWeight, historyMargin;
 };
 
 Command evaluationCommand(EvaluationArguments& a) {
@@ -68,6 +68,8 @@ Command evaluationCommand(EvaluationArguments& a) {
         .flag("colour-history", a.history, "every placement blends in its reprojected colour history")
         .number("history-weight", "W", a.historyWeight, {0.01, 1.0},
                 "the current frame's share of the colour history's blend (temporal.historyCurrentWeight)")
+        .number("history-margin", "M", a.historyMargin, {0.0, 1.0},
+                "widen the views' colour box the history is clamped to (temporal.historyClampMargin)")
         .flag("compare-prior", a.comparePrior,
               "also measure each path with the temporal prior toggled (\"<path> [prior]\"), interleaved")
         .flag("compare-lod", a.compareLod,
@@ -104,6 +106,8 @@ Command evaluationCommand(EvaluationArguments& a) {
                 base.colourHistory = true;
             if (a.historyWeight)
                 base.historyCurrentWeight = float(*a.historyWeight);
+            if (a.historyMargin)
+                base.historyClampMargin = float(*a.historyMargin);
             a.settings.variants = {{"", base}};
             if (a.comparePrior) {
                 PassOptions other = base;

@@ -85,6 +85,7 @@ struct PassOptions {
     std::optional<bool> levelOfDetail;
     std::optional<bool> colourHistory;         // InstanceDesc::colourHistory
     std::optional<float> historyCurrentWeight; // NodeSettings::temporal.historyCurrentWeight
+    std::optional<float> historyClampMargin;   // NodeSettings::temporal.historyClampMargin
     std::optional<scene::FocusMode> focus;     // every placement's focus mode
     // GPU timestamps between the node's passes (NodeSettings::passTimestamps); also on with
     // LF_NODE_PASS_TIMES=1 in the environment.

@@ -136,6 +136,8 @@ public:
         }
         if (options.historyCurrentWeight)
             settings.temporal.historyCurrentWeight = *options.historyCurrentWeight;
+        if (options.historyClampMargin)
+            settings.temporal.historyClampMargin = *options.historyClampMargin;
         settings.passTimestamps = options.passTimestamps || node::passTimesRequestedByEnvironment();
         node_.setSettings(settings);
         node_.compile({scene::kColourFormat, scene::kDepthFormat, node::DepthConvention::Standard});
