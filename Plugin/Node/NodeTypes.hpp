@@ -138,8 +138,8 @@ struct TemporalSettings {
     float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
     // The colour history (InstanceDesc::colourHistory); its cuts are the prior's.
     float historyCurrentWeight = 0.2f; // the current frame's share of the blend (1: the history unused)
-    float historyDepthTolerance =
-        0.05f;                       // a history texel whose view depth differs more (relative) is not used
+    // A history texel whose view depth differs more than this (relative) shows another surface: not used.
+    float historyDepthTolerance = 0.05f;
     // The views' colour box the history is clamped to, widened by this: 0.1 kept 0.2-1.5 dB more seen PSNR
     // and a lower temporal error than 0 on the sweep, dolly and orbit (48², docs/benchmarks.md issue 12).
     float historyClampMargin = 0.1f;
