@@ -97,11 +97,14 @@ nlohmann::json lightFieldExtension(const PlacedAsset& placed, bool box, float de
     return extension;
 }
 
-GltfBuilder placementScene(const PlacedAsset& placed, bool box, float depth) {
+GltfBuilder placementScene(const PlacedAsset& placed, bool box, float depth, const nlohmann::json& options) {
     GltfBuilder b;
     NodeDesc node;
     node.name = box ? "box_light_field" : "window_light_field";
-    node.extensions = {{kLightFieldExtension, lightFieldExtension(placed, box, depth)}};
+    nlohmann::json extension = lightFieldExtension(placed, box, depth);
+    if (!options.empty())
+        extension["options"] = options;
+    node.extensions = {{kLightFieldExtension, extension}};
     b.addRoot(b.addNode(node));
     b.useExtension(kLightFieldExtension);
     return b;

@@ -80,7 +80,9 @@ int main(int argc, char** argv) {
         lf::content::galleryScene(assets).write(out / "gallery.gltf", lf::scene::GltfLayout::External);
         lf::content::placementScene(assets.window, false)
             .write(out / "window_eval.gltf", lf::scene::GltfLayout::Embedded);
-        lf::content::placementScene(assets.box, true, assets.boxDepth)
+        // The orbit sees the box from 3 box widths: its views are drawn minified 2-3x, where sampling them
+        // at one level aliases the printed book and the tiles (-4 dB at +-12 degrees, docs/benchmarks.md).
+        lf::content::placementScene(assets.box, true, assets.boxDepth, {{"level_of_detail", true}})
             .write(out / "box_eval.gltf", lf::scene::GltfLayout::Embedded);
         std::printf(
             "lf-scene-content: wrote %s/depth_study.glb, still_life.glb, gallery.gltf, window_eval.gltf and "

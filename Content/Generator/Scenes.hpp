@@ -51,8 +51,10 @@ struct GalleryAssets {
 scene::GltfBuilder galleryScene(const GalleryAssets& assets);
 
 // (c) the evaluation scenes: nothing but one placement of `placed` at the origin (a window, or a box of
-// `depth` metres), so camera paths generated along it see it from anywhere (lightfield-scene-eval).
-scene::GltfBuilder placementScene(const PlacedAsset& placed, bool box, float depth = 0.0f);
+// `depth` metres), so camera paths generated along it see it from anywhere (lightfield-scene-eval), with the
+// placement's renderer `options` (docs/gltf-extension.md) when not empty.
+scene::GltfBuilder placementScene(const PlacedAsset& placed, bool box, float depth = 0.0f,
+                                  const nlohmann::json& options = nlohmann::json::object());
 
 // A metallic-roughness material (metallic 0) textured with `image`, tinted by `tint`.
 int texturedMaterial(scene::GltfBuilder& builder, const std::string& name, ImageRGBA8 image, float roughness,

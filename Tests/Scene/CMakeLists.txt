@@ -34,9 +34,10 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
              COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/window_eval.gltf --path dolly --path sweep
                      ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-window.json ${LF_EVAL_WINDOW_TODAY})
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
-    # (After the captured aperture: 23.37 / 18.21 dB, 7.04 % off at this size; the goals are not met yet.)
+    # (With the views' level of detail and the wide-baseline scan outside the grid: 25.86 / 19.78 dB, 5.19 % off
+    # at this size, from 23.37 / 18.21 dB, 7.04 %; the goals are not met yet.)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=23.0 --require psnr_seen_min>=18.0 --require seen_off_fraction<=0.075)
+        --require psnr_seen_median>=25.5 --require psnr_seen_min>=19.5 --require seen_off_fraction<=0.055)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box

@@ -53,8 +53,15 @@ layout(set = 0, binding = 12, rgba16f) uniform writeonly image2D guide;
 ScanConstants gScan;
 vec2 gPixel;
 vec4 gCell;
+// The views the dispersion compares: the corners of a cell of gScanSpan grid steps from gScanLower. Inside the
+// grid (and up to a step outside it) that is the ray's own cell. Where the ray meets the plane D > 1 steps
+// outside the grid, it is a cell as wide as D (up to the whole grid) at its border: the composite extrapolates
+// the border views' colours D steps there, which multiplies a disparity error by D, so the scan must tell
+// disparities apart D times as finely as one step of baseline can (docs/node.md "Rays that leave the grid").
+vec2 gScanLower;
+vec2 gScanSpan;
 float gLayer[4];
-vec2 gCornerView[4];  // column, row of each corner
+vec2 gCornerView[4];   // column, row of each corner
 float gSampleLayer[4]; // the layer and view each gathered sample reads: its corner's, or one that saw the point
 vec2 gSampleView[4];
 #ifdef LF_NODE_WITH_LEVELS
@@ -100,14 +107,15 @@ void gatherTap(vec2 offset, float d) {
     for (int i = 0; i < 4; ++i) {
         gSampleView[i] = gCornerView[i];
         gSampleLayer[i] = gLayer[i];
-        allSeen = allSeen && gLayer[i] >= 0.0 && seenAt(projectIntoView(p, gCornerView[i].x, gCornerView[i].y), band) >= 0.5;
+        allSeen = allSeen && gLayer[i] >= 0.0 &&
+                  seenAt(projectIntoView(p, gCornerView[i].x, gCornerView[i].y), band) >= 0.5;
     }
     if (!allSeen) {
         Aperture aperture = apertureOf(p, band);
         vec2 slid[4];
         bool found = true;
         for (int i = 0; i < 4; ++i) {
-            found = found && seeingCorner(aperture, gCell, i, slid[i]);
+            found = found && seeingCornerOf(aperture, gScanLower, gScanSpan, i, slid[i]);
         }
         if (found && slid[0] != slid[3]) {
             for (int i = 0; i < 4; ++i) {
@@ -283,10 +291,14 @@ void main() {
         c.tMax = 3.4e38;
     }
     gCell = gridCell(c.position);
+    vec2 last = rays.gridSize - 1.0;
+    vec2 outside = max(max(-c.position, c.position - last), vec2(0.0));
+    gScanSpan = clamp(ceil(outside - 1e-3), vec2(1.0), max(last, vec2(1.0)));
+    gScanLower = mix(gCell.xy, mix(vec2(0.0), last - gScanSpan, greaterThan(c.position, last)),
+                     greaterThan(gScanSpan, vec2(1.0)));
     for (int i = 0; i < 4; ++i) {
-        vec4 corner = cellCorner(gCell, i);
-        gLayer[i] = corner.x;
-        gCornerView[i] = corner.yz;
+        gCornerView[i] = gScanLower + vec2(float(i & 1), float(i >> 1)) * gScanSpan;
+        gLayer[i] = float(slotOf[int(gCornerView[i].y * rays.gridSize.x + gCornerView[i].x)]);
         gViewSide[i] = ((i & 1) != 0 ? LF_SIDE_RIGHT : 0) | (i >= 2 ? LF_SIDE_BOTTOM : 0);
     }
     float d;

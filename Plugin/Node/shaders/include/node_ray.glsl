@@ -114,22 +114,33 @@ float seenAt(vec2 at, float band) {
 float apertureBand() { return max(rays.viewFadePixels, 1.0); }
 
 // Along one axis of the grid: the index that takes the place of `index` (a corner of the cell whose lower
-// index is `lower`) among the indices [lo, hi] that see the point: the cell slid into that span, so its two
-// corners stay two distinct views, or the one index when only one sees it. False when none does.
-bool slideIntoAperture(float index, float lower, float lo, float hi, out float slid) {
+// index is `lower` and whose other corner is `span` indices on) among the indices [lo, hi] that see the point:
+// the cell slid into that span, so its two corners stay two distinct views (as far apart as the span allows),
+// or the one index when only one sees it. False when none does.
+bool slideIntoAperture(float index, float lower, float span, float lo, float hi, out float slid) {
     lo = ceil(lo - 1e-4);
     hi = floor(hi + 1e-4);
-    slid = hi - lo >= 1.0 ? index - lower + clamp(lower, lo, hi - 1.0) : clamp(index, lo, hi);
+    if (hi - lo >= span) {
+        slid = index - lower + clamp(lower, lo, hi - span);
+    } else if (hi - lo >= 1.0) {
+        slid = index == lower ? lo : hi;
+    } else {
+        slid = clamp(index, lo, hi);
+    }
     return lo <= hi;
 }
 
-// Corner i of `cell` slid into the aperture (both axes): a view that sees p fully, resident; false when none.
-bool seeingCorner(Aperture a, vec4 cell, int i, out vec2 cr) {
-    vec2 own = cell.xy + vec2(float(i & 1), float(i >> 1));
-    bool found = slideIntoAperture(own.x, cell.x, a.lo.x, a.hi.x, cr.x) &&
-                 slideIntoAperture(own.y, cell.y, a.lo.y, a.hi.y, cr.y);
+// Corner i of the cell with lower corner `lower` and corners `span` apart, slid into the aperture (both axes):
+// a view that sees p fully, resident; false when none.
+bool seeingCornerOf(Aperture a, vec2 lower, vec2 span, int i, out vec2 cr) {
+    vec2 own = lower + vec2(float(i & 1), float(i >> 1)) * span;
+    bool found = slideIntoAperture(own.x, lower.x, span.x, a.lo.x, a.hi.x, cr.x) &&
+                 slideIntoAperture(own.y, lower.y, span.y, a.lo.y, a.hi.y, cr.y);
     return found && slotOf[int(cr.y * rays.gridSize.x + cr.x)] >= 0;
 }
+
+// Corner i of `cell` (gridCell) slid into the aperture.
+bool seeingCorner(Aperture a, vec4 cell, int i, out vec2 cr) { return seeingCornerOf(a, cell.xy, vec2(1.0), i, cr); }
 
 // Fade factor of a distance outside [lo, hi] over `width` (0: a hard edge that keeps everything, i.e. clamp).
 float edgeFade(vec2 position, vec2 lo, vec2 hi, float width) {
