@@ -140,9 +140,10 @@ struct TemporalSettings {
     float historyCurrentWeight = 0.2f; // the current frame's share of the blend (1: the history unused)
     // A history texel whose view depth differs more than this (relative) shows another surface: not used.
     float historyDepthTolerance = 0.05f;
-    // The views' colour box the history is clamped to, widened by this: 0.1 kept 0.2-1.5 dB more seen PSNR
-    // and a lower temporal error than 0 on the sweep, dolly and orbit (48², docs/benchmarks.md issue 12).
-    float historyClampMargin = 0.1f;
+    // The views' colour box the history is clamped to, widened by this. 0: at 128² any margin let the history
+    // blur the window sweep's brick mortar (0.03: +14 % seen temporal error; 0.1: +33 %, −1.3 dB), although
+    // at 48², where the views hold no such detail, 0.05-0.2 looked best (docs/benchmarks.md issue 12).
+    float historyClampMargin = 0.0f;
 };
 
 struct NodeSettings {

@@ -342,7 +342,7 @@ int main(int argc, char** argv) {
     EXPECT(keptTemporal.follow_steps == 0 && keptTemporal.steps == 4 && keptTemporal.iterations == 3);
     REQUIRE_OK(lf_node_set_temporal(node, &temporal)); /* back to the defaults */
     EXPECT(temporal.history_current_weight == 0.2f && temporal.history_depth_tolerance == 0.05f &&
-           temporal.history_clamp_margin == 0.1f);
+           temporal.history_clamp_margin == 0.0f);
     REQUIRE_OK(lf_instance_set_temporal_prior(node, instance, 0));
 
     /* The colour history: the runner's device enables fragment stores and says so; the instance then keeps

@@ -308,7 +308,7 @@ typedef struct lf_temporal_settings {
     /* The colour history (lf_instance_set_colour_history; its cuts are the prior's). */
     float history_current_weight;  /* (0, 1]: the current frame's share of the blend */
     float history_depth_tolerance; /* (0, 1]: relative view-depth difference beyond which it is not used */
-    float history_clamp_margin;    /* [0, 1]: widens the views' colour box it is clamped to (0.1) */
+    float history_clamp_margin;    /* [0, 1]: widens the views' colour box it is clamped to (0) */
 } lf_temporal_settings;
 LF_API lf_result lf_node_get_temporal(lf_node node, lf_temporal_settings* settings);
 /* Replaces them; a value out of range gives LF_ERROR_INVALID_VALUE naming it, and the node keeps its
