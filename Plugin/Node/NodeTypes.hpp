@@ -57,6 +57,11 @@ struct InstanceDesc {
     // docs/node.md "Temporal prior"), instead of scanning the whole range every frame. Precomputed focus
     // has no scan to narrow and is unaffected.
     bool temporalPrior = false;
+    // Every focus mode: the colour shown in the previous frame, reprojected through the chosen point, blended
+    // into this frame's (TAA-style, clamped to the views' colours; NodeSettings::temporal, docs/node.md
+    // "Colour history"). Needs the device feature fragmentStoresAndAtomics (gpu::deviceRequirements lists
+    // it).
+    bool colourHistory = false;
     DepthMode depth = DepthMode::Exact;
 };
 
@@ -131,6 +136,13 @@ struct TemporalSettings {
     int followSteps = 3;
     float cutDistance = 0.25f; // a move beyond this fraction of the camera's distance to the grid is a cut
     float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
+    // The colour history (InstanceDesc::colourHistory); its cuts are the prior's.
+    float historyCurrentWeight = 0.2f; // the current frame's share of the blend (1: the history unused)
+    // A history texel whose view depth differs more than this (relative) shows another surface: not used.
+    float historyDepthTolerance = 0.05f;
+    // The views' colour box the history is clamped to, widened by this: 0.1 kept 0.2-1.5 dB more seen PSNR
+    // and a lower temporal error than 0 on the sweep, dolly and orbit (48², docs/benchmarks.md issue 12).
+    float historyClampMargin = 0.1f;
 };
 
 struct NodeSettings {
@@ -180,10 +192,12 @@ struct FrameViewStats {
     int prefetched = 0; // views expected next frame (from the camera motion) passed on to be decoded ahead
 };
 
-// Extra device memory of one instance, bytes (its focus maps, one pair per camera it was drawn for).
+// Extra device memory of one instance, bytes (its focus maps, one pair per camera it was drawn for, and its
+// colour history where it is on).
 struct InstanceMemory {
     std::uint64_t focusMaps = 0;
-    std::uint64_t total() const { return focusMaps; }
+    std::uint64_t colourHistory = 0; // two RGBA16F images of the viewport per camera, where it is on
+    std::uint64_t total() const { return focusMaps + colourHistory; }
 };
 
 // Texture fetches per output pixel of one instance, from the passes' loop counts. Brute force and the
