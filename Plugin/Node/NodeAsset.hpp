@@ -19,7 +19,14 @@ struct AssetOptions {
     // Compute per-cell focus maps in memory (one render per cell) when the source stores none, so the
     // precomputed and hybrid focus modes can be used.
     bool computeCellMaps = false;
-    FocusSettings cellMapSettings;   // for those maps; mapDivisor sets their size
+    // For those maps; mapDivisor sets their size. The renderer's defaults, but 32 hypotheses, as the node's
+    // live scan keeps (NodeSettings::focus; issue 13 made the renderer's 16): the precomputed mode reproduces
+    // a 32-hypothesis render (NodeConsistencyTests, >= 50 dB) only with them (48.4 dB with 16).
+    FocusSettings cellMapSettings = [] {
+        FocusSettings f;
+        f.hypotheses = 32;
+        return f;
+    }();
     std::optional<FocusRange> range; // overrides the source's range (else automatic when it has none)
     // GPU slots for views: 0 = every view, uploaded at creation. Fewer: views are streamed in as the
     // frames' rays need them (the source is kept and read on demand; the array grows if a frame needs more).

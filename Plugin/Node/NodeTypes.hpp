@@ -142,10 +142,12 @@ struct NodeSettings {
     // them at any scale, and with Catmull-Rom the window scene's dolly missed its in-scene goals
     // (lf_scene_eval_window: median 35.49 dB < 35.5, min 31.68 < 32), so it stays off until measured per
     // scale.
-    // Issue 13's later renderer defaults (sub-step refinement, edge-aware taps, two medians) are not the
-    // node's either until measured in scene: the node keeps the defaults the in-scene goals were met with.
+    // Issue 13's later renderer defaults (sub-step refinement, edge-aware taps, two medians, 16 hypotheses)
+    // are not the node's either until measured in scene: the node keeps the defaults the in-scene goals were
+    // met with.
     FocusSettings focus = [] {
         FocusSettings f;
+        f.hypotheses = 32;
         f.resampling = Resampling::Bilinear;
         f.subStep = false;
         f.tapSigma = 0.0f;

@@ -93,6 +93,10 @@ ImageF cellFocusMap(const LightField& lightField, std::uint32_t cell, const Focu
                                           int(corners[0] / std::uint32_t(grid.columns)));
     cellField.grid.focusRange = range;
     FocusSettings settings; // the defaults: what the node's live mode computes unless told otherwise
+    // 32 hypotheses, not the renderer's 16 (issue 13): the maps stand in for the node's live scan, which
+    // keeps 32 (NodeSettings::focus, and node::AssetOptions::cellMapSettings for maps the node computes), so
+    // cooked assets keep their bytes and measured figures.
+    settings.hypotheses = 32;
     settings.mapDivisor = divisor;
     validate(settings);
     ImageF map = CpuRenderer(cellField).render({0.5f, 0.5f}, settings).focusMap;

@@ -99,7 +99,10 @@ constexpr float kMinGuideSigma = 0.001f; // guideSigma divides
 
 struct FocusSettings {
     FocusMethod method = FocusMethod::PerPixel;
-    int hypotheses = 32; // N evenly spaced disparities, end points included
+    // N evenly spaced disparities, end points included. 16, not the thesis' 32: with sub-step refinement the
+    // parabola restores the resolution the coarser grid gives up, and 16 is on the Pareto front of quality
+    // against GPU time on both datasets and strides where 32 is not (docs/benchmarks.md, issue 13 must-show 2).
+    int hypotheses = 16;
     // Scan range. Unset: the asset's range if it has one, else the automatic range (Alg. 4).
     std::optional<FocusRange> range;
     bool autoRange = false;  // force the automatic range even when the asset has one
