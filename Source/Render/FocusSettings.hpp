@@ -100,8 +100,8 @@ constexpr float kMinGuideSigma = 0.001f; // guideSigma divides
 struct FocusSettings {
     FocusMethod method = FocusMethod::PerPixel;
     // N evenly spaced disparities, end points included. 16, not the thesis' 32: with sub-step refinement the
-    // parabola restores the resolution the coarser grid gives up, and 16 is on the Pareto front of quality
-    // against GPU time on both datasets and strides where 32 is not (docs/benchmarks.md, issue 13 must-show 2).
+    // parabola restores the resolution the coarser grid gives up; at stride 4 16 beat 32 on both datasets in
+    // 0.71-0.77x the GPU time (docs/benchmarks.md, issue 13 must-show 2; cotton at stride 8: -0.06 dB).
     int hypotheses = 16;
     // Scan range. Unset: the asset's range if it has one, else the automatic range (Alg. 4).
     std::optional<FocusRange> range;
