@@ -86,12 +86,7 @@ codec::EncodeSettings focusMapEncodeSettings(int width, int height) {
     return settings;
 }
 
-ImageF cellFocusMap(const LightField& lightField, std::uint32_t cell, const FocusRange& range, int divisor) {
-    const GridMetadata& grid = lightField.grid;
-    const std::array<std::uint32_t, 4> corners = cellCorners(grid, cell);
-    LightField cellField = cellLightField(lightField, int(corners[0] % std::uint32_t(grid.columns)),
-                                          int(corners[0] / std::uint32_t(grid.columns)));
-    cellField.grid.focusRange = range;
+FocusSettings cellMapSettings(int divisor) {
     FocusSettings settings; // the defaults: what the node's live mode computes unless told otherwise
     // 32 hypotheses, not the renderer's 16 (issue 13): the maps stand in for the node's live scan, which
     // keeps 32 (NodeSettings::focus, and node::AssetOptions::cellMapSettings for maps the node computes), so
@@ -99,7 +94,16 @@ ImageF cellFocusMap(const LightField& lightField, std::uint32_t cell, const Focu
     settings.hypotheses = 32;
     settings.mapDivisor = divisor;
     validate(settings);
-    ImageF map = CpuRenderer(cellField).render({0.5f, 0.5f}, settings).focusMap;
+    return settings;
+}
+
+ImageF cellFocusMap(const LightField& lightField, std::uint32_t cell, const FocusRange& range, int divisor) {
+    const GridMetadata& grid = lightField.grid;
+    const std::array<std::uint32_t, 4> corners = cellCorners(grid, cell);
+    LightField cellField = cellLightField(lightField, int(corners[0] % std::uint32_t(grid.columns)),
+                                          int(corners[0] / std::uint32_t(grid.columns)));
+    cellField.grid.focusRange = range;
+    ImageF map = CpuRenderer(cellField).render({0.5f, 0.5f}, cellMapSettings(divisor)).focusMap;
     if (map.width == 1 && map.height == 1) { // a method with one focus for the whole view
         map = ImageF((grid.width + divisor - 1) / divisor, (grid.height + divisor - 1) / divisor, 1,
                      map.data[0]);

@@ -1,6 +1,6 @@
 #pragma once
 // The cooker's per-cell focus maps (docs/asset-format.md, "What a cell map means"): the focus map of the
-// novel view at each cell centre, by the CPU reference renderer with the default focus settings. Each map
+// novel view at each cell centre, by the CPU reference renderer with cellMapSettings(). Each map
 // is computed from its cell's four views alone (a 2 x 2 light field at the cell's place, with the grid's
 // focus range or the automatic one fixed beforehand), which gives the same map as rendering the whole grid
 // at the cell centre and lets a cook shard compute its cells without the other views.
@@ -8,6 +8,7 @@
 #include "Codec/CodecTypes.hpp"
 #include "Core/Grid.hpp"
 #include "Core/Progress.hpp"
+#include "Render/FocusSettings.hpp"
 
 #include <array>
 #include <cstdint>
@@ -33,6 +34,9 @@ std::uint32_t referenceCell(const GridMetadata& grid, std::uint32_t referenceVie
 // at CRF kFocusMapCrf, full range, 4:2:0 (4:4:4 for an odd map size).
 inline constexpr int kFocusMapCrf = 30;
 codec::EncodeSettings focusMapEncodeSettings(int width, int height);
+
+// The focus settings a cell map is rendered with: the renderer's defaults, but the node's 32 hypotheses.
+FocusSettings cellMapSettings(int divisor);
 
 // The map of one cell at 1 / `divisor` of the view size; only the cell's four views need be loaded.
 ImageF cellFocusMap(const LightField& lightField, std::uint32_t cell, const FocusRange& range, int divisor);

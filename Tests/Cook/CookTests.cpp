@@ -156,10 +156,9 @@ TEST_CASE("a cell's map from its four views alone is the map of the whole grid a
             CHECK(range == whole.automaticRange());
         }
         for (const std::uint32_t cell : {0u, 4u, 8u}) {
-            FocusSettings settings;
-            settings.mapDivisor = 2;
             const ImageF expected =
-                whole.render({float(cell % 3) + 0.5f, float(cell / 3) + 0.5f}, settings).focusMap;
+                whole.render({float(cell % 3) + 0.5f, float(cell / 3) + 0.5f}, cook::cellMapSettings(2))
+                    .focusMap;
             CHECK(cook::cellFocusMap(lightField, cell, range, 2).data == expected.data);
         }
     }
