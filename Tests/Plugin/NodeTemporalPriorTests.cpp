@@ -6,9 +6,7 @@
 //
 // A new instance has no history, so "a fresh node" is a new instance in a node of its own (pipelines are
 // compiled once per node: the tests keep their nodes few).
-#include "NodeFixtures.hpp"
-
-#include <glm/gtc/matrix_transform.hpp>
+#include "NodeTemporalFixtures.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -18,61 +16,26 @@
 namespace lf::test {
 namespace {
 
-// Small frames: every check is exact equality or a count over the frame, and the suite runs on lavapipe.
-constexpr int kSize = 32;
+constexpr int kSize = kTemporalSize;
+using Scene = TemporalScene;
 
-// A camera 0.3 m in front of the window, `x` m to the right, looking at the grid's centre.
-node::Camera cameraAt(float x, float y = 0.0f) {
-    return {glm::lookAt(glm::vec3(x, y, 0.3f), glm::vec3(0.0f, 0.0f, -2.0f), glm::vec3(0, 1, 0)),
-            node::perspective(0.9f, 1.0f, 0.05f, 50.0f, node::DepthConvention::Standard)};
-}
-
-// A node, its asset and the instances drawn now.
-struct Rig {
-    std::unique_ptr<node::LightFieldNode> node;
-    std::shared_ptr<node::NodeAsset> asset;
-    std::vector<node::InstanceId> instances;
-
+struct Rig : TemporalRig {
     Rig(node::HostlessRunner& runner, const LightField& lightField, bool hybrid, int residentViews = 0,
         const node::NodeSettings& settings = {})
-        : node(makeNode(runner, settings)) {
+        : TemporalRig(runner, lightField, assetOptions(hybrid, residentViews), settings) {}
+    void reset(bool prior, node::FocusMode mode, int count = 1) {
+        replaceInstances(count, [&](node::InstanceDesc& desc) {
+            desc.focus = mode;
+            desc.temporalPrior = prior;
+        });
+    }
+    static node::AssetOptions assetOptions(bool hybrid, int residentViews) {
         node::AssetOptions options;
         options.residentViews = residentViews;
         options.computeCellMaps = hybrid;
-        asset = node->createAsset(std::make_shared<node::LightFieldSource>(lightField), options);
-    }
-    // Replaces the instances with `count` new ones (side by side), so the next frame starts with no history.
-    void reset(bool prior, node::FocusMode mode, int count = 1) {
-        for (node::InstanceId id : instances)
-            node->destroyInstance(id, 0);
-        instances.clear();
-        for (int i = 0; i < count; ++i) {
-            node::InstanceDesc desc;
-            desc.asset = asset;
-            desc.focus = mode;
-            desc.temporalPrior = prior;
-            desc.model = glm::translate(glm::mat4(1.0f), glm::vec3(0.12f * float(i), 0.0f, 0.0f));
-            instances.push_back(node->createInstance(desc));
-        }
+        return options;
     }
 };
-
-struct Scene {
-    explicit Scene(int size = kSize)
-        : lightField(makeSyntheticLightField(layeredScene(size, size), nodeGrid(size))),
-          runner(runnerOptions(size)) {}
-    LightField lightField;
-    node::HostlessRunner runner;
-
-    node::RunnerFrame draw(Rig& rig, const node::Camera& camera, bool cut = false) {
-        const node::RunnerView view{camera, {}};
-        return runner.render(*rig.node, std::span(&view, 1), {}, cut);
-    }
-};
-
-bool same(const node::RunnerFrame& a, const node::RunnerFrame& b) {
-    return a.colour.data == b.colour.data && a.depth.data == b.depth.data;
-}
 
 // The camera's distance along its axis to what a pixel's depth-buffer value shows (0 where nothing is).
 float viewDepth(const node::Camera& camera, const ImageF& depth, int x, int y) {
@@ -84,9 +47,6 @@ float viewDepth(const node::Camera& camera, const ImageF& depth, int x, int y) {
     const glm::vec4 view = glm::inverse(camera.projection) * ndc;
     return -view.z / view.w;
 }
-
-// 8 mm steps: about a hypothesis step of parallax for the nearest layer per frame (at 32 px).
-const std::vector<float> kPath{0.008f, 0.016f, 0.024f};
 
 } // namespace
 
@@ -102,19 +62,19 @@ TEST_CASE("A camera cut with the temporal prior gives the frame of a fresh node"
         // Without a cut the prior is used at the next pose, and the frame differs from a fresh node's (so
         // the checks below can fail).
         rig.reset(true, mode);
-        for (float x : kPath)
+        for (float x : kTemporalPath)
             scene.draw(rig, cameraAt(x));
-        CHECK_FALSE(same(scene.draw(rig, next), first));
+        CHECK_FALSE(sameFrame(scene.draw(rig, next), first));
         // A jump beyond the cut distance (a quarter of the camera's distance to the grid) is a cut.
         const node::Camera far = cameraAt(-0.15f, 0.1f);
         const node::RunnerFrame jumped = scene.draw(rig, far);
         // The host's flag, at a pose the prior would otherwise follow.
         rig.reset(true, mode);
-        for (float x : kPath)
+        for (float x : kTemporalPath)
             scene.draw(rig, cameraAt(x));
-        CHECK(same(scene.draw(rig, next, true), first));
+        CHECK(sameFrame(scene.draw(rig, next, true), first));
         rig.reset(true, mode);
-        CHECK(same(jumped, scene.draw(rig, far)));
+        CHECK(sameFrame(jumped, scene.draw(rig, far)));
         requireCleanValidation(scene.runner, *rig.node);
     }
 }
@@ -186,15 +146,15 @@ void checkAlone(bool prior) {
     Rig streamed(scene.runner, scene.lightField, false, 4);
     pair.reset(prior, node::FocusMode::Live);
     std::vector<node::RunnerFrame> both;
-    for (float x : kPath) {
+    for (float x : kTemporalPath) {
         const node::RunnerView eyes[] = {{cameraAt(x - 0.03f), {{0, 0}, {kSize / 2, kSize}}},
                                          {cameraAt(x + 0.03f), {{kSize / 2, 0}, {kSize / 2, kSize}}}};
         both.push_back(scene.runner.render(*pair.node, eyes));
     }
     for (int eye = 0; eye < 2; ++eye) {
         alone.reset(prior, node::FocusMode::Live);
-        for (std::size_t f = 0; f < kPath.size(); ++f) {
-            const float x = kPath[f] + (eye == 0 ? -0.03f : 0.03f);
+        for (std::size_t f = 0; f < kTemporalPath.size(); ++f) {
+            const float x = kTemporalPath[f] + (eye == 0 ? -0.03f : 0.03f);
             const node::RunnerView view{cameraAt(x), {{eye * kSize / 2, 0}, {kSize / 2, kSize}}};
             const node::RunnerFrame single = scene.runner.render(*alone.node, std::span(&view, 1));
             for (int y = 0; y < kSize; ++y)
@@ -206,12 +166,12 @@ void checkAlone(bool prior) {
     pair.reset(prior, node::FocusMode::Live, 2);
     streamed.reset(prior, node::FocusMode::Live);
     alone.reset(prior, node::FocusMode::Live);
-    for (float x : kPath) {
+    for (float x : kTemporalPath) {
         const node::RunnerFrame two = scene.draw(pair, cameraAt(x));
-        CHECK(same(scene.draw(streamed, cameraAt(x)), scene.draw(alone, cameraAt(x))));
+        CHECK(sameFrame(scene.draw(streamed, cameraAt(x)), scene.draw(alone, cameraAt(x))));
         if (!prior) { // nothing carried between frames: new instances draw the same
             alone.reset(false, node::FocusMode::Live, 2);
-            CHECK(same(two, scene.draw(alone, cameraAt(x))));
+            CHECK(sameFrame(two, scene.draw(alone, cameraAt(x))));
             alone.reset(false, node::FocusMode::Live);
         }
     }
