@@ -142,14 +142,13 @@ struct NodeSettings {
     // them at any scale, and with Catmull-Rom the window scene's dolly missed its in-scene goals
     // (lf_scene_eval_window: median 35.49 dB < 35.5, min 31.68 < 32), so it stays off until measured per
     // scale.
-    // Issue 13's later renderer defaults (sub-step refinement, edge-aware taps, two medians) are not the
-    // node's either until measured in scene: the node keeps the defaults the in-scene goals were met with.
+    // Issue 13's later renderer defaults (sub-step refinement, edge-aware taps, two medians) are the node's
+    // too, measured in scene at 128^2 (docs/benchmarks.md "Issue 11: the box orbit"): the box orbit 25.86
+    // / 19.78 dB median / min, 5.19 % off -> 26.63 / 21.63 dB, 4.78 %; the window dolly 36.82 / 33.09 dB,
+    // +2.12 dB over the blend -> 37.41 / 33.28 dB, +2.37 dB; the sweep 37.34 / 36.65 -> 37.43 / 36.75 dB.
     FocusSettings focus = [] {
         FocusSettings f;
         f.resampling = Resampling::Bilinear;
-        f.subStep = false;
-        f.tapSigma = 0.0f;
-        f.filters = {MapFilter::Median};
         return f;
     }();
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value

@@ -323,7 +323,9 @@ int main(int argc, char** argv) {
     EXPECT(focus.scan == LF_FOCUS_SCAN_PYRAMID && focus.edges == LF_FOCUS_EDGES_BLEND &&
            focus.hypotheses == 32);
     EXPECT(focus.method == LF_FOCUS_METHOD_PER_PIXEL && focus.dispersion == LF_FOCUS_METRIC_VARIANCE);
-    EXPECT(focus.filter_count == 1 && focus.filters[0] == LF_FOCUS_FILTER_MEDIAN);
+    EXPECT(focus.filter_count == 2 && focus.filters[0] == LF_FOCUS_FILTER_MEDIAN &&
+           focus.filters[1] == LF_FOCUS_FILTER_MEDIAN);
+    EXPECT(focus.sub_step == 1 && focus.tap_sigma == 0.1f);
     /* From between two views (at a view's own position every focus gives that view). */
     static unsigned char defaultRgba[SIZE * SIZE * 4];
     REQUIRE_OK(lf_runner_render(runner, node, 1, &cameras[1], defaultRgba, depth));

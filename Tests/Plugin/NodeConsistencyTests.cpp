@@ -137,7 +137,7 @@ TEST_CASE(
 }
 
 // Issue 13's options (docs/method.md), each alone, and the renderer's default (Catmull-Rom, sub-step,
-// edge-aware taps, two medians), which the node offers but does not default to (NodeSettings::focus).
+// edge-aware taps, two medians), the node's defaults but for the resampling (NodeSettings::focus).
 TEST_CASE("The live scan reproduces lightfield render with issue 13's options and the renderer's default",
           "[node][gpu]") {
     Variants variants;
