@@ -57,6 +57,11 @@ struct InstanceDesc {
     // docs/node.md "Temporal prior"), instead of scanning the whole range every frame. Precomputed focus
     // has no scan to narrow and is unaffected.
     bool temporalPrior = false;
+    // Every focus mode: the colour shown in the previous frame, reprojected through the chosen point, blended
+    // into this frame's (TAA-style, clamped to the views' colours; NodeSettings::temporal, docs/node.md
+    // "Colour history"). Needs the device feature fragmentStoresAndAtomics (gpu::deviceRequirements lists
+    // it).
+    bool colourHistory = false;
     DepthMode depth = DepthMode::Exact;
 };
 
@@ -131,13 +136,21 @@ struct TemporalSettings {
     int followSteps = 3;
     float cutDistance = 0.25f; // a move beyond this fraction of the camera's distance to the grid is a cut
     float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
+    // The colour history (InstanceDesc::colourHistory); its cuts are the prior's.
+    float historyCurrentWeight = 0.2f; // the current frame's share of the blend (1: the history unused)
+    // A history texel whose view depth differs more than this (relative) shows another surface: not used.
+    float historyDepthTolerance = 0.05f;
+    // The views' colour box the history is clamped to, widened by this. 0: at 128² any margin let the history
+    // blur the window sweep's brick mortar (0.03: +14 % seen temporal error; 0.1: +33 %, −1.3 dB), although
+    // at 48², where the views hold no such detail, 0.05-0.2 looked best (docs/benchmarks.md issue 12).
+    float historyClampMargin = 0.0f;
 };
 
 struct NodeSettings {
     // The live scan, as the renderer's (every scan, metric, colour distance, edge mode, block, saddle/border,
-    // filter chain; defaults the same but one). The node refuses what has no meaning per ray: the global
+    // filter chain; defaults the same but two). The node refuses what has no meaning per ray: the global
     // method, 16 views, depth of field, mapDivisor (InstanceDesc::mapScale) and the range
-    // (AssetOptions::range). The one default that differs: bilinear resampling. The renderer draws the views
+    // (AssetOptions::range). The first default that differs: bilinear resampling. The renderer draws the views
     // at their own scale, where Catmull-Rom gains 0.3-1.8 dB (docs/benchmarks.md, issue 13); the node draws
     // them at any scale, and with Catmull-Rom the window scene's dolly missed its in-scene goals
     // (lf_scene_eval_window: median 35.49 dB < 35.5, min 31.68 < 32), so it stays off until measured per
@@ -146,8 +159,10 @@ struct NodeSettings {
     // too, measured in scene at 128^2 (docs/benchmarks.md "Issue 11: the box orbit"): the box orbit 25.86
     // / 19.78 dB median / min, 5.19 % off -> 26.63 / 21.63 dB, 4.78 %; the window dolly 36.82 / 33.09 dB,
     // +2.12 dB over the blend -> 37.41 / 33.28 dB, +2.37 dB; the sweep 37.34 / 36.65 -> 37.43 / 36.75 dB.
+    // The renderer's 16 hypotheses are not the node's: its in-scene goals were measured with 32.
     FocusSettings focus = [] {
         FocusSettings f;
+        f.hypotheses = 32;
         f.resampling = Resampling::Bilinear;
         return f;
     }();
@@ -179,10 +194,12 @@ struct FrameViewStats {
     int prefetched = 0; // views expected next frame (from the camera motion) passed on to be decoded ahead
 };
 
-// Extra device memory of one instance, bytes (its focus maps, one pair per camera it was drawn for).
+// Extra device memory of one instance, bytes (its focus maps, one pair per camera it was drawn for, and its
+// colour history where it is on).
 struct InstanceMemory {
     std::uint64_t focusMaps = 0;
-    std::uint64_t total() const { return focusMaps; }
+    std::uint64_t colourHistory = 0; // two RGBA16F images of the viewport per camera, where it is on
+    std::uint64_t total() const { return focusMaps + colourHistory; }
 };
 
 // Texture fetches per output pixel of one instance, from the passes' loop counts. Brute force and the
