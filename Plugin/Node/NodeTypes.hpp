@@ -150,9 +150,9 @@ struct NodeSettings {
     // The live scan, as the renderer's (every scan, metric, colour distance, edge mode, block, saddle/border,
     // filter chain; defaults the same but two). The node refuses what has no meaning per ray: the global
     // method, 16 views, depth of field, mapDivisor (InstanceDesc::mapScale) and the range
-    // (AssetOptions::range). The first default that differs: bilinear resampling. The renderer draws the views
-    // at their own scale, where Catmull-Rom gains 0.3-1.8 dB (docs/benchmarks.md, issue 13); the node draws
-    // them at any scale, and with Catmull-Rom the window scene's dolly missed its in-scene goals
+    // (AssetOptions::range). The first default that differs: bilinear resampling. The renderer draws the
+    // views at their own scale, where Catmull-Rom gains 0.3-1.8 dB (docs/benchmarks.md, issue 13); the node
+    // draws them at any scale, and with Catmull-Rom the window scene's dolly missed its in-scene goals
     // (lf_scene_eval_window: median 35.49 dB < 35.5, min 31.68 < 32), so it stays off until measured per
     // scale.
     // Issue 13's later renderer defaults (sub-step refinement, edge-aware taps, two medians) are the node's

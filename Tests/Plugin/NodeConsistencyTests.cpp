@@ -45,8 +45,11 @@ TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[
         const node::RunnerView view{camera, {}};
         const node::RunnerFrame frame = runner.render(*node, std::span(&view, 1));
         const RenderResult reference = renderer.render({column, row}, settings);
-        const double p = psnr(frame.colour, reference.colour);
-        INFO("grid position (" << column << ", " << row << "): PSNR " << p << " dB");
+        // Inside the outer 2 px, as the variants below (interiorPsnr says why): with the sub-step refinement
+        // and edge-aware taps the frame's border differs from the renderer's there (43.6 dB over the whole
+        // frame at (0.5, 1.25), 69.2 dB inside).
+        const double p = interiorPsnr(frame.colour, reference.colour);
+        INFO("grid position (" << column << ", " << row << "): PSNR " << p << " dB inside the border");
         CHECK(p >= 50.0);
     }
     // The comparison can fail: the same window seen from another grid position differs clearly.

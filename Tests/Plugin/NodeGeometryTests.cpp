@@ -82,6 +82,9 @@ TEST_CASE("Written depth matches a plane at a known depth", "[node][gpu]") {
                                         std::pair{node::FocusMode::Hybrid, ScanMethod::Pyramid});
     node::NodeSettings settings;
     settings.focus.scan = scan;
+    // Brute force checks the ray maths on a plane that lies exactly on a hypothesis: without the sub-step
+    // refinement, which moves the choice between hypotheses by the cost curve's shape (the pyramid keeps it).
+    settings.focus.subStep = scan != ScanMethod::BruteForce;
     auto node = makeNode(runner, settings);
     node::LightFieldSource source(lightField);
     // Every texel exact, but the pyramid's live scan: 99 % (see the top of this file).

@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 namespace lf::test {
 namespace {
 
@@ -66,7 +68,10 @@ TEST_CASE("A quilt of 12 cameras in one execute: each tile is the camera drawn a
                 for (int c = 0; c < 4; ++c)
                     differing += quilt.colour.data[q * 4 + std::size_t(c)] !=
                                  frame.colour.data[t * 4 + std::size_t(c)];
-                differing += quilt.depth.data[q] != frame.depth.data[t];
+                // Depth within float rounding: the sub-step refinement's focus lies between hypotheses, where
+                // a tile's rays and the camera's alone round differently (measured: at most 8e-6 of the
+                // buffer's depth, in 19 of 12 x 32 x 32 px; the colours are identical).
+                differing += std::abs(quilt.depth.data[q] - frame.depth.data[t]) > 2e-5f;
                 drawn += frame.depth.data[t] < 1.0f;
             }
         INFO("tile " << i);

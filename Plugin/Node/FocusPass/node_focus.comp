@@ -167,7 +167,7 @@ const float kListed = -3.0e38;
 
 float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
     if (kPriorPass == LF_NODE_PRIOR_PASS_FALLBACK) {
-        return hypothesis(scanHypotheses(kScan, texel, 0));
+        return hypothesisAt(chosenIndex(scanHypotheses(kScan, texel, 0)));
     }
     float prior;
     if (reprojectPrior(ray, c, interval, prior)) {
@@ -189,8 +189,10 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
         }
         // A texel the proxy does not cover only feeds its covered neighbours' filters and bilinear reads: the
         // narrow scan's choice will do.
+        // Refined between hypotheses as the full scan's choice is (sub-step refinement, where on), so a static
+        // camera's prior converges to the full scan's focus.
         if (towards == 0 || !c.valid) {
-            return hypothesis(k);
+            return hypothesisAt(chosenIndex(k));
         }
     }
     listForFullScan(texel);
