@@ -11,6 +11,8 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 
 namespace lf::tools {
 
@@ -34,8 +36,33 @@ const BenchConfig& mapSourceConfig(const std::vector<BenchConfig>& configs) {
     return configs.front();
 }
 
+// The 1-minute load average, logged beside the timings: lavapipe's times on a shared machine follow it.
+double loadAverage() {
+#if defined(__unix__) || defined(__APPLE__)
+    double load = 0.0;
+    if (getloadavg(&load, 1) == 1) {
+        return load;
+    }
+#endif
+    return std::nan("");
+}
+
+// Linear interpolation between the order statistics (q = 0.5 is the median).
+double quantile(std::vector<double> values, double q) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    std::sort(values.begin(), values.end());
+    const double at = q * double(values.size() - 1);
+    const std::size_t below = std::size_t(std::floor(at));
+    const std::size_t above = std::min(below + 1, values.size() - 1);
+    return values[below] + (at - double(below)) * (values[above] - values[below]);
+}
+
 // Every configuration on one renderer, after a warm-up. Loops run repeat, target, configuration (innermost),
-// so a slow spell of a shared machine falls on every configuration alike rather than on whichever ran then.
+// so a slow spell of a shared machine falls on every configuration alike rather than on whichever ran then;
+// round i starts at configuration i (mod their count), so none always runs first or last in its round
+// (a drift within rounds would otherwise favour the same configurations every round).
 std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, Renderer& renderer,
                                      const std::vector<BenchConfig>& configs, int repeats,
                                      const ProgressCallback& step) {
@@ -57,23 +84,29 @@ std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, R
     for (std::size_t c = 0; c < configs.size(); ++c) {
         evaluateTarget(dataset.lightField, stride, targets.front(), renderer, settings[c]);
     }
-    std::vector<std::vector<double>> times(configs.size());
+    std::size_t round = 0;
     for (int repeat = 0; repeat < repeats; ++repeat) {
         for (const EvaluationTarget& target : targets) {
-            for (std::size_t c = 0; c < configs.size(); ++c) {
+            const double load = loadAverage();
+            for (std::size_t i = 0; i < configs.size(); ++i) {
+                const std::size_t c = (round + i) % configs.size();
                 const TargetResult result =
                     evaluateTarget(dataset.lightField, stride, target, renderer, settings[c]);
-                times[c].push_back(result.timings.totalMs());
+                rows[c].gpuMsSamples.push_back(result.timings.totalMs());
+                rows[c].loadSamples.push_back(load);
                 if (repeat == 0) { // renders are deterministic: quality from the first repeat
                     rows[c].meanPsnr += result.psnr / double(targets.size());
                     rows[c].meanSsim += result.ssim / double(targets.size());
                 }
                 step(1, 0);
             }
+            ++round;
         }
     }
-    for (std::size_t c = 0; c < configs.size(); ++c) {
-        rows[c].gpuMsMedian = median(std::move(times[c]));
+    for (BenchRow& row : rows) {
+        row.gpuMsMedian = median(row.gpuMsSamples);
+        row.gpuMsQ1 = quantile(row.gpuMsSamples, 0.25);
+        row.gpuMsQ3 = quantile(row.gpuMsSamples, 0.75);
     }
     return rows;
 }
@@ -121,6 +154,15 @@ void compareWithinGroups(std::vector<BenchRow>& rows) {
         for (std::size_t i = begin; i < end; ++i) {
             BenchRow& row = rows[i];
             row.speedupVsBaseline = row.gpuMsMedian > 0.0 ? baseline->gpuMsMedian / row.gpuMsMedian : 0.0;
+            std::vector<double> paired;
+            if (row.gpuMsSamples.size() == baseline->gpuMsSamples.size()) {
+                for (std::size_t s = 0; s < row.gpuMsSamples.size(); ++s) {
+                    if (row.gpuMsSamples[s] > 0.0) {
+                        paired.push_back(baseline->gpuMsSamples[s] / row.gpuMsSamples[s]);
+                    }
+                }
+            }
+            row.pairedSpeedupVsBaseline = paired.empty() ? 0.0 : median(std::move(paired));
             row.psnrChangeVsBaselinePct = (row.meanPsnr / baseline->meanPsnr - 1.0) * 100.0;
             points.push_back({row.gpuMsMedian, row.meanPsnr});
         }

@@ -33,7 +33,14 @@ struct BenchRow {
     double meanSsim = 0.0;
     // Median over every render (targets x repeats) of the sum of the renderer's timestamp-query pass times.
     double gpuMsMedian = 0.0;
+    double gpuMsQ1 = 0.0; // quartiles of the same renders: the spread a shared machine adds
+    double gpuMsQ3 = 0.0;
+    // Every timed render in run order, one per round (a target of a repeat); round i of every row of a
+    // group ran within the same minute, so ratios of samples of one round are free of the machine's drift.
+    std::vector<double> gpuMsSamples;
+    std::vector<double> loadSamples;      // the 1-minute load average as each round began (NaN where unknown)
     double speedupVsBaseline = 0.0;       // baseline ms / this ms
+    double pairedSpeedupVsBaseline = 0.0; // median over rounds of baseline ms / this ms in the same round
     double psnrChangeVsBaselinePct = 0.0; // (this / baseline - 1) x 100
     bool onParetoFront = false;
     std::optional<MapRenderCost> fromMap; // on the row of the configuration whose map was used
@@ -56,7 +63,8 @@ struct BenchOutcome {
 // does not load or a stride too large for it, before any rendering.
 BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& progress = {});
 
-// Fills speedupVsBaseline, psnrChangeVsBaselinePct and onParetoFront within each (dataset, stride) group.
+// Fills speedupVsBaseline, pairedSpeedupVsBaseline (0 where the rows' samples are not paired),
+// psnrChangeVsBaselinePct and onParetoFront within each (dataset, stride) group.
 // Throws lf::Error when a group has no kBaselineName row.
 void compareWithinGroups(std::vector<BenchRow>& rows);
 

@@ -1,10 +1,13 @@
 #include "Tools/BenchReport.hpp"
 
+#include "Core/Metrics.hpp"
 #include "Core/PlotScatter.hpp"
 #include "Tools/ReportFields.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -37,6 +40,35 @@ std::string csvField(const std::string& text) {
     return quoted + "\"";
 }
 
+// The 1-minute load averages logged with a row's rounds: "load 3.1-5.4 (median 4.2)".
+std::string loadText(const std::vector<double>& samples) {
+    std::vector<double> known;
+    for (const double load : samples) {
+        if (std::isfinite(load)) {
+            known.push_back(load);
+        }
+    }
+    if (known.empty()) {
+        return "load not known";
+    }
+    const auto [low, high] = std::minmax_element(known.begin(), known.end());
+    char text[96];
+    std::snprintf(text, sizeof(text), "load %.1f-%.1f (median %.1f)", *low, *high, median(known));
+    return text;
+}
+
+nlohmann::json loadsJson(const std::vector<double>& samples) {
+    nlohmann::json loads = nlohmann::json::array();
+    for (const double load : samples) {
+        loads.push_back(finiteOrNull(load));
+    }
+    return loads;
+}
+
+double interquartilePct(const BenchRow& row) {
+    return row.gpuMsMedian > 0.0 ? (row.gpuMsQ3 - row.gpuMsQ1) / row.gpuMsMedian * 100.0 : 0.0;
+}
+
 } // namespace
 
 std::string benchTable(const BenchOutcome& outcome) {
@@ -47,14 +79,17 @@ std::string benchTable(const BenchOutcome& outcome) {
                                     " (" + std::to_string(row.targets) + " targets)";
         if (heading != group) {
             group = heading;
-            char line[160];
-            std::snprintf(line, sizeof(line), "\n%s\n  %-16s %9s %8s %10s %8s %8s %6s\n", heading.c_str(),
-                          "config", "psnr dB", "ssim", "gpu ms", "speedup", "psnr %", "front");
+            char line[240];
+            std::snprintf(line, sizeof(line),
+                          "\n%s, %zu rounds, %s\n  %-16s %9s %8s %10s %6s %8s %8s %8s %6s\n", heading.c_str(),
+                          row.gpuMsSamples.size(), loadText(row.loadSamples).c_str(), "config", "psnr dB",
+                          "ssim", "gpu ms", "iqr %", "speedup", "paired", "psnr %", "front");
             out += line;
         }
-        char line[200];
-        std::snprintf(line, sizeof(line), "  %-16s %9s %8.4f %10.3f %7.2fx %+8.2f %6s\n", row.config.c_str(),
-                      decibels(row.meanPsnr).c_str(), row.meanSsim, row.gpuMsMedian, row.speedupVsBaseline,
+        char line[240];
+        std::snprintf(line, sizeof(line), "  %-16s %9s %8.4f %10.3f %6.1f %7.2fx %7.2fx %+8.2f %6s\n",
+                      row.config.c_str(), decibels(row.meanPsnr).c_str(), row.meanSsim, row.gpuMsMedian,
+                      interquartilePct(row), row.speedupVsBaseline, row.pairedSpeedupVsBaseline,
                       row.psnrChangeVsBaselinePct, row.onParetoFront ? "*" : "");
         out += line;
         if (row.fromMap) {
@@ -66,8 +101,9 @@ std::string benchTable(const BenchOutcome& outcome) {
                    format("%.2f", c.copyMs > 0.0 ? c.synthesisMs / c.copyMs : 0.0) + "\n";
         }
     }
-    out += "\nspeedup and psnr % are against '" + std::string(kBaselineName) +
-           "' in the same group; * marks the Pareto front of psnr vs gpu ms\n";
+    out += "\ngpu ms is the median over the rounds, iqr % the interquartile range over it; speedup (of\n"
+           "medians), paired (median over rounds of the ratio within a round) and psnr % are against '" +
+           std::string(kBaselineName) + "' in the same group; * marks the Pareto front of psnr vs gpu ms\n";
     return out;
 }
 
@@ -83,7 +119,12 @@ std::string benchJson(const BenchOutcome& outcome) {
             {"mean_psnr", finiteOrNull(row.meanPsnr)},
             {"mean_ssim", row.meanSsim},
             {"gpu_ms_median", row.gpuMsMedian},
+            {"gpu_ms_q1", row.gpuMsQ1},
+            {"gpu_ms_q3", row.gpuMsQ3},
+            {"gpu_ms_samples", row.gpuMsSamples},
+            {"load_samples", loadsJson(row.loadSamples)},
             {"speedup_vs_baseline", row.speedupVsBaseline},
+            {"paired_speedup_vs_baseline", row.pairedSpeedupVsBaseline},
             {"psnr_change_vs_baseline_pct", finiteOrNull(row.psnrChangeVsBaselinePct)},
             {"pareto_front", row.onParetoFront},
             {"device", outcome.deviceName},
@@ -104,14 +145,17 @@ std::string benchJson(const BenchOutcome& outcome) {
 std::string benchCsv(const BenchOutcome& outcome) {
     std::string out =
         "config,spec,dataset,stride,targets,mean_psnr,mean_ssim,gpu_ms_median,speedup_vs_baseline,"
-        "psnr_change_vs_baseline_pct,pareto_front,device\n";
+        "psnr_change_vs_baseline_pct,pareto_front,device,gpu_ms_q1,gpu_ms_q3,paired_speedup_vs_baseline,"
+        "rounds\n";
     for (const BenchRow& row : outcome.rows) {
         out += csvField(row.config) + "," + csvField(row.spec) + "," + csvField(row.dataset) + "," +
                std::to_string(row.stride) + "," + std::to_string(row.targets) + "," +
                format("%.4f", row.meanPsnr) + "," + format("%.5f", row.meanSsim) + "," +
                format("%.4f", row.gpuMsMedian) + "," + format("%.4f", row.speedupVsBaseline) + "," +
                format("%.3f", row.psnrChangeVsBaselinePct) + "," + (row.onParetoFront ? "1" : "0") + "," +
-               csvField(outcome.deviceName) + "\n";
+               csvField(outcome.deviceName) + "," + format("%.4f", row.gpuMsQ1) + "," +
+               format("%.4f", row.gpuMsQ3) + "," + format("%.4f", row.pairedSpeedupVsBaseline) + "," +
+               std::to_string(row.gpuMsSamples.size()) + "\n";
     }
     return out;
 }

@@ -98,7 +98,19 @@ TEST_CASE("baseline ratios and fronts are computed per dataset and stride", "[to
     CHECK(rows[0].onParetoFront);
     CHECK(rows[1].onParetoFront);
     CHECK(rows[3].speedupVsBaseline == Approx(0.5));
-    CHECK_FALSE(rows[3].onParetoFront); // dominated by its own group's baseline, not by group a
+    CHECK_FALSE(rows[3].onParetoFront);            // dominated by its own group's baseline, not by group a
+    CHECK(rows[1].pairedSpeedupVsBaseline == 0.0); // no samples: nothing to pair
+
+    // Paired ratios follow the rounds: a configuration half the baseline's time in every round is 2x
+    // however the machine drifts between rounds, where the ratio of medians is not.
+    std::vector<BenchRow> drifting{row(kBaselineName, "a", 30.0, 0.0), row("half", "a", 30.0, 0.0)};
+    drifting[0].gpuMsSamples = {100.0, 400.0, 100.0};
+    drifting[1].gpuMsSamples = {50.0, 200.0, 50.0};
+    compareWithinGroups(drifting);
+    CHECK(drifting[1].pairedSpeedupVsBaseline == Approx(2.0));
+    drifting[1].gpuMsSamples.pop_back(); // not the same rounds: not paired
+    compareWithinGroups(drifting);
+    CHECK(drifting[1].pairedSpeedupVsBaseline == 0.0);
     rows.erase(rows.begin() + 2);
     CHECK_THROWS_WITH(compareWithinGroups(rows), Contains("no 'baseline'"));
 }
@@ -149,14 +161,21 @@ TEST_CASE("lightfield bench focus writes its table, JSON, CSV and plot", "[tools
     REQUIRE(rows.is_array());
     REQUIRE(rows.size() == 2); // the baseline is added to the one configuration given
     for (const auto& row : rows) {
-        for (const char* key : {"config", "dataset", "stride", "mean_psnr", "gpu_ms_median",
-                                "speedup_vs_baseline", "pareto_front"}) {
+        for (const char* key :
+             {"config", "dataset", "stride", "mean_psnr", "gpu_ms_median", "gpu_ms_q1", "gpu_ms_q3",
+              "speedup_vs_baseline", "paired_speedup_vs_baseline", "pareto_front"}) {
             INFO(key);
             CHECK(row.contains(key));
         }
         CHECK(row["stride"] == 2);
         CHECK(row["gpu_ms_median"].get<double>() > 0.0);
+        CHECK(row["gpu_ms_q1"].get<double>() <= row["gpu_ms_median"].get<double>());
+        CHECK(row["gpu_ms_q3"].get<double>() >= row["gpu_ms_median"].get<double>());
         CHECK(row["mean_psnr"].get<double>() > 20.0);
+        // One timed render and one logged load per round: the 4 targets of stride 2 on a 5 x 5 grid.
+        CHECK(row["gpu_ms_samples"].size() == 4);
+        CHECK(row["load_samples"].size() == 4);
+        CHECK(row["paired_speedup_vs_baseline"].get<double>() > 0.0);
     }
     CHECK(rows[0]["config"] == "baseline");
     CHECK(rows[0]["speedup_vs_baseline"] == 1.0);
