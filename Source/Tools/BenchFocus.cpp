@@ -11,6 +11,7 @@
 #endif
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 
@@ -65,7 +66,7 @@ double quantile(std::vector<double> values, double q) {
 // (a drift within rounds would otherwise favour the same configurations every round).
 std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, Renderer& renderer,
                                      const std::vector<BenchConfig>& configs, int repeats,
-                                     const ProgressCallback& step) {
+                                     double secondsLimit, const ProgressCallback& step) {
     const std::vector<EvaluationTarget> targets = strideTargets(dataset.lightField.grid, stride);
     std::vector<FocusSettings> settings;
     std::vector<BenchRow> rows(configs.size());
@@ -85,7 +86,12 @@ std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, R
         evaluateTarget(dataset.lightField, stride, targets.front(), renderer, settings[c]);
     }
     std::size_t round = 0;
+    const auto start = std::chrono::steady_clock::now();
     for (int repeat = 0; repeat < repeats; ++repeat) {
+        const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+        if (repeat > 0 && secondsLimit > 0.0 && elapsed.count() >= secondsLimit) {
+            break;
+        }
         for (const EvaluationTarget& target : targets) {
             const double load = loadAverage();
             for (std::size_t i = 0; i < configs.size(); ++i) {
@@ -208,8 +214,8 @@ BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& pr
             const LightField inputs = subGrid(dataset.lightField, stride);
             const std::unique_ptr<Renderer> renderer = backend.create(inputs);
             const std::size_t first = outcome.rows.size();
-            for (BenchRow& row :
-                 measureConfigs(dataset, stride, *renderer, plan.configs, plan.repeats, step)) {
+            for (BenchRow& row : measureConfigs(dataset, stride, *renderer, plan.configs, plan.repeats,
+                                                plan.secondsPerGroup, step)) {
                 outcome.rows.push_back(std::move(row));
             }
             auto& gpuRenderer = dynamic_cast<GpuRenderer&>(*renderer);

@@ -51,6 +51,9 @@ struct BenchPlan {
     std::vector<int> strides;
     std::vector<BenchConfig> configs; // includes kBaselineName
     int repeats = 3;
+    // Per dataset and stride: start no further repeat once the timed repeats have taken this long (0: no
+    // limit); every configuration keeps the same rounds, so a slot on a shared machine is never overrun.
+    double secondsPerGroup = 0.0;
     DeviceChoice device = DeviceChoice::Auto;
 };
 

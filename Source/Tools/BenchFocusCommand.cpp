@@ -42,6 +42,8 @@ Command declare(BenchFocusArguments& a) {
         .defaultText("the built-in set")
         .flag("list-configs", a.listConfigs, "print the built-in configurations and exit")
         .integer("repeats", "N", a.plan.repeats, {1, 100}, "renders of each target per configuration")
+        .number("time-limit", "S", a.plan.secondsPerGroup, {0.0, 86400.0},
+                "per dataset and stride, start no further repeat after S seconds (0: none)")
         .outputFile("json", a.json, "write the rows as a JSON array")
         .outputFile("csv", a.csv, "write the rows as CSV")
         .outputFile("png", a.png, "write the PSNR vs GPU time scatter with the Pareto front");

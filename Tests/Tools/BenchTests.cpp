@@ -149,10 +149,11 @@ TEST_CASE("lightfield bench focus writes its table, JSON, CSV and plot", "[tools
     const auto json = root / "bench.json";
     const auto csv = root / "bench.csv";
     const auto png = root / "bench.png";
-    const auto run = test::runTool({"bench", "focus", LF_CONTENT_LAYERED, "--stride", "2", "--config",
-                                    "fewer:hypotheses=8,filters=kuwahara", "--repeats", "1", "--json",
-                                    json.string(), "--csv", csv.string(), "--png", png.string()},
-                                   root);
+    const auto run =
+        test::runTool({"bench", "focus", LF_CONTENT_LAYERED, "--stride", "2", "--config",
+                       "fewer:hypotheses=8,filters=kuwahara", "--repeats", "3", "--time-limit", "0.001",
+                       "--json", json.string(), "--csv", csv.string(), "--png", png.string()},
+                      root);
     INFO(run.err);
     REQUIRE(run.status == 0);
     CHECK_THAT(run.out, Contains("baseline") && Contains("fewer") && Contains("fetches/px"));
@@ -172,7 +173,8 @@ TEST_CASE("lightfield bench focus writes its table, JSON, CSV and plot", "[tools
         CHECK(row["gpu_ms_q1"].get<double>() <= row["gpu_ms_median"].get<double>());
         CHECK(row["gpu_ms_q3"].get<double>() >= row["gpu_ms_median"].get<double>());
         CHECK(row["mean_psnr"].get<double>() > 20.0);
-        // One timed render and one logged load per round: the 4 targets of stride 2 on a 5 x 5 grid.
+        // One timed render and one logged load per round: the 4 targets of stride 2 on a 5 x 5 grid, in
+        // one repeat of the 3 asked for (the time limit stops it after the first).
         CHECK(row["gpu_ms_samples"].size() == 4);
         CHECK(row["load_samples"].size() == 4);
         CHECK(row["paired_speedup_vs_baseline"].get<double>() > 0.0);
