@@ -16,7 +16,10 @@
 // push-constant values that feed such conditions into the shader and compiles it again at every bind
 // (its uniform inlining, lvp_execute.c); focus_scan.comp's loops paid 1.3-2.3 s of compilation per render
 // that way (docs/benchmarks.md, "the lavapipe recompile trap"). Push constants stay for values that only
-// enter arithmetic or a test against the invocation's own id (the map size of a bounds check).
+// enter arithmetic or a test against the invocation's own id (the map size of a bounds check). Measured
+// exceptions: view_prepare.comp's and yuv_to_rgb.comp's flags compile once per pipeline whatever their
+// values (lavapipe stops inlining a shader whose first inlining removes too little of it;
+// Tests/Codec/RecompileProbe.cpp measures it); a new flag in them that guards a loop needs measuring again.
 #ifndef LF_SHARED_H
 #define LF_SHARED_H
 

@@ -4,6 +4,7 @@
 lf_add_test(lf_tests_codec
     SOURCES CodecFixtures.hpp BitstreamTests.cpp YuvConversionTests.cpp EncoderTests.cpp RandomAccessTests.cpp
             DecoderErrorTests.cpp GpuYuvToRgbTests.cpp
+            RecompileProbe.cpp
     LIBRARIES lf_codec lf_codec_gpu lf_asset)
 
 # lf_video_file: MP4s written and read back.
