@@ -143,7 +143,7 @@ MapRenderCost measureMapRender(const LoadedDataset& dataset, int stride, GpuRend
 
 } // namespace
 
-void compareWithinGroups(std::vector<BenchRow>& rows) {
+void compareWithinGroups(std::vector<BenchRow>& rows, const std::string& baselineName) {
     for (std::size_t begin = 0; begin < rows.size();) {
         std::size_t end = begin;
         while (end < rows.size() && rows[end].dataset == rows[begin].dataset &&
@@ -151,10 +151,10 @@ void compareWithinGroups(std::vector<BenchRow>& rows) {
             ++end;
         }
         const auto baseline = std::find_if(rows.begin() + long(begin), rows.begin() + long(end),
-                                           [](const BenchRow& r) { return r.config == kBaselineName; });
+                                           [&](const BenchRow& r) { return r.config == baselineName; });
         if (baseline == rows.begin() + long(end)) {
             fail(Errc::InvalidArgument, "benchmark group ", rows[begin].dataset, " stride ",
-                 rows[begin].stride, " has no '", kBaselineName, "' configuration to compare with");
+                 rows[begin].stride, " has no '", baselineName, "' configuration to compare with");
         }
         std::vector<CostQuality> points;
         for (std::size_t i = begin; i < end; ++i) {
@@ -228,7 +228,8 @@ BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& pr
             }
         }
     }
-    compareWithinGroups(outcome.rows);
+    compareWithinGroups(outcome.rows, plan.baseline);
+    outcome.baseline = plan.baseline;
     return outcome;
 #else
     (void)plan;

@@ -49,7 +49,8 @@ struct BenchRow {
 struct BenchPlan {
     std::vector<std::string> datasets;
     std::vector<int> strides;
-    std::vector<BenchConfig> configs; // includes kBaselineName
+    std::vector<BenchConfig> configs;     // includes `baseline`
+    std::string baseline = kBaselineName; // the configuration every ratio is against
     int repeats = 3;
     // Per dataset and stride: start no further repeat once the timed repeats have taken this long (0: no
     // limit); every configuration keeps the same rounds, so a slot on a shared machine is never overrun.
@@ -59,6 +60,7 @@ struct BenchPlan {
 
 struct BenchOutcome {
     std::string deviceName;
+    std::string baseline = kBaselineName;
     std::vector<BenchRow> rows; // dataset by dataset, stride by stride, configurations in plan order
 };
 
@@ -68,7 +70,7 @@ BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& pr
 
 // Fills speedupVsBaseline, pairedSpeedupVsBaseline (0 where the rows' samples are not paired),
 // psnrChangeVsBaselinePct and onParetoFront within each (dataset, stride) group.
-// Throws lf::Error when a group has no kBaselineName row.
-void compareWithinGroups(std::vector<BenchRow>& rows);
+// Throws lf::Error when a group has no row named `baseline`.
+void compareWithinGroups(std::vector<BenchRow>& rows, const std::string& baseline = kBaselineName);
 
 } // namespace lf::tools

@@ -31,16 +31,21 @@ Command declare(BenchFocusArguments& a) {
         "lightfield bench focus", "focus-map configurations: quality vs GPU time, Pareto front",
         "Renders every configuration on every dataset and stride with the stride-K protocol and\n"
         "reports mean PSNR/SSIM, the median GPU time per render (timestamp queries), the ratios to\n"
-        "the baseline (brute force, 32 hypotheses, variance) of the same run and the Pareto front;\n"
+        "the baseline (brute force, 32 hypotheses, variance; or --baseline NAME) of the same run and\n"
+        "the Pareto front;\n"
         "also times synthesis from a given focus map against a single-texture copy. SPEC is\n"
         "[NAME:]key=value,... over the defaults (keys in docs/cli.md); without --config a built-in\n"
-        "set runs. The baseline is added when no configuration is named 'baseline'.");
+        "set runs. The brute-force baseline is added when no configuration is named 'baseline' and\n"
+        "--baseline names no other.");
     command.arguments("DATASET", a.plan.datasets, "light field folders or .lfa assets")
         .integerList("stride", "K", a.strides, {2, 64}, "input spacing; a comma list or repeated")
         .values(
             "config", "SPEC", a.configs, [](const std::string& text) { return text; }, "a configuration")
         .defaultText("the built-in set")
         .flag("list-configs", a.listConfigs, "print the built-in configurations and exit")
+        .text("baseline", "NAME", a.plan.baseline,
+              "the configuration the ratios are against; the brute-force baseline is added only "
+              "for the name 'baseline' when no configuration has it")
         .integer("repeats", "N", a.plan.repeats, {1, 100}, "renders of each target per configuration")
         .number("time-limit", "S", a.plan.secondsPerGroup, {0.0, 86400.0},
                 "per dataset and stride, start no further repeat after S seconds (0: none)")
@@ -51,7 +56,7 @@ Command declare(BenchFocusArguments& a) {
     return command;
 }
 
-std::vector<BenchConfig> readConfigs(std::vector<std::string> specs) {
+std::vector<BenchConfig> readConfigs(std::vector<std::string> specs, const std::string& baseline) {
     if (specs.empty()) {
         specs = builtInBenchConfigs();
     }
@@ -63,8 +68,10 @@ std::vector<BenchConfig> readConfigs(std::vector<std::string> specs) {
             throw UsageError("two configurations are named '" + configs.back().name + "'");
         }
     }
-    if (!names.count(kBaselineName)) {
+    if (baseline == kBaselineName && !names.count(kBaselineName)) {
         configs.insert(configs.begin(), parseBenchConfig(std::string(kBaselineName) + ":" + baselineSpec()));
+    } else if (!names.count(baseline)) {
+        throw UsageError("--baseline " + baseline + ": no configuration has that name");
     }
     return configs;
 }
@@ -81,7 +88,7 @@ int run(const BenchFocusArguments& a) {
     }
     BenchPlan plan = a.plan;
     plan.strides = a.strides;
-    plan.configs = readConfigs(a.configs);
+    plan.configs = readConfigs(a.configs, plan.baseline);
 
     BenchOutcome outcome;
     {

@@ -103,7 +103,7 @@ std::string benchTable(const BenchOutcome& outcome) {
     }
     out += "\ngpu ms is the median over the rounds, iqr % the interquartile range over it; speedup (of\n"
            "medians), paired (median over rounds of the ratio within a round) and psnr % are against '" +
-           std::string(kBaselineName) + "' in the same group; * marks the Pareto front of psnr vs gpu ms\n";
+           outcome.baseline + "' in the same group; * marks the Pareto front of psnr vs gpu ms\n";
     return out;
 }
 

@@ -101,16 +101,22 @@ TEST_CASE("baseline ratios and fronts are computed per dataset and stride", "[to
     CHECK_FALSE(rows[3].onParetoFront);            // dominated by its own group's baseline, not by group a
     CHECK(rows[1].pairedSpeedupVsBaseline == 0.0); // no samples: nothing to pair
 
-    // Paired ratios follow the rounds: a configuration half the baseline's time in every round is 2x
-    // however the machine drifts between rounds, where the ratio of medians is not.
-    std::vector<BenchRow> drifting{row(kBaselineName, "a", 30.0, 0.0), row("half", "a", 30.0, 0.0)};
-    drifting[0].gpuMsSamples = {100.0, 400.0, 100.0};
-    drifting[1].gpuMsSamples = {50.0, 200.0, 50.0};
+    // The paired ratio is the median of the ratios within each round (2, 8, 2), not the ratio of the
+    // medians (400 / 50 = 8): a round the machine slowed for both counts once.
+    std::vector<BenchRow> drifting{row(kBaselineName, "a", 30.0, 400.0), row("half", "a", 30.0, 50.0)};
+    drifting[0].gpuMsSamples = {100.0, 400.0, 400.0};
+    drifting[1].gpuMsSamples = {50.0, 50.0, 200.0};
     compareWithinGroups(drifting);
+    CHECK(drifting[1].speedupVsBaseline == Approx(8.0));
     CHECK(drifting[1].pairedSpeedupVsBaseline == Approx(2.0));
     drifting[1].gpuMsSamples.pop_back(); // not the same rounds: not paired
     compareWithinGroups(drifting);
     CHECK(drifting[1].pairedSpeedupVsBaseline == 0.0);
+    std::vector<BenchRow> groupA(rows.begin(), rows.begin() + 2);
+    compareWithinGroups(groupA, "fast"); // another reference: the ratios follow it
+    CHECK(groupA[0].speedupVsBaseline == Approx(0.5));
+    CHECK(groupA[1].speedupVsBaseline == Approx(1.0));
+    CHECK_THROWS_WITH(compareWithinGroups(rows, "fast"), Contains("no 'fast'")); // group b has none
     rows.erase(rows.begin() + 2);
     CHECK_THROWS_WITH(compareWithinGroups(rows), Contains("no 'baseline'"));
 }
@@ -208,6 +214,10 @@ TEST_CASE("lightfield bench rejects unknown benchmarks and bad configurations wi
     CHECK(bad.status == 2);
     CHECK(bad.errorLines() == 1);
     CHECK_THAT(bad.err, Contains("scan must be one of"));
+    const auto noReference = test::runTool(
+        {"bench", "focus", LF_CONTENT_LAYERED, "--config", "a:hypotheses=8", "--baseline", "old"}, root);
+    CHECK(noReference.status == 2);
+    CHECK_THAT(noReference.err, Contains("--baseline old") && Contains("no configuration"));
     const auto missing = test::runTool({"bench", "focus", (root / "none").string()}, root);
     CHECK(missing.status == 1);
     CHECK(missing.errorLines() == 1);
