@@ -11,6 +11,9 @@
 #endif
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
 
 namespace lf::tools {
 
@@ -34,11 +37,36 @@ const BenchConfig& mapSourceConfig(const std::vector<BenchConfig>& configs) {
     return configs.front();
 }
 
+// The 1-minute load average, logged beside the timings: lavapipe's times on a shared machine follow it.
+double loadAverage() {
+#if defined(__unix__) || defined(__APPLE__)
+    double load = 0.0;
+    if (getloadavg(&load, 1) == 1) {
+        return load;
+    }
+#endif
+    return std::nan("");
+}
+
+// Linear interpolation between the order statistics (q = 0.5 is the median).
+double quantile(std::vector<double> values, double q) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    std::sort(values.begin(), values.end());
+    const double at = q * double(values.size() - 1);
+    const std::size_t below = std::size_t(std::floor(at));
+    const std::size_t above = std::min(below + 1, values.size() - 1);
+    return values[below] + (at - double(below)) * (values[above] - values[below]);
+}
+
 // Every configuration on one renderer, after a warm-up. Loops run repeat, target, configuration (innermost),
-// so a slow spell of a shared machine falls on every configuration alike rather than on whichever ran then.
+// so a slow spell of a shared machine falls on every configuration alike rather than on whichever ran then;
+// round i starts at configuration i (mod their count), so none always runs first or last in its round
+// (a drift within rounds would otherwise favour the same configurations every round).
 std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, Renderer& renderer,
                                      const std::vector<BenchConfig>& configs, int repeats,
-                                     const ProgressCallback& step) {
+                                     double secondsLimit, const ProgressCallback& step) {
     const std::vector<EvaluationTarget> targets = strideTargets(dataset.lightField.grid, stride);
     std::vector<FocusSettings> settings;
     std::vector<BenchRow> rows(configs.size());
@@ -57,23 +85,34 @@ std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, R
     for (std::size_t c = 0; c < configs.size(); ++c) {
         evaluateTarget(dataset.lightField, stride, targets.front(), renderer, settings[c]);
     }
-    std::vector<std::vector<double>> times(configs.size());
+    std::size_t round = 0;
+    const auto start = std::chrono::steady_clock::now();
     for (int repeat = 0; repeat < repeats; ++repeat) {
+        const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+        if (repeat > 0 && secondsLimit > 0.0 && elapsed.count() >= secondsLimit) {
+            break;
+        }
         for (const EvaluationTarget& target : targets) {
-            for (std::size_t c = 0; c < configs.size(); ++c) {
+            const double load = loadAverage();
+            for (std::size_t i = 0; i < configs.size(); ++i) {
+                const std::size_t c = (round + i) % configs.size();
                 const TargetResult result =
                     evaluateTarget(dataset.lightField, stride, target, renderer, settings[c]);
-                times[c].push_back(result.timings.totalMs());
+                rows[c].gpuMsSamples.push_back(result.timings.totalMs());
+                rows[c].loadSamples.push_back(load);
                 if (repeat == 0) { // renders are deterministic: quality from the first repeat
                     rows[c].meanPsnr += result.psnr / double(targets.size());
                     rows[c].meanSsim += result.ssim / double(targets.size());
                 }
                 step(1, 0);
             }
+            ++round;
         }
     }
-    for (std::size_t c = 0; c < configs.size(); ++c) {
-        rows[c].gpuMsMedian = median(std::move(times[c]));
+    for (BenchRow& row : rows) {
+        row.gpuMsMedian = median(row.gpuMsSamples);
+        row.gpuMsQ1 = quantile(row.gpuMsSamples, 0.25);
+        row.gpuMsQ3 = quantile(row.gpuMsSamples, 0.75);
     }
     return rows;
 }
@@ -104,7 +143,7 @@ MapRenderCost measureMapRender(const LoadedDataset& dataset, int stride, GpuRend
 
 } // namespace
 
-void compareWithinGroups(std::vector<BenchRow>& rows) {
+void compareWithinGroups(std::vector<BenchRow>& rows, const std::string& baselineName) {
     for (std::size_t begin = 0; begin < rows.size();) {
         std::size_t end = begin;
         while (end < rows.size() && rows[end].dataset == rows[begin].dataset &&
@@ -112,15 +151,24 @@ void compareWithinGroups(std::vector<BenchRow>& rows) {
             ++end;
         }
         const auto baseline = std::find_if(rows.begin() + long(begin), rows.begin() + long(end),
-                                           [](const BenchRow& r) { return r.config == kBaselineName; });
+                                           [&](const BenchRow& r) { return r.config == baselineName; });
         if (baseline == rows.begin() + long(end)) {
             fail(Errc::InvalidArgument, "benchmark group ", rows[begin].dataset, " stride ",
-                 rows[begin].stride, " has no '", kBaselineName, "' configuration to compare with");
+                 rows[begin].stride, " has no '", baselineName, "' configuration to compare with");
         }
         std::vector<CostQuality> points;
         for (std::size_t i = begin; i < end; ++i) {
             BenchRow& row = rows[i];
             row.speedupVsBaseline = row.gpuMsMedian > 0.0 ? baseline->gpuMsMedian / row.gpuMsMedian : 0.0;
+            std::vector<double> paired;
+            if (row.gpuMsSamples.size() == baseline->gpuMsSamples.size()) {
+                for (std::size_t s = 0; s < row.gpuMsSamples.size(); ++s) {
+                    if (row.gpuMsSamples[s] > 0.0) {
+                        paired.push_back(baseline->gpuMsSamples[s] / row.gpuMsSamples[s]);
+                    }
+                }
+            }
+            row.pairedSpeedupVsBaseline = paired.empty() ? 0.0 : median(std::move(paired));
             row.psnrChangeVsBaselinePct = (row.meanPsnr / baseline->meanPsnr - 1.0) * 100.0;
             points.push_back({row.gpuMsMedian, row.meanPsnr});
         }
@@ -166,8 +214,8 @@ BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& pr
             const LightField inputs = subGrid(dataset.lightField, stride);
             const std::unique_ptr<Renderer> renderer = backend.create(inputs);
             const std::size_t first = outcome.rows.size();
-            for (BenchRow& row :
-                 measureConfigs(dataset, stride, *renderer, plan.configs, plan.repeats, step)) {
+            for (BenchRow& row : measureConfigs(dataset, stride, *renderer, plan.configs, plan.repeats,
+                                                plan.secondsPerGroup, step)) {
                 outcome.rows.push_back(std::move(row));
             }
             auto& gpuRenderer = dynamic_cast<GpuRenderer&>(*renderer);
@@ -180,7 +228,8 @@ BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& pr
             }
         }
     }
-    compareWithinGroups(outcome.rows);
+    compareWithinGroups(outcome.rows, plan.baseline);
+    outcome.baseline = plan.baseline;
     return outcome;
 #else
     (void)plan;

@@ -98,7 +98,25 @@ TEST_CASE("baseline ratios and fronts are computed per dataset and stride", "[to
     CHECK(rows[0].onParetoFront);
     CHECK(rows[1].onParetoFront);
     CHECK(rows[3].speedupVsBaseline == Approx(0.5));
-    CHECK_FALSE(rows[3].onParetoFront); // dominated by its own group's baseline, not by group a
+    CHECK_FALSE(rows[3].onParetoFront);            // dominated by its own group's baseline, not by group a
+    CHECK(rows[1].pairedSpeedupVsBaseline == 0.0); // no samples: nothing to pair
+
+    // The paired ratio is the median of the ratios within each round (2, 8, 2), not the ratio of the
+    // medians (400 / 50 = 8): a round the machine slowed for both counts once.
+    std::vector<BenchRow> drifting{row(kBaselineName, "a", 30.0, 400.0), row("half", "a", 30.0, 50.0)};
+    drifting[0].gpuMsSamples = {100.0, 400.0, 400.0};
+    drifting[1].gpuMsSamples = {50.0, 50.0, 200.0};
+    compareWithinGroups(drifting);
+    CHECK(drifting[1].speedupVsBaseline == Approx(8.0));
+    CHECK(drifting[1].pairedSpeedupVsBaseline == Approx(2.0));
+    drifting[1].gpuMsSamples.pop_back(); // not the same rounds: not paired
+    compareWithinGroups(drifting);
+    CHECK(drifting[1].pairedSpeedupVsBaseline == 0.0);
+    std::vector<BenchRow> groupA(rows.begin(), rows.begin() + 2);
+    compareWithinGroups(groupA, "fast"); // another reference: the ratios follow it
+    CHECK(groupA[0].speedupVsBaseline == Approx(0.5));
+    CHECK(groupA[1].speedupVsBaseline == Approx(1.0));
+    CHECK_THROWS_WITH(compareWithinGroups(rows, "fast"), Contains("no 'fast'")); // group b has none
     rows.erase(rows.begin() + 2);
     CHECK_THROWS_WITH(compareWithinGroups(rows), Contains("no 'baseline'"));
 }
@@ -137,10 +155,11 @@ TEST_CASE("lightfield bench focus writes its table, JSON, CSV and plot", "[tools
     const auto json = root / "bench.json";
     const auto csv = root / "bench.csv";
     const auto png = root / "bench.png";
-    const auto run = test::runTool({"bench", "focus", LF_CONTENT_LAYERED, "--stride", "2", "--config",
-                                    "fewer:hypotheses=8,filters=kuwahara", "--repeats", "1", "--json",
-                                    json.string(), "--csv", csv.string(), "--png", png.string()},
-                                   root);
+    const auto run =
+        test::runTool({"bench", "focus", LF_CONTENT_LAYERED, "--stride", "2", "--config",
+                       "fewer:hypotheses=8,filters=kuwahara", "--repeats", "3", "--time-limit", "0.001",
+                       "--json", json.string(), "--csv", csv.string(), "--png", png.string()},
+                      root);
     INFO(run.err);
     REQUIRE(run.status == 0);
     CHECK_THAT(run.out, Contains("baseline") && Contains("fewer") && Contains("fetches/px"));
@@ -149,14 +168,22 @@ TEST_CASE("lightfield bench focus writes its table, JSON, CSV and plot", "[tools
     REQUIRE(rows.is_array());
     REQUIRE(rows.size() == 2); // the baseline is added to the one configuration given
     for (const auto& row : rows) {
-        for (const char* key : {"config", "dataset", "stride", "mean_psnr", "gpu_ms_median",
-                                "speedup_vs_baseline", "pareto_front"}) {
+        for (const char* key :
+             {"config", "dataset", "stride", "mean_psnr", "gpu_ms_median", "gpu_ms_q1", "gpu_ms_q3",
+              "speedup_vs_baseline", "paired_speedup_vs_baseline", "pareto_front"}) {
             INFO(key);
             CHECK(row.contains(key));
         }
         CHECK(row["stride"] == 2);
         CHECK(row["gpu_ms_median"].get<double>() > 0.0);
+        CHECK(row["gpu_ms_q1"].get<double>() <= row["gpu_ms_median"].get<double>());
+        CHECK(row["gpu_ms_q3"].get<double>() >= row["gpu_ms_median"].get<double>());
         CHECK(row["mean_psnr"].get<double>() > 20.0);
+        // One timed render and one logged load per round: the 4 targets of stride 2 on a 5 x 5 grid, in
+        // one repeat of the 3 asked for (the time limit stops it after the first).
+        CHECK(row["gpu_ms_samples"].size() == 4);
+        CHECK(row["load_samples"].size() == 4);
+        CHECK(row["paired_speedup_vs_baseline"].get<double>() > 0.0);
     }
     CHECK(rows[0]["config"] == "baseline");
     CHECK(rows[0]["speedup_vs_baseline"] == 1.0);
@@ -187,6 +214,10 @@ TEST_CASE("lightfield bench rejects unknown benchmarks and bad configurations wi
     CHECK(bad.status == 2);
     CHECK(bad.errorLines() == 1);
     CHECK_THAT(bad.err, Contains("scan must be one of"));
+    const auto noReference = test::runTool(
+        {"bench", "focus", LF_CONTENT_LAYERED, "--config", "a:hypotheses=8", "--baseline", "old"}, root);
+    CHECK(noReference.status == 2);
+    CHECK_THAT(noReference.err, Contains("--baseline old") && Contains("no configuration"));
     const auto missing = test::runTool({"bench", "focus", (root / "none").string()}, root);
     CHECK(missing.status == 1);
     CHECK(missing.errorLines() == 1);
