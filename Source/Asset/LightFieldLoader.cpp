@@ -127,6 +127,8 @@ struct Folder {
     std::optional<Sidecar> sidecar;
     std::optional<HciParameters> hci;
     GridMetadata grid; // size and flips; the metadata needs the view size (describe())
+    // The size came from the names of the files present: the folder's listing is then an input too.
+    bool sizeFromNames = false;
 };
 
 Folder openFolder(const fs::path& folder, const LoadOptions& options) {
@@ -151,13 +153,20 @@ Folder openFolder(const fs::path& folder, const LoadOptions& options) {
     GridSize size;
     if (columns && rows) {
         size = {*columns, *rows};
-    } else if (options.onlyViews) {
+    } else if (options.onlyViews && f.detected.scheme == NamingScheme::Hci) {
+        // A camera number is row * columns + column: without the column count, a folder that holds only
+        // some of the views (a cook shard's) cannot place them; the count of files present says nothing.
         fail(Errc::InvalidArgument, "light field ", folder.string(),
-             ": reading only some views needs the grid size from ", kSidecarFileName, " or ",
-             kHciParametersFileName, " (the files present cannot tell it)");
+             ": reading only some views of input_CamNNN files needs the grid size from ", kSidecarFileName,
+             " or ", kHciParametersFileName, " (camera numbers do not tell the number of columns)");
     } else {
+        // Names that carry row and column (Stanford's out_RR_CC_*) tell the size by the largest of each, the
+        // same with or without onlyViews, so a shard reads the grid an unsharded cook reads; it is the names
+        // of the files present, so a folder holding only some views needs the sidecar (docs/asset-format.md,
+        // "Partial cooks").
         const GridSize inferred = inferGridSize(f.detected, folder);
         size = {columns.value_or(inferred.columns), rows.value_or(inferred.rows)};
+        f.sizeFromNames = true;
     }
     requireSaneGrid(folder, size);
     f.grid.columns = size.columns;
@@ -185,11 +194,16 @@ void describe(const Folder& f, const LoadOptions& options, int width, int height
     applyOptions(options, grid);
 }
 
-void listSidecars(const fs::path& folder, std::vector<fs::path>& files) {
+// The metadata files read, for a build's dependency file; the folder itself when the grid size came from
+// its listing (a view added or removed changes the folder's time, so a build re-reads it).
+void listMetadataInputs(const Folder& f, const fs::path& folder, std::vector<fs::path>& files) {
     for (const char* name : {kSidecarFileName, kHciParametersFileName}) {
         if (fs::exists(folder / name)) {
             files.push_back(folder / name);
         }
+    }
+    if (f.sizeFromNames) {
+        files.push_back(folder);
     }
 }
 
@@ -204,7 +218,7 @@ GridMetadata loadGridMetadata(const fs::path& folder, const LoadOptions& options
     GridMetadata grid;
     describe(f, options, info.width, info.height, grid);
     if (options.filesRead) {
-        listSidecars(folder, *options.filesRead);
+        listMetadataInputs(f, folder, *options.filesRead);
         options.filesRead->push_back(f.detected.files.front().path);
     }
     return grid;
@@ -277,7 +291,7 @@ LightField loadLightField(const fs::path& folder, const LoadOptions& options) {
         }
     }
     if (options.filesRead) {
-        listSidecars(folder, *options.filesRead);
+        listMetadataInputs(f, folder, *options.filesRead);
         options.filesRead->insert(options.filesRead->end(), read.begin(), read.end());
     }
     return result;

@@ -23,7 +23,9 @@ struct LoadOptions {
     ProgressCallback progress;  // called after each decoded view (and once with 0 before the first)
     // When set, only the views it accepts (grid position in the DESIGN order) are read and decoded; the
     // others stay empty and their files need not exist, so a job that needs a few views (a cook shard)
-    // depends on those files only. The grid size must then come from lightfield.json or parameters.cfg.
+    // depends on those files only. The grid size comes from lightfield.json or parameters.cfg, else from the
+    // largest row and column named by the files present (names that carry both, e.g. Stanford's); HCI camera
+    // numbers cannot tell it, so such a folder without either sidecar is refused.
     std::function<bool(int column, int row)> onlyViews;
     // When set, receives every file the loader read (views, sidecars), for a build's dependency file.
     std::vector<std::filesystem::path>* filesRead = nullptr;

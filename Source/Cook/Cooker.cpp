@@ -1,8 +1,6 @@
 #include "Cook/Cooker.hpp"
 
-#include "Asset/HciParameters.hpp"
 #include "Asset/Lfa/LfaWriter.hpp"
-#include "Asset/Sidecar.hpp"
 #include "Codec/Encoder.hpp"
 #include "Codec/SingleIEncoder.hpp"
 #include "Cook/CellMaps.hpp"
@@ -238,12 +236,7 @@ QualityChoiceResult chooseQualityFile(const std::filesystem::path& input, const 
         for (const std::uint32_t view : sample) {
             read[view] = true;
         }
-        // Only the sample's views, where a sidecar gives the grid size; a folder whose size comes from its
-        // file names alone (a Stanford folder) is read whole, since a partial read could not tell the size.
-        if (std::filesystem::exists(input / kSidecarFileName) ||
-            std::filesystem::exists(input / kHciParametersFileName)) {
-            load.onlyViews = onlyViewsIn(read, lightField.grid.columns);
-        }
+        load.onlyViews = onlyViewsIn(read, lightField.grid.columns); // only the sample's views
         result.inputs.clear();
         load.filesRead = &result.inputs;
         lightField = loadLightField(input, load);

@@ -14,6 +14,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -135,6 +137,50 @@ TEST_CASE("a shard reads only its own views, so it cooks from a folder holding j
     CHECK_THROWS_WITH(cook::cookFolder(root / "sandbox", root / "x.lfp", settings, {}, {}, cook::Shard{2, 3}),
                       Catch::Contains("is missing: expected file") &&
                           Catch::Contains(read.inputs.back().filename().string()));
+}
+
+TEST_CASE("a folder without a sidecar shards by the grid its file names tell (Stanford's out_RR_CC_*)",
+          "[cook][shard]") {
+    const fs::path root = test::freshFolder("cook-shard-names");
+    writeLightFieldFolder(root / "written",
+                          makeSyntheticLightField(layeredScene(32, 32), test::smallGrid(5, 4, 32, 32)));
+    fs::create_directories(root / "views");
+    fs::create_directories(root / "hci");
+    for (int row = 0; row < 4; ++row) {
+        for (int column = 0; column < 5; ++column) {
+            const fs::path written =
+                root / "written" / (std::to_string(row) + "_" + std::to_string(column) + ".png");
+            char stanford[48];
+            std::snprintf(stanford, sizeof stanford, "out_%02d_%02d_-12.5_40.0.png", row, column);
+            fs::copy_file(written, root / "views" / stanford);
+            if (column < 4) { // a square 4 x 4, so the count alone tells an unsharded read the size
+                fs::copy_file(written,
+                              root / "hci" / ("input_Cam" + std::to_string(row * 4 + column) + ".png"));
+            }
+        }
+    }
+    cook::CookSettings settings;
+    settings.maxLossDb.reset(); // fixed: QualityChoiceTests covers the sample's read
+    cook::cookFolder(root / "views", root / "whole.lfa", settings);
+    CHECK(lfa::Reader::open(root / "whole.lfa").metadata().grid.columns == 5);
+    for (const int count : {2, 3}) {
+        INFO(count << " shards");
+        const fs::path folder = root / std::to_string(count);
+        fs::create_directories(folder);
+        cook::mergeFiles(cookShards(root / "views", folder, count, settings), folder / "merged.lfa");
+        CHECK(test::readBytes(folder / "merged.lfa") == test::readBytes(root / "whole.lfa"));
+    }
+    // The listing tells the size, so it is one of the shard's inputs (a build re-cooks when it changes).
+    const cook::CookResult shard =
+        cook::cookFolder(root / "views", root / "x.lfp", settings, {}, {}, cook::Shard{1, 2});
+    CHECK(std::find(shard.inputs.begin(), shard.inputs.end(), root / "views") != shard.inputs.end());
+    // Camera numbers (row * columns + column) cannot tell the columns to a read of some views (the count of
+    // the files present is not the grid's): refused, saying what is needed.
+    CHECK_NOTHROW(cook::cookFolder(root / "hci", root / "hci.lfa", settings));
+    CHECK_THROWS_WITH(cook::cookFolder(root / "hci", root / "y.lfp", settings, {}, {}, cook::Shard{1, 2}),
+                      Catch::Contains("input_CamNNN") && Catch::Contains("lightfield.json") &&
+                          Catch::Contains("do not tell the number of columns"));
+    CHECK_FALSE(fs::exists(root / "y.lfp"));
 }
 
 TEST_CASE("merging parts that do not belong together is refused, naming the part, and writes nothing",

@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -155,17 +156,22 @@ TEST_CASE("shards that read a quality chosen once merge to the auto cook's bytes
     CHECK(test::temporaryFileCount(root) == 0);
 }
 
-TEST_CASE("a folder whose grid size comes from its file names alone is read whole to choose",
-          "[cook][quality]") {
+TEST_CASE(
+    "a folder whose grid size comes from its file names reads only the sample to choose, and its listing",
+    "[cook][quality]") {
     namespace fs = std::filesystem;
     const fs::path root = test::freshFolder("cook-quality-choice-names");
     writeLightFieldFolder(root / "views",
                           makeSyntheticLightField(planeScene(0.5f), test::smallGrid(4, 4, 16, 16)));
-    fs::remove(root / "views" / "lightfield.json"); // the 3 x 3 sample cannot tell the grid is 4 x 4
+    fs::remove(root / "views" / "lightfield.json"); // the size is then the names' largest row and column
     const cook::QualityChoiceResult choice = cook::chooseQualityFile(root / "views", root / "q.txt", {});
     REQUIRE(choice.record.chosen);
+    CHECK(choice.record.grid.rfind("4x4 ", 0) == 0);
     CHECK(choice.record.sample.size() == 9);
-    CHECK(choice.inputs.size() == 16);
+    // The 9 sample views and the folder itself: a view added or removed changes the grid, so the listing is
+    // an input of the choice (a build re-chooses when the folder changes).
+    CHECK(choice.inputs.size() == 10);
+    CHECK(std::find(choice.inputs.begin(), choice.inputs.end(), root / "views") != choice.inputs.end());
 }
 
 TEST_CASE("a fixed quality's choice records that there is nothing to choose", "[cook][quality]") {
