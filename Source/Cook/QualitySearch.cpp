@@ -16,7 +16,14 @@ namespace lf::cook {
 
 namespace {
 
-constexpr int kSampleSide = 5; // views across and down: 3 x 3 inputs at stride 2, 2 x 2 novel views between
+// The sample is 3 x 3 inputs `stride` views apart and the 2 x 2 novel views between them: stride 4, the
+// datasets' protocol stride (../shared/datasets/README.md), where its 9 x 9 window fits the grid, else stride
+// 2 on up to 5 x 5. Measured (docs/benchmarks.md "Which sample the search renders"): on lego the stride-2
+// sample read 0.46 dB at CRF 18 / 10-bit where the stride-4 protocol loses 0.03 dB; the stride-4 sample
+// chooses CRF 24 / 10-bit (68 % of the bytes, -0.23 dB), and on cotton the same CRF 2 / 10-bit as before.
+constexpr int kWideStride = 4;
+constexpr int kWideSide = 2 * kWideStride + 1;
+constexpr int kSampleSide = 5; // the stride-2 window's most views across and down
 // The novel views are rendered over the views' central kRenderSide² px at most (the CPU reference's cost,
 // not the codec's, bounds the search: 4 views of 256² cost seconds, of 960 x 640 nearly ten times that),
 // with the block radius of the whole view.
@@ -25,8 +32,16 @@ constexpr int kRenderSide = 256;
 // moves the loss by a few hundredths of a dB, about the sample's own noise).
 constexpr int kCrfTolerance = 2;
 
-// Views across (or down) a sample window of a grid side `n`: min(5, n), odd; 0 when n < 3.
-int windowSide(int n) {
+int sampleStride(const GridMetadata& grid) {
+    return grid.columns >= kWideSide && grid.rows >= kWideSide ? kWideStride : 2;
+}
+
+// Views across (or down) a sample window of a grid side `n`: 9 at stride 4; at stride 2 min(5, n), odd, and
+// 0 when n < 3.
+int windowSide(int n, int stride) {
+    if (stride == kWideStride) {
+        return kWideSide;
+    }
     const int side = std::min(kSampleSide, n);
     return side < 3 ? 0 : side - (side % 2 == 0 ? 1 : 0);
 }
@@ -37,7 +52,7 @@ int windowStart(int reference, int side, int n) {
 }
 
 struct Window {
-    int column = 0, row = 0, columns = 0, rows = 0;
+    int column = 0, row = 0, columns = 0, rows = 0, stride = 2;
     std::uint32_t gridView(int c, int r, const GridMetadata& grid) const {
         return std::uint32_t((row + r) * grid.columns + (column + c));
     }
@@ -45,8 +60,9 @@ struct Window {
 
 Window sampleWindow(const GridMetadata& grid, std::uint32_t reference) {
     Window window;
-    window.columns = windowSide(grid.columns);
-    window.rows = windowSide(grid.rows);
+    window.stride = sampleStride(grid);
+    window.columns = windowSide(grid.columns, window.stride);
+    window.rows = windowSide(grid.rows, window.stride);
     if (window.columns == 0 || window.rows == 0) {
         fail(Errc::InvalidArgument, "--quality auto: a ", grid.columns, " x ", grid.rows,
              " grid has no novel view between its views to measure (it needs 3 columns and 3 rows); give "
@@ -123,8 +139,8 @@ public:
         codec::SingleIEncoder encoder(lightField_.views.at(reference_), reference_, settings);
         std::vector<codec::EncodedPacket> packets{encoder.referencePacket()};
         std::vector<std::pair<int, int>> inputs; // window positions
-        for (int r = 0; r < window_.rows; r += 2) {
-            for (int c = 0; c < window_.columns; c += 2) {
+        for (int r = 0; r < window_.rows; r += window_.stride) {
+            for (int c = 0; c < window_.columns; c += window_.stride) {
                 inputs.emplace_back(c, r);
                 const std::uint32_t view = window_.gridView(c, r, grid);
                 if (view != reference_) {
@@ -159,8 +175,8 @@ public:
 private:
     double meanRenderedPsnr(const LightField& sample) const {
         const EvaluationResult result = evaluateStride(
-            sample, 2, [](const LightField& inputs) { return std::make_unique<CpuRenderer>(inputs); },
-            focus_);
+            sample, window_.stride,
+            [](const LightField& inputs) { return std::make_unique<CpuRenderer>(inputs); }, focus_);
         return result.meanPsnr;
     }
     // A render identical to its target is +infinity dB: no loss only when the decoded one is too.
@@ -182,7 +198,7 @@ private:
 } // namespace
 
 std::vector<std::uint32_t> qualitySampleViews(const GridMetadata& grid, std::uint32_t reference) {
-    if (windowSide(grid.columns) == 0 || windowSide(grid.rows) == 0) {
+    if (windowSide(grid.columns, 2) == 0 || windowSide(grid.rows, 2) == 0) {
         return {};
     }
     const Window window = sampleWindow(grid, reference);

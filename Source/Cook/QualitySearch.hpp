@@ -2,15 +2,17 @@
 // `--quality auto`, the cook's default (issue 15 item 4): the CRF and bit depth chosen per asset by
 // measurement. No fixed CRF suits every asset (docs/benchmarks.md "Cook quality": CRF 26 / 4:4:4 loses
 // 0.03 dB on still_life and 4.3 dB on cotton), so the cooker measures what each candidate costs where the
-// user sees it — stride-2 novel views rendered by the CPU reference from the decoded views, against the
-// same views rendered from the uncooked ones — on a sample of the grid, and keeps the candidate of the
-// fewest bytes within the target loss.
+// user sees it — novel views rendered by the CPU reference from the decoded views, against the same views
+// rendered from the uncooked ones — on a sample of the grid, and keeps the candidate of the fewest bytes
+// within the target loss.
 //
-// The sample is a window of up to 5 x 5 views about the reference (qualitySampleViews): a function of the
-// grid and the reference alone. Every shard of a sharded cook reads those views too, measures the same
-// figures and so chooses the same settings; the chosen settings and the measured loss are part of the
-// cooker parameters, so a merge refuses parts that chose differently (a machine whose arithmetic differs).
-// A sharded cook had better search once, though, and hand the choice to its shards (QualityChoice.hpp).
+// The sample is a window about the reference (qualitySampleViews): 9 x 9 views at stride 4, the datasets'
+// protocol stride, where the grid has 9 columns and rows or more, else up to 5 x 5 at stride 2; either way
+// 3 x 3 inputs and 2 x 2 novel views, so the same cost. A function of the grid and the reference alone. Every
+// shard of a sharded cook reads those views too, measures the same figures and so chooses the same settings;
+// the chosen settings and the measured loss are part of the cooker parameters, so a merge refuses parts that
+// chose differently (a machine whose arithmetic differs). A sharded cook had better search once, though, and
+// hand the choice to its shards (QualityChoice.hpp).
 #include "Codec/CodecTypes.hpp"
 #include "Cook/CookSettings.hpp"
 #include "Core/Grid.hpp"
@@ -46,9 +48,10 @@ struct QualityChoice {
     std::vector<QualityCandidate> tried; // in the order measured
 };
 
-// The views the search reads, view order: the reference and the window about it, columns and rows each
-// min(5, n) rounded down to odd (inputs at the window's even offsets, targets between them). Empty when the
-// grid has fewer than 3 columns or rows: such a grid has no stride-2 novel view to measure.
+// The views the search reads, view order: the reference and the window about it — 9 x 9 on a grid of 9 x 9
+// views or more (inputs every 4th view, targets between them), else columns and rows each min(5, n) rounded
+// down to odd (inputs every 2nd view). Empty when the grid has fewer than 3 columns or rows: such a grid has
+// no novel view between its views to measure.
 std::vector<std::uint32_t> qualitySampleViews(const GridMetadata& grid, std::uint32_t reference);
 
 // Candidates: each of `bitDepths` (8 and 10 by default) at CRF 1..the codec's maximum; for each bit depth,

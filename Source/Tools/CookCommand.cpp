@@ -141,7 +141,8 @@ Command declare(CookArguments& a) {
         .choice(
             "quality", a.quality, cli::NameTable<QualityMode>(kQualityModes),
             "auto: the CRF and bit depth of the fewest bytes whose novel views, rendered from the decoded "
-            "views of a 5 x 5 sample about the reference, lose at most --max-loss dB against the "
+            "views of a sample about the reference (9 x 9 at stride 4, or 5 x 5 at stride 2 on smaller "
+            "grids), lose at most --max-loss dB against the "
             "uncooked ones (single-I, grids of 3 x 3 views or more); fixed: --crf and --bit-depth as given")
         .defaultText("auto, or fixed when --crf is given")
         .number("max-loss", "DB", a.maxLoss, {0.0, 60.0}, "the loss --quality auto allows")

@@ -89,9 +89,10 @@ if(NOT chosen MATCHES "^chosen crf=[0-9]+ ")
     message(FATAL_ERROR "auto: the choice file holds no chosen quality: '${chosen}'")
 endif()
 build("auto: second build, nothing changed" ${auto} "" FALSE FALSE)
-# (6, 4) is outside the search's sample (columns and rows 6..10 about the reference): its shard alone.
-file(TOUCH ${WORK_DIR}/views/4_6.png)
-build("auto: view 6,4 touched" ${auto} "2" TRUE FALSE)
+# (2, 5) is outside the search's sample (its 9 x 9 window, columns and rows 4..12 about the reference), view
+# 82 in shard 2's run: its shard alone.
+file(TOUCH ${WORK_DIR}/views/5_2.png)
+build("auto: view 2,5 touched" ${auto} "2" TRUE FALSE)
 # (9, 7) is in the sample: the quality is chosen again and, the choice being an input of every shard, all
 # four are cooked again.
 file(TOUCH ${WORK_DIR}/views/7_9.png)

@@ -16,16 +16,28 @@
 
 namespace lf {
 
-TEST_CASE("the quality sample is a window of up to 5 x 5 views about the reference", "[cook][quality]") {
-    const GridMetadata grid = test::smallGrid(9, 9, 8, 8);
-    std::vector<std::uint32_t> views = cook::qualitySampleViews(grid, 40); // the centre, (4, 4)
+TEST_CASE("the quality sample is a 9 x 9 window about the reference, or up to 5 x 5 on smaller grids",
+          "[cook][quality]") {
+    // Stride 4 where a 9 x 9 window fits, moved inside the grid.
+    const GridMetadata wide = test::smallGrid(11, 10, 8, 8);
+    std::vector<std::uint32_t> views = cook::qualitySampleViews(wide, 5 * 11 + 5); // the centre, (5, 5)
+    REQUIRE(views.size() == 81);
+    CHECK(views.front() == 1 * 11 + 1); // (1, 1) .. (9, 9)
+    CHECK(views.back() == 9 * 11 + 9);
+    views = cook::qualitySampleViews(wide, 0); // a corner reference
+    REQUIRE(views.size() == 81);
+    CHECK(views.front() == 0);
+    CHECK(views.back() == 8 * 11 + 8);
+    // Stride 2 on a grid with fewer than 9 columns or rows.
+    const GridMetadata grid = test::smallGrid(8, 9, 8, 8);
+    views = cook::qualitySampleViews(grid, 4 * 8 + 4); // (4, 4)
     REQUIRE(views.size() == 25);
-    CHECK(views.front() == 2 * 9 + 2); // (2, 2) .. (6, 6)
-    CHECK(views.back() == 6 * 9 + 6);
+    CHECK(views.front() == 2 * 8 + 2); // (2, 2) .. (6, 6)
+    CHECK(views.back() == 6 * 8 + 6);
     views = cook::qualitySampleViews(grid, 0); // a corner reference: the window moves inside the grid
     REQUIRE(views.size() == 25);
     CHECK(views.front() == 0);
-    CHECK(views.back() == 4 * 9 + 4);
+    CHECK(views.back() == 4 * 8 + 4);
     // Even sides round down to odd (inputs at the window's even offsets); 3 is the least.
     CHECK(cook::qualitySampleViews(test::smallGrid(4, 3, 8, 8), 5).size() == 9);
     CHECK(cook::qualitySampleViews(test::smallGrid(2, 5, 8, 8), 4).empty());
