@@ -12,6 +12,7 @@ lf_add_shader_library(TARGET lf_node_shaders
              node_composite_fs_levels=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS
              node_composite_fs_history=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_HISTORY
              node_composite_fs_levels_history=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS+LF_NODE_WITH_HISTORY
+             view_prepare_rgba8=${PROJECT_SOURCE_DIR}/Shaders/view_prepare.comp:LF_PREPARE_RGBA8
     INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass Node/ViewLevels Node/TemporalPrior Node/ColourHistory ${PROJECT_SOURCE_DIR}/Shaders/include)
 
 add_library(lf_node STATIC

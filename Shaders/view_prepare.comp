@@ -10,7 +10,11 @@
 layout(local_size_x = LF_SCAN_GROUP, local_size_y = LF_SCAN_GROUP) in;
 
 layout(set = 0, binding = 0) uniform sampler2DArray source;
+#ifdef LF_PREPARE_RGBA8 // the node's view mip levels (Plugin/Node/ViewLevels): the views' own format
+layout(set = 0, binding = 1, rgba8) uniform writeonly image2DArray target;
+#else
 layout(set = 0, binding = 1, rgba16f) uniform writeonly image2DArray target;
+#endif
 layout(push_constant) uniform Push { ViewPreparePush pc; };
 
 #include "colour_space.h"

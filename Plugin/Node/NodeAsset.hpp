@@ -33,7 +33,7 @@ struct AssetOptions {
     int residentViews = 0;
     // View level of detail (issue 12): make the views' mip chain on the GPU at upload (ViewLevels: levels
     // down to 1/16, streamed views included) and sample, per ray, the level whose texels match the target
-    // pixel, in the focus scan and the composite. Off: level 0 only, as before (and ~1/6 less view memory).
+    // pixel, in the focus scan and the composite. Off: level 0 only, as before (and 1/3 less view memory).
     bool levelOfDetail = false;
 };
 
@@ -41,7 +41,7 @@ struct AssetOptions {
 struct AssetMemory {
     std::uint64_t views = 0;       // the GPU view array: every view, or the streaming slots
     std::uint64_t coarseViews = 0; // their pyramid levels (the live scan's coarse pass), RGBA16F
-    std::uint64_t viewLevels = 0;  // the level-of-detail chain beyond them (AssetOptions::levelOfDetail)
+    std::uint64_t viewLevels = 0;  // the views' mip levels beyond level 0 (AssetOptions::levelOfDetail)
     std::uint64_t cellMaps = 0;    // per-cell focus maps (a 1-texel placeholder when there are none)
     int viewsResident = 0;
     int viewCount = 0;
@@ -63,10 +63,8 @@ public:
     int cellMapHeight() const { return int(cellMaps_.height()); }
     const gpu::Image& views() const { return residency_.image(); }
     const gpu::Image& coarseViews() const { return residency_.coarse(); }
-    // Level 2 + i of the views' level-of-detail chain (the coarse level when the asset has none), and the
-    // levels the shaders may sample (1: level 0 only).
-    const gpu::Image& viewLevel(int i) const { return residency_.levels().level(i, residency_.coarse()); }
-    int viewLevelCount() const { return residency_.levels().valid() ? ViewLevels::kLevels : 1; }
+    // The levels of views() the shaders may sample (its mip levels; 1: level 0 only).
+    int viewLevelCount() const { return residency_.levelCount(); }
     bool streaming() const { return residency_.streaming(); }
     ResidencyStats residency() const { return residency_.stats(); }
     // Per frame (LightFieldNode::execute): the views this frame's rays need, read from the source and

@@ -6,8 +6,8 @@
 
 namespace lf::node {
 
-inline gpu::Image makeSampledArray(const gpu::Context& context, int width, int height, int layers,
-                                   VkFormat format, const std::string& name) {
+inline gpu::ImageDesc sampledArrayDesc(int width, int height, int layers, VkFormat format,
+                                       const std::string& name) {
     gpu::ImageDesc desc;
     desc.width = std::uint32_t(width);
     desc.height = std::uint32_t(height);
@@ -16,7 +16,12 @@ inline gpu::Image makeSampledArray(const gpu::Context& context, int width, int h
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     desc.arrayView = true;
     desc.name = name;
-    return gpu::Image(context, desc);
+    return desc;
+}
+
+inline gpu::Image makeSampledArray(const gpu::Context& context, int width, int height, int layers,
+                                   VkFormat format, const std::string& name) {
+    return gpu::Image(context, sampledArrayDesc(width, height, layers, format, name));
 }
 
 } // namespace lf::node

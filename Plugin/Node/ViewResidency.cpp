@@ -61,12 +61,17 @@ ViewResidency::ViewResidency(gpu::Context& context, int width, int height, int v
         image_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
         coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders,
                            VK_ACCESS_SHADER_READ_BIT);
-        levels_.record(cmd, {}); // no slot yet: only the layouts
     });
 }
 
 void ViewResidency::makeImages(int slots) {
-    image_ = makeSampledArray(*context_, width_, height_, slots, VK_FORMAT_R8G8B8A8_UNORM, name_ + " views");
+    gpu::ImageDesc views =
+        sampledArrayDesc(width_, height_, slots, VK_FORMAT_R8G8B8A8_UNORM, name_ + " views");
+    if (levelsOfDetail_) {
+        views.mipLevels = ViewLevels::levelsFor(width_, height_);
+        views.usage |= VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT; // made and read back
+    }
+    image_ = gpu::Image(*context_, views);
     gpu::ImageDesc desc;
     desc.width = std::uint32_t(width_ + 1) / 2;
     desc.height = std::uint32_t(height_ + 1) / 2;
@@ -80,15 +85,15 @@ void ViewResidency::makeImages(int slots) {
                                            gpu::DescriptorWrite::storageImage(1, coarse_)};
     prepareSet_ = prepare_.allocateSet(sets_, writes);
     if (levelsOfDetail_)
-        levels_ = ViewLevels(*context_, coarse_, name_);
+        levels_ = ViewLevels(*context_, image_, name_);
 }
 
 void ViewResidency::recordCoarse(VkCommandBuffer cmd, std::span<const int> slots) {
     coarse_.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
-    recordDownsample(cmd, prepare_, prepareSet_, width_, height_, coarse_, slots);
-    // Level 1 of the level-of-detail chain too (the composite pass samples it): compute and fragment.
+    recordDownsample(cmd, prepare_, prepareSet_, width_, height_, int(coarse_.width()), int(coarse_.height()),
+                     slots);
     coarse_.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
-    levels_.record(cmd, slots);
+    levels_.record(cmd, image_, slots);
 }
 
 ResidencyStats ViewResidency::stats() const {

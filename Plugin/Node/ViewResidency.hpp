@@ -6,8 +6,8 @@
 // recently used first). The shaders find a view's slot through a per-frame table (view index -> layer).
 // Each slot also holds the view's pyramid level (2x down-sampled with the [1 3 3 1]/8 kernel, as
 // Shaders/view_prepare.comp makes it for the renderer), made on the GPU right after the view's upload, so the
-// live scan's coarse pass samples it like the renderer's; with level of detail, the rest of the views' chain
-// (ViewLevels) is made right after it.
+// live scan's coarse pass samples it like the renderer's; with level of detail, the view array has mip levels
+// (ViewLevels), made right after it.
 #include "Core/Image.hpp"
 #include "Gpu/ComputePipeline.hpp"
 #include "Gpu/Context.hpp"
@@ -38,15 +38,15 @@ public:
 
     ViewResidency() = default;
     // slots == viewCount: every view uploaded now (hostless submission). Fewer: streamed on demand.
-    // `levelsOfDetail`: make the views' chain beyond the coarse level (ViewLevels) for every slot.
+    // `levelsOfDetail`: give the view array its mip levels (ViewLevels), made for every slot at upload.
     ViewResidency(gpu::Context& context, int width, int height, int viewCount, int slots,
                   const ViewReader& read, const std::string& name, bool levelsOfDetail = false);
 
     // Views are read on demand (made with fewer slots than views; stays so after the array grows).
     bool streaming() const { return streaming_; }
     const gpu::Image& image() const { return image_; }
-    const gpu::Image& coarse() const { return coarse_; } // the slots' pyramid levels (RGBA16F)
-    const ViewLevels& levels() const { return levels_; } // the chain beyond them (empty without LOD)
+    const gpu::Image& coarse() const { return coarse_; }       // the slots' pyramid levels (RGBA16F)
+    int levelCount() const { return int(image_.mipLevels()); } // the view array's mip levels (1 without LOD)
     ResidencyStats stats() const;
 
     // Starts a frame: frees staging of completed frames, resets the per-frame counters.

@@ -12,14 +12,19 @@
 
 #include "edge_addressing.h"
 
-vec3 sampleView(sampler2DArray image, float layer, vec2 s, vec2 size, int edges) {
+// As sampleView, at mip level `lod` of an image with mips (fractional: between two levels); s and size are in
+// level 0's px. Alternate addressing reads the nearest level's texels. Level l's texel j is centred on level
+// 0's (j + ½)·2^l where the size halves exactly (Vulkan rounds each level's size down).
+vec3 sampleViewAtLod(sampler2DArray image, float layer, vec2 s, vec2 size, float lod, int edges) {
     if (edges == LF_EDGE_MIRROR) {
         s = vec2(mirrorCoordinate(s.x, size.x), mirrorCoordinate(s.y, size.y));
     } else if (edges == LF_EDGE_ALTERNATE) {
-        vec2 f = s - 0.5;
+        int level = int(lod + 0.5);
+        vec2 levelSize = level == 0 ? size : vec2(textureSize(image, level).xy);
+        vec2 f = s * (levelSize / size) - 0.5;
         vec2 base = floor(f);
         ivec2 i0 = ivec2(base);
-        ivec2 n = ivec2(size);
+        ivec2 n = ivec2(levelSize);
         if (any(lessThan(i0, ivec2(0))) || any(greaterThan(i0 + 1, n - 1))) {
             vec2 a = f - base;
             int x0 = alternateIndex(i0.x, n.x);
@@ -27,13 +32,18 @@ vec3 sampleView(sampler2DArray image, float layer, vec2 s, vec2 size, int edges)
             int y0 = alternateIndex(i0.y, n.y);
             int y1 = alternateIndex(i0.y + 1, n.y);
             int l = int(layer);
-            vec3 top = mix(texelFetch(image, ivec3(x0, y0, l), 0).rgb, texelFetch(image, ivec3(x1, y0, l), 0).rgb, a.x);
-            vec3 bottom =
-                mix(texelFetch(image, ivec3(x0, y1, l), 0).rgb, texelFetch(image, ivec3(x1, y1, l), 0).rgb, a.x);
+            vec3 top = mix(texelFetch(image, ivec3(x0, y0, l), level).rgb,
+                           texelFetch(image, ivec3(x1, y0, l), level).rgb, a.x);
+            vec3 bottom = mix(texelFetch(image, ivec3(x0, y1, l), level).rgb,
+                              texelFetch(image, ivec3(x1, y1, l), level).rgb, a.x);
             return mix(top, bottom, a.y);
         }
     }
-    return textureLod(image, vec3(s / size, layer), 0.0).rgb;
+    return textureLod(image, vec3(s / size, layer), lod).rgb;
+}
+
+vec3 sampleView(sampler2DArray image, float layer, vec2 s, vec2 size, int edges) {
+    return sampleViewAtLod(image, layer, s, size, 0.0, edges);
 }
 
 // Catmull-Rom cubic sample (catmullRomWeights): 16 texel fetches, addressed by cubicTexelIndex.

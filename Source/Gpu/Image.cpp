@@ -74,10 +74,13 @@ std::uint32_t texelSize(VkFormat format) {
 
 Image::Image(const Context& context, const ImageDesc& desc)
     : context_(&context), format_(desc.format), usage_(desc.usage), width_(desc.width), height_(desc.height),
-      layers_(desc.layers) {
+      layers_(desc.layers), mipLevels_(desc.mipLevels) {
     if (desc.width == 0 || desc.height == 0 || desc.layers == 0)
         fail(Errc::InvalidArgument, "Image '", desc.name, "': size ", desc.width, "x", desc.height, "x",
              desc.layers, " must be non-zero");
+    if (desc.mipLevels == 0 || (std::max(desc.width, desc.height) >> (desc.mipLevels - 1)) == 0)
+        fail(Errc::InvalidArgument, "Image '", desc.name, "': ", desc.mipLevels, " mip levels for ",
+             desc.width, "x", desc.height, " (at least one, at most one per halving)");
     const VkPhysicalDeviceLimits& limits = context.limits();
     if (desc.width > limits.maxImageDimension2D || desc.height > limits.maxImageDimension2D ||
         desc.layers > limits.maxImageArrayLayers)
@@ -94,7 +97,7 @@ Image::Image(const Context& context, const ImageDesc& desc)
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = desc.format;
     info.extent = {desc.width, desc.height, 1};
-    info.mipLevels = 1;
+    info.mipLevels = desc.mipLevels;
     info.arrayLayers = desc.layers;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -116,8 +119,16 @@ Image::Image(const Context& context, const ImageDesc& desc)
         viewInfo.format = desc.format;
         // A depth/stencil image's view shows its depth (what a depth attachment or a sampler reads).
         viewInfo.subresourceRange = {aspectOf(desc.format) & ~VkImageAspectFlags(VK_IMAGE_ASPECT_STENCIL_BIT),
-                                     0, 1, 0, desc.layers};
+                                     0, desc.mipLevels, 0, desc.layers};
         check(vk.vkCreateImageView(context.device(), &viewInfo, nullptr, &view_), "vkCreateImageView");
+        for (std::uint32_t level = 0; desc.mipLevels > 1 && level < desc.mipLevels; ++level) {
+            viewInfo.subresourceRange.baseMipLevel = level;
+            viewInfo.subresourceRange.levelCount = 1;
+            VkImageView levelView = VK_NULL_HANDLE;
+            check(vk.vkCreateImageView(context.device(), &viewInfo, nullptr, &levelView),
+                  "vkCreateImageView");
+            levelViews_.push_back(levelView);
+        }
     } catch (...) {
         release();
         throw;
@@ -135,7 +146,7 @@ Image::Image(Image&& other) noexcept
       memory_(std::exchange(other.memory_, VK_NULL_HANDLE)),
       view_(std::exchange(other.view_, VK_NULL_HANDLE)), viewType_(other.viewType_), format_(other.format_),
       usage_(other.usage_), width_(other.width_), height_(other.height_), layers_(other.layers_),
-      state_(other.state_) {}
+      mipLevels_(other.mipLevels_), levelViews_(std::exchange(other.levelViews_, {})), state_(other.state_) {}
 
 Image& Image::operator=(Image&& other) noexcept {
     if (this != &other) {
@@ -150,6 +161,8 @@ Image& Image::operator=(Image&& other) noexcept {
         width_ = other.width_;
         height_ = other.height_;
         layers_ = other.layers_;
+        mipLevels_ = other.mipLevels_;
+        levelViews_ = std::exchange(other.levelViews_, {});
         state_ = other.state_;
     }
     return *this;
@@ -159,6 +172,9 @@ void Image::release() noexcept {
     if (!context_)
         return;
     const DeviceFunctions& vk = context_->vk();
+    for (VkImageView levelView : levelViews_)
+        vk.vkDestroyImageView(context_->device(), levelView, nullptr);
+    levelViews_.clear();
     if (view_ != VK_NULL_HANDLE)
         vk.vkDestroyImageView(context_->device(), view_, nullptr);
     if (image_ != VK_NULL_HANDLE)

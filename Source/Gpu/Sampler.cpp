@@ -14,14 +14,17 @@ Sampler::Sampler(const Context& context, Filter filter, const std::string& name,
     info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
     info.magFilter = vkFilter;
     info.minFilter = vkFilter;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    // Linear filtering is trilinear on an image with mips (textureLod between two levels); an image of one
+    // level samples the same either way.
+    info.mipmapMode =
+        filter == Filter::Linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
     const VkSamplerAddressMode mode = addressing == Addressing::Repeat
                                           ? VK_SAMPLER_ADDRESS_MODE_REPEAT
                                           : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     info.addressModeU = mode;
     info.addressModeV = mode;
     info.addressModeW = mode;
-    info.maxLod = 0.0f;
+    info.maxLod = filter == Filter::Linear ? VK_LOD_CLAMP_NONE : 0.0f;
     info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
     check(context.vk().vkCreateSampler(context.device(), &info, nullptr, &sampler_), "vkCreateSampler");
     context.setDebugName(VK_OBJECT_TYPE_SAMPLER, sampler_, name);

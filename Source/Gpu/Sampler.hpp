@@ -1,6 +1,6 @@
 #pragma once
-// A VkSampler: linear or nearest filtering, clamp-to-edge (or repeat) addressing, normalised coordinates, no
-// mips. The light field's out-of-image policies (mirror, alternate, ...) are implemented in the shaders, so
+// A VkSampler: linear (trilinear where the image has mips) or nearest filtering (level 0 only), clamp-to-edge
+// (or repeat) addressing, normalised coordinates. The light field's out-of-image policies (mirror, alternate, ...) are implemented in the shaders, so
 // clamp is all they need; repeat is for textures of scenes.
 #include <vulkan/vulkan.h>
 

@@ -24,11 +24,12 @@ void checkLayer(const Image& image, std::uint32_t layer, const char* what) {
         fail(Errc::InvalidArgument, what, ": layer ", layer, " of an image with ", image.layers(), " layers");
 }
 
-VkBufferImageCopy layerCopy(const Image& image, std::uint32_t layer, VkDeviceSize bufferOffset) {
+VkBufferImageCopy layerCopy(const Image& image, std::uint32_t layer, VkDeviceSize bufferOffset,
+                            std::uint32_t level = 0) {
     VkBufferImageCopy region{};
     region.bufferOffset = bufferOffset;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
-    region.imageExtent = {image.width(), image.height(), 1};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, layer, 1};
+    region.imageExtent = {image.width(level), image.height(level), 1};
     return region;
 }
 
@@ -52,23 +53,26 @@ void checkUpload(const Image& image, std::uint32_t layer, const ImageRGBA8& pixe
              image.width(), "x", image.height(), " image");
 }
 
-// Copies one layer into a new readback buffer and returns it once the GPU finished.
-Buffer readLayer(Context& context, Image& image, std::uint32_t layer) {
+// Copies one layer of one mip level into a new readback buffer and returns it once the GPU finished.
+Buffer readLayer(Context& context, Image& image, std::uint32_t layer, std::uint32_t level) {
     checkLayer(image, layer, "readback");
+    if (level >= image.mipLevels())
+        fail(Errc::InvalidArgument, "readback: mip level ", level, " of an image with ", image.mipLevels(),
+             " levels");
     const std::uint32_t bytesPerTexel = texelSize(image.format());
     if (bytesPerTexel == 0)
         fail(Errc::InvalidArgument, "readback: unsupported image format ", static_cast<int>(image.format()));
     if ((image.usage() & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) == 0)
         fail(Errc::InvalidArgument,
              "readback: the image was not created with VK_IMAGE_USAGE_TRANSFER_SRC_BIT");
-    const VkDeviceSize size = VkDeviceSize(image.width()) * image.height() * bytesPerTexel;
+    const VkDeviceSize size = VkDeviceSize(image.width(level)) * image.height(level) * bytesPerTexel;
     Buffer readback(context,
                     {size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Readback, "lf::gpu readback"});
     const ImageState before = image.state();
     context.submitAndWait([&](VkCommandBuffer cmd) {
         image.transition(cmd, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                          VK_ACCESS_TRANSFER_READ_BIT);
-        const VkBufferImageCopy region = layerCopy(image, layer, 0);
+        const VkBufferImageCopy region = layerCopy(image, layer, 0, level);
         context.vk().vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                             readback.handle(), 1, &region);
         bufferBarrier(context.vk(), cmd, readback.handle(), VK_PIPELINE_STAGE_TRANSFER_BIT,
@@ -124,12 +128,12 @@ void uploadImage(Context& context, UploadRing& ring, Image& image, std::uint32_t
     ring.release(submission);
 }
 
-ImageRGBA8 readbackRGBA8(Context& context, Image& image, std::uint32_t layer) {
+ImageRGBA8 readbackRGBA8(Context& context, Image& image, std::uint32_t layer, std::uint32_t level) {
     if (!isRGBA8(image.format()) && !isBGRA8(image.format()))
         fail(Errc::InvalidArgument, "readbackRGBA8: image format ", static_cast<int>(image.format()),
              " is not 8-bit RGBA/BGRA (use readbackFloat)");
-    const Buffer readback = readLayer(context, image, layer);
-    ImageRGBA8 result(static_cast<int>(image.width()), static_cast<int>(image.height()));
+    const Buffer readback = readLayer(context, image, layer, level);
+    ImageRGBA8 result(static_cast<int>(image.width(level)), static_cast<int>(image.height(level)));
     std::memcpy(result.rgba.data(), readback.mapped(), result.rgba.size());
     if (isBGRA8(image.format()))
         for (std::size_t i = 0; i < result.rgba.size(); i += 4)
@@ -137,7 +141,7 @@ ImageRGBA8 readbackRGBA8(Context& context, Image& image, std::uint32_t layer) {
     return result;
 }
 
-ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer) {
+ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer, std::uint32_t level) {
     int channels = 0;
     switch (image.format()) {
     case VK_FORMAT_R32_SFLOAT:
@@ -150,8 +154,8 @@ ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer) {
         channels = 4;
         break;
     case VK_FORMAT_R16G16B16A16_SFLOAT: {
-        const Buffer readback = readLayer(context, image, layer);
-        ImageF result(static_cast<int>(image.width()), static_cast<int>(image.height()), 4);
+        const Buffer readback = readLayer(context, image, layer, level);
+        ImageF result(static_cast<int>(image.width(level)), static_cast<int>(image.height(level)), 4);
         const auto* halves = reinterpret_cast<const std::uint16_t*>(readback.mapped());
         for (std::size_t i = 0; i < result.data.size(); ++i)
             result.data[i] = glm::unpackHalf1x16(halves[i]);
@@ -161,14 +165,14 @@ ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer) {
     case VK_FORMAT_R8G8B8A8_SRGB:
     case VK_FORMAT_B8G8R8A8_UNORM:
     case VK_FORMAT_B8G8R8A8_SRGB:
-        return toFloat(readbackRGBA8(context, image, layer));
+        return toFloat(readbackRGBA8(context, image, layer, level));
     default:
         fail(Errc::InvalidArgument, "readbackFloat: unsupported image format ",
              static_cast<int>(image.format()),
              " (R32, R32G32, R32G32B32A32 float, R16G16B16A16 float or 8-bit RGBA)");
     }
-    const Buffer readback = readLayer(context, image, layer);
-    ImageF result(static_cast<int>(image.width()), static_cast<int>(image.height()), channels);
+    const Buffer readback = readLayer(context, image, layer, level);
+    ImageF result(static_cast<int>(image.width(level)), static_cast<int>(image.height(level)), channels);
     std::memcpy(result.data.data(), readback.mapped(), result.data.size() * sizeof(float));
     return result;
 }

@@ -35,11 +35,11 @@ void uploadImage(Context& context, UploadRing& ring, Image& image, std::uint32_t
                  VkPipelineStageFlags finalStage = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                  VkAccessFlags finalAccess = VK_ACCESS_SHADER_READ_BIT);
 
-// Hostless readback of one layer. The image returns to the layout it was in (TRANSFER_SRC if it was
-// UNDEFINED). readbackRGBA8: 8-bit RGBA/BGRA formats. readbackFloat: R32, RG32, RGBA32 float (1, 2, 4
+// Hostless readback of one layer of one mip level. The image returns to the layout it was in (TRANSFER_SRC if
+// it was UNDEFINED). readbackRGBA8: 8-bit RGBA/BGRA formats. readbackFloat: R32, RG32, RGBA32 float (1, 2, 4
 // channels), RGBA16 float and 8-bit RGBA (4 channels scaled to [0, 1]).
-ImageRGBA8 readbackRGBA8(Context& context, Image& image, std::uint32_t layer = 0);
-ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer = 0);
+ImageRGBA8 readbackRGBA8(Context& context, Image& image, std::uint32_t layer = 0, std::uint32_t level = 0);
+ImageF readbackFloat(Context& context, Image& image, std::uint32_t layer = 0, std::uint32_t level = 0);
 
 // Hostless buffer transfers. The destination/source needs TRANSFER_DST/TRANSFER_SRC usage; the copy is made
 // visible to all later commands (uploads) or to the host (readbacks).

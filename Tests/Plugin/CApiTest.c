@@ -372,8 +372,9 @@ int main(int argc, char** argv) {
     lodDetails.size = sizeof lodDetails;
     REQUIRE_OK(lf_asset_get_info(lodAsset, &lodDetails));
     EXPECT(lodDetails.view_bytes ==
-           assetDetails.view_bytes +
-               9ull * 8 * ((SIZE / 4) * (SIZE / 4) + (SIZE / 8) * (SIZE / 8) + (SIZE / 16) * (SIZE / 16)));
+           assetDetails.view_bytes + 9ull * 4 *
+                                         ((SIZE / 2) * (SIZE / 2) + (SIZE / 4) * (SIZE / 4) +
+                                          (SIZE / 8) * (SIZE / 8) + (SIZE / 16) * (SIZE / 16)));
     lf_asset_destroy(lodAsset);
 
     /* Live focus settings: the renderer's defaults; another pipeline changes the frame; a bad value is

@@ -1,4 +1,4 @@
-// View level of detail (issue 12 item 3): the views' chain made on the GPU at upload equals the CPU
+// View level of detail (issue 12 item 3): the views' mip levels made on the GPU at upload equal the CPU
 // reference's down-sampling level by level; sampling it changes nothing where a view texel covers a target
 // pixel or more, and where the proxy is minified it brings the frame closer to a supersampled reference than
 // level 0 does; a streamed asset with the chain renders exactly as a resident one; memory is reported.
@@ -97,12 +97,13 @@ TEST_CASE("The views' level chain is made on the GPU as the CPU reference down-s
     auto asset = makeAsset(*node, lightField, true);
     const int view = 4;
     CpuView expected(lightField.views[std::size_t(view)]);
+    auto& views = const_cast<gpu::Image&>(asset->views());
+    REQUIRE(views.mipLevels() == std::uint32_t(node::ViewLevels::kLevels));
     for (int level = 1; level < node::ViewLevels::kLevels; ++level) {
         expected = downsampled(expected);
         // Reading back leaves the image as it was (Gpu/Transfer.hpp).
-        auto& image =
-            const_cast<gpu::Image&>(level == 1 ? asset->coarseViews() : asset->viewLevel(level - 2));
-        const ImageF gpuLevel = gpu::readbackFloat(node->context(), image, std::uint32_t(view));
+        const ImageF gpuLevel =
+            gpu::readbackFloat(node->context(), views, std::uint32_t(view), std::uint32_t(level));
         REQUIRE(gpuLevel.width == expected.width());
         REQUIRE(gpuLevel.height == expected.height());
         float worst = 0.0f;
@@ -111,13 +112,14 @@ TEST_CASE("The views' level chain is made on the GPU as the CPU reference down-s
                 for (int c = 0; c < 3; ++c)
                     worst = std::max(worst, std::abs(gpuLevel.at(x, y, c) - expected.texel(x, y)[c]));
         INFO("level " << level);
-        CHECK(worst < 2e-3f); // RGBA16F rounding of values in [0, 1]
+        // RGBA8 rounding of each level, made from the rounded level above: up to half a step per level.
+        CHECK(worst <= float(level) * 0.5f / 255.0f + 1e-4f);
     }
     const node::AssetMemory with = asset->memory();
     const node::AssetMemory without = makeAsset(*node, lightField, false)->memory();
     CHECK(without.viewLevels == 0);
-    // Levels 2..4 of 64 x 48: 16 x 12 + 8 x 6 + 4 x 3 texels of 8 bytes per view.
-    CHECK(with.viewLevels == 9u * (16 * 12 + 8 * 6 + 4 * 3) * 8);
+    // Levels 1..4 of 64 x 48: 32 x 24 + 16 x 12 + 8 x 6 + 4 x 3 texels of 4 bytes per view.
+    CHECK(with.viewLevels == 9u * (32 * 24 + 16 * 12 + 8 * 6 + 4 * 3) * 4);
     CHECK(with.total() == without.total() + with.viewLevels);
     requireCleanValidation(runner, *node);
 }

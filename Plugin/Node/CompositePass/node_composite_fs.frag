@@ -5,8 +5,8 @@
 // the host's range), so the ordinary depth test composites it with the host's geometry.
 // A view contributes only where it saw the point (inside its image): near its border its weight passes to the
 // nearest view that saw it, and where none did the pixel fades (node_ray.glsl "captured aperture").
-// Variant node_composite_fs_levels (LF_NODE_WITH_LEVELS, Plugin/CMakeLists.txt): an asset with the views'
-// level-of-detail chain, sampled at the level matching the pixel's footprint (view_levels.glsl).
+// Variant node_composite_fs_levels (LF_NODE_WITH_LEVELS, Plugin/CMakeLists.txt): an asset whose views have
+// mip levels, sampled trilinearly at the level matching the pixel's footprint (view_levels.glsl).
 // Views are resampled as the focus settings say (bilinear or Catmull-Rom) and weighted by the
 // occlusion-aware agreement factors (view_blend.h, as the renderer's synthesis) where blend sigma is set.
 // Variants node_composite_fs_history and _levels_history (LF_NODE_WITH_HISTORY): the instance's colour history
@@ -23,8 +23,6 @@ layout(set = 0, binding = 1, std140) readonly buffer RaysBlock { ProxyRays rays;
 layout(set = 0, binding = 8, std430) readonly buffer ParamsBlock { CompositeParams params; };
 layout(set = 0, binding = 2) uniform sampler2D focusMap;
 layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; };
-layout(set = 0, binding = 4) uniform sampler2DArray coarseViews; // the views' level 1
-#define LF_NODE_VIEW_LEVEL_BINDING 5                             // 5, 6, 7: levels 2..4 (view_levels.glsl)
 
 layout(location = 0) out vec4 colour;
 
@@ -38,7 +36,7 @@ float gLevel; // the views' level whose texels match this pixel at the point's d
 
 vec3 viewSample(float layer, vec2 at, int edges) {
 #ifdef LF_NODE_WITH_LEVELS
-    return sampleViewAtLevel(gLevel, layer, at, edges);
+    return sampleViewAtLod(views, layer, at, rays.viewSize, gLevel, edges);
 #else
     return resampleView(views, layer, at, rays.viewSize, edges, params.resampling);
 #endif

@@ -87,9 +87,6 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},          // view -> slot table
         {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // the views' coarse level
         {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},           // the pyramid's coarse map (read by the refinement)
-        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  // the views' levels 2, 3, 4 (view_levels.glsl)
-        {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
-        {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},  //
         {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the previous frame's focus map (temporal prior)
         {11, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // its rays (PriorRays)
         {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the guide colours (weighted median)
@@ -275,9 +272,6 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
             gpu::DescriptorWrite::storageBuffer(4, *b.buffer, b.tableOffset, b.tableBytes),
             gpu::DescriptorWrite::sampledImage(5, asset.coarseViews(), linear_),
             gpu::DescriptorWrite::storageImage(6, coarse),
-            gpu::DescriptorWrite::sampledImage(7, asset.viewLevel(0), linear_),
-            gpu::DescriptorWrite::sampledImage(8, asset.viewLevel(1), linear_),
-            gpu::DescriptorWrite::sampledImage(9, asset.viewLevel(2), linear_),
             gpu::DescriptorWrite::sampledImage(10, item.prior ? *item.previousMap : noPrevious_, nearest_),
             gpu::DescriptorWrite::storageBuffer(11, *b.buffer, b.priorOffset, sizeof(shader::PriorRays)),
             // Written only when the chain is guided; otherwise a placeholder of the declared format.

@@ -43,7 +43,6 @@ layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
 layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
-#define LF_NODE_VIEW_LEVEL_BINDING 7 // 7, 8, 9: the views' levels 2..4 (view_levels.glsl)
 #define LF_NODE_PRIOR_BINDING 10     // 10, 11, 14: the previous map, its rays, the fallback list (temporal_prior.glsl)
 // The consensus colour at the chosen focus, where LF_NODE_FLAG_GUIDE asks for it (the weighted median's guide).
 layout(set = 0, binding = 12, rgba16f) uniform writeonly image2D guide;
@@ -66,7 +65,7 @@ float gSampleLayer[4]; // the layer and view each gathered sample reads: its cor
 vec2 gSampleView[4];
 #ifdef LF_NODE_WITH_LEVELS
 float gSpread; // the target pixel's footprint growth (view_levels.glsl)
-float gLevel;  // the views' level of the hypothesis being gathered
+float gLevel;  // the views' mip level of the hypothesis being gathered (the nearest: one bilinear read)
 #endif
 
 #include "colour_distance.h"
@@ -99,8 +98,9 @@ void gatherTap(vec2 offset, float d) {
     float z = depthOfDisparity(d);
     vec3 p = tap.origin + rayAtDepth(tap, z) * tap.direction;
 #ifdef LF_NODE_WITH_LEVELS
-    // The coarse pass scans one level below the fine pass' (levelScale 0.5).
-    gLevel = min(viewLevelAt(gSpread, z) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
+    // The coarse pass scans one level below the fine pass' (levelScale 0.5). The nearest level, not a blend
+    // of two: the scan compares dispersions, and half the texture reads (on lavapipe a blend reads both).
+    gLevel = min(floor(viewLevelAt(gSpread, z) + 0.5) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
 #endif
     float band = apertureBand();
     bool allSeen = true;
@@ -131,7 +131,7 @@ void gatherTap(vec2 offset, float d) {
 
 vec3 fetchSample(int v, vec2 s) {
 #ifdef LF_NODE_WITH_LEVELS
-    vec3 rgb = sampleViewAtLevel(gLevel, gSampleLayer[v], s / levelScale(), kEdges); // level 0 px
+    vec3 rgb = sampleViewAtLod(views, gSampleLayer[v], s / levelScale(), rays.viewSize, gLevel, kEdges);
 #else
     vec3 rgb = kCoarse ? sampleView(coarseViews, gSampleLayer[v], s, gScan.levelSize, kEdges)
                        : sampleView(views, gSampleLayer[v], s, gScan.levelSize, kEdges);

@@ -1,13 +1,10 @@
-// Level-of-detail sampling of the views (ViewLevels.hpp), shared by the focus and composite passes. The
-// includer declares `views` (level 0, RGBA8) and `coarseViews` (level 1, RGBA16F), defines
-// LF_NODE_VIEW_LEVEL_BINDING (the first of three bindings for levels 2..4) and includes edges.glsl and
-// node_ray.glsl first. With rays.viewLevels = 1 every sample is level 0's, exactly as without the chain.
+// Level-of-detail sampling of the views (ViewLevels.hpp), shared by the focus and composite passes: which
+// mip level of the view array matches a target pixel. The includer samples that level with edges.glsl's
+// sampleViewAtLod (one texture read: a branch per level would cost a read per level on lavapipe, which runs
+// both sides of every branch). Include after node_ray.glsl. With rays.viewLevels = 1 every sample is level
+// 0's, exactly as without the chain.
 #ifndef LF_NODE_VIEW_LEVELS_GLSL
 #define LF_NODE_VIEW_LEVELS_GLSL
-
-layout(set = 0, binding = LF_NODE_VIEW_LEVEL_BINDING + 0) uniform sampler2DArray viewLevel2;
-layout(set = 0, binding = LF_NODE_VIEW_LEVEL_BINDING + 1) uniform sampler2DArray viewLevel3;
-layout(set = 0, binding = LF_NODE_VIEW_LEVEL_BINDING + 2) uniform sampler2DArray viewLevel4;
 
 // How fast the ray's plane-parallel offset grows with the pixel: for a point z metres behind the plane, one
 // target pixel spans spread·|z + camera z| / z view px (every view has the same orientation and focal
@@ -33,43 +30,6 @@ float viewLevelAt(float spread, float z) {
     }
     float footprint = spread * abs(z + rays.camera.z) / max(z, 1e-9);
     return clamp(log2(max(footprint, 1e-9)) - 1.0, 0.0, float(rays.viewLevels - 1));
-}
-
-// Level l's size: each level is half the one above, rounded up.
-vec2 viewLevelSize(int level) {
-    ivec2 size = ivec2(rays.viewSize);
-    for (int l = 0; l < level; ++l) {
-        size = (size + 1) / 2;
-    }
-    return vec2(size);
-}
-
-// View `layer` of level `level` at s (px of level 0): level l's texel j is centred on level 0's
-// (j + ½)·2^l, so positions scale by 2^−l exactly.
-vec3 sampleViewOfLevel(int level, float layer, vec2 s, int edges) {
-    vec2 at = s * exp2(-float(level));
-    vec2 size = viewLevelSize(level);
-    if (level == 0) {
-        return sampleView(views, layer, at, size, edges);
-    } else if (level == 1) {
-        return sampleView(coarseViews, layer, at, size, edges);
-    } else if (level == 2) {
-        return sampleView(viewLevel2, layer, at, size, edges);
-    } else if (level == 3) {
-        return sampleView(viewLevel3, layer, at, size, edges);
-    }
-    return sampleView(viewLevel4, layer, at, size, edges);
-}
-
-// Trilinear between the two levels around `level`.
-vec3 sampleViewAtLevel(float level, float layer, vec2 s, int edges) {
-    int lower = int(floor(level));
-    float t = level - float(lower);
-    vec3 colour = sampleViewOfLevel(lower, layer, s, edges);
-    if (t > 0.0) {
-        colour = mix(colour, sampleViewOfLevel(lower + 1, layer, s, edges), t);
-    }
-    return colour;
 }
 
 #endif

@@ -23,8 +23,8 @@ using mat4 = glm::mat4;
 
 #define LF_NODE_GROUP 8
 
-// The views' level-of-detail chain (ViewLevels/ViewLevels.hpp): level 0 the views, 1 their coarse level,
-// 2 .. LF_NODE_VIEW_LEVELS − 1 each half the size of the one above.
+// The views' level-of-detail chain (ViewLevels/ViewLevels.hpp): the view array's mip levels, at most this
+// many (level 0 the views, each further level half the size of the one above).
 #define LF_NODE_VIEW_LEVELS 5
 
 // ProxyRays::proxy
