@@ -148,23 +148,22 @@ struct TemporalSettings {
 
 struct NodeSettings {
     // The live scan, as the renderer's (every scan, metric, colour distance, edge mode, block, saddle/border,
-    // filter chain; defaults the same but one). The node refuses what has no meaning per ray: the global
+    // filter chain; defaults the same but two). The node refuses what has no meaning per ray: the global
     // method, 16 views, depth of field, mapDivisor (InstanceDesc::mapScale) and the range
-    // (AssetOptions::range). The one default that differs: bilinear resampling. The renderer draws the views
-    // at their own scale, where Catmull-Rom gains 0.3-1.8 dB (docs/benchmarks.md, issue 13); the node draws
-    // them at any scale, and with Catmull-Rom the window scene's dolly missed its in-scene goals
+    // (AssetOptions::range). The first default that differs: bilinear resampling. The renderer draws the
+    // views at their own scale, where Catmull-Rom gains 0.3-1.8 dB (docs/benchmarks.md, issue 13); the node
+    // draws them at any scale, and with Catmull-Rom the window scene's dolly missed its in-scene goals
     // (lf_scene_eval_window: median 35.49 dB < 35.5, min 31.68 < 32), so it stays off until measured per
     // scale.
-    // Issue 13's later renderer defaults (sub-step refinement, edge-aware taps, two medians, 16 hypotheses)
-    // are not the node's either until measured in scene: the node keeps the defaults the in-scene goals were
-    // met with.
+    // Issue 13's later renderer defaults (sub-step refinement, edge-aware taps, two medians) are the node's
+    // too, measured in scene at 128^2 (docs/benchmarks.md "Issue 11: the box orbit"): the box orbit 25.86
+    // / 19.78 dB median / min, 5.19 % off -> 26.63 / 21.63 dB, 4.78 %; the window dolly 36.82 / 33.09 dB,
+    // +2.12 dB over the blend -> 37.41 / 33.28 dB, +2.37 dB; the sweep 37.34 / 36.65 -> 37.43 / 36.75 dB.
+    // The renderer's 16 hypotheses are not the node's: its in-scene goals were measured with 32.
     FocusSettings focus = [] {
         FocusSettings f;
         f.hypotheses = 32;
         f.resampling = Resampling::Bilinear;
-        f.subStep = false;
-        f.tapSigma = 0.0f;
-        f.filters = {MapFilter::Median};
         return f;
     }();
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
