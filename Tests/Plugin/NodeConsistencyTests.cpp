@@ -45,8 +45,11 @@ TEST_CASE("A window seen by the capture camera reproduces lightfield render", "[
         const node::RunnerView view{camera, {}};
         const node::RunnerFrame frame = runner.render(*node, std::span(&view, 1));
         const RenderResult reference = renderer.render({column, row}, settings);
-        const double p = psnr(frame.colour, reference.colour);
-        INFO("grid position (" << column << ", " << row << "): PSNR " << p << " dB");
+        // Inside the outer 2 px, as the variants below (interiorPsnr says why): with the sub-step refinement
+        // and edge-aware taps the frame's border differs from the renderer's there (43.6 dB over the whole
+        // frame at (0.5, 1.25), 69.2 dB inside).
+        const double p = interiorPsnr(frame.colour, reference.colour);
+        INFO("grid position (" << column << ", " << row << "): PSNR " << p << " dB inside the border");
         CHECK(p >= 50.0);
     }
     // The comparison can fail: the same window seen from another grid position differs clearly.
@@ -137,7 +140,7 @@ TEST_CASE(
 }
 
 // Issue 13's options (docs/method.md), each alone, and the renderer's default (Catmull-Rom, sub-step,
-// edge-aware taps, two medians), which the node offers but does not default to (NodeSettings::focus).
+// edge-aware taps, two medians), the node's defaults but for the resampling (NodeSettings::focus).
 TEST_CASE("The live scan reproduces lightfield render with issue 13's options and the renderer's default",
           "[node][gpu]") {
     Variants variants;
