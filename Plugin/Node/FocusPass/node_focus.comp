@@ -65,7 +65,7 @@ float gSampleLayer[4]; // the layer and view each gathered sample reads: its cor
 vec2 gSampleView[4];
 #ifdef LF_NODE_WITH_LEVELS
 float gSpread; // the target pixel's footprint growth (view_levels.glsl)
-float gLevel;  // the views' mip level of the hypothesis being gathered (the nearest: one bilinear read)
+float gLevel;  // the views' mip level of the hypothesis being gathered (fractional: between two levels)
 #endif
 
 #include "colour_distance.h"
@@ -98,9 +98,10 @@ void gatherTap(vec2 offset, float d) {
     float z = depthOfDisparity(d);
     vec3 p = tap.origin + rayAtDepth(tap, z) * tap.direction;
 #ifdef LF_NODE_WITH_LEVELS
-    // The coarse pass scans one level below the fine pass' (levelScale 0.5). The nearest level, not a blend
-    // of two: the scan compares dispersions, and half the texture reads (on lavapipe a blend reads both).
-    gLevel = min(floor(viewLevelAt(gSpread, z) + 0.5) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
+    // The coarse pass scans one level below the fine pass' (levelScale 0.5). Between two levels, as the
+    // composite: the nearest level alone costs less on lavapipe (1.24x against 1.51x full-resolution sampling,
+    // far dolly at 64 px) but its steps in the cost curve lost the box orbit 0.26 dB (lf_scene_eval_box).
+    gLevel = min(viewLevelAt(gSpread, z) + (kCoarse ? 1.0 : 0.0), float(rays.viewLevels - 1));
 #endif
     float band = apertureBand();
     bool allSeen = true;

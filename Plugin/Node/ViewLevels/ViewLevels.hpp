@@ -6,8 +6,8 @@
 //
 // The shaders sample the array with textureLod at the level whose texels match the target pixel's footprint
 // (view_levels.glsl): one texture read per sample, as without the chain, so a distant proxy samples
-// pre-filtered views instead of aliasing at the cost of full-resolution sampling. An asset made without the
-// chain has one level and samples it exactly as before.
+// pre-filtered views instead of aliasing (on lavapipe at 1.1-1.5x the cost of full-resolution sampling:
+// docs/benchmarks.md). An asset made without the chain has one level and samples it exactly as before.
 #include "Gpu/ComputePipeline.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/Descriptors.hpp"
