@@ -1,7 +1,7 @@
 #pragma once
 // A VkSampler: linear (trilinear where the image has mips) or nearest filtering (level 0 only), clamp-to-edge
-// (or repeat) addressing, normalised coordinates. The light field's out-of-image policies (mirror, alternate, ...) are implemented in the shaders, so
-// clamp is all they need; repeat is for textures of scenes.
+// (or repeat) addressing, normalised coordinates. The light field's out-of-image policies (mirror, alternate,
+// ...) are implemented in the shaders, so clamp is all they need; repeat is for textures of scenes.
 #include <vulkan/vulkan.h>
 
 #include <string>
