@@ -14,15 +14,14 @@ namespace {
 
 using codec::ChromaFormat;
 
-// docs/benchmarks.md "Cook quality" (the two `bench decode` commands there and the captures' run), as
-// losses in dB: keep the two in step. The captures' figure is the worse of depth_study and still_life.
+// docs/benchmarks.md "Cook quality" (session 5's table: the two `bench decode` baselines over the stride-4
+// protocol on the datasets and stride 2 on the captures, rendered with today's 16-hypothesis renderer), as
+// losses in dB: keep the two in step. The captures' figure is the worse of depth_study and still_life. Rows
+// measured with older renderers (4:2:0, CRF 14) are gone: the renderer's own gain moved every loss (CRF 26 /
+// 4:4:4 on cotton 4.27 -> 5.88 dB), so their figures no longer describe what a cook gives.
 constexpr std::array kMeasured{
-    MeasuredQuality{14, ChromaFormat::Yuv420, 8, 3.04, 0.47, std::nullopt},
-    MeasuredQuality{20, ChromaFormat::Yuv420, 8, 3.64, 0.56, 1.35},
-    MeasuredQuality{32, ChromaFormat::Yuv420, 8, 5.68, 1.03, 1.75},
-    MeasuredQuality{14, ChromaFormat::Yuv444, 8, 2.94, 0.15, 0.14},
-    MeasuredQuality{20, ChromaFormat::Yuv444, 8, 3.49, 0.24, 0.20},
-    MeasuredQuality{26, ChromaFormat::Yuv444, 8, 4.27, 0.39, 0.27},
+    MeasuredQuality{20, ChromaFormat::Yuv444, 8, 4.99, 0.31, 0.22},
+    MeasuredQuality{26, ChromaFormat::Yuv444, 8, 5.88, 0.56, 0.32},
 };
 
 // The text after " key=" (or at the start) in the cooker's parameters text, up to the next space.

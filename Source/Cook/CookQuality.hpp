@@ -29,7 +29,7 @@ std::span<const MeasuredQuality> measuredQualities();
 // The row for these settings, when they were measured (VP9, single-I, the CRF resolved).
 std::optional<MeasuredQuality> measuredQuality(const codec::EncodeSettings& settings);
 
-// "rendered novel views lose 4.27 dB on hci-cotton, 0.39 dB on lego, 0.27 dB on the bundled captures
+// "rendered novel views lose 5.88 dB on hci-cotton, 0.56 dB on lego, 0.32 dB on the bundled captures
 // (measured: docs/benchmarks.md "Cook quality")", or a line that says these settings were not measured.
 std::string expectedLossText(const codec::EncodeSettings& settings);
 // The same for the settings a cook encoded with: a quality chosen by measurement (sampleLossDb set) gets

@@ -73,10 +73,10 @@ TEST_CASE("cook and info print the measured loss of the default quality", "[tool
     INFO(fixed.err);
     REQUIRE(fixed.status == 0);
     CHECK_THAT(fixed.out, Contains("settings: codec=vp9 scheme=single-i crf=26 chroma=444") &&
-                              Contains("quality: rendered novel views lose 4.27 dB on hci-cotton"));
+                              Contains("quality: rendered novel views lose 5.88 dB on hci-cotton"));
     const auto info = test::runTool({"info", (root / "fixed.lfa").string()}, root);
-    CHECK_THAT(info.out, Contains("quality      rendered novel views lose 4.27 dB on hci-cotton, 0.39 dB on "
-                                  "lego, 0.27 dB on the bundled captures"));
+    CHECK_THAT(info.out, Contains("quality      rendered novel views lose 5.88 dB on hci-cotton, 0.56 dB on "
+                                  "lego, 0.32 dB on the bundled captures"));
     // --crf means a fixed quality; it does not go with auto, nor --max-loss with fixed.
     const auto both = test::runTool(
         {"cook", (root / "lf").string(), (root / "x.lfa").string(), "--quality", "auto", "--crf", "20"},

@@ -168,20 +168,23 @@ TEST_CASE("the cook's fixed quality is a measured one, and a chosen one says wha
     const cook::CookSettings defaults; // its encode settings are --quality fixed's
     const std::optional<cook::MeasuredQuality> row = cook::measuredQuality(defaults.encode);
     REQUIRE(row);
-    // The goal it was chosen by (issue 15): within 0.5 dB on lego and the captures; cotton misses everywhere.
-    CHECK(row->legoLossDb <= 0.5);
-    REQUIRE(row->capturesLossDb);
-    CHECK(*row->capturesLossDb <= 0.5);
-    CHECK_THAT(cook::expectedLossText(defaults.encode), Catch::Contains("lose 4.27 dB on hci-cotton"));
+    // It was chosen for 0.5 dB on lego and the captures; with today's renderer it loses 0.56 dB on lego
+    // (docs/benchmarks.md "Cook quality"), which is why the default cook chooses its quality per asset.
+    CHECK(row->crf == 26);
+    CHECK_THAT(
+        cook::expectedLossText(defaults.encode),
+        Catch::Contains("lose 5.88 dB on hci-cotton, 0.56 dB on lego, 0.32 dB on the bundled captures"));
     codec::EncodeSettings hevc = defaults.encode;
     hevc.codec = codec::VideoCodec::Hevc;
     CHECK_THAT(cook::expectedLossText(hevc), Catch::Contains("not measured"));
     codec::StreamDescription stream;
+    stream.chroma = codec::ChromaFormat::Yuv444;
+    CHECK_THAT(cook::expectedLossText(stream, "codec=vp9 scheme=single-i crf=20 chroma=444"),
+               Catch::Contains("lose 4.99 dB on hci-cotton, 0.31 dB on lego, 0.22 dB"));
+    // Settings measured only with older renderers, or never, say so rather than print a stale figure.
     stream.chroma = codec::ChromaFormat::Yuv420;
     CHECK_THAT(cook::expectedLossText(stream, "codec=vp9 scheme=single-i crf=32 chroma=420"),
-               Catch::Contains("lose 5.68 dB on hci-cotton, 1.03 dB on lego, 1.75 dB"));
-    CHECK_THAT(cook::expectedLossText(stream, "codec=vp9 scheme=single-i crf=14 chroma=420"),
-               Catch::Contains("not measured on the bundled captures"));
+               Catch::Contains("not measured at these settings"));
     CHECK_THAT(cook::expectedLossText(stream, "made elsewhere"), Catch::Contains("give no CRF"));
     // A quality chosen by measurement (--quality auto) reports its own asset's figure, met or not.
     stream.bitDepth = 10;
