@@ -96,15 +96,11 @@ std::string expectedLossText(const codec::EncodeSettings& settings) {
         return "expected loss not measured at these settings (docs/benchmarks.md \"Cook quality\" lists the "
                "measured ones)";
     }
-    char captures[64] = "not measured on the bundled captures";
-    if (row->capturesLossDb) {
-        std::snprintf(captures, sizeof captures, "%.2f dB on the bundled captures", *row->capturesLossDb);
-    }
     char text[256];
     std::snprintf(text, sizeof text,
-                  "rendered novel views lose %.2f dB on hci-cotton, %.2f dB on lego, %s against the uncooked "
-                  "views (measured: docs/benchmarks.md \"Cook quality\")",
-                  row->cottonLossDb, row->legoLossDb, captures);
+                  "rendered novel views lose %.2f dB on hci-cotton, %.2f dB on lego, %.2f dB on the bundled "
+                  "captures against the uncooked views (measured: docs/benchmarks.md \"Cook quality\")",
+                  row->cottonLossDb, row->legoLossDb, row->capturesLossDb);
     return text;
 }
 

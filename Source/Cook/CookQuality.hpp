@@ -18,10 +18,9 @@ struct MeasuredQuality {
     int crf = 0;
     codec::ChromaFormat chroma = codec::ChromaFormat::Yuv420;
     int bitDepth = 8;
-    double cottonLossDb = 0.0; // hci-cotton, stride 4 (positive: worse than uncooked)
-    double legoLossDb = 0.0;   // stanford-lego-knights-256, stride 4
-    // The worse of the two bundled captures (depth_study, still_life), stride 2; empty where not measured.
-    std::optional<double> capturesLossDb;
+    double cottonLossDb = 0.0;   // hci-cotton, stride 4 (positive: worse than uncooked)
+    double legoLossDb = 0.0;     // stanford-lego-knights-256, stride 4
+    double capturesLossDb = 0.0; // the worse of the two bundled captures (depth_study, still_life), stride 2
 };
 
 std::span<const MeasuredQuality> measuredQualities();
