@@ -33,5 +33,6 @@ if(TARGET lightfield AND TARGET lf_c_api)
     target_link_libraries(lf_c_api_test PRIVATE lf_c_api)
     add_dependencies(lf_c_api_test lf_c_api_test_content)
     add_test(NAME lf_c_api_test COMMAND lf_c_api_test ${lf_c_api_content} ${lf_c_api_lfa} ${CMAKE_BINARY_DIR}/test-tmp)
-    set_tests_properties(lf_c_api_test PROPERTIES TIMEOUT 300)
+    # 54 s on a quiet 2-core machine, near 300 s when the machine is shared: the Catch2 tests' 600 s.
+    set_tests_properties(lf_c_api_test PROPERTIES TIMEOUT 600)
 endif()
