@@ -97,7 +97,9 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
     if (f.range || f.autoRange)
         fail(Errc::InvalidArgument,
              "node settings: the focus range is the asset's (AssetOptions::range when it is created)");
-    if (focus_) // before the settings change: a failure leaves the node as it was
+    // Before the settings change, so a failure leaves the node as it was; only a focus change recompiles (a
+    // host that turns the temporal prior's knobs keeps its pipelines: seconds each on lavapipe).
+    if (focus_ && !(f == settings_.focus))
         adoptFocusPass(std::make_unique<FocusPass>(*context_, f));
     settings_ = settings;
 }

@@ -84,6 +84,7 @@ struct DepthOfField {
     float focusDisparity = 0.0f; // disparity that stays sharp
     float range = 1.0f;          // |d - focus| within this stays sharp (px of disparity)
     int maxKernelRadius = 8;     // taps per side at the largest defocus, 0..32
+    bool operator==(const DepthOfField&) const = default;
 };
 
 constexpr std::size_t kMaxMapFilters = 8;
@@ -153,6 +154,8 @@ struct FocusSettings {
     std::vector<MapFilter> filters{MapFilter::Median, MapFilter::Median};
     DepthOfField depthOfField;
     int mapDivisor = 1; // focus map resolution = output / mapDivisor: 1, 2, 4 or 8
+    // Compared by the node to keep its compiled focus pipelines when only other settings change.
+    bool operator==(const FocusSettings&) const = default;
 };
 
 // The automatic block radius: linear in the pixel count as the thesis measured (2.5 px at 1920 x 1080,
