@@ -2,6 +2,10 @@
 // lf::node::TemporalSettings).
 #include "CApi/Handles.hpp"
 
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+
 using namespace lf;
 using namespace lf::capi;
 
@@ -18,6 +22,7 @@ lf_temporal_settings toC(const node::TemporalSettings& t) {
     c.history_current_weight = t.historyCurrentWeight;
     c.history_depth_tolerance = t.historyDepthTolerance;
     c.history_clamp_margin = t.historyClampMargin;
+    c.refresh_period = std::uint32_t(t.refreshPeriod);
     return c;
 }
 
@@ -29,6 +34,9 @@ int count(std::uint32_t value, const char* field) {
     return int(value);
 }
 
+// Version 1 ended with history_clamp_margin.
+constexpr std::size_t kVersionOneSize = offsetof(lf_temporal_settings, refresh_period);
+
 } // namespace
 
 extern "C" {
@@ -37,8 +45,12 @@ lf_result lf_node_get_temporal(lf_node node, lf_temporal_settings* settings) {
     const Log log = node && node->magic == kNodeMagic ? node->log : Log{};
     return guarded(log, "lf_node_get_temporal", [&] {
         lf_node_T& n = requireNode(node);
-        requireStruct(settings, "lf_temporal_settings");
-        *settings = toC(n.node->settings().temporal);
+        requireStruct(settings, "lf_temporal_settings", kVersionOneSize);
+        // A version-1 caller's struct ends before refresh_period: only its own bytes are written.
+        const lf_temporal_settings all = toC(n.node->settings().temporal);
+        const std::uint32_t size = std::min<std::uint32_t>(settings->size, sizeof(all));
+        std::memcpy(settings, &all, size);
+        settings->size = size;
         return LF_SUCCESS;
     });
 }
@@ -47,7 +59,7 @@ lf_result lf_node_set_temporal(lf_node node, const lf_temporal_settings* setting
     const Log log = node && node->magic == kNodeMagic ? node->log : Log{};
     return guarded(log, "lf_node_set_temporal", [&] {
         lf_node_T& n = requireNode(node);
-        requireStruct(settings, "lf_temporal_settings");
+        requireStruct(settings, "lf_temporal_settings", kVersionOneSize);
         node::NodeSettings next = n.node->settings();
         next.temporal.steps = count(settings->steps, "steps");
         next.temporal.iterations = count(settings->iterations, "iterations");
@@ -57,6 +69,9 @@ lf_result lf_node_set_temporal(lf_node node, const lf_temporal_settings* setting
         next.temporal.historyCurrentWeight = settings->history_current_weight;
         next.temporal.historyDepthTolerance = settings->history_depth_tolerance;
         next.temporal.historyClampMargin = settings->history_clamp_margin;
+        if (holdsMember(settings->size, offsetof(lf_temporal_settings, refresh_period),
+                        sizeof(settings->refresh_period)))
+            next.temporal.refreshPeriod = count(settings->refresh_period, "refresh_period");
         n.node->setSettings(next); // validates every value (lf::Error naming the field)
         return LF_SUCCESS;
     });

@@ -58,6 +58,9 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
         fail(Errc::InvalidArgument, "node settings: temporal.iterations must be 1..16, got ", t.iterations);
     if (t.followSteps < 0 || t.followSteps > 16)
         fail(Errc::InvalidArgument, "node settings: temporal.followSteps must be 0..16, got ", t.followSteps);
+    if (t.refreshPeriod < 0 || t.refreshPeriod > 64)
+        fail(Errc::InvalidArgument, "node settings: temporal.refreshPeriod must be 0..64, got ",
+             t.refreshPeriod);
     if (!(t.cutDistance > 0.0f && t.cutDistance <= 10.0f))
         fail(Errc::InvalidArgument, "node settings: temporal.cutDistance must be in (0, 10], got ",
              t.cutDistance);
@@ -328,12 +331,19 @@ shader::PriorRays LightFieldNode::resolvePrior(DrawItem& item, bool cameraCut) {
         isCameraCut(settings_.temporal, *state.previousModelView, item.modelView, inst.desc.asset->grid()))
         history.drop();
     item.focus.prior = history.valid;
-    item.focus.previousMap = history.valid ? &history.previous.maps[history.resultIndex] : nullptr;
-    if (!history.valid)
+    if (!history.valid) {
+        item.focus.previousMap = nullptr;
         return {};
+    }
+    // A still camera (live): the prior is the previous scan's map before the filter chain, and the tiles take
+    // turns for the full scan (docs/node.md "Temporal prior").
+    const bool live = focus_->scansLive(inst.desc.focus);
+    const bool still = live && history.rawWritten && sameRays(history.rays, item.rays);
+    item.focus.previousMap = still ? &history.previous.raw : &history.previous.maps[history.resultIndex];
     const FocusRange& range = inst.desc.asset->range();
     return priorRays(history, settings_.temporal,
-                     (range.max - range.min) / float(std::max(settings_.focus.hypotheses - 1, 1)));
+                     (range.max - range.min) / float(std::max(settings_.focus.hypotheses - 1, 1)), still,
+                     live);
 }
 
 void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t frame, bool cameraCut) {
@@ -482,7 +492,8 @@ void LightFieldNode::execute(const ExecuteContext& ctx) {
             InstanceState& inst = *item.instance;
             CameraState& state = inst.camera(item.camera);
             if (inst.desc.temporalPrior && focus_->scansAroundPrior(inst.desc.focus))
-                commitHistory(state.focusMaps, state.temporal, item.rays, item.resultIndex);
+                commitHistory(state.focusMaps, state.temporal, item.rays, item.resultIndex,
+                              item.focus.prior && focus_->scansLive(inst.desc.focus));
             if (inst.desc.colourHistory)
                 state.colourHistory.advance(ctx.frame, item.rays);
         }

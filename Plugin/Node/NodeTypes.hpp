@@ -134,6 +134,11 @@ struct TemporalSettings {
     // full scan's map on 99.1 % of the resolved pixels, 97.8 % with 3; the steady frame costs 0.70x the full
     // scan instead of 0.51x on the window sweep: docs/benchmarks.md issue 12).
     int followSteps = 3;
+    // A still camera (its rays, and the instance, as in the previous frame): the live scan's tiles of 8 x 8
+    // texels take turns for the full scan, one in refreshPeriod of them a frame, and the others scan around
+    // the previous frame's map before the filter chain, so after refreshPeriod still frames the map is the
+    // full scan's on every texel (test). 0: off. A moving camera is unaffected.
+    int refreshPeriod = 8;
     float cutDistance = 0.25f; // a move beyond this fraction of the camera's distance to the grid is a cut
     float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
     // The colour history (InstanceDesc::colourHistory); its cuts are the prior's.

@@ -96,6 +96,8 @@ public:
                     desc.temporalPrior = booleanOption(optionField, value);
                 else if (key == "temporal_follow_steps")
                     settings.temporal.followSteps = int(numberOption(optionField, value, 0.0f, 16.0f));
+                else if (key == "temporal_refresh_period")
+                    settings.temporal.refreshPeriod = int(numberOption(optionField, value, 0.0f, 64.0f));
                 else if (key == "colour_history")
                     desc.colourHistory = booleanOption(optionField, value);
                 else if (key == "history_weight")
@@ -107,7 +109,9 @@ public:
                 else
                     fail(Errc::BadAsset, optionField,
                          ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
-                         "hypotheses, depth_mode, temporal_prior, temporal_follow_steps, colour_history, "
+                         "hypotheses, depth_mode, temporal_prior, temporal_follow_steps, "
+                         "temporal_refresh_period, "
+                         "colour_history, "
                          "history_weight, level_of_detail)");
             }
             desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);

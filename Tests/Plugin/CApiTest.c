@@ -298,8 +298,9 @@ int main(int argc, char** argv) {
     REQUIRE_OK(lf_instance_memory(node, instance, &withPrior));
     /* ... and the list of texels its fallback dispatch scans in full, in both sets of maps (the current and
      * the kept ones swap every frame): a 16-byte header (the indirect arguments and count, temporal_prior.h)
-     * and one uint32 per map texel each. */
-    EXPECT(withPrior == beforePrior + instanceBytes + 2u * (16u + (uint64_t)SIZE * SIZE * 4));
+     * and one uint32 per map texel each; and the scan's unfiltered map (a still camera's prior), a float per
+     * texel. */
+    EXPECT(withPrior == beforePrior + instanceBytes + 2u * (16u + 2u * (uint64_t)SIZE * SIZE * 4));
     /* Its settings: the node's defaults (TemporalSettings), a change round-trips and renders, a value out of
      * range is refused with its field named and the settings stay as they were. */
     lf_temporal_settings temporal;
@@ -307,16 +308,21 @@ int main(int argc, char** argv) {
     temporal.size = sizeof temporal;
     REQUIRE_OK(lf_node_get_temporal(node, &temporal));
     EXPECT(temporal.steps == 2 && temporal.iterations == 3 && temporal.follow_steps == 3 &&
-           temporal.cut_distance == 0.25f && temporal.cut_angle == 0.35f);
+           temporal.cut_distance == 0.25f && temporal.cut_angle == 0.35f && temporal.refresh_period == 8);
     lf_temporal_settings changedTemporal = temporal;
     changedTemporal.follow_steps = 0;
     changedTemporal.steps = 4;
+    changedTemporal.refresh_period = 16;
     REQUIRE_OK(lf_node_set_temporal(node, &changedTemporal));
     REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
     lf_temporal_settings badTemporal = changedTemporal;
     badTemporal.follow_steps = 17;
     EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
                  "followSteps must be 0..16");
+    badTemporal = changedTemporal;
+    badTemporal.refresh_period = 65;
+    EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
+                 "temporal.refreshPeriod must be 0..64");
     badTemporal = changedTemporal;
     badTemporal.steps = 0;
     EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
@@ -339,7 +345,22 @@ int main(int argc, char** argv) {
     memset(&keptTemporal, 0, sizeof keptTemporal);
     keptTemporal.size = sizeof keptTemporal;
     REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
-    EXPECT(keptTemporal.follow_steps == 0 && keptTemporal.steps == 4 && keptTemporal.iterations == 3);
+    EXPECT(keptTemporal.follow_steps == 0 && keptTemporal.steps == 4 && keptTemporal.iterations == 3 &&
+           keptTemporal.refresh_period == 16);
+    /* A version-1 caller (no refresh_period): its struct is read and written up to history_clamp_margin, and
+     * the node keeps its refresh period. */
+    lf_temporal_settings versionOne = changedTemporal;
+    versionOne.size = (uint32_t)offsetof(lf_temporal_settings, refresh_period);
+    versionOne.refresh_period = 0;
+    REQUIRE_OK(lf_node_set_temporal(node, &versionOne));
+    memset(&keptTemporal, 0, sizeof keptTemporal);
+    keptTemporal.size = (uint32_t)offsetof(lf_temporal_settings, refresh_period);
+    keptTemporal.refresh_period = 99u;
+    REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
+    EXPECT(keptTemporal.steps == 4 && keptTemporal.refresh_period == 99u);
+    keptTemporal.size = sizeof keptTemporal;
+    REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
+    EXPECT(keptTemporal.refresh_period == 16);
     REQUIRE_OK(lf_node_set_temporal(node, &temporal)); /* back to the defaults */
     EXPECT(temporal.history_current_weight == 0.2f && temporal.history_depth_tolerance == 0.05f &&
            temporal.history_clamp_margin == 0.0f);

@@ -1,6 +1,6 @@
 // The temporal prior of the live and hybrid focus (issue 12 item 2, must-show 4): a camera cut (host flag or
-// a jump) gives exactly a fresh node's frame; a static camera converges to the full scan's focus on the
-// pixels the full scan resolves (97 %: see the static test); stereo, several instances and a streamed asset
+// a jump) gives exactly a fresh node's frame; a static camera converges to the full scan's focus on every
+// pixel the full scan resolves (the still camera's refresh); stereo, several instances and a streamed asset
 // draw with the prior as each camera, instance and resident asset does alone; and with the prior off, every
 // frame of a moving camera is exactly a fresh node's (nothing is carried between frames).
 //
@@ -89,52 +89,99 @@ TEST_CASE("A static camera with the temporal prior converges to the full scan's 
     full.reset(false, node::FocusMode::Live);
     const node::RunnerFrame reference = scene.draw(full, camera);
     // The pixels the full scan resolves: where the default pyramid finds what a brute-force scan of every
-    // hypothesis finds.
+    // hypothesis finds (the prior's fallback and refresh scan by brute force).
     node::NodeSettings bruteSettings;
     bruteSettings.focus.scan = ScanMethod::BruteForce;
     Rig brute(scene.runner, scene.lightField, false, 0, bruteSettings);
     brute.reset(false, node::FocusMode::Live);
     const node::RunnerFrame exhaustive = scene.draw(brute, camera);
-    // With the prior: start from another pose, so the frames at the camera scan around a reprojected prior.
-    // followSteps 0 gives every texel whose minimum leaves the narrow window the full scan; the default
-    // follows the descent 3 hypotheses first (cheaper: docs/benchmarks.md issue 12) and may stop in a local
-    // minimum.
-    for (const int follow : {0, node::TemporalSettings{}.followSteps}) {
+    // With the prior: start from another pose, so the first frame at the camera scans around a reprojected
+    // prior; then the camera stays. Each still frame gives one in refreshPeriod of the map's tiles the full
+    // scan and scans the others around the previous frame's unfiltered map, so after refreshPeriod still
+    // frames every texel holds its full scan's minimum (the narrow scan around it finds it again). Without
+    // the refresh (refreshPeriod 0) a texel whose narrow window around the filtered prior holds a local
+    // minimum keeps it: measured below, as the count the refresh closes. followSteps 0 gives every texel
+    // whose minimum leaves the window the full scan at once; the default follows the descent 3 hypotheses
+    // first.
+    const int period = node::TemporalSettings{}.refreshPeriod;
+    REQUIRE(period > 0);
+    struct Case {
+        int follow;
+        int refresh;
+    };
+    for (const Case test : {Case{0, period}, Case{node::TemporalSettings{}.followSteps, period},
+                            Case{node::TemporalSettings{}.followSteps, 0}}) {
         node::NodeSettings settings;
-        settings.temporal.followSteps = follow;
+        settings.temporal.followSteps = test.follow;
+        settings.temporal.refreshPeriod = test.refresh;
         Rig prior(scene.runner, scene.lightField, false, 0, settings);
         prior.reset(true, node::FocusMode::Live);
         scene.draw(prior, cameraAt(0.0f));
         node::RunnerFrame converged;
-        for (int frame = 0; frame < 4; ++frame)
+        // One moving frame, then refreshPeriod still frames after the first (whose prior is the moving
+        // frame's unfiltered map), and one more: the map stays the full scan's once it is.
+        for (int frame = 0; frame < period + 3; ++frame)
             converged = scene.draw(prior, camera);
         int resolved = 0;
         int agree = 0;
+        int covered = 0;
+        int sameAsBrute = 0;
         float worst = 0.0f;
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x) {
                 const float z = viewDepth(camera, reference.depth, x, y);
                 const float zBrute = viewDepth(camera, exhaustive.depth, x, y);
+                const float zConverged = viewDepth(camera, converged.depth, x, y);
+                if (zBrute > 0.0f) {
+                    ++covered;
+                    sameAsBrute += std::abs(zConverged - zBrute) <= 1e-4f * zBrute ? 1 : 0;
+                }
                 if (z <= 0.0f || std::abs(z - zBrute) > 1e-4f * z)
                     continue;
                 ++resolved;
-                const float error = std::abs(viewDepth(camera, converged.depth, x, y) - z) / z;
+                const float error = std::abs(zConverged - z) / z;
                 worst = std::max(worst, error);
                 agree += error <= 1e-4f ? 1 : 0;
             }
-        INFO("followSteps " << follow << ": " << resolved << " resolved pixels, " << agree
-                            << " identical, worst relative depth error " << worst);
+        INFO("followSteps " << test.follow << ", refreshPeriod " << test.refresh << ": " << resolved
+                            << " resolved pixels, " << agree
+                            << " within 1e-4 in depth, worst relative depth error " << worst << "; "
+                            << sameAsBrute << " of " << covered
+                            << " covered pixels as the brute-force scan's");
         REQUIRE(resolved >= size * size / 3);
-        // Issue 12 asks for every resolved pixel; measured: with followSteps 0, 1707 of 1723 identical, the
-        // other 16 held by a local minimum inside the narrow window around the filtered prior (worst 16 % in
-        // depth); with the default 3, 1685 (97.8 %): the price of the cheaper steady frame. Misses, reported
-        // in docs/benchmarks.md; the checks state what holds. With the node's focus defaults = the
-        // renderer's (sub-step refinement, edge-aware taps, two medians: the prior is filtered twice) fewer
-        // hold: 1548 of 1583 (97.8 %) with followSteps 0 (1564 within 1 % in depth, worst 18 %), 1522 (96.1
-        // %) with 3 (worst 28 %).
-        CHECK(agree >= resolved * (follow == 0 ? 97 : 96) / 100);
+        if (test.refresh > 0) {
+            // Issue 12 must-show 4: every pixel the full scan resolves, within 1e-4 of its depth (float
+            // rounding of the same costs in another pipeline); and every covered pixel as the brute-force
+            // scan's, which the refresh runs.
+            CHECK(agree == resolved);
+            CHECK(sameAsBrute == covered);
+        } else {
+            // Without the refresh some are held by a local minimum (measured: 1548 of 1583 with followSteps
+            // 0, 1522 with 3, before the refresh existed): the check only says the refresh is what closes it.
+            CHECK(agree < resolved);
+        }
         requireCleanValidation(scene.runner, *prior.node);
     }
+}
+
+TEST_CASE("The still camera's refresh leaves a moving camera's frames as they were",
+          "[node][gpu][temporal]") {
+    Scene scene;
+    node::NodeSettings off;
+    off.temporal.refreshPeriod = 0;
+    Rig refreshed(scene.runner, scene.lightField, false);
+    Rig plain(scene.runner, scene.lightField, false, 0, off);
+    refreshed.reset(true, node::FocusMode::Live);
+    plain.reset(true, node::FocusMode::Live);
+    for (float x : kTemporalPath)
+        CHECK(sameFrame(scene.draw(refreshed, cameraAt(x)), scene.draw(plain, cameraAt(x))));
+    // A still frame differs (the refresh and the unfiltered prior), so the check above could fail.
+    bool anyDifferent = false;
+    for (int frame = 0; frame < 3; ++frame)
+        anyDifferent = anyDifferent || !sameFrame(scene.draw(refreshed, cameraAt(kTemporalPath.back())),
+                                                  scene.draw(plain, cameraAt(kTemporalPath.back())));
+    CHECK(anyDifferent);
+    requireCleanValidation(scene.runner, *refreshed.node);
 }
 
 namespace {

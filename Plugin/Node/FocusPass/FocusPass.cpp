@@ -63,12 +63,13 @@ int filterReach(std::span<const MapFilter> chain) {
 
 bool FocusMaps::fits(int width, int height, bool pyramid, bool guided, bool listed) const {
     return maps[0].valid() && int(maps[0].width()) >= width && int(maps[0].height()) >= height &&
-           coarse.valid() == pyramid && guide.valid() == guided && (!listed || priorList.valid());
+           coarse.valid() == pyramid && guide.valid() == guided &&
+           (!listed || (priorList.valid() && raw.valid()));
 }
 
 std::uint64_t FocusMaps::bytes() const {
     std::uint64_t total = 0;
-    for (const gpu::Image* map : {&maps[0], &maps[1], &coarse})
+    for (const gpu::Image* map : {&maps[0], &maps[1], &coarse, &raw})
         if (map->valid())
             total += std::uint64_t(map->width()) * map->height() * sizeof(float);
     if (guide.valid())
@@ -92,6 +93,7 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
         {12, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the guide colours (weighted median)
         {13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // FocusParams
         {14, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // the prior's fallback list (temporal_prior.h)
+        {15, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the unfiltered map (temporal prior, live)
     };
     return kBindings;
 }
@@ -99,7 +101,8 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
 FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
     : context_(&context), settings_(f), linear_(context, gpu::Filter::Linear, "lf::node view sampler"),
       nearest_(context, gpu::Filter::Nearest, "lf::node map sampler"),
-      placeholderGuide_(makeGuide(context, 1, 1, "lf::node placeholder guide")) {
+      placeholderGuide_(makeGuide(context, 1, 1, "lf::node placeholder guide")),
+      placeholderRaw_(makeMap(context, 1, 1, "lf::node placeholder unfiltered map")) {
     // Brute force always: the precomputed and hybrid modes use it; then the live scan's passes.
     std::vector<int> scans{LF_SCAN_BRUTE};
     if (f.scan == ScanMethod::Pyramid) {
@@ -120,6 +123,10 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
     noList_ = gpu::Buffer(context, {LF_NODE_PRIOR_LIST_HEADER_BYTES + sizeof(std::uint32_t),
                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryKind::DeviceLocal,
                                     "lf::node no prior fallback list"});
+}
+
+gpu::Image& FocusPass::rawTarget(const FocusItem& item) const {
+    return item.prior && item.maps->raw.valid() ? item.maps->raw : placeholderRaw_;
 }
 
 int FocusPass::pipelineKey(int scan, bool levels) {
@@ -243,6 +250,8 @@ void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, bool prior,
         made.coarse = makeMap(*context_, (width + 1) / 2, (height + 1) / 2, "lf::node pyramid coarse map");
     if (guided)
         made.guide = makeGuide(*context_, width, height, "lf::node guide colours");
+    if (prior)
+        made.raw = makeMap(*context_, width, height, "lf::node unfiltered focus map");
     if (prior) // every texel may be listed once
         made.priorList =
             gpu::Buffer(*context_, {LF_NODE_PRIOR_LIST_HEADER_BYTES +
@@ -281,6 +290,7 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
                                                 sizeof(shader::FocusParams)),
             gpu::DescriptorWrite::storageBuffer(14, item.maps->priorList.valid() ? item.maps->priorList
                                                                                  : noList_),
+            gpu::DescriptorWrite::storageImage(15, rawTarget(item)),
         };
         item.sets[i] = pipeline(pipelineKey(scans[i], item.levels)).allocateSet(sets, writes);
     }
@@ -320,6 +330,7 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
         target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
         gpu::Image& guide = item.maps->guide.valid() ? item.maps->guide : placeholderGuide_;
         guide.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        rawTarget(item).transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
         if (refine)
             item.maps->coarse.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
         // The coarse pass covers the map with texels of twice the size.

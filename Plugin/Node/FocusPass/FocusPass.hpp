@@ -34,6 +34,7 @@ struct FocusMaps {
     gpu::Image coarse;
     gpu::Image guide; // the scan's consensus colours (RGBA16F), where the filter chain has a weighted median
     gpu::Buffer priorList; // the temporal prior's fallback list (temporal_prior.h), where the prior is on
+    gpu::Image raw; // and the scan's map before the filter chain (a still camera's next prior), live only
     bool fits(int width, int height, bool pyramid, bool guided, bool listed) const;
     std::uint64_t bytes() const;
 };
@@ -109,6 +110,8 @@ private:
     void startPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
     void finishPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
     static int pipelineKey(int scan, bool levels);
+    gpu::Image&
+    rawTarget(const FocusItem& item) const; // the unfiltered map the item writes, or the placeholder
     std::vector<int> dispatchScans(const FocusItem& item) const; // LF_SCAN_* (or kPriorScan) per dispatch
     gpu::ComputePipeline makePipeline(int scan, int priorKey, bool levels) const; // priorKey 0: none
 
@@ -119,6 +122,7 @@ private:
     // Bound as the guide where the chain has no weighted median (the binding is declared RGBA16F). Its layout
     // changes in record(), which is const towards the pass' settings.
     mutable gpu::Image placeholderGuide_;
+    mutable gpu::Image placeholderRaw_; // bound as the unfiltered map where none is written (R32F)
     std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*, and the prior's keys
     gpu::Image noPrevious_;                         // bound as the previous map where there is none
     gpu::Buffer noList_;                            // bound as the fallback list where there is none

@@ -43,7 +43,8 @@ layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
 layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
-#define LF_NODE_PRIOR_BINDING 10     // 10, 11, 14: the previous map, its rays, the fallback list (temporal_prior.glsl)
+#define LF_NODE_PRIOR_BINDING 10 // 10, 11, 14, 15: the previous map, its rays, the fallback list, the unfiltered
+                                 // map written (temporal_prior.glsl)
 // The consensus colour at the chosen focus, where LF_NODE_FLAG_GUIDE asks for it (the weighted median's guide).
 layout(set = 0, binding = 12, rgba16f) uniform writeonly image2D guide;
 
@@ -171,6 +172,10 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
         return hypothesisAt(chosenIndex(scanHypotheses(kScan, texel, 0)));
     }
     float prior;
+    if (refreshTurn(texel)) {
+        listForFullScan(texel); // a still camera's refresh: this tile's turn for the full scan
+        return kListed;
+    }
     if (reprojectPrior(ray, c, interval, prior)) {
         int n = gScan.hypotheses;
         float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
@@ -288,6 +293,9 @@ void main() {
         float reach = params.neededRadius + (kCoarse ? rays.mapScale : 0.0); // a coarse texel spans two
         if (!nearCoverage(gPixel, reach)) {
             imageStore(focusMap, texel, vec4(0.5 * (rays.rangeMin + rays.rangeMax)));
+#ifdef LF_NODE_WITH_PRIOR
+            storeRaw(texel, 0.5 * (rays.rangeMin + rays.rangeMax));
+#endif
             return;
         }
         c.tMin = -3.4e38;
@@ -338,6 +346,9 @@ void main() {
     }
 #endif
     imageStore(focusMap, texel, vec4(d));
+#ifdef LF_NODE_WITH_PRIOR
+    storeRaw(texel, d);
+#endif
     if (!kCoarse && (params.flags & LF_NODE_FLAG_GUIDE) != 0) {
         imageStore(guide, texel, vec4(consensusColour(d), 1.0));
     }

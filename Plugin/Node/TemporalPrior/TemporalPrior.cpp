@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 namespace lf::node {
@@ -31,8 +32,13 @@ bool isCameraCut(const TemporalSettings& settings, const glm::mat4& previousMode
     return !(cosine >= std::cos(settings.cutAngle));
 }
 
+bool sameRays(const shader::ProxyRays& a, const shader::ProxyRays& b) {
+    // Both are built field by field from value-initialised blocks (padding zero): bytes compare.
+    return std::memcmp(&a, &b, sizeof(a)) == 0;
+}
+
 shader::PriorRays priorRays(const TemporalHistory& history, const TemporalSettings& settings,
-                            float hypothesisStep) {
+                            float hypothesisStep, bool still, bool writeRaw) {
     const shader::ProxyRays& r = history.rays;
     shader::PriorRays p{};
     p.assetToClip = r.assetToClip;
@@ -47,11 +53,16 @@ shader::PriorRays priorRays(const TemporalHistory& history, const TemporalSettin
     p.steps = settings.steps;
     p.iterations = settings.iterations;
     p.followSteps = settings.followSteps;
+    p.refreshPeriod = settings.refreshPeriod;
+    p.refreshPhase = still && settings.refreshPeriod > 0 ? history.stillFrames % settings.refreshPeriod : -1;
+    p.writeRaw = writeRaw ? 1 : 0;
     return p;
 }
 
 void commitHistory(FocusMaps& written, TemporalHistory& history, const shader::ProxyRays& rays,
-                   int resultIndex) {
+                   int resultIndex, bool rawWritten) {
+    history.stillFrames = history.valid && sameRays(history.rays, rays) ? history.stillFrames + 1 : 0;
+    history.rawWritten = rawWritten;
     std::swap(written, history.previous);
     history.resultIndex = resultIndex;
     history.rays = rays;

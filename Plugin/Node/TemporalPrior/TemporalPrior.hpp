@@ -22,8 +22,17 @@ struct TemporalHistory {
     int resultIndex = 0;      // after the filter chain
     shader::ProxyRays rays{}; // the previous frame's rays
     bool valid = false;       // false: no previous frame, or dropped by a cut
-    void drop() { valid = false; }
+    bool rawWritten = false; // the previous frame's scan also wrote previous.raw (a live scan with the prior)
+    int stillFrames = 0;     // consecutive frames whose rays equalled the one before (the refresh's turns)
+    void drop() {
+        valid = false;
+        stillFrames = 0;
+    }
 };
+
+// Whether two frames' rays are the same (the camera and the instance did not move, nor the viewport or the
+// rectangle): a still camera, whose prior is refreshed tile by tile with the full scan.
+bool sameRays(const shader::ProxyRays& a, const shader::ProxyRays& b);
 
 // Whether the camera moved (in the asset's space: camera or instance motion) between two frames by more
 // than the settings allow: the distance moved beyond cutDistance times the camera's distance from the
@@ -31,13 +40,16 @@ struct TemporalHistory {
 bool isCameraCut(const TemporalSettings& settings, const glm::mat4& previousModelView,
                  const glm::mat4& modelView, const GridMetadata& grid);
 
-// The prior's block for this frame, from the history.
+// The prior's block for this frame, from the history. `still`: the rays equal the history's (sameRays) and
+// the previous frame wrote its unfiltered map: this frame's refresh phase is set. `writeRaw`: the scan writes
+// its unfiltered map (a live scan).
 shader::PriorRays priorRays(const TemporalHistory& history, const TemporalSettings& settings,
-                            float hypothesisStep);
+                            float hypothesisStep, bool still, bool writeRaw);
 
 // After the frame is recorded: the maps it wrote become the history and the history's maps are written
-// next (double buffering, so the pass never reads the map it writes).
+// next (double buffering, so the pass never reads the map it writes). `rawWritten`: the frame's scan wrote
+// written.raw.
 void commitHistory(FocusMaps& written, TemporalHistory& history, const shader::ProxyRays& rays,
-                   int resultIndex);
+                   int resultIndex, bool rawWritten);
 
 } // namespace lf::node

@@ -5,8 +5,9 @@
 // point on the current ray, project the point into the previous frame, read the previous map there, repeat.
 // It is missing where the point falls beyond the previous map's edge or where the iteration does not settle (a
 // disocclusion: the previous frame saw something else there); where the previous ray missed the proxy (new
-// coverage at its edge) the neighbouring value it falls on is taken as a start, which the narrow scan checks. Needs `rays` (node_shared.h), node_ray.glsl, `gPixel`, and defines the previous map's bindings
-// (LF_NODE_PRIOR_BINDING + 0, 1) and the fallback list's (+ 4).
+// coverage at its edge) the neighbouring value it falls on is taken as a start, which the narrow scan checks.
+// Needs `rays` (node_shared.h), node_ray.glsl, `gPixel`, and defines the previous map's bindings
+// (LF_NODE_PRIOR_BINDING + 0, 1), the fallback list's (+ 4) and the unfiltered map's (+ 5).
 #ifndef LF_NODE_TEMPORAL_PRIOR_GLSL
 #define LF_NODE_TEMPORAL_PRIOR_GLSL
 
@@ -20,6 +21,28 @@ layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 4, std430) buffer PriorList {
     uvec4 priorListHeader; // groups x, y, z (the fallback's indirect dispatch), texels listed
     uint priorListTexels[];
 };
+
+// The scan's map before the filter chain (where priorRays.writeRaw): a still camera's next prior. The filtered
+// map is not: around a texel the medians changed, the narrow scan finds a local minimum next to the filtered
+// value again and again, so a still camera would never settle on the full scan's map (docs/node.md).
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 5, r32f) uniform writeonly image2D rawMap;
+
+void storeRaw(ivec2 texel, float d) {
+    if (priorRays.writeRaw != 0) {
+        imageStore(rawMap, texel, vec4(d));
+    }
+}
+
+// Whether a still camera's refresh gives `texel` the full scan this frame: its tile's turn (temporal_prior.h).
+// After refreshPeriod still frames every texel has had one, and the narrow scan around the unfiltered map keeps
+// each full scan's minimum, so the map is the full scan's.
+bool refreshTurn(ivec2 texel) {
+    if (priorRays.refreshPhase < 0 || priorRays.refreshPeriod <= 0) {
+        return false;
+    }
+    ivec2 tile = texel / LF_NODE_REFRESH_TILE;
+    return (tile.x + LF_NODE_REFRESH_STRIDE * tile.y) % priorRays.refreshPeriod == priorRays.refreshPhase;
+}
 
 // Leaves `texel` to the fallback dispatch.
 void listForFullScan(ivec2 texel) {

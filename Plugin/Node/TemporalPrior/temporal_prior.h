@@ -17,6 +17,11 @@
 // texels, then one uint per texel (x | y << 16). The narrow dispatch counts a group for every
 // LF_NODE_GROUP² texels it adds.
 #define LF_NODE_PRIOR_LIST_HEADER_BYTES 16
+// The still camera's refresh: a tile of LF_NODE_REFRESH_TILE² focus-map texels gets the full scan when
+// (tile x + LF_NODE_REFRESH_STRIDE · tile y) mod refreshPeriod is the frame's phase (the stride spreads one
+// frame's tiles over the map instead of lining them up in columns).
+#define LF_NODE_REFRESH_TILE 8
+#define LF_NODE_REFRESH_STRIDE 3
 
 #ifdef __cplusplus
 namespace lf::node::shader {
@@ -34,8 +39,14 @@ struct PriorRays {
     int steps;           // ± hypothesis steps scanned around the prior
     int iterations;      // fixed-point iterations of the reprojection
     int followSteps;     // hypotheses followed down the cost past the window's end before the full scan
+    // A still camera (the rays equal the previous frame's): the tiles whose turn it is get the full scan, the
+    // others scan around the previous frame's unfiltered map (docs/node.md "Temporal prior", still camera).
+    int refreshPeriod;   // tiles take turns over this many still frames; 0 = no refresh
+    int refreshPhase;    // this frame's turn, 0..refreshPeriod - 1; -1: the camera moved (no refresh)
+    int writeRaw;        // 1: also write the scan's map before the filter chain (the next frame's still prior)
+    int pad0;
 };
-LF_NODE_STATIC_ASSERT_SIZE(PriorRays, 128)
+LF_NODE_STATIC_ASSERT_SIZE(PriorRays, 144)
 
 #ifdef __cplusplus
 } // namespace lf::node::shader

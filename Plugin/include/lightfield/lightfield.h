@@ -309,6 +309,9 @@ typedef struct lf_temporal_settings {
     float history_current_weight;  /* (0, 1]: the current frame's share of the blend */
     float history_depth_tolerance; /* (0, 1]: relative view-depth difference beyond which it is not used */
     float history_clamp_margin;    /* [0, 1]: widens the views' colour box it is clamped to (0) */
+    /* Version 2 (a caller built against version 1 passes the smaller size: the node's value is kept). */
+    uint32_t refresh_period; /* 0..64: a still camera's tiles take turns for the full scan over this many
+                                frames, so its map becomes the full scan's (8); 0 = off */
 } lf_temporal_settings;
 LF_API lf_result lf_node_get_temporal(lf_node node, lf_temporal_settings* settings);
 /* Replaces them; a value out of range gives LF_ERROR_INVALID_VALUE naming it, and the node keeps its
