@@ -58,6 +58,9 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
         fail(Errc::InvalidArgument, "node settings: temporal.iterations must be 1..16, got ", t.iterations);
     if (t.followSteps < 0 || t.followSteps > 16)
         fail(Errc::InvalidArgument, "node settings: temporal.followSteps must be 0..16, got ", t.followSteps);
+    if (!(settings.levelBias >= -2.0f && settings.levelBias <= 4.0f))
+        fail(Errc::InvalidArgument, "node settings: levelBias must be in [-2, 4] levels, got ",
+             settings.levelBias);
     if (t.refreshPeriod < 0 || t.refreshPeriod > 64)
         fail(Errc::InvalidArgument, "node settings: temporal.refreshPeriod must be 0..64, got ",
              t.refreshPeriod);
@@ -351,6 +354,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     const InstanceDesc& desc = inst.desc;
     const NodeAsset& asset = *desc.asset;
     const GridMetadata& grid = asset.grid();
+    item.rays.levelBias = asset.viewLevelCount() > 1 ? settings_.levelBias : 0.0f;
     const ScreenRect viewport{int(item.rays.viewportOrigin.x), int(item.rays.viewportOrigin.y),
                               int(item.rays.viewportSize.x), int(item.rays.viewportSize.y)};
     // Maps at the viewport's size / mapScale, so they are not remade as the proxy's rectangle changes.

@@ -173,6 +173,12 @@ struct NodeSettings {
     }();
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
+    // Assets with the views' level of detail (AssetOptions::levelOfDetail; docs/node.md "View level of
+    // detail"): levelSpacing spaces the live scan's hypotheses by the level its texel samples (2^l base steps
+    // at level l: a minified proxy scans fewer), levelBias is added to every sample's level (> 0: blurrier),
+    // -2..4.
+    bool levelSpacing = true;
+    float levelBias = 0.0f;
     TemporalSettings temporal;
     // Write GPU timestamps around each pass (LightFieldNode::passTimes); off: no queries are recorded.
     // Hosts may turn it on from the environment (LF_NODE_PASS_TIMES=1, passTimesRequestedByEnvironment()).

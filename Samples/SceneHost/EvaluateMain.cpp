@@ -25,8 +25,8 @@ struct EvaluationArguments {
     std::optional<std::string> json, plots, save, writePaths, video;
     std::vector<Requirement> requirements;
     bool prior = false, lod = false, comparePrior = false, compareLod = false, comparePrecomputed = false;
-    bool history = false, compareHistory = false;
-    std::optional<double> historyWeight, historyMargin;
+    bool history = false, compareHistory = false, compareLodSpacing = false;
+    std::optional<double> historyWeight, historyMargin, lodBias;
 };
 
 Command evaluationCommand(EvaluationArguments& a) {
@@ -74,6 +74,11 @@ Command evaluationCommand(EvaluationArguments& a) {
               "also measure each path with the temporal prior toggled (\"<path> [prior]\"), interleaved")
         .flag("compare-lod", a.compareLod,
               "also measure each path with level of detail toggled (\"<path> [lod]\"), interleaved")
+        .number("lod-bias", "L", a.lodBias, {-2.0, 4.0},
+                "add L to every view sample's level of detail (NodeSettings::levelBias; > 0 blurrier)")
+        .flag("compare-lod-spacing", a.compareLodSpacing,
+              "also measure each path with the focus scan's hypotheses at full spacing on every level "
+              "(\"<path> [no lod spacing]\", NodeSettings::levelSpacing), interleaved")
         .flag("compare-history", a.compareHistory,
               "also measure each path with the colour history toggled (\"<path> [history]\"), interleaved")
         .flag("compare-precomputed", a.comparePrecomputed,
@@ -108,6 +113,8 @@ Command evaluationCommand(EvaluationArguments& a) {
                 base.historyCurrentWeight = float(*a.historyWeight);
             if (a.historyMargin)
                 base.historyClampMargin = float(*a.historyMargin);
+            if (a.lodBias)
+                base.levelBias = float(*a.lodBias);
             a.settings.variants = {{"", base}};
             if (a.comparePrior) {
                 PassOptions other = base;
@@ -118,6 +125,11 @@ Command evaluationCommand(EvaluationArguments& a) {
                 PassOptions other = base;
                 other.levelOfDetail = !a.lod;
                 a.settings.variants.push_back({a.lod ? "no lod" : "lod", other});
+            }
+            if (a.compareLodSpacing) {
+                PassOptions other = base;
+                other.levelSpacing = false;
+                a.settings.variants.push_back({"no lod spacing", other});
             }
             if (a.compareHistory) {
                 PassOptions other = base;

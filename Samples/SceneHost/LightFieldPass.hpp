@@ -86,6 +86,8 @@ struct PassOptions {
     std::optional<bool> colourHistory;         // InstanceDesc::colourHistory
     std::optional<float> historyCurrentWeight; // NodeSettings::temporal.historyCurrentWeight
     std::optional<float> historyClampMargin;   // NodeSettings::temporal.historyClampMargin
+    std::optional<bool> levelSpacing;          // NodeSettings::levelSpacing
+    std::optional<float> levelBias;            // NodeSettings::levelBias
     std::optional<scene::FocusMode> focus;     // every placement's focus mode
     // GPU timestamps between the node's passes (NodeSettings::passTimestamps); also on with
     // LF_NODE_PASS_TIMES=1 in the environment.

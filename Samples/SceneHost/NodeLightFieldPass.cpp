@@ -142,6 +142,8 @@ public:
             settings.temporal.historyCurrentWeight = *options.historyCurrentWeight;
         if (options.historyClampMargin)
             settings.temporal.historyClampMargin = *options.historyClampMargin;
+        settings.levelSpacing = options.levelSpacing.value_or(settings.levelSpacing);
+        settings.levelBias = options.levelBias.value_or(settings.levelBias);
         settings.passTimestamps = options.passTimestamps || node::passTimesRequestedByEnvironment();
         node_.setSettings(settings);
         node_.compile({scene::kColourFormat, scene::kDepthFormat, node::DepthConvention::Standard});

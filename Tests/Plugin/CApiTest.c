@@ -349,10 +349,10 @@ int main(int argc, char** argv) {
            keptTemporal.refresh_period == 16);
     /* A version-1 caller (no refresh_period): its struct is read and written up to history_clamp_margin, and
      * the node keeps its refresh period. */
-    lf_temporal_settings versionOne = changedTemporal;
-    versionOne.size = (uint32_t)offsetof(lf_temporal_settings, refresh_period);
-    versionOne.refresh_period = 0;
-    REQUIRE_OK(lf_node_set_temporal(node, &versionOne));
+    lf_temporal_settings temporalVersionOne = changedTemporal;
+    temporalVersionOne.size = (uint32_t)offsetof(lf_temporal_settings, refresh_period);
+    temporalVersionOne.refresh_period = 0;
+    REQUIRE_OK(lf_node_set_temporal(node, &temporalVersionOne));
     memset(&keptTemporal, 0, sizeof keptTemporal);
     keptTemporal.size = (uint32_t)offsetof(lf_temporal_settings, refresh_period);
     keptTemporal.refresh_period = 99u;

@@ -222,7 +222,8 @@ shader::FocusParams FocusPass::params(const NodeSettings& settings, FocusMode mo
                                                    : LF_NODE_FOCUS_HYBRID;
     p.flags = (f.saddleDetection ? LF_NODE_FLAG_SADDLE : 0) | (f.borderDetection ? LF_NODE_FLAG_BORDER : 0) |
               (f.method == FocusMethod::Blend ? LF_NODE_FLAG_FIXED : 0) |
-              (f.subStep ? LF_NODE_FLAG_SUB_STEP : 0) | (needsGuide(f) ? LF_NODE_FLAG_GUIDE : 0);
+              (f.subStep ? LF_NODE_FLAG_SUB_STEP : 0) | (needsGuide(f) ? LF_NODE_FLAG_GUIDE : 0) |
+              (settings.levelSpacing ? LF_NODE_FLAG_LEVEL_SPACING : 0);
     p.borderCheckCount = f.borderCheckCount;
     p.earlyTerminationSteps = f.earlyTerminationSteps;
     p.cellMapSize = {asset.cellMapWidth(), asset.cellMapHeight()};

@@ -20,6 +20,7 @@ namespace lf::node::shader {
 #define LF_NODE_FLAG_FIXED 4    // FocusMethod::Blend: every texel at the fixed focus
 #define LF_NODE_FLAG_SUB_STEP 8 // sub-step refinement of the live scan's choice (FocusSettings::subStep)
 #define LF_NODE_FLAG_GUIDE 16   // also write the consensus colour (the weighted median's guide)
+#define LF_NODE_FLAG_LEVEL_SPACING 32 // with the views' levels: hypotheses spaced by the level (levelSpacing)
 
 // node_focus.comp's specialisation constants beyond lf_shared.h's LF_SPEC_SCAN / METRIC / EDGES
 #define LF_NODE_SPEC_YUV 3 // convert samples to YUV before the colour distance (4: LF_SPEC_OCCLUSION)

@@ -143,9 +143,27 @@ vec3 fetchSample(int v, vec2 s) {
     return kYuv ? rgbToYuv(rgb) : rgb;
 }
 
+#ifdef LF_NODE_WITH_LEVELS
+// The pyramid's coarse pass leaves a texel with no more hypotheses than the refinement's window holds (a coarse
+// level's spacing, hypothesesAtLevel): the refinement scans all of them instead, and where the coarse map holds
+// this mark (the coarse texel decided so, though the fine one has more), all of its own.
+const float kCoarseSkipped = -3.0e38;
+bool scansWhole() {
+    bool pyramid = kScan == LF_SCAN_PYRAMID_COARSE || kScan == LF_SCAN_PYRAMID_REFINE;
+    return pyramid && gScan.hypotheses <= 2 * gScan.refineSteps + 1;
+}
+#endif
+
 // The live scan of kScan over the hypotheses of the texel; returns a disparity.
 float liveScan(ivec2 texel) {
     int centre = 0;
+#ifdef LF_NODE_WITH_LEVELS
+    bool whole = scansWhole() ||
+                 (kScan == LF_SCAN_PYRAMID_REFINE && imageLoad(coarseMap, texel / 2).r == kCoarseSkipped);
+    if (whole) {
+        return kCoarse ? kCoarseSkipped : hypothesisAt(chosenIndex(scanHypotheses(LF_SCAN_BRUTE, texel, 0)));
+    }
+#endif
     if (kScan == LF_SCAN_PYRAMID_REFINE) {
         // The coarse texel's disparity as the nearest of this texel's hypotheses (the two texels' disparity
         // intervals differ only where a box clips the ray), then ± refine steps.
@@ -317,6 +335,12 @@ void main() {
         gScan.rangeMin = interval.x;
         gScan.rangeMax = interval.y;
         gScan.hypotheses = params.hypotheses;
+#ifdef LF_NODE_WITH_LEVELS
+        if ((params.flags & LF_NODE_FLAG_LEVEL_SPACING) != 0) {
+            gScan.hypotheses =
+                hypothesesAtLevel(params.hypotheses, gSpread, interval, max(gScanSpan.x, gScanSpan.y));
+        }
+#endif
         bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
 #ifdef LF_NODE_WITH_PRIOR
         d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : priorScan(texel, ray, c, interval);

@@ -29,7 +29,21 @@ float viewLevelAt(float spread, float z) {
         return 0.0;
     }
     float footprint = spread * abs(z + rays.camera.z) / max(z, 1e-9);
-    return clamp(log2(max(footprint, 1e-9)) - 1.0, 0.0, float(rays.viewLevels - 1));
+    return clamp(log2(max(footprint, 1e-9)) - 1.0 + rays.levelBias, 0.0, float(rays.viewLevels - 1));
+}
+
+// The live scan's hypotheses over a texel's interval where its samples are at level l or coarser
+// (NodeSettings::levelSpacing): at level l a disparity error of 2^l view px moves a sample by about one of the
+// level's texels, what one base step moves it at level 0, so hypotheses 2^l base steps apart tell apart what
+// the level shows and no more (sub-step refinement still places the choice between them). l is the level at
+// the interval's far end, the finest (the footprint shrinks with depth), rounded down. Where the ray meets the
+// plane `span` grid steps outside the grid the views' colours are extrapolated that far and an error is
+// multiplied by it (node_focus.comp, gScanSpan): the stride is divided by it. At least 3 (the sub-step
+// parabola's neighbours), at most n.
+int hypothesesAtLevel(int n, float spread, vec2 interval, float span) {
+    int level = int(floor(viewLevelAt(spread, depthOfDisparity(interval.x)) - log2(max(span, 1.0))));
+    int stride = 1 << clamp(level, 0, 8);
+    return clamp((n - 1 + stride - 1) / stride + 1, min(n, 3), n);
 }
 
 #endif

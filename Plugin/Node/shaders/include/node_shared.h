@@ -58,7 +58,7 @@ struct ProxyRays {
     int proxy;            // LF_NODE_PROXY_*
     ivec2 mapSize;        // focus-map texels in use (over the rectangle)
     int viewLevels;       // levels of the views sampled by footprint: 1 = level 0 only (no chain)
-    int pad1;
+    float levelBias;      // added to every sample's level (NodeSettings::levelBias; 0 without the chain)
     int pad2;
     int pad3;
 };
