@@ -27,6 +27,7 @@ struct EvaluationArguments {
     bool prior = false, lod = false, comparePrior = false, compareLod = false, comparePrecomputed = false;
     bool history = false, compareHistory = false, compareLodSpacing = false;
     std::optional<double> historyWeight, historyMargin, lodBias;
+    int priorSteps = 0;
 };
 
 Command evaluationCommand(EvaluationArguments& a) {
@@ -74,6 +75,9 @@ Command evaluationCommand(EvaluationArguments& a) {
               "also measure each path with the temporal prior toggled (\"<path> [prior]\"), interleaved")
         .flag("compare-lod", a.compareLod,
               "also measure each path with level of detail toggled (\"<path> [lod]\"), interleaved")
+        .integer(
+            "prior-steps", "N", a.priorSteps, {0, 16},
+            "± hypotheses the temporal prior's narrow scan covers (temporal.steps; 0: the node's default)")
         .number("lod-bias", "L", a.lodBias, {-2.0, 4.0},
                 "add L to every view sample's level of detail (NodeSettings::levelBias; > 0 blurrier)")
         .flag("compare-lod-spacing", a.compareLodSpacing,
@@ -115,6 +119,8 @@ Command evaluationCommand(EvaluationArguments& a) {
                 base.historyClampMargin = float(*a.historyMargin);
             if (a.lodBias)
                 base.levelBias = float(*a.lodBias);
+            if (a.priorSteps > 0)
+                base.priorSteps = a.priorSteps;
             a.settings.variants = {{"", base}};
             if (a.comparePrior) {
                 PassOptions other = base;

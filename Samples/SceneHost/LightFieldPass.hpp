@@ -86,6 +86,7 @@ struct PassOptions {
     std::optional<bool> colourHistory;         // InstanceDesc::colourHistory
     std::optional<float> historyCurrentWeight; // NodeSettings::temporal.historyCurrentWeight
     std::optional<float> historyClampMargin;   // NodeSettings::temporal.historyClampMargin
+    std::optional<int> priorSteps;             // NodeSettings::temporal.steps
     std::optional<bool> levelSpacing;          // NodeSettings::levelSpacing
     std::optional<float> levelBias;            // NodeSettings::levelBias
     std::optional<scene::FocusMode> focus;     // every placement's focus mode

@@ -142,6 +142,7 @@ public:
             settings.temporal.historyCurrentWeight = *options.historyCurrentWeight;
         if (options.historyClampMargin)
             settings.temporal.historyClampMargin = *options.historyClampMargin;
+        settings.temporal.steps = options.priorSteps.value_or(settings.temporal.steps);
         settings.levelSpacing = options.levelSpacing.value_or(settings.levelSpacing);
         settings.levelBias = options.levelBias.value_or(settings.levelBias);
         settings.passTimestamps = options.passTimestamps || node::passTimesRequestedByEnvironment();
