@@ -43,7 +43,8 @@ layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
 layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
-#define LF_NODE_PRIOR_BINDING 10     // 10, 11, 14: the previous map, its rays, the fallback list (temporal_prior.glsl)
+#define LF_NODE_PRIOR_BINDING 10 // 10, 11, 14, 15: the previous map, its rays, the fallback list, the unfiltered
+                                 // map written (temporal_prior.glsl)
 // The consensus colour at the chosen focus, where LF_NODE_FLAG_GUIDE asks for it (the weighted median's guide).
 layout(set = 0, binding = 12, rgba16f) uniform writeonly image2D guide;
 
@@ -142,9 +143,27 @@ vec3 fetchSample(int v, vec2 s) {
     return kYuv ? rgbToYuv(rgb) : rgb;
 }
 
+#ifdef LF_NODE_WITH_LEVELS
+// The pyramid's coarse pass leaves a texel with no more hypotheses than the refinement's window holds (a coarse
+// level's spacing, hypothesesAtLevel): the refinement scans all of them instead, and where the coarse map holds
+// this mark (the coarse texel decided so, though the fine one has more), all of its own.
+const float kCoarseSkipped = -3.0e38;
+bool scansWhole() {
+    bool pyramid = kScan == LF_SCAN_PYRAMID_COARSE || kScan == LF_SCAN_PYRAMID_REFINE;
+    return pyramid && gScan.hypotheses <= 2 * gScan.refineSteps + 1;
+}
+#endif
+
 // The live scan of kScan over the hypotheses of the texel; returns a disparity.
 float liveScan(ivec2 texel) {
     int centre = 0;
+#ifdef LF_NODE_WITH_LEVELS
+    bool whole = scansWhole() ||
+                 (kScan == LF_SCAN_PYRAMID_REFINE && imageLoad(coarseMap, texel / 2).r == kCoarseSkipped);
+    if (whole) {
+        return kCoarse ? kCoarseSkipped : hypothesisAt(chosenIndex(scanHypotheses(LF_SCAN_BRUTE, texel, 0)));
+    }
+#endif
     if (kScan == LF_SCAN_PYRAMID_REFINE) {
         // The coarse texel's disparity as the nearest of this texel's hypotheses (the two texels' disparity
         // intervals differ only where a box clips the ray), then ± refine steps.
@@ -171,6 +190,10 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
         return hypothesisAt(chosenIndex(scanHypotheses(kScan, texel, 0)));
     }
     float prior;
+    if (refreshTurn(texel)) {
+        listForFullScan(texel); // a still camera's refresh: this tile's turn for the full scan
+        return kListed;
+    }
     if (reprojectPrior(ray, c, interval, prior)) {
         int n = gScan.hypotheses;
         float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
@@ -288,6 +311,9 @@ void main() {
         float reach = params.neededRadius + (kCoarse ? rays.mapScale : 0.0); // a coarse texel spans two
         if (!nearCoverage(gPixel, reach)) {
             imageStore(focusMap, texel, vec4(0.5 * (rays.rangeMin + rays.rangeMax)));
+#ifdef LF_NODE_WITH_PRIOR
+            storeRaw(texel, 0.5 * (rays.rangeMin + rays.rangeMax));
+#endif
             return;
         }
         c.tMin = -3.4e38;
@@ -309,6 +335,12 @@ void main() {
         gScan.rangeMin = interval.x;
         gScan.rangeMax = interval.y;
         gScan.hypotheses = params.hypotheses;
+#ifdef LF_NODE_WITH_LEVELS
+        if ((params.flags & LF_NODE_FLAG_LEVEL_SPACING) != 0) {
+            gScan.hypotheses =
+                hypothesesAtLevel(params.hypotheses, gSpread, interval, max(gScanSpan.x, gScanSpan.y));
+        }
+#endif
         bool fixedFocus = (params.flags & LF_NODE_FLAG_FIXED) != 0;
 #ifdef LF_NODE_WITH_PRIOR
         d = fixedFocus ? clamp(params.fixedFocus, interval.x, interval.y) : priorScan(texel, ray, c, interval);
@@ -338,6 +370,9 @@ void main() {
     }
 #endif
     imageStore(focusMap, texel, vec4(d));
+#ifdef LF_NODE_WITH_PRIOR
+    storeRaw(texel, d);
+#endif
     if (!kCoarse && (params.flags & LF_NODE_FLAG_GUIDE) != 0) {
         imageStore(guide, texel, vec4(consensusColour(d), 1.0));
     }
