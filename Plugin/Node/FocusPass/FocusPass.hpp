@@ -110,8 +110,8 @@ private:
     void startPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
     void finishPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
     static int pipelineKey(int scan, bool levels);
-    gpu::Image&
-    rawTarget(const FocusItem& item) const; // the unfiltered map the item writes, or the placeholder
+    // The unfiltered map the item writes, or the placeholder.
+    gpu::Image& rawTarget(const FocusItem& item) const;
     std::vector<int> dispatchScans(const FocusItem& item) const; // LF_SCAN_* (or kPriorScan) per dispatch
     gpu::ComputePipeline makePipeline(int scan, int priorKey, bool levels) const; // priorKey 0: none
 
