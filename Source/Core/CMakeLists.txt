@@ -7,6 +7,7 @@ add_library(lf_core STATIC
     ImageIO.hpp ImageIO.cpp
     Metrics.hpp Metrics.cpp
     Progress.hpp
+    CpuTime.hpp CpuTime.cpp
     ProgressBar.hpp ProgressBar.cpp
     PlotFont.hpp PlotFont.cpp
     PlotCanvas.hpp PlotCanvas.cpp

@@ -1,5 +1,6 @@
 #include "Render/Evaluation.hpp"
 
+#include "Core/CpuTime.hpp"
 #include "Core/Error.hpp"
 #include "Core/Metrics.hpp"
 
@@ -67,7 +68,9 @@ TargetResult evaluateTarget(const LightField& full, int stride, const Evaluation
     entry.column = target.column;
     entry.row = target.row;
     entry.position = {float(target.column) / float(stride), float(target.row) / float(stride)};
+    const double cpuBefore = processCpuMilliseconds();
     const RenderResult rendered = subGridRenderer.render(entry.position, subGridSettings);
+    entry.renderCpuMs = processCpuMilliseconds() - cpuBefore;
     const ImageF real = toFloat(full.view(target.column, target.row));
     entry.psnr = psnr(rendered.colour, real);
     entry.ssim = ssim(rendered.colour, real);

@@ -44,6 +44,9 @@ struct TargetResult {
     std::vector<double> maskPsnr; // per EvaluationMask, in order; NaN for a mask with no pixel inside
     FocusRange range;             // the range the scan used, in sub-grid disparity units
     Timings timings;
+    // CPU time of the process while it rendered, every thread (Core/CpuTime.hpp): on lavapipe the render's
+    // own work, which the machine's other processes barely change.
+    double renderCpuMs = 0.0;
     ImageF colour;   // the rendered view (RGBA), to look at (lightfield eval --out)
     ImageF focusMap; // its focus map, sub-grid disparity px
 };

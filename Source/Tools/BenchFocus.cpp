@@ -99,6 +99,7 @@ std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, R
                 const TargetResult result =
                     evaluateTarget(dataset.lightField, stride, target, renderer, settings[c]);
                 rows[c].gpuMsSamples.push_back(result.timings.totalMs());
+                rows[c].cpuMsSamples.push_back(result.renderCpuMs);
                 rows[c].loadSamples.push_back(load);
                 if (repeat == 0) { // renders are deterministic: quality from the first repeat
                     rows[c].meanPsnr += result.psnr / double(targets.size());
@@ -113,6 +114,9 @@ std::vector<BenchRow> measureConfigs(const LoadedDataset& dataset, int stride, R
         row.gpuMsMedian = median(row.gpuMsSamples);
         row.gpuMsQ1 = quantile(row.gpuMsSamples, 0.25);
         row.gpuMsQ3 = quantile(row.gpuMsSamples, 0.75);
+        row.cpuMsMedian = median(row.cpuMsSamples);
+        row.cpuMsQ1 = quantile(row.cpuMsSamples, 0.25);
+        row.cpuMsQ3 = quantile(row.cpuMsSamples, 0.75);
     }
     return rows;
 }
@@ -141,9 +145,22 @@ MapRenderCost measureMapRender(const LoadedDataset& dataset, int stride, GpuRend
 }
 #endif
 
+// The median over rounds of baseline / row within a round; 0 where the two are not the same rounds.
+double pairedSpeedup(const std::vector<double>& baseline, const std::vector<double>& row) {
+    std::vector<double> paired;
+    if (row.size() == baseline.size()) {
+        for (std::size_t s = 0; s < row.size(); ++s) {
+            if (row[s] > 0.0) {
+                paired.push_back(baseline[s] / row[s]);
+            }
+        }
+    }
+    return paired.empty() ? 0.0 : median(std::move(paired));
+}
+
 } // namespace
 
-void compareWithinGroups(std::vector<BenchRow>& rows, const std::string& baselineName) {
+void compareWithinGroups(std::vector<BenchRow>& rows, const std::string& baselineName, CostMeasure front) {
     for (std::size_t begin = 0; begin < rows.size();) {
         std::size_t end = begin;
         while (end < rows.size() && rows[end].dataset == rows[begin].dataset &&
@@ -156,25 +173,23 @@ void compareWithinGroups(std::vector<BenchRow>& rows, const std::string& baselin
             fail(Errc::InvalidArgument, "benchmark group ", rows[begin].dataset, " stride ",
                  rows[begin].stride, " has no '", baselineName, "' configuration to compare with");
         }
-        std::vector<CostQuality> points;
+        std::vector<CostQuality> gpuPoints;
+        std::vector<CostQuality> cpuPoints;
         for (std::size_t i = begin; i < end; ++i) {
             BenchRow& row = rows[i];
             row.speedupVsBaseline = row.gpuMsMedian > 0.0 ? baseline->gpuMsMedian / row.gpuMsMedian : 0.0;
-            std::vector<double> paired;
-            if (row.gpuMsSamples.size() == baseline->gpuMsSamples.size()) {
-                for (std::size_t s = 0; s < row.gpuMsSamples.size(); ++s) {
-                    if (row.gpuMsSamples[s] > 0.0) {
-                        paired.push_back(baseline->gpuMsSamples[s] / row.gpuMsSamples[s]);
-                    }
-                }
-            }
-            row.pairedSpeedupVsBaseline = paired.empty() ? 0.0 : median(std::move(paired));
+            row.pairedSpeedupVsBaseline = pairedSpeedup(baseline->gpuMsSamples, row.gpuMsSamples);
+            row.pairedCpuSpeedupVsBaseline = pairedSpeedup(baseline->cpuMsSamples, row.cpuMsSamples);
             row.psnrChangeVsBaselinePct = (row.meanPsnr / baseline->meanPsnr - 1.0) * 100.0;
-            points.push_back({row.gpuMsMedian, row.meanPsnr});
+            gpuPoints.push_back({row.gpuMsMedian, row.meanPsnr});
+            cpuPoints.push_back({row.cpuMsSamples.empty() ? std::nan("") : row.cpuMsMedian, row.meanPsnr});
         }
-        const std::vector<bool> front = paretoFront(points);
+        const std::vector<bool> gpuFront = paretoFront(gpuPoints);
+        const std::vector<bool> cpuFront = paretoFront(cpuPoints);
         for (std::size_t i = begin; i < end; ++i) {
-            rows[i].onParetoFront = front[i - begin];
+            rows[i].onGpuFront = gpuFront[i - begin];
+            rows[i].onCpuFront = cpuFront[i - begin];
+            rows[i].onParetoFront = front == CostMeasure::CpuTime ? rows[i].onCpuFront : rows[i].onGpuFront;
         }
         begin = end;
     }
@@ -228,7 +243,10 @@ BenchOutcome runFocusBenchmark(const BenchPlan& plan, const ProgressCallback& pr
             }
         }
     }
-    compareWithinGroups(outcome.rows, plan.baseline);
+    outcome.frontCost = plan.frontCost != CostMeasure::Auto ? plan.frontCost
+                        : backend.isCpuDevice()             ? CostMeasure::CpuTime
+                                                            : CostMeasure::GpuTime;
+    compareWithinGroups(outcome.rows, plan.baseline, outcome.frontCost);
     outcome.baseline = plan.baseline;
     return outcome;
 #else

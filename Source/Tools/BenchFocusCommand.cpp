@@ -9,12 +9,17 @@
 #include "Tools/CommonOptions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <set>
 
 namespace lf::tools {
 
 namespace {
+
+constexpr std::array kCostMeasureNames{std::pair{CostMeasure::Auto, std::string_view("auto")},
+                                       std::pair{CostMeasure::GpuTime, std::string_view("gpu")},
+                                       std::pair{CostMeasure::CpuTime, std::string_view("cpu")}};
 
 struct BenchFocusArguments {
     BenchPlan plan;
@@ -49,6 +54,9 @@ Command declare(BenchFocusArguments& a) {
         .integer("repeats", "N", a.plan.repeats, {1, 100}, "renders of each target per configuration")
         .number("time-limit", "S", a.plan.secondsPerGroup, {0.0, 86400.0},
                 "per dataset and stride, start no further repeat after S seconds (0: none)")
+        .choice("front-cost", a.plan.frontCost, cli::NameTable<CostMeasure>(kCostMeasureNames),
+                "what the Pareto front weighs PSNR against: auto = the process' CPU time on a CPU device "
+                "(lavapipe runs in this process; other processes barely move it), GPU time elsewhere")
         .outputFile("json", a.json, "write the rows as a JSON array")
         .outputFile("csv", a.csv, "write the rows as CSV")
         .outputFile("png", a.png, "write the PSNR vs GPU time scatter with the Pareto front");

@@ -65,8 +65,20 @@ nlohmann::json loadsJson(const std::vector<double>& samples) {
     return loads;
 }
 
-double interquartilePct(const BenchRow& row) {
-    return row.gpuMsMedian > 0.0 ? (row.gpuMsQ3 - row.gpuMsQ1) / row.gpuMsMedian * 100.0 : 0.0;
+double interquartilePct(double median, double q1, double q3) {
+    return median > 0.0 ? (q3 - q1) / median * 100.0 : 0.0;
+}
+
+// "g" on the GPU-time front, "c" on the CPU-time front; "*" first when on the front that decides.
+std::string frontMarks(const BenchRow& row) {
+    std::string marks = row.onParetoFront ? "*" : "";
+    marks += row.onGpuFront ? "g" : "";
+    marks += row.onCpuFront ? "c" : "";
+    return marks;
+}
+
+const char* costName(CostMeasure cost) {
+    return cost == CostMeasure::CpuTime ? "cpu ms" : "gpu ms";
 }
 
 } // namespace
@@ -81,16 +93,20 @@ std::string benchTable(const BenchOutcome& outcome) {
             group = heading;
             char line[240];
             std::snprintf(line, sizeof(line),
-                          "\n%s, %zu rounds, %s\n  %-16s %9s %8s %10s %6s %8s %8s %8s %6s\n", heading.c_str(),
-                          row.gpuMsSamples.size(), loadText(row.loadSamples).c_str(), "config", "psnr dB",
-                          "ssim", "gpu ms", "iqr %", "speedup", "paired", "psnr %", "front");
+                          "\n%s, %zu rounds, %s\n  %-16s %9s %8s %10s %6s %8s %8s %10s %6s %8s %8s %6s\n",
+                          heading.c_str(), row.gpuMsSamples.size(), loadText(row.loadSamples).c_str(),
+                          "config", "psnr dB", "ssim", "gpu ms", "iqr %", "speedup", "paired", "cpu ms",
+                          "iqr %", "paired", "psnr %", "front");
             out += line;
         }
         char line[240];
-        std::snprintf(line, sizeof(line), "  %-16s %9s %8.4f %10.3f %6.1f %7.2fx %7.2fx %+8.2f %6s\n",
+        std::snprintf(line, sizeof(line),
+                      "  %-16s %9s %8.4f %10.3f %6.1f %7.2fx %7.2fx %10.3f %6.1f %7.2fx %+8.2f %6s\n",
                       row.config.c_str(), decibels(row.meanPsnr).c_str(), row.meanSsim, row.gpuMsMedian,
-                      interquartilePct(row), row.speedupVsBaseline, row.pairedSpeedupVsBaseline,
-                      row.psnrChangeVsBaselinePct, row.onParetoFront ? "*" : "");
+                      interquartilePct(row.gpuMsMedian, row.gpuMsQ1, row.gpuMsQ3), row.speedupVsBaseline,
+                      row.pairedSpeedupVsBaseline, row.cpuMsMedian,
+                      interquartilePct(row.cpuMsMedian, row.cpuMsQ1, row.cpuMsQ3),
+                      row.pairedCpuSpeedupVsBaseline, row.psnrChangeVsBaselinePct, frontMarks(row).c_str());
         out += line;
         if (row.fromMap) {
             const MapRenderCost& c = *row.fromMap;
@@ -101,9 +117,14 @@ std::string benchTable(const BenchOutcome& outcome) {
                    format("%.2f", c.copyMs > 0.0 ? c.synthesisMs / c.copyMs : 0.0) + "\n";
         }
     }
-    out += "\ngpu ms is the median over the rounds, iqr % the interquartile range over it; speedup (of\n"
-           "medians), paired (median over rounds of the ratio within a round) and psnr % are against '" +
-           outcome.baseline + "' in the same group; * marks the Pareto front of psnr vs gpu ms\n";
+    out +=
+        "\ngpu ms (timestamp queries) and cpu ms (the process' CPU time, every thread) are medians over the\n"
+        "rounds, iqr % the interquartile range over each; speedup (of medians), paired (median over rounds\n"
+        "of the ratio within a round) and psnr % are against '" +
+        outcome.baseline +
+        "' in the same group; front: g / c on the Pareto front of psnr vs gpu ms / cpu ms,\n"
+        "* on the one that decides here (" +
+        costName(outcome.frontCost) + ")\n";
     return out;
 }
 
@@ -123,10 +144,18 @@ std::string benchJson(const BenchOutcome& outcome) {
             {"gpu_ms_q3", row.gpuMsQ3},
             {"gpu_ms_samples", row.gpuMsSamples},
             {"load_samples", loadsJson(row.loadSamples)},
+            {"cpu_ms_median", row.cpuMsMedian},
+            {"cpu_ms_q1", row.cpuMsQ1},
+            {"cpu_ms_q3", row.cpuMsQ3},
+            {"cpu_ms_samples", row.cpuMsSamples},
+            {"paired_cpu_speedup_vs_baseline", row.pairedCpuSpeedupVsBaseline},
             {"speedup_vs_baseline", row.speedupVsBaseline},
             {"paired_speedup_vs_baseline", row.pairedSpeedupVsBaseline},
             {"psnr_change_vs_baseline_pct", finiteOrNull(row.psnrChangeVsBaselinePct)},
             {"pareto_front", row.onParetoFront},
+            {"pareto_front_gpu", row.onGpuFront},
+            {"pareto_front_cpu", row.onCpuFront},
+            {"pareto_front_cost", costName(outcome.frontCost)},
             {"device", outcome.deviceName},
         };
         if (row.fromMap) {
@@ -146,7 +175,8 @@ std::string benchCsv(const BenchOutcome& outcome) {
     std::string out =
         "config,spec,dataset,stride,targets,mean_psnr,mean_ssim,gpu_ms_median,speedup_vs_baseline,"
         "psnr_change_vs_baseline_pct,pareto_front,device,gpu_ms_q1,gpu_ms_q3,paired_speedup_vs_baseline,"
-        "rounds\n";
+        "rounds,cpu_ms_median,cpu_ms_q1,cpu_ms_q3,paired_cpu_speedup_vs_baseline,pareto_front_gpu,"
+        "pareto_front_cpu\n";
     for (const BenchRow& row : outcome.rows) {
         out += csvField(row.config) + "," + csvField(row.spec) + "," + csvField(row.dataset) + "," +
                std::to_string(row.stride) + "," + std::to_string(row.targets) + "," +
@@ -155,7 +185,10 @@ std::string benchCsv(const BenchOutcome& outcome) {
                format("%.3f", row.psnrChangeVsBaselinePct) + "," + (row.onParetoFront ? "1" : "0") + "," +
                csvField(outcome.deviceName) + "," + format("%.4f", row.gpuMsQ1) + "," +
                format("%.4f", row.gpuMsQ3) + "," + format("%.4f", row.pairedSpeedupVsBaseline) + "," +
-               std::to_string(row.gpuMsSamples.size()) + "\n";
+               std::to_string(row.gpuMsSamples.size()) + "," + format("%.4f", row.cpuMsMedian) + "," +
+               format("%.4f", row.cpuMsQ1) + "," + format("%.4f", row.cpuMsQ3) + "," +
+               format("%.4f", row.pairedCpuSpeedupVsBaseline) + "," + (row.onGpuFront ? "1" : "0") + "," +
+               (row.onCpuFront ? "1" : "0") + "\n";
     }
     return out;
 }
@@ -169,11 +202,14 @@ ImageRGBA8 benchPlot(const BenchOutcome& outcome) {
             index[key] = panels.size();
             ScatterPanel panel;
             panel.title = datasetName(row.dataset) + ", stride " + std::to_string(row.stride);
-            panel.xLabel = "GPU ms per render (median), " + outcome.deviceName;
+            panel.xLabel = outcome.frontCost == CostMeasure::CpuTime
+                               ? "process CPU ms per render (median), " + outcome.deviceName
+                               : "GPU ms per render (median), " + outcome.deviceName;
             panel.yLabel = "mean PSNR dB";
             panels.push_back(panel);
         }
-        panels[index[key]].points.push_back({row.gpuMsMedian, row.meanPsnr, row.config, row.onParetoFront});
+        const double cost = outcome.frontCost == CostMeasure::CpuTime ? row.cpuMsMedian : row.gpuMsMedian;
+        panels[index[key]].points.push_back({cost, row.meanPsnr, row.config, row.onParetoFront});
     }
     return renderScatterPanels(panels);
 }

@@ -57,6 +57,7 @@ RendererBackend::RendererBackend(Backend backend, DeviceChoice device) : backend
     options.device = device;
     gpu_ = std::make_unique<GpuState>(options);
     deviceName_ = gpu_->context.deviceName();
+    cpuDevice_ = gpu_->context.isCpuDevice();
 #else
     fail(Errc::Unsupported, "this build of lightfield has no GPU renderer (device '",
          kDeviceChoiceNames[std::size_t(device)].second, "' requested); use --backend cpu");

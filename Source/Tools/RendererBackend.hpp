@@ -36,11 +36,14 @@ public:
     Backend backend() const { return backend_; }
     // The Vulkan device's name, or "CPU reference (N threads)".
     const std::string& deviceName() const { return deviceName_; }
+    // Whether the renders run on this machine's CPU: the CPU reference, or a CPU Vulkan device (lavapipe).
+    bool isCpuDevice() const { return cpuDevice_; }
 
 private:
     struct GpuState;
     Backend backend_;
     std::string deviceName_;
+    bool cpuDevice_ = true;
     std::unique_ptr<GpuState> gpu_;
 };
 

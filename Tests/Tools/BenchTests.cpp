@@ -109,6 +109,19 @@ TEST_CASE("baseline ratios and fronts are computed per dataset and stride", "[to
     compareWithinGroups(drifting);
     CHECK(drifting[1].speedupVsBaseline == Approx(8.0));
     CHECK(drifting[1].pairedSpeedupVsBaseline == Approx(2.0));
+    // The fronts by GPU and by CPU time differ where the two disagree; onParetoFront follows the one asked
+    // for.
+    drifting[0].cpuMsSamples = {100.0, 100.0, 100.0}; // as costly as 'half' by CPU time, and better
+    drifting[1].cpuMsSamples = {100.0, 100.0, 100.0};
+    drifting[0].cpuMsMedian = drifting[1].cpuMsMedian = 100.0;
+    drifting[1].meanPsnr = 29.0;
+    compareWithinGroups(drifting, kBaselineName, CostMeasure::CpuTime);
+    CHECK(drifting[1].pairedCpuSpeedupVsBaseline == Approx(1.0));
+    CHECK(drifting[1].onGpuFront);       // 50 ms against 400: faster by GPU time
+    CHECK_FALSE(drifting[1].onCpuFront); // same CPU time, lower PSNR
+    CHECK_FALSE(drifting[1].onParetoFront);
+    compareWithinGroups(drifting, kBaselineName, CostMeasure::GpuTime);
+    CHECK(drifting[1].onParetoFront);
     drifting[1].gpuMsSamples.pop_back(); // not the same rounds: not paired
     compareWithinGroups(drifting);
     CHECK(drifting[1].pairedSpeedupVsBaseline == 0.0);
@@ -184,11 +197,19 @@ TEST_CASE("lightfield bench focus writes its table, JSON, CSV and plot", "[tools
         CHECK(row["gpu_ms_samples"].size() == 4);
         CHECK(row["load_samples"].size() == 4);
         CHECK(row["paired_speedup_vs_baseline"].get<double>() > 0.0);
+        // The process' CPU time of the same renders: lavapipe's threads are this process', and any device's
+        // render costs the host some recording and a readback.
+        CHECK(row["cpu_ms_samples"].size() == 4);
+        CHECK(row["cpu_ms_median"].get<double>() > 0.0);
+        CHECK(row["paired_cpu_speedup_vs_baseline"].get<double>() > 0.0);
+        CHECK(row["pareto_front"] ==
+              (row["pareto_front_cost"] == "cpu ms" ? row["pareto_front_cpu"] : row["pareto_front_gpu"]));
     }
     CHECK(rows[0]["config"] == "baseline");
     CHECK(rows[0]["speedup_vs_baseline"] == 1.0);
     // 8 hypotheses scan a quarter of 32: faster on any device.
     CHECK(rows[1]["speedup_vs_baseline"].get<double>() > 1.5);
+    CHECK(rows[1]["paired_cpu_speedup_vs_baseline"].get<double>() > 1.5);
     // The fastest configuration is always on the front.
     CHECK(rows[1]["pareto_front"] == true);
     // Rendering from a given map: counted from the shader, timed against the copy in the same run.
