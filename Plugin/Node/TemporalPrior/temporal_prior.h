@@ -41,9 +41,9 @@ struct PriorRays {
     int followSteps;     // hypotheses followed down the cost past the window's end before the full scan
     // A still camera (the rays equal the previous frame's): the tiles whose turn it is get the full scan, the
     // others scan around the previous frame's unfiltered map (docs/node.md "Temporal prior", still camera).
-    int refreshPeriod;   // tiles take turns over this many still frames; 0 = no refresh
-    int refreshPhase;    // this frame's turn, 0..refreshPeriod - 1; -1: the camera moved (no refresh)
-    int writeRaw;        // 1: also write the scan's map before the filter chain (the next frame's still prior)
+    int refreshPeriod; // tiles take turns over this many still frames; 0 = no refresh
+    int refreshPhase;  // this frame's turn, 0..refreshPeriod - 1; -1: the camera moved (no refresh)
+    int writeRaw;      // 1: also write the scan's map before the filter chain (the next frame's still prior)
     int pad0;
 };
 LF_NODE_STATIC_ASSERT_SIZE(PriorRays, 144)
