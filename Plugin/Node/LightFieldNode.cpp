@@ -48,6 +48,9 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
     validate(settings.focus);
     if (settings.hybridSteps < 1 || settings.hybridSteps > 16)
         fail(Errc::InvalidArgument, "node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
+    if (settings.footprintSamples != 1 && settings.footprintSamples != 4)
+        fail(Errc::InvalidArgument, "node settings: footprintSamples must be 1 or 4, got ",
+             settings.footprintSamples);
     if (settings.fixedPointIterations < 1 || settings.fixedPointIterations > 16)
         fail(Errc::InvalidArgument, "node settings: fixedPointIterations must be 1..16, got ",
              settings.fixedPointIterations);
@@ -364,6 +367,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     f.levels = asset.viewLevelCount() > 1;
     CompositeItem& c = item.composite;
     c.params = composite_->params(settings_.focus, desc.depth);
+    c.params.footprintSamples = settings_.footprintSamples;
 
     // The item's blocks and its snapshot of the asset's view -> slot table (the frame's views are all staged
     // by now).

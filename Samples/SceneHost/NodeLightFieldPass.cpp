@@ -62,6 +62,14 @@ node::DepthMode depthModeOption(const std::string& field, const std::string& tex
     fail(Errc::BadAsset, field, ": '", text, "' is not a depth mode (exact, proxy, none)");
 }
 
+// The composite's rays per pixel (NodeSettings::footprintSamples): 1 or 4.
+int footprintSamplesOption(const std::string& field, const std::string& value) {
+    const float samples = numberOption(field, value, 1.0f, 4.0f);
+    if (samples != 1.0f && samples != 4.0f)
+        fail(Errc::BadAsset, field, ": expected 1 or 4 (rays per pixel), got ", samples);
+    return int(samples);
+}
+
 class NodeLightFieldPass final : public LightFieldPass {
 public:
     NodeLightFieldPass(gpu::Context& context, const scene::Scene& scene, const PassOptions& options)
@@ -102,13 +110,15 @@ public:
                     settings.temporal.historyCurrentWeight = numberOption(optionField, value, 0.01f, 1.0f);
                 else if (key == "level_of_detail")
                     levelOfDetail = booleanOption(optionField, value);
+                else if (key == "footprint_samples")
+                    settings.footprintSamples = footprintSamplesOption(optionField, value);
                 else if (key == "depth_mode")
                     desc.depth = depthModeOption(optionField, value);
                 else
                     fail(Errc::BadAsset, optionField,
                          ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
                          "hypotheses, depth_mode, temporal_prior, temporal_follow_steps, colour_history, "
-                         "history_weight, level_of_detail)");
+                         "history_weight, level_of_detail, footprint_samples)");
             }
             desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);
             desc.colourHistory = options.colourHistory.value_or(desc.colourHistory);

@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 
 namespace lf::test {
 namespace {
@@ -69,6 +70,18 @@ std::vector<bool> fullyCovered(const ImageF& depth, int factor) {
             if (depth.at(x, y) >= 1.0f)
                 covered[std::size_t((y / factor) * width + x / factor)] = false;
     return covered;
+}
+
+// The window rendered at 4x the 64 px target (256 px, level 0, one ray a pixel) and averaged to 64 px, with
+// the pixels whose every subsample shows the light field.
+std::pair<ImageF, std::vector<bool>> supersampledReference(const LightField& lightField,
+                                                           const node::Camera& camera) {
+    node::HostlessRunner large(runnerOptions(256));
+    auto referenceNode = makeNode(large);
+    const node::RunnerFrame frame =
+        renderOne(large, *referenceNode, makeAsset(*referenceNode, lightField, false), camera);
+    requireCleanValidation(large, *referenceNode);
+    return {boxDown(frame.colour, 4), fullyCovered(frame.depth, 4)};
 }
 
 // PSNR over the covered pixels.
@@ -151,23 +164,50 @@ TEST_CASE("Level of detail brings a minified window closer to a supersampled ref
     const node::RunnerFrame off = renderOne(small, *node, makeAsset(*node, lightField, false), camera);
     const node::RunnerFrame on = renderOne(small, *node, makeAsset(*node, lightField, true), camera);
     requireCleanValidation(small, *node);
-    ImageF reference;
-    std::vector<bool> mask;
-    {
-        node::HostlessRunner large(runnerOptions(256));
-        auto referenceNode = makeNode(large);
-        const node::RunnerFrame frame =
-            renderOne(large, *referenceNode, makeAsset(*referenceNode, lightField, false), camera);
-        reference = boxDown(frame.colour, 4);
-        mask = fullyCovered(frame.depth, 4);
-        requireCleanValidation(large, *referenceNode);
-    }
+    const auto [reference, mask] = supersampledReference(lightField, camera);
     int covered = 0;
     const double psnrOff = coveredPsnr(off.colour, reference, mask, covered);
     const double psnrOn = coveredPsnr(on.colour, reference, mask, covered);
     INFO("covered " << covered << " px: level 0 " << psnrOff << " dB, with levels " << psnrOn << " dB");
     REQUIRE(covered >= 50);
     CHECK(psnrOn > psnrOff + 1.0);
+}
+
+// Footprint samples (docs/node.md "Footprint samples", issue 11): four rays a pixel at its focus filter what
+// one ray point-samples, so the minified window above comes closer to the supersampled reference, with the
+// level chain off (a box over the pixel alone) and on (each ray at half the pixel's footprint).
+TEST_CASE("Footprint samples bring a minified window closer to a supersampled reference",
+          "[node][gpu][lod]") {
+    const LightField lightField = makeSyntheticLightField(layeredScene(128, 128), nodeGrid(128));
+    const node::Camera camera = backedOff(1.0f);
+    node::HostlessRunner small(runnerOptions(64));
+    auto node = makeNode(small);
+    node::NodeSettings settings = node->settings();
+    const auto render = [&](bool levelOfDetail, int samples) {
+        settings.footprintSamples = samples;
+        node->setSettings(settings);
+        return renderOne(small, *node, makeAsset(*node, lightField, levelOfDetail), camera);
+    };
+    const node::RunnerFrame one = render(false, 1);
+    const node::RunnerFrame four = render(false, 4);
+    const node::RunnerFrame oneLevels = render(true, 1);
+    const node::RunnerFrame fourLevels = render(true, 4);
+    requireCleanValidation(small, *node);
+    const auto [reference, mask] = supersampledReference(lightField, camera);
+    int covered = 0;
+    const double psnrOne = coveredPsnr(one.colour, reference, mask, covered);
+    const double psnrFour = coveredPsnr(four.colour, reference, mask, covered);
+    const double psnrOneLevels = coveredPsnr(oneLevels.colour, reference, mask, covered);
+    const double psnrFourLevels = coveredPsnr(fourLevels.colour, reference, mask, covered);
+    INFO("covered " << covered << " px: one ray " << psnrOne << " dB, four " << psnrFour
+                    << " dB; with levels one " << psnrOneLevels << " dB, four " << psnrFourLevels << " dB");
+    REQUIRE(covered >= 50);
+    CHECK(psnrFour > psnrOne + 1.0);
+    CHECK(psnrFourLevels > psnrOneLevels);
+    // Only 1 and 4 rays a pixel are drawn.
+    settings.footprintSamples = 2;
+    CHECK_THROWS_WITH(node->setSettings(settings),
+                      Catch::Matchers::Contains("footprintSamples must be 1 or 4"));
 }
 
 TEST_CASE("A streamed asset with the level chain renders as a resident one", "[node][gpu][lod]") {

@@ -25,19 +25,22 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
     set(LF_EVAL_OUT ${CMAKE_BINARY_DIR}/scene-eval)
     set(LF_EVAL_ARGS --size 128x128 --fps 1.25 --plots ${LF_EVAL_OUT})
     # Must-show 2: the window along the dolly and the sweep, over the pixels some grid view saw.
-    # (Today at this size: dolly 37.41 / 33.28 dB, +2.37 dB over the blend; sweep 37.43 / 36.75, +6.17 dB.)
+    # (Today at this size, with four footprint samples a pixel: dolly 37.57 / 36.13 dB, +3.84 dB over the blend;
+    # sweep 38.11 / 37.04, +5.79 dB. The goals are met, so the test asserts them too.)
     set(LF_EVAL_WINDOW_TODAY
-        --require psnr_seen_median>=37.1 --require psnr_seen_min>=33.0 --require gain_over_blend_seen_db>=2.25)
+        --require psnr_seen_median>=37.3 --require psnr_seen_min>=35.8 --require gain_over_blend_seen_db>=3.5)
     set(LF_EVAL_WINDOW_GOAL
         --require psnr_seen_median>=35 --require psnr_seen_min>=31 --require gain_over_blend_seen_db>=3)
     add_test(NAME lf_scene_eval_window
              COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/window_eval.gltf --path dolly --path sweep
-                     ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-window.json ${LF_EVAL_WINDOW_TODAY})
+                     ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-window.json ${LF_EVAL_WINDOW_TODAY}
+                     ${LF_EVAL_WINDOW_GOAL})
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
-    # (With the views' level of detail, the wide-baseline scan outside the grid and the renderer's focus defaults:
-    # 26.63 / 21.63 dB, 4.78 % off at this size, from 23.37 / 18.21 dB, 7.04 %; the goals are not met yet.)
+    # (With the views' level of detail, the wide-baseline scan outside the grid, the renderer's focus defaults and
+    # four footprint samples a pixel: 26.83 / 22.12 dB, 4.16 % off at this size, from 23.37 / 18.21 dB, 7.04 %;
+    # the goals are not met yet.)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=26.3 --require psnr_seen_min>=21.3 --require seen_off_fraction<=0.05)
+        --require psnr_seen_median>=26.6 --require psnr_seen_min>=21.9 --require seen_off_fraction<=0.045)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box

@@ -16,14 +16,14 @@ namespace lf::node::shader {
 #define LF_NODE_DEPTH_NONE 2  // the far value, not written (the pipeline's depth write is off)
 
 struct CompositeParams {
-    int edges;        // out-of-image sampling, LF_EDGE_* (lf_shared.h)
-    int depthMode;    // LF_NODE_DEPTH_*
-    float depthMin;   // the depth written is clamped to [depthMin, depthMax]: inside the host's range and
-    float depthMax;   // short of the far value its depth is cleared to, so the depth test passes there
-    float depthNear;  // the depth of a point at or behind the camera (a camera inside the box)
-    float blendSigma; // occlusion-aware blending (view_blend.h, FocusSettings::blendSigma); 0 = off
-    int resampling;   // LF_RESAMPLING_* (lf_shared.h, FocusSettings::resampling)
-    int pad1;
+    int edges;            // out-of-image sampling, LF_EDGE_* (lf_shared.h)
+    int depthMode;        // LF_NODE_DEPTH_*
+    float depthMin;       // the depth written is clamped to [depthMin, depthMax]: inside the host's range and
+    float depthMax;       // short of the far value its depth is cleared to, so the depth test passes there
+    float depthNear;      // the depth of a point at or behind the camera (a camera inside the box)
+    float blendSigma;     // occlusion-aware blending (view_blend.h, FocusSettings::blendSigma); 0 = off
+    int resampling;       // LF_RESAMPLING_* (lf_shared.h, FocusSettings::resampling)
+    int footprintSamples; // rays per target pixel at its focus: 1, or 4 (NodeSettings::footprintSamples)
 };
 LF_NODE_STATIC_ASSERT_SIZE(CompositeParams, 32)
 

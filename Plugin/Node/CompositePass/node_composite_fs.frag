@@ -59,22 +59,25 @@ float sampleMap(vec2 position) {
     return mix(top, bottom, a.y);
 }
 
-void main() {
-    vec2 pixel = gl_FragCoord.xy;
+// The views' blend at disparity d along the ray through `pixel` (a target position; between pixel centres for
+// the footprint samples). False where the ray misses the proxy, crosses the box empty or meets a point no
+// view saw. shown / alpha: the colour and its coverage; p: the point; x / weights: each corner's colour and
+// weight (the colour history's inputs).
+bool blendAt(vec2 pixel, float d, out vec3 shown, out float alpha, out vec3 p, out vec3 x[4], out vec4 weights) {
+    shown = vec3(0.0);
+    alpha = 0.0;
+    p = vec3(0.0);
+    weights = vec4(0.0);
+    for (int i = 0; i < 4; ++i) {
+        x[i] = vec3(0.0);
+    }
     Ray ray = rayThrough(pixel);
     Coverage c = coverageOf(ray);
-    if (!c.valid) {
-        discard;
+    if (!c.valid || beyondBox(ray, c, d)) {
+        return false; // beyond the box: the ray crosses it empty, the host's scene behind it shows
     }
-    float d = sampleMap((pixel - rays.rectOrigin) / rays.mapScale);
-    if (beyondBox(ray, c, d)) {
-        discard; // the ray crosses the box empty: the host's scene behind it shows
-    }
-    vec3 p = pointOfDisparity(ray, c, d);
+    p = pointOfDisparity(ray, c, d);
     vec4 cell = gridCell(c.position);
-#ifdef LF_NODE_WITH_LEVELS
-    gLevel = viewLevelAt(viewLevelSpread(pixel), -p.z);
-#endif
     int edges = params.edges;
     // Each of the cell's four views contributes its bilinear weight where it saw the point, handing it over
     // to its corner of the cell slid into the views that did as the point nears its image border; a share no
@@ -85,8 +88,6 @@ void main() {
     vec3 sum = vec3(0.0);
     float weight = 0.0;  // of the views, agreement included: normalises the colour
     float covered = 0.0; // of the views, agreement not included: an outlier view does not fade the pixel
-    vec3 x[4];      // each corner's colour: its own view where it saw the point, the slid view's where not
-    vec4 weights;   // each corner's bilinear weight, less the share no view could take
     for (int i = 0; i < 4; ++i) {
         vec4 corner = cellCorner(cell, i);
         vec2 at = projectIntoView(p, corner.y, corner.z);
@@ -111,17 +112,67 @@ void main() {
         covered += weights[i];
     }
     if (weight <= 1e-4) {
+        return false;
+    }
+    shown = sum / weight;
+    alpha = c.alpha * min(covered, 1.0);
+    return true;
+}
+
+void main() {
+    vec2 pixel = gl_FragCoord.xy;
+    float d = sampleMap((pixel - rays.rectOrigin) / rays.mapScale);
+    bool footprint = params.footprintSamples == 4;
+#ifdef LF_NODE_WITH_LEVELS
+    {
+        Ray ray = rayThrough(pixel);
+        Coverage c = coverageOf(ray);
+        // With four rays a pixel, each filters half the pixel's footprint.
+        gLevel = viewLevelAt((footprint ? 0.5 : 1.0) * viewLevelSpread(pixel), -pointOfDisparity(ray, c, d).z);
+    }
+#endif
+    vec3 shown, p, x[4];
+    float alpha;
+    vec4 weights;
+    bool hit = blendAt(pixel, d, shown, alpha, p, x, weights);
+    if (footprint) {
+        // The pixel's footprint (docs/node.md "Footprint samples"): a 2 x 2 box of rays at the pixel's focus,
+        // the filter a supersampled frame has, so a pixel that spans several view texels, fine print or a
+        // silhouette is filtered rather than point-sampled. A ray that misses the proxy or crosses the box
+        // empty adds neither colour nor coverage. Near the captured aperture's border the centre ray's fade
+        // stands for the whole pixel (a ray just past the border would fade a pixel the views saw).
+        vec3 sum = vec3(0.0);
+        float covered = 0.0;
+        float hits = 0.0;
+        for (int i = 0; i < 4; ++i) {
+            vec2 offset = vec2((i & 1) != 0 ? 0.25 : -0.25, (i & 2) != 0 ? 0.25 : -0.25);
+            vec3 sampleColour, sampleP, sampleX[4];
+            float sampleAlpha;
+            vec4 sampleWeights;
+            if (blendAt(pixel + offset, d, sampleColour, sampleAlpha, sampleP, sampleX, sampleWeights)) {
+                sum += sampleAlpha * sampleColour;
+                covered += sampleAlpha;
+                hits += 1.0;
+                p = hit ? p : sampleP; // the depth written: the centre's point, else a footprint ray's
+            }
+        }
+        alpha = hit ? alpha * 0.25 * hits : 0.25 * covered;
+        hit = covered > 1e-4;
+        shown = hit ? sum / covered : shown;
+    }
+    if (!hit) {
         discard;
     }
     // The depth of the chosen point or of the proxy's surface (where the ray enters it), kept inside the
     // host's range: content beyond the far plane (a backdrop) or before the near plane never disappears.
+    Ray ray = rayThrough(pixel);
+    Coverage c = coverageOf(ray);
     vec3 surface = ray.origin + c.tMin * ray.direction;
     vec4 clip = rays.assetToClip * vec4(params.depthMode == LF_NODE_DEPTH_PROXY ? surface : p, 1.0);
     float depth = clip.w > 0.0 ? clip.z / clip.w : params.depthNear;
     gl_FragDepth = clamp(depth, params.depthMin, params.depthMax);
-    vec3 shown = sum / weight;
 #ifdef LF_NODE_WITH_HISTORY
     shown = resolveColourHistory(pixel, p, shown, x, weights);
 #endif
-    colour = vec4(shown, c.alpha * min(covered, 1.0));
+    colour = vec4(shown, alpha);
 }
