@@ -94,14 +94,18 @@ TEST_CASE("a corrupt light field asset names the glTF file, the field and the as
                                                      Contains("broken"));
 }
 
-TEST_CASE("a bad depth_mode option names the glTF file and the option", "[scene][host][errors]") {
-    const auto folder = test::freshFolder("scene-host-depth-mode");
+namespace {
+
+// Runs the host on a scene whose one placement has `options`: the error must name the file, the option's
+// field and `message`.
+void requireOptionError(const char* folderName, const nlohmann::json& options, const std::string& option,
+                        const std::string& message) {
+    const auto folder = test::freshFolder(folderName);
     std::filesystem::create_directories(folder / "lf");
     GltfBuilder builder = test::testScene();
     NodeDesc node;
     node.name = "window";
-    node.extensions = {
-        {kLightFieldExtension, {{"asset", "lf"}, {"size", {1, 1}}, {"options", {{"depth_mode", "behind"}}}}}};
+    node.extensions = {{kLightFieldExtension, {{"asset", "lf"}, {"size", {1, 1}}, {"options", options}}}};
     builder.addRoot(builder.addNode(node));
     builder.useExtension(kLightFieldExtension);
     builder.write(folder / "scene.gltf", GltfLayout::Embedded);
@@ -112,31 +116,27 @@ TEST_CASE("a bad depth_mode option names the glTF file and the option", "[scene]
     settings.noVideo = true;
     REQUIRE_THROWS_WITH(host::runHost(settings),
                         Contains("scene.gltf") &&
-                            Contains("nodes[5].extensions.LF_light_field.options.depth_mode") &&
-                            Contains("'behind' is not a depth mode (exact, proxy, none)"));
+                            Contains("nodes[5].extensions.LF_light_field.options." + option) &&
+                            Contains(message));
+}
+
+} // namespace
+
+TEST_CASE("a bad depth_mode option names the glTF file and the option", "[scene][host][errors]") {
+    requireOptionError("scene-host-depth-mode", {{"depth_mode", "behind"}}, "depth_mode",
+                       "'behind' is not a depth mode (exact, proxy, none)");
 }
 
 TEST_CASE("a temporal_follow_steps option out of 0..16 names the glTF file and the option",
           "[scene][host][errors]") {
-    const auto folder = test::freshFolder("scene-host-follow-steps");
-    std::filesystem::create_directories(folder / "lf");
-    GltfBuilder builder = test::testScene();
-    NodeDesc node;
-    node.name = "window";
-    node.extensions = {{kLightFieldExtension,
-                        {{"asset", "lf"}, {"size", {1, 1}}, {"options", {{"temporal_follow_steps", 17}}}}}};
-    builder.addRoot(builder.addNode(node));
-    builder.useExtension(kLightFieldExtension);
-    builder.write(folder / "scene.gltf", GltfLayout::Embedded);
-    host::HostSettings settings;
-    settings.scene = folder / "scene.gltf";
-    settings.out = folder / "out";
-    settings.frames = 1;
-    settings.noVideo = true;
-    REQUIRE_THROWS_WITH(host::runHost(settings),
-                        Contains("scene.gltf") &&
-                            Contains("nodes[5].extensions.LF_light_field.options.temporal_follow_steps") &&
-                            Contains("'17' is not a number in 0..16"));
+    requireOptionError("scene-host-follow-steps", {{"temporal_follow_steps", 17}}, "temporal_follow_steps",
+                       "'17' is not a number in 0..16");
+}
+
+TEST_CASE("a footprint_samples option other than 1 or 4 names the glTF file and the option",
+          "[scene][host][errors]") {
+    requireOptionError("scene-host-footprint-samples", {{"footprint_samples", 2}}, "footprint_samples",
+                       "expected 1 or 4 (rays per pixel), got 2");
 }
 
 TEST_CASE("camera paths read and reject bad fields by name", "[scene][host][errors]") {
