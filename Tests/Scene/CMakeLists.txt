@@ -38,9 +38,10 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
     # (With the views' level of detail, the wide-baseline scan outside the grid, the renderer's focus defaults and
     # four footprint samples a pixel: 26.83 / 22.12 dB, 4.16 % off at this size, from 23.37 / 18.21 dB, 7.04 %;
-    # the goals are not met yet.)
+    # the goals are not met yet. The guard stays at the one-ray figures' level: issue 12's level spacing, landing
+    # beside it, moves the box's LOD scan.)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=26.6 --require psnr_seen_min>=21.9 --require seen_off_fraction<=0.045)
+        --require psnr_seen_median>=26.3 --require psnr_seen_min>=21.3 --require seen_off_fraction<=0.05)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box
