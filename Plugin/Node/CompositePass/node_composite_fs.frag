@@ -59,20 +59,10 @@ float sampleMap(vec2 position) {
     return mix(top, bottom, a.y);
 }
 
-// The views' blend at disparity d along the ray through `pixel` (a target position; between pixel centres for
-// the footprint samples). False where the ray misses the proxy, crosses the box empty or meets a point no
-// view saw. shown / alpha: the colour and its coverage; p: the point; x / weights: each corner's colour and
-// weight (the colour history's inputs).
-bool blendAt(vec2 pixel, float d, out vec3 shown, out float alpha, out vec3 p, out vec3 x[4], out vec4 weights) {
-    shown = vec3(0.0);
-    alpha = 0.0;
-    p = vec3(0.0);
-    weights = vec4(0.0);
-    for (int i = 0; i < 4; ++i) {
-        x[i] = vec3(0.0);
-    }
-    Ray ray = rayThrough(pixel);
-    Coverage c = coverageOf(ray);
+// The four corner views' samples of the point of disparity d on the ray: p, each corner's colour and its
+// weight (x / weights: also the colour history's inputs). False where the ray misses the proxy or crosses the
+// box empty.
+bool cornersAt(Ray ray, Coverage c, float d, out vec3 p, out vec3 x[4], out vec4 weights) {
     if (!c.valid || beyondBox(ray, c, d)) {
         return false; // beyond the box: the ray crosses it empty, the host's scene behind it shows
     }
@@ -85,9 +75,6 @@ bool blendAt(vec2 pixel, float d, out vec3 shown, out float alpha, out vec3 p, o
     // texels).
     float band = apertureBand();
     Aperture aperture = apertureOf(p, band);
-    vec3 sum = vec3(0.0);
-    float weight = 0.0;  // of the views, agreement included: normalises the colour
-    float covered = 0.0; // of the views, agreement not included: an outlier view does not fade the pixel
     for (int i = 0; i < 4; ++i) {
         vec4 corner = cellCorner(cell, i);
         vec2 at = projectIntoView(p, corner.y, corner.z);
@@ -104,8 +91,17 @@ bool blendAt(vec2 pixel, float d, out vec3 shown, out float alpha, out vec3 p, o
             x[i] = own; // the share no view can take is lost: the pixel fades by it
         }
     }
+    return true;
+}
+
+// The corners' blend (agreement-weighted where blend sigma is set): the colour shown and its coverage, the
+// proxy's edge fade times the share of the views that saw the point. False where no view's weight is left.
+bool blendCorners(Coverage c, vec3 x[4], vec4 weights, out vec3 shown, out float alpha) {
     vec4 keep = vec4(greaterThan(weights, vec4(0.0)));
     vec4 agreement = agreementWeights(x[0], x[1], x[2], x[3], weights, keep, params.blendSigma);
+    vec3 sum = vec3(0.0);
+    float weight = 0.0;  // of the views, agreement included: normalises the colour
+    float covered = 0.0; // of the views, agreement not included: an outlier view does not fade the pixel
     for (int i = 0; i < 4; ++i) {
         sum += weights[i] * agreement[i] * x[i];
         weight += weights[i] * agreement[i];
@@ -119,22 +115,29 @@ bool blendAt(vec2 pixel, float d, out vec3 shown, out float alpha, out vec3 p, o
     return true;
 }
 
+// One footprint ray (a target position between pixel centres) at disparity d: its colour, coverage and point.
+bool footprintRay(vec2 position, float d, out vec3 shown, out float alpha, out vec3 p) {
+    Ray ray = rayThrough(position);
+    Coverage c = coverageOf(ray);
+    vec3 x[4];
+    vec4 weights;
+    return cornersAt(ray, c, d, p, x, weights) && blendCorners(c, x, weights, shown, alpha);
+}
+
 void main() {
     vec2 pixel = gl_FragCoord.xy;
+    Ray ray = rayThrough(pixel);
+    Coverage c = coverageOf(ray);
     float d = sampleMap((pixel - rays.rectOrigin) / rays.mapScale);
     bool footprint = params.footprintSamples == 4;
 #ifdef LF_NODE_WITH_LEVELS
-    {
-        Ray ray = rayThrough(pixel);
-        Coverage c = coverageOf(ray);
-        // With four rays a pixel, each filters half the pixel's footprint.
-        gLevel = viewLevelAt((footprint ? 0.5 : 1.0) * viewLevelSpread(pixel), -pointOfDisparity(ray, c, d).z);
-    }
+    // With four rays a pixel, each filters half the pixel's footprint.
+    gLevel = viewLevelAt((footprint ? 0.5 : 1.0) * viewLevelSpread(pixel), -pointOfDisparity(ray, c, d).z);
 #endif
     vec3 shown, p, x[4];
     float alpha;
     vec4 weights;
-    bool hit = blendAt(pixel, d, shown, alpha, p, x, weights);
+    bool hit = cornersAt(ray, c, d, p, x, weights) && blendCorners(c, x, weights, shown, alpha);
     if (footprint) {
         // The pixel's footprint (docs/node.md "Footprint samples"): a 2 x 2 box of rays at the pixel's focus,
         // the filter a supersampled frame has, so a pixel that spans several view texels, fine print or a
@@ -146,10 +149,9 @@ void main() {
         float hits = 0.0;
         for (int i = 0; i < 4; ++i) {
             vec2 offset = vec2((i & 1) != 0 ? 0.25 : -0.25, (i & 2) != 0 ? 0.25 : -0.25);
-            vec3 sampleColour, sampleP, sampleX[4];
+            vec3 sampleColour, sampleP;
             float sampleAlpha;
-            vec4 sampleWeights;
-            if (blendAt(pixel + offset, d, sampleColour, sampleAlpha, sampleP, sampleX, sampleWeights)) {
+            if (footprintRay(pixel + offset, d, sampleColour, sampleAlpha, sampleP)) {
                 sum += sampleAlpha * sampleColour;
                 covered += sampleAlpha;
                 hits += 1.0;
@@ -157,6 +159,14 @@ void main() {
             }
         }
         alpha = hit ? alpha * 0.25 * hits : 0.25 * covered;
+#ifdef LF_NODE_WITH_HISTORY
+        if (!hit) { // the centre ray gives the history nothing
+            weights = vec4(0.0);
+            for (int i = 0; i < 4; ++i) {
+                x[i] = vec3(0.0);
+            }
+        }
+#endif
         hit = covered > 1e-4;
         shown = hit ? sum / covered : shown;
     }
@@ -165,8 +175,6 @@ void main() {
     }
     // The depth of the chosen point or of the proxy's surface (where the ray enters it), kept inside the
     // host's range: content beyond the far plane (a backdrop) or before the near plane never disappears.
-    Ray ray = rayThrough(pixel);
-    Coverage c = coverageOf(ray);
     vec3 surface = ray.origin + c.tMin * ray.direction;
     vec4 clip = rays.assetToClip * vec4(params.depthMode == LF_NODE_DEPTH_PROXY ? surface : p, 1.0);
     float depth = clip.w > 0.0 ? clip.z / clip.w : params.depthNear;
