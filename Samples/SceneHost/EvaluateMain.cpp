@@ -25,7 +25,7 @@ struct EvaluationArguments {
     std::optional<std::string> json, plots, save, writePaths, video;
     std::vector<Requirement> requirements;
     bool prior = false, lod = false, comparePrior = false, compareLod = false, comparePrecomputed = false;
-    bool history = false, compareHistory = false, compareLodSpacing = false;
+    bool history = false, compareHistory = false, compareLodSpacing = false, compareFootprint = false;
     std::optional<double> historyWeight, historyMargin, lodBias;
     int priorSteps = 0;
 };
@@ -85,6 +85,9 @@ Command evaluationCommand(EvaluationArguments& a) {
               "(\"<path> [no lod spacing]\", NodeSettings::levelSpacing), interleaved")
         .flag("compare-history", a.compareHistory,
               "also measure each path with the colour history toggled (\"<path> [history]\"), interleaved")
+        .flag("compare-footprint", a.compareFootprint,
+              "also measure each path with one ray a pixel in the composite (\"<path> [one ray]\", "
+              "NodeSettings::footprintSamples 1), interleaved")
         .flag("compare-precomputed", a.comparePrecomputed,
               "also measure each path with every placement's precomputed focus (\"<path> [precomputed]\")")
         .section("ground truth")
@@ -141,6 +144,11 @@ Command evaluationCommand(EvaluationArguments& a) {
                 PassOptions other = base;
                 other.colourHistory = !a.history;
                 a.settings.variants.push_back({a.history ? "no history" : "history", other});
+            }
+            if (a.compareFootprint) {
+                PassOptions other = base;
+                other.footprintSamples = 1;
+                a.settings.variants.push_back({"one ray", other});
             }
             if (a.comparePrecomputed) {
                 PassOptions other = base;

@@ -89,6 +89,7 @@ struct PassOptions {
     std::optional<int> priorSteps;             // NodeSettings::temporal.steps
     std::optional<bool> levelSpacing;          // NodeSettings::levelSpacing
     std::optional<float> levelBias;            // NodeSettings::levelBias
+    std::optional<int> footprintSamples;       // NodeSettings::footprintSamples
     std::optional<scene::FocusMode> focus;     // every placement's focus mode
     // GPU timestamps between the node's passes (NodeSettings::passTimestamps); also on with
     // LF_NODE_PASS_TIMES=1 in the environment.

@@ -154,6 +154,7 @@ public:
         settings.temporal.steps = options.priorSteps.value_or(settings.temporal.steps);
         settings.levelSpacing = options.levelSpacing.value_or(settings.levelSpacing);
         settings.levelBias = options.levelBias.value_or(settings.levelBias);
+        settings.footprintSamples = options.footprintSamples.value_or(settings.footprintSamples);
         settings.passTimestamps = options.passTimestamps || node::passTimesRequestedByEnvironment();
         node_.setSettings(settings);
         node_.compile({scene::kColourFormat, scene::kDepthFormat, node::DepthConvention::Standard});

@@ -246,7 +246,8 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
         for (const EvaluationSettings::Variant& variant : settings.variants) {
             Measured m;
             const bool plain = !variant.options.temporalPrior && !variant.options.levelOfDetail &&
-                               !variant.options.focus && !settings.passTimes;
+                               !variant.options.focus && !variant.options.footprintSamples &&
+                               !settings.passTimes;
             m.pass = plain && firstPass ? std::move(firstPass)
                                         : createLightFieldPass(context, scene, optionsOf(variant));
             m.result.name = variant.label.empty() ? path.name : path.name + " [" + variant.label + "]";
