@@ -78,16 +78,11 @@ int main(int argc, char** argv) {
         assets.boxScale = 0.5f / assets.box.size.x;
         assets.boxPitch = lf::content::kStillLifePitch;
         lf::content::galleryScene(assets).write(out / "gallery.gltf", lf::scene::GltfLayout::External);
-        // Both evaluation scenes draw four rays a pixel (footprint_samples, docs/node.md "Footprint
-        // samples"): one ray aliases fine print and silhouettes against the supersampled truth, and far along
-        // the dolly it lost to the fixed-focus blend, whose defocus filtered the same aliasing
-        // (docs/benchmarks.md).
-        lf::content::placementScene(assets.window, false, 0.0f, {{"footprint_samples", 4}})
+        lf::content::placementScene(assets.window, false, 0.0f)
             .write(out / "window_eval.gltf", lf::scene::GltfLayout::Embedded);
         // The orbit sees the box from 3 box widths: its views are drawn minified 2-3x, where sampling them
         // at one level aliases the printed book and the tiles (-4 dB at +-12 degrees, docs/benchmarks.md).
-        lf::content::placementScene(assets.box, true, assets.boxDepth,
-                                    {{"level_of_detail", true}, {"footprint_samples", 4}})
+        lf::content::placementScene(assets.box, true, assets.boxDepth, {{"level_of_detail", true}})
             .write(out / "box_eval.gltf", lf::scene::GltfLayout::Embedded);
         std::printf(
             "lf-scene-content: wrote %s/depth_study.glb, still_life.glb, gallery.gltf, window_eval.gltf and "

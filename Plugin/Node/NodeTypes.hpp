@@ -171,13 +171,13 @@ struct NodeSettings {
         f.resampling = Resampling::Bilinear;
         return f;
     }();
-    // Rays per target pixel in the composite, all at the pixel's focus: 1, or 4 (a 2 x 2 box over the pixel,
-    // each sampling the views' level for half the pixel's footprint). 4 filters what one ray aliases where a
+    // Rays per target pixel in the composite, all at the pixel's focus: 4 (a 2 x 2 box over the pixel, each
+    // sampling the views' level for half the pixel's footprint), or 1. 4 filters what one ray aliases where a
     // pixel spans several view texels, fine texture or a silhouette (docs/node.md "Footprint samples"): the
-    // window's dolly +2.37 -> +3.84 dB over the blend, the box orbit 26.37 / 21.77 -> 26.83 / 22.12 dB, for
-    // four times the composite's view reads (the focus pass is unchanged). Off by default until every test
-    // that builds on the composite has run with it.
-    int footprintSamples = 1;
+    // window's dolly +2.37 -> +3.84 dB over the blend, the box orbit 26.37 / 21.48 -> 26.83 / 21.83 dB, for
+    // 1.1-1.2x the node's GPU time per frame on lavapipe (the composite's view reads x4; the focus pass is
+    // unchanged). 1: the one ray a pixel the CPU reference renders.
+    int footprintSamples = 4;
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
     // Assets with the views' level of detail (AssetOptions::levelOfDetail; docs/node.md "View level of

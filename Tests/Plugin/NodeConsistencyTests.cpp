@@ -14,13 +14,21 @@
 namespace lf::test {
 namespace {
 
+// The renderer draws one ray a pixel, and so does the node in these comparisons
+// (NodeSettings::footprintSamples; the footprint's own test is in NodeViewLevelTests.cpp).
+node::NodeSettings oneRayPerPixel() {
+    node::NodeSettings settings;
+    settings.footprintSamples = 1;
+    return settings;
+}
+
 // A window proxy on the layered scene's 3 x 3 grid with one live instance, and the renderer of the same
 // light field on the runner's device.
 struct WindowScene {
     GridMetadata grid = nodeGrid(64);
     LightField lightField = makeSyntheticLightField(layeredScene(64, 64), grid);
     node::HostlessRunner runner{runnerOptions(64)};
-    std::unique_ptr<node::LightFieldNode> node = makeNode(runner);
+    std::unique_ptr<node::LightFieldNode> node = makeNode(runner, oneRayPerPixel());
     node::LightFieldSource source{lightField};
     GpuRenderer renderer{runner.context(), lightField};
 
@@ -77,7 +85,7 @@ void checkVariantsReproduceTheRenderer(const Variants& variants) {
         node::captureCamera(grid, 1.3f, 0.7f, 0.05f, 100.0f, node::DepthConvention::Standard), {}};
     const ImageF defaults = runner.render(*node, std::span(&view, 1)).colour;
     for (const auto& [label, change] : variants) {
-        node::NodeSettings settings;
+        node::NodeSettings settings = oneRayPerPixel();
         change(settings.focus);
         node->setSettings(settings);
         FocusSettings reference = settings.focus;
@@ -168,7 +176,7 @@ TEST_CASE("Precomputed and hybrid modes reproduce lightfield render at a cell ce
     const GridMetadata grid = nodeGrid(64);
     const LightField lightField = makeSyntheticLightField(layeredScene(64, 64), grid);
     node::HostlessRunner runner(runnerOptions(64));
-    auto node = makeNode(runner);
+    auto node = makeNode(runner, oneRayPerPixel());
     node::LightFieldSource source(lightField);
     node::AssetOptions options;
     options.computeCellMaps = true;

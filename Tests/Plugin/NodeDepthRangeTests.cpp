@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace lf::test {
 namespace {
@@ -47,13 +48,14 @@ float bufferDepth(const glm::mat4& projection, float distance) {
     return clip.z / clip.w;
 }
 
-enum class Coverage { Outside, Inside, Edge };
+enum class Coverage { Outside, Inside, Edge, Partial };
 
-// Whether the ray through pixel (x, y) meets the window quad (|x|, |y| <= half extent at asset z = 0), in
-// double precision; rays within 1e-5 m of its border (float rounding on the GPU is ~1e-7 m here) are left to either side.
-Coverage analyticCoverage(const glm::dmat4& clipToAsset, const glm::dvec3& camera, int x, int y, double half,
-                          glm::dvec3& hit) {
-    const glm::dvec2 ndc((x + 0.5) / kSize * 2.0 - 1.0, (y + 0.5) / kSize * 2.0 - 1.0);
+// Whether the ray through target position (x, y) (pixel centres at .5) meets the window quad (|x|, |y| <=
+// half extent at asset z = 0), in double precision; rays within 1e-5 m of its border (float rounding on the
+// GPU is ~1e-7 m here) are left to either side. `hit`: where the ray meets the quad's plane.
+Coverage rayCoverage(const glm::dmat4& clipToAsset, const glm::dvec3& camera, double x, double y, double half,
+                     glm::dvec3& hit) {
+    const glm::dvec2 ndc(x / kSize * 2.0 - 1.0, y / kSize * 2.0 - 1.0);
     const glm::dvec4 q = clipToAsset * glm::dvec4(ndc, 0.5, 1.0);
     const glm::dvec3 direction = glm::dvec3(q) / q.w - camera;
     if (direction.z >= 0.0)
@@ -63,6 +65,26 @@ Coverage analyticCoverage(const glm::dmat4& clipToAsset, const glm::dvec3& camer
     if (std::abs(outside) < 1e-5)
         return Coverage::Edge;
     return outside < 0.0 ? Coverage::Inside : Coverage::Outside;
+}
+
+// The same for pixel (x, y) as the node draws it with `samples` rays a pixel
+// (NodeSettings::footprintSamples): its centre, and with 4 the 2 x 2 box at +-1/4 px. Partial: some of those
+// rays meet the quad, not all (the pixel's footprint straddles its border, and the node draws it with partial
+// coverage). `hits`: where each ray meets the quad's plane (the centre first).
+Coverage analyticCoverage(const glm::dmat4& clipToAsset, const glm::dvec3& camera, int x, int y, double half,
+                          int samples, std::vector<glm::dvec3>& hits) {
+    hits.assign(samples == 4 ? 5 : 1, glm::dvec3(0.0));
+    int inside = 0, outside = 0;
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+        const double dx = i == 0 ? 0.0 : ((i - 1) & 1 ? 0.25 : -0.25);
+        const double dy = i == 0 ? 0.0 : ((i - 1) & 2 ? 0.25 : -0.25);
+        const Coverage c = rayCoverage(clipToAsset, camera, x + 0.5 + dx, y + 0.5 + dy, half, hits[i]);
+        if (c == Coverage::Edge)
+            return Coverage::Edge;
+        inside += c == Coverage::Inside ? 1 : 0;
+        outside += c == Coverage::Outside ? 1 : 0;
+    }
+    return outside == 0 ? Coverage::Inside : inside == 0 ? Coverage::Outside : Coverage::Partial;
 }
 
 } // namespace
@@ -75,12 +97,16 @@ TEST_CASE("Content 10x beyond the far plane covers exactly the window's pixels i
                                        std::numeric_limits<float>::infinity()});
     const node::DepthMode mode =
         GENERATE(node::DepthMode::Exact, node::DepthMode::Proxy, node::DepthMode::None);
-    INFO(setup.name << ", depth mode " << int(mode));
+    const int samples = GENERATE(1, 4); // footprint rays a pixel (4: the default)
+    INFO(setup.name << ", depth mode " << int(mode) << ", " << samples << " rays a pixel");
 
     node::RunnerOptions options = runnerOptions(kSize, VK_FORMAT_R32G32B32A32_SFLOAT, setup.depth);
     options.clearColour = kClear;
     node::HostlessRunner runner(options);
     auto node = makeNode(runner);
+    node::NodeSettings settings = node->settings();
+    settings.footprintSamples = samples;
+    node->setSettings(settings);
     const GridMetadata grid = farGrid();
     node::LightFieldSource source(makeSyntheticLightField(planeScene(-1.0f), grid)); // 19 m behind
     node::InstanceDesc desc;
@@ -105,12 +131,12 @@ TEST_CASE("Content 10x beyond the far plane covers exactly the window's pixels i
     const auto inside = [](const node::Occluder& o, int x, int y) {
         return x >= o.x && x < o.x + o.width && y >= o.y && y < o.y + o.height;
     };
-    int covered = 0, shown = 0, holes = 0, spill = 0, edge = 0;
+    int covered = 0, shown = 0, holes = 0, spill = 0, edge = 0, partial = 0;
+    std::vector<glm::dvec3> hits;
     int frontShown = 0, betweenShown = 0, betweenCovered = 0, badDepth = 0;
     for (int y = 0; y < kSize; ++y) {
         for (int x = 0; x < kSize; ++x) {
-            glm::dvec3 hit(0.0);
-            const Coverage c = analyticCoverage(clipToAsset, glm::dvec3(eye), x, y, half, hit);
+            const Coverage c = analyticCoverage(clipToAsset, glm::dvec3(eye), x, y, half, samples, hits);
             const glm::vec4 colour = pixel(frame.colour, x, y);
             const float depth = frame.depth.data[std::size_t(y) * kSize + x];
             if (inside(front, x, y)) {
@@ -123,7 +149,7 @@ TEST_CASE("Content 10x beyond the far plane covers exactly the window's pixels i
             }
             const bool lightField = colour != kClear && colour != kBetween;
             if (inside(between, x, y)) {
-                if (c == Coverage::Inside) {
+                if (c != Coverage::Outside) {
                     ++betweenCovered;
                     betweenShown += colour == kBetween ? 1 : 0;
                 }
@@ -134,6 +160,7 @@ TEST_CASE("Content 10x beyond the far plane covers exactly the window's pixels i
                 continue;
             }
             ++covered;
+            partial += c == Coverage::Partial ? 1 : 0;
             holes += lightField ? 0 : 1;
             shown += lightField ? 1 : 0;
             if (!lightField)
@@ -142,9 +169,15 @@ TEST_CASE("Content 10x beyond the far plane covers exactly the window's pixels i
             if (mode == node::DepthMode::None) {
                 badDepth += depth == clearDepth ? 0 : 1;
             } else if (mode == node::DepthMode::Proxy) {
-                const glm::dvec4 clip =
-                    glm::dmat4(camera.projection) * glm::dmat4(camera.view) * glm::dvec4(hit, 1.0);
-                badDepth += std::abs(depth - float(clip.z / clip.w)) < 1e-5f ? 0 : 1;
+                // The window's depth where the centre ray meets it, or (a partial pixel whose centre misses
+                // it) where one of the footprint's rays does.
+                bool onWindow = false;
+                for (const glm::dvec3& hit : hits) {
+                    const glm::dvec4 clip =
+                        glm::dmat4(camera.projection) * glm::dmat4(camera.view) * glm::dvec4(hit, 1.0);
+                    onWindow = onWindow || std::abs(depth - float(clip.z / clip.w)) < 1e-5f;
+                }
+                badDepth += onWindow ? 0 : 1;
             } else if (std::isinf(setup.far)) {
                 // Reverse-Z to infinity: the content's own depth, 18..21 m away.
                 badDepth += depth > kNear / 21.0f && depth < kNear / 18.0f ? 0 : 1;
@@ -157,8 +190,9 @@ TEST_CASE("Content 10x beyond the far plane covers exactly the window's pixels i
     }
     CHECK(covered > 300);       // the window covers a good part of the frame
     CHECK(edge < covered / 50); // few pixels are too close to its border to say
-    CHECK(holes == 0);          // every covered pixel shows the light field
-    CHECK(spill == 0);          // and no other pixel does
+    CHECK(holes == 0);          // every covered pixel shows the light field, partly covered ones too
+    CHECK((samples == 4 ? partial > 20 : partial == 0)); // 4 rays: the window's border pixels are partial
+    CHECK(spill == 0);                                   // and no other pixel does
     CHECK(shown > 200);
     CHECK(frontShown == front.width * front.height);
     CHECK(betweenCovered > 50);

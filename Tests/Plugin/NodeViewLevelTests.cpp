@@ -156,11 +156,14 @@ TEST_CASE("Level of detail changes nothing where view texels cover the target's 
 TEST_CASE("Level of detail brings a minified window closer to a supersampled reference", "[node][gpu][lod]") {
     // 128 px views seen on a 64 px target from 1 m: 2.5 .. 3.3 view texels per target pixel (levels 1.3 ..
     // 1.7). The reference is the same window rendered at 4x the resolution (under one view texel per pixel:
-    // level 0 everywhere) and averaged.
+    // level 0 everywhere) and averaged. One ray a pixel: with the default four, the footprint filters about
+    // as much without the chain as with it (51.72 / 51.72 dB here; the next test).
     const LightField lightField = makeSyntheticLightField(layeredScene(128, 128), nodeGrid(128));
     const node::Camera camera = backedOff(1.0f);
     node::HostlessRunner small(runnerOptions(64));
-    auto node = makeNode(small);
+    node::NodeSettings oneRay;
+    oneRay.footprintSamples = 1;
+    auto node = makeNode(small, oneRay);
     const node::RunnerFrame off = renderOne(small, *node, makeAsset(*node, lightField, false), camera);
     const node::RunnerFrame on = renderOne(small, *node, makeAsset(*node, lightField, true), camera);
     requireCleanValidation(small, *node);

@@ -115,10 +115,12 @@ bool blendCorners(Coverage c, vec3 x[4], vec4 weights, out vec3 shown, out float
     return true;
 }
 
-// One footprint ray (a target position between pixel centres) at disparity d: its colour, coverage and point.
-bool footprintRay(vec2 position, float d, out vec3 shown, out float alpha, out vec3 p) {
+// One footprint ray (a target position between pixel centres) at disparity d: its colour, coverage, point and
+// where it enters the proxy.
+bool footprintRay(vec2 position, float d, out vec3 shown, out float alpha, out vec3 p, out vec3 surface) {
     Ray ray = rayThrough(position);
     Coverage c = coverageOf(ray);
+    surface = ray.origin + c.tMin * ray.direction;
     vec3 x[4];
     vec4 weights;
     return cornersAt(ray, c, d, p, x, weights) && blendCorners(c, x, weights, shown, alpha);
@@ -138,6 +140,7 @@ void main() {
     float alpha;
     vec4 weights;
     bool hit = cornersAt(ray, c, d, p, x, weights) && blendCorners(c, x, weights, shown, alpha);
+    vec3 surface = ray.origin + c.tMin * ray.direction; // where the ray enters the proxy
     if (footprint) {
         // The pixel's footprint (docs/node.md "Footprint samples"): a 2 x 2 box of rays at the pixel's focus,
         // the filter a supersampled frame has, so a pixel that spans several view texels, fine print or a
@@ -149,13 +152,16 @@ void main() {
         float hits = 0.0;
         for (int i = 0; i < 4; ++i) {
             vec2 offset = vec2((i & 1) != 0 ? 0.25 : -0.25, (i & 2) != 0 ? 0.25 : -0.25);
-            vec3 sampleColour, sampleP;
+            vec3 sampleColour, sampleP, sampleSurface;
             float sampleAlpha;
-            if (footprintRay(pixel + offset, d, sampleColour, sampleAlpha, sampleP)) {
+            if (footprintRay(pixel + offset, d, sampleColour, sampleAlpha, sampleP, sampleSurface)) {
                 sum += sampleAlpha * sampleColour;
                 covered += sampleAlpha;
                 hits += 1.0;
-                p = hit ? p : sampleP; // the depth written: the centre's point, else a footprint ray's
+                // The depth written: the centre's point or surface, else a footprint ray's (the centre may
+                // miss the proxy: its surface is then no point of it).
+                p = hit ? p : sampleP;
+                surface = hit ? surface : sampleSurface;
             }
         }
         alpha = hit ? alpha * 0.25 * hits : 0.25 * covered;
@@ -175,7 +181,6 @@ void main() {
     }
     // The depth of the chosen point or of the proxy's surface (where the ray enters it), kept inside the
     // host's range: content beyond the far plane (a backdrop) or before the near plane never disappears.
-    vec3 surface = ray.origin + c.tMin * ray.direction;
     vec4 clip = rays.assetToClip * vec4(params.depthMode == LF_NODE_DEPTH_PROXY ? surface : p, 1.0);
     float depth = clip.w > 0.0 ? clip.z / clip.w : params.depthNear;
     gl_FragDepth = clamp(depth, params.depthMin, params.depthMax);
