@@ -25,8 +25,8 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
     set(LF_EVAL_OUT ${CMAKE_BINARY_DIR}/scene-eval)
     set(LF_EVAL_ARGS --size 128x128 --fps 1.25 --plots ${LF_EVAL_OUT})
     # Must-show 2: the window along the dolly and the sweep, over the pixels some grid view saw.
-    # (Today at this size, with four footprint samples a pixel: dolly 37.57 / 36.13 dB, +3.84 dB over the blend;
-    # sweep 38.11 / 37.04, +5.79 dB. The goals are met, so the test asserts them too.)
+    # (Today at this size, with the node's defaults, four footprint rays a pixel among them: dolly 37.57 / 36.13 dB,
+    # +3.84 dB over the blend; sweep 38.11 / 37.04, +5.79 dB. The goals are met, so the test asserts them too.)
     set(LF_EVAL_WINDOW_TODAY
         --require psnr_seen_median>=37.3 --require psnr_seen_min>=35.8 --require gain_over_blend_seen_db>=3.5)
     set(LF_EVAL_WINDOW_GOAL
@@ -36,12 +36,12 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
                      ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-window.json ${LF_EVAL_WINDOW_TODAY}
                      ${LF_EVAL_WINDOW_GOAL})
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
-    # (With the views' level of detail, the wide-baseline scan outside the grid, the renderer's focus defaults and
-    # four footprint samples a pixel: 26.83 / 22.12 dB, 4.16 % off at this size, from 23.37 / 18.21 dB, 7.04 %;
-    # the goals are not met yet. The guard stays at the one-ray figures' level: issue 12's level spacing, landing
-    # beside it, moves the box's LOD scan.)
+    # (With the views' level of detail, the wide-baseline scan outside the grid, the renderer's focus defaults,
+    # issue 12's level spacing and four footprint rays a pixel: 26.83 / 21.83 dB, 4.21 % off at this size, from
+    # 23.37 / 18.21 dB, 7.04 %; the goals are not met yet. A focus per footprint ray would meet the median and the
+    # minimum: 32.16 / 26.60 dB, 1.41 % with the truth's own focus, docs/benchmarks.md "Session 7".)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=26.3 --require psnr_seen_min>=21.3 --require seen_off_fraction<=0.05)
+        --require psnr_seen_median>=26.5 --require psnr_seen_min>=21.5 --require seen_off_fraction<=0.045)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box
