@@ -175,7 +175,7 @@ struct NodeSettings {
     // sampling the views' level for half the pixel's footprint), or 1. 4 filters what one ray aliases where a
     // pixel spans several view texels, fine texture or a silhouette (docs/node.md "Footprint samples"): the
     // window's dolly +2.37 -> +3.84 dB over the blend, the box orbit 26.37 / 21.48 -> 26.83 / 21.83 dB, for
-    // 1.1-1.2x the node's GPU time per frame on lavapipe (the composite's view reads x4; the focus pass is
+    // 1.15-1.30x the node's GPU time per frame on lavapipe (the composite's view reads x4; the focus pass is
     // unchanged). 1: the one ray a pixel the CPU reference renders.
     int footprintSamples = 4;
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
