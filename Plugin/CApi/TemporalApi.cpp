@@ -23,6 +23,7 @@ lf_temporal_settings toC(const node::TemporalSettings& t) {
     c.history_depth_tolerance = t.historyDepthTolerance;
     c.history_clamp_margin = t.historyClampMargin;
     c.refresh_period = std::uint32_t(t.refreshPeriod);
+    c.scan_period = std::uint32_t(t.scanPeriod);
     return c;
 }
 
@@ -46,7 +47,8 @@ lf_result lf_node_get_temporal(lf_node node, lf_temporal_settings* settings) {
     return guarded(log, "lf_node_get_temporal", [&] {
         lf_node_T& n = requireNode(node);
         requireStruct(settings, "lf_temporal_settings", kVersionOneSize);
-        // A version-1 caller's struct ends before refresh_period: only its own bytes are written.
+        // An older caller's struct ends earlier (version 1 before refresh_period, 2 before scan_period): only
+        // its own bytes are written.
         const lf_temporal_settings all = toC(n.node->settings().temporal);
         const std::uint32_t size = std::min<std::uint32_t>(settings->size, sizeof(all));
         std::memcpy(settings, &all, size);
@@ -72,6 +74,9 @@ lf_result lf_node_set_temporal(lf_node node, const lf_temporal_settings* setting
         if (holdsMember(settings->size, offsetof(lf_temporal_settings, refresh_period),
                         sizeof(settings->refresh_period)))
             next.temporal.refreshPeriod = count(settings->refresh_period, "refresh_period");
+        if (holdsMember(settings->size, offsetof(lf_temporal_settings, scan_period),
+                        sizeof(settings->scan_period)))
+            next.temporal.scanPeriod = count(settings->scan_period, "scan_period");
         n.node->setSettings(next); // validates every value (lf::Error naming the field)
         return LF_SUCCESS;
     });

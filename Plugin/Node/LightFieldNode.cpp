@@ -67,6 +67,8 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
     if (t.refreshPeriod < 0 || t.refreshPeriod > 64)
         fail(Errc::InvalidArgument, "node settings: temporal.refreshPeriod must be 0..64, got ",
              t.refreshPeriod);
+    if (t.scanPeriod < 1 || t.scanPeriod > 64)
+        fail(Errc::InvalidArgument, "node settings: temporal.scanPeriod must be 1..64, got ", t.scanPeriod);
     if (!(t.cutDistance > 0.0f && t.cutDistance <= 10.0f))
         fail(Errc::InvalidArgument, "node settings: temporal.cutDistance must be in (0, 10], got ",
              t.cutDistance);
@@ -341,6 +343,8 @@ shader::PriorRays LightFieldNode::resolvePrior(DrawItem& item, bool cameraCut) {
     item.focus.prior = history.valid;
     if (!history.valid) {
         item.focus.previousMap = nullptr;
+        item.focus.previousAges = nullptr;
+        item.focus.previousRaw = nullptr;
         return {};
     }
     // A still camera (live): the prior is the previous scan's map before the filter chain, and the tiles take
@@ -348,6 +352,8 @@ shader::PriorRays LightFieldNode::resolvePrior(DrawItem& item, bool cameraCut) {
     const bool live = focus_->scansLive(inst.desc.focus);
     const bool still = live && history.rawWritten && sameRays(history.rays, item.rays);
     item.focus.previousMap = still ? &history.previous.raw : &history.previous.maps[history.resultIndex];
+    item.focus.previousAges = history.rawWritten ? &history.previous.age : nullptr;
+    item.focus.previousRaw = history.rawWritten ? &history.previous.raw : nullptr;
     const FocusRange& range = inst.desc.asset->range();
     return priorRays(history, settings_.temporal,
                      (range.max - range.min) / float(std::max(settings_.focus.hypotheses - 1, 1)), still,
@@ -423,9 +429,10 @@ void LightFieldNode::record(const ExecuteContext& ctx, FrameArena& arena,
         inst->desc.asset->recordStaged(cmd);
     stamps.stamp(cmd, PassKind::Upload);
     const auto stampFocus = [&](FocusDispatch dispatch) {
-        stamps.stamp(cmd, dispatch == FocusDispatch::PyramidCoarse ? PassKind::FocusCoarse
-                          : dispatch == FocusDispatch::AroundPrior ? PassKind::Prior
-                                                                   : PassKind::Focus);
+        stamps.stamp(cmd, dispatch == FocusDispatch::PyramidCoarse   ? PassKind::FocusCoarse
+                          : dispatch == FocusDispatch::AroundPrior   ? PassKind::Prior
+                          : dispatch == FocusDispatch::PriorFallback ? PassKind::PriorFallback
+                                                                     : PassKind::Focus);
     };
     std::size_t framebuffer = 0;
     for (std::size_t v = 0; v < ctx.views.size(); ++v) {

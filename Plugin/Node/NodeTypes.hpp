@@ -139,6 +139,11 @@ struct TemporalSettings {
     // the previous frame's map before the filter chain, so after refreshPeriod still frames the map is the
     // full scan's on every texel (test). 0: off. A moving camera is unaffected.
     int refreshPeriod = 8;
+    // A moving camera (live): the map's 8 x 8-texel tiles take turns for the narrow scan, one in scanPeriod
+    // of them a frame; off its turn a covered texel whose prior settled keeps that value (before the filter
+    // chain) without a scan, where it went fewer than scanPeriod frames unscanned (docs/node.md "Temporal
+    // prior"). 1: every texel scans around its prior every frame.
+    int scanPeriod = 2;
     float cutDistance = 0.25f; // a move beyond this fraction of the camera's distance to the grid is a cut
     float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
     // The colour history (InstanceDesc::colourHistory); its cuts are the prior's.
@@ -198,7 +203,8 @@ struct PassTimes {
     double uploadMs = 0.0;    // views streamed in, with their coarse level
     double focusMs = 0.0;     // the focus passes of every item (the two below included)
     double coarseMs = 0.0;    //   of which the pyramid's coarse dispatches
-    double priorMs = 0.0;     //   of which the scans around the temporal prior
+    double priorMs = 0.0;     //   of which the scans around the temporal prior (both dispatches)
+    double fallbackMs = 0.0;  //     of which the full scan of the texels the prior left (the fallback)
     double filterMs = 0.0;    // their filter chains
     double compositeMs = 0.0; // the composite render passes
     int items = 0;            // instances × cameras recorded (an instance that shows nothing is none)

@@ -44,6 +44,11 @@ std::optional<PassTimes> PassTimestamps::times(int items) const {
             times.focusMs += ms;
             times.priorMs += ms;
             break;
+        case PassKind::PriorFallback:
+            times.focusMs += ms;
+            times.priorMs += ms;
+            times.fallbackMs += ms;
+            break;
         case PassKind::Filter:
             times.filterMs += ms;
             break;

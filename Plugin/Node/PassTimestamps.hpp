@@ -13,7 +13,7 @@
 namespace lf::node {
 
 // Which pass the time up to a stamp belongs to.
-enum class PassKind { Start, Upload, Focus, FocusCoarse, Prior, Filter, Composite };
+enum class PassKind { Start, Upload, Focus, FocusCoarse, Prior, PriorFallback, Filter, Composite };
 
 class PassTimestamps {
 public:

@@ -12,6 +12,8 @@
 #include "ToolError.hpp"
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 namespace {
 
@@ -26,6 +28,7 @@ struct EvaluationArguments {
     std::vector<Requirement> requirements;
     bool prior = false, lod = false, comparePrior = false, compareLod = false, comparePrecomputed = false;
     bool history = false, compareHistory = false, compareLodSpacing = false;
+    std::vector<int> compareScanPeriods;
     std::optional<double> historyWeight, historyMargin, lodBias;
     int priorSteps = 0;
 };
@@ -46,6 +49,12 @@ Command evaluationCommand(EvaluationArguments& a) {
         } catch (const lf::Error& error) {
             throw lf::cli::UsageError(std::string("--require: ") + error.what());
         }
+    };
+    const auto asPeriod = [](const std::string& text) {
+        const int period = std::atoi(text.c_str());
+        if (period < 1 || period > 64 || std::to_string(period) != text)
+            throw lf::cli::UsageError("--compare-scan-period: a whole number in 1..64, got '" + text + "'");
+        return period;
     };
     command.argument("SCENE", a.scene, "glTF 2.0 scene whose placements name their source")
         .values("path", "NAME|FILE", s.paths, asText,
@@ -78,6 +87,11 @@ Command evaluationCommand(EvaluationArguments& a) {
         .integer(
             "prior-steps", "N", a.priorSteps, {0, 16},
             "± hypotheses the temporal prior's narrow scan covers (temporal.steps; 0: the node's default)")
+        .values(
+            "compare-scan-period", "N", a.compareScanPeriods, asPeriod,
+            "also measure each path with the temporal prior's tiles taking turns for the narrow scan over "
+            "N frames (\"<path> [prior, scan period N]\", temporal.scanPeriod; 1: every frame), "
+            "interleaved; repeatable")
         .number("lod-bias", "L", a.lodBias, {-2.0, 4.0},
                 "add L to every view sample's level of detail (NodeSettings::levelBias; > 0 blurrier)")
         .flag("compare-lod-spacing", a.compareLodSpacing,
@@ -126,6 +140,12 @@ Command evaluationCommand(EvaluationArguments& a) {
                 PassOptions other = base;
                 other.temporalPrior = !a.prior;
                 a.settings.variants.push_back({a.prior ? "no prior" : "prior", other});
+            }
+            for (const int period : a.compareScanPeriods) {
+                PassOptions other = base;
+                other.temporalPrior = true;
+                other.priorScanPeriod = period;
+                a.settings.variants.push_back({"prior, scan period " + std::to_string(period), other});
             }
             if (a.compareLod) {
                 PassOptions other = base;

@@ -86,9 +86,10 @@ struct PassField {
     double node::PassTimes::*ms;
 };
 constexpr PassField kPassFields[] = {
-    {"upload", &node::PassTimes::uploadMs}, {"focus", &node::PassTimes::focusMs},
-    {"coarse", &node::PassTimes::coarseMs}, {"prior", &node::PassTimes::priorMs},
-    {"filter", &node::PassTimes::filterMs}, {"composite", &node::PassTimes::compositeMs},
+    {"upload", &node::PassTimes::uploadMs},       {"focus", &node::PassTimes::focusMs},
+    {"coarse", &node::PassTimes::coarseMs},       {"prior", &node::PassTimes::priorMs},
+    {"fallback", &node::PassTimes::fallbackMs},   {"filter", &node::PassTimes::filterMs},
+    {"composite", &node::PassTimes::compositeMs},
 };
 
 bool hasPassTimes(const PathResult& path) {
@@ -174,6 +175,7 @@ Summary summarise(const PathResult& path) {
         {"pass_upload_ms_median", passMedian(path, &node::PassTimes::uploadMs)},
         {"pass_focus_ms_median", passMedian(path, &node::PassTimes::focusMs)},
         {"pass_prior_ms_median", passMedian(path, &node::PassTimes::priorMs)},
+        {"pass_fallback_ms_median", passMedian(path, &node::PassTimes::fallbackMs)},
         {"pass_filter_ms_median", passMedian(path, &node::PassTimes::filterMs)},
         {"pass_composite_ms_median", passMedian(path, &node::PassTimes::compositeMs)},
     };

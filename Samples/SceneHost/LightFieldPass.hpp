@@ -87,6 +87,7 @@ struct PassOptions {
     std::optional<float> historyCurrentWeight; // NodeSettings::temporal.historyCurrentWeight
     std::optional<float> historyClampMargin;   // NodeSettings::temporal.historyClampMargin
     std::optional<int> priorSteps;             // NodeSettings::temporal.steps
+    std::optional<int> priorScanPeriod;        // NodeSettings::temporal.scanPeriod
     std::optional<bool> levelSpacing;          // NodeSettings::levelSpacing
     std::optional<float> levelBias;            // NodeSettings::levelBias
     std::optional<scene::FocusMode> focus;     // every placement's focus mode

@@ -106,6 +106,8 @@ public:
                     settings.temporal.followSteps = int(numberOption(optionField, value, 0.0f, 16.0f));
                 else if (key == "temporal_refresh_period")
                     settings.temporal.refreshPeriod = int(numberOption(optionField, value, 0.0f, 64.0f));
+                else if (key == "temporal_scan_period")
+                    settings.temporal.scanPeriod = int(numberOption(optionField, value, 1.0f, 64.0f));
                 else if (key == "colour_history")
                     desc.colourHistory = booleanOption(optionField, value);
                 else if (key == "history_weight")
@@ -120,8 +122,8 @@ public:
                     fail(Errc::BadAsset, optionField,
                          ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
                          "hypotheses, depth_mode, temporal_prior, temporal_follow_steps, "
-                         "temporal_refresh_period, colour_history, history_weight, level_of_detail, "
-                         "footprint_samples)");
+                         "temporal_refresh_period, temporal_scan_period, colour_history, history_weight, "
+                         "level_of_detail, footprint_samples)");
             }
             desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);
             desc.colourHistory = options.colourHistory.value_or(desc.colourHistory);
@@ -152,6 +154,7 @@ public:
         if (options.historyClampMargin)
             settings.temporal.historyClampMargin = *options.historyClampMargin;
         settings.temporal.steps = options.priorSteps.value_or(settings.temporal.steps);
+        settings.temporal.scanPeriod = options.priorScanPeriod.value_or(settings.temporal.scanPeriod);
         settings.levelSpacing = options.levelSpacing.value_or(settings.levelSpacing);
         settings.levelBias = options.levelBias.value_or(settings.levelBias);
         settings.passTimestamps = options.passTimestamps || node::passTimesRequestedByEnvironment();

@@ -298,9 +298,9 @@ int main(int argc, char** argv) {
     REQUIRE_OK(lf_instance_memory(node, instance, &withPrior));
     /* ... and the list of texels its fallback dispatch scans in full, in both sets of maps (the current and
      * the kept ones swap every frame): a 16-byte header (the indirect arguments and count, temporal_prior.h)
-     * and one uint32 per map texel each; and the scan's unfiltered map (a still camera's prior), a float per
-     * texel. */
-    EXPECT(withPrior == beforePrior + instanceBytes + 2u * (16u + 2u * (uint64_t)SIZE * SIZE * 4));
+     * and one uint32 per map texel each; and the scan's unfiltered map (a still camera's prior and the value
+     * a texel keeps off its scan turn) and its age map, a float per texel each. */
+    EXPECT(withPrior == beforePrior + instanceBytes + 2u * (16u + 3u * (uint64_t)SIZE * SIZE * 4));
     /* Its settings: the node's defaults (TemporalSettings), a change round-trips and renders, a value out of
      * range is refused with its field named and the settings stay as they were. */
     lf_temporal_settings temporal;
@@ -308,11 +308,13 @@ int main(int argc, char** argv) {
     temporal.size = sizeof temporal;
     REQUIRE_OK(lf_node_get_temporal(node, &temporal));
     EXPECT(temporal.steps == 2 && temporal.iterations == 3 && temporal.follow_steps == 3 &&
-           temporal.cut_distance == 0.25f && temporal.cut_angle == 0.35f && temporal.refresh_period == 8);
+           temporal.cut_distance == 0.25f && temporal.cut_angle == 0.35f && temporal.refresh_period == 8 &&
+           temporal.scan_period == 2);
     lf_temporal_settings changedTemporal = temporal;
     changedTemporal.follow_steps = 0;
     changedTemporal.steps = 4;
     changedTemporal.refresh_period = 16;
+    changedTemporal.scan_period = 4;
     REQUIRE_OK(lf_node_set_temporal(node, &changedTemporal));
     REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
     lf_temporal_settings badTemporal = changedTemporal;
@@ -323,6 +325,10 @@ int main(int argc, char** argv) {
     badTemporal.refresh_period = 65;
     EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
                  "temporal.refreshPeriod must be 0..64");
+    badTemporal = changedTemporal;
+    badTemporal.scan_period = 0;
+    EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
+                 "temporal.scanPeriod must be 1..64");
     badTemporal = changedTemporal;
     badTemporal.steps = 0;
     EXPECT_ERROR(lf_node_set_temporal(node, &badTemporal), LF_ERROR_INVALID_VALUE,
@@ -346,7 +352,7 @@ int main(int argc, char** argv) {
     keptTemporal.size = sizeof keptTemporal;
     REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
     EXPECT(keptTemporal.follow_steps == 0 && keptTemporal.steps == 4 && keptTemporal.iterations == 3 &&
-           keptTemporal.refresh_period == 16);
+           keptTemporal.refresh_period == 16 && keptTemporal.scan_period == 4);
     /* A version-1 caller (no refresh_period): its struct is read and written up to history_clamp_margin, and
      * the node keeps its refresh period. */
     lf_temporal_settings temporalVersionOne = changedTemporal;
@@ -361,6 +367,14 @@ int main(int argc, char** argv) {
     keptTemporal.size = sizeof keptTemporal;
     REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
     EXPECT(keptTemporal.refresh_period == 16);
+    /* A version-2 caller (no scan_period): the node keeps its scan period. */
+    lf_temporal_settings temporalVersionTwo = changedTemporal;
+    temporalVersionTwo.size = (uint32_t)offsetof(lf_temporal_settings, scan_period);
+    temporalVersionTwo.scan_period = 0;
+    REQUIRE_OK(lf_node_set_temporal(node, &temporalVersionTwo));
+    keptTemporal.size = sizeof keptTemporal;
+    REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
+    EXPECT(keptTemporal.scan_period == 4 && keptTemporal.refresh_period == 16);
     REQUIRE_OK(lf_node_set_temporal(node, &temporal)); /* back to the defaults */
     EXPECT(temporal.history_current_weight == 0.2f && temporal.history_depth_tolerance == 0.05f &&
            temporal.history_clamp_margin == 0.0f);

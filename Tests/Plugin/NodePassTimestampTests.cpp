@@ -53,6 +53,7 @@ TEST_CASE("Pass timestamps: none unless asked, then a time for every pass that r
         CHECK(first->coarseMs > 0.0);
         CHECK(first->coarseMs <= first->focusMs);
         CHECK(first->priorMs == 0.0); // no prior yet: the full scan
+        CHECK(first->fallbackMs == 0.0);
         CHECK(first->compositeMs > 0.0);
         CHECK(first->totalMs() >= first->focusMs + first->compositeMs);
         runner.render(*node, std::span(&view, 1)); // the same pose: the prior holds
@@ -61,6 +62,7 @@ TEST_CASE("Pass timestamps: none unless asked, then a time for every pass that r
         CHECK(second->priorMs > 0.0);
         CHECK(second->coarseMs == 0.0);
         CHECK(second->priorMs == second->focusMs);
+        CHECK(second->fallbackMs <= second->priorMs); // the fallback dispatch is one of the prior's two
         requireCleanValidation(runner, *node);
     }
 }

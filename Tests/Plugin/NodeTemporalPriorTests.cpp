@@ -1,6 +1,7 @@
 // The temporal prior of the live and hybrid focus (issue 12 item 2, must-show 4): a camera cut (host flag or
 // a jump) gives exactly a fresh node's frame; a static camera converges to the full scan's focus on every
-// pixel the full scan resolves (the still camera's refresh); stereo, several instances and a streamed asset
+// pixel the full scan resolves (the still camera's refresh); a moving camera's scan turns draw as scanning
+// every frame on all but a few pixels; stereo, several instances and a streamed asset
 // draw with the prior as each camera, instance and resident asset does alone; and with the prior off, every
 // frame of a moving camera is exactly a fresh node's (nothing is carried between frames).
 //
@@ -35,6 +36,20 @@ struct Rig : TemporalRig {
         options.computeCellMaps = hybrid;
         return options;
     }
+};
+
+// Two live instances with the prior on, in nodes of their own on one scene: with the default settings and
+// with `changed`.
+struct DefaultAndChanged {
+    explicit DefaultAndChanged(const node::NodeSettings& changed)
+        : defaults(scene.runner, scene.lightField, false),
+          other(scene.runner, scene.lightField, false, 0, changed) {
+        defaults.reset(true, node::FocusMode::Live);
+        other.reset(true, node::FocusMode::Live);
+    }
+    Scene scene;
+    Rig defaults;
+    Rig other;
 };
 
 // The camera's distance along its axis to what a pixel's depth-buffer value shows (0 where nothing is).
@@ -166,22 +181,67 @@ TEST_CASE("A static camera with the temporal prior converges to the full scan's 
 
 TEST_CASE("The still camera's refresh leaves a moving camera's frames as they were",
           "[node][gpu][temporal]") {
-    Scene scene;
     node::NodeSettings off;
     off.temporal.refreshPeriod = 0;
-    Rig refreshed(scene.runner, scene.lightField, false);
-    Rig plain(scene.runner, scene.lightField, false, 0, off);
-    refreshed.reset(true, node::FocusMode::Live);
-    plain.reset(true, node::FocusMode::Live);
+    DefaultAndChanged refreshed(off); // refreshed.other: no refresh
+    Scene& scene = refreshed.scene;
     for (float x : kTemporalPath)
-        CHECK(sameFrame(scene.draw(refreshed, cameraAt(x)), scene.draw(plain, cameraAt(x))));
+        CHECK(
+            sameFrame(scene.draw(refreshed.defaults, cameraAt(x)), scene.draw(refreshed.other, cameraAt(x))));
     // A still frame differs (the refresh and the unfiltered prior), so the check above could fail.
     bool anyDifferent = false;
     for (int frame = 0; frame < 3; ++frame)
-        anyDifferent = anyDifferent || !sameFrame(scene.draw(refreshed, cameraAt(kTemporalPath.back())),
-                                                  scene.draw(plain, cameraAt(kTemporalPath.back())));
+        anyDifferent =
+            anyDifferent || !sameFrame(scene.draw(refreshed.defaults, cameraAt(kTemporalPath.back())),
+                                       scene.draw(refreshed.other, cameraAt(kTemporalPath.back())));
     CHECK(anyDifferent);
-    requireCleanValidation(scene.runner, *refreshed.node);
+    requireCleanValidation(scene.runner, *refreshed.defaults.node);
+}
+
+TEST_CASE("A moving camera's scan turns draw as scanning around the prior every frame, but for a few pixels",
+          "[node][gpu][temporal]") {
+    // The map's tiles take turns for the narrow scan (temporal.scanPeriod): off its turn a covered texel
+    // keeps its settled prior, for fewer than scanPeriod frames running. Along a path longer than the period
+    // the frames differ from scanning every frame (so the turns are used) on a few covered pixels only.
+    REQUIRE(node::TemporalSettings{}.scanPeriod > 1);
+    node::NodeSettings everyFrame;
+    everyFrame.temporal.scanPeriod = 1;
+    DefaultAndChanged turns(everyFrame); // turns.other: every texel scans every frame
+    Scene& scene = turns.scene;
+    int covered = 0;
+    int depthOff = 0;  // more than 5 % from scanning every frame in depth
+    int colourOff = 0; // more than 4 / 255 in a channel
+    int colourFar = 0; // more than 16 / 255
+    bool anyDifferent = false;
+    for (int step = 0; step <= 8; ++step) { // 4 mm a frame: about half a hypothesis step of parallax
+        const node::Camera camera = cameraAt(0.004f * float(step));
+        const node::RunnerFrame taking = scene.draw(turns.defaults, camera);
+        const node::RunnerFrame scanning = scene.draw(turns.other, camera);
+        anyDifferent = anyDifferent || !sameFrame(taking, scanning);
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                const float z = viewDepth(camera, scanning.depth, x, y);
+                if (z <= 0.0f)
+                    continue;
+                ++covered;
+                depthOff += std::abs(viewDepth(camera, taking.depth, x, y) - z) > 0.05f * z ? 1 : 0;
+                float difference = 0.0f;
+                for (int c = 0; c < 3; ++c)
+                    difference = std::max(difference,
+                                          std::abs(taking.colour.at(x, y, c) - scanning.colour.at(x, y, c)));
+                colourOff += difference > 4.0f / 255.0f ? 1 : 0;
+                colourFar += difference > 16.0f / 255.0f ? 1 : 0;
+            }
+    }
+    // Measured: 4224 covered, 82 off by 5 % in depth (where the cost curve is flat, the colour is the same),
+    // 3 by 4 / 255 in colour, none by 16 / 255.
+    INFO(covered << " covered pixels: " << depthOff << " more than 5 % off in depth, " << colourOff
+                 << " more than 4 / 255 in colour, " << colourFar << " more than 16 / 255");
+    CHECK(anyDifferent);
+    CHECK(depthOff * 20 <= covered);
+    CHECK(colourOff * 100 <= covered);
+    CHECK(colourFar * 500 <= covered);
+    requireCleanValidation(scene.runner, *turns.defaults.node);
 }
 
 namespace {

@@ -64,12 +64,12 @@ int filterReach(std::span<const MapFilter> chain) {
 bool FocusMaps::fits(int width, int height, bool pyramid, bool guided, bool listed) const {
     return maps[0].valid() && int(maps[0].width()) >= width && int(maps[0].height()) >= height &&
            coarse.valid() == pyramid && guide.valid() == guided &&
-           (!listed || (priorList.valid() && raw.valid()));
+           (!listed || (priorList.valid() && raw.valid() && age.valid()));
 }
 
 std::uint64_t FocusMaps::bytes() const {
     std::uint64_t total = 0;
-    for (const gpu::Image* map : {&maps[0], &maps[1], &coarse, &raw})
+    for (const gpu::Image* map : {&maps[0], &maps[1], &coarse, &raw, &age})
         if (map->valid())
             total += std::uint64_t(map->width()) * map->height() * sizeof(float);
     if (guide.valid())
@@ -94,6 +94,9 @@ const std::vector<gpu::BindingDesc>& FocusPass::bindings() {
         {13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // FocusParams
         {14, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // the prior's fallback list (temporal_prior.h)
         {15, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the unfiltered map (temporal prior, live)
+        {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the previous frame's age map (scan turns)
+        {17, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          // the age map written
+        {18, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the previous frame's unfiltered map (scan turns)
     };
     return kBindings;
 }
@@ -127,6 +130,18 @@ FocusPass::FocusPass(const gpu::Context& context, const FocusSettings& f)
 
 gpu::Image& FocusPass::rawTarget(const FocusItem& item) const {
     return item.prior && item.maps->raw.valid() ? item.maps->raw : placeholderRaw_;
+}
+
+gpu::Image& FocusPass::ageTarget(const FocusItem& item) const {
+    return item.prior && item.maps->age.valid() ? item.maps->age : placeholderRaw_;
+}
+
+gpu::Image& FocusPass::previousAges(const FocusItem& item) const {
+    return const_cast<gpu::Image&>(item.prior && item.previousAges ? *item.previousAges : noPrevious_);
+}
+
+gpu::Image& FocusPass::previousRaw(const FocusItem& item) const {
+    return const_cast<gpu::Image&>(item.prior && item.previousRaw ? *item.previousRaw : noPrevious_);
 }
 
 int FocusPass::pipelineKey(int scan, bool levels) {
@@ -251,8 +266,10 @@ void FocusPass::ensureMaps(FocusMaps& maps, int width, int height, bool prior,
         made.coarse = makeMap(*context_, (width + 1) / 2, (height + 1) / 2, "lf::node pyramid coarse map");
     if (guided)
         made.guide = makeGuide(*context_, width, height, "lf::node guide colours");
-    if (prior)
+    if (prior) {
         made.raw = makeMap(*context_, width, height, "lf::node unfiltered focus map");
+        made.age = makeMap(*context_, width, height, "lf::node focus map ages");
+    }
     if (prior) // every texel may be listed once
         made.priorList =
             gpu::Buffer(*context_, {LF_NODE_PRIOR_LIST_HEADER_BYTES +
@@ -292,6 +309,9 @@ void FocusPass::writeSets(FocusItem& item, gpu::DescriptorArena& sets) const {
             gpu::DescriptorWrite::storageBuffer(14, item.maps->priorList.valid() ? item.maps->priorList
                                                                                  : noList_),
             gpu::DescriptorWrite::storageImage(15, rawTarget(item)),
+            gpu::DescriptorWrite::sampledImage(16, previousAges(item), nearest_),
+            gpu::DescriptorWrite::storageImage(17, ageTarget(item)),
+            gpu::DescriptorWrite::sampledImage(18, previousRaw(item), nearest_),
         };
         item.sets[i] = pipeline(pipelineKey(scans[i], item.levels)).allocateSet(sets, writes);
     }
@@ -324,6 +344,8 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
     // The previous map was left readable by the fragment stage (the composite); the pass reads it here.
     gpu::Image& previous = const_cast<gpu::Image&>(item.prior ? *item.previousMap : noPrevious_);
     previous.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
+    for (gpu::Image* read : {&previousAges(item), &previousRaw(item)})
+        read->transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
     for (std::size_t i = 0; i < scans.size(); ++i) {
         const bool coarsePass = scans[i] == LF_SCAN_PYRAMID_COARSE;
         const bool refine = scans[i] == LF_SCAN_PYRAMID_REFINE;
@@ -332,6 +354,7 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
         gpu::Image& guide = item.maps->guide.valid() ? item.maps->guide : placeholderGuide_;
         guide.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
         rawTarget(item).transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
+        ageTarget(item).transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_WRITE_BIT);
         if (refine)
             item.maps->coarse.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, kCompute, VK_ACCESS_SHADER_READ_BIT);
         // The coarse pass covers the map with texels of twice the size.
@@ -351,9 +374,10 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
         }
         // The prior's time (PassTimes::priorMs) is both its dispatches: the narrow scan and the fallback.
         if (dispatched)
-            dispatched(coarsePass          ? FocusDispatch::PyramidCoarse
-                       : isPrior(scans[i]) ? FocusDispatch::AroundPrior
-                                           : FocusDispatch::Scan);
+            dispatched(coarsePass                   ? FocusDispatch::PyramidCoarse
+                       : scans[i] == kPriorFallback ? FocusDispatch::PriorFallback
+                       : isPrior(scans[i])          ? FocusDispatch::AroundPrior
+                                                    : FocusDispatch::Scan);
     }
 }
 

@@ -23,7 +23,7 @@
 namespace lf::node {
 
 // What a focus dispatch scans (the pass timestamps tell them apart).
-enum class FocusDispatch { Scan, PyramidCoarse, AroundPrior };
+enum class FocusDispatch { Scan, PyramidCoarse, AroundPrior, PriorFallback };
 
 class NodeAsset;
 
@@ -35,6 +35,7 @@ struct FocusMaps {
     gpu::Image guide; // the scan's consensus colours (RGBA16F), where the filter chain has a weighted median
     gpu::Buffer priorList; // the temporal prior's fallback list (temporal_prior.h), where the prior is on
     gpu::Image raw; // and the scan's map before the filter chain (a still camera's next prior), live only
+    gpu::Image age; // and the frames each texel's value went unscanned (scan turns), live only
     bool fits(int width, int height, bool pyramid, bool guided, bool listed) const;
     std::uint64_t bytes() const;
 };
@@ -63,6 +64,9 @@ struct FocusItem {
     // (live) the full scan of the texels where it is missing or no longer fits.
     bool prior = false;
     const gpu::Image* previousMap = nullptr;
+    // Its age map and unfiltered map, where the previous frame wrote them (a live scan around its prior).
+    const gpu::Image* previousAges = nullptr;
+    const gpu::Image* previousRaw = nullptr;
     bool levels = false; // the asset has the views' level-of-detail chain
     ItemBuffers buffers;
     std::array<VkDescriptorSet, 2> sets{}; // per dispatch, from writeSets
@@ -110,8 +114,13 @@ private:
     void startPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
     void finishPriorList(VkCommandBuffer cmd, const gpu::Buffer& list) const;
     static int pipelineKey(int scan, bool levels);
-    // The unfiltered map the item writes, or the placeholder.
+    // The unfiltered map and the age map the item writes, or the placeholder.
     gpu::Image& rawTarget(const FocusItem& item) const;
+    gpu::Image& ageTarget(const FocusItem& item) const;
+    // The previous frame's age and unfiltered maps the item reads, or the placeholder (the shader then reads
+    // neither).
+    gpu::Image& previousAges(const FocusItem& item) const;
+    gpu::Image& previousRaw(const FocusItem& item) const;
     std::vector<int> dispatchScans(const FocusItem& item) const; // LF_SCAN_* (or kPriorScan) per dispatch
     gpu::ComputePipeline makePipeline(int scan, int priorKey, bool levels) const; // priorKey 0: none
 
@@ -122,9 +131,9 @@ private:
     // Bound as the guide where the chain has no weighted median (the binding is declared RGBA16F). Its layout
     // changes in record(), which is const towards the pass' settings.
     mutable gpu::Image placeholderGuide_;
-    mutable gpu::Image placeholderRaw_; // bound as the unfiltered map where none is written (R32F)
+    mutable gpu::Image placeholderRaw_; // bound as the unfiltered and age maps where none is written (R32F)
     std::map<int, gpu::ComputePipeline> pipelines_; // by LF_SCAN_*, and the prior's keys
-    gpu::Image noPrevious_;                         // bound as the previous map where there is none
+    gpu::Image noPrevious_;                         // bound as the previous maps where there are none
     gpu::Buffer noList_;                            // bound as the fallback list where there is none
 };
 

@@ -43,8 +43,9 @@ layout(set = 0, binding = 3) uniform sampler2DArray cellMaps;
 layout(set = 0, binding = 4, std430) readonly buffer SlotTable { int slotOf[]; };
 layout(set = 0, binding = 5) uniform sampler2DArray coarseViews; // the views' pyramid level (RGBA16F)
 layout(set = 0, binding = 6, r32f) uniform readonly image2D coarseMap; // pyramid refinement: the coarse pass' map
-#define LF_NODE_PRIOR_BINDING 10 // 10, 11, 14, 15: the previous map, its rays, the fallback list, the unfiltered
-                                 // map written (temporal_prior.glsl)
+#define LF_NODE_PRIOR_BINDING 10 // 10, 11, 14-18: the previous map, its rays, the fallback list, the unfiltered
+                                 // map written, the previous and the written age maps, the previous unfiltered
+                                 // map (temporal_prior.glsl)
 // The consensus colour at the chosen focus, where LF_NODE_FLAG_GUIDE asks for it (the weighted median's guide).
 layout(set = 0, binding = 12, rgba16f) uniform writeonly image2D guide;
 
@@ -194,7 +195,13 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
         listForFullScan(texel); // a still camera's refresh: this tile's turn for the full scan
         return kListed;
     }
-    if (reprojectPrior(ray, c, interval, prior)) {
+    bool settled;
+    ivec2 source;
+    if (reprojectPrior(ray, c, interval, prior, settled, source)) {
+        float kept;
+        if (settled && keepsPrior(texel, source, interval, kept)) {
+            return kept; // not this tile's turn: the settled prior as it is (temporal_prior.h)
+        }
         int n = gScan.hypotheses;
         float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
         int centre = clamp(int(floor((prior - gScan.rangeMin) / span * float(n - 1) + 0.5)), 0, n - 1);
@@ -351,7 +358,9 @@ void main() {
         d = precomputed(ray, c, interval);
 #ifdef LF_NODE_WITH_PRIOR
         float prior;
-        if (reprojectPrior(ray, c, interval, prior)) {
+        bool settled;
+        ivec2 source;
+        if (reprojectPrior(ray, c, interval, prior, settled, source)) {
             d = prior; // hybrid: the narrow scan around the previous frame's focus where there is one
         }
 #endif

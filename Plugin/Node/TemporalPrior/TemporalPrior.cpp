@@ -56,6 +56,10 @@ shader::PriorRays priorRays(const TemporalHistory& history, const TemporalSettin
     p.refreshPeriod = settings.refreshPeriod;
     p.refreshPhase = still && settings.refreshPeriod > 0 ? history.stillFrames % settings.refreshPeriod : -1;
     p.writeRaw = writeRaw ? 1 : 0;
+    // A live scan's turns; the previous frame's ages exist where it scanned live around a prior too.
+    p.scanPeriod = writeRaw ? std::max(settings.scanPeriod, 1) : 1;
+    p.scanPhase = history.frames % p.scanPeriod;
+    p.previousAges = history.rawWritten ? 1 : 0;
     return p;
 }
 
@@ -63,6 +67,7 @@ void commitHistory(FocusMaps& written, TemporalHistory& history, const shader::P
                    int resultIndex, bool rawWritten) {
     history.stillFrames = history.valid && sameRays(history.rays, rays) ? history.stillFrames + 1 : 0;
     history.rawWritten = rawWritten;
+    history.frames = history.valid ? history.frames + 1 : 0;
     std::swap(written, history.previous);
     history.resultIndex = resultIndex;
     history.rays = rays;

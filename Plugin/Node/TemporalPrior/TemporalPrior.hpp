@@ -24,9 +24,11 @@ struct TemporalHistory {
     bool valid = false;       // false: no previous frame, or dropped by a cut
     bool rawWritten = false; // the previous frame's scan also wrote previous.raw (a live scan with the prior)
     int stillFrames = 0;     // consecutive frames whose rays equalled the one before (the refresh's turns)
+    int frames = 0;          // frames kept since the last drop (the scan turns' phase)
     void drop() {
         valid = false;
         stillFrames = 0;
+        frames = 0;
     }
 };
 
@@ -42,7 +44,7 @@ bool isCameraCut(const TemporalSettings& settings, const glm::mat4& previousMode
 
 // The prior's block for this frame, from the history. `still`: the rays equal the history's (sameRays) and
 // the previous frame wrote its unfiltered map: this frame's refresh phase is set. `writeRaw`: the scan writes
-// its unfiltered map (a live scan).
+// its unfiltered and age maps (a live scan).
 shader::PriorRays priorRays(const TemporalHistory& history, const TemporalSettings& settings,
                             float hypothesisStep, bool still, bool writeRaw);
 

@@ -7,7 +7,8 @@
 // disocclusion: the previous frame saw something else there); where the previous ray missed the proxy (new
 // coverage at its edge) the neighbouring value it falls on is taken as a start, which the narrow scan checks.
 // Needs `rays` (node_shared.h), node_ray.glsl, `gPixel`, and defines the previous map's bindings
-// (LF_NODE_PRIOR_BINDING + 0, 1), the fallback list's (+ 4) and the unfiltered map's (+ 5).
+// (LF_NODE_PRIOR_BINDING + 0, 1), the fallback list's (+ 4), the unfiltered map's (+ 5), the age maps'
+// (+ 6: the previous frame's, + 7: written) and the previous unfiltered map's (+ 8).
 #ifndef LF_NODE_TEMPORAL_PRIOR_GLSL
 #define LF_NODE_TEMPORAL_PRIOR_GLSL
 
@@ -27,10 +28,40 @@ layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 4, std430) buffer PriorList {
 // value again and again, so a still camera would never settle on the full scan's map (docs/node.md).
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 5, r32f) uniform writeonly image2D rawMap;
 
+// The scan turns' ages (temporal_prior.h): how many frames running each texel's value was kept unscanned;
+// and the previous frame's unfiltered map, where a kept value is read (a value read from the filtered map would
+// go through the filter chain again every frame it is kept: the window sweep's seen PSNR lost 0.2-0.6 dB).
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 6) uniform sampler2D previousAges;
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 7, r32f) uniform writeonly image2D ageMap;
+layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 8) uniform sampler2D previousRaw;
+float gAge = 0.0; // this texel's: 0 once scanned, set by keepsPrior where it keeps its prior
+
 void storeRaw(ivec2 texel, float d) {
     if (priorRays.writeRaw != 0) {
         imageStore(rawMap, texel, vec4(d));
+        imageStore(ageMap, texel, vec4(gAge));
     }
+}
+
+// Whether `texel` keeps its settled prior, the previous map's texel `source`, without the narrow scan: not its
+// tile's turn (temporal_prior.h), and that value went fewer than scanPeriod frames unscanned (so no value
+// drifts, resampled frame after frame). `kept`: its value before the filter chain.
+bool keepsPrior(ivec2 texel, ivec2 source, vec2 interval, out float kept) {
+    kept = 0.0;
+    if (priorRays.scanPeriod <= 1 || priorRays.previousAges == 0) {
+        return false; // off, or the previous frame scanned in full (and wrote no unfiltered map)
+    }
+    ivec2 tile = texel / LF_NODE_SCAN_TILE;
+    if ((tile.x + LF_NODE_REFRESH_STRIDE * tile.y + priorRays.scanPhase) % priorRays.scanPeriod == 0) {
+        return false; // this tile's turn
+    }
+    float age = texelFetch(previousAges, source, 0).r;
+    if (age >= float(priorRays.scanPeriod)) {
+        return false;
+    }
+    gAge = age + 1.0;
+    kept = clamp(texelFetch(previousRaw, source, 0).r, interval.x, interval.y);
+    return true;
 }
 
 // Whether a still camera's refresh gives `texel` the full scan this frame: its tile's turn (temporal_prior.h).
@@ -82,11 +113,14 @@ bool previousPixel(vec3 p, out vec2 pixel) {
     return q.w > 1e-9;
 }
 
-// The prior disparity of the current ray, clamped to its interval; false where it is missing.
-bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior) {
+// The prior disparity of the current ray, clamped to its interval; false where it is missing. `settled`: a
+// covered ray's fixed point, read from the previous map's texel `source` (else only a start for the scan).
+bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior, out bool settled, out ivec2 source) {
     ivec2 texel;
     bool inside = previousTexel(gPixel, texel);
     prior = inside ? clamp(texelFetch(previousMap, texel, 0).r, interval.x, interval.y) : 0.0;
+    settled = false;
+    source = texel;
     if (!c.valid) {
         return true; // a texel the proxy does not cover only needs a value the map can be filtered with
     }
@@ -107,9 +141,11 @@ bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior) {
         float next = clamp(texelFetch(previousMap, texel, 0).r, interval.x, interval.y);
         step = abs(next - d);
         d = next;
+        source = texel;
     }
     prior = d;
-    return step <= priorRays.tolerance;
+    settled = step <= priorRays.tolerance;
+    return settled;
 }
 
 #endif
