@@ -309,12 +309,12 @@ int main(int argc, char** argv) {
     REQUIRE_OK(lf_node_get_temporal(node, &temporal));
     EXPECT(temporal.steps == 2 && temporal.iterations == 3 && temporal.follow_steps == 3 &&
            temporal.cut_distance == 0.25f && temporal.cut_angle == 0.35f && temporal.refresh_period == 8 &&
-           temporal.scan_period == 2);
+           temporal.scan_period == 8);
     lf_temporal_settings changedTemporal = temporal;
     changedTemporal.follow_steps = 0;
     changedTemporal.steps = 4;
     changedTemporal.refresh_period = 16;
-    changedTemporal.scan_period = 4;
+    changedTemporal.scan_period = 5;
     REQUIRE_OK(lf_node_set_temporal(node, &changedTemporal));
     REQUIRE_OK(lf_runner_render(runner, node, 1, cameras, rgba, depth));
     lf_temporal_settings badTemporal = changedTemporal;
@@ -352,7 +352,7 @@ int main(int argc, char** argv) {
     keptTemporal.size = sizeof keptTemporal;
     REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
     EXPECT(keptTemporal.follow_steps == 0 && keptTemporal.steps == 4 && keptTemporal.iterations == 3 &&
-           keptTemporal.refresh_period == 16 && keptTemporal.scan_period == 4);
+           keptTemporal.refresh_period == 16 && keptTemporal.scan_period == 5);
     /* A version-1 caller (no refresh_period): its struct is read and written up to history_clamp_margin, and
      * the node keeps its refresh period. */
     lf_temporal_settings temporalVersionOne = changedTemporal;
@@ -374,7 +374,7 @@ int main(int argc, char** argv) {
     REQUIRE_OK(lf_node_set_temporal(node, &temporalVersionTwo));
     keptTemporal.size = sizeof keptTemporal;
     REQUIRE_OK(lf_node_get_temporal(node, &keptTemporal));
-    EXPECT(keptTemporal.scan_period == 4 && keptTemporal.refresh_period == 16);
+    EXPECT(keptTemporal.scan_period == 5 && keptTemporal.refresh_period == 16);
     REQUIRE_OK(lf_node_set_temporal(node, &temporal)); /* back to the defaults */
     EXPECT(temporal.history_current_weight == 0.2f && temporal.history_depth_tolerance == 0.05f &&
            temporal.history_clamp_margin == 0.0f);

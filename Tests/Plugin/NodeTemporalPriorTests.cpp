@@ -233,12 +233,12 @@ TEST_CASE("A moving camera's scan turns draw as scanning around the prior every 
                 colourFar += difference > 16.0f / 255.0f ? 1 : 0;
             }
     }
-    // Measured: 4224 covered, 82 off by 5 % in depth (where the cost curve is flat, the colour is the same),
-    // 3 by 4 / 255 in colour, none by 16 / 255.
+    // Measured with the default period 8: of 4224 covered, 219 off by 5 % in depth (where the cost curve is
+    // flat: the colour is the same), 20 by 4 / 255 in colour, none by 16 / 255 (period 2: 82, 3, 0).
     INFO(covered << " covered pixels: " << depthOff << " more than 5 % off in depth, " << colourOff
                  << " more than 4 / 255 in colour, " << colourFar << " more than 16 / 255");
     CHECK(anyDifferent);
-    CHECK(depthOff * 20 <= covered);
+    CHECK(depthOff * 10 <= covered);
     CHECK(colourOff * 100 <= covered);
     CHECK(colourFar * 500 <= covered);
     requireCleanValidation(scene.runner, *turns.defaults.node);

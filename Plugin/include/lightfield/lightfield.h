@@ -314,7 +314,7 @@ typedef struct lf_temporal_settings {
                                 frames, so its map becomes the full scan's (8); 0 = off */
     /* Version 3. */
     uint32_t scan_period; /* 1..64: a moving camera's tiles take turns for the narrow scan around the prior
-                             over this many frames, the others keeping their settled prior (2); 1 = off */
+                             over this many frames, the others keeping their settled prior (8); 1 = off */
 } lf_temporal_settings;
 LF_API lf_result lf_node_get_temporal(lf_node node, lf_temporal_settings* settings);
 /* Replaces them; a value out of range gives LF_ERROR_INVALID_VALUE naming it, and the node keeps its
