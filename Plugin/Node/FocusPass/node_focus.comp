@@ -184,6 +184,7 @@ float liveScan(ivec2 texel) {
 // has moved: the scan follows the descent beyond it, a hypothesis at a time, for up to priorRays.followSteps.
 // Where the prior is missing, or the cost of a covered texel still falls after those, the prior no longer fits:
 // the narrow dispatch lists the texel (kListed: nothing written) and the fallback dispatch scans it in full.
+// Off its tile's turn (temporal.scanPeriod) a covered texel whose reprojection settled keeps that value unscanned.
 const float kListed = -3.0e38;
 
 float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {

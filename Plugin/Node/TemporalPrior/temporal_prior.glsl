@@ -30,7 +30,8 @@ layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 5, r32f) uniform writeonly ima
 
 // The scan turns' ages (temporal_prior.h): how many frames running each texel's value was kept unscanned;
 // and the previous frame's unfiltered map, where a kept value is read (a value read from the filtered map would
-// go through the filter chain again every frame it is kept: the window sweep's seen PSNR lost 0.2-0.6 dB).
+// go through the filter chain again every frame it is kept: up to 0.5 dB of seen PSNR on single frames of the
+// 64 px window sweep).
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 6) uniform sampler2D previousAges;
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 7, r32f) uniform writeonly image2D ageMap;
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 8) uniform sampler2D previousRaw;

@@ -22,7 +22,7 @@
 // frame's tiles over the map instead of lining them up in columns).
 #define LF_NODE_REFRESH_TILE 8
 #define LF_NODE_REFRESH_STRIDE 3
-// A moving camera's scan turns (TemporalSettings::scanPeriod): a tile of LF_NODE_SCAN_TILE² texels (one work
+// The live scan's turns (TemporalSettings::scanPeriod): a tile of LF_NODE_SCAN_TILE² texels (one work
 // group) scans around its prior when (tile x + LF_NODE_REFRESH_STRIDE · tile y + phase) mod scanPeriod is 0.
 // Off its turn a covered texel whose prior settled keeps that value, without the narrow scan, where the texel
 // it came from went fewer than scanPeriod frames unscanned (its age, in the previous frame's age map): a
@@ -51,7 +51,7 @@ struct PriorRays {
     int refreshPhase;  // this frame's turn, 0..refreshPeriod - 1; -1: the camera moved (no refresh)
     int writeRaw;      // 1: also write the scan's map before the filter chain (the next frame's still prior)
                        // and its age map (the frames each texel's value went unscanned)
-    int scanPeriod;    // a moving camera's tiles take turns for the narrow scan over this many frames; 1: off
+    int scanPeriod;    // the tiles take turns for the narrow scan over this many frames; 1: off
     int scanPhase;     // this frame's turn, 0..scanPeriod - 1
     int previousAges;  // 1: the previous frame wrote its age map (else every previous texel was scanned)
     int pad0;
