@@ -144,8 +144,8 @@ struct TemporalSettings {
     // the filter chain) without a scan, where it went fewer than scanPeriod frames unscanned (docs/node.md
     // "Temporal prior"). 1: every texel scans around its prior every frame. 8, measured at 128²
     // (docs/benchmarks.md issue 12, seventh session): the steady frame 0.60x -> 0.44x the full scan's on the
-    // window sweep, 0.50x -> 0.34x on the box orbit, seen PSNR within 0.1 dB of scanning every frame (2: 0.56x,
-    // 0.40x).
+    // window sweep, 0.50x -> 0.34x on the box orbit, seen PSNR within 0.1 dB of scanning every frame (2:
+    // 0.56x, 0.40x).
     int scanPeriod = 8;
     float cutDistance = 0.25f; // a move beyond this fraction of the camera's distance to the grid is a cut
     float cutAngle = 0.35f;    // a turn of the view direction beyond this (radians, ~20°) is a cut
