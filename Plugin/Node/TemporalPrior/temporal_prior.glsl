@@ -37,6 +37,13 @@ layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 7, r32f) uniform writeonly ima
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 8) uniform sampler2D previousRaw;
 float gAge = 0.0; // this texel's: 0 once scanned, set by keepsPrior where it keeps its prior
 
+// The order in which `texel`'s tile of tileSize² texels takes its turn, for the scan turns and the still
+// camera's refresh alike (temporal_prior.h): the stride spreads one frame's tiles over the map.
+int tileOrder(ivec2 texel, int tileSize) {
+    ivec2 tile = texel / tileSize;
+    return tile.x + LF_NODE_REFRESH_STRIDE * tile.y;
+}
+
 void storeRaw(ivec2 texel, float d) {
     if (priorRays.writeRaw != 0) {
         imageStore(rawMap, texel, vec4(d));
@@ -52,8 +59,7 @@ bool keepsPrior(ivec2 texel, ivec2 source, vec2 interval, out float kept) {
     if (priorRays.scanPeriod <= 1 || priorRays.previousAges == 0) {
         return false; // off, or the previous frame scanned in full (and wrote no unfiltered map)
     }
-    ivec2 tile = texel / LF_NODE_SCAN_TILE;
-    if ((tile.x + LF_NODE_REFRESH_STRIDE * tile.y + priorRays.scanPhase) % priorRays.scanPeriod == 0) {
+    if ((tileOrder(texel, LF_NODE_SCAN_TILE) + priorRays.scanPhase) % priorRays.scanPeriod == 0) {
         return false; // this tile's turn
     }
     float age = texelFetch(previousAges, source, 0).r;
@@ -72,8 +78,7 @@ bool refreshTurn(ivec2 texel) {
     if (priorRays.refreshPhase < 0 || priorRays.refreshPeriod <= 0) {
         return false;
     }
-    ivec2 tile = texel / LF_NODE_REFRESH_TILE;
-    return (tile.x + LF_NODE_REFRESH_STRIDE * tile.y) % priorRays.refreshPeriod == priorRays.refreshPhase;
+    return tileOrder(texel, LF_NODE_REFRESH_TILE) % priorRays.refreshPeriod == priorRays.refreshPhase;
 }
 
 // Leaves `texel` to the fallback dispatch.
