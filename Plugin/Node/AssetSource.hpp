@@ -23,6 +23,17 @@ struct CellFocusMaps {
     std::vector<ImageF> maps; // (S − 1)·(T − 1), one channel each
 };
 
+// Each grid view's own disparity: what view (c, r) saw at each of its pixels, in the grid's units (px per
+// column step, d = Δx·fx / z − d0, GridMetadata::disparityFromDepth), at native size / divisor, sampled at
+// ((x + ½)·divisor, (y + ½)·divisor); −d0 (infinitely far) where the view saw no geometry. Rendered captures
+// have it exactly (`lightfield capture`'s depth maps); real captures have none.
+struct ViewDisparityMaps {
+    int width = 0;
+    int height = 0;
+    int divisor = 1;
+    std::vector<ImageF> maps; // S·T, index r·S + c, one channel each
+};
+
 class AssetSource {
 public:
     virtual ~AssetSource() = default;
@@ -34,6 +45,8 @@ public:
     virtual void prefetch(std::span<const int> views) { (void)views; }
     // Focus maps stored with the asset, if any.
     virtual std::optional<CellFocusMaps> cellFocusMaps() { return std::nullopt; }
+    // Per-view disparity stored with the asset (`lightfield cook` from a capture with depth), if any.
+    virtual std::optional<ViewDisparityMaps> viewDisparityMaps() { return std::nullopt; }
     // For messages: the file or folder, or "in-memory light field".
     virtual std::string name() const = 0;
 };

@@ -22,6 +22,14 @@ double GridMetadata::depthFromDisparity(double d) const {
     return spacingX * fx / (d + d0);
 }
 
+double GridMetadata::disparityFromDepth(double z) const {
+    const double fx = focalLengthX();
+    if (fx == 0.0) {
+        return 0.0;
+    }
+    return (z > 0.0 ? spacingX * fx / z : 0.0) - d0;
+}
+
 namespace {
 
 // Lower corner index and fraction along one axis. Positions exactly on the last line use the last

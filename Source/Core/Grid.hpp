@@ -40,6 +40,8 @@ struct GridMetadata {
     double focalLengthX() const;
     // z = Δx·fx / (d + d0); 0 when the field of view is unknown.
     double depthFromDisparity(double d) const;
+    // d = Δx·fx / z − d0, the inverse; z = 0 (no geometry: infinitely far) gives −d0. 0 when fx is unknown.
+    double disparityFromDepth(double z) const;
     int viewCount() const { return columns * rows; }
 };
 

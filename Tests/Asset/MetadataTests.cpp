@@ -164,3 +164,19 @@ TEST_CASE("Metadata: flips reorder the views into the DESIGN convention and set 
         }
     }
 }
+
+TEST_CASE("Metadata: disparityFromDepth inverts depthFromDisparity; no geometry is infinitely far",
+          "[asset][metadata]") {
+    lf::GridMetadata grid;
+    grid.width = 256;
+    grid.spacingX = 0.05;
+    grid.fovX = 0.9;
+    grid.d0 = 1.25;
+    for (const double d : {-1.0, 0.0, 0.5, 3.0}) {
+        CHECK(grid.disparityFromDepth(grid.depthFromDisparity(d)) == Approx(d));
+    }
+    CHECK(grid.disparityFromDepth(0.0) == Approx(-grid.d0));
+    CHECK(grid.disparityFromDepth(1e9) == Approx(-grid.d0).margin(1e-6));
+    grid.fovX = 0.0;
+    CHECK(grid.disparityFromDepth(2.0) == 0.0);
+}
