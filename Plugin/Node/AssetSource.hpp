@@ -5,6 +5,7 @@
 // by grid position, so either plugs in.
 #include "Core/Grid.hpp"
 #include "Core/Image.hpp"
+#include "Core/ViewDisparity.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -21,17 +22,6 @@ struct CellFocusMaps {
     int height = 0;
     int divisor = 1;
     std::vector<ImageF> maps; // (S − 1)·(T − 1), one channel each
-};
-
-// Each grid view's own disparity: what view (c, r) saw at each of its pixels, in the grid's units (px per
-// column step, d = Δx·fx / z − d0, GridMetadata::disparityFromDepth), at native size / divisor, sampled at
-// ((x + ½)·divisor, (y + ½)·divisor); −d0 (infinitely far) where the view saw no geometry. Rendered captures
-// have it exactly (`lightfield capture`'s depth maps); real captures have none.
-struct ViewDisparityMaps {
-    int width = 0;
-    int height = 0;
-    int divisor = 1;
-    std::vector<ImageF> maps; // S·T, index r·S + c, one channel each
 };
 
 class AssetSource {

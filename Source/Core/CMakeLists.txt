@@ -4,6 +4,7 @@ add_library(lf_core STATIC
     Error.hpp Assert.hpp
     Image.hpp Image.cpp
     Grid.hpp Grid.cpp
+    ViewDisparity.hpp
     ImageIO.hpp ImageIO.cpp
     Metrics.hpp Metrics.cpp
     Progress.hpp
