@@ -81,7 +81,7 @@ lf_result lf_asset_create(lf_node node, const lf_asset_create_info* info, lf_ass
             load.d0 = info->d0;
         std::shared_ptr<node::AssetSource> source;
         if (std::filesystem::is_directory(path)) {
-            source = std::make_shared<node::LightFieldSource>(loadLightField(path, load), path.string());
+            source = std::make_shared<node::LightFieldSource>(node::loadFolderSource(path, load));
         } else {
 #if LF_CAPI_LFA
             if (!lfa::looksLikeLfa(path))

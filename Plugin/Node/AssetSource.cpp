@@ -1,5 +1,6 @@
 #include "Node/AssetSource.hpp"
 
+#include "Asset/FolderViewDepth.hpp"
 #include "Asset/LightFieldLoader.hpp"
 #include "Core/Error.hpp"
 
@@ -7,8 +8,9 @@
 
 namespace lf::node {
 
-LightFieldSource::LightFieldSource(LightField lightField, std::string name)
-    : lightField_(std::move(lightField)), name_(std::move(name)) {
+LightFieldSource::LightFieldSource(LightField lightField, std::string name,
+                                   std::optional<ViewDisparityMaps> viewDisparity)
+    : lightField_(std::move(lightField)), name_(std::move(name)), viewDisparity_(std::move(viewDisparity)) {
     if (lightField_.views.size() != std::size_t(lightField_.grid.viewCount()))
         fail(Errc::BadAsset, name_, ": ", lightField_.views.size(), " views for a grid of ",
              lightField_.grid.columns, " x ", lightField_.grid.rows);
@@ -22,8 +24,10 @@ ImageRGBA8 LightFieldSource::view(int column, int row) {
     return lightField_.view(column, row);
 }
 
-LightFieldSource loadFolderSource(const std::filesystem::path& folder) {
-    return LightFieldSource(loadLightField(folder), folder.string());
+LightFieldSource loadFolderSource(const std::filesystem::path& folder, const LoadOptions& options) {
+    LightField lightField = loadLightField(folder, options);
+    std::optional<ViewDisparityMaps> disparity = readFolderViewDisparity(folder, lightField.grid);
+    return LightFieldSource(std::move(lightField), folder.string(), std::move(disparity));
 }
 
 void validateNodeGrid(const GridMetadata& grid, const std::string& sourceName) {

@@ -3,6 +3,7 @@
 // in-memory light field is one source; a cooked `.lfa` with its view cache is another (it decodes a view when
 // asked and hands over the focus maps `lightfield cook --focus-maps` stored). The node only asks for views
 // by grid position, so either plugs in.
+#include "Asset/LightFieldLoader.hpp"
 #include "Core/Grid.hpp"
 #include "Core/Image.hpp"
 #include "Core/ViewDisparity.hpp"
@@ -41,22 +42,27 @@ public:
     virtual std::string name() const = 0;
 };
 
-// A light field already in memory (synthetic scenes, tests, a folder loaded by the caller).
+// A light field already in memory (synthetic scenes, tests, a folder loaded by the caller), with each view's
+// own disparity where the caller has it (a folder's depth/, Asset/FolderViewDepth.hpp).
 class LightFieldSource final : public AssetSource {
 public:
-    explicit LightFieldSource(LightField lightField, std::string name = "in-memory light field");
+    explicit LightFieldSource(LightField lightField, std::string name = "in-memory light field",
+                              std::optional<ViewDisparityMaps> viewDisparity = std::nullopt);
     const GridMetadata& grid() const override { return lightField_.grid; }
     ImageRGBA8 view(int column, int row) override;
+    std::optional<ViewDisparityMaps> viewDisparityMaps() override { return viewDisparity_; }
     std::string name() const override { return name_; }
     const LightField& lightField() const { return lightField_; }
 
 private:
     LightField lightField_;
     std::string name_;
+    std::optional<ViewDisparityMaps> viewDisparity_;
 };
 
-// A light field folder (any naming Asset/LightFieldLoader reads). Throws lf::Error naming the folder.
-LightFieldSource loadFolderSource(const std::filesystem::path& folder);
+// A light field folder (any naming Asset/LightFieldLoader reads), with its views' depth where the folder has
+// depth/{row}_{col}.pfm (docs/datasets.md "Per-view depth"). Throws lf::Error naming the folder or file.
+LightFieldSource loadFolderSource(const std::filesystem::path& folder, const LoadOptions& options = {});
 
 // Checks a grid can be drawn by the node: a cell of four views, a known field of view, and names the field
 // that is wrong ("<source>: the node needs the capture field of view (fovX) ...").

@@ -6,6 +6,7 @@ add_library(lf_asset STATIC
     HciParameters.hpp HciParameters.cpp
     LightFieldLoader.hpp LightFieldLoader.cpp
     LightFieldWriter.hpp LightFieldWriter.cpp
+    FolderViewDepth.hpp FolderViewDepth.cpp
     SyntheticScene.hpp SyntheticScene.cpp
 )
 add_library(LightField::Asset ALIAS lf_asset)

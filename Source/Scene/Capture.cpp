@@ -1,5 +1,6 @@
 #include "Scene/Capture.hpp"
 
+#include "Asset/FolderViewDepth.hpp"
 #include "Asset/LightFieldWriter.hpp"
 #include "Asset/ViewNaming.hpp"
 #include "Core/Error.hpp"
@@ -182,6 +183,9 @@ CaptureReport captureLightField(gpu::Context& context, const Scene& scene, const
     std::filesystem::create_directories(out);
     report.lightFieldFolder = out / "lightfield";
     writeLightFieldFolder(report.lightFieldFolder, lightField);
+    // The folder carries each view's depth itself (depth/{row}_{col}.pfm, docs/datasets.md), so it is a
+    // self-contained asset the node and the cook read without the capture around it.
+    writeFolderViewDepth(report.lightFieldFolder, grid, depths);
     std::filesystem::create_directories(out / "depth");
     for (int r = 0; r < grid.rows; ++r)
         for (int c = 0; c < grid.columns; ++c) {

@@ -2,9 +2,12 @@
 // `lightfield capture`: renders a glTF scene from the planar camera grid of thesis §3.7 and writes it ready
 // to cook (docs/capture.md):
 //   OUT/lightfield/{row}_{col}.png + lightfield.json   the views, grid, spacing, fov, focus range, d0
+//   OUT/lightfield/depth/{row}_{col}.pfm                 the same depth maps inside the folder (its per-view
+//                                                        depth, Asset/FolderViewDepth.hpp)
 //   OUT/depth/{row}_{col}.pfm                            view depth in metres (0: no geometry)
 //   OUT/depth/{row}_{col}_span.pfm                       per texel: nearest, farthest sample depth, covered
-//   fraction OUT/ground_truth/<name>.png, <name>_depth.pfm        off-grid poses on the plane and off it
+//                                                        fraction
+//   OUT/ground_truth/<name>.png, <name>_depth.pfm        off-grid poses on the plane and off it
 //   OUT/capture.json                                     distance, overlap, spacing, poses, asset frame
 // The grid's asset frame is the reference camera: views at ((c - (S-1)/2) sx, -(r - (T-1)/2) sy, 0) in it.
 #include "Core/Grid.hpp"

@@ -69,7 +69,8 @@ void writeCaptureJson(const std::filesystem::path& file, const CaptureSettings& 
         {"asset_to_world", matrix(settings.reference.cameraToWorld)},
         {"animation", settings.animation},
         {"time", settings.time},
-        {"depth_maps", "depth/{row}_{col}.pfm"},       // view depth along -Z in metres, 0 where no geometry
+        {"depth_maps", "depth/{row}_{col}.pfm"}, // view depth along -Z in metres, 0 where no geometry
+        {"view_depth", "lightfield/depth/{row}_{col}.pfm"}, // the same maps inside the light field folder
         {"depth_spans", "depth/{row}_{col}_span.pfm"}, // nearest, farthest sample depth; covered fraction
         {"ground_truth", poses},
     };

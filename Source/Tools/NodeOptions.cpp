@@ -1,5 +1,6 @@
 #include "Tools/NodeOptions.hpp"
 
+#include "Asset/FolderViewDepth.hpp"
 #include "Asset/Lfa/LfaReader.hpp"
 #include "Asset/SyntheticScene.hpp"
 #include "Node/LfaAssetSource.hpp"
@@ -28,7 +29,10 @@ std::shared_ptr<node::AssetSource> loadNodeSource(const NodeSessionArguments& a)
         if (lfa::looksLikeLfa(*a.dataset)) {
             return std::make_shared<node::LfaAssetSource>(*a.dataset, options);
         }
-        return std::make_shared<node::LightFieldSource>(loadDataset(*a.dataset, options), *a.dataset);
+        LightField lightField = loadDataset(*a.dataset, options);
+        std::optional<ViewDisparityMaps> disparity = readFolderViewDisparity(*a.dataset, lightField.grid);
+        return std::make_shared<node::LightFieldSource>(std::move(lightField), *a.dataset,
+                                                        std::move(disparity));
     }
     GridMetadata grid;
     grid.columns = grid.rows = 5;

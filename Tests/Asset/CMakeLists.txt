@@ -1,7 +1,7 @@
 # PkgConfig::STB: the fixtures write real JPEG files with stb_image_write.
 lf_add_test(lf_tests_asset
     SOURCES NamingTests.cpp LoaderErrorTests.cpp MetadataTests.cpp SyntheticSceneTests.cpp WriterTests.cpp
-            DatasetTests.cpp
+            DatasetTests.cpp ViewDepthTests.cpp
     LIBRARIES lf_asset PkgConfig::STB)
 
 lf_add_test(lf_tests_lfa

@@ -1,5 +1,6 @@
 // Capture (thesis §3.7): the spacing equations against hand-computed values, the screen-space distance
 // estimate, and a captured light field that is consistent with direct renders and with its own metadata.
+#include "Asset/FolderViewDepth.hpp"
 #include "Asset/LightFieldLoader.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
@@ -135,6 +136,19 @@ TEST_CASE("a captured light field matches direct renders and its metadata", "[sc
     REQUIRE(tried > 300);
     REQUIRE(matched > tried * 9 / 10); // the rest are occlusion boundaries
     REQUIRE(maxDisparity > 1.0);
+    // The folder carries the same depth itself (depth/{row}_{col}.pfm), read back as each view's disparity.
+    const auto disparity = readFolderViewDisparity(folder / "out" / "lightfield", lightField.grid);
+    REQUIRE(disparity);
+    REQUIRE(disparity->maps.size() == 9);
+    const ImageF& centreDisparity = disparity->maps[4];
+    int background = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 48; ++x) {
+            const float z = centre.at(x, y);
+            background += z > 0.0f ? 0 : 1;
+            REQUIRE(centreDisparity.at(x, y) == Approx(z > 0.0f ? lightField.grid.spacingX * fx / z : 0.0));
+        }
+    REQUIRE(background > 0);
     // The focus range spans the disparities of the nearest surface of any view and the background (0).
     float nearest = 1e30f, farthest = 0.0f;
     for (int r = 0; r < 3; ++r)
