@@ -18,6 +18,7 @@ lf_add_shader_library(TARGET lf_node_shaders
 add_library(lf_node STATIC
     Node/AssetSource.hpp Node/AssetSource.cpp
     Node/CellFocusMaps.hpp Node/CellFocusMaps.cpp
+    Node/ViewDisparityMaps.hpp Node/ViewDisparityMaps.cpp
     Node/NodeAsset.hpp Node/NodeAsset.cpp
     Node/CameraMath.hpp Node/CameraMath.cpp
     Node/ViewResidency.hpp Node/ViewResidency.cpp

@@ -61,6 +61,10 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
         fail(Errc::InvalidArgument, "node settings: temporal.iterations must be 1..16, got ", t.iterations);
     if (t.followSteps < 0 || t.followSteps > 16)
         fail(Errc::InvalidArgument, "node settings: temporal.followSteps must be 0..16, got ", t.followSteps);
+    if (!(settings.viewDisparityTolerance >= 0.0f && settings.viewDisparityTolerance <= 8.0f))
+        fail(Errc::InvalidArgument,
+             "node settings: viewDisparityTolerance must be in [0, 8] hypothesis steps, got ",
+             settings.viewDisparityTolerance);
     if (!(settings.levelBias >= -2.0f && settings.levelBias <= 4.0f))
         fail(Errc::InvalidArgument, "node settings: levelBias must be in [-2, 4] levels, got ",
              settings.levelBias);
@@ -390,6 +394,14 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
     CompositeItem& c = item.composite;
     c.params = composite_->params(settings_.focus, desc.depth);
     c.params.footprintSamples = settings_.footprintSamples;
+    if (asset.hasViewDisparity() && settings_.viewDisparityTolerance > 0.0f) {
+        // In hypothesis steps of the live scan (the focus map's resolution in disparity).
+        const FocusRange& range = asset.range();
+        c.params.viewDisparityTolerance = settings_.viewDisparityTolerance * (range.max - range.min) /
+                                          float(std::max(settings_.focus.hypotheses - 1, 1));
+        c.params.viewDisparityDivisor = asset.viewDisparityDivisor();
+        c.params.viewDisparityMode = LF_NODE_VIEW_DISPARITY_ALL;
+    }
 
     // The item's blocks and its snapshot of the asset's view -> slot table (the frame's views are all staged
     // by now).

@@ -5,6 +5,7 @@
 #include "Gpu/UploadRing.hpp"
 #include "Node/CellFocusMaps.hpp"
 #include "Node/SampledArray.hpp"
+#include "Node/ViewDisparityMaps.hpp"
 #include "Render/GpuRenderer.hpp"
 
 namespace lf::node {
@@ -25,7 +26,7 @@ LightField gatherViews(AssetSource& source) {
 
 void uploadFloatLayers(gpu::Context& context, gpu::Image& image, const std::vector<ImageF>& layers) {
     const VkDeviceSize bytes = VkDeviceSize(image.width()) * image.height() * sizeof(float);
-    gpu::UploadRing ring(context, bytes * layers.size() + 256, "lf::node cell-map staging");
+    gpu::UploadRing ring(context, bytes * layers.size() + 256, "lf::node float-map staging");
     context.submitAndWait([&](VkCommandBuffer cmd) {
         for (std::size_t i = 0; i < layers.size(); ++i) {
             const gpu::UploadAllocation staged = ring.upload(std::as_bytes(std::span(layers[i].data)));
@@ -98,6 +99,22 @@ NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourceP
         cellMaps_ = makeSampledArray(context, 1, 1, 1, VK_FORMAT_R32_SFLOAT, name_ + " no cell focus maps");
         uploadFloatLayers(context, cellMaps_, {ImageF(1, 1, 1, 0.5f * (range_.min + range_.max))});
     }
+
+    // Each view's own disparity (the composite's per-ray focus, docs/node.md "Per-view disparity"): every
+    // view's map resident, layer = view index, so a streamed asset's slots need no second table.
+    if (std::optional<ViewDisparityMaps> disparity = source.viewDisparityMaps()) {
+        validateViewDisparityMaps(*disparity, grid_, name_);
+        viewDisparity_ =
+            makeSampledArray(context, disparity->width, disparity->height, int(disparity->maps.size()),
+                             VK_FORMAT_R32_SFLOAT, name_ + " per-view disparity");
+        uploadFloatLayers(context, viewDisparity_, disparity->maps);
+        viewDisparityDivisor_ = disparity->divisor;
+        hasViewDisparity_ = true;
+    } else {
+        viewDisparity_ =
+            makeSampledArray(context, 1, 1, 1, VK_FORMAT_R32_SFLOAT, name_ + " no per-view disparity");
+        uploadFloatLayers(context, viewDisparity_, {ImageF(1, 1, 1, 0.0f)});
+    }
 }
 
 void NodeAsset::stage(std::span<const int> views) {
@@ -119,6 +136,8 @@ AssetMemory NodeAsset::memory() const {
     memory.coarseViews = std::uint64_t(coarse.width()) * coarse.height() * coarse.layers() * 8;
     memory.viewLevels = levelBytes(views);
     memory.cellMaps = std::uint64_t(cellMaps_.width()) * cellMaps_.height() * cellMaps_.layers() * 4;
+    memory.viewDisparity =
+        std::uint64_t(viewDisparity_.width()) * viewDisparity_.height() * viewDisparity_.layers() * 4;
     return memory;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The GPU side of one light field asset, shared by every proxy instance that shows it: the views in one 2D
-// array image, the per-cell focus maps (precomputed mode) in another, the grid and the focus range.
+// array image, the per-cell focus maps (precomputed mode) in another, each view's own disparity (where the
+// source has it) in a third, the grid and the focus range.
 #include "Core/Grid.hpp"
 #include "Gpu/Context.hpp"
 #include "Gpu/Image.hpp"
@@ -39,13 +40,14 @@ struct AssetOptions {
 
 // Device memory of one asset, bytes.
 struct AssetMemory {
-    std::uint64_t views = 0;       // the GPU view array: every view, or the streaming slots
-    std::uint64_t coarseViews = 0; // their pyramid levels (the live scan's coarse pass), RGBA16F
-    std::uint64_t viewLevels = 0;  // the views' mip levels beyond level 0 (AssetOptions::levelOfDetail)
-    std::uint64_t cellMaps = 0;    // per-cell focus maps (a 1-texel placeholder when there are none)
+    std::uint64_t views = 0;         // the GPU view array: every view, or the streaming slots
+    std::uint64_t coarseViews = 0;   // their pyramid levels (the live scan's coarse pass), RGBA16F
+    std::uint64_t viewLevels = 0;    // the views' mip levels beyond level 0 (AssetOptions::levelOfDetail)
+    std::uint64_t cellMaps = 0;      // per-cell focus maps (a 1-texel placeholder when there are none)
+    std::uint64_t viewDisparity = 0; // each view's own disparity, R32F (a 1-texel placeholder when none)
     int viewsResident = 0;
     int viewCount = 0;
-    std::uint64_t total() const { return views + coarseViews + viewLevels + cellMaps; }
+    std::uint64_t total() const { return views + coarseViews + viewLevels + cellMaps + viewDisparity; }
 };
 
 class NodeAsset {
@@ -80,6 +82,11 @@ public:
     void prefetch(std::span<const int> views);
     std::span<const std::int32_t> slotTable() const { return residency_.slotTable(); }
     const gpu::Image& cellMaps() const { return cellMaps_; }
+    // Each grid view's own disparity (AssetSource::viewDisparityMaps), one layer per view (index r·S + c, all
+    // resident, not streamed), R32F at the maps' size; a 1-texel placeholder when the source has none.
+    bool hasViewDisparity() const { return hasViewDisparity_; }
+    const gpu::Image& viewDisparity() const { return viewDisparity_; }
+    int viewDisparityDivisor() const { return viewDisparityDivisor_; }
     AssetMemory memory() const;
 
 private:
@@ -90,6 +97,9 @@ private:
     ViewResidency residency_;
     gpu::Image cellMaps_;
     bool hasCellMaps_ = false;
+    gpu::Image viewDisparity_;
+    bool hasViewDisparity_ = false;
+    int viewDisparityDivisor_ = 1;
 };
 
 } // namespace lf::node

@@ -186,6 +186,15 @@ struct NodeSettings {
     // 1.15-1.30x the node's GPU time per frame on lavapipe (the composite's view reads x4; the focus pass is
     // unchanged). 1: the one ray a pixel the CPU reference renders.
     int footprintSamples = 4;
+    // Assets that carry each view's own disparity (AssetSource::viewDisparityMaps: a captured folder's
+    // depth/, a cooked .lfa's maps; docs/node.md "Per-view disparity"): each composite ray's focus is chosen
+    // among the focus map's 3 x 3 values around the pixel and the ray's corner views' own surfaces by what
+    // those views saw there (their own disparity within this many hypothesis steps: the nearest such surface
+    // none saw through), and a corner view that saw something nearer gets no weight. 0: off, the focus map's
+    // value (what assets without per-view disparity always get). 0..8. 0.5, measured on the box orbit at 128²
+    // (docs/ benchmarks.md "Issue 11", session 8): 26.83 / 21.83 dB median / min, 4.21 % off -> 28.51 / 25.59
+    // dB, 3.21 % (1: 28.56 / 25.20 dB, 3.34 %; 2: 27.44 / 24.12 dB).
+    float viewDisparityTolerance = 0.5f;
     int hybridSteps = 2;          // hybrid: ± this many hypothesis steps around the precomputed value
     int fixedPointIterations = 4; // precomputed/hybrid: reprojection iterations
     // Assets with the views' level of detail (AssetOptions::levelOfDetail; docs/node.md "View level of

@@ -27,7 +27,8 @@ struct EvaluationArguments {
     std::optional<std::string> json, plots, save, writePaths, video;
     std::vector<Requirement> requirements;
     bool prior = false, lod = false, comparePrior = false, compareLod = false, comparePrecomputed = false;
-    bool history = false, compareHistory = false, compareLodSpacing = false, compareFootprint = false;
+    bool history = false, compareHistory = false, compareLodSpacing = false, compareFootprint = false,
+         compareViewDisparity = false;
     std::vector<int> compareScanPeriods;
     std::optional<double> historyWeight, historyMargin, lodBias;
     int priorSteps = 0;
@@ -102,6 +103,10 @@ Command evaluationCommand(EvaluationArguments& a) {
         .flag("compare-footprint", a.compareFootprint,
               "also measure each path with one ray a pixel in the composite (\"<path> [one ray]\", "
               "NodeSettings::footprintSamples 1), interleaved")
+        .flag(
+            "compare-view-disparity", a.compareViewDisparity,
+            "also measure each path without the assets' per-view disparity (\"<path> [no view disparity]\", "
+            "NodeSettings::viewDisparityTolerance 0), interleaved")
         .flag("compare-precomputed", a.comparePrecomputed,
               "also measure each path with every placement's precomputed focus (\"<path> [precomputed]\")")
         .section("ground truth")
@@ -169,6 +174,11 @@ Command evaluationCommand(EvaluationArguments& a) {
                 PassOptions other = base;
                 other.footprintSamples = 1;
                 a.settings.variants.push_back({"one ray", other});
+            }
+            if (a.compareViewDisparity) {
+                PassOptions other = base;
+                other.viewDisparityTolerance = 0.0f;
+                a.settings.variants.push_back({"no view disparity", other});
             }
             if (a.comparePrecomputed) {
                 PassOptions other = base;

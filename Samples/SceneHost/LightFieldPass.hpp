@@ -83,15 +83,16 @@ struct PassOptions {
     // focus (InstanceDesc::temporalPrior) and the views' level of detail (AssetOptions::levelOfDetail).
     std::optional<bool> temporalPrior;
     std::optional<bool> levelOfDetail;
-    std::optional<bool> colourHistory;         // InstanceDesc::colourHistory
-    std::optional<float> historyCurrentWeight; // NodeSettings::temporal.historyCurrentWeight
-    std::optional<float> historyClampMargin;   // NodeSettings::temporal.historyClampMargin
-    std::optional<int> priorSteps;             // NodeSettings::temporal.steps
-    std::optional<int> priorScanPeriod;        // NodeSettings::temporal.scanPeriod
-    std::optional<bool> levelSpacing;          // NodeSettings::levelSpacing
-    std::optional<float> levelBias;            // NodeSettings::levelBias
-    std::optional<int> footprintSamples;       // NodeSettings::footprintSamples
-    std::optional<scene::FocusMode> focus;     // every placement's focus mode
+    std::optional<bool> colourHistory;           // InstanceDesc::colourHistory
+    std::optional<float> historyCurrentWeight;   // NodeSettings::temporal.historyCurrentWeight
+    std::optional<float> historyClampMargin;     // NodeSettings::temporal.historyClampMargin
+    std::optional<int> priorSteps;               // NodeSettings::temporal.steps
+    std::optional<int> priorScanPeriod;          // NodeSettings::temporal.scanPeriod
+    std::optional<bool> levelSpacing;            // NodeSettings::levelSpacing
+    std::optional<float> levelBias;              // NodeSettings::levelBias
+    std::optional<int> footprintSamples;         // NodeSettings::footprintSamples
+    std::optional<float> viewDisparityTolerance; // NodeSettings::viewDisparityTolerance (0: off)
+    std::optional<scene::FocusMode> focus;       // every placement's focus mode
     // GPU timestamps between the node's passes (NodeSettings::passTimestamps); also on with
     // LF_NODE_PASS_TIMES=1 in the environment.
     bool passTimestamps = false;

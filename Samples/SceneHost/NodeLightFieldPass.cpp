@@ -116,6 +116,8 @@ public:
                     levelOfDetail = booleanOption(optionField, value);
                 else if (key == "footprint_samples")
                     settings.footprintSamples = footprintSamplesOption(optionField, value);
+                else if (key == "view_disparity_tolerance")
+                    settings.viewDisparityTolerance = numberOption(optionField, value, 0.0f, 8.0f);
                 else if (key == "depth_mode")
                     desc.depth = depthModeOption(optionField, value);
                 else
@@ -123,7 +125,7 @@ public:
                          ": unknown option (options: map_scale, edge_fade, margin, view_fade, "
                          "hypotheses, depth_mode, temporal_prior, temporal_follow_steps, "
                          "temporal_refresh_period, temporal_scan_period, colour_history, history_weight, "
-                         "level_of_detail, footprint_samples)");
+                         "level_of_detail, footprint_samples, view_disparity_tolerance)");
             }
             desc.temporalPrior = options.temporalPrior.value_or(desc.temporalPrior);
             desc.colourHistory = options.colourHistory.value_or(desc.colourHistory);
@@ -158,6 +160,8 @@ public:
         settings.levelSpacing = options.levelSpacing.value_or(settings.levelSpacing);
         settings.levelBias = options.levelBias.value_or(settings.levelBias);
         settings.footprintSamples = options.footprintSamples.value_or(settings.footprintSamples);
+        settings.viewDisparityTolerance =
+            options.viewDisparityTolerance.value_or(settings.viewDisparityTolerance);
         settings.passTimestamps = options.passTimestamps || node::passTimesRequestedByEnvironment();
         node_.setSettings(settings);
         node_.compile({scene::kColourFormat, scene::kDepthFormat, node::DepthConvention::Standard});

@@ -247,7 +247,7 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
             Measured m;
             const bool plain = !variant.options.temporalPrior && !variant.options.levelOfDetail &&
                                !variant.options.focus && !variant.options.footprintSamples &&
-                               !settings.passTimes;
+                               !variant.options.viewDisparityTolerance && !settings.passTimes;
             m.pass = plain && firstPass ? std::move(firstPass)
                                         : createLightFieldPass(context, scene, optionsOf(variant));
             m.result.name = variant.label.empty() ? path.name : path.name + " [" + variant.label + "]";

@@ -3,6 +3,7 @@ lf_add_test(lf_tests_node
              NodePassTimestampTests.cpp NodeStreamingTests.cpp NodePlanTests.cpp NodeDepthRangeTests.cpp NodeMultiViewTests.cpp
              NodeCoverageBench.cpp NodeScreenBoundsTests.cpp NodeApertureTests.cpp
              NodeViewLevelTests.cpp NodeTemporalPriorTests.cpp NodeColourHistoryTests.cpp NodeViewSelectionTests.cpp
+             NodeViewDisparityTests.cpp
     LIBRARIES lf_runner lf_asset lf_display $<TARGET_NAME_IF_EXISTS:lf_node_lfa>)
 if(TARGET lf_node_lfa)
     target_sources(lf_tests_node PRIVATE NodeLfaTests.cpp)

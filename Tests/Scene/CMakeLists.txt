@@ -37,11 +37,12 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
                      ${LF_EVAL_WINDOW_GOAL})
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
     # (With the views' level of detail, the wide-baseline scan outside the grid, the renderer's focus defaults,
-    # issue 12's level spacing and four footprint rays a pixel: 26.83 / 21.83 dB, 4.21 % off at this size, from
-    # 23.37 / 18.21 dB, 7.04 %; the goals are not met yet. A focus per footprint ray would meet the median and the
-    # minimum: 32.16 / 26.60 dB, 1.41 % with the truth's own focus, docs/benchmarks.md "Session 7".)
+    # issue 12's level spacing, four footprint rays a pixel and, session 8, each ray's focus chosen by the views'
+    # own depth (the capture's, in the folder): 28.51 / 25.59 dB, 3.21 % off at this size, from 26.83 / 21.83 dB,
+    # 4.21 % without it and 23.37 / 18.21 dB, 7.04 % at first; the goals are not met yet. The truth's own focus at
+    # each footprint ray would give 32.16 / 26.60 dB, 1.41 %, docs/benchmarks.md "Session 7", "Session 8".)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=26.5 --require psnr_seen_min>=21.5 --require seen_off_fraction<=0.045)
+        --require psnr_seen_median>=28.3 --require psnr_seen_min>=25.3 --require seen_off_fraction<=0.034)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box

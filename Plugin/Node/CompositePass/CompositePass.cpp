@@ -70,6 +70,7 @@ const std::vector<gpu::BindingDesc>& CompositePass::bindings(bool history) {
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, // ProxyRays (storage: node_composite_fs.frag says why)
         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // the focus map
         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // view -> slot table
+        {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, // each view's own disparity (or a placeholder)
         {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},         // CompositeParams
     };
     static const std::vector<gpu::BindingDesc> kWithHistory = [] {
@@ -125,6 +126,7 @@ void CompositePass::writeSet(CompositeItem& item, gpu::DescriptorArena& sets) co
         gpu::DescriptorWrite::storageBuffer(1, *b.buffer, b.raysOffset, sizeof(shader::ProxyRays)),
         gpu::DescriptorWrite::sampledImage(2, *item.focusMap, nearest_),
         gpu::DescriptorWrite::storageBuffer(3, *b.buffer, b.tableOffset, b.tableBytes),
+        gpu::DescriptorWrite::sampledImage(4, item.asset->viewDisparity(), nearest_),
         gpu::DescriptorWrite::storageBuffer(8, *b.buffer, b.compositeParamsOffset,
                                             sizeof(shader::CompositeParams)),
     };

@@ -9,6 +9,9 @@
 // mip levels, sampled trilinearly at the level matching the pixel's footprint (view_levels.glsl).
 // Views are resampled as the focus settings say (bilinear or Catmull-Rom) and weighted by the
 // occlusion-aware agreement factors (view_blend.h, as the renderer's synthesis) where blend sigma is set.
+// Assets with each view's own disparity (binding 4, view_disparity.glsl; docs/node.md "Per-view disparity"):
+// every ray, the centre and each footprint ray, chooses its own focus by what its corner views saw, and a corner
+// view that saw something in front of the point is left out of the blend.
 // Variants node_composite_fs_history and _levels_history (LF_NODE_WITH_HISTORY): the instance's colour history
 // steadies the blend (ColourHistory/colour_history.glsl).
 #extension GL_GOOGLE_include_directive : require
@@ -23,6 +26,7 @@ layout(set = 0, binding = 1, std140) readonly buffer RaysBlock { ProxyRays rays;
 layout(set = 0, binding = 8, std430) readonly buffer ParamsBlock { CompositeParams params; };
 layout(set = 0, binding = 2) uniform sampler2D focusMap;
 layout(set = 0, binding = 3, std430) readonly buffer SlotTable { int slotOf[]; };
+layout(set = 0, binding = 4) uniform sampler2DArray viewDisparity; // each view's own (view_disparity.glsl)
 
 layout(location = 0) out vec4 colour;
 
@@ -43,6 +47,7 @@ vec3 viewSample(float layer, vec2 at, int edges) {
 }
 
 #include "view_blend.h"
+#include "view_disparity.glsl"
 #ifdef LF_NODE_WITH_HISTORY
 #include "colour_history.glsl" // variants node_composite_fs_history*: the colour history (temporal's)
 #endif
@@ -62,12 +67,13 @@ float sampleMap(vec2 position) {
 // The four corner views' samples of the point of disparity d on the ray: p, each corner's colour and its
 // weight (x / weights: also the colour history's inputs). False where the ray misses the proxy or crosses the
 // box empty.
-bool cornersAt(Ray ray, Coverage c, float d, out vec3 p, out vec3 x[4], out vec4 weights) {
+bool cornersAt(Ray ray, Coverage c, float d, out vec3 p, out vec3 x[4], out vec4 weights, out vec4 visible) {
     if (!c.valid || beyondBox(ray, c, d)) {
         return false; // beyond the box: the ray crosses it empty, the host's scene behind it shows
     }
     p = pointOfDisparity(ray, c, d);
     vec4 cell = gridCell(c.position);
+    visible = cornerVisibility(p, cell);
     int edges = params.edges;
     // Each of the cell's four views contributes its bilinear weight where it saw the point, handing it over
     // to its corner of the cell slid into the views that did as the point nears its image border; a share no
@@ -94,17 +100,21 @@ bool cornersAt(Ray ray, Coverage c, float d, out vec3 p, out vec3 x[4], out vec4
     return true;
 }
 
-// The corners' blend (agreement-weighted where blend sigma is set): the colour shown and its coverage, the
+// The corners' blend (agreement-weighted where blend sigma is set; without the corners that saw something in
+// front of the point where `visible` says so, unless that leaves none): the colour shown and its coverage, the
 // proxy's edge fade times the share of the views that saw the point. False where no view's weight is left.
-bool blendCorners(Coverage c, vec3 x[4], vec4 weights, out vec3 shown, out float alpha) {
+bool blendCorners(Coverage c, vec3 x[4], vec4 weights, vec4 visible, out vec3 shown, out float alpha) {
     vec4 keep = vec4(greaterThan(weights, vec4(0.0)));
     vec4 agreement = agreementWeights(x[0], x[1], x[2], x[3], weights, keep, params.blendSigma);
+    if (dot(weights * agreement, visible) <= 1e-4) {
+        visible = vec4(1.0);
+    }
     vec3 sum = vec3(0.0);
     float weight = 0.0;  // of the views, agreement included: normalises the colour
     float covered = 0.0; // of the views, agreement not included: an outlier view does not fade the pixel
     for (int i = 0; i < 4; ++i) {
-        sum += weights[i] * agreement[i] * x[i];
-        weight += weights[i] * agreement[i];
+        sum += weights[i] * agreement[i] * visible[i] * x[i];
+        weight += weights[i] * agreement[i] * visible[i];
         covered += weights[i];
     }
     if (weight <= 1e-4) {
@@ -115,22 +125,27 @@ bool blendCorners(Coverage c, vec3 x[4], vec4 weights, out vec3 shown, out float
     return true;
 }
 
-// One footprint ray (a target position between pixel centres) at disparity d: its colour, coverage, point and
-// where it enters the proxy.
-bool footprintRay(vec2 position, float d, out vec3 shown, out float alpha, out vec3 p, out vec3 surface) {
+// One footprint ray (a target position between pixel centres) at disparity d, or at the candidate its corner
+// views bear out (view_disparity.glsl): its colour, coverage, point and where it enters the proxy.
+bool footprintRay(vec2 position, float d, FocusCandidates f, out vec3 shown, out float alpha, out vec3 p,
+                  out vec3 surface) {
     Ray ray = rayThrough(position);
     Coverage c = coverageOf(ray);
     surface = ray.origin + c.tMin * ray.direction;
     vec3 x[4];
-    vec4 weights;
-    return cornersAt(ray, c, d, p, x, weights) && blendCorners(c, x, weights, shown, alpha);
+    vec4 weights, visible;
+    d = chooseFocus(ray, c, d, f);
+    return cornersAt(ray, c, d, p, x, weights, visible) && blendCorners(c, x, weights, visible, shown, alpha);
 }
 
 void main() {
     vec2 pixel = gl_FragCoord.xy;
     Ray ray = rayThrough(pixel);
     Coverage c = coverageOf(ray);
-    float d = sampleMap((pixel - rays.rectOrigin) / rays.mapScale);
+    vec2 mapPosition = (pixel - rays.rectOrigin) / rays.mapScale;
+    float d = sampleMap(mapPosition);
+    FocusCandidates candidates = focusCandidates(mapPosition);
+    float centreD = chooseFocus(ray, c, d, candidates);
     bool footprint = params.footprintSamples == 4;
 #ifdef LF_NODE_WITH_LEVELS
     // With four rays a pixel, each filters half the pixel's footprint.
@@ -138,11 +153,12 @@ void main() {
 #endif
     vec3 shown, p, x[4];
     float alpha;
-    vec4 weights;
-    bool hit = cornersAt(ray, c, d, p, x, weights) && blendCorners(c, x, weights, shown, alpha);
+    vec4 weights, visible;
+    bool hit = cornersAt(ray, c, centreD, p, x, weights, visible) && blendCorners(c, x, weights, visible, shown, alpha);
     vec3 surface = ray.origin + c.tMin * ray.direction; // where the ray enters the proxy
     if (footprint) {
-        // The pixel's footprint (docs/node.md "Footprint samples"): a 2 x 2 box of rays at the pixel's focus,
+        // The pixel's footprint (docs/node.md "Footprint samples"): a 2 x 2 box of rays at the pixel's focus
+        // (each at its own, chosen among the pixel's candidates, where the asset has per-view disparity),
         // the filter a supersampled frame has, so a pixel that spans several view texels, fine print or a
         // silhouette is filtered rather than point-sampled. A ray that misses the proxy or crosses the box
         // empty adds neither colour nor coverage. Near the captured aperture's border the centre ray's fade
@@ -154,7 +170,7 @@ void main() {
             vec2 offset = vec2((i & 1) != 0 ? 0.25 : -0.25, (i & 2) != 0 ? 0.25 : -0.25);
             vec3 sampleColour, sampleP, sampleSurface;
             float sampleAlpha;
-            if (footprintRay(pixel + offset, d, sampleColour, sampleAlpha, sampleP, sampleSurface)) {
+            if (footprintRay(pixel + offset, d, candidates, sampleColour, sampleAlpha, sampleP, sampleSurface)) {
                 sum += sampleAlpha * sampleColour;
                 covered += sampleAlpha;
                 hits += 1.0;
