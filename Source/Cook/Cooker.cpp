@@ -68,13 +68,13 @@ lfa::CodedFocusMaps codeFocusMaps(const LightField& lightField, std::uint32_t re
     coded.stream.width = referenceMap.width;
     coded.stream.height = referenceMap.height;
     coded.stream.chroma = settings.chroma;
-    codec::SingleIEncoder encoder(lfa::quantiseFocusMap(referenceMap, coded), reference, settings);
+    codec::SingleIEncoder encoder(lfa::quantiseMap(referenceMap, coded), reference, settings);
     coded.stream = encoder.description();
     coded.packets.push_back(encoder.referencePacket());
     for (const std::uint32_t cell : cells) {
         if (cell != reference) {
             const ImageF map = cellFocusMap(lightField, cell, range, divisor);
-            coded.packets.push_back(encoder.encode(cell, lfa::quantiseFocusMap(map, coded)));
+            coded.packets.push_back(encoder.encode(cell, lfa::quantiseMap(map, coded)));
             reportProgress(report, ++done, total);
         }
     }

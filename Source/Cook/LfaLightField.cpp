@@ -50,7 +50,7 @@ ImageF LfaViews::focusMap(int cellColumn, int cellRow) {
             std::make_unique<codec::ViewDecoder>(maps.stream, mapPackets_, reader_.codedMapFetcher());
     }
     const auto cell = std::uint32_t(cellRow * (g.columns - 1) + cellColumn);
-    return lfa::dequantiseFocusMap(mapDecoder_->decode(cell), maps,
+    return lfa::dequantiseMap(mapDecoder_->decode(cell), maps,
                                    concat(reader_.name(), ": focus map of cell ", cellColumn, ",", cellRow));
 }
 

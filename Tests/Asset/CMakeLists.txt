@@ -5,5 +5,5 @@ lf_add_test(lf_tests_asset
     LIBRARIES lf_asset PkgConfig::STB)
 
 lf_add_test(lf_tests_lfa
-    SOURCES LfaTests.cpp LfaCorruptionTests.cpp LfaPartialTests.cpp
+    SOURCES LfaTests.cpp LfaCorruptionTests.cpp LfaPartialTests.cpp LfaViewDisparityTests.cpp
     LIBRARIES lf_lfa)

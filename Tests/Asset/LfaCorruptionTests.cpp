@@ -41,7 +41,7 @@ TEST_CASE("lfa: newer major version is refused", "[lfa][corrupt]") {
         h.major = lfa::kMajorVersion + 1;
     };
     CHECK_THAT(openError(buildFile(test::syntheticContents(), tamper)),
-               Catch::Contains("format version 2.1 is newer than this reader (1.1)") &&
+               Catch::Contains("format version 2.2 is newer than this reader (1.2)") &&
                    Catch::Contains("update lightfield or re-cook"));
 }
 

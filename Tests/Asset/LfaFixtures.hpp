@@ -98,6 +98,48 @@ inline lfa::CodedFocusMaps syntheticCodedMaps(const GridMetadata& g, std::vector
     return maps;
 }
 
+// A view-disparity section for `g` (lossless 8-bit maps at `divisor`, real packets): map of view v holds a
+// ramp offset by v, and a "no geometry" corner (code 0). `views` empty: every view; else those and the
+// reference (a partial's).
+inline lfa::CodedMaps syntheticViewDisparity(const GridMetadata& g, std::uint32_t reference,
+                                             std::vector<std::uint32_t> views = {}, int divisor = 1) {
+    lfa::CodedMaps maps;
+    maps.lossless = true;
+    maps.codeMin = -2.0f;
+    maps.codeMax = 2.5f;
+    maps.divisor = divisor;
+    maps.stream.width = (g.width + divisor - 1) / divisor;
+    maps.stream.height = (g.height + divisor - 1) / divisor;
+    maps.stream.bitDepth = 8;
+    maps.stream.range = codec::YuvRange::Full;
+    maps.stream.referenceView = reference;
+    if (views.empty()) {
+        for (std::uint32_t v = 0; v < std::uint32_t(g.viewCount()); ++v) {
+            views.push_back(v);
+        }
+    }
+    auto packetFor = [&](std::uint32_t view) {
+        ImageF map(maps.stream.width, maps.stream.height, 1);
+        for (int y = 0; y < map.height; ++y) {
+            for (int x = 0; x < map.width; ++x) {
+                map.data[std::size_t(y) * map.width + x] =
+                    x == 0 && y == 0 ? -100.0f : -1.5f + 0.1f * float(x + y) + 0.05f * float(view);
+            }
+        }
+        codec::EncodedPacket p;
+        p.bytes = lfa::encodeLosslessMap(map, maps);
+        p.info = {codec::FrameType::Intra, view, 0, -1, std::uint32_t(p.bytes.size())};
+        return p;
+    };
+    maps.packets.push_back(packetFor(reference));
+    for (const std::uint32_t view : views) {
+        if (view != reference) {
+            maps.packets.push_back(packetFor(view));
+        }
+    }
+    return maps;
+}
+
 // A partial cook of syntheticContents(columns, rows): shard `index` of `count` holding `views` (not the
 // reference) and, with maps, `cells`.
 inline lfa::Contents syntheticPartial(int columns, int rows, std::uint32_t index, std::uint32_t count,
@@ -183,6 +225,21 @@ inline std::vector<std::uint8_t> buildFile(const lfa::Contents& c, const Tamper&
     file.insert(file.end(), packets.begin(), packets.end());
     file.insert(file.end(), maps.begin(), maps.end());
     return file;
+}
+
+// An older minor's header in place of the current one: `minor`'s size, every section moved up to follow it
+// (buildFile lays out the current header's size before the hook runs).
+inline void olderHeader(lfa::Header& h, std::uint16_t minor, std::uint32_t headerSize) {
+    const std::uint64_t shorter = lfa::kHeaderSize - headerSize;
+    h.minor = minor;
+    h.headerSize = headerSize;
+    h.metadataOffset -= shorter;
+    h.indexOffset -= shorter;
+    h.packetsOffset -= shorter;
+    if (h.focusMapsOffset != 0) {
+        h.focusMapsOffset -= shorter;
+    }
+    h.fileSize -= shorter;
 }
 
 // Counts how many of the file's truncations and single-byte flips `readAll` (open and read every part)

@@ -59,20 +59,20 @@ TEST_CASE("lfa 1.1: codes quantise the focus range to 8 bits and back", "[lfa]")
     lfa::CodedFocusMaps maps = test::syntheticCodedMaps(test::syntheticContents(3, 3).metadata.grid);
     ImageF map(4, 2, 1);
     map.data = {-1.5f, 2.0f, 0.25f, -9.0f, 9.0f, 1.0f, 0.0f, -0.5f};
-    const codec::YuvFrame frame = lfa::quantiseFocusMap(map, maps);
+    const codec::YuvFrame frame = lfa::quantiseMap(map, maps);
     CHECK(frame.planes8[0][0] == 0);
     CHECK(frame.planes8[0][1] == 255);
     CHECK(frame.planes8[0][3] == 0);   // clamped
     CHECK(frame.planes8[0][4] == 255); // clamped
     CHECK(frame.planes8[1].size() == 2);
     CHECK(frame.planes8[1][0] == 128);
-    const ImageF back = lfa::dequantiseFocusMap(frame, maps, "map");
+    const ImageF back = lfa::dequantiseMap(frame, maps, "map");
     const float step = 3.5f / 255.0f;
     for (std::size_t i : {0u, 1u, 2u, 5u, 6u, 7u}) {
         CHECK(back.data[i] == Approx(map.data[i]).margin(step / 2 + 1e-6f));
     }
     maps.stream.width = 5;
-    CHECK_THROWS_WITH(lfa::quantiseFocusMap(map, maps), Catch::Contains("the stream 5 x 2"));
+    CHECK_THROWS_WITH(lfa::quantiseMap(map, maps), Catch::Contains("the stream 5 x 2"));
 }
 
 TEST_CASE("lfa 1.1: a partial cook has its own magic and holds its shard's views", "[lfa]") {
@@ -103,14 +103,7 @@ TEST_CASE("lfa 1.0 files still read, float32 maps included", "[lfa]") {
     const lfa::Contents contents = test::syntheticContents(3, 3, true);
     test::Tamper version10;
     version10.header = [](lfa::Header& h) {
-        const std::uint64_t shorter = lfa::kHeaderSize - lfa::kHeaderSizeV1_0;
-        h.minor = 0;
-        h.headerSize = lfa::kHeaderSizeV1_0;
-        h.metadataOffset -= shorter;
-        h.indexOffset -= shorter;
-        h.packetsOffset -= shorter;
-        h.focusMapsOffset -= shorter;
-        h.fileSize -= shorter;
+        test::olderHeader(h, 0, lfa::kHeaderSizeV1_0);
     };
     const lfa::Reader reader = lfa::Reader::fromBytes(test::buildFile(contents, version10));
     CHECK(reader.minorVersion() == 0);

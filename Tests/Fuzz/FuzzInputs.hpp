@@ -70,10 +70,10 @@ inline lfa::Contents realContentsWithMaps() {
         }
         cells.push_back(map);
     }
-    codec::SingleIEncoder encoder(lfa::quantiseFocusMap(cells[0], maps), 0, settings);
+    codec::SingleIEncoder encoder(lfa::quantiseMap(cells[0], maps), 0, settings);
     maps.stream = encoder.description();
     maps.packets.push_back(encoder.referencePacket());
-    maps.packets.push_back(encoder.encode(1, lfa::quantiseFocusMap(cells[1], maps)));
+    maps.packets.push_back(encoder.encode(1, lfa::quantiseMap(cells[1], maps)));
     contents.codedMaps = std::move(maps);
     return contents;
 }

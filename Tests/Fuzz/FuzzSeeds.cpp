@@ -1,7 +1,7 @@
 // Writes the fuzz target's seed corpus into the folder given: valid .lfa files (synthetic packets with
-// and without focus maps, a synthetic partial cook, real VP9 streams with and without coded focus maps, a
-// real partial cook) in file mode, and every real packet in packet mode. Generated at build time, so no
-// binary seeds are committed.
+// and without focus maps, with view disparity, a synthetic partial cook, real VP9 streams with and without
+// coded focus maps, a real partial cook) in file mode, and every real packet in packet mode. Generated at
+// build time, so no binary seeds are committed.
 #include "Asset/Lfa/LfaWriter.hpp"
 #include "Asset/LfaFixtures.hpp"
 #include "Core/ImageIO.hpp"
@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
         writeSeed(folder, "synthetic.lfa", fuzz::kFileMode, lfa::serialize(test::syntheticContents(3, 2)));
         writeSeed(folder, "synthetic-maps.lfa", fuzz::kFileMode,
                   lfa::serialize(test::syntheticContents(3, 3, true)));
+        lfa::Contents disparity = test::syntheticContents(3, 2);
+        disparity.viewDisparity =
+            test::syntheticViewDisparity(disparity.metadata.grid, disparity.metadata.stream.referenceView);
+        writeSeed(folder, "synthetic-view-disparity.lfa", fuzz::kFileMode, lfa::serialize(disparity));
         writeSeed(folder, "synthetic-partial.lfp", fuzz::kFileMode,
                   lfa::serialize(test::syntheticPartial(3, 2, 2, 2, {4, 5}, {1}, true)));
         writeSeed(folder, "real-coded-maps.lfa", fuzz::kFileMode,

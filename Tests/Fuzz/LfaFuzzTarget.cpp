@@ -45,7 +45,25 @@ void decodeSomeMaps(const lfa::Reader& reader) {
     codec::ViewDecoder decoder(maps.stream, infos, reader.codedMapFetcher());
     for (std::uint32_t i = 0; i < infos.size() && i < kMaxDecodes; ++i) {
         try {
-            const ImageF map = lfa::dequantiseFocusMap(decoder.decode(infos[i].view), maps, "map");
+            const ImageF map = lfa::dequantiseMap(decoder.decode(infos[i].view), maps, "map");
+            if (map.width != maps.stream.width || map.height != maps.stream.height) {
+                __builtin_trap();
+            }
+        } catch (const Error&) {
+        }
+    }
+}
+
+// View disparity: lossless maps decoded here (the Lfa module's own coding); video maps as focus maps are.
+void decodeSomeViewDisparity(const lfa::Reader& reader) {
+    const lfa::CodedMaps& maps = reader.viewDisparity();
+    for (std::uint32_t i = 0; i < maps.packets.size() && i < kMaxDecodes; ++i) {
+        try {
+            const std::vector<std::uint8_t> packet = reader.viewDisparityPacket(i);
+            if (!maps.lossless) {
+                continue;
+            }
+            const ImageF map = lfa::decodeLosslessMap(packet, maps, "map");
             if (map.width != maps.stream.width || map.height != maps.stream.height) {
                 __builtin_trap();
             }
@@ -76,6 +94,9 @@ void readEverything(const lfa::Reader& reader) {
                 }
             }
         }
+    }
+    if (reader.hasViewDisparity()) {
+        decodeSomeViewDisparity(reader);
     }
     decodeSome(reader);
 }

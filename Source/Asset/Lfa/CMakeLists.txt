@@ -6,7 +6,7 @@ add_library(lf_lfa STATIC
     LfaFormat.hpp
     LfaBytes.hpp
     LfaCompression.hpp LfaCompression.cpp
-    LfaSections.hpp LfaHeader.cpp LfaMetadata.cpp LfaIndex.cpp LfaFocusMaps.cpp LfaCodedMaps.cpp LfaShard.cpp
+    LfaSections.hpp LfaHeader.cpp LfaMetadata.cpp LfaIndex.cpp LfaFocusMaps.cpp LfaCodedMaps.cpp LfaLosslessMaps.cpp LfaShard.cpp
     LfaSource.hpp LfaSource.cpp
     LfaReader.hpp LfaReader.cpp
     LfaWriter.hpp LfaWriter.cpp

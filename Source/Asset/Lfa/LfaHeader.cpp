@@ -55,6 +55,10 @@ std::vector<std::uint8_t> encodeHeader(const Header& h) {
         out.u64(h.shardOffset);
         out.u64(h.shardSize);
     }
+    if (h.minor >= 2) {
+        out.u64(h.viewDisparityOffset);
+        out.u64(h.viewDisparitySize);
+    }
     out.zeros(h.headerSize - out.size()); // reserved to the declared size
     out.patchU32(kHeaderCrcOffset, crc32(out.bytes()));
     return std::move(out.bytes());
@@ -103,7 +107,9 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
     h.headerSize = in.u32("header size");
     // A minor this reader knows has its exact header; a newer one may be longer (it only appends).
     const bool knownMinor = h.minor <= kMinorVersion;
-    const std::uint32_t minorHeader = h.minor == 0 ? kHeaderSizeV1_0 : kHeaderSize;
+    const std::uint32_t minorHeader = h.minor == 0   ? kHeaderSizeV1_0
+                                      : h.minor == 1 ? kHeaderSizeV1_1
+                                                     : kHeaderSize;
     if (h.headerSize < minorHeader || h.headerSize > kMaxHeaderSize ||
         (knownMinor && h.headerSize != minorHeader)) {
         fail(Errc::BadAsset, name, ": header size ", h.headerSize, " is invalid for version ", h.major, ".",
@@ -144,14 +150,20 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
         h.shardOffset = in.u64("shard section offset");
         h.shardSize = in.u64("shard section size");
     }
+    if (h.minor >= 2) {
+        h.viewDisparityOffset = in.u64("view-disparity offset");
+        h.viewDisparitySize = in.u64("view-disparity size");
+    }
 
     if (h.fileSize != fileSize) {
         fail(Errc::BadAsset, name,
              fileSize < h.fileSize ? ": truncated: " : ": trailing data: ", "the header says the file is ",
              h.fileSize, " bytes, it is ", fileSize);
     }
-    const std::uint32_t knownFlags =
-        h.minor == 0 ? kFlagFocusMaps : kFlagFocusMaps | kFlagCodedFocusMaps | (partial ? kFlagShard : 0u);
+    const std::uint32_t knownFlags = h.minor == 0 ? kFlagFocusMaps
+                                                  : kFlagFocusMaps | kFlagCodedFocusMaps |
+                                                        (partial ? kFlagShard : 0u) |
+                                                        (h.minor >= 2 ? kFlagViewDisparity : 0u);
     if (knownMinor && (h.flags & ~knownFlags) != 0) {
         fail(Errc::BadAsset, name, ": unknown header flags 0x", std::hex, h.flags, " for ",
              partial ? "a partial cook" : "an asset", " of version ", std::dec, h.major, ".", h.minor);
@@ -190,9 +202,11 @@ Header decodeHeader(std::span<const std::uint8_t> bytes, std::uint64_t fileSize,
         const char* section;
         std::uint64_t offset;
         std::uint64_t size;
-    } optional[] = {{kFlagFocusMaps, "focus-map section", h.focusMapsOffset, h.focusMapsSize},
-                    {kFlagCodedFocusMaps, "coded focus-map section", h.codedMapsOffset, h.codedMapsSize},
-                    {kFlagShard, "shard section", h.shardOffset, h.shardSize}};
+    } optional[] = {
+        {kFlagFocusMaps, "focus-map section", h.focusMapsOffset, h.focusMapsSize},
+        {kFlagCodedFocusMaps, "coded focus-map section", h.codedMapsOffset, h.codedMapsSize},
+        {kFlagViewDisparity, "view-disparity section", h.viewDisparityOffset, h.viewDisparitySize},
+        {kFlagShard, "shard section", h.shardOffset, h.shardSize}};
     for (const auto& o : optional) {
         const bool flagged = (h.flags & o.flag) != 0;
         if (flagged != (o.size != 0)) {

@@ -16,9 +16,10 @@ struct Reader::State {
     Header header;
     Metadata metadata;
     std::vector<PacketEntry> entries;
-    std::optional<FocusMapTable> focusMaps; // float32 (1.0)
-    std::optional<CodedMapTable> codedMaps; // 1.1
-    std::optional<ShardInfo> shard;         // a partial cook
+    std::optional<FocusMapTable> focusMaps;     // float32 (1.0)
+    std::optional<CodedMapTable> codedMaps;     // 1.1
+    std::optional<CodedMapTable> viewDisparity; // 1.2
+    std::optional<ShardInfo> shard;             // a partial cook
 };
 
 namespace {
@@ -98,6 +99,23 @@ std::shared_ptr<const Reader::State> parse(std::unique_ptr<ByteSource> source, s
         fail(Errc::BadAsset, name, ": the shard section lists ", state->shard->cells.size(),
              " focus-map cells, the part holds no maps");
     }
+    if (h.viewDisparitySize != 0) {
+        // A partial holds the maps of the views its shard section lists (and the reference's), as its
+        // packets.
+        std::vector<std::uint32_t> shardViews;
+        if (state->shard) {
+            for (const ShardInfo::View& view : state->shard->views) {
+                shardViews.push_back(view.view);
+            }
+        }
+        const auto section = CodedMapSection::ViewDisparity;
+        const auto table = source->read(
+            h.viewDisparityOffset,
+            std::size_t(std::min<std::uint64_t>(h.viewDisparitySize, codedMapTableBound(grid, section))),
+            "view-disparity table");
+        state->viewDisparity = decodeCodedMaps(table, h.viewDisparitySize, grid,
+                                               state->shard ? &shardViews : nullptr, name, section);
+    }
     state->source = std::move(source);
     state->name = std::move(name);
     return state;
@@ -118,20 +136,31 @@ std::vector<std::uint8_t> readPacket(const Reader::State& state, std::uint32_t i
     return bytes;
 }
 
-std::vector<std::uint8_t> readCodedMapPacket(const Reader::State& state, std::uint32_t index) {
-    if (!state.codedMaps || index >= state.codedMaps->entries.size()) {
-        fail(Errc::InvalidArgument, state.name, ": coded focus-map packet ", index, " does not exist");
+// A packet of one of the coded-map sections (`table`, at `sectionOffset`), verified against its CRC.
+std::vector<std::uint8_t> readMapPacket(const Reader::State& state, const std::optional<CodedMapTable>& table,
+                                        std::uint64_t sectionOffset, const char* kind, const char* noun,
+                                        std::uint32_t index) {
+    if (!table || index >= table->entries.size()) {
+        fail(Errc::InvalidArgument, state.name, ": ", kind, " packet ", index, " does not exist");
     }
-    const CodedMapTable::Entry& e = state.codedMaps->entries[index];
+    const CodedMapTable::Entry& e = table->entries[index];
     const std::string what =
-        concat("focus-map packet ", index, " (cell ", state.codedMaps->maps.packets[index].info.view, ")");
-    std::vector<std::uint8_t> bytes =
-        state.source->read(state.header.codedMapsOffset + e.offset, e.size, what);
+        concat(kind, " packet ", index, " (", noun, " ", table->maps.packets[index].info.view, ")");
+    std::vector<std::uint8_t> bytes = state.source->read(sectionOffset + e.offset, e.size, what);
     if (!checksumMatches(bytes, e.crc32)) {
         fail(Errc::BadAsset, state.name, ": ", what,
              " checksum mismatch: the map is corrupt and is not decoded");
     }
     return bytes;
+}
+
+std::vector<std::uint8_t> readCodedMapPacket(const Reader::State& state, std::uint32_t index) {
+    return readMapPacket(state, state.codedMaps, state.header.codedMapsOffset, "focus-map", "cell", index);
+}
+
+std::vector<std::uint8_t> readViewDisparityPacket(const Reader::State& state, std::uint32_t index) {
+    return readMapPacket(state, state.viewDisparity, state.header.viewDisparityOffset, "view-disparity",
+                         "view", index);
 }
 
 } // namespace
@@ -231,7 +260,28 @@ const CodedFocusMaps& Reader::codedFocusMaps() const {
 
 std::int32_t Reader::codedMapPacketOfCell(std::uint32_t cell) const {
     const CodedMapTable& table = state_->codedMaps.value();
-    return cell < table.packetOfCell.size() ? table.packetOfCell[cell] : -1;
+    return cell < table.packetOfItem.size() ? table.packetOfItem[cell] : -1;
+}
+
+bool Reader::hasViewDisparity() const {
+    return state_->viewDisparity.has_value();
+}
+
+const CodedMaps& Reader::viewDisparity() const {
+    if (!state_->viewDisparity) {
+        fail(Errc::InvalidArgument, state_->name, ": holds no per-view disparity");
+    }
+    return state_->viewDisparity->maps;
+}
+
+std::vector<std::uint8_t> Reader::viewDisparityPacket(std::uint32_t index) const {
+    return readViewDisparityPacket(*state_, index);
+}
+
+codec::PacketFetcher Reader::viewDisparityFetcher() const {
+    return [state = state_](std::uint32_t index) {
+        return readViewDisparityPacket(*state, index);
+    };
 }
 
 std::vector<std::uint8_t> Reader::codedMapPacket(std::uint32_t index) const {

@@ -60,6 +60,14 @@ public:
     codec::PacketFetcher codedMapFetcher() const;
     std::int32_t codedMapPacketOfCell(std::uint32_t cell) const;
 
+    // Per-view disparity (1.2): the stream of the views' own disparity maps (packet infos in decode order,
+    // the map's view in `view`, bytes empty), each packet verified like a view's. cook::decodeViewDisparity
+    // decodes them.
+    bool hasViewDisparity() const;
+    const CodedMaps& viewDisparity() const; // lf::Error without
+    std::vector<std::uint8_t> viewDisparityPacket(std::uint32_t index) const;
+    codec::PacketFetcher viewDisparityFetcher() const;
+
     struct State; // the parsed file, shared by copies and fetchers (defined in LfaReader.cpp)
 
 private:

@@ -38,12 +38,15 @@ struct Header {
     std::uint64_t codedMapsSize = 0;
     std::uint64_t shardOffset = 0; // 1.1, partial cooks
     std::uint64_t shardSize = 0;
+    std::uint64_t viewDisparityOffset = 0; // 1.2
+    std::uint64_t viewDisparitySize = 0;
 };
 
 // Byte offset of the header CRC field (computed with the field itself zero).
 inline constexpr std::size_t kHeaderCrcOffset = 16;
 
-// A 1.0 header (minor 0, 128 bytes) ends before the 1.1 fields; the writer writes 1.1.
+// A 1.0 header (minor 0, 128 bytes) ends before the 1.1 fields, a 1.1 header (160 bytes) before the 1.2
+// fields; the writer writes 1.1, or 1.2 for a file with a view-disparity section.
 std::vector<std::uint8_t> encodeHeader(const Header& header);
 // `bytes` holds the first bytes of the file (at least the header's declared size when the file is that
 // long); `fileSize` is the real size. Checks magic (the kind expected; the other kind is refused by name),
@@ -96,30 +99,37 @@ FocusMapTable decodeFocusMapTable(std::span<const std::uint8_t> table, std::uint
 ImageF decodeFocusMap(std::span<const std::uint8_t> compressed, const FocusMapTable& table,
                       const std::string& what);
 
-// The coded focus-map section (1.1): a header, the map stream's codec private data, a table of its packets
-// (offsets from the section start) and the packets. `cells` (a partial cook's) are the cells whose P packets
-// it holds besides the reference cell's intra packet; empty for an asset, which holds every cell.
-std::vector<std::uint8_t> encodeCodedMaps(const CodedFocusMaps& maps, const GridMetadata& grid);
+// The two sections that hold a CodedMaps stream share one layout (docs/asset-format.md, "Coded focus-map
+// section" and "View-disparity section"): a header, the map stream's codec private data, a table of its
+// packets (offsets from the section start) and the packets. They differ in what a map is of (a grid cell or
+// a view), in bytes 26..27 (reserved for focus maps; bit depth and divisor for view disparity) and in their
+// names in messages.
+enum class CodedMapSection { FocusMaps, ViewDisparity };
+
+std::vector<std::uint8_t> encodeCodedMaps(const CodedMaps& maps, const GridMetadata& grid,
+                                          CodedMapSection section = CodedMapSection::FocusMaps);
 
 struct CodedMapTable {
-    CodedFocusMaps maps; // packets' bytes empty; their infos filled
+    CodedMaps maps; // packets' bytes empty; their infos filled
     struct Entry {
         std::uint64_t offset = 0; // from the start of the section
         std::uint32_t size = 0;
         std::uint32_t crc32 = 0;
     };
-    std::vector<Entry> entries;             // per packet, decode order
-    std::vector<std::int32_t> packetOfCell; // -1 where the file holds no map of that cell (a partial)
+    std::vector<Entry> entries; // per packet, decode order
+    std::vector<std::int32_t>
+        packetOfItem; // per cell or view: -1 where the file holds no map of it (a partial)
 };
 // The most bytes the header, private data and table of a grid's section take: what a reader reads first.
-std::size_t codedMapTableBound(const GridMetadata& grid);
+std::size_t codedMapTableBound(const GridMetadata& grid,
+                               CodedMapSection section = CodedMapSection::FocusMaps);
 // `bytes` is the start of a section of `sectionSize` bytes (at least its table). Checks the header against
-// the grid (cells, map size within the view size, a finite MIN < MAX, codec, chroma), the private data, the
-// table CRC, and every entry: inside the section, the reference cell's intra packet first, then P-frames of
-// distinct cells in ascending order; with `partCells`, exactly those cells (and the reference), otherwise
-// every cell.
+// the grid (cells or views, map size within the view size — view disparity: the view size / its divisor —, a
+// finite MIN < MAX, codec, chroma, bit depth), the private data, the table CRC, and every entry: inside the
+// section, the reference map's intra packet first, then P-frames of distinct maps in ascending order; with
+// `partItems` (a partial cook's cells or views), exactly those (and the reference), otherwise every one.
 CodedMapTable decodeCodedMaps(std::span<const std::uint8_t> bytes, std::uint64_t sectionSize,
-                              const GridMetadata& grid, const std::vector<std::uint32_t>* partCells,
-                              const std::string& name);
+                              const GridMetadata& grid, const std::vector<std::uint32_t>* partItems,
+                              const std::string& name, CodedMapSection section = CodedMapSection::FocusMaps);
 
 } // namespace lf::lfa

@@ -42,7 +42,11 @@ std::vector<std::uint8_t> serialize(const Contents& contents) {
 
     Header header;
     header.kind = contents.shard ? FileKind::Partial : FileKind::Asset;
-    header.metadataOffset = kHeaderSize;
+    // The oldest minor that holds the contents: a file without per-view disparity stays 1.1, which every 1.1
+    // reader reads whole.
+    header.minor = contents.viewDisparity ? kMinorVersion : 1;
+    header.headerSize = contents.viewDisparity ? kHeaderSize : kHeaderSizeV1_1;
+    header.metadataOffset = header.headerSize;
     header.metadataSize = std::uint32_t(metadata.size());
     header.metadataCrc = crc32(metadata);
     header.packetCount = std::uint32_t(contents.packets.size());
@@ -77,6 +81,11 @@ std::vector<std::uint8_t> serialize(const Contents& contents) {
         place(kFlagCodedFocusMaps, encodeCodedMaps(*contents.codedMaps, grid), header.codedMapsOffset,
               header.codedMapsSize);
     }
+    if (contents.viewDisparity) {
+        place(kFlagViewDisparity,
+              encodeCodedMaps(*contents.viewDisparity, grid, CodedMapSection::ViewDisparity),
+              header.viewDisparityOffset, header.viewDisparitySize);
+    }
     if (contents.shard) {
         place(kFlagShard, encodeShardSection(*contents.shard), header.shardOffset, header.shardSize);
     }
@@ -99,6 +108,11 @@ std::vector<std::uint8_t> serialize(const Contents& contents) {
     if (check.hasCodedFocusMaps()) {
         for (std::uint32_t i = 0; i < check.codedFocusMaps().packets.size(); ++i) {
             check.codedMapPacket(i);
+        }
+    }
+    if (check.hasViewDisparity()) {
+        for (std::uint32_t i = 0; i < check.viewDisparity().packets.size(); ++i) {
+            check.viewDisparityPacket(i);
         }
     }
     return file;
