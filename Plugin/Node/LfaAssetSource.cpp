@@ -1,9 +1,30 @@
 #include "Node/LfaAssetSource.hpp"
 
 #include "Codec/YuvConversion.hpp"
+#include "Cook/ViewDisparityCoding.hpp"
 #include "Core/Error.hpp"
 
+#include <chrono>
+
 namespace lf::node {
+
+namespace {
+
+// Disparity of the stored grid's units in `to`'s: the same depth z = Δx·fx / (d + d0) under the other
+// spacing, field of view or d0 (an identity when nothing was overridden).
+void convertDisparity(ViewDisparityMaps& maps, const GridMetadata& from, const GridMetadata& to) {
+    const double scale = (to.spacingX * to.focalLengthX()) / (from.spacingX * from.focalLengthX());
+    if (scale == 1.0 && to.d0 == from.d0) {
+        return;
+    }
+    for (ImageF& map : maps.maps) {
+        for (float& d : map.data) {
+            d = float((double(d) + from.d0) * scale - to.d0);
+        }
+    }
+}
+
+} // namespace
 
 LfaAssetSource::LfaAssetSource(const std::filesystem::path& path, const LoadOptions& overrides,
                                std::size_t cacheBudgetBytes)
@@ -20,6 +41,18 @@ LfaAssetSource::LfaAssetSource(const std::filesystem::path& path, const LoadOpti
         grid_.d0 = *overrides.d0;
     if (overrides.focusRange)
         grid_.focusRange = overrides.focusRange;
+    if (views_->reader().hasViewDisparity()) {
+        const auto start = std::chrono::steady_clock::now();
+        viewDisparity_ = cook::decodeViewDisparity(views_->reader());
+        if (views_->grid().focalLengthX() > 0.0 && grid_.focalLengthX() > 0.0) {
+            convertDisparity(*viewDisparity_, views_->grid(), grid_);
+        }
+        viewDisparityLoad_.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        for (const ImageF& map : viewDisparity_->maps) {
+            viewDisparityLoad_.bytes += map.data.size() * sizeof(float);
+        }
+    }
     cook::LfaViews* views = views_.get();
     const int columns = grid_.columns;
     cache_ = std::make_unique<codec::ViewCache>(

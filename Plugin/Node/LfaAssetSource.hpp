@@ -1,7 +1,8 @@
 #pragma once
 // A cooked `.lfa` as a node asset source: views decoded on request through the codec's view cache (a byte
 // budget, least recently used out, a worker decoding ahead of the camera), and the per-cell focus maps
-// `lightfield cook --focus-maps` stored, for the precomputed and hybrid focus modes.
+// `lightfield cook --focus-maps` stored, for the precomputed and hybrid focus modes, and each view's own
+// disparity where the cook stored it (decoded once, when the source is opened).
 #include "Asset/LightFieldLoader.hpp"
 #include "Codec/ViewCache.hpp"
 #include "Cook/LfaLightField.hpp"
@@ -25,14 +26,25 @@ public:
     ImageRGBA8 view(int column, int row) override;
     void prefetch(std::span<const int> views) override;
     std::optional<CellFocusMaps> cellFocusMaps() override;
+    // The views' own disparity, in this source's grid units (the overridden spacing, field of view and d0
+    // where given), within the coding's tolerance of the cook's input (docs/asset-format.md).
+    std::optional<ViewDisparityMaps> viewDisparityMaps() override { return viewDisparity_; }
     std::string name() const override { return name_; }
 
     codec::ViewCacheStats cacheStats() const { return cache_->stats(); }
+    // What decoding the view disparity at load cost: wall time and the maps' bytes (0 without).
+    struct ViewDisparityLoad {
+        double seconds = 0.0;
+        std::size_t bytes = 0;
+    };
+    ViewDisparityLoad viewDisparityLoad() const { return viewDisparityLoad_; }
 
 private:
     std::string name_;
     GridMetadata grid_;
     std::unique_ptr<cook::LfaViews> views_;
+    std::optional<ViewDisparityMaps> viewDisparity_;
+    ViewDisparityLoad viewDisparityLoad_;
     std::unique_ptr<codec::ViewCache> cache_; // declared last: its worker stops before views_ goes
 };
 

@@ -7,6 +7,7 @@ add_library(lf_cook STATIC
     QualityChoice.hpp QualityChoice.cpp
     CookShard.hpp CookShard.cpp
     CellMaps.hpp CellMaps.cpp
+    ViewDisparityCoding.hpp ViewDisparityCoding.cpp
     Cooker.hpp Cooker.cpp
     CookMerge.hpp CookMerge.cpp
     LfaLightField.hpp LfaLightField.cpp

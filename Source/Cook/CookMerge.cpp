@@ -64,6 +64,37 @@ void requireSameReference(const lfa::Reader& a, const lfa::Reader& b) {
                  ": its focus-map stream (range, size or reference map) differs from ", a.name(), "'s");
         }
     }
+    if (a.hasViewDisparity() != b.hasViewDisparity()) {
+        fail(Errc::BadAsset, b.name(), b.hasViewDisparity() ? " holds" : " holds no", " view disparity, ",
+             a.name(), a.hasViewDisparity() ? " does" : " does not");
+    }
+    if (a.hasViewDisparity()) {
+        const lfa::CodedMaps& x = a.viewDisparity();
+        const lfa::CodedMaps& y = b.viewDisparity();
+        if (x.codeMin != y.codeMin || x.codeMax != y.codeMax || x.divisor != y.divisor ||
+            x.stream.bitDepth != y.stream.bitDepth || x.stream.codecPrivate != y.stream.codecPrivate ||
+            a.viewDisparityPacket(0) != b.viewDisparityPacket(0)) {
+            fail(Errc::BadAsset, b.name(),
+                 ": its view-disparity stream (range, size, bit depth or reference map) differs from ",
+                 a.name(), "'s");
+        }
+    }
+}
+
+// The packets after the reference's of one coded-map stream of `part`, appended to `into`; `fetch` reads one.
+template <typename Fetch>
+void appendMapPackets(const lfa::CodedMaps& maps, lfa::CodedMaps& into, const Fetch& fetch) {
+    for (std::uint32_t i = 1; i < maps.packets.size(); ++i) {
+        into.packets.push_back({maps.packets[i].info, fetch(i)});
+    }
+}
+
+// The reference map first (the intra frame), the others by cell or view: the writer's layout.
+void sortMapPackets(lfa::CodedMaps& maps) {
+    std::sort(maps.packets.begin() + 1, maps.packets.end(),
+              [](const codec::EncodedPacket& a, const codec::EncodedPacket& b) {
+                  return a.info.view < b.info.view;
+              });
 }
 
 // The views and cells a part holds must be its shard's share of this grid's split.
@@ -130,6 +161,12 @@ lfa::Contents mergeParts(std::span<const lfa::Reader> parts, const ProgressCallb
         maps.packets[0].bytes = first.codedMapPacket(0);
         contents.codedMaps = std::move(maps);
     }
+    if (first.hasViewDisparity()) {
+        lfa::CodedMaps maps = first.viewDisparity();
+        maps.packets.resize(1);
+        maps.packets[0].bytes = first.viewDisparityPacket(0);
+        contents.viewDisparity = std::move(maps);
+    }
     // Shards hold ascending runs of views and cells, so shard order is view order and cell order.
     for (const auto& [index, part] : byIndex) {
         for (std::uint32_t i = 1; i < part->packetCount(); ++i) {
@@ -137,19 +174,21 @@ lfa::Contents mergeParts(std::span<const lfa::Reader> parts, const ProgressCallb
             reportProgress(progress, int(contents.packets.size()), total);
         }
         if (part->hasCodedFocusMaps()) {
-            const lfa::CodedFocusMaps& maps = part->codedFocusMaps();
-            for (std::uint32_t i = 1; i < maps.packets.size(); ++i) {
-                contents.codedMaps->packets.push_back({maps.packets[i].info, part->codedMapPacket(i)});
-            }
+            appendMapPackets(part->codedFocusMaps(), *contents.codedMaps,
+                             [part](std::uint32_t i) { return part->codedMapPacket(i); });
+        }
+        if (part->hasViewDisparity()) {
+            appendMapPackets(part->viewDisparity(), *contents.viewDisparity,
+                             [part](std::uint32_t i) { return part->viewDisparityPacket(i); });
         }
     }
+    // The shard holding the reference cell listed it among its cells but stored it once, as the intra frame;
+    // view-disparity packets follow the views' shards, already ascending (sorting keeps them so).
     if (contents.codedMaps) {
-        // The reference cell's map is the intra frame; sort the others by cell (the shard holding the
-        // reference cell listed it among its cells but stored it once, as the intra frame).
-        std::sort(contents.codedMaps->packets.begin() + 1, contents.codedMaps->packets.end(),
-                  [](const codec::EncodedPacket& a, const codec::EncodedPacket& b) {
-                      return a.info.view < b.info.view;
-                  });
+        sortMapPackets(*contents.codedMaps);
+    }
+    if (contents.viewDisparity) {
+        sortMapPackets(*contents.viewDisparity);
     }
     return contents;
 }

@@ -36,4 +36,9 @@ std::string parametersText(const CookSettings& s) {
                   sampleLoss);
 }
 
+std::string viewDisparityText(const ViewDisparityCoding& coding) {
+    return concat(" view-depth=", coding.lossless ? std::string("lossless") : concat("vp9-crf", coding.crf),
+                  ",", coding.bitDepth, "-bit,1/", coding.divisor);
+}
+
 } // namespace lf::cook

@@ -3,6 +3,7 @@
 // `parametersText` is the one text form of the settings: stored in the .lfa metadata ("cooker
 // parameters") and compared by the build-time cook to decide whether to re-cook.
 #include "Codec/CodecTypes.hpp"
+#include "Cook/ViewDisparityCoding.hpp"
 
 #include <memory>
 #include <optional>
@@ -41,7 +42,16 @@ struct CookSettings {
     bool focusMaps = false; // store one focus map per grid cell (docs/asset-format.md)
     int focusMapDivisor =
         4; // their resolution: the view size / divisor (1, 2, 4 or 8; 4 chosen by measurement)
+    // Store each view's own disparity when the source has it (a folder's depth/, Asset/FolderViewDepth.hpp:
+    // a capture's; docs/asset-format.md "View-disparity section"); how it is coded. Not part of
+    // parametersText: the cook adds viewDisparityText to the stored parameters when it writes the section.
+    bool viewDisparity = true;
+    ViewDisparityCoding viewDisparityCoding;
 };
+
+// " view-depth=lossless,10-bit,1/1" (or "vp9-crf20,10-bit,1/1"): what the stored parameters say of a
+// view-disparity section.
+std::string viewDisparityText(const ViewDisparityCoding& coding);
 
 // "codec=vp9 scheme=single-i crf=26 chroma=444 bit-depth=8 matrix=bt709 range=limited reference=centre
 // focus-maps=no": fixed order, every field, the quality actually used (the codec's default resolved), so

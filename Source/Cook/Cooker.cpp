@@ -1,10 +1,12 @@
 #include "Cook/Cooker.hpp"
 
+#include "Asset/FolderViewDepth.hpp"
 #include "Asset/Lfa/LfaWriter.hpp"
 #include "Codec/Encoder.hpp"
 #include "Codec/SingleIEncoder.hpp"
 #include "Cook/CellMaps.hpp"
 #include "Cook/QualitySearch.hpp"
+#include "Cook/ViewDisparityCoding.hpp"
 #include "Core/Error.hpp"
 #include "Core/ImageIO.hpp"
 
@@ -166,6 +168,26 @@ std::vector<std::uint32_t> allCells(const GridMetadata& grid) {
     return cells;
 }
 
+// The views' own disparity of `views` (and of the reference), when the settings want it and the source has
+// it; the stored parameters then say how it was coded. The code range comes from the grid's focus range (or
+// the automatic one, from the central cell's views), so every shard codes with the same range.
+void addViewDisparity(lfa::Contents& contents, const LightField& lightField, const CookSettings& settings,
+                      const ViewDisparityMaps* disparity, std::uint32_t reference,
+                      std::span<const std::uint32_t> views, const CookProgress& progress) {
+    if (!settings.viewDisparity || disparity == nullptr) {
+        return;
+    }
+    if (progress) {
+        progress("view depth", 0, 1);
+    }
+    contents.viewDisparity = codeViewDisparity(*disparity, lightField.grid, cellMapRange(lightField),
+                                               reference, views, settings.viewDisparityCoding);
+    contents.metadata.cookerParameters += viewDisparityText(settings.viewDisparityCoding);
+    if (progress) {
+        progress("view depth", 1, 1);
+    }
+}
+
 } // namespace
 
 std::string cookerVersion() {
@@ -253,7 +275,8 @@ QualityChoiceResult chooseQualityFile(const std::filesystem::path& input, const 
 }
 
 lfa::Contents cookContents(const LightField& lightField, const CookSettings& requested,
-                           const CookProgress& progress, CookSettings* chosen) {
+                           const CookProgress& progress, CookSettings* chosen,
+                           const ViewDisparityMaps* disparity) {
     const GridMetadata& grid = lightField.grid;
     const std::uint32_t reference = referenceOf(grid, requested);
     const CookSettings settings = resolveQuality(lightField, reference, requested, progress);
@@ -279,11 +302,14 @@ lfa::Contents cookContents(const LightField& lightField, const CookSettings& req
         contents.codedMaps =
             codeFocusMaps(lightField, reference, allCells(grid), settings.focusMapDivisor, progress);
     }
+    const ShardWork every = shardWork(grid, reference, false, Shard{});
+    addViewDisparity(contents, lightField, settings, disparity, reference, every.views, progress);
     return contents;
 }
 
 lfa::Contents cookShardContents(const LightField& lightField, const CookSettings& requested, Shard shard,
-                                const CookProgress& progress, CookSettings* chosen) {
+                                const CookProgress& progress, CookSettings* chosen,
+                                const ViewDisparityMaps* disparity) {
     if (requested.encode.scheme != codec::Scheme::SingleI) {
         fail(Errc::InvalidArgument,
              "a sharded cook needs the single-i scheme (only there does every view depend on the reference "
@@ -305,6 +331,7 @@ lfa::Contents cookShardContents(const LightField& lightField, const CookSettings
         contents.codedMaps =
             codeFocusMaps(lightField, reference, work.cells, settings.focusMapDivisor, progress);
     }
+    addViewDisparity(contents, lightField, settings, disparity, reference, work.views, progress);
     lfa::ShardInfo info;
     info.index = std::uint32_t(shard.index);
     info.count = std::uint32_t(shard.count);
@@ -324,6 +351,7 @@ CookResult cookFolder(const std::filesystem::path& input, const std::filesystem:
     load.progress = stage(progress, "loading");
     load.filesRead = &result.inputs;
     std::vector<bool> read;
+    std::optional<ViewDisparityMaps> disparity;
     if (shard) {
         // Only the views this shard needs: the grid (and so the split) comes from the folder's metadata.
         LoadOptions metadataOnly = load;
@@ -335,12 +363,27 @@ CookResult cookFolder(const std::filesystem::path& input, const std::filesystem:
         for (const std::uint32_t view : qualityViewsRead(settings, grid)) {
             read[view] = true; // the quality search's sample, the same in every shard
         }
+        if (settings.viewDisparity) {
+            // Every view's depth, also in a shard (which codes its own views' alone): the folder's depth is
+            // one input. Its code range comes from the central cell's views where the grid has no focus
+            // range.
+            disparity = readFolderViewDisparity(input, grid, &result.inputs);
+            if (disparity && !grid.focusRange) {
+                for (const std::uint32_t view : automaticRangeViews(grid)) {
+                    read[view] = true;
+                }
+            }
+        }
         load.onlyViews = onlyViewsIn(read, grid.columns);
     }
     const LightField lightField = loadLightField(input, load);
+    if (settings.viewDisparity && !shard) {
+        disparity = readFolderViewDisparity(input, lightField.grid, &result.inputs);
+    }
+    const ViewDisparityMaps* maps = disparity ? &*disparity : nullptr;
     const lfa::Contents contents =
-        shard ? cookShardContents(lightField, settings, *shard, progress, &result.settings)
-              : cookContents(lightField, settings, progress, &result.settings);
+        shard ? cookShardContents(lightField, settings, *shard, progress, &result.settings, maps)
+              : cookContents(lightField, settings, progress, &result.settings, maps);
     if (progress) {
         progress("writing", 0, 1);
     }
@@ -358,6 +401,17 @@ CookResult cookFolder(const std::filesystem::path& input, const std::filesystem:
             result.focusMapBytes += packet.bytes.size();
         }
         result.cells = int(contents.codedMaps->packets.size());
+    }
+    if (contents.viewDisparity) {
+        for (const codec::EncodedPacket& packet : contents.viewDisparity->packets) {
+            result.viewDisparityBytes += packet.bytes.size();
+        }
+        result.viewDisparityBytes += contents.viewDisparity->stream.codecPrivate.size();
+        if (!shard) { // what the coding costs: the decoded maps against the ones they were coded from
+            result.viewDisparityError =
+                disparityError(*disparity, decodeViewDisparity(*contents.viewDisparity, lightField.grid),
+                               cellMapRange(lightField));
+        }
     }
     result.views = int(contents.packets.size());
     result.decodedBytes = std::uint64_t(result.views) * std::uint64_t(lightField.grid.width) *

@@ -8,6 +8,7 @@
 #include "Cook/CookSettings.hpp"
 #include "Cook/CookShard.hpp"
 #include "Cook/QualityChoice.hpp"
+#include "Cook/ViewDisparityCoding.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -35,14 +36,19 @@ QualityRecord chooseQualityRecord(const LightField& lightField, const CookSettin
 
 // The contents of the .lfa for a loaded light field (views in the DESIGN order). `chosen`, when given, gets
 // the settings the cook encoded with (after a quality search: its CRF, bit depth and sample loss).
+// `disparity` (each view's own, at native size or the coding's divisor) is stored when given and
+// settings.viewDisparity is set.
 lfa::Contents cookContents(const LightField& lightField, const CookSettings& settings,
-                           const CookProgress& progress = {}, CookSettings* chosen = nullptr);
+                           const CookProgress& progress = {}, CookSettings* chosen = nullptr,
+                           const ViewDisparityMaps* disparity = nullptr);
 
 // The contents of shard `shard`'s partial cook: the reference's packet, the shard's views and cells, and its
 // shard section. Only the views viewsRead() and qualityViewsRead() list need be loaded. Single-I only
 // (lf::Error otherwise).
+// `disparity` need hold only the maps of the views the shard holds and of the reference.
 lfa::Contents cookShardContents(const LightField& lightField, const CookSettings& settings, Shard shard,
-                                const CookProgress& progress = {}, CookSettings* chosen = nullptr);
+                                const CookProgress& progress = {}, CookSettings* chosen = nullptr,
+                                const ViewDisparityMaps* disparity = nullptr);
 
 // The per-cell maps of every cell at 1 / `divisor` of the view size, as floats (what coded maps quantise).
 lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor,
@@ -50,11 +56,13 @@ lfa::FocusMaps computeFocusMaps(const LightField& lightField, int divisor,
 
 struct CookResult {
     std::uint64_t fileBytes = 0;
-    std::uint64_t packetBytes = 0;   // the views' packets
-    std::uint64_t focusMapBytes = 0; // the coded focus-map section
-    std::uint64_t decodedBytes = 0;  // every view (of the shard) as RGBA8, for the compression ratio
-    int views = 0;                   // views encoded
-    int cells = 0;                   // focus maps computed
+    std::uint64_t packetBytes = 0;                    // the views' packets
+    std::uint64_t focusMapBytes = 0;                  // the coded focus-map section
+    std::uint64_t viewDisparityBytes = 0;             // the view-disparity section's packets and private data
+    std::optional<DisparityError> viewDisparityError; // a whole cook's coded maps against its source's
+    std::uint64_t decodedBytes = 0; // every view (of the shard) as RGBA8, for the compression ratio
+    int views = 0;                  // views encoded
+    int cells = 0;                  // focus maps computed
     std::vector<std::filesystem::path> inputs; // every file read (a build's dependency file)
     CookSettings settings;                     // what it encoded with (the quality chosen, if it was)
 };

@@ -51,7 +51,7 @@ ImageF LfaViews::focusMap(int cellColumn, int cellRow) {
     }
     const auto cell = std::uint32_t(cellRow * (g.columns - 1) + cellColumn);
     return lfa::dequantiseMap(mapDecoder_->decode(cell), maps,
-                                   concat(reader_.name(), ": focus map of cell ", cellColumn, ",", cellRow));
+                              concat(reader_.name(), ": focus map of cell ", cellColumn, ",", cellRow));
 }
 
 lfa::FocusMaps decodeFocusMaps(const lfa::Reader& reader) {

@@ -38,6 +38,8 @@ struct CookArguments {
     std::optional<double> maxLoss;
     SchemeChoice scheme;
     std::optional<int> focusMapDivisor;
+    bool noViewDepth = false;
+    std::optional<int> viewDepthDivisor, viewDepthBits, viewDepthCrf;
     bool verify = false;
     LoadOptions load;
     std::optional<cook::Shard> shard;
@@ -92,6 +94,27 @@ void checkShardingUsage(CookArguments& a) {
         cook::parametersText(a.settings) != cook::parametersText(cook::CookSettings{})) {
         throw UsageError("--merge takes no cook settings: the parts carry theirs (and must agree)");
     }
+}
+
+void checkViewDepthUsage(CookArguments& a) {
+    cook::ViewDisparityCoding& coding = a.settings.viewDisparityCoding;
+    const bool coded = a.viewDepthDivisor || a.viewDepthBits || a.viewDepthCrf;
+    if (a.noViewDepth && coded) {
+        throw UsageError("--no-view-depth does not go with the view depth's coding options");
+    }
+    const int bits = a.viewDepthBits.value_or(coding.bitDepth);
+    if (bits != 8 && bits != 10 && (bits != 12 || a.viewDepthCrf)) {
+        throw UsageError(concat("--view-depth-bits must be 8 or 10", a.viewDepthCrf ? "" : " or 12", ", got ",
+                                bits, a.viewDepthCrf ? " (VP9 codes 8 or 10)" : ""));
+    }
+    if (a.merge && (a.noViewDepth || coded)) {
+        throw UsageError("--merge takes no cook settings: the parts carry theirs (and must agree)");
+    }
+    a.settings.viewDisparity = !a.noViewDepth;
+    coding.divisor = a.viewDepthDivisor.value_or(coding.divisor);
+    coding.bitDepth = a.viewDepthBits.value_or(coding.bitDepth);
+    coding.crf = a.viewDepthCrf.value_or(coding.crf);
+    coding.lossless = !a.viewDepthCrf;
 }
 
 // --quality auto (the default) chooses the CRF, and the bit depth unless --bit-depth is given; --crf means
@@ -182,6 +205,19 @@ Command declare(CookArguments& a) {
         .choice("focus-map-scale", a.focusMapDivisor, mapScaleNames(),
                 "their resolution relative to the view")
         .defaultText(concat("1/", a.settings.focusMapDivisor))
+        .section("view depth (docs/asset-format.md, \"View-disparity section\")")
+        .flag("no-view-depth", a.noViewDepth,
+              "store no per-view disparity (by default the input folder's depth/, which lightfield capture "
+              "writes, is stored for the node's box)")
+        .choice("view-depth-scale", a.viewDepthDivisor, mapScaleNames(),
+                "its resolution relative to the view")
+        .defaultText(concat("1/", a.settings.viewDisparityCoding.divisor))
+        .integer("view-depth-bits", "N", a.viewDepthBits, {8, 12},
+                 "its codes' bit depth: 8, 10 or (lossless) 12")
+        .defaultText(concat(a.settings.viewDisparityCoding.bitDepth))
+        .integer("view-depth-crf", "N", a.viewDepthCrf, {1, codec::maxCrf(codec::VideoCodec::Vp9)},
+                 "code it lossy, as VP9 single-I video at this quality (8 or 10 bits), instead of lossless")
+        .defaultText("lossless")
         .check([&a] {
             requireCrfFits("crf", a.settings.encode.crf, a.settings.encode.codec);
             a.settings.encode.scheme = a.scheme.scheme;
@@ -194,6 +230,7 @@ Command declare(CookArguments& a) {
                 }
                 a.settings.focusMapDivisor = *a.focusMapDivisor;
             }
+            checkViewDepthUsage(a);
             checkQualityUsage(a);
             checkShardingUsage(a);
         });
@@ -320,6 +357,27 @@ void verify(const std::string& input, const std::string& output, LoadOptions loa
                 sum / double(original.views.size()), worst, worstView % columns, worstView / columns);
 }
 
+// The view-disparity section's bytes and, for a whole cook, what its coding changed (docs/benchmarks.md).
+void printViewDepth(const cook::CookResult& result) {
+    if (result.viewDisparityBytes == 0) {
+        return;
+    }
+    const cook::ViewDisparityCoding& c = result.settings.viewDisparityCoding;
+    std::printf("view depth: %llu bytes (%.1f%% of the views' packets), %d-bit codes, %s, 1/%d of the view\n",
+                (unsigned long long)result.viewDisparityBytes,
+                100.0 * double(result.viewDisparityBytes) /
+                    double(std::max<std::uint64_t>(result.packetBytes, 1)),
+                c.bitDepth, c.lossless ? "lossless" : concat("VP9 CRF ", c.crf).c_str(), c.divisor);
+    if (const auto& e = result.viewDisparityError) {
+        std::printf(
+            "view depth error (hypothesis steps of 32 over the focus range; %llu samples in range): max "
+            "%.3f, p99 %.3f, mean %.4f; at silhouettes (%llu): max %.3f, p99 %.3f; beyond the range "
+            "decoded inside it: %llu\n",
+            (unsigned long long)e->samples, e->max, e->p99, e->mean, (unsigned long long)e->silhouetteSamples,
+            e->silhouetteMax, e->silhouetteP99, (unsigned long long)e->beyondInside);
+    }
+}
+
 int runMerge(const CookArguments& a) {
     const std::vector<std::filesystem::path> parts(a.paths.begin(), a.paths.end() - 1);
     const std::string& output = a.paths.back();
@@ -392,14 +450,16 @@ int run(const CookArguments& a) {
             a.shard->index, a.shard->count, input.c_str(), output.c_str(),
             (unsigned long long)result.fileBytes, result.views, result.cells, result.inputs.size());
     } else {
-        std::printf(
-            "wrote %s: %llu bytes (%llu in the views' packets, %llu in focus maps), %.1fx smaller than the "
-            "views as RGBA8\n",
-            output.c_str(), (unsigned long long)result.fileBytes, (unsigned long long)result.packetBytes,
-            (unsigned long long)result.focusMapBytes,
-            double(result.decodedBytes) / double(std::max<std::uint64_t>(result.fileBytes, 1)));
+        std::printf("wrote %s: %llu bytes (%llu in the views' packets, %llu in focus maps, %llu in view "
+                    "depth), %.1fx "
+                    "smaller than the views as RGBA8\n",
+                    output.c_str(), (unsigned long long)result.fileBytes,
+                    (unsigned long long)result.packetBytes, (unsigned long long)result.focusMapBytes,
+                    (unsigned long long)result.viewDisparityBytes,
+                    double(result.decodedBytes) / double(std::max<std::uint64_t>(result.fileBytes, 1)));
     }
     std::printf("settings: %s\n", cook::parametersText(result.settings).c_str());
+    printViewDepth(result);
     if (settings.maxLossDb && !result.settings.maxLossDb) {
         std::printf("quality: fixed (--quality auto needs single-I and a grid of 3 x 3 views or more to "
                     "measure): ");

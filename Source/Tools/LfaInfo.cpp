@@ -4,6 +4,7 @@
 #include "Codec/CodecNames.hpp"
 #include "Codec/ViewCache.hpp"
 #include "Cook/CookQuality.hpp"
+#include "Core/Error.hpp"
 #include "Tools/GridReport.hpp"
 
 #include <algorithm>
@@ -47,6 +48,30 @@ void printPacketTable(const lfa::Reader& reader) {
     if (predicted > 0) {
         std::printf("P packets    %d, mean %.0f bytes\n", predicted, double(predictedBytes) / predicted);
     }
+}
+
+// The view-disparity section (1.2): its maps, codes and bytes, and what the node's .lfa source holds once it
+// has decoded them at load.
+void printViewDisparity(const lfa::Reader& reader, std::uint64_t packetBytes) {
+    if (!reader.hasViewDisparity()) {
+        std::printf("view depth   none\n");
+        return;
+    }
+    const lfa::CodedMaps& maps = reader.viewDisparity();
+    std::uint64_t bytes = maps.stream.codecPrivate.size();
+    for (const codec::EncodedPacket& packet : maps.packets) {
+        bytes += packet.info.size;
+    }
+    const std::string coding =
+        maps.lossless ? std::string("lossless") : concat(codec::codecName(maps.stream.codec), " single-I");
+    std::printf(
+        "view depth   %zu views' disparity, %d x %d (1/%d), %d-bit codes over %g..%g px, %s: %llu bytes "
+        "(%.0f%% of the views' packets); decoded at load: %.1f MiB of float32 maps\n",
+        maps.packets.size(), maps.stream.width, maps.stream.height, maps.divisor, maps.stream.bitDepth,
+        double(maps.codeMin), double(maps.codeMax), coding.c_str(), (unsigned long long)bytes,
+        100.0 * double(bytes) / double(std::max<std::uint64_t>(packetBytes, 1)),
+        mib(std::uint64_t(maps.packets.size()) * std::uint64_t(maps.stream.width) *
+            std::uint64_t(maps.stream.height) * 4u));
 }
 
 } // namespace
@@ -93,6 +118,7 @@ void printLfaInfo(const std::string& path, double cacheMiB) {
     } else {
         std::printf("focus maps   none\n");
     }
+    printViewDisparity(reader, packetBytes);
     printPacketTable(reader);
     const auto budget = std::size_t(cacheMiB * 1024.0 * 1024.0);
     const codec::PlaybackMemory memory = codec::playbackMemory(s, std::uint32_t(g.viewCount()), budget);
@@ -122,6 +148,10 @@ void printPartialInfo(const std::string& path) {
     }
     std::printf("focus maps   %zu cells%s\n", shard.cells.size(),
                 reader.hasCodedFocusMaps() ? "" : " (none stored)");
+    std::printf("view depth   %s\n",
+                reader.hasViewDisparity()
+                    ? concat(reader.viewDisparity().packets.size(), " views' maps").c_str()
+                    : "none");
     std::printf("cooker       %s: %s\n", m.cookerVersion.c_str(), m.cookerParameters.c_str());
     std::printf("inputs       reference %016llx", (unsigned long long)shard.referenceHash);
     for (std::size_t i = 0; i < shard.views.size() && i < 3; ++i) {

@@ -1,6 +1,6 @@
 # The cooker on small synthetic grids: determinism, decoding back, focus maps, settings.
 lf_add_test(lf_tests_cook
-    SOURCES CookTests.cpp CookShardTests.cpp QualitySearchTests.cpp QualityChoiceTests.cpp
+    SOURCES CookTests.cpp CookShardTests.cpp QualitySearchTests.cpp QualityChoiceTests.cpp ViewDisparityCookTests.cpp
     LIBRARIES lf_cook)
 
 # lightfield cook / info / extract / render on .lfa files, through the real binary.

@@ -1,5 +1,6 @@
 // A cooked .lfa as a node asset: the per-cell focus maps `cook --focus-maps` stored drive the precomputed
 // mode (none computed at run time), and the views stream through the .lfa view cache.
+#include "Asset/FolderViewDepth.hpp"
 #include "Asset/LightFieldWriter.hpp"
 #include "Cook/Cooker.hpp"
 #include "Core/Metrics.hpp"
@@ -72,6 +73,57 @@ TEST_CASE("Precomputed focus from a cooked .lfa's stored maps, views streamed fr
     CHECK(node->lastFrameViews().uploaded == 9);
     CHECK(lfa->cacheStats().decodes >= 9);
     requireCleanValidation(runner, *node);
+}
+
+TEST_CASE("A cooked .lfa's source hands out each view's disparity, decoded once at load", "[node][lfa]") {
+    const std::filesystem::path root = std::filesystem::path(LF_TEST_TMP) / "node-lfa-depth";
+    std::filesystem::remove_all(root);
+    std::filesystem::create_directories(root);
+    const GridMetadata grid = nodeGrid(32); // range [-1.1, 2.0], d0 = 3
+    const SyntheticScene scene = layeredScene(32, 32);
+    writeLightFieldFolder(root / "layered", makeSyntheticLightField(scene, grid));
+    std::vector<ImageF> depths;
+    for (int row = 0; row < grid.rows; ++row)
+        for (int column = 0; column < grid.columns; ++column) {
+            ImageF depth = syntheticDisparity(scene, grid, float(column), float(row));
+            for (float& z : depth.data)
+                z = float(grid.depthFromDisparity(double(z)));
+            depths.push_back(depth);
+        }
+    writeFolderViewDepth(root / "layered", grid, depths);
+    cook::CookSettings settings;
+    settings.maxLossDb.reset();
+    cook::cookFolder(root / "layered", root / "layered.lfa", settings);
+
+    // The folder's maps (box's reader) against the .lfa source's: the lossless 8-bit codes' half step.
+    const std::optional<ViewDisparityMaps> folder = readFolderViewDisparity(root / "layered", grid);
+    REQUIRE(folder);
+    node::LfaAssetSource lfa(root / "layered.lfa");
+    const std::optional<ViewDisparityMaps> maps = lfa.viewDisparityMaps();
+    REQUIRE(maps);
+    CHECK(maps->divisor == 1);
+    CHECK(maps->width == 32);
+    REQUIRE(maps->maps.size() == folder->maps.size());
+    const float halfCode = 0.5f * (2.0f + 1.1f) * (1.0f + 4.0f / 32.0f) / 255.0f + 1e-5f;
+    float worst = 0.0f;
+    for (std::size_t v = 0; v < maps->maps.size(); ++v)
+        for (std::size_t i = 0; i < maps->maps[v].data.size(); ++i)
+            worst = std::max(worst, std::abs(maps->maps[v].data[i] - folder->maps[v].data[i]));
+    INFO("worst difference " << worst << " px, half a code " << halfCode);
+    CHECK(worst <= halfCode);
+    CHECK(lfa.viewDisparityLoad().bytes == 9u * 32u * 32u * 4u);
+
+    // Overridden camera fields: the same depths in the source's units.
+    LoadOptions overrides;
+    overrides.d0 = 2.0;
+    node::LfaAssetSource shifted(root / "layered.lfa", overrides);
+    const ViewDisparityMaps moved = *shifted.viewDisparityMaps();
+    CHECK(moved.maps[4].data[7] == Approx(maps->maps[4].data[7] + 1.0f));
+
+    // Cooked without: none.
+    settings.viewDisparity = false;
+    cook::cookFolder(root / "layered", root / "bare.lfa", settings);
+    CHECK_FALSE(node::LfaAssetSource(root / "bare.lfa").viewDisparityMaps());
 }
 
 } // namespace lf::test
