@@ -177,14 +177,15 @@ void addViewDisparity(lfa::Contents& contents, const LightField& lightField, con
     if (!settings.viewDisparity || disparity == nullptr) {
         return;
     }
+    const int total = int(views.size()) + 1; // and the reference
     if (progress) {
-        progress("view depth", 0, 1);
+        progress("view depth", 0, total);
     }
     contents.viewDisparity = codeViewDisparity(*disparity, lightField.grid, cellMapRange(lightField),
                                                reference, views, settings.viewDisparityCoding);
     contents.metadata.cookerParameters += viewDisparityText(settings.viewDisparityCoding);
     if (progress) {
-        progress("view depth", 1, 1);
+        progress("view depth", total, total);
     }
 }
 
