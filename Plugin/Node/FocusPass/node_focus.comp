@@ -200,8 +200,12 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
     ivec2 source;
     if (reprojectPrior(ray, c, interval, prior, settled, source)) {
         float kept;
+        // Not this tile's turn: the settled prior as it is (temporal_prior.h). A texel the proxy does not
+        // cover takes turns too, keeping its pixel's previous value: scanned every frame, the ring of them
+        // around a small proxy (the rectangle's slack, the filters' reach) held the narrow scan in every
+        // SIMD row at its border.
         if (settled && keepsPrior(texel, source, interval, kept)) {
-            return kept; // not this tile's turn: the settled prior as it is (temporal_prior.h)
+            return kept;
         }
         int n = gScan.hypotheses;
         float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
@@ -320,6 +324,7 @@ void main() {
         if (!nearCoverage(gPixel, reach)) {
             imageStore(focusMap, texel, vec4(0.5 * (rays.rangeMin + rays.rangeMax)));
 #ifdef LF_NODE_WITH_PRIOR
+            gAge = kNeverKept; // not a scanned value: a later texel on this pixel scans
             storeRaw(texel, 0.5 * (rays.rangeMin + rays.rangeMax));
 #endif
             return;

@@ -36,6 +36,9 @@ layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 6) uniform sampler2D previousA
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 7, r32f) uniform writeonly image2D ageMap;
 layout(set = 0, binding = LF_NODE_PRIOR_BINDING + 8) uniform sampler2D previousRaw;
 float gAge = 0.0; // this texel's: 0 once scanned, set by keepsPrior where it keeps its prior
+// The age written for a texel that holds no scanned value (one far from the proxy's coverage stores the
+// range's middle unscanned): a texel that falls on it later never keeps it.
+const float kNeverKept = 65536.0;
 
 // The order in which `texel`'s tile of tileSize² texels takes its turn, for the scan turns and the still
 // camera's refresh alike (temporal_prior.h): the stride spreads one frame's tiles over the map.
@@ -120,7 +123,10 @@ bool previousPixel(vec3 p, out vec2 pixel) {
 }
 
 // The prior disparity of the current ray, clamped to its interval; false where it is missing. `settled`: a
-// covered ray's fixed point, read from the previous map's texel `source` (else only a start for the scan).
+// covered ray's fixed point, read from the previous map's texel `source` (else only a start for the scan);
+// for a texel the proxy does not cover, that the previous map held its very pixel, `source` (there is no
+// point to follow, and the value only feeds covered neighbours' filters and bilinear reads: it may be kept
+// as a covered texel's is).
 bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior, out bool settled, out ivec2 source) {
     ivec2 texel;
     bool inside = previousTexel(gPixel, texel);
@@ -128,6 +134,8 @@ bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior, out boo
     settled = false;
     source = texel;
     if (!c.valid) {
+        ivec2 own = ivec2(floor((gPixel - priorRays.rectOrigin) / priorRays.mapScale));
+        settled = inside && all(equal(own, texel));
         return true; // a texel the proxy does not cover only needs a value the map can be filtered with
     }
     float d = inside ? prior : 0.5 * (interval.x + interval.y);

@@ -26,7 +26,9 @@
 // group) scans around its prior when (tile x + LF_NODE_REFRESH_STRIDE · tile y + phase) mod scanPeriod is 0.
 // Off its turn a covered texel whose prior settled keeps that value, without the narrow scan, where the texel
 // it came from went fewer than scanPeriod frames unscanned (its age, in the previous frame's age map): a
-// point that crosses into a tile whose turn is later waits a frame longer than the period, never more.
+// point that crosses into a tile whose turn is later waits a frame longer than the period, never more. A
+// texel the proxy does not cover keeps its own pixel's previous value the same way (a texel far from the
+// coverage, which holds no scanned value, is written as never to be kept).
 #define LF_NODE_SCAN_TILE 8
 
 #ifdef __cplusplus
