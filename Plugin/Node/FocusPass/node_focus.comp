@@ -321,6 +321,17 @@ void main() {
         // A texel the proxy does not cover is read only by covered pixels' filters and bilinear reads: it
         // is scanned (over the whole range) when one is near, else it costs nothing but this test.
         float reach = params.neededRadius + (kCoarse ? rays.mapScale : 0.0); // a coarse texel spans two
+#ifdef LF_NODE_WITH_PRIOR
+        // Off its tile's turn it keeps its pixel's previous value (no guide colour to write: a guided chain
+        // decides in priorScan, after the setup the colour needs).
+        float kept;
+        if (kPriorPass == LF_NODE_PRIOR_PASS_NARROW && params.focusMode == LF_NODE_FOCUS_LIVE &&
+            (params.flags & (LF_NODE_FLAG_FIXED | LF_NODE_FLAG_GUIDE)) == 0 && keepsUncovered(texel, kept)) {
+            imageStore(focusMap, texel, vec4(kept));
+            storeRaw(texel, kept);
+            return;
+        }
+#endif
         if (!nearCoverage(gPixel, reach)) {
             imageStore(focusMap, texel, vec4(0.5 * (rays.rangeMin + rays.rangeMax)));
 #ifdef LF_NODE_WITH_PRIOR

@@ -162,4 +162,17 @@ bool reprojectPrior(Ray ray, Coverage c, vec2 interval, out float prior, out boo
     return settled;
 }
 
+// Whether a texel the proxy does not cover keeps its own pixel's previous value, as the narrow scan would
+// decide (reprojectPrior's `settled`, then keepsPrior), tested before the search for coverage around it,
+// which costs more than keeping (a texel far from the coverage keeps too, then: nothing covered reads it).
+bool keepsUncovered(ivec2 texel, out float kept) {
+    kept = 0.0;
+    ivec2 source;
+    if (refreshTurn(texel) || !previousTexel(gPixel, source)) {
+        return false;
+    }
+    ivec2 own = ivec2(floor((gPixel - priorRays.rectOrigin) / priorRays.mapScale));
+    return all(equal(own, source)) && keepsPrior(texel, source, vec2(rays.rangeMin, rays.rangeMax), kept);
+}
+
 #endif
