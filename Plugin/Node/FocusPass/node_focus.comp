@@ -200,8 +200,12 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
     ivec2 source;
     if (reprojectPrior(ray, c, interval, prior, settled, source)) {
         float kept;
+        // Not this tile's turn: the settled prior as it is (temporal_prior.h). A texel the proxy does not
+        // cover takes turns too, keeping its pixel's previous value: scanned every frame, the ring of them
+        // around a small proxy (the rectangle's slack, the filters' reach) held the narrow scan in every
+        // SIMD row at its border.
         if (settled && keepsPrior(texel, source, interval, kept)) {
-            return kept; // not this tile's turn: the settled prior as it is (temporal_prior.h)
+            return kept;
         }
         int n = gScan.hypotheses;
         float span = max(gScan.rangeMax - gScan.rangeMin, 1e-9);
@@ -317,9 +321,21 @@ void main() {
         // A texel the proxy does not cover is read only by covered pixels' filters and bilinear reads: it
         // is scanned (over the whole range) when one is near, else it costs nothing but this test.
         float reach = params.neededRadius + (kCoarse ? rays.mapScale : 0.0); // a coarse texel spans two
+#ifdef LF_NODE_WITH_PRIOR
+        // Off its tile's turn it keeps its pixel's previous value (no guide colour to write: a guided chain
+        // decides in priorScan, after the setup the colour needs).
+        float kept;
+        if (kPriorPass == LF_NODE_PRIOR_PASS_NARROW && params.focusMode == LF_NODE_FOCUS_LIVE &&
+            (params.flags & (LF_NODE_FLAG_FIXED | LF_NODE_FLAG_GUIDE)) == 0 && keepsUncovered(texel, kept)) {
+            imageStore(focusMap, texel, vec4(kept));
+            storeRaw(texel, kept);
+            return;
+        }
+#endif
         if (!nearCoverage(gPixel, reach)) {
             imageStore(focusMap, texel, vec4(0.5 * (rays.rangeMin + rays.rangeMax)));
 #ifdef LF_NODE_WITH_PRIOR
+            gAge = kNeverKept; // not a scanned value: a later texel on this pixel scans
             storeRaw(texel, 0.5 * (rays.rangeMin + rays.rangeMax));
 #endif
             return;
