@@ -92,10 +92,9 @@ add_custom_target(lf_scene_content ALL
 # gallery's window shows (VP9, single I-frame, CRF 20, 4:4:4: 142 KiB; the cook's default CRF 26 / 4:4:4 would lose 0.07 dB more in rendered views, docs/benchmarks.md "Cook quality"). The display box shows the still life's folder directly.
 lightfield_cook(TARGET lf_content_depth_study_lfa ALL
                 INPUT ${LF_CAPTURE_DIR}/lightfield OUTPUT ${LF_SCENE_DIR}/depth_study.lfa
-                CODEC vp9 SCHEME single-i CRF 20 OPTIONS --chroma 444 --no-view-depth
+                CODEC vp9 SCHEME single-i CRF 20 OPTIONS --chroma 444
                 DEPENDS ${LF_CAPTURE_DIR}/capture.json)
-# (--no-view-depth: the capture's folder carries per-view depth since box's d9ec7e6, which a cook stores by
-# default, docs/asset-format.md "View-disparity section"; the window's node never uses it, so the shipped
-# asset keeps its 1.1 bytes.)
+# (The capture's folder carries per-view depth, so the asset stores each view's disparity, .lfa 1.2, which the
+# node uses on the window too: docs/asset-format.md "View-disparity section".)
 install(FILES ${LF_SCENE_DIR}/depth_study.lfa ${LF_SCENE_DIR}/depth_study.glb ${LF_SCENE_DIR}/still_life.glb
         DESTINATION ${CMAKE_INSTALL_DATADIR}/lightfield/Content/scenes)
