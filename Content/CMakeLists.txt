@@ -92,9 +92,11 @@ add_custom_target(lf_scene_content ALL
 # gallery's window shows (VP9, single I-frame, CRF 20, 4:4:4: 142 KiB; the cook's default CRF 26 / 4:4:4 would lose 0.07 dB more in rendered views, docs/benchmarks.md "Cook quality"). The display box shows the still life's folder directly.
 lightfield_cook(TARGET lf_content_depth_study_lfa ALL
                 INPUT ${LF_CAPTURE_DIR}/lightfield OUTPUT ${LF_SCENE_DIR}/depth_study.lfa
-                CODEC vp9 SCHEME single-i CRF 20 OPTIONS --chroma 444
+                CODEC vp9 SCHEME single-i CRF 20 OPTIONS --chroma 444 --no-view-depth
                 DEPENDS ${LF_CAPTURE_DIR}/capture.json)
-# (The capture's folder carries per-view depth, so the asset stores each view's disparity, .lfa 1.2, which the
-# node uses on the window too: docs/asset-format.md "View-disparity section".)
+# (--no-view-depth: the capture's folder carries per-view depth, which a cook stores by default, .lfa 1.2. On
+# this window the node's per-view-disparity focus measured lower, 0.1-0.9 dB a frame on the dolly and the sweep
+# (docs/benchmarks.md "Per-view disparity on the window"), where on the display box it gains 1.7 dB median and
+# 3.8 dB minimum; so the window ships without it and keeps its 1.1 bytes.)
 install(FILES ${LF_SCENE_DIR}/depth_study.lfa ${LF_SCENE_DIR}/depth_study.glb ${LF_SCENE_DIR}/still_life.glb
         DESTINATION ${CMAKE_INSTALL_DATADIR}/lightfield/Content/scenes)
