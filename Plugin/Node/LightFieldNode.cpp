@@ -400,7 +400,6 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
         c.params.viewDisparityTolerance = settings_.viewDisparityTolerance * (range.max - range.min) /
                                           float(std::max(settings_.focus.hypotheses - 1, 1));
         c.params.viewDisparityDivisor = asset.viewDisparityDivisor();
-        c.params.viewDisparityMode = LF_NODE_VIEW_DISPARITY_ALL;
     }
 
     // The item's blocks and its snapshot of the asset's view -> slot table (the frame's views are all staged

@@ -10,15 +10,6 @@
 namespace lf::node::shader {
 #endif
 
-// CompositeParams::viewDisparityMode, bits (the node sets LF_NODE_VIEW_DISPARITY_ALL; the others are the
-// variants measured, docs/benchmarks.md "Issue 11 ... session 8"): with none, each ray chooses among the
-// focus map's 3 x 3 values around the pixel by the corner views' support
-#define LF_NODE_VIEW_DISPARITY_REFINE 1    // then moves to the agreeing views' own disparity
-#define LF_NODE_VIEW_DISPARITY_OCCLUSION 2 // a corner view that saw something nearer gets no weight
-#define LF_NODE_VIEW_DISPARITY_VIEWS 4     // the corner views' own surfaces along the ray are candidates too
-#define LF_NODE_VIEW_DISPARITY_FIRST 8     // the nearest candidate some view saw and none saw through wins
-#define LF_NODE_VIEW_DISPARITY_ALL 15
-
 // CompositeParams::depthMode
 #define LF_NODE_DEPTH_EXACT 0 // the chosen point's depth
 #define LF_NODE_DEPTH_PROXY 1 // the proxy surface's, where the ray enters it
@@ -37,8 +28,8 @@ struct CompositeParams {
     // tolerance in disparity px within which a corner view's own disparity agrees with a point; 0 = off.
     float viewDisparityTolerance;
     int viewDisparityDivisor; // view px per texel of the per-view disparity maps
-    int viewDisparityMode;    // LF_NODE_VIEW_DISPARITY_* bits
     int pad0;
+    int pad1;
 };
 LF_NODE_STATIC_ASSERT_SIZE(CompositeParams, 48)
 

@@ -43,27 +43,35 @@ vec3 pointAtDisparity(Ray ray, float d) {
     return ray.origin + rayAtDepth(ray, depthOfDisparity(d)) * ray.direction;
 }
 
-// How well the ray's corner views bear out disparity d: the views that saw it, less twice those that saw
-// through it (free space is stronger evidence than a view that simply saw it, since the nearest surface is
-// what all the others saw); `refined`: the agreeing views' own disparity, averaged (d where none agrees).
-float gThrough;  // of the latest viewSupport: the views that saw through the point
-float gAgreeing; // and those that saw it
-float viewSupport(Ray ray, vec4 cell, float d, out float refined) {
+// How well the ray's corner views bear out disparity d: `score`, the views that saw it less twice those that
+// saw through it (free space is stronger evidence than a view that simply saw it, since the nearest surface
+// is what all the others saw); `through` and `agreeing`, those counts; `refined`, the agreeing views' own
+// disparity, averaged (d where none agrees).
+struct Support {
+    float score;
+    float through;
+    float agreeing;
+    float refined;
+};
+
+Support viewSupport(Ray ray, vec4 cell, float d) {
     vec3 p = pointAtDisparity(ray, d);
-    float score = 0.0;
+    Support s = Support(0.0, 0.0, 0.0, d);
     float sum = 0.0;
-    float agreeing = 0.0;
-    gThrough = 0.0;
     for (int i = 0; i < 4; ++i) {
         vec4 verdict = viewVerdict(p, d, cellCorner(cell, i).yz);
-        score += verdict.x - 2.0 * verdict.y;
-        gThrough += verdict.y;
+        s.score += verdict.x - 2.0 * verdict.y;
+        s.through += verdict.y;
         sum += verdict.x * verdict.w;
-        agreeing += verdict.x;
+        s.agreeing += verdict.x;
     }
-    refined = agreeing > 0.0 ? sum / agreeing : d;
-    gAgreeing = agreeing;
-    return score;
+    s.refined = s.agreeing > 0.0 ? sum / s.agreeing : d;
+    return s;
+}
+
+// A surface on the ray: some corner view saw the point and none saw through it.
+bool isSurface(Support s) {
+    return s.agreeing > 0.0 && s.through == 0.0;
 }
 
 // The focus map's 3 x 3 texels around a pixel: the candidates every ray of the pixel chooses among.
@@ -87,79 +95,65 @@ FocusCandidates focusCandidates(vec2 mapPosition) {
 }
 
 // The ray's focus (docs/node.md "Per-view disparity"): among the map's own value d, its 3 x 3 candidates and
-// (LF_NODE_VIEW_DISPARITY_VIEWS) the corner views' own surfaces along the ray, the nearest that some corner
-// view saw and none saw through (LF_NODE_VIEW_DISPARITY_FIRST), else the one they bear out best (ties to d,
-// then to the candidate nearest d); with LF_NODE_VIEW_DISPARITY_REFINE then moved to the agreeing views' own
-// disparity. d itself where the candidates do not differ.
+// the corner views' own surfaces along the ray, the nearest surface (isSurface: the first one the ray meets
+// hides every farther one), else the candidate the views bear out best (ties to d, then to the candidate
+// nearest d); then moved to the agreeing views' own disparity. d itself where the candidates do not differ.
+// (The variants measured on the way, each step alone: docs/benchmarks.md, issue 11's box, session 8.)
 float chooseFocus(Ray ray, Coverage c, float d, FocusCandidates f) {
     if (!f.differ || !c.valid) {
         return d;
     }
     vec4 cell = gridCell(c.position);
-    float refined;
     float best = d;
-    float bestRefined;
-    float bestScore = viewSupport(ray, cell, d, bestRefined);
-    // The nearest candidate some view saw and none saw through: a surface on the ray, so the first one the
-    // ray meets hides every farther one (LF_NODE_VIEW_DISPARITY_FIRST).
-    bool first = (params.viewDisparityMode & LF_NODE_VIEW_DISPARITY_FIRST) != 0;
+    Support bestSupport = viewSupport(ray, cell, d);
     float surface = -3.4e38, surfaceRefined = d;
-    if (gAgreeing > 0.0 && gThrough == 0.0) {
+    if (isSurface(bestSupport)) {
         surface = d;
-        surfaceRefined = bestRefined;
+        surfaceRefined = bestSupport.refined;
     }
     for (int k = 0; k < 9; ++k) {
-        float score = viewSupport(ray, cell, f.value[k], refined);
-        if (gAgreeing > 0.0 && gThrough == 0.0 && f.value[k] > surface) {
+        Support s = viewSupport(ray, cell, f.value[k]);
+        if (isSurface(s) && f.value[k] > surface) {
             surface = f.value[k];
-            surfaceRefined = refined;
+            surfaceRefined = s.refined;
         }
-        bool better =
-            score > bestScore + 1e-3 || (score > bestScore - 1e-3 && abs(f.value[k] - d) < abs(best - d));
+        bool better = s.score > bestSupport.score + 1e-3 ||
+                      (s.score > bestSupport.score - 1e-3 && abs(f.value[k] - d) < abs(best - d));
         if (better) {
             best = f.value[k];
-            bestScore = score;
-            bestRefined = refined;
+            bestSupport = s;
         }
     }
-    if ((params.viewDisparityMode & LF_NODE_VIEW_DISPARITY_VIEWS) != 0) {
-        // Each corner view's own surface along the ray: the fixed point d = D_v(projection of the point at d)
-        // from the map's value (two steps), scored as the map's candidates are.
-        for (int i = 0; i < 4; ++i) {
-            vec2 cr = cellCorner(cell, i).yz;
-            float layer = cr.y * rays.gridSize.x + cr.x;
-            float dv = d;
-            for (int n = 0; n < 2; ++n) {
-                vec2 at = projectIntoView(pointAtDisparity(ray, dv), cr.x, cr.y);
-                ivec2 size = textureSize(viewDisparity, 0).xy;
-                ivec2 texel =
-                    clamp(ivec2(floor(at / float(params.viewDisparityDivisor))), ivec2(0), size - 1);
-                dv = clamp(texelFetch(viewDisparity, ivec3(texel, int(layer)), 0).r, rays.rangeMin,
-                           rays.rangeMax);
-            }
-            float score = viewSupport(ray, cell, dv, refined);
-            if (gAgreeing > 0.0 && gThrough == 0.0 && dv > surface) {
-                surface = dv;
-                surfaceRefined = refined;
-            }
-            if (score > bestScore + 1e-3) {
-                best = dv;
-                bestScore = score;
-                bestRefined = refined;
-            }
+    // Each corner view's own surface along the ray: the fixed point d = D_v(projection of the point at d)
+    // from the map's value (two steps), scored as the map's candidates are.
+    for (int i = 0; i < 4; ++i) {
+        vec2 cr = cellCorner(cell, i).yz;
+        float layer = cr.y * rays.gridSize.x + cr.x;
+        float dv = d;
+        for (int n = 0; n < 2; ++n) {
+            vec2 at = projectIntoView(pointAtDisparity(ray, dv), cr.x, cr.y);
+            ivec2 size = textureSize(viewDisparity, 0).xy;
+            ivec2 texel = clamp(ivec2(floor(at / float(params.viewDisparityDivisor))), ivec2(0), size - 1);
+            dv =
+                clamp(texelFetch(viewDisparity, ivec3(texel, int(layer)), 0).r, rays.rangeMin, rays.rangeMax);
+        }
+        Support s = viewSupport(ray, cell, dv);
+        if (isSurface(s) && dv > surface) {
+            surface = dv;
+            surfaceRefined = s.refined;
+        }
+        if (s.score > bestSupport.score + 1e-3) {
+            best = dv;
+            bestSupport = s;
         }
     }
-    if (first && surface > -3.0e38) {
-        best = surface;
-        bestRefined = surfaceRefined;
-    }
-    return (params.viewDisparityMode & LF_NODE_VIEW_DISPARITY_REFINE) != 0 ? bestRefined : best;
+    return surface > -3.0e38 ? surfaceRefined : bestSupport.refined;
 }
 
 // Which of the four corner views saw the point p of the ray's focus (1) or something in front of it (0: the
 // blend leaves them out, docs/node.md); every one 1 when off or when none saw it.
 vec4 cornerVisibility(vec3 p, vec4 cell) {
-    if (!viewDisparityOn() || (params.viewDisparityMode & LF_NODE_VIEW_DISPARITY_OCCLUSION) == 0) {
+    if (!viewDisparityOn()) {
         return vec4(1.0);
     }
     float d = clamp(disparityOfDepth(-p.z), rays.rangeMin, rays.rangeMax);
