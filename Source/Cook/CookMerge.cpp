@@ -45,40 +45,39 @@ void requireSameMetadata(const lfa::Reader& a, const lfa::Reader& b) {
     }
 }
 
+// One coded-map stream (the focus maps or the views' disparity) as every part must hold it: present in all or
+// none, with the same code range, size, coding and reference map (its intra packet).
+void requireSameMapStream(const lfa::Reader& a, const lfa::Reader& b, const char* what,
+                          bool (lfa::Reader::*has)() const,
+                          const lfa::CodedMaps& (lfa::Reader::*maps)() const,
+                          std::vector<std::uint8_t> (lfa::Reader::*packet)(std::uint32_t) const) {
+    if ((a.*has)() != (b.*has)()) {
+        fail(Errc::BadAsset, b.name(), (b.*has)() ? " holds " : " holds no ", what, ", ", a.name(),
+             (a.*has)() ? " does" : " does not");
+    }
+    if (!(a.*has)()) {
+        return;
+    }
+    const lfa::CodedMaps& x = (a.*maps)();
+    const lfa::CodedMaps& y = (b.*maps)();
+    if (x.codeMin != y.codeMin || x.codeMax != y.codeMax || x.divisor != y.divisor ||
+        x.stream.width != y.stream.width || x.stream.height != y.stream.height ||
+        x.stream.bitDepth != y.stream.bitDepth || x.stream.referenceView != y.stream.referenceView ||
+        x.stream.codecPrivate != y.stream.codecPrivate || (a.*packet)(0) != (b.*packet)(0)) {
+        fail(Errc::BadAsset, b.name(), ": its ", what,
+             " stream (range, size, coding or reference map) differs from ", a.name(), "'s");
+    }
+}
+
 void requireSameReference(const lfa::Reader& a, const lfa::Reader& b) {
     if (a.shard().referenceHash != b.shard().referenceHash || a.packet(0) != b.packet(0)) {
         fail(Errc::BadAsset, b.name(), ": its reference view differs from ", a.name(),
              "'s (other input pixels, or another encoder): the parts are of different inputs");
     }
-    if (a.hasCodedFocusMaps() != b.hasCodedFocusMaps()) {
-        fail(Errc::BadAsset, b.name(), b.hasCodedFocusMaps() ? " holds" : " holds no", " focus maps, ",
-             a.name(), a.hasCodedFocusMaps() ? " does" : " does not");
-    }
-    if (a.hasCodedFocusMaps()) {
-        const lfa::CodedFocusMaps& x = a.codedFocusMaps();
-        const lfa::CodedFocusMaps& y = b.codedFocusMaps();
-        if (x.codeMin != y.codeMin || x.codeMax != y.codeMax || x.stream.width != y.stream.width ||
-            x.stream.height != y.stream.height || x.stream.referenceView != y.stream.referenceView ||
-            x.stream.codecPrivate != y.stream.codecPrivate || a.codedMapPacket(0) != b.codedMapPacket(0)) {
-            fail(Errc::BadAsset, b.name(),
-                 ": its focus-map stream (range, size or reference map) differs from ", a.name(), "'s");
-        }
-    }
-    if (a.hasViewDisparity() != b.hasViewDisparity()) {
-        fail(Errc::BadAsset, b.name(), b.hasViewDisparity() ? " holds" : " holds no", " view disparity, ",
-             a.name(), a.hasViewDisparity() ? " does" : " does not");
-    }
-    if (a.hasViewDisparity()) {
-        const lfa::CodedMaps& x = a.viewDisparity();
-        const lfa::CodedMaps& y = b.viewDisparity();
-        if (x.codeMin != y.codeMin || x.codeMax != y.codeMax || x.divisor != y.divisor ||
-            x.stream.bitDepth != y.stream.bitDepth || x.stream.codecPrivate != y.stream.codecPrivate ||
-            a.viewDisparityPacket(0) != b.viewDisparityPacket(0)) {
-            fail(Errc::BadAsset, b.name(),
-                 ": its view-disparity stream (range, size, bit depth or reference map) differs from ",
-                 a.name(), "'s");
-        }
-    }
+    requireSameMapStream(a, b, "focus maps", &lfa::Reader::hasCodedFocusMaps, &lfa::Reader::codedFocusMaps,
+                         &lfa::Reader::codedMapPacket);
+    requireSameMapStream(a, b, "view disparity", &lfa::Reader::hasViewDisparity, &lfa::Reader::viewDisparity,
+                         &lfa::Reader::viewDisparityPacket);
 }
 
 // The packets after the reference's of one coded-map stream of `part`, appended to `into`; `fetch` reads one.
