@@ -19,6 +19,7 @@ add_library(lf_node STATIC
     Node/AssetSource.hpp Node/AssetSource.cpp
     Node/CellFocusMaps.hpp Node/CellFocusMaps.cpp
     Node/ViewDisparityMaps.hpp Node/ViewDisparityMaps.cpp
+    Node/ViewDisparityTexture.hpp Node/ViewDisparityTexture.cpp
     Node/NodeAsset.hpp Node/NodeAsset.cpp
     Node/CameraMath.hpp Node/CameraMath.cpp
     Node/ViewResidency.hpp Node/ViewResidency.cpp

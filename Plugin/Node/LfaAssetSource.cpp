@@ -41,18 +41,6 @@ LfaAssetSource::LfaAssetSource(const std::filesystem::path& path, const LoadOpti
         grid_.d0 = *overrides.d0;
     if (overrides.focusRange)
         grid_.focusRange = overrides.focusRange;
-    if (views_->reader().hasViewDisparity()) {
-        const auto start = std::chrono::steady_clock::now();
-        viewDisparity_ = cook::decodeViewDisparity(views_->reader());
-        if (views_->grid().focalLengthX() > 0.0 && grid_.focalLengthX() > 0.0) {
-            convertDisparity(*viewDisparity_, views_->grid(), grid_);
-        }
-        viewDisparityLoad_.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        for (const ImageF& map : viewDisparity_->maps) {
-            viewDisparityLoad_.bytes += map.data.size() * sizeof(float);
-        }
-    }
     cook::LfaViews* views = views_.get();
     const int columns = grid_.columns;
     cache_ = std::make_unique<codec::ViewCache>(
@@ -84,6 +72,26 @@ void LfaAssetSource::prefetch(std::span<const int> views) {
         if (v >= 0 && v < grid_.viewCount())
             indices.push_back(std::uint32_t(v));
     cache_->prefetch(indices);
+}
+
+std::optional<ViewDisparityMaps> LfaAssetSource::viewDisparityMaps() {
+    // Decoded at the first ask, not when the file opens: a node with the per-view focus off never asks
+    // (LightFieldNode::createAsset), and so skips the decode and its float maps.
+    if (!viewDisparity_ && views_->reader().hasViewDisparity()) {
+        const auto start = std::chrono::steady_clock::now();
+        ViewDisparityMaps maps = cook::decodeViewDisparity(views_->reader());
+        if (views_->grid().focalLengthX() > 0.0 && grid_.focalLengthX() > 0.0) {
+            convertDisparity(maps, views_->grid(), grid_);
+        }
+        viewDisparityLoad_.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        viewDisparityLoad_.bytes = 0;
+        for (const ImageF& map : maps.maps) {
+            viewDisparityLoad_.bytes += map.data.size() * sizeof(float);
+        }
+        viewDisparity_ = std::move(maps);
+    }
+    return viewDisparity_;
 }
 
 std::optional<CellFocusMaps> LfaAssetSource::cellFocusMaps() {

@@ -2,7 +2,8 @@
 // A cooked `.lfa` as a node asset source: views decoded on request through the codec's view cache (a byte
 // budget, least recently used out, a worker decoding ahead of the camera), and the per-cell focus maps
 // `lightfield cook --focus-maps` stored, for the precomputed and hybrid focus modes, and each view's own
-// disparity where the cook stored it (decoded once, when the source is opened).
+// disparity where the cook stored it (decoded once, at the first ask: NodeAsset asks only for a node that
+// uses it).
 #include "Asset/LightFieldLoader.hpp"
 #include "Codec/ViewCache.hpp"
 #include "Cook/LfaLightField.hpp"
@@ -27,12 +28,13 @@ public:
     void prefetch(std::span<const int> views) override;
     std::optional<CellFocusMaps> cellFocusMaps() override;
     // The views' own disparity, in this source's grid units (the overridden spacing, field of view and d0
-    // where given), within the coding's tolerance of the cook's input (docs/asset-format.md).
-    std::optional<ViewDisparityMaps> viewDisparityMaps() override { return viewDisparity_; }
+    // where given), within the coding's tolerance of the cook's input (docs/asset-format.md). Decoded at the
+    // first call (lf::Error naming the file for a corrupt section), kept for later ones.
+    std::optional<ViewDisparityMaps> viewDisparityMaps() override;
     std::string name() const override { return name_; }
 
     codec::ViewCacheStats cacheStats() const { return cache_->stats(); }
-    // What decoding the view disparity at load cost: wall time and the maps' bytes (0 without).
+    // What decoding the view disparity cost: wall time and the maps' bytes (0 without, or not asked for yet).
     struct ViewDisparityLoad {
         double seconds = 0.0;
         std::size_t bytes = 0;

@@ -190,7 +190,10 @@ void LightFieldNode::compile(const CompileDesc& desc) {
 
 std::shared_ptr<NodeAsset> LightFieldNode::createAsset(std::shared_ptr<AssetSource> source,
                                                        const AssetOptions& options) {
-    return std::make_shared<NodeAsset>(*context_, std::move(source), options);
+    // A node with the per-view focus off never reads the views' own disparity: not decoded, not uploaded.
+    AssetOptions used = options;
+    used.viewDisparity = options.viewDisparity && settings_.viewDisparityTolerance > 0.0f;
+    return std::make_shared<NodeAsset>(*context_, std::move(source), used);
 }
 
 std::shared_ptr<NodeAsset> LightFieldNode::createAsset(AssetSource& source, const AssetOptions& options) {

@@ -58,7 +58,8 @@ public:
     bool compiled() const { return composite_ != nullptr; }
 
     // Uploads an asset on the node's device (a hostless submission: not while the host records a frame that
-    // it has not submitted yet on the same queue from another thread).
+    // it has not submitted yet on the same queue from another thread). With the node's
+    // viewDisparityTolerance 0 the asset leaves the views' own disparity with the source (AssetOptions).
     std::shared_ptr<NodeAsset> createAsset(std::shared_ptr<AssetSource> source,
                                            const AssetOptions& options = {});
     // The same for a source the caller keeps alive (for as long as the asset when it streams its views).

@@ -6,6 +6,7 @@
 #include "Node/CellFocusMaps.hpp"
 #include "Node/SampledArray.hpp"
 #include "Node/ViewDisparityMaps.hpp"
+#include "Node/ViewDisparityTexture.hpp"
 #include "Render/GpuRenderer.hpp"
 
 namespace lf::node {
@@ -101,19 +102,18 @@ NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourceP
     }
 
     // Each view's own disparity (the composite's per-ray focus, docs/node.md "Per-view disparity"): every
-    // view's map resident, layer = view index, so a streamed asset's slots need no second table.
-    if (std::optional<ViewDisparityMaps> disparity = source.viewDisparityMaps()) {
+    // view's map resident, layer = view index, so a streamed asset's slots need no second table. Not asked
+    // for when the node will not use it (AssetOptions::viewDisparity): an .lfa source then never decodes it.
+    std::optional<ViewDisparityMaps> disparity;
+    if (options.viewDisparity)
+        disparity = source.viewDisparityMaps();
+    if (disparity) {
         validateViewDisparityMaps(*disparity, grid_, name_);
-        viewDisparity_ =
-            makeSampledArray(context, disparity->width, disparity->height, int(disparity->maps.size()),
-                             VK_FORMAT_R32_SFLOAT, name_ + " per-view disparity");
-        uploadFloatLayers(context, viewDisparity_, disparity->maps);
+        viewDisparity_ = uploadViewDisparity(context, *disparity, name_ + " per-view disparity");
         viewDisparityDivisor_ = disparity->divisor;
         hasViewDisparity_ = true;
     } else {
-        viewDisparity_ =
-            makeSampledArray(context, 1, 1, 1, VK_FORMAT_R32_SFLOAT, name_ + " no per-view disparity");
-        uploadFloatLayers(context, viewDisparity_, {ImageF(1, 1, 1, 0.0f)});
+        viewDisparity_ = viewDisparityPlaceholder(context, name_ + " no per-view disparity");
     }
 }
 
@@ -136,8 +136,7 @@ AssetMemory NodeAsset::memory() const {
     memory.coarseViews = std::uint64_t(coarse.width()) * coarse.height() * coarse.layers() * 8;
     memory.viewLevels = levelBytes(views);
     memory.cellMaps = std::uint64_t(cellMaps_.width()) * cellMaps_.height() * cellMaps_.layers() * 4;
-    memory.viewDisparity =
-        std::uint64_t(viewDisparity_.width()) * viewDisparity_.height() * viewDisparity_.layers() * 4;
+    memory.viewDisparity = viewDisparityBytes(viewDisparity_);
     return memory;
 }
 

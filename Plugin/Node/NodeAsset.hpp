@@ -36,6 +36,11 @@ struct AssetOptions {
     // down to 1/16, streamed views included) and sample, per ray, the level whose texels match the target
     // pixel, in the focus scan and the composite. Off: level 0 only, as before (and 1/3 less view memory).
     bool levelOfDetail = false;
+    // Upload each view's own disparity where the source has it (the composite's per-ray focus, docs/node.md
+    // "Per-view disparity"). LightFieldNode::createAsset clears it for a node whose viewDisparityTolerance
+    // is 0, which never reads it: the asset then neither holds it (12.25 MiB R32F, 6.13 MiB R16F for the
+    // bundled box) nor asks the source for it (an .lfa source decodes it at the first ask).
+    bool viewDisparity = true;
 };
 
 // Device memory of one asset, bytes.
@@ -44,7 +49,7 @@ struct AssetMemory {
     std::uint64_t coarseViews = 0;   // their pyramid levels (the live scan's coarse pass), RGBA16F
     std::uint64_t viewLevels = 0;    // the views' mip levels beyond level 0 (AssetOptions::levelOfDetail)
     std::uint64_t cellMaps = 0;      // per-cell focus maps (a 1-texel placeholder when there are none)
-    std::uint64_t viewDisparity = 0; // each view's own disparity, R32F (a 1-texel placeholder when none)
+    std::uint64_t viewDisparity = 0; // each view's own disparity, R16F (a 1-texel placeholder when none)
     int viewsResident = 0;
     int viewCount = 0;
     std::uint64_t total() const { return views + coarseViews + viewLevels + cellMaps + viewDisparity; }
@@ -83,7 +88,8 @@ public:
     std::span<const std::int32_t> slotTable() const { return residency_.slotTable(); }
     const gpu::Image& cellMaps() const { return cellMaps_; }
     // Each grid view's own disparity (AssetSource::viewDisparityMaps), one layer per view (index r·S + c, all
-    // resident, not streamed), R32F at the maps' size; a 1-texel placeholder when the source has none.
+    // resident, not streamed), R16F at the maps' size (ViewDisparityTexture.hpp); a 1-texel placeholder when
+    // the source has none or AssetOptions::viewDisparity was off.
     bool hasViewDisparity() const { return hasViewDisparity_; }
     const gpu::Image& viewDisparity() const { return viewDisparity_; }
     int viewDisparityDivisor() const { return viewDisparityDivisor_; }

@@ -75,7 +75,8 @@ TEST_CASE("Precomputed focus from a cooked .lfa's stored maps, views streamed fr
     requireCleanValidation(runner, *node);
 }
 
-TEST_CASE("A cooked .lfa's source hands out each view's disparity, decoded once at load", "[node][lfa]") {
+TEST_CASE("A cooked .lfa's source hands out each view's disparity, decoded once at the first ask",
+          "[node][lfa][gpu][view-disparity]") {
     const std::filesystem::path root = std::filesystem::path(LF_TEST_TMP) / "node-lfa-depth";
     std::filesystem::remove_all(root);
     std::filesystem::create_directories(root);
@@ -99,6 +100,7 @@ TEST_CASE("A cooked .lfa's source hands out each view's disparity, decoded once 
     const std::optional<ViewDisparityMaps> folder = readFolderViewDisparity(root / "layered", grid);
     REQUIRE(folder);
     node::LfaAssetSource lfa(root / "layered.lfa");
+    CHECK(lfa.viewDisparityLoad().bytes == 0); // not decoded when the file opens
     const std::optional<ViewDisparityMaps> maps = lfa.viewDisparityMaps();
     REQUIRE(maps);
     CHECK(maps->divisor == 1);
@@ -112,6 +114,23 @@ TEST_CASE("A cooked .lfa's source hands out each view's disparity, decoded once 
     INFO("worst difference " << worst << " px, half a code " << halfCode);
     CHECK(worst <= halfCode);
     CHECK(lfa.viewDisparityLoad().bytes == 9u * 32u * 32u * 4u);
+
+    // A node with the per-view focus off never asks: its asset holds the 2-byte placeholder and the file's
+    // maps stay undecoded; a node with it on decodes them and holds them as R16F.
+    node::HostlessRunner runner(runnerOptions(32));
+    node::NodeSettings off;
+    off.viewDisparityTolerance = 0.0f;
+    node::LfaAssetSource unasked(root / "layered.lfa");
+    auto offNode = makeNode(runner, off);
+    auto onNode = makeNode(runner);
+    const auto offAsset = offNode->createAsset(unasked);
+    CHECK_FALSE(offAsset->hasViewDisparity());
+    CHECK(offAsset->memory().viewDisparity == 2u);
+    CHECK(unasked.viewDisparityLoad().bytes == 0);
+    const auto onAsset = onNode->createAsset(unasked);
+    CHECK(onAsset->hasViewDisparity());
+    CHECK(onAsset->memory().viewDisparity == 9u * 32u * 32u * 2u);
+    CHECK(unasked.viewDisparityLoad().bytes == 9u * 32u * 32u * 4u);
 
     // Overridden camera fields: the same depths in the source's units.
     LoadOptions overrides;

@@ -203,7 +203,14 @@ TEST_CASE("A folder's depth reaches the node's asset", "[node][gpu][view-dispari
     auto node = makeNode(runner);
     const auto asset = node->createAsset(source);
     CHECK(asset->hasViewDisparity());
-    CHECK(asset->memory().viewDisparity == 9u * 32u * 32u * 4u);
+    CHECK(asset->memory().viewDisparity == 9u * 32u * 32u * 2u); // R16F, every view
+    // A node with the per-view focus off holds only the placeholder texel.
+    node::NodeSettings off;
+    off.viewDisparityTolerance = 0.0f;
+    auto offNode = makeNode(runner, off);
+    const auto offAsset = offNode->createAsset(source);
+    CHECK_FALSE(offAsset->hasViewDisparity());
+    CHECK(offAsset->memory().viewDisparity == 2u);
     requireCleanValidation(runner, *node);
 }
 

@@ -1,0 +1,56 @@
+#include "Node/ViewDisparityTexture.hpp"
+
+#include "Gpu/Transfer.hpp"
+#include "Gpu/UploadRing.hpp"
+#include "Node/SampledArray.hpp"
+
+#include <glm/gtc/packing.hpp>
+
+#include <span>
+#include <vector>
+
+namespace lf::node {
+
+namespace {
+
+// Half floats, rounded to nearest: a disparity of a few px keeps ~2^-10 of itself, far inside the node's
+// tolerance (half a hypothesis step, range / 64).
+std::vector<std::uint16_t> halves(const ImageF& map) {
+    std::vector<std::uint16_t> out;
+    out.reserve(map.data.size());
+    for (float d : map.data)
+        out.push_back(glm::packHalf1x16(d));
+    return out;
+}
+
+gpu::Image upload(gpu::Context& context, const std::vector<ImageF>& layers, int width, int height,
+                  const std::string& name) {
+    gpu::Image image =
+        makeSampledArray(context, width, height, int(layers.size()), kViewDisparityFormat, name);
+    const VkDeviceSize bytes = VkDeviceSize(width) * VkDeviceSize(height) * kViewDisparityTexelBytes;
+    gpu::UploadRing ring(context, (bytes + 16) * layers.size() + 256, "lf::node view-disparity staging");
+    context.submitAndWait([&](VkCommandBuffer cmd) {
+        for (std::size_t i = 0; i < layers.size(); ++i) {
+            const std::vector<std::uint16_t> codes = halves(layers[i]);
+            const gpu::UploadAllocation staged = ring.upload(std::as_bytes(std::span(codes)));
+            gpu::recordImageUpload(cmd, staged.buffer, staged.offset, image, std::uint32_t(i));
+        }
+        image.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                         VK_ACCESS_SHADER_READ_BIT);
+    });
+    return image;
+}
+
+} // namespace
+
+gpu::Image uploadViewDisparity(gpu::Context& context, const ViewDisparityMaps& maps,
+                               const std::string& name) {
+    return upload(context, maps.maps, maps.width, maps.height, name);
+}
+
+gpu::Image viewDisparityPlaceholder(gpu::Context& context, const std::string& name) {
+    return upload(context, {ImageF(1, 1, 1, 0.0f)}, 1, 1, name);
+}
+
+} // namespace lf::node
