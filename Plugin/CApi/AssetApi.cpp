@@ -121,7 +121,7 @@ lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info) {
     const Log log = asset && asset->magic == kAssetMagic ? logOf(asset->owner) : Log{};
     return guarded(log, "lf_asset_get_info", [&] {
         lf_asset_T& a = requireAsset(asset);
-        requireStruct(info, "lf_asset_info");
+        requireStruct(info, "lf_asset_info", offsetof(lf_asset_info, view_disparity_bytes));
         const GridMetadata& grid = a.asset->grid();
         info->columns = std::uint32_t(grid.columns);
         info->rows = std::uint32_t(grid.rows);
@@ -132,6 +132,9 @@ lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info) {
         const node::AssetMemory memory = a.asset->memory();
         info->view_bytes = memory.views + memory.coarseViews + memory.viewLevels;
         info->cell_map_bytes = memory.cellMaps;
+        if (holdsMember(info->size, offsetof(lf_asset_info, view_disparity_bytes),
+                        sizeof(info->view_disparity_bytes)))
+            info->view_disparity_bytes = memory.viewDisparity;
         return LF_SUCCESS;
     });
 }

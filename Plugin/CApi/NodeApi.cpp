@@ -52,6 +52,16 @@ node::ViewTarget viewTarget(const lf_view& view, std::uint32_t index) {
     return target;
 }
 
+// Checked here, not only by the node, so the message names the C field a host set.
+float viewDisparityTolerance(float value) {
+    if (!(value >= 0.0f && value <= 8.0f))
+        throw AbiError{
+            LF_ERROR_INVALID_VALUE,
+            concat("lf_node_create_info.view_disparity_tolerance must be in [0, 8] hypothesis steps, got ",
+                   value)};
+    return value;
+}
+
 } // namespace
 
 extern "C" {
@@ -88,7 +98,8 @@ lf_result lf_enumerate_device_extensions(uint32_t* count, const char** names) {
 lf_result lf_node_create(const lf_node_create_info* info, lf_node* out) {
     const Log log = info ? Log{info->log, info->log_user_data} : Log{};
     return guarded(log, "lf_node_create", [&] {
-        requireStruct(info, "lf_node_create_info");
+        requireStruct(info, "lf_node_create_info",
+                      offsetof(lf_node_create_info, has_view_disparity_tolerance));
         if (!out)
             throw AbiError{LF_ERROR_NULL_ARGUMENT, "the output handle pointer is NULL"};
         *out = nullptr;
@@ -117,6 +128,10 @@ lf_result lf_node_create(const lf_node_create_info* info, lf_node* out) {
             settings.hybridSteps = int(info->hybrid_steps);
         if (info->fixed_point_iterations)
             settings.fixedPointIterations = int(info->fixed_point_iterations);
+        if (holdsMember(info->size, offsetof(lf_node_create_info, view_disparity_tolerance),
+                        sizeof(info->view_disparity_tolerance)) &&
+            info->has_view_disparity_tolerance)
+            settings.viewDisparityTolerance = viewDisparityTolerance(info->view_disparity_tolerance);
         auto handle = std::make_unique<lf_node_T>();
         handle->log = log;
         handle->node = std::make_unique<node::LightFieldNode>(host, forwardLog(log), settings);

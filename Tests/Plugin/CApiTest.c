@@ -76,6 +76,51 @@ static lf_asset_create_info assetInfo(const char* path) {
     return info;
 }
 
+/* Copies `name` from folder `from` into folder `to` (the test's light field into a scratch folder). */
+static int copyFile(const char* from, const char* to, const char* name) {
+    char source[4200], target[4200];
+    snprintf(source, sizeof source, "%s/%s", from, name);
+    snprintf(target, sizeof target, "%s/%s", to, name);
+    FILE* in = fopen(source, "rb");
+    FILE* out = fopen(target, "wb");
+    int ok = in && out;
+    char buffer[4096];
+    size_t n;
+    while (ok && (n = fread(buffer, 1, sizeof buffer, in)) > 0)
+        ok = fwrite(buffer, 1, n, out) == n;
+    if (in)
+        fclose(in);
+    if (out)
+        fclose(out);
+    return ok;
+}
+
+/* The test's 3 x 3 light field with each view's own depth (docs/datasets.md "Per-view depth"): every view
+ * at `metres` everywhere, one PFM per view (little-endian: scale -1). */
+static int folderWithDepth(const char* from, const char* to, float metres) {
+    char path[4200];
+    mkdir(to, 0755);
+    snprintf(path, sizeof path, "%s/depth", to);
+    mkdir(path, 0755);
+    int ok = copyFile(from, to, "lightfield.json");
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            char name[32];
+            snprintf(name, sizeof name, "%d_%d.png", r, c);
+            ok = ok && copyFile(from, to, name);
+            snprintf(path, sizeof path, "%s/depth/%d_%d.pfm", to, r, c);
+            FILE* pfm = fopen(path, "wb");
+            ok = ok && pfm;
+            if (pfm) {
+                fprintf(pfm, "Pf\n%d %d\n-1\n", SIZE, SIZE);
+                for (int i = 0; i < SIZE * SIZE; ++i)
+                    ok = ok && fwrite(&metres, sizeof metres, 1, pfm) == 1;
+                fclose(pfm);
+            }
+        }
+    return ok;
+}
+
 /* Pixels of the frame that show the light field: colour differs from the black clear colour and the depth
  * was written (< 1, the standard-depth clear value). */
 static int coveredPixels(const unsigned char* rgba, const float* depth, int count) {
@@ -578,6 +623,80 @@ int main(int argc, char** argv) {
                  "camera_count 3");
     EXPECT_ERROR(lf_runner_render(NULL, node, 1, cameras, NULL, NULL), LF_ERROR_INVALID_HANDLE,
                  "runner handle");
+
+    /* The views' own disparity (docs/node.md "Per-view disparity"): the node's tolerance is version 2 of
+     * lf_node_create_info. Out of range is refused naming the field; a version-1 caller gets the default
+     * (on: the asset holds every view's map, R16F); 0 turns it off: the asset holds only the 2-byte
+     * placeholder, and its frame is the frame of the same views without depth, byte for byte. */
+    char depthFolder[4096];
+    snprintf(depthFolder, sizeof depthFolder, "%s/c-api-depth", scratch);
+    EXPECT(folderWithDepth(argv[1], depthFolder, 2.5f));
+    lf_node_create_info toleranceInfo = nodeInfo;
+    toleranceInfo.has_view_disparity_tolerance = 1;
+    toleranceInfo.view_disparity_tolerance = 8.5f;
+    lf_node refusedNode = NULL;
+    EXPECT_ERROR(lf_node_create(&toleranceInfo, &refusedNode), LF_ERROR_INVALID_VALUE,
+                 "lf_node_create_info.view_disparity_tolerance must be in [0, 8] hypothesis steps, got 8.5");
+    toleranceInfo.view_disparity_tolerance = -1.0f;
+    EXPECT_ERROR(lf_node_create(&toleranceInfo, &refusedNode), LF_ERROR_INVALID_VALUE,
+                 "view_disparity_tolerance");
+    EXPECT(refusedNode == NULL);
+    lf_asset_create_info depthInfo = assetInfo(depthFolder);
+    lf_asset depthAsset = NULL;
+    REQUIRE_OK(lf_asset_create(node, &depthInfo, &depthAsset)); /* the first node: version 2, the default */
+    lf_asset_info depthDetails;
+    memset(&depthDetails, 0, sizeof depthDetails);
+    depthDetails.size = sizeof depthDetails;
+    REQUIRE_OK(lf_asset_get_info(depthAsset, &depthDetails));
+    EXPECT(depthDetails.view_disparity_bytes == 9ull * SIZE * SIZE * 2);
+    EXPECT(assetDetails.view_disparity_bytes == 2); /* the first asset has no depth: the placeholder */
+    lf_asset_info versionOneDetails;
+    memset(&versionOneDetails, 0, sizeof versionOneDetails);
+    versionOneDetails.size = (uint32_t)offsetof(lf_asset_info, view_disparity_bytes);
+    versionOneDetails.view_disparity_bytes = 77; /* beyond the size the caller gave: not written */
+    REQUIRE_OK(lf_asset_get_info(depthAsset, &versionOneDetails));
+    EXPECT(versionOneDetails.view_disparity_bytes == 77 &&
+           versionOneDetails.view_bytes == depthDetails.view_bytes);
+    lf_asset_destroy(depthAsset);
+    lf_node_create_info versionOneNode = nodeInfo;
+    versionOneNode.size = (uint32_t)offsetof(lf_node_create_info, has_view_disparity_tolerance);
+    versionOneNode.has_view_disparity_tolerance = 1; /* beyond the size the caller gave: not read */
+    versionOneNode.view_disparity_tolerance = 0.0f;
+    lf_node defaultNode = NULL;
+    REQUIRE_OK(lf_node_create(&versionOneNode, &defaultNode));
+    REQUIRE_OK(lf_asset_create(defaultNode, &depthInfo, &depthAsset));
+    REQUIRE_OK(lf_asset_get_info(depthAsset, &depthDetails));
+    EXPECT(depthDetails.view_disparity_bytes == 9ull * SIZE * SIZE * 2);
+    lf_asset_destroy(depthAsset);
+    lf_node_destroy(defaultNode);
+    toleranceInfo.view_disparity_tolerance = 0.0f;
+    lf_node offNode = NULL;
+    REQUIRE_OK(lf_node_create(&toleranceInfo, &offNode));
+    REQUIRE_OK(lf_node_compile(offNode, &compile));
+    REQUIRE_OK(lf_asset_create(offNode, &depthInfo, &depthAsset));
+    REQUIRE_OK(lf_asset_get_info(depthAsset, &depthDetails));
+    EXPECT(depthDetails.view_disparity_bytes == 2);
+    lf_asset_create_info plainInfo = assetInfo(argv[1]);
+    lf_asset plainAsset = NULL;
+    REQUIRE_OK(lf_asset_create(offNode, &plainInfo, &plainAsset));
+    static unsigned char plainRgba[SIZE * SIZE * 4], depthRgba[SIZE * SIZE * 4];
+    static float plainDepth[SIZE * SIZE], depthDepth[SIZE * SIZE];
+    lf_instance_create_info offInstanceInfo = instanceInfo;
+    lf_instance offInstance = 0;
+    offInstanceInfo.asset = plainAsset;
+    REQUIRE_OK(lf_instance_create(offNode, &offInstanceInfo, &offInstance));
+    REQUIRE_OK(lf_runner_render(runner, offNode, 1, cameras, plainRgba, plainDepth));
+    REQUIRE_OK(lf_instance_destroy(offNode, offInstance, 0));
+    offInstanceInfo.asset = depthAsset;
+    REQUIRE_OK(lf_instance_create(offNode, &offInstanceInfo, &offInstance));
+    REQUIRE_OK(lf_runner_render(runner, offNode, 1, cameras, depthRgba, depthDepth));
+    REQUIRE_OK(lf_instance_destroy(offNode, offInstance, 0));
+    EXPECT(coveredPixels(depthRgba, depthDepth, SIZE * SIZE) > SIZE * SIZE * 9 / 10);
+    EXPECT(memcmp(plainRgba, depthRgba, sizeof plainRgba) == 0);
+    EXPECT(memcmp(plainDepth, depthDepth, sizeof plainDepth) == 0);
+    lf_asset_destroy(depthAsset);
+    lf_asset_destroy(plainAsset);
+    lf_node_destroy(offNode);
 
     /* Assets that cannot be read. */
     char path[4096];

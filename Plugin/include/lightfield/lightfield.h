@@ -101,6 +101,11 @@ typedef struct lf_node_create_info {
     uint32_t hypotheses;             /* live scan hypotheses, 2..256; 0 = default (32) */
     uint32_t hybrid_steps;           /* 1..16; 0 = default (2) */
     uint32_t fixed_point_iterations; /* 1..16; 0 = default (4) */
+    /* Version 2 (a caller built against version 1 passes the smaller size: the default). Each ray's focus
+     * chosen by the views' own disparity, for assets that carry it (docs/node.md "Per-view disparity"). */
+    uint32_t has_view_disparity_tolerance; /* 1: use view_disparity_tolerance; 0: the default (0.5) */
+    float view_disparity_tolerance;        /* hypothesis steps, 0..8; 0 = off: the focus map's value, and
+                                              the node's assets neither decode nor upload that disparity */
 } lf_node_create_info;
 LF_API lf_result lf_node_create(const lf_node_create_info* info, lf_node* node);
 /* The host must have finished every frame the node recorded. Destroying NULL does nothing. */
@@ -256,6 +261,9 @@ typedef struct lf_asset_info {
     float focus_min, focus_max; /* disparity px */
     uint64_t view_bytes;        /* device memory of the resident views, their pyramid level (and LOD chain) */
     uint64_t cell_map_bytes;    /* device memory of the per-cell focus maps */
+    /* Version 2 (a caller built against version 1 passes the smaller size: not written). */
+    uint64_t view_disparity_bytes; /* device memory of the views' own disparity (R16F, every view; a
+                                      2-byte placeholder for an asset without it or a node with it off) */
 } lf_asset_info;
 LF_API lf_result lf_asset_get_info(lf_asset asset, lf_asset_info* info);
 
