@@ -116,10 +116,11 @@ int run(const NodeBenchArguments& a) {
         std::printf("%-12s %10.3f %9.2fx %12.1f %10.1f %10.1f %10.1f\n", r.name, r.medianMs,
                     r.medianMs > 0 ? results[0].medianMs / r.medianMs : 0.0, r.fetches.total(),
                     r.fetches.focus, r.fetches.filter, r.fetches.composite);
-    std::printf("\nasset memory: views %.2f MiB (%d of %d resident), their pyramid level %.2f MiB, cell maps "
-                "%.2f MiB, total %.2f MiB\n",
+    std::printf("\nasset memory: views %.2f MiB (%d of %d resident), their pyramid level %.2f MiB, level of "
+                "detail %.2f MiB, cell maps %.2f MiB, view disparity %.2f MiB, total %.2f MiB\n",
                 double(assetMemory.views) / 1048576.0, assetMemory.viewsResident, assetMemory.viewCount,
-                double(assetMemory.coarseViews) / 1048576.0, double(assetMemory.cellMaps) / 1048576.0,
+                double(assetMemory.coarseViews) / 1048576.0, double(assetMemory.viewLevels) / 1048576.0,
+                double(assetMemory.cellMaps) / 1048576.0, double(assetMemory.viewDisparity) / 1048576.0,
                 double(assetMemory.total()) / 1048576.0);
     std::printf("instances: %d sharing the asset's data, %.2f MiB extra each (focus maps); %d instances: "
                 "%.2f MiB in all\n",
@@ -148,7 +149,10 @@ int run(const NodeBenchArguments& a) {
                 {"composite_fetches", r.fetches.composite}};
         json["asset_memory"] = {{"views_bytes", assetMemory.views},
                                 {"coarse_views_bytes", assetMemory.coarseViews},
+                                {"view_levels_bytes", assetMemory.viewLevels},
                                 {"cell_map_bytes", assetMemory.cellMaps},
+                                {"view_disparity_bytes", assetMemory.viewDisparity},
+                                {"total_bytes", assetMemory.total()},
                                 {"views_resident", assetMemory.viewsResident},
                                 {"view_count", assetMemory.viewCount}};
         json["instance_memory_bytes"] = perInstance;
