@@ -58,10 +58,14 @@ mkdir -p .bench
 tar -cJf .bench/tool.tar.xz -C "$stage" bin lib
 rm -rf .bench/datasets
 mkdir -p .bench/datasets
-source="${LF_DATASETS:-../shared/datasets}"
-for d in hci-cotton stanford-lego-knights-256; do
-    if [ -d "$source/$d" ]; then cp -r "$source/$d" .bench/datasets/; fi
-done
+. scripts/datasets-dir.sh
+if source=$(lf_datasets_dir); then
+    for d in hci-cotton stanford-lego-knights-256; do
+        if [ -d "$source/$d" ]; then cp -r "$source/$d" .bench/datasets/; fi
+    done
+else
+    echo "bench-bundle: the bundle carries no datasets (see the line above)"
+fi
 du -sh .bench/tool.tar.xz .bench/datasets
 total=$(du -sm .bench | cut -f1)
 echo "bench-bundle: .bench is ${total} MiB (the device tool carries 64 MiB with the working tree)"

@@ -9,10 +9,12 @@
 #   --quick   reduced sizes (lego only, one stride, the default against the baseline, one codec), so the
 #             script is known to work on lavapipe (a few minutes on 2 quiet cores) before a GPU is lent.
 # The tool comes from a bundle made by scripts/bench-bundle.sh (.bench/, for a machine without this
-# project's build dependencies, e.g. the device tool's GPU machines), else it is built here. Datasets:
-# LF_DATASETS, else the bundle's, else ../shared/datasets.
+# project's build dependencies, e.g. the device tool's GPU machines), else it is built here (with ccache when
+# it is installed). Datasets: LF_DATASETS, else the bundle's, else ../shared/datasets, beside this checkout or
+# beside the main checkout of a git worktree (scripts/datasets-dir.sh); without any, their rows are skipped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/datasets-dir.sh
 quick=0
 if [ "${1:-}" = --quick ]; then quick=1; fi
 out="${OUT:-out/gpu-bench}"
@@ -25,12 +27,22 @@ if [ -f .bench/tool.tar.xz ]; then
     tar -xJf .bench/tool.tar.xz -C "$unpacked"
     export LD_LIBRARY_PATH="$unpacked/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
     tool="$unpacked/bin/lightfield"
-    datasets="${LF_DATASETS:-.bench/datasets}"
+    datasets=$(lf_datasets_dir .bench/datasets) || datasets=""
 else
-    cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
+    launcher=()
+    if command -v ccache > /dev/null; then
+        launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+    fi
+    cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > /dev/null
     cmake --build build-bench --target lightfield
     tool=build-bench/Source/Tools/lightfield
-    datasets="${LF_DATASETS:-../shared/datasets}"
+    datasets=$(lf_datasets_dir) || datasets=""
+fi
+if [ -z "$datasets" ]; then
+    echo "gpu-bench: no datasets (see the line above): the dataset rows are skipped"
+    datasets=/nonexistent-lf-datasets
+else
+    echo "gpu-bench: datasets from $datasets"
 fi
 cotton="$datasets/hci-cotton"
 lego="$datasets/stanford-lego-knights-256"
