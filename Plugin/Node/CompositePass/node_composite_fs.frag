@@ -68,7 +68,7 @@ float sampleMap(vec2 position) {
 // weight (x / weights: also the colour history's inputs). False where the ray misses the proxy or crosses the
 // box empty.
 bool cornersAt(Ray ray, Coverage c, float d, out vec3 p, out vec3 x[4], out vec4 weights, out vec4 visible) {
-    if (!c.valid || beyondBox(ray, c, d)) {
+    if (!c.valid || beyondBoxOf(ray, c, d)) {
         return false; // beyond the box: the ray crosses it empty, the host's scene behind it shows
     }
     p = pointOfDisparity(ray, c, d);

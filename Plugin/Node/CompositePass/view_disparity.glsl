@@ -10,6 +10,15 @@ bool viewDisparityOn() {
     return params.viewDisparityTolerance > 0.0;
 }
 
+// View (column, row)'s own disparity at its texel holding `at` (view px), the range's far end standing for
+// "no geometry" (−d0).
+float ownDisparityAt(vec2 at, vec2 cr) {
+    int layer = int(cr.y * rays.gridSize.x + cr.x);
+    ivec2 size = textureSize(viewDisparity, 0).xy;
+    ivec2 texel = clamp(ivec2(floor(at / float(params.viewDisparityDivisor))), ivec2(0), size - 1);
+    return clamp(texelFetch(viewDisparity, ivec3(texel, layer), 0).r, rays.rangeMin, rays.rangeMax);
+}
+
 // What view (column, row) saw where the point of disparity d on the ray projects into it, among the 2 x 2
 // texels around the projection (so a point at its own silhouette is not judged by the neighbouring texel):
 // x: one of them holds d within the tolerance (the view saw this point); y: every one is farther (the view
@@ -54,16 +63,40 @@ struct Support {
     float refined;
 };
 
+// Adds view cr's verdict on the point p of disparity d to s (`sum`: the agreeing views' own disparity).
+void addVerdict(inout Support s, inout float sum, vec3 p, float d, vec2 cr) {
+    vec4 verdict = viewVerdict(p, d, cr);
+    s.score += verdict.x - 2.0 * verdict.y;
+    s.through += verdict.y;
+    sum += verdict.x * verdict.w;
+    s.agreeing += verdict.x;
+}
+
+// The support of the ray's four corner views.
 Support viewSupport(Ray ray, vec4 cell, float d) {
     vec3 p = pointAtDisparity(ray, d);
     Support s = Support(0.0, 0.0, 0.0, d);
     float sum = 0.0;
     for (int i = 0; i < 4; ++i) {
-        vec4 verdict = viewVerdict(p, d, cellCorner(cell, i).yz);
-        s.score += verdict.x - 2.0 * verdict.y;
-        s.through += verdict.y;
-        sum += verdict.x * verdict.w;
-        s.agreeing += verdict.x;
+        addVerdict(s, sum, p, d, cellCorner(cell, i).yz);
+    }
+    s.refined = s.agreeing > 0.0 ? sum / s.agreeing : d;
+    return s;
+}
+
+// The support of the nearest views that see the point of disparity d (the cell slid into the point's
+// aperture, as the blend slides it: node_ray.glsl seeingCorner), for a ray whose corner views confirm
+// nothing.
+Support seeingViewSupport(Ray ray, vec4 cell, float d) {
+    vec3 p = pointAtDisparity(ray, d);
+    Aperture a = apertureOf(p, apertureBand());
+    Support s = Support(0.0, 0.0, 0.0, d);
+    float sum = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        vec2 cr;
+        if (seeingCorner(a, cell, i, cr)) {
+            addVerdict(s, sum, p, d, cr);
+        }
     }
     s.refined = s.agreeing > 0.0 ? sum / s.agreeing : d;
     return s;
@@ -94,11 +127,97 @@ FocusCandidates focusCandidates(vec2 mapPosition) {
     return f;
 }
 
+// The view disparity along the ray's part inside the box, near to far: from its entry (clamped to the range's
+// near end) to its exit.
+vec2 boxDisparities(Ray ray, Coverage c) {
+    float near = disparityInterval(ray, c).y;
+    float zExit = -(ray.origin.z + c.tMax * ray.direction.z);
+    return vec2(near, clamp(disparityOfDepth(zExit), rays.rangeMin, near));
+}
+
+// The first surface view cr shows along the ray between disparities `range` (near, far): a march through the
+// view's own disparity, one step per 2 view px its projection moves (the projection of the point at disparity
+// d is affine in d, so even steps in d are even steps in the view), to the first step where the ray passes
+// from in front of the view's surface to behind it; the crossing (secant) is taken if the view saw it
+// (viewVerdict), else the step's end, else the march goes on (a crossing behind an occluding edge of the
+// view). −3.4e38 where there is none. The fixed point (chooseFocus) cannot find this surface where the ray is
+// steep against the view: its projection moves tens of px per disparity px there, and the iteration jumps
+// across the surface.
+float firstSurfaceOfView(Ray ray, vec2 range, vec2 cr) {
+    const float stepPx = 2.0;
+    const int maxSteps = 128;
+    vec2 from = projectIntoView(pointAtDisparity(ray, range.x), cr.x, cr.y);
+    vec2 to = projectIntoView(pointAtDisparity(ray, range.y), cr.x, cr.y);
+    int n = int(
+        clamp(ceil(length(to - from) / (stepPx * float(params.viewDisparityDivisor))), 1.0, float(maxSteps)));
+    float previousD = range.x;
+    float previousF = -1.0;
+    bool previousInside = false;
+    for (int k = 0; k <= n; ++k) {
+        float d = mix(range.x, range.y, float(k) / float(n));
+        vec3 p = pointAtDisparity(ray, d);
+        vec2 at = projectIntoView(p, cr.x, cr.y);
+        bool inside = all(greaterThanEqual(at, vec2(0.0))) && all(lessThanEqual(at, rays.viewSize));
+        float f =
+            inside ? ownDisparityAt(at, cr) - d : -1.0; // > 0: the ray's point is behind the view's surface
+        if (inside && previousInside && previousF < 0.0 && f >= 0.0) {
+            float crossing = previousD + (d - previousD) * previousF / (previousF - f);
+            if (viewVerdict(pointAtDisparity(ray, crossing), crossing, cr).x > 0.0) {
+                return crossing;
+            }
+            if (viewVerdict(p, d, cr).x > 0.0) {
+                return d;
+            }
+        }
+        previousD = d;
+        previousF = f;
+        previousInside = inside;
+    }
+    return -3.4e38;
+}
+
+// For a ray whose corner views confirm no candidate: the nearest surface among the map's value d, its 3 x 3
+// and the seeing views' own surfaces (firstSurfaceOfView in the views slid into the aperture of d's point)
+// that the nearest views seeing each candidate's point saw and none saw through; refined to their disparity.
+// Where the ray meets the camera plane columns outside the grid (the box seen from its side), its corner
+// views are the grid's edge and the point lies outside their images; the views that see it are across the
+// grid. Asked only here: asked everywhere, far candidates gain the support of views that see past the box
+// (docs/benchmarks.md). False where none is.
+bool seenSurface(Ray ray, Coverage c, vec4 cell, float d, FocusCandidates f, out float focus) {
+    float candidates[13];
+    candidates[0] = d;
+    for (int k = 0; k < 9; ++k) {
+        candidates[k + 1] = f.value[k];
+    }
+    int count = 10;
+    Aperture a = apertureOf(pointAtDisparity(ray, d), apertureBand());
+    vec2 range = boxDisparities(ray, c);
+    for (int i = 0; i < 4; ++i) {
+        vec2 cr;
+        if (seeingCorner(a, cell, i, cr)) {
+            float own = firstSurfaceOfView(ray, range, cr);
+            if (own > -3.0e38) {
+                candidates[count++] = own;
+            }
+        }
+    }
+    float surface = -3.4e38;
+    for (int k = 0; k < count; ++k) {
+        Support s = seeingViewSupport(ray, cell, candidates[k]);
+        if (isSurface(s) && candidates[k] > surface) {
+            surface = candidates[k];
+            focus = s.refined;
+        }
+    }
+    return surface > -3.0e38;
+}
+
 // The ray's focus (docs/node.md "Per-view disparity"): among the map's own value d, its 3 x 3 candidates and
 // the corner views' own surfaces along the ray, the nearest surface (isSurface: the first one the ray meets
-// hides every farther one), else the candidate the views bear out best (ties to d, then to the candidate
-// nearest d); then moved to the agreeing views' own disparity. d itself where the candidates do not differ.
-// (The variants measured on the way, each step alone: docs/benchmarks.md, issue 11's box, session 8.)
+// hides every farther one); where the corner views confirm none, the nearest surface the views that see the
+// point saw (seenSurface); else the candidate the corner views bear out best (ties to d, then to the
+// candidate nearest d); then moved to the agreeing views' own disparity. d itself where the candidates do not
+// differ. (The variants measured on the way, each step alone: docs/benchmarks.md, issue 11's box, session 8.)
 float chooseFocus(Ray ray, Coverage c, float d, FocusCandidates f) {
     if (!f.differ || !c.valid) {
         return d;
@@ -128,14 +247,9 @@ float chooseFocus(Ray ray, Coverage c, float d, FocusCandidates f) {
     // from the map's value (two steps), scored as the map's candidates are.
     for (int i = 0; i < 4; ++i) {
         vec2 cr = cellCorner(cell, i).yz;
-        float layer = cr.y * rays.gridSize.x + cr.x;
         float dv = d;
         for (int n = 0; n < 2; ++n) {
-            vec2 at = projectIntoView(pointAtDisparity(ray, dv), cr.x, cr.y);
-            ivec2 size = textureSize(viewDisparity, 0).xy;
-            ivec2 texel = clamp(ivec2(floor(at / float(params.viewDisparityDivisor))), ivec2(0), size - 1);
-            dv =
-                clamp(texelFetch(viewDisparity, ivec3(texel, int(layer)), 0).r, rays.rangeMin, rays.rangeMax);
+            dv = ownDisparityAt(projectIntoView(pointAtDisparity(ray, dv), cr.x, cr.y), cr);
         }
         Support s = viewSupport(ray, cell, dv);
         if (isSurface(s) && dv > surface) {
@@ -147,7 +261,23 @@ float chooseFocus(Ray ray, Coverage c, float d, FocusCandidates f) {
             bestSupport = s;
         }
     }
+    float seen;
+    if (surface < -3.0e38 && seenSurface(ray, c, cell, d, f, seen)) {
+        return seen;
+    }
     return surface > -3.0e38 ? surfaceRefined : bestSupport.refined;
+}
+
+// Whether disparity d lies beyond where the ray leaves the box: exactly, where the views' own disparity chose
+// it (that focus is the views' depth, not the scan's hypothesis, so beyondBox's slack of a hypothesis step
+// would draw the content just past the box's side, which the box clips: the box's table past its side face,
+// seen from ±60°), else beyondBox's test.
+bool beyondBoxOf(Ray ray, Coverage c, float d) {
+    if (!viewDisparityOn()) {
+        return beyondBox(ray, c, d);
+    }
+    float zExit = -(ray.origin.z + c.tMax * ray.direction.z);
+    return rays.proxy == LF_NODE_PROXY_BOX && depthOfDisparity(d) > zExit + 1e-6;
 }
 
 // Which of the four corner views saw the point p of the ray's focus (1) or something in front of it (0: the
