@@ -109,7 +109,7 @@ NodeAsset::NodeAsset(gpu::Context& context, std::shared_ptr<AssetSource> sourceP
         disparity = source.viewDisparityMaps();
     if (disparity) {
         validateViewDisparityMaps(*disparity, grid_, name_);
-        viewDisparity_ = uploadViewDisparity(context, *disparity, name_ + " per-view disparity");
+        viewDisparity_ = uploadViewDisparity(context, *disparity, range_, name_ + " per-view disparity");
         viewDisparityDivisor_ = disparity->divisor;
         hasViewDisparity_ = true;
     } else {

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -13,25 +14,23 @@ namespace lf::node {
 
 namespace {
 
-// Half floats, rounded to nearest: a disparity of a few px keeps ~2^-10 of itself, far inside the node's
-// tolerance (half a hypothesis step, range / 64).
-std::vector<std::uint16_t> halves(const ImageF& map) {
+std::vector<std::uint16_t> halves(const ImageF& map, const FocusRange& range) {
     std::vector<std::uint16_t> out;
     out.reserve(map.data.size());
     for (float d : map.data)
-        out.push_back(glm::packHalf1x16(d));
+        out.push_back(glm::packHalf1x16(encodeViewDisparity(d, range)));
     return out;
 }
 
-gpu::Image upload(gpu::Context& context, const std::vector<ImageF>& layers, int width, int height,
-                  const std::string& name) {
+gpu::Image upload(gpu::Context& context, const std::vector<ImageF>& layers, const FocusRange& range,
+                  int width, int height, const std::string& name) {
     gpu::Image image =
         makeSampledArray(context, width, height, int(layers.size()), kViewDisparityFormat, name);
     const VkDeviceSize bytes = VkDeviceSize(width) * VkDeviceSize(height) * kViewDisparityTexelBytes;
     gpu::UploadRing ring(context, (bytes + 16) * layers.size() + 256, "lf::node view-disparity staging");
     context.submitAndWait([&](VkCommandBuffer cmd) {
         for (std::size_t i = 0; i < layers.size(); ++i) {
-            const std::vector<std::uint16_t> codes = halves(layers[i]);
+            const std::vector<std::uint16_t> codes = halves(layers[i], range);
             const gpu::UploadAllocation staged = ring.upload(std::as_bytes(std::span(codes)));
             gpu::recordImageUpload(cmd, staged.buffer, staged.offset, image, std::uint32_t(i));
         }
@@ -44,13 +43,22 @@ gpu::Image upload(gpu::Context& context, const std::vector<ImageF>& layers, int 
 
 } // namespace
 
-gpu::Image uploadViewDisparity(gpu::Context& context, const ViewDisparityMaps& maps,
+float encodeViewDisparity(float disparity, const FocusRange& range) {
+    const float t = (disparity - range.min) / (range.max - range.min);
+    return std::clamp(t, 0.0f, 1.0f) - 0.5f;
+}
+
+float decodeViewDisparity(float code, const FocusRange& range) {
+    return range.min + (code + 0.5f) * (range.max - range.min);
+}
+
+gpu::Image uploadViewDisparity(gpu::Context& context, const ViewDisparityMaps& maps, const FocusRange& range,
                                const std::string& name) {
-    return upload(context, maps.maps, maps.width, maps.height, name);
+    return upload(context, maps.maps, range, maps.width, maps.height, name);
 }
 
 gpu::Image viewDisparityPlaceholder(gpu::Context& context, const std::string& name) {
-    return upload(context, {ImageF(1, 1, 1, 0.0f)}, 1, 1, name);
+    return upload(context, {ImageF(1, 1, 1, 0.0f)}, FocusRange{0.0f, 1.0f}, 1, 1, name);
 }
 
 } // namespace lf::node

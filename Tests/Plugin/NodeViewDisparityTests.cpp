@@ -4,9 +4,11 @@
 // something in front of the point is left out of the blend. Assets without it draw as before.
 #include "Asset/FolderViewDepth.hpp"
 #include "Asset/LightFieldWriter.hpp"
+#include "Node/ViewDisparityTexture.hpp"
 #include "NodeFixtures.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -150,6 +152,30 @@ TEST_CASE("Per-view disparity puts silhouette pixels on the surface the exact vi
             // The setting off draws exactly what an asset without per-view disparity draws.
             CHECK(f.off.colour.data == f.without.colour.data);
         }
+    }
+}
+
+TEST_CASE("The resident per-view disparity keeps range / 4096 for any focus range",
+          "[node][view-disparity]") {
+    // Stored as a half float of its place in the asset's range (ViewDisparityTexture.hpp): the bound must not
+    // depend on how far the range lies from 0, which a half float of the disparity itself would.
+    for (lf::FocusRange range : {lf::FocusRange{18.5f, 49.0f}, lf::FocusRange{-31.0f, -29.0f},
+                                 lf::FocusRange{100.0f, 100.5f}, lf::FocusRange{-2.0f, 3.0f}}) {
+        CAPTURE(range.min, range.max);
+        const float bound = (range.max - range.min) / 4096.0f;
+        float worst = 0.0f;
+        for (int i = 0; i <= 1000; ++i) {
+            const float d = range.min + (range.max - range.min) * float(i) / 1000.0f;
+            const float stored = glm::unpackHalf1x16(glm::packHalf1x16(node::encodeViewDisparity(d, range)));
+            worst = std::max(worst, std::abs(node::decodeViewDisparity(stored, range) - d));
+        }
+        CHECK(worst <= bound * 1.01f);
+        // Outside the range (no geometry is −d0, beyond the far end) it lands on the range's end, as the
+        // shaders' clamp did.
+        CHECK(node::decodeViewDisparity(node::encodeViewDisparity(range.min - 50.0f, range), range) ==
+              Approx(range.min));
+        CHECK(node::decodeViewDisparity(node::encodeViewDisparity(range.max + 50.0f, range), range) ==
+              Approx(range.max));
     }
 }
 

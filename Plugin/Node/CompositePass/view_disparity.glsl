@@ -10,13 +10,19 @@ bool viewDisparityOn() {
     return params.viewDisparityTolerance > 0.0;
 }
 
-// View (column, row)'s own disparity at its texel holding `at` (view px), the range's far end standing for
-// "no geometry" (−d0).
+// The disparity a stored code stands for: its place in the asset's focus range, shifted to [-0.5, 0.5]
+// (Node/ViewDisparityTexture.hpp, decodeViewDisparity), so it is already inside the range, whose far end stands
+// for "no geometry" (−d0).
+vec4 ownDisparity(vec4 code) {
+    return rays.rangeMin + (code + 0.5) * (rays.rangeMax - rays.rangeMin);
+}
+
+// View (column, row)'s own disparity at its texel holding `at` (view px).
 float ownDisparityAt(vec2 at, vec2 cr) {
     int layer = int(cr.y * rays.gridSize.x + cr.x);
     ivec2 size = textureSize(viewDisparity, 0).xy;
     ivec2 texel = clamp(ivec2(floor(at / float(params.viewDisparityDivisor))), ivec2(0), size - 1);
-    return clamp(texelFetch(viewDisparity, ivec3(texel, layer), 0).r, rays.rangeMin, rays.rangeMax);
+    return ownDisparity(texelFetch(viewDisparity, ivec3(texel, layer), 0)).r;
 }
 
 // What view (column, row) saw where the point of disparity d on the ray projects into it, among the 2 x 2
@@ -32,8 +38,7 @@ vec4 viewVerdict(vec3 p, float d, vec2 cr) {
     }
     float layer = cr.y * rays.gridSize.x + cr.x;
     // No geometry is −d0 (infinitely far): the range's far end stands for it, as it does in the scan.
-    vec4 own =
-        clamp(textureGather(viewDisparity, vec3(at / rays.viewSize, layer), 0), rays.rangeMin, rays.rangeMax);
+    vec4 own = ownDisparity(textureGather(viewDisparity, vec3(at / rays.viewSize, layer), 0));
     float tolerance = params.viewDisparityTolerance;
     vec4 difference = own - d;
     vec4 distance = abs(difference);
