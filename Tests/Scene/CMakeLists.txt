@@ -38,11 +38,13 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
     # (With the views' level of detail, the wide-baseline scan outside the grid, the renderer's focus defaults,
     # issue 12's level spacing, four footprint rays a pixel and, session 8, each ray's focus chosen by the views'
-    # own depth (the capture's, in the folder): 28.51 / 25.59 dB, 3.21 % off at this size, from 26.83 / 21.83 dB,
-    # 4.21 % without it and 23.37 / 18.21 dB, 7.04 % at first; the goals are not met yet. The truth's own focus at
-    # each footprint ray would give 32.16 / 26.60 dB, 1.41 %, docs/benchmarks.md "Session 7", "Session 8".)
+    # own depth (the capture's, in the folder): 28.51 / 25.59 dB, 3.21 % off at this size; session 9, where the
+    # corner views confirm nothing the views that see the point choose, and the box's exit test is exact:
+    # 32.14 / 29.15 dB, 2.02 % (from 26.83 / 21.83 dB, 4.21 % without per-view depth and 23.37 / 18.21 dB,
+    # 7.04 % at first). The median and minimum goals are met, the 1 % is not (the truth's own focus at each
+    # footprint ray gave 32.16 / 26.60 dB, 1.41 %), docs/benchmarks.md "Session 7", "Session 8", "Session 9".)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=28.3 --require psnr_seen_min>=25.3 --require seen_off_fraction<=0.034)
+        --require psnr_seen_median>=31.9 --require psnr_seen_min>=28.9 --require seen_off_fraction<=0.021)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box
