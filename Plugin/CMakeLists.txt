@@ -5,13 +5,18 @@
 lf_add_shader_library(TARGET lf_node_shaders
     SOURCES Node/FocusPass/node_focus.comp
             Node/CompositePass/node_composite_vs.vert Node/CompositePass/node_composite_fs.frag
-    # The temporal prior's focus dispatch and assets with the views' level chain (macros: see node_focus.comp).
+    # The temporal prior's focus dispatch and assets with the views' level chain (macros: see node_focus.comp);
+    # the composite's variants for the level chain, the colour history and per-view disparity (node_composite_fs.frag).
     VARIANTS node_focus_prior=Node/FocusPass/node_focus.comp:LF_NODE_WITH_PRIOR
              node_focus_levels=Node/FocusPass/node_focus.comp:LF_NODE_WITH_LEVELS
              node_focus_prior_levels=Node/FocusPass/node_focus.comp:LF_NODE_WITH_PRIOR+LF_NODE_WITH_LEVELS
              node_composite_fs_levels=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS
              node_composite_fs_history=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_HISTORY
              node_composite_fs_levels_history=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS+LF_NODE_WITH_HISTORY
+             node_composite_fs_vd=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_VIEW_DISPARITY
+             node_composite_fs_levels_vd=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS+LF_NODE_WITH_VIEW_DISPARITY
+             node_composite_fs_history_vd=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_HISTORY+LF_NODE_WITH_VIEW_DISPARITY
+             node_composite_fs_levels_history_vd=Node/CompositePass/node_composite_fs.frag:LF_NODE_WITH_LEVELS+LF_NODE_WITH_HISTORY+LF_NODE_WITH_VIEW_DISPARITY
              view_prepare_rgba8=${PROJECT_SOURCE_DIR}/Shaders/view_prepare.comp:LF_PREPARE_RGBA8
     INCLUDE_DIRS Node/shaders/include Node/FocusPass Node/CompositePass Node/ViewLevels Node/TemporalPrior Node/ColourHistory ${PROJECT_SOURCE_DIR}/Shaders/include)
 

@@ -401,6 +401,7 @@ void LightFieldNode::resolve(DrawItem& item, FrameArena& arena, std::uint64_t fr
                                           float(std::max(settings_.focus.hypotheses - 1, 1));
         c.params.viewDisparityDivisor = asset.viewDisparityDivisor();
     }
+    c.viewDisparity = c.params.viewDisparityTolerance > 0.0f;
 
     // The item's blocks and its snapshot of the asset's view -> slot table (the frame's views are all staged
     // by now).

@@ -32,18 +32,26 @@ float farStep(VkFormat format, DepthConvention depth) {
 }
 
 // The fragment shader's variants (node_composite_fs.frag) by index: bit 0 the views' level chain, bit 1 the
-// colour history.
-constexpr const char* kFragmentVariants[] = {"node_composite_fs", "node_composite_fs_levels",
-                                             "node_composite_fs_history", "node_composite_fs_levels_history"};
+// colour history, bit 2 per-view disparity (without it the per-ray focus choice is compiled out: lavapipe
+// would run its candidates' reads on every ray even where the asset has none).
+constexpr const char* kFragmentVariants[] = {"node_composite_fs",
+                                             "node_composite_fs_levels",
+                                             "node_composite_fs_history",
+                                             "node_composite_fs_levels_history",
+                                             "node_composite_fs_vd",
+                                             "node_composite_fs_levels_vd",
+                                             "node_composite_fs_history_vd",
+                                             "node_composite_fs_levels_history_vd"};
 
 std::size_t variantOf(const CompositeItem& item) {
-    return (item.levels ? 1u : 0u) | (item.history ? 2u : 0u);
+    return (item.levels ? 1u : 0u) | (item.history ? 2u : 0u) | (item.viewDisparity ? 4u : 0u);
 }
 
 gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::RenderPass& pass,
                                    const CompileDesc& desc, bool backdrop, std::size_t variant) {
     const bool levels = (variant & 1u) != 0;
     const bool history = (variant & 2u) != 0;
+    const bool viewDisparity = (variant & 4u) != 0;
     const bool standard = desc.depth == DepthConvention::Standard;
     gpu::GraphicsPipelineDesc pipeline;
     pipeline.vertexSpirv = shaders::lf_node_shaders::spirv("node_composite_vs");
@@ -58,7 +66,8 @@ gpu::GraphicsPipeline makePipeline(const gpu::Context& context, const gpu::Rende
                                 : (standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER);
     pipeline.alphaBlend = true;
     pipeline.name = std::string(backdrop ? "lf::node composite (backdrop)" : "lf::node composite") +
-                    (levels ? " with view levels" : "") + (history ? " with colour history" : "");
+                    (levels ? " with view levels" : "") + (history ? " with colour history" : "") +
+                    (viewDisparity ? " with view disparity" : "");
     return gpu::GraphicsPipeline(context, pipeline);
 }
 

@@ -32,6 +32,7 @@ struct CompositeItem {
     shader::CompositeParams params{};
     bool backdrop = false; // DepthMode::None: drawn first, without depth writes, where the host drew nothing
     bool levels = false;   // the asset has the views' level-of-detail chain
+    bool viewDisparity = false; // each ray's focus chosen by the views' own disparity (params' tolerance > 0)
     ColourHistory* history = nullptr; // the instance's colour history for this camera, where it is on
     ItemBuffers buffers;
     VkDescriptorSet set = VK_NULL_HANDLE; // from writeSet
@@ -74,8 +75,9 @@ private:
         gpu::GraphicsPipeline backdrop; // depth tested against the cleared far value, not written
     };
     // By variant (variantOf): [0] for assets without the views' level chain (made at compile), [1] with it,
-    // [2] and [3] the same with the colour history (made on first use).
-    std::array<std::optional<Pipelines>, 4> pipelines_;
+    // [2] and [3] the same with the colour history, [4]-[7] those with per-view disparity (made on first
+    // use).
+    std::array<std::optional<Pipelines>, 8> pipelines_;
 };
 
 } // namespace lf::node

@@ -14,6 +14,8 @@
 // view that saw something in front of the point is left out of the blend.
 // Variants node_composite_fs_history and _levels_history (LF_NODE_WITH_HISTORY): the instance's colour history
 // steadies the blend (ColourHistory/colour_history.glsl).
+// Variants *_vd (LF_NODE_WITH_VIEW_DISPARITY): only those choose each ray's focus by the views' own disparity;
+// the others compile it out (view_disparity.glsl), so assets without it pay nothing for it.
 #extension GL_GOOGLE_include_directive : require
 #include "lf_shared.h"
 #include "composite_params.h"

@@ -6,6 +6,32 @@
 #ifndef LF_NODE_VIEW_DISPARITY_GLSL
 #define LF_NODE_VIEW_DISPARITY_GLSL
 
+#ifndef LF_NODE_WITH_VIEW_DISPARITY
+// The variants without it (an asset without per-view disparity, or the setting 0; CompositePass.cpp): the
+// same calls, each what the full code gives when off, so such assets draw exactly as before at none of its
+// cost.
+struct FocusCandidates {
+    bool differ;
+};
+
+FocusCandidates focusCandidates(vec2 mapPosition) {
+    return FocusCandidates(false);
+}
+
+float chooseFocus(Ray ray, Coverage c, float d, FocusCandidates f) {
+    return d;
+}
+
+vec4 cornerVisibility(vec3 p, vec4 cell) {
+    return vec4(1.0);
+}
+
+bool beyondBoxOf(Ray ray, Coverage c, float d) {
+    return beyondBox(ray, c, d);
+}
+
+#else
+
 bool viewDisparityOn() {
     return params.viewDisparityTolerance > 0.0;
 }
@@ -293,5 +319,7 @@ vec4 cornerVisibility(vec3 p, vec4 cell) {
     }
     return visible;
 }
+
+#endif // LF_NODE_WITH_VIEW_DISPARITY
 
 #endif
