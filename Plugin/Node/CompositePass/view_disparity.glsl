@@ -103,6 +103,12 @@ void addVerdict(inout Support s, inout float sum, vec3 p, float d, vec2 cr) {
     s.agreeing += verdict.x;
 }
 
+// s with `refined` set from `sum`, the agreeing views' own disparity (d where none agrees).
+Support withRefined(Support s, float sum, float d) {
+    s.refined = s.agreeing > 0.0 ? sum / s.agreeing : d;
+    return s;
+}
+
 // The support of the ray's four corner views.
 Support viewSupport(Ray ray, vec4 cell, float d) {
     vec3 p = pointAtDisparity(ray, d);
@@ -111,8 +117,7 @@ Support viewSupport(Ray ray, vec4 cell, float d) {
     for (int i = 0; i < 4; ++i) {
         addVerdict(s, sum, p, d, cellCorner(cell, i).yz);
     }
-    s.refined = s.agreeing > 0.0 ? sum / s.agreeing : d;
-    return s;
+    return withRefined(s, sum, d);
 }
 
 // The support of the nearest views that see the point of disparity d (the cell slid into the point's
@@ -129,8 +134,7 @@ Support seeingViewSupport(Ray ray, vec4 cell, float d) {
             addVerdict(s, sum, p, d, cr);
         }
     }
-    s.refined = s.agreeing > 0.0 ? sum / s.agreeing : d;
-    return s;
+    return withRefined(s, sum, d);
 }
 
 // A surface on the ray: some corner view saw the point and none saw through it.
@@ -158,12 +162,16 @@ FocusCandidates focusCandidates(vec2 mapPosition) {
     return f;
 }
 
+// The depth (along −Z, asset space) where the ray leaves the proxy.
+float exitDepth(Ray ray, Coverage c) {
+    return -(ray.origin.z + c.tMax * ray.direction.z);
+}
+
 // The view disparity along the ray's part inside the box, near to far: from its entry (clamped to the range's
 // near end) to its exit.
 vec2 boxDisparities(Ray ray, Coverage c) {
     float near = disparityInterval(ray, c).y;
-    float zExit = -(ray.origin.z + c.tMax * ray.direction.z);
-    return vec2(near, clamp(disparityOfDepth(zExit), rays.rangeMin, near));
+    return vec2(near, clamp(disparityOfDepth(exitDepth(ray, c)), rays.rangeMin, near));
 }
 
 // The first surface view cr shows along the ray between disparities `range` (near, far): a march through the
@@ -307,8 +315,7 @@ bool beyondBoxOf(Ray ray, Coverage c, float d) {
     if (!viewDisparityOn()) {
         return beyondBox(ray, c, d);
     }
-    float zExit = -(ray.origin.z + c.tMax * ray.direction.z);
-    return rays.proxy == LF_NODE_PROXY_BOX && depthOfDisparity(d) > zExit + 1e-6;
+    return rays.proxy == LF_NODE_PROXY_BOX && depthOfDisparity(d) > exitDepth(ray, c) + 1e-6;
 }
 
 // Which of the four corner views saw the point p of the ray's focus (1) or something in front of it (0: the
