@@ -81,8 +81,11 @@ int main(int argc, char** argv) {
         lf::content::placementScene(assets.window, false, 0.0f)
             .write(out / "window_eval.gltf", lf::scene::GltfLayout::Embedded);
         // The orbit sees the box from 3 box widths: its views are drawn minified 2-3x, where sampling them
-        // at one level aliases the printed book and the tiles (-4 dB at +-12 degrees, docs/benchmarks.md).
-        lf::content::placementScene(assets.box, true, assets.boxDepth, {{"level_of_detail", true}})
+        // at one level aliases the printed book and the tiles (-4 dB at +-12 degrees, docs/benchmarks.md),
+        // and from its sides, where the bowl's and the table's silhouettes need more than four rays a pixel
+        // (1.28 -> 0.70 % of the seen pixels off, docs/benchmarks.md "Issue 11, session 10").
+        lf::content::placementScene(assets.box, true, assets.boxDepth,
+                                    {{"level_of_detail", true}, {"footprint_samples", 16}})
             .write(out / "box_eval.gltf", lf::scene::GltfLayout::Embedded);
         std::printf(
             "lf-scene-content: wrote %s/depth_study.glb, still_life.glb, gallery.gltf, window_eval.gltf and "

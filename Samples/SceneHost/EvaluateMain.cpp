@@ -32,6 +32,7 @@ struct EvaluationArguments {
     std::vector<int> compareScanPeriods;
     std::optional<double> historyWeight, historyMargin, lodBias;
     int priorSteps = 0;
+    int footprintSamples = 0; // 0: the scene's or the node's
 };
 
 Command evaluationCommand(EvaluationArguments& a) {
@@ -100,6 +101,8 @@ Command evaluationCommand(EvaluationArguments& a) {
               "(\"<path> [no lod spacing]\", NodeSettings::levelSpacing), interleaved")
         .flag("compare-history", a.compareHistory,
               "also measure each path with the colour history toggled (\"<path> [history]\"), interleaved")
+        .integer("footprint-samples", "N", a.footprintSamples, {1, 16},
+                 "rays per pixel in every placement's composite: 1, 4 or 16 (NodeSettings::footprintSamples)")
         .flag("compare-footprint", a.compareFootprint,
               "also measure each path with one ray a pixel in the composite (\"<path> [one ray]\", "
               "NodeSettings::footprintSamples 1), interleaved")
@@ -110,7 +113,8 @@ Command evaluationCommand(EvaluationArguments& a) {
         .flag("compare-precomputed", a.comparePrecomputed,
               "also measure each path with every placement's precomputed focus (\"<path> [precomputed]\")")
         .section("ground truth")
-        .integer("supersample", "N", s.supersample, {1, 8}, "render the truth at N x N samples a pixel")
+        .integer("supersample", "N", s.supersample, {1, 16},
+                 "render the truth at N x N samples a pixel (default 8, where it has converged)")
         .defaultText("the captures'")
         .section("cost")
         .integer("timing-runs", "N", s.timingRuns, {1, 100},
@@ -143,6 +147,12 @@ Command evaluationCommand(EvaluationArguments& a) {
                 base.levelBias = float(*a.lodBias);
             if (a.priorSteps > 0)
                 base.priorSteps = a.priorSteps;
+            if (a.footprintSamples != 0 && a.footprintSamples != 1 && a.footprintSamples != 4 &&
+                a.footprintSamples != 16)
+                throw lf::cli::UsageError("--footprint-samples: 1, 4 or 16, got " +
+                                          std::to_string(a.footprintSamples));
+            if (a.footprintSamples > 0)
+                base.footprintSamples = a.footprintSamples;
             a.settings.variants = {{"", base}};
             if (a.comparePrior) {
                 PassOptions other = base;

@@ -46,7 +46,6 @@ void requireSameGrid(const GridMetadata& asset, const GridMetadata& capture) {
 
 InSceneTruth::InSceneTruth(gpu::Context& context, const scene::Scene& host,
                            const std::vector<DrawnPlacement>& drawn, int supersample) {
-    int captureSupersample = 0;
     for (std::size_t i = 0; i < host.lightFields.size(); ++i) {
         const scene::LightFieldPlacement& placement = host.lightFields[i];
         const std::string field = host.source.string() + ": " + placementField(placement) + ".source";
@@ -64,7 +63,6 @@ InSceneTruth::InSceneTruth(gpu::Context& context, const scene::Scene& host,
                 requireSameGrid(d.grid, source.visibility->grid());
                 animation = source.visibility->animation();
                 time = source.visibility->time();
-                captureSupersample = std::max(captureSupersample, source.visibility->supersample());
                 source.blendFocus = float(
                     d.grid.spacingX * d.grid.focalLengthX() / source.visibility->distance() - d.grid.d0);
             } else {
@@ -77,7 +75,7 @@ InSceneTruth::InSceneTruth(gpu::Context& context, const scene::Scene& host,
         }
         sources_.push_back(std::move(source));
     }
-    supersample_ = supersample > 0 ? supersample : captureSupersample > 0 ? captureSupersample : 2;
+    supersample_ = supersample > 0 ? supersample : kDefaultSupersample;
     rasteriser_ = std::make_unique<scene::SceneRasteriser>(context, host);
 }
 

@@ -2,7 +2,10 @@
 // The ground truth of a host frame and the masks its metrics are taken over (DESIGN §3 "Measured in place"):
 // the host's opaque scene and every placement's captured scene (LF_light_field.source, clipped to its proxy,
 // Scene/PlacedSource.hpp) rasterised at `supersample` times the frame's size, composited by depth and
-// box-filtered as the capture filtered its views. Per pixel:
+// box-filtered: by default 8 x 8 samples a pixel, where the truth has converged (docs/scene-host.md "How many
+// samples the truth needs": at 2 x 2, the views' own filter, the truth itself was 2-3.5 % of the box's seen
+// pixels off by more than 0.1 from its 8 x 8 self, more than the 1 % the evaluation's goal allows). Per
+// pixel:
 //   covered  every sample's ray meets one placement's proxy before any host geometry (the pixels the light
 //            field is drawn on);
 //   seen     covered, and every sample's truth was seen by some grid view of that placement's capture (from
@@ -29,7 +32,8 @@ struct TruthFrame {
 class InSceneTruth {
 public:
     // Every placement of `host` must name its source (else lf::Error naming the field); `drawn` are the
-    // placements as the light field pass draws them. `supersample` 0: the largest of the captures'.
+    // placements as the light field pass draws them. `supersample` 0: kDefaultSupersample.
+    static constexpr int kDefaultSupersample = 8;
     InSceneTruth(gpu::Context& context, const scene::Scene& host, const std::vector<DrawnPlacement>& drawn,
                  int supersample = 0);
     ~InSceneTruth();

@@ -96,6 +96,8 @@ struct PassOptions {
     // GPU timestamps between the node's passes (NodeSettings::passTimestamps); also on with
     // LF_NODE_PASS_TIMES=1 in the environment.
     bool passTimestamps = false;
+
+    bool operator==(const PassOptions&) const = default;
 };
 
 // Loads every asset the scene places and prepares their instances. Errors name the glTF file and the

@@ -62,11 +62,11 @@ node::DepthMode depthModeOption(const std::string& field, const std::string& tex
     fail(Errc::BadAsset, field, ": '", text, "' is not a depth mode (exact, proxy, none)");
 }
 
-// The composite's rays per pixel (NodeSettings::footprintSamples): 1 or 4.
+// The composite's rays per pixel (NodeSettings::footprintSamples): 1, 4 or 16.
 int footprintSamplesOption(const std::string& field, const std::string& value) {
-    const float samples = numberOption(field, value, 1.0f, 4.0f);
-    if (samples != 1.0f && samples != 4.0f)
-        fail(Errc::BadAsset, field, ": expected 1 or 4 (rays per pixel), got ", samples);
+    const float samples = numberOption(field, value, 1.0f, 16.0f);
+    if (samples != 1.0f && samples != 4.0f && samples != 16.0f)
+        fail(Errc::BadAsset, field, ": expected 1, 4 or 16 (rays per pixel), got ", samples);
     return int(samples);
 }
 

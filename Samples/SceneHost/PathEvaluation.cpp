@@ -245,9 +245,9 @@ EvaluationResult evaluateScene(const EvaluationSettings& settings, const Progres
         std::vector<Measured> measured;
         for (const EvaluationSettings::Variant& variant : settings.variants) {
             Measured m;
-            const bool plain = !variant.options.temporalPrior && !variant.options.levelOfDetail &&
-                               !variant.options.focus && !variant.options.footprintSamples &&
-                               !variant.options.viewDisparityTolerance && !settings.passTimes;
+            // The pass made to resolve the scene has no options: only a variant with none may reuse it
+            // (every option, not a list of some, or a new one is silently measured without it).
+            const bool plain = optionsOf(variant) == PassOptions{};
             m.pass = plain && firstPass ? std::move(firstPass)
                                         : createLightFieldPass(context, scene, optionsOf(variant));
             m.result.name = variant.label.empty() ? path.name : path.name + " [" + variant.label + "]";

@@ -26,7 +26,7 @@ struct EvaluationSettings {
     std::optional<float> fps; // frames per second of camera motion; default: the path's, else 24
     int width = 128;
     int height = 128;
-    int supersample = 0;                             // of the ground truth; 0: the captures'
+    int supersample = 0;                             // of the ground truth; 0: InSceneTruth's default (8)
     std::optional<std::filesystem::path> saveFolder; // every frame as PNG: node, blend, truth, masks, error
     std::optional<std::filesystem::path> writePaths; // each path's keys as JSON camera paths
     // DIR/<path>.mp4: the variants' node frames side by side, in the variants' order (issue 12 must-show 5)

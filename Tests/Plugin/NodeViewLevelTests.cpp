@@ -195,6 +195,8 @@ TEST_CASE("Footprint samples bring a minified window closer to a supersampled re
     const node::RunnerFrame four = render(false, 4);
     const node::RunnerFrame oneLevels = render(true, 1);
     const node::RunnerFrame fourLevels = render(true, 4);
+    const node::RunnerFrame sixteen = render(false, 16);
+    const node::RunnerFrame sixteenLevels = render(true, 16);
     requireCleanValidation(small, *node);
     const auto [reference, mask] = supersampledReference(lightField, camera);
     int covered = 0;
@@ -202,15 +204,22 @@ TEST_CASE("Footprint samples bring a minified window closer to a supersampled re
     const double psnrFour = coveredPsnr(four.colour, reference, mask, covered);
     const double psnrOneLevels = coveredPsnr(oneLevels.colour, reference, mask, covered);
     const double psnrFourLevels = coveredPsnr(fourLevels.colour, reference, mask, covered);
-    INFO("covered " << covered << " px: one ray " << psnrOne << " dB, four " << psnrFour
-                    << " dB; with levels one " << psnrOneLevels << " dB, four " << psnrFourLevels << " dB");
+    const double psnrSixteen = coveredPsnr(sixteen.colour, reference, mask, covered);
+    const double psnrSixteenLevels = coveredPsnr(sixteenLevels.colour, reference, mask, covered);
+    INFO("covered " << covered << " px: one ray " << psnrOne << " dB, four " << psnrFour << " dB, sixteen "
+                    << psnrSixteen << " dB; with levels one " << psnrOneLevels << " dB, four "
+                    << psnrFourLevels << " dB, sixteen " << psnrSixteenLevels << " dB");
     REQUIRE(covered >= 50);
     CHECK(psnrFour > psnrOne + 1.0);
     CHECK(psnrFourLevels > psnrOneLevels);
-    // Only 1 and 4 rays a pixel are drawn.
+    // The reference is a 4 x 4 box over each pixel: 16 rays (all of them wherever the pixel has an edge)
+    // come closer to it than 4.
+    CHECK(psnrSixteen > psnrFour);
+    CHECK(psnrSixteenLevels > psnrFourLevels);
+    // Only 1, 4 and 16 rays a pixel are drawn.
     settings.footprintSamples = 2;
     CHECK_THROWS_WITH(node->setSettings(settings),
-                      Catch::Matchers::Contains("footprintSamples must be 1 or 4"));
+                      Catch::Matchers::Contains("footprintSamples must be 1, 4 or 16"));
 }
 
 TEST_CASE("A streamed asset with the level chain renders as a resident one", "[node][gpu][lod]") {

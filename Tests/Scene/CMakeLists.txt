@@ -25,10 +25,13 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
     set(LF_EVAL_OUT ${CMAKE_BINARY_DIR}/scene-eval)
     set(LF_EVAL_ARGS --size 128x128 --fps 1.25 --plots ${LF_EVAL_OUT})
     # Must-show 2: the window along the dolly and the sweep, over the pixels some grid view saw.
-    # (Today at this size, with the node's defaults, four footprint rays a pixel among them: dolly 37.57 / 36.13 dB,
-    # +3.84 dB over the blend; sweep 38.11 / 37.04, +5.79 dB. The goals are met, so the test asserts them too.)
+    # (Today at this size, with the node's defaults, four footprint rays a pixel among them, against the truth at
+    # its default 8 x 8 samples a pixel (session 10; docs/scene-host.md "How many samples the truth needs"):
+    # dolly 41.17 / 37.87 dB, +5.20 dB over the blend; sweep 40.74 / 39.98, +7.75 dB. Against session 9's 3 x 3
+    # truth, the same frames: 37.57 / 36.13, +3.84; 38.11 / 37.04, +5.79. The goals are met, so the test asserts
+    # them too.)
     set(LF_EVAL_WINDOW_TODAY
-        --require psnr_seen_median>=37.3 --require psnr_seen_min>=35.8 --require gain_over_blend_seen_db>=3.5)
+        --require psnr_seen_median>=40.5 --require psnr_seen_min>=37.5 --require gain_over_blend_seen_db>=5.0)
     set(LF_EVAL_WINDOW_GOAL
         --require psnr_seen_median>=35 --require psnr_seen_min>=31 --require gain_over_blend_seen_db>=3)
     add_test(NAME lf_scene_eval_window
@@ -37,19 +40,21 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
                      ${LF_EVAL_WINDOW_GOAL})
     # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
     # (With the views' level of detail, the wide-baseline scan outside the grid, the renderer's focus defaults,
-    # issue 12's level spacing, four footprint rays a pixel and, session 8, each ray's focus chosen by the views'
-    # own depth (the capture's, in the folder): 28.51 / 25.59 dB, 3.21 % off at this size; session 9, where the
-    # corner views confirm nothing the views that see the point choose, and the box's exit test is exact:
-    # 32.14 / 29.15 dB, 2.02 % (from 26.83 / 21.83 dB, 4.21 % without per-view depth and 23.37 / 18.21 dB,
-    # 7.04 % at first). The median and minimum goals are met, the 1 % is not (the truth's own focus at each
-    # footprint ray gave 32.16 / 26.60 dB, 1.41 %), docs/benchmarks.md "Session 7", "Session 8", "Session 9".)
+    # issue 12's level spacing, footprint rays and, session 8, each ray's focus chosen by the views' own depth
+    # (the capture's, in the folder); session 9, where the corner views confirm nothing the views that see the
+    # point choose, and the box's exit test is exact; session 10, the truth at 8 x 8 samples a pixel, where it
+    # has converged (the 2 x 2 truth was itself 2-3.5 % off from it), and the box's placement at 16 footprint
+    # rays a pixel: 40.52 / 32.30 dB, 0.70 % off at this size (four rays: 37.91 / 31.33 dB, 1.28 %; against
+    # the 2 x 2 truth of session 9: 32.15 / 29.17 dB, 2.02 %). Every goal is met, so the test asserts them too;
+    # docs/benchmarks.md "Issue 11, session 10".)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=31.9 --require psnr_seen_min>=28.9 --require seen_off_fraction<=0.021)
+        --require psnr_seen_median>=40.2 --require psnr_seen_min>=32.0 --require seen_off_fraction<=0.0075)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box
              COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/box_eval.gltf --path orbit
-                     ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-box.json ${LF_EVAL_BOX_TODAY})
+                     ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-box.json ${LF_EVAL_BOX_TODAY}
+                     ${LF_EVAL_BOX_GOAL})
     set_tests_properties(lf_scene_eval_window lf_scene_eval_box PROPERTIES TIMEOUT 300
                          LABELS "scene;end-to-end" ENVIRONMENT "LF_DEVICE=cpu")
     # Must-show 6 as users meet it: an out-of-range path file is one error line naming the file and the field,

@@ -5,6 +5,7 @@
 #include "Core/TestFiles.hpp"
 #include "EvaluationReport.hpp"
 #include "Gpu/GpuTestSupport.hpp"
+#include "InSceneTruth.hpp"
 #include "PathEvaluation.hpp"
 #include "Scene/CaptureVisibility.hpp"
 #include "Scene/LightFieldExtension.hpp"
@@ -75,7 +76,7 @@ TEST_CASE("the in-scene evaluation scores a placement along a dolly and a JSON p
     const host::EvaluationResult result = host::evaluateScene(settings);
     REQUIRE(result.validationMessages == 0);
     REQUIRE(result.seenDecided);
-    REQUIRE(result.supersample == 2); // the capture's
+    REQUIRE(result.supersample == host::InSceneTruth::kDefaultSupersample);
     REQUIRE(result.paths.size() == 1);
     const host::PathResult& dolly = result.paths[0];
     REQUIRE(dolly.frames.size() == 3);

@@ -133,10 +133,10 @@ TEST_CASE("a temporal_follow_steps option out of 0..16 names the glTF file and t
                        "'17' is not a number in 0..16");
 }
 
-TEST_CASE("a footprint_samples option other than 1 or 4 names the glTF file and the option",
+TEST_CASE("a footprint_samples option other than 1, 4 or 16 names the glTF file and the option",
           "[scene][host][errors]") {
     requireOptionError("scene-host-footprint-samples", {{"footprint_samples", 2}}, "footprint_samples",
-                       "expected 1 or 4 (rays per pixel), got 2");
+                       "expected 1, 4 or 16 (rays per pixel), got 2");
 }
 
 TEST_CASE("camera paths read and reject bad fields by name", "[scene][host][errors]") {

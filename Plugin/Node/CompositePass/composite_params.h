@@ -23,7 +23,7 @@ struct CompositeParams {
     float depthNear;      // the depth of a point at or behind the camera (a camera inside the box)
     float blendSigma;     // occlusion-aware blending (view_blend.h, FocusSettings::blendSigma); 0 = off
     int resampling;       // LF_RESAMPLING_* (lf_shared.h, FocusSettings::resampling)
-    int footprintSamples; // rays per target pixel at its focus: 1, or 4 (NodeSettings::footprintSamples)
+    int footprintSamples; // rays per target pixel at its focus: 1, 4 or 16 (NodeSettings::footprintSamples)
     // Each ray's focus by the views' own disparity (binding 4; NodeSettings::viewDisparityTolerance): the
     // tolerance in disparity px within which a corner view's own disparity agrees with a point; 0 = off.
     float viewDisparityTolerance;

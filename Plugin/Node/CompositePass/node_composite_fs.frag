@@ -140,6 +140,22 @@ bool footprintRay(vec2 position, float d, FocusCandidates f, out vec3 shown, out
     return cornersAt(ray, c, d, p, x, weights, visible) && blendCorners(c, x, weights, visible, shown, alpha);
 }
 
+// Where the footprint's rays go (NodeSettings::footprintSamples): with 4, a 2 x 2 box at +-1/4 px; with 16,
+// the cells of a 4 x 4 box, the four of a rotated grid first (one in each row and column), so that where those
+// four agree the pixel takes them alone (kFootprintAgreement) and every other pixel all 16.
+const int kFootprintOrder[16] = int[16](4, 2, 11, 13, 0, 1, 3, 5, 6, 7, 8, 9, 10, 12, 14, 15);
+vec2 footprintOffset(int i, int samples) {
+    if (samples == 4) {
+        return vec2((i & 1) != 0 ? 0.25 : -0.25, (i & 2) != 0 ? 0.25 : -0.25);
+    }
+    int cell = kFootprintOrder[i];
+    return (vec2(float(cell % 4), float(cell / 4)) + 0.5) / 4.0 - 0.5;
+}
+// 16 rays: the first four stand for the pixel where all or none meet the proxy and their colours lie within
+// this of each other in every channel (a pixel with no edge in it). 0.02 / 0.05 / 0.1 gave the box orbit
+// 40.87 / 40.52 / 40.42 dB median, 0.69 / 0.70 / 0.70 % off (docs/benchmarks.md "Issue 11, session 10").
+const float kFootprintAgreement = 0.05;
+
 void main() {
     vec2 pixel = gl_FragCoord.xy;
     Ray ray = rayThrough(pixel);
@@ -148,10 +164,11 @@ void main() {
     float d = sampleMap(mapPosition);
     FocusCandidates candidates = focusCandidates(mapPosition);
     float centreD = chooseFocus(ray, c, d, candidates);
-    bool footprint = params.footprintSamples == 4;
+    bool footprint = params.footprintSamples > 1;
 #ifdef LF_NODE_WITH_LEVELS
-    // With four rays a pixel, each filters half the pixel's footprint.
-    gLevel = viewLevelAt((footprint ? 0.5 : 1.0) * viewLevelSpread(pixel), -pointOfDisparity(ray, c, d).z);
+    // With 4 (16) rays a pixel, each filters half (a quarter of) the pixel's footprint.
+    float share = params.footprintSamples == 16 ? 0.25 : footprint ? 0.5 : 1.0;
+    gLevel = viewLevelAt(share * viewLevelSpread(pixel), -pointOfDisparity(ray, c, d).z);
 #endif
     vec3 shown, p, x[4];
     float alpha;
@@ -159,8 +176,8 @@ void main() {
     bool hit = cornersAt(ray, c, centreD, p, x, weights, visible) && blendCorners(c, x, weights, visible, shown, alpha);
     vec3 surface = ray.origin + c.tMin * ray.direction; // where the ray enters the proxy
     if (footprint) {
-        // The pixel's footprint (docs/node.md "Footprint samples"): a 2 x 2 box of rays at the pixel's focus
-        // (each at its own, chosen among the pixel's candidates, where the asset has per-view disparity),
+        // The pixel's footprint (docs/node.md "Footprint samples"): a 2 x 2 or 4 x 4 box of rays at the pixel's
+        // focus (each at its own, chosen among the pixel's candidates, where the asset has per-view disparity),
         // the filter a supersampled frame has, so a pixel that spans several view texels, fine print or a
         // silhouette is filtered rather than point-sampled. A ray that misses the proxy or crosses the box
         // empty adds neither colour nor coverage. Near the captured aperture's border the centre ray's fade
@@ -168,11 +185,20 @@ void main() {
         vec3 sum = vec3(0.0);
         float covered = 0.0;
         float hits = 0.0;
-        for (int i = 0; i < 4; ++i) {
-            vec2 offset = vec2((i & 1) != 0 ? 0.25 : -0.25, (i & 2) != 0 ? 0.25 : -0.25);
+        vec3 lo = vec3(1.0e9), hi = vec3(-1.0e9);
+        int taken = params.footprintSamples;
+        for (int i = 0; i < params.footprintSamples; ++i) {
+            vec3 spread = hi - lo;
+            if (i == 4 && (hits == 0.0 || hits == 4.0) && max(max(spread.r, spread.g), spread.b) <= kFootprintAgreement) {
+                taken = 4;
+                break;
+            }
+            vec2 offset = footprintOffset(i, params.footprintSamples);
             vec3 sampleColour, sampleP, sampleSurface;
             float sampleAlpha;
             if (footprintRay(pixel + offset, d, candidates, sampleColour, sampleAlpha, sampleP, sampleSurface)) {
+                lo = min(lo, sampleColour);
+                hi = max(hi, sampleColour);
                 sum += sampleAlpha * sampleColour;
                 covered += sampleAlpha;
                 hits += 1.0;
@@ -182,7 +208,7 @@ void main() {
                 surface = hit ? surface : sampleSurface;
             }
         }
-        alpha = hit ? alpha * 0.25 * hits : 0.25 * covered;
+        alpha = hit ? alpha * hits / float(taken) : covered / float(taken);
 #ifdef LF_NODE_WITH_HISTORY
         if (!hit) { // the centre ray gives the history nothing
             weights = vec4(0.0);
