@@ -254,11 +254,17 @@ bool seenSurface(Ray ray, Coverage c, vec4 cell, float d, FocusCandidates f, out
 // The ray's focus (docs/node.md "Per-view disparity"): among the map's own value d, its 3 x 3 candidates and
 // the corner views' own surfaces along the ray, the nearest surface (isSurface: the first one the ray meets
 // hides every farther one); where the corner views confirm none, the nearest surface the views that see the
-// point saw (seenSurface); else the candidate the corner views bear out best (ties to d, then to the
-// candidate nearest d); then moved to the agreeing views' own disparity. d itself where the candidates do not
-// differ. (The variants measured on the way, each step alone: docs/benchmarks.md, issue 11's box, session 8.)
+// point saw (seenSurface), and for a ray outside the grid that surface first; else the candidate the corner
+// views bear out best (ties to d, then to the candidate nearest d); then moved to the agreeing views' own
+// disparity. d itself where the candidates do not differ and the ray is inside the grid. (The variants measured
+// on the way, each step alone: docs/benchmarks.md, issue 11's box, sessions 8 and 10.)
 float chooseFocus(Ray ray, Coverage c, float d, FocusCandidates f) {
-    if (!f.differ || !c.valid) {
+    // A ray that meets the camera plane outside the grid (the box seen from its side) is asked even where the
+    // map's candidates agree: its corner views are the grid's edge, which see its points from far off their
+    // own rays, and a focus map that settled on one wrong surface there agrees with itself.
+    bool outsideGrid =
+        any(lessThan(c.position, vec2(0.0))) || any(greaterThan(c.position, vec2(rays.gridSize) - 1.0));
+    if ((!f.differ && !(viewDisparityOn() && outsideGrid)) || !c.valid) {
         return d;
     }
     vec4 cell = gridCell(c.position);
@@ -300,8 +306,12 @@ float chooseFocus(Ray ray, Coverage c, float d, FocusCandidates f) {
             bestSupport = s;
         }
     }
+    // Outside the grid the views that see the point choose first, not only where the corner views confirm
+    // nothing: a surface the grid's edge views bear out is not the nearest the ray meets there (the orbit at
+    // +45..+55 degrees, where the book's face was drawn with the table behind it: 25.26 / 24.70 dB, 3.00 % off
+    // -> 31.52 / 29.33 dB, 1.00 %; docs/benchmarks.md "Issue 11, session 10").
     float seen;
-    if (surface < -3.0e38 && seenSurface(ray, c, cell, d, f, seen)) {
+    if ((surface < -3.0e38 || outsideGrid) && seenSurface(ray, c, cell, d, f, seen)) {
         return seen;
     }
     return surface > -3.0e38 ? surfaceRefined : bestSupport.refined;
