@@ -15,9 +15,10 @@ target_compile_definitions(lf_tests_scene PRIVATE LF_TEST_DATA="${PROJECT_SOURCE
     LF_CONTENT_SCENES="${LF_CONTENT_DIR}/scenes")
 
 # The in-scene evaluation (issue 11 item 5, issue 12 item 1) on the build's own content: lightfield-scene-eval
-# renders the evaluation scenes along generated camera paths (128 x 128, 6 frames a path) with the light field
-# drawn by the node and its captured scene rasterised in place, and exits 3 when a --require goal is missed
-# (about 25 s and 15 s on lavapipe; docs/benchmarks.md has the 24 fps runs). The *_TODAY goals are what the
+# renders the evaluation scenes along generated camera paths (128 x 128; the window's two paths 6 frames each,
+# the box's orbit at its 24 fps) with the light field drawn by the node and its captured scene rasterised in
+# place, and exits 3 when a --require goal is missed (about 20 s and 100 s on lavapipe; docs/benchmarks.md
+# has the window's 24 fps runs). The *_TODAY goals are what the
 # renderer achieves today, a little below the figures of these very runs (docs/benchmarks.md, "before"), so a
 # regression fails. The *_GOAL lists are issue 11's must-shows: once the renderer meets one, use it in the
 # add_test below instead of (or beside) today's.
@@ -38,23 +39,25 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
              COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/window_eval.gltf --path dolly --path sweep
                      ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-window.json ${LF_EVAL_WINDOW_TODAY}
                      ${LF_EVAL_WINDOW_GOAL})
-    # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw.
+    # Must-show 3: the box along the +-60 degree orbit, over the pixels some grid view saw, at the orbit's own
+    # 24 fps (97 frames, every 1.25 degrees: the six frames of 1.25 fps missed a dip at +45..+55 degrees).
     # (With the views' level of detail, the wide-baseline scan outside the grid, the renderer's focus defaults,
     # issue 12's level spacing, footprint rays and, session 8, each ray's focus chosen by the views' own depth
     # (the capture's, in the folder); session 9, where the corner views confirm nothing the views that see the
     # point choose, and the box's exit test is exact; session 10, the truth at 8 x 8 samples a pixel, where it
-    # has converged (the 2 x 2 truth was itself 2-3.5 % off from it), and the box's placement at 16 footprint
-    # rays a pixel: 40.52 / 32.30 dB, 0.70 % off at this size (four rays: 37.91 / 31.33 dB, 1.28 %; against
-    # the 2 x 2 truth of session 9: 32.15 / 29.17 dB, 2.02 %). Every goal is met, so the test asserts them too;
+    # has converged (the 2 x 2 truth was itself 2-3.5 % off from it), the box's placement at 16 footprint rays
+    # a pixel, and outside the grid the views that see the point choose first: 38.38 / 29.33 dB, 0.59 % off
+    # (before that rule 36.03 / 24.52 dB, 1.03 %; the six frames at 1.25 fps 42.81 / 32.86 dB, 0.37 %, against
+    # session 9's 2 x 2 truth 32.15 / 29.17 dB, 2.02 %). Every goal is met, so the test asserts them too;
     # docs/benchmarks.md "Issue 11, session 10".)
     set(LF_EVAL_BOX_TODAY
-        --require psnr_seen_median>=40.2 --require psnr_seen_min>=32.0 --require seen_off_fraction<=0.0075)
+        --require psnr_seen_median>=38.0 --require psnr_seen_min>=29.0 --require seen_off_fraction<=0.0065)
     set(LF_EVAL_BOX_GOAL
         --require psnr_seen_median>=30 --require psnr_seen_min>=26 --require seen_off_fraction<=0.01)
     add_test(NAME lf_scene_eval_box
-             COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/box_eval.gltf --path orbit
-                     ${LF_EVAL_ARGS} --json ${CMAKE_BINARY_DIR}/scene-eval-box.json ${LF_EVAL_BOX_TODAY}
-                     ${LF_EVAL_BOX_GOAL})
+             COMMAND lightfield-scene-eval ${LF_CONTENT_DIR}/scenes/box_eval.gltf --path orbit --size 128x128
+                     --fps 24 --plots ${LF_EVAL_OUT} --json ${CMAKE_BINARY_DIR}/scene-eval-box.json
+                     ${LF_EVAL_BOX_TODAY} ${LF_EVAL_BOX_GOAL})
     set_tests_properties(lf_scene_eval_window lf_scene_eval_box PROPERTIES TIMEOUT 300
                          LABELS "scene;end-to-end" ENVIRONMENT "LF_DEVICE=cpu")
     # Must-show 6 as users meet it: an out-of-range path file is one error line naming the file and the field,
