@@ -189,7 +189,8 @@ void main() {
         int taken = params.footprintSamples;
         for (int i = 0; i < params.footprintSamples; ++i) {
             vec3 spread = hi - lo;
-            if (i == 4 && (hits == 0.0 || hits == 4.0) && max(max(spread.r, spread.g), spread.b) <= kFootprintAgreement) {
+            bool allOrNone = hits == 0.0 || hits == 4.0;
+            if (i == 4 && allOrNone && max(max(spread.r, spread.g), spread.b) <= kFootprintAgreement) {
                 taken = 4;
                 break;
             }
