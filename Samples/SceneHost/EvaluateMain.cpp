@@ -114,8 +114,8 @@ Command evaluationCommand(EvaluationArguments& a) {
               "also measure each path with every placement's precomputed focus (\"<path> [precomputed]\")")
         .section("ground truth")
         .integer("supersample", "N", s.supersample, {1, 16},
-                 "render the truth at N x N samples a pixel (default 8, where it has converged)")
-        .defaultText("the captures'")
+                 "render the truth at N x N samples a pixel (where it has converged)")
+        .defaultText("8")
         .section("cost")
         .integer("timing-runs", "N", s.timingRuns, {1, 100},
                  "draw the node N times along each path (a fresh node each time); a frame's GPU time is its "

@@ -3,7 +3,7 @@
 // the host's opaque scene and every placement's captured scene (LF_light_field.source, clipped to its proxy,
 // Scene/PlacedSource.hpp) rasterised at `supersample` times the frame's size, composited by depth and
 // box-filtered: by default 8 x 8 samples a pixel, where the truth has converged (docs/scene-host.md "How many
-// samples the truth needs": at 2 x 2, the views' own filter, the truth itself was 2-3.5 % of the box's seen
+// samples the truth needs": at 2 x 2, the views' own filter, the truth itself was 0.5-3.5 % of the box's seen
 // pixels off by more than 0.1 from its 8 x 8 self, more than the 1 % the evaluation's goal allows). Per
 // pixel:
 //   covered  every sample's ray meets one placement's proxy before any host geometry (the pixels the light

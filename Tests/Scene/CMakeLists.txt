@@ -17,7 +17,7 @@ target_compile_definitions(lf_tests_scene PRIVATE LF_TEST_DATA="${PROJECT_SOURCE
 # The in-scene evaluation (issue 11 item 5, issue 12 item 1) on the build's own content: lightfield-scene-eval
 # renders the evaluation scenes along generated camera paths (128 x 128; the window's two paths 6 frames each,
 # the box's orbit at its 24 fps) with the light field drawn by the node and its captured scene rasterised in
-# place, and exits 3 when a --require goal is missed (about 20 s and 100 s on lavapipe; docs/benchmarks.md
+# place, and exits 3 when a --require goal is missed (about 20 s and 60 s on lavapipe; docs/benchmarks.md
 # has the window's 24 fps runs). The *_TODAY goals are what the
 # renderer achieves today, a little below the figures of these very runs (docs/benchmarks.md, "before"), so a
 # regression fails. The *_GOAL lists are issue 11's must-shows: once the renderer meets one, use it in the
@@ -45,7 +45,7 @@ if(TARGET lightfield-scene-eval AND TARGET lf_scene_content AND TARGET lf_conten
     # issue 12's level spacing, footprint rays and, session 8, each ray's focus chosen by the views' own depth
     # (the capture's, in the folder); session 9, where the corner views confirm nothing the views that see the
     # point choose, and the box's exit test is exact; session 10, the truth at 8 x 8 samples a pixel, where it
-    # has converged (the 2 x 2 truth was itself 2-3.5 % off from it), the box's placement at 16 footprint rays
+    # has converged (the 2 x 2 truth was itself 0.5-3.5 % off from it), the box's placement at 16 footprint rays
     # a pixel, and outside the grid the views that see the point choose first: 38.38 / 29.33 dB, 0.59 % off
     # (before that rule 36.03 / 24.52 dB, 1.03 %; the six frames at 1.25 fps 42.81 / 32.86 dB, 0.37 %, against
     # session 9's 2 x 2 truth 32.15 / 29.17 dB, 2.02 %). Every goal is met, so the test asserts them too;
