@@ -187,9 +187,9 @@ struct NodeSettings {
     // unchanged). 1: the one ray a pixel the CPU reference renders. 16: a 4 x 4 box (each ray at a quarter of
     // the footprint) where the pixel has an edge, its four rays of a rotated grid alone where they agree; for
     // content seen minified with silhouettes, such as a box from its side (the bundled still-life box sets
-    // it: its orbit against an 8 x 8 supersampled truth 37.91 / 31.33 dB, 1.28 % off -> 40.52 / 32.30 dB,
-    // 0.70 %; the window's dolly, which needs no more than 4, 41.30 -> 40.07 dB; docs/node.md "Footprint
-    // samples").
+    // it: its orbit's six CTest frames against an 8 x 8 supersampled truth, before session 10's outside-grid
+    // focus rule, 37.91 / 31.33 dB, 1.28 % off -> 40.52 / 32.30 dB, 0.70 %; the window's dolly, which needs
+    // no more than 4, 41.30 -> 40.07 dB; docs/node.md "Footprint samples").
     int footprintSamples = 4;
     // Assets that carry each view's own disparity (AssetSource::viewDisparityMaps: a captured folder's
     // depth/, a cooked .lfa's maps; docs/node.md "Per-view disparity"): each composite ray's focus is chosen
