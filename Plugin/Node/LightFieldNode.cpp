@@ -48,7 +48,7 @@ void LightFieldNode::setSettings(const NodeSettings& settings) {
     validate(settings.focus);
     if (settings.hybridSteps < 1 || settings.hybridSteps > 16)
         fail(Errc::InvalidArgument, "node settings: hybridSteps must be 1..16, got ", settings.hybridSteps);
-    if (settings.footprintSamples != 1 && settings.footprintSamples != 4 && settings.footprintSamples != 16)
+    if (!validFootprintSamples(settings.footprintSamples))
         fail(Errc::InvalidArgument, "node settings: footprintSamples must be 1, 4 or 16, got ",
              settings.footprintSamples);
     if (settings.fixedPointIterations < 1 || settings.fixedPointIterations > 16)

@@ -1,8 +1,6 @@
 #include "Node/NodeAsset.hpp"
 
 #include "Core/Error.hpp"
-#include "Gpu/Transfer.hpp"
-#include "Gpu/UploadRing.hpp"
 #include "Node/CellFocusMaps.hpp"
 #include "Node/SampledArray.hpp"
 #include "Node/ViewDisparityMaps.hpp"
@@ -12,9 +10,6 @@
 namespace lf::node {
 
 namespace {
-
-constexpr VkPipelineStageFlags kShaders =
-    VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
 
 LightField gatherViews(AssetSource& source) {
     LightField lightField;
@@ -26,15 +21,8 @@ LightField gatherViews(AssetSource& source) {
 }
 
 void uploadFloatLayers(gpu::Context& context, gpu::Image& image, const std::vector<ImageF>& layers) {
-    const VkDeviceSize bytes = VkDeviceSize(image.width()) * image.height() * sizeof(float);
-    gpu::UploadRing ring(context, bytes * layers.size() + 256, "lf::node float-map staging");
-    context.submitAndWait([&](VkCommandBuffer cmd) {
-        for (std::size_t i = 0; i < layers.size(); ++i) {
-            const gpu::UploadAllocation staged = ring.upload(std::as_bytes(std::span(layers[i].data)));
-            gpu::recordImageUpload(cmd, staged.buffer, staged.offset, image, std::uint32_t(i));
-        }
-        image.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kShaders, VK_ACCESS_SHADER_READ_BIT);
-    });
+    uploadLayers(context, image, layers.size(), sizeof(float),
+                 [&](std::size_t i) { return std::span<const float>(layers[i].data); });
 }
 
 } // namespace

@@ -214,6 +214,11 @@ struct NodeSettings {
     bool passTimestamps = false;
 };
 
+// The rays a pixel the composite draws (NodeSettings::footprintSamples): 1, 4 or 16. Every setter checks it.
+constexpr bool validFootprintSamples(int samples) {
+    return samples == 1 || samples == 4 || samples == 16;
+}
+
 // GPU time of one execute's passes, from timestamps between them (NodeSettings::passTimestamps;
 // PassTimestamps).
 struct PassTimes {

@@ -1,7 +1,5 @@
 #include "Node/ViewDisparityTexture.hpp"
 
-#include "Gpu/Transfer.hpp"
-#include "Gpu/UploadRing.hpp"
 #include "Node/SampledArray.hpp"
 
 #include <glm/gtc/packing.hpp>
@@ -26,18 +24,8 @@ gpu::Image upload(gpu::Context& context, const std::vector<ImageF>& layers, cons
                   int width, int height, const std::string& name) {
     gpu::Image image =
         makeSampledArray(context, width, height, int(layers.size()), kViewDisparityFormat, name);
-    const VkDeviceSize bytes = VkDeviceSize(width) * VkDeviceSize(height) * kViewDisparityTexelBytes;
-    gpu::UploadRing ring(context, (bytes + 16) * layers.size() + 256, "lf::node view-disparity staging");
-    context.submitAndWait([&](VkCommandBuffer cmd) {
-        for (std::size_t i = 0; i < layers.size(); ++i) {
-            const std::vector<std::uint16_t> codes = halves(layers[i], range);
-            const gpu::UploadAllocation staged = ring.upload(std::as_bytes(std::span(codes)));
-            gpu::recordImageUpload(cmd, staged.buffer, staged.offset, image, std::uint32_t(i));
-        }
-        image.transition(cmd, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_SHADER_READ_BIT);
-    });
+    uploadLayers(context, image, layers.size(), kViewDisparityTexelBytes,
+                 [&](std::size_t i) { return halves(layers[i], range); });
     return image;
 }
 

@@ -20,13 +20,13 @@ namespace lf::node {
 inline constexpr VkFormat kViewDisparityFormat = VK_FORMAT_R16_SFLOAT;
 inline constexpr std::uint64_t kViewDisparityTexelBytes = 2;
 
-// The maps as a sampled array (validated by the caller: validateViewDisparityMaps), uploaded with one
-// hostless submission and left in SHADER_READ_ONLY_OPTIMAL layout.
 // The code a disparity is stored as, and back (view_disparity.glsl's ownDisparity mirrors the decode).
 float encodeViewDisparity(float disparity, const FocusRange& range);
 float decodeViewDisparity(float code, const FocusRange& range);
 
-// `range` is the asset's focus range (NodeAsset::range, the shaders' rays.rangeMin / rangeMax).
+// The maps as a sampled array (validated by the caller: validateViewDisparityMaps), uploaded with one
+// hostless submission and left in SHADER_READ_ONLY_OPTIMAL layout. `range` is the asset's focus range
+// (NodeAsset::range, the shaders' rays.rangeMin / rangeMax).
 gpu::Image uploadViewDisparity(gpu::Context& context, const ViewDisparityMaps& maps, const FocusRange& range,
                                const std::string& name);
 // The 1-texel placeholder bound where an asset has none (or the node does not use it): the descriptor

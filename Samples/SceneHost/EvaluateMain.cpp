@@ -8,6 +8,7 @@
 #include "Core/Error.hpp"
 #include "Core/ProgressBar.hpp"
 #include "EvaluationReport.hpp"
+#include "Node/NodeTypes.hpp"
 #include "Node/PassTimestamps.hpp"
 #include "ToolError.hpp"
 
@@ -147,8 +148,7 @@ Command evaluationCommand(EvaluationArguments& a) {
                 base.levelBias = float(*a.lodBias);
             if (a.priorSteps > 0)
                 base.priorSteps = a.priorSteps;
-            if (a.footprintSamples != 0 && a.footprintSamples != 1 && a.footprintSamples != 4 &&
-                a.footprintSamples != 16)
+            if (a.footprintSamples != 0 && !lf::node::validFootprintSamples(a.footprintSamples))
                 throw lf::cli::UsageError("--footprint-samples: 1, 4 or 16, got " +
                                           std::to_string(a.footprintSamples));
             if (a.footprintSamples > 0)

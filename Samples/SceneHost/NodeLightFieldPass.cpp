@@ -12,6 +12,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -65,7 +66,7 @@ node::DepthMode depthModeOption(const std::string& field, const std::string& tex
 // The composite's rays per pixel (NodeSettings::footprintSamples): 1, 4 or 16.
 int footprintSamplesOption(const std::string& field, const std::string& value) {
     const float samples = numberOption(field, value, 1.0f, 16.0f);
-    if (samples != 1.0f && samples != 4.0f && samples != 16.0f)
+    if (samples != std::floor(samples) || !node::validFootprintSamples(int(samples)))
         fail(Errc::BadAsset, field, ": expected 1, 4 or 16 (rays per pixel), got ", samples);
     return int(samples);
 }

@@ -94,11 +94,12 @@ CaptureVisibility::CaptureVisibility(const std::filesystem::path& folder) {
         distance_ = finite(member(root, "distance"), "distance");
         if (!(distance_ > 0.0))
             fail(Errc::BadAsset, "distance: expected a positive number, got ", root["distance"].dump());
+        // Checked as a sign of a sound file, not kept: the truth's samples are the evaluation's own
+        // (InSceneTruth::kDefaultSupersample), not the capture's.
         const double supersample = finite(member(root, "supersample"), "supersample");
         if (supersample != std::floor(supersample) || supersample < 1 || supersample > 8)
             fail(Errc::BadAsset, "supersample: expected a whole number in 1..8, got ",
                  root["supersample"].dump());
-        supersample_ = int(supersample);
         animation_ = int(finite(member(root, "animation"), "animation"));
         time_ = float(finite(member(root, "time"), "time"));
         const json& matrix = member(root, "asset_to_world");

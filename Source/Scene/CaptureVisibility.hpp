@@ -19,7 +19,6 @@ public:
     explicit CaptureVisibility(const std::filesystem::path& folder);
 
     const GridMetadata& grid() const { return grid_; }
-    int supersample() const { return supersample_; }
     int animation() const { return animation_; }
     float time() const { return time_; }
     double distance() const { return distance_; } // metres from the plane to the scene (the blend's focus)
@@ -48,7 +47,6 @@ private:
     GridMetadata grid_;
     double fx_ = 0.0;
     double fy_ = 0.0;
-    int supersample_ = 1;
     int animation_ = -1;
     float time_ = 0.0f;
     double distance_ = 0.0;
