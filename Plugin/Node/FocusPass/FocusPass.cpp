@@ -368,9 +368,9 @@ void FocusPass::record(VkCommandBuffer cmd, FocusItem& item,
             scan.dispatchIndirect(cmd, item.sets[i], std::span<const std::byte>{},
                                   item.maps->priorList.handle(), 0);
         } else {
+            const int stride = LF_NODE_FOCUS_ROW_STRIDE(width, scans[i] == kPriorScan);
             scan.dispatch(cmd, item.sets[i], std::span<const std::byte>{},
-                          gpu::groupCount(std::uint32_t(width), LF_NODE_GROUP),
-                          gpu::groupCount(std::uint32_t(height), LF_NODE_GROUP));
+                          gpu::groupCount(std::uint32_t(stride * height), LF_NODE_FOCUS_GROUP), 1);
         }
         // The prior's time (PassTimes::priorMs) is both its dispatches: the narrow scan and the fallback.
         if (dispatched)

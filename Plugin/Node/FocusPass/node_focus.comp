@@ -13,7 +13,7 @@
 #include "focus_params.h"
 #include "temporal_prior.h"
 
-layout(local_size_x = LF_NODE_GROUP, local_size_y = LF_NODE_GROUP) in;
+layout(local_size_x = LF_NODE_FOCUS_GROUP) in;
 
 layout(constant_id = LF_SPEC_SCAN) const int kScan = LF_SCAN_BRUTE;
 layout(constant_id = LF_SPEC_METRIC) const int kMetric = LF_METRIC_VARIANCE;
@@ -278,15 +278,22 @@ bool nearCoverage(vec2 pixel, float radius) {
 }
 
 void main() {
-    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    // The coarse pass covers the map with texels of twice the size (each the centre of a 2 x 2 block).
+    ivec2 mapSize = kCoarse ? (rays.mapSize + 1) / 2 : rays.mapSize;
+#ifdef LF_NODE_WITH_PRIOR
+    const bool kNarrowPrior = kPriorPass == LF_NODE_PRIOR_PASS_NARROW;
+#else
+    const bool kNarrowPrior = false;
+#endif
+    uint invocation = gl_WorkGroupID.x * uint(LF_NODE_FOCUS_GROUP) + gl_LocalInvocationIndex;
+    uint stride = uint(LF_NODE_FOCUS_ROW_STRIDE(mapSize.x, kNarrowPrior));
+    ivec2 texel = ivec2(invocation % stride, invocation / stride);
 #ifdef LF_NODE_WITH_PRIOR
     // The prior's fallback dispatch runs over the list of texels the narrow one left.
     if (kPriorPass == LF_NODE_PRIOR_PASS_FALLBACK && !listedTexel(texel)) {
         return;
     }
 #endif
-    // The coarse pass covers the map with texels of twice the size (each the centre of a 2 x 2 block).
-    ivec2 mapSize = kCoarse ? (rays.mapSize + 1) / 2 : rays.mapSize;
     if (any(greaterThanEqual(texel, mapSize))) {
         return;
     }

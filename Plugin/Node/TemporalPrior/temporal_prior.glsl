@@ -87,7 +87,7 @@ bool refreshTurn(ivec2 texel) {
 // Leaves `texel` to the fallback dispatch.
 void listForFullScan(ivec2 texel) {
     uint i = atomicAdd(priorListHeader.w, 1u);
-    if (i % uint(LF_NODE_GROUP * LF_NODE_GROUP) == 0u) {
+    if (i % uint(LF_NODE_FOCUS_GROUP) == 0u) {
         atomicAdd(priorListHeader.x, 1u);
     }
     priorListTexels[i] = uint(texel.x) | (uint(texel.y) << 16u);
@@ -95,7 +95,7 @@ void listForFullScan(ivec2 texel) {
 
 // The fallback dispatch's texel for this invocation; false past the end of the list.
 bool listedTexel(out ivec2 texel) {
-    uint i = gl_WorkGroupID.x * uint(LF_NODE_GROUP * LF_NODE_GROUP) + gl_LocalInvocationIndex;
+    uint i = gl_WorkGroupID.x * uint(LF_NODE_FOCUS_GROUP) + gl_LocalInvocationIndex;
     texel = ivec2(0);
     if (i >= priorListHeader.w) {
         return false;

@@ -15,7 +15,7 @@
 #define LF_NODE_PRIOR_PASS_FALLBACK 1
 // The list (a storage buffer per focus map): a VkDispatchIndirectCommand (groups x, y, z) and the count of
 // texels, then one uint per texel (x | y << 16). The narrow dispatch counts a group for every
-// LF_NODE_GROUP² texels it adds.
+// LF_NODE_FOCUS_GROUP texels it adds.
 #define LF_NODE_PRIOR_LIST_HEADER_BYTES 16
 // The still camera's refresh: a tile of LF_NODE_REFRESH_TILE² focus-map texels gets the full scan when
 // (tile x + LF_NODE_REFRESH_STRIDE · tile y) mod refreshPeriod is the frame's phase (the stride spreads one
@@ -30,6 +30,11 @@
 // texel the proxy does not cover keeps its own pixel's previous value the same way (a texel far from the
 // coverage, which holds no scanned value, is written as never to be kept).
 #define LF_NODE_SCAN_TILE 8
+// The texels of a focus dispatch in row order, rows LF_NODE_FOCUS_ROW_STRIDE apart (invocation i: texel
+// (i mod stride, i / stride), none past the width): packed for every dispatch but the prior's narrow one,
+// whose rows start on a tile so that no SIMD row mixes tiles that take different turns.
+#define LF_NODE_FOCUS_ROW_STRIDE(width, narrowPrior)                                                         \
+    ((narrowPrior) ? ((width) + LF_NODE_SCAN_TILE - 1) / LF_NODE_SCAN_TILE * LF_NODE_SCAN_TILE : (width))
 
 #ifdef __cplusplus
 namespace lf::node::shader {
