@@ -158,23 +158,29 @@ ScreenRect proxyScreenRect(const ProxyShape& proxy, const glm::mat4& assetToClip
             clipped = clipPolygon(clipped, plane);
         for (const glm::dvec4& clip : clipped) {
             const double w = std::max(clip.w, 1e-12);
-            x0 = std::min(x0, viewport.x + (clip.x / w * 0.5 + 0.5) * viewport.width);
-            x1 = std::max(x1, viewport.x + (clip.x / w * 0.5 + 0.5) * viewport.width);
-            y0 = std::min(y0, viewport.y + (clip.y / w * 0.5 + 0.5) * viewport.height);
-            y1 = std::max(y1, viewport.y + (clip.y / w * 0.5 + 0.5) * viewport.height);
+            // Relative to the viewport until rounded, so a camera's rectangle does not depend on where its
+            // viewport lies in the target (a quilt's tile and the camera alone round alike).
+            x0 = std::min(x0, (clip.x / w * 0.5 + 0.5) * viewport.width);
+            x1 = std::max(x1, (clip.x / w * 0.5 + 0.5) * viewport.width);
+            y0 = std::min(y0, (clip.y / w * 0.5 + 0.5) * viewport.height);
+            y1 = std::max(y1, (clip.y / w * 0.5 + 0.5) * viewport.height);
         }
     }
     if (!(x1 >= x0 && y1 >= y0))
         return {}; // nothing of the proxy is in front of the camera and reachable
-    // One pixel of slack for the bilinear footprint of the map at the rectangle's border.
+    // No slack beyond the covered pixels: every read of the focus map clamps to its edge, and a texel past
+    // the proxy's edge is scanned along a ray that misses the proxy and meets the plane outside the grid,
+    // where each hypothesis looks for the views that saw its point. A pixel of slack cost the far dolly's
+    // frames about a quarter of their time and changed its quality by 0.1 dB (docs/benchmarks.md,
+    // "Session 11").
     const auto bound = [](double value, int lo, int hi) {
         return int(std::clamp(value, double(lo), double(hi)));
     };
-    const int left = bound(std::floor(x0) - 1.0, viewport.x, viewport.x + viewport.width);
-    const int top = bound(std::floor(y0) - 1.0, viewport.y, viewport.y + viewport.height);
-    const int right = bound(std::ceil(x1) + 1.0, viewport.x, viewport.x + viewport.width);
-    const int bottom = bound(std::ceil(y1) + 1.0, viewport.y, viewport.y + viewport.height);
-    return {left, top, right - left, bottom - top};
+    const int left = bound(std::floor(x0), 0, viewport.width);
+    const int top = bound(std::floor(y0), 0, viewport.height);
+    const int right = bound(std::ceil(x1), 0, viewport.width);
+    const int bottom = bound(std::ceil(y1), 0, viewport.height);
+    return {viewport.x + left, viewport.y + top, right - left, bottom - top};
 }
 
 double viewDepthFromBuffer(const glm::mat4& projection, double bufferDepth) {

@@ -98,9 +98,16 @@ std::optional<DrawItem> planDraw(InstanceState& instance, std::size_t camera, co
     const float boxDepth = boxDepthOf(desc);
     const glm::vec4 position = glm::inverse(modelView) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     const glm::vec3 cameraAsset = glm::vec3(position) / position.w;
-    const ScreenRect rect = proxyScreenRect(shapeOf(desc), assetToClip, cameraAsset, viewport);
+    ScreenRect rect = proxyScreenRect(shapeOf(desc), assetToClip, cameraAsset, viewport);
     if (rect.empty())
         return std::nullopt; // off-screen, behind the camera or seen from behind: no pass at all
+    // The rectangle starts on the viewport's grid of the pyramid's coarse texels (two map texels), so that
+    // those texels keep their places on the screen as the proxy's bounds move: where the bounds decided
+    // them, a one-pixel move of an edge shifted every coarse texel of the map and with it the refinement's
+    // starting points, inside the proxy too.
+    const int coarse = std::max(1, int(std::lround(2.0f * desc.mapScale)));
+    const int shiftX = (rect.x - viewport.x) % coarse, shiftY = (rect.y - viewport.y) % coarse;
+    rect = {rect.x - shiftX, rect.y - shiftY, rect.width + shiftX, rect.height + shiftY};
 
     DrawItem item;
     item.instance = &instance;

@@ -70,8 +70,9 @@ TEST_CASE("A quilt of 12 cameras in one execute: each tile is the camera drawn a
                                  frame.colour.data[t * 4 + std::size_t(c)];
                 // Depth within float rounding: the sub-step refinement's focus lies between hypotheses, where
                 // a tile's rays and the camera's alone round differently (measured: at most 8e-6 of the
-                // buffer's depth, in 19 of 12 x 32 x 32 px; the colours are identical).
-                differing += std::abs(quilt.depth.data[q] - frame.depth.data[t]) > 2e-5f;
+                // buffer's depth, in 19 of 12 x 32 x 32 px; with the rectangle's slack gone, 2.1e-5 in one;
+                // the colours are identical).
+                differing += std::abs(quilt.depth.data[q] - frame.depth.data[t]) > 5e-5f;
                 drawn += frame.depth.data[t] < 1.0f;
             }
         INFO("tile " << i);

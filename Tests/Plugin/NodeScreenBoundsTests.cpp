@@ -88,11 +88,10 @@ TEST_CASE("The proxy's screen rectangle holds every covered pixel, tightly, for 
             loose += rect.empty() ? 0 : 1;
             continue;
         }
-        // Tight: within the covered pixels' bounds plus, per side, the pixel of slack the rectangle keeps for
-        // the map's bilinear footprint, a pixel of rounding outwards and a pixel between an edge and the
-        // centres.
-        const bool tight = rect.x >= x0 - 3 && rect.y >= y0 - 3 && rect.x + rect.width <= x1 + 4 &&
-                           rect.y + rect.height <= y1 + 4;
+        // Tight: within the covered pixels' bounds plus, per side, a pixel of rounding outwards and a pixel
+        // between an edge and the centres (no slack: the map's reads clamp to its edge).
+        const bool tight = rect.x >= x0 - 2 && rect.y >= y0 - 2 && rect.x + rect.width <= x1 + 3 &&
+                           rect.y + rect.height <= y1 + 3;
         loose += tight ? 0 : 1;
         // Even then, never much more than the covered pixels' bounds (never the whole viewport for a corner).
         const int boundsArea = std::min(x1 - x0 + 7, kWidth) * std::min(y1 - y0 + 7, kHeight);
@@ -117,6 +116,8 @@ TEST_CASE("The proxy's screen rectangle holds every covered pixel, tightly, for 
     }
     // Bounds a few pixels larger than that (a silhouette that only grazes a corner, an edge nearly along a
     // ray) are allowed on a few poses; an empty region must give an empty rectangle (no pass at all).
+    // (A pixel of slack around the rectangle makes 26 of the 349 poses loose.)
+    INFO("loose rectangles: " << loose << " of " << poses);
     CHECK(loose <= poses / 25);
     CHECK(empty > 20);
     CHECK(partlyBehind > 20);

@@ -202,8 +202,8 @@ float priorScan(ivec2 texel, Ray ray, Coverage c, vec2 interval) {
         float kept;
         // Not this tile's turn: the settled prior as it is (temporal_prior.h). A texel the proxy does not
         // cover takes turns too, keeping its pixel's previous value: scanned every frame, the ring of them
-        // around a small proxy (the rectangle's slack, the filters' reach) held the narrow scan in every
-        // SIMD row at its border.
+        // around a small proxy (where the rectangle's rounding and the filters' reach take in pixels it does
+        // not cover) held the narrow scan in every SIMD row at its border.
         if (settled && keepsPrior(texel, source, interval, kept)) {
             return kept;
         }
