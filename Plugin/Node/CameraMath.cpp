@@ -170,9 +170,8 @@ ScreenRect proxyScreenRect(const ProxyShape& proxy, const glm::mat4& assetToClip
         return {}; // nothing of the proxy is in front of the camera and reachable
     // No slack beyond the covered pixels: every read of the focus map clamps to its edge, and a texel past
     // the proxy's edge is scanned along a ray that misses the proxy and meets the plane outside the grid,
-    // where each hypothesis looks for the views that saw its point. A pixel of slack cost the far dolly's
-    // frames about a quarter of their time and changed its quality by 0.1 dB (docs/benchmarks.md,
-    // "Session 11").
+    // where each hypothesis looks for the views that saw its point: without the slack the far dolly's
+    // frames cost up to a quarter less (docs/benchmarks.md, "Issue 11, session 11").
     const auto bound = [](double value, int lo, int hi) {
         return int(std::clamp(value, double(lo), double(hi)));
     };

@@ -24,7 +24,7 @@ using mat4 = glm::mat4;
 // The focus pass' work groups (node_focus.comp): LF_NODE_FOCUS_GROUP invocations in one dimension, one a
 // texel of the map in row order (LF_NODE_FOCUS_ROW_STRIDE). Packed so, a small map's texels fill whole SIMD
 // rows, and its few groups still spread over the cores: 8 x 8 groups left partial rows at every row's end and
-// put a 16 x 16 px proxy's whole coarse map (8 x 8) on one core (docs/benchmarks.md "Session 11").
+// put a 16 x 16 px proxy's whole coarse map (8 x 8) on one core (docs/benchmarks.md, "Issue 11, session 11").
 #define LF_NODE_FOCUS_GROUP 32
 
 // The views' level-of-detail chain (ViewLevels/ViewLevels.hpp): the view array's mip levels, at most this
