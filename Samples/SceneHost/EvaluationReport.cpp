@@ -119,6 +119,31 @@ std::string column(const std::string& text) {
 
 } // namespace
 
+CostFit fitCost(const PathResult& path) {
+    // Weighted least squares, weights 1 / t^2: minimises the sum of ((a + b n - t) / t)^2.
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, t0 = 0.0, t1 = 0.0;
+    double least = std::numeric_limits<double>::infinity(), most = 0.0;
+    int frames = 0;
+    for (const FrameMetrics& frame : path.frames) {
+        if (frame.covered == 0 || !(frame.gpuMs > 0.0) || !std::isfinite(frame.gpuMs))
+            continue;
+        const double n = double(frame.covered);
+        const double w = 1.0 / (frame.gpuMs * frame.gpuMs);
+        s0 += w;
+        s1 += w * n;
+        s2 += w * n * n;
+        t0 += w * frame.gpuMs;
+        t1 += w * n * frame.gpuMs;
+        least = std::min(least, n);
+        most = std::max(most, n);
+        ++frames;
+    }
+    const double determinant = s0 * s2 - s1 * s1;
+    if (frames < 3 || most < 4.0 * least || !(determinant > 0.0))
+        return {kNone, kNone};
+    return {(t0 * s2 - t1 * s1) / determinant, (s0 * t1 - s1 * t0) / determinant};
+}
+
 Summary summarise(const PathResult& path) {
     const auto values = [&](double FrameMetrics::*field) {
         return finiteValues(path, [field](const FrameMetrics& f) { return f.*field; });
@@ -132,6 +157,7 @@ Summary summarise(const PathResult& path) {
         path, [](const FrameMetrics& f) { return f.seen ? double(f.seenOff) / double(f.seen) : kNone; });
     const auto uncoveredMs =
         finiteValues(path, [](const FrameMetrics& f) { return f.covered ? kNone : f.gpuMs; });
+    const CostFit cost = fitCost(path);
     std::size_t seen = 0, off = 0;
     for (const FrameMetrics& frame : path.frames) {
         seen += frame.seen;
@@ -167,6 +193,8 @@ Summary summarise(const PathResult& path) {
         {"gpu_ms_median", medianOf(values(&FrameMetrics::gpuMs))},
         {"ms_per_covered_mpx_median", medianOf(msPerMpx)},
         {"ms_per_covered_mpx_spread", spreadAroundMedian(msPerMpx)},
+        {"gpu_ms_fixed", cost.fixedMs},
+        {"gpu_us_per_covered_px", 1000.0 * cost.msPerPixel},
         // What an instance costs where it covers nothing (issue 11 must-show 4: <= 0.3 ms).
         {"uncovered_frames", double(uncoveredMs.size())},
         {"gpu_ms_uncovered_median", medianOf(uncoveredMs)},
@@ -265,9 +293,9 @@ std::string evaluationTable(const EvaluationResult& result) {
         }
     }
     out += "\nsummary (seen: pixels some grid view saw; covered: every pixel a proxy covers)\n";
-    std::snprintf(line, sizeof(line), "%-12s %6s %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s %9s\n", "path",
-                  "frames", "seen med", "seen min", "seen avg", "blend", "gain dB", "cov med", "off%",
-                  "temporal", "ms/Mpx", "spread", "idle ms");
+    std::snprintf(line, sizeof(line), "%-12s %6s %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s %9s %8s %8s\n",
+                  "path", "frames", "seen med", "seen min", "seen avg", "blend", "gain dB", "cov med", "off%",
+                  "temporal", "ms/Mpx", "spread", "idle ms", "fixed ms", "us/px");
     out += line;
     for (const PathResult& path : result.paths) {
         const Summary s = summarise(path);
@@ -278,15 +306,16 @@ std::string evaluationTable(const EvaluationResult& result) {
             return kNone;
         };
         std::snprintf(
-            line, sizeof(line), "%-12s %6zu %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s %9s\n", path.name.c_str(),
-            path.frames.size(), number(get("psnr_seen_median")).c_str(), number(get("psnr_seen_min")).c_str(),
-            number(get("psnr_seen_mean")).c_str(), number(get("blend_psnr_seen_mean")).c_str(),
-            number(get("gain_over_blend_seen_db")).c_str(), number(get("psnr_covered_median")).c_str(),
-            number(100.0 * get("seen_off_fraction")).c_str(),
+            line, sizeof(line), "%-12s %6zu %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s %9s %8s %8s\n",
+            path.name.c_str(), path.frames.size(), number(get("psnr_seen_median")).c_str(),
+            number(get("psnr_seen_min")).c_str(), number(get("psnr_seen_mean")).c_str(),
+            number(get("blend_psnr_seen_mean")).c_str(), number(get("gain_over_blend_seen_db")).c_str(),
+            number(get("psnr_covered_median")).c_str(), number(100.0 * get("seen_off_fraction")).c_str(),
             number(get("temporal_error_mean"), "%.4f").c_str(),
             number(get("ms_per_covered_mpx_median"), "%.0f").c_str(),
             number(get("ms_per_covered_mpx_spread"), "%.2f").c_str(),
-            number(get("gpu_ms_uncovered_max"), "%.3f").c_str());
+            number(get("gpu_ms_uncovered_max"), "%.3f").c_str(), number(get("gpu_ms_fixed")).c_str(),
+            number(get("gpu_us_per_covered_px")).c_str());
         out += line;
     }
     return out;

@@ -16,6 +16,16 @@ namespace lf::host {
 using Summary = std::vector<std::pair<std::string, double>>;
 Summary summarise(const PathResult& path);
 
+// A path's GPU time as a fixed cost per frame plus a rate per covered pixel, gpu ms = fixedMs + msPerPixel *
+// covered px, fitted over the frames with coverage by least squares on the relative error (each frame counts
+// alike, whatever its time). NaN unless the covered pixels span at least a factor of 4 (a dolly), where the
+// two can be told apart. What "cost follows coverage" leaves over at small coverage (docs/scene-host.md).
+struct CostFit {
+    double fixedMs;
+    double msPerPixel;
+};
+CostFit fitCost(const PathResult& path);
+
 // A goal on a summary figure, "NAME>=VALUE" or "NAME<=VALUE".
 struct Requirement {
     std::string text;
