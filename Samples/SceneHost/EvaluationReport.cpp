@@ -119,6 +119,13 @@ std::string column(const std::string& text) {
 
 } // namespace
 
+double summaryValue(const Summary& summary, const std::string& name) {
+    for (const auto& [key, value] : summary)
+        if (key == name)
+            return value;
+    return kNone;
+}
+
 CostFit fitCost(const PathResult& path) {
     // Weighted least squares, weights 1 / t^2: minimises the sum of ((a + b n - t) / t)^2.
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, t0 = 0.0, t1 = 0.0;
@@ -245,10 +252,7 @@ std::vector<RequirementResult> checkRequirements(const EvaluationResult& result,
     for (const PathResult& path : result.paths) {
         const Summary summary = summarise(path);
         for (const Requirement& requirement : requirements) {
-            RequirementResult r{path.name, requirement, kNone, false};
-            for (const auto& [name, value] : summary)
-                if (name == requirement.name)
-                    r.measured = value;
+            RequirementResult r{path.name, requirement, summaryValue(summary, requirement.name), false};
             r.met = requirement.atLeast ? r.measured >= requirement.value : r.measured <= requirement.value;
             out.push_back(r);
         }
@@ -300,10 +304,7 @@ std::string evaluationTable(const EvaluationResult& result) {
     for (const PathResult& path : result.paths) {
         const Summary s = summarise(path);
         const auto get = [&](const char* name) {
-            for (const auto& [key, value] : s)
-                if (key == name)
-                    return value;
-            return kNone;
+            return summaryValue(s, name);
         };
         std::snprintf(
             line, sizeof(line), "%-12s %6zu %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s %9s %8s %8s\n",

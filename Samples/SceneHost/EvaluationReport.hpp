@@ -15,6 +15,8 @@ namespace lf::host {
 // seen_off_fraction, temporal_error_mean, ms_per_covered_mpx_spread).
 using Summary = std::vector<std::pair<std::string, double>>;
 Summary summarise(const PathResult& path);
+// The figure `name` of a summary; NaN where it has none.
+double summaryValue(const Summary& summary, const std::string& name);
 
 // A path's GPU time as a fixed cost per frame plus a rate per covered pixel, gpu ms = fixedMs + msPerPixel *
 // covered px, fitted over the frames with coverage by least squares on the relative error (each frame counts

@@ -65,6 +65,24 @@ host::EvaluationSettings capturedPlacement(const std::filesystem::path& folder, 
     return settings;
 }
 
+// A summary figure by name; fails the test where the summary has no such figure.
+double figureOf(const host::Summary& summary, const std::string& name) {
+    for (const auto& [key, value] : summary)
+        if (key == name)
+            return value;
+    FAIL("no figure " << name);
+    return 0.0;
+}
+
+// A frame of `covered` pixels (of 128 x 128) that took `gpuMs`.
+host::FrameMetrics timedFrame(std::size_t covered, double gpuMs) {
+    host::FrameMetrics frame;
+    frame.pixels = 16384;
+    frame.covered = covered;
+    frame.gpuMs = gpuMs;
+    return frame;
+}
+
 } // namespace
 
 TEST_CASE("the in-scene evaluation scores a placement along a dolly and a JSON path", "[scene][eval][gpu]") {
@@ -126,11 +144,7 @@ TEST_CASE("the in-scene evaluation scores a placement along a dolly and a JSON p
     }
     const host::Summary awaySummary = host::summarise(away.paths[0]);
     const auto figure = [&](const std::string& name) {
-        for (const auto& [key, value] : awaySummary)
-            if (key == name)
-                return value;
-        FAIL("no figure " << name);
-        return 0.0;
+        return figureOf(awaySummary, name);
     };
     REQUIRE(figure("uncovered_frames") == 6.0);
     REQUIRE(figure("gpu_ms_uncovered_max") >= figure("gpu_ms_uncovered_median"));
@@ -156,33 +170,21 @@ TEST_CASE("the in-scene evaluation scores a placement along a dolly and a JSON p
 
 TEST_CASE("the evaluation splits a path's GPU time into a fixed cost and a rate per covered pixel",
           "[scene][eval]") {
-    host::PathResult path;
-    const auto addFrame = [&](std::size_t covered, double gpuMs) {
-        host::FrameMetrics frame;
-        frame.index = int(path.frames.size());
-        frame.pixels = 16384;
-        frame.covered = covered;
-        frame.gpuMs = gpuMs;
-        path.frames.push_back(frame);
+    const auto fixedAndRate = [](std::size_t covered) {
+        return 0.9 + 0.0037 * double(covered);
     };
+    host::PathResult path;
     // 0.9 ms a frame plus 3.7 us a covered pixel, along a dolly from the whole frame to 324 px; an uncovered
     // frame's time is not the instance's cost of its pixels and stays out of the fit.
     for (const std::size_t covered : {16384u, 9604u, 3600u, 1296u, 576u, 324u})
-        addFrame(covered, 0.9 + 0.0037 * double(covered));
-    addFrame(0, 0.2);
+        path.frames.push_back(timedFrame(covered, fixedAndRate(covered)));
+    path.frames.push_back(timedFrame(0, 0.2));
     host::CostFit fit = host::fitCost(path);
     REQUIRE(fit.fixedMs == Approx(0.9).epsilon(1e-9));
     REQUIRE(fit.msPerPixel == Approx(0.0037).epsilon(1e-9));
     const host::Summary summary = host::summarise(path);
-    const auto figure = [&](const std::string& name) {
-        for (const auto& [key, value] : summary)
-            if (key == name)
-                return value;
-        FAIL("no figure " << name);
-        return 0.0;
-    };
-    REQUIRE(figure("gpu_ms_fixed") == Approx(0.9).epsilon(1e-9));
-    REQUIRE(figure("gpu_us_per_covered_px") == Approx(3.7).epsilon(1e-9));
+    REQUIRE(figureOf(summary, "gpu_ms_fixed") == Approx(0.9).epsilon(1e-9));
+    REQUIRE(figureOf(summary, "gpu_us_per_covered_px") == Approx(3.7).epsilon(1e-9));
     // Each frame counts alike: the least frame, half as dear again, shows as fixed cost; the rate the others
     // set moves by less than a tenth.
     path.frames[5].gpuMs *= 1.5;
@@ -191,12 +193,8 @@ TEST_CASE("the evaluation splits a path's GPU time into a fixed cost and a rate 
     REQUIRE(fit.msPerPixel == Approx(0.0037).epsilon(0.1));
     // Coverage that hardly changes (a sweep) cannot tell the two apart.
     host::PathResult sweep;
-    for (const std::size_t covered : {13000u, 12444u, 13924u}) {
-        host::FrameMetrics frame;
-        frame.covered = covered;
-        frame.gpuMs = 0.9 + 0.0037 * double(covered);
-        sweep.frames.push_back(frame);
-    }
+    for (const std::size_t covered : {13000u, 12444u, 13924u})
+        sweep.frames.push_back(timedFrame(covered, fixedAndRate(covered)));
     fit = host::fitCost(sweep);
     REQUIRE(std::isnan(fit.fixedMs));
     REQUIRE(std::isnan(fit.msPerPixel));
